@@ -1,0 +1,74 @@
+//! The one error type of rot-core.
+
+use core::fmt;
+
+/// Why a checked constructor or parser refused its input.
+///
+/// Every checked API of rot-core returns `Result<_, Error>`; none of them panics.
+/// The variants say what was wrong, so a caller can report it to a person.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum Error {
+    /// An input number was NaN or infinite.
+    NonFinite,
+    /// A quaternion, axis or vector that must have a direction was zero.
+    ZeroNorm,
+    /// A matrix (or basis) is farther from orthonormal than the tolerance allows.
+    ///
+    /// `deviation` is the largest entry of `|MᵀM − I|`, the measure the tolerance applies to.
+    NotOrthonormal {
+        /// Largest absolute entry of `MᵀM − I`.
+        deviation: f64,
+    },
+    /// A matrix (or basis) is a reflection (determinant < 0), not a rotation; for a basis,
+    /// the three vectors are left-handed.
+    Reflection,
+    /// A matrix is singular or too ill-conditioned to have a nearest rotation.
+    Singular,
+    /// A 4x4 matrix is not a pure rotation: its last row is not `(0, 0, 0, 1)` or it translates.
+    NotRotationMat4,
+    /// A text Euler sequence could not be parsed; `reason` says why.
+    InvalidSequence {
+        /// What is wrong with the text, e.g. `"expected three axis letters"`.
+        reason: &'static str,
+    },
+    /// Slices given to a batch function have lengths that do not fit together.
+    LengthMismatch {
+        /// The length the function needed.
+        expected: usize,
+        /// The length it was given.
+        found: usize,
+    },
+    /// A numeric argument is out of its allowed range; `what` names it.
+    OutOfRange {
+        /// Which argument, and its allowed range, e.g. `"radius must be >= 0"`.
+        what: &'static str,
+    },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::NonFinite => f.write_str("input contains NaN or infinity"),
+            Error::ZeroNorm => f.write_str("input has zero length (no direction)"),
+            Error::NotOrthonormal { deviation } => write!(
+                f,
+                "matrix is not orthonormal (max |M^T M - I| = {deviation:e})"
+            ),
+            Error::Reflection => {
+                f.write_str("matrix is a reflection (determinant < 0), not a rotation")
+            }
+            Error::Singular => f.write_str("matrix is singular, it has no nearest rotation"),
+            Error::NotRotationMat4 => f.write_str(
+                "4x4 matrix is not a pure rotation (last row must be 0,0,0,1, no translation)",
+            ),
+            Error::InvalidSequence { reason } => write!(f, "invalid Euler sequence: {reason}"),
+            Error::LengthMismatch { expected, found } => {
+                write!(f, "length mismatch: expected {expected}, found {found}")
+            }
+            Error::OutOfRange { what } => write!(f, "out of range: {what}"),
+        }
+    }
+}
+
+impl core::error::Error for Error {}

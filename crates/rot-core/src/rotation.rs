@@ -1,0 +1,394 @@
+//! [`Rotation`]: a unit quaternion, the type that ties every representation together.
+//!
+//! This file is compiled once per precision (see `lib.rs`); `Real`, `Quat`, `Vec3` are `f32`,
+//! `Quat`, `Vec3` at the crate root and `f64`, `DQuat`, `DVec3` under [`crate::f64`].
+
+use core::ops::{Mul, MulAssign, Neg};
+
+use super::{Quat, Real, Vec3, Vec4};
+use crate::math;
+use crate::Error;
+
+/// A rotation of 3D space, stored as a unit quaternion (Hamilton, `[x, y, z, w]` in memory).
+///
+/// `#[repr(transparent)]` over glam's quaternion, so it costs nothing and converts for free.
+/// The quaternion is unit by construction: checked constructors normalise or refuse their input
+/// (`Result`), and `*_unchecked` constructors state what they assume. `q` and `−q` are the same
+/// rotation; [`PartialEq`] compares the stored quaternions, [`Rotation::approx_eq`] compares
+/// rotations.
+///
+/// Rotations are active (`v' = R v`) and compose like matrices: `b * a` applies `a` first.
+///
+/// ```
+/// use rot_core::{glam::Vec3, Rotation};
+/// let quarter_turn_z = Rotation::from_rotation_z(core::f32::consts::FRAC_PI_2);
+/// let v = quarter_turn_z * Vec3::X;
+/// assert!((v - Vec3::Y).length() < 1e-7);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(transparent)]
+pub struct Rotation(Quat);
+
+impl Default for Rotation {
+    /// The identity rotation.
+    #[inline]
+    fn default() -> Rotation {
+        Rotation::IDENTITY
+    }
+}
+
+/// `q / |q|` computed without overflow or underflow: the components are first scaled by the
+/// largest magnitude, so quaternions near `Real::MAX` or in the subnormal range normalise
+/// correctly.
+///
+/// Returns `Err(NonFinite)` for NaN or infinite components and `Err(ZeroNorm)` for zero.
+pub(crate) fn normalize_robust(v: Vec4) -> Result<Vec4, Error> {
+    if !v.is_finite() {
+        return Err(Error::NonFinite);
+    }
+    let m = v.abs().max_element();
+    if m == 0.0 {
+        return Err(Error::ZeroNorm);
+    }
+    let s = v / m;
+    Ok(s / s.length())
+}
+
+/// `v / |v|` for a 3-vector, robust like [`normalize_robust`], together with `|v|`
+/// (which may overflow to infinity; the direction never does).
+pub(crate) fn normalize3_robust(v: Vec3) -> Result<(Vec3, Real), Error> {
+    if !v.is_finite() {
+        return Err(Error::NonFinite);
+    }
+    let m = v.abs().max_element();
+    if m == 0.0 {
+        return Err(Error::ZeroNorm);
+    }
+    let s = v / m;
+    let l = s.length();
+    Ok((s / l, l * m))
+}
+
+impl Rotation {
+    /// The identity rotation (quaternion `[0, 0, 0, 1]`).
+    pub const IDENTITY: Rotation = Rotation(Quat::IDENTITY);
+
+    /// The largest deviation `max |MᵀM − I|` that [`Rotation::from_matrix`] accepts
+    /// (`1e-5` in `f32`, `1e-6` in `f64`).
+    pub const ORTHONORMAL_TOLERANCE: Real = super::params::ORTHONORMAL_TOLERANCE;
+
+    /// The largest deviation of lengths from 1 and of mutual dot products from 0 that
+    /// [`Rotation::from_basis`] accepts (`1e-5` in `f32`, `1e-6` in `f64`).
+    pub const BASIS_TOLERANCE: Real = super::params::BASIS_TOLERANCE;
+
+    /// The identity rotation.
+    #[inline]
+    #[must_use]
+    pub const fn identity() -> Rotation {
+        Rotation::IDENTITY
+    }
+
+    /// The rotation of the quaternion `q`, normalised (as scipy does).
+    ///
+    /// Robust for huge and subnormal components (they are scaled before the norm is taken).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] if a component is NaN or infinite, [`Error::ZeroNorm`] if `q` is 0.
+    ///
+    /// ```
+    /// use rot_core::{glam::Quat, Error, Rotation};
+    /// let r = Rotation::from_quat(Quat::from_xyzw(0.0, 0.0, 2.0, 2.0)).unwrap();
+    /// assert!((r.angle() - core::f32::consts::FRAC_PI_2).abs() < 1e-6);
+    /// assert_eq!(Rotation::from_quat(Quat::from_xyzw(0.0, 0.0, 0.0, 0.0)), Err(Error::ZeroNorm));
+    /// ```
+    #[inline]
+    pub fn from_quat(q: Quat) -> Result<Rotation, Error> {
+        normalize_robust(Vec4::from(q)).map(|v| Rotation(Quat::from_vec4(v)))
+    }
+
+    /// The rotation of the quaternion `[x, y, z, w]` (scalar last), normalised.
+    ///
+    /// # Errors
+    /// As [`Rotation::from_quat`].
+    #[inline]
+    pub fn from_xyzw(x: Real, y: Real, z: Real, w: Real) -> Result<Rotation, Error> {
+        Rotation::from_quat(Quat::from_xyzw(x, y, z, w))
+    }
+
+    /// The rotation of the quaternion `w + xi + yj + zk` given scalar first, normalised.
+    ///
+    /// # Errors
+    /// As [`Rotation::from_quat`].
+    #[inline]
+    pub fn from_wxyz(w: Real, x: Real, y: Real, z: Real) -> Result<Rotation, Error> {
+        Rotation::from_quat(Quat::from_xyzw(x, y, z, w))
+    }
+
+    /// Wraps `q` without checking. Assumes `q` is finite and unit length (to within a few
+    /// ulp); anything else gives meaningless (but never unsafe) results downstream.
+    #[inline]
+    #[must_use]
+    pub const fn from_quat_unchecked(q: Quat) -> Rotation {
+        Rotation(q)
+    }
+
+    /// The unit quaternion.
+    #[inline]
+    #[must_use]
+    pub const fn to_quat(self) -> Quat {
+        self.0
+    }
+
+    /// The quaternion as `[x, y, z, w]` (scalar last, glam's and scipy's default order).
+    #[inline]
+    #[must_use]
+    pub fn to_xyzw(self) -> [Real; 4] {
+        self.0.to_array()
+    }
+
+    /// The quaternion as `[w, x, y, z]` (scalar first).
+    #[inline]
+    #[must_use]
+    pub fn to_wxyz(self) -> [Real; 4] {
+        let [x, y, z, w] = self.0.to_array();
+        [w, x, y, z]
+    }
+
+    /// The same rotation with the quaternion in canonical form: `w > 0`, or for `w = 0` the
+    /// first non-zero of `x, y, z` positive (scipy's rule). `q` and `−q` map to one value.
+    #[must_use]
+    pub fn canonical(self) -> Rotation {
+        let q = self.0;
+        let first_nonzero = if q.w != 0.0 {
+            q.w
+        } else if q.x != 0.0 {
+            q.x
+        } else if q.y != 0.0 {
+            q.y
+        } else {
+            q.z
+        };
+        if first_nonzero < 0.0 {
+            -self
+        } else {
+            self
+        }
+    }
+
+    /// The inverse rotation (the conjugate quaternion): `r.inverse() * r` is the identity.
+    #[inline]
+    #[must_use]
+    pub fn inverse(self) -> Rotation {
+        Rotation(self.0.conjugate())
+    }
+
+    /// The rotation angle in `[0, π]`, computed as `2·atan2(|v|, |w|)`, accurate for tiny and
+    /// near-half-turn angles alike.
+    #[inline]
+    #[must_use]
+    pub fn angle(self) -> Real {
+        let q = self.0;
+        2.0 * math::atan2(q.xyz().length(), math::abs(q.w))
+    }
+
+    /// The angle in `[0, π]` of the rotation that takes `self` to `other`
+    /// (`other * self.inverse()`).
+    ///
+    /// Computed as `4·atan2(|a − b|, |a + b|)` with `b` taken on `a`'s hemisphere, which stays
+    /// accurate for tiny angles where `acos` of a dot product loses half the digits.
+    #[inline]
+    #[must_use]
+    pub fn angle_to(self, other: Rotation) -> Real {
+        let a = Vec4::from(self.0);
+        let mut b = Vec4::from(other.0);
+        if a.dot(b) < 0.0 {
+            b = -b;
+        }
+        4.0 * math::atan2((a - b).length(), (a + b).length())
+    }
+
+    /// True if `self` and `other` are the same rotation to within `tolerance` radians
+    /// (`q` and `−q` are equal).
+    #[inline]
+    #[must_use]
+    pub fn approx_eq(self, other: Rotation, tolerance: Real) -> bool {
+        self.angle_to(other) <= tolerance
+    }
+
+    /// The rotation by `angle` radians about +x (right-handed: +y turns toward +z).
+    #[inline]
+    #[must_use]
+    pub fn from_rotation_x(angle: Real) -> Rotation {
+        let (s, c) = math::sin_cos(0.5 * angle);
+        Rotation(Quat::from_xyzw(s, 0.0, 0.0, c))
+    }
+
+    /// The rotation by `angle` radians about +y (right-handed: +z turns toward +x).
+    #[inline]
+    #[must_use]
+    pub fn from_rotation_y(angle: Real) -> Rotation {
+        let (s, c) = math::sin_cos(0.5 * angle);
+        Rotation(Quat::from_xyzw(0.0, s, 0.0, c))
+    }
+
+    /// The rotation by `angle` radians about +z (right-handed: +x turns toward +y).
+    #[inline]
+    #[must_use]
+    pub fn from_rotation_z(angle: Real) -> Rotation {
+        let (s, c) = math::sin_cos(0.5 * angle);
+        Rotation(Quat::from_xyzw(0.0, 0.0, s, c))
+    }
+
+    /// The rotation about the axis with the given index (0 = x, 1 = y, 2 = z).
+    #[inline]
+    pub(crate) fn from_rotation_axis_index(axis: usize, angle: Real) -> Rotation {
+        let (s, c) = math::sin_cos(0.5 * angle);
+        let mut v = [0.0; 4];
+        v[axis % 3] = s;
+        v[3] = c;
+        Rotation(Quat::from_array(v))
+    }
+
+    /// The smallest rotation that turns the direction of `from` onto the direction of `to`.
+    ///
+    /// The vectors need not be unit. For antiparallel vectors the half turn is about an axis
+    /// perpendicular to `from` (any such axis is a smallest rotation; this one is chosen
+    /// deterministically).
+    ///
+    /// Computed as the normalised `(from × to, |from||to| + from·to)` on unit vectors, where the
+    /// scalar part is formed as `2cos²(θ/2) = |â + b̂|²/2` to stay accurate near 180°.
+    ///
+    /// # Errors
+    /// [`Error::ZeroNorm`] if either vector is zero, [`Error::NonFinite`] if not finite.
+    ///
+    /// ```
+    /// use rot_core::{glam::Vec3, Rotation};
+    /// let r = Rotation::from_rotation_arc(Vec3::X, Vec3::new(0.0, 2.0, 0.0)).unwrap();
+    /// assert!((r * Vec3::X - Vec3::Y).length() < 1e-6);
+    /// let flip = Rotation::from_rotation_arc(Vec3::Z, -Vec3::Z).unwrap();
+    /// assert!((flip * Vec3::Z + Vec3::Z).length() < 1e-6);
+    /// ```
+    pub fn from_rotation_arc(from: Vec3, to: Vec3) -> Result<Rotation, Error> {
+        let (a, _) = normalize3_robust(from)?;
+        let (b, _) = normalize3_robust(to)?;
+        let sum = a + b;
+        // w ∝ cos(θ/2) = |a + b| / 2, xyz ∝ sin(θ/2)·n = (a × b) / |a + b| · ... ; scale both
+        // by |a + b| to avoid a division: (a × b, |a + b|² / 2).
+        let w = 0.5 * sum.length_squared();
+        let xyz = a.cross(b);
+        let q = Vec4::new(xyz.x, xyz.y, xyz.z, w);
+        // At (or within rounding of) 180° both parts vanish; pick a perpendicular axis.
+        if w <= Real::EPSILON * Real::EPSILON {
+            let axis = a.any_orthonormal_vector();
+            return Ok(Rotation(Quat::from_xyzw(axis.x, axis.y, axis.z, 0.0)));
+        }
+        normalize_robust(q).map(|v| Rotation(Quat::from_vec4(v)))
+    }
+
+    /// Rotates the vector `v` (`R v`). Same as `self * v`.
+    #[inline]
+    #[must_use]
+    pub fn rotate(self, v: Vec3) -> Vec3 {
+        self.0 * v
+    }
+}
+
+impl Mul for Rotation {
+    type Output = Rotation;
+    /// Composition: `b * a` applies `a` first, then `b` (as matrices do).
+    #[inline]
+    fn mul(self, rhs: Rotation) -> Rotation {
+        Rotation(self.0 * rhs.0)
+    }
+}
+
+impl MulAssign for Rotation {
+    /// `self = self * rhs` (`rhs` applied first).
+    #[inline]
+    fn mul_assign(&mut self, rhs: Rotation) {
+        *self = *self * rhs;
+    }
+}
+
+impl Mul<Vec3> for Rotation {
+    type Output = Vec3;
+    /// Rotates a vector: `r * v` is `R v`.
+    #[inline]
+    fn mul(self, v: Vec3) -> Vec3 {
+        self.0 * v
+    }
+}
+
+impl Neg for Rotation {
+    type Output = Rotation;
+    /// The negated quaternion: the same rotation, the other hemisphere.
+    #[inline]
+    fn neg(self) -> Rotation {
+        Rotation(-self.0)
+    }
+}
+
+impl From<Rotation> for Quat {
+    /// The unit quaternion.
+    #[inline]
+    fn from(r: Rotation) -> Quat {
+        r.0
+    }
+}
+
+impl TryFrom<Quat> for Rotation {
+    type Error = Error;
+    /// As [`Rotation::from_quat`]: normalises, refuses zero and non-finite quaternions.
+    #[inline]
+    fn try_from(q: Quat) -> Result<Rotation, Error> {
+        Rotation::from_quat(q)
+    }
+}
+
+impl AsRef<Quat> for Rotation {
+    #[inline]
+    fn as_ref(&self) -> &Quat {
+        &self.0
+    }
+}
+
+#[cfg(feature = "mint")]
+impl From<Rotation> for mint::Quaternion<Real> {
+    #[inline]
+    fn from(r: Rotation) -> mint::Quaternion<Real> {
+        r.0.into()
+    }
+}
+
+#[cfg(feature = "mint")]
+impl TryFrom<mint::Quaternion<Real>> for Rotation {
+    type Error = Error;
+    /// As [`Rotation::from_quat`].
+    #[inline]
+    fn try_from(q: mint::Quaternion<Real>) -> Result<Rotation, Error> {
+        Rotation::from_quat(q.into())
+    }
+}
+
+// SAFETY: `Rotation` is `repr(transparent)` over glam's quaternion, which is plain floats with no
+// padding; reading its bytes is sound. (`Pod` is not implemented: arbitrary bytes need not be a
+// unit quaternion.)
+#[cfg(feature = "bytemuck")]
+unsafe impl bytemuck::NoUninit for Rotation {}
+
+#[cfg(feature = "serde")]
+impl serde::Serialize for Rotation {
+    /// Serialises as the quaternion `[x, y, z, w]`.
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.to_xyzw().serialize(s)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<'de> serde::Deserialize<'de> for Rotation {
+    /// Reads `[x, y, z, w]` and normalises it; zero or non-finite quaternions are an error.
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Rotation, D::Error> {
+        let [x, y, z, w] = <[Real; 4]>::deserialize(d)?;
+        Rotation::from_xyzw(x, y, z, w).map_err(serde::de::Error::custom)
+    }
+}
