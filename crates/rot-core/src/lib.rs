@@ -1,8 +1,85 @@
 //! # rot-core
 //!
-//! 3D rotations and orientation, exact in `f32` and `f64`, `no_std`.
+//! 3D rotations and orientation: every representation of the lecture "Rotations and
+//! Orientation", exact conversions between them in `f32` and `f64`, `no_std`, no allocator,
+//! no panics on any input to a checked API.
 //!
-//! (Crate documentation: see the end of this file's doc, written with the API.)
+//! The `f32` types are at the crate root; the same API over `f64` (glam's `DQuat`, `DMat3`, ...)
+//! is in [`f64`]. Both are compiled from one source.
+//!
+//! ## Conventions
+//!
+//! Right-handed, active rotations (`v' = R v`), Hamilton quaternions stored `[x, y, z, w]`;
+//! `b * a` applies `a` first. Euler text follows scipy: `"ZYX"` intrinsic, `"zyx"` extrinsic,
+//! angles in the order the axes are named. Matrices written out as 9 numbers are row-major
+//! ([`Rotation::from_rows`]); glam's matrices store columns. Radians everywhere, degrees only
+//! where a name says so.
+//!
+//! ## One orientation, every representation
+//!
+//! Quaternions ([`Rotation`] is a unit quaternion):
+//! ```
+//! use rot_core::{glam::{Quat, Vec3}, Rotation};
+//! let r = Rotation::from_quat(Quat::from_xyzw(0.0, 0.0, 1.0, 1.0)).unwrap(); // normalised
+//! assert!((r * Vec3::X - Vec3::Y).length() < 1e-6);                         // 90° about z
+//! assert_eq!(r.inverse() * r, Rotation::IDENTITY);
+//! ```
+//! Matrices, 3x3 and 4x4, and the lecture's `Rx`, `Ry`, `Rz`:
+//! ```
+//! use rot_core::{glam::Vec3, ry, Rotation};
+//! let m = ry(core::f32::consts::FRAC_PI_2);
+//! assert!((m * Vec3::Z - Vec3::X).length() < 1e-6); // right-hand rule: +z turns to +x
+//! let r = Rotation::from_matrix(m).unwrap();
+//! let rows = r.to_rows();                              // row-major
+//! assert!((rows[0][2] - 1.0).abs() < 1e-6);
+//! let gl = r.to_mat4();                                // homogeneous, for OpenGL
+//! assert_eq!(gl.w_axis.w, 1.0);
+//! ```
+//! Euler angles in any of the 24 conventions, with the gimbal-lock flag:
+//! ```
+//! use rot_core::{Convention, Rotation};
+//! let zyx = Convention::YAW_PITCH_ROLL;
+//! let r = Rotation::from_euler(zyx, [0.3, 1.5707964, 0.2]).unwrap(); // pitch 90°
+//! let e = r.to_euler(zyx);
+//! assert!(e.gimbal_lock && e.angles[2] == 0.0);
+//! assert!(Rotation::from_euler(zyx, e.angles).unwrap().approx_eq(r, 1e-6));
+//! let (xyz, angles) = zyx.equivalent([0.1, 0.2, 0.3]); // intrinsic ZYX = extrinsic xyz reversed
+//! assert!(Rotation::from_euler(xyz, angles).unwrap()
+//!     .approx_eq(Rotation::from_euler(zyx, [0.1, 0.2, 0.3]).unwrap(), 1e-6));
+//! ```
+//! Axis-angle and rotation vectors:
+//! ```
+//! use rot_core::{glam::Vec3, Rotation};
+//! let r = Rotation::from_axis_angle(Vec3::new(0.0, 0.0, 2.0), 0.5).unwrap();
+//! let (axis, angle) = r.to_axis_angle();
+//! assert!((axis - Vec3::Z).length() < 1e-6 && (angle - 0.5).abs() < 1e-6);
+//! assert!((r.to_rotvec() - Vec3::new(0.0, 0.0, 0.5)).length() < 1e-6);
+//! ```
+//! The basis matrix of the lecture (rows `a, b, c` take `a, b, c` onto `x, y, z`):
+//! ```
+//! use rot_core::{glam::Vec3, Rotation};
+//! let (a, b, c) = (Vec3::Y, Vec3::Z, Vec3::X); // right-handed: a × b = c
+//! let r = Rotation::from_basis(a, b, c).unwrap();
+//! assert!((r * a - Vec3::X).length() < 1e-6);
+//! ```
+//! Spherical coordinates (ISO 80000-2) and 2D rotations:
+//! ```
+//! use rot_core::{glam::{Vec2, Vec3}, Rotation2, Spherical, SphericalSingularity};
+//! let (s, flag) = Spherical::from_cartesian(Vec3::new(0.0, 0.0, 2.0)).unwrap();
+//! assert_eq!((s.r, s.theta, s.phi, flag), (2.0, 0.0, 0.0, SphericalSingularity::Pole));
+//! let v = Rotation2::from_angle(core::f32::consts::FRAC_PI_2) * Vec2::X;
+//! assert!((v - Vec2::Y).length() < 1e-6);
+//! ```
+//!
+//! ## Errors
+//!
+//! Checked constructors return [`Result`] with the one [`Error`] enum; `*_unchecked` twins
+//! skip the checks (garbage in, garbage out, but never a panic or UB).
+//!
+//! ## Features
+//!
+//! `std` (default) or `libm` (maths for `no_std` targets; one of the two is required), `serde`
+//! (rotations as `[x, y, z, w]`, validated on input), `mint`, `bytemuck` (`NoUninit`).
 #![no_std]
 #![deny(missing_docs)]
 #![forbid(unsafe_op_in_unsafe_fn)]
@@ -60,3 +137,8 @@ pub mod f32;
 pub mod f64;
 
 pub use crate::f32::*;
+
+/// The README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctests;

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs what rot's build and tests need on a fresh Debian machine of this kind, skipping
+# whatever is already there at the right version. Safe to run again; a warm run takes seconds.
+#
+#   bash scripts/setup.sh
+#
+# Sourced by scripts/test.sh and scripts/run.sh, so nobody needs to call it by hand.
+set -euo pipefail
+
+log() { printf '[setup] %s\n' "$*"; }
+
+# --- Rust: components and cross targets -------------------------------------------------------------
+need_components=(rustfmt clippy)
+installed_components=$(rustup component list --installed 2>/dev/null || true)
+for c in "${need_components[@]}"; do
+  if ! grep -q "^$c" <<<"$installed_components"; then
+    log "rustup component add $c"
+    rustup component add "$c"
+  fi
+done
+
+need_targets=(thumbv6m-none-eabi thumbv7em-none-eabihf)
+installed_targets=$(rustup target list --installed)
+missing=()
+for t in "${need_targets[@]}"; do
+  grep -qx "$t" <<<"$installed_targets" || missing+=("$t")
+done
+if ((${#missing[@]})); then
+  log "rustup target add ${missing[*]}"
+  rustup target add "${missing[@]}"
+fi
+
+log "ready"

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The whole test suite, as CI runs it (.ci/run calls exactly this). Installs what it needs first.
+#
+#   bash scripts/test.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+
+step() { printf '\n=== %s\n' "$*"; }
+
+step "format"
+cargo fmt --all -- --check
+
+step "clippy (default features, then all features)"
+cargo clippy --workspace --all-targets -- -D warnings
+cargo clippy -p rot-core --all-targets --all-features -- -D warnings
+
+step "tests (std maths)"
+cargo test --workspace
+
+step "tests (libm maths, as firmware computes; all optional features)"
+cargo test -p rot-core --no-default-features --features libm,serde,mint,bytemuck
+
+step "no_std builds for Cortex-M"
+for target in thumbv6m-none-eabi thumbv7em-none-eabihf; do
+  cargo build -p rot-core --no-default-features --features libm --target "$target"
+done
+
+step "docs"
+RUSTDOCFLAGS="-D warnings" cargo doc -p rot-core --no-deps --all-features
+
+step "cargo package"
+cargo package -p rot-core --allow-dirty --quiet
+
+step "all passed"
