@@ -14,6 +14,18 @@ pub(crate) mod params {
     pub const ORTHONORMAL_TOLERANCE: Real = 1e-5;
     /// Default tolerance on the length and mutual dot products of a basis.
     pub const BASIS_TOLERANCE: Real = 1e-5;
+    /// Gimbal-lock threshold of `to_euler` (radians): the middle Euler angle is reported locked
+    /// when it is within `4·ε` of its singularity (`±π/2` Tait-Bryan, `0`/`π` proper).
+    ///
+    /// Why `4·ε`: the part of the quaternion that separates the first from the third angle has
+    /// size `sin(δ/2) ≈ δ/2` at distance `δ` from the singularity, while every component of a
+    /// stored unit quaternion (e.g. one built by `from_euler` from `FRAC_PI_2`, itself `0.4·ε`
+    /// away from `π/2` in `f32`) carries rounding of ~`ε/2` to `ε`. At `δ ≤ 4ε` that part is at
+    /// most ~2ε, so its phase (the separation) is rounding noise, and exact-lock inputs built in
+    /// any convention land here (measured worst `δ` of such inputs: below `2ε`). Setting the
+    /// third angle to 0 there moves the rebuilt rotation by at most `δ ≤ 4ε` rad (within the
+    /// accuracy target); anywhere above it the angles are computed, not forced.
+    pub const GIMBAL_LOCK_THRESHOLD: Real = 4.0 * Real::EPSILON;
 }
 
 crate::shared_sources!();
