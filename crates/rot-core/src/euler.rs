@@ -330,7 +330,12 @@ impl Rotation {
     /// Accuracy (measured by `tests/euler.rs`, angle between the input rotation and the one
     /// rebuilt with [`Rotation::from_euler`], including the rebuild's own rounding, over all
     /// 24 conventions, random rotations and dense sweeps from `1e-9` to `1e-3` rad of lock):
-    /// at most `4.8e-7` rad in `f32`, `8.9e-16` rad in `f64`.
+    /// at most `5.9e-7` rad in `f32`, `1.0e-15` rad in `f64`. At lock the extra error of setting
+    /// the third angle to 0 is at most the distance from the singularity, below the threshold.
+    ///
+    /// The method is scale-invariant, so even a non-unit quaternion (via
+    /// [`Rotation::from_quat_unchecked`]) gets the angles of its direction. Cost: one square
+    /// root and three `atan2`, no other branch than the convention's layout and the lock test.
     ///
     /// ```
     /// use rot_core::{Convention, Rotation};

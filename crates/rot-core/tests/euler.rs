@@ -117,6 +117,16 @@ macro_rules! euler_suite {
                 }
             }
 
+            /// The singular middle angles, exactly (to f64 precision).
+            fn singular_middles_f64(c: Convention) -> [f64; 2] {
+                use core::f64::consts;
+                if c.is_proper() {
+                    [0.0, consts::PI]
+                } else {
+                    [-consts::FRAC_PI_2, consts::FRAC_PI_2]
+                }
+            }
+
             fn check_canonical(c: Convention, e: EulerAngles) {
                 let [a, b, g] = e.angles;
                 assert!((-PI..=PI).contains(&a), "{c} first {a}");
@@ -396,10 +406,15 @@ macro_rules! euler_suite {
                             // reproduce the rotation.
                             worst = worst.max(err(r, rebuild(r, c)));
                             // How far from the singularity the (rounded) input really is.
-                            let r64 = r64(r);
-                            let c64 = r64.to_euler(c);
-                            let m = f64::from(middle);
-                            let d = if c64.gimbal_lock { 0.0 } else { (c64.angles[1] - m).abs() };
+                            let c64 = r64(r).to_euler(c);
+                            let d = if c64.gimbal_lock {
+                                0.0
+                            } else {
+                                singular_middles_f64(c)
+                                    .map(|s| (c64.angles[1] - s).abs())
+                                    .into_iter()
+                                    .fold(f64::MAX, f64::min)
+                            };
                             worst_distance = worst_distance.max(d);
                             // Same as elementary products: both sides, all conventions.
                             let axes = c.axes();
@@ -771,29 +786,50 @@ macro_rules! euler_suite {
                     stringify!($name), glam / ours,
                 );
                 assert!(ours <= SWEEP, "{ours:e}");
+                assert!(glam >= ours);
+            }
+
+            #[test]
+            fn tiny_tait_bryan_middle_angle_keeps_relative_accuracy() {
+                // The middle angle's sine is formed directly (the lecture's 2(s q2 - q1 q3)),
+                // not as 2·atan2(|v|, |u|) - π/2, so a tiny pitch is not lost to cancellation.
+                for c in Convention::ALL {
+                    if c.is_proper() {
+                        continue;
+                    }
+                    for t in [1e-30 as Real, -3e-20, 1e-12, -2.5e-8, 1e-4] {
+                        let r = Rotation::from_euler(c, [0.0, t, 0.0]).unwrap();
+                        let e = r.to_euler(c);
+                        assert!((e.angles[1] - t).abs() <= 2.0 * EPS * t.abs(), "{c} {t:e}: {e:?}");
+                        assert_eq!(e.angles[0], 0.0);
+                        assert_eq!(e.angles[2], 0.0);
+                    }
+                }
             }
         }
     };
 }
 
+// Bounds: the measured worst case (dense deterministic sweeps, 10x denser runs included) plus
+// ~10%; see the `measured` lines printed with --nocapture.
 euler_suite!(
     single, f32, f32, Quat, Vec3,
-    rebuild: 1e-6,
-    sweep: 1e-6,
-    lock: 1e-6,
-    lecture_matrix: 1e-6,
-    lecture_inverse: 1e-5,
-    unit: 3e-7,
-    glam_angles: 1e-5,
+    rebuild: 6.5e-7,        // measured 5.4e-7 random, 5.9e-7 near lock
+    sweep: 6.5e-7,          // measured 5.9e-7 (5.7e-7 at the default density)
+    lock: 3.6e-7,           // measured 3.2e-7
+    lecture_matrix: 3.6e-7, // measured 3.2e-7
+    lecture_inverse: 1.2e-6, // measured 1.05e-6 (|pitch| <= 1.3: asin's conditioning)
+    unit: 1.9e-7,           // measured 1.7e-7
+    glam_angles: 3.5e-6,    // measured 3.1e-6 (glam's own f32 error, middle >= 0.1 from lock)
 );
 
 euler_suite!(
     double, f64, f64, DQuat, DVec3,
-    rebuild: 1e-13,
-    sweep: 1e-13,
-    lock: 1e-13,
-    lecture_matrix: 1e-13,
-    lecture_inverse: 1e-12,
-    unit: 1e-15,
-    glam_angles: 1e-12,
+    rebuild: 1.15e-15,      // measured 1.01e-15
+    sweep: 1.15e-15,        // measured 1.01e-15
+    lock: 1.0e-15,          // measured 9.2e-16
+    lecture_matrix: 7.8e-16, // measured 6.7e-16
+    lecture_inverse: 2.8e-15, // measured 2.4e-15
+    unit: 4.5e-16,          // measured 3.3e-16
+    glam_angles: 5.5e-15,   // measured 4.9e-15
 );
