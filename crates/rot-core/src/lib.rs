@@ -83,6 +83,8 @@
 #![no_std]
 #![deny(missing_docs)]
 #![forbid(unsafe_op_in_unsafe_fn)]
+// One source, two precisions: `f32.rs` and `f64.rs` compile the same files (see `shared_sources!`).
+#![allow(clippy::duplicate_mod)]
 
 #[cfg(feature = "std")]
 extern crate std;
