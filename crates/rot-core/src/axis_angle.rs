@@ -16,6 +16,20 @@
 //!
 //! `Rotation::ln`, `Rotation::to_rotvec` and `Rotation::powf` take the quaternion with `w ≥ 0`
 //! first (the short way round); the general [`quat_exp`] and [`quat_ln`] do not.
+//!
+//! # Accuracy (measured, `tests/axis_angle.rs` and `tests/scipy_reference.rs`)
+//!
+//! In ε of the precision (f64: 2.2e-16, f32: 1.2e-7), over random and adversarial inputs
+//! (angles 1e-15 .. 1e-3 from 0° and 180°, subnormal and huge vectors, non-unit quaternions):
+//! `from_rotvec` within 3.6ε rad of `from_axis_angle`; `to_axis_angle`/`to_rotvec` angles within
+//! 2ε relative near 0° and 2ε absolute near 180°; round trips through axis-angle, rotation
+//! vector and `exp(ln)` within 5.1ε rad; `quat_exp(quat_ln(q))` within `2.2ε·(1 + |ln|q||)`
+//! relative (f64; 3.7ε in f32); `powf` within 17ε rad of the products it must equal. f64 agrees
+//! with scipy 1.17 to 1e-15 (rotations and rotation vectors). The f32 path, against the f64 path
+//! on the same inputs: `from_axis_angle` 1.8e-7 rad, `from_rotvec` 5.4e-7 rad for `|v| ≤ 2π`
+//! (beyond, `|v|` itself is rounded: `ε·|v|`), `to_axis_angle` angle 2.2e-7 rad, `to_rotvec`
+//! 4.5e-7, `exp` 6.3e-7 rad, `powf` 5.6e-7 rad for `|t| ≤ 1` (the rounding of `ln q` grows
+//! with `|t|`: `4.5e-7·(1 + |t|)`), returned quaternions unit to 1.8e-7.
 
 use super::{consts, Quat, Real, Rotation, Vec3, Vec4};
 use crate::math;
@@ -25,6 +39,14 @@ use super::rotation::normalize3_robust;
 
 /// Below this half angle the series replace the closed forms (see the module docs).
 const CUTOFF: Real = super::params::SMALL_ANGLE_SERIES_CUTOFF;
+
+/// Radians per degree, correctly rounded in both precisions (`PI / 180.0` in f32 is not).
+#[allow(clippy::excessive_precision)]
+const RAD_PER_DEG: Real = 0.017_453_292_519_943_295_769_236_907_684_886_13;
+/// Degrees per radian, correctly rounded (`180.0 / PI` in f32 is 1 ulp low, which turns a half
+/// turn into 179.99998°); with it `PI` maps to exactly 180.
+#[allow(clippy::excessive_precision)]
+const DEG_PER_RAD: Real = 57.295_779_513_082_320_876_798_154_814_105_17;
 
 /// `exp` of the pure quaternion `(h, 0)`: the unit quaternion `(sin|h|/|h| · h, cos|h|)`,
 /// the rotation by `2|h|` about `h`.
@@ -187,7 +209,7 @@ impl Rotation {
     /// # Ok::<(), rot_core::Error>(())
     /// ```
     pub fn from_rotvec_degrees(v: Vec3) -> Result<Rotation, Error> {
-        Rotation::from_rotvec(v * (consts::PI / 180.0))
+        Rotation::from_rotvec(v * RAD_PER_DEG)
     }
 
     /// The rotation vector: the unit axis times the angle, `|v| ≤ π`.
@@ -210,7 +232,7 @@ impl Rotation {
     /// The rotation vector in degrees, `|v| ≤ 180` (scipy's `as_rotvec(degrees=True)`).
     #[must_use]
     pub fn to_rotvec_degrees(self) -> Vec3 {
-        self.to_rotvec() * (180.0 / consts::PI)
+        self.to_rotvec() * DEG_PER_RAD
     }
 
     /// The logarithm of the unit quaternion: the pure quaternion `(θ/2)·axis`, returned as its

@@ -371,7 +371,9 @@ macro_rules! precision_tests {
                 let d = Rotation::from_xyzw(1.0, 0.0, 0.0, 0.0)
                     .unwrap()
                     .to_rotvec_degrees();
-                assert!((d.length() - 180.0).abs() <= 180.0 * EPS);
+                assert_eq!(d, V3::new(180.0, 0.0, 0.0), "a half turn is exactly 180°");
+                let d = Rotation::from_rotation_y(PI / 2.0).to_rotvec_degrees();
+                assert!((d - V3::new(0.0, 90.0, 0.0)).length() <= 90.0 * EPS, "{d}");
             }
 
             #[test]
