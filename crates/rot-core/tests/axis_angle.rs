@@ -5,7 +5,7 @@
 //! Every accuracy test prints its measured worst case:
 //! `cargo test -p rot-core --test axis_angle -- --nocapture --test-threads=1 2>&1 | grep worst`
 
-/// Measured worst cases, asserted with a small margin. Units: `*_ulp` in multiples of the
+/// Measured worst cases (std and libm back ends), asserted with a small margin. Units: `*_ulp` in multiples of the
 /// precision's epsilon, `*_rad` in radians.
 pub struct Bounds {
     /// Angle between `from_rotvec(v)` and `from_axis_angle(v̂, |v|)`, in ε.
@@ -696,7 +696,7 @@ precision_tests!(
         angle_rel_ulp: 2.5,
         angle_near_pi_ulp: 2.5,
         round_trip_ulp: 6.0,
-        quat_exp_ln_ulp: 3.0,
+        quat_exp_ln_ulp: 3.5, // 2.2 with std, 3.03 with libm
         powf_ulp: 20.0,
     },
     tiny_exp10 = -154,
