@@ -24,7 +24,7 @@
 //! `from_rotvec` within 3.6ε rad of `from_axis_angle`; `to_axis_angle`/`to_rotvec` angles within
 //! 2ε relative near 0° and 2ε absolute near 180°; round trips through axis-angle, rotation
 //! vector and `exp(ln)` within 5.1ε rad; `quat_exp(quat_ln(q))` within `2.2ε·(1 + |ln|q||)`
-//! relative (f64; 3.7ε in f32); `powf` within 17ε rad of the products it must equal. f64 agrees
+//! relative (f64, 3.0ε with the libm back end; 3.7ε in f32); `powf` within 17ε rad of the products it must equal. f64 agrees
 //! with scipy 1.17 to 1e-15 (rotations and rotation vectors). The f32 path, against the f64 path
 //! on the same inputs: `from_axis_angle` 1.8e-7 rad, `from_rotvec` 5.4e-7 rad for `|v| ≤ 2π`
 //! (beyond, `|v|` itself is rounded: `ε·|v|`), `to_axis_angle` angle 2.2e-7 rad, `to_rotvec`
@@ -279,7 +279,8 @@ impl Rotation {
     /// `|t|` is so large that `t·θ` overflows, the angle is clamped (see [`Rotation::exp`]).
     ///
     /// # Errors
-    /// [`Error::NonFinite`] for non-finite `t`.
+    /// [`Error::NonFinite`] for non-finite `t` (or a non-finite `self`, which only
+    /// [`Rotation::from_quat_unchecked`] can make).
     ///
     /// ```
     /// use rot_core::Rotation;
