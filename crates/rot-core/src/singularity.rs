@@ -10,3 +10,12 @@ pub enum SphericalSingularity {
     /// At the origin: both angles are undefined and reported as 0.
     Origin,
 }
+
+impl SphericalSingularity {
+    /// True at a pole or at the origin, where at least one angle is undefined (reported as 0).
+    #[inline]
+    #[must_use]
+    pub const fn is_singular(self) -> bool {
+        !matches!(self, SphericalSingularity::None)
+    }
+}
