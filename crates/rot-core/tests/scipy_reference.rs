@@ -489,7 +489,7 @@ scipy_tests!(
     Bounds {
         rotation: 1e-15,
         quat: 5e-16,
-        matrix: 1e-12,
+        matrix: 7e-16,
         rotvec: 1.5e-15,
         euler_angle: 1e-15,
         euler_round_trip: 1e-15,
@@ -507,7 +507,7 @@ scipy_tests!(
     Bounds {
         rotation: 3e-7,
         quat: 1.5e-7,
-        matrix: 1e-6,
+        matrix: 2e-7,
         rotvec: 6e-7,
         euler_angle: 2.5e-7,
         euler_round_trip: 4.5e-7,
