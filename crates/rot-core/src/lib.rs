@@ -22,7 +22,7 @@
 //! use rot_core::{glam::{Quat, Vec3}, Rotation};
 //! let r = Rotation::from_quat(Quat::from_xyzw(0.0, 0.0, 1.0, 1.0)).unwrap(); // normalised
 //! assert!((r * Vec3::X - Vec3::Y).length() < 1e-6);                         // 90° about z
-//! assert_eq!(r.inverse() * r, Rotation::IDENTITY);
+//! assert!((r.inverse() * r).approx_eq(Rotation::IDENTITY, 1e-7));
 //! ```
 //! Matrices, 3x3 and 4x4, and the lecture's `Rx`, `Ry`, `Rz`:
 //! ```

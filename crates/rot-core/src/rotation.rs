@@ -191,20 +191,16 @@ impl Rotation {
         2.0 * math::atan2(q.xyz().length(), math::abs(q.w))
     }
 
-    /// The angle in `[0, π]` of the rotation that takes `self` to `other`
-    /// (`other * self.inverse()`).
+    /// The angle in `[0, π]` of the rotation between `self` and `other` (the angle of
+    /// `self.inverse() * other`, equal to that of `other * self.inverse()`).
     ///
-    /// Computed as `4·atan2(|a − b|, |a + b|)` with `b` taken on `a`'s hemisphere, which stays
-    /// accurate for tiny angles where `acos` of a dot product loses half the digits.
+    /// Computed as `2·atan2(|d_xyz|, |d_w|)` with `d = self⁻¹·other`: accurate for tiny angles
+    /// (no `acos` of a dot product, which loses half the digits there) and insensitive to the
+    /// last-bit norm errors of its inputs, since `atan2` sees only the ratio.
     #[inline]
     #[must_use]
     pub fn angle_to(self, other: Rotation) -> Real {
-        let a = Vec4::from(self.0);
-        let mut b = Vec4::from(other.0);
-        if a.dot(b) < 0.0 {
-            b = -b;
-        }
-        4.0 * math::atan2((a - b).length(), (a + b).length())
+        (self.inverse() * other).angle()
     }
 
     /// True if `self` and `other` are the same rotation to within `tolerance` radians
