@@ -80,13 +80,20 @@ pub fn rz(angle: Real) -> Mat3 {
     )
 }
 
+/// `x` in `f64` (the identity in the `f64` build).
+#[inline]
+#[allow(clippy::useless_conversion)]
+pub(super) fn to_f64(x: Real) -> f64 {
+    f64::from(x)
+}
+
 /// `max |GᵀG − I|` for the Gram matrix of the vectors `a, b, c` (the columns of `G`), computed
 /// in `f64` (exact enough for any `f32` input, no overflow for it). A deviation that overflows
 /// (`f64` input near `f64::MAX`) is reported as infinity, never NaN.
 fn gram_deviation(a: Vec3, b: Vec3, c: Vec3) -> f64 {
-    let a = [f64::from(a.x), f64::from(a.y), f64::from(a.z)];
-    let b = [f64::from(b.x), f64::from(b.y), f64::from(b.z)];
-    let c = [f64::from(c.x), f64::from(c.y), f64::from(c.z)];
+    let a = [to_f64(a.x), to_f64(a.y), to_f64(a.z)];
+    let b = [to_f64(b.x), to_f64(b.y), to_f64(b.z)];
+    let c = [to_f64(c.x), to_f64(c.y), to_f64(c.z)];
     let dot = |u: [f64; 3], v: [f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
     let entries = [
         dot(a, a) - 1.0,
@@ -252,8 +259,10 @@ impl Rotation {
     /// within about `max |MᵀM − I|` radians of the nearest one. For matrices that have drifted
     /// further use [`Rotation::from_matrix_orthonormalize`]. The quaternion has `w ≥ 0`.
     ///
-    /// Measured accuracy on exact rotation matrices (rounded to the precision): at most
-    /// 1.2e-7 rad (f32) and 2.3e-16 rad (f64) from the true rotation, near 180° included.
+    /// Measured (adversarial sweeps near 0°, 90° and 180°, axes a hair from the coordinate
+    /// axes): quaternion → matrix → quaternion within 2.7e-7 rad (f32) and 6.8e-16 rad (f64);
+    /// an f64 rotation matrix rounded to f32 gives a rotation within 2.2e-7 rad of its nearest
+    /// rotation.
     ///
     /// # Errors
     /// [`Error::NonFinite`], [`Error::NotOrthonormal`] (with the deviation), [`Error::Reflection`].
@@ -290,7 +299,8 @@ impl Rotation {
             });
         }
         let deviation = gram_deviation(m.x_axis, m.y_axis, m.z_axis);
-        if !(deviation <= f64::from(tolerance) && deviation.is_finite()) {
+        // `gram_deviation` is never NaN; `tolerance` is not NaN here.
+        if deviation > to_f64(tolerance) || deviation.is_infinite() {
             return Err(Error::NotOrthonormal { deviation });
         }
         let det = m.determinant();
@@ -333,11 +343,13 @@ impl Rotation {
     /// `tr(Rᵀm)` has the quaternion of the largest eigenvalue of a symmetric 4x4 matrix linear
     /// in `m` — solved by the cyclic Jacobi eigenvalue method (at most 16 sweeps, 3 to 5 in
     /// practice) on `m` divided by its largest entry (so no scale overflows or underflows).
-    /// No matrix is inverted, and the method is backward stable: measured `Rᵀm` is symmetric
-    /// to 4.7e-7 (f32) / 1.3e-15 (f64) relative to `‖m‖` whatever the condition of `m`, so the
-    /// error is the conditioning of the problem times ε: about `ε·(σ₁+σ₂+σ₃)/(2(σ₂+σ₃))` for
-    /// the singular values `σ₁ ≥ σ₂ ≥ σ₃` of `m`. Measured on drifted rotation matrices:
-    /// within 4.1e-7 rad (f32) and 8.1e-16 rad (f64) of the exact nearest rotation.
+    /// No matrix is inverted, and the method is backward stable: measured, `Rᵀm` is symmetric
+    /// to 4.4e-7 (f32) / 1.0e-15 (f64) relative to `‖m‖` for condition numbers up to 1e5, so
+    /// the error is the conditioning of the problem times ε: about `ε·(σ₁+σ₂+σ₃)/(2(σ₂+σ₃))`
+    /// for the singular values `σ₁ ≥ σ₂ ≥ σ₃` of `m` (one tiny singular value costs nothing).
+    /// Measured against the exact nearest rotation: 4.1e-7 rad (f32) and 8.2e-16 rad (f64) for
+    /// rotation matrices; f32 against the f64 result on the same input, `m = R·S`: 4.0e-7 rad
+    /// for `cond(S) ≈ 1`, 2.6e-6 for `cond(S) ≤ 100`, 2.0e-4 for `cond(S) ≤ 1e4`.
     ///
     /// # Errors
     /// [`Error::NonFinite`]; [`Error::Reflection`] for `det m < 0` (the polar factor is then a
@@ -368,7 +380,7 @@ impl Rotation {
         let x = Mat3::from_cols(m.x_axis / scale, m.y_axis / scale, m.z_axis / scale);
         let (cof, det) = cofactor_det(x);
         let rcond = math::abs(det) / math::sqrt(frobenius_sq(x) * frobenius_sq(cof));
-        if !(rcond > 8.0 * Real::EPSILON) {
+        if rcond.is_nan() || rcond <= 8.0 * Real::EPSILON {
             return Err(Error::Singular);
         }
         if det < 0.0 {
@@ -400,8 +412,8 @@ impl Rotation {
     /// `m01 = 2(xy − wz)/|q|²`, ... with `1/|q|²` taken to first order as `2 − |q|²` (exactly 1
     /// for an exactly unit quaternion), so the few-ulp norm error of a stored quaternion does
     /// not reach the matrix; the homogeneous diagonal also avoids the cancellation of
-    /// `1 − 2(y² + z²)`. Measured: entries within 1.7 ε of the exact matrix of the quaternion,
-    /// `max |MᵀM − I| ≤ 3.5 ε` (f32: 2.0e-7 and 4.2e-7).
+    /// `1 − 2(y² + z²)`. Measured: f32 entries within 1.7e-7 of the f64 matrix of the same
+    /// rotation; `max |MᵀM − I|` at most 3.8e-7 (f32) and 8.9e-16 (f64).
     #[must_use]
     pub fn to_matrix(self) -> Mat3 {
         let q = self.to_quat();
@@ -488,10 +500,11 @@ impl Rotation {
             return Err(Error::NonFinite);
         }
         let deviation = gram_deviation(a, b, c);
-        if !(deviation <= f64::from(Rotation::BASIS_TOLERANCE)) {
+        if deviation > to_f64(Rotation::BASIS_TOLERANCE) {
             return Err(Error::NotOrthonormal { deviation });
         }
-        if !(a.cross(b).dot(c) > 0.0) {
+        // Finite input and a deviation within tolerance: the triple product is near ±1.
+        if a.cross(b).dot(c) <= 0.0 {
             return Err(Error::Reflection);
         }
         Ok(Rotation::from_matrix_unchecked(Mat3::from_cols(a, b, c)))

@@ -8,6 +8,7 @@
 
 use core::ops::{Mul, MulAssign};
 
+use super::matrix::to_f64;
 use super::{consts, Mat2, Real, Vec2};
 use crate::math;
 use crate::Error;
@@ -152,8 +153,8 @@ impl Rotation2 {
             });
         }
         let (a, b) = (m.x_axis, m.y_axis);
-        let (a0, a1) = (f64::from(a.x), f64::from(a.y));
-        let (b0, b1) = (f64::from(b.x), f64::from(b.y));
+        let (a0, a1) = (to_f64(a.x), to_f64(a.y));
+        let (b0, b1) = (to_f64(b.x), to_f64(b.y));
         let entries = [
             a0 * a0 + a1 * a1 - 1.0,
             b0 * b0 + b1 * b1 - 1.0,
@@ -170,7 +171,8 @@ impl Rotation2 {
                 deviation = e;
             }
         }
-        if !(deviation <= f64::from(tolerance) && deviation.is_finite()) {
+        // `deviation` is never NaN; `tolerance` is not NaN here.
+        if deviation > to_f64(tolerance) || deviation.is_infinite() {
             return Err(Error::NotOrthonormal { deviation });
         }
         let det = m.determinant();

@@ -71,7 +71,7 @@ impl Spherical {
     /// (from `y = −0`) reported as `π` and `−0` as `+0`. Components near `Real::MAX` do not
     /// overflow (as long as `|v|` itself is finite) and subnormal components keep their full
     /// relative precision. Measured against the `f64` path on the same input, the `f32` angles
-    /// are within 2.4e-7 rad and `r` within 1.2e-7 relative.
+    /// are within 2.5e-7 rad and `r` within 1.2e-7 relative.
     ///
     /// # Errors
     /// [`Error::NonFinite`] for non-finite input; [`Error::OutOfRange`] when `|v|` exceeds

@@ -1,6 +1,7 @@
 //! Rotation matrices: the lecture's Rx, Ry, Rz and basis matrix, quaternion ↔ matrix, checked
 //! constructors, the nearest rotation, 4x4 matrices. Both precisions from one source.
 //!
+//! Bounds hold for both maths back ends (std and `--no-default-features --features libm`).
 //! Measured worst cases are printed: `cargo test -p rot-core --test matrix -- --nocapture 2>&1 | grep measured`.
 
 /// splitmix64: a small deterministic generator for the sweeps.
@@ -228,10 +229,14 @@ macro_rules! matrix_tests {
             #[test]
             fn lecture_matrices_as_written_row_major() {
                 let t: R = 0.3;
-                let (s, c) = t.sin_cos();
-                assert_eq!(rows(rx(t)), [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]].map(|r| r.map(f64::from)));
-                assert_eq!(rows(ry(t)), [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]].map(|r| r.map(f64::from)));
-                assert_eq!(rows(rz(t)), [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]].map(|r| r.map(f64::from)));
+                let (s0, c0) = t.sin_cos();
+                // cos and sin to an ulp (std or libm), then the exact layout of the lecture.
+                let (c, s) = (rz(t).x_axis.x, rz(t).x_axis.y);
+                assert!((c - c0).abs() <= R::EPSILON && (s - s0).abs() <= R::EPSILON);
+                let (c, s) = (f64::from(c), f64::from(s));
+                assert_eq!(rows(rx(t)), [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]]);
+                assert_eq!(rows(ry(t)), [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]);
+                assert_eq!(rows(rz(t)), [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]);
             }
 
             #[test]
