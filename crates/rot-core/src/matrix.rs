@@ -208,7 +208,7 @@ fn davenport_quat(m: Mat3) -> Vec4 {
             rotated = true;
             // The plane rotation that zeroes a[p][q] (Rutishauser's stable form).
             let theta = (a[q][q] - a[p][p]) / (2.0 * apq);
-            // |θ| ≤ ‖K‖ / (2·negligible) ~ 1/ε, so θ² + 1 cannot overflow.
+            // |θ| ≤ 2‖K‖ / (2·negligible) = 64/ε, so θ² + 1 cannot overflow.
             let t = math::copysign(1.0, theta) / (math::abs(theta) + math::sqrt(theta * theta + 1.0));
             let c = 1.0 / math::sqrt(t * t + 1.0);
             let s = t * c;
@@ -326,9 +326,9 @@ impl Rotation {
     /// The rotation of `m`, assumed to be a rotation matrix (orthonormal, det +1); no checks.
     ///
     /// Largest-pivot method of Shepperd and Markley (module documentation), then normalised;
-    /// the quaternion has `w ≥ 0`. Any finite input gives a unit quaternion (the pivot is at
-    /// least 1), meaningless if `m` is not near a rotation; non-finite input gives NaN. Never
-    /// panics.
+    /// the quaternion has `w ≥ 0`. Finite input with entries of moderate size gives a unit
+    /// quaternion (the pivot is at least 1), meaningless if `m` is not near a rotation; entries
+    /// beyond about `√Real::MAX` or non-finite ones give NaN or zero components. Never panics.
     #[must_use]
     pub fn from_matrix_unchecked(m: Mat3) -> Rotation {
         let v = pivot_quat(m);
@@ -484,8 +484,9 @@ impl Rotation {
     /// ```
     ///
     /// # Errors
-    /// [`Error::NonFinite`], [`Error::NotOrthonormal`] (lengths or dot products off by more than
-    /// [`Rotation::BASIS_TOLERANCE`]), [`Error::Reflection`] (left-handed: `a × b = −c`).
+    /// [`Error::NonFinite`], [`Error::NotOrthonormal`] (squared lengths off 1 or dot products
+    /// off 0 by more than [`Rotation::BASIS_TOLERANCE`]; `deviation` is the largest of them),
+    /// [`Error::Reflection`] (left-handed: `a × b = −c`).
     pub fn from_basis(a: Vec3, b: Vec3, c: Vec3) -> Result<Rotation, Error> {
         Rotation::from_axes(a, b, c).map(Rotation::inverse)
     }

@@ -730,6 +730,8 @@ macro_rules! matrix_tests {
                     let r = rot(q);
                     let got = Rotation::from_matrix_orthonormalize(r.to_matrix()).unwrap();
                     worst = worst.max(ang(got, r));
+                    assert!(f64::from((got.to_quat().length() - 1.0).abs()) <= UNIT_QUAT);
+                    assert!(got.to_quat().w >= 0.0);
                 }
                 eprintln!("measured {PREC}: orthonormalize(to_matrix(q)) angle error {worst:e}");
                 assert!(worst <= ORTHO_OF_ROTATION, "{worst:e}");
