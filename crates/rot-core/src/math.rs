@@ -79,20 +79,8 @@ macro_rules! free_fns {
 }
 
 free_fns!(
-    sqrt(),
-    sin(),
-    cos(),
-    tan(),
-    asin(),
-    acos(),
-    atan(),
-    atan2(x),
-    hypot(y),
-    exp(),
-    ln(),
-    abs(),
-    copysign(sign),
-    mul_add(a, b),
+    sqrt(), sin(), cos(), tan(), asin(), acos(), atan(), atan2(x), hypot(y), exp(), ln(), abs(),
+    copysign(sign), mul_add(a, b),
 );
 
 /// `(sin x, cos x)`.
