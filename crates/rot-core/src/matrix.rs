@@ -209,7 +209,8 @@ fn davenport_quat(m: Mat3) -> Vec4 {
             // The plane rotation that zeroes a[p][q] (Rutishauser's stable form).
             let theta = (a[q][q] - a[p][p]) / (2.0 * apq);
             // |θ| ≤ 2‖K‖ / (2·negligible) = 64/ε, so θ² + 1 cannot overflow.
-            let t = math::copysign(1.0, theta) / (math::abs(theta) + math::sqrt(theta * theta + 1.0));
+            let t =
+                math::copysign(1.0, theta) / (math::abs(theta) + math::sqrt(theta * theta + 1.0));
             let c = 1.0 / math::sqrt(t * t + 1.0);
             let s = t * c;
             let tau = s / (1.0 + c);

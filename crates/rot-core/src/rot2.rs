@@ -105,7 +105,10 @@ impl Rotation2 {
     /// The 2x2 matrix `[[cos θ, −sin θ], [sin θ, cos θ]]` (rows; glam stores it by columns).
     #[must_use]
     pub fn to_matrix(self) -> Mat2 {
-        Mat2::from_cols(Vec2::new(self.cos, self.sin), Vec2::new(-self.sin, self.cos))
+        Mat2::from_cols(
+            Vec2::new(self.cos, self.sin),
+            Vec2::new(-self.sin, self.cos),
+        )
     }
 
     /// The matrix as row-major rows: `[[cos θ, −sin θ], [sin θ, cos θ]]`.
@@ -193,7 +196,11 @@ impl Rotation2 {
             return Err(Error::NonFinite);
         }
         // Scale first so the determinant neither overflows nor underflows.
-        let scale = m.x_axis.abs().max_element().max(m.y_axis.abs().max_element());
+        let scale = m
+            .x_axis
+            .abs()
+            .max_element()
+            .max(m.y_axis.abs().max_element());
         if scale == 0.0 {
             return Err(Error::Singular);
         }

@@ -116,7 +116,11 @@ impl Spherical {
         let phi = math::atan2(y, x);
         // atan2(−0, x < 0) = −π (and atan2 of a tiny negative y rounds to −π): the azimuth
         // range is (−π, π]. `+ 0.0` turns −0 into +0.
-        let phi = if phi <= -consts::PI { consts::PI } else { phi + 0.0 };
+        let phi = if phi <= -consts::PI {
+            consts::PI
+        } else {
+            phi + 0.0
+        };
         Ok((Spherical { r, theta, phi }, SphericalSingularity::None))
     }
 }
