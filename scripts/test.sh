@@ -10,10 +10,13 @@ step() { printf '\n=== %s\n' "$*"; }
 
 step "format"
 cargo fmt --all -- --check
+# cargo fmt does not follow the `#[path]` modules inside `shared_sources!`: check them directly.
+rustfmt --check --edition 2021 crates/rot-core/src/*.rs
 
 step "clippy (default features, then all features)"
 cargo clippy --workspace --all-targets -- -D warnings
 cargo clippy -p rot-core --all-targets --all-features -- -D warnings
+cargo clippy -p rot-core --all-targets --no-default-features --features libm -- -D warnings
 
 step "tests (std maths)"
 cargo test --workspace

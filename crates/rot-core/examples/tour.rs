@@ -20,7 +20,7 @@ fn main() -> Result<(), Error> {
     let (s, flag) = Spherical::from_cartesian(p)?;
     println!("Position (x, y, z) = ({}, {}, {:.6})", p.x, p.y, p.z);
     println!(
-        "  spherical (ISO 80000-2): r = {:.6}, polar θ = {:.3}°, azimuth φ = {:.3}° ({flag:?})",
+        "  spherical (ISO 80000-2): r = {:.6}, polar θ = {:.3}°, azimuth φ = {:.3}° (singularity: {flag:?})",
         s.r,
         deg(s.theta),
         deg(s.phi)

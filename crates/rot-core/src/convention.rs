@@ -322,7 +322,8 @@ impl Convention {
             0 => Frame::Extrinsic,
             _ => {
                 return Err(Error::InvalidSequence {
-                    reason: "mixed case: use all uppercase (intrinsic) or all lowercase (extrinsic)",
+                    reason:
+                        "mixed case: use all uppercase (intrinsic) or all lowercase (extrinsic)",
                 })
             }
         };

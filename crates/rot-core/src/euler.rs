@@ -177,7 +177,12 @@ fn quat_from_half_angles(l: Layout, half: [Real; 3]) -> Quat {
             c2 * cs - e * (s2 * sc),
         )
     } else {
-        (c2 * (cc - ss), c2 * (cs + sc), s2 * (cc + ss), e * (s2 * (cs - sc)))
+        (
+            c2 * (cc - ss),
+            c2 * (cs + sc),
+            s2 * (cc + ss),
+            e * (s2 * (cs - sc)),
+        )
     };
     let mut v = [0.0; 4];
     v[l.i & 3] = qi;

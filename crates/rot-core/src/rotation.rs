@@ -235,16 +235,6 @@ impl Rotation {
         Rotation(Quat::from_xyzw(0.0, 0.0, s, c))
     }
 
-    /// The rotation about the axis with the given index (0 = x, 1 = y, 2 = z).
-    #[inline]
-    pub(crate) fn from_rotation_axis_index(axis: usize, angle: Real) -> Rotation {
-        let (s, c) = math::sin_cos(0.5 * angle);
-        let mut v = [0.0; 4];
-        v[axis % 3] = s;
-        v[3] = c;
-        Rotation(Quat::from_array(v))
-    }
-
     /// The smallest rotation that turns the direction of `from` onto the direction of `to`.
     ///
     /// The vectors need not be unit. For antiparallel vectors the half turn is about an axis
