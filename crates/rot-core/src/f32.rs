@@ -1,7 +1,7 @@
 //! Single precision: every rotation type over glam's `f32` types.
 //!
 //! These are also re-exported at the crate root, so `rot_core::Rotation` is
-//! `rot_core::f32::Rotation`. The source is shared with [`crate::f64`]; see `lib.rs`.
+//! `rot_core::f32::Rotation`. The source is shared with [`crate::f64`](mod@crate::f64); see `lib.rs`.
 
 pub(crate) type Real = f32;
 pub(crate) use core::f32::consts;

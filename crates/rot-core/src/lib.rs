@@ -5,7 +5,7 @@
 //! no panics on any input to a checked API.
 //!
 //! The `f32` types are at the crate root; the same API over `f64` (glam's `DQuat`, `DMat3`, ...)
-//! is in [`f64`]. Both are compiled from one source.
+//! is in [`f64`](mod@f64). Both are compiled from one source.
 //!
 //! ## Conventions
 //!

@@ -1,7 +1,7 @@
 //! [`Rotation`]: a unit quaternion, the type that ties every representation together.
 //!
 //! This file is compiled once per precision (see `lib.rs`); `Real`, `Quat`, `Vec3` are `f32`,
-//! `Quat`, `Vec3` at the crate root and `f64`, `DQuat`, `DVec3` under [`crate::f64`].
+//! `Quat`, `Vec3` at the crate root and `f64`, `DQuat`, `DVec3` under [`crate::f64`](mod@crate::f64).
 
 use core::ops::{Mul, MulAssign, Neg};
 
