@@ -43,6 +43,12 @@ impl Default for Rotation {
 ///
 /// Returns `Err(NonFinite)` for NaN or infinite components and `Err(ZeroNorm)` for zero.
 pub(crate) fn normalize_robust(v: Vec4) -> Result<Vec4, Error> {
+    let n2 = v.length_squared();
+    // Already unit to rounding (|q|² within 4ε of 1): keep it bit for bit, so normalising a
+    // unit quaternion (e.g. one read back from its own output) never changes it.
+    if math::abs(n2 - 1.0) <= 4.0 * Real::EPSILON {
+        return Ok(v);
+    }
     if !v.is_finite() {
         return Err(Error::NonFinite);
     }
@@ -52,6 +58,20 @@ pub(crate) fn normalize_robust(v: Vec4) -> Result<Vec4, Error> {
     }
     let s = v / m;
     Ok(s / s.length())
+}
+
+/// `|v|` without underflow for tiny components (rotation components are ≤ 1, so no overflow).
+#[inline]
+pub(crate) fn length3_small(v: Vec3) -> Real {
+    let n2 = v.length_squared();
+    if n2 >= Real::MIN_POSITIVE {
+        return math::sqrt(n2);
+    }
+    let m = v.abs().max_element();
+    if m == 0.0 {
+        return 0.0;
+    }
+    (v / m).length() * m
 }
 
 /// `v / |v|` for a 3-vector, robust like [`normalize_robust`], together with `|v|`
@@ -183,12 +203,13 @@ impl Rotation {
     }
 
     /// The rotation angle in `[0, π]`, computed as `2·atan2(|v|, |w|)`, accurate for tiny and
-    /// near-half-turn angles alike.
+    /// near-half-turn angles alike (relative error ≤ 1 ulp measured, down to angles of 1e-30 in
+    /// f32: `tests/rotation.rs`).
     #[inline]
     #[must_use]
     pub fn angle(self) -> Real {
         let q = self.0;
-        2.0 * math::atan2(q.xyz().length(), math::abs(q.w))
+        2.0 * math::atan2(length3_small(q.xyz()), math::abs(q.w))
     }
 
     /// The angle in `[0, π]` of the rotation between `self` and `other` (the angle of
