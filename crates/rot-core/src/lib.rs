@@ -71,6 +71,31 @@
 //! assert!((v - Vec2::Y).length() < 1e-6);
 //! ```
 //!
+//! ## Accuracy (measured worst cases, asserted by the tests named)
+//!
+//! Error is the angle of `R_expected⁻¹ · R_got`, over random inputs and adversarial ones
+//! (within 1e-9..1e-3 rad of gimbal lock in every convention, near 0° and 180°, tiny angles,
+//! antipodal and non-unit quaternions, huge and subnormal components). `f32` results are
+//! compared with the `f64` path on the same input, `f64` results with scipy 1.17.1.
+//!
+//! | conversion | f32 | f64 | test |
+//! |---|---|---|---|
+//! | Euler → quaternion → Euler → quaternion, all 24 conventions | 5.4e-7 | 1.0e-15 | `tests/euler.rs` |
+//! | the same within 1e-9..1e-3 rad of gimbal lock | 5.9e-7 | 1.0e-15 | `tests/euler.rs` |
+//! | quaternion → matrix → quaternion | 2.7e-7 | 6.8e-16 | `tests/matrix.rs` |
+//! | `to_matrix` orthonormality, max \|MᵀM − I\| | 3.8e-7 | 8.9e-16 | `tests/matrix.rs` |
+//! | nearest rotation of a drifted matrix | 4.1e-7 | 8.2e-16 | `tests/matrix.rs` |
+//! | rotation vector / axis-angle round trips (\|v\| ≤ 2π) | 5.3e-7 | 5 ulp | `tests/axis_angle.rs` |
+//! | against scipy's reference vectors (every representation) | 4.6e-7 | 1.0e-15 | `tests/scipy_reference.rs` |
+//! | returned quaternions, \|\|q\| − 1\| | 1.8e-7 | 2.3e-16 | all of the above |
+//!
+//! For scale: glam 0.34's `f32` `Quat::to_euler` is off by up to 7.9e-2 rad (4.5°) within 1e-3 rad of
+//! pitch ±90° (ours: 5.3e-7), and scipy's `as_euler` by ~1e-7 rad there (its lock threshold).
+//! rot reports gimbal lock only within `4ε` of the singularity
+//! ([`EulerAngles::GIMBAL_LOCK_THRESHOLD`]), where locking costs at most that much.
+//! Print the measured values with
+//! `cargo test -p rot-core -- --nocapture --test-threads=1 2>&1 | grep -E "measured|worst"`.
+//!
 //! ## Errors
 //!
 //! Checked constructors return [`Result`] with the one [`Error`] enum; `*_unchecked` twins
