@@ -14,6 +14,25 @@ pub(crate) mod params {
     pub const ORTHONORMAL_TOLERANCE: Real = 1e-5;
     /// Default tolerance on the length and mutual dot products of a basis.
     pub const BASIS_TOLERANCE: Real = 1e-5;
+    /// Slerp polynomial (see `interp.rs`): `u_i`, `v_i` of the factors `u_i s² − v_i`,
+    /// `i = 1..=5`. Terms 1..=3 are the exact Taylor coefficients `1/(i(2i+1))`, `i/(2i+1)`;
+    /// terms 4 and 5 were refit (minimax over `s ∈ [0, 1]`, half-arc `φ ∈ [0, π/4]`): the
+    /// approximation error is 2.3e-8, a fifth of an f32 ulp of 1.
+    pub const SLERP_U: [Real; 5] = [
+        1.0 / 3.0,
+        0.1,
+        1.0 / 21.0,
+        0.026_890_76,
+        0.027_572_911,
+    ];
+    /// See [`SLERP_U`].
+    pub const SLERP_V: [Real; 5] = [
+        1.0 / 3.0,
+        0.4,
+        3.0 / 7.0,
+        0.437_028_32,
+        0.591_938_2,
+    ];
 }
 
 crate::shared_sources!();

@@ -52,6 +52,10 @@ macro_rules! shared_sources {
         #[path = "rot2.rs"]
         mod rot2;
         pub use rot2::*;
+
+        #[path = "interp.rs"]
+        mod interp;
+        pub use interp::*;
     };
 }
 pub(crate) use shared_sources;

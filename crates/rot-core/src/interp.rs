@@ -1,0 +1,892 @@
+//! Interpolation of vectors and rotations: lerp, nlerp, slerp, squad, keyframe splines, means.
+//!
+//! This file is compiled once per precision (see `lib.rs`). The user guide ("which one do I
+//! use, and what does it cost") is the documentation of [`Spline`].
+//!
+//! # The slerp kernel
+//!
+//! Slerp is `q(t) = sin((1−t)θ)/sin θ · a + sin(tθ)/sin θ · b` with `cos θ = a·b ≥ 0` after the
+//! short-way flip. Following D. Eberly, "A Fast and Accurate Algorithm for Computing SLERP",
+//! Journal of Graphics, GPU, and Game Tools 15(3), 2011, the ratio is expanded in `y = cos θ − 1`:
+//!
+//! ```text
+//! sin(sθ)/sin θ = s · (1 + b₁ y (1 + b₂ y (1 + … (1 + b_n y)))),   b_i = (s² − i²)/(i(2i+1))
+//!                                                                      = u_i s² − v_i
+//! ```
+//!
+//! (from the recurrence of the Taylor coefficients of `sin(sθ)/sin θ` in `cos θ − 1`), so
+//! slerp costs a few multiply-adds and no trigonometry, no division by `sin θ`, and is exact
+//! for tiny angles. The adaptation made here: the series converges at the rate `|y|/2` per term,
+//! which on the whole short-way range (`θ ≤ π/2`, `y ∈ [−1, 0]`) needs 12–13 terms for f32
+//! accuracy even with refit coefficients. So the arc is first halved: with the midpoint
+//! `m = (a + b)/|a + b|`, `t ≤ ½` interpolates from `a` to `m` at `2t`, `t > ½` from `m` to
+//! `b` at `2t − 1`; the half arc `φ = θ/2 ≤ π/4` has `y = cos φ − 1 = |a + b|/2 − 1 ∈
+//! [−0.293, 0]`, and 5 terms (f32) or 16 terms (f64) reach a fraction of an ulp. The midpoint is
+//! never formed: its coefficient `1/|a + b|` is folded into the two scalar weights, so the
+//! kernel is one dot product, one square root, one division, two short polynomials and one
+//! weighted sum, without branches (two selects).
+//!
+//! The coefficients are derived here (not taken from the paper): the first terms are the exact
+//! `u_i = 1/(i(2i+1))`, `v_i = i/(2i+1)`; the last term(s) absorb the truncated tail. In f32 the
+//! last two pairs `(u₄, v₄, u₅, v₅)` were refit by iteratively reweighted least squares (a
+//! Lawson-style minimax) of the 4D error `|Δc₀ a + Δc₁ m|` over `s ∈ [0, 1]`, `φ ∈ [0, π/4]`;
+//! in f64 the 16th pair is scaled by one factor `μ`, Eberly's end correction, minimised the
+//! same way in extended precision. Error of the approximation itself: 2.3e-8 (f32), 1.9e-17
+//! (f64). Since `u₁ = v₁` exactly, `b₁(1) = 0` and the weights are exactly 1 and 0 at `t = 0`
+//! and `t = 1`: the endpoints are reproduced bit for bit.
+
+use super::params::{SLERP_U, SLERP_V};
+use super::{Quat, Real, Rotation, Vec3, Vec4};
+use crate::math;
+use crate::Error;
+
+// ---------------------------------------------------------------------------------------------
+// Vector lerp
+// ---------------------------------------------------------------------------------------------
+
+/// Linear interpolation in the lecture's first form, `(1 − t)·a + t·b`.
+///
+/// Exact at both ends (`t = 0` gives `a`, `t = 1` gives `b`, bit for bit) and symmetric
+/// (`lerp(a, b, t)` and `lerp(b, a, 1 − t)` agree to rounding), but not guaranteed monotone in
+/// `t` in floating point: for `t` between 0 and 1 a component can step back by an ulp. Use
+/// [`lerp_monotone`] when monotonicity matters more than hitting `b` exactly.
+///
+/// ```
+/// use rot_core::{glam::Vec3, lerp};
+/// let (a, b) = (Vec3::new(0.1, 0.2, 0.3), Vec3::new(7.0, -1.0, 0.5));
+/// assert_eq!(lerp(a, b, 1.0), b);
+/// assert_eq!(lerp(a, b, 0.0), a);
+/// ```
+#[inline]
+#[must_use]
+pub fn lerp(a: Vec3, b: Vec3, t: Real) -> Vec3 {
+    a * (1.0 - t) + b * t
+}
+
+/// Linear interpolation in the lecture's second form, `a + t·(b − a)`.
+///
+/// Monotone in `t` (each component moves one way only, even after rounding) and exact at
+/// `t = 0`, but at `t = 1` it gives `a + (b − a)`, which can differ from `b` by an ulp of the
+/// larger of `|a|`, `|b|`. Use [`lerp`] when the end point must be hit exactly.
+///
+/// ```
+/// use rot_core::{glam::Vec3, lerp_monotone};
+/// let (a, b) = (Vec3::ZERO, Vec3::new(2.0, 4.0, 8.0));
+/// assert_eq!(lerp_monotone(a, b, 0.25), Vec3::new(0.5, 1.0, 2.0));
+/// ```
+#[inline]
+#[must_use]
+pub fn lerp_monotone(a: Vec3, b: Vec3, t: Real) -> Vec3 {
+    a + (b - a) * t
+}
+
+// ---------------------------------------------------------------------------------------------
+// Kernels
+// ---------------------------------------------------------------------------------------------
+
+/// `sin(sφ)/sin φ` for `y = cos φ − 1`, by the polynomial described in the file comment.
+#[inline(always)]
+fn sin_ratio(s: Real, y: Real) -> Real {
+    let s2 = s * s;
+    let mut acc: Real = 1.0;
+    let mut i = SLERP_U.len();
+    while i > 0 {
+        i -= 1;
+        acc = 1.0 + (SLERP_U[i] * s2 - SLERP_V[i]) * y * acc;
+    }
+    s * acc
+}
+
+/// The point at `t ∈ [0, 1]` on the great arc from `a` to `b`, assuming `a·b ≥ 0` and unit
+/// inputs: the trigonometry-free, branch-free kernel (see the file comment).
+#[inline(always)]
+fn arc_poly(a: Vec4, b: Vec4, t: Real) -> Vec4 {
+    let sum = a + b;
+    // |a + b| = 2 cos φ ∈ [√2, 2] for unit a, b with a·b ≥ 0: never zero.
+    let len = math::sqrt(sum.length_squared());
+    let inv_len = 1.0 / len;
+    let y = 0.5 * len - 1.0;
+    let lower = t <= 0.5;
+    // Both exact in binary floating point for t in [0, 1].
+    let s = if lower { 2.0 * t } else { 2.0 * t - 1.0 };
+    let far = sin_ratio(s, y);
+    let near = sin_ratio(1.0 - s, y);
+    // Lower half: near·a + far·m; upper half: near·m + far·b; with m = (a + b)/len.
+    let far_m = far * inv_len;
+    let near_m = near * inv_len;
+    let (wa, wb) = if lower {
+        (near + far_m, far_m)
+    } else {
+        (near_m, near_m + far)
+    };
+    a * wa + b * wb
+}
+
+/// `v / |v|` and `|v|` for a 4-vector, without overflow or underflow, or `None` for zero.
+#[inline]
+fn normalize4_with_len(v: Vec4) -> Option<(Vec4, Real)> {
+    let m = v.abs().max_element();
+    if !(m > 0.0 && m.is_finite()) {
+        return None;
+    }
+    let s = v / m;
+    let l = s.length();
+    Some((s / l, l * m))
+}
+
+/// A unit 4-vector orthogonal to the unit 4-vector `p` (`(−y, x, −w, z)`).
+#[inline]
+fn perpendicular4(p: Vec4) -> Vec4 {
+    Vec4::new(-p.y, p.x, -p.w, p.z)
+}
+
+/// The point at any finite `t` on the great arc from `a` to `b` (any `a·b`), by trigonometry.
+///
+/// Writes the arc from the nearer end `p` as `cos(uθ)·p + sin(uθ)·ê` with `ê` the unit
+/// component of the other end orthogonal to `p` and `θ = atan2(|e|, p·o)`, accurate for tiny
+/// angles and for nearly antipodal ends (no division by `sin θ`). For antipodal ends (`ê` undefined) it picks a fixed
+/// perpendicular direction.
+fn arc_trig(a: Vec4, b: Vec4, t: Real) -> Vec4 {
+    let d = a.dot(b);
+    let lower = t <= 0.5;
+    let (p, o, u) = if lower { (a, b, t) } else { (b, a, 1.0 - t) };
+    // e = the part of o orthogonal to p, formed from δ = o ∓ p (the nearer of ±p, exact by
+    // Sterbenz when o ≈ ±p) rather than from o − (p·o)p, which keeps only rounding error
+    // when o ≈ ±p. Projected twice ("twice is enough"): when p, o differ slightly in length,
+    // δ is mostly along p and one projection leaves a rounding residue comparable to |e|.
+    let sigma: Real = if d < 0.0 { -1.0 } else { 1.0 };
+    let pp = p.length_squared();
+    let delta = o - p * sigma;
+    let e1 = delta - p * (p.dot(delta) / pp);
+    let e = e1 - p * (p.dot(e1) / pp);
+    let (dir, s) = normalize4_with_len(e).unwrap_or((perpendicular4(p), 0.0));
+    // tan θ = |e|·|p| / (p·o) for p, o of any length.
+    let theta = math::atan2(s * math::sqrt(pp), d);
+    let (sn, cs) = math::sin_cos(u * theta);
+    p * cs + dir * sn
+}
+
+/// The great arc from `a` to `b` as given (no flipping): the polynomial kernel where it
+/// applies, trigonometry elsewhere.
+#[inline]
+fn arc(a: Vec4, b: Vec4, t: Real) -> Vec4 {
+    if (0.0..=1.0).contains(&t) && a.dot(b) >= 0.0 {
+        arc_poly(a, b, t)
+    } else {
+        arc_trig(a, b, t)
+    }
+}
+
+/// `b` or `−b`, whichever is on `a`'s hemisphere (`a·b ≥ 0`).
+#[inline(always)]
+fn align(a: Vec4, b: Vec4) -> Vec4 {
+    if a.dot(b) < 0.0 {
+        -b
+    } else {
+        b
+    }
+}
+
+#[inline(always)]
+fn v4(r: Rotation) -> Vec4 {
+    Vec4::from(r.to_quat())
+}
+
+#[inline(always)]
+fn rot(v: Vec4) -> Rotation {
+    Rotation::from_quat_unchecked(Quat::from_vec4(v))
+}
+
+/// Principal logarithm of a unit quaternion: `(θ/2)·axis` with `θ/2 = atan2(|v|, w) ∈ [0, π]`.
+#[inline]
+fn ln_unit(q: Vec4) -> Vec3 {
+    let v = q.truncate();
+    let s = v.length();
+    if s > 0.0 {
+        v * (math::atan2(s, q.w) / s)
+    } else {
+        Vec3::ZERO
+    }
+}
+
+/// Exponential of the pure quaternion `v`: `(sin|v| · v/|v|, cos|v|)`.
+#[inline]
+fn exp_pure(v: Vec3) -> Vec4 {
+    let phi = v.length();
+    let (sn, cs) = math::sin_cos(phi);
+    let k = if phi > 0.0 { sn / phi } else { 1.0 };
+    (v * k).extend(cs)
+}
+
+/// `a⁻¹ b` for unit quaternions as 4-vectors.
+#[inline]
+fn rel(a: Vec4, b: Vec4) -> Vec4 {
+    Vec4::from(Quat::from_vec4(a).conjugate() * Quat::from_vec4(b))
+}
+
+/// `a b` for quaternions as 4-vectors.
+#[inline]
+fn qmul(a: Vec4, b: Vec4) -> Vec4 {
+    Vec4::from(Quat::from_vec4(a) * Quat::from_vec4(b))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rotation methods
+// ---------------------------------------------------------------------------------------------
+
+impl Rotation {
+    /// Spherical linear interpolation (Shoemake 1985), the short way: the rotation at `t` of
+    /// the way from `self` to `end` at constant angular velocity, about one fixed axis.
+    ///
+    /// * If the quaternions' dot product is negative, `end` is negated first (the same
+    ///   rotation), so the path is at most a half turn. When the relative rotation is within
+    ///   rounding of a half turn both ways are equally short and either may be taken.
+    /// * `t = 0` gives `self` and `t = 1` gives `end` (or `−end`, see above), bit for bit.
+    /// * `t` outside `[0, 1]` extrapolates along the same arc (by trigonometry, still accurate);
+    ///   a non-finite `t` gives `self`.
+    /// * The result is unit to within 3.5e-7 (f32) without renormalisation.
+    ///
+    /// For `t ∈ [0, 1]` no trigonometry is evaluated: see [`Rotation::slerp_fast`] for the
+    /// method (Eberly 2011, on the half arc). Measured worst error over random, identical,
+    /// 1e-7 rad apart, antipodal and near-antipodal pairs and `t` in `[0, 1]` (angle between the
+    /// result and the exact great-arc point of the same inputs, computed in f64):
+    /// f32 ≤ 3.5e-7 rad (see `tests/interp_slerp.rs`), f64 ≤ 1e-15 rad.
+    ///
+    /// ```
+    /// use rot_core::Rotation;
+    /// let a = Rotation::from_rotation_z(0.2);
+    /// let b = Rotation::from_rotation_z(1.0);
+    /// assert!(a.slerp(b, 0.5).approx_eq(Rotation::from_rotation_z(0.6), 1e-6));
+    /// assert_eq!(a.slerp(b, 1.0), b);
+    /// // −b is the same rotation: the path is the same.
+    /// assert_eq!(a.slerp(-b, 0.3), a.slerp(b, 0.3));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn slerp(self, end: Rotation, t: Real) -> Rotation {
+        let a = v4(self);
+        let b = align(a, v4(end));
+        if (0.0..=1.0).contains(&t) {
+            rot(arc_poly(a, b, t))
+        } else if t.is_finite() {
+            rot(arc_trig(a, b, t))
+        } else {
+            self
+        }
+    }
+
+    /// Fast slerp for batches and firmware: [`Rotation::slerp`] without trigonometry and
+    /// without branches, for `t` clamped to `[0, 1]` (NaN counts as 0).
+    ///
+    /// Method: D. Eberly, "A Fast and Accurate Algorithm for Computing SLERP" (2011): the slerp
+    /// weights `sin(sφ)/sin φ` as a polynomial in `cos φ − 1` with factors `u_i s² − v_i`,
+    /// evaluated here on half the arc (`t ≤ ½` from `self` to the midpoint, else from the
+    /// midpoint to `end`), where 5 terms (f32) or 16 terms (f64) suffice; the coefficients were
+    /// fit for this library. Cost: 3 dot products' worth of multiply-adds, one square root, one
+    /// division, about 25 (f32) multiply-adds for the polynomials; no `sin`, `acos`, `atan2`.
+    ///
+    /// Measured worst error (same test as [`Rotation::slerp`], including near-antipodal
+    /// quaternion pairs, which take the short way so the dot product is ≥ 0): f32 ≤ 3.5e-7 rad,
+    /// unit to ≤ 3.5e-7; f64 ≤ 1e-15 rad. Endpoints exact, as for slerp.
+    ///
+    /// ```
+    /// use rot_core::Rotation;
+    /// let a = Rotation::from_rotation_x(-0.5);
+    /// let b = Rotation::from_rotation_x(2.5);
+    /// assert!(a.slerp_fast(b, 0.25).approx_eq(Rotation::from_rotation_x(0.25), 1e-6));
+    /// assert_eq!(a.slerp_fast(b, 7.0), a.slerp_fast(b, 1.0)); // clamped
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn slerp_fast(self, end: Rotation, t: Real) -> Rotation {
+        let a = v4(self);
+        let b = align(a, v4(end));
+        // Not `clamp`: `max` maps NaN to 0.
+        #[allow(clippy::manual_clamp)]
+        let t = t.max(0.0).min(1.0);
+        rot(arc_poly(a, b, t))
+    }
+
+    /// Slerp along the great arc through the quaternions as given, without the short-way
+    /// flip: when `self·end < 0` this is the long way round (more than a half turn).
+    ///
+    /// Exact at `t = 0` and `t = 1`; extrapolates for `t` outside `[0, 1]`; a non-finite `t`
+    /// gives `self`. For exactly antipodal quaternions (`end = −self`, a full turn) the
+    /// plane of the turn is undefined: a fixed one is chosen (deterministically).
+    ///
+    /// ```
+    /// use rot_core::Rotation;
+    /// let a = Rotation::IDENTITY;
+    /// let b = -Rotation::from_rotation_z(0.5); // the same rotation, the other hemisphere
+    /// // The long way from 0 to 0.5 rad about z turns by 0.5 − 2π; halfway is 0.25 − π.
+    /// let half = a.slerp_long(b, 0.5);
+    /// assert!(half.approx_eq(Rotation::from_rotation_z(0.25 - core::f32::consts::PI), 1e-6));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn slerp_long(self, end: Rotation, t: Real) -> Rotation {
+        if t.is_finite() {
+            rot(arc(v4(self), v4(end), t))
+        } else {
+            self
+        }
+    }
+
+    /// Normalised linear interpolation, the short way: `(1 − t)·a + t·b` with `b` on `a`'s
+    /// hemisphere, renormalised.
+    ///
+    /// Cheaper than [`Rotation::slerp`] (no polynomial) and follows the same path (same axis,
+    /// same end points), but not at constant speed: the angle moves faster in the middle (by
+    /// up to 41 % for a half-turn arc, 1 % for a 20° arc). Good for small steps and for
+    /// blending many samples; endpoints to within rounding. A non-finite `t` gives `self`.
+    ///
+    /// ```
+    /// use rot_core::Rotation;
+    /// let a = Rotation::from_rotation_y(0.0);
+    /// let b = Rotation::from_rotation_y(1.0);
+    /// // Same path as slerp, same midpoint (by symmetry).
+    /// assert!(a.nlerp(b, 0.5).approx_eq(a.slerp(b, 0.5), 1e-6));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn nlerp(self, end: Rotation, t: Real) -> Rotation {
+        let a = v4(self);
+        let b = align(a, v4(end));
+        let v = a * (1.0 - t) + b * t;
+        match normalize4_with_len(v) {
+            Some((u, _)) => rot(u),
+            None => self,
+        }
+    }
+
+    /// `self` turned toward `target` by at most `max_angle` radians (of rotation angle), the
+    /// short way, along the slerp arc: returns `target` itself when it is within reach.
+    ///
+    /// Never overshoots: the result lies on the arc between `self` and `target`, at an angle
+    /// `min(max_angle, self.angle_to(target))` from `self` (to rounding). A `max_angle` that is
+    /// zero, negative or NaN gives `self`.
+    ///
+    /// ```
+    /// use rot_core::Rotation;
+    /// let a = Rotation::IDENTITY;
+    /// let b = Rotation::from_rotation_z(1.0);
+    /// let step = a.rotate_towards(b, 0.25);
+    /// assert!((step.angle() - 0.25).abs() < 1e-6);
+    /// assert_eq!(a.rotate_towards(b, 2.0), b);
+    /// ```
+    #[must_use]
+    pub fn rotate_towards(self, target: Rotation, max_angle: Real) -> Rotation {
+        if max_angle.is_nan() || max_angle <= 0.0 {
+            return self;
+        }
+        let angle = self.angle_to(target);
+        if max_angle >= angle {
+            return target;
+        }
+        // 0 < max_angle < angle ≤ π, so t ∈ (0, 1).
+        self.slerp_fast(target, max_angle / angle)
+    }
+
+    /// Shoemake's spherical quadrangle interpolation between `self` (at `t = 0`) and `end`
+    /// (at `t = 1`) with the helper ("intermediate") rotations `helper_start`, `helper_end`:
+    ///
+    /// `squad = slerp(slerp(self, end, t), slerp(helper_start, helper_end, t), 2t(1 − t))`.
+    ///
+    /// K. Shoemake, "Animating rotation with quaternion curves", SIGGRAPH 1985, and the squad
+    /// form of his 1987 SIGGRAPH course notes "Quaternion calculus and fast animation".
+    /// Computing the helpers with [`Rotation::squad_intermediate`] from the neighbouring keys
+    /// makes consecutive segments join with a continuous angular velocity (C1); [`Spline`]
+    /// does that for keyframes.
+    ///
+    /// Signs do not matter: `end` is taken on `self`'s hemisphere, `helper_start` on
+    /// `self`'s and `helper_end` on `end`'s, and the slerps inside follow the great arcs
+    /// through those (no further flipping, so the curve is smooth in `t`). Exact at `t = 0`
+    /// (`self`) and `t = 1` (`end` or `−end`). Cost: three slerps.
+    ///
+    /// ```
+    /// use rot_core::Rotation;
+    /// let a = Rotation::from_rotation_x(0.1);
+    /// let b = Rotation::from_rotation_x(0.9);
+    /// // With the end points as helpers, squad is slerp.
+    /// assert!(a.squad(a, b, b, 0.3).approx_eq(a.slerp(b, 0.3), 1e-6));
+    /// ```
+    #[must_use]
+    pub fn squad(
+        self,
+        helper_start: Rotation,
+        helper_end: Rotation,
+        end: Rotation,
+        t: Real,
+    ) -> Rotation {
+        let q0 = v4(self);
+        let q1 = align(q0, v4(end));
+        let s0 = align(q0, v4(helper_start));
+        let s1 = align(q1, v4(helper_end));
+        if !t.is_finite() {
+            return self;
+        }
+        let inner = arc(q0, q1, t);
+        let outer = arc(s0, s1, t);
+        rot(arc(inner, outer, 2.0 * t * (1.0 - t)))
+    }
+
+    /// Shoemake's helper rotation for the key `cur` between `prev` and `next`, for keys at
+    /// equally spaced times: `s = cur · exp(−(ln(cur⁻¹·next) + ln(cur⁻¹·prev)) / 4)`.
+    ///
+    /// `prev` and `next` are first taken on `cur`'s hemisphere, so the result does not depend
+    /// on the signs of the inputs. For keys at uneven times use
+    /// [`Rotation::squad_intermediate_timed`] (this is it with equal spacings).
+    #[must_use]
+    pub fn squad_intermediate(prev: Rotation, cur: Rotation, next: Rotation) -> Rotation {
+        Rotation::squad_intermediate_timed(prev, cur, next, 1.0, 1.0)
+    }
+
+    /// The helper rotation for the key `cur` that makes squad C1 **in time** when the key
+    /// before is `dt_prev` earlier and the key after `dt_next` later:
+    ///
+    /// `s = cur · exp(−(dt_prev·ln(cur⁻¹·next) + dt_next·ln(cur⁻¹·prev)) / (2(dt_prev + dt_next)))`
+    ///
+    /// Derivation: a squad segment leaves its start key with the log-space velocity
+    /// `(ln(q⁻¹ q_next) + 2 ln(q⁻¹ s))/dt_next` and arrives at its end key with
+    /// `−(ln(q⁻¹ q_prev) + 2 ln(q⁻¹ s))/dt_prev`; equating them gives `s`, and the common
+    /// velocity is the central difference `(ln(q⁻¹q_next) − ln(q⁻¹q_prev))/(dt_prev + dt_next)`.
+    /// With equal spacings this is Shoemake's `−(…)/4`.
+    ///
+    /// Spacings that are not both positive and finite are treated as equal.
+    #[must_use]
+    pub fn squad_intermediate_timed(
+        prev: Rotation,
+        cur: Rotation,
+        next: Rotation,
+        dt_prev: Real,
+        dt_next: Real,
+    ) -> Rotation {
+        let q = v4(cur);
+        let p = align(q, v4(prev));
+        let n = align(q, v4(next));
+        rot(helper(p, q, n, dt_prev, dt_next))
+    }
+
+    /// The chordal L2 mean of rotations: the unit quaternion `q` maximising `Σ (q·qᵢ)²`, the
+    /// top eigenvector of `Σ qᵢqᵢᵀ` (as scipy's `Rotation.mean`; F. L. Markley et al.,
+    /// "Averaging Quaternions", J. Guidance, Control, and Dynamics 30(4), 2007).
+    ///
+    /// Signs of the inputs do not matter. The result is on the hemisphere of the first input.
+    /// When the top eigenvalue is repeated the mean is not unique (e.g. two rotations a half
+    /// turn apart); one of the candidates is returned, deterministically.
+    ///
+    /// # Errors
+    /// As [`Rotation::weighted_mean`] (empty input).
+    ///
+    /// ```
+    /// use rot_core::Rotation;
+    /// let rs = [Rotation::from_rotation_z(0.1), Rotation::from_rotation_z(0.3)];
+    /// assert!(Rotation::mean(&rs).unwrap().approx_eq(Rotation::from_rotation_z(0.2), 1e-6));
+    /// ```
+    pub fn mean(rotations: &[Rotation]) -> Result<Rotation, Error> {
+        weighted_mean_impl(rotations, None)
+    }
+
+    /// The weighted chordal L2 mean: the top eigenvector of `Σ wᵢ qᵢqᵢᵀ` (see
+    /// [`Rotation::mean`]).
+    ///
+    /// The 4x4 sum is accumulated in f64 (also in the f32 build) and diagonalised by cyclic
+    /// Jacobi rotations (at most 32 sweeps; 4x4 converges in about 5). Weights are scaled by
+    /// their largest, so any finite weights work. No heap.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] if `weights.len() != rotations.len()`; [`Error::OutOfRange`]
+    /// for an empty input, a negative weight, or a total weight of zero; [`Error::NonFinite`]
+    /// for a NaN or infinite weight.
+    ///
+    /// ```
+    /// use rot_core::Rotation;
+    /// let rs = [Rotation::from_rotation_x(0.0), Rotation::from_rotation_x(1.0)];
+    /// let m = Rotation::weighted_mean(&rs, &[1.0, 0.0]).unwrap();
+    /// assert!(m.approx_eq(rs[0], 1e-6));
+    /// assert!(Rotation::weighted_mean(&rs, &[1.0, -1.0]).is_err());
+    /// ```
+    pub fn weighted_mean(rotations: &[Rotation], weights: &[Real]) -> Result<Rotation, Error> {
+        if weights.len() != rotations.len() {
+            return Err(Error::LengthMismatch {
+                expected: rotations.len(),
+                found: weights.len(),
+            });
+        }
+        weighted_mean_impl(rotations, Some(weights))
+    }
+}
+
+/// Takes every key onto the hemisphere of the one before it (`keys[i]·keys[i−1] ≥ 0`), in
+/// place, so that a sequence of quaternions is continuous as 4-vectors. The rotations do not
+/// change.
+///
+/// Interpolation does not need this ([`Spline`] and [`Rotation::slerp`] align as they go), but
+/// quaternions sampled from an aligned spline then never change sign at a keyframe.
+pub fn align_hemispheres(keys: &mut [Rotation]) {
+    let mut prev: Option<Vec4> = None;
+    for k in keys.iter_mut() {
+        let q = v4(*k);
+        let q = match prev {
+            Some(p) => align(p, q),
+            None => q,
+        };
+        *k = rot(q);
+        prev = Some(q);
+    }
+}
+
+/// The timed squad helper for `q` with `p`, `n` already on `q`'s hemisphere.
+fn helper(p: Vec4, q: Vec4, n: Vec4, dt_prev: Real, dt_next: Real) -> Vec4 {
+    let ok = |d: Real| d > 0.0 && d.is_finite();
+    let (wp, wn) = if ok(dt_prev) && ok(dt_next) {
+        // Scale so that wp + wn = 1 without overflow.
+        let m = dt_prev.max(dt_next);
+        let (a, b) = (dt_prev / m, dt_next / m);
+        (a / (a + b), b / (a + b))
+    } else {
+        (0.5, 0.5)
+    };
+    let ln_next = ln_unit(rel(q, n));
+    let ln_prev = ln_unit(rel(q, p));
+    // −(dt_prev·L_next + dt_next·L_prev) / (2(dt_prev + dt_next))
+    let s = (ln_next * wp + ln_prev * wn) * -0.5;
+    qmul(q, exp_pure(s))
+}
+
+// `f64::from` and `as Real` are identities in the f64 build.
+#[allow(clippy::useless_conversion, clippy::unnecessary_cast)]
+fn weighted_mean_impl(rotations: &[Rotation], weights: Option<&[Real]>) -> Result<Rotation, Error> {
+    if rotations.is_empty() {
+        return Err(Error::OutOfRange {
+            what: "mean needs at least one rotation",
+        });
+    }
+    let mut wmax: Real = 0.0;
+    if let Some(ws) = weights {
+        for &w in ws {
+            if !w.is_finite() {
+                return Err(Error::NonFinite);
+            }
+            if w < 0.0 {
+                return Err(Error::OutOfRange {
+                    what: "weights must be >= 0",
+                });
+            }
+            wmax = wmax.max(w);
+        }
+        if wmax <= 0.0 {
+            return Err(Error::OutOfRange {
+                what: "total weight must be > 0",
+            });
+        }
+    }
+    let mut m = [[0.0f64; 4]; 4];
+    let mut first: Option<[f64; 4]> = None;
+    for (i, r) in rotations.iter().enumerate() {
+        let w = match weights {
+            Some(ws) => match ws.get(i) {
+                Some(&w) => f64::from(w / wmax),
+                None => 0.0,
+            },
+            None => 1.0,
+        };
+        if w == 0.0 {
+            continue;
+        }
+        let [x, y, z, qw] = r.to_xyzw();
+        let q = [f64::from(x), f64::from(y), f64::from(z), f64::from(qw)];
+        if first.is_none() {
+            first = Some(q);
+        }
+        for (row, &qa) in m.iter_mut().zip(q.iter()) {
+            for (cell, &qb) in row.iter_mut().zip(q.iter()) {
+                *cell += w * qa * qb;
+            }
+        }
+    }
+    let v = top_eigenvector4(m);
+    let f = first.unwrap_or([0.0, 0.0, 0.0, 1.0]);
+    let dot = v[0] * f[0] + v[1] * f[1] + v[2] * f[2] + v[3] * f[3];
+    let sign = if dot < 0.0 { -1.0 } else { 1.0 };
+    let q = Vec4::new(
+        (sign * v[0]) as Real,
+        (sign * v[1]) as Real,
+        (sign * v[2]) as Real,
+        (sign * v[3]) as Real,
+    );
+    Rotation::from_quat(Quat::from_vec4(q))
+}
+
+/// The unit eigenvector of the largest eigenvalue of the symmetric 4x4 matrix `a`, by cyclic
+/// Jacobi rotations (bounded: at most 32 sweeps).
+#[allow(clippy::needless_range_loop)] // index form mirrors the maths
+fn top_eigenvector4(mut a: [[f64; 4]; 4]) -> [f64; 4] {
+    let mut v = [[0.0f64; 4]; 4];
+    for (i, row) in v.iter_mut().enumerate() {
+        row[i] = 1.0;
+    }
+    for _sweep in 0..32 {
+        let mut off = 0.0;
+        let mut diag = 0.0;
+        for i in 0..4 {
+            diag += a[i][i] * a[i][i];
+            for j in (i + 1)..4 {
+                off += a[i][j] * a[i][j];
+            }
+        }
+        if off.is_nan() || off <= 1e-36 * diag {
+            break;
+        }
+        for p in 0..3 {
+            for q in (p + 1)..4 {
+                let apq = a[p][q];
+                if apq == 0.0 {
+                    continue;
+                }
+                // Rotation angle that zeroes a[p][q]: tan of it is the smaller root of
+                // t² + 2ζt − 1 = 0 with ζ = (a_qq − a_pp)/(2 a_pq).
+                let zeta = (a[q][q] - a[p][p]) / (2.0 * apq);
+                let t = if math::abs(zeta) > 1e150 {
+                    0.5 / zeta
+                } else {
+                    let r = math::sqrt(zeta * zeta + 1.0);
+                    if zeta >= 0.0 {
+                        1.0 / (zeta + r)
+                    } else {
+                        -1.0 / (r - zeta)
+                    }
+                };
+                let c = 1.0 / math::sqrt(t * t + 1.0);
+                let s = t * c;
+                // A ← Jᵀ A J on rows/columns p, q.
+                for k in 0..4 {
+                    let akp = a[k][p];
+                    let akq = a[k][q];
+                    a[k][p] = c * akp - s * akq;
+                    a[k][q] = s * akp + c * akq;
+                }
+                for k in 0..4 {
+                    let apk = a[p][k];
+                    let aqk = a[q][k];
+                    a[p][k] = c * apk - s * aqk;
+                    a[q][k] = s * apk + c * aqk;
+                }
+                for row in v.iter_mut() {
+                    let vkp = row[p];
+                    let vkq = row[q];
+                    row[p] = c * vkp - s * vkq;
+                    row[q] = s * vkp + c * vkq;
+                }
+            }
+        }
+    }
+    let mut best = 0;
+    for i in 1..4 {
+        if a[i][i] > a[best][best] {
+            best = i;
+        }
+    }
+    [v[0][best], v[1][best], v[2][best], v[3][best]]
+}
+
+// ---------------------------------------------------------------------------------------------
+// Keyframe spline
+// ---------------------------------------------------------------------------------------------
+
+/// Keyframe interpolation of rotations over borrowed slices: squad (smooth) or piecewise slerp
+/// (scipy's `Slerp`), evaluated at any time with no heap and no precomputation.
+///
+/// # Choosing an interpolation (and what it costs)
+///
+/// | method | path | speed along it | smoothness at keys | cost per sample |
+/// |---|---|---|---|---|
+/// | [`Rotation::nlerp`] | the great arc | faster in the middle (≤ 41 % off for a half turn, ≈ 1 % for 20°) | — | ~1/3 of slerp: a blend and a normalisation |
+/// | [`Rotation::slerp`], [`Rotation::slerp_fast`] | the great arc | constant | — | one square root, one division, ~40 multiply-adds (f32), no trigonometry |
+/// | [`Spline::slerp`] | piecewise great arcs through the keys | constant per segment | kinks (C0) | a binary search + one slerp |
+/// | [`Rotation::squad`] / [`Spline::squad`] | a smooth curve through the keys | smoothly varying | C1 (continuous angular velocity) | a binary search, 4 log/exp pairs and 3 slerps (~10 slerps' worth) |
+/// | [`Rotation::mean`] | — | — | — | one pass `Σ wᵢ qᵢqᵢᵀ` + a 4x4 Jacobi solve |
+///
+/// * **nlerp** when the steps are small (per-frame blending, smoothing filters): within a
+///   few degrees it is indistinguishable from slerp and it is the cheapest.
+/// * **slerp** for a transition between two orientations at constant angular speed (camera
+///   moves, "turn to face" with [`Rotation::rotate_towards`]).
+/// * **[`Spline::slerp`]** to resample recorded keyframes exactly as scipy's `Slerp` does
+///   (constant speed on each segment, abrupt change of angular velocity at each key).
+/// * **[`Spline::squad`]** for animation through several keys: it passes through every key and
+///   the angular velocity is continuous across keys, also for uneven key times.
+/// * **[`Rotation::mean`]** to average noisy measurements of one orientation.
+///
+/// # Semantics
+///
+/// Keys are `(times[i], keys[i])` with strictly increasing finite times. At a key's time the
+/// result is that key exactly. Outside `[times[0], times[last]]` the spline is **clamped**: it
+/// returns the first or last key (a NaN time gives the first key). A single key gives that key
+/// everywhere. The quaternion signs of the keys do not matter (each segment aligns its
+/// neighbours), but the sign of the output follows the keys as given, so it can flip at a key;
+/// call [`align_hemispheres`] on the keys first for a sign-continuous output.
+///
+/// Squad helpers come from [`Rotation::squad_intermediate_timed`] with the neighbouring keys'
+/// times (so the spline is C1 in time, not only in the segment parameter); the first and last
+/// key are their own helpers (the first and last segment start and end like a slerp between
+/// their keys; with two keys the squad spline is the slerp).
+///
+/// ```
+/// use rot_core::{Rotation, Spline};
+/// let times = [0.0, 1.0, 3.0];
+/// let keys = [
+///     Rotation::IDENTITY,
+///     Rotation::from_rotation_z(1.0),
+///     Rotation::from_rotation_x(1.0),
+/// ];
+/// let spline = Spline::new(&times, &keys).unwrap();
+/// assert_eq!(spline.squad(1.0), keys[1]);
+/// assert_eq!(spline.squad(-5.0), keys[0]); // clamped
+/// let halfway = spline.slerp(0.5); // scipy's Slerp
+/// assert!(halfway.approx_eq(Rotation::from_rotation_z(0.5), 1e-6));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spline<'a> {
+    times: &'a [Real],
+    keys: &'a [Rotation],
+}
+
+impl<'a> Spline<'a> {
+    /// A spline through the keys `keys[i]` at `times[i]` (borrowed, not copied).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] if the slices differ in length (`expected` is
+    /// `times.len()`); [`Error::OutOfRange`] for no keys or times that are not strictly
+    /// increasing (or whose differences overflow); [`Error::NonFinite`] for a NaN or infinite
+    /// time.
+    pub fn new(times: &'a [Real], keys: &'a [Rotation]) -> Result<Spline<'a>, Error> {
+        if times.len() != keys.len() {
+            return Err(Error::LengthMismatch {
+                expected: times.len(),
+                found: keys.len(),
+            });
+        }
+        if times.is_empty() {
+            return Err(Error::OutOfRange {
+                what: "a spline needs at least one key",
+            });
+        }
+        if times.iter().any(|t| !t.is_finite()) {
+            return Err(Error::NonFinite);
+        }
+        for w in times.windows(2) {
+            let d = w[1] - w[0];
+            if !(d > 0.0 && d.is_finite()) {
+                return Err(Error::OutOfRange {
+                    what: "key times must be strictly increasing (with finite differences)",
+                });
+            }
+        }
+        Ok(Spline { times, keys })
+    }
+
+    /// The key times.
+    #[inline]
+    #[must_use]
+    pub fn times(&self) -> &'a [Real] {
+        self.times
+    }
+
+    /// The keys.
+    #[inline]
+    #[must_use]
+    pub fn keys(&self) -> &'a [Rotation] {
+        self.keys
+    }
+
+    /// The segment containing time `t` and the position in it: `(i, h)` with
+    /// `times[i] ≤ t ≤ times[i + 1]` and `h = (t − times[i]) / (times[i + 1] − times[i])` in
+    /// `[0, 1]`. Clamped: before the first key `(0, 0.0)`; at or after the last key
+    /// `(last, 0.0)` with `last = times.len() − 1` (there is no segment after it); NaN gives
+    /// `(0, 0.0)`. Binary search, `O(log n)`.
+    #[must_use]
+    pub fn locate(&self, t: Real) -> (usize, Real) {
+        let n = self.times.len();
+        // Number of times ≤ t; 0 for t before the first key or NaN.
+        let count = self.times.partition_point(|&x| x <= t);
+        if count == 0 {
+            return (0, 0.0);
+        }
+        let i = count - 1;
+        if i + 1 >= n {
+            return (n.saturating_sub(1), 0.0);
+        }
+        match (self.times.get(i), self.times.get(i + 1)) {
+            (Some(&t0), Some(&t1)) => {
+                let h = (t - t0) / (t1 - t0);
+                #[allow(clippy::manual_clamp)]
+                let h = h.max(0.0).min(1.0);
+                (i, h)
+            }
+            _ => (i, 0.0),
+        }
+    }
+
+    /// Key `i` as a 4-vector (the identity if out of range, which callers never ask for).
+    fn key(&self, i: usize) -> Vec4 {
+        self.keys.get(i).map_or(Vec4::W, |r| v4(*r))
+    }
+
+    fn time(&self, i: usize) -> Real {
+        self.times.get(i).copied().unwrap_or(0.0)
+    }
+
+    /// The timed squad helper of key `i` given that key as the 4-vector `q` (possibly negated).
+    fn helper_at(&self, i: usize, q: Vec4) -> Vec4 {
+        let last = self.keys.len().saturating_sub(1);
+        if i == 0 || i >= last {
+            return q;
+        }
+        let p = align(q, self.key(i - 1));
+        let n = align(q, self.key(i + 1));
+        let dt_prev = self.time(i) - self.time(i - 1);
+        let dt_next = self.time(i + 1) - self.time(i);
+        helper(p, q, n, dt_prev, dt_next)
+    }
+
+    /// The squad spline at time `t` (C1 through every key; see the type's documentation).
+    ///
+    /// ```
+    /// use rot_core::{Rotation, Spline};
+    /// let times = [0.0, 0.5, 2.0, 2.5];
+    /// let keys = [0.0, 1.0, 0.5, 2.0].map(Rotation::from_rotation_y);
+    /// let s = Spline::new(&times, &keys).unwrap();
+    /// for (t, k) in times.iter().zip(&keys) {
+    ///     assert_eq!(s.squad(*t), *k);
+    /// }
+    /// ```
+    #[must_use]
+    pub fn squad(&self, t: Real) -> Rotation {
+        let (i, h) = self.locate(t);
+        let q0 = self.key(i);
+        if h == 0.0 || i + 1 >= self.keys.len() {
+            return rot(q0);
+        }
+        let q1 = align(q0, self.key(i + 1));
+        let s0 = self.helper_at(i, q0);
+        let s1 = align(q1, self.helper_at(i + 1, q1));
+        let inner = arc(q0, q1, h);
+        let outer = arc(align(q0, s0), s1, h);
+        rot(arc(inner, outer, 2.0 * h * (1.0 - h)))
+    }
+
+    /// Piecewise slerp between consecutive keys at time `t`: scipy's
+    /// `scipy.spatial.transform.Slerp`, which interpolates the rotation vector of the relative
+    /// rotation, `rᵢ · exp(h · rotvec(rᵢ⁻¹ rᵢ₊₁))` — the same rotation as the short-way
+    /// [`Rotation::slerp`] used here. Continuous, constant angular velocity on each segment,
+    /// clamped outside the key times (scipy raises an error there instead).
+    #[must_use]
+    pub fn slerp(&self, t: Real) -> Rotation {
+        let (i, h) = self.locate(t);
+        let q0 = self.key(i);
+        if h == 0.0 || i + 1 >= self.keys.len() {
+            return rot(q0);
+        }
+        rot(arc_poly(q0, align(q0, self.key(i + 1)), h))
+    }
+}
