@@ -9,30 +9,24 @@ pub(crate) use glam::{Mat2, Mat3, Mat4, Quat, Vec2, Vec3, Vec4};
 
 /// Precision-specific tolerances and thresholds used by the shared algorithms.
 pub(crate) mod params {
-    use super::Real;
+    use super::{Real, Vec4};
     /// Default `from_matrix` tolerance on `max |MᵀM − I|`: about 80 ulp of 1.
     pub const ORTHONORMAL_TOLERANCE: Real = 1e-5;
     /// Default tolerance on the length and mutual dot products of a basis.
     pub const BASIS_TOLERANCE: Real = 1e-5;
+    /// The lanes in which slerp evaluates its two weights at once (SIMD where glam has it).
+    pub type SlerpLanes = Vec4;
+    /// `[1, −1, …]`: with [`SLERP_LANES_ONE`], `s·SIGN + ONE = [s, 1 − s, …]`.
+    pub const SLERP_LANES_SIGN: SlerpLanes = Vec4::new(1.0, -1.0, 0.0, 0.0);
+    /// `[0, 1, …]`, see [`SLERP_LANES_SIGN`].
+    pub const SLERP_LANES_ONE: SlerpLanes = Vec4::new(0.0, 1.0, 0.0, 0.0);
     /// Slerp polynomial (see `interp.rs`): `u_i`, `v_i` of the factors `u_i s² − v_i`,
     /// `i = 1..=5`. Terms 1..=3 are the exact Taylor coefficients `1/(i(2i+1))`, `i/(2i+1)`;
     /// terms 4 and 5 were refit (minimax over `s ∈ [0, 1]`, half-arc `φ ∈ [0, π/4]`): the
     /// approximation error is 2.3e-8, a fifth of an f32 ulp of 1.
-    pub const SLERP_U: [Real; 5] = [
-        1.0 / 3.0,
-        0.1,
-        1.0 / 21.0,
-        0.026_890_76,
-        0.027_572_911,
-    ];
+    pub const SLERP_U: [Real; 5] = [1.0 / 3.0, 0.1, 1.0 / 21.0, 0.026_890_76, 0.027_572_911];
     /// See [`SLERP_U`].
-    pub const SLERP_V: [Real; 5] = [
-        1.0 / 3.0,
-        0.4,
-        3.0 / 7.0,
-        0.437_028_32,
-        0.591_938_2,
-    ];
+    pub const SLERP_V: [Real; 5] = [1.0 / 3.0, 0.4, 3.0 / 7.0, 0.437_028_32, 0.591_938_2];
 }
 
 crate::shared_sources!();

@@ -17,6 +17,12 @@ pub(crate) mod params {
     pub const ORTHONORMAL_TOLERANCE: Real = 1e-6;
     /// Default tolerance on the length and mutual dot products of a basis.
     pub const BASIS_TOLERANCE: Real = 1e-6;
+    /// The lanes in which slerp evaluates its two weights at once (SIMD where glam has it).
+    pub type SlerpLanes = glam::DVec2;
+    /// `[1, −1, …]`: with [`SLERP_LANES_ONE`], `s·SIGN + ONE = [s, 1 − s, …]`.
+    pub const SLERP_LANES_SIGN: SlerpLanes = glam::DVec2::new(1.0, -1.0);
+    /// `[0, 1, …]`, see [`SLERP_LANES_SIGN`].
+    pub const SLERP_LANES_ONE: SlerpLanes = glam::DVec2::new(0.0, 1.0);
     /// Slerp polynomial (see `interp.rs`): `u_i`, `v_i` of the factors `u_i s² − v_i`,
     /// `i = 1..=16`: the exact Taylor coefficients `1/(i(2i+1))`, `i/(2i+1)`, the last pair
     /// scaled by [`MU16`] (Eberly's end correction, refit for the half arc `φ ∈ [0, π/4]`):

@@ -35,7 +35,7 @@
 //! (f64). Since `u₁ = v₁` exactly, `b₁(1) = 0` and the weights are exactly 1 and 0 at `t = 0`
 //! and `t = 1`: the endpoints are reproduced bit for bit.
 
-use super::params::{SLERP_U, SLERP_V};
+use super::params::{SlerpLanes, SLERP_LANES_ONE, SLERP_LANES_SIGN, SLERP_U, SLERP_V};
 use super::{Quat, Real, Rotation, Vec3, Vec4};
 use crate::math;
 use crate::Error;
@@ -84,17 +84,23 @@ pub fn lerp_monotone(a: Vec3, b: Vec3, t: Real) -> Vec3 {
 // Kernels
 // ---------------------------------------------------------------------------------------------
 
-/// `sin(sφ)/sin φ` for `y = cos φ − 1`, by the polynomial described in the file comment.
+/// `(sin(sφ)/sin φ, sin((1−s)φ)/sin φ)` for `y = cos φ − 1`, by the polynomial described in
+/// the file comment, evaluated for both weights at once in the lanes of `SlerpLanes` (SIMD in
+/// f32).
 #[inline(always)]
-fn sin_ratio(s: Real, y: Real) -> Real {
-    let s2 = s * s;
-    let mut acc: Real = 1.0;
+fn sin_ratios(s: Real, y: Real) -> (Real, Real) {
+    // [s, 1 − s] (exact: 1·s + 0 and (−1)·s + 1).
+    let x = SlerpLanes::splat(s) * SLERP_LANES_SIGN + SLERP_LANES_ONE;
+    let x2y = x * x * y;
+    let one = SlerpLanes::splat(1.0);
+    let mut acc = one;
     let mut i = SLERP_U.len();
     while i > 0 {
         i -= 1;
-        acc = 1.0 + (SLERP_U[i] * s2 - SLERP_V[i]) * y * acc;
+        acc = one + (x2y * SLERP_U[i] - SlerpLanes::splat(SLERP_V[i] * y)) * acc;
     }
-    s * acc
+    let r = x * acc;
+    (r.x, r.y)
 }
 
 /// The point at `t ∈ [0, 1]` on the great arc from `a` to `b`, assuming `a·b ≥ 0` and unit
@@ -109,8 +115,7 @@ fn arc_poly(a: Vec4, b: Vec4, t: Real) -> Vec4 {
     let lower = t <= 0.5;
     // Both exact in binary floating point for t in [0, 1].
     let s = if lower { 2.0 * t } else { 2.0 * t - 1.0 };
-    let far = sin_ratio(s, y);
-    let near = sin_ratio(1.0 - s, y);
+    let (far, near) = sin_ratios(s, y);
     // Lower half: near·a + far·m; upper half: near·m + far·b; with m = (a + b)/len.
     let far_m = far * inv_len;
     let near_m = near * inv_len;

@@ -132,7 +132,17 @@ fn pairs(rng: &mut Rng) -> Vec<(&'static str, [f64; 4], [f64; 4])> {
 }
 
 fn ts(rng: &mut Rng) -> Vec<f64> {
-    let mut t = vec![0.0, 1.0, 0.5, 1e-7, 1.0 - 1e-7, 0.25, 0.75, 0.5 - 1e-7, 0.5 + 1e-7];
+    let mut t = vec![
+        0.0,
+        1.0,
+        0.5,
+        1e-7,
+        1.0 - 1e-7,
+        0.25,
+        0.75,
+        0.5 - 1e-7,
+        0.5 + 1e-7,
+    ];
     for _ in 0..12 {
         t.push(rng.unit());
     }
@@ -145,13 +155,12 @@ macro_rules! slerp_accuracy {
      extrapolate: $ext_bound:expr, nlerp: $nlerp_bound:expr) => {
         mod $name {
             use super::*;
-            use $prec as p;
             use p::Rotation;
+            use $prec as p;
             type Real = $real;
 
             fn rot(q: [f64; 4]) -> Rotation {
-                Rotation::from_xyzw(q[0] as Real, q[1] as Real, q[2] as Real, q[3] as Real)
-                    .unwrap()
+                Rotation::from_xyzw(q[0] as Real, q[1] as Real, q[2] as Real, q[3] as Real).unwrap()
             }
             fn q64(r: Rotation) -> [f64; 4] {
                 let [x, y, z, w] = r.to_xyzw();
@@ -169,7 +178,11 @@ macro_rules! slerp_accuracy {
             }
             impl Worst {
                 fn new() -> Worst {
-                    Worst { angle: 0.0, unit: 0.0, what: String::new() }
+                    Worst {
+                        angle: 0.0,
+                        unit: 0.0,
+                        what: String::new(),
+                    }
                 }
                 fn see(&mut self, family: &str, t: f64, got: [f64; 4], want: [f64; 4]) {
                     let e = rot_angle(got, want);
@@ -208,7 +221,10 @@ macro_rules! slerp_accuracy {
                 let w = sweep(|a, b, t| a.slerp(b, t), true);
                 println!(
                     "{}: slerp worst angle {:.3e} rad ({}), unit {:.3e}",
-                    stringify!($name), w.angle, w.what, w.unit
+                    stringify!($name),
+                    w.angle,
+                    w.what,
+                    w.unit
                 );
                 assert!(w.angle <= $angle_bound, "angle {:e} at {}", w.angle, w.what);
                 assert!(w.unit <= $unit_bound, "unit {:e}", w.unit);
@@ -219,7 +235,10 @@ macro_rules! slerp_accuracy {
                 let w = sweep(|a, b, t| a.slerp_fast(b, t), true);
                 println!(
                     "{}: slerp_fast worst angle {:.3e} rad ({}), unit {:.3e}",
-                    stringify!($name), w.angle, w.what, w.unit
+                    stringify!($name),
+                    w.angle,
+                    w.what,
+                    w.unit
                 );
                 assert!(w.angle <= $angle_bound, "angle {:e} at {}", w.angle, w.what);
                 assert!(w.unit <= $unit_bound, "unit {:e}", w.unit);
@@ -245,7 +264,10 @@ macro_rules! slerp_accuracy {
                 }
                 println!(
                     "{}: slerp_long worst angle {:.3e} rad ({}), unit {:.3e}",
-                    stringify!($name), w.angle, w.what, w.unit
+                    stringify!($name),
+                    w.angle,
+                    w.what,
+                    w.unit
                 );
                 assert!(w.angle <= $long_bound, "angle {:e} at {}", w.angle, w.what);
                 assert!(w.unit <= $long_bound, "unit {:e}", w.unit);
@@ -268,7 +290,10 @@ macro_rules! slerp_accuracy {
                 }
                 println!(
                     "{}: slerp extrapolation worst angle {:.3e} rad ({}), unit {:.3e}",
-                    stringify!($name), w.angle, w.what, w.unit
+                    stringify!($name),
+                    w.angle,
+                    w.what,
+                    w.unit
                 );
                 // Extrapolation to |t| ≤ 2 amplifies the rounding of the inputs.
                 assert!(w.angle <= $ext_bound, "angle {:e} at {}", w.angle, w.what);
