@@ -253,9 +253,12 @@ impl Rotation {
     ///
     /// For `t ∈ [0, 1]` no trigonometry is evaluated: see [`Rotation::slerp_fast`] for the
     /// method (Eberly 2011, on the half arc). Measured worst error over random, identical,
-    /// 1e-7 rad apart, antipodal and near-antipodal pairs and `t` in `[0, 1]` (angle between the
-    /// result and the exact great-arc point of the same inputs, computed in f64):
-    /// f32 ≤ 3.5e-7 rad (see `tests/interp_slerp.rs`), f64 ≤ 1e-15 rad.
+    /// 1e-7 rad apart, antipodal, near-antipodal and near-half-turn pairs and `t` in `[0, 1]`
+    /// (angle between the result and the exact great-arc point of the same inputs, computed in
+    /// f64; `tests/interp_slerp.rs`): f32 3.4e-7 rad, about half of it inherited from the
+    /// inputs' own rounding (unit only to an ulp), unit to 3e-7; f64 1.4e-15 rad (against an
+    /// f64 reference, whose own rounding is part of that). Extrapolation to `|t| ≤ 2`:
+    /// f32 5.5e-7 rad, f64 1.6e-15 rad.
     ///
     /// ```
     /// use rot_core::Rotation;
@@ -287,12 +290,13 @@ impl Rotation {
     /// weights `sin(sφ)/sin φ` as a polynomial in `cos φ − 1` with factors `u_i s² − v_i`,
     /// evaluated here on half the arc (`t ≤ ½` from `self` to the midpoint, else from the
     /// midpoint to `end`), where 5 terms (f32) or 16 terms (f64) suffice; the coefficients were
-    /// fit for this library. Cost: 3 dot products' worth of multiply-adds, one square root, one
-    /// division, about 25 (f32) multiply-adds for the polynomials; no `sin`, `acos`, `atan2`.
+    /// fit for this library. Cost: one square root, one division, two dot products and about
+    /// 25 SIMD multiply-adds (f32; 16 terms in f64); no `sin`, `acos`, `atan2`. On x86_64 it
+    /// takes about 0.6× the time of glam's `Quat::slerp`.
     ///
     /// Measured worst error (same test as [`Rotation::slerp`], including near-antipodal
-    /// quaternion pairs, which take the short way so the dot product is ≥ 0): f32 ≤ 3.5e-7 rad,
-    /// unit to ≤ 3.5e-7; f64 ≤ 1e-15 rad. Endpoints exact, as for slerp.
+    /// quaternion pairs, which take the short way so the dot product is ≥ 0): f32 3.4e-7 rad,
+    /// unit to 3e-7; f64 1.4e-15 rad. Endpoints exact, as for slerp.
     ///
     /// ```
     /// use rot_core::Rotation;
@@ -341,9 +345,11 @@ impl Rotation {
     /// hemisphere, renormalised.
     ///
     /// Cheaper than [`Rotation::slerp`] (no polynomial) and follows the same path (same axis,
-    /// same end points), but not at constant speed: the angle moves faster in the middle (by
-    /// up to 41 % for a half-turn arc, 1 % for a 20° arc). Good for small steps and for
-    /// blending many samples; endpoints to within rounding. A non-finite `t` gives `self`.
+    /// same end points), but not at constant speed: the angular speed at `t` is
+    /// `sin θ / |(1 − t)a + tb|²` for the quaternions' angle `θ`, from 0.64× (ends) to 1.27×
+    /// (middle) the mean for a half-turn arc, within 0.5 % for a 20° arc. Good for small
+    /// steps and for blending many samples; endpoints to within rounding. A non-finite `t`
+    /// gives `self`.
     ///
     /// ```
     /// use rot_core::Rotation;
@@ -704,22 +710,23 @@ fn top_eigenvector4(mut a: [[f64; 4]; 4]) -> [f64; 4] {
 ///
 /// # Choosing an interpolation (and what it costs)
 ///
-/// | method | path | speed along it | smoothness at keys | cost per sample |
+/// | method | path | speed along it | at the keys | cost per sample (f32, x86_64) |
 /// |---|---|---|---|---|
-/// | [`Rotation::nlerp`] | the great arc | faster in the middle (≤ 41 % off for a half turn, ≈ 1 % for 20°) | — | ~1/3 of slerp: a blend and a normalisation |
-/// | [`Rotation::slerp`], [`Rotation::slerp_fast`] | the great arc | constant | — | one square root, one division, ~40 multiply-adds (f32), no trigonometry |
-/// | [`Spline::slerp`] | piecewise great arcs through the keys | constant per segment | kinks (C0) | a binary search + one slerp |
-/// | [`Rotation::squad`] / [`Spline::squad`] | a smooth curve through the keys | smoothly varying | C1 (continuous angular velocity) | a binary search, 4 log/exp pairs and 3 slerps (~10 slerps' worth) |
-/// | [`Rotation::mean`] | — | — | — | one pass `Σ wᵢ qᵢqᵢᵀ` + a 4x4 Jacobi solve |
+/// | [`Rotation::nlerp`] | the great arc | uneven: 0.64×–1.27× the mean for a half turn, within 0.5 % for 20° | — | ≈ 6 ns: a blend and a normalisation |
+/// | [`Rotation::slerp`], [`Rotation::slerp_fast`] | the great arc | constant | — | ≈ 10 ns (0.6× glam's `Quat::slerp`): a square root, a division, ~25 SIMD multiply-adds, no trigonometry |
+/// | [`Spline::slerp`] | great arcs through the keys | constant per segment | C0: the angular velocity jumps | a binary search + one slerp (≈ 25 ns for 16 keys) |
+/// | [`Spline::squad`] | a smooth curve through the keys | smoothly varying | C1: continuous angular velocity | a binary search, 2 helpers (4 logs, 2 exps) and 3 slerps (≈ 230 ns); with helpers precomputed by [`Spline::helper`], [`Rotation::squad`] costs 3 slerps |
+/// | [`Rotation::mean`] | — | — | — | one pass `Σ wᵢ qᵢqᵢᵀ` + a 4x4 Jacobi solve (≈ 0.9 µs for 16 rotations) |
 ///
 /// * **nlerp** when the steps are small (per-frame blending, smoothing filters): within a
-///   few degrees it is indistinguishable from slerp and it is the cheapest.
+///   few degrees it is indistinguishable from slerp, and it is the cheapest.
 /// * **slerp** for a transition between two orientations at constant angular speed (camera
-///   moves, "turn to face" with [`Rotation::rotate_towards`]).
-/// * **[`Spline::slerp`]** to resample recorded keyframes exactly as scipy's `Slerp` does
-///   (constant speed on each segment, abrupt change of angular velocity at each key).
+///   moves; "turn to face" with [`Rotation::rotate_towards`]). `slerp_fast` is the same
+///   kernel without the extrapolation branch, for batches and firmware.
+/// * **[`Spline::slerp`]** to resample recorded keyframes as scipy's `Slerp` does (constant
+///   speed on each segment, an abrupt change of angular velocity at each key).
 /// * **[`Spline::squad`]** for animation through several keys: it passes through every key and
-///   the angular velocity is continuous across keys, also for uneven key times.
+///   its angular velocity is continuous across keys, also for uneven key times.
 /// * **[`Rotation::mean`]** to average noisy measurements of one orientation.
 ///
 /// # Semantics
@@ -852,6 +859,18 @@ impl<'a> Spline<'a> {
         let dt_prev = self.time(i) - self.time(i - 1);
         let dt_next = self.time(i + 1) - self.time(i);
         helper(p, q, n, dt_prev, dt_next)
+    }
+
+    /// The squad helper ("intermediate") rotation of key `i`, as [`Spline::squad`] uses it, or
+    /// `None` if `i` is out of range: [`Rotation::squad_intermediate_timed`] of the neighbours
+    /// with their time spacings, and the key itself for the first and last key.
+    ///
+    /// For hot loops over a fixed spline, compute these once per key and call
+    /// `keys[i].squad(helper[i], helper[i + 1], keys[i + 1], h)` with `(i, h)` from
+    /// [`Spline::locate`]: the same result, a third of the cost.
+    #[must_use]
+    pub fn helper(&self, i: usize) -> Option<Rotation> {
+        self.keys.get(i).map(|k| rot(self.helper_at(i, v4(*k))))
     }
 
     /// The squad spline at time `t` (C1 through every key; see the type's documentation).
