@@ -26,7 +26,7 @@ pub(crate) mod params {
     /// Slerp polynomial (see `interp.rs`): `u_i`, `v_i` of the factors `u_i s² − v_i`,
     /// `i = 1..=16`: the exact Taylor coefficients `1/(i(2i+1))`, `i/(2i+1)`, the last pair
     /// scaled by [`MU16`] (Eberly's end correction, refit for the half arc `φ ∈ [0, π/4]`):
-    /// the approximation error is 1.9e-17, a sixth of an f64 ulp of 1.
+    /// the approximation error is 1.9e-17, a tenth of an f64 ulp of 1.
     pub const SLERP_U: [Real; 16] = [
         1.0 / 3.0,
         1.0 / 10.0,
