@@ -57,7 +57,7 @@ const DEG_PER_RAD: Real = 57.295_779_513_082_320_876_798_154_814_105_17;
 /// the angle is clamped to `Real::MAX` (its ulp there is far beyond 2π: any angle about the
 /// axis is as right as any other). Never NaN for finite `h`.
 #[inline]
-fn exp_pure(h: Vec3) -> Quat {
+pub(super) fn exp_pure(h: Vec3) -> Quat {
     let phi2 = h.length_squared();
     if phi2 < CUTOFF * CUTOFF {
         let sinc = 1.0 - phi2 * (1.0 / 6.0 - phi2 * (1.0 / 120.0));
@@ -92,7 +92,7 @@ fn exp_pure(h: Vec3) -> Quat {
 /// unit length). Assumes `w ≥ 0` (then `w ≈ 1` in the series branch): garbage in, garbage out
 /// otherwise, never a panic.
 #[inline]
-fn ln_unit(q: Quat) -> Vec3 {
+pub(super) fn ln_unit(q: Quat) -> Vec3 {
     let v = Vec3::new(q.x, q.y, q.z);
     let s2 = v.length_squared();
     if s2 < CUTOFF * CUTOFF {
