@@ -6,26 +6,8 @@
 
 #![allow(clippy::unnecessary_cast, clippy::useless_conversion)]
 
-/// splitmix64: a tiny deterministic generator for the dense sweeps.
-pub struct Rng(u64);
-
-impl Rng {
-    pub fn new(seed: u64) -> Rng {
-        Rng(seed)
-    }
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in `[lo, hi)`.
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        let u = (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
-        lo + (hi - lo) * u
-    }
-}
+mod common;
+use common::Rng;
 
 /// `n` values spaced logarithmically from `lo` to `hi` (both included).
 pub fn logspace(lo: f64, hi: f64, n: usize) -> impl Iterator<Item = f64> {

@@ -2,38 +2,8 @@
 //! great arc, both precisions. Print the measured worst cases with
 //! `cargo test -p rot-core --test interp_slerp -- --nocapture`.
 
-/// A small deterministic generator (SplitMix64), so that sweeps are reproducible.
-struct Rng(u64);
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [0, 1).
-    fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// A uniformly distributed unit quaternion [x, y, z, w] (Shoemake's subgroup method).
-    fn quat(&mut self) -> [f64; 4] {
-        let (u1, u2, u3) = (self.unit(), self.unit(), self.unit());
-        let tau = core::f64::consts::TAU;
-        let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-        [
-            a * (tau * u2).sin(),
-            a * (tau * u2).cos(),
-            b * (tau * u3).sin(),
-            b * (tau * u3).cos(),
-        ]
-    }
-    fn axis(&mut self) -> [f64; 3] {
-        let q = self.quat();
-        let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt();
-        [q[0] / n, q[1] / n, q[2] / n]
-    }
-}
+mod common;
+use common::Rng;
 
 fn dot4(a: [f64; 4], b: [f64; 4]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
@@ -111,7 +81,7 @@ fn pairs(rng: &mut Rng) -> Vec<(&'static str, [f64; 4], [f64; 4])> {
     for &angle in &[1e-7, 3e-7, 1e-6, 1e-5, 1e-3] {
         for _ in 0..200 {
             let a = rng.quat();
-            let b = mul4(a, axis_angle4(rng.axis(), angle));
+            let b = mul4(a, axis_angle4(rng.unit3(), angle));
             v.push(("1e-7 apart", a, b));
             v.push(("1e-7 apart", a, scale4(b, -1.0)));
         }
@@ -121,9 +91,9 @@ fn pairs(rng: &mut Rng) -> Vec<(&'static str, [f64; 4], [f64; 4])> {
     for &eps in &[0.0, 1e-9, 1e-7, 1e-6, 1e-4, 1e-2, 0.1] {
         for _ in 0..200 {
             let a = rng.quat();
-            let b = mul4(a, axis_angle4(rng.axis(), eps));
+            let b = mul4(a, axis_angle4(rng.unit3(), eps));
             v.push(("near-antipodal", a, scale4(b, -1.0)));
-            let c = mul4(a, axis_angle4(rng.axis(), core::f64::consts::PI - eps));
+            let c = mul4(a, axis_angle4(rng.unit3(), core::f64::consts::PI - eps));
             v.push(("near-half-turn", a, c));
             v.push(("near-half-turn", a, scale4(c, -1.0)));
         }

@@ -2,23 +2,8 @@
 //! Print the measured C1 jumps with
 //! `cargo test -p rot-core --test interp_spline -- --nocapture`.
 
-/// A small deterministic generator (SplitMix64).
-struct Rng(u64);
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-}
+mod common;
+use common::Rng;
 
 macro_rules! spline_tests {
     ($name:ident, $prec:path, $real:ty, $vec3:ty, $quat:ty,
@@ -35,9 +20,9 @@ macro_rules! spline_tests {
             fn random_axis(rng: &mut Rng) -> Vec3 {
                 loop {
                     let v = Vec3::new(
-                        rng.range(-1.0, 1.0) as Real,
-                        rng.range(-1.0, 1.0) as Real,
-                        rng.range(-1.0, 1.0) as Real,
+                        rng.uniform(-1.0, 1.0) as Real,
+                        rng.uniform(-1.0, 1.0) as Real,
+                        rng.uniform(-1.0, 1.0) as Real,
                     );
                     let l = v.length();
                     if l > 0.1 && l <= 1.0 {
@@ -53,12 +38,12 @@ macro_rules! spline_tests {
             /// Random keys: each a turn of up to `max_step` rad from the one before, with
             /// random quaternion signs; random uneven times.
             fn keyframes(rng: &mut Rng, n: usize, max_step: f64) -> (Vec<Real>, Vec<Rotation>) {
-                let mut times = vec![rng.range(-1.0, 1.0) as Real];
-                let mut keys = vec![turn(random_axis(rng), rng.range(0.0, 3.0) as Real)];
+                let mut times = vec![rng.uniform(-1.0, 1.0) as Real];
+                let mut keys = vec![turn(random_axis(rng), rng.uniform(0.0, 3.0) as Real)];
                 for _ in 1..n {
                     let last_t = *times.last().unwrap();
-                    times.push(last_t + rng.range(0.1, 2.0) as Real);
-                    let step = turn(random_axis(rng), rng.range(0.0, max_step) as Real);
+                    times.push(last_t + rng.uniform(0.1, 2.0) as Real);
+                    let step = turn(random_axis(rng), rng.uniform(0.0, max_step) as Real);
                     let k = step * *keys.last().unwrap();
                     keys.push(if rng.unit() < 0.5 { -k } else { k });
                 }
@@ -200,7 +185,7 @@ macro_rules! spline_tests {
                     let s = Spline::new(&times, &keys).unwrap();
                     let squad = |t: Real| s.squad(t);
                     for w in times.windows(2) {
-                        let t = w[0] + (w[1] - w[0]) * rng.range(0.1, 0.9) as Real;
+                        let t = w[0] + (w[1] - w[0]) * rng.uniform(0.1, 0.9) as Real;
                         let h = $step * (w[1] - w[0]);
                         let right = one_sided_velocity(&squad, t, h);
                         let left = one_sided_velocity(&squad, t, -h);
@@ -226,7 +211,7 @@ macro_rules! spline_tests {
                     assert_eq!(helpers[0], keys[0]);
                     assert_eq!(helpers[5], keys[5]);
                     for _ in 0..10 {
-                        let t = rng.range(times[0] as f64, times[5] as f64) as Real;
+                        let t = rng.uniform(times[0] as f64, times[5] as f64) as Real;
                         let (i, h) = s.locate(t);
                         let by_hand = keys[i].squad(helpers[i], helpers[i + 1], keys[i + 1], h);
                         assert_eq!(by_hand, s.squad(t), "t={t}");
@@ -265,7 +250,7 @@ macro_rules! spline_tests {
                         Spline::new(&times, &flipped).unwrap(),
                     );
                     for _ in 0..10 {
-                        let t = rng.range(times[0] as f64, times[4] as f64) as Real;
+                        let t = rng.uniform(times[0] as f64, times[4] as f64) as Real;
                         assert!(a.squad(t).approx_eq(b.squad(t), TOL));
                     }
                     let (q, s0, s1, r) = (keys[0], keys[1], keys[2], keys[3]);
@@ -282,7 +267,7 @@ macro_rules! spline_tests {
                     let (times, keys) = keyframes(&mut rng, 5, 3.0);
                     let s = Spline::new(&times, &keys).unwrap();
                     for _ in 0..10 {
-                        let t = rng.range(times[0] as f64, times[4] as f64) as Real;
+                        let t = rng.uniform(times[0] as f64, times[4] as f64) as Real;
                         let (i, h) = s.locate(t);
                         let rel = rotvec(keys[i].inverse() * keys[i + 1]);
                         let want = keys[i] * from_rotvec(rel * h);
@@ -356,7 +341,7 @@ macro_rules! spline_tests {
                 let mut rng = Rng(0x3EA);
                 for _ in 0..100 {
                     let (_, keys) = keyframes(&mut rng, 8, 1.0);
-                    let w: Vec<Real> = (0..8).map(|_| rng.range(0.0, 5.0) as Real).collect();
+                    let w: Vec<Real> = (0..8).map(|_| rng.uniform(0.0, 5.0) as Real).collect();
                     let m = Rotation::weighted_mean(&keys, &w).unwrap();
                     let q = m.to_quat();
                     let score = |q: $quat| -> Real {
@@ -368,10 +353,10 @@ macro_rules! spline_tests {
                     let best = score(q);
                     for _ in 0..50 {
                         let d = <$quat>::from_xyzw(
-                            rng.range(-1.0, 1.0) as Real,
-                            rng.range(-1.0, 1.0) as Real,
-                            rng.range(-1.0, 1.0) as Real,
-                            rng.range(-1.0, 1.0) as Real,
+                            rng.uniform(-1.0, 1.0) as Real,
+                            rng.uniform(-1.0, 1.0) as Real,
+                            rng.uniform(-1.0, 1.0) as Real,
+                            rng.uniform(-1.0, 1.0) as Real,
                         );
                         let other = (q + d * (1e-2 as Real)).normalize();
                         assert!(score(other) <= best * (1.0 + 4.0 * Real::EPSILON));
@@ -441,13 +426,13 @@ fn f32_squad_spline_tracks_the_f64_one() {
         let mut keys32 = Vec::new();
         let mut t = 0.0f32;
         for _ in 0..n {
-            t += rng.range(0.1, 2.0) as f32;
+            t += rng.uniform(0.1, 2.0) as f32;
             times32.push(t);
             let q = rot_core::glam::Quat::from_xyzw(
-                rng.range(-1.0, 1.0) as f32,
-                rng.range(-1.0, 1.0) as f32,
-                rng.range(-1.0, 1.0) as f32,
-                rng.range(-1.0, 1.0) as f32,
+                rng.uniform(-1.0, 1.0) as f32,
+                rng.uniform(-1.0, 1.0) as f32,
+                rng.uniform(-1.0, 1.0) as f32,
+                rng.uniform(-1.0, 1.0) as f32,
             );
             keys32.push(f32::Rotation::from_quat(q).unwrap());
         }
@@ -462,7 +447,7 @@ fn f32_squad_spline_tracks_the_f64_one() {
         let s32 = f32::Spline::new(&times32, &keys32).unwrap();
         let s64 = f64::Spline::new(&times64, &keys64).unwrap();
         for _ in 0..20 {
-            let t = rng.range(times64[0], times64[n - 1]) as f32;
+            let t = rng.uniform(times64[0], times64[n - 1]) as f32;
             let [x, y, z, w] = s32.squad(t).to_xyzw().map(|c| c as f64);
             let got = f64::Rotation::from_xyzw(x, y, z, w).unwrap();
             worst = worst.max(got.angle_to(s64.squad(t as f64)));

@@ -4,47 +4,8 @@
 //! Bounds hold for both maths back ends (std and `--no-default-features --features libm`).
 //! Measured worst cases are printed: `cargo test -p rot-core --test matrix -- --nocapture 2>&1 | grep measured`.
 
-/// splitmix64: a small deterministic generator for the sweeps.
-#[derive(Clone)]
-#[allow(dead_code)]
-struct Rng(u64);
-
-#[allow(dead_code)]
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [−1, 1).
-    fn sym(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    }
-    /// A uniformly distributed unit quaternion [x, y, z, w] (rejection from the 4-ball).
-    fn unit_quat(&mut self) -> [f64; 4] {
-        loop {
-            let v = [self.sym(), self.sym(), self.sym(), self.sym()];
-            let n2: f64 = v.iter().map(|c| c * c).sum();
-            if n2 > 1e-4 && n2 <= 1.0 {
-                let n = n2.sqrt();
-                return [v[0] / n, v[1] / n, v[2] / n, v[3] / n];
-            }
-        }
-    }
-    /// A unit vector.
-    fn unit3(&mut self) -> [f64; 3] {
-        loop {
-            let v = [self.sym(), self.sym(), self.sym()];
-            let n2: f64 = v.iter().map(|c| c * c).sum();
-            if n2 > 1e-4 && n2 <= 1.0 {
-                let n = n2.sqrt();
-                return [v[0] / n, v[1] / n, v[2] / n];
-            }
-        }
-    }
-}
+mod common;
+use common::Rng;
 
 /// Adversarial unit quaternions (f64, [x, y, z, w]): near 180° about random axes and axes a
 /// hair from a coordinate axis, exactly 180°, tiny angles, and the identity.
@@ -179,7 +140,7 @@ macro_rules! matrix_tests {
             fn all_quats() -> Vec<[f64; 4]> {
                 let mut rng = Rng(0x5eed_0001);
                 let mut qs = adversarial_quats(&mut rng);
-                qs.extend((0..20_000).map(|_| rng.unit_quat()));
+                qs.extend((0..20_000).map(|_| rng.ball_quat()));
                 qs
             }
 
@@ -339,7 +300,7 @@ macro_rules! matrix_tests {
             fn to_axes_are_the_columns_and_the_images_of_xyz() {
                 let mut rng = Rng(6);
                 for _ in 0..500 {
-                    let r = rot(rng.unit_quat());
+                    let r = rot(rng.ball_quat());
                     let m = r.to_matrix();
                     let [a, b, c] = r.to_axes();
                     assert_eq!([a, b, c], [m.x_axis, m.y_axis, m.z_axis]);
@@ -419,7 +380,7 @@ macro_rules! matrix_tests {
                 let mut rng = Rng(7);
                 let mut worst: f64 = 0.0;
                 for _ in 0..5000 {
-                    let (a, b) = (rot(rng.unit_quat()), rot(rng.unit_quat()));
+                    let (a, b) = (rot(rng.ball_quat()), rot(rng.ball_quat()));
                     worst = worst.max(max_abs_diff((a * b).to_matrix(), a.to_matrix() * b.to_matrix()));
                 }
                 eprintln!("measured {PREC}: max |M(a·b) − M(a)·M(b)| = {worst:e}");
@@ -554,7 +515,7 @@ macro_rules! matrix_tests {
                 assert_eq!(Rotation::from_matrix(-M3::IDENTITY), Err(Error::Reflection));
                 assert_eq!(Rotation::from_matrix(M3::from_diagonal(V3::new(1.0, 1.0, -1.0))), Err(Error::Reflection));
                 for _ in 0..200 {
-                    let m = rot(rng.unit_quat()).to_matrix();
+                    let m = rot(rng.ball_quat()).to_matrix();
                     let mirrored = M3::from_cols(-m.x_axis, m.y_axis, m.z_axis);
                     assert_eq!(Rotation::from_matrix(mirrored), Err(Error::Reflection));
                     assert_eq!(Rotation::from_matrix_orthonormalize(mirrored), Err(Error::Reflection));
@@ -643,7 +604,7 @@ macro_rules! matrix_tests {
 
             /// A random symmetric positive definite matrix with eigenvalues in [1/k, k].
             fn spd(rng: &mut Rng, k: f64) -> M3 {
-                let q = rot(rng.unit_quat()).to_matrix();
+                let q = rot(rng.ball_quat()).to_matrix();
                 let d = M3::from_diagonal(V3::new(
                     k.powf(rng.sym()) as R,
                     k.powf(rng.sym()) as R,
@@ -661,7 +622,7 @@ macro_rules! matrix_tests {
                 for (k, bound) in [(1.001, ORTHO_K1), (10.0, ORTHO_K10)] {
                     let mut worst: f64 = 0.0;
                     for _ in 0..3000 {
-                        let r = rot(rng.unit_quat());
+                        let r = rot(rng.ball_quat());
                         let m = r.to_matrix() * spd(&mut rng, k);
                         let got = Rotation::from_matrix_orthonormalize(m).unwrap();
                         worst = worst.max(ang(got, r));
@@ -679,7 +640,7 @@ macro_rules! matrix_tests {
                 let mut asym: f64 = 0.0;
                 for k in [1.001, 10.0, 100.0, 300.0] {
                     for _ in 0..2000 {
-                        let r = rot(rng.unit_quat());
+                        let r = rot(rng.ball_quat());
                         let m = r.to_matrix() * spd(&mut rng, k);
                         let got = Rotation::from_matrix_orthonormalize(m).unwrap();
                         asym = asym.max(polar_check(got, m));
@@ -697,7 +658,7 @@ macro_rules! matrix_tests {
                 };
                 let mut asym: f64 = 0.0;
                 for i in 0..500 {
-                    let r = rot(rng.unit_quat());
+                    let r = rot(rng.ball_quat());
                     let noise = [1e-6, 1e-4, 1e-2, 0.2][i % 4];
                     let e = M3::from_cols(
                         v(rng.sym(), rng.sym(), rng.sym()),
@@ -741,7 +702,7 @@ macro_rules! matrix_tests {
             fn orthonormalize_is_scale_invariant_huge_and_subnormal() {
                 let mut rng = Rng(11);
                 for _ in 0..200 {
-                    let r = rot(rng.unit_quat());
+                    let r = rot(rng.ball_quat());
                     let m = r.to_matrix();
                     let base = Rotation::from_matrix_orthonormalize(m).unwrap();
                     for s in [R::MAX / 2.0, 1e20 as R, 1e-20 as R, R::MIN_POSITIVE, R::MIN_POSITIVE * (1u64 << 20) as R * R::EPSILON] {
@@ -774,8 +735,8 @@ macro_rules! matrix_tests {
                 let mut worst: f64 = 0.0;
                 for small in [1e-3, 1e4 * f64::from(R::EPSILON), 1e3 * f64::from(R::EPSILON), 100.0 * f64::from(R::EPSILON), 24.0 * f64::from(R::EPSILON)] {
                     for _ in 0..50 {
-                        let r = rot(rng.unit_quat());
-                        let q = rot(rng.unit_quat()).to_matrix();
+                        let r = rot(rng.ball_quat());
+                        let q = rot(rng.ball_quat()).to_matrix();
                         let s = q * M3::from_diagonal(V3::new(1.0, 1.0, small as R)) * q.transpose();
                         let s = (s + s.transpose()) * 0.5;
                         let m = r.to_matrix() * s;
@@ -795,7 +756,7 @@ macro_rules! matrix_tests {
             fn to_mat4_is_homogeneous_without_translation() {
                 let mut rng = Rng(13);
                 for _ in 0..200 {
-                    let r = rot(rng.unit_quat());
+                    let r = rot(rng.ball_quat());
                     let m4 = r.to_mat4();
                     let m3 = r.to_matrix();
                     assert_eq!(m4.x_axis, m3.x_axis.extend(0.0));
@@ -841,7 +802,7 @@ macro_rules! matrix_tests {
                 let mut rng = Rng(14);
                 let mut worst: f64 = 0.0;
                 for _ in 0..2000 {
-                    let m = rot(rng.unit_quat()).to_matrix();
+                    let m = rot(rng.ball_quat()).to_matrix();
                     // Rows a, b, c of an orthonormal right-handed matrix.
                     let (a, b, c) = (m.row(0), m.row(1), m.row(2));
                     // The lecture's relations.
@@ -944,7 +905,7 @@ mod f32_vs_f64 {
     fn all() -> Vec<[f64; 4]> {
         let mut rng = Rng(0xf32);
         let mut qs = adversarial_quats(&mut rng);
-        qs.extend((0..20_000).map(|_| rng.unit_quat()));
+        qs.extend((0..20_000).map(|_| rng.ball_quat()));
         qs
     }
 
@@ -1000,7 +961,7 @@ mod f32_vs_f64 {
         // The f64 result on the same f32 matrix is the reference (its error is ~1e-16).
         let mut rng = Rng(0x0f32);
         let spd = |rng: &mut Rng, k: f64| -> DMat3 {
-            let q = f64_rot(rng.unit_quat()).to_matrix();
+            let q = f64_rot(rng.ball_quat()).to_matrix();
             let d = DMat3::from_diagonal(rot_core::glam::DVec3::new(
                 k.powf(rng.sym()),
                 k.powf(rng.sym()),
@@ -1016,7 +977,7 @@ mod f32_vs_f64 {
         ] {
             let mut worst: f64 = 0.0;
             for _ in 0..5000 {
-                let r = f64_rot(rng.unit_quat());
+                let r = f64_rot(rng.ball_quat());
                 let m32: Mat3 = (r.to_matrix() * spd(&mut rng, k)).as_mat3();
                 let got = rot_core::Rotation::from_matrix_orthonormalize(m32).unwrap();
                 let reference =

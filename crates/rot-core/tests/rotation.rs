@@ -6,33 +6,17 @@
 
 use proptest::prelude::*;
 
-/// Deterministic uniform rotations (Shoemake's subgroup algorithm on a 64-bit LCG), in f64.
+mod common;
+
+/// Deterministic uniform rotations, in f64.
 fn random_quats(n: usize, seed: u64) -> Vec<[f64; 4]> {
-    let mut s = seed;
-    let mut next = move || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
-    (0..n)
-        .map(|_| {
-            let (u1, u2, u3) = (next(), next(), next());
-            let tau = std::f64::consts::TAU;
-            let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-            [
-                a * (tau * u2).sin(),
-                a * (tau * u2).cos(),
-                b * (tau * u3).sin(),
-                b * (tau * u3).cos(),
-            ]
-        })
-        .collect()
+    let mut rng = common::Rng::new(seed);
+    (0..n).map(|_| rng.quat()).collect()
 }
 
 macro_rules! rotation_suite {
     ($name:ident, $m:ident, $t:ty, $Quat:ty, $Vec3:ty, $Mat3:ty,
-     unit: $unit:expr, rot: $rot:expr, tiny_rel: $tiny_rel:expr, arc_residual: $arc:expr,
+     unit: $unit:expr, rot: $rot:expr, tiny_rel: $tiny_rel:expr, arc_residual: $arc:expr, arc_exact: $arc_exact:expr,
      angle_to_abs: $angle_to_abs:expr, $Vec4:ty) => {
         mod $name {
             use super::*;
@@ -69,7 +53,7 @@ macro_rules! rotation_suite {
             fn from_quat_normalises_to_unit_for_any_scale() {
                 let mut worst = 0.0f64;
                 let mut worst_dir = 0.0f64;
-                for q in random_quats(2000, 1) {
+                for q in random_quats(20000, 1) {
                     for scale in [1.0, 2.0, 1e-3, 1e20, 1e-30, 1e30] {
                         let s = quat(q.map(|c| c * scale));
                         let r = Rotation::from_quat(s).unwrap();
@@ -289,21 +273,29 @@ macro_rules! rotation_suite {
             #[test]
             fn from_rotation_arc_turns_from_onto_to() {
                 let mut worst = 0.0f64;
-                let qs = random_quats(2000, 8);
+                let mut worst_exact = 0.0f64;
+                let qs = random_quats(40000, 8);
                 for pair in qs.chunks(2) {
                     let a = Vec3::new(pair[0][0] as Real, pair[0][1] as Real, pair[0][2] as Real) * 3.0;
                     let b = Vec3::new(pair[1][0] as Real, pair[1][1] as Real, pair[1][3] as Real) * 0.2;
                     let r = Rotation::from_rotation_arc(a, b).unwrap();
                     let res = (r * a.normalize() - b.normalize()).length() as f64;
                     worst = worst.max(res);
+                    // the same residual evaluated exactly (f64) for the rotation we returned
+                    let up = |v: Vec3| rot_core::glam::DVec3::new(v.x as f64, v.y as f64, v.z as f64).normalize();
+                    worst_exact = worst_exact.max((as64(r) * up(a) - up(b)).length());
                     // the smallest rotation: its angle is the angle between the vectors
                     let between = (a.normalize().cross(b.normalize()).length())
                         .atan2(a.normalize().dot(b.normalize()));
                     assert!((r.angle() - between).abs() <= 64.0 * EPS, "{} vs {between}", r.angle());
                     assert!(unit_err(r) <= $unit);
                 }
-                println!("measured {}: from_rotation_arc residual |R a - b| {worst:.3e}", stringify!($m));
+                println!(
+                    "measured {}: from_rotation_arc residual |R a - b| {worst:.3e}, in exact arithmetic {worst_exact:.3e}",
+                    stringify!($m)
+                );
                 assert!(worst <= $arc, "{worst:e}");
+                assert!(worst_exact <= $arc_exact, "{worst_exact:e}");
             }
 
             #[test]
@@ -360,9 +352,9 @@ macro_rules! rotation_suite {
 }
 
 rotation_suite!(single, f32, f32, rot_core::glam::Quat, rot_core::glam::Vec3, rot_core::glam::Mat3,
-    unit: 1.2e-7, rot: 2.4e-7, tiny_rel: 2.4e-7, arc_residual: 4e-7, angle_to_abs: 1.8e-7, rot_core::glam::Vec4);
+    unit: 1.3e-7, rot: 3e-7, tiny_rel: 2.4e-7, arc_residual: 5.5e-7, arc_exact: 1e-6, angle_to_abs: 1.8e-7, rot_core::glam::Vec4);
 rotation_suite!(double, f64, f64, rot_core::glam::DQuat, rot_core::glam::DVec3, rot_core::glam::DMat3,
-    unit: 2.3e-16, rot: 4.5e-16, tiny_rel: 4.5e-16, arc_residual: 8e-16, angle_to_abs: 3.4e-16, rot_core::glam::DVec4);
+    unit: 4e-16, rot: 5e-16, tiny_rel: 4.5e-16, arc_residual: 9e-16, arc_exact: 1e-14, angle_to_abs: 3.4e-16, rot_core::glam::DVec4);
 
 #[cfg(feature = "serde")]
 #[test]

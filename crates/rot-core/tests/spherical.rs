@@ -4,22 +4,8 @@
 //! Bounds hold for both maths back ends (std and `--no-default-features --features libm`).
 //! Measured worst cases are printed: `cargo test -p rot-core --test spherical -- --nocapture 2>&1 | grep measured`.
 
-/// splitmix64: a small deterministic generator for the sweeps.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [−1, 1).
-    fn sym(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    }
-}
+mod common;
+use common::Rng;
 
 /// `a − b` wrapped to [−π, π].
 fn angle_diff(a: f64, b: f64) -> f64 {
