@@ -1,0 +1,318 @@
+//! Reading input: a line reader with bounded memory and the number tokenizer.
+
+use std::io::{self, BufRead};
+
+use crate::precision::Real;
+
+/// The longest line accepted, in bytes (without its `\n`).
+pub const MAX_LINE: usize = 1 << 20;
+
+/// One line from [`LineReader::next_line`].
+pub enum Line<'a> {
+    /// The line's bytes, without the `\n`.
+    Text(&'a [u8]),
+    /// The line was longer than the limit; its bytes were discarded. Holds its length.
+    TooLong(u64),
+}
+
+/// Reads lines into one reused buffer, never holding more than `max` bytes of a line: a longer
+/// line is skipped to its end and reported as [`Line::TooLong`].
+pub struct LineReader<R> {
+    inner: R,
+    buf: Vec<u8>,
+    max: usize,
+    consumed: u64,
+}
+
+impl<R: BufRead> LineReader<R> {
+    /// A reader over `inner` with a line limit of `max` bytes.
+    pub fn new(inner: R, max: usize) -> Self {
+        LineReader {
+            inner,
+            buf: Vec::with_capacity(256),
+            max,
+            consumed: 0,
+        }
+    }
+
+    /// Bytes read so far (for the progress bar).
+    pub fn consumed(&self) -> u64 {
+        self.consumed
+    }
+
+    /// The next line, or `None` at the end of input.
+    pub fn next_line(&mut self) -> io::Result<Option<Line<'_>>> {
+        self.buf.clear();
+        let mut len: u64 = 0;
+        let mut any = false;
+        loop {
+            let avail = match self.inner.fill_buf() {
+                Ok(a) => a,
+                Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+                Err(e) => return Err(e),
+            };
+            if avail.is_empty() {
+                if !any {
+                    return Ok(None);
+                }
+                break;
+            }
+            any = true;
+            let (take, done) = match memchr::memchr(b'\n', avail) {
+                Some(i) => (i, true),
+                None => (avail.len(), false),
+            };
+            len += take as u64;
+            if len <= self.max as u64 {
+                self.buf.extend_from_slice(&avail[..take]);
+            }
+            let used = take + usize::from(done);
+            self.inner.consume(used);
+            self.consumed += used as u64;
+            if done {
+                break;
+            }
+        }
+        if len > self.max as u64 {
+            Ok(Some(Line::TooLong(len)))
+        } else {
+            Ok(Some(Line::Text(&self.buf)))
+        }
+    }
+}
+
+/// What is wrong with a line's numbers; `pos` is the byte offset of the offending field.
+#[derive(Debug, PartialEq)]
+pub enum FieldError {
+    /// A field that does not parse as a number.
+    NotANumber { pos: usize, len: usize },
+    /// NaN or infinity written out.
+    NotFinite { pos: usize, len: usize },
+    /// A finite number too large for the precision.
+    Overflow { pos: usize, len: usize },
+    /// Two commas in a row, or a comma at the start or end.
+    Empty { pos: usize },
+    /// More numbers than the representation holds; `pos` is the first extra one.
+    TooMany { pos: usize, found: usize },
+    /// Fewer numbers than the representation holds; `pos` is the end of the line.
+    TooFew { pos: usize, found: usize },
+}
+
+#[inline]
+fn is_space(b: u8) -> bool {
+    b == b' ' || b == b'\t' || b == b'\r'
+}
+
+#[inline]
+fn is_sep(b: u8) -> bool {
+    b == b',' || is_space(b)
+}
+
+/// The numbers of a line, between separators of commas and/or whitespace.
+///
+/// `line` has its comment already removed. Returns `Ok(false)` for a blank line, `Ok(true)`
+/// once `out` holds exactly `out.len()` finite numbers; `starts` (as long as `out`) gets the
+/// byte offset of each.
+pub fn parse_numbers<F: Real>(
+    line: &[u8],
+    out: &mut [F],
+    starts: &mut [usize],
+) -> Result<bool, FieldError> {
+    let n = line.len();
+    let mut i = 0;
+    while i < n && is_space(line[i]) {
+        i += 1;
+    }
+    if i == n {
+        return Ok(false);
+    }
+    if line[i] == b',' {
+        return Err(FieldError::Empty { pos: i });
+    }
+    let mut count = 0;
+    while i < n {
+        let start = i;
+        while i < n && !is_sep(line[i]) {
+            i += 1;
+        }
+        let field = &line[start..i];
+        let Some(slot) = out.get_mut(count) else {
+            return Err(FieldError::TooMany {
+                pos: start,
+                found: count_fields(line),
+            });
+        };
+        *slot = parse_field(field, start)?;
+        if let Some(s) = starts.get_mut(count) {
+            *s = start;
+        }
+        count += 1;
+        while i < n && is_space(line[i]) {
+            i += 1;
+        }
+        if i < n && line[i] == b',' {
+            i += 1;
+            while i < n && is_space(line[i]) {
+                i += 1;
+            }
+            if i == n || line[i] == b',' {
+                return Err(FieldError::Empty { pos: i });
+            }
+        }
+    }
+    if count < out.len() {
+        let mut end = n;
+        while end > 0 && is_space(line[end - 1]) {
+            end -= 1;
+        }
+        return Err(FieldError::TooFew {
+            pos: end,
+            found: count,
+        });
+    }
+    Ok(true)
+}
+
+#[inline]
+fn parse_field<F: Real>(field: &[u8], pos: usize) -> Result<F, FieldError> {
+    let len = field.len();
+    let value: F = std::str::from_utf8(field)
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .ok_or(FieldError::NotANumber { pos, len })?;
+    if value.is_finite() {
+        Ok(value)
+    } else if field.iter().any(|b| matches!(b, b'i' | b'I' | b'n' | b'N')) {
+        Err(FieldError::NotFinite { pos, len })
+    } else {
+        Err(FieldError::Overflow { pos, len })
+    }
+}
+
+/// How many fields a line holds (for the message about too many).
+fn count_fields(line: &[u8]) -> usize {
+    line.split(|&b| is_sep(b)).filter(|f| !f.is_empty()).count()
+}
+
+/// The 1-based character position of byte offset `pos` in `line` (UTF-8 continuation bytes
+/// do not start a character).
+pub fn column(line: &[u8], pos: usize) -> usize {
+    let pos = pos.min(line.len());
+    line[..pos].iter().filter(|&&b| b & 0xC0 != 0x80).count() + 1
+}
+
+/// `field` quoted for a message: lossy UTF-8, escaped, at most 40 characters.
+pub fn quote(field: &[u8]) -> String {
+    let text = String::from_utf8_lossy(field);
+    let mut s = String::from("\"");
+    for (k, ch) in text.chars().enumerate() {
+        if k == 40 {
+            s.push_str("...");
+            break;
+        }
+        s.extend(ch.escape_debug());
+    }
+    s.push('"');
+    s
+}
+
+/// `line` without a UTF-8 byte-order mark at its start.
+pub fn strip_bom(line: &[u8]) -> &[u8] {
+    line.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(line)
+}
+
+/// `line` up to its first `#` (the rest is a comment).
+#[inline]
+pub fn strip_comment(line: &[u8]) -> &[u8] {
+    match memchr::memchr(b'#', line) {
+        Some(i) => &line[..i],
+        None => line,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(line: &str, n: usize) -> Result<Vec<f64>, FieldError> {
+        let mut out = vec![0.0; n];
+        let mut starts = vec![0; n];
+        parse_numbers(line.as_bytes(), &mut out, &mut starts)
+            .map(|full| if full { out } else { vec![] })
+    }
+
+    #[test]
+    fn commas_and_or_whitespace_separate_numbers() {
+        for line in [
+            "1,2,3",
+            "1 2 3",
+            "1, 2, 3",
+            " 1 ,2\t, 3 ",
+            "1\t2\t3\r",
+            "1,2 3",
+        ] {
+            assert_eq!(parse(line, 3).unwrap(), vec![1.0, 2.0, 3.0], "{line:?}");
+        }
+        assert_eq!(parse("  \t\r", 3).unwrap(), Vec::<f64>::new());
+        assert_eq!(parse("", 3).unwrap(), Vec::<f64>::new());
+    }
+
+    #[test]
+    fn bad_fields_are_located() {
+        assert_eq!(
+            parse("1,x,3", 3),
+            Err(FieldError::NotANumber { pos: 2, len: 1 })
+        );
+        assert_eq!(
+            parse("1,nan,3", 3),
+            Err(FieldError::NotFinite { pos: 2, len: 3 })
+        );
+        assert_eq!(
+            parse("1,-inf,3", 3),
+            Err(FieldError::NotFinite { pos: 2, len: 4 })
+        );
+        assert_eq!(
+            parse("1,1e999,3", 3),
+            Err(FieldError::Overflow { pos: 2, len: 5 })
+        );
+        assert_eq!(parse("1,,3", 3), Err(FieldError::Empty { pos: 2 }));
+        assert_eq!(parse(",1,2,3", 3), Err(FieldError::Empty { pos: 0 }));
+        assert_eq!(parse("1,2,3,", 3), Err(FieldError::Empty { pos: 6 }));
+        assert_eq!(
+            parse("1,2,3,4 5", 3),
+            Err(FieldError::TooMany { pos: 6, found: 5 })
+        );
+        assert_eq!(
+            parse("1,2 ", 3),
+            Err(FieldError::TooFew { pos: 3, found: 2 })
+        );
+    }
+
+    #[test]
+    fn columns_count_characters_not_bytes() {
+        let line = "é,ü,x".as_bytes();
+        assert_eq!(column(line, 5), 5);
+        assert_eq!(column(b"abc", 0), 1);
+    }
+
+    #[test]
+    fn long_lines_are_reported_without_being_held() {
+        let mut data = vec![b'1'; 5000];
+        data.extend_from_slice(b"\nshort\nlast");
+        let mut r = LineReader::new(io::BufReader::with_capacity(64, &data[..]), 100);
+        assert!(matches!(r.next_line().unwrap(), Some(Line::TooLong(5000))));
+        assert!(r.buf.capacity() <= 256);
+        assert!(matches!(r.next_line().unwrap(), Some(Line::Text(b"short"))));
+        assert!(matches!(r.next_line().unwrap(), Some(Line::Text(b"last"))));
+        assert!(r.next_line().unwrap().is_none());
+    }
+
+    #[test]
+    fn f32_fields_parse_directly_to_the_nearest_f32() {
+        // Just below the midpoint 1 + 3·2⁻²⁴ of two f32 values: the nearest f32 is 1 + 2⁻²³.
+        // Rounding to f64 first would land on the midpoint and round (to even) up to 1 + 2⁻²².
+        let mut out = [0f32; 1];
+        parse_numbers(b"1.00000017881393432617187499", &mut out, &mut [0]).unwrap();
+        assert_eq!(out[0], 1.0 + f32::EPSILON);
+    }
+}

@@ -1,0 +1,183 @@
+//! The two precisions behind one trait, so the pipeline is written once.
+//!
+//! [`Precision`] maps the handful of rot-core calls the CLI needs onto plain arrays of
+//! [`Real`]; `impl_precision!` implements it for `rot_core::f32` and `rot_core::f64` from a
+//! single body.
+
+use std::fmt::Display;
+use std::str::FromStr;
+
+use rot_core::{Convention, Error};
+
+/// A float type the CLI parses, converts and prints.
+pub trait Real: Copy + Default + PartialOrd + FromStr + Display + zmij::Float + 'static {
+    /// `"f32"` or `"f64"`, for messages.
+    const NAME: &'static str;
+    /// True unless NaN or infinite.
+    fn is_finite(self) -> bool;
+    /// Degrees to radians (`x · π/180`, as numpy's `deg2rad`).
+    fn to_radians(self) -> Self;
+    /// Radians to degrees (`x · 180/π`, as numpy's `rad2deg`).
+    fn to_degrees(self) -> Self;
+    /// The nearest value of this type.
+    fn from_f64(x: f64) -> Self;
+    /// `+0.0` for `-0.0`, every other value unchanged.
+    fn without_negative_zero(self) -> Self;
+}
+
+macro_rules! impl_real {
+    ($t:ident) => {
+        impl Real for $t {
+            const NAME: &'static str = stringify!($t);
+            #[inline]
+            fn is_finite(self) -> bool {
+                $t::is_finite(self)
+            }
+            #[inline]
+            fn to_radians(self) -> Self {
+                $t::to_radians(self)
+            }
+            #[inline]
+            fn to_degrees(self) -> Self {
+                $t::to_degrees(self)
+            }
+            #[inline]
+            fn from_f64(x: f64) -> Self {
+                x as $t
+            }
+            #[inline]
+            fn without_negative_zero(self) -> Self {
+                self + 0.0
+            }
+        }
+    };
+}
+impl_real!(f32);
+impl_real!(f64);
+
+/// The rot-core API of one precision, on plain arrays (row-major matrices, `[x, y, z, w]`).
+pub trait Precision {
+    /// `f32` or `f64`.
+    type Real: Real;
+    /// `rot_core::Rotation` or `rot_core::f64::Rotation`.
+    type Rot: Copy;
+
+    /// Normalises `[x, y, z, w]`.
+    fn from_xyzw(q: [Self::Real; 4]) -> Result<Self::Rot, Error>;
+    /// The canonical quaternion (`w ≥ 0`) as `[x, y, z, w]`.
+    fn to_xyzw_canonical(r: Self::Rot) -> [Self::Real; 4];
+    /// The stored quaternion as `[x, y, z, w]`, sign as computed.
+    fn to_xyzw(r: Self::Rot) -> [Self::Real; 4];
+    /// A row-major matrix: checked with `tolerance` on `max |MᵀM − I|`, or the nearest rotation.
+    fn from_rows(
+        rows: [[Self::Real; 3]; 3],
+        orthonormalize: bool,
+        tolerance: Self::Real,
+    ) -> Result<Self::Rot, Error>;
+    /// The row-major matrix.
+    fn to_rows(r: Self::Rot) -> [[Self::Real; 3]; 3];
+    /// From a rotation vector (radians).
+    fn from_rotvec(v: [Self::Real; 3]) -> Result<Self::Rot, Error>;
+    /// The rotation vector (radians, `|v| ≤ π`).
+    fn to_rotvec(r: Self::Rot) -> [Self::Real; 3];
+    /// From an axis (normalised) and an angle (radians).
+    fn from_axis_angle(axis: [Self::Real; 3], angle: Self::Real) -> Result<Self::Rot, Error>;
+    /// The unit axis and the angle in `[0, π]`.
+    fn to_axis_angle(r: Self::Rot) -> ([Self::Real; 3], Self::Real);
+    /// From Euler angles (radians).
+    fn from_euler(c: Convention, angles: [Self::Real; 3]) -> Result<Self::Rot, Error>;
+    /// Canonical Euler angles (radians) and the gimbal-lock flag.
+    fn to_euler(r: Self::Rot, c: Convention) -> ([Self::Real; 3], bool);
+    /// Spherical linear interpolation, the short way, `t` in `[0, 1]`.
+    fn slerp(a: Self::Rot, b: Self::Rot, t: Self::Real) -> Self::Rot;
+}
+
+/// Marker for the single-precision path (`--f32`).
+pub struct F32;
+/// Marker for the double-precision path (default).
+pub struct F64;
+
+macro_rules! impl_precision {
+    ($marker:ident, $real:ident, $mat3:ident, $vec3:ident) => {
+        impl Precision for $marker {
+            type Real = $real;
+            type Rot = Rot;
+
+            #[inline]
+            fn from_xyzw([x, y, z, w]: [$real; 4]) -> Result<Rot, Error> {
+                Rot::from_xyzw(x, y, z, w)
+            }
+            #[inline]
+            fn to_xyzw_canonical(r: Rot) -> [$real; 4] {
+                r.canonical().to_xyzw()
+            }
+            #[inline]
+            fn to_xyzw(r: Rot) -> [$real; 4] {
+                r.to_xyzw()
+            }
+            #[inline]
+            fn from_rows(
+                rows: [[$real; 3]; 3],
+                orthonormalize: bool,
+                tolerance: $real,
+            ) -> Result<Rot, Error> {
+                // `from_cols_array_2d` reads each inner array as a column: transpose to rows.
+                let m = $mat3::from_cols_array_2d(&rows).transpose();
+                if orthonormalize {
+                    Rot::from_matrix_orthonormalize(m)
+                } else {
+                    Rot::from_matrix_with_tolerance(m, tolerance)
+                }
+            }
+            #[inline]
+            fn to_rows(r: Rot) -> [[$real; 3]; 3] {
+                r.to_rows()
+            }
+            #[inline]
+            fn from_rotvec(v: [$real; 3]) -> Result<Rot, Error> {
+                Rot::from_rotvec($vec3::from_array(v))
+            }
+            #[inline]
+            fn to_rotvec(r: Rot) -> [$real; 3] {
+                r.to_rotvec().to_array()
+            }
+            #[inline]
+            fn from_axis_angle(axis: [$real; 3], angle: $real) -> Result<Rot, Error> {
+                Rot::from_axis_angle($vec3::from_array(axis), angle)
+            }
+            #[inline]
+            fn to_axis_angle(r: Rot) -> ([$real; 3], $real) {
+                let (axis, angle) = r.to_axis_angle();
+                (axis.to_array(), angle)
+            }
+            #[inline]
+            fn from_euler(c: Convention, angles: [$real; 3]) -> Result<Rot, Error> {
+                Rot::from_euler(c, angles)
+            }
+            #[inline]
+            fn to_euler(r: Rot, c: Convention) -> ([$real; 3], bool) {
+                let e = r.to_euler(c);
+                (e.angles, e.gimbal_lock)
+            }
+            #[inline]
+            fn slerp(a: Rot, b: Rot, t: $real) -> Rot {
+                // Stand-in until rot-core's `Rotation::slerp` (branch `interp`) is merged.
+                Rot::from_quat_unchecked(a.to_quat().slerp(b.to_quat(), t))
+            }
+        }
+    };
+}
+
+mod single {
+    use super::*;
+    use rot_core::f32::Rotation as Rot;
+    use rot_core::glam::{Mat3, Vec3};
+    impl_precision!(F32, f32, Mat3, Vec3);
+}
+
+mod double {
+    use super::*;
+    use rot_core::f64::Rotation as Rot;
+    use rot_core::glam::{DMat3, DVec3};
+    impl_precision!(F64, f64, DMat3, DVec3);
+}

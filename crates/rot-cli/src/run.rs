@@ -1,0 +1,354 @@
+//! The streaming loop shared by every subcommand: read a line, parse its numbers, hand them to
+//! a [`Job`], write its rows; report bad lines with their line and column.
+
+use std::io::{self, BufRead, Write};
+use std::time::{Duration, Instant};
+
+use crate::input::{self, FieldError, Line, LineReader, MAX_LINE};
+use crate::precision::{Precision, Real};
+
+/// Exit status for bad input (and usage errors, as clap uses).
+pub const EXIT_BAD_INPUT: u8 = 2;
+/// Exit status for a failure to read or write.
+pub const EXIT_IO: u8 = 1;
+
+/// Why a row could not be converted.
+pub enum RowFail {
+    /// The numbers are not a valid rotation. `field` is the index of the first number at
+    /// fault (the whole row when it is the first).
+    Bad { field: usize, message: String },
+    /// Writing the output failed.
+    Io(io::Error),
+}
+
+impl From<io::Error> for RowFail {
+    fn from(e: io::Error) -> RowFail {
+        RowFail::Io(e)
+    }
+}
+
+/// One subcommand's work on a row of numbers.
+pub trait Job<P: Precision> {
+    /// How many numbers a line holds.
+    fn arity(&self) -> usize;
+    /// What a line must hold, for messages, e.g. `"4 numbers (quat-xyzw: x, y, z, w)"`.
+    fn describe(&self) -> String;
+    /// Converts one row (exactly `arity` finite numbers) and writes its output rows.
+    /// Returns true if the row is gimbal-locked (the caller warns).
+    fn row<W: Write>(&mut self, v: &[P::Real], out: &mut Output<W>) -> Result<bool, RowFail>;
+}
+
+/// Buffered output of comma-separated rows in shortest round-trip text.
+pub struct Output<W: Write> {
+    w: io::BufWriter<W>,
+    line: Vec<u8>,
+    fmt: zmij::Buffer,
+}
+
+impl<W: Write> Output<W> {
+    /// Output to `w`, buffered.
+    pub fn new(w: W) -> Self {
+        Output {
+            w: io::BufWriter::with_capacity(64 * 1024, w),
+            line: Vec::with_capacity(256),
+            fmt: zmij::Buffer::new(),
+        }
+    }
+
+    /// Writes one row: the numbers separated by commas, then `\n`. The numbers are finite;
+    /// a negative zero is written as `0.0`.
+    #[inline]
+    pub fn row<F: Real>(&mut self, values: &[F]) -> io::Result<()> {
+        self.line.clear();
+        for (i, &v) in values.iter().enumerate() {
+            if i > 0 {
+                self.line.push(b',');
+            }
+            let text = self.fmt.format_finite(v.without_negative_zero());
+            self.line.extend_from_slice(text.as_bytes());
+        }
+        self.line.push(b'\n');
+        self.w.write_all(&self.line)
+    }
+
+    /// Flushes everything written so far.
+    pub fn flush(&mut self) -> io::Result<()> {
+        self.w.flush()
+    }
+}
+
+/// How a run is set up.
+pub struct Settings {
+    /// Skip the first line.
+    pub header: bool,
+    /// Report bad lines, skip them, go on.
+    pub skip_invalid: bool,
+    /// Draw a progress bar on stderr for an input of this many bytes.
+    pub progress_total: Option<u64>,
+    /// Where the input comes from, for messages.
+    pub input_name: String,
+}
+
+/// The progress bar: redrawn at most every 150 ms, erased at the end.
+struct Progress {
+    total: u64,
+    start: Instant,
+    last: Instant,
+    shown: bool,
+}
+
+impl Progress {
+    fn new(total: u64) -> Progress {
+        let now = Instant::now();
+        Progress {
+            total,
+            start: now,
+            last: now,
+            shown: false,
+        }
+    }
+
+    fn draw(&mut self, err: &mut impl Write, done: u64, rows: u64) {
+        let now = Instant::now();
+        if now.duration_since(self.last) < Duration::from_millis(150) {
+            return;
+        }
+        self.last = now;
+        self.shown = true;
+        let frac = if self.total == 0 {
+            1.0
+        } else {
+            (done as f64 / self.total as f64).min(1.0)
+        };
+        const WIDTH: usize = 30;
+        let filled = (frac * WIDTH as f64) as usize;
+        let secs = now.duration_since(self.start).as_secs_f64().max(1e-9);
+        let mib = |b: u64| b as f64 / (1024.0 * 1024.0);
+        let _ = write!(
+            err,
+            "\r\x1b[2K[{}{}] {:3.0}%  {:.1}/{:.1} MiB  {} rows  {:.0} rows/s",
+            "=".repeat(filled),
+            " ".repeat(WIDTH - filled),
+            frac * 100.0,
+            mib(done),
+            mib(self.total),
+            rows,
+            rows as f64 / secs
+        );
+        let _ = err.flush();
+    }
+
+    fn clear(&mut self, err: &mut impl Write) {
+        if self.shown {
+            let _ = err.write_all(b"\r\x1b[2K");
+            self.shown = false;
+        }
+    }
+}
+
+/// How a run ended.
+enum Stop {
+    /// Bad input (exit 2); the message is already on stderr.
+    BadInput,
+    /// Output closed by the reader (e.g. `| head`): stop quietly.
+    BrokenPipe,
+    /// A read or write failure; the message is already on stderr.
+    Io,
+}
+
+/// Runs `job` over every line of `input`, writing to `stdout`, diagnostics to `stderr`.
+/// Returns the exit status.
+pub fn run<P, J, R, W, E>(job: &mut J, input: R, stdout: W, stderr: E, settings: &Settings) -> u8
+where
+    P: Precision,
+    J: Job<P>,
+    R: BufRead,
+    W: Write,
+    E: Write,
+{
+    let mut runner = Runner {
+        out: Output::new(stdout),
+        err: io::BufWriter::new(stderr),
+        progress: settings.progress_total.map(Progress::new),
+        skip_invalid: settings.skip_invalid,
+        skipped: 0,
+        rows: 0,
+    };
+    let result = runner.stream::<P, J, R>(job, input, settings);
+    let flushed = runner.out.flush();
+    if let Some(p) = runner.progress.as_mut() {
+        p.clear(&mut runner.err);
+    }
+    let status = match (result, flushed) {
+        (Err(Stop::BrokenPipe), _) => 0,
+        (_, Err(e)) if e.kind() == io::ErrorKind::BrokenPipe => 0,
+        (_, Err(e)) => {
+            let _ = writeln!(runner.err, "error: writing output: {e}");
+            EXIT_IO
+        }
+        (Err(Stop::BadInput), Ok(())) => EXIT_BAD_INPUT,
+        (Err(Stop::Io), Ok(())) => EXIT_IO,
+        (Ok(()), Ok(())) => {
+            if runner.skipped > 0 {
+                let s = if runner.skipped == 1 { "" } else { "s" };
+                let _ = writeln!(
+                    runner.err,
+                    "warning: skipped {} invalid line{s}, {} rows converted",
+                    runner.skipped, runner.rows
+                );
+            }
+            0
+        }
+    };
+    let _ = runner.err.flush();
+    status
+}
+
+struct Runner<W: Write, E: Write> {
+    out: Output<W>,
+    err: io::BufWriter<E>,
+    progress: Option<Progress>,
+    skip_invalid: bool,
+    skipped: u64,
+    rows: u64,
+}
+
+impl<W: Write, E: Write> Runner<W, E> {
+    fn stream<P: Precision, J: Job<P>, R: BufRead>(
+        &mut self,
+        job: &mut J,
+        input: R,
+        settings: &Settings,
+    ) -> Result<(), Stop> {
+        let arity = job.arity();
+        let mut reader = LineReader::new(input, MAX_LINE);
+        let mut vals = [P::Real::default(); 9];
+        let mut starts = [0usize; 9];
+        let mut line_no: u64 = 0;
+        loop {
+            let line = match reader.next_line() {
+                Ok(Some(line)) => line,
+                Ok(None) => return Ok(()),
+                Err(e) => {
+                    self.diag(format_args!("error: reading {}: {e}", settings.input_name));
+                    return Err(Stop::Io);
+                }
+            };
+            line_no += 1;
+            let text = match line {
+                Line::Text(t) => t,
+                Line::TooLong(len) => {
+                    self.bad(
+                        line_no,
+                        1,
+                        format_args!(
+                            "line is {len} bytes long, more than the limit of {MAX_LINE} \
+                             bytes (1 MiB)"
+                        ),
+                    )?;
+                    continue;
+                }
+            };
+            let text = if line_no == 1 {
+                if settings.header {
+                    continue;
+                }
+                input::strip_bom(text)
+            } else {
+                text
+            };
+            let body = input::strip_comment(text);
+            match input::parse_numbers(body, &mut vals[..arity], &mut starts[..arity]) {
+                Ok(false) => continue,
+                Ok(true) => {}
+                Err(e) => {
+                    let (pos, msg) = describe_field_error::<P::Real>(&e, body, || job.describe());
+                    self.bad(line_no, input::column(text, pos), format_args!("{msg}"))?;
+                    continue;
+                }
+            }
+            match job.row(&vals[..arity], &mut self.out) {
+                Ok(lock) => {
+                    self.rows += 1;
+                    if lock {
+                        self.diag(format_args!(
+                            "warning: line {line_no}: gimbal lock, third angle set to 0"
+                        ));
+                    }
+                }
+                Err(RowFail::Bad { field, message }) => {
+                    let pos = starts.get(field).copied().unwrap_or(0);
+                    self.bad(line_no, input::column(text, pos), format_args!("{message}"))?;
+                    continue;
+                }
+                Err(RowFail::Io(e)) => return Err(self.write_failed(e)),
+            }
+            if self.rows % 4096 == 0 {
+                if let Some(p) = self.progress.as_mut() {
+                    p.draw(&mut self.err, reader.consumed(), self.rows);
+                }
+            }
+        }
+    }
+
+    /// A line on stderr, erasing the progress bar first.
+    fn diag(&mut self, msg: std::fmt::Arguments<'_>) {
+        if let Some(p) = self.progress.as_mut() {
+            p.clear(&mut self.err);
+        }
+        let _ = self.err.write_fmt(msg);
+        let _ = self.err.write_all(b"\n");
+    }
+
+    /// A bad line: skipped with a warning under `--skip-invalid`, else the end of the run
+    /// (everything before it flushed to stdout first).
+    fn bad(&mut self, line: u64, column: usize, msg: std::fmt::Arguments<'_>) -> Result<(), Stop> {
+        if self.skip_invalid {
+            self.skipped += 1;
+            self.diag(format_args!(
+                "warning: line {line}, column {column}: {msg} (line skipped)"
+            ));
+            Ok(())
+        } else {
+            if let Err(e) = self.out.flush() {
+                return Err(self.write_failed(e));
+            }
+            self.diag(format_args!("error: line {line}, column {column}: {msg}"));
+            Err(Stop::BadInput)
+        }
+    }
+
+    fn write_failed(&mut self, e: io::Error) -> Stop {
+        if e.kind() == io::ErrorKind::BrokenPipe {
+            Stop::BrokenPipe
+        } else {
+            self.diag(format_args!("error: writing output: {e}"));
+            Stop::Io
+        }
+    }
+}
+
+/// The byte offset and message for a tokenizer error.
+fn describe_field_error<F: Real>(
+    e: &FieldError,
+    line: &[u8],
+    what: impl FnOnce() -> String,
+) -> (usize, String) {
+    let field = |pos: usize, len: usize| input::quote(&line[pos..pos + len]);
+    match *e {
+        FieldError::NotANumber { pos, len } => {
+            (pos, format!("{} is not a number", field(pos, len)))
+        }
+        FieldError::NotFinite { pos, len } => {
+            (pos, format!("{} is not a finite number", field(pos, len)))
+        }
+        FieldError::Overflow { pos, len } => (
+            pos,
+            format!("{} is too large for {}", field(pos, len), F::NAME),
+        ),
+        FieldError::Empty { pos } => (pos, "empty field (a number is missing)".to_string()),
+        FieldError::TooMany { pos, found } | FieldError::TooFew { pos, found } => {
+            (pos, format!("expected {}, found {found}", what()))
+        }
+    }
+}

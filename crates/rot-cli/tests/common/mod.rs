@@ -1,0 +1,132 @@
+//! Helpers shared by the CLI tests: run the built `rot`, read the committed reference CSVs,
+//! compare numbers.
+#![allow(dead_code)]
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
+
+/// What a run of `rot` produced.
+pub struct Run {
+    pub stdout: String,
+    pub stderr: String,
+    pub status: i32,
+}
+
+/// Runs `rot ARGS` with `input` on stdin.
+pub fn rot(args: &[&str], input: &[u8]) -> Run {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn rot");
+    let mut stdin = child.stdin.take().unwrap();
+    let input = input.to_vec();
+    let writer = std::thread::spawn(move || {
+        // rot may stop reading early (bad input): a broken pipe is fine.
+        let _ = stdin.write_all(&input);
+    });
+    let out = child.wait_with_output().expect("wait rot");
+    writer.join().unwrap();
+    Run {
+        stdout: String::from_utf8(out.stdout).expect("stdout is UTF-8"),
+        stderr: String::from_utf8(out.stderr).expect("stderr is UTF-8"),
+        status: out.status.code().expect("exit status"),
+    }
+}
+
+/// Runs `rot ARGS` and asserts exit status 0 and an empty stderr.
+pub fn rot_ok(args: &[&str], input: &str) -> String {
+    let r = rot(args, input.as_bytes());
+    assert_eq!(r.status, 0, "rot {args:?} failed: {}", r.stderr);
+    assert_eq!(r.stderr, "", "rot {args:?} wrote to stderr");
+    r.stdout
+}
+
+pub fn data_path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests")
+        .join("data")
+        .join(name)
+}
+
+/// The rows of a reference CSV (lines starting with `#` skipped), all numeric.
+pub fn read_csv(name: &str) -> Vec<Vec<f64>> {
+    read_csv_text(name)
+        .into_iter()
+        .map(|row| row.iter().map(|x| x.parse().unwrap()).collect())
+        .collect()
+}
+
+/// The rows of a reference CSV as text fields.
+pub fn read_csv_text(name: &str) -> Vec<Vec<String>> {
+    let text = std::fs::read_to_string(data_path(name)).expect("reference file");
+    text.lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect()
+}
+
+/// The output of `rot` as rows of numbers.
+pub fn parse_rows(out: &str) -> Vec<Vec<f64>> {
+    out.lines()
+        .map(|l| {
+            l.split(',')
+                .map(|x| {
+                    x.parse()
+                        .unwrap_or_else(|_| panic!("bad number {x:?} in {l:?}"))
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Input text with one row of numbers per line (shortest round-trip text of each f64).
+pub fn lines_of(rows: &[Vec<f64>], cols: std::ops::Range<usize>) -> String {
+    let mut s = String::new();
+    for row in rows {
+        let fields: Vec<String> = row[cols.clone()].iter().map(|x| format!("{x:?}")).collect();
+        s.push_str(&fields.join(","));
+        s.push('\n');
+    }
+    s
+}
+
+/// Largest componentwise difference.
+pub fn max_diff(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len(), "{a:?} vs {b:?}");
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Largest componentwise difference of two quaternions, up to sign (`q` ≡ `−q`).
+pub fn quat_diff(a: &[f64], b: &[f64]) -> f64 {
+    let neg: Vec<f64> = b.iter().map(|x| -x).collect();
+    max_diff(a, b).min(max_diff(a, &neg))
+}
+
+/// `x` wrapped into `(−period/2, period/2]`.
+pub fn wrap(x: f64, period: f64) -> f64 {
+    let h = period / 2.0;
+    let mut y = x % period;
+    if y > h {
+        y -= period;
+    } else if y <= -h {
+        y += period;
+    }
+    y
+}
+
+/// Largest difference of Euler angles, the first and third compared modulo a full turn
+/// (`π` and `−π` are the same canonical angle).
+pub fn euler_diff(a: &[f64], b: &[f64], full_turn: f64) -> f64 {
+    assert_eq!(a.len(), 3);
+    let d0 = wrap(a[0] - b[0], full_turn).abs();
+    let d1 = (a[1] - b[1]).abs();
+    let d2 = wrap(a[2] - b[2], full_turn).abs();
+    d0.max(d1).max(d2)
+}

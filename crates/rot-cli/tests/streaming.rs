@@ -1,0 +1,98 @@
+//! Memory stays flat whatever the input size: lines are generated into a pipe (no file), the
+//! output is counted as it comes, and the peak resident set of `rot` is read from
+//! /proc/PID/status (VmHWM) just before its input is closed.
+
+use std::io::{BufRead, BufReader, Write};
+use std::process::{Command, Stdio};
+
+/// The generated line `k`: a quaternion that varies with `k` (never zero).
+fn line(k: u64, out: &mut Vec<u8>) {
+    let a = (k % 1000) as f64 * 1e-3;
+    let b = ((k / 1000) % 1000) as f64 * -1e-3;
+    writeln!(out, "{a},{b},0.25,0.75").unwrap();
+}
+
+/// Streams `n` lines through `rot ARGS`; returns (output lines, peak RSS in KiB or None).
+fn stream(n: u64, args: &[&str], fields: usize) -> (u64, Option<u64>) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let pid = child.id();
+    let mut stdin = child.stdin.take().unwrap();
+    let writer = std::thread::spawn(move || {
+        let mut chunk = Vec::with_capacity(1 << 16);
+        for k in 0..n {
+            line(k, &mut chunk);
+            if chunk.len() > 60_000 {
+                stdin.write_all(&chunk).unwrap();
+                chunk.clear();
+            }
+        }
+        stdin.write_all(&chunk).unwrap();
+        stdin.flush().unwrap();
+        // All input is in (or in the pipe): the peak so far covers the whole run but the tail.
+        let hwm = peak_rss_kib(pid);
+        drop(stdin);
+        hwm
+    });
+    let mut reader = BufReader::with_capacity(1 << 16, child.stdout.take().unwrap());
+    let mut count = 0u64;
+    let mut buf = String::new();
+    loop {
+        buf.clear();
+        if reader.read_line(&mut buf).unwrap() == 0 {
+            break;
+        }
+        assert_eq!(buf.matches(',').count() + 1, fields, "{buf:?}");
+        count += 1;
+    }
+    let hwm = writer.join().unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (count, hwm)
+}
+
+fn peak_rss_kib(pid: u32) -> Option<u64> {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
+}
+
+#[test]
+fn two_million_lines_stream_through_a_pipe_in_flat_memory() {
+    let n = 2_000_000;
+    let (count, hwm) = stream(
+        n,
+        &["convert", "--from", "quat-xyzw", "--to", "quat-wxyz"],
+        4,
+    );
+    assert_eq!(count, n, "one output line per input line");
+    if let Some(kib) = hwm {
+        eprintln!("peak RSS for {n} lines: {kib} KiB");
+        assert!(kib < 8 * 1024, "peak RSS {kib} KiB (measured 4.1 MiB)");
+    }
+}
+
+/// The promise: 10 million lines in under 50 MB (run with `--ignored`, best in release).
+#[test]
+#[ignore = "10M lines: slow in debug builds; run with --release -- --ignored"]
+fn ten_million_lines_to_zyx_euler_in_under_50_mb() {
+    let n = 10_000_000;
+    let (count, hwm) = stream(
+        n,
+        &["convert", "--from", "quat-xyzw", "--to", "euler:ZYX"],
+        3,
+    );
+    assert_eq!(count, n);
+    let kib = hwm.expect("/proc/PID/status");
+    eprintln!("peak RSS for {n} lines: {kib} KiB");
+    assert!(kib < 50 * 1000);
+}
