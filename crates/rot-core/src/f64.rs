@@ -13,10 +13,28 @@ pub(crate) use glam::{
 /// Precision-specific tolerances and thresholds used by the shared algorithms.
 pub(crate) mod params {
     use super::Real;
+    /// Below this half angle (`|ln q|`, or `|v|` of a unit quaternion `(v, w)`), the small-angle
+    /// series of `axis_angle.rs` replace the closed forms: 2⁻¹⁰. The first dropped terms (`x⁶/7` for
+    /// atan, `x⁶/720` for cos, `x⁶/5040` for sinc) are then below 1.3e-19 relative (under ε/800), so
+    /// the series are exact to rounding, while the closed forms used above the cutoff stay
+    /// accurate far below it (their squares underflow only near 1e-154).
+    pub const SMALL_ANGLE_SERIES_CUTOFF: Real = 9.765_625e-4;
     /// Default `from_matrix` tolerance on `max |MᵀM − I|`: far above rounding, for matrices typed with ~7 digits.
     pub const ORTHONORMAL_TOLERANCE: Real = 1e-6;
     /// Default tolerance on the length and mutual dot products of a basis.
     pub const BASIS_TOLERANCE: Real = 1e-6;
+    /// Gimbal-lock threshold of `to_euler` (radians): the middle Euler angle is reported locked
+    /// when it is within `4·ε` of its singularity (`±π/2` Tait-Bryan, `0`/`π` proper).
+    ///
+    /// Why `4·ε`: the part of the quaternion that separates the first from the third angle has
+    /// size `sin(δ/2) ≈ δ/2` at distance `δ` from the singularity, while every component of a
+    /// stored unit quaternion (e.g. one built by `from_euler` from `FRAC_PI_2`, itself `0.4·ε`
+    /// away from `π/2` in `f32`) carries rounding of ~`ε/2` to `ε`. At `δ ≤ 4ε` that part is at
+    /// most ~2ε, so its phase (the separation) is rounding noise, and exact-lock inputs built in
+    /// any convention land here (measured worst `δ` of such inputs: below `2ε`). Setting the
+    /// third angle to 0 there moves the rebuilt rotation by at most `δ ≤ 4ε` rad (within the
+    /// accuracy target); anywhere above it the angles are computed, not forced.
+    pub const GIMBAL_LOCK_THRESHOLD: Real = 4.0 * Real::EPSILON;
 }
 
 crate::shared_sources!();
