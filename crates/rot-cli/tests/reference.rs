@@ -8,14 +8,26 @@ use common::*;
 
 use std::f64::consts::PI;
 
-/// f64 bound on quaternion components, matrix entries, radians.
-const TOL: f64 = 1e-12;
-/// f64 bound on angles printed in degrees (the same bound in radians, scaled).
-const TOL_DEG: f64 = 1e-12 * 180.0 / PI;
+/// f64 bound on quaternion components (measured 4.4e-16).
+const QUAT_TOL: f64 = 1e-15;
+/// f64 bound on Euler angles, radians (measured 1.4e-14, on rows 1e-3 rad from gimbal lock,
+/// where the first and third angles are ill-conditioned in scipy and here alike).
+const EULER_TOL: f64 = 3e-14;
+/// The same in degrees (measured 7.9e-13).
+const EULER_TOL_DEG: f64 = 2e-12;
+/// f64 bound on rotation vectors and axis-angle (measured 5.0e-16 rad, 2.9e-14 degrees).
+const ROTVEC_TOL: f64 = 1e-15;
+const ROTVEC_TOL_DEG: f64 = 6e-14;
+/// f64 bound on matrix entries.
+const MATRIX_TOL: f64 = 1e-15;
+/// f32 bounds against the f64 reference, inputs rounded to f32 (measured: see the test).
+const F32_QUAT_TOL: f64 = 2e-7;
+const F32_TOL: f64 = 4e-7;
 
 /// Runs `rot convert --from REPR --to quat-xyzw` on the repr columns of `file` and returns the
 /// worst difference (up to sign) from the quaternion columns; checks `w ≥ 0` on the way.
 fn into_quat(file: &str, from: &str, extra: &[&str]) -> f64 {
+    let tol = QUAT_TOL;
     let rows = read_csv(file);
     let n = rows[0].len() - 4;
     let mut args = vec!["convert", "--from", from, "--to", "quat-xyzw"];
@@ -34,7 +46,7 @@ fn into_quat(file: &str, from: &str, extra: &[&str]) -> f64 {
         );
         let d = quat_diff(got, &want[n..]);
         assert!(
-            d <= TOL,
+            d <= tol,
             "{file} {from}: {got:?} vs {:?} ({d:e})",
             &want[n..]
         );
@@ -127,7 +139,7 @@ fn quat_wxyz_is_scalar_first_in_and_out() {
 #[test]
 fn matrix_into_and_out_of_quaternions_matches_scipy() {
     let a = into_quat("matrix.csv", "matrix", &[]);
-    let b = out_of_quat("matrix.csv", "matrix", &[], TOL, max_diff);
+    let b = out_of_quat("matrix.csv", "matrix", &[], MATRIX_TOL, max_diff);
     eprintln!("matrix: into quat {a:e}, out of quat {b:e}");
 }
 
@@ -148,21 +160,21 @@ fn matrix_colmajor_is_the_transpose_of_row_major() {
         &input,
     ));
     for (got, want) in out.iter().zip(&rows) {
-        assert!(quat_diff(got, &want[9..]) <= TOL);
+        assert!(quat_diff(got, &want[9..]) <= QUAT_TOL);
     }
     let out = parse_rows(&rot_ok(
         &["convert", "--from", "quat-xyzw", "--to", "matrix-colmajor"],
         &lines_of(&rows, 9..13),
     ));
     for (got, want) in out.iter().zip(&transposed) {
-        assert!(max_diff(got, &want[..9]) <= TOL);
+        assert!(max_diff(got, &want[..9]) <= MATRIX_TOL);
     }
 }
 
 #[test]
 fn rotvec_into_and_out_of_quaternions_matches_scipy() {
     let a = into_quat("rotvec.csv", "rotvec", &[]);
-    let b = out_of_quat("rotvec.csv", "rotvec", &[], TOL, |g, w| {
+    let b = out_of_quat("rotvec.csv", "rotvec", &[], ROTVEC_TOL, |g, w| {
         rotvec_diff(g, w, PI)
     });
     eprintln!("rotvec: into quat {a:e}, out of quat {b:e}");
@@ -175,7 +187,7 @@ fn rotvec_degrees_scales_the_magnitude() {
         "rotvec-deg.csv",
         "rotvec",
         &["--degrees"],
-        TOL_DEG,
+        ROTVEC_TOL_DEG,
         |g, w| rotvec_diff(g, w, 180.0),
     );
     eprintln!("rotvec --degrees: into quat {a:e}, out of quat {b:e} deg");
@@ -184,7 +196,7 @@ fn rotvec_degrees_scales_the_magnitude() {
 #[test]
 fn axis_angle_into_and_out_of_quaternions_matches_scipy() {
     let a = into_quat("axis-angle.csv", "axis-angle", &[]);
-    let b = out_of_quat("axis-angle.csv", "axis-angle", &[], TOL, |g, w| {
+    let b = out_of_quat("axis-angle.csv", "axis-angle", &[], ROTVEC_TOL, |g, w| {
         axis_angle_diff(g, w, PI, 1.0)
     });
     eprintln!("axis-angle: into quat {a:e}, out of quat {b:e}");
@@ -197,7 +209,7 @@ fn axis_angle_degrees_converts_the_angle_only() {
         "axis-angle-deg.csv",
         "axis-angle",
         &["--degrees"],
-        TOL,
+        ROTVEC_TOL,
         |g, w| axis_angle_diff(g, w, 180.0, 180.0 / PI),
     );
     eprintln!("axis-angle --degrees: into quat {a:e}, out of quat {b:e}");
@@ -224,7 +236,7 @@ fn every_euler_convention_into_and_out_of_quaternions_matches_scipy() {
             let file = euler_file(&seq, false);
             let repr = format!("euler:{seq}");
             worst_in = worst_in.max(into_quat(&file, &repr, &[]));
-            worst_out = worst_out.max(out_of_quat(&file, &repr, &[], TOL, |g, w| {
+            worst_out = worst_out.max(out_of_quat(&file, &repr, &[], EULER_TOL, |g, w| {
                 euler_diff(g, w, 2.0 * PI)
             }));
         }
@@ -238,7 +250,7 @@ fn euler_degrees_matches_scipy() {
         let file = euler_file(seq, true);
         let repr = format!("euler:{seq}");
         let a = into_quat(&file, &repr, &["--degrees"]);
-        let b = out_of_quat(&file, &repr, &["--degrees"], TOL_DEG, |g, w| {
+        let b = out_of_quat(&file, &repr, &["--degrees"], EULER_TOL_DEG, |g, w| {
             euler_diff(g, w, 360.0)
         });
         eprintln!("euler:{seq} --degrees: into quat {a:e}, out of quat {b:e} deg");
@@ -249,12 +261,17 @@ fn euler_degrees_matches_scipy() {
 fn ypr_is_intrinsic_zyx() {
     let rows = read_csv("quats.csv");
     let input = lines_of(&rows, 0..4);
-    let ypr = rot_ok(&["convert", "--from", "quat-xyzw", "--to", "ypr"], &input);
-    let zyx = rot_ok(
-        &["convert", "--from", "quat-xyzw", "--to", "euler:ZYX"],
-        &input,
+    // quats.csv holds half turns that lock ZYX: both warn alike.
+    let ypr = rot(
+        &["convert", "--from", "quat-xyzw", "--to", "ypr"],
+        input.as_bytes(),
     );
-    assert_eq!(ypr, zyx);
+    let zyx = rot(
+        &["convert", "--from", "quat-xyzw", "--to", "euler:ZYX"],
+        input.as_bytes(),
+    );
+    assert_eq!((&ypr.stdout, &ypr.stderr), (&zyx.stdout, &zyx.stderr));
+    let zyx = zyx.stdout;
     let back = rot_ok(&["convert", "--from", "ypr", "--to", "quat-xyzw"], &zyx);
     let back2 = rot_ok(
         &["convert", "--from", "euler:ZYX", "--to", "quat-xyzw"],
@@ -328,7 +345,7 @@ fn gimbal_lock_sets_third_angle_to_zero_and_warns_with_the_line_number() {
                 let want: Vec<f64> = want[5..8].iter().map(|x| x.parse().unwrap()).collect();
                 assert_eq!(got[2], 0.0, "{seq}: third angle is exactly 0");
                 let d = euler_diff(got, &want, 2.0 * PI);
-                assert!(d <= TOL, "{seq}: {got:?} vs {want:?}");
+                assert!(d <= 1e-15, "{seq}: {got:?} vs {want:?}");
                 worst = worst.max(d);
             }
         }
@@ -366,7 +383,7 @@ fn f32_path_matches_scipy_to_single_precision() {
         for (got, want) in out.iter().zip(&rows) {
             let d = diff(got, &want[..n]);
             assert!(
-                d <= 2e-6,
+                d <= F32_TOL,
                 "{file} --f32: {got:?} vs {:?} ({d:e})",
                 &want[..n]
             );
@@ -393,7 +410,7 @@ fn into_quat_f32(rows: &[Vec<f64>], n: usize, repr: &str) -> f64 {
     for (got, want) in out.iter().zip(rows) {
         let d = quat_diff(got, &want[n..]);
         assert!(
-            d <= 1e-6,
+            d <= F32_QUAT_TOL,
             "{repr} --f32: {got:?} vs {:?} ({d:e})",
             &want[n..]
         );
@@ -406,14 +423,25 @@ fn into_quat_f32(rows: &[Vec<f64>], n: usize, repr: &str) -> f64 {
 fn f32_output_is_the_shortest_f32_text() {
     let rows = read_csv("quats.csv");
     let out = rot_ok(
-        &["convert", "--f32", "--from", "quat-xyzw", "--to", "matrix"],
+        &[
+            "convert",
+            "--f32",
+            "--from",
+            "quat-xyzw",
+            "--to",
+            "axis-angle",
+        ],
         &lines_of(&rows, 0..4),
     );
     for field in out.lines().flat_map(|l| l.split(',')) {
         let x: f32 = field.parse().unwrap();
         // Rust's Display prints the shortest text that reads back as the same f32.
         let shortest = format!("{x:?}");
-        let digits = |s: &str| s.trim_start_matches('-').replace(['.', 'e'], "").len();
+        // Significant digits: the mantissa without sign, point, leading and trailing zeros.
+        let digits = |s: &str| {
+            let mantissa = s.split(['e', 'E']).next().unwrap().replace(['-', '.'], "");
+            mantissa.trim_matches('0').len()
+        };
         assert!(
             digits(field) <= digits(&shortest),
             "{field} is longer than the shortest f32 text {shortest}"
