@@ -291,7 +291,7 @@ mod tests {
     #[test]
     fn columns_count_characters_not_bytes() {
         let line = "é,ü,x".as_bytes();
-        assert_eq!(column(line, 5), 5);
+        assert_eq!(column(line, 6), 5);
         assert_eq!(column(b"abc", 0), 1);
     }
 

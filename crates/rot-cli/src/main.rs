@@ -127,8 +127,11 @@ fn parse_repr(s: &str) -> Result<Repr, String> {
     s.parse()
 }
 
-/// The opened input, its name for messages, and its size when it is a regular file.
-fn open(file: &Option<PathBuf>) -> Result<(Box<dyn BufRead>, String, Option<u64>), String> {
+/// An opened input: the reader, its name for messages, its size when it is a regular file.
+type Opened = (Box<dyn BufRead>, String, Option<u64>);
+
+/// Opens FILE, or standard input for none or "-".
+fn open(file: &Option<PathBuf>) -> Result<Opened, String> {
     match file {
         Some(path) if path.as_os_str() != "-" => {
             let name = path.display().to_string();

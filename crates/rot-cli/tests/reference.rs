@@ -356,7 +356,8 @@ fn gimbal_lock_sets_third_angle_to_zero_and_warns_with_the_line_number() {
 #[test]
 fn f32_path_matches_scipy_to_single_precision() {
     // Inputs are the f64 reference texts, rounded to f32 on reading (≤ 6e-8 each).
-    let cases: [(&str, &str, fn(&[f64], &[f64]) -> f64); 4] = [
+    type Diff = fn(&[f64], &[f64]) -> f64;
+    let cases: [(&str, &str, Diff); 4] = [
         ("euler-intrinsic-ZYX.csv", "euler:ZYX", |g, w| {
             euler_diff(g, w, 2.0 * PI)
         }),

@@ -43,19 +43,19 @@ fn check(order: &str, f32: bool, tol: f64) -> f64 {
 
 #[test]
 fn slerp_matches_scipy_slerp_scalar_last() {
-    let w = check("xyzw", false, 1e-12);
+    let w = check("xyzw", false, 1e-15);
     eprintln!("slerp f64 xyzw: worst {w:e}");
 }
 
 #[test]
 fn slerp_matches_scipy_slerp_scalar_first() {
-    let w = check("wxyz", false, 1e-12);
+    let w = check("wxyz", false, 1e-15);
     eprintln!("slerp f64 wxyz: worst {w:e}");
 }
 
 #[test]
 fn slerp_f32_matches_scipy_to_single_precision() {
-    let w = check("xyzw", true, 1e-6);
+    let w = check("xyzw", true, 3e-7);
     eprintln!("slerp f32: worst {w:e}");
 }
 
