@@ -48,11 +48,12 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Convert each line from one representation to another.
+    /// Convert each line from one representation to another
     ///
     /// REPR is one of:
-    ///   quat-xyzw        quaternion x, y, z, w (scalar last); normalised on input
-    ///   quat-wxyz        quaternion w, x, y, z (scalar first); output has w >= 0
+    ///   quat-xyzw        quaternion x, y, z, w (scalar last); normalised on input,
+    ///                    written with w >= 0
+    ///   quat-wxyz        quaternion w, x, y, z (scalar first); likewise
     ///   matrix           3x3 rotation matrix, 9 numbers row by row
     ///   matrix-colmajor  3x3 rotation matrix, 9 numbers column by column
     ///   rotvec           rotation vector x, y, z (axis times angle, |v| <= pi on output)

@@ -468,3 +468,19 @@ fn f64_output_reads_back_exactly() {
         assert!(field.len() <= format!("{x:?}").len() + 1, "{field}");
     }
 }
+
+#[test]
+fn f32_matrices_written_by_rot_read_back_under_the_1e_6_tolerance() {
+    let rows = read_csv("quats.csv");
+    let matrices = rot_ok(
+        &["convert", "--f32", "--from", "quat-xyzw", "--to", "matrix"],
+        &lines_of(&rows, 0..4),
+    );
+    let back = parse_rows(&rot_ok(
+        &["convert", "--f32", "--from", "matrix", "--to", "quat-xyzw"],
+        &matrices,
+    ));
+    for (got, want) in back.iter().zip(&rows) {
+        assert!(quat_diff(got, want) <= F32_QUAT_TOL, "{got:?} vs {want:?}");
+    }
+}
