@@ -5,7 +5,7 @@
 //! Every accuracy test prints its measured worst case:
 //! `cargo test -p rot-core --test axis_angle -- --nocapture --test-threads=1 2>&1 | grep worst`
 
-/// Measured worst cases, asserted with a small margin. Units: `*_ulp` in multiples of the
+/// Measured worst cases (std and libm back ends), asserted with a small margin. Units: `*_ulp` in multiples of the
 /// precision's epsilon, `*_rad` in radians.
 pub struct Bounds {
     /// Angle between `from_rotvec(v)` and `from_axis_angle(v̂, |v|)`, in ε.
@@ -371,7 +371,9 @@ macro_rules! precision_tests {
                 let d = Rotation::from_xyzw(1.0, 0.0, 0.0, 0.0)
                     .unwrap()
                     .to_rotvec_degrees();
-                assert!((d.length() - 180.0).abs() <= 180.0 * EPS);
+                assert_eq!(d, V3::new(180.0, 0.0, 0.0), "a half turn is exactly 180°");
+                let d = Rotation::from_rotation_y(PI / 2.0).to_rotvec_degrees();
+                assert!((d - V3::new(0.0, 90.0, 0.0)).length() <= 90.0 * EPS, "{d}");
             }
 
             #[test]
@@ -694,7 +696,7 @@ precision_tests!(
         angle_rel_ulp: 2.5,
         angle_near_pi_ulp: 2.5,
         round_trip_ulp: 6.0,
-        quat_exp_ln_ulp: 3.0,
+        quat_exp_ln_ulp: 3.5, // 2.2 with std, 3.03 with libm
         powf_ulp: 20.0,
     },
     tiny_exp10 = -154,
