@@ -226,6 +226,11 @@ impl<W: Write, E: Write> Runner<W, E> {
         let mut starts = [0usize; 9];
         let mut line_no: u64 = 0;
         loop {
+            if line_no % 4096 == 0 {
+                if let Some(p) = self.progress.as_mut() {
+                    p.draw(&mut self.err, reader.consumed(), self.rows);
+                }
+            }
             let line = match reader.next_line() {
                 Ok(Some(line)) => line,
                 Ok(None) => return Ok(()),
@@ -282,11 +287,6 @@ impl<W: Write, E: Write> Runner<W, E> {
                     continue;
                 }
                 Err(RowFail::Io(e)) => return Err(self.write_failed(e)),
-            }
-            if self.rows % 4096 == 0 {
-                if let Some(p) = self.progress.as_mut() {
-                    p.draw(&mut self.err, reader.consumed(), self.rows);
-                }
             }
         }
     }
@@ -350,5 +350,35 @@ fn describe_field_error<F: Real>(
         FieldError::TooMany { pos, found } | FieldError::TooFew { pos, found } => {
             (pos, format!("expected {}, found {found}", what()))
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn progress_bar_draws_on_one_line_and_erases_itself() {
+        let past = Instant::now() - Duration::from_secs(1);
+        let mut p = Progress {
+            total: 200,
+            start: past,
+            last: past,
+            shown: false,
+        };
+        let mut err = Vec::new();
+        p.draw(&mut err, 100, 7);
+        let text = String::from_utf8(err.clone()).unwrap();
+        assert!(text.starts_with("\r\x1b[2K[==============="), "{text:?}");
+        assert!(
+            text.contains(" 50%") && text.contains(" 7 rows"),
+            "{text:?}"
+        );
+        assert!(!text.contains('\n'));
+        // A second draw within 150 ms is skipped.
+        p.draw(&mut err, 150, 8);
+        assert_eq!(err.len(), text.len());
+        p.clear(&mut err);
+        assert!(err.ends_with(b"\r\x1b[2K"));
     }
 }
