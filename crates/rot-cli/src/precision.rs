@@ -88,7 +88,7 @@ pub trait Precision {
     fn from_euler(c: Convention, angles: [Self::Real; 3]) -> Result<Self::Rot, Error>;
     /// Canonical Euler angles (radians) and the gimbal-lock flag.
     fn to_euler(r: Self::Rot, c: Convention) -> ([Self::Real; 3], bool);
-    /// Spherical linear interpolation, the short way, `t` in `[0, 1]`.
+    /// Spherical linear interpolation (rot-core's `Rotation::slerp`), the short way, `t` in `[0, 1]`.
     fn slerp(a: Self::Rot, b: Self::Rot, t: Self::Real) -> Self::Rot;
 }
 
@@ -161,8 +161,7 @@ macro_rules! impl_precision {
             }
             #[inline]
             fn slerp(a: Rot, b: Rot, t: $real) -> Rot {
-                // Stand-in until rot-core's `Rotation::slerp` (branch `interp`) is merged.
-                Rot::from_quat_unchecked(a.to_quat().slerp(b.to_quat(), t))
+                a.slerp(b, t)
             }
         }
     };

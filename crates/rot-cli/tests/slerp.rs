@@ -55,7 +55,7 @@ fn slerp_matches_scipy_slerp_scalar_first() {
 
 #[test]
 fn slerp_f32_matches_scipy_to_single_precision() {
-    let w = check("xyzw", true, 3e-7);
+    let w = check("xyzw", true, 2e-7);
     eprintln!("slerp f32: worst {w:e}");
 }
 
