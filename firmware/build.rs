@@ -1,0 +1,128 @@
+//! Picks the board's memory map and computes the expected values the self-test checks.
+//!
+//! The expected values come from rot-core on the host in f64 with std maths (itself checked
+//! against scipy's reference vectors in rot-core's tests); the firmware recomputes them on the
+//! target (f32 and soft-float f64, libm maths) and compares.
+
+use std::fmt::Write as _;
+use std::{env, fs, path::PathBuf};
+
+use rot_core::f64::Rotation;
+use rot_core::glam::DVec3;
+use rot_core::Convention;
+
+/// Small deterministic generator (64-bit LCG), so the cases are the same on every build.
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn angle(&mut self) -> f64 {
+        (self.next() * 2.0 - 1.0) * std::f64::consts::PI
+    }
+}
+
+fn arr(v: &[f64]) -> String {
+    let items: Vec<String> = v.iter().map(|x| format!("{x:?}")).collect();
+    format!("[{}]", items.join(", "))
+}
+
+fn main() {
+    let out = PathBuf::from(env::var("OUT_DIR").unwrap());
+    let target = env::var("TARGET").unwrap_or_default();
+    let board = if target.starts_with("thumbv6m") {
+        "microbit"
+    } else if target.starts_with("thumbv7m") {
+        "lm3s6965evb"
+    } else {
+        "mps2-an386"
+    };
+    let memory = PathBuf::from(format!("boards/{board}/memory.x"));
+    fs::copy(&memory, out.join("memory.x")).expect("board memory.x");
+    println!("cargo:rustc-link-search={}", out.display());
+    println!("cargo:rerun-if-changed=boards");
+    println!("cargo:rerun-if-changed=build.rs");
+
+    let mut rng = Lcg(0x5eed_2026_12_13);
+    let mut s = String::new();
+    let half_pi = std::f64::consts::FRAC_PI_2;
+
+    // Euler cases: several conventions, random angles plus angles a hair from and at gimbal lock.
+    s.push_str("pub const EULER: &[EulerCase] = &[\n");
+    for text in ["ZYX", "XYZ", "zyx", "yxz", "ZXZ", "zxz", "YZY", "xyx"] {
+        let conv: Convention = text.parse().unwrap();
+        let lock_mid = if conv.is_proper() { 0.0 } else { half_pi };
+        let mut cases: Vec<[f64; 3]> = (0..6).map(|_| [rng.angle(), rng.angle() * 0.5, rng.angle()]).collect();
+        if conv.is_proper() {
+            for c in &mut cases {
+                c[1] = c[1].abs() * 2.0;
+            }
+        }
+        for off in [0.0, 1e-7, 1e-5, 1e-3] {
+            cases.push([rng.angle(), lock_mid - off, rng.angle()]);
+            cases.push([rng.angle(), -lock_mid + off, rng.angle()]);
+        }
+        for angles in cases {
+            // Inputs exactly representable in f32, so both precisions see the same numbers.
+            let angles = angles.map(|a| a as f32 as f64);
+            let q = Rotation::from_euler(conv, angles).unwrap().to_xyzw();
+            writeln!(s, "    EulerCase {{ conv: {text:?}, angles: {}, quat: {} }},", arr(&angles), arr(&q)).unwrap();
+        }
+    }
+    s.push_str("];\n");
+
+    // Rotations: random, near identity, near half turns; their matrix, rotation vector, axis-angle.
+    s.push_str("pub const ROTS: &[RotCase] = &[\n");
+    let mut rots = Vec::new();
+    for _ in 0..12 {
+        let v = DVec3::new(rng.next() - 0.5, rng.next() - 0.5, rng.next() - 0.5);
+        rots.push(Rotation::from_axis_angle(v, rng.next() * std::f64::consts::PI).unwrap());
+    }
+    for angle in [1e-8, 1e-4, std::f64::consts::PI - 1e-6, std::f64::consts::PI] {
+        let v = DVec3::new(rng.next(), rng.next() - 0.5, 0.3);
+        rots.push(Rotation::from_axis_angle(v, angle).unwrap());
+    }
+    let rots: Vec<Rotation> = rots
+        .iter()
+        .map(|r| {
+            let [x, y, z, w] = r.to_xyzw().map(|c| c as f32 as f64);
+            Rotation::from_xyzw(x, y, z, w).unwrap()
+        })
+        .collect();
+    for r in &rots {
+        let rows = r.to_rows();
+        let (axis, angle) = r.to_axis_angle();
+        writeln!(
+            s,
+            "    RotCase {{ quat: {}, rows: [{}, {}, {}], rotvec: {}, axis: {}, angle: {angle:?} }},",
+            arr(&r.to_xyzw()),
+            arr(&rows[0]),
+            arr(&rows[1]),
+            arr(&rows[2]),
+            arr(&r.to_rotvec().to_array()),
+            arr(&axis.to_array()),
+        )
+        .unwrap();
+    }
+    s.push_str("];\n");
+
+    // Slerp: pairs (random, close, near-antipodal) at several t.
+    s.push_str("pub const SLERP: &[SlerpCase] = &[\n");
+    for (i, a) in rots.iter().enumerate() {
+        let b = rots[(i * 7 + 3) % rots.len()];
+        let f32_exact = |r: Rotation| {
+            let [x, y, z, w] = r.to_xyzw().map(|c| c as f32 as f64);
+            Rotation::from_xyzw(x, y, z, w).unwrap()
+        };
+        let close = f32_exact(*a * Rotation::from_rotation_x(1e-6));
+        let anti = f32_exact(-(*a * Rotation::from_rotation_y(1e-4)));
+        for (bb, t) in [(b, 0.3), (b, 0.75), (close, 0.5), (anti, 0.4), (b, 0.0), (b, 1.0)] {
+            let q = a.slerp(bb, t).to_xyzw();
+            writeln!(s, "    SlerpCase {{ a: {}, b: {}, t: {t:?}, quat: {} }},", arr(&a.to_xyzw()), arr(&bb.to_xyzw()), arr(&q)).unwrap();
+        }
+    }
+    s.push_str("];\n");
+
+    fs::write(out.join("expected.rs"), s).unwrap();
+}

@@ -1,0 +1,80 @@
+//! The no-panic proof: a release build that calls every checked API of rot-core (f32 and f64)
+//! on inputs the optimiser cannot see, and whose panic handler refers to a symbol that does not
+//! exist. If any panic path in those APIs were reachable, the link would fail with
+//! `undefined symbol: rot_core_has_a_reachable_panic`. Built by `scripts/firmware.sh`; never run.
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+use cortex_m_rt::entry;
+use rot_core::Convention;
+
+macro_rules! exercise {
+    ($m:ident, $t:ty) => {{
+        use rot_core::$m::{Mat3, Mat4, Quat, Rotation, Rotation2, Spherical, Vec2, Vec3};
+        let x: [$t; 16] = black_box([0.0; 16]);
+        let text = black_box("ZYX");
+        let conv = Convention::parse(text).unwrap_or(Convention::YAW_PITCH_ROLL);
+        let mut acc: $t = 0.0;
+        let q = Quat::from_xyzw(x[0], x[1], x[2], x[3]);
+        let v = Vec3::new(x[4], x[5], x[6]);
+        let w = Vec3::new(x[7], x[8], x[9]);
+        let u = Vec3::new(x[10], x[11], x[12]);
+        let r = Rotation::from_quat(q).unwrap_or(Rotation::IDENTITY);
+        let s = Rotation::from_euler(conv, [x[4], x[5], x[6]]).unwrap_or(Rotation::IDENTITY);
+        let e = r.to_euler(conv);
+        acc += e.angles[0] + e.angles[1] + e.angles[2] + <$t>::from(u8::from(e.gimbal_lock));
+        acc += r.to_euler_degrees(conv).angles[2];
+        acc += r.to_yaw_pitch_roll().angles[1];
+        let ypr = Rotation::from_yaw_pitch_roll(x[1], x[2], x[3]).unwrap_or(s);
+        let m = Mat3::from_cols(v, w, u);
+        let a = Rotation::from_matrix(m).unwrap_or(ypr);
+        let b = Rotation::from_matrix_orthonormalize(m).unwrap_or(a);
+        let c = Rotation::from_mat4(Mat4::from_mat3(m)).unwrap_or(b);
+        let d = Rotation::from_basis(v, w, u).unwrap_or(c);
+        let f = Rotation::from_axes(v, w, u).unwrap_or(d);
+        let g = Rotation::from_axis_angle(v, x[13]).unwrap_or(f);
+        let h = Rotation::from_rotvec(w).unwrap_or(g);
+        let i = Rotation::from_rotation_arc(v, u).unwrap_or(h);
+        let j = Rotation::exp(v).unwrap_or(i);
+        let k = j.powf(x[14]).unwrap_or(j);
+        let l = Rotation::from_rows([[x[0], x[1], x[2]], [x[3], x[4], x[5]], [x[6], x[7], x[8]]])
+            .unwrap_or(k);
+        let (axis, angle) = l.to_axis_angle();
+        acc += axis.x + angle + l.to_rotvec().y + l.ln().z + l.angle() + l.angle_to(r);
+        acc += l.to_matrix().x_axis.x + l.to_mat4().w_axis.w + l.to_rows()[1][2];
+        acc += l.to_axes()[2].z;
+        let z = l.slerp(r, x[15]) * s * l.inverse() * l.canonical();
+        acc += (z * v).x;
+        if let Ok((sph, _flag)) = Spherical::from_cartesian(v) {
+            acc += sph.r + sph.theta + sph.phi + sph.to_cartesian().z;
+        }
+        if let Ok(sph) = Spherical::new(x[0], x[1], x[2]) {
+            acc += sph.to_cartesian().x;
+        }
+        let r2 = Rotation2::from_cos_sin(x[0], x[1]).unwrap_or(Rotation2::from_angle(x[2]));
+        let r2 = Rotation2::from_matrix(r2.to_matrix()).unwrap_or(r2);
+        acc += (r2 * r2.inverse() * Vec2::new(x[3], x[4])).x + r2.angle();
+        acc += rot_core::$m::quat_exp(q).w + rot_core::$m::quat_ln(q).x;
+        black_box(acc);
+        black_box(z);
+    }};
+}
+
+#[entry]
+fn main() -> ! {
+    loop {
+        exercise!(f32, f32);
+        exercise!(f64, f64);
+    }
+}
+
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    extern "C" {
+        // Deliberately undefined: referencing it fails the link.
+        fn rot_core_has_a_reachable_panic() -> !;
+    }
+    // SAFETY: never executes; the build fails first if this handler is reachable at all.
+    unsafe { rot_core_has_a_reachable_panic() }
+}

@@ -1,0 +1,52 @@
+//! Size probe: a minimal firmware that uses only the rot-core APIs its cargo features name
+//! (`size-from-euler`, `size-to-euler`, `size-to-matrix`, `size-mul`, `size-slerp`), f32 only.
+//! `scripts/firmware.sh` reports `.text + .rodata` for each, at opt-level "s" with LTO. Its
+//! panic handler cannot link, so it is also a no-panic proof for those APIs.
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+use cortex_m_rt::entry;
+#[allow(unused_imports)]
+use rot_core::{Convention, Rotation};
+
+#[entry]
+fn main() -> ! {
+    loop {
+        #[allow(unused_variables, unused_mut)]
+        let mut r = black_box(Rotation::IDENTITY);
+        #[allow(unused_variables)]
+        let x: [f32; 4] = black_box([0.0; 4]);
+        #[cfg(feature = "size-from-euler")]
+        {
+            r = Rotation::from_euler(Convention::YAW_PITCH_ROLL, [x[0], x[1], x[2]]).unwrap_or(r);
+        }
+        #[cfg(feature = "size-to-euler")]
+        {
+            black_box(r.to_euler(Convention::YAW_PITCH_ROLL));
+        }
+        #[cfg(feature = "size-to-matrix")]
+        {
+            black_box(r.to_matrix());
+        }
+        #[cfg(feature = "size-mul")]
+        {
+            r = r * black_box(r);
+        }
+        #[cfg(feature = "size-slerp")]
+        {
+            r = r.slerp(black_box(Rotation::IDENTITY), x[3]);
+        }
+        black_box(r);
+    }
+}
+
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    extern "C" {
+        // Deliberately undefined: referencing it fails the link.
+        fn rot_core_has_a_reachable_panic() -> !;
+    }
+    // SAFETY: never executes; the build fails first if this handler is reachable at all.
+    unsafe { rot_core_has_a_reachable_panic() }
+}

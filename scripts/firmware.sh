@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# rot-core on Cortex-M: self-test under QEMU, the no-panic link check, and the size report.
+#
+#   bash scripts/firmware.sh          # test: run the self-test on both boards + no-panic builds
+#   bash scripts/firmware.sh size     # print the .text + .rodata table (README "Using rot in firmware")
+#
+# Needs qemu-system-arm and the thumb targets (scripts/setup.sh installs them).
+set -euo pipefail
+cd "$(dirname "$0")/../firmware"
+
+# target → QEMU board (runner in firmware/.cargo/config.toml)
+boards=("thumbv7em-none-eabihf:mps2-an386 (Cortex-M4F)" "thumbv6m-none-eabi:microbit (Cortex-M0, no FPU)")
+
+llvm_size() {
+  local sysroot
+  sysroot=$(rustc --print sysroot)
+  "$sysroot/lib/rustlib/x86_64-unknown-linux-gnu/bin/llvm-size" "$@"
+}
+
+text_rodata() { # ELF → bytes of .text + .rodata
+  llvm_size -A "$1" | awk '$1 == ".text" || $1 == ".rodata" { s += $2 } END { print s + 0 }'
+}
+
+case "${1:-test}" in
+test)
+  for entry in "${boards[@]}"; do
+    target=${entry%%:*}
+    board=${entry#*:}
+    echo "--- self-test on $board [$target]"
+    # the runner is QEMU; a hung firmware must not hang the suite
+    timeout 300 cargo run --quiet --release --target "$target" --bin selftest
+    echo "--- no-panic link check [$target]"
+    cargo build --quiet --release --target "$target" --bin nopanic
+    cargo build --quiet --release --target "$target" --bin size --features size-all
+    echo "no reachable panic in rot-core's checked APIs (nopanic and size firmwares link)"
+  done
+  echo "--- no_std build for riscv32imac-unknown-none-elf"
+  (cd .. && cargo build --quiet -p rot-core --no-default-features --features libm \
+    --target riscv32imac-unknown-none-elf)
+  ;;
+size)
+  variants=("" size-from-euler size-to-euler size-to-matrix size-mul size-slerp size-all)
+  printf '| features | %s | %s |\n|---|---|---|\n' thumbv7em-none-eabihf thumbv6m-none-eabi
+  for f in "${variants[@]}"; do
+    row="| ${f:-none (empty firmware)} |"
+    for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
+      cargo build --quiet --release --target "$target" --bin size ${f:+--features "$f"}
+      row+=" $(text_rodata "target/$target/release/size") |"
+    done
+    echo "$row"
+  done
+  ;;
+*)
+  echo "usage: $0 [test|size]" >&2
+  exit 2
+  ;;
+esac
