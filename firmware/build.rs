@@ -15,7 +15,10 @@ use rot_core::Convention;
 struct Lcg(u64);
 impl Lcg {
     fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (self.0 >> 11) as f64 / (1u64 << 53) as f64
     }
     fn angle(&mut self) -> f64 {
@@ -44,7 +47,7 @@ fn main() {
     println!("cargo:rerun-if-changed=boards");
     println!("cargo:rerun-if-changed=build.rs");
 
-    let mut rng = Lcg(0x5eed_2026_12_13);
+    let mut rng = Lcg(0x5eed_2026_1213);
     let mut s = String::new();
     let half_pi = std::f64::consts::FRAC_PI_2;
 
@@ -53,7 +56,9 @@ fn main() {
     for text in ["ZYX", "XYZ", "zyx", "yxz", "ZXZ", "zxz", "YZY", "xyx"] {
         let conv: Convention = text.parse().unwrap();
         let lock_mid = if conv.is_proper() { 0.0 } else { half_pi };
-        let mut cases: Vec<[f64; 3]> = (0..6).map(|_| [rng.angle(), rng.angle() * 0.5, rng.angle()]).collect();
+        let mut cases: Vec<[f64; 3]> = (0..6)
+            .map(|_| [rng.angle(), rng.angle() * 0.5, rng.angle()])
+            .collect();
         if conv.is_proper() {
             for c in &mut cases {
                 c[1] = c[1].abs() * 2.0;
@@ -67,7 +72,13 @@ fn main() {
             // Inputs exactly representable in f32, so both precisions see the same numbers.
             let angles = angles.map(|a| a as f32 as f64);
             let q = Rotation::from_euler(conv, angles).unwrap().to_xyzw();
-            writeln!(s, "    EulerCase {{ conv: {text:?}, angles: {}, quat: {} }},", arr(&angles), arr(&q)).unwrap();
+            writeln!(
+                s,
+                "    EulerCase {{ conv: {text:?}, angles: {}, quat: {} }},",
+                arr(&angles),
+                arr(&q)
+            )
+            .unwrap();
         }
     }
     s.push_str("];\n");
@@ -79,7 +90,12 @@ fn main() {
         let v = DVec3::new(rng.next() - 0.5, rng.next() - 0.5, rng.next() - 0.5);
         rots.push(Rotation::from_axis_angle(v, rng.next() * std::f64::consts::PI).unwrap());
     }
-    for angle in [1e-8, 1e-4, std::f64::consts::PI - 1e-6, std::f64::consts::PI] {
+    for angle in [
+        1e-8,
+        1e-4,
+        std::f64::consts::PI - 1e-6,
+        std::f64::consts::PI,
+    ] {
         let v = DVec3::new(rng.next(), rng.next() - 0.5, 0.3);
         rots.push(Rotation::from_axis_angle(v, angle).unwrap());
     }
@@ -117,9 +133,45 @@ fn main() {
         };
         let close = f32_exact(*a * Rotation::from_rotation_x(1e-6));
         let anti = f32_exact(-(*a * Rotation::from_rotation_y(1e-4)));
-        for (bb, t) in [(b, 0.3), (b, 0.75), (close, 0.5), (anti, 0.4), (b, 0.0), (b, 1.0)] {
+        for (bb, t) in [
+            (b, 0.3),
+            (b, 0.75),
+            (close, 0.5),
+            (anti, 0.4),
+            (b, 0.0),
+            (b, 1.0),
+        ] {
             let q = a.slerp(bb, t).to_xyzw();
-            writeln!(s, "    SlerpCase {{ a: {}, b: {}, t: {t:?}, quat: {} }},", arr(&a.to_xyzw()), arr(&bb.to_xyzw()), arr(&q)).unwrap();
+            writeln!(
+                s,
+                "    SlerpCase {{ a: {}, b: {}, t: {t:?}, quat: {} }},",
+                arr(&a.to_xyzw()),
+                arr(&bb.to_xyzw()),
+                arr(&q)
+            )
+            .unwrap();
+        }
+    }
+    s.push_str("];\n");
+
+    // Squad: consecutive keys of the rotations above, helpers from their neighbours.
+    s.push_str("pub const SQUAD: &[SquadCase] = &[\n");
+    for w in rots.windows(4).step_by(3) {
+        let (k0, k1, k2, k3) = (w[0], w[1], w[2], w[3]);
+        let s1 = Rotation::squad_intermediate(k0, k1, k2);
+        let s2 = Rotation::squad_intermediate(k1, k2, k3);
+        for t in [0.0, 0.25, 0.5, 0.9, 1.0] {
+            let q = k1.squad(s1, s2, k2, t).to_xyzw();
+            writeln!(
+                s,
+                "    SquadCase {{ keys: [{}, {}, {}, {}], t: {t:?}, quat: {} }},",
+                arr(&k0.to_xyzw()),
+                arr(&k1.to_xyzw()),
+                arr(&k2.to_xyzw()),
+                arr(&k3.to_xyzw()),
+                arr(&q)
+            )
+            .unwrap();
         }
     }
     s.push_str("];\n");

@@ -3,6 +3,7 @@
 #
 #   bash scripts/firmware.sh          # test: run the self-test on both boards + no-panic builds
 #   bash scripts/firmware.sh size     # print the .text + .rodata table (README "Using rot in firmware")
+#   bash scripts/firmware.sh find-panics  # source lines of reachable panics, if the check fails
 #
 # Needs qemu-system-arm and the thumb targets (scripts/setup.sh installs them).
 set -euo pipefail
@@ -34,6 +35,14 @@ test)
     cargo build --quiet --release --target "$target" --bin size --features size-all
     echo "no reachable panic in rot-core's checked APIs (nopanic and size firmwares link)"
   done
+  echo "--- the no-panic check catches a panic (a deliberate out-of-bounds index must not link)"
+  if out=$(cargo build --quiet --release --target thumbv7em-none-eabihf --bin nopanic \
+    --features deliberate-panic 2>&1); then
+    echo "FAIL: a firmware with a reachable panic linked" >&2
+    exit 1
+  fi
+  grep -q "undefined symbol: rot_core_has_a_reachable_panic" <<<"$out"
+  echo "ok: the deliberate panic was refused at link time"
   echo "--- no_std build for riscv32imac-unknown-none-elf"
   (cd .. && cargo build --quiet -p rot-core --no-default-features --features libm \
     --target riscv32imac-unknown-none-elf)
@@ -50,8 +59,16 @@ size)
     echo "$row"
   done
   ;;
+find-panics)
+  # Lists the source lines of reachable panics in the nopanic firmware (when its check fails).
+  target=${2:-thumbv7em-none-eabihf}
+  CARGO_PROFILE_RELEASE_DEBUG=1 cargo build --quiet --release --target "$target" --bin nopanic \
+    --features find-panics
+  "$(rustc --print sysroot)/lib/rustlib/x86_64-unknown-linux-gnu/bin/llvm-objdump" -d -l --demangle \
+    "target/$target/release/nopanic" | grep -B12 "bl.*<core::panicking" | grep -E "^; /" || true
+  ;;
 *)
-  echo "usage: $0 [test|size]" >&2
+  echo "usage: $0 [test|size|find-panics [TARGET]]" >&2
   exit 2
   ;;
 esac

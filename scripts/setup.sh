@@ -19,7 +19,7 @@ for c in "${need_components[@]}"; do
   fi
 done
 
-need_targets=(thumbv6m-none-eabi thumbv7em-none-eabihf)
+need_targets=(thumbv6m-none-eabi thumbv7em-none-eabihf riscv32imac-unknown-none-elf)
 installed_targets=$(rustup target list --installed)
 missing=()
 for t in "${need_targets[@]}"; do
@@ -28,6 +28,13 @@ done
 if ((${#missing[@]})); then
   log "rustup target add ${missing[*]}"
   rustup target add "${missing[@]}"
+fi
+
+# --- QEMU for the Cortex-M firmware tests (Debian package) ---------------------------------------
+if ! command -v qemu-system-arm >/dev/null 2>&1; then
+  log "apt-get install qemu-system-arm"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends qemu-system-arm
 fi
 
 log "ready"

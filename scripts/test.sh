@@ -12,6 +12,7 @@ step "format"
 cargo fmt --all -- --check
 # cargo fmt does not follow the `#[path]` modules inside `shared_sources!`: check them directly.
 rustfmt --check --edition 2021 crates/rot-core/src/*.rs
+cargo fmt --manifest-path firmware/Cargo.toml -- --check
 
 step "clippy (default features, then all features)"
 cargo clippy --workspace --all-targets -- -D warnings
@@ -28,6 +29,11 @@ step "no_std builds for Cortex-M"
 for target in thumbv6m-none-eabi thumbv7em-none-eabihf; do
   cargo build -p rot-core --no-default-features --features libm --target "$target"
 done
+
+step "firmware: self-test under QEMU (Cortex-M4F, Cortex-M0), no-panic link check, riscv32 build"
+cargo clippy --quiet --manifest-path firmware/Cargo.toml --release --target thumbv7em-none-eabihf \
+  --bins -- -D warnings
+bash scripts/firmware.sh test
 
 step "docs"
 RUSTDOCFLAGS="-D warnings" cargo doc -p rot-core --no-deps --all-features

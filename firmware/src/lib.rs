@@ -38,7 +38,23 @@ pub struct SlerpCase {
     pub quat: [f64; 4],
 }
 
-include!(concat!(env!("OUT_DIR"), "/expected.rs"));
+/// A squad case: four consecutive keys, the parameter between the middle two, the result.
+pub struct SquadCase {
+    /// Keys `k0..k3`; squad runs from `k1` to `k2` with helpers from the neighbours.
+    pub keys: [[f64; 4]; 4],
+    /// Parameter in `[0, 1]`.
+    pub t: f64,
+    /// Host's `k1.squad(s1, s2, k2, t)`.
+    pub quat: [f64; 4],
+}
+
+// Generated data: exact float literals (some happen to equal π).
+#[allow(clippy::approx_constant)]
+mod expected {
+    use super::{EulerCase, RotCase, SlerpCase, SquadCase};
+    include!(concat!(env!("OUT_DIR"), "/expected.rs"));
+}
+pub use expected::{EULER, ROTS, SLERP, SQUAD};
 
 /// The worst error seen by one named check, against its bound.
 pub struct Check {
@@ -57,13 +73,20 @@ pub struct Check {
 impl Check {
     /// A new check with no cases yet.
     pub const fn new(name: &'static str, bound: f64) -> Check {
-        Check { name, bound, worst: 0.0, failures: 0, cases: 0 }
+        Check {
+            name,
+            bound,
+            worst: 0.0,
+            failures: 0,
+            cases: 0,
+        }
     }
 
     /// Records one case's error.
     pub fn record(&mut self, err: f64) {
         self.cases += 1;
-        if !(err <= self.bound) {
+        let within = err <= self.bound; // false for NaN
+        if !within {
             self.failures += 1;
         }
         if err > self.worst || err.is_nan() {
@@ -76,12 +99,12 @@ impl Check {
         self.record(if ok { 0.0 } else { f64::INFINITY });
     }
 
-    /// `worst` in units of 1e-12 (for printing without float formatting), saturating.
-    pub fn worst_pico(&self) -> u64 {
+    /// `worst` in units of 1e-18 (for printing without float formatting), saturating.
+    pub fn worst_atto(&self) -> u64 {
         if self.worst.is_nan() {
             u64::MAX
         } else {
-            (self.worst * 1e12) as u64
+            (self.worst * 1e18) as u64
         }
     }
 }

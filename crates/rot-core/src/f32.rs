@@ -3,9 +3,11 @@
 //! These are also re-exported at the crate root, so `rot_core::Rotation` is
 //! `rot_core::f32::Rotation`. The source is shared with [`crate::f64`](mod@crate::f64); see `lib.rs`.
 
-pub(crate) type Real = f32;
+/// The scalar type of this precision, so code can be written once for both.
+pub type Real = f32;
 pub(crate) use core::f32::consts;
-pub(crate) use glam::{Mat2, Mat3, Mat4, Quat, Vec2, Vec3, Vec4};
+/// glam's types of this precision (`Quat`, `Vec3`, ... are `DQuat`, `DVec3`, ... in `f64`).
+pub use glam::{Mat2, Mat3, Mat4, Quat, Vec2, Vec3, Vec4};
 
 /// Precision-specific tolerances and thresholds used by the shared algorithms.
 pub(crate) mod params {

@@ -3,9 +3,11 @@
 //! The same API as the crate root, where the `f32` versions live; the source is shared (see
 //! `lib.rs`), so the two can never drift apart.
 
-pub(crate) type Real = f64;
+/// The scalar type of this precision, so code can be written once for both.
+pub type Real = f64;
 pub(crate) use core::f64::consts;
-pub(crate) use glam::{
+/// glam's types of this precision (`Quat`, `Vec3`, ... are `DQuat`, `DVec3`, ... in `f64`).
+pub use glam::{
     DMat2 as Mat2, DMat3 as Mat3, DMat4 as Mat4, DQuat as Quat, DVec2 as Vec2, DVec3 as Vec3,
     DVec4 as Vec4,
 };

@@ -603,7 +603,7 @@ fn weighted_mean_impl(rotations: &[Rotation], weights: Option<&[Real]>) -> Resul
             }
         }
     }
-    let v = top_eigenvector4(m);
+    let v = crate::eigen::top_eigenvector4(m);
     let f = first.unwrap_or([0.0, 0.0, 0.0, 1.0]);
     let dot = v[0] * f[0] + v[1] * f[1] + v[2] * f[2] + v[3] * f[3];
     let sign = if dot < 0.0 { -1.0 } else { 1.0 };
@@ -614,78 +614,6 @@ fn weighted_mean_impl(rotations: &[Rotation], weights: Option<&[Real]>) -> Resul
         (sign * v[3]) as Real,
     );
     Rotation::from_quat(Quat::from_vec4(q))
-}
-
-/// The unit eigenvector of the largest eigenvalue of the symmetric 4x4 matrix `a`, by cyclic
-/// Jacobi rotations (bounded: at most 32 sweeps).
-#[allow(clippy::needless_range_loop)] // index form mirrors the maths
-fn top_eigenvector4(mut a: [[f64; 4]; 4]) -> [f64; 4] {
-    let mut v = [[0.0f64; 4]; 4];
-    for (i, row) in v.iter_mut().enumerate() {
-        row[i] = 1.0;
-    }
-    for _sweep in 0..32 {
-        let mut off = 0.0;
-        let mut diag = 0.0;
-        for i in 0..4 {
-            diag += a[i][i] * a[i][i];
-            for j in (i + 1)..4 {
-                off += a[i][j] * a[i][j];
-            }
-        }
-        if off.is_nan() || off <= 1e-36 * diag {
-            break;
-        }
-        for p in 0..3 {
-            for q in (p + 1)..4 {
-                let apq = a[p][q];
-                if apq == 0.0 {
-                    continue;
-                }
-                // Rotation angle that zeroes a[p][q]: tan of it is the smaller root of
-                // t² + 2ζt − 1 = 0 with ζ = (a_qq − a_pp)/(2 a_pq).
-                let zeta = (a[q][q] - a[p][p]) / (2.0 * apq);
-                let t = if math::abs(zeta) > 1e150 {
-                    0.5 / zeta
-                } else {
-                    let r = math::sqrt(zeta * zeta + 1.0);
-                    if zeta >= 0.0 {
-                        1.0 / (zeta + r)
-                    } else {
-                        -1.0 / (r - zeta)
-                    }
-                };
-                let c = 1.0 / math::sqrt(t * t + 1.0);
-                let s = t * c;
-                // A ← Jᵀ A J on rows/columns p, q.
-                for k in 0..4 {
-                    let akp = a[k][p];
-                    let akq = a[k][q];
-                    a[k][p] = c * akp - s * akq;
-                    a[k][q] = s * akp + c * akq;
-                }
-                for k in 0..4 {
-                    let apk = a[p][k];
-                    let aqk = a[q][k];
-                    a[p][k] = c * apk - s * aqk;
-                    a[q][k] = s * apk + c * aqk;
-                }
-                for row in v.iter_mut() {
-                    let vkp = row[p];
-                    let vkq = row[q];
-                    row[p] = c * vkp - s * vkq;
-                    row[q] = s * vkp + c * vkq;
-                }
-            }
-        }
-    }
-    let mut best = 0;
-    for i in 1..4 {
-        if a[i][i] > a[best][best] {
-            best = i;
-        }
-    }
-    [v[0][best], v[1][best], v[2][best], v[3][best]]
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -120,6 +120,7 @@ compile_error!("rot-core needs its maths from `std` (default feature) or `libm`:
 pub use glam;
 
 mod convention;
+mod eigen;
 mod error;
 mod math;
 mod singularity;

@@ -6,7 +6,18 @@
 //! both back ends.
 
 /// Floating-point operations used by rot's algorithms, implemented for `f32` and `f64`.
-pub(crate) trait Float: Copy {
+pub(crate) trait Float:
+    Copy
+    + PartialOrd
+    + core::ops::Add<Output = Self>
+    + core::ops::Sub<Output = Self>
+    + core::ops::Mul<Output = Self>
+    + core::ops::Div<Output = Self>
+{
+    const ZERO: Self;
+    const ONE: Self;
+    const ONE_64TH: Self;
+    const EPSILON: Self;
     fn sqrt(self) -> Self;
 
     fn atan2(self, x: Self) -> Self;
@@ -22,6 +33,10 @@ pub(crate) trait Float: Copy {
 macro_rules! impl_real {
     ($t:ident, $sincos:ident: $($f:ident($($a:ident),*) = $libm:ident),* $(,)?) => {
         impl Float for $t {
+            const ZERO: $t = 0.0;
+            const ONE: $t = 1.0;
+            const ONE_64TH: $t = 1.0 / 64.0;
+            const EPSILON: $t = $t::EPSILON;
             $(
                 #[inline(always)]
                 fn $f(self $(, $a: $t)*) -> $t {

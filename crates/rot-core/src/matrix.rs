@@ -163,16 +163,12 @@ fn cofactor_det(m: Mat3) -> (Mat3, Real) {
     (cof, a.dot(cof.x_axis))
 }
 
-/// At most this many cyclic Jacobi sweeps in [`davenport_quat`] (4x4 symmetric matrices need
-/// 3 to 5; each sweep is 6 plane rotations).
-const JACOBI_MAX_SWEEPS: usize = 16;
-
 /// The unit quaternion `[x, y, z, w]` of the rotation `R` that maximises `tr(Rᵀ m)` (the
 /// rotation nearest to `m` in the Frobenius norm): the eigenvector of the largest eigenvalue of
 /// Davenport's symmetric 4x4 matrix `K(m)` (Davenport's q-method, in the matrix form of
 /// Bar-Itzhack, "New method for extracting the quaternion from a rotation matrix", J.
-/// Guidance, Control, and Dynamics 23(6), 2000), found by the cyclic Jacobi eigenvalue method
-/// (Golub & Van Loan, "Matrix Computations", §8.5), which is backward stable: the error is
+/// Guidance, Control, and Dynamics 23(6), 2000), found by the crate's cyclic Jacobi eigen
+/// solver (`eigen.rs`, Golub & Van Loan §8.5), which is backward stable: the error is
 /// about `ε·λ₁/(λ₁ − λ₂) = ε·(σ₁+σ₂+σ₃)/(2(σ₂+σ₃))` for the singular values `σ` of `m` (for
 /// `det m > 0`), the conditioning of the problem itself. `m` should have entries of order 1.
 fn davenport_quat(m: Mat3) -> Vec4 {
@@ -180,69 +176,14 @@ fn davenport_quat(m: Mat3) -> Vec4 {
     let (m01, m11, m21) = (m.y_axis.x, m.y_axis.y, m.y_axis.z);
     let (m02, m12, m22) = (m.z_axis.x, m.z_axis.y, m.z_axis.z);
     // qᵀ K q = tr(R(q)ᵀ m) for q = (x, y, z, w).
-    let mut a: [[Real; 4]; 4] = [
+    let a: [[Real; 4]; 4] = [
         [m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12],
         [m01 + m10, m11 - m00 - m22, m12 + m21, m02 - m20],
         [m02 + m20, m12 + m21, m22 - m00 - m11, m10 - m01],
         [m21 - m12, m02 - m20, m10 - m01, m00 + m11 + m22],
     ];
-    let mut v: [[Real; 4]; 4] = [
-        [1.0, 0.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ];
-    let norm = math::sqrt(a.iter().flatten().map(|e| e * e).sum::<Real>());
-    // An off-diagonal entry below this moves the top eigenvector by far less than rounding.
-    let negligible = norm * Real::EPSILON * (1.0 / 64.0);
-    const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
-    for _ in 0..JACOBI_MAX_SWEEPS {
-        let mut rotated = false;
-        for (p, q) in PAIRS {
-            let apq = a[p][q];
-            if math::abs(apq) <= negligible {
-                a[p][q] = 0.0;
-                a[q][p] = 0.0;
-                continue;
-            }
-            rotated = true;
-            // The plane rotation that zeroes a[p][q] (Rutishauser's stable form).
-            let theta = (a[q][q] - a[p][p]) / (2.0 * apq);
-            // |θ| ≤ 2‖K‖ / (2·negligible) = 64/ε, so θ² + 1 cannot overflow.
-            let t =
-                math::copysign(1.0, theta) / (math::abs(theta) + math::sqrt(theta * theta + 1.0));
-            let c = 1.0 / math::sqrt(t * t + 1.0);
-            let s = t * c;
-            let tau = s / (1.0 + c);
-            a[p][p] -= t * apq;
-            a[q][q] += t * apq;
-            a[p][q] = 0.0;
-            a[q][p] = 0.0;
-            for r in 0..4 {
-                if r != p && r != q {
-                    let (g, h) = (a[r][p], a[r][q]);
-                    a[r][p] = g - s * (h + g * tau);
-                    a[p][r] = a[r][p];
-                    a[r][q] = h + s * (g - h * tau);
-                    a[q][r] = a[r][q];
-                }
-                let (g, h) = (v[r][p], v[r][q]);
-                v[r][p] = g - s * (h + g * tau);
-                v[r][q] = h + s * (g - h * tau);
-            }
-        }
-        if !rotated {
-            break;
-        }
-    }
-    let mut k = 0;
-    for i in 1..4 {
-        if a[i][i] > a[k][k] {
-            k = i;
-        }
-    }
-    let q = Vec4::new(v[0][k], v[1][k], v[2][k], v[3][k]);
-    let q = q / q.length();
+    let [x, y, z, w] = crate::eigen::top_eigenvector4(a);
+    let q = Vec4::new(x, y, z, w);
     if q.w < 0.0 {
         -q
     } else {

@@ -45,6 +45,25 @@ macro_rules! exercise {
         acc += l.to_matrix().x_axis.x + l.to_mat4().w_axis.w + l.to_rows()[1][2];
         acc += l.to_axes()[2].z;
         let z = l.slerp(r, x[15]) * s * l.inverse() * l.canonical();
+        let z = z.slerp_long(l, x[1]) * z.slerp_fast(r, x[2]) * z.nlerp(s, x[3]);
+        let z = z.rotate_towards(r, x[4]);
+        let (h1, h2) = (
+            Rotation::squad_intermediate(r, s, l),
+            Rotation::squad_intermediate(s, l, z),
+        );
+        let z = s.squad(h1, h2, l, x[5]);
+        let keys = [r, s, l, z];
+        let times = [x[0], x[1], x[2], x[3]];
+        if let Ok(spline) = rot_core::$m::Spline::new(&times, &keys) {
+            acc += spline.squad(x[6]).angle() + spline.slerp(x[7]).angle();
+        }
+        if let Ok(mean) = Rotation::weighted_mean(&keys, &times) {
+            acc += mean.angle();
+        }
+        if let Ok(mean) = Rotation::mean(&keys) {
+            acc += mean.angle();
+        }
+        acc += rot_core::$m::lerp(v, w, x[8]).x + rot_core::$m::lerp_monotone(v, w, x[9]).y;
         acc += (z * v).x;
         if let Ok((sph, _flag)) = Spherical::from_cartesian(v) {
             acc += sph.r + sph.theta + sph.phi + sph.to_cartesian().z;
@@ -56,6 +75,11 @@ macro_rules! exercise {
         let r2 = Rotation2::from_matrix(r2.to_matrix()).unwrap_or(r2);
         acc += (r2 * r2.inverse() * Vec2::new(x[3], x[4])).x + r2.angle();
         acc += rot_core::$m::quat_exp(q).w + rot_core::$m::quat_ln(q).x;
+        // Proof that the check can fail: an index the optimiser cannot bound.
+        #[cfg(feature = "deliberate-panic")]
+        {
+            acc += x[black_box(16usize)];
+        }
         black_box(acc);
         black_box(z);
     }};
@@ -69,6 +93,17 @@ fn main() -> ! {
     }
 }
 
+#[cfg(feature = "find-panics")]
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    // Diagnostic build only (`--features find-panics`): links, so the panic call sites can be
+    // listed with `llvm-objdump -d` (see scripts/firmware.sh find-panics).
+    loop {
+        core::hint::spin_loop();
+    }
+}
+
+#[cfg(not(feature = "find-panics"))]
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo) -> ! {
     extern "C" {

@@ -11,7 +11,7 @@ use cortex_m_semihosting::{debug, hprintln};
 use rot_core::f64::Rotation as R64;
 use rot_core::glam::DQuat;
 use rot_core::{Convention, Error};
-use rot_firmware::{Check, EULER, ROTS, SLERP};
+use rot_firmware::{Check, EULER, ROTS, SLERP, SQUAD};
 
 /// Angle between a target-computed quaternion (any precision, cast to f64, renormalised) and
 /// a host quaternion.
@@ -50,7 +50,7 @@ fn mat_mul(a: [[f64; 3]; 3], b: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
 /// rad, unit-norm error, matrix entry error, slerp error).
 macro_rules! precision_checks {
     ($m:ident, $t:ty, $rot:expr, $unit:expr, $entry:expr, $slerp:expr) => {{
-        use rot_core::$m::{Rotation, Quat, Vec3};
+        use rot_core::$m::{Quat, Rotation, Vec3};
         let to64 = |q: [$t; 4]| q.map(|c| c as f64);
         let rows64 = |r: [[$t; 3]; 3]| r.map(|row| row.map(|c| c as f64));
         let quat = |q: [f64; 4]| Quat::from_array(q.map(|c| c as $t));
@@ -102,7 +102,10 @@ macro_rules! precision_checks {
         let mut from_rotvec = Check::new(concat!(stringify!($m), " from_rotvec"), $rot);
         let mut to_rotvec = Check::new(concat!(stringify!($m), " to_rotvec rebuild"), $rot);
         let mut axis_angle = Check::new(concat!(stringify!($m), " axis-angle both ways"), $rot);
-        let mut compose = Check::new(concat!(stringify!($m), " mul = matrix product"), 2.0 * $entry);
+        let mut compose = Check::new(
+            concat!(stringify!($m), " mul = matrix product"),
+            2.0 * $entry,
+        );
         for (i, case) in ROTS.iter().enumerate() {
             let r = match Rotation::from_quat(quat(case.quat)) {
                 Ok(r) => r,
@@ -121,7 +124,9 @@ macro_rules! precision_checks {
                 Err(_) => from_rotvec.require(false),
             }
             let v = r.to_rotvec();
-            match R64::from_rotvec(rot_core::glam::DVec3::new(v.x as f64, v.y as f64, v.z as f64)) {
+            match R64::from_rotvec(rot_core::glam::DVec3::new(
+                v.x as f64, v.y as f64, v.z as f64,
+            )) {
                 Ok(back) => to_rotvec.record(quat_err(back.to_xyzw(), case.quat)),
                 Err(_) => to_rotvec.require(false),
             }
@@ -136,19 +141,40 @@ macro_rules! precision_checks {
             }
             let other = &ROTS[(i * 5 + 1) % ROTS.len()];
             if let Ok(o) = Rotation::from_quat(quat(other.quat)) {
-                compose.record(rows_err(rows64((r * o).to_rows()), mat_mul(case.rows, other.rows)));
+                compose.record(rows_err(
+                    rows64((r * o).to_rows()),
+                    mat_mul(case.rows, other.rows),
+                ));
             }
         }
 
         let mut slerp = Check::new(concat!(stringify!($m), " slerp"), $slerp);
         for case in SLERP {
-            match (Rotation::from_quat(quat(case.a)), Rotation::from_quat(quat(case.b))) {
+            match (
+                Rotation::from_quat(quat(case.a)),
+                Rotation::from_quat(quat(case.b)),
+            ) {
                 (Ok(a), Ok(b)) => {
                     let q = a.slerp(b, case.t as $t);
                     slerp.record(quat_err(to64(q.to_xyzw()), case.quat));
                     unit.record(((q.to_quat().length() as f64) - 1.0).abs());
                 }
                 _ => slerp.require(false),
+            }
+        }
+
+        let mut squad = Check::new(concat!(stringify!($m), " squad with helpers"), $rot);
+        for case in SQUAD {
+            let k = case.keys.map(|q| Rotation::from_quat(quat(q)));
+            match k {
+                [Ok(k0), Ok(k1), Ok(k2), Ok(k3)] => {
+                    let s1 = Rotation::squad_intermediate(k0, k1, k2);
+                    let s2 = Rotation::squad_intermediate(k1, k2, k3);
+                    let q = k1.squad(s1, s2, k2, case.t as $t);
+                    squad.record(quat_err(to64(q.to_xyzw()), case.quat));
+                    unit.record(((q.to_quat().length() as f64) - 1.0).abs());
+                }
+                _ => squad.require(false),
             }
         }
 
@@ -169,8 +195,19 @@ macro_rules! precision_checks {
 
         let mut failed = 0;
         for c in [
-            &from_euler, &unit, &to_euler, &ranges, &to_matrix, &from_matrix, &from_rotvec,
-            &to_rotvec, &axis_angle, &compose, &slerp, &errors,
+            &from_euler,
+            &unit,
+            &to_euler,
+            &ranges,
+            &to_matrix,
+            &from_matrix,
+            &from_rotvec,
+            &to_rotvec,
+            &axis_angle,
+            &compose,
+            &slerp,
+            &squad,
+            &errors,
         ] {
             failed += report(c);
         }
@@ -182,11 +219,11 @@ macro_rules! precision_checks {
 fn report(c: &Check) -> u32 {
     let ok = c.failures == 0;
     hprintln!(
-        "{:<32} {:>4} cases  worst {:>12} e-12  bound {:>12} e-12  {}",
+        "{:<32} {:>4} cases  worst {:>20} e-18  bound {:>20} e-18  {}",
         c.name,
         c.cases,
-        c.worst_pico(),
-        (c.bound * 1e12) as u64,
+        c.worst_atto(),
+        (c.bound * 1e18) as u64,
         if ok { "ok" } else { "FAIL" }
     );
     u32::from(!ok)
@@ -194,8 +231,15 @@ fn report(c: &Check) -> u32 {
 
 #[entry]
 fn main() -> ! {
-    hprintln!("rot-core self-test on {}", if cfg!(target_has_atomic = "32") { "Cortex-M3/M4" } else { "Cortex-M0" });
-    let failed = precision_checks!(f32, f32, 1e-6, 3e-7, 1e-6, 3.5e-7)
+    hprintln!(
+        "rot-core self-test on {}",
+        if cfg!(target_has_atomic = "32") {
+            "Cortex-M3/M4"
+        } else {
+            "Cortex-M0"
+        }
+    );
+    let failed = precision_checks!(f32, f32, 1e-6, 3e-7, 3e-7, 3.5e-7)
         + precision_checks!(f64, f64, 1e-13, 1e-15, 1e-14, 1e-14);
     if failed == 0 {
         hprintln!("all checks passed");
