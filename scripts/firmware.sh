@@ -48,7 +48,7 @@ test)
     --target riscv32imac-unknown-none-elf)
   ;;
 size)
-  variants=("" size-from-euler size-to-euler size-to-matrix size-mul size-slerp size-all)
+  variants=("" size-from-euler size-to-euler size-to-matrix size-mul size-slerp size-slerp-fast size-all size-all-fast)
   printf '| features | %s | %s |\n|---|---|---|\n' thumbv7em-none-eabihf thumbv6m-none-eabi
   for f in "${variants[@]}"; do
     row="| ${f:-none (empty firmware)} |"

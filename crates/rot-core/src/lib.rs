@@ -71,6 +71,25 @@
 //! assert!((v - Vec2::Y).length() < 1e-6);
 //! ```
 //!
+//! ## Interpolation
+//!
+//! ```
+//! use rot_core::{Rotation, Spline};
+//! let a = Rotation::from_rotation_z(0.0);
+//! let b = Rotation::from_rotation_z(2.0);
+//! let mid = a.slerp(b, 0.5);                       // the short way, constant speed
+//! assert!(mid.approx_eq(Rotation::from_rotation_z(1.0), 1e-6));
+//! let keys = [a, mid, b, Rotation::from_rotation_x(1.0)];
+//! let times = [0.0, 1.0, 2.0, 4.0];
+//! let spline = Spline::new(&times, &keys).unwrap(); // borrowed slices, no heap
+//! assert!(spline.squad(1.0).approx_eq(mid, 1e-6));  // passes through every key, C1 between
+//! ```
+//! **nlerp** for small per-frame steps (cheapest), **slerp** for a constant-speed transition
+//! between two orientations (`slerp_fast` without the extrapolation branch, for batches and
+//! firmware), **`Spline::slerp`** to resample keyframes as scipy's `Slerp` does, **`Spline::squad`**
+//! for smooth animation through several keys, **`Rotation::mean`** to average noisy measurements.
+//! What each costs: see [Choosing an interpolation](Spline#choosing-an-interpolation-and-what-it-costs).
+//!
 //! ## Accuracy (measured worst cases, asserted by the tests named)
 //!
 //! Error is the angle of `R_expected⁻¹ · R_got`, over random inputs and adversarial ones

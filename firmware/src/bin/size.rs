@@ -1,5 +1,6 @@
 //! Size probe: a minimal firmware that uses only the rot-core APIs its cargo features name
-//! (`size-from-euler`, `size-to-euler`, `size-to-matrix`, `size-mul`, `size-slerp`), f32 only.
+//! (`size-from-euler`, `size-to-euler`, `size-to-matrix`, `size-mul`, `size-slerp`,
+//! `size-slerp-fast`), f32 only.
 //! `scripts/firmware.sh` reports `.text + .rodata` for each, at opt-level "s" with LTO. Its
 //! panic handler cannot link, so it is also a no-panic proof for those APIs.
 #![no_std]
@@ -36,6 +37,10 @@ fn main() -> ! {
         #[cfg(feature = "size-slerp")]
         {
             r = r.slerp(black_box(Rotation::IDENTITY), x[3]);
+        }
+        #[cfg(feature = "size-slerp-fast")]
+        {
+            r = r.slerp_fast(black_box(Rotation::IDENTITY), x[3]);
         }
         black_box(r);
     }
