@@ -1,0 +1,1041 @@
+//! # rot-wasm
+//!
+//! The WebAssembly half of the `rot-wasm` npm package: thin `#[wasm_bindgen]` exports over
+//! [`rot_core::f64`] (the object API, numbers are `f64` inside) and over both precisions of
+//! rot-core (the typed-array batch functions: `Float32Array` runs the `f32` code, `Float64Array`
+//! the `f64` code). Every result is computed by rot-core; this crate only moves numbers.
+//!
+//! The JavaScript layer of the package (`js/src/`) is the public API. The exports here are its
+//! private calling convention, designed so that a call costs no allocation and no input can
+//! reach a wasm trap:
+//!
+//! * **Scalars in, scratch out.** Arguments travel as `f64` scalars; results are written to a
+//!   small scratch area in wasm memory ([`scratch_ptr`], [`SCRATCH_OUT`] numbers of output, then
+//!   [`SCRATCH_IN`] numbers of input for the functions that take more than a few numbers, such
+//!   as a 3x3 matrix). JS reads and writes it through one `Float64Array` view.
+//! * **Status codes.** A fallible function returns `0` (done) or `1` (refused); then
+//!   [`error_message`] says why (rot-core's [`Error`] text) and [`error_index`] which element
+//!   of a batch it was. JS turns that into a `RangeError`.
+//! * **Batch buffers.** Each precision has four reusable buffers ("slots", [`buffer_f32`],
+//!   [`buffer_f64`]): JS copies its inputs into slots 0–2, calls a kernel with the element
+//!   count, and copies the result out of slot 3. The kernels check every length against the
+//!   buffers they were given, so wrong counts give an error, never an out-of-bounds access.
+//! * **No panics.** No indexing that can fail, no `unwrap`, buffers grow with `try_reserve`, and
+//!   all code is safe Rust (`#![deny(unsafe_code)]`; the only `unsafe` is inside the
+//!   `wasm_bindgen` macro expansion).
+//!
+//! The batch functions currently call rot-core's per-element API in a loop; they are the place
+//! where rot-core's slice kernels plug in.
+
+#![deny(missing_docs)]
+#![deny(unsafe_code)]
+
+use core::cell::{Cell, RefCell};
+use core::fmt;
+
+use rot_core::f64::{Mat3 as DMat3, Quat as DQuat, Rotation as R64, Spline, Vec3 as DVec3};
+use rot_core::{Convention, Error};
+use wasm_bindgen::prelude::*;
+
+/// Numbers of output at the start of the scratch area (the largest result is a 4x4 matrix).
+pub const SCRATCH_OUT: usize = 20;
+/// Numbers of input after the output part (the largest input is a squad: four quaternions).
+pub const SCRATCH_IN: usize = 20;
+const SCRATCH_LEN: usize = SCRATCH_OUT + SCRATCH_IN;
+
+/// Why a call was refused.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Failure {
+    /// rot-core refused the input.
+    Core(Error),
+    /// A batch buffer of this many bytes could not be allocated.
+    OutOfMemory {
+        /// The size asked for.
+        bytes: usize,
+    },
+}
+
+impl fmt::Display for Failure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Failure::Core(e) => e.fmt(f),
+            Failure::OutOfMemory { bytes } => {
+                write!(f, "cannot allocate a buffer of {bytes} bytes in wasm memory")
+            }
+        }
+    }
+}
+
+/// A refusal and the batch element it concerns.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Fail {
+    why: Failure,
+    index: Option<usize>,
+}
+
+impl Fail {
+    fn new(e: Error) -> Fail {
+        Fail {
+            why: Failure::Core(e),
+            index: None,
+        }
+    }
+    fn at(e: Error, index: usize) -> Fail {
+        Fail {
+            why: Failure::Core(e),
+            index: Some(index),
+        }
+    }
+    fn length(expected: usize, found: usize) -> Fail {
+        Fail::new(Error::LengthMismatch { expected, found })
+    }
+}
+
+impl From<Error> for Fail {
+    fn from(e: Error) -> Fail {
+        Fail::new(e)
+    }
+}
+
+thread_local! {
+    static LAST: Cell<Option<Fail>> = const { Cell::new(None) };
+    static SCRATCH: [Cell<f64>; SCRATCH_LEN] = const { [const { Cell::new(0.0) }; SCRATCH_LEN] };
+    static BUF32: RefCell<[Vec<f32>; 4]> = const { RefCell::new([Vec::new(), Vec::new(), Vec::new(), Vec::new()]) };
+    static BUF64: RefCell<[Vec<f64>; 4]> = const { RefCell::new([Vec::new(), Vec::new(), Vec::new(), Vec::new()]) };
+}
+
+/// Records `f` as the last error and returns the status `1`.
+fn refuse(f: Fail) -> u32 {
+    LAST.with(|l| l.set(Some(f)));
+    1
+}
+
+/// `0` for `Ok`, else records the error and returns `1`.
+fn status(r: Result<(), Fail>) -> u32 {
+    match r {
+        Ok(()) => 0,
+        Err(f) => refuse(f),
+    }
+}
+
+/// Writes `values` to the output part of the scratch area.
+fn put(values: &[f64]) {
+    SCRATCH.with(|s| {
+        for (cell, v) in s.iter().zip(values) {
+            cell.set(*v);
+        }
+    });
+}
+
+/// Writes the quaternion of `r` as `[x, y, z, w]`.
+fn put_rot(r: R64) {
+    put(&r.to_xyzw());
+}
+
+/// Writes the quaternion of a checked result, or records the error.
+fn put_result(r: Result<R64, Error>) -> u32 {
+    match r {
+        Ok(r) => {
+            put_rot(r);
+            0
+        }
+        Err(e) => refuse(Fail::new(e)),
+    }
+}
+
+/// The first `N` numbers of the input part of the scratch area.
+fn input<const N: usize>() -> [f64; N] {
+    SCRATCH.with(|s| core::array::from_fn(|i| s.get(SCRATCH_OUT + i).map_or(0.0, Cell::get)))
+}
+
+/// The rotation of a quaternion that came from a JS `Rotation` (unit by construction).
+fn rq(x: f64, y: f64, z: f64, w: f64) -> R64 {
+    R64::from_quat_unchecked(DQuat::from_xyzw(x, y, z, w))
+}
+
+/// The rotation of four numbers of the scratch input starting at `at`.
+fn rq_at(v: &[f64], at: usize) -> R64 {
+    match v.get(at..at + 4) {
+        Some(&[x, y, z, w]) => rq(x, y, z, w),
+        _ => R64::IDENTITY,
+    }
+}
+
+fn convention(index: u32) -> Result<Convention, Fail> {
+    Convention::ALL
+        .get(index as usize)
+        .copied()
+        .ok_or(Fail::new(Error::OutOfRange {
+            what: "convention index must be below 24",
+        }))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Module plumbing
+
+/// The module's `WebAssembly.Memory` (JS reads the scratch area and the buffers through it).
+#[wasm_bindgen]
+pub fn module_memory() -> JsValue {
+    wasm_bindgen::memory()
+}
+
+/// Byte address of the scratch area: [`SCRATCH_OUT`] output numbers, then [`SCRATCH_IN`]
+/// input numbers (`f64`).
+#[wasm_bindgen]
+pub fn scratch_ptr() -> usize {
+    SCRATCH.with(|s| s.as_ptr() as usize)
+}
+
+/// Byte address of the input part of the scratch area ([`SCRATCH_IN`] numbers).
+#[wasm_bindgen]
+pub fn scratch_in_ptr() -> usize {
+    SCRATCH.with(|s| s.get(SCRATCH_OUT).map_or(0, |c| c as *const Cell<f64> as usize))
+}
+
+/// The scratch area as numbers (for tests; JS reads memory directly).
+#[must_use]
+pub fn scratch() -> [f64; SCRATCH_LEN] {
+    SCRATCH.with(|s| core::array::from_fn(|i| s.get(i).map_or(0.0, Cell::get)))
+}
+
+/// Writes numbers to the input part of the scratch area (for tests; JS writes memory directly).
+pub fn set_scratch_input(values: &[f64]) {
+    SCRATCH.with(|s| {
+        for (cell, v) in s.iter().skip(SCRATCH_OUT).zip(values) {
+            cell.set(*v);
+        }
+    });
+}
+
+/// Why the last refused call was refused (rot-core's error text).
+#[wasm_bindgen]
+#[must_use]
+pub fn error_message() -> String {
+    LAST.with(|l| match l.get() {
+        Some(f) => f.why.to_string(),
+        None => String::from("no error"),
+    })
+}
+
+/// The batch element the last refusal concerns, or `-1` if it concerns no one element.
+#[wasm_bindgen]
+#[must_use]
+pub fn error_index() -> f64 {
+    LAST.with(|l| match l.get().and_then(|f| f.index) {
+        Some(i) => i as f64,
+        None => -1.0,
+    })
+}
+
+/// True if the module was compiled with wasm SIMD (`-C target-feature=+simd128`), as the
+/// package build does.
+#[wasm_bindgen]
+#[must_use]
+pub fn simd128() -> bool {
+    cfg!(target_feature = "simd128")
+}
+
+/// The crate version (the npm package carries the same).
+#[wasm_bindgen]
+#[must_use]
+pub fn version() -> String {
+    String::from(env!("CARGO_PKG_VERSION"))
+}
+
+/// The index in [`Convention::ALL`] of the convention named `text` (scipy's form: `"ZYX"`
+/// intrinsic, `"zyx"` extrinsic), or `-1` (refused: [`error_message`] says why).
+#[wasm_bindgen]
+pub fn parse_convention(text: &str) -> i32 {
+    match Convention::parse(text) {
+        Ok(c) => match Convention::ALL.iter().position(|&k| k == c) {
+            Some(i) => i as i32,
+            None => -1,
+        },
+        Err(e) => {
+            refuse(Fail::new(e));
+            -1
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Constructors (f64). Each writes the quaternion [x, y, z, w] to the scratch output.
+
+/// `Rotation::from_xyzw`, normalised (scipy's `from_quat`).
+#[wasm_bindgen]
+pub fn from_quat(x: f64, y: f64, z: f64, w: f64) -> u32 {
+    put_result(R64::from_xyzw(x, y, z, w))
+}
+
+/// The rotation of the 3x3 matrix in the scratch input (9 numbers, row-major unless
+/// `column_major`): checked by rot-core's `from_matrix` (or `from_matrix_with_tolerance`), or
+/// the nearest rotation with `orthonormalize`.
+#[wasm_bindgen]
+pub fn from_matrix(column_major: bool, orthonormalize: bool, tolerance: Option<f64>) -> u32 {
+    let m = DMat3::from_cols_array(&input::<9>());
+    let m = if column_major { m } else { m.transpose() };
+    put_result(if orthonormalize {
+        R64::from_matrix_orthonormalize(m)
+    } else if let Some(t) = tolerance {
+        R64::from_matrix_with_tolerance(m, t)
+    } else {
+        R64::from_matrix(m)
+    })
+}
+
+/// The rotation of the rotation vector `(x, y, z)` (radians, or degrees).
+#[wasm_bindgen]
+pub fn from_rotvec(x: f64, y: f64, z: f64, degrees: bool) -> u32 {
+    let v = DVec3::new(x, y, z);
+    put_result(if degrees {
+        R64::from_rotvec_degrees(v)
+    } else {
+        R64::from_rotvec(v)
+    })
+}
+
+/// The rotation by `angle` (radians, or degrees) about `(x, y, z)` (normalised).
+#[wasm_bindgen]
+pub fn from_axis_angle(x: f64, y: f64, z: f64, angle: f64, degrees: bool) -> u32 {
+    let angle = if degrees { angle.to_radians() } else { angle };
+    put_result(R64::from_axis_angle(DVec3::new(x, y, z), angle))
+}
+
+/// The rotation with Euler angles `a, b, c` in the convention of index `conv`.
+#[wasm_bindgen]
+pub fn from_euler(conv: u32, a: f64, b: f64, c: f64, degrees: bool) -> u32 {
+    let c3 = match convention(conv) {
+        Ok(c3) => c3,
+        Err(f) => return refuse(f),
+    };
+    put_result(if degrees {
+        R64::from_euler_degrees(c3, [a, b, c])
+    } else {
+        R64::from_euler(c3, [a, b, c])
+    })
+}
+
+/// `Rotation::from_basis` of the vectors `a, b, c` in the scratch input (9 numbers).
+#[wasm_bindgen]
+pub fn from_basis() -> u32 {
+    let [a0, a1, a2, b0, b1, b2, c0, c1, c2] = input::<9>();
+    put_result(R64::from_basis(
+        DVec3::new(a0, a1, a2),
+        DVec3::new(b0, b1, b2),
+        DVec3::new(c0, c1, c2),
+    ))
+}
+
+/// A uniformly distributed rotation from three independent uniform numbers in `[0, 1)`.
+///
+/// Shoemake's subgroup algorithm (K. Shoemake, "Uniform random rotations", Graphics Gems III,
+/// 1992): `q = (√(1−u₁) sin 2πu₂, √(1−u₁) cos 2πu₂, √u₁ sin 2πu₃, √u₁ cos 2πu₃)`, unit by
+/// construction (then normalised by rot-core to remove rounding).
+#[wasm_bindgen]
+pub fn random(u1: f64, u2: f64, u3: f64) -> u32 {
+    if !((0.0..=1.0).contains(&u1) && (0.0..=1.0).contains(&u2) && (0.0..=1.0).contains(&u3)) {
+        return refuse(Fail::new(Error::OutOfRange {
+            what: "random numbers must be in [0, 1]",
+        }));
+    }
+    let tau = core::f64::consts::TAU;
+    let (r1, r2) = ((1.0 - u1).sqrt(), u1.sqrt());
+    let (s2, c2) = (tau * u2).sin_cos();
+    let (s3, c3) = (tau * u3).sin_cos();
+    put_result(R64::from_xyzw(r1 * s2, r1 * c2, r2 * s3, r2 * c3))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Views (f64). `x, y, z, w` is the unit quaternion of a JS `Rotation`.
+
+/// The quaternion, scalar last or first, as stored or in rot-core's canonical form (`w ≥ 0`).
+#[wasm_bindgen]
+pub fn as_quat(x: f64, y: f64, z: f64, w: f64, scalar_first: bool, canonical: bool) {
+    let r = rq(x, y, z, w);
+    let r = if canonical { r.canonical() } else { r };
+    put(&if scalar_first {
+        r.to_wxyz()
+    } else {
+        r.to_xyzw()
+    });
+}
+
+/// The 3x3 matrix, 9 numbers row-major (or column-major).
+#[wasm_bindgen]
+pub fn as_matrix(x: f64, y: f64, z: f64, w: f64, column_major: bool) {
+    let m = rq(x, y, z, w).to_matrix();
+    put(&if column_major { m } else { m.transpose() }.to_cols_array());
+}
+
+/// The 4x4 homogeneous matrix, 16 numbers column-major (WebGL's layout).
+#[wasm_bindgen]
+pub fn as_matrix4(x: f64, y: f64, z: f64, w: f64) {
+    put(&rq(x, y, z, w).to_mat4().to_cols_array());
+}
+
+/// The rotation vector (radians, or degrees).
+#[wasm_bindgen]
+pub fn as_rotvec(x: f64, y: f64, z: f64, w: f64, degrees: bool) {
+    let r = rq(x, y, z, w);
+    put(&if degrees {
+        r.to_rotvec_degrees()
+    } else {
+        r.to_rotvec()
+    }
+    .to_array());
+}
+
+/// The unit axis and the angle in `[0, π]` (or degrees): 4 numbers.
+#[wasm_bindgen]
+pub fn as_axis_angle(x: f64, y: f64, z: f64, w: f64, degrees: bool) {
+    let (axis, angle) = rq(x, y, z, w).to_axis_angle();
+    let angle = if degrees { angle.to_degrees() } else { angle };
+    put(&[axis.x, axis.y, axis.z, angle]);
+}
+
+/// The canonical Euler angles in the convention of index `conv`, and the gimbal-lock flag
+/// (`1` or `0`) as the fourth number.
+#[wasm_bindgen]
+pub fn as_euler(x: f64, y: f64, z: f64, w: f64, conv: u32, degrees: bool) -> u32 {
+    let c3 = match convention(conv) {
+        Ok(c3) => c3,
+        Err(f) => return refuse(f),
+    };
+    let r = rq(x, y, z, w);
+    let e = if degrees {
+        r.to_euler_degrees(c3)
+    } else {
+        r.to_euler(c3)
+    };
+    let [a, b, c] = e.angles;
+    put(&[a, b, c, f64::from(u8::from(e.gimbal_lock))]);
+    0
+}
+
+// ---------------------------------------------------------------------------------------------
+// Operations (f64)
+
+/// `a * b`: applies `b` first, then `a`.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn mul(ax: f64, ay: f64, az: f64, aw: f64, bx: f64, by: f64, bz: f64, bw: f64) {
+    put_rot(rq(ax, ay, az, aw) * rq(bx, by, bz, bw));
+}
+
+/// The inverse rotation.
+#[wasm_bindgen]
+pub fn inverse(x: f64, y: f64, z: f64, w: f64) {
+    put_rot(rq(x, y, z, w).inverse());
+}
+
+/// `R v` for one vector (3 numbers out).
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn apply(x: f64, y: f64, z: f64, w: f64, vx: f64, vy: f64, vz: f64) -> u32 {
+    let v = DVec3::new(vx, vy, vz);
+    if !v.is_finite() {
+        return refuse(Fail::new(Error::NonFinite));
+    }
+    put(&(rq(x, y, z, w) * v).to_array());
+    0
+}
+
+/// The rotation angle in `[0, π]`.
+#[wasm_bindgen]
+#[must_use]
+pub fn magnitude(x: f64, y: f64, z: f64, w: f64) -> f64 {
+    rq(x, y, z, w).angle()
+}
+
+/// The angle in `[0, π]` between the rotations `a` and `b`.
+#[wasm_bindgen]
+#[must_use]
+#[allow(clippy::too_many_arguments)]
+pub fn angle_to(ax: f64, ay: f64, az: f64, aw: f64, bx: f64, by: f64, bz: f64, bw: f64) -> f64 {
+    rq(ax, ay, az, aw).angle_to(rq(bx, by, bz, bw))
+}
+
+/// Short-way slerp from `a` (`t = 0`) to `b` (`t = 1`); `t` must be finite.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn slerp(ax: f64, ay: f64, az: f64, aw: f64, bx: f64, by: f64, bz: f64, bw: f64, t: f64) -> u32 {
+    if !t.is_finite() {
+        return refuse(Fail::new(Error::NonFinite));
+    }
+    put_rot(rq(ax, ay, az, aw).slerp(rq(bx, by, bz, bw), t));
+    0
+}
+
+/// Short-way normalised linear interpolation; `t` must be finite.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn nlerp(ax: f64, ay: f64, az: f64, aw: f64, bx: f64, by: f64, bz: f64, bw: f64, t: f64) -> u32 {
+    if !t.is_finite() {
+        return refuse(Fail::new(Error::NonFinite));
+    }
+    put_rot(rq(ax, ay, az, aw).nlerp(rq(bx, by, bz, bw), t));
+    0
+}
+
+/// `a` turned toward `b` by at most `max_angle` radians (`max_angle` must not be NaN).
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn rotate_towards(
+    ax: f64,
+    ay: f64,
+    az: f64,
+    aw: f64,
+    bx: f64,
+    by: f64,
+    bz: f64,
+    bw: f64,
+    max_angle: f64,
+) -> u32 {
+    if max_angle.is_nan() {
+        return refuse(Fail::new(Error::NonFinite));
+    }
+    put_rot(rq(ax, ay, az, aw).rotate_towards(rq(bx, by, bz, bw), max_angle));
+    0
+}
+
+/// `r^t` (the rotation about the same axis by `t` times the angle).
+#[wasm_bindgen]
+pub fn pow(x: f64, y: f64, z: f64, w: f64, t: f64) -> u32 {
+    put_result(rq(x, y, z, w).powf(t))
+}
+
+/// Shoemake's squad of the scratch input `[a, helper_a, helper_b, b]` (16 numbers) at `t`.
+#[wasm_bindgen]
+pub fn squad(t: f64) -> u32 {
+    if !t.is_finite() {
+        return refuse(Fail::new(Error::NonFinite));
+    }
+    let v = input::<16>();
+    put_rot(rq_at(&v, 0).squad(rq_at(&v, 4), rq_at(&v, 8), rq_at(&v, 12), t));
+    0
+}
+
+/// The squad helper of the scratch input `[prev, cur, next]` (12 numbers).
+#[wasm_bindgen]
+pub fn squad_intermediate() {
+    let v = input::<12>();
+    put_rot(R64::squad_intermediate(
+        rq_at(&v, 0),
+        rq_at(&v, 4),
+        rq_at(&v, 8),
+    ));
+}
+
+/// The (weighted) chordal mean of `n` quaternions in slot 0 of the `f64` buffers (`4n`
+/// numbers, from JS `Rotation`s), with `n` weights in slot 1 if `weighted`.
+#[wasm_bindgen]
+pub fn mean(n: usize, weighted: bool) -> u32 {
+    let r = BUF64.with(|b| -> Result<R64, Fail> {
+        let b = b.try_borrow().map_err(|_| busy())?;
+        let [q, w, _, _] = &*b;
+        let q = take(q, n, 4)?;
+        let rotations: Vec<R64> = q
+            .chunks_exact(4)
+            .map(|c| rq_at(c, 0))
+            .collect::<Vec<R64>>();
+        if weighted {
+            Ok(R64::weighted_mean(&rotations, take(w, n, 1)?)?)
+        } else {
+            Ok(R64::mean(&rotations)?)
+        }
+    });
+    match r {
+        Ok(r) => {
+            put_rot(r);
+            0
+        }
+        Err(f) => refuse(f),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Keyframe splines (f64)
+
+/// Keyframes for rot-core's [`Spline`] (squad through the keys, or scipy's piecewise slerp),
+/// owned on the wasm side; the JS `RotationSpline` holds one (freed by wasm-bindgen's
+/// `FinalizationRegistry` when the JS object is collected).
+#[wasm_bindgen]
+pub struct RawSpline {
+    times: Vec<f64>,
+    keys: Vec<R64>,
+}
+
+#[wasm_bindgen]
+impl RawSpline {
+    /// A spline of `n` keys: times from slot 0 and quaternions (`4n`, from JS `Rotation`s) from
+    /// slot 1 of the `f64` buffers. `None` if refused (checked by [`Spline::new`]).
+    #[must_use]
+    pub fn create(n: usize) -> Option<RawSpline> {
+        let made = BUF64.with(|b| -> Result<RawSpline, Fail> {
+            let b = b.try_borrow().map_err(|_| busy())?;
+            let [t, q, _, _] = &*b;
+            let times = take(t, n, 1)?.to_vec();
+            let keys: Vec<R64> = take(q, n, 4)?
+                .chunks_exact(4)
+                .map(|c| rq_at(c, 0))
+                .collect();
+            Spline::new(&times, &keys)?;
+            Ok(RawSpline { times, keys })
+        });
+        match made {
+            Ok(s) => Some(s),
+            Err(f) => {
+                refuse(f);
+                None
+            }
+        }
+    }
+
+    /// The number of keys.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.keys.len()
+    }
+
+    /// True if there are no keys (never: [`RawSpline::create`] refuses that).
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.keys.is_empty()
+    }
+
+    /// The spline at time `t` (squad, or piecewise slerp), written to the scratch output.
+    pub fn at(&self, t: f64, use_squad: bool) -> u32 {
+        if t.is_nan() {
+            return refuse(Fail::new(Error::NonFinite));
+        }
+        match Spline::new(&self.times, &self.keys) {
+            Ok(s) => {
+                put_rot(if use_squad { s.squad(t) } else { s.slerp(t) });
+                0
+            }
+            Err(e) => refuse(Fail::new(e)),
+        }
+    }
+
+    /// The spline at the `n` times in slot 0 of the `f64` buffers, quaternions to slot 3.
+    pub fn sample(&self, n: usize, use_squad: bool) -> u32 {
+        status(BUF64.with(|b| {
+            let mut b = b.try_borrow_mut().map_err(|_| busy())?;
+            let [t, _, _, out] = &mut *b;
+            let s = Spline::new(&self.times, &self.keys)?;
+            let t = take(t, n, 1)?;
+            let out = take_mut(out, n, 4)?;
+            for (i, (t, o)) in t.iter().zip(out.chunks_exact_mut(4)).enumerate() {
+                if t.is_nan() {
+                    return Err(Fail::at(Error::NonFinite, i));
+                }
+                let r = if use_squad { s.squad(*t) } else { s.slerp(*t) };
+                for (d, v) in o.iter_mut().zip(r.to_xyzw()) {
+                    *d = v;
+                }
+            }
+            Ok(())
+        }))
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Batch buffers and kernels
+
+fn busy() -> Fail {
+    Fail::new(Error::OutOfRange {
+        what: "batch buffers are in use (re-entrant call)",
+    })
+}
+
+/// The first `n·k` numbers of `s`, or a length error.
+fn take<R>(s: &[R], n: usize, k: usize) -> Result<&[R], Fail> {
+    match n.checked_mul(k) {
+        Some(len) => s.get(..len).ok_or(Fail::length(len, s.len())),
+        None => Err(Fail::length(usize::MAX, s.len())),
+    }
+}
+
+/// The first `n·k` numbers of `s`, mutable, or a length error.
+fn take_mut<R>(s: &mut [R], n: usize, k: usize) -> Result<&mut [R], Fail> {
+    let found = s.len();
+    match n.checked_mul(k) {
+        Some(len) => s.get_mut(..len).ok_or(Fail::length(len, found)),
+        None => Err(Fail::length(usize::MAX, found)),
+    }
+}
+
+/// Makes buffer `slot` hold at least `len` numbers (never shrinks; contents unspecified).
+fn grow<R: Copy + Default>(v: &mut Vec<R>, len: usize) -> Result<(), Fail> {
+    if v.len() < len {
+        let bytes = len.saturating_mul(core::mem::size_of::<R>());
+        let oom = Fail {
+            why: Failure::OutOfMemory { bytes },
+            index: None,
+        };
+        v.try_reserve_exact(len - v.len()).map_err(|_| oom)?;
+        v.resize(len, R::default());
+    }
+    Ok(())
+}
+
+macro_rules! buffer_fn {
+    ($name:ident, $buf:ident, $R:ty) => {
+        /// Makes batch buffer `slot` (0–3) of this precision hold at least `len` numbers and
+        /// returns its byte address (valid until the next call that grows wasm memory), or 0
+        /// if refused.
+        #[wasm_bindgen]
+        pub fn $name(slot: u32, len: usize) -> usize {
+            let r = $buf.with(|b| -> Result<usize, Fail> {
+                let mut b = b.try_borrow_mut().map_err(|_| busy())?;
+                let v = b.get_mut(slot as usize).ok_or(Fail::new(Error::OutOfRange {
+                    what: "buffer slot must be 0, 1, 2 or 3",
+                }))?;
+                grow(v, len)?;
+                Ok(v.as_ptr() as usize)
+            });
+            match r {
+                Ok(p) => p,
+                Err(f) => {
+                    refuse(f);
+                    0
+                }
+            }
+        }
+    };
+}
+buffer_fn!(buffer_f32, BUF32, f32);
+buffer_fn!(buffer_f64, BUF64, f64);
+
+/// The four buffers of one precision, as the kernels see them.
+struct Slots<'a, R> {
+    a: &'a [R],
+    b: &'a [R],
+    c: &'a [R],
+    out: &'a mut [R],
+}
+
+/// Runs `k32` on the `f32` buffers or `k64` on the `f64` ones; returns the status.
+fn run(
+    double: bool,
+    k32: impl FnOnce(Slots<'_, f32>) -> Result<(), Fail>,
+    k64: impl FnOnce(Slots<'_, f64>) -> Result<(), Fail>,
+) -> u32 {
+    fn with<R>(
+        buf: &'static std::thread::LocalKey<RefCell<[Vec<R>; 4]>>,
+        k: impl FnOnce(Slots<'_, R>) -> Result<(), Fail>,
+    ) -> Result<(), Fail> {
+        buf.with(|b| {
+            let mut b = b.try_borrow_mut().map_err(|_| busy())?;
+            let [a, bb, c, out] = &mut *b;
+            k(Slots {
+                a,
+                b: bb,
+                c,
+                out,
+            })
+        })
+    }
+    status(if double {
+        with(&BUF64, k64)
+    } else {
+        with(&BUF32, k32)
+    })
+}
+
+/// The batch kernels of one precision: rot-core's per-element API over flat slices.
+macro_rules! kernels {
+    ($module:ident, $precision:ident) => {
+        mod $module {
+            use super::{take, take_mut, Fail, Slots};
+            use rot_core::$precision::{Mat3, Quat, Real, Rotation, Vec3};
+            use rot_core::{Convention, Error};
+
+            /// Rotation `i` of the flat quaternions `q` (or the only one, if `q` holds one),
+            /// checked and normalised by `Rotation::from_quat`.
+            fn quat(q: &[Real], i: usize, scalar_first: bool) -> Result<Rotation, Fail> {
+                let at = if q.len() == 4 { 0 } else { 4 * i };
+                match q.get(at..at + 4) {
+                    Some(&[a, b, c, d]) => {
+                        let q = if scalar_first {
+                            Quat::from_xyzw(b, c, d, a)
+                        } else {
+                            Quat::from_xyzw(a, b, c, d)
+                        };
+                        Rotation::from_quat(q).map_err(|e| Fail::at(e, i))
+                    }
+                    _ => Err(Fail::length(at + 4, q.len())),
+                }
+            }
+
+            /// `q` (4 quaternions or `4n`) after a length check: one quaternion broadcasts.
+            fn quats(q: &[Real], n: usize, count: usize) -> Result<&[Real], Fail> {
+                match count {
+                    1 => take(q, 1, 4),
+                    c if c == n => take(q, n, 4),
+                    c => Err(Fail::length(4 * n, 4 * c)),
+                }
+            }
+
+            fn put(o: &mut [Real], r: Rotation, scalar_first: bool) {
+                let q = if scalar_first {
+                    r.to_wxyz()
+                } else {
+                    r.to_xyzw()
+                };
+                for (d, v) in o.iter_mut().zip(q) {
+                    *d = v;
+                }
+            }
+
+            pub fn quats_from_euler(
+                s: Slots<'_, Real>,
+                n: usize,
+                conv: Convention,
+                degrees: bool,
+                scalar_first: bool,
+            ) -> Result<(), Fail> {
+                let angles = take(s.a, n, 3)?;
+                let out = take_mut(s.out, n, 4)?;
+                for (i, (a, o)) in angles.chunks_exact(3).zip(out.chunks_exact_mut(4)).enumerate()
+                {
+                    let &[x, y, z] = a else { continue };
+                    let r = if degrees {
+                        Rotation::from_euler_degrees(conv, [x, y, z])
+                    } else {
+                        Rotation::from_euler(conv, [x, y, z])
+                    };
+                    put(o, r.map_err(|e| Fail::at(e, i))?, scalar_first);
+                }
+                Ok(())
+            }
+
+            pub fn quats_to_euler(
+                s: Slots<'_, Real>,
+                n: usize,
+                conv: Convention,
+                degrees: bool,
+                scalar_first: bool,
+            ) -> Result<(), Fail> {
+                let q = take(s.a, n, 4)?;
+                let out = take_mut(s.out, n, 3)?;
+                for (i, o) in out.chunks_exact_mut(3).enumerate() {
+                    let r = quat(q, i, scalar_first)?;
+                    let e = if degrees {
+                        r.to_euler_degrees(conv)
+                    } else {
+                        r.to_euler(conv)
+                    };
+                    for (d, v) in o.iter_mut().zip(e.angles) {
+                        *d = v;
+                    }
+                }
+                Ok(())
+            }
+
+            pub fn quats_to_matrices(
+                s: Slots<'_, Real>,
+                n: usize,
+                column_major: bool,
+                scalar_first: bool,
+            ) -> Result<(), Fail> {
+                let q = take(s.a, n, 4)?;
+                let out = take_mut(s.out, n, 9)?;
+                for (i, o) in out.chunks_exact_mut(9).enumerate() {
+                    let m = quat(q, i, scalar_first)?.to_matrix();
+                    let m = if column_major { m } else { m.transpose() };
+                    for (d, v) in o.iter_mut().zip(m.to_cols_array()) {
+                        *d = v;
+                    }
+                }
+                Ok(())
+            }
+
+            pub fn matrices_to_quats(
+                s: Slots<'_, Real>,
+                n: usize,
+                column_major: bool,
+                scalar_first: bool,
+            ) -> Result<(), Fail> {
+                let m = take(s.a, n, 9)?;
+                let out = take_mut(s.out, n, 4)?;
+                for (i, (m, o)) in m.chunks_exact(9).zip(out.chunks_exact_mut(4)).enumerate() {
+                    let Ok(cols) = <[Real; 9]>::try_from(m) else {
+                        continue;
+                    };
+                    let m = Mat3::from_cols_array(&cols);
+                    let m = if column_major { m } else { m.transpose() };
+                    put(
+                        o,
+                        Rotation::from_matrix(m).map_err(|e| Fail::at(e, i))?,
+                        scalar_first,
+                    );
+                }
+                Ok(())
+            }
+
+            pub fn mul_quats(
+                s: Slots<'_, Real>,
+                n: usize,
+                na: usize,
+                nb: usize,
+                scalar_first: bool,
+            ) -> Result<(), Fail> {
+                let a = quats(s.a, n, na)?;
+                let b = quats(s.b, n, nb)?;
+                let out = take_mut(s.out, n, 4)?;
+                for (i, o) in out.chunks_exact_mut(4).enumerate() {
+                    let r = quat(a, i, scalar_first)? * quat(b, i, scalar_first)?;
+                    put(o, r, scalar_first);
+                }
+                Ok(())
+            }
+
+            pub fn rotate_vectors(
+                s: Slots<'_, Real>,
+                n: usize,
+                nq: usize,
+                scalar_first: bool,
+            ) -> Result<(), Fail> {
+                let q = quats(s.a, n, nq)?;
+                let v = take(s.b, n, 3)?;
+                let out = take_mut(s.out, n, 3)?;
+                for (i, (v, o)) in v.chunks_exact(3).zip(out.chunks_exact_mut(3)).enumerate() {
+                    let &[x, y, z] = v else { continue };
+                    let v = Vec3::new(x, y, z);
+                    if !v.is_finite() {
+                        return Err(Fail::at(Error::NonFinite, i));
+                    }
+                    let w = quat(q, i, scalar_first)? * v;
+                    for (d, x) in o.iter_mut().zip(w.to_array()) {
+                        *d = x;
+                    }
+                }
+                Ok(())
+            }
+
+            #[allow(clippy::too_many_arguments)]
+            pub fn slerp_quats(
+                s: Slots<'_, Real>,
+                n: usize,
+                na: usize,
+                nb: usize,
+                nt: usize,
+                t: Real,
+                scalar_first: bool,
+            ) -> Result<(), Fail> {
+                let a = quats(s.a, n, na)?;
+                let b = quats(s.b, n, nb)?;
+                let ts = match nt {
+                    0 => &[][..],
+                    _ if nt == n => take(s.c, n, 1)?,
+                    _ => return Err(Fail::length(n, nt)),
+                };
+                let out = take_mut(s.out, n, 4)?;
+                for (i, o) in out.chunks_exact_mut(4).enumerate() {
+                    let t = if nt == 0 {
+                        t
+                    } else {
+                        ts.get(i).copied().unwrap_or(Real::NAN)
+                    };
+                    if !t.is_finite() {
+                        return Err(Fail::at(Error::NonFinite, i));
+                    }
+                    let r = quat(a, i, scalar_first)?.slerp(quat(b, i, scalar_first)?, t);
+                    put(o, r, scalar_first);
+                }
+                Ok(())
+            }
+        }
+    };
+}
+kernels!(k32, f32);
+kernels!(k64, f64);
+
+/// Euler angles (slot 0, `3n`) → quaternions (slot 3, `4n`).
+#[wasm_bindgen]
+pub fn quats_from_euler(double: bool, n: usize, conv: u32, degrees: bool, scalar_first: bool) -> u32 {
+    let c = match convention(conv) {
+        Ok(c) => c,
+        Err(f) => return refuse(f),
+    };
+    run(
+        double,
+        |s| k32::quats_from_euler(s, n, c, degrees, scalar_first),
+        |s| k64::quats_from_euler(s, n, c, degrees, scalar_first),
+    )
+}
+
+/// Quaternions (slot 0, `4n`) → canonical Euler angles (slot 3, `3n`).
+#[wasm_bindgen]
+pub fn quats_to_euler(double: bool, n: usize, conv: u32, degrees: bool, scalar_first: bool) -> u32 {
+    let c = match convention(conv) {
+        Ok(c) => c,
+        Err(f) => return refuse(f),
+    };
+    run(
+        double,
+        |s| k32::quats_to_euler(s, n, c, degrees, scalar_first),
+        |s| k64::quats_to_euler(s, n, c, degrees, scalar_first),
+    )
+}
+
+/// Quaternions (slot 0, `4n`) → 3x3 matrices (slot 3, `9n`, row-major or column-major).
+#[wasm_bindgen]
+pub fn quats_to_matrices(double: bool, n: usize, column_major: bool, scalar_first: bool) -> u32 {
+    run(
+        double,
+        |s| k32::quats_to_matrices(s, n, column_major, scalar_first),
+        |s| k64::quats_to_matrices(s, n, column_major, scalar_first),
+    )
+}
+
+/// 3x3 matrices (slot 0, `9n`), checked by `from_matrix` → quaternions (slot 3, `4n`).
+#[wasm_bindgen]
+pub fn matrices_to_quats(double: bool, n: usize, column_major: bool, scalar_first: bool) -> u32 {
+    run(
+        double,
+        |s| k32::matrices_to_quats(s, n, column_major, scalar_first),
+        |s| k64::matrices_to_quats(s, n, column_major, scalar_first),
+    )
+}
+
+/// `a[i] * b[i]` for quaternions in slots 0 and 1 (`na`, `nb` each 1 or `n`) → slot 3.
+#[wasm_bindgen]
+pub fn mul_quats(double: bool, n: usize, na: usize, nb: usize, scalar_first: bool) -> u32 {
+    run(
+        double,
+        |s| k32::mul_quats(s, n, na, nb, scalar_first),
+        |s| k64::mul_quats(s, n, na, nb, scalar_first),
+    )
+}
+
+/// `q[i] v[i]` for quaternions in slot 0 (`nq` = 1 or `n`) and vectors in slot 1 → slot 3.
+#[wasm_bindgen]
+pub fn rotate_vectors(double: bool, n: usize, nq: usize, scalar_first: bool) -> u32 {
+    run(
+        double,
+        |s| k32::rotate_vectors(s, n, nq, scalar_first),
+        |s| k64::rotate_vectors(s, n, nq, scalar_first),
+    )
+}
+
+/// Short-way slerp of slots 0 and 1 (`na`, `nb` each 1 or `n`) at `t` (one number, `nt = 0`)
+/// or at the `n` numbers of slot 2 → slot 3.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn slerp_quats(
+    double: bool,
+    n: usize,
+    na: usize,
+    nb: usize,
+    nt: usize,
+    t: f64,
+    scalar_first: bool,
+) -> u32 {
+    run(
+        double,
+        |s| k32::slerp_quats(s, n, na, nb, nt, t as f32, scalar_first),
+        |s| k64::slerp_quats(s, n, na, nb, nt, t, scalar_first),
+    )
+}
