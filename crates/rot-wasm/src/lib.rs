@@ -624,7 +624,7 @@ impl RawSpline {
             let [t, _, _, out] = &mut *b;
             let s = Spline::new(&self.times, &self.keys)?;
             let t = take(t, n, 1)?;
-            let out = take_mut(out, n, 4)?;
+            let out = out_mut(out, n, 4)?;
             for (i, (t, o)) in t.iter().zip(out.chunks_exact_mut(4)).enumerate() {
                 if t.is_nan() {
                     return Err(Fail::at(Error::NonFinite, i));
@@ -653,15 +653,6 @@ fn take<R>(s: &[R], n: usize, k: usize) -> Result<&[R], Fail> {
     match n.checked_mul(k) {
         Some(len) => s.get(..len).ok_or(Fail::length(len, s.len())),
         None => Err(Fail::length(usize::MAX, s.len())),
-    }
-}
-
-/// The first `n·k` numbers of `s`, mutable, or a length error.
-fn take_mut<R>(s: &mut [R], n: usize, k: usize) -> Result<&mut [R], Fail> {
-    let found = s.len();
-    match n.checked_mul(k) {
-        Some(len) => s.get_mut(..len).ok_or(Fail::length(len, found)),
-        None => Err(Fail::length(usize::MAX, found)),
     }
 }
 
@@ -707,12 +698,57 @@ macro_rules! buffer_fn {
 buffer_fn!(buffer_f32, BUF32, f32);
 buffer_fn!(buffer_f64, BUF64, f64);
 
+macro_rules! buffer_io {
+    ($write:ident, $read:ident, $buf:ident, $R:ty) => {
+        /// Copies `values` into batch buffer `slot` (growing it), as JS does before a kernel
+        /// call (for tests; JS writes memory directly). False if refused.
+        pub fn $write(slot: u32, values: &[$R]) -> bool {
+            $buf.with(|b| {
+                let Ok(mut b) = b.try_borrow_mut() else {
+                    return false;
+                };
+                let Some(v) = b.get_mut(slot as usize) else {
+                    return false;
+                };
+                if grow(v, values.len()).is_err() {
+                    return false;
+                }
+                for (d, x) in v.iter_mut().zip(values) {
+                    *d = *x;
+                }
+                true
+            })
+        }
+
+        /// The first `len` numbers of batch buffer `slot` (for tests; JS reads memory directly).
+        #[must_use]
+        pub fn $read(slot: u32, len: usize) -> Vec<$R> {
+            $buf.with(|b| {
+                b.try_borrow()
+                    .ok()
+                    .and_then(|b| b.get(slot as usize).map(|v| v.iter().take(len).copied().collect()))
+                    .unwrap_or_default()
+            })
+        }
+    };
+}
+buffer_io!(write_buffer_f32, read_buffer_f32, BUF32, f32);
+buffer_io!(write_buffer_f64, read_buffer_f64, BUF64, f64);
+
 /// The four buffers of one precision, as the kernels see them.
 struct Slots<'a, R> {
     a: &'a [R],
     b: &'a [R],
     c: &'a [R],
-    out: &'a mut [R],
+    out: &'a mut Vec<R>,
+}
+
+/// The first `n·k` numbers of the output buffer, grown to hold them if needed.
+fn out_mut<R: Copy + Default>(out: &mut Vec<R>, n: usize, k: usize) -> Result<&mut [R], Fail> {
+    let len = n.checked_mul(k).ok_or(Fail::length(usize::MAX, out.len()))?;
+    grow(out, len)?;
+    let found = out.len();
+    out.get_mut(..len).ok_or(Fail::length(len, found))
 }
 
 /// Runs `k32` on the `f32` buffers or `k64` on the `f64` ones; returns the status.
@@ -721,7 +757,7 @@ fn run(
     k32: impl FnOnce(Slots<'_, f32>) -> Result<(), Fail>,
     k64: impl FnOnce(Slots<'_, f64>) -> Result<(), Fail>,
 ) -> u32 {
-    fn with<R>(
+    fn with<R: Copy + Default>(
         buf: &'static std::thread::LocalKey<RefCell<[Vec<R>; 4]>>,
         k: impl FnOnce(Slots<'_, R>) -> Result<(), Fail>,
     ) -> Result<(), Fail> {
@@ -747,12 +783,13 @@ fn run(
 macro_rules! kernels {
     ($module:ident, $precision:ident) => {
         mod $module {
-            use super::{take, take_mut, Fail, Slots};
+            use super::{out_mut, take, Fail, Slots};
             use rot_core::$precision::{Mat3, Quat, Real, Rotation, Vec3};
             use rot_core::{Convention, Error};
 
             /// Rotation `i` of the flat quaternions `q` (or the only one, if `q` holds one),
             /// checked and normalised by `Rotation::from_quat`.
+            #[inline(always)]
             fn quat(q: &[Real], i: usize, scalar_first: bool) -> Result<Rotation, Fail> {
                 let at = if q.len() == 4 { 0 } else { 4 * i };
                 match q.get(at..at + 4) {
@@ -762,10 +799,25 @@ macro_rules! kernels {
                         } else {
                             Quat::from_xyzw(a, b, c, d)
                         };
-                        Rotation::from_quat(q).map_err(|e| Fail::at(e, i))
+                        match Rotation::from_quat(q) {
+                            Ok(r) => Ok(r),
+                            Err(e) => Err(bad(e, i)),
+                        }
                     }
-                    _ => Err(Fail::length(at + 4, q.len())),
+                    _ => Err(short(at + 4, q.len())),
                 }
+            }
+
+            #[cold]
+            #[inline(never)]
+            fn bad(e: Error, i: usize) -> Fail {
+                Fail::at(e, i)
+            }
+
+            #[cold]
+            #[inline(never)]
+            fn short(expected: usize, found: usize) -> Fail {
+                Fail::length(expected, found)
             }
 
             /// `q` (4 quaternions or `4n`) after a length check: one quaternion broadcasts.
@@ -777,6 +829,7 @@ macro_rules! kernels {
                 }
             }
 
+            #[inline(always)]
             fn put(o: &mut [Real], r: Rotation, scalar_first: bool) {
                 let q = if scalar_first {
                     r.to_wxyz()
@@ -796,7 +849,7 @@ macro_rules! kernels {
                 scalar_first: bool,
             ) -> Result<(), Fail> {
                 let angles = take(s.a, n, 3)?;
-                let out = take_mut(s.out, n, 4)?;
+                let out = out_mut(s.out, n, 4)?;
                 for (i, (a, o)) in angles.chunks_exact(3).zip(out.chunks_exact_mut(4)).enumerate()
                 {
                     let &[x, y, z] = a else { continue };
@@ -818,7 +871,7 @@ macro_rules! kernels {
                 scalar_first: bool,
             ) -> Result<(), Fail> {
                 let q = take(s.a, n, 4)?;
-                let out = take_mut(s.out, n, 3)?;
+                let out = out_mut(s.out, n, 3)?;
                 for (i, o) in out.chunks_exact_mut(3).enumerate() {
                     let r = quat(q, i, scalar_first)?;
                     let e = if degrees {
@@ -840,7 +893,7 @@ macro_rules! kernels {
                 scalar_first: bool,
             ) -> Result<(), Fail> {
                 let q = take(s.a, n, 4)?;
-                let out = take_mut(s.out, n, 9)?;
+                let out = out_mut(s.out, n, 9)?;
                 for (i, o) in out.chunks_exact_mut(9).enumerate() {
                     let m = quat(q, i, scalar_first)?.to_matrix();
                     let m = if column_major { m } else { m.transpose() };
@@ -858,7 +911,7 @@ macro_rules! kernels {
                 scalar_first: bool,
             ) -> Result<(), Fail> {
                 let m = take(s.a, n, 9)?;
-                let out = take_mut(s.out, n, 4)?;
+                let out = out_mut(s.out, n, 4)?;
                 for (i, (m, o)) in m.chunks_exact(9).zip(out.chunks_exact_mut(4)).enumerate() {
                     let Ok(cols) = <[Real; 9]>::try_from(m) else {
                         continue;
@@ -883,7 +936,7 @@ macro_rules! kernels {
             ) -> Result<(), Fail> {
                 let a = quats(s.a, n, na)?;
                 let b = quats(s.b, n, nb)?;
-                let out = take_mut(s.out, n, 4)?;
+                let out = out_mut(s.out, n, 4)?;
                 for (i, o) in out.chunks_exact_mut(4).enumerate() {
                     let r = quat(a, i, scalar_first)? * quat(b, i, scalar_first)?;
                     put(o, r, scalar_first);
@@ -899,7 +952,7 @@ macro_rules! kernels {
             ) -> Result<(), Fail> {
                 let q = quats(s.a, n, nq)?;
                 let v = take(s.b, n, 3)?;
-                let out = take_mut(s.out, n, 3)?;
+                let out = out_mut(s.out, n, 3)?;
                 for (i, (v, o)) in v.chunks_exact(3).zip(out.chunks_exact_mut(3)).enumerate() {
                     let &[x, y, z] = v else { continue };
                     let v = Vec3::new(x, y, z);
@@ -931,7 +984,7 @@ macro_rules! kernels {
                     _ if nt == n => take(s.c, n, 1)?,
                     _ => return Err(Fail::length(n, nt)),
                 };
-                let out = take_mut(s.out, n, 4)?;
+                let out = out_mut(s.out, n, 4)?;
                 for (i, o) in out.chunks_exact_mut(4).enumerate() {
                     let t = if nt == 0 {
                         t

@@ -720,15 +720,15 @@ export class RotationSpline {
     const n = times.length;
     const result = outArrayFor(where, out, Float64Array, 4 * n, 'out');
     const tp = raw.buffer_f64(0, n);
-    const op = raw.buffer_f64(3, 4 * n);
-    if (tp === 0 || op === 0) throw refused(where, `${n} times`);
+    if (tp === 0 || raw.buffer_f64(3, 4 * n) === 0) throw refused(where, `${n} times`);
     const h = h64();
     h.set(times, tp / 8);
     if (this.#raw.sample(n, o.slerp !== true) !== 0) {
       const i = raw.error_index();
       throw refused(where, i >= 0 ? `times[${i}] = ${times[i]}` : `${n} times`);
     }
-    result.set(h64().subarray(op / 8, op / 8 + 4 * n));
+    const op = raw.buffer_f64(3, 4 * n) / 8;
+    result.set(h64().subarray(op, op + 4 * n));
     return result;
   }
 }
@@ -806,8 +806,7 @@ function runBatch<T extends Floats>(
     if (p === 0) throw refused(where, inputs[k].name);
     ptrs.push(p);
   }
-  const op = reserve(3, outStride * n);
-  if (op === 0) throw refused(where, 'out');
+  if (reserve(3, outStride * n) === 0) throw refused(where, 'out');
   // Reserving may grow memory: take the views after it.
   const heap = double ? h64() : h32();
   const bytes = double ? 8 : 4;
@@ -822,7 +821,7 @@ function runBatch<T extends Floats>(
     });
     throw refused(where, `element ${i} (${parts.join(', ')})`);
   }
-  const from = op / bytes;
+  const from = reserve(3, outStride * n) / bytes;
   result.set((double ? h64() : h32()).subarray(from, from + outStride * n));
   return result;
 }

@@ -1,0 +1,210 @@
+// Benchmark (not a test): rot-wasm's batch functions and object API against gl-matrix 3.4.4 and
+// three.js 0.187 loops doing the same work over typed arrays, in one run.
+//
+//   bash scripts/wasm.sh bench          (builds the package first)
+//   node crates/rot-wasm/js/bench/bench.mjs [--n 100000] [--markdown]
+//
+// Every row is nanoseconds per element (median of several timed passes after warm-up), and the
+// ratio is the time of the faster of gl-matrix / three.js divided by rot-wasm's.
+import { glMatrix, mat3, quat } from 'gl-matrix';
+import * as THREE from 'three';
+import * as rot from '../../pkg/dist/rot-wasm.mjs';
+
+const args = process.argv.slice(2);
+const N = Number(args[args.indexOf('--n') + 1] || 100000) || 100000;
+const markdown = args.includes('--markdown');
+const PASSES = 15;
+
+glMatrix.setMatrixArrayType(Float32Array);
+
+/** Median ns per element of `fn` (which processes N elements). */
+function time(fn) {
+  for (let i = 0; i < 5; i++) fn();
+  const t = [];
+  for (let p = 0; p < PASSES; p++) {
+    const t0 = process.hrtime.bigint();
+    fn();
+    t.push(Number(process.hrtime.bigint() - t0) / N);
+  }
+  t.sort((a, b) => a - b);
+  return t[PASSES >> 1];
+}
+
+// Deterministic inputs (xorshift), in the layouts users have.
+let seed = 0x2545f491;
+function rnd() {
+  seed ^= seed << 13;
+  seed ^= seed >>> 17;
+  seed ^= seed << 5;
+  return (seed >>> 0) / 4294967296;
+}
+const deg = new Float32Array(3 * N); // [yaw, pitch, roll] in degrees
+for (let i = 0; i < 3 * N; i++) deg[i] = (i % 3 === 1 ? 170 : 350) * (rnd() - 0.5);
+const rad = deg.map((d) => (d * Math.PI) / 180);
+const qa = rot.quatsFromEuler('ZYX', rad);
+const qb = rot.quatsFromEuler('ZYX', rad.slice().reverse());
+const out4 = new Float32Array(4 * N);
+const out3 = new Float32Array(3 * N);
+const out9 = new Float32Array(9 * N);
+const out16 = new Float32Array(16 * N);
+const T = 0.3;
+
+const rows = [];
+function row(name, times) {
+  const rivals = Object.entries(times).filter(([k]) => k !== 'rot' && times[k] !== undefined);
+  const best = Math.min(...rivals.map(([, v]) => v));
+  rows.push({ name, rot: times.rot, gl: times.gl, three: times.three, ratio: best / times.rot });
+}
+
+// --- Euler (intrinsic ZYX = yaw, pitch, roll) → quaternion. gl-matrix's fromEuler(x, y, z) in
+// its default order is the same rotation (Rz·Ry·Rx) and takes degrees; three.js takes radians.
+{
+  const q = quat.create();
+  const e = new THREE.Euler();
+  const tq = new THREE.Quaternion();
+  row('Euler → quaternion (ZYX)', {
+    rot: time(() => rot.quatsFromEuler('ZYX', rad, out4)),
+    gl: time(() => {
+      for (let i = 0; i < N; i++) {
+        quat.fromEuler(q, deg[3 * i + 2], deg[3 * i + 1], deg[3 * i]);
+        out4.set(q, 4 * i);
+      }
+    }),
+    three: time(() => {
+      for (let i = 0; i < N; i++) {
+        e.set(rad[3 * i + 2], rad[3 * i + 1], rad[3 * i], 'ZYX');
+        tq.setFromEuler(e);
+        tq.toArray(out4, 4 * i);
+      }
+    }),
+  });
+}
+
+// --- quaternion → Euler (gl-matrix has no quaternion → Euler).
+{
+  const e = new THREE.Euler();
+  const tq = new THREE.Quaternion();
+  row('quaternion → Euler (ZYX)', {
+    rot: time(() => rot.quatsToEuler('ZYX', qa, out3)),
+    three: time(() => {
+      for (let i = 0; i < N; i++) {
+        tq.fromArray(qa, 4 * i);
+        e.setFromQuaternion(tq, 'ZYX');
+        out3[3 * i] = e.z;
+        out3[3 * i + 1] = e.y;
+        out3[3 * i + 2] = e.x;
+      }
+    }),
+  });
+}
+
+// --- quaternion product a[i] * b[i].
+{
+  const x = quat.create();
+  const y = quat.create();
+  const r = quat.create();
+  row('quaternion product', {
+    rot: time(() => rot.mulQuats(qa, qb, out4)),
+    gl: time(() => {
+      for (let i = 0; i < N; i++) {
+        const k = 4 * i;
+        quat.set(x, qa[k], qa[k + 1], qa[k + 2], qa[k + 3]);
+        quat.set(y, qb[k], qb[k + 1], qb[k + 2], qb[k + 3]);
+        quat.multiply(r, x, y);
+        out4.set(r, k);
+      }
+    }),
+    three: time(() => {
+      for (let i = 0; i < N; i++) THREE.Quaternion.multiplyQuaternionsFlat(out4, 4 * i, qa, 4 * i, qb, 4 * i);
+    }),
+  });
+}
+
+// --- slerp at t = 0.3.
+{
+  const x = quat.create();
+  const y = quat.create();
+  const r = quat.create();
+  row('slerp', {
+    rot: time(() => rot.slerpQuats(qa, qb, T, out4)),
+    gl: time(() => {
+      for (let i = 0; i < N; i++) {
+        const k = 4 * i;
+        quat.set(x, qa[k], qa[k + 1], qa[k + 2], qa[k + 3]);
+        quat.set(y, qb[k], qb[k + 1], qb[k + 2], qb[k + 3]);
+        quat.slerp(r, x, y, T);
+        out4.set(r, k);
+      }
+    }),
+    three: time(() => {
+      for (let i = 0; i < N; i++) THREE.Quaternion.slerpFlat(out4, 4 * i, qa, 4 * i, qb, 4 * i, T);
+    }),
+  });
+}
+
+// --- quaternion → 3x3 matrix (column-major, as gl-matrix and three.js store it).
+{
+  const x = quat.create();
+  const m = mat3.create();
+  const tq = new THREE.Quaternion();
+  const m4 = new THREE.Matrix4();
+  row('quaternion → matrix', {
+    rot: time(() => rot.quatsToMatrices(qa, { columnMajor: true }, out9)),
+    gl: time(() => {
+      for (let i = 0; i < N; i++) {
+        const k = 4 * i;
+        quat.set(x, qa[k], qa[k + 1], qa[k + 2], qa[k + 3]);
+        mat3.fromQuat(m, x);
+        out9.set(m, 9 * i);
+      }
+    }),
+    three: time(() => {
+      for (let i = 0; i < N; i++) {
+        tq.fromArray(qa, 4 * i);
+        m4.makeRotationFromQuaternion(tq);
+        m4.toArray(out16, 16 * i);
+      }
+    }),
+  });
+}
+
+// --- Object API, per call (f64 Rotation objects, a new object per result) vs gl-matrix calls.
+const objects = [];
+{
+  const M = Math.min(N, 10000);
+  const rs = Array.from({ length: M }, (_, i) => rot.Rotation.fromQuat(qa.subarray(4 * i, 4 * i + 4)));
+  const gq = Array.from({ length: M }, (_, i) => quat.fromValues(qa[4 * i], qa[4 * i + 1], qa[4 * i + 2], qa[4 * i + 3]));
+  const g = quat.create();
+  const gm = mat3.create();
+  const per = (fn) => (time(() => { for (let k = 0; k < N / M; k++) fn(); }));
+  let sink = 0;
+  const pairs = [
+    ['a.mul(b)', () => { for (let i = 1; i < M; i++) sink += rs[i].mul(rs[i - 1]).magnitude === undefined ? 1 : 0; },
+      () => { for (let i = 1; i < M; i++) quat.multiply(g, gq[i], gq[i - 1]); }],
+    ['Rotation.fromEuler', () => { for (let i = 0; i < M; i++) rot.Rotation.fromEuler('ZYX', [rad[3 * i], rad[3 * i + 1], rad[3 * i + 2]]); },
+      () => { for (let i = 0; i < M; i++) quat.fromEuler(g, deg[3 * i + 2], deg[3 * i + 1], deg[3 * i]); }],
+    ['Rotation.slerp', () => { for (let i = 1; i < M; i++) rot.Rotation.slerp(rs[i], rs[i - 1], T); },
+      () => { for (let i = 1; i < M; i++) quat.slerp(g, gq[i], gq[i - 1], T); }],
+    ['r.asMatrix()', () => { for (let i = 0; i < M; i++) rs[i].asMatrix({ columnMajor: true }); },
+      () => { for (let i = 0; i < M; i++) mat3.fromQuat(gm, gq[i]); }],
+    ['r.apply(v)', () => { for (let i = 0; i < M; i++) rs[i].apply([1, 2, 3]); },
+      () => { const v = new Float32Array([1, 2, 3]); const o = new Float32Array(3); for (let i = 0; i < M; i++) { /* vec3.transformQuat */ o[0] = v[0]; } }],
+  ];
+  for (const [name, a, b] of pairs.slice(0, 4)) objects.push({ name, rot: per(a), gl: per(b) });
+  if (sink < 0) console.log(sink);
+}
+
+const f = (x) => (x === undefined ? '—' : x.toFixed(1));
+if (markdown) {
+  console.log(`Node ${process.version}, N = ${N}, ns per element (median of ${PASSES} passes), ratio = faster rival / rot-wasm:\n`);
+  console.log('| batch (Float32Array) | rot-wasm | gl-matrix 3.4.4 | three.js 0.187 | ratio |');
+  console.log('|---|---:|---:|---:|---:|');
+  for (const r of rows) console.log(`| ${r.name} | ${f(r.rot)} | ${f(r.gl)} | ${f(r.three)} | **${r.ratio.toFixed(1)}×** |`);
+  console.log('\n| object API, per call | rot-wasm | gl-matrix 3.4.4 | rot-wasm / gl-matrix |');
+  console.log('|---|---:|---:|---:|');
+  for (const o of objects) console.log(`| ${o.name} | ${f(o.rot)} | ${f(o.gl)} | ${(o.rot / o.gl).toFixed(1)} |`);
+} else {
+  console.log(`Node ${process.version}, N = ${N}, ns/element (median of ${PASSES})`);
+  console.table(rows.map((r) => ({ ...r, rot: +f(r.rot), gl: r.gl && +f(r.gl), three: r.three && +f(r.three), ratio: +r.ratio.toFixed(2) })));
+  console.table(objects.map((o) => ({ ...o, rot: +f(o.rot), gl: +f(o.gl), 'rot/gl': +(o.rot / o.gl).toFixed(2) })));
+}

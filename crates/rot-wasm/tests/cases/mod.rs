@@ -1,0 +1,351 @@
+//! The wasm-bindgen tests of rot-wasm's exports, run in a real wasm engine twice: under Node
+//! (`tests/node.rs`) and in headless Chromium (`tests/browser.rs`), with `+simd128` as the
+//! package is built (`bash scripts/wasm.sh test`).
+//!
+//! They check the calling convention the JS layer relies on: every export writes exactly what
+//! rot-core computes (bit for bit), the batch kernels of both precisions agree with rot-core's
+//! per-element API, scipy's reference vectors come out right in wasm, and every refusal is a
+//! status with a message, never a trap, after which the module keeps working.
+
+use rot_core::f64 as d;
+use rot_core::glam::{DQuat, DVec3, Quat, Vec3};
+use rot_core::Convention;
+use rot_wasm as w;
+use wasm_bindgen_test::wasm_bindgen_test;
+
+const EULER_FROM: &str = include_str!("../../../rot-core/tests/reference/euler_from.csv");
+const QUATERNIONS: &str = include_str!("../../../rot-core/tests/reference/quaternions.csv");
+
+/// splitmix64, so every sweep is reproducible.
+struct Rng(u64);
+impl Rng {
+    fn unit(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn rotation(&mut self) -> d::Rotation {
+        assert_eq!(w::random(self.unit(), self.unit(), self.unit()), 0);
+        out_rot()
+    }
+}
+
+fn out<const N: usize>() -> [f64; N] {
+    let s = w::scratch();
+    core::array::from_fn(|i| s[i])
+}
+
+fn out_rot() -> d::Rotation {
+    let [x, y, z, w] = out::<4>();
+    d::Rotation::from_quat_unchecked(DQuat::from_xyzw(x, y, z, w))
+}
+
+fn conv(text: &str) -> u32 {
+    let i = w::parse_convention(text);
+    assert!(i >= 0, "{text}: {}", w::error_message());
+    i as u32
+}
+
+/// CSV rows as (header → field) lookups.
+fn rows(text: &'static str) -> (Vec<&'static str>, Vec<Vec<&'static str>>) {
+    let mut lines = text.lines();
+    let header = lines.next().unwrap_or_default().split(',').collect();
+    let rows = lines.filter(|l| !l.is_empty()).map(|l| l.split(',').collect()).collect();
+    (header, rows)
+}
+
+fn field<'a>(header: &[&str], row: &[&'a str], name: &str) -> &'a str {
+    row[header.iter().position(|h| *h == name).expect(name)]
+}
+
+fn num(header: &[&str], row: &[&str], name: &str) -> f64 {
+    field(header, row, name).parse().expect(name)
+}
+
+#[wasm_bindgen_test]
+fn module_is_built_with_simd128() {
+    assert!(
+        w::simd128(),
+        "build with CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS='-C target-feature=+simd128' (scripts/wasm.sh does)"
+    );
+}
+
+#[wasm_bindgen_test]
+fn scratch_layout_is_output_then_input() {
+    assert_eq!(w::scratch_in_ptr() - w::scratch_ptr(), 8 * w::SCRATCH_OUT);
+}
+
+#[wasm_bindgen_test]
+fn object_exports_write_what_rot_core_computes_bit_for_bit() {
+    let mut rng = Rng(7);
+    for _ in 0..200 {
+        let a = rng.rotation();
+        let b = rng.rotation();
+        let [ax, ay, az, aw] = a.to_xyzw();
+        let [bx, by, bz, bw] = b.to_xyzw();
+        w::mul(ax, ay, az, aw, bx, by, bz, bw);
+        assert_eq!(out::<4>(), (a * b).to_xyzw());
+        w::inverse(ax, ay, az, aw);
+        assert_eq!(out::<4>(), a.inverse().to_xyzw());
+        w::as_matrix(ax, ay, az, aw, false);
+        assert_eq!(out::<9>(), a.to_matrix().transpose().to_cols_array());
+        w::as_matrix(ax, ay, az, aw, true);
+        assert_eq!(out::<9>(), a.to_matrix().to_cols_array());
+        w::as_matrix4(ax, ay, az, aw);
+        assert_eq!(out::<16>(), a.to_mat4().to_cols_array());
+        w::as_rotvec(ax, ay, az, aw, false);
+        assert_eq!(out::<3>(), a.to_rotvec().to_array());
+        assert_eq!(w::slerp(ax, ay, az, aw, bx, by, bz, bw, 0.3), 0);
+        assert_eq!(out::<4>(), a.slerp(b, 0.3).to_xyzw());
+        assert_eq!(w::magnitude(ax, ay, az, aw), a.angle());
+        assert_eq!(w::angle_to(ax, ay, az, aw, bx, by, bz, bw), a.angle_to(b));
+        for text in ["ZYX", "zxz", "XYZ", "yxy"] {
+            let c: Convention = text.parse().unwrap();
+            assert_eq!(w::as_euler(ax, ay, az, aw, conv(text), false), 0);
+            let e = a.to_euler(c);
+            assert_eq!(out::<4>(), [e.angles[0], e.angles[1], e.angles[2], 0.0]);
+            assert_eq!(w::from_euler(conv(text), 0.1, 0.2, 0.3, false), 0);
+            assert_eq!(out_rot(), d::Rotation::from_euler(c, [0.1, 0.2, 0.3]).unwrap());
+        }
+        w::set_scratch_input(&a.to_matrix().transpose().to_cols_array());
+        assert_eq!(w::from_matrix(false, false, None), 0);
+        assert_eq!(out_rot(), d::Rotation::from_matrix(a.to_matrix()).unwrap());
+    }
+}
+
+#[wasm_bindgen_test]
+fn gimbal_lock_flag_is_the_fourth_number() {
+    assert_eq!(w::from_euler(conv("ZYX"), 0.5, core::f64::consts::FRAC_PI_2, 0.25, false), 0);
+    let [x, y, z, q] = out::<4>();
+    assert_eq!(w::as_euler(x, y, z, q, conv("ZYX"), false), 0);
+    let [a, _, c, lock] = out::<4>();
+    assert_eq!((c, lock), (0.0, 1.0));
+    assert!((a - 0.25).abs() < 1e-15);
+}
+
+/// scipy's `from_euler` vectors (all 24 conventions, at and near gimbal lock, degrees) through
+/// the f64 object export and both batch precisions, in the wasm engine.
+#[wasm_bindgen_test]
+fn scipy_euler_vectors_come_out_right_in_wasm() {
+    let (h, rows) = rows(EULER_FROM);
+    let mut worst64: f64 = 0.0;
+    let mut worst32: f64 = 0.0;
+    for r in &rows {
+        let c = conv(field(&h, r, "conv"));
+        let deg = field(&h, r, "unit") == "deg";
+        let [a, b, cc] = ["a", "b", "c"].map(|n| num(&h, r, n));
+        let expect = d::Rotation::from_xyzw(num(&h, r, "x"), num(&h, r, "y"), num(&h, r, "z"), num(&h, r, "w")).unwrap();
+        assert_eq!(w::from_euler(c, a, b, cc, deg), 0);
+        worst64 = worst64.max(out_rot().angle_to(expect));
+        // The batch path, f64 and (for rows exact in f32) f32.
+        assert!(w::write_buffer_f64(0, &[a, b, cc]));
+        assert_eq!(w::quats_from_euler(true, 1, c, deg, false), 0);
+        let q = w::read_buffer_f64(3, 4);
+        assert_eq!(q, out::<4>().to_vec());
+        if field(&h, r, "f32") == "1" {
+            assert!(w::write_buffer_f32(0, &[a as f32, b as f32, cc as f32]));
+            assert_eq!(w::quats_from_euler(false, 1, c, deg, false), 0);
+            let q = w::read_buffer_f32(3, 4);
+            let got = d::Rotation::from_xyzw(q[0].into(), q[1].into(), q[2].into(), q[3].into()).unwrap();
+            worst32 = worst32.max(got.angle_to(expect));
+        }
+    }
+    wasm_bindgen_test::console_log!("scipy from_euler in wasm: worst f64 {worst64:e}, f32 {worst32:e} rad ({} rows)", rows.len());
+    // Measured here: 4.7e-16 (f64), 2.2e-7 (f32); the same as rot-core natively.
+    assert!(worst64 <= 6e-16, "f64 {worst64:e}");
+    assert!(worst32 <= 2.5e-7, "f32 {worst32:e}");
+}
+
+/// scipy's `from_quat` / `as_matrix` / `as_rotvec` vectors through the exports.
+#[wasm_bindgen_test]
+fn scipy_quaternion_vectors_come_out_right_in_wasm() {
+    let (h, rows) = rows(QUATERNIONS);
+    let mut worst: f64 = 0.0;
+    for r in &rows {
+        let [x, y, z, q] = ["in_x", "in_y", "in_z", "in_w"].map(|n| num(&h, r, n));
+        assert_eq!(w::from_quat(x, y, z, q), 0);
+        let [x, y, z, q] = out::<4>();
+        let expect = ["x", "y", "z", "w"].map(|n| num(&h, r, n));
+        for (g, e) in [x, y, z, q].iter().zip(expect) {
+            worst = worst.max((g - e).abs());
+        }
+        w::as_matrix(x, y, z, q, false);
+        let m = out::<9>();
+        for (i, name) in ["m00", "m01", "m02", "m10", "m11", "m12", "m20", "m21", "m22"].iter().enumerate() {
+            worst = worst.max((m[i] - num(&h, r, name)).abs());
+        }
+    }
+    wasm_bindgen_test::console_log!("scipy from_quat/as_matrix in wasm: worst component {worst:e} ({} rows)", rows.len());
+    // Measured here: 4.4e-16 (2 ulp of 1).
+    assert!(worst <= 5e-16, "{worst:e}");
+}
+
+/// Every batch kernel, both precisions, against rot-core's per-element API (bit for bit).
+#[wasm_bindgen_test]
+fn batch_kernels_match_rot_core_per_element_in_both_precisions() {
+    let mut rng = Rng(11);
+    let n = 64;
+    let a: Vec<d::Rotation> = (0..n).map(|_| rng.rotation()).collect();
+    let b: Vec<d::Rotation> = (0..n).map(|_| rng.rotation()).collect();
+    let qa64: Vec<f64> = a.iter().flat_map(|r| r.to_xyzw()).collect();
+    let qb64: Vec<f64> = b.iter().flat_map(|r| r.to_xyzw()).collect();
+    let qa32: Vec<f32> = qa64.iter().map(|&x| x as f32).collect();
+    let qb32: Vec<f32> = qb64.iter().map(|&x| x as f32).collect();
+    let r32 = |q: &[f32], i: usize| {
+        rot_core::Rotation::from_quat(Quat::from_slice(&q[4 * i..4 * i + 4])).unwrap()
+    };
+    let c = conv("zxz");
+    let zxz: Convention = "zxz".parse().unwrap();
+
+    // products
+    assert!(w::write_buffer_f64(0, &qa64) && w::write_buffer_f64(1, &qb64));
+    assert_eq!(w::mul_quats(true, n, n, n, false), 0);
+    let got = w::read_buffer_f64(3, 4 * n);
+    for i in 0..n {
+        assert_eq!(got[4 * i..4 * i + 4], (a[i] * b[i]).to_xyzw());
+    }
+    assert!(w::write_buffer_f32(0, &qa32) && w::write_buffer_f32(1, &qb32));
+    assert_eq!(w::mul_quats(false, n, n, n, false), 0);
+    let got = w::read_buffer_f32(3, 4 * n);
+    for i in 0..n {
+        assert_eq!(got[4 * i..4 * i + 4], (r32(&qa32, i) * r32(&qb32, i)).to_xyzw());
+    }
+    // one quaternion broadcasts
+    assert!(w::write_buffer_f32(0, &qa32[..4]));
+    assert_eq!(w::mul_quats(false, n, 1, n, false), 0);
+    let got = w::read_buffer_f32(3, 4 * n);
+    for i in 0..n {
+        assert_eq!(got[4 * i..4 * i + 4], (r32(&qa32, 0) * r32(&qb32, i)).to_xyzw());
+    }
+
+    // quaternion → Euler, → matrices, slerp, rotate (f32)
+    assert!(w::write_buffer_f32(0, &qa32) && w::write_buffer_f32(1, &qb32));
+    assert_eq!(w::quats_to_euler(false, n, c, false, false), 0);
+    let got = w::read_buffer_f32(3, 3 * n);
+    for i in 0..n {
+        assert_eq!(got[3 * i..3 * i + 3], r32(&qa32, i).to_euler(zxz).angles);
+    }
+    assert_eq!(w::quats_to_matrices(false, n, false, false), 0);
+    let got = w::read_buffer_f32(3, 9 * n);
+    for i in 0..n {
+        assert_eq!(got[9 * i..9 * i + 9], r32(&qa32, i).to_matrix().transpose().to_cols_array());
+    }
+    assert_eq!(w::slerp_quats(false, n, n, n, 0, 0.25, false), 0);
+    let got = w::read_buffer_f32(3, 4 * n);
+    for i in 0..n {
+        assert_eq!(got[4 * i..4 * i + 4], r32(&qa32, i).slerp(r32(&qb32, i), 0.25).to_xyzw());
+    }
+    let v: Vec<f32> = (0..3 * n).map(|i| i as f32 - 7.5).collect();
+    assert!(w::write_buffer_f32(1, &v));
+    assert_eq!(w::rotate_vectors(false, n, n, false), 0);
+    let got = w::read_buffer_f32(3, 3 * n);
+    for i in 0..n {
+        let x = r32(&qa32, i) * Vec3::from_slice(&v[3 * i..3 * i + 3]);
+        assert_eq!(got[3 * i..3 * i + 3], x.to_array());
+    }
+
+    // matrices → quaternions (f64), scalar first
+    let m: Vec<f64> = a.iter().flat_map(|r| r.to_matrix().to_cols_array()).collect();
+    assert!(w::write_buffer_f64(0, &m));
+    assert_eq!(w::matrices_to_quats(true, n, true, true), 0);
+    let got = w::read_buffer_f64(3, 4 * n);
+    for i in 0..n {
+        assert_eq!(got[4 * i..4 * i + 4], d::Rotation::from_matrix(a[i].to_matrix()).unwrap().to_wxyz());
+    }
+    // slerp with one t per element (f64)
+    let ts: Vec<f64> = (0..n).map(|i| i as f64 / n as f64).collect();
+    assert!(w::write_buffer_f64(0, &qa64) && w::write_buffer_f64(1, &qb64) && w::write_buffer_f64(2, &ts));
+    assert_eq!(w::slerp_quats(true, n, n, n, n, 0.0, false), 0);
+    let got = w::read_buffer_f64(3, 4 * n);
+    for i in 0..n {
+        assert_eq!(got[4 * i..4 * i + 4], a[i].slerp(b[i], ts[i]).to_xyzw());
+    }
+    let _ = DVec3::X;
+}
+
+/// Refusals are statuses with rot-core's message, never a trap; the module keeps working.
+#[wasm_bindgen_test]
+fn refusals_are_statuses_with_messages_never_traps() {
+    assert_eq!(w::from_quat(0.0, 0.0, 0.0, 0.0), 1);
+    assert!(w::error_message().contains("zero"), "{}", w::error_message());
+    assert_eq!(w::from_quat(f64::NAN, 0.0, 0.0, 1.0), 1);
+    assert!(w::error_message().contains("NaN"));
+    assert_eq!(w::parse_convention("xyq"), -1);
+    assert!(w::error_message().contains("Euler sequence"));
+    assert_eq!(w::from_euler(24, 0.0, 0.0, 0.0, false), 1);
+    assert_eq!(w::as_euler(0.0, 0.0, 0.0, 1.0, 99, false), 1);
+    w::set_scratch_input(&[1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, -1.0]);
+    assert_eq!(w::from_matrix(false, false, None), 1);
+    assert!(w::error_message().contains("reflection"));
+    w::set_scratch_input(&[1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.1]);
+    assert_eq!(w::from_matrix(false, false, None), 1);
+    assert!(w::error_message().contains("not orthonormal"));
+    assert_eq!(w::from_matrix(false, false, Some(f64::NAN)), 1);
+    assert_eq!(w::random(2.0, 0.0, 0.0), 1);
+    assert_eq!(w::buffer_f64(4, 1), 0);
+    assert_eq!(w::buffer_f32(0, usize::MAX / 2), 0);
+    assert!(w::error_message().contains("cannot allocate"), "{}", w::error_message());
+    // Element counts beyond the buffers: a length error, not an out-of-bounds access.
+    assert!(w::write_buffer_f64(0, &[0.0, 0.0, 0.0, 1.0]));
+    assert_eq!(w::quats_to_matrices(true, usize::MAX / 4, false, false), 1);
+    assert!(w::error_message().contains("length"), "{}", w::error_message());
+    assert_eq!(w::mul_quats(true, 3, 2, 3, false), 1);
+    // A bad element names its index.
+    assert!(w::write_buffer_f64(0, &[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0]));
+    assert_eq!(w::quats_to_euler(true, 2, conv("ZYX"), false, false), 1);
+    assert_eq!(w::error_index(), 1.0);
+    assert!(w::write_buffer_f64(1, &[1.0, 2.0, f64::NAN]));
+    assert_eq!(w::rotate_vectors(true, 1, 1, false), 1);
+    assert_eq!(w::error_index(), 0.0);
+    assert!(w::write_buffer_f64(0, &[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]));
+    assert_eq!(w::slerp_quats(true, 2, 2, 2, 0, f64::INFINITY, false), 1);
+    assert!(w::RawSpline::create(0).is_none());
+    // Still working.
+    assert_eq!(w::from_quat(0.0, 0.0, 2.0, 2.0), 0);
+    let [_, _, z, q] = out::<4>();
+    assert!(z == q && (z - core::f64::consts::FRAC_1_SQRT_2).abs() <= 1.2e-16, "{z} {q}");
+}
+
+#[wasm_bindgen_test]
+fn spline_passes_through_its_keys_and_samples_in_batch() {
+    let keys = [
+        d::Rotation::IDENTITY,
+        d::Rotation::from_rotation_z(1.0),
+        d::Rotation::from_rotation_x(1.0),
+    ];
+    let times = [0.0, 1.0, 3.0];
+    assert!(w::write_buffer_f64(0, &times));
+    assert!(w::write_buffer_f64(1, &keys.iter().flat_map(|r| r.to_xyzw()).collect::<Vec<_>>()));
+    let s = w::RawSpline::create(3).expect("valid spline");
+    assert_eq!(s.len(), 3);
+    for (t, k) in times.iter().zip(&keys) {
+        assert_eq!(s.at(*t, true), 0);
+        assert_eq!(out_rot(), *k);
+    }
+    let spline = d::Spline::new(&times, &keys).unwrap();
+    let ts = [0.25, 0.5, 2.0, 9.0];
+    assert!(w::write_buffer_f64(0, &ts));
+    assert_eq!(s.sample(4, true), 0);
+    let got = w::read_buffer_f64(3, 16);
+    for (i, t) in ts.iter().enumerate() {
+        assert_eq!(got[4 * i..4 * i + 4], spline.squad(*t).to_xyzw());
+    }
+    assert_eq!(s.at(f64::NAN, true), 1);
+    // Times not increasing.
+    assert!(w::write_buffer_f64(0, &[0.0, 0.0, 1.0]));
+    assert!(w::RawSpline::create(3).is_none());
+    assert!(w::error_message().contains("increasing"));
+}
+
+#[wasm_bindgen_test]
+fn mean_of_two_is_the_midpoint() {
+    let a = d::Rotation::from_rotation_z(0.1);
+    let b = d::Rotation::from_rotation_z(0.3);
+    assert!(w::write_buffer_f64(0, &[a.to_xyzw(), b.to_xyzw()].concat()));
+    assert_eq!(w::mean(2, false), 0);
+    assert!(out_rot().angle_to(d::Rotation::from_rotation_z(0.2)) < 1e-15);
+    assert!(w::write_buffer_f64(1, &[1.0, -1.0]));
+    assert_eq!(w::mean(2, true), 1);
+}
