@@ -495,8 +495,8 @@ export class Rotation {
    * `3n` numbers (many vectors) gives a new typed array of the same type (or fills `out`).
    * @throws RangeError for NaN components or a length that is not 3 (or a multiple of 3).
    */
-  apply(v: Numbers): Vec3;
   apply<T extends Floats>(v: T, out?: T): T;
+  apply(v: Numbers): Vec3;
   apply(v: Numbers, out?: Floats): Vec3 | Floats {
     const where = 'Rotation.apply';
     if (v instanceof Float64Array || v instanceof Float32Array) {

@@ -1,0 +1,62 @@
+// Type-checked with `tsc --noEmit --strict` against the installed package: the API as a
+// TypeScript user writes it, and misuse the types must reject (@ts-expect-error fails the check
+// if the line is NOT an error).
+import {
+  Rotation,
+  RotationSpline,
+  matricesToQuats,
+  mulQuats,
+  quatsFromEuler,
+  quatsToEuler,
+  quatsToMatrices,
+  rotateVectors,
+  slerpQuats,
+  type EulerResult,
+  type Quat,
+} from 'rot-wasm';
+
+const r: Rotation = Rotation.fromEuler('ZYX', [0.1, 0.2, 0.3]);
+const q: Quat = r.asQuat({ scalarFirst: true });
+const [x, y, z, w]: [number, number, number, number] = Rotation.fromQuat(q, { scalarFirst: true }).asQuat();
+const e: EulerResult = r.asEulerChecked('zxz', { degrees: true });
+const locked: boolean = e.gimbalLock;
+const m9: number[] = r.asMatrix({ columnMajor: true });
+const m16: number[] = r.asMatrix4();
+const v: [number, number, number] = r.apply([1, 2, 3]);
+const many: Float32Array = r.apply(new Float32Array(6));
+const aa = r.asAxisAngle({ degrees: true });
+const angle: number = aa.angle + r.magnitude() + r.angleTo(Rotation.identity());
+const mixed: Rotation = Rotation.slerp(r, Rotation.random(), 0.5).mul(Rotation.nlerp(r, r, 0.1)).inv();
+const same: boolean = mixed.equals(r, 1e-9);
+const avg: Rotation = Rotation.mean([r, mixed], [1, 2]);
+const basis: Rotation = Rotation.fromBasis([1, 0, 0], [0, 1, 0], [0, 0, 1]);
+const rows: Rotation = Rotation.fromMatrix([[1, 0, 0], [0, 1, 0], [0, 0, 1]], { orthonormalize: true });
+const sq: Rotation = Rotation.squad(r, Rotation.squadIntermediate(r, r, r), r, r, 0.5);
+const spline = new RotationSpline([0, 1], [r, mixed]);
+const sampled: Float64Array = spline.sample(new Float64Array([0.5]), { slerp: true });
+
+const a32: Float32Array = quatsFromEuler('ZYX', new Float32Array(3), { degrees: true });
+const a64: Float64Array = quatsFromEuler('ZYX', new Float64Array(3));
+const e32: Float32Array = quatsToEuler('xyz', a32, new Float32Array(3));
+const m32: Float32Array = quatsToMatrices(a32, { columnMajor: true }, new Float32Array(9));
+const q64: Float64Array = matricesToQuats(new Float64Array(9));
+const p32: Float32Array = mulQuats(a32, a32);
+const v64: Float64Array = rotateVectors(a64, new Float64Array(3));
+const s32: Float32Array = slerpQuats(a32, a32, 0.5, new Float32Array(4));
+const s64: Float64Array = slerpQuats(a64, a64, new Float64Array(1));
+
+// Misuse the types reject:
+// @ts-expect-error the constructor is private: use Rotation.fromQuat(...)
+new Rotation();
+// @ts-expect-error misspelt option
+Rotation.fromQuat([0, 0, 0, 1], { scalarfirst: true });
+// @ts-expect-error degrees is a boolean
+Rotation.fromEuler('ZYX', [0, 0, 0], { degrees: 'yes' });
+// @ts-expect-error batch functions take typed arrays
+quatsToMatrices([0, 0, 0, 1]);
+// @ts-expect-error one precision per call
+mulQuats(new Float32Array(4), new Float64Array(4));
+// @ts-expect-error mul takes a Rotation
+r.mul([0, 0, 0, 1]);
+
+export const used = [x, y, z, w, locked, m9, m16, v, many, angle, same, avg, basis, rows, sq, sampled, a64, e32, m32, q64, p32, v64, s32, s64, spline.length];
