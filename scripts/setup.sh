@@ -37,4 +37,38 @@ if ! command -v qemu-system-arm >/dev/null 2>&1; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends qemu-system-arm
 fi
 
+# --- WebAssembly package (crates/rot-wasm, scripts/wasm.sh) ----------------------------------------
+# The wasm32 target; the wasm-bindgen CLI pinned to the crate's wasm-bindgen (=0.2.130), which also
+# brings wasm-bindgen-test-runner (not --locked: its lock file wants a crate the registry lacks);
+# Chromium and chromedriver from Debian for the browser tests; the JS tools from npm, exactly as
+# crates/rot-wasm/js/package-lock.json pins them (wasm-opt from binaryen 132, never Debian's
+# binaryen, which corrupts wasm-bindgen 0.2.130 output; no browser download).
+if ! grep -qx wasm32-unknown-unknown <<<"$installed_targets"; then
+  log "rustup target add wasm32-unknown-unknown"
+  rustup target add wasm32-unknown-unknown
+fi
+wasm_bindgen_version=0.2.130
+if [[ "$(wasm-bindgen --version 2>/dev/null)" != "wasm-bindgen $wasm_bindgen_version" ]] ||
+  ! command -v wasm-bindgen-test-runner >/dev/null 2>&1; then
+  log "cargo install wasm-bindgen-cli --version $wasm_bindgen_version (about 3 minutes)"
+  cargo install wasm-bindgen-cli --version "$wasm_bindgen_version" --force
+fi
+if ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null 2>&1; then
+  log "apt-get install chromium chromium-driver"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends chromium chromium-driver
+fi
+node_major=$(node --version 2>/dev/null | sed -E 's/^v([0-9]+).*/\1/')
+if [[ -z "$node_major" || "$node_major" -lt 20 ]]; then
+  log "Node.js 20 or newer is needed for the wasm package (found: $(node --version 2>/dev/null || echo none))"
+  exit 1
+fi
+js_dir="$(dirname "$0")/../crates/rot-wasm/js"
+lock_sum=$(sha256sum "$js_dir/package-lock.json" | cut -d' ' -f1)
+if [[ "$(cat "$js_dir/node_modules/.rot-lock-sha256" 2>/dev/null)" != "$lock_sum" ]]; then
+  log "npm ci in crates/rot-wasm/js"
+  (cd "$js_dir" && npm ci --no-audit --no-fund --loglevel=error)
+  echo "$lock_sum" >"$js_dir/node_modules/.rot-lock-sha256"
+fi
+
 log "ready"

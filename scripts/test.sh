@@ -41,4 +41,7 @@ RUSTDOCFLAGS="-D warnings" cargo doc -p rot-core --no-deps --all-features
 step "cargo package"
 cargo package -p rot-core --allow-dirty --quiet
 
+step "wasm package (crates/rot-wasm): build, wasm-bindgen tests in Node and Chromium, JS tests, npm pack"
+ROT_SETUP_DONE=1 bash scripts/wasm.sh test
+
 step "all passed"

@@ -124,4 +124,9 @@ writeFileSync(join(pkg, 'package.json'), `${JSON.stringify(manifest, null, 2)}\n
 copyFileSync(join(crate, 'README.md'), join(pkg, 'README.md'));
 
 const wasm = readFileSync(join(dist, 'rot_wasm_bg.wasm'));
-console.log(`[wasm] built ${pkg}: rot-wasm ${version}, .wasm ${wasm.length} bytes, ${gzipSync(wasm, { level: 9 }).length} gzipped`);
+const gz = gzipSync(wasm, { level: 9 }).length;
+console.log(`[wasm] built ${pkg}: rot-wasm ${version}, .wasm ${wasm.length} bytes, ${gz} gzipped (gzip -9; budget 61440)`);
+if (gz > 60 * 1024) {
+  console.error(`[wasm] the .wasm is ${gz} bytes gzipped, over the 60 KB budget`);
+  process.exit(1);
+}

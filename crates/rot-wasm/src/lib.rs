@@ -60,7 +60,10 @@ impl fmt::Display for Failure {
         match self {
             Failure::Core(e) => e.fmt(f),
             Failure::OutOfMemory { bytes } => {
-                write!(f, "cannot allocate a buffer of {bytes} bytes in wasm memory")
+                write!(
+                    f,
+                    "cannot allocate a buffer of {bytes} bytes in wasm memory"
+                )
             }
         }
     }
@@ -189,7 +192,10 @@ pub fn scratch_ptr() -> usize {
 /// Byte address of the input part of the scratch area ([`SCRATCH_IN`] numbers).
 #[wasm_bindgen]
 pub fn scratch_in_ptr() -> usize {
-    SCRATCH.with(|s| s.get(SCRATCH_OUT).map_or(0, |c| c as *const Cell<f64> as usize))
+    SCRATCH.with(|s| {
+        s.get(SCRATCH_OUT)
+            .map_or(0, |c| c as *const Cell<f64> as usize)
+    })
 }
 
 /// The scratch area as numbers (for tests; JS reads memory directly).
@@ -458,7 +464,17 @@ pub fn angle_to(ax: f64, ay: f64, az: f64, aw: f64, bx: f64, by: f64, bz: f64, b
 /// Short-way slerp from `a` (`t = 0`) to `b` (`t = 1`); `t` must be finite.
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]
-pub fn slerp(ax: f64, ay: f64, az: f64, aw: f64, bx: f64, by: f64, bz: f64, bw: f64, t: f64) -> u32 {
+pub fn slerp(
+    ax: f64,
+    ay: f64,
+    az: f64,
+    aw: f64,
+    bx: f64,
+    by: f64,
+    bz: f64,
+    bw: f64,
+    t: f64,
+) -> u32 {
     if !t.is_finite() {
         return refuse(Fail::new(Error::NonFinite));
     }
@@ -469,7 +485,17 @@ pub fn slerp(ax: f64, ay: f64, az: f64, aw: f64, bx: f64, by: f64, bz: f64, bw: 
 /// Short-way normalised linear interpolation; `t` must be finite.
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]
-pub fn nlerp(ax: f64, ay: f64, az: f64, aw: f64, bx: f64, by: f64, bz: f64, bw: f64, t: f64) -> u32 {
+pub fn nlerp(
+    ax: f64,
+    ay: f64,
+    az: f64,
+    aw: f64,
+    bx: f64,
+    by: f64,
+    bz: f64,
+    bw: f64,
+    t: f64,
+) -> u32 {
     if !t.is_finite() {
         return refuse(Fail::new(Error::NonFinite));
     }
@@ -534,10 +560,7 @@ pub fn mean(n: usize, weighted: bool) -> u32 {
         let b = b.try_borrow().map_err(|_| busy())?;
         let [q, w, _, _] = &*b;
         let q = take(q, n, 4)?;
-        let rotations: Vec<R64> = q
-            .chunks_exact(4)
-            .map(|c| rq_at(c, 0))
-            .collect::<Vec<R64>>();
+        let rotations: Vec<R64> = q.chunks_exact(4).map(|c| rq_at(c, 0)).collect::<Vec<R64>>();
         if weighted {
             Ok(R64::weighted_mean(&rotations, take(w, n, 1)?)?)
         } else {
@@ -679,9 +702,11 @@ macro_rules! buffer_fn {
         pub fn $name(slot: u32, len: usize) -> usize {
             let r = $buf.with(|b| -> Result<usize, Fail> {
                 let mut b = b.try_borrow_mut().map_err(|_| busy())?;
-                let v = b.get_mut(slot as usize).ok_or(Fail::new(Error::OutOfRange {
-                    what: "buffer slot must be 0, 1, 2 or 3",
-                }))?;
+                let v = b
+                    .get_mut(slot as usize)
+                    .ok_or(Fail::new(Error::OutOfRange {
+                        what: "buffer slot must be 0, 1, 2 or 3",
+                    }))?;
                 grow(v, len)?;
                 Ok(v.as_ptr() as usize)
             });
@@ -726,7 +751,10 @@ macro_rules! buffer_io {
             $buf.with(|b| {
                 b.try_borrow()
                     .ok()
-                    .and_then(|b| b.get(slot as usize).map(|v| v.iter().take(len).copied().collect()))
+                    .and_then(|b| {
+                        b.get(slot as usize)
+                            .map(|v| v.iter().take(len).copied().collect())
+                    })
                     .unwrap_or_default()
             })
         }
@@ -745,7 +773,9 @@ struct Slots<'a, R> {
 
 /// The first `n·k` numbers of the output buffer, grown to hold them if needed.
 fn out_mut<R: Copy + Default>(out: &mut Vec<R>, n: usize, k: usize) -> Result<&mut [R], Fail> {
-    let len = n.checked_mul(k).ok_or(Fail::length(usize::MAX, out.len()))?;
+    let len = n
+        .checked_mul(k)
+        .ok_or(Fail::length(usize::MAX, out.len()))?;
     grow(out, len)?;
     let found = out.len();
     out.get_mut(..len).ok_or(Fail::length(len, found))
@@ -764,12 +794,7 @@ fn run(
         buf.with(|b| {
             let mut b = b.try_borrow_mut().map_err(|_| busy())?;
             let [a, bb, c, out] = &mut *b;
-            k(Slots {
-                a,
-                b: bb,
-                c,
-                out,
-            })
+            k(Slots { a, b: bb, c, out })
         })
     }
     status(if double {
@@ -850,7 +875,10 @@ macro_rules! kernels {
             ) -> Result<(), Fail> {
                 let angles = take(s.a, n, 3)?;
                 let out = out_mut(s.out, n, 4)?;
-                for (i, (a, o)) in angles.chunks_exact(3).zip(out.chunks_exact_mut(4)).enumerate()
+                for (i, (a, o)) in angles
+                    .chunks_exact(3)
+                    .zip(out.chunks_exact_mut(4))
+                    .enumerate()
                 {
                     let &[x, y, z] = a else { continue };
                     let r = if degrees {
@@ -1007,7 +1035,13 @@ kernels!(k64, f64);
 
 /// Euler angles (slot 0, `3n`) → quaternions (slot 3, `4n`).
 #[wasm_bindgen]
-pub fn quats_from_euler(double: bool, n: usize, conv: u32, degrees: bool, scalar_first: bool) -> u32 {
+pub fn quats_from_euler(
+    double: bool,
+    n: usize,
+    conv: u32,
+    degrees: bool,
+    scalar_first: bool,
+) -> u32 {
     let c = match convention(conv) {
         Ok(c) => c,
         Err(f) => return refuse(f),

@@ -52,7 +52,10 @@ fn conv(text: &str) -> u32 {
 fn rows(text: &'static str) -> (Vec<&'static str>, Vec<Vec<&'static str>>) {
     let mut lines = text.lines();
     let header = lines.next().unwrap_or_default().split(',').collect();
-    let rows = lines.filter(|l| !l.is_empty()).map(|l| l.split(',').collect()).collect();
+    let rows = lines
+        .filter(|l| !l.is_empty())
+        .map(|l| l.split(',').collect())
+        .collect();
     (header, rows)
 }
 
@@ -107,7 +110,10 @@ fn object_exports_write_what_rot_core_computes_bit_for_bit() {
             let e = a.to_euler(c);
             assert_eq!(out::<4>(), [e.angles[0], e.angles[1], e.angles[2], 0.0]);
             assert_eq!(w::from_euler(conv(text), 0.1, 0.2, 0.3, false), 0);
-            assert_eq!(out_rot(), d::Rotation::from_euler(c, [0.1, 0.2, 0.3]).unwrap());
+            assert_eq!(
+                out_rot(),
+                d::Rotation::from_euler(c, [0.1, 0.2, 0.3]).unwrap()
+            );
         }
         w::set_scratch_input(&a.to_matrix().transpose().to_cols_array());
         assert_eq!(w::from_matrix(false, false, None), 0);
@@ -117,7 +123,10 @@ fn object_exports_write_what_rot_core_computes_bit_for_bit() {
 
 #[wasm_bindgen_test]
 fn gimbal_lock_flag_is_the_fourth_number() {
-    assert_eq!(w::from_euler(conv("ZYX"), 0.5, core::f64::consts::FRAC_PI_2, 0.25, false), 0);
+    assert_eq!(
+        w::from_euler(conv("ZYX"), 0.5, core::f64::consts::FRAC_PI_2, 0.25, false),
+        0
+    );
     let [x, y, z, q] = out::<4>();
     assert_eq!(w::as_euler(x, y, z, q, conv("ZYX"), false), 0);
     let [a, _, c, lock] = out::<4>();
@@ -136,7 +145,13 @@ fn scipy_euler_vectors_come_out_right_in_wasm() {
         let c = conv(field(&h, r, "conv"));
         let deg = field(&h, r, "unit") == "deg";
         let [a, b, cc] = ["a", "b", "c"].map(|n| num(&h, r, n));
-        let expect = d::Rotation::from_xyzw(num(&h, r, "x"), num(&h, r, "y"), num(&h, r, "z"), num(&h, r, "w")).unwrap();
+        let expect = d::Rotation::from_xyzw(
+            num(&h, r, "x"),
+            num(&h, r, "y"),
+            num(&h, r, "z"),
+            num(&h, r, "w"),
+        )
+        .unwrap();
         assert_eq!(w::from_euler(c, a, b, cc, deg), 0);
         worst64 = worst64.max(out_rot().angle_to(expect));
         // The batch path, f64 and (for rows exact in f32) f32.
@@ -148,11 +163,15 @@ fn scipy_euler_vectors_come_out_right_in_wasm() {
             assert!(w::write_buffer_f32(0, &[a as f32, b as f32, cc as f32]));
             assert_eq!(w::quats_from_euler(false, 1, c, deg, false), 0);
             let q = w::read_buffer_f32(3, 4);
-            let got = d::Rotation::from_xyzw(q[0].into(), q[1].into(), q[2].into(), q[3].into()).unwrap();
+            let got =
+                d::Rotation::from_xyzw(q[0].into(), q[1].into(), q[2].into(), q[3].into()).unwrap();
             worst32 = worst32.max(got.angle_to(expect));
         }
     }
-    wasm_bindgen_test::console_log!("scipy from_euler in wasm: worst f64 {worst64:e}, f32 {worst32:e} rad ({} rows)", rows.len());
+    wasm_bindgen_test::console_log!(
+        "scipy from_euler in wasm: worst f64 {worst64:e}, f32 {worst32:e} rad ({} rows)",
+        rows.len()
+    );
     // Measured here: 4.7e-16 (f64), 2.2e-7 (f32); the same as rot-core natively.
     assert!(worst64 <= 6e-16, "f64 {worst64:e}");
     assert!(worst32 <= 2.5e-7, "f32 {worst32:e}");
@@ -173,11 +192,19 @@ fn scipy_quaternion_vectors_come_out_right_in_wasm() {
         }
         w::as_matrix(x, y, z, q, false);
         let m = out::<9>();
-        for (i, name) in ["m00", "m01", "m02", "m10", "m11", "m12", "m20", "m21", "m22"].iter().enumerate() {
+        for (i, name) in [
+            "m00", "m01", "m02", "m10", "m11", "m12", "m20", "m21", "m22",
+        ]
+        .iter()
+        .enumerate()
+        {
             worst = worst.max((m[i] - num(&h, r, name)).abs());
         }
     }
-    wasm_bindgen_test::console_log!("scipy from_quat/as_matrix in wasm: worst component {worst:e} ({} rows)", rows.len());
+    wasm_bindgen_test::console_log!(
+        "scipy from_quat/as_matrix in wasm: worst component {worst:e} ({} rows)",
+        rows.len()
+    );
     // Measured here: 4.4e-16 (2 ulp of 1).
     assert!(worst <= 5e-16, "{worst:e}");
 }
@@ -210,14 +237,20 @@ fn batch_kernels_match_rot_core_per_element_in_both_precisions() {
     assert_eq!(w::mul_quats(false, n, n, n, false), 0);
     let got = w::read_buffer_f32(3, 4 * n);
     for i in 0..n {
-        assert_eq!(got[4 * i..4 * i + 4], (r32(&qa32, i) * r32(&qb32, i)).to_xyzw());
+        assert_eq!(
+            got[4 * i..4 * i + 4],
+            (r32(&qa32, i) * r32(&qb32, i)).to_xyzw()
+        );
     }
     // one quaternion broadcasts
     assert!(w::write_buffer_f32(0, &qa32[..4]));
     assert_eq!(w::mul_quats(false, n, 1, n, false), 0);
     let got = w::read_buffer_f32(3, 4 * n);
     for i in 0..n {
-        assert_eq!(got[4 * i..4 * i + 4], (r32(&qa32, 0) * r32(&qb32, i)).to_xyzw());
+        assert_eq!(
+            got[4 * i..4 * i + 4],
+            (r32(&qa32, 0) * r32(&qb32, i)).to_xyzw()
+        );
     }
 
     // quaternion → Euler, → matrices, slerp, rotate (f32)
@@ -230,12 +263,18 @@ fn batch_kernels_match_rot_core_per_element_in_both_precisions() {
     assert_eq!(w::quats_to_matrices(false, n, false, false), 0);
     let got = w::read_buffer_f32(3, 9 * n);
     for i in 0..n {
-        assert_eq!(got[9 * i..9 * i + 9], r32(&qa32, i).to_matrix().transpose().to_cols_array());
+        assert_eq!(
+            got[9 * i..9 * i + 9],
+            r32(&qa32, i).to_matrix().transpose().to_cols_array()
+        );
     }
     assert_eq!(w::slerp_quats(false, n, n, n, 0, 0.25, false), 0);
     let got = w::read_buffer_f32(3, 4 * n);
     for i in 0..n {
-        assert_eq!(got[4 * i..4 * i + 4], r32(&qa32, i).slerp(r32(&qb32, i), 0.25).to_xyzw());
+        assert_eq!(
+            got[4 * i..4 * i + 4],
+            r32(&qa32, i).slerp(r32(&qb32, i), 0.25).to_xyzw()
+        );
     }
     let v: Vec<f32> = (0..3 * n).map(|i| i as f32 - 7.5).collect();
     assert!(w::write_buffer_f32(1, &v));
@@ -247,16 +286,28 @@ fn batch_kernels_match_rot_core_per_element_in_both_precisions() {
     }
 
     // matrices → quaternions (f64), scalar first
-    let m: Vec<f64> = a.iter().flat_map(|r| r.to_matrix().to_cols_array()).collect();
+    let m: Vec<f64> = a
+        .iter()
+        .flat_map(|r| r.to_matrix().to_cols_array())
+        .collect();
     assert!(w::write_buffer_f64(0, &m));
     assert_eq!(w::matrices_to_quats(true, n, true, true), 0);
     let got = w::read_buffer_f64(3, 4 * n);
     for i in 0..n {
-        assert_eq!(got[4 * i..4 * i + 4], d::Rotation::from_matrix(a[i].to_matrix()).unwrap().to_wxyz());
+        assert_eq!(
+            got[4 * i..4 * i + 4],
+            d::Rotation::from_matrix(a[i].to_matrix())
+                .unwrap()
+                .to_wxyz()
+        );
     }
     // slerp with one t per element (f64)
     let ts: Vec<f64> = (0..n).map(|i| i as f64 / n as f64).collect();
-    assert!(w::write_buffer_f64(0, &qa64) && w::write_buffer_f64(1, &qb64) && w::write_buffer_f64(2, &ts));
+    assert!(
+        w::write_buffer_f64(0, &qa64)
+            && w::write_buffer_f64(1, &qb64)
+            && w::write_buffer_f64(2, &ts)
+    );
     assert_eq!(w::slerp_quats(true, n, n, n, n, 0.0, false), 0);
     let got = w::read_buffer_f64(3, 4 * n);
     for i in 0..n {
@@ -269,7 +320,11 @@ fn batch_kernels_match_rot_core_per_element_in_both_precisions() {
 #[wasm_bindgen_test]
 fn refusals_are_statuses_with_messages_never_traps() {
     assert_eq!(w::from_quat(0.0, 0.0, 0.0, 0.0), 1);
-    assert!(w::error_message().contains("zero"), "{}", w::error_message());
+    assert!(
+        w::error_message().contains("zero"),
+        "{}",
+        w::error_message()
+    );
     assert_eq!(w::from_quat(f64::NAN, 0.0, 0.0, 1.0), 1);
     assert!(w::error_message().contains("NaN"));
     assert_eq!(w::parse_convention("xyq"), -1);
@@ -286,26 +341,43 @@ fn refusals_are_statuses_with_messages_never_traps() {
     assert_eq!(w::random(2.0, 0.0, 0.0), 1);
     assert_eq!(w::buffer_f64(4, 1), 0);
     assert_eq!(w::buffer_f32(0, usize::MAX / 2), 0);
-    assert!(w::error_message().contains("cannot allocate"), "{}", w::error_message());
+    assert!(
+        w::error_message().contains("cannot allocate"),
+        "{}",
+        w::error_message()
+    );
     // Element counts beyond the buffers: a length error, not an out-of-bounds access.
     assert!(w::write_buffer_f64(0, &[0.0, 0.0, 0.0, 1.0]));
     assert_eq!(w::quats_to_matrices(true, usize::MAX / 4, false, false), 1);
-    assert!(w::error_message().contains("length"), "{}", w::error_message());
+    assert!(
+        w::error_message().contains("length"),
+        "{}",
+        w::error_message()
+    );
     assert_eq!(w::mul_quats(true, 3, 2, 3, false), 1);
     // A bad element names its index.
-    assert!(w::write_buffer_f64(0, &[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0]));
+    assert!(w::write_buffer_f64(
+        0,
+        &[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0]
+    ));
     assert_eq!(w::quats_to_euler(true, 2, conv("ZYX"), false, false), 1);
     assert_eq!(w::error_index(), 1.0);
     assert!(w::write_buffer_f64(1, &[1.0, 2.0, f64::NAN]));
     assert_eq!(w::rotate_vectors(true, 1, 1, false), 1);
     assert_eq!(w::error_index(), 0.0);
-    assert!(w::write_buffer_f64(0, &[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]));
+    assert!(w::write_buffer_f64(
+        0,
+        &[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+    ));
     assert_eq!(w::slerp_quats(true, 2, 2, 2, 0, f64::INFINITY, false), 1);
     assert!(w::RawSpline::create(0).is_none());
     // Still working.
     assert_eq!(w::from_quat(0.0, 0.0, 2.0, 2.0), 0);
     let [_, _, z, q] = out::<4>();
-    assert!(z == q && (z - core::f64::consts::FRAC_1_SQRT_2).abs() <= 1.2e-16, "{z} {q}");
+    assert!(
+        z == q && (z - core::f64::consts::FRAC_1_SQRT_2).abs() <= 1.2e-16,
+        "{z} {q}"
+    );
 }
 
 #[wasm_bindgen_test]
@@ -317,7 +389,10 @@ fn spline_passes_through_its_keys_and_samples_in_batch() {
     ];
     let times = [0.0, 1.0, 3.0];
     assert!(w::write_buffer_f64(0, &times));
-    assert!(w::write_buffer_f64(1, &keys.iter().flat_map(|r| r.to_xyzw()).collect::<Vec<_>>()));
+    assert!(w::write_buffer_f64(
+        1,
+        &keys.iter().flat_map(|r| r.to_xyzw()).collect::<Vec<_>>()
+    ));
     let s = w::RawSpline::create(3).expect("valid spline");
     assert_eq!(s.len(), 3);
     for (t, k) in times.iter().zip(&keys) {

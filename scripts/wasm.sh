@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# rot-wasm, the npm package for browsers and Node (crates/rot-wasm): build, test, benchmark.
+#
+#   bash scripts/wasm.sh build   # the package into crates/rot-wasm/pkg (cargo +simd128, wasm-bindgen,
+#                                # wasm-opt from npm binaryen, tsc, esbuild); fails if the .wasm > 60 KB gzipped
+#   bash scripts/wasm.sh test    # build, then: clippy for wasm32; wasm-bindgen tests in Node and in headless
+#                                # Chromium; node --test against the package (scipy vectors, bad input, memory);
+#                                # npm pack -> fresh folder -> import/require smoke, tsc --strict, plain page and
+#                                # Vite build in headless Chromium
+#   bash scripts/wasm.sh bench   # build, then the benchmark against gl-matrix and three.js (markdown table)
+#   bash scripts/wasm.sh pack    # build, then npm pack into target/rot-wasm-js (prints the tarball)
+#
+# Installs what it needs first (scripts/setup.sh, skipped when scripts/test.sh already ran it).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+[[ ${ROT_SETUP_DONE:-0} == 1 ]] || bash scripts/setup.sh
+
+# Built with wasm SIMD, as the package ships; the tests run the same code.
+export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-C target-feature=+simd128"
+js=crates/rot-wasm/js
+
+step() { printf '\n=== wasm: %s\n' "$*"; }
+
+build() {
+  step "build the package (crates/rot-wasm/pkg)"
+  cargo build --quiet -p rot-wasm --target wasm32-unknown-unknown --profile wasm
+  node "$js/build.mjs" target/wasm32-unknown-unknown/wasm/rot_wasm.wasm
+}
+
+case "${1:-test}" in
+  build)
+    build
+    ;;
+  test)
+    build
+    step "clippy (wasm32, with the tests)"
+    cargo clippy --quiet -p rot-wasm --target wasm32-unknown-unknown --all-targets -- -D warnings
+    step "wasm-bindgen tests: Node, then headless Chromium"
+    CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+      cargo test -p rot-wasm --target wasm32-unknown-unknown
+    step "node --test against the built package"
+    node --expose-gc --test "$js"/test/*.test.mjs
+    step "npm pack -> fresh folder: import, require, tsc --strict, plain page and Vite build in Chromium"
+    node "$js/test/pack/run.mjs"
+    ;;
+  bench)
+    build
+    step "benchmark (Node $(node --version), N = 100000)"
+    node "$js/bench/bench.mjs" --markdown
+    ;;
+  pack)
+    build
+    mkdir -p target/rot-wasm-js
+    (cd crates/rot-wasm/pkg && npm pack --silent --pack-destination ../../../target/rot-wasm-js) |
+      sed 's|^|target/rot-wasm-js/|'
+    ;;
+  *)
+    echo "usage: bash scripts/wasm.sh [build|test|bench|pack]" >&2
+    exit 2
+    ;;
+esac
