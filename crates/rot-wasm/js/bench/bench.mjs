@@ -4,9 +4,10 @@
 //   bash scripts/wasm.sh bench          (builds the package first)
 //   node crates/rot-wasm/js/bench/bench.mjs [--n 100000] [--markdown]
 //
-// Every row is nanoseconds per element (median of several timed passes after warm-up), and the
+// Every row is nanoseconds per element (the best of several timed passes after warm-up: the
+// least disturbed by other work on the machine), and the
 // ratio is the time of the faster of gl-matrix / three.js divided by rot-wasm's.
-import { glMatrix, mat3, quat } from 'gl-matrix';
+import { glMatrix, mat3, quat, vec3 } from 'gl-matrix';
 import * as THREE from 'three';
 import * as rot from '../../pkg/dist/rot-wasm.mjs';
 
@@ -17,7 +18,7 @@ const PASSES = 15;
 
 glMatrix.setMatrixArrayType(Float32Array);
 
-/** Median ns per element of `fn` (which processes N elements). */
+/** Best (minimum) ns per element of `fn` (which processes N elements) over PASSES passes. */
 function time(fn) {
   for (let i = 0; i < 5; i++) fn();
   const t = [];
@@ -26,8 +27,7 @@ function time(fn) {
     fn();
     t.push(Number(process.hrtime.bigint() - t0) / N);
   }
-  t.sort((a, b) => a - b);
-  return t[PASSES >> 1];
+  return Math.min(...t);
 }
 
 // Deterministic inputs (xorshift), in the layouts users have.
@@ -168,7 +168,8 @@ function row(name, times) {
   });
 }
 
-// --- Object API, per call (f64 Rotation objects, a new object per result) vs gl-matrix calls.
+// --- Object API, per call: f64 Rotation objects (immutable: every result is a new object or
+// array unless `out` is given) against the idiomatic gl-matrix call, which writes into `out`.
 const objects = [];
 {
   const M = Math.min(N, 10000);
@@ -176,35 +177,44 @@ const objects = [];
   const gq = Array.from({ length: M }, (_, i) => quat.fromValues(qa[4 * i], qa[4 * i + 1], qa[4 * i + 2], qa[4 * i + 3]));
   const g = quat.create();
   const gm = mat3.create();
-  const per = (fn) => (time(() => { for (let k = 0; k < N / M; k++) fn(); }));
-  let sink = 0;
+  const gv = vec3.create();
+  const v = vec3.fromValues(1, 2, 3);
+  const m9 = new Float64Array(9);
+  const v3 = [1, 2, 3];
+  const o3 = [0, 0, 0];
+  const cm = { columnMajor: true };
+  const deg1 = { degrees: true };
+  const per = (fn) => time(() => { for (let k = 0; k < N / M; k++) fn(); });
   const pairs = [
-    ['a.mul(b)', () => { for (let i = 1; i < M; i++) sink += rs[i].mul(rs[i - 1]).magnitude === undefined ? 1 : 0; },
+    ['a.mul(b) (new Rotation)', 'quat.multiply', () => { for (let i = 1; i < M; i++) rs[i].mul(rs[i - 1]); },
       () => { for (let i = 1; i < M; i++) quat.multiply(g, gq[i], gq[i - 1]); }],
-    ['Rotation.fromEuler', () => { for (let i = 0; i < M; i++) rot.Rotation.fromEuler('ZYX', [rad[3 * i], rad[3 * i + 1], rad[3 * i + 2]]); },
+    ["Rotation.fromEuler('ZYX', [...], degrees)", 'quat.fromEuler', () => { for (let i = 0; i < M; i++) rot.Rotation.fromEuler('ZYX', [deg[3 * i], deg[3 * i + 1], deg[3 * i + 2]], deg1); },
       () => { for (let i = 0; i < M; i++) quat.fromEuler(g, deg[3 * i + 2], deg[3 * i + 1], deg[3 * i]); }],
-    ['Rotation.slerp', () => { for (let i = 1; i < M; i++) rot.Rotation.slerp(rs[i], rs[i - 1], T); },
+    ['Rotation.slerp(a, b, t)', 'quat.slerp', () => { for (let i = 1; i < M; i++) rot.Rotation.slerp(rs[i], rs[i - 1], T); },
       () => { for (let i = 1; i < M; i++) quat.slerp(g, gq[i], gq[i - 1], T); }],
-    ['r.asMatrix()', () => { for (let i = 0; i < M; i++) rs[i].asMatrix({ columnMajor: true }); },
+    ['r.asMatrix({ columnMajor }, out)', 'mat3.fromQuat', () => { for (let i = 0; i < M; i++) rs[i].asMatrix(cm, m9); },
       () => { for (let i = 0; i < M; i++) mat3.fromQuat(gm, gq[i]); }],
-    ['r.apply(v)', () => { for (let i = 0; i < M; i++) rs[i].apply([1, 2, 3]); },
-      () => { const v = new Float32Array([1, 2, 3]); const o = new Float32Array(3); for (let i = 0; i < M; i++) { /* vec3.transformQuat */ o[0] = v[0]; } }],
+    ['r.asMatrix() (new array)', 'mat3.fromQuat', () => { for (let i = 0; i < M; i++) rs[i].asMatrix(); },
+      () => { for (let i = 0; i < M; i++) mat3.fromQuat(gm, gq[i]); }],
+    ['r.apply(v, out)', 'vec3.transformQuat', () => { for (let i = 0; i < M; i++) rs[i].apply(v3, o3); },
+      () => { for (let i = 0; i < M; i++) vec3.transformQuat(gv, v, gq[i]); }],
+    ['r.apply([x, y, z]) (new array)', 'vec3.transformQuat', () => { for (let i = 0; i < M; i++) rs[i].apply([1, 2, 3]); },
+      () => { for (let i = 0; i < M; i++) vec3.transformQuat(gv, v, gq[i]); }],
   ];
-  for (const [name, a, b] of pairs.slice(0, 4)) objects.push({ name, rot: per(a), gl: per(b) });
-  if (sink < 0) console.log(sink);
+  for (const [name, glName, a, b] of pairs) objects.push({ name, glName, rot: per(a), gl: per(b) });
 }
 
 const f = (x) => (x === undefined ? '—' : x.toFixed(1));
 if (markdown) {
-  console.log(`Node ${process.version}, N = ${N}, ns per element (median of ${PASSES} passes), ratio = faster rival / rot-wasm:\n`);
+  console.log(`Node ${process.version}, N = ${N}, ns per element (best of ${PASSES} passes), ratio = faster rival / rot-wasm:\n`);
   console.log('| batch (Float32Array) | rot-wasm | gl-matrix 3.4.4 | three.js 0.187 | ratio |');
   console.log('|---|---:|---:|---:|---:|');
   for (const r of rows) console.log(`| ${r.name} | ${f(r.rot)} | ${f(r.gl)} | ${f(r.three)} | **${r.ratio.toFixed(1)}×** |`);
-  console.log('\n| object API, per call | rot-wasm | gl-matrix 3.4.4 | rot-wasm / gl-matrix |');
+  console.log('\n| object API, ns per call | rot-wasm | gl-matrix 3.4.4 | rot-wasm / gl-matrix |');
   console.log('|---|---:|---:|---:|');
-  for (const o of objects) console.log(`| ${o.name} | ${f(o.rot)} | ${f(o.gl)} | ${(o.rot / o.gl).toFixed(1)} |`);
+  for (const o of objects) console.log(`| \`${o.name}\` vs \`${o.glName}\` | ${f(o.rot)} | ${f(o.gl)} | ${(o.rot / o.gl).toFixed(1)}× |`);
 } else {
-  console.log(`Node ${process.version}, N = ${N}, ns/element (median of ${PASSES})`);
+  console.log(`Node ${process.version}, N = ${N}, ns/element (best of ${PASSES})`);
   console.table(rows.map((r) => ({ ...r, rot: +f(r.rot), gl: r.gl && +f(r.gl), three: r.three && +f(r.three), ratio: +r.ratio.toFixed(2) })));
-  console.table(objects.map((o) => ({ ...o, rot: +f(o.rot), gl: +f(o.gl), 'rot/gl': +(o.rot / o.gl).toFixed(2) })));
+  console.table(objects.map((o) => ({ name: o.name, rot: +f(o.rot), gl: +f(o.gl), 'rot/gl': +(o.rot / o.gl).toFixed(2) })));
 }

@@ -245,11 +245,45 @@ function out(): Rotation {
   return make(h[OUT], h[OUT + 1], h[OUT + 2], h[OUT + 3]);
 }
 
-function outArray(n: number): number[] {
+/** A writable array of numbers (for `out` arguments of the views). */
+export type NumberArray = number[] | Float32Array | Float64Array;
+
+/** Copies `n` numbers of the scratch output into `out` (checked) and returns it. */
+function into<T extends NumberArray>(where: string, out: T, n: number): T {
+  if (!(Array.isArray(out) || out instanceof Float64Array || out instanceof Float32Array)) {
+    throw new TypeError(`${where}: out must be an array, Float32Array or Float64Array of ${n} numbers, got ${typeName(out)}`);
+  }
+  if (out.length !== n) throw new RangeError(`${where}: out must have length ${n}, got ${out.length}`);
   const h = h64();
-  const r = new Array<number>(n);
-  for (let i = 0; i < n; i++) r[i] = h[OUT + i];
-  return r;
+  for (let i = 0; i < n; i++) out[i] = h[OUT + i];
+  return out;
+}
+
+function out3(): Vec3 {
+  const h = h64();
+  const o = OUT;
+  return [h[o], h[o + 1], h[o + 2]];
+}
+
+function out4(): Quat {
+  const h = h64();
+  const o = OUT;
+  return [h[o], h[o + 1], h[o + 2], h[o + 3]];
+}
+
+function out9(): Matrix3 {
+  const h = h64();
+  const o = OUT;
+  return [h[o], h[o + 1], h[o + 2], h[o + 3], h[o + 4], h[o + 5], h[o + 6], h[o + 7], h[o + 8]];
+}
+
+function out16(): Matrix4 {
+  const h = h64();
+  const o = OUT;
+  return [
+    h[o], h[o + 1], h[o + 2], h[o + 3], h[o + 4], h[o + 5], h[o + 6], h[o + 7],
+    h[o + 8], h[o + 9], h[o + 10], h[o + 11], h[o + 12], h[o + 13], h[o + 14], h[o + 15],
+  ];
 }
 
 /**
@@ -417,39 +451,54 @@ export class Rotation {
 
   // ----------------------------------------------------------------------------------- views
 
-  /** The unit quaternion, `[x, y, z, w]` unless `scalarFirst`; the sign as stored unless `canonical`. */
-  asQuat(opts?: AsQuatOptions): Quat {
+  /**
+   * The unit quaternion, `[x, y, z, w]` unless `scalarFirst`; the sign as stored unless
+   * `canonical`. With `out` (an array or typed array of 4), fills and returns it.
+   */
+  asQuat(opts?: AsQuatOptions): Quat;
+  asQuat<T extends NumberArray>(opts: AsQuatOptions | undefined, out: T): T;
+  asQuat(opts?: AsQuatOptions, out?: NumberArray): Quat | NumberArray {
     const o = options('Rotation.asQuat', opts, AS_QUAT_OPTS);
-    if (o === NO_OPTIONS) return [this.#x, this.#y, this.#z, this.#w];
+    if (o === NO_OPTIONS && out === undefined) return [this.#x, this.#y, this.#z, this.#w];
     raw.as_quat(this.#x, this.#y, this.#z, this.#w, o.scalarFirst === true, o.canonical === true);
-    return outArray(4) as Quat;
+    return out === undefined ? out4() : into('Rotation.asQuat', out, 4);
   }
 
-  /** The 3x3 rotation matrix as 9 numbers, row-major unless `columnMajor`. */
-  asMatrix(opts?: MatrixOptions): Matrix3 {
+  /**
+   * The 3x3 rotation matrix as 9 numbers, row-major unless `columnMajor`. With `out` (an array
+   * or typed array of 9), fills and returns it (no allocation).
+   */
+  asMatrix(opts?: MatrixOptions): Matrix3;
+  asMatrix<T extends NumberArray>(opts: MatrixOptions | undefined, out: T): T;
+  asMatrix(opts?: MatrixOptions, out?: NumberArray): Matrix3 | NumberArray {
     const o = options('Rotation.asMatrix', opts, MATRIX_OPTS);
     raw.as_matrix(this.#x, this.#y, this.#z, this.#w, o.columnMajor === true);
-    return outArray(9) as Matrix3;
+    return out === undefined ? out9() : into('Rotation.asMatrix', out, 9);
   }
 
-  /** The 4x4 homogeneous rotation matrix, 16 numbers column-major (for WebGL `uniformMatrix4fv`). */
-  asMatrix4(): Matrix4 {
+  /**
+   * The 4x4 homogeneous rotation matrix, 16 numbers column-major (for WebGL
+   * `uniformMatrix4fv`). With `out` (an array or typed array of 16), fills and returns it.
+   */
+  asMatrix4(): Matrix4;
+  asMatrix4<T extends NumberArray>(out: T): T;
+  asMatrix4(out?: NumberArray): Matrix4 | NumberArray {
     raw.as_matrix4(this.#x, this.#y, this.#z, this.#w);
-    return outArray(16) as Matrix4;
+    return out === undefined ? out16() : into('Rotation.asMatrix4', out, 16);
   }
 
   /** The rotation vector (axis × angle, `|v| ≤ π`), radians unless `degrees`. */
   asRotvec(opts?: DegreesOptions): Vec3 {
     const o = options('Rotation.asRotvec', opts, DEG_OPTS);
     raw.as_rotvec(this.#x, this.#y, this.#z, this.#w, o.degrees === true);
-    return outArray(3) as Vec3;
+    return out3();
   }
 
   /** The unit axis and the angle in `[0, π]` (or degrees). The identity gives axis `[1, 0, 0]`. */
   asAxisAngle(opts?: DegreesOptions): AxisAngle {
     const o = options('Rotation.asAxisAngle', opts, DEG_OPTS);
     raw.as_axis_angle(this.#x, this.#y, this.#z, this.#w, o.degrees === true);
-    const [x, y, z, angle] = outArray(4);
+    const [x, y, z, angle] = out4();
     return { axis: [x, y, z], angle };
   }
 
@@ -471,7 +520,7 @@ export class Rotation {
     const c = convention(where, seq);
     const o = options(where, opts, DEG_OPTS);
     if (raw.as_euler(this.#x, this.#y, this.#z, this.#w, c, o.degrees === true) !== 0) throw refused(where, seq);
-    const [a, b, d, lock] = outArray(4);
+    const [a, b, d, lock] = out4();
     return { angles: [a, b, d], gimbalLock: lock === 1 };
   }
 
@@ -491,13 +540,15 @@ export class Rotation {
   }
 
   /**
-   * Rotates vectors: 3 numbers give a new array of 3; a `Float32Array` or `Float64Array` of
-   * `3n` numbers (many vectors) gives a new typed array of the same type (or fills `out`).
+   * Rotates vectors. A plain array of 3 numbers gives a new array of 3 (or fills `out`, an
+   * array of 3). A `Float32Array` or `Float64Array` of `3n` numbers (many vectors) gives a new
+   * typed array of the same type (or fills `out`), through {@link rotateVectors}.
    * @throws RangeError for NaN components or a length that is not 3 (or a multiple of 3).
    */
   apply<T extends Floats>(v: T, out?: T): T;
   apply(v: Numbers): Vec3;
-  apply(v: Numbers, out?: Floats): Vec3 | Floats {
+  apply(v: Numbers, out: number[]): number[];
+  apply(v: Numbers, out?: NumberArray): Vec3 | NumberArray {
     const where = 'Rotation.apply';
     if (v instanceof Float64Array || v instanceof Float32Array) {
       const q = v instanceof Float32Array ? new Float32Array(4) : new Float64Array(4);
@@ -506,7 +557,7 @@ export class Rotation {
     }
     numbers(where, 'v', v, 3);
     if (raw.apply(this.#x, this.#y, this.#z, this.#w, v[0], v[1], v[2]) !== 0) throw refused(where, `v = ${show(v)}`);
-    return outArray(3) as Vec3;
+    return out === undefined ? out3() : into(where, out, 3);
   }
 
   /** The rotation angle in `[0, π]` radians (scipy's `magnitude`). */
