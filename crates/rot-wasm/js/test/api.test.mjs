@@ -163,6 +163,19 @@ test('return types: plain arrays from the object API, the input typed array from
   const out = new Float32Array(3);
   assert.equal(r.apply(v32, out), out);
   close(Array.from(out), r.apply([1, 2, 3]), 3e-7);
+  // `out` on the views: filled and returned, the same numbers as without.
+  const m = new Float32Array(9);
+  assert.equal(r.asMatrix({ columnMajor: true }, m), m);
+  close(Array.from(m), r.asMatrix({ columnMajor: true }), 1e-7);
+  const m16 = new Array(16).fill(0);
+  assert.equal(r.asMatrix4(m16), m16);
+  assert.deepEqual(m16, r.asMatrix4());
+  const q = new Float64Array(4);
+  assert.equal(r.asQuat({ scalarFirst: true }, q), q);
+  assert.deepEqual(Array.from(q), r.asQuat({ scalarFirst: true }));
+  const o3 = [0, 0, 0];
+  assert.equal(r.apply([1, 2, 3], o3), o3);
+  assert.deepEqual(o3, r.apply([1, 2, 3]));
   assert.equal(String(Rotation.identity()), 'Rotation(quat-xyzw: [0, 0, 0, 1])');
   assert.equal(JSON.stringify(Rotation.identity()), '{"x":0,"y":0,"z":0,"w":1}');
   assert.ok(Object.isFrozen(Object.freeze(r)));

@@ -26,6 +26,8 @@ const cases = [
   ['rotateVectors 2 quats for 3 vectors', () => rot.rotateVectors(f64(8), new Float64Array(9)), RangeError, /quats must hold one quaternion or one per vector \(3\), got 2/],
   ['slerpQuats t of wrong length', () => rot.slerpQuats(f64(8), f64(8), new Float64Array(3)), RangeError, /t must hold one number per element \(2\), got 3/],
   ['out of wrong length', () => rot.quatsToMatrices(f64(4), new Float64Array(8)), RangeError, /out must have length 9, got 8/],
+  ['view out of wrong length', () => r.asMatrix(undefined, new Float64Array(16)), RangeError, /asMatrix: out must have length 9, got 16/],
+  ['view out not an array', () => r.asMatrix4({}), TypeError, /asMatrix4: out must be an array, Float32Array or Float64Array of 16 numbers, got an object/],
   ['mean weights count', () => Rotation.mean([r, r], [1]), RangeError, /weights must have 2 numbers, got 1/],
   ['spline times vs keys', () => new RotationSpline([0, 1], [r]), RangeError, /times and keys must have the same length, got 2 and 1/],
   // NaN and infinity

@@ -24,6 +24,9 @@ const m9: number[] = r.asMatrix({ columnMajor: true });
 const m16: number[] = r.asMatrix4();
 const v: [number, number, number] = r.apply([1, 2, 3]);
 const many: Float32Array = r.apply(new Float32Array(6));
+const mat4: Float32Array = r.asMatrix4(new Float32Array(16));
+const mat3: number[] = r.asMatrix({ columnMajor: true }, new Array<number>(9));
+const rotated: number[] = r.apply([1, 2, 3], [0, 0, 0]);
 const aa = r.asAxisAngle({ degrees: true });
 const angle: number = aa.angle + r.magnitude() + r.angleTo(Rotation.identity());
 const mixed: Rotation = Rotation.slerp(r, Rotation.random(), 0.5).mul(Rotation.nlerp(r, r, 0.1)).inv();
@@ -59,4 +62,4 @@ mulQuats(new Float32Array(4), new Float64Array(4));
 // @ts-expect-error mul takes a Rotation
 r.mul([0, 0, 0, 1]);
 
-export const used = [x, y, z, w, locked, m9, m16, v, many, angle, same, avg, basis, rows, sq, sampled, a64, e32, m32, q64, p32, v64, s32, s64, spline.length];
+export const used = [mat4, mat3, rotated, x, y, z, w, locked, m9, m16, v, many, angle, same, avg, basis, rows, sq, sampled, a64, e32, m32, q64, p32, v64, s32, s64, spline.length];
