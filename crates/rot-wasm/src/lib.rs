@@ -461,10 +461,12 @@ pub fn angle_to(ax: f64, ay: f64, az: f64, aw: f64, bx: f64, by: f64, bz: f64, b
     rq(ax, ay, az, aw).angle_to(rq(bx, by, bz, bw))
 }
 
-/// Short-way slerp from `a` (`t = 0`) to `b` (`t = 1`); `t` must be finite.
+/// Interpolation between `a` and `b`: `kind` 0 is the short-way `slerp` at `t`, 1 `nlerp` at `t`
+/// (`t` must be finite), 2 `rotate_towards` by at most `t` radians (`t` must not be NaN).
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]
-pub fn slerp(
+pub fn interpolate(
+    kind: u32,
     ax: f64,
     ay: f64,
     az: f64,
@@ -475,52 +477,19 @@ pub fn slerp(
     bw: f64,
     t: f64,
 ) -> u32 {
-    if !t.is_finite() {
-        return refuse(Fail::new(Error::NonFinite));
-    }
-    put_rot(rq(ax, ay, az, aw).slerp(rq(bx, by, bz, bw), t));
-    0
-}
-
-/// Short-way normalised linear interpolation; `t` must be finite.
-#[wasm_bindgen]
-#[allow(clippy::too_many_arguments)]
-pub fn nlerp(
-    ax: f64,
-    ay: f64,
-    az: f64,
-    aw: f64,
-    bx: f64,
-    by: f64,
-    bz: f64,
-    bw: f64,
-    t: f64,
-) -> u32 {
-    if !t.is_finite() {
-        return refuse(Fail::new(Error::NonFinite));
-    }
-    put_rot(rq(ax, ay, az, aw).nlerp(rq(bx, by, bz, bw), t));
-    0
-}
-
-/// `a` turned toward `b` by at most `max_angle` radians (`max_angle` must not be NaN).
-#[wasm_bindgen]
-#[allow(clippy::too_many_arguments)]
-pub fn rotate_towards(
-    ax: f64,
-    ay: f64,
-    az: f64,
-    aw: f64,
-    bx: f64,
-    by: f64,
-    bz: f64,
-    bw: f64,
-    max_angle: f64,
-) -> u32 {
-    if max_angle.is_nan() {
-        return refuse(Fail::new(Error::NonFinite));
-    }
-    put_rot(rq(ax, ay, az, aw).rotate_towards(rq(bx, by, bz, bw), max_angle));
+    let (a, b) = (rq(ax, ay, az, aw), rq(bx, by, bz, bw));
+    let r = match kind {
+        0 if t.is_finite() => a.slerp(b, t),
+        1 if t.is_finite() => a.nlerp(b, t),
+        2 if !t.is_nan() => a.rotate_towards(b, t),
+        0..=2 => return refuse(Fail::new(Error::NonFinite)),
+        _ => {
+            return refuse(Fail::new(Error::OutOfRange {
+                what: "interpolation kind must be 0, 1 or 2",
+            }))
+        }
+    };
+    put_rot(r);
     0
 }
 

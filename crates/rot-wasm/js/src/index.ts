@@ -595,14 +595,9 @@ export class Rotation {
    * itself when it is within reach. Never overshoots.
    */
   rotateTowards(target: Rotation, maxAngle: number): Rotation {
-    const where = 'Rotation.rotateTowards';
-    const b = rotation(where, 'target', target);
-    number(where, 'maxAngle', maxAngle);
-    if (raw.rotate_towards(this.#x, this.#y, this.#z, this.#w, b.#x, b.#y, b.#z, b.#w, maxAngle) !== 0) {
-      throw refused(where, `maxAngle = ${maxAngle}`);
-    }
-    return out();
+    return Rotation.#between('Rotation.rotateTowards', 2, this, 'this', target, 'target', maxAngle, 'maxAngle');
   }
+
 
   /**
    * Spherical linear interpolation, the short way, at constant angular velocity: `a` at
@@ -610,13 +605,9 @@ export class Rotation {
    * @throws RangeError for a non-finite `t`.
    */
   static slerp(a: Rotation, b: Rotation, t: number): Rotation {
-    const where = 'Rotation.slerp';
-    const p = rotation(where, 'a', a);
-    const q = rotation(where, 'b', b);
-    number(where, 't', t);
-    if (raw.slerp(p.#x, p.#y, p.#z, p.#w, q.#x, q.#y, q.#z, q.#w, t) !== 0) throw refused(where, `t = ${t}`);
-    return out();
+    return Rotation.#between('Rotation.slerp', 0, a, 'a', b, 'b', t, 't');
   }
+
 
   /**
    * Normalised linear interpolation, the short way: the same path as slerp, not at constant
@@ -624,11 +615,16 @@ export class Rotation {
    * @throws RangeError for a non-finite `t`.
    */
   static nlerp(a: Rotation, b: Rotation, t: number): Rotation {
-    const where = 'Rotation.nlerp';
-    const p = rotation(where, 'a', a);
-    const q = rotation(where, 'b', b);
-    number(where, 't', t);
-    if (raw.nlerp(p.#x, p.#y, p.#z, p.#w, q.#x, q.#y, q.#z, q.#w, t) !== 0) throw refused(where, `t = ${t}`);
+    return Rotation.#between('Rotation.nlerp', 1, a, 'a', b, 'b', t, 't');
+  }
+
+
+  /** rot-core's slerp (`kind` 0), nlerp (1) or rotate_towards (2) between two rotations. */
+  static #between(where: string, kind: number, a: unknown, an: string, b: unknown, bn: string, t: unknown, tn: string): Rotation {
+    const p = rotation(where, an, a);
+    const q = rotation(where, bn, b);
+    number(where, tn, t);
+    if (raw.interpolate(kind, p.#x, p.#y, p.#z, p.#w, q.#x, q.#y, q.#z, q.#w, t as number) !== 0) throw refused(where, `${tn} = ${t}`);
     return out();
   }
 

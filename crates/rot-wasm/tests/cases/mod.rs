@@ -100,8 +100,12 @@ fn object_exports_write_what_rot_core_computes_bit_for_bit() {
         assert_eq!(out::<16>(), a.to_mat4().to_cols_array());
         w::as_rotvec(ax, ay, az, aw, false);
         assert_eq!(out::<3>(), a.to_rotvec().to_array());
-        assert_eq!(w::slerp(ax, ay, az, aw, bx, by, bz, bw, 0.3), 0);
+        assert_eq!(w::interpolate(0, ax, ay, az, aw, bx, by, bz, bw, 0.3), 0);
         assert_eq!(out::<4>(), a.slerp(b, 0.3).to_xyzw());
+        assert_eq!(w::interpolate(1, ax, ay, az, aw, bx, by, bz, bw, 0.3), 0);
+        assert_eq!(out::<4>(), a.nlerp(b, 0.3).to_xyzw());
+        assert_eq!(w::interpolate(2, ax, ay, az, aw, bx, by, bz, bw, 0.1), 0);
+        assert_eq!(out::<4>(), a.rotate_towards(b, 0.1).to_xyzw());
         assert_eq!(w::magnitude(ax, ay, az, aw), a.angle());
         assert_eq!(w::angle_to(ax, ay, az, aw, bx, by, bz, bw), a.angle_to(b));
         for text in ["ZYX", "zxz", "XYZ", "yxy"] {
@@ -339,6 +343,14 @@ fn refusals_are_statuses_with_messages_never_traps() {
     assert!(w::error_message().contains("not orthonormal"));
     assert_eq!(w::from_matrix(false, false, Some(f64::NAN)), 1);
     assert_eq!(w::random(2.0, 0.0, 0.0), 1);
+    assert_eq!(
+        w::interpolate(0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, f64::NAN),
+        1
+    );
+    assert_eq!(
+        w::interpolate(3, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.5),
+        1
+    );
     assert_eq!(w::buffer_f64(4, 1), 0);
     assert_eq!(w::buffer_f32(0, usize::MAX / 2), 0);
     assert!(

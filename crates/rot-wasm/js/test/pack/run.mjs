@@ -66,7 +66,7 @@ await check('the tarball installs into a fresh folder (no registry needed)', () 
   run('npm', ['install', '--offline', '--no-audit', '--no-fund', '--loglevel=error', tarball]);
   const installed = JSON.parse(readFileSync(join(tmp, 'node_modules/rot-wasm/package.json'), 'utf8'));
   assert.equal(installed.name, 'rot-wasm');
-  for (const f of ['smoke.mjs', 'smoke.cjs', 'usage.mts', 'usage.cts']) cpSync(join(here, f), join(tmp, f));
+  for (const f of ['smoke.mjs', 'smoke.cjs', 'usage.mts', 'usage.cts', 'report.js']) cpSync(join(here, f), join(tmp, f));
   cpSync(join(here, 'page/index.html'), join(tmp, 'index.html'));
   cpSync(join(here, 'vite'), join(tmp, 'vite'), { recursive: true });
 });
