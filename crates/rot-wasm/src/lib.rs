@@ -777,9 +777,9 @@ fn run(
 macro_rules! kernels {
     ($module:ident, $precision:ident) => {
         mod $module {
-            use super::{out_mut, take, Fail, Slots};
+            use super::{convention, out_mut, take, Fail, Slots};
             use rot_core::$precision::{Mat3, Quat, Real, Rotation, Vec3};
-            use rot_core::{Convention, Error};
+            use rot_core::Error;
 
             /// Rotation `i` of the flat quaternions `q` (or the only one, if `q` holds one),
             /// checked and normalised by `Rotation::from_quat`.
@@ -838,10 +838,11 @@ macro_rules! kernels {
             pub fn quats_from_euler(
                 s: Slots<'_, Real>,
                 n: usize,
-                conv: Convention,
+                conv: u32,
                 degrees: bool,
                 scalar_first: bool,
             ) -> Result<(), Fail> {
+                let conv = convention(conv)?;
                 let angles = take(s.a, n, 3)?;
                 let out = out_mut(s.out, n, 4)?;
                 for (i, (a, o)) in angles
@@ -863,10 +864,11 @@ macro_rules! kernels {
             pub fn quats_to_euler(
                 s: Slots<'_, Real>,
                 n: usize,
-                conv: Convention,
+                conv: u32,
                 degrees: bool,
                 scalar_first: bool,
             ) -> Result<(), Fail> {
+                let conv = convention(conv)?;
                 let q = take(s.a, n, 4)?;
                 let out = out_mut(s.out, n, 3)?;
                 for (i, o) in out.chunks_exact_mut(3).enumerate() {
@@ -971,9 +973,12 @@ macro_rules! kernels {
                 na: usize,
                 nb: usize,
                 nt: usize,
-                t: Real,
+                t: f64,
                 scalar_first: bool,
             ) -> Result<(), Fail> {
+                // The f32 kernel takes `t` rounded to f32 (identity for f64).
+                #[allow(clippy::unnecessary_cast)]
+                let t = t as Real;
                 let a = quats(s.a, n, na)?;
                 let b = quats(s.b, n, nb)?;
                 let ts = match nt {
@@ -1002,96 +1007,45 @@ macro_rules! kernels {
 kernels!(k32, f32);
 kernels!(k64, f64);
 
-/// Euler angles (slot 0, `3n`) → quaternions (slot 3, `4n`).
-#[wasm_bindgen]
-pub fn quats_from_euler(
-    double: bool,
-    n: usize,
-    conv: u32,
-    degrees: bool,
-    scalar_first: bool,
-) -> u32 {
-    let c = match convention(conv) {
-        Ok(c) => c,
-        Err(f) => return refuse(f),
+/// Exports a batch kernel of both precisions: `double` picks the `f64` buffers and kernel, else
+/// the `f32` ones; `n` is the element count; the status is `0` or `1` (see [`error_message`]).
+macro_rules! batch_export {
+    ($(#[doc = $doc:literal])* $name:ident($($arg:ident: $ty:ty),*)) => {
+        $(#[doc = $doc])*
+        #[wasm_bindgen]
+        #[allow(clippy::too_many_arguments)]
+        pub fn $name(double: bool, n: usize, $($arg: $ty),*) -> u32 {
+            run(double, |s| k32::$name(s, n, $($arg),*), |s| k64::$name(s, n, $($arg),*))
+        }
     };
-    run(
-        double,
-        |s| k32::quats_from_euler(s, n, c, degrees, scalar_first),
-        |s| k64::quats_from_euler(s, n, c, degrees, scalar_first),
-    )
 }
 
-/// Quaternions (slot 0, `4n`) → canonical Euler angles (slot 3, `3n`).
-#[wasm_bindgen]
-pub fn quats_to_euler(double: bool, n: usize, conv: u32, degrees: bool, scalar_first: bool) -> u32 {
-    let c = match convention(conv) {
-        Ok(c) => c,
-        Err(f) => return refuse(f),
-    };
-    run(
-        double,
-        |s| k32::quats_to_euler(s, n, c, degrees, scalar_first),
-        |s| k64::quats_to_euler(s, n, c, degrees, scalar_first),
-    )
-}
-
-/// Quaternions (slot 0, `4n`) → 3x3 matrices (slot 3, `9n`, row-major or column-major).
-#[wasm_bindgen]
-pub fn quats_to_matrices(double: bool, n: usize, column_major: bool, scalar_first: bool) -> u32 {
-    run(
-        double,
-        |s| k32::quats_to_matrices(s, n, column_major, scalar_first),
-        |s| k64::quats_to_matrices(s, n, column_major, scalar_first),
-    )
-}
-
-/// 3x3 matrices (slot 0, `9n`), checked by `from_matrix` → quaternions (slot 3, `4n`).
-#[wasm_bindgen]
-pub fn matrices_to_quats(double: bool, n: usize, column_major: bool, scalar_first: bool) -> u32 {
-    run(
-        double,
-        |s| k32::matrices_to_quats(s, n, column_major, scalar_first),
-        |s| k64::matrices_to_quats(s, n, column_major, scalar_first),
-    )
-}
-
-/// `a[i] * b[i]` for quaternions in slots 0 and 1 (`na`, `nb` each 1 or `n`) → slot 3.
-#[wasm_bindgen]
-pub fn mul_quats(double: bool, n: usize, na: usize, nb: usize, scalar_first: bool) -> u32 {
-    run(
-        double,
-        |s| k32::mul_quats(s, n, na, nb, scalar_first),
-        |s| k64::mul_quats(s, n, na, nb, scalar_first),
-    )
-}
-
-/// `q[i] v[i]` for quaternions in slot 0 (`nq` = 1 or `n`) and vectors in slot 1 → slot 3.
-#[wasm_bindgen]
-pub fn rotate_vectors(double: bool, n: usize, nq: usize, scalar_first: bool) -> u32 {
-    run(
-        double,
-        |s| k32::rotate_vectors(s, n, nq, scalar_first),
-        |s| k64::rotate_vectors(s, n, nq, scalar_first),
-    )
-}
-
-/// Short-way slerp of slots 0 and 1 (`na`, `nb` each 1 or `n`) at `t` (one number, `nt = 0`)
-/// or at the `n` numbers of slot 2 → slot 3.
-#[wasm_bindgen]
-#[allow(clippy::too_many_arguments)]
-pub fn slerp_quats(
-    double: bool,
-    n: usize,
-    na: usize,
-    nb: usize,
-    nt: usize,
-    t: f64,
-    scalar_first: bool,
-) -> u32 {
-    run(
-        double,
-        |s| k32::slerp_quats(s, n, na, nb, nt, t as f32, scalar_first),
-        |s| k64::slerp_quats(s, n, na, nb, nt, t, scalar_first),
-    )
-}
+batch_export!(
+    /// Euler angles (slot 0, `3n`) in the convention of index `conv` → quaternions (slot 3, `4n`).
+    quats_from_euler(conv: u32, degrees: bool, scalar_first: bool)
+);
+batch_export!(
+    /// Quaternions (slot 0, `4n`) → canonical Euler angles (slot 3, `3n`).
+    quats_to_euler(conv: u32, degrees: bool, scalar_first: bool)
+);
+batch_export!(
+    /// Quaternions (slot 0, `4n`) → 3x3 matrices (slot 3, `9n`, row-major or column-major).
+    quats_to_matrices(column_major: bool, scalar_first: bool)
+);
+batch_export!(
+    /// 3x3 matrices (slot 0, `9n`), checked by `from_matrix` → quaternions (slot 3, `4n`).
+    matrices_to_quats(column_major: bool, scalar_first: bool)
+);
+batch_export!(
+    /// `a[i] * b[i]` for quaternions in slots 0 and 1 (`na`, `nb` each 1 or `n`) → slot 3.
+    mul_quats(na: usize, nb: usize, scalar_first: bool)
+);
+batch_export!(
+    /// `q[i] v[i]` for quaternions in slot 0 (`nq` = 1 or `n`) and vectors in slot 1 → slot 3.
+    rotate_vectors(nq: usize, scalar_first: bool)
+);
+batch_export!(
+    /// Short-way slerp of slots 0 and 1 (`na`, `nb` each 1 or `n`) at `t` (one number, `nt = 0`)
+    /// or at the `n` numbers of slot 2 → slot 3.
+    slerp_quats(na: usize, nb: usize, nt: usize, t: f64, scalar_first: bool)
+);

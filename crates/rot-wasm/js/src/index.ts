@@ -886,6 +886,27 @@ function ctorOf<T extends Floats>(v: T): { new (n: number): T; name: string } {
   return v.constructor as unknown as { new (n: number): T; name: string };
 }
 
+/** A batch function of one input array (`stride` numbers per element) and the options `known`. */
+function oneInput<T extends Floats>(
+  where: string,
+  data: T,
+  name: string,
+  stride: number,
+  what: string,
+  outStride: number,
+  optsOrOut: unknown,
+  maybeOut: unknown,
+  known: Record<string, OptionKind>,
+  conv: number,
+  kernel: (double: boolean, n: number, conv: number, o: Record<string, unknown>) => number,
+): T {
+  floats(where, name, data, stride, what);
+  const [opts, out] = optsOut(optsOrOut, maybeOut);
+  const o = options(where, opts, known);
+  const n = data.length / stride;
+  return runBatch(where, ctorOf(data), [{ name, data, stride, count: n }], outStride, n, out, (d) => kernel(d, n, conv, o));
+}
+
 /**
  * Euler angles (3 per rotation, in the order `seq` names its axes) → quaternions (4 per
  * rotation, `[x, y, z, w]` unless `scalarFirst`).
@@ -894,15 +915,8 @@ function ctorOf<T extends Floats>(v: T): { new (n: number): T; name: string } {
 export function quatsFromEuler<T extends Floats>(seq: string, angles: T, opts?: BatchEulerOptions, out?: T): T;
 export function quatsFromEuler<T extends Floats>(seq: string, angles: T, out?: T): T;
 export function quatsFromEuler<T extends Floats>(seq: string, angles: T, optsOrOut?: BatchEulerOptions | T, maybeOut?: T): T {
-  const where = 'quatsFromEuler';
-  const c = convention(where, seq);
-  floats(where, 'angles', angles, 3, 'angles');
-  const [opts, out] = optsOut(optsOrOut, maybeOut);
-  const o = options(where, opts, BATCH_EULER_OPTS);
-  const n = angles.length / 3;
-  return runBatch(where, ctorOf(angles), [{ name: 'angles', data: angles, stride: 3, count: n }], 4, n, out, (d) =>
-    raw.quats_from_euler(d, n, c, o.degrees === true, o.scalarFirst === true),
-  );
+  return oneInput('quatsFromEuler', angles, 'angles', 3, 'angles', 4, optsOrOut, maybeOut, BATCH_EULER_OPTS, convention('quatsFromEuler', seq),
+    (d, n, c, o) => raw.quats_from_euler(d, n, c, o.degrees === true, o.scalarFirst === true));
 }
 
 /**
@@ -913,15 +927,8 @@ export function quatsFromEuler<T extends Floats>(seq: string, angles: T, optsOrO
 export function quatsToEuler<T extends Floats>(seq: string, quats: T, opts?: BatchEulerOptions, out?: T): T;
 export function quatsToEuler<T extends Floats>(seq: string, quats: T, out?: T): T;
 export function quatsToEuler<T extends Floats>(seq: string, quats: T, optsOrOut?: BatchEulerOptions | T, maybeOut?: T): T {
-  const where = 'quatsToEuler';
-  const c = convention(where, seq);
-  floats(where, 'quats', quats, 4, 'quaternions');
-  const [opts, out] = optsOut(optsOrOut, maybeOut);
-  const o = options(where, opts, BATCH_EULER_OPTS);
-  const n = quats.length / 4;
-  return runBatch(where, ctorOf(quats), [{ name: 'quats', data: quats, stride: 4, count: n }], 3, n, out, (d) =>
-    raw.quats_to_euler(d, n, c, o.degrees === true, o.scalarFirst === true),
-  );
+  return oneInput('quatsToEuler', quats, 'quats', 4, 'quaternions', 3, optsOrOut, maybeOut, BATCH_EULER_OPTS, convention('quatsToEuler', seq),
+    (d, n, c, o) => raw.quats_to_euler(d, n, c, o.degrees === true, o.scalarFirst === true));
 }
 
 /**
@@ -932,14 +939,8 @@ export function quatsToEuler<T extends Floats>(seq: string, quats: T, optsOrOut?
 export function quatsToMatrices<T extends Floats>(quats: T, opts?: BatchMatrixOptions, out?: T): T;
 export function quatsToMatrices<T extends Floats>(quats: T, out?: T): T;
 export function quatsToMatrices<T extends Floats>(quats: T, optsOrOut?: BatchMatrixOptions | T, maybeOut?: T): T {
-  const where = 'quatsToMatrices';
-  floats(where, 'quats', quats, 4, 'quaternions');
-  const [opts, out] = optsOut(optsOrOut, maybeOut);
-  const o = options(where, opts, BATCH_MATRIX_OPTS);
-  const n = quats.length / 4;
-  return runBatch(where, ctorOf(quats), [{ name: 'quats', data: quats, stride: 4, count: n }], 9, n, out, (d) =>
-    raw.quats_to_matrices(d, n, o.columnMajor === true, o.scalarFirst === true),
-  );
+  return oneInput('quatsToMatrices', quats, 'quats', 4, 'quaternions', 9, optsOrOut, maybeOut, BATCH_MATRIX_OPTS, 0,
+    (d, n, _, o) => raw.quats_to_matrices(d, n, o.columnMajor === true, o.scalarFirst === true));
 }
 
 /**
@@ -950,14 +951,8 @@ export function quatsToMatrices<T extends Floats>(quats: T, optsOrOut?: BatchMat
 export function matricesToQuats<T extends Floats>(matrices: T, opts?: BatchMatrixOptions, out?: T): T;
 export function matricesToQuats<T extends Floats>(matrices: T, out?: T): T;
 export function matricesToQuats<T extends Floats>(matrices: T, optsOrOut?: BatchMatrixOptions | T, maybeOut?: T): T {
-  const where = 'matricesToQuats';
-  floats(where, 'matrices', matrices, 9, 'matrices');
-  const [opts, out] = optsOut(optsOrOut, maybeOut);
-  const o = options(where, opts, BATCH_MATRIX_OPTS);
-  const n = matrices.length / 9;
-  return runBatch(where, ctorOf(matrices), [{ name: 'matrices', data: matrices, stride: 9, count: n }], 4, n, out, (d) =>
-    raw.matrices_to_quats(d, n, o.columnMajor === true, o.scalarFirst === true),
-  );
+  return oneInput('matricesToQuats', matrices, 'matrices', 9, 'matrices', 4, optsOrOut, maybeOut, BATCH_MATRIX_OPTS, 0,
+    (d, n, _, o) => raw.matrices_to_quats(d, n, o.columnMajor === true, o.scalarFirst === true));
 }
 
 /**
