@@ -32,7 +32,8 @@
 //! with `|t|`: `4.5e-7·(1 + |t|)`), returned quaternions unit to 1.8e-7.
 
 use super::{consts, Quat, Real, Rotation, Vec3, Vec4};
-use crate::math;
+use crate::batch::lanes::Lanes;
+use crate::math::{self, Float};
 use crate::Error;
 
 use super::rotation::normalize3_robust;
@@ -58,20 +59,56 @@ const DEG_PER_RAD: Real = 57.295_779_513_082_320_876_798_154_814_105_17;
 /// axis is as right as any other). Never NaN for finite `h`.
 #[inline]
 pub(super) fn exp_pure(h: Vec3) -> Quat {
-    let phi2 = h.length_squared();
-    if phi2 < CUTOFF * CUTOFF {
-        let sinc = 1.0 - phi2 * (1.0 / 6.0 - phi2 * (1.0 / 120.0));
-        let cos = 1.0 - phi2 * (0.5 - phi2 * (1.0 / 24.0));
-        let v = h * sinc;
-        return Quat::from_xyzw(v.x, v.y, v.z, cos);
-    }
-    if phi2 <= Real::MAX {
-        let phi = math::sqrt(phi2);
-        let (s, c) = math::sin_cos(phi);
-        let v = h * (s / phi);
-        return Quat::from_xyzw(v.x, v.y, v.z, c);
-    }
+    Quat::from_array(exp_pure_lanes::<Real>(h.to_array()))
+}
+
+/// [`exp_pure`] in scalars or SIMD lanes: the series and the closed form are both evaluated and
+/// selected per lane; lanes whose `|h|²` overflows (or is NaN) take the scalar path.
+#[inline(always)]
+pub(crate) fn exp_pure_lanes<L: Lanes<Elem = Real>>(h: [L; 3]) -> [L; 4] {
+    let [x, y, z] = h;
+    let phi2 = x * x + y * y + z * z;
+    let one = L::splat(1.0);
+    let small = phi2.lt(L::splat(CUTOFF * CUTOFF));
+    let series_sinc = one - phi2 * (L::splat(1.0 / 6.0) - phi2 * L::splat(1.0 / 120.0));
+    let series_cos = one - phi2 * (L::splat(0.5) - phi2 * L::splat(1.0 / 24.0));
+    let phi = phi2.sqrt();
+    let (s, c) = phi.sin_cos();
+    let sinc = L::select(small, series_sinc, s / phi);
+    let cos = L::select(small, series_cos, c);
+    let out = [x * sinc, y * sinc, z * sinc, cos];
     // |h|² overflowed (or h is not finite: garbage in, garbage out, but no panic).
+    let huge = !phi2.le(L::splat(Real::MAX));
+    if L::any(huge) {
+        return fix_lanes(huge, out, |i| {
+            exp_pure_huge(Vec3::new(x.lane(i), y.lane(i), z.lane(i))).to_array()
+        });
+    }
+    out
+}
+
+/// `out` with the lanes of `mask` replaced by `f(lane)` (kept out of line: it is rare).
+#[cold]
+#[inline(never)]
+pub(crate) fn fix_lanes<L: Lanes, const K: usize>(
+    mask: L::Mask,
+    out: [L; K],
+    f: impl Fn(usize) -> [L::Elem; K],
+) -> [L; K] {
+    let bits = L::bitmask(mask);
+    let mut lanes: [[L::Elem; K]; 16] = [[L::Elem::ZERO; K]; 16];
+    for (i, lane) in lanes.iter_mut().enumerate().take(L::LANES) {
+        *lane = if bits & (1 << i) != 0 {
+            f(i)
+        } else {
+            core::array::from_fn(|c| out[c].lane(i))
+        };
+    }
+    core::array::from_fn(|c| L::from_fn(|i| lanes[i % 16][c]))
+}
+
+/// [`exp_pure`] for `|h|²` beyond `Real::MAX` (or not finite).
+fn exp_pure_huge(h: Vec3) -> Quat {
     let m = h.abs().max_element();
     let u = h / m;
     let l = u.length();
@@ -93,14 +130,28 @@ pub(super) fn exp_pure(h: Vec3) -> Quat {
 /// otherwise, never a panic.
 #[inline]
 pub(super) fn ln_unit(q: Quat) -> Vec3 {
-    let v = Vec3::new(q.x, q.y, q.z);
-    let s2 = v.length_squared();
-    if s2 < CUTOFF * CUTOFF {
-        let t2 = s2 / (q.w * q.w);
-        return v * ((1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0))) / q.w);
-    }
-    let s = math::sqrt(s2);
-    v * (math::atan2(s, q.w) / s)
+    Vec3::from_array(ln_unit_lanes::<Real>(q.to_array()))
+}
+
+/// [`ln_unit`] in scalars or SIMD lanes (series and closed form selected per lane).
+#[inline(always)]
+pub(crate) fn ln_unit_lanes<L: Lanes<Elem = Real>>(q: [L; 4]) -> [L; 3] {
+    let [x, y, z, w] = q;
+    let s2 = x * x + y * y + z * z;
+    let small = s2.lt(L::splat(CUTOFF * CUTOFF));
+    let t2 = s2 / (w * w);
+    let series = (L::splat(1.0) - t2 * (L::splat(1.0 / 3.0) - t2 * L::splat(1.0 / 5.0))) / w;
+    let s = s2.sqrt();
+    let factor = L::select(small, series, s.atan2(w) / s);
+    [x * factor, y * factor, z * factor]
+}
+
+/// The quaternion `(sin(θ/2)·n, cos(θ/2))` of a unit axis `n` and angle `θ`, in scalars or SIMD
+/// lanes.
+#[inline(always)]
+pub(crate) fn quat_from_axis_angle_lanes<L: Lanes<Elem = Real>>(axis: [L; 3], angle: L) -> [L; 4] {
+    let (s, c) = (L::splat(0.5) * angle).sin_cos();
+    [axis[0] * s, axis[1] * s, axis[2] * s, c]
 }
 
 impl Rotation {
@@ -136,9 +187,8 @@ impl Rotation {
     #[inline]
     #[must_use]
     pub fn from_axis_angle_unchecked(axis: Vec3, angle: Real) -> Rotation {
-        let (s, c) = math::sin_cos(0.5 * angle);
-        let v = axis * s;
-        Rotation::from_quat_unchecked(Quat::from_xyzw(v.x, v.y, v.z, c))
+        let q = quat_from_axis_angle_lanes::<Real>(axis.to_array(), angle);
+        Rotation::from_quat_unchecked(Quat::from_array(q))
     }
 
     /// The unit axis and the angle in `[0, π]`. The identity gives the axis `+x` and angle 0.

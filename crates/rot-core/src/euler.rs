@@ -33,7 +33,7 @@
 //! costs no trigonometry and no square root.
 
 use super::{consts, params, Quat, Real, Rotation};
-use crate::math;
+use crate::batch::lanes::Lanes;
 use crate::{Convention, Error, Frame};
 
 /// Euler angles as returned by [`Rotation::to_euler`]: canonical angles and the gimbal flag.
@@ -88,7 +88,7 @@ const DEG_PER_RAD: Real = 57.295_779_513_082_320_876_798_154_814_105_17;
 
 /// How one convention maps onto the extrinsic form of the direct method.
 #[derive(Clone, Copy)]
-struct Layout {
+pub(crate) struct Layout {
     /// Quaternion component (0 = x, 1 = y, 2 = z) of the first extrinsic axis.
     i: usize,
     /// Component of the middle axis.
@@ -137,7 +137,7 @@ const LAYOUTS: [Layout; 24] = {
 
 /// The layout of `c`, from the table (a single load).
 #[inline(always)]
-fn layout_of(c: Convention) -> Layout {
+pub(crate) fn layout_of(c: Convention) -> Layout {
     let index = c.sequence as usize
         + match c.frame {
             Frame::Intrinsic => 0,
@@ -146,7 +146,18 @@ fn layout_of(c: Convention) -> Layout {
     LAYOUTS[index % 24]
 }
 
-/// The quaternion of the convention with the given HALF angles (radians, named order).
+/// `−x` if `negate`, else `x` (multiplication by `ε = ±1`, exactly).
+#[inline(always)]
+fn sign<L: Lanes>(negate: bool, x: L) -> L {
+    if negate {
+        -x
+    } else {
+        x
+    }
+}
+
+/// The quaternion `[x, y, z, w]` of the convention with the given HALF angles (radians, named
+/// order). Written once for scalars and SIMD lanes (`batch`).
 ///
 /// Extrinsic `i j k` (Tait-Bryan) is `q = q_k(θ₃)·q_j(θ₂)·q_i(θ₁)`, whose components are
 /// products of the half-angle sines and cosines `sₙ, cₙ`:
@@ -155,52 +166,53 @@ fn layout_of(c: Convention) -> Layout {
 /// `w = c₂(c₁c₃ − s₁s₃)`, `q_i = c₂(c₁s₃ + s₁c₃)`, `q_j = s₂(c₁c₃ + s₁s₃)`,
 /// `q_k = ε s₂(c₁s₃ − s₁c₃)`. Intrinsic sequences use the reversed axes and angles.
 #[inline(always)]
-fn quat_from_half_angles(l: Layout, half: [Real; 3]) -> Quat {
+pub(crate) fn quat_from_half_angles<L: Lanes<Elem = Real>>(l: Layout, half: [L; 3]) -> [L; 4] {
     let [h1, h2, h3] = if l.intrinsic {
         [half[2], half[1], half[0]]
     } else {
         half
     };
-    let (s1, c1) = math::sin_cos(h1);
-    let (s2, c2) = math::sin_cos(h2);
-    let (s3, c3) = math::sin_cos(h3);
-    let e: Real = if l.odd { -1.0 } else { 1.0 };
+    let (s1, c1) = h1.sin_cos();
+    let (s2, c2) = h2.sin_cos();
+    let (s3, c3) = h3.sin_cos();
+    let e = l.odd;
     let cc = c1 * c3;
     let ss = s1 * s3;
     let cs = c1 * s3;
     let sc = s1 * c3;
     let (w, qi, qj, qk) = if l.tait_bryan {
         (
-            c2 * cc + e * (s2 * ss),
-            c2 * sc - e * (s2 * cs),
-            s2 * cc + e * (c2 * ss),
-            c2 * cs - e * (s2 * sc),
+            c2 * cc + sign(e, s2 * ss),
+            c2 * sc - sign(e, s2 * cs),
+            s2 * cc + sign(e, c2 * ss),
+            c2 * cs - sign(e, s2 * sc),
         )
     } else {
         (
             c2 * (cc - ss),
             c2 * (cs + sc),
             s2 * (cc + ss),
-            e * (s2 * (cs - sc)),
+            sign(e, s2 * (cs - sc)),
         )
     };
-    let mut v = [0.0; 4];
+    let mut v = [w; 4];
     v[l.i & 3] = qi;
     v[l.j & 3] = qj;
     v[l.k & 3] = qk;
     v[3] = w;
-    Quat::from_array(v)
+    v
 }
 
-/// The direct method (see the module documentation) on the quaternion `q`, radians.
+/// The direct method (see the module documentation) on the quaternion `[x, y, z, w]`: the
+/// angles (radians, named order) and the gimbal-lock mask. Written once for scalars and SIMD
+/// lanes (`batch`); the lock cases are selects, so every lane computes the same way.
 #[inline(always)]
-fn euler_from_quat(l: Layout, q: Quat) -> EulerAngles {
-    let q = q.to_array();
-    let e: Real = if l.odd { -1.0 } else { 1.0 };
+pub(crate) fn euler_from_quat<L: Lanes<Elem = Real>>(l: Layout, q: [L; 4]) -> ([L; 3], L::Mask) {
+    let e = l.odd;
     let w = q[3];
     let xi = q[l.i & 3];
     let xj = q[l.j & 3];
-    let xk = e * q[l.k & 3];
+    let xk = sign(e, q[l.k & 3]);
     // Step 1 of Bernardes & Viollet: permute (proper) or turn by 90° about j (Tait-Bryan).
     let (a, b, c, d) = if l.tait_bryan {
         (w - xj, xi + xk, w + xj, xk - xi)
@@ -212,52 +224,47 @@ fn euler_from_quat(l: Layout, q: Quat) -> EulerAngles {
     let nv = c * c + d * d;
     // Step 2: the middle angle, and whether it is within the threshold of a singularity
     // (θ₂' = 0 when v vanishes, θ₂' = π when u does).
-    let at_zero = nv <= LOCK_RATIO_SQ * nu;
-    let at_pi = !at_zero && nu <= LOCK_RATIO_SQ * nv;
-    let uv = math::sqrt(nu * nv);
+    let ratio = L::splat(LOCK_RATIO_SQ);
+    let at_zero = nv.le(ratio * nu);
+    let at_pi = !at_zero & nu.le(ratio * nv);
+    let lock = at_zero | at_pi;
+    let uv = (nu * nv).sqrt();
+    let two = L::splat(2.0);
     let middle = if l.tait_bryan {
-        let m = if at_zero {
-            -consts::FRAC_PI_2
-        } else {
-            consts::FRAC_PI_2
-        };
-        if at_zero || at_pi {
-            m
-        } else {
-            math::atan2(2.0 * (w * xj - xi * xk), uv)
-        }
-    } else if at_zero {
-        0.0
-    } else if at_pi {
-        consts::PI
+        let pole = L::select(
+            at_zero,
+            L::splat(-consts::FRAC_PI_2),
+            L::splat(consts::FRAC_PI_2),
+        );
+        L::select(lock, pole, (two * (w * xj - xi * xk)).atan2(uv))
     } else {
-        math::atan2(2.0 * uv, nu - nv)
+        L::select(
+            at_zero,
+            L::splat(0.0),
+            L::select(at_pi, L::splat(consts::PI), (two * uv).atan2(nu - nv)),
+        )
     };
     // Step 3: first = arg(u v̄), third = arg(u v). At lock the negligible factor is replaced by
     // the other one (conjugated for extrinsic), so that the computation's third angle
     // (extrinsic) or first angle (intrinsic), which is the named third angle either way, is
     // exactly 0 and the other carries the whole free angle: arg(u²), arg(v̄²) or arg(v²).
-    let sg: Real = if l.intrinsic { 1.0 } else { -1.0 };
-    let (a, b, c, d) = if at_zero {
-        (a, b, a, sg * b)
-    } else if at_pi {
-        (c, sg * d, c, d)
-    } else {
-        (a, b, c, d)
-    };
-    let e3 = if l.tait_bryan { e } else { 1.0 };
+    let extrinsic = !l.intrinsic;
+    let (a, b, c, d) = (
+        L::select(at_pi, c, a),
+        L::select(at_pi, sign(extrinsic, d), b),
+        L::select(at_zero, a, c),
+        L::select(at_zero, sign(extrinsic, b), d),
+    );
+    let zero = L::splat(0.0);
     // `+ 0.0` turns a −0 into +0.
-    let first = math::atan2(b * c - a * d, a * c + b * d) + 0.0;
-    let third = math::atan2(e3 * (a * d + b * c), a * c - b * d) + 0.0;
+    let first = (b * c - a * d).atan2(a * c + b * d) + zero;
+    let third = sign(l.tait_bryan && e, a * d + b * c).atan2(a * c - b * d) + zero;
     let angles = if l.intrinsic {
         [third, middle, first]
     } else {
         [first, middle, third]
     };
-    EulerAngles {
-        angles,
-        gimbal_lock: at_zero || at_pi,
-    }
+    (angles, lock)
 }
 
 /// `Err(NonFinite)` unless all three angles are finite.
@@ -305,22 +312,22 @@ impl Rotation {
     ) -> Result<Rotation, Error> {
         check_finite(angles)?;
         let h = 0.5 * RAD_PER_DEG;
-        let q = quat_from_half_angles(
+        let q = quat_from_half_angles::<Real>(
             layout_of(convention),
             [angles[0] * h, angles[1] * h, angles[2] * h],
         );
-        Ok(Rotation::from_quat_unchecked(q))
+        Ok(Rotation::from_quat_unchecked(Quat::from_array(q)))
     }
 
     /// As [`Rotation::from_euler`], unchecked: non-finite angles give a non-finite quaternion.
     #[inline]
     #[must_use]
     pub fn from_euler_unchecked(convention: Convention, angles: [Real; 3]) -> Rotation {
-        let q = quat_from_half_angles(
+        let q = quat_from_half_angles::<Real>(
             layout_of(convention),
             [0.5 * angles[0], 0.5 * angles[1], 0.5 * angles[2]],
         );
-        Rotation::from_quat_unchecked(q)
+        Rotation::from_quat_unchecked(Quat::from_array(q))
     }
 
     /// The canonical Euler angles of this rotation in `convention`, and whether it is
@@ -356,7 +363,12 @@ impl Rotation {
     #[inline]
     #[must_use]
     pub fn to_euler(self, convention: Convention) -> EulerAngles {
-        euler_from_quat(layout_of(convention), self.to_quat())
+        let (angles, gimbal_lock) =
+            euler_from_quat::<Real>(layout_of(convention), self.to_quat().to_array());
+        EulerAngles {
+            angles,
+            gimbal_lock,
+        }
     }
 
     /// As [`Rotation::to_euler`], angles in degrees (first and third in `[−180, 180]`, middle

@@ -11,7 +11,7 @@ pub use glam::{Mat2, Mat3, Mat4, Quat, Vec2, Vec3, Vec4};
 
 /// Precision-specific tolerances and thresholds used by the shared algorithms.
 pub(crate) mod params {
-    use super::{Real, Vec4};
+    use super::Real;
     /// Below this half angle (`|ln q|`, or `|v|` of a unit quaternion `(v, w)`), the small-angle
     /// series of `axis_angle.rs` replace the closed forms: 2⁻⁵. The first dropped terms (`x⁶/7` for
     /// atan, `x⁶/720` for cos, `x⁶/5040` for sinc) are then below 1.4e-10 relative (under ε/800), so
@@ -34,12 +34,6 @@ pub(crate) mod params {
     /// third angle to 0 there moves the rebuilt rotation by at most `δ ≤ 4ε` rad (within the
     /// accuracy target); anywhere above it the angles are computed, not forced.
     pub const GIMBAL_LOCK_THRESHOLD: Real = 4.0 * Real::EPSILON;
-    /// The lanes in which slerp evaluates its two weights at once (SIMD where glam has it).
-    pub type SlerpLanes = Vec4;
-    /// `[1, −1, …]`: with [`SLERP_LANES_ONE`], `s·SIGN + ONE = [s, 1 − s, …]`.
-    pub const SLERP_LANES_SIGN: SlerpLanes = Vec4::new(1.0, -1.0, 0.0, 0.0);
-    /// `[0, 1, …]`, see [`SLERP_LANES_SIGN`].
-    pub const SLERP_LANES_ONE: SlerpLanes = Vec4::new(0.0, 1.0, 0.0, 0.0);
     /// Slerp polynomial (see `interp.rs`): `u_i`, `v_i` of the factors `u_i s² − v_i`,
     /// `i = 1..=5`. Terms 1..=3 are the exact Taylor coefficients `1/(i(2i+1))`, `i/(2i+1)`;
     /// terms 4 and 5 were refit (minimax over `s ∈ [0, 1]`, half-arc `φ ∈ [0, π/4]`): the

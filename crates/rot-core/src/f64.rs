@@ -37,12 +37,6 @@ pub(crate) mod params {
     /// third angle to 0 there moves the rebuilt rotation by at most `δ ≤ 4ε` rad (within the
     /// accuracy target); anywhere above it the angles are computed, not forced.
     pub const GIMBAL_LOCK_THRESHOLD: Real = 4.0 * Real::EPSILON;
-    /// The lanes in which slerp evaluates its two weights at once (SIMD where glam has it).
-    pub type SlerpLanes = glam::DVec2;
-    /// `[1, −1, …]`: with [`SLERP_LANES_ONE`], `s·SIGN + ONE = [s, 1 − s, …]`.
-    pub const SLERP_LANES_SIGN: SlerpLanes = glam::DVec2::new(1.0, -1.0);
-    /// `[0, 1, …]`, see [`SLERP_LANES_SIGN`].
-    pub const SLERP_LANES_ONE: SlerpLanes = glam::DVec2::new(0.0, 1.0);
     /// Slerp polynomial (see `interp.rs`): `u_i`, `v_i` of the factors `u_i s² − v_i`,
     /// `i = 1..=16`: the exact Taylor coefficients `1/(i(2i+1))`, `i/(2i+1)`, the last pair
     /// scaled by [`MU16`] (Eberly's end correction, refit for the half arc `φ ∈ [0, π/4]`):

@@ -35,8 +35,10 @@
 //! (f64). Since `u₁ = v₁` exactly, `b₁(1) = 0` and the weights are exactly 1 and 0 at `t = 0`
 //! and `t = 1`: the endpoints are reproduced bit for bit.
 
-use super::params::{SlerpLanes, SLERP_LANES_ONE, SLERP_LANES_SIGN, SLERP_U, SLERP_V};
+use super::params::{SLERP_U, SLERP_V};
+use super::rotation::dot4;
 use super::{Quat, Real, Rotation, Vec3, Vec4};
+use crate::batch::lanes::Lanes;
 use crate::math;
 use crate::Error;
 
@@ -85,46 +87,77 @@ pub fn lerp_monotone(a: Vec3, b: Vec3, t: Real) -> Vec3 {
 // ---------------------------------------------------------------------------------------------
 
 /// `(sin(sφ)/sin φ, sin((1−s)φ)/sin φ)` for `y = cos φ − 1`, by the polynomial described in
-/// the file comment, evaluated for both weights at once in the lanes of `SlerpLanes` (SIMD in
-/// f32).
+/// the file comment: two independent Horner chains (in every SIMD lane for `batch`).
 #[inline(always)]
-fn sin_ratios(s: Real, y: Real) -> (Real, Real) {
-    // [s, 1 − s] (exact: 1·s + 0 and (−1)·s + 1).
-    let x = SlerpLanes::splat(s) * SLERP_LANES_SIGN + SLERP_LANES_ONE;
-    let x2y = x * x * y;
-    let one = SlerpLanes::splat(1.0);
-    let mut acc = one;
+fn sin_ratios<L: Lanes<Elem = Real>>(s: L, y: L) -> (L, L) {
+    let one = L::splat(1.0);
+    // [s, 1 − s] (exact for s in [0, 1]).
+    let x = [s, one - s];
+    let x2y = x.map(|x| x * x * y);
+    let mut acc = [one, one];
     let mut i = SLERP_U.len();
     while i > 0 {
         i -= 1;
-        acc = one + (x2y * SLERP_U[i] - SlerpLanes::splat(SLERP_V[i] * y)) * acc;
+        let u = L::splat(SLERP_U[i]);
+        let vy = L::splat(SLERP_V[i]) * y;
+        acc = [
+            one + (x2y[0] * u - vy) * acc[0],
+            one + (x2y[1] * u - vy) * acc[1],
+        ];
     }
-    let r = x * acc;
-    (r.x, r.y)
+    (x[0] * acc[0], x[1] * acc[1])
 }
 
-/// The point at `t ∈ [0, 1]` on the great arc from `a` to `b`, assuming `a·b ≥ 0` and unit
-/// inputs: the trigonometry-free, branch-free kernel (see the file comment).
+/// The point at `t ∈ [0, 1]` on the great arc from `a` to `b` (quaternions `[x, y, z, w]`),
+/// assuming `a·b ≥ 0` and unit inputs: the trigonometry-free, branch-free kernel (see the file
+/// comment). Written once for scalars and SIMD lanes (`batch`).
 #[inline(always)]
-fn arc_poly(a: Vec4, b: Vec4, t: Real) -> Vec4 {
-    let sum = a + b;
+pub(crate) fn arc_poly_lanes<L: Lanes<Elem = Real>>(a: [L; 4], b: [L; 4], t: L) -> [L; 4] {
+    let sum: [L; 4] = core::array::from_fn(|i| a[i] + b[i]);
     // |a + b| = 2 cos φ ∈ [√2, 2] for unit a, b with a·b ≥ 0: never zero.
-    let len = math::sqrt(sum.length_squared());
-    let inv_len = 1.0 / len;
-    let y = 0.5 * len - 1.0;
-    let lower = t <= 0.5;
+    let len = dot4(sum, sum).sqrt();
+    let one = L::splat(1.0);
+    let two = L::splat(2.0);
+    let inv_len = one / len;
+    let y = L::splat(0.5) * len - one;
+    let lower = t.le(L::splat(0.5));
     // Both exact in binary floating point for t in [0, 1].
-    let s = if lower { 2.0 * t } else { 2.0 * t - 1.0 };
+    let s = L::select(lower, two * t, two * t - one);
     let (far, near) = sin_ratios(s, y);
     // Lower half: near·a + far·m; upper half: near·m + far·b; with m = (a + b)/len.
     let far_m = far * inv_len;
     let near_m = near * inv_len;
-    let (wa, wb) = if lower {
-        (near + far_m, far_m)
-    } else {
-        (near_m, near_m + far)
-    };
-    a * wa + b * wb
+    let wa = L::select(lower, near + far_m, near_m);
+    let wb = L::select(lower, far_m, near_m + far);
+    core::array::from_fn(|i| a[i] * wa + b[i] * wb)
+}
+
+/// [`arc_poly_lanes`] on glam vectors.
+#[inline(always)]
+fn arc_poly(a: Vec4, b: Vec4, t: Real) -> Vec4 {
+    Vec4::from_array(arc_poly_lanes::<Real>(a.to_array(), b.to_array(), t))
+}
+
+/// `b` or `−b`, whichever is on `a`'s hemisphere (`a·b ≥ 0`), in scalars or SIMD lanes.
+#[inline(always)]
+pub(crate) fn align_lanes<L: Lanes<Elem = Real>>(a: [L; 4], b: [L; 4]) -> [L; 4] {
+    let flip = dot4(a, b).lt(L::splat(0.0));
+    b.map(|c| c.neg_if(flip))
+}
+
+/// Normalised linear interpolation `(1 − t)·a + t·b` (no hemisphere flip), scaled by the
+/// largest component before the norm is taken (no overflow or underflow), and whether it was
+/// degenerate (zero or not finite; the caller substitutes `a`).
+#[inline(always)]
+pub(crate) fn nlerp_lanes<L: Lanes<Elem = Real>>(a: [L; 4], b: [L; 4], t: L) -> ([L; 4], L::Mask) {
+    let u = L::splat(1.0) - t;
+    let v: [L; 4] = core::array::from_fn(|i| a[i] * u + b[i] * t);
+    let m = v[0].abs().max(v[1].abs()).max(v[2].abs().max(v[3].abs()));
+    let s = v.map(|c| c / m);
+    let l = dot4(s, s).sqrt();
+    // m > 0 and finite (false for NaN).
+    let ok = L::splat(0.0).lt(m) & m.lt(L::splat(Real::INFINITY));
+    (s.map(|c| c / l), !ok)
 }
 
 /// `v / |v|` and `|v|` for a 4-vector, without overflow or underflow, or `None` for zero.
@@ -185,11 +218,7 @@ fn arc(a: Vec4, b: Vec4, t: Real) -> Vec4 {
 /// `b` or `−b`, whichever is on `a`'s hemisphere (`a·b ≥ 0`).
 #[inline(always)]
 fn align(a: Vec4, b: Vec4) -> Vec4 {
-    if a.dot(b) < 0.0 {
-        -b
-    } else {
-        b
-    }
+    Vec4::from_array(align_lanes::<Real>(a.to_array(), b.to_array()))
 }
 
 #[inline(always)]
@@ -350,10 +379,11 @@ impl Rotation {
     pub fn nlerp(self, end: Rotation, t: Real) -> Rotation {
         let a = v4(self);
         let b = align(a, v4(end));
-        let v = a * (1.0 - t) + b * t;
-        match normalize4_with_len(v) {
-            Some((u, _)) => rot(u),
-            None => self,
+        let (u, degenerate) = nlerp_lanes::<Real>(a.to_array(), b.to_array(), t);
+        if degenerate {
+            self
+        } else {
+            rot(Vec4::from_array(u))
         }
     }
 

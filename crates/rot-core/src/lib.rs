@@ -119,6 +119,7 @@ compile_error!("rot-core needs its maths from `std` (default feature) or `libm`:
 
 pub use glam;
 
+pub mod batch;
 mod convention;
 mod eigen;
 mod error;
@@ -161,6 +162,9 @@ macro_rules! shared_sources {
         #[path = "interp.rs"]
         mod interp;
         pub use interp::*;
+
+        #[path = "batch/api.rs"]
+        pub mod batch;
     };
 }
 pub(crate) use shared_sources;

@@ -19,8 +19,9 @@
 //!   (Shepperd's pivot is this method's shortcut for an exact rotation matrix, where the 4x4
 //!   matrix plus the identity is `4qqᵀ` and any of its rows is a multiple of `q`.)
 
-use super::rotation::normalize_robust;
+use super::rotation::{dot4, normalize_robust};
 use super::{Mat3, Mat4, Quat, Real, Rotation, Vec3, Vec4};
+use crate::batch::lanes::Lanes;
 use crate::math;
 use crate::Error;
 
@@ -116,36 +117,87 @@ fn gram_deviation(a: Vec3, b: Vec3, c: Vec3) -> f64 {
     worst
 }
 
-/// The unnormalised Shepperd/Markley quaternion `[x, y, z, w]` of `m` (see the module doc):
-/// the candidate built on the largest of `4w², 4x², 4y², 4z²`, which is at least 1 for a
-/// rotation matrix (the four sum to 4), with `w ≥ 0`.
-#[inline]
-fn pivot_quat(m: Mat3) -> Vec4 {
-    // m_rc: row r, column c. glam is column-major: m.<col>_axis.<row>.
-    let (m00, m10, m20) = (m.x_axis.x, m.x_axis.y, m.x_axis.z);
-    let (m01, m11, m21) = (m.y_axis.x, m.y_axis.y, m.y_axis.z);
-    let (m02, m12, m22) = (m.z_axis.x, m.z_axis.y, m.z_axis.z);
+/// The unnormalised Shepperd/Markley quaternion `[x, y, z, w]` of the matrix with row-major
+/// entries `m` (see the module doc): the candidate built on the largest of `4w², 4x², 4y²,
+/// 4z²`, which is at least 1 for a rotation matrix (the four sum to 4), with `w ≥ 0`.
+///
+/// Written once for scalars and SIMD lanes (`batch`): the four candidates are formed and the
+/// pivot's is selected, with the same comparisons (and so the same choice, NaN included) as the
+/// chain "w if the trace is largest, else x if `m00` is, else y if `m11 ≥ m22`, else z".
+#[inline(always)]
+pub(crate) fn pivot_quat<L: Lanes<Elem = Real>>(m: [L; 9]) -> [L; 4] {
+    let [m00, m01, m02, m10, m11, m12, m20, m21, m22] = m;
+    let one = L::splat(1.0);
     let trace = m00 + m11 + m22;
     // 4w² = 1 + tr, 4x² = 1 + 2 m00 − tr, ...: the largest of them is the largest of
     // (tr, m00, m11, m22).
-    let v = if trace >= m00 && trace >= m11 && trace >= m22 {
-        // 4w·(x, y, z, w)
-        Vec4::new(m21 - m12, m02 - m20, m10 - m01, 1.0 + trace)
-    } else if m00 >= m11 && m00 >= m22 {
-        // 4x·(x, y, z, w)
-        Vec4::new(1.0 + m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12)
-    } else if m11 >= m22 {
-        // 4y·(x, y, z, w)
-        Vec4::new(m01 + m10, 1.0 - m00 + m11 - m22, m12 + m21, m02 - m20)
-    } else {
-        // 4z·(x, y, z, w)
-        Vec4::new(m02 + m20, m12 + m21, 1.0 - m00 - m11 + m22, m10 - m01)
-    };
-    if v.w < 0.0 {
-        -v
-    } else {
-        v
-    }
+    let use_w = trace.ge(m00) & trace.ge(m11) & trace.ge(m22);
+    let use_x = !use_w & m00.ge(m11) & m00.ge(m22);
+    let use_y = !use_w & !use_x & m11.ge(m22);
+    // 4w·(x, y, z, w), 4x·(x, y, z, w), 4y·(…), 4z·(…).
+    let cw = [m21 - m12, m02 - m20, m10 - m01, one + trace];
+    let cx = [one + m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12];
+    let cy = [m01 + m10, one - m00 + m11 - m22, m12 + m21, m02 - m20];
+    let cz = [m02 + m20, m12 + m21, one - m00 - m11 + m22, m10 - m01];
+    let v: [L; 4] = core::array::from_fn(|i| {
+        L::select(
+            use_w,
+            cw[i],
+            L::select(use_x, cx[i], L::select(use_y, cy[i], cz[i])),
+        )
+    });
+    let flip = v[3].lt(L::splat(0.0));
+    v.map(|c| c.neg_if(flip))
+}
+
+/// `v / |v|` for a pivot quaternion (`|v| ≥ 1` for a rotation matrix, so neither overflow nor
+/// underflow for entries of moderate size). Four divisions rather than one reciprocal and four
+/// products: that would add an ulp to `||q| − 1|` (measured 1.8e-7 instead of 1.2e-7 in f32).
+#[inline(always)]
+pub(crate) fn scale_to_unit<L: Lanes<Elem = Real>>(v: [L; 4]) -> [L; 4] {
+    let len = dot4(v, v).sqrt();
+    v.map(|c| c / len)
+}
+
+/// The unit quaternion `[x, y, z, w]` (`w ≥ 0`) of the rotation matrix with row-major entries
+/// `m`: [`pivot_quat`], then [`scale_to_unit`]. One source for `from_matrix_unchecked` and the
+/// batch kernels.
+#[inline(always)]
+pub(crate) fn quat_of_rows<L: Lanes<Elem = Real>>(m: [L; 9]) -> [L; 4] {
+    scale_to_unit(pivot_quat(m))
+}
+
+/// The row-major entries of the rotation matrix of the quaternion `[x, y, z, w]`, in the
+/// homogeneous form `m00 = (w² + x² − y² − z²)/|q|²`, `m01 = 2(xy − wz)/|q|²`, ... with
+/// `1/|q|²` taken to first order as `2 − |q|²` (exactly 1 for an exactly unit quaternion).
+/// One source for [`Rotation::to_matrix`] and the batch kernels.
+#[inline(always)]
+pub(crate) fn rows_of_quat<L: Lanes<Elem = Real>>(q: [L; 4]) -> [L; 9] {
+    let [x, y, z, w] = q;
+    let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
+    // 1/|q|² to first order: the stored quaternion is unit only to a few ulp, and this keeps
+    // that error out of the matrix (exactly 1 for an exactly unit quaternion).
+    let inv = L::splat(2.0) - dot4(q, q);
+    let s = inv + inv;
+    let (xy, xz, yz) = (x * y * s, x * z * s, y * z * s);
+    let (wx, wy, wz) = (w * x * s, w * y * s, w * z * s);
+    [
+        ((ww + xx) - (yy + zz)) * inv,
+        xy - wz,
+        xz + wy,
+        xy + wz,
+        ((ww + yy) - (xx + zz)) * inv,
+        yz - wx,
+        xz - wy,
+        yz + wx,
+        ((ww + zz) - (xx + yy)) * inv,
+    ]
+}
+
+/// The row-major entries of a glam (column-major) matrix.
+#[inline(always)]
+fn entries(m: Mat3) -> [Real; 9] {
+    m.transpose().to_cols_array()
 }
 
 /// Frobenius norm squared.
@@ -255,12 +307,12 @@ impl Rotation {
         // The same arithmetic as `from_matrix_unchecked` (so the two agree bit for bit); a
         // huge tolerance can let through entries whose candidate overflows the plain norm:
         // then the robust normalisation, and if even the candidate overflowed, refusal.
-        let v = pivot_quat(m);
-        let n = v.length();
-        let q = if n.is_finite() {
-            v / n
+        let v = pivot_quat::<Real>(entries(m));
+        let q = if Vec4::from_array(v).length_squared().is_finite() {
+            Vec4::from_array(scale_to_unit(v))
         } else {
-            normalize_robust(v).map_err(|_| Error::NotOrthonormal { deviation })?
+            normalize_robust(Vec4::from_array(v))
+                .map_err(|_| Error::NotOrthonormal { deviation })?
         };
         Ok(Rotation::from_quat_unchecked(Quat::from_vec4(q)))
     }
@@ -273,8 +325,8 @@ impl Rotation {
     /// beyond about `√Real::MAX` or non-finite ones give NaN or zero components. Never panics.
     #[must_use]
     pub fn from_matrix_unchecked(m: Mat3) -> Rotation {
-        let v = pivot_quat(m);
-        Rotation::from_quat_unchecked(Quat::from_vec4(v / v.length()))
+        let q = quat_of_rows::<Real>(entries(m));
+        Rotation::from_quat_unchecked(Quat::from_array(q))
     }
 
     /// The rotation nearest to `m` (in the Frobenius norm): the orthogonal factor of its polar
@@ -358,20 +410,7 @@ impl Rotation {
     /// rotation; `max |MᵀM − I|` at most 3.8e-7 (f32) and 8.9e-16 (f64).
     #[must_use]
     pub fn to_matrix(self) -> Mat3 {
-        let q = self.to_quat();
-        let (x, y, z, w) = (q.x, q.y, q.z, q.w);
-        // 1/|q|² to first order: the stored quaternion is unit only to a few ulp, and this keeps
-        // that error out of the matrix (exactly 1 for an exactly unit quaternion).
-        let inv = 2.0 - q.length_squared();
-        let s = inv + inv;
-        let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
-        let (xy, xz, yz) = (x * y * s, x * z * s, y * z * s);
-        let (wx, wy, wz) = (w * x * s, w * y * s, w * z * s);
-        Mat3::from_cols(
-            Vec3::new(((ww + xx) - (yy + zz)) * inv, xy + wz, xz - wy),
-            Vec3::new(xy - wz, ((ww + yy) - (xx + zz)) * inv, yz + wx),
-            Vec3::new(xz + wy, yz - wx, ((ww + zz) - (xx + yy)) * inv),
-        )
+        Mat3::from_cols_array(&rows_of_quat::<Real>(self.to_quat().to_array())).transpose()
     }
 
     /// The rotation matrix as row-major rows (`rows[i][j]` is row `i`, column `j`).

@@ -6,7 +6,8 @@
 use core::ops::{Mul, MulAssign, Neg};
 
 use super::{Quat, Real, Vec3, Vec4};
-use crate::math;
+use crate::batch::lanes::Lanes;
+use crate::math::{self, Float};
 use crate::Error;
 
 /// A rotation of 3D space, stored as a unit quaternion (Hamilton, `[x, y, z, w]` in memory).
@@ -87,6 +88,63 @@ pub(crate) fn normalize3_robust(v: Vec3) -> Result<(Vec3, Real), Error> {
     let s = v / m;
     let l = s.length();
     Ok((s / l, l * m))
+}
+
+/// `a·b` for 4-vectors in scalars or SIMD lanes, summed in the order of glam's dot product of
+/// this precision (so that, e.g., the short-way test of slerp agrees with glam's `dot`).
+#[inline(always)]
+pub(crate) fn dot4<L: Lanes>(a: [L; 4], b: [L; 4]) -> L {
+    if <L::Elem as crate::batch::lanes::Elem>::DOT_PAIRWISE {
+        (a[0] * b[0] + a[2] * b[2]) + (a[1] * b[1] + a[3] * b[3])
+    } else {
+        a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
+    }
+}
+
+/// The Hamilton product `a b` of quaternions `[x, y, z, w]`, in scalars or SIMD lanes (the
+/// batch kernels; the per-element API uses glam's, which is SIMD within one quaternion).
+#[inline(always)]
+pub(crate) fn quat_mul_lanes<L: Lanes>(a: [L; 4], b: [L; 4]) -> [L; 4] {
+    let [ax, ay, az, aw] = a;
+    let [bx, by, bz, bw] = b;
+    [
+        aw.mul_add(bx, ax.mul_add(bw, ay.mul_add(bz, -(az * by)))),
+        aw.mul_add(by, ay.mul_add(bw, az.mul_add(bx, -(ax * bz)))),
+        aw.mul_add(bz, az.mul_add(bw, ax.mul_add(by, -(ay * bx)))),
+        aw.mul_add(bw, -ax.mul_add(bx, ay.mul_add(by, az * bz))),
+    ]
+}
+
+/// `q v q*` for a unit quaternion `q = (u, w)`, as `v + w·t + u × t` with `t = 2 u × v`
+/// (15 multiply-adds), in scalars or SIMD lanes.
+#[inline(always)]
+pub(crate) fn rotate_lanes<L: Lanes>(q: [L; 4], v: [L; 3]) -> [L; 3] {
+    let [x, y, z, w] = q;
+    let cross = |a: [L; 3], b: [L; 3]| {
+        [
+            a[1].mul_add(b[2], -(a[2] * b[1])),
+            a[2].mul_add(b[0], -(a[0] * b[2])),
+            a[0].mul_add(b[1], -(a[1] * b[0])),
+        ]
+    };
+    let u = [x, y, z];
+    let c = cross(u, v);
+    let two = L::splat(L::Elem::ONE + L::Elem::ONE);
+    let t = c.map(|c| c * two);
+    let ut = cross(u, t);
+    core::array::from_fn(|i| w.mul_add(t[i], v[i] + ut[i]))
+}
+
+/// The lanes whose quaternion `[x, y, z, w]` is not in [`Rotation::canonical`] form (its first
+/// non-zero component of `w, x, y, z` is negative).
+#[inline(always)]
+pub(crate) fn non_canonical<L: Lanes>(q: [L; 4]) -> L::Mask {
+    let zero = L::splat(L::Elem::ZERO);
+    let [x, y, z, w] = q;
+    let neg_z = z.lt(zero);
+    let neg_y = y.lt(zero) | (y.eq(zero) & neg_z);
+    let neg_x = x.lt(zero) | (x.eq(zero) & neg_y);
+    w.lt(zero) | (w.eq(zero) & neg_x)
 }
 
 impl Rotation {
@@ -178,17 +236,7 @@ impl Rotation {
     /// first non-zero of `x, y, z` positive (scipy's rule). `q` and `−q` map to one value.
     #[must_use]
     pub fn canonical(self) -> Rotation {
-        let q = self.0;
-        let first_nonzero = if q.w != 0.0 {
-            q.w
-        } else if q.x != 0.0 {
-            q.x
-        } else if q.y != 0.0 {
-            q.y
-        } else {
-            q.z
-        };
-        if first_nonzero < 0.0 {
+        if non_canonical::<Real>(self.0.to_array()) {
             -self
         } else {
             self

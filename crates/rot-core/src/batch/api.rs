@@ -1,0 +1,981 @@
+//! Batch kernels of this precision: slice in, slice out, in SIMD lanes.
+//!
+//! This file is compiled once per precision (see `lib.rs`); the module documentation of
+//! [`crate::batch`] describes the layouts, backends and accuracy. The free functions run on
+//! [`Backend::best`]; [`Batch`] runs the same kernels on a chosen backend.
+
+use super::axis_angle::{exp_pure_lanes, ln_unit_lanes, quat_from_axis_angle_lanes};
+use super::euler::{euler_from_quat, layout_of, quat_from_half_angles, Layout};
+use super::interp::{align_lanes, arc_poly_lanes, nlerp_lanes};
+use super::matrix::{quat_of_rows, rows_of_quat};
+use super::rotation::{non_canonical, quat_mul_lanes, rotate_lanes};
+use super::{Mat3, Quat, Real, Rotation, Vec3};
+use crate::batch::dispatch::{map1, map2, run, Flags, Kernel};
+use crate::batch::lanes::Lanes;
+pub use crate::batch::Backend;
+use crate::{Convention, Error};
+
+mod sealed {
+    pub trait Sealed<const K: usize> {}
+}
+
+/// Element types of slices that hold records of `K` values: `K` = 4 for quaternions
+/// `[x, y, z, w]`, 3 for vectors and Euler angles, 9 for 3x3 matrices.
+///
+/// Implemented for the flat scalar type (`K` values per record, e.g. a `Float32Array`), for
+/// arrays `[Real; K]`, and for glam's `Quat` and [`Rotation`] (4), `Vec3` (3), `Mat3` and
+/// `[[Real; 3]; 3]` (9). Matrices are row-major (`[[Real; 3]; 3]` is an array of rows),
+/// except glam's `Mat3`, whose memory is column-major and which is read and written as such.
+/// Sealed: the kernels rely on each type being exactly `FLOATS` values without padding.
+pub trait Records<const K: usize>: sealed::Sealed<K> + Copy {
+    /// How many scalars one element holds (`K`, or 1 for the flat scalar type).
+    const FLOATS: usize;
+    /// The 9 values of a matrix element are in column-major order (glam's `Mat3`).
+    const COL_MAJOR: bool = false;
+}
+
+macro_rules! records {
+    ($k:literal: $($t:ty => $floats:expr $(, col $col:expr)?;)*) => {
+        $(
+            impl sealed::Sealed<$k> for $t {}
+            impl Records<$k> for $t {
+                const FLOATS: usize = $floats;
+                $(const COL_MAJOR: bool = $col;)?
+            }
+            const _: () = assert!(
+                core::mem::size_of::<$t>() == $floats * core::mem::size_of::<Real>()
+            );
+        )*
+    };
+}
+records!(4: Real => 1; [Real; 4] => 4; Quat => 4; Rotation => 4;);
+records!(1: Real => 1;);
+records!(3: Real => 1; [Real; 3] => 3; Vec3 => 3;);
+records!(9: Real => 1; [Real; 9] => 9; [[Real; 3]; 3] => 9; Mat3 => 9, col true;);
+
+/// The values of `s` as one flat slice.
+#[inline(always)]
+fn flat<const K: usize, T: Records<K>>(s: &[T]) -> &[Real] {
+    // SAFETY: every `Records` type is `FLOATS` consecutive `Real`s without padding (asserted
+    // above for the size; they are `Real`, arrays of it, or glam's `repr(C)`/SIMD structs of
+    // it), so the memory of `s` is `s.len() · FLOATS` initialised `Real`s, aligned for `Real`.
+    unsafe { core::slice::from_raw_parts(s.as_ptr().cast::<Real>(), s.len() * T::FLOATS) }
+}
+
+/// The values of `s` as one flat mutable slice.
+#[inline(always)]
+fn flat_mut<const K: usize, T: Records<K>>(s: &mut [T]) -> &mut [Real] {
+    // SAFETY: as in `flat`; moreover every bit pattern of the `Real`s is a valid value of each
+    // `Records` type (plain floats; `Rotation`'s unit length is not a safety invariant), so
+    // writing any `Real`s leaves valid elements.
+    unsafe { core::slice::from_raw_parts_mut(s.as_mut_ptr().cast::<Real>(), s.len() * T::FLOATS) }
+}
+
+/// How many records of `K` values `s` holds, or the mismatch.
+#[inline]
+fn records<const K: usize, T: Records<K>>(s: &[T]) -> Result<usize, Error> {
+    let values = s.len() * T::FLOATS;
+    if values % K == 0 {
+        Ok(values / K)
+    } else {
+        Err(Error::LengthMismatch {
+            expected: s.len() - (values % K) / T::FLOATS.max(1),
+            found: s.len(),
+        })
+    }
+}
+
+/// `Ok` if `s` holds exactly `n` records of `K` values (length in `s`'s own elements).
+#[inline]
+fn expect<const K: usize, T: Records<K>>(s: &[T], n: usize) -> Result<(), Error> {
+    let expected = n * K / T::FLOATS;
+    if s.len() == expected {
+        Ok(())
+    } else {
+        Err(Error::LengthMismatch {
+            expected,
+            found: s.len(),
+        })
+    }
+}
+
+/// The row-major entries from the 9 values of a matrix record, or back (the same permutation).
+#[inline(always)]
+fn transpose_if<L: Copy>(col_major: bool, m: [L; 9]) -> [L; 9] {
+    if col_major {
+        [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]]
+    } else {
+        m
+    }
+}
+
+const IDENTITY: [Real; 4] = [0.0, 0.0, 0.0, 1.0];
+const IDENTITY9: [Real; 9] = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+const ZERO3: [Real; 3] = [0.0; 3];
+
+/// Defines a kernel: a struct of the borrowed inputs and outputs, and its generic body.
+macro_rules! kernel {
+    ($name:ident { $($f:ident: $t:ty),* $(,)? } -> $out:ty, |$k:ident, $L:ident| $body:block) => {
+        struct $name<'a> {
+            $($f: $t,)*
+            _life: core::marker::PhantomData<&'a ()>,
+        }
+        impl Kernel<Real> for $name<'_> {
+            type Output = $out;
+            #[inline(always)]
+            fn run<$L: Lanes<Elem = Real>>(self) -> $out {
+                let $k = self;
+                $body
+            }
+        }
+    };
+}
+
+kernel!(QuatToMat3 { q: &'a [Real], m: &'a mut [Real], col: bool } -> (), |k, L| {
+    map1::<L, 4, 9>(k.q, k.m, IDENTITY, &mut Flags::new(None), |q| {
+        (transpose_if(k.col, rows_of_quat(q)), 0)
+    });
+});
+
+kernel!(Mat3ToQuat { m: &'a [Real], q: &'a mut [Real], col: bool } -> (), |k, L| {
+    map1::<L, 9, 4>(k.m, k.q, IDENTITY9, &mut Flags::new(None), |m| {
+        (quat_of_rows(transpose_if(k.col, m)), 0)
+    });
+});
+
+kernel!(EulerToQuat { l: Layout, e: &'a [Real], q: &'a mut [Real], scale: Real } -> (), |k, L| {
+    let h = L::splat(k.scale);
+    map1::<L, 3, 4>(k.e, k.q, ZERO3, &mut Flags::new(None), |e| {
+        (quat_from_half_angles(k.l, e.map(|a| a * h)), 0)
+    });
+});
+
+kernel!(QuatToEuler {
+    l: Layout, q: &'a [Real], e: &'a mut [Real], flags: Option<&'a mut [bool]>, scale: Real
+} -> usize, |k, L| {
+    let mut flags = Flags::new(k.flags);
+    let s = L::splat(k.scale);
+    map1::<L, 4, 3>(k.q, k.e, IDENTITY, &mut flags, |q| {
+        let (angles, lock) = euler_from_quat(k.l, q);
+        (angles.map(|a| a * s), L::bitmask(lock))
+    });
+    flags.count
+});
+
+kernel!(QuatMul { a: &'a [Real], b: &'a [Real], out: &'a mut [Real] } -> (), |k, L| {
+    map2::<L, 4, 4, 4>(k.a, k.b, k.out, (IDENTITY, IDENTITY), quat_mul_lanes);
+});
+
+kernel!(QuatMulOne { one: [Real; 4], one_left: bool, b: &'a [Real], out: &'a mut [Real] }
+    -> (), |k, L| {
+    let one = k.one.map(L::splat);
+    map1::<L, 4, 4>(k.b, k.out, IDENTITY, &mut Flags::new(None), |b| {
+        let p = if k.one_left { quat_mul_lanes(one, b) } else { quat_mul_lanes(b, one) };
+        (p, 0)
+    });
+});
+
+kernel!(Rotate { q: &'a [Real], v: &'a [Real], out: &'a mut [Real] } -> (), |k, L| {
+    map2::<L, 4, 3, 3>(k.q, k.v, k.out, (IDENTITY, ZERO3), rotate_lanes);
+});
+
+kernel!(RotateOne { rows: [Real; 9], v: &'a [Real], out: &'a mut [Real] } -> (), |k, L| {
+    let m = k.rows.map(L::splat);
+    map1::<L, 3, 3>(k.v, k.out, ZERO3, &mut Flags::new(None), |[x, y, z]| {
+        let row = |r: usize| m[3 * r].mul_add(x, m[3 * r + 1].mul_add(y, m[3 * r + 2] * z));
+        ([row(0), row(1), row(2)], 0)
+    });
+});
+
+kernel!(Slerp { a: &'a [Real], b: &'a [Real], t: Real, out: &'a mut [Real] } -> (), |k, L| {
+    let t = L::splat(k.t);
+    map2::<L, 4, 4, 4>(k.a, k.b, k.out, (IDENTITY, IDENTITY), |a, b| {
+        arc_poly_lanes(a, align_lanes(a, b), t)
+    });
+});
+
+kernel!(SlerpManyT { a: [Real; 4], b: [Real; 4], t: &'a [Real], out: &'a mut [Real] }
+    -> (), |k, L| {
+    let a = k.a.map(L::splat);
+    let b = align_lanes(a, k.b.map(L::splat));
+    map1::<L, 1, 4>(k.t, k.out, [0.0], &mut Flags::new(None), |[t]| {
+        (arc_poly_lanes(a, b, t), 0)
+    });
+});
+
+kernel!(Nlerp { a: &'a [Real], b: &'a [Real], t: Real, out: &'a mut [Real] } -> (), |k, L| {
+    let t = L::splat(k.t);
+    map2::<L, 4, 4, 4>(k.a, k.b, k.out, (IDENTITY, IDENTITY), |a, b| {
+        let (u, degenerate) = nlerp_lanes(a, align_lanes(a, b), t);
+        core::array::from_fn(|i| L::select(degenerate, a[i], u[i]))
+    });
+});
+
+kernel!(RotvecToQuat { v: &'a [Real], q: &'a mut [Real] } -> (), |k, L| {
+    let half = L::splat(0.5);
+    map1::<L, 3, 4>(k.v, k.q, ZERO3, &mut Flags::new(None), |v| {
+        (exp_pure_lanes(v.map(|c| c * half)), 0)
+    });
+});
+
+kernel!(QuatToRotvec { q: &'a [Real], v: &'a mut [Real] } -> (), |k, L| {
+    let two = L::splat(2.0);
+    map1::<L, 4, 3>(k.q, k.v, IDENTITY, &mut Flags::new(None), |q| {
+        let flip = non_canonical(q);
+        (ln_unit_lanes(q.map(|c| c.neg_if(flip))).map(|c| c * two), 0)
+    });
+});
+
+kernel!(AxisAngleToQuat { axes: &'a [Real], angles: &'a [Real], q: &'a mut [Real] } -> (), |k, L| {
+    map2::<L, 3, 1, 4>(k.axes, k.angles, k.q, ([1.0, 0.0, 0.0], [0.0]), |axis, [angle]| {
+        quat_from_axis_angle_lanes(axis, angle)
+    });
+});
+
+kernel!(QuatToAxisAngle { q: &'a [Real], out: &'a mut [Real] } -> (), |k, L| {
+    map1::<L, 4, 4>(k.q, k.out, IDENTITY, &mut Flags::new(None), |q| {
+        (axis_angle_lanes(q), 0)
+    });
+});
+
+kernel!(Normalize { q: &'a [Real], out: &'a mut [Real] } -> usize, |k, L| {
+    let mut flags = Flags::new(None);
+    map1::<L, 4, 4>(k.q, k.out, IDENTITY, &mut flags, |q| {
+        let (u, bad) = normalize_lanes(q);
+        (u, L::bitmask(bad))
+    });
+    flags.count
+});
+
+/// `[axis, angle]` of the quaternion in canonical form, as [`Rotation::to_axis_angle`]: the
+/// axis is the vector part normalised after scaling by its largest component, the angle
+/// `2·atan2(|v|, w)`; a zero vector part gives `+x` and 0.
+#[inline(always)]
+fn axis_angle_lanes<L: Lanes<Elem = Real>>(q: [L; 4]) -> [L; 4] {
+    let flip = non_canonical(q);
+    let [x, y, z, w] = q.map(|c| c.neg_if(flip));
+    let zero = L::splat(0.0);
+    let m = x.abs().max(y.abs()).max(z.abs());
+    let null = m.eq(zero);
+    let m1 = L::select(null, L::splat(1.0), m);
+    let u = [x / m1, y / m1, z / m1];
+    let l = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
+    let l1 = L::select(null, L::splat(1.0), l);
+    let angle = L::splat(2.0) * (l * m).atan2(w);
+    [
+        L::select(null, L::splat(1.0), u[0] / l1),
+        L::select(null, zero, u[1] / l1),
+        L::select(null, zero, u[2] / l1),
+        L::select(null, zero, angle),
+    ]
+}
+
+/// The quaternion scaled to unit length as [`Rotation::from_quat`] does it (kept bit for bit
+/// when already unit to `4ε`; otherwise divided by its largest component, then by its length),
+/// and the mask of zero or non-finite quaternions (whose result is NaN).
+#[inline(always)]
+fn normalize_lanes<L: Lanes<Elem = Real>>(q: [L; 4]) -> ([L; 4], L::Mask) {
+    let n2 = super::rotation::dot4(q, q);
+    let unit = (n2 - L::splat(1.0)).abs().le(L::splat(4.0 * Real::EPSILON));
+    let m = q[0].abs().max(q[1].abs()).max(q[2].abs().max(q[3].abs()));
+    let s = q.map(|c| c / m);
+    let l = super::rotation::dot4(s, s).sqrt();
+    let ok = L::splat(0.0).lt(m) & m.lt(L::splat(Real::INFINITY));
+    let nan = L::splat(Real::NAN);
+    let out = core::array::from_fn(|i| L::select(unit, q[i], L::select(ok, s[i] / l, nan)));
+    (out, !(unit | ok))
+}
+
+/// Runs the batch kernels on one [`Backend`].
+///
+/// The free functions of this module are `Batch::best()`'s methods.
+///
+/// ```
+/// use rot_core::batch::{Backend, Batch};
+/// for backend in Backend::available() {
+///     let b = Batch::with_backend(backend).unwrap();
+///     let mut m = [[0.0f32; 9]];
+///     b.quat_to_mat3(&[rot_core::glam::Quat::IDENTITY], &mut m).unwrap();
+///     assert_eq!(m[0], [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
+/// }
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Batch {
+    backend: Backend,
+}
+
+impl Default for Batch {
+    /// [`Batch::best`].
+    fn default() -> Batch {
+        Batch::best()
+    }
+}
+
+impl Batch {
+    /// On the fastest backend available ([`Backend::best`]).
+    #[must_use]
+    pub fn best() -> Batch {
+        Batch {
+            backend: Backend::best(),
+        }
+    }
+
+    /// On `backend`, or `None` if it is not available here.
+    #[must_use]
+    pub fn with_backend(backend: Backend) -> Option<Batch> {
+        backend.is_available().then_some(Batch { backend })
+    }
+
+    /// The backend it runs on.
+    #[must_use]
+    pub fn backend(self) -> Backend {
+        self.backend
+    }
+
+    /// The rotation matrices of unit quaternions (as [`Rotation::to_matrix`]), row-major
+    /// (`Mat3` elements: glam's column-major).
+    ///
+    /// Assumes unit quaternions (within a few ulp, as a [`Rotation`] stores them; use
+    /// [`Batch::normalize`] first otherwise); garbage in, garbage out, never a panic.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one matrix per quaternion.
+    pub fn quat_to_mat3<Q: Records<4>, M: Records<9>>(
+        self,
+        q: &[Q],
+        out: &mut [M],
+    ) -> Result<(), Error> {
+        self.quat_to_mat3_order(q, out, M::COL_MAJOR)
+    }
+
+    /// As [`Batch::quat_to_mat3`], writing each matrix column-major (as WebGL, glam and
+    /// gl-matrix store them).
+    ///
+    /// # Errors
+    /// As [`Batch::quat_to_mat3`].
+    pub fn quat_to_mat3_colmajor<Q: Records<4>, M: Records<9>>(
+        self,
+        q: &[Q],
+        out: &mut [M],
+    ) -> Result<(), Error> {
+        self.quat_to_mat3_order(q, out, true)
+    }
+
+    fn quat_to_mat3_order<Q: Records<4>, M: Records<9>>(
+        self,
+        q: &[Q],
+        out: &mut [M],
+        col: bool,
+    ) -> Result<(), Error> {
+        let n = records(q)?;
+        expect(out, n)?;
+        let (q, m) = (flat(q), flat_mut(out));
+        run(
+            self.backend,
+            QuatToMat3 {
+                q,
+                m,
+                col,
+                _life: Default::default(),
+            },
+        );
+        Ok(())
+    }
+
+    /// The quaternions (`w ≥ 0`) of rotation matrices, row-major (`Mat3` elements: glam's
+    /// column-major), by the largest-pivot method as [`Rotation::from_matrix_unchecked`].
+    ///
+    /// No checks: a matrix that is not a rotation gives a meaningless (unit) quaternion; use
+    /// [`Rotation::from_matrix`] per element to validate input.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one quaternion per matrix.
+    pub fn mat3_to_quat<M: Records<9>, Q: Records<4>>(
+        self,
+        m: &[M],
+        out: &mut [Q],
+    ) -> Result<(), Error> {
+        self.mat3_to_quat_order(m, out, M::COL_MAJOR)
+    }
+
+    /// As [`Batch::mat3_to_quat`], reading each matrix column-major.
+    ///
+    /// # Errors
+    /// As [`Batch::mat3_to_quat`].
+    pub fn mat3_colmajor_to_quat<M: Records<9>, Q: Records<4>>(
+        self,
+        m: &[M],
+        out: &mut [Q],
+    ) -> Result<(), Error> {
+        self.mat3_to_quat_order(m, out, true)
+    }
+
+    fn mat3_to_quat_order<M: Records<9>, Q: Records<4>>(
+        self,
+        m: &[M],
+        out: &mut [Q],
+        col: bool,
+    ) -> Result<(), Error> {
+        let n = records(m)?;
+        expect(out, n)?;
+        let (m, q) = (flat(m), flat_mut(out));
+        run(
+            self.backend,
+            Mat3ToQuat {
+                m,
+                q,
+                col,
+                _life: Default::default(),
+            },
+        );
+        Ok(())
+    }
+
+    /// The quaternions of Euler angles (radians, in the order the axes are named), as
+    /// [`Rotation::from_euler_unchecked`]: any of the 24 conventions.
+    ///
+    /// Non-finite angles give non-finite quaternions (no check, no panic).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one quaternion per triple of angles.
+    pub fn euler_to_quat<E: Records<3>, Q: Records<4>>(
+        self,
+        convention: Convention,
+        angles: &[E],
+        out: &mut [Q],
+    ) -> Result<(), Error> {
+        self.euler_to_quat_scaled(convention, angles, out, 0.5)
+    }
+
+    /// As [`Batch::euler_to_quat`], angles in degrees.
+    ///
+    /// # Errors
+    /// As [`Batch::euler_to_quat`].
+    pub fn euler_degrees_to_quat<E: Records<3>, Q: Records<4>>(
+        self,
+        convention: Convention,
+        angles: &[E],
+        out: &mut [Q],
+    ) -> Result<(), Error> {
+        self.euler_to_quat_scaled(convention, angles, out, 0.5 * RAD_PER_DEG)
+    }
+
+    fn euler_to_quat_scaled<E: Records<3>, Q: Records<4>>(
+        self,
+        convention: Convention,
+        angles: &[E],
+        out: &mut [Q],
+        scale: Real,
+    ) -> Result<(), Error> {
+        let n = records(angles)?;
+        expect(out, n)?;
+        let (e, q) = (flat(angles), flat_mut(out));
+        let l = layout_of(convention);
+        run(
+            self.backend,
+            EulerToQuat {
+                l,
+                e,
+                q,
+                scale,
+                _life: Default::default(),
+            },
+        );
+        Ok(())
+    }
+
+    /// The canonical Euler angles (radians) of quaternions in `convention`, as
+    /// [`Rotation::to_euler`] (Bernardes & Viollet, the same gimbal-lock rule: at lock the
+    /// third angle is 0). Returns how many were gimbal-locked.
+    ///
+    /// Scale-invariant: non-unit quaternions get the angles of their direction.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one triple per quaternion.
+    pub fn quat_to_euler<Q: Records<4>, E: Records<3>>(
+        self,
+        convention: Convention,
+        q: &[Q],
+        out: &mut [E],
+    ) -> Result<usize, Error> {
+        self.quat_to_euler_scaled(convention, q, out, None, 1.0)
+    }
+
+    /// As [`Batch::quat_to_euler`], also setting `gimbal_lock[i]` for each locked rotation.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one triple and `gimbal_lock` one flag per
+    /// quaternion.
+    pub fn quat_to_euler_with_flags<Q: Records<4>, E: Records<3>>(
+        self,
+        convention: Convention,
+        q: &[Q],
+        out: &mut [E],
+        gimbal_lock: &mut [bool],
+    ) -> Result<usize, Error> {
+        let n = records(q)?;
+        if gimbal_lock.len() != n {
+            return Err(Error::LengthMismatch {
+                expected: n,
+                found: gimbal_lock.len(),
+            });
+        }
+        self.quat_to_euler_scaled(convention, q, out, Some(gimbal_lock), 1.0)
+    }
+
+    /// As [`Batch::quat_to_euler`], angles in degrees.
+    ///
+    /// # Errors
+    /// As [`Batch::quat_to_euler`].
+    pub fn quat_to_euler_degrees<Q: Records<4>, E: Records<3>>(
+        self,
+        convention: Convention,
+        q: &[Q],
+        out: &mut [E],
+    ) -> Result<usize, Error> {
+        self.quat_to_euler_scaled(convention, q, out, None, DEG_PER_RAD)
+    }
+
+    fn quat_to_euler_scaled<Q: Records<4>, E: Records<3>>(
+        self,
+        convention: Convention,
+        q: &[Q],
+        out: &mut [E],
+        flags: Option<&mut [bool]>,
+        scale: Real,
+    ) -> Result<usize, Error> {
+        let n = records(q)?;
+        expect(out, n)?;
+        let (q, e) = (flat(q), flat_mut(out));
+        let l = layout_of(convention);
+        Ok(run(
+            self.backend,
+            QuatToEuler {
+                l,
+                q,
+                e,
+                flags,
+                scale,
+                _life: Default::default(),
+            },
+        ))
+    }
+
+    /// Pairwise quaternion products `out[i] = a[i] · b[i]` (`b[i]` applied first).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless the three slices hold as many quaternions.
+    pub fn quat_mul<A: Records<4>, B: Records<4>, Q: Records<4>>(
+        self,
+        a: &[A],
+        b: &[B],
+        out: &mut [Q],
+    ) -> Result<(), Error> {
+        let n = records(a)?;
+        expect(b, n)?;
+        expect(out, n)?;
+        let (a, b, out) = (flat(a), flat(b), flat_mut(out));
+        run(
+            self.backend,
+            QuatMul {
+                a,
+                b,
+                out,
+                _life: Default::default(),
+            },
+        );
+        Ok(())
+    }
+
+    /// One quaternion times many: `out[i] = a · b[i]`.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds as many quaternions as `b`.
+    pub fn quat_mul_one_many<B: Records<4>, Q: Records<4>>(
+        self,
+        a: Quat,
+        b: &[B],
+        out: &mut [Q],
+    ) -> Result<(), Error> {
+        self.quat_mul_one(a, true, b, out)
+    }
+
+    /// Many quaternions times one: `out[i] = a[i] · b`.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds as many quaternions as `a`.
+    pub fn quat_mul_many_one<A: Records<4>, Q: Records<4>>(
+        self,
+        a: &[A],
+        b: Quat,
+        out: &mut [Q],
+    ) -> Result<(), Error> {
+        self.quat_mul_one(b, false, a, out)
+    }
+
+    fn quat_mul_one<B: Records<4>, Q: Records<4>>(
+        self,
+        one: Quat,
+        one_left: bool,
+        b: &[B],
+        out: &mut [Q],
+    ) -> Result<(), Error> {
+        let n = records(b)?;
+        expect(out, n)?;
+        let (b, out) = (flat(b), flat_mut(out));
+        let one = one.to_array();
+        run(
+            self.backend,
+            QuatMulOne {
+                one,
+                one_left,
+                b,
+                out,
+                _life: Default::default(),
+            },
+        );
+        Ok(())
+    }
+
+    /// Rotates vectors pairwise: `out[i] = q[i] v[i] q[i]*` (unit quaternions assumed).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless the three slices hold as many records.
+    pub fn rotate<Q: Records<4>, V: Records<3>, W: Records<3>>(
+        self,
+        q: &[Q],
+        v: &[V],
+        out: &mut [W],
+    ) -> Result<(), Error> {
+        let n = records(q)?;
+        expect(v, n)?;
+        expect(out, n)?;
+        let (q, v, out) = (flat(q), flat(v), flat_mut(out));
+        run(
+            self.backend,
+            Rotate {
+                q,
+                v,
+                out,
+                _life: Default::default(),
+            },
+        );
+        Ok(())
+    }
+
+    /// Rotates many vectors by one rotation: `out[i] = R v[i]` (through its matrix).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds as many vectors as `v`.
+    pub fn rotate_one<V: Records<3>, W: Records<3>>(
+        self,
+        r: Rotation,
+        v: &[V],
+        out: &mut [W],
+    ) -> Result<(), Error> {
+        let n = records(v)?;
+        expect(out, n)?;
+        let (v, out) = (flat(v), flat_mut(out));
+        let rows = rows_of_quat::<Real>(r.to_quat().to_array());
+        run(
+            self.backend,
+            RotateOne {
+                rows,
+                v,
+                out,
+                _life: Default::default(),
+            },
+        );
+        Ok(())
+    }
+
+    /// Pairwise slerp at one `t`, as [`Rotation::slerp`] (the short way; Eberly's polynomial
+    /// for `t` in `[0, 1]`, trigonometry per element outside it). Unit quaternions assumed.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless the three slices hold as many quaternions.
+    pub fn slerp<A: Records<4>, B: Records<4>, Q: Records<4>>(
+        self,
+        a: &[A],
+        b: &[B],
+        t: Real,
+        out: &mut [Q],
+    ) -> Result<(), Error> {
+        let n = records(a)?;
+        expect(b, n)?;
+        expect(out, n)?;
+        let (a, b, out) = (flat(a), flat(b), flat_mut(out));
+        if (0.0..=1.0).contains(&t) {
+            run(
+                self.backend,
+                Slerp {
+                    a,
+                    b,
+                    t,
+                    out,
+                    _life: Default::default(),
+                },
+            );
+        } else {
+            let pairs = a.chunks_exact(4).zip(b.chunks_exact(4));
+            for ((a, b), o) in pairs.zip(out.chunks_exact_mut(4)) {
+                let r = |c: &[Real]| Rotation::from_quat_unchecked(Quat::from_slice(c));
+                o.copy_from_slice(&r(a).slerp(r(b), t).to_xyzw());
+            }
+        }
+        Ok(())
+    }
+
+    /// One pair at many `t`: `out[i] = a.slerp(b, t[i])`, as [`Rotation::slerp`].
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one quaternion per `t`.
+    pub fn slerp_many_t<Q: Records<4>>(
+        self,
+        a: Rotation,
+        b: Rotation,
+        t: &[Real],
+        out: &mut [Q],
+    ) -> Result<(), Error> {
+        expect(out, t.len())?;
+        let out = flat_mut(out);
+        let (qa, qb) = (a.to_xyzw(), b.to_xyzw());
+        run(
+            self.backend,
+            SlerpManyT {
+                a: qa,
+                b: qb,
+                t,
+                out,
+                _life: Default::default(),
+            },
+        );
+        // Outside [0, 1] (and NaN): the per-element trigonometric path.
+        for (t, o) in t.iter().zip(out.chunks_exact_mut(4)) {
+            if !(0.0..=1.0).contains(t) {
+                o.copy_from_slice(&a.slerp(b, *t).to_xyzw());
+            }
+        }
+        Ok(())
+    }
+
+    /// Pairwise normalised linear interpolation at one `t`, as [`Rotation::nlerp`].
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless the three slices hold as many quaternions.
+    pub fn nlerp<A: Records<4>, B: Records<4>, Q: Records<4>>(
+        self,
+        a: &[A],
+        b: &[B],
+        t: Real,
+        out: &mut [Q],
+    ) -> Result<(), Error> {
+        let n = records(a)?;
+        expect(b, n)?;
+        expect(out, n)?;
+        let (a, b, out) = (flat(a), flat(b), flat_mut(out));
+        if t.is_finite() {
+            run(
+                self.backend,
+                Nlerp {
+                    a,
+                    b,
+                    t,
+                    out,
+                    _life: Default::default(),
+                },
+            );
+        } else {
+            out.copy_from_slice(a);
+        }
+        Ok(())
+    }
+
+    /// The quaternions of rotation vectors (radians), as [`Rotation::from_rotvec_unchecked`]
+    /// (Grassia's series for tiny angles).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one quaternion per vector.
+    pub fn rotvec_to_quat<V: Records<3>, Q: Records<4>>(
+        self,
+        v: &[V],
+        out: &mut [Q],
+    ) -> Result<(), Error> {
+        let n = records(v)?;
+        expect(out, n)?;
+        let (v, q) = (flat(v), flat_mut(out));
+        run(
+            self.backend,
+            RotvecToQuat {
+                v,
+                q,
+                _life: Default::default(),
+            },
+        );
+        Ok(())
+    }
+
+    /// The rotation vectors (`|v| ≤ π`) of unit quaternions, as [`Rotation::to_rotvec`].
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one vector per quaternion.
+    pub fn quat_to_rotvec<Q: Records<4>, V: Records<3>>(
+        self,
+        q: &[Q],
+        out: &mut [V],
+    ) -> Result<(), Error> {
+        let n = records(q)?;
+        expect(out, n)?;
+        let (q, v) = (flat(q), flat_mut(out));
+        run(
+            self.backend,
+            QuatToRotvec {
+                q,
+                v,
+                _life: Default::default(),
+            },
+        );
+        Ok(())
+    }
+
+    /// The quaternions of unit axes and angles (radians), as
+    /// [`Rotation::from_axis_angle_unchecked`].
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless the slices hold as many axes, angles and quaternions.
+    pub fn axis_angle_to_quat<V: Records<3>, Q: Records<4>>(
+        self,
+        axes: &[V],
+        angles: &[Real],
+        out: &mut [Q],
+    ) -> Result<(), Error> {
+        let n = records(axes)?;
+        expect::<1, Real>(angles, n)?;
+        expect(out, n)?;
+        let (axes, q) = (flat(axes), flat_mut(out));
+        run(
+            self.backend,
+            AxisAngleToQuat {
+                axes,
+                angles,
+                q,
+                _life: Default::default(),
+            },
+        );
+        Ok(())
+    }
+
+    /// The unit axes and angles (in `[0, π]`) of unit quaternions, as
+    /// [`Rotation::to_axis_angle`] (the identity gives `+x` and 0). `out[i]` is
+    /// `[axis_x, axis_y, axis_z, angle]`.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one record of 4 per quaternion.
+    pub fn quat_to_axis_angle<Q: Records<4>, A: Records<4>>(
+        self,
+        q: &[Q],
+        out: &mut [A],
+    ) -> Result<(), Error> {
+        let n = records(q)?;
+        expect(out, n)?;
+        let (q, out) = (flat(q), flat_mut(out));
+        run(
+            self.backend,
+            QuatToAxisAngle {
+                q,
+                out,
+                _life: Default::default(),
+            },
+        );
+        Ok(())
+    }
+
+    /// Quaternions scaled to unit length, as [`Rotation::from_quat`] (robust for huge and
+    /// subnormal components; already-unit ones kept bit for bit). Zero and non-finite
+    /// quaternions give NaN; returns how many there were.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds as many quaternions as `q`.
+    pub fn normalize<Q: Records<4>, P: Records<4>>(
+        self,
+        q: &[Q],
+        out: &mut [P],
+    ) -> Result<usize, Error> {
+        let n = records(q)?;
+        expect(out, n)?;
+        let (q, out) = (flat(q), flat_mut(out));
+        Ok(run(
+            self.backend,
+            Normalize {
+                q,
+                out,
+                _life: Default::default(),
+            },
+        ))
+    }
+}
+
+/// Radians per degree, correctly rounded.
+#[allow(clippy::excessive_precision)]
+const RAD_PER_DEG: Real = 0.017_453_292_519_943_295_769_236_907_684_886_13;
+/// Degrees per radian, correctly rounded.
+#[allow(clippy::excessive_precision)]
+const DEG_PER_RAD: Real = 57.295_779_513_082_320_876_798_154_814_105_17;
+
+/// Free functions: the methods of [`Batch::best`].
+macro_rules! on_best {
+    ($($name:ident[$($g:ident: $b:ident<$k:literal>),*]($($a:ident: $t:ty),*) -> $r:ty;)*) => {
+        $(
+            #[doc = concat!("[`Batch::", stringify!($name), "`] on the fastest backend.")]
+            ///
+            /// # Errors
+            #[doc = concat!("As [`Batch::", stringify!($name), "`].")]
+            #[inline]
+            pub fn $name<$($g: $b<$k>),*>($($a: $t),*) -> $r {
+                Batch::best().$name($($a),*)
+            }
+        )*
+    };
+}
+
+on_best! {
+    quat_to_mat3[Q: Records<4>, M: Records<9>](q: &[Q], out: &mut [M]) -> Result<(), Error>;
+    quat_to_mat3_colmajor[Q: Records<4>, M: Records<9>](q: &[Q], out: &mut [M])
+        -> Result<(), Error>;
+    mat3_to_quat[M: Records<9>, Q: Records<4>](m: &[M], out: &mut [Q]) -> Result<(), Error>;
+    mat3_colmajor_to_quat[M: Records<9>, Q: Records<4>](m: &[M], out: &mut [Q])
+        -> Result<(), Error>;
+    euler_to_quat[E: Records<3>, Q: Records<4>](convention: Convention, angles: &[E],
+        out: &mut [Q]) -> Result<(), Error>;
+    euler_degrees_to_quat[E: Records<3>, Q: Records<4>](convention: Convention, angles: &[E],
+        out: &mut [Q]) -> Result<(), Error>;
+    quat_to_euler[Q: Records<4>, E: Records<3>](convention: Convention, q: &[Q], out: &mut [E])
+        -> Result<usize, Error>;
+    quat_to_euler_with_flags[Q: Records<4>, E: Records<3>](convention: Convention, q: &[Q],
+        out: &mut [E], gimbal_lock: &mut [bool]) -> Result<usize, Error>;
+    quat_to_euler_degrees[Q: Records<4>, E: Records<3>](convention: Convention, q: &[Q],
+        out: &mut [E]) -> Result<usize, Error>;
+    quat_mul[A: Records<4>, B: Records<4>, Q: Records<4>](a: &[A], b: &[B], out: &mut [Q])
+        -> Result<(), Error>;
+    quat_mul_one_many[B: Records<4>, Q: Records<4>](a: Quat, b: &[B], out: &mut [Q])
+        -> Result<(), Error>;
+    quat_mul_many_one[A: Records<4>, Q: Records<4>](a: &[A], b: Quat, out: &mut [Q])
+        -> Result<(), Error>;
+    rotate[Q: Records<4>, V: Records<3>, W: Records<3>](q: &[Q], v: &[V], out: &mut [W])
+        -> Result<(), Error>;
+    rotate_one[V: Records<3>, W: Records<3>](r: Rotation, v: &[V], out: &mut [W])
+        -> Result<(), Error>;
+    slerp[A: Records<4>, B: Records<4>, Q: Records<4>](a: &[A], b: &[B], t: Real,
+        out: &mut [Q]) -> Result<(), Error>;
+    slerp_many_t[Q: Records<4>](a: Rotation, b: Rotation, t: &[Real], out: &mut [Q])
+        -> Result<(), Error>;
+    nlerp[A: Records<4>, B: Records<4>, Q: Records<4>](a: &[A], b: &[B], t: Real,
+        out: &mut [Q]) -> Result<(), Error>;
+    rotvec_to_quat[V: Records<3>, Q: Records<4>](v: &[V], out: &mut [Q]) -> Result<(), Error>;
+    quat_to_rotvec[Q: Records<4>, V: Records<3>](q: &[Q], out: &mut [V]) -> Result<(), Error>;
+    axis_angle_to_quat[V: Records<3>, Q: Records<4>](axes: &[V], angles: &[Real],
+        out: &mut [Q]) -> Result<(), Error>;
+    quat_to_axis_angle[Q: Records<4>, A: Records<4>](q: &[Q], out: &mut [A])
+        -> Result<(), Error>;
+    normalize[Q: Records<4>, P: Records<4>](q: &[Q], out: &mut [P]) -> Result<usize, Error>;
+}

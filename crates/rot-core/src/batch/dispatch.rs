@@ -1,0 +1,215 @@
+//! Running a kernel on a backend, and the loops that feed it records.
+//!
+//! A kernel is a value implementing [`Kernel`]: its generic `run::<L>()` is instantiated once
+//! per backend lane type. [`run`] picks the instantiation; for AVX2 it calls it inside a
+//! `#[target_feature(enable = "avx2,fma")]` function, so the `#[inline(always)]` kernel and lane
+//! operations are compiled with those features.
+//!
+//! The record loops ([`map1`], [`map2`]) read slices of records (`K` values each, array of
+//! structures), transpose `LANES` records at a time into lanes, call the kernel's closure and
+//! transpose the results back. The tail (fewer than `LANES` records) is copied into a padded
+//! stack buffer and run through the same vector code, so every record gets exactly the same
+//! arithmetic wherever it sits in the slice.
+
+use super::lanes::{Elem, Lanes};
+use super::Backend;
+use crate::math::Float;
+
+/// A batch computation, generic over the lanes it runs on.
+pub(crate) trait Kernel<E: Elem> {
+    /// What it returns (e.g. a count of flagged records).
+    type Output;
+    /// Runs it on lanes `L`.
+    fn run<L: Lanes<Elem = E>>(self) -> Self::Output;
+}
+
+/// The vector lane types of a scalar type, per backend.
+pub(crate) trait Simd: Elem + Lanes<Elem = Self> {
+    /// SSE2 vectors.
+    #[cfg(target_arch = "x86_64")]
+    type Sse2: Lanes<Elem = Self>;
+    /// AVX2+FMA vectors.
+    #[cfg(target_arch = "x86_64")]
+    type Avx2: Lanes<Elem = Self>;
+    /// NEON vectors.
+    #[cfg(target_arch = "aarch64")]
+    type Neon: Lanes<Elem = Self>;
+    /// wasm `simd128` vectors.
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    type Simd128: Lanes<Elem = Self>;
+}
+
+impl Simd for f32 {
+    #[cfg(target_arch = "x86_64")]
+    type Sse2 = super::lanes::x86::F32x4;
+    #[cfg(target_arch = "x86_64")]
+    type Avx2 = super::lanes::x86::F32x8;
+    #[cfg(target_arch = "aarch64")]
+    type Neon = super::lanes::neon::F32x4;
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    type Simd128 = super::lanes::wasm::F32x4;
+}
+
+impl Simd for f64 {
+    #[cfg(target_arch = "x86_64")]
+    type Sse2 = super::lanes::x86::F64x2;
+    #[cfg(target_arch = "x86_64")]
+    type Avx2 = super::lanes::x86::F64x4;
+    #[cfg(target_arch = "aarch64")]
+    type Neon = super::lanes::neon::F64x2;
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    type Simd128 = super::lanes::wasm::F64x2;
+}
+
+/// Runs `k` on `backend`, which the caller has checked is available
+/// ([`Backend::is_available`]); an unavailable one runs the scalar code instead.
+#[inline(always)]
+pub(crate) fn run<E: Simd, K: Kernel<E>>(backend: Backend, k: K) -> K::Output {
+    match backend {
+        #[cfg(target_arch = "x86_64")]
+        Backend::Avx2Fma if backend.is_available() => {
+            // SAFETY: AVX2 and FMA are available (checked just above), which is all that
+            // `run_avx2` requires.
+            unsafe { run_avx2(k) }
+        }
+        #[cfg(target_arch = "x86_64")]
+        Backend::Sse2 => k.run::<E::Sse2>(),
+        #[cfg(target_arch = "aarch64")]
+        Backend::Neon => k.run::<E::Neon>(),
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+        Backend::Simd128 => k.run::<E::Simd128>(),
+        _ => k.run::<E>(),
+    }
+}
+
+/// `k` on AVX2+FMA lanes, compiled with those features.
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn run_avx2<E: Simd, K: Kernel<E>>(k: K) -> K::Output {
+    k.run::<E::Avx2>()
+}
+
+/// The largest `LANES · K` of any backend and record size (16 lanes of 9 values).
+const MAX_CHUNK: usize = 144;
+
+/// Flags of records, as a count and optionally one `bool` per record.
+pub(crate) struct Flags<'a> {
+    /// Where the flags go (`None`: only counted).
+    pub(crate) out: Option<&'a mut [bool]>,
+    /// How many were set.
+    pub(crate) count: usize,
+    /// The index of the next record.
+    next: usize,
+}
+
+impl<'a> Flags<'a> {
+    /// Flags written to `out` (if any) and counted.
+    pub(crate) fn new(out: Option<&'a mut [bool]>) -> Flags<'a> {
+        Flags {
+            out,
+            count: 0,
+            next: 0,
+        }
+    }
+
+    /// Records the flags of the next `n` records from the bit mask.
+    #[inline(always)]
+    fn push(&mut self, bits: u32, n: usize) {
+        let bits = if n >= 32 {
+            bits
+        } else {
+            bits & ((1u32 << n) - 1)
+        };
+        self.count += bits.count_ones() as usize;
+        if let Some(out) = self.out.as_deref_mut() {
+            if let Some(dst) = out.get_mut(self.next..) {
+                for (i, d) in dst.iter_mut().take(n).enumerate() {
+                    *d = bits & (1 << i) != 0;
+                }
+            }
+        }
+        self.next += n;
+    }
+}
+
+/// Runs `f` on every record of `src` (`KI` values each), writing records of `KO` values to
+/// `dst`, which holds as many records (checked by the caller: extra values are left alone).
+/// `f` also returns a bit mask of flags (lane `i` → bit `i`), recorded in `flags`. `pad` fills
+/// the unused lanes of the last, partial vector.
+#[inline(always)]
+pub(crate) fn map1<L: Lanes, const KI: usize, const KO: usize>(
+    src: &[L::Elem],
+    dst: &mut [L::Elem],
+    pad: [L::Elem; KI],
+    flags: &mut Flags<'_>,
+    mut f: impl FnMut([L; KI]) -> ([L; KO], u32),
+) {
+    let n = L::LANES;
+    let mut si = src.chunks_exact(n * KI);
+    let mut di = dst.chunks_exact_mut(n * KO);
+    for (s, d) in (&mut si).zip(&mut di) {
+        let (out, bits) = f(L::load_aos::<KI>(s));
+        L::store_aos::<KO>(&out, d);
+        flags.push(bits, n);
+    }
+    let s = si.remainder();
+    let d = di.into_remainder();
+    let records = s.len() / KI;
+    if records == 0 {
+        return;
+    }
+    let mut inb = [L::Elem::ZERO; MAX_CHUNK];
+    let mut outb = [L::Elem::ZERO; MAX_CHUNK];
+    for (i, x) in inb.iter_mut().take(n * KI).enumerate() {
+        *x = s.get(i).copied().unwrap_or(pad[i % KI]);
+    }
+    let (out, bits) = f(L::load_aos::<KI>(&inb[..(n * KI).min(MAX_CHUNK)]));
+    L::store_aos::<KO>(&out, &mut outb[..(n * KO).min(MAX_CHUNK)]);
+    for (d, o) in d.iter_mut().zip(outb) {
+        *d = o;
+    }
+    flags.push(bits, records);
+}
+
+/// As [`map1`] for two inputs of `KA` and `KB` values per record (as many records each).
+#[inline(always)]
+pub(crate) fn map2<L: Lanes, const KA: usize, const KB: usize, const KO: usize>(
+    a: &[L::Elem],
+    b: &[L::Elem],
+    dst: &mut [L::Elem],
+    pad: ([L::Elem; KA], [L::Elem; KB]),
+    mut f: impl FnMut([L; KA], [L; KB]) -> [L; KO],
+) {
+    let n = L::LANES;
+    let mut ai = a.chunks_exact(n * KA);
+    let mut bi = b.chunks_exact(n * KB);
+    let mut di = dst.chunks_exact_mut(n * KO);
+    for ((a, b), d) in (&mut ai).zip(&mut bi).zip(&mut di) {
+        let out = f(L::load_aos::<KA>(a), L::load_aos::<KB>(b));
+        L::store_aos::<KO>(&out, d);
+    }
+    let (a, b, d) = (ai.remainder(), bi.remainder(), di.into_remainder());
+    if a.is_empty() {
+        return;
+    }
+    let mut ab = [L::Elem::ZERO; MAX_CHUNK];
+    let mut bb = [L::Elem::ZERO; MAX_CHUNK];
+    let mut outb = [L::Elem::ZERO; MAX_CHUNK];
+    for (i, x) in ab.iter_mut().take(n * KA).enumerate() {
+        *x = a.get(i).copied().unwrap_or(pad.0[i % KA]);
+    }
+    for (i, x) in bb.iter_mut().take(n * KB).enumerate() {
+        *x = b.get(i).copied().unwrap_or(pad.1[i % KB]);
+    }
+    let out = f(
+        L::load_aos::<KA>(&ab[..(n * KA).min(MAX_CHUNK)]),
+        L::load_aos::<KB>(&bb[..(n * KB).min(MAX_CHUNK)]),
+    );
+    L::store_aos::<KO>(&out, &mut outb[..(n * KO).min(MAX_CHUNK)]);
+    for (d, o) in d.iter_mut().zip(outb) {
+        *d = o;
+    }
+}

@@ -1,0 +1,444 @@
+//! SIMD lanes: one small trait ([`Lanes`]) over which every kernel is written once, implemented
+//! for the plain scalars (`f32`, `f64`: one lane, used by the per-element API, by `thumbv*` and by
+//! wasm without `simd128`) and for each backend's vectors (`x86.rs`: SSE2 and AVX2+FMA;
+//! `neon.rs`; `wasm.rs`).
+//!
+//! A kernel is a generic function `fn k<L: Lanes>(…)` marked `#[inline(always)]`; instantiated
+//! with a backend's vector type inside a function compiled for that backend's target features
+//! (see `dispatch.rs`), every lane operation inlines to one or a few instructions. This is the
+//! scheme of `ultraviolet` and `pulp`: one source, no copies per backend.
+
+use core::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
+
+use crate::math::Float;
+
+#[cfg(target_arch = "aarch64")]
+pub(crate) mod neon;
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+pub(crate) mod wasm;
+#[cfg(target_arch = "x86_64")]
+pub(crate) mod x86;
+
+/// The scalar types, with the constants of the vectorised maths (`vmath.rs`).
+pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
+    /// `π`.
+    const PI: Self;
+    /// `π/2`.
+    const FRAC_PI_2: Self;
+    /// `π/4`.
+    const FRAC_PI_4: Self;
+    /// `2/π`.
+    const FRAC_2_PI: Self;
+    /// `tan(π/8) = √2 − 1`.
+    const TAN_PI_8: Self;
+    /// `1.5·2^(p−1)` for `p` mantissa bits: `(x + M) − M` rounds `x` to an integer (ties to
+    /// even) for `|x| < 2^(p−2)`.
+    const ROUND_MAGIC: Self;
+    /// Cody-Waite parts of `π/2` (the first two with few enough bits that `k·part` is exact for
+    /// `|k| ≤ SINCOS_MAX_K`).
+    const PIO2: [Self; 3];
+    /// Largest `|x|` the polynomial `sin_cos` reduces (beyond it: the scalar library).
+    const SINCOS_LIMIT: Self;
+    /// `atan(t) = t + t³·P(t²)` on `|t| ≤ tan(π/8)`: the coefficients of `P`, lowest first.
+    const ATAN: &'static [Self];
+    /// `sin(r) = r + r³·P(r²)` on `|r| ≤ π/4`.
+    const SIN: &'static [Self];
+    /// `cos(r) = 1 − r²/2 + r⁴·Q(r²)` on `|r| ≤ π/4`.
+    const COS: &'static [Self];
+    /// Four-term dot products are summed `(x + z) + (y + w)` (glam's SSE2 order for `f32`)
+    /// rather than left to right (glam's order for `f64`), so that the lanes agree with glam
+    /// to the bit.
+    const DOT_PAIRWISE: bool;
+    /// `x` converted from `f64` (rounded).
+    fn from_f64(x: f64) -> Self;
+}
+
+// Coefficients: near-minimax fits by `fit.py` (in this folder), error of the approximation
+// itself far below half an ulp (atan: 6.6e-10 relative in f32, 1.2e-18 in f64; sin: 3.6e-9,
+// 3.4e-18; cos: 9.5e-11, 4.7e-20).
+impl Elem for f32 {
+    const PI: f32 = core::f32::consts::PI;
+    const FRAC_PI_2: f32 = core::f32::consts::FRAC_PI_2;
+    const FRAC_PI_4: f32 = core::f32::consts::FRAC_PI_4;
+    const FRAC_2_PI: f32 = core::f32::consts::FRAC_2_PI;
+    const TAN_PI_8: f32 = 0.414_213_57;
+    const ROUND_MAGIC: f32 = 12_582_912.0;
+    // 12 + 12 bits, then the rest: exact products for |k| ≤ 2^12.
+    const PIO2: [f32; 3] = [1.570_800_8, -4.453_584_6e-6, -8.705_516e-10];
+    const SINCOS_LIMIT: f32 = 6000.0;
+    const DOT_PAIRWISE: bool = true;
+    const ATAN: &'static [f32] = &[
+        -0.333_333_16,
+        0.199_984_89,
+        -0.142_438_48,
+        0.105_959_98,
+        -0.060_834_456,
+    ];
+    const SIN: &'static [f32] = &[-0.166_666_55, 0.008_332_178, -1.951_729_8e-4];
+    const COS: &'static [f32] = &[0.041_666_646, -0.001_388_736_7, 2.443_845e-5];
+    #[inline(always)]
+    fn from_f64(x: f64) -> f32 {
+        x as f32
+    }
+}
+
+#[allow(clippy::excessive_precision)]
+impl Elem for f64 {
+    const PI: f64 = core::f64::consts::PI;
+    const FRAC_PI_2: f64 = core::f64::consts::FRAC_PI_2;
+    const FRAC_PI_4: f64 = core::f64::consts::FRAC_PI_4;
+    const FRAC_2_PI: f64 = core::f64::consts::FRAC_2_PI;
+    const TAN_PI_8: f64 = 0.414_213_562_373_095_048_8;
+    const ROUND_MAGIC: f64 = 6_755_399_441_055_744.0;
+    // 33 + 33 bits, then the rest: exact products for |k| ≤ 2^20.
+    const PIO2: [f64; 3] = [
+        1.570_796_326_734_125_614_166_259_765_625,
+        6.077_100_506_303_965_976_595_549_136_618_5e-11,
+        2.022_266_248_795_950_732_399_684_620_094_757_7e-21,
+    ];
+    const SINCOS_LIMIT: f64 = 1.5e6;
+    const DOT_PAIRWISE: bool = false;
+    const ATAN: &'static [f64] = &[
+        -0.333_333_333_333_331_991_053_250_1,
+        0.199_999_999_999_540_810_522_175_2,
+        -0.142_857_142_802_484_129_988_167_2,
+        0.111_111_107_861_332_861_154_477_2,
+        -0.090_908_978_363_251_444_327_677_63,
+        0.076_920_616_350_199_042_310_060_05,
+        -0.066_631_203_611_272_837_835_735_95,
+        0.058_480_087_576_207_208_192_928_63,
+        -0.050_398_448_265_519_845_124_957_44,
+        0.038_078_304_288_105_332_441_038_38,
+        -0.017_922_261_807_726_162_977_085_35,
+    ];
+    const SIN: &'static [f64] = &[
+        -0.166_666_666_666_666_320_673_194_7,
+        0.008_333_333_333_322_424_362_023_651,
+        -1.984_126_982_981_684_114_202_125e-4,
+        2.755_731_369_519_377_623_015_444e-6,
+        -2.505_075_864_873_384_261_236_017e-8,
+        1.589_682_769_161_852_684_591_826e-10,
+    ];
+    const COS: &'static [f64] = &[
+        0.041_666_666_666_666_599_553_642_58,
+        -0.001_388_888_888_887_413_826_810_828,
+        2.480_158_728_949_162_443_989_634e-5,
+        -2.755_731_435_518_903_967_142_567e-7,
+        2.087_572_367_787_799_839_123_444e-9,
+        -1.135_966_955_443_962_522_907_588e-11,
+    ];
+    #[inline(always)]
+    fn from_f64(x: f64) -> f64 {
+        x
+    }
+}
+
+/// A comparison result per lane (`bool` for scalars, all-ones/all-zeros bits for vectors).
+pub(crate) trait Mask:
+    Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Output = Self>
+{
+}
+impl Mask for bool {}
+
+/// `LANES` values of one precision, operated on together.
+///
+/// Semantics of the vector implementations match the scalar one lane by lane, except that
+/// [`Lanes::mul_add`] is fused where the backend has FMA (one rounding instead of two), and
+/// `min`/`max` with a NaN operand return either operand. `sin_cos` and `atan2` are the
+/// polynomials of `vmath.rs` for vectors and the standard library's (or `libm`'s) for scalars.
+pub(crate) trait Lanes:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    /// The scalar type of one lane.
+    type Elem: Elem;
+    /// The per-lane comparison result.
+    type Mask: Mask;
+    /// How many lanes.
+    const LANES: usize;
+
+    /// Every lane `x`.
+    fn splat(x: Self::Elem) -> Self;
+    /// Lane `i` is `f(i)`.
+    fn from_fn(f: impl FnMut(usize) -> Self::Elem) -> Self;
+    /// Lane `i` (`i < LANES`; anything else gives lane 0's value).
+    fn lane(self, i: usize) -> Self::Elem;
+    /// `self·b + c`, fused (one rounding) where the backend has FMA.
+    fn mul_add(self, b: Self, c: Self) -> Self;
+    /// Square root (correctly rounded).
+    fn sqrt(self) -> Self;
+    /// Absolute value.
+    fn abs(self) -> Self;
+    /// Minimum (either operand if one is NaN).
+    fn min(self, o: Self) -> Self;
+    /// Maximum (either operand if one is NaN).
+    fn max(self, o: Self) -> Self;
+    /// `self < o`.
+    fn lt(self, o: Self) -> Self::Mask;
+    /// `self <= o`.
+    fn le(self, o: Self) -> Self::Mask;
+    /// `self == o`.
+    fn eq(self, o: Self) -> Self::Mask;
+    /// The sign bit is set (true for `−0.0` and negative NaNs).
+    fn sign_negative(self) -> Self::Mask;
+    /// `a` where `m`, else `b`.
+    fn select(m: Self::Mask, a: Self, b: Self) -> Self;
+    /// True if any lane of `m` is set.
+    fn any(m: Self::Mask) -> bool;
+    /// Bit `i` is lane `i` of `m`.
+    fn bitmask(m: Self::Mask) -> u32;
+    /// `(sin x, cos x)`.
+    fn sin_cos(self) -> (Self, Self);
+    /// `atan2(self, x)`.
+    fn atan2(self, x: Self) -> Self;
+
+    /// Reads `LANES` records of `K` values each from `src` (structure of arrays out of an array
+    /// of structures): lane `i` of result `c` is `src[i·K + c]`. Missing values read as 0.
+    #[inline(always)]
+    fn load_aos<const K: usize>(src: &[Self::Elem]) -> [Self; K] {
+        gather_aos(src)
+    }
+
+    /// Writes `LANES` records of `K` values each to `dst` (the inverse of
+    /// [`Lanes::load_aos`]); values that do not fit are dropped.
+    #[inline(always)]
+    fn store_aos<const K: usize>(v: &[Self; K], dst: &mut [Self::Elem]) {
+        scatter_aos(v, dst)
+    }
+
+    // Provided: derived operations, the same for every backend.
+
+    /// `self > o`.
+    #[inline(always)]
+    fn gt(self, o: Self) -> Self::Mask {
+        o.lt(self)
+    }
+    /// `self >= o`.
+    #[inline(always)]
+    fn ge(self, o: Self) -> Self::Mask {
+        o.le(self)
+    }
+    /// `−self` where `m`, else `self`.
+    #[inline(always)]
+    fn neg_if(self, m: Self::Mask) -> Self {
+        Self::select(m, -self, self)
+    }
+    /// Horner's scheme: `p[0] + x·(p[1] + x·(…))`.
+    #[inline(always)]
+    fn poly(self, p: &[Self::Elem]) -> Self {
+        let mut acc = Self::splat(Self::Elem::ZERO);
+        let mut i = p.len();
+        while i > 0 {
+            i -= 1;
+            acc = acc.mul_add(self, Self::splat(p[i]));
+        }
+        acc
+    }
+}
+
+/// [`Lanes::load_aos`] lane by lane (the fallback of the vector implementations).
+#[inline(always)]
+pub(crate) fn gather_aos<L: Lanes, const K: usize>(src: &[L::Elem]) -> [L; K] {
+    core::array::from_fn(|c| L::from_fn(|i| src.get(i * K + c).copied().unwrap_or(L::Elem::ZERO)))
+}
+
+/// [`Lanes::store_aos`] lane by lane (the fallback of the vector implementations).
+#[inline(always)]
+pub(crate) fn scatter_aos<L: Lanes, const K: usize>(v: &[L; K], dst: &mut [L::Elem]) {
+    for (c, ch) in v.iter().enumerate() {
+        for i in 0..L::LANES {
+            if let Some(d) = dst.get_mut(i * K + c) {
+                *d = ch.lane(i);
+            }
+        }
+    }
+}
+
+macro_rules! scalar_lanes {
+    ($t:ident) => {
+        impl Lanes for $t {
+            type Elem = $t;
+            type Mask = bool;
+            const LANES: usize = 1;
+            #[inline(always)]
+            fn splat(x: $t) -> $t {
+                x
+            }
+            #[inline(always)]
+            fn from_fn(mut f: impl FnMut(usize) -> $t) -> $t {
+                f(0)
+            }
+            #[inline(always)]
+            fn lane(self, _i: usize) -> $t {
+                self
+            }
+            #[inline(always)]
+            fn mul_add(self, b: $t, c: $t) -> $t {
+                // Not fused: `f32::mul_add` is a slow library call without hardware FMA.
+                self * b + c
+            }
+            #[inline(always)]
+            fn sqrt(self) -> $t {
+                crate::math::sqrt(self)
+            }
+            #[inline(always)]
+            fn abs(self) -> $t {
+                crate::math::abs(self)
+            }
+            #[inline(always)]
+            fn min(self, o: $t) -> $t {
+                if o < self {
+                    o
+                } else {
+                    self
+                }
+            }
+            #[inline(always)]
+            fn max(self, o: $t) -> $t {
+                if o > self {
+                    o
+                } else {
+                    self
+                }
+            }
+            #[inline(always)]
+            fn lt(self, o: $t) -> bool {
+                self < o
+            }
+            #[inline(always)]
+            fn le(self, o: $t) -> bool {
+                self <= o
+            }
+            #[inline(always)]
+            fn eq(self, o: $t) -> bool {
+                self == o
+            }
+            #[inline(always)]
+            fn sign_negative(self) -> bool {
+                self.is_sign_negative()
+            }
+            #[inline(always)]
+            fn select(m: bool, a: $t, b: $t) -> $t {
+                if m {
+                    a
+                } else {
+                    b
+                }
+            }
+            #[inline(always)]
+            fn any(m: bool) -> bool {
+                m
+            }
+            #[inline(always)]
+            fn bitmask(m: bool) -> u32 {
+                u32::from(m)
+            }
+            #[inline(always)]
+            fn sin_cos(self) -> ($t, $t) {
+                crate::math::sin_cos(self)
+            }
+            #[inline(always)]
+            fn atan2(self, x: $t) -> $t {
+                crate::math::atan2(self, x)
+            }
+            #[inline(always)]
+            fn load_aos<const K: usize>(src: &[$t]) -> [$t; K] {
+                core::array::from_fn(|c| src.get(c).copied().unwrap_or(0.0))
+            }
+            #[inline(always)]
+            fn store_aos<const K: usize>(v: &[$t; K], dst: &mut [$t]) {
+                for (d, s) in dst.iter_mut().zip(v) {
+                    *d = *s;
+                }
+            }
+        }
+    };
+}
+scalar_lanes!(f32);
+scalar_lanes!(f64);
+
+/// Implements the arithmetic operators of a vector lane type from intrinsics.
+macro_rules! vector_ops {
+    ($t:ident, add: $add:expr, sub: $sub:expr, mul: $mul:expr, div: $div:expr, neg: $neg:expr) => {
+        impl core::ops::Add for $t {
+            type Output = $t;
+            #[inline(always)]
+            fn add(self, o: $t) -> $t {
+                // SAFETY: see the module documentation (the backend's features are enabled
+                // wherever a value of this type exists).
+                $t(unsafe { ($add)(self.0, o.0) })
+            }
+        }
+        impl core::ops::Sub for $t {
+            type Output = $t;
+            #[inline(always)]
+            fn sub(self, o: $t) -> $t {
+                // SAFETY: as for `add`.
+                $t(unsafe { ($sub)(self.0, o.0) })
+            }
+        }
+        impl core::ops::Mul for $t {
+            type Output = $t;
+            #[inline(always)]
+            fn mul(self, o: $t) -> $t {
+                // SAFETY: as for `add`.
+                $t(unsafe { ($mul)(self.0, o.0) })
+            }
+        }
+        impl core::ops::Div for $t {
+            type Output = $t;
+            #[inline(always)]
+            fn div(self, o: $t) -> $t {
+                // SAFETY: as for `add`.
+                $t(unsafe { ($div)(self.0, o.0) })
+            }
+        }
+        impl core::ops::Neg for $t {
+            type Output = $t;
+            #[inline(always)]
+            fn neg(self) -> $t {
+                // SAFETY: as for `add`.
+                $t(unsafe { ($neg)(self.0) })
+            }
+        }
+    };
+}
+#[allow(unused_imports)]
+pub(crate) use vector_ops;
+
+/// Implements the mask operators of a vector mask type from intrinsics.
+macro_rules! mask_ops {
+    ($m:ident, and: $and:expr, or: $or:expr, not: $not:expr) => {
+        impl core::ops::BitAnd for $m {
+            type Output = $m;
+            #[inline(always)]
+            fn bitand(self, o: $m) -> $m {
+                // SAFETY: as for the lane type's operators.
+                $m(unsafe { ($and)(self.0, o.0) })
+            }
+        }
+        impl core::ops::BitOr for $m {
+            type Output = $m;
+            #[inline(always)]
+            fn bitor(self, o: $m) -> $m {
+                // SAFETY: as for the lane type's operators.
+                $m(unsafe { ($or)(self.0, o.0) })
+            }
+        }
+        impl core::ops::Not for $m {
+            type Output = $m;
+            #[inline(always)]
+            fn not(self) -> $m {
+                // SAFETY: as for the lane type's operators.
+                $m(unsafe { ($not)(self.0) })
+            }
+        }
+        impl crate::batch::lanes::Mask for $m {}
+    };
+}
+#[allow(unused_imports)]
+pub(crate) use mask_ops;

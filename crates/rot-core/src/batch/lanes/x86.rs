@@ -1,0 +1,568 @@
+//! x86_64 lanes: SSE2 (`F32x4`, `F64x2`, part of the x86_64 baseline, so always available) and
+//! AVX2+FMA (`F32x8`, `F64x4`, run-time detected under `std`).
+//!
+//! # Safety of the AVX2 types
+//!
+//! Every operation of `F32x8`/`F64x4` executes AVX/AVX2/FMA instructions. Values of these types
+//! are created only inside the kernels instantiated by `dispatch.rs` within
+//! `#[target_feature(enable = "avx2,fma")]` functions, which it calls only after
+//! `is_x86_feature_detected!` has confirmed AVX2 and FMA. That is the invariant every `unsafe`
+//! block below relies on ("the backend's features are enabled"). The SSE2 operations need no
+//! such argument (SSE2 is part of the x86_64 target); their intrinsics are `unsafe` only for
+//! Rust before 1.87, hence `allow(unused_unsafe)`.
+//!
+//! Loads and stores go through raw pointers; each one states why it stays in bounds.
+#![allow(unused_unsafe)]
+
+use core::arch::x86_64::*;
+
+use super::{gather_aos, mask_ops, scatter_aos, vector_ops, Lanes};
+use crate::batch::vmath;
+
+/// Lane-wise operations shared by the four vector types, from their intrinsics.
+macro_rules! x86_lanes {
+    (
+        $t:ident, $m:ident, $reg:ty, $elem:ty, $n:expr,
+        set1: $set1:expr, loadu: $loadu:expr, storeu: $storeu:expr,
+        fma: $fma:expr, sqrt: $sqrt:expr, and: $and:expr, or: $or:expr, andnot: $andnot:expr,
+        min: $min:expr, max: $max:expr, lt: $lt:expr, le: $le:expr, eq: $eq:expr,
+        sign: $sign:expr, select: $select:expr, movemask: $movemask:expr
+    ) => {
+        #[derive(Clone, Copy, Debug)]
+        #[repr(transparent)]
+        pub(crate) struct $t(pub(crate) $reg);
+
+        #[derive(Clone, Copy, Debug)]
+        #[repr(transparent)]
+        pub(crate) struct $m(pub(crate) $reg);
+
+        impl Lanes for $t {
+            type Elem = $elem;
+            type Mask = $m;
+            const LANES: usize = $n;
+
+            #[inline(always)]
+            fn splat(x: $elem) -> $t {
+                // SAFETY: the backend's features are enabled (module documentation).
+                $t(unsafe { ($set1)(x) })
+            }
+            #[inline(always)]
+            fn from_fn(f: impl FnMut(usize) -> $elem) -> $t {
+                let a: [$elem; $n] = core::array::from_fn(f);
+                // SAFETY: `a` holds exactly one vector's worth of values; features as above.
+                $t(unsafe { ($loadu)(a.as_ptr()) })
+            }
+            #[inline(always)]
+            fn lane(self, i: usize) -> $elem {
+                let mut a = [0.0; $n];
+                // SAFETY: `a` has room for exactly one vector; features as above.
+                unsafe { ($storeu)(a.as_mut_ptr(), self.0) };
+                a[i % $n]
+            }
+            #[inline(always)]
+            fn mul_add(self, b: $t, c: $t) -> $t {
+                // SAFETY: features as above.
+                $t(unsafe { ($fma)(self.0, b.0, c.0) })
+            }
+            #[inline(always)]
+            fn sqrt(self) -> $t {
+                // SAFETY: features as above.
+                $t(unsafe { ($sqrt)(self.0) })
+            }
+            #[inline(always)]
+            fn abs(self) -> $t {
+                // SAFETY: features as above.
+                $t(unsafe { ($andnot)(($set1)(-0.0), self.0) })
+            }
+            #[inline(always)]
+            fn min(self, o: $t) -> $t {
+                // SAFETY: features as above.
+                $t(unsafe { ($min)(self.0, o.0) })
+            }
+            #[inline(always)]
+            fn max(self, o: $t) -> $t {
+                // SAFETY: features as above.
+                $t(unsafe { ($max)(self.0, o.0) })
+            }
+            #[inline(always)]
+            fn lt(self, o: $t) -> $m {
+                // SAFETY: features as above.
+                $m(unsafe { ($lt)(self.0, o.0) })
+            }
+            #[inline(always)]
+            fn le(self, o: $t) -> $m {
+                // SAFETY: features as above.
+                $m(unsafe { ($le)(self.0, o.0) })
+            }
+            #[inline(always)]
+            fn eq(self, o: $t) -> $m {
+                // SAFETY: features as above.
+                $m(unsafe { ($eq)(self.0, o.0) })
+            }
+            #[inline(always)]
+            fn sign_negative(self) -> $m {
+                // SAFETY: features as above.
+                $m(unsafe { ($sign)(self.0) })
+            }
+            #[inline(always)]
+            fn select(m: $m, a: $t, b: $t) -> $t {
+                // SAFETY: features as above.
+                $t(unsafe { ($select)(m.0, a.0, b.0) })
+            }
+            #[inline(always)]
+            fn any(m: $m) -> bool {
+                // SAFETY: features as above.
+                unsafe { ($movemask)(m.0) != 0 }
+            }
+            #[inline(always)]
+            fn bitmask(m: $m) -> u32 {
+                // SAFETY: features as above.
+                unsafe { ($movemask)(m.0) as u32 }
+            }
+            #[inline(always)]
+            fn sin_cos(self) -> ($t, $t) {
+                vmath::sin_cos(self)
+            }
+            #[inline(always)]
+            fn atan2(self, x: $t) -> $t {
+                vmath::atan2(self, x)
+            }
+            #[inline(always)]
+            fn load_aos<const K: usize>(src: &[$elem]) -> [$t; K] {
+                <$t as Aos>::load::<K>(src).unwrap_or_else(|| gather_aos(src))
+            }
+            #[inline(always)]
+            fn store_aos<const K: usize>(v: &[$t; K], dst: &mut [$elem]) {
+                if !<$t as Aos>::store::<K>(v, dst) {
+                    scatter_aos(v, dst)
+                }
+            }
+        }
+
+        mask_ops!($m,
+            // SAFETY (all three): features as above.
+            and: $and,
+            or: $or,
+            not: |a| ($andnot)(a, ($set1)(<$elem>::from_bits(!0)))
+        );
+    };
+}
+
+// --- SSE2 -----------------------------------------------------------------------------------
+
+vector_ops!(F32x4, add: _mm_add_ps, sub: _mm_sub_ps, mul: _mm_mul_ps, div: _mm_div_ps,
+    neg: |a| _mm_xor_ps(a, _mm_set1_ps(-0.0)));
+x86_lanes!(F32x4, M32x4, __m128, f32, 4,
+    set1: _mm_set1_ps, loadu: _mm_loadu_ps, storeu: _mm_storeu_ps,
+    fma: |a, b, c| _mm_add_ps(_mm_mul_ps(a, b), c), sqrt: _mm_sqrt_ps,
+    and: _mm_and_ps, or: _mm_or_ps, andnot: _mm_andnot_ps, min: _mm_min_ps, max: _mm_max_ps,
+    lt: _mm_cmplt_ps, le: _mm_cmple_ps, eq: _mm_cmpeq_ps,
+    sign: |a| _mm_castsi128_ps(_mm_srai_epi32::<31>(_mm_castps_si128(a))),
+    select: |m, a, b| _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)),
+    movemask: _mm_movemask_ps
+);
+
+vector_ops!(F64x2, add: _mm_add_pd, sub: _mm_sub_pd, mul: _mm_mul_pd, div: _mm_div_pd,
+    neg: |a| _mm_xor_pd(a, _mm_set1_pd(-0.0)));
+x86_lanes!(F64x2, M64x2, __m128d, f64, 2,
+    set1: _mm_set1_pd, loadu: _mm_loadu_pd, storeu: _mm_storeu_pd,
+    fma: |a, b, c| _mm_add_pd(_mm_mul_pd(a, b), c), sqrt: _mm_sqrt_pd,
+    and: _mm_and_pd, or: _mm_or_pd, andnot: _mm_andnot_pd, min: _mm_min_pd, max: _mm_max_pd,
+    lt: _mm_cmplt_pd, le: _mm_cmple_pd, eq: _mm_cmpeq_pd,
+    // The sign of each upper 32-bit half, copied to both halves of its lane.
+    sign: |a| _mm_castsi128_pd(_mm_shuffle_epi32::<0b11_11_01_01>(
+        _mm_srai_epi32::<31>(_mm_castpd_si128(a)))),
+    select: |m, a, b| _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b)),
+    movemask: _mm_movemask_pd
+);
+
+// --- AVX2 + FMA -----------------------------------------------------------------------------
+
+vector_ops!(F32x8, add: _mm256_add_ps, sub: _mm256_sub_ps, mul: _mm256_mul_ps,
+    div: _mm256_div_ps, neg: |a| _mm256_xor_ps(a, _mm256_set1_ps(-0.0)));
+x86_lanes!(F32x8, M32x8, __m256, f32, 8,
+    set1: _mm256_set1_ps, loadu: _mm256_loadu_ps, storeu: _mm256_storeu_ps,
+    fma: _mm256_fmadd_ps, sqrt: _mm256_sqrt_ps,
+    and: _mm256_and_ps, or: _mm256_or_ps, andnot: _mm256_andnot_ps, min: _mm256_min_ps, max: _mm256_max_ps,
+    lt: _mm256_cmp_ps::<_CMP_LT_OQ>, le: _mm256_cmp_ps::<_CMP_LE_OQ>,
+    eq: _mm256_cmp_ps::<_CMP_EQ_OQ>,
+    sign: |a| _mm256_castsi256_ps(_mm256_srai_epi32::<31>(_mm256_castps_si256(a))),
+    select: |m, a, b| _mm256_blendv_ps(b, a, m),
+    movemask: _mm256_movemask_ps
+);
+
+vector_ops!(F64x4, add: _mm256_add_pd, sub: _mm256_sub_pd, mul: _mm256_mul_pd,
+    div: _mm256_div_pd, neg: |a| _mm256_xor_pd(a, _mm256_set1_pd(-0.0)));
+x86_lanes!(F64x4, M64x4, __m256d, f64, 4,
+    set1: _mm256_set1_pd, loadu: _mm256_loadu_pd, storeu: _mm256_storeu_pd,
+    fma: _mm256_fmadd_pd, sqrt: _mm256_sqrt_pd,
+    and: _mm256_and_pd, or: _mm256_or_pd, andnot: _mm256_andnot_pd, min: _mm256_min_pd, max: _mm256_max_pd,
+    lt: _mm256_cmp_pd::<_CMP_LT_OQ>, le: _mm256_cmp_pd::<_CMP_LE_OQ>,
+    eq: _mm256_cmp_pd::<_CMP_EQ_OQ>,
+    sign: |a| _mm256_castsi256_pd(_mm256_shuffle_epi32::<0b11_11_01_01>(
+        _mm256_srai_epi32::<31>(_mm256_castpd_si256(a)))),
+    select: |m, a, b| _mm256_blendv_pd(b, a, m),
+    movemask: _mm256_movemask_pd
+);
+
+/// Specialised transposes between records of `K` values and lanes, for the record sizes the
+/// kernels use most (`K` = 1, 4, 9). `load` returns `None` (and `store` false) for other `K`
+/// or too short a slice; the caller then goes lane by lane.
+trait Aos: Lanes {
+    fn load<const K: usize>(src: &[Self::Elem]) -> Option<[Self; K]>;
+    fn store<const K: usize>(v: &[Self; K], dst: &mut [Self::Elem]) -> bool;
+}
+
+mod aos {
+    use super::*;
+
+    /// # Safety
+    /// SSE (and AVX for the 256-bit version) must be available.
+    ///
+    /// `[a, b, c, d]` (four rows of four) transposed, in the lanes of 128-bit vectors (and in
+    /// each 128-bit half of 256-bit vectors).
+    #[inline(always)]
+    pub(super) unsafe fn transpose4_ps(r: [__m128; 4]) -> [__m128; 4] {
+        // SAFETY: the caller guarantees the instructions are available.
+        unsafe {
+            let t0 = _mm_unpacklo_ps(r[0], r[1]);
+            let t1 = _mm_unpacklo_ps(r[2], r[3]);
+            let t2 = _mm_unpackhi_ps(r[0], r[1]);
+            let t3 = _mm_unpackhi_ps(r[2], r[3]);
+            [
+                _mm_movelh_ps(t0, t1),
+                _mm_movehl_ps(t1, t0),
+                _mm_movelh_ps(t2, t3),
+                _mm_movehl_ps(t3, t2),
+            ]
+        }
+    }
+
+    /// As [`transpose4_ps`], in each 128-bit half (AVX).
+    #[inline(always)]
+    pub(super) unsafe fn transpose4_ps256(r: [__m256; 4]) -> [__m256; 4] {
+        // SAFETY: the caller guarantees the instructions are available.
+        unsafe {
+            let t0 = _mm256_unpacklo_ps(r[0], r[1]);
+            let t1 = _mm256_unpacklo_ps(r[2], r[3]);
+            let t2 = _mm256_unpackhi_ps(r[0], r[1]);
+            let t3 = _mm256_unpackhi_ps(r[2], r[3]);
+            [
+                _mm256_shuffle_ps::<0b01_00_01_00>(t0, t1),
+                _mm256_shuffle_ps::<0b11_10_11_10>(t0, t1),
+                _mm256_shuffle_ps::<0b01_00_01_00>(t2, t3),
+                _mm256_shuffle_ps::<0b11_10_11_10>(t2, t3),
+            ]
+        }
+    }
+
+    /// `[v[c % N]]` as an array of `K` (for `K == N`, the identity; the modulo keeps the
+    /// indexing panic-free for the other `K`, where it is never called).
+    #[inline(always)]
+    pub(super) fn resize<T: Copy, const N: usize, const K: usize>(v: [T; N]) -> [T; K] {
+        core::array::from_fn(|c| v[c % N])
+    }
+}
+
+impl Aos for F32x4 {
+    #[inline(always)]
+    fn load<const K: usize>(src: &[f32]) -> Option<[F32x4; K]> {
+        let p = src.as_ptr();
+        match K {
+            1 if src.len() >= 4 => {
+                // SAFETY: 4 values are readable at `p`.
+                Some(aos::resize([F32x4(unsafe { _mm_loadu_ps(p) })]))
+            }
+            4 if src.len() >= 16 => {
+                // SAFETY: 16 values are readable at `p`.
+                let r = unsafe { [0, 4, 8, 12].map(|o| _mm_loadu_ps(p.add(o))) };
+                // SAFETY: SSE2 only.
+                let t = unsafe { aos::transpose4_ps(r) };
+                Some(aos::resize(t.map(F32x4)))
+            }
+            9 if src.len() >= 36 => {
+                // SAFETY: the highest value read is at 9·3 + 4 + 3 = 34 < 36.
+                let lo = unsafe { [0, 9, 18, 27].map(|o| _mm_loadu_ps(p.add(o))) };
+                let hi = unsafe { [4, 13, 22, 31].map(|o| _mm_loadu_ps(p.add(o))) };
+                // SAFETY: SSE2 only.
+                let (a, b) = unsafe { (aos::transpose4_ps(lo), aos::transpose4_ps(hi)) };
+                let last = F32x4::from_fn(|i| src.get(9 * i + 8).copied().unwrap_or(0.0));
+                let all = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]].map(F32x4);
+                Some(core::array::from_fn(
+                    |c| if c < 8 { all[c % 8] } else { last },
+                ))
+            }
+            _ => None,
+        }
+    }
+
+    #[inline(always)]
+    fn store<const K: usize>(v: &[F32x4; K], dst: &mut [f32]) -> bool {
+        let p = dst.as_mut_ptr();
+        match K {
+            1 if dst.len() >= 4 => {
+                // SAFETY: 4 values are writable at `p`.
+                unsafe { _mm_storeu_ps(p, v[0].0) };
+                true
+            }
+            4 if dst.len() >= 16 => {
+                // SAFETY: SSE2 only.
+                let r = unsafe { aos::transpose4_ps([v[0].0, v[1 % K].0, v[2 % K].0, v[3 % K].0]) };
+                for (o, x) in [0, 4, 8, 12].into_iter().zip(r) {
+                    // SAFETY: the highest value written is at 12 + 3 < 16.
+                    unsafe { _mm_storeu_ps(p.add(o), x) };
+                }
+                true
+            }
+            9 if dst.len() >= 36 => {
+                let ch = |c: usize| v[c % K].0;
+                // SAFETY: SSE2 only.
+                let lo = unsafe { aos::transpose4_ps([ch(0), ch(1), ch(2), ch(3)]) };
+                let hi = unsafe { aos::transpose4_ps([ch(4), ch(5), ch(6), ch(7)]) };
+                for e in 0..4 {
+                    // SAFETY: the highest value written is at 9·3 + 4 + 3 = 34 < 36.
+                    unsafe {
+                        _mm_storeu_ps(p.add(9 * e), lo[e]);
+                        _mm_storeu_ps(p.add(9 * e + 4), hi[e]);
+                    }
+                }
+                let last = v[8 % K];
+                for e in 0..4 {
+                    if let Some(d) = dst.get_mut(9 * e + 8) {
+                        *d = last.lane(e);
+                    }
+                }
+                true
+            }
+            _ => false,
+        }
+    }
+}
+
+impl Aos for F32x8 {
+    #[inline(always)]
+    fn load<const K: usize>(src: &[f32]) -> Option<[F32x8; K]> {
+        let p = src.as_ptr();
+        // Rows `e` (low half) and `e + 4` (high half) of four values each, at offset `o`.
+        // SAFETY (callers): `o + 4·(e + 4)·stride`... see each use.
+        let pair = |o: usize, stride: usize, e: usize| unsafe {
+            _mm256_insertf128_ps::<1>(
+                _mm256_castps128_ps256(_mm_loadu_ps(p.add(o + stride * e))),
+                _mm_loadu_ps(p.add(o + stride * (e + 4))),
+            )
+        };
+        match K {
+            1 if src.len() >= 8 => {
+                // SAFETY: 8 values are readable at `p`; AVX enabled (module documentation).
+                Some(aos::resize([F32x8(unsafe { _mm256_loadu_ps(p) })]))
+            }
+            4 if src.len() >= 32 => {
+                // The highest value read is at 4·7 + 3 = 31 < 32.
+                let r = [0, 1, 2, 3].map(|e| pair(0, 4, e));
+                // SAFETY: AVX enabled.
+                let t = unsafe { aos::transpose4_ps256(r) };
+                Some(aos::resize(t.map(F32x8)))
+            }
+            9 if src.len() >= 72 => {
+                // The highest value read is at 9·7 + 4 + 3 = 70 < 72.
+                let lo = [0, 1, 2, 3].map(|e| pair(0, 9, e));
+                let hi = [0, 1, 2, 3].map(|e| pair(4, 9, e));
+                // SAFETY: AVX enabled.
+                let (a, b) = unsafe { (aos::transpose4_ps256(lo), aos::transpose4_ps256(hi)) };
+                let last = F32x8::from_fn(|i| src.get(9 * i + 8).copied().unwrap_or(0.0));
+                let all = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]].map(F32x8);
+                Some(core::array::from_fn(
+                    |c| if c < 8 { all[c % 8] } else { last },
+                ))
+            }
+            _ => None,
+        }
+    }
+
+    #[inline(always)]
+    fn store<const K: usize>(v: &[F32x8; K], dst: &mut [f32]) -> bool {
+        let p = dst.as_mut_ptr();
+        // Writes the two halves of `x` as rows `e` and `e + 4` at offset `o`.
+        let put = |o: usize, stride: usize, e: usize, x: __m256| unsafe {
+            _mm_storeu_ps(p.add(o + stride * e), _mm256_castps256_ps128(x));
+            _mm_storeu_ps(p.add(o + stride * (e + 4)), _mm256_extractf128_ps::<1>(x));
+        };
+        let ch = |c: usize| v[c % K].0;
+        match K {
+            1 if dst.len() >= 8 => {
+                // SAFETY: 8 values are writable at `p`; AVX enabled.
+                unsafe { _mm256_storeu_ps(p, v[0].0) };
+                true
+            }
+            4 if dst.len() >= 32 => {
+                // SAFETY: AVX enabled.
+                let r = unsafe { aos::transpose4_ps256([ch(0), ch(1), ch(2), ch(3)]) };
+                // The highest value written is at 4·7 + 3 = 31 < 32.
+                for (e, x) in r.into_iter().enumerate() {
+                    put(0, 4, e, x);
+                }
+                true
+            }
+            9 if dst.len() >= 72 => {
+                // SAFETY: AVX enabled.
+                let lo = unsafe { aos::transpose4_ps256([ch(0), ch(1), ch(2), ch(3)]) };
+                let hi = unsafe { aos::transpose4_ps256([ch(4), ch(5), ch(6), ch(7)]) };
+                // The highest value written is at 9·7 + 4 + 3 = 70 < 72.
+                for e in 0..4 {
+                    put(0, 9, e, lo[e]);
+                    put(4, 9, e, hi[e]);
+                }
+                let mut last = [0.0f32; 8];
+                // SAFETY: `last` has room for 8 values; AVX enabled.
+                unsafe { _mm256_storeu_ps(last.as_mut_ptr(), ch(8)) };
+                for (e, x) in last.into_iter().enumerate() {
+                    if let Some(d) = dst.get_mut(9 * e + 8) {
+                        *d = x;
+                    }
+                }
+                true
+            }
+            _ => false,
+        }
+    }
+}
+
+impl Aos for F64x2 {
+    #[inline(always)]
+    fn load<const K: usize>(src: &[f64]) -> Option<[F64x2; K]> {
+        let p = src.as_ptr();
+        match K {
+            1 if src.len() >= 2 => {
+                // SAFETY: 2 values are readable at `p`.
+                Some(aos::resize([F64x2(unsafe { _mm_loadu_pd(p) })]))
+            }
+            // Pairs of channels (2c, 2c + 1) of records 0 and 1, one unpack each.
+            4 | 9 if src.len() >= 2 * K => {
+                let mut out = [F64x2::splat(0.0); K];
+                for c in 0..K / 2 {
+                    // SAFETY: the highest value read is at K + 2c + 1 < 2K.
+                    let (a, b) =
+                        unsafe { (_mm_loadu_pd(p.add(2 * c)), _mm_loadu_pd(p.add(K + 2 * c))) };
+                    if let Some(o) = out.get_mut(2 * c..2 * c + 2) {
+                        o[0] = F64x2(unsafe { _mm_unpacklo_pd(a, b) });
+                        o[1] = F64x2(unsafe { _mm_unpackhi_pd(a, b) });
+                    }
+                }
+                if K % 2 == 1 {
+                    let c = K - 1;
+                    out[c] = F64x2::from_fn(|i| src.get(i * K + c).copied().unwrap_or(0.0));
+                }
+                Some(out)
+            }
+            _ => None,
+        }
+    }
+
+    #[inline(always)]
+    fn store<const K: usize>(v: &[F64x2; K], dst: &mut [f64]) -> bool {
+        let p = dst.as_mut_ptr();
+        match K {
+            1 if dst.len() >= 2 => {
+                // SAFETY: 2 values are writable at `p`.
+                unsafe { _mm_storeu_pd(p, v[0].0) };
+                true
+            }
+            4 | 9 if dst.len() >= 2 * K => {
+                for c in 0..K / 2 {
+                    let (x, y) = (v[(2 * c) % K].0, v[(2 * c + 1) % K].0);
+                    // SAFETY: the highest value written is at K + 2c + 1 < 2K.
+                    unsafe {
+                        _mm_storeu_pd(p.add(2 * c), _mm_unpacklo_pd(x, y));
+                        _mm_storeu_pd(p.add(K + 2 * c), _mm_unpackhi_pd(x, y));
+                    }
+                }
+                if K % 2 == 1 {
+                    let c = K - 1;
+                    let last = v[c % K];
+                    for i in 0..2 {
+                        if let Some(d) = dst.get_mut(i * K + c) {
+                            *d = last.lane(i);
+                        }
+                    }
+                }
+                true
+            }
+            _ => false,
+        }
+    }
+}
+
+impl Aos for F64x4 {
+    #[inline(always)]
+    fn load<const K: usize>(src: &[f64]) -> Option<[F64x4; K]> {
+        let p = src.as_ptr();
+        // Two values of record `e` (low half) and `e + 2` (high half), at offset `o`.
+        let pair = |o: usize, e: usize| unsafe {
+            _mm256_insertf128_pd::<1>(
+                _mm256_castpd128_pd256(_mm_loadu_pd(p.add(o + K * e))),
+                _mm_loadu_pd(p.add(o + K * (e + 2))),
+            )
+        };
+        match K {
+            1 if src.len() >= 4 => {
+                // SAFETY: 4 values are readable at `p`; AVX enabled.
+                Some(aos::resize([F64x4(unsafe { _mm256_loadu_pd(p) })]))
+            }
+            4 | 9 if src.len() >= 4 * K => {
+                let mut out = [F64x4::splat(0.0); K];
+                for c in 0..K / 2 {
+                    // The highest value read is at 2c + 3K + 1 < 4K.
+                    let (a, b) = (pair(2 * c, 0), pair(2 * c, 1));
+                    if let Some(o) = out.get_mut(2 * c..2 * c + 2) {
+                        // SAFETY: AVX enabled.
+                        o[0] = F64x4(unsafe { _mm256_unpacklo_pd(a, b) });
+                        o[1] = F64x4(unsafe { _mm256_unpackhi_pd(a, b) });
+                    }
+                }
+                if K % 2 == 1 {
+                    let c = K - 1;
+                    out[c] = F64x4::from_fn(|i| src.get(i * K + c).copied().unwrap_or(0.0));
+                }
+                Some(out)
+            }
+            _ => None,
+        }
+    }
+
+    #[inline(always)]
+    fn store<const K: usize>(v: &[F64x4; K], dst: &mut [f64]) -> bool {
+        let p = dst.as_mut_ptr();
+        match K {
+            1 if dst.len() >= 4 => {
+                // SAFETY: 4 values are writable at `p`; AVX enabled.
+                unsafe { _mm256_storeu_pd(p, v[0].0) };
+                true
+            }
+            4 | 9 if dst.len() >= 4 * K => {
+                for c in 0..K / 2 {
+                    let (x, y) = (v[(2 * c) % K].0, v[(2 * c + 1) % K].0);
+                    // SAFETY: AVX enabled; the highest value written is at 2c + 3K + 1 < 4K.
+                    unsafe {
+                        let lo = _mm256_unpacklo_pd(x, y); // records 0 | 2
+                        let hi = _mm256_unpackhi_pd(x, y); // records 1 | 3
+                        _mm_storeu_pd(p.add(2 * c), _mm256_castpd256_pd128(lo));
+                        _mm_storeu_pd(p.add(2 * c + 2 * K), _mm256_extractf128_pd::<1>(lo));
+                        _mm_storeu_pd(p.add(2 * c + K), _mm256_castpd256_pd128(hi));
+                        _mm_storeu_pd(p.add(2 * c + 3 * K), _mm256_extractf128_pd::<1>(hi));
+                    }
+                }
+                if K % 2 == 1 {
+                    let c = K - 1;
+                    let last = v[c % K];
+                    for i in 0..4 {
+                        if let Some(d) = dst.get_mut(i * K + c) {
+                            *d = last.lane(i);
+                        }
+                    }
+                }
+                true
+            }
+            _ => false,
+        }
+    }
+}

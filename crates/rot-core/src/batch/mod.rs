@@ -1,0 +1,150 @@
+//! Batch kernels: the hot conversions over whole slices, in SIMD lanes.
+//!
+//! The functions here are the `f32` ones (the same as [`crate::f32::batch`]); the `f64` ones
+//! are in [`crate::f64::batch`]. Each takes slices in the layouts users already have —
+//! `&[Quat]`, `&[Rotation]`, `&[[f32; 4]]`, or a flat `&[f32]` as from a JS `Float32Array`;
+//! matrices as `[f32; 9]`, `[[f32; 3]; 3]` or 9 flat values, row-major, or glam's
+//! (column-major) `Mat3`, and the `_colmajor` variants for column-major arrays (WebGL) — and
+//! fills an output slice of the same number of records. Any length works; mismatched lengths
+//! are an [`Error::LengthMismatch`](crate::Error::LengthMismatch), never a panic.
+//!
+//! ```
+//! use rot_core::{batch, glam::Quat, Convention};
+//! let q = [Quat::from_rotation_z(0.5), Quat::from_rotation_x(1.0), Quat::IDENTITY];
+//! let mut m = [[0.0f32; 9]; 3];
+//! batch::quat_to_mat3(&q, &mut m)?;
+//! assert!((m[0][1] + 0.5f32.sin()).abs() < 1e-6); // row-major: m01 = −sin θ
+//!
+//! let mut angles = vec![0.0f32; 3 * 3]; // flat, three values per rotation
+//! let locked = batch::quat_to_euler(Convention::YAW_PITCH_ROLL, &q, &mut angles)?;
+//! assert_eq!(locked, 0);
+//! assert!((angles[0] - 0.5).abs() < 1e-6);
+//! # Ok::<(), rot_core::Error>(())
+//! ```
+//!
+//! # How
+//!
+//! Inside, records are transposed into structure-of-arrays lanes (4 to 8 at a time) and every
+//! kernel is written once, generic over a small lane trait, and instantiated for each backend:
+//! SSE2 on x86_64 (always there), AVX2+FMA chosen at run time when the `std` feature is on
+//! (`is_x86_feature_detected!`), NEON on aarch64, `simd128` on wasm32 when compiled with that
+//! target feature, and plain scalars elsewhere (`thumbv*`). The per-element API of this crate is
+//! the one-lane instance of the same kernels, so batch and per-element results follow the same
+//! formulas: they differ only by FMA contraction (AVX2) and by the polynomial `sin`, `cos`,
+//! `atan2` of the vector lanes (bounds in the table below), and records at the end of a slice
+//! are computed in the same vector code as the others (padded), so a record's result does not
+//! depend on where it sits.
+//!
+//! # Accuracy (measured, `tests/batch.rs` and `tests/batch_vmath.rs`, every backend)
+//!
+//! | | f32 | f64 |
+//! |---|---|---|
+//! | `sin_cos` lanes, vs the standard library | ≤ 1 ulp (or 6e-8 absolute near a zero) | ≤ 1 ulp (or 1.2e-16) |
+//! | `atan2` lanes, vs the standard library | ≤ 2 ulp | ≤ 2 ulp |
+//! | every kernel, angle to the f64 per-element result (f32) or to scipy-exact f64 | ≤ 1e-6 rad | ≤ 1e-13 rad |
+//! | returned quaternions, \|\|q\| − 1\| | ≤ 3e-7 | ≤ 1e-15 |
+//!
+//! See the tests for the measured worst cases per kernel.
+
+#[cfg(doc)]
+use crate::Error;
+
+pub(crate) mod dispatch;
+pub(crate) mod lanes;
+pub(crate) mod vmath;
+
+pub use crate::f32::batch::*;
+
+/// A SIMD instruction set the batch kernels can run on.
+///
+/// [`Backend::best`] is what the free functions use; [`Batch::with_backend`] runs on a chosen
+/// one (for comparisons and tests).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Backend {
+    /// One value at a time (every target; the only choice on `thumbv*`).
+    Scalar,
+    /// SSE2, 4 `f32` or 2 `f64` lanes (x86_64 baseline).
+    Sse2,
+    /// AVX2 with FMA, 8 `f32` or 4 `f64` lanes (x86_64; detected at run time with `std`, or
+    /// enabled at compile time with `-C target-feature=+avx2,+fma`).
+    Avx2Fma,
+    /// NEON, 4 `f32` or 2 `f64` lanes (aarch64 baseline).
+    Neon,
+    /// wasm `simd128`, 4 `f32` or 2 `f64` lanes (when built with `-C target-feature=+simd128`).
+    Simd128,
+}
+
+impl Backend {
+    /// Every backend, available here or not.
+    pub const ALL: [Backend; 5] = [
+        Backend::Scalar,
+        Backend::Sse2,
+        Backend::Avx2Fma,
+        Backend::Neon,
+        Backend::Simd128,
+    ];
+
+    /// True if this backend can run on this machine (and was compiled in).
+    #[must_use]
+    pub fn is_available(self) -> bool {
+        match self {
+            Backend::Scalar => true,
+            Backend::Sse2 => cfg!(target_arch = "x86_64"),
+            Backend::Avx2Fma => avx2_fma(),
+            Backend::Neon => cfg!(target_arch = "aarch64"),
+            Backend::Simd128 => cfg!(all(target_arch = "wasm32", target_feature = "simd128")),
+        }
+    }
+
+    /// The fastest available backend.
+    #[must_use]
+    pub fn best() -> Backend {
+        if avx2_fma() {
+            Backend::Avx2Fma
+        } else if cfg!(target_arch = "x86_64") {
+            Backend::Sse2
+        } else if cfg!(target_arch = "aarch64") {
+            Backend::Neon
+        } else if cfg!(all(target_arch = "wasm32", target_feature = "simd128")) {
+            Backend::Simd128
+        } else {
+            Backend::Scalar
+        }
+    }
+
+    /// The available backends, fastest last.
+    pub fn available() -> impl Iterator<Item = Backend> {
+        Backend::ALL.into_iter().filter(|b| b.is_available())
+    }
+
+    /// The name, e.g. `"avx2+fma"`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Backend::Scalar => "scalar",
+            Backend::Sse2 => "sse2",
+            Backend::Avx2Fma => "avx2+fma",
+            Backend::Neon => "neon",
+            Backend::Simd128 => "simd128",
+        }
+    }
+}
+
+/// AVX2 and FMA: detected at run time with `std` (the result is cached by the standard
+/// library), else whether the build enables them.
+#[inline]
+fn avx2_fma() -> bool {
+    #[cfg(all(target_arch = "x86_64", feature = "std"))]
+    {
+        std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(all(target_arch = "x86_64", feature = "std")))]
+    {
+        cfg!(all(
+            target_arch = "x86_64",
+            target_feature = "avx2",
+            target_feature = "fma"
+        ))
+    }
+}

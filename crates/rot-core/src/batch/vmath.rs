@@ -1,0 +1,111 @@
+//! Vectorised `sin`/`cos` and `atan2`: polynomials evaluated in every lane at once, with no
+//! table and no branch on the data (one rare, whole-vector branch for huge `sin_cos`
+//! arguments). Used by the vector [`Lanes`] types; scalars use the standard library or `libm`.
+//!
+//! The coefficients are near-minimax fits (`fit.py`, Lawson's reweighted least squares in
+//! 60-digit arithmetic), whose own error is far below half an ulp; what remains is the rounding
+//! of the arithmetic. Measured bounds, against the standard library (which is within 1 ulp of
+//! the exact value), over dense samples of the whole domain (`tests/batch_vmath.rs`):
+//!
+//! | function | f32 (SSE2, AVX2+FMA) | f64 (SSE2, AVX2+FMA) |
+//! |---|---|---|
+//! | `sin_cos` | ≤ 1 ulp, or 6e-8 absolute | ≤ 1 ulp, or 1.2e-16 absolute |
+//! | `atan2` | ≤ 2 ulp | ≤ 2 ulp |
+//!
+//! (`sin_cos`: the ulp bound is relative to the result; near a zero of sin or cos the
+//! absolute bound applies, as it does for the standard library's result to within its own
+//! rounding.)
+
+use super::lanes::{Elem, Lanes};
+use crate::math::Float;
+
+/// `(sin x, cos x)` in every lane.
+///
+/// Cody-Waite reduction by `π/2` in three parts (exact products for `|x| ≤ SINCOS_LIMIT`),
+/// then the minimax polynomials for `sin` and `cos` on `[−π/4, π/4]` and the quadrant's swap
+/// and signs, all by selects. Lanes with `|x|` beyond `SINCOS_LIMIT` (6000 in f32, 1.5e6 in
+/// f64), and infinities, are recomputed by the scalar library, which reduces exactly; NaN
+/// gives NaN.
+#[inline(always)]
+pub(crate) fn sin_cos<L: Lanes>(x: L) -> (L, L) {
+    let magic = L::splat(L::Elem::ROUND_MAGIC);
+    // k = round(x·2/π), exactly representable; r = x − k·π/2 in three parts.
+    let k = (x * L::splat(L::Elem::FRAC_2_PI) + magic) - magic;
+    let [p1, p2, p3] = L::Elem::PIO2;
+    let r = (x - k * L::splat(p1)) - k * L::splat(p2);
+    let r = r - k * L::splat(p3);
+    let r2 = r * r;
+    let s = (r * r2).mul_add(r2.poly(L::Elem::SIN), r);
+    let half = L::splat(L::Elem::from_f64(0.5));
+    let one = L::splat(L::Elem::ONE);
+    let c = (r2 * r2).mul_add(r2.poly(L::Elem::COS), one - half * r2);
+    // k mod 4 from q = k − 4·round(k/4) ∈ {−2, …, 2} and k − 2·round(k/2) ∈ {−1, 0, 1}.
+    let quarter = L::splat(L::Elem::from_f64(0.25));
+    let four = L::splat(L::Elem::from_f64(4.0));
+    let two = L::splat(L::Elem::from_f64(2.0));
+    let q = k - four * ((k * quarter + magic) - magic);
+    let odd = !(k - two * ((k * half + magic) - magic)).eq(L::splat(L::Elem::ZERO));
+    let (sin, cos) = (L::select(odd, c, s), L::select(odd, s, c));
+    // k ≡ 2, 3 (mod 4): sin negated; k ≡ 1, 2: cos negated.
+    let (h, m) = (
+        L::splat(L::Elem::from_f64(1.5)),
+        L::splat(L::Elem::from_f64(0.5)),
+    );
+    let sin = sin.neg_if(q.lt(-m) | q.gt(h));
+    let cos = cos.neg_if(q.gt(m) | q.lt(-h));
+    let big = x.abs().gt(L::splat(L::Elem::SINCOS_LIMIT));
+    if L::any(big) {
+        return sin_cos_scalar_lanes(x, big, sin, cos);
+    }
+    (sin, cos)
+}
+
+/// The lanes of `big` recomputed by the scalar library (kept out of line: it is rare).
+#[inline(never)]
+#[cold]
+fn sin_cos_scalar_lanes<L: Lanes>(x: L, big: L::Mask, sin: L, cos: L) -> (L, L) {
+    let bits = L::bitmask(big);
+    let pick = |i: usize| bits & (1 << i) != 0;
+    let s = L::from_fn(|i| {
+        if pick(i) {
+            crate::math::sin_cos(x.lane(i)).0
+        } else {
+            sin.lane(i)
+        }
+    });
+    let c = L::from_fn(|i| {
+        if pick(i) {
+            crate::math::sin_cos(x.lane(i)).1
+        } else {
+            cos.lane(i)
+        }
+    });
+    (s, c)
+}
+
+/// `atan2(y, x)` in every lane, in `[−π, π]`, with the standard library's signs of zero
+/// (`atan2(±0, +0) = ±0`, `atan2(±0, −0) = ±π`).
+///
+/// With `a = min(|x|, |y|)`, `b = max(|x|, |y|)`: `t = a/b`, or `t = (a − b)/(a + b)` (and
+/// `+π/4`) when `a/b > tan(π/8)`, one division either way; then the odd minimax polynomial on
+/// `|t| ≤ tan(π/8)` and the octant's reflections `π/2 − r`, `π − r` and sign. NaN in either
+/// argument gives NaN; infinite arguments give NaN (not needed by any kernel).
+#[inline(always)]
+pub(crate) fn atan2<L: Lanes>(y: L, x: L) -> L {
+    let zero = L::splat(L::Elem::ZERO);
+    let (ax, ay) = (x.abs(), y.abs());
+    let (lo, hi) = (ax.min(ay), ax.max(ay));
+    let reduce = lo.gt(hi * L::splat(L::Elem::TAN_PI_8));
+    let num = L::select(reduce, lo - hi, lo);
+    let den = L::select(reduce, lo + hi, hi);
+    // 0/0 (both arguments zero) gives t = 0.
+    let t = L::select(den.eq(zero), zero, num / den);
+    let t2 = t * t;
+    let r = (t * t2).mul_add(t2.poly(L::Elem::ATAN), t);
+    let r = L::select(reduce, r + L::splat(L::Elem::FRAC_PI_4), r);
+    let r = L::select(ay.gt(ax), L::splat(L::Elem::FRAC_PI_2) - r, r);
+    let r = L::select(x.sign_negative(), L::splat(L::Elem::PI) - r, r);
+    // NaN (and infinite) arguments: x − x is NaN, else 0.
+    let r = r + ((x - x) + (y - y));
+    r.neg_if(y.sign_negative())
+}
