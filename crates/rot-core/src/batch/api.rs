@@ -20,7 +20,8 @@ mod sealed {
 }
 
 /// Element types of slices that hold records of `K` values: `K` = 4 for quaternions
-/// `[x, y, z, w]`, 3 for vectors and Euler angles, 9 for 3x3 matrices.
+/// `[x, y, z, w]`, 3 for vectors and Euler angles, 9 for 3x3 matrices, 2 for `[sin, cos]`
+/// pairs, 1 for scalars.
 ///
 /// Implemented for the flat scalar type (`K` values per record, e.g. a `Float32Array`), for
 /// arrays `[Real; K]`, and for glam's `Quat` and [`Rotation`] (4), `Vec3` (3), `Mat3` and
@@ -50,6 +51,7 @@ macro_rules! records {
 }
 records!(4: Real => 1; [Real; 4] => 4; Quat => 4; Rotation => 4;);
 records!(1: Real => 1;);
+records!(2: Real => 1; [Real; 2] => 2;);
 records!(3: Real => 1; [Real; 3] => 3; Vec3 => 3;);
 records!(9: Real => 1; [Real; 9] => 9; [[Real; 3]; 3] => 9; Mat3 => 9, col true;);
 
@@ -236,6 +238,17 @@ kernel!(QuatToAxisAngle { q: &'a [Real], out: &'a mut [Real] } -> (), |k, L| {
     map1::<L, 4, 4>(k.q, k.out, IDENTITY, &mut Flags::new(None), |q| {
         (axis_angle_lanes(q), 0)
     });
+});
+
+kernel!(SinCos { x: &'a [Real], out: &'a mut [Real] } -> (), |k, L| {
+    map1::<L, 1, 2>(k.x, k.out, [0.0], &mut Flags::new(None), |[x]| {
+        let (s, c) = x.sin_cos();
+        ([s, c], 0)
+    });
+});
+
+kernel!(Atan2 { y: &'a [Real], x: &'a [Real], out: &'a mut [Real] } -> (), |k, L| {
+    map2::<L, 1, 1, 1>(k.y, k.x, k.out, ([0.0], [1.0]), |[y], [x]| [y.atan2(x)]);
 });
 
 kernel!(Normalize { q: &'a [Real], out: &'a mut [Real] } -> usize, |k, L| {
@@ -915,6 +928,50 @@ impl Batch {
     }
 }
 
+impl Batch {
+    /// `[sin x, cos x]` of each `x`: the polynomial of the SIMD lanes (scalar backend: the
+    /// standard library's, or `libm`'s): within 1 ulp for `|x| ≤ 16` (f32: 2.2 ulp, 5.1e-8
+    /// absolute, anywhere); see [`crate::batch`].
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one pair per `x`.
+    pub fn sin_cos<S: Records<2>>(self, x: &[Real], out: &mut [S]) -> Result<(), Error> {
+        expect(out, x.len())?;
+        let out = flat_mut(out);
+        run(
+            self.backend,
+            SinCos {
+                x,
+                out,
+                _life: Default::default(),
+            },
+        );
+        Ok(())
+    }
+
+    /// `atan2(y[i], x[i])` in `[−π, π]`: the polynomial of the SIMD lanes (scalar backend: the
+    /// standard library's, or `libm`'s), within 1.42 ulp (f32) / 1 ulp (f64); see
+    /// [`crate::batch`]. Infinite
+    /// arguments give NaN on the vector backends.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless the three slices are equally long.
+    pub fn atan2(self, y: &[Real], x: &[Real], out: &mut [Real]) -> Result<(), Error> {
+        expect::<1, Real>(x, y.len())?;
+        expect::<1, Real>(out, y.len())?;
+        run(
+            self.backend,
+            Atan2 {
+                y,
+                x,
+                out,
+                _life: Default::default(),
+            },
+        );
+        Ok(())
+    }
+}
+
 /// Radians per degree, correctly rounded.
 #[allow(clippy::excessive_precision)]
 const RAD_PER_DEG: Real = 0.017_453_292_519_943_295_769_236_907_684_886_13;
@@ -978,4 +1035,14 @@ on_best! {
     quat_to_axis_angle[Q: Records<4>, A: Records<4>](q: &[Q], out: &mut [A])
         -> Result<(), Error>;
     normalize[Q: Records<4>, P: Records<4>](q: &[Q], out: &mut [P]) -> Result<usize, Error>;
+    sin_cos[S: Records<2>](x: &[Real], out: &mut [S]) -> Result<(), Error>;
+}
+
+/// [`Batch::atan2`] on the fastest backend.
+///
+/// # Errors
+/// As [`Batch::atan2`].
+#[inline]
+pub fn atan2(y: &[Real], x: &[Real], out: &mut [Real]) -> Result<(), Error> {
+    Batch::best().atan2(y, x, out)
 }

@@ -41,7 +41,6 @@ def show(name, coef, err):
     print("   ", ", ".join(mp.nstr(c, 25) for c in coef))
 
 
-t8 = mp.tan(mp.pi / 8)
 q4 = mp.pi / 4
 # atan(t) = t + t³·P(t²): relative error t²·|ΔP|.
 atan_g = lambda s: (mp.atan(mp.sqrt(s)) / mp.sqrt(s) - 1) / s
@@ -50,10 +49,10 @@ sin_g = lambda s: (mp.sin(mp.sqrt(s)) / mp.sqrt(s) - 1) / s
 # cos(r) = 1 − r²/2 + r⁴·Q(r²): absolute error r⁴·|ΔQ|.
 cos_g = lambda s: (mp.cos(mp.sqrt(s)) - 1 + s / 2) / (s * s)
 
-for deg in (3, 4):
-    show(f"atan f32, P degree {deg}", *fit(atan_g, lambda s: s, mp.mpf(10) ** -30, t8**2, deg))
-for deg in (9, 10, 11):
-    show(f"atan f64, P degree {deg}", *fit(atan_g, lambda s: s, mp.mpf(10) ** -30, t8**2, deg))
+# atan on |t| <= 1/2 (vmath.rs reduces by pi/4 when min/max >= 1/2): f32 degree 5, f64 12.
+for deg in (5, 12):
+    show(f"atan, P degree {deg}", *fit(atan_g, lambda s: s, mp.mpf(10) ** -30, mp.mpf(1) / 4, deg))
+# f32: degree 2 for both; f64: degree 5 for both.
 for deg in (2, 3):
     show(f"sin f32, P degree {deg}", *fit(sin_g, lambda s: s, mp.mpf(10) ** -30, q4**2, deg))
     show(f"cos f32, Q degree {deg}", *fit(cos_g, lambda s: s * s, mp.mpf(10) ** -30, q4**2, deg))

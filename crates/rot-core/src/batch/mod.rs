@@ -39,8 +39,8 @@
 //!
 //! | | f32 | f64 |
 //! |---|---|---|
-//! | `sin_cos` lanes, vs the standard library | ≤ 1 ulp (or 6e-8 absolute near a zero) | ≤ 1 ulp (or 1.2e-16) |
-//! | `atan2` lanes, vs the standard library | ≤ 2 ulp | ≤ 2 ulp |
+//! | `sin_cos` lanes (`\|x\| ≤ 16`; anywhere) | 0.86 ulp; 2.2 ulp or 5.1e-8 absolute | 1.0 ulp |
+//! | `atan2` lanes | 1.42 ulp | 1.0 ulp |
 //! | every kernel, angle to the f64 per-element result (f32) or to scipy-exact f64 | ≤ 1e-6 rad | ≤ 1e-13 rad |
 //! | returned quaternions, \|\|q\| − 1\| | ≤ 3e-7 | ≤ 1e-15 |
 //!

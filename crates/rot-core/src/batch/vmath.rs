@@ -9,12 +9,11 @@
 //!
 //! | function | f32 (SSE2, AVX2+FMA) | f64 (SSE2, AVX2+FMA) |
 //! |---|---|---|
-//! | `sin_cos` | ≤ 1 ulp, or 6e-8 absolute | ≤ 1 ulp, or 1.2e-16 absolute |
-//! | `atan2` | ≤ 2 ulp | ≤ 2 ulp |
+//! | `sin_cos`, `\|x\| ≤ 16` | 0.86 ulp | 1.0 ulp |
+//! | `sin_cos`, any `x` | 2.2 ulp (near zeros of sin/cos at `\|x\|` in the thousands), 5.1e-8 absolute | 1.0 ulp, 1.1e-16 absolute |
+//! | `atan2`, any `(y, x)` | 1.42 ulp | 1.0 ulp |
 //!
-//! (`sin_cos`: the ulp bound is relative to the result; near a zero of sin or cos the
-//! absolute bound applies, as it does for the standard library's result to within its own
-//! rounding.)
+//! (ulp of the result; the f64 figures include the standard library's own rounding.)
 
 use super::lanes::{Elem, Lanes};
 use crate::math::Float;
@@ -32,13 +31,23 @@ pub(crate) fn sin_cos<L: Lanes>(x: L) -> (L, L) {
     // k = round(x·2/π), exactly representable; r = x − k·π/2 in three parts.
     let k = (x * L::splat(L::Elem::FRAC_2_PI) + magic) - magic;
     let [p1, p2, p3] = L::Elem::PIO2;
-    let r = (x - k * L::splat(p1)) - k * L::splat(p2);
-    let r = r - k * L::splat(p3);
+    // y = x − k·p1 is exact; r + e = y − k·p2 − k·p3 to twice the working precision (the
+    // error of the subtraction recovered exactly, Dekker's Fast2Sum, since |y| ≥ |k·p2|).
+    let y = x - k * L::splat(p1);
+    let kp2 = k * L::splat(p2);
+    let r = y - kp2;
+    let e = ((y - r) - kp2) - k * L::splat(p3);
+    let r = r + e;
+    let e = e - (r - (y - kp2));
     let r2 = r * r;
-    let s = (r * r2).mul_add(r2.poly(L::Elem::SIN), r);
+    // sin(r + e) = r + (r³·P(r²) + e) and cos(r + e) = (1 − r²/2) + (r⁴·Q(r²) − r·e), the
+    // rounding of 1 − r²/2 recovered as in fdlibm's kernel: both within an ulp.
+    let s = r + (r * r2).mul_add(r2.poly(L::Elem::SIN), e);
     let half = L::splat(L::Elem::from_f64(0.5));
     let one = L::splat(L::Elem::ONE);
-    let c = (r2 * r2).mul_add(r2.poly(L::Elem::COS), one - half * r2);
+    let hz = half * r2;
+    let w = one - hz;
+    let c = w + (((one - w) - hz) + (r2 * r2).mul_add(r2.poly(L::Elem::COS), -(r * e)));
     // k mod 4 from q = k − 4·round(k/4) ∈ {−2, …, 2} and k − 2·round(k/2) ∈ {−1, 0, 1}.
     let quarter = L::splat(L::Elem::from_f64(0.25));
     let four = L::splat(L::Elem::from_f64(4.0));
@@ -87,24 +96,29 @@ fn sin_cos_scalar_lanes<L: Lanes>(x: L, big: L::Mask, sin: L, cos: L) -> (L, L) 
 /// (`atan2(±0, +0) = ±0`, `atan2(±0, −0) = ±π`).
 ///
 /// With `a = min(|x|, |y|)`, `b = max(|x|, |y|)`: `t = a/b`, or `t = (a − b)/(a + b)` (and
-/// `+π/4`) when `a/b > tan(π/8)`, one division either way; then the odd minimax polynomial on
-/// `|t| ≤ tan(π/8)` and the octant's reflections `π/2 − r`, `π − r` and sign. NaN in either
-/// argument gives NaN; infinite arguments give NaN (not needed by any kernel).
+/// `+π/4`) when `a > b/2`, one division either way; then the odd minimax polynomial on
+/// `|t| ≤ 1/2` and the octant's reflections `π/2 − r`, `π − r` and sign. The switch at `1/2`
+/// (rather than the usual `tan(π/8)`) makes `a − b` exact (Sterbenz), which saves an ulp.
+/// NaN in either argument gives NaN; infinite arguments give NaN (not needed by any kernel).
 #[inline(always)]
 pub(crate) fn atan2<L: Lanes>(y: L, x: L) -> L {
     let zero = L::splat(L::Elem::ZERO);
     let (ax, ay) = (x.abs(), y.abs());
     let (lo, hi) = (ax.min(ay), ax.max(ay));
-    let reduce = lo.gt(hi * L::splat(L::Elem::TAN_PI_8));
+    let reduce = lo.gt(hi * L::splat(L::Elem::from_f64(0.5)));
     let num = L::select(reduce, lo - hi, lo);
     let den = L::select(reduce, lo + hi, hi);
     // 0/0 (both arguments zero) gives t = 0.
     let t = L::select(den.eq(zero), zero, num / den);
     let t2 = t * t;
-    let r = (t * t2).mul_add(t2.poly(L::Elem::ATAN), t);
-    let r = L::select(reduce, r + L::splat(L::Elem::FRAC_PI_4), r);
-    let r = L::select(ay.gt(ax), L::splat(L::Elem::FRAC_PI_2) - r, r);
-    let r = L::select(x.sign_negative(), L::splat(L::Elem::PI) - r, r);
+    // The constants π/4, π/2, π are added as two parts (`hi + lo`), which saves the ulp that
+    // their own rounding would cost.
+    let [pi_lo, pi2_lo, pi4_lo] = L::Elem::PI_LO.map(L::splat);
+    let zero_or = |m, v| L::select(m, v, zero);
+    let p = (t * t2).mul_add(t2.poly(L::Elem::ATAN), zero_or(reduce, pi4_lo));
+    let r = zero_or(reduce, L::splat(L::Elem::FRAC_PI_4)) + (t + p);
+    let r = L::select(ay.gt(ax), L::splat(L::Elem::FRAC_PI_2) - (r - pi2_lo), r);
+    let r = L::select(x.sign_negative(), L::splat(L::Elem::PI) - (r - pi_lo), r);
     // NaN (and infinite) arguments: x − x is NaN, else 0.
     let r = r + ((x - x) + (y - y));
     r.neg_if(y.sign_negative())

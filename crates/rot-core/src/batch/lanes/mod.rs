@@ -29,8 +29,8 @@ pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
     const FRAC_PI_4: Self;
     /// `2/π`.
     const FRAC_2_PI: Self;
-    /// `tan(π/8) = √2 − 1`.
-    const TAN_PI_8: Self;
+    /// `π − PI`, `π/2 − FRAC_PI_2`, `π/4 − FRAC_PI_4`: the rounding errors of the constants.
+    const PI_LO: [Self; 3];
     /// `1.5·2^(p−1)` for `p` mantissa bits: `(x + M) − M` rounds `x` to an integer (ties to
     /// even) for `|x| < 2^(p−2)`.
     const ROUND_MAGIC: Self;
@@ -39,7 +39,7 @@ pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
     const PIO2: [Self; 3];
     /// Largest `|x|` the polynomial `sin_cos` reduces (beyond it: the scalar library).
     const SINCOS_LIMIT: Self;
-    /// `atan(t) = t + t³·P(t²)` on `|t| ≤ tan(π/8)`: the coefficients of `P`, lowest first.
+    /// `atan(t) = t + t³·P(t²)` on `|t| ≤ 1/2`: the coefficients of `P`, lowest first.
     const ATAN: &'static [Self];
     /// `sin(r) = r + r³·P(r²)` on `|r| ≤ π/4`.
     const SIN: &'static [Self];
@@ -54,25 +54,26 @@ pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
 }
 
 // Coefficients: near-minimax fits by `fit.py` (in this folder), error of the approximation
-// itself far below half an ulp (atan: 6.6e-10 relative in f32, 1.2e-18 in f64; sin: 3.6e-9,
+// itself far below half an ulp (atan: 2.4e-10 relative in f32, 2.0e-19 in f64; sin: 3.6e-9,
 // 3.4e-18; cos: 9.5e-11, 4.7e-20).
 impl Elem for f32 {
     const PI: f32 = core::f32::consts::PI;
     const FRAC_PI_2: f32 = core::f32::consts::FRAC_PI_2;
     const FRAC_PI_4: f32 = core::f32::consts::FRAC_PI_4;
     const FRAC_2_PI: f32 = core::f32::consts::FRAC_2_PI;
-    const TAN_PI_8: f32 = 0.414_213_57;
+    const PI_LO: [f32; 3] = [-8.742_278e-8, -4.371_139e-8, -2.185_569_5e-8];
     const ROUND_MAGIC: f32 = 12_582_912.0;
     // 12 + 12 bits, then the rest: exact products for |k| ≤ 2^12.
     const PIO2: [f32; 3] = [1.570_800_8, -4.453_584_6e-6, -8.705_516e-10];
     const SINCOS_LIMIT: f32 = 6000.0;
     const DOT_PAIRWISE: bool = true;
     const ATAN: &'static [f32] = &[
-        -0.333_333_16,
-        0.199_984_89,
-        -0.142_438_48,
-        0.105_959_98,
-        -0.060_834_456,
+        -0.333_333_27,
+        0.199_994_99,
+        -0.142_722_51,
+        0.109_423_676,
+        -0.079_891_17,
+        0.038_791_852,
     ];
     const SIN: &'static [f32] = &[-0.166_666_55, 0.008_332_178, -1.951_729_8e-4];
     const COS: &'static [f32] = &[0.041_666_646, -0.001_388_736_7, 2.443_845e-5];
@@ -88,7 +89,11 @@ impl Elem for f64 {
     const FRAC_PI_2: f64 = core::f64::consts::FRAC_PI_2;
     const FRAC_PI_4: f64 = core::f64::consts::FRAC_PI_4;
     const FRAC_2_PI: f64 = core::f64::consts::FRAC_2_PI;
-    const TAN_PI_8: f64 = 0.414_213_562_373_095_048_8;
+    const PI_LO: [f64; 3] = [
+        1.224_646_799_147_353_2e-16,
+        6.123_233_995_736_766e-17,
+        3.061_616_997_868_383e-17,
+    ];
     const ROUND_MAGIC: f64 = 6_755_399_441_055_744.0;
     // 33 + 33 bits, then the rest: exact products for |k| ≤ 2^20.
     const PIO2: [f64; 3] = [
@@ -99,17 +104,19 @@ impl Elem for f64 {
     const SINCOS_LIMIT: f64 = 1.5e6;
     const DOT_PAIRWISE: bool = false;
     const ATAN: &'static [f64] = &[
-        -0.333_333_333_333_331_991_053_250_1,
-        0.199_999_999_999_540_810_522_175_2,
-        -0.142_857_142_802_484_129_988_167_2,
-        0.111_111_107_861_332_861_154_477_2,
-        -0.090_908_978_363_251_444_327_677_63,
-        0.076_920_616_350_199_042_310_060_05,
-        -0.066_631_203_611_272_837_835_735_95,
-        0.058_480_087_576_207_208_192_928_63,
-        -0.050_398_448_265_519_845_124_957_44,
-        0.038_078_304_288_105_332_441_038_38,
-        -0.017_922_261_807_726_162_977_085_35,
+        -0.333_333_333_333_333_129_196_191_4,
+        0.199_999_999_999_934_446_245_016_7,
+        -0.142_857_142_849_776_847_249_339_5,
+        0.111_111_110_693_605_652_246_988_3,
+        -0.090_909_076_919_946_061_563_045_02,
+        0.076_922_774_753_608_494_190_352_29,
+        -0.066_662_236_907_790_772_242_126_55,
+        0.058_778_092_713_911_392_219_151_46,
+        -0.052_300_298_619_356_499_877_081_27,
+        0.045_895_324_508_562_859_203_492_37,
+        -0.037_121_281_723_992_878_289_184_41,
+        0.023_659_294_582_563_911_357_951_71,
+        -0.008_368_760_028_474_201_368_754_778,
     ];
     const SIN: &'static [f64] = &[
         -0.166_666_666_666_666_320_673_194_7,
@@ -362,6 +369,7 @@ scalar_lanes!(f32);
 scalar_lanes!(f64);
 
 /// Implements the arithmetic operators of a vector lane type from intrinsics.
+#[allow(unused_macros)]
 macro_rules! vector_ops {
     ($t:ident, add: $add:expr, sub: $sub:expr, mul: $mul:expr, div: $div:expr, neg: $neg:expr) => {
         impl core::ops::Add for $t {
@@ -411,6 +419,7 @@ macro_rules! vector_ops {
 pub(crate) use vector_ops;
 
 /// Implements the mask operators of a vector mask type from intrinsics.
+#[allow(unused_macros)]
 macro_rules! mask_ops {
     ($m:ident, and: $and:expr, or: $or:expr, not: $not:expr) => {
         impl core::ops::BitAnd for $m {

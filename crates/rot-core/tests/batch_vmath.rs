@@ -1,0 +1,194 @@
+//! The vectorised `sin_cos` and `atan2` of the batch backends, against the standard library
+//! over dense samples of their whole domains: the ulp bounds stated in `rot_core::batch`.
+//!
+//! f32 results are compared with the f64 standard library on the same input (exact to far
+//! below an f32 ulp), f64 results with the f64 standard library (within its own ulp). Print
+//! the measured worst cases with
+//! `cargo test -p rot-core --test batch_vmath -- --nocapture 2>&1 | grep measured`.
+
+mod common;
+use common::Rng;
+
+/// Sample points for `sin_cos`: uniform over the reduced range and beyond the polynomial's
+/// limit, small and tiny arguments, and every float within a few ulp of `k·π/2`.
+fn sincos_points(limit: f64, near_ulp: impl Fn(f64, i32) -> f64) -> Vec<f64> {
+    let mut rng = Rng::new(0x51C0);
+    let mut v: Vec<f64> = Vec::new();
+    for _ in 0..100_000 {
+        v.push(rng.uniform(-4.0, 4.0));
+        v.push(rng.uniform(-1.3 * limit, 1.3 * limit));
+        v.push(rng.sym() * 10f64.powf(rng.uniform(-30.0, 3.0)));
+    }
+    let mut k = 1.0;
+    while k < limit * 0.63 {
+        let c = k * core::f64::consts::FRAC_PI_2;
+        for d in -3..=3 {
+            v.push(near_ulp(c, d));
+            v.push(-near_ulp(c, d));
+        }
+        k = if k < 2000.0 {
+            k + 1.0
+        } else {
+            (k * 1.01).round()
+        };
+    }
+    v.extend([0.0, -0.0, 1e-40, -1e-40, 1e30, -1e30]);
+    v
+}
+
+/// Sample points `(y, x)` for `atan2`: every direction at many radii, the axes and diagonals,
+/// signed zeros, and ratios near the reduction's switch at `tan(π/8)`.
+fn atan2_points() -> Vec<(f64, f64)> {
+    let mut rng = Rng::new(0xA7A2);
+    let mut v = Vec::new();
+    for _ in 0..300_000 {
+        let a = rng.uniform(-core::f64::consts::PI, core::f64::consts::PI);
+        let r = 10f64.powf(rng.uniform(-30.0, 30.0));
+        v.push((r * a.sin(), r * a.cos()));
+    }
+    for _ in 0..50_000 {
+        let t = 0.414_213_562 * (1.0 + 1e-6 * rng.sym());
+        let s = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+        v.push((s * t, 1.0));
+        v.push((1.0, s * t));
+    }
+    for (y, x) in [
+        (0.0, 1.0),
+        (-0.0, 1.0),
+        (0.0, -1.0),
+        (-0.0, -1.0),
+        (1.0, 0.0),
+        (-1.0, 0.0),
+        (1.0, -0.0),
+        (0.0, 0.0),
+        (-0.0, 0.0),
+        (0.0, -0.0),
+        (-0.0, -0.0),
+        (1.0, 1.0),
+        (-1.0, 1.0),
+        (1.0, -1.0),
+        (-1.0, -1.0),
+    ] {
+        v.push((y, x));
+    }
+    v
+}
+
+macro_rules! vmath_suite {
+    ($name:ident, $Real:ident, $module:ident,
+     sin_ulp: $sin_ulp:expr, sin_ulp_any: $sin_ulp_any:expr, sin_abs: $sin_abs:expr, atan2_ulp: $atan2_ulp:expr) => {
+        mod $name {
+            use super::*;
+            use rot_core::$module::batch::{Backend, Batch};
+            type Real = $Real;
+
+            /// One ulp of the value `r` (given exactly, in f64) in this precision.
+            fn ulp(r: f64) -> f64 {
+                let a = (r as Real).abs();
+                if a == 0.0 {
+                    return f64::from(Real::MIN_POSITIVE) * f64::from(Real::EPSILON);
+                }
+                f64::from(Real::from_bits(a.to_bits() + 1) - a)
+            }
+
+            fn near_ulp(c: f64, d: i32) -> f64 {
+                let mut x = c as Real;
+                for _ in 0..d.abs() {
+                    x = if d > 0 { x.next_up() } else { x.next_down() };
+                }
+                f64::from(x)
+            }
+
+            fn backends() -> impl Iterator<Item = Batch> {
+                Backend::available()
+                    .filter(|b| *b != Backend::Scalar)
+                    .filter_map(Batch::with_backend)
+            }
+
+            #[test]
+            fn sin_cos_is_within_its_ulp_bound_of_the_standard_library() {
+                let xs: Vec<Real> = sincos_points(6000.0, near_ulp)
+                    .into_iter()
+                    .map(|x| x as Real)
+                    .collect();
+                for b in backends() {
+                    let mut out = vec![[0.0 as Real; 2]; xs.len()];
+                    b.sin_cos(&xs, &mut out).unwrap();
+                    // Worst ulp error for |x| <= 16 and anywhere, worst absolute error.
+                    let (mut small, mut any, mut worst_abs, mut at) = (0.0f64, 0.0f64, 0.0f64, 0.0);
+                    for (x, [s, c]) in xs.iter().zip(&out) {
+                        let x64 = f64::from(*x);
+                        for (got, want) in [(*s, x64.sin()), (*c, x64.cos())] {
+                            let err = (f64::from(got) - want).abs();
+                            worst_abs = worst_abs.max(err);
+                            let u = err / ulp(want);
+                            if x64.abs() <= 16.0 && u > small {
+                                (small, at) = (u, x64);
+                            }
+                            any = any.max(u);
+                        }
+                    }
+                    eprintln!(
+                        "measured {} {}: sin_cos worst {small:.3} ulp for |x| <= 16 (at {at:e}), \
+                         {any:.3} ulp anywhere, worst absolute {worst_abs:e}",
+                        stringify!($Real),
+                        b.backend().name()
+                    );
+                    assert!(small <= $sin_ulp, "{small} ulp at {at:e}");
+                    assert!(any <= $sin_ulp_any, "{any} ulp");
+                    assert!(worst_abs <= $sin_abs, "{worst_abs:e}");
+                }
+            }
+
+            #[test]
+            fn atan2_is_within_its_ulp_bound_of_the_standard_library() {
+                let pts: Vec<(Real, Real)> = atan2_points()
+                    .into_iter()
+                    .map(|(y, x)| (y as Real, x as Real))
+                    .collect();
+                let y: Vec<Real> = pts.iter().map(|p| p.0).collect();
+                let x: Vec<Real> = pts.iter().map(|p| p.1).collect();
+                for b in backends() {
+                    let mut out = vec![0.0 as Real; y.len()];
+                    b.atan2(&y, &x, &mut out).unwrap();
+                    let (mut worst, mut at) = (0.0f64, (0.0, 0.0));
+                    for ((y, x), got) in y.iter().zip(&x).zip(&out) {
+                        let want = f64::from(*y).atan2(f64::from(*x));
+                        let u = (f64::from(*got) - want).abs() / ulp(want);
+                        if u > worst {
+                            (worst, at) = (u, (*y, *x));
+                        }
+                        // Signs of zero and the ends of the range as the standard library's.
+                        if want == 0.0 || want.abs() == core::f64::consts::PI {
+                            assert_eq!(f64::from(*got).to_bits(), (want as Real as f64).to_bits());
+                        }
+                        assert!(got.abs() <= core::$Real::consts::PI);
+                    }
+                    eprintln!(
+                        "measured {} {}: atan2 worst {worst:.3} ulp (at y, x = {at:?})",
+                        stringify!($Real),
+                        b.backend().name()
+                    );
+                    assert!(worst <= $atan2_ulp, "{worst} ulp at {at:?}");
+                }
+            }
+
+            #[test]
+            fn nan_in_gives_nan_out() {
+                for b in backends() {
+                    let mut sc = [[0.0 as Real; 2]; 3];
+                    b.sin_cos(&[Real::NAN, Real::INFINITY, -Real::INFINITY], &mut sc)
+                        .unwrap();
+                    assert!(sc.iter().flatten().all(|v| v.is_nan()));
+                    let mut out = [0.0 as Real; 2];
+                    b.atan2(&[Real::NAN, 1.0], &[1.0, Real::NAN], &mut out)
+                        .unwrap();
+                    assert!(out.iter().all(|v| v.is_nan()));
+                }
+            }
+        }
+    };
+}
+
+vmath_suite!(single, f32, f32, sin_ulp: 0.9, sin_ulp_any: 2.25, sin_abs: 5.2e-8, atan2_ulp: 1.45);
+vmath_suite!(double, f64, f64, sin_ulp: 1.05, sin_ulp_any: 1.05, sin_abs: 1.12e-16, atan2_ulp: 1.05);
