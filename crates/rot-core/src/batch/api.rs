@@ -293,7 +293,9 @@ fn normalize_lanes<L: Lanes<Elem = Real>>(q: [L; 4]) -> ([L; 4], L::Mask) {
     let m = q[0].abs().max(q[1].abs()).max(q[2].abs().max(q[3].abs()));
     let s = q.map(|c| c / m);
     let l = super::rotation::dot4(s, s).sqrt();
-    let ok = L::splat(0.0).lt(m) & m.lt(L::splat(Real::INFINITY));
+    // m > 0 and finite, and no NaN among the components (then |s| ∈ [1, 2]; else NaN).
+    let inf = L::splat(Real::INFINITY);
+    let ok = L::splat(0.0).lt(m) & m.lt(inf) & l.lt(inf);
     let nan = L::splat(Real::NAN);
     let out = core::array::from_fn(|i| L::select(unit, q[i], L::select(ok, s[i] / l, nan)));
     (out, !(unit | ok))

@@ -1,0 +1,393 @@
+//! The batch kernels on every available backend, against the per-element API (the scalar path)
+//! and against f64 references: the accuracy bounds of the crate hold for batch results, tails
+//! and layouts give the same values, mismatched lengths are errors.
+//!
+//! Print the measured worst cases with
+//! `cargo test -p rot-core --test batch -- --nocapture 2>&1 | grep measured`.
+
+#![allow(clippy::unnecessary_cast, clippy::useless_conversion)]
+
+mod common;
+use common::Rng;
+
+macro_rules! batch_suite {
+    ($name:ident, $prec:ident, $Real:ident, $Quat:ident, $Vec3:ident, $Vec4:ident, $Mat3:ident,
+     // Worst angle (rad) of a batch result against the f64 reference.
+     accuracy: $acc:expr,
+     // Worst ||q| − 1| of returned quaternions.
+     unit: $unit:expr,
+     // Worst angle between a polynomial (sin/cos/atan2) batch result and the per-element one.
+     vs_scalar: $vs:expr,
+     // Worst |component| difference of FMA-contracted products against glam's.
+     fma: $fma:expr) => {
+        mod $name {
+            use super::Rng;
+            use rot_core::glam::{DQuat, DVec3};
+            use rot_core::glam::{$Mat3 as Mat3, $Quat as Quat, $Vec3 as Vec3};
+            use rot_core::$prec::batch::{self, Backend, Batch};
+            use rot_core::$prec::Rotation;
+            use rot_core::{Convention, Error};
+
+            type Real = $Real;
+
+            fn backends() -> Vec<Batch> {
+                Backend::available().filter_map(Batch::with_backend).collect()
+            }
+
+            fn q64(q: Quat) -> DQuat {
+                let [x, y, z, w] = q.to_array();
+                DQuat::from_xyzw(x as f64, y as f64, z as f64, w as f64).normalize()
+            }
+
+            /// Angle between two f64 quaternions (either sign).
+            fn ang(a: DQuat, b: DQuat) -> f64 {
+                let d = a.conjugate() * b;
+                2.0 * d.xyz().length().atan2(d.w.abs())
+            }
+
+            /// Random and adversarial unit quaternions: near 0° and 180°, axes a hair off the
+            /// coordinate axes, negative w.
+            fn quats(n: usize) -> Vec<Rotation> {
+                let mut rng = Rng::new(0xBA7C);
+                let mut v = Vec::new();
+                for i in 0..n {
+                    let q = match i % 4 {
+                        0 | 1 => rng.quat(),
+                        2 => {
+                            let e = 10f64.powf(rng.uniform(-9.0, -1.0));
+                            let a = rng.unit3();
+                            [a[0] * e, a[1] * e, a[2] * e, if rng.unit() < 0.5 { 1.0 } else { -1.0 }]
+                        }
+                        _ => {
+                            let e = 10f64.powf(rng.uniform(-9.0, -1.0));
+                            let k = (rng.next_u64() % 3) as usize;
+                            let mut q = [e * rng.sym(), e * rng.sym(), e * rng.sym(), e * rng.sym()];
+                            q[k] = 1.0;
+                            q
+                        }
+                    };
+                    let q = q.map(|c| c as Real);
+                    v.push(Rotation::from_xyzw(q[0], q[1], q[2], q[3]).unwrap());
+                }
+                v
+            }
+
+            fn rq(r: &[Rotation]) -> Vec<Quat> {
+                r.iter().map(|r| r.to_quat()).collect()
+            }
+
+            fn unit_err(q: Quat) -> f64 {
+                (q64_raw(q).length() - 1.0).abs()
+            }
+
+            fn q64_raw(q: Quat) -> DQuat {
+                let [x, y, z, w] = q.to_array();
+                DQuat::from_xyzw(x as f64, y as f64, z as f64, w as f64)
+            }
+
+            #[test]
+            fn quat_to_mat3_equals_to_matrix_in_every_layout() {
+                let r = quats(203);
+                let q = rq(&r);
+                for b in backends() {
+                    let mut rows = vec![[0.0 as Real; 9]; q.len()];
+                    b.quat_to_mat3(&q, &mut rows).unwrap();
+                    let mut glam = vec![Mat3::ZERO; q.len()];
+                    b.quat_to_mat3(&r, &mut glam).unwrap();
+                    let mut flat_col = vec![0.0 as Real; 9 * q.len()];
+                    b.quat_to_mat3_colmajor(&q, &mut flat_col).unwrap();
+                    let mut rows2 = vec![[[0.0 as Real; 3]; 3]; q.len()];
+                    let flat_q: Vec<Real> = q.iter().flat_map(|q| q.to_array()).collect();
+                    b.quat_to_mat3(&flat_q, &mut rows2).unwrap();
+                    for i in 0..q.len() {
+                        let m = r[i].to_matrix();
+                        // The same formula, no contraction: bit for bit.
+                        assert_eq!(glam[i], m, "{:?}", b.backend());
+                        assert_eq!(rows2[i], r[i].to_rows());
+                        assert_eq!(rows[i], *bytemuck_rows(&r[i].to_rows()));
+                        assert_eq!(&flat_col[9 * i..9 * i + 9], &m.to_cols_array());
+                    }
+                }
+            }
+
+            fn bytemuck_rows(r: &[[Real; 3]; 3]) -> &[Real; 9] {
+                // A row-major [[Real; 3]; 3] is the row-major [Real; 9].
+                // SAFETY: same size, alignment and layout.
+                unsafe { &*(r as *const [[Real; 3]; 3]).cast::<[Real; 9]>() }
+            }
+
+            #[test]
+            fn mat3_to_quat_equals_from_matrix_unchecked() {
+                let r = quats(203);
+                let m: Vec<Mat3> = r.iter().map(|r| r.to_matrix()).collect();
+                let rows: Vec<[Real; 9]> = m.iter().map(|m| m.transpose().to_cols_array()).collect();
+                let cols: Vec<[Real; 9]> = m.iter().map(|m| m.to_cols_array()).collect();
+                for b in backends() {
+                    let mut a = vec![Quat::IDENTITY; m.len()];
+                    let mut c = vec![[0.0 as Real; 4]; m.len()];
+                    let mut d = vec![Rotation::IDENTITY; m.len()];
+                    b.mat3_to_quat(&m, &mut a).unwrap();
+                    b.mat3_to_quat(&rows, &mut c).unwrap();
+                    b.mat3_colmajor_to_quat(&cols, &mut d).unwrap();
+                    for i in 0..m.len() {
+                        let want = Rotation::from_matrix_unchecked(m[i]).to_quat();
+                        assert_eq!(a[i], want, "{:?}", b.backend());
+                        assert_eq!(c[i], want.to_array());
+                        assert_eq!(d[i].to_quat(), want);
+                    }
+                }
+            }
+
+            /// Euler angles in every convention, near and at gimbal lock included.
+            fn euler_inputs(c: Convention, rng: &mut Rng, n: usize) -> Vec<[Real; 3]> {
+                let tb = c.sequence.is_tait_bryan();
+                (0..n)
+                    .map(|i| {
+                        let pi = core::f64::consts::PI;
+                        let (a, cc) = (rng.uniform(-pi, pi), rng.uniform(-pi, pi));
+                        let sing = if tb {
+                            if rng.unit() < 0.5 { pi / 2.0 } else { -pi / 2.0 }
+                        } else if rng.unit() < 0.5 {
+                            0.0
+                        } else {
+                            pi
+                        };
+                        let mid = match i % 3 {
+                            0 => if tb { rng.uniform(-pi / 2.0, pi / 2.0) } else { rng.uniform(0.0, pi) },
+                            1 => sing - sing.signum() * 10f64.powf(rng.uniform(-9.0, -3.0)),
+                            _ => sing,
+                        };
+                        [a as Real, mid as Real, cc as Real]
+                    })
+                    .collect()
+            }
+
+            #[test]
+            fn euler_to_quat_is_accurate_in_all_24_conventions() {
+                let mut rng = Rng::new(0xE7);
+                let (mut worst, mut worst_scalar, mut worst_unit) = (0.0f64, 0.0f64, 0.0f64);
+                for c in Convention::ALL {
+                    let e = euler_inputs(c, &mut rng, 300);
+                    for b in backends() {
+                        let mut q = vec![Quat::IDENTITY; e.len()];
+                        b.euler_to_quat(c, &e, &mut q).unwrap();
+                        for (a, q) in e.iter().zip(&q) {
+                            let want = rot_core::f64::Rotation::from_euler(
+                                c, a.map(|x| x as f64)).unwrap().to_quat();
+                            worst = worst.max(ang(q64(*q), want));
+                            let scalar = Rotation::from_euler_unchecked(c, *a).to_quat();
+                            worst_scalar = worst_scalar.max(ang(q64(*q), q64(scalar)));
+                            worst_unit = worst_unit.max(unit_err(*q));
+                        }
+                    }
+                }
+                eprintln!("measured {}: euler_to_quat {worst:e} rad (vs per-element {worst_scalar:e}), unit {worst_unit:e}", stringify!($Real));
+                assert!(worst <= $acc, "{worst:e}");
+                assert!(worst_scalar <= $vs, "{worst_scalar:e}");
+                assert!(worst_unit <= $unit, "{worst_unit:e}");
+            }
+
+            #[test]
+            fn quat_to_euler_rebuilds_the_rotation_and_flags_gimbal_lock_as_to_euler() {
+                let mut rng = Rng::new(0xE8);
+                let (mut worst, mut worst_lock) = (0.0f64, 0usize);
+                for c in Convention::ALL {
+                    let e = euler_inputs(c, &mut rng, 300);
+                    let r: Vec<Rotation> =
+                        e.iter().map(|a| Rotation::from_euler(c, *a).unwrap()).collect();
+                    for b in backends() {
+                        let mut out = vec![Vec3::ZERO; r.len()];
+                        let mut flags = vec![false; r.len()];
+                        let n = b.quat_to_euler_with_flags(c, &r, &mut out, &mut flags).unwrap();
+                        let mut flat = vec![0.0 as Real; 3 * r.len()];
+                        assert_eq!(b.quat_to_euler(c, &r, &mut flat).unwrap(), n);
+                        assert_eq!(n, flags.iter().filter(|f| **f).count());
+                        worst_lock = worst_lock.max(n);
+                        for i in 0..r.len() {
+                            let s = r[i].to_euler(c);
+                            assert_eq!(flags[i], s.gimbal_lock, "{c} {:?}", b.backend());
+                            assert_eq!(&flat[3 * i..3 * i + 3], &out[i].to_array());
+                            if s.gimbal_lock {
+                                assert_eq!(out[i].z, 0.0);
+                            }
+                            let rebuilt = rot_core::f64::Rotation::from_euler(
+                                c, out[i].to_array().map(|x| x as f64)).unwrap().to_quat();
+                            worst = worst.max(ang(rebuilt, q64(r[i].to_quat())));
+                        }
+                    }
+                }
+                eprintln!("measured {}: quat_to_euler rebuild {worst:e} rad", stringify!($Real));
+                assert!(worst <= $acc, "{worst:e}");
+                assert!(worst_lock > 0);
+            }
+
+            #[test]
+            fn products_and_rotations_match_glam() {
+                let r = quats(131);
+                let q = rq(&r);
+                let p: Vec<Quat> = q.iter().rev().copied().collect();
+                let mut rng = Rng::new(0x7E);
+                let v: Vec<Vec3> = (0..q.len())
+                    .map(|_| Vec3::from_array(rng.unit3().map(|c| (3.0 * c) as Real)))
+                    .collect();
+                for b in backends() {
+                    let mut m = vec![Quat::IDENTITY; q.len()];
+                    b.quat_mul(&q, &p, &mut m).unwrap();
+                    let mut m1 = vec![Quat::IDENTITY; q.len()];
+                    b.quat_mul_one_many(q[3], &p, &mut m1).unwrap();
+                    let mut m2 = vec![Quat::IDENTITY; q.len()];
+                    b.quat_mul_many_one(&q, p[5], &mut m2).unwrap();
+                    let mut w = vec![Vec3::ZERO; q.len()];
+                    b.rotate(&q, &v, &mut w).unwrap();
+                    let mut w1 = vec![Vec3::ZERO; q.len()];
+                    b.rotate_one(r[7], &v, &mut w1).unwrap();
+                    let mut worst = 0.0f64;
+                    for i in 0..q.len() {
+                        for (got, want) in [(m[i], q[i] * p[i]), (m1[i], q[3] * p[i]), (m2[i], q[i] * p[5])] {
+                            worst = worst.max(f64::from(rot_core::glam::$Vec4::from(got - want).abs().max_element()));
+                        }
+                        for (got, want) in [(w[i], q[i] * v[i]), (w1[i], q[7] * v[i])] {
+                            worst = worst.max(f64::from((got - want).abs().max_element()) / 3.0);
+                        }
+                    }
+                    assert!(worst <= $fma, "{worst:e} {:?}", b.backend());
+                }
+            }
+
+            #[test]
+            fn slerp_and_nlerp_equal_the_per_element_ones() {
+                let r = quats(97);
+                let s: Vec<Rotation> = r.iter().rev().copied().collect();
+                let ts: Vec<Real> = (0..=40).map(|i| i as Real / 40.0)
+                    .chain([-0.5, 1.5, Real::NAN]).collect();
+                for b in backends() {
+                    for &t in &[0.0, 0.3, 0.5, 0.77, 1.0, -0.25, 1.5] {
+                        let mut o = vec![Rotation::IDENTITY; r.len()];
+                        b.slerp(&r, &s, t, &mut o).unwrap();
+                        let mut n = vec![Rotation::IDENTITY; r.len()];
+                        b.nlerp(&r, &s, t, &mut n).unwrap();
+                        for i in 0..r.len() {
+                            assert_eq!(o[i], r[i].slerp(s[i], t), "{t} {:?}", b.backend());
+                            assert_eq!(n[i], r[i].nlerp(s[i], t));
+                        }
+                    }
+                    let mut o = vec![[0.0 as Real; 4]; ts.len()];
+                    b.slerp_many_t(r[1], r[2], &ts, &mut o).unwrap();
+                    for (t, o) in ts.iter().zip(&o) {
+                        assert_eq!(*o, r[1].slerp(r[2], *t).to_xyzw());
+                    }
+                }
+            }
+
+            #[test]
+            fn rotation_vectors_and_axis_angle_round_trip_accurately() {
+                let r = quats(401);
+                let (mut worst, mut worst_scalar, mut worst_unit) = (0.0f64, 0.0f64, 0.0f64);
+                for b in backends() {
+                    let mut v = vec![Vec3::ZERO; r.len()];
+                    b.quat_to_rotvec(&r, &mut v).unwrap();
+                    let mut back = vec![Quat::IDENTITY; r.len()];
+                    b.rotvec_to_quat(&v, &mut back).unwrap();
+                    let mut aa = vec![[0.0 as Real; 4]; r.len()];
+                    b.quat_to_axis_angle(&r, &mut aa).unwrap();
+                    let axes: Vec<[Real; 3]> = aa.iter().map(|a| [a[0], a[1], a[2]]).collect();
+                    let angles: Vec<Real> = aa.iter().map(|a| a[3]).collect();
+                    let mut back2 = vec![Quat::IDENTITY; r.len()];
+                    b.axis_angle_to_quat(&axes, &angles, &mut back2).unwrap();
+                    for i in 0..r.len() {
+                        let want = q64(r[i].to_quat());
+                        // The f64 path on the f32 rotation vector, and the round trips.
+                        let v64 = DVec3::new(v[i].x as f64, v[i].y as f64, v[i].z as f64);
+                        let from64 = rot_core::f64::Rotation::from_rotvec(v64).unwrap().to_quat();
+                        for got in [from64, q64(back[i]), q64(back2[i])] {
+                            worst = worst.max(ang(got, want));
+                        }
+                        worst_unit = worst_unit.max(unit_err(back[i])).max(unit_err(back2[i]));
+                        let sv = r[i].to_rotvec();
+                        worst_scalar = worst_scalar.max(f64::from((sv - v[i]).abs().max_element()));
+                        let (axis, angle) = r[i].to_axis_angle();
+                        worst_scalar = worst_scalar.max(f64::from((angle - angles[i]).abs()));
+                        worst_scalar = worst_scalar.max(f64::from((axis - Vec3::from_array(axes[i])).abs().max_element()));
+                    }
+                }
+                eprintln!("measured {}: rotvec/axis-angle round trips {worst:e} rad (vs per-element {worst_scalar:e}), unit {worst_unit:e}", stringify!($Real));
+                assert!(worst <= $acc, "{worst:e}");
+                assert!(worst_scalar <= $vs, "{worst_scalar:e}");
+                assert!(worst_unit <= $unit, "{worst_unit:e}");
+            }
+
+            #[test]
+            fn normalize_equals_from_quat_and_counts_invalid_quaternions() {
+                let mut rng = Rng::new(0x40);
+                let mut q: Vec<[Real; 4]> = (0..101)
+                    .map(|_| rng.ball_quat().map(|c| (c * 10f64.powf(rng.uniform(-20.0, 20.0))) as Real))
+                    .collect();
+                q[3] = [0.0; 4];
+                q[10] = [Real::NAN, 0.0, 0.0, 1.0];
+                q[20] = [Real::INFINITY, 0.0, 0.0, 1.0];
+                q[30] = [0.0, 0.0, 0.0, 1.0];
+                for b in backends() {
+                    let mut out = vec![[0.0 as Real; 4]; q.len()];
+                    assert_eq!(b.normalize(&q, &mut out).unwrap(), 3);
+                    for (q, o) in q.iter().zip(&out) {
+                        match Rotation::from_quat(Quat::from_array(*q)) {
+                            Ok(r) => assert_eq!(r.to_xyzw(), *o, "{q:?} {:?}", b.backend()),
+                            Err(_) => assert!(o.iter().all(|c| c.is_nan())),
+                        }
+                    }
+                }
+            }
+
+            #[test]
+            fn every_length_gives_the_same_records_wherever_they_sit() {
+                let r = quats(40);
+                for b in backends() {
+                    let mut full = vec![[0.0 as Real; 3]; r.len()];
+                    b.quat_to_euler(Convention::YAW_PITCH_ROLL, &r, &mut full).unwrap();
+                    for start in 0..9 {
+                        for len in 0..(r.len() - start) {
+                            let mut part = vec![[0.0 as Real; 3]; len];
+                            b.quat_to_euler(Convention::YAW_PITCH_ROLL, &r[start..start + len], &mut part)
+                                .unwrap();
+                            assert_eq!(&part[..], &full[start..start + len], "{:?}", b.backend());
+                        }
+                    }
+                }
+            }
+
+            #[test]
+            fn mismatched_lengths_are_errors_not_panics() {
+                let q = [Quat::IDENTITY; 5];
+                let mut m = [[0.0 as Real; 9]; 4];
+                assert_eq!(
+                    batch::quat_to_mat3(&q, &mut m),
+                    Err(Error::LengthMismatch { expected: 5, found: 4 })
+                );
+                let flat = [0.0 as Real; 7];
+                let mut out = [Quat::IDENTITY; 2];
+                assert!(matches!(batch::normalize(&flat[..], &mut out), Err(Error::LengthMismatch { .. })));
+                let mut v = [[0.0 as Real; 3]; 5];
+                let mut flags = [false; 4];
+                assert!(batch::quat_to_euler_with_flags(Convention::YAW_PITCH_ROLL, &q, &mut v, &mut flags).is_err());
+                assert!(batch::rotate(&q, &[[0.0 as Real; 3]; 4], &mut v).is_err());
+                assert!(batch::atan2(&[1.0], &[1.0, 2.0], &mut [0.0]).is_err());
+                // Empty slices are fine.
+                let mut none: [Quat; 0] = [];
+                assert_eq!(batch::mat3_to_quat(&[] as &[Mat3], &mut none), Ok(()));
+            }
+
+            #[test]
+            fn the_best_backend_is_available() {
+                assert!(Backend::best().is_available());
+                assert!(Backend::Scalar.is_available());
+                #[cfg(target_arch = "x86_64")]
+                assert!(Backend::Sse2.is_available());
+            }
+        }
+    };
+}
+
+batch_suite!(single, f32, f32, Quat, Vec3, Vec4, Mat3,
+    accuracy: 1e-6, unit: 3e-7, vs_scalar: 1e-6, fma: 1e-6);
+batch_suite!(double, f64, f64, DQuat, DVec3, DVec4, DMat3,
+    accuracy: 1e-13, unit: 1e-15, vs_scalar: 1e-13, fma: 1e-15);
