@@ -19,7 +19,9 @@ for c in "${need_components[@]}"; do
   fi
 done
 
-need_targets=(thumbv6m-none-eabi thumbv7em-none-eabihf riscv32imac-unknown-none-elf)
+# aarch64 and wasm32: the NEON and simd128 batch backends are compiled (and linted) for them.
+need_targets=(thumbv6m-none-eabi thumbv7em-none-eabihf riscv32imac-unknown-none-elf
+  aarch64-unknown-linux-gnu wasm32-unknown-unknown)
 installed_targets=$(rustup target list --installed)
 missing=()
 for t in "${need_targets[@]}"; do

@@ -30,6 +30,11 @@ for target in thumbv6m-none-eabi thumbv7em-none-eabihf; do
   cargo build -p rot-core --no-default-features --features libm --target "$target"
 done
 
+step "batch backends for other CPUs: NEON (aarch64) and simd128 (wasm32), linted"
+cargo clippy --quiet -p rot-core --target aarch64-unknown-linux-gnu -- -D warnings
+CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-C target-feature=+simd128" \
+  cargo clippy --quiet -p rot-core --target wasm32-unknown-unknown -- -D warnings
+
 step "firmware: self-test under QEMU (Cortex-M4F, Cortex-M0), no-panic link check, riscv32 build"
 cargo clippy --quiet --manifest-path firmware/Cargo.toml --release --target thumbv7em-none-eabihf \
   --bins -- -D warnings

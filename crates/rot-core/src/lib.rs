@@ -96,6 +96,22 @@
 //! Print the measured values with
 //! `cargo test -p rot-core -- --nocapture --test-threads=1 2>&1 | grep -E "measured|worst"`.
 //!
+//! ## Batch kernels
+//!
+//! [`batch`] converts whole slices at once in SIMD lanes (SSE2, AVX2+FMA detected at run time,
+//! NEON, wasm `simd128`, scalar elsewhere), in the layouts users have (`&[Quat]`, `&[[f32; 4]]`,
+//! flat `&[f32]`): quaternion ↔ matrix, Euler angles in all 24 conventions, products, rotating
+//! vectors, slerp, nlerp, rotation vectors and axis-angle, normalisation. The per-element
+//! methods above are the one-lane instances of the same kernels, with the same bounds.
+//! ```
+//! use rot_core::{batch, Convention, Rotation};
+//! let r = [Rotation::from_rotation_y(0.3), Rotation::from_rotation_z(-1.0)];
+//! let mut angles = [[0.0f32; 3]; 2];
+//! batch::quat_to_euler(Convention::YAW_PITCH_ROLL, &r, &mut angles)?;
+//! assert!((angles[0][1] - 0.3).abs() < 1e-6 && (angles[1][0] + 1.0).abs() < 1e-6);
+//! # Ok::<(), rot_core::Error>(())
+//! ```
+//!
 //! ## Errors
 //!
 //! Checked constructors return [`Result`] with the one [`Error`] enum; `*_unchecked` twins

@@ -97,7 +97,8 @@ fn sin_cos_scalar_lanes<L: Lanes>(x: L, big: L::Mask, sin: L, cos: L) -> (L, L) 
 ///
 /// With `a = min(|x|, |y|)`, `b = max(|x|, |y|)`: `t = a/b`, or `t = (a − b)/(a + b)` (and
 /// `+π/4`) when `a > b/2`, one division either way; then the odd minimax polynomial on
-/// `|t| ≤ 1/2` and the octant's reflections `π/2 − r`, `π − r` and sign. The switch at `1/2`
+/// `|t| ≤ 1/2` and the octant's reflections `π/2 − r`, `π − r` and sign, added as one sum of
+/// `m·π/4` (in two parts) and `±atan(t)`. The switch at `1/2`
 /// (rather than the usual `tan(π/8)`) makes `a − b` exact (Sterbenz), which saves an ulp.
 /// NaN in either argument gives NaN; infinite arguments give NaN (not needed by any kernel).
 #[inline(always)]
@@ -111,15 +112,22 @@ pub(crate) fn atan2<L: Lanes>(y: L, x: L) -> L {
     // 0/0 (both arguments zero) gives t = 0.
     let t = L::select(den.eq(zero), zero, num / den);
     let t2 = t * t;
-    // The constants π/4, π/2, π are added as two parts (`hi + lo`), which saves the ulp that
-    // their own rounding would cost.
-    let [pi_lo, pi2_lo, pi4_lo] = L::Elem::PI_LO.map(L::splat);
-    let zero_or = |m, v| L::select(m, v, zero);
-    let p = (t * t2).mul_add(t2.poly(L::Elem::ATAN), zero_or(reduce, pi4_lo));
-    let r = zero_or(reduce, L::splat(L::Elem::FRAC_PI_4)) + (t + p);
-    let r = L::select(ay.gt(ax), L::splat(L::Elem::FRAC_PI_2) - (r - pi2_lo), r);
-    let r = L::select(x.sign_negative(), L::splat(L::Elem::PI) - (r - pi_lo), r);
-    // NaN (and infinite) arguments: x − x is NaN, else 0.
-    let r = r + ((x - x) + (y - y));
+    let p = (t * t2) * t2.poly(L::Elem::ATAN);
+    // The octant: θ = m·π/4 ± atan(t) with m ∈ {0, …, 4} (reduction: m = 1; |y| > |x|: the
+    // reflection π/2 − θ; x < 0: π − θ), added in one step with π/4 in two parts, so that the
+    // result is rounded once (no ulp lost to rounding π/4, π/2 or π and reflecting).
+    let one = L::splat(L::Elem::ONE);
+    let swap = ay.gt(ax);
+    let x_neg = x.sign_negative();
+    let m = L::select(reduce, one, zero);
+    let m = L::select(swap, one + one - m, m);
+    let four = L::splat(L::Elem::from_f64(4.0));
+    let m = L::select(x_neg, four - m, m);
+    let negate = (swap & !x_neg) | (x_neg & !swap);
+    let [hi, lo] = L::Elem::FRAC_PI_4_SPLIT.map(L::splat);
+    let r = (m * hi) + (t.neg_if(negate) + m.mul_add(lo, p.neg_if(negate)));
+    // NaN (and infinite) arguments: x·0 is NaN, else ±0 (which leaves r ≥ 0 unchanged).
+    let zero_x = x * zero;
+    let r = r + (zero_x.abs() + (y * zero).abs());
     r.neg_if(y.sign_negative())
 }

@@ -29,8 +29,9 @@ pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
     const FRAC_PI_4: Self;
     /// `2/π`.
     const FRAC_2_PI: Self;
-    /// `π − PI`, `π/2 − FRAC_PI_2`, `π/4 − FRAC_PI_4`: the rounding errors of the constants.
-    const PI_LO: [Self; 3];
+    /// `π/4 = hi + lo` with `hi` short enough (21 bits in f32, 50 in f64) that `m·hi` is exact
+    /// for `m ≤ 4`.
+    const FRAC_PI_4_SPLIT: [Self; 2];
     /// `1.5·2^(p−1)` for `p` mantissa bits: `(x + M) − M` rounds `x` to an integer (ties to
     /// even) for `|x| < 2^(p−2)`.
     const ROUND_MAGIC: Self;
@@ -56,12 +57,13 @@ pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
 // Coefficients: near-minimax fits by `fit.py` (in this folder), error of the approximation
 // itself far below half an ulp (atan: 2.4e-10 relative in f32, 2.0e-19 in f64; sin: 3.6e-9,
 // 3.4e-18; cos: 9.5e-11, 4.7e-20).
+#[allow(clippy::excessive_precision)]
 impl Elem for f32 {
     const PI: f32 = core::f32::consts::PI;
     const FRAC_PI_2: f32 = core::f32::consts::FRAC_PI_2;
     const FRAC_PI_4: f32 = core::f32::consts::FRAC_PI_4;
     const FRAC_2_PI: f32 = core::f32::consts::FRAC_2_PI;
-    const PI_LO: [f32; 3] = [-8.742_278e-8, -4.371_139e-8, -2.185_569_5e-8];
+    const FRAC_PI_4_SPLIT: [f32; 2] = [0.785_398, 1.569_582_4e-7];
     const ROUND_MAGIC: f32 = 12_582_912.0;
     // 12 + 12 bits, then the rest: exact products for |k| ≤ 2^12.
     const PIO2: [f32; 3] = [1.570_800_8, -4.453_584_6e-6, -8.705_516e-10];
@@ -89,10 +91,9 @@ impl Elem for f64 {
     const FRAC_PI_2: f64 = core::f64::consts::FRAC_PI_2;
     const FRAC_PI_4: f64 = core::f64::consts::FRAC_PI_4;
     const FRAC_2_PI: f64 = core::f64::consts::FRAC_2_PI;
-    const PI_LO: [f64; 3] = [
-        1.224_646_799_147_353_2e-16,
-        6.123_233_995_736_766e-17,
-        3.061_616_997_868_383e-17,
+    const FRAC_PI_4_SPLIT: [f64; 2] = [
+        0.785_398_163_397_448_278_999_490_867_136,
+        3.061_616_997_868_382_943_065_165e-17,
     ];
     const ROUND_MAGIC: f64 = 6_755_399_441_055_744.0;
     // 33 + 33 bits, then the rest: exact products for |k| ≤ 2^20.
@@ -152,7 +153,8 @@ impl Mask for bool {}
 /// Semantics of the vector implementations match the scalar one lane by lane, except that
 /// [`Lanes::mul_add`] is fused where the backend has FMA (one rounding instead of two), and
 /// `min`/`max` with a NaN operand return either operand. `sin_cos` and `atan2` are the
-/// polynomials of `vmath.rs` for vectors and the standard library's (or `libm`'s) for scalars.
+/// polynomials of `vmath.rs` for vectors; for scalars `sin_cos` is the standard library's
+/// (or `libm`'s) and `atan2` is the polynomial in `f32`, the library's in `f64`.
 pub(crate) trait Lanes:
     Copy
     + Add<Output = Self>
@@ -266,7 +268,7 @@ pub(crate) fn scatter_aos<L: Lanes, const K: usize>(v: &[L; K], dst: &mut [L::El
 }
 
 macro_rules! scalar_lanes {
-    ($t:ident) => {
+    ($t:ident, poly_atan2: $poly_atan2:expr) => {
         impl Lanes for $t {
             type Elem = $t;
             type Mask = bool;
@@ -350,7 +352,13 @@ macro_rules! scalar_lanes {
             }
             #[inline(always)]
             fn atan2(self, x: $t) -> $t {
-                crate::math::atan2(self, x)
+                if $poly_atan2 {
+                    // The polynomial of the vector lanes (1.42 ulp, `vmath.rs`): several times
+                    // faster than the library's `atan2f`, and scalar and SIMD paths agree.
+                    crate::batch::vmath::atan2(self, x)
+                } else {
+                    crate::math::atan2(self, x)
+                }
             }
             #[inline(always)]
             fn load_aos<const K: usize>(src: &[$t]) -> [$t; K] {
@@ -365,8 +373,11 @@ macro_rules! scalar_lanes {
         }
     };
 }
-scalar_lanes!(f32);
-scalar_lanes!(f64);
+// f32 scalars use the polynomial `atan2` (per-element `to_euler` is then half glam's time);
+// f64 scalars keep the library's (correctly rounded to 0.5 ulp, which `to_rotvec`'s
+// `|v| ≤ π` bound relies on).
+scalar_lanes!(f32, poly_atan2: true);
+scalar_lanes!(f64, poly_atan2: false);
 
 /// Implements the arithmetic operators of a vector lane type from intrinsics.
 #[allow(unused_macros)]

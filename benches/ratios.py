@@ -1,0 +1,103 @@
+#!/usr/bin/env python3
+"""Prints the ratio table of the last `cargo bench -p rot-benches` run from criterion's saved
+estimates (target/criterion/**/new/{benchmark,estimates}.json), as Markdown.
+
+    python3 benches/ratios.py [TARGET_DIR]
+
+Ratios are of median times in the same run. `scalar/<op>`: rot's time / glam's (and
+nalgebra's), target ≤ 1.0 (quat_to_euler ≤ 0.5, slerp ≤ 0.7). `batch/<op>`: how many times
+faster the batch kernel is than the plain loop over glam's (and nalgebra's) per-element call;
+for N = 4194304 also rot's time / memcpy of the larger side's bytes (target for quat_to_mat3:
+≤ 1.3).
+"""
+import json
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+TARGETS_SCALAR = {"quat_to_euler_zyx": 0.5, "quat_to_euler_zxz": 0.5, "slerp": 0.7}
+TARGETS_BATCH = {
+    "quat_to_mat3": 6, "quat_to_euler_zyx": 10, "quat_to_euler_zxz": 10,
+    "euler_to_quat_zyx": 8, "euler_to_quat_zxz": 8, "slerp": 6, "mat3_to_quat": 3,
+    "rotate_vec3": 3, "quat_mul": 2,
+}
+OPS = ["quat_to_mat3", "mat3_to_quat", "euler_to_quat_zyx", "euler_to_quat_zxz",
+       "quat_to_euler_zyx", "quat_to_euler_zxz", "quat_mul", "rotate_vec3", "slerp",
+       "rotvec_to_quat"]
+
+
+def load(root):
+    """{(group, function, value): median ns}"""
+    out = {}
+    for bench in Path(root, "criterion").glob("**/new/benchmark.json"):
+        est = bench.with_name("estimates.json")
+        if not est.exists():
+            continue
+        b = json.loads(bench.read_text())
+        e = json.loads(est.read_text())
+        out[(b["group_id"], b["function_id"], b.get("value_str"))] = e["median"]["point_estimate"]
+    return out
+
+
+def cpu():
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
+def fmt_ns(ns):
+    return f"{ns:.2f} ns" if ns < 1000 else f"{ns / 1000:.1f} µs" if ns < 1e6 else f"{ns / 1e6:.2f} ms"
+
+
+def main():
+    root = sys.argv[1] if len(sys.argv) > 1 else os.environ.get("CARGO_TARGET_DIR", "target")
+    t = load(root)
+    if not t:
+        sys.exit(f"no criterion estimates under {root}/criterion: run `cargo bench -p rot-benches` first")
+    print(f"{time.strftime('%Y-%m-%d')}, {cpu()}, {os.cpu_count()} cores\n")
+    print("Per element (`scalar/<op>`): median time, and rot's time / the other's (lower is better).\n")
+    print("| op | rot | glam | nalgebra | rot/glam | target | rot/nalgebra |")
+    print("|---|---|---|---|---|---|---|")
+    for op in OPS:
+        g = f"scalar/{op}"
+        r, gl, na = (t.get((g, f, None)) for f in ("rot", "glam", "nalgebra"))
+        if r is None:
+            continue
+        target = TARGETS_SCALAR.get(op, 1.0)
+        ratio = "—" if gl is None else f"{r / gl:.2f}" + (" ✓" if r / gl <= target else " ✗")
+        print(f"| {op} | {fmt_ns(r)} | {fmt_ns(gl) if gl else '—'} | {fmt_ns(na) if na else '—'} | "
+              f"{ratio} | ≤ {target} | {f'{r / na:.2f}' if na else '—'} |")
+    for n in ("4096", "4194304"):
+        print(f"\nBatch, N = {n} (`batch/<op>`): ns per element, and how many times faster rot's "
+              "kernel is than the loop (higher is better)" + (", rot / memcpy" if n != "4096" else "") + ".\n")
+        head = "| op | rot ns/elem | glam loop | nalgebra loop | × glam | target | × nalgebra |"
+        sep = "|---|---|---|---|---|---|---|"
+        if n != "4096":
+            head += " rot / memcpy |"
+            sep += "---|"
+        print(head)
+        print(sep)
+        for op in OPS:
+            g = f"batch/{op}"
+            r, gl, na, mc = (t.get((g, f, n)) for f in ("rot", "glam", "nalgebra", "memcpy"))
+            if r is None:
+                continue
+            k = int(n)
+            target = TARGETS_BATCH.get(op)
+            ok = "" if (gl is None or target is None or n != "4096") else (" ✓" if gl / r >= target else " ✗")
+            row = (f"| {op} | {r / k:.3f} | {gl / k:.3f} | {f'{na / k:.3f}' if na else '—'} | "
+                   f"{gl / r:.1f}{ok} | {f'≥ {target}' if target and n == '4096' else '—'} | "
+                   f"{f'{na / r:.1f}' if na else '—'} |")
+            if n != "4096":
+                row += f" {r / mc:.2f} |" if mc else " — |"
+            print(row)
+
+
+if __name__ == "__main__":
+    main()

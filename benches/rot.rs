@@ -1,0 +1,235 @@
+//! rot-core beside glam and nalgebra: the per-element API (`scalar/<op>`) and the batch
+//! kernels against a plain loop over each library's per-element call (`batch/<op>`, N = 4096
+//! and N = 4194304, with `memcpy` of the same bytes for the large N). See `README.md`.
+//!
+//!     cargo bench -p rot-benches                 # everything (~5 min on 2 cores)
+//!     cargo bench -p rot-benches -- scalar/      # a filter
+//!     python3 benches/ratios.py                  # the ratio table
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{
+    criterion_group, criterion_main, BenchmarkId, Criterion, SamplingMode, Throughput,
+};
+use glam::{EulerRot, Mat3, Quat, Vec3};
+use nalgebra as na;
+use rot_core::{batch, Convention, Rotation};
+
+const SMALL: usize = 4096;
+const LARGE: usize = 4_194_304;
+
+/// splitmix64, for reproducible inputs.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f32 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
+    }
+    fn quat(&mut self) -> Quat {
+        Quat::from_xyzw(self.next(), self.next(), self.next(), self.next()).normalize()
+    }
+    fn vec3(&mut self) -> Vec3 {
+        Vec3::new(self.next(), self.next(), self.next()) * 3.0
+    }
+}
+
+/// The inputs of every op, `n` of each.
+struct Data {
+    q: Vec<Quat>,
+    p: Vec<Quat>,
+    r: Vec<Rotation>,
+    s: Vec<Rotation>,
+    m: Vec<Mat3>,
+    e: Vec<[f32; 3]>,
+    v: Vec<Vec3>,
+    nq: Vec<na::UnitQuaternion<f32>>,
+    np: Vec<na::UnitQuaternion<f32>>,
+    nm: Vec<na::Rotation3<f32>>,
+    nv: Vec<na::Vector3<f32>>,
+}
+
+fn nq(q: Quat) -> na::UnitQuaternion<f32> {
+    na::UnitQuaternion::new_unchecked(na::Quaternion::new(q.w, q.x, q.y, q.z))
+}
+
+impl Data {
+    fn new(n: usize) -> Data {
+        let mut rng = Rng(0x5EED);
+        let q: Vec<Quat> = (0..n).map(|_| rng.quat()).collect();
+        let p: Vec<Quat> = (0..n).map(|_| rng.quat()).collect();
+        let v: Vec<Vec3> = (0..n).map(|_| rng.vec3()).collect();
+        let e = (0..n)
+            .map(|_| [rng.next() * 3.0, rng.next() * 1.5, rng.next() * 3.0])
+            .collect();
+        Data {
+            r: q.iter()
+                .map(|q| Rotation::from_quat_unchecked(*q))
+                .collect(),
+            s: p.iter()
+                .map(|q| Rotation::from_quat_unchecked(*q))
+                .collect(),
+            m: q.iter().map(|q| Mat3::from_quat(*q)).collect(),
+            nq: q.iter().map(|q| nq(*q)).collect(),
+            np: p.iter().map(|q| nq(*q)).collect(),
+            nm: q.iter().map(|q| nq(*q).to_rotation_matrix()).collect(),
+            nv: v.iter().map(|v| na::Vector3::new(v.x, v.y, v.z)).collect(),
+            q,
+            p,
+            e,
+            v,
+        }
+    }
+}
+
+const ZYX: Convention = Convention::YAW_PITCH_ROLL;
+const ZXZ: Convention = Convention::intrinsic(rot_core::Sequence::ZXZ);
+
+/// `scalar/<op>`: one call on black-boxed input, for each library that has the op (nalgebra has
+/// no proper-Euler conversions: its `euler_angles_ordered` takes Tait-Bryan sequences only).
+fn scalar(c: &mut Criterion) {
+    let d = Data::new(1);
+    let (q, p, r, s, m, v, e) = (d.q[0], d.p[0], d.r[0], d.s[0], d.m[0], d.v[0], d.e[0]);
+    let (nq, np, nm, nv) = (d.nq[0], d.np[0], d.nm[0], d.nv[0]);
+    macro_rules! op {
+        ($name:literal, rot: $rot:expr, glam: $glam:expr $(, nalgebra: $na:expr)?) => {{
+            let mut g = c.benchmark_group(concat!("scalar/", $name));
+            g.bench_function("rot", |b| b.iter($rot));
+            g.bench_function("glam", |b| b.iter($glam));
+            $(g.bench_function("nalgebra", |b| b.iter($na));)?
+            g.finish();
+        }};
+    }
+    op!("quat_to_mat3",
+        rot: || black_box(r).to_matrix(),
+        glam: || Mat3::from_quat(black_box(q)),
+        nalgebra: || black_box(nq).to_rotation_matrix());
+    op!("mat3_to_quat",
+        rot: || Rotation::from_matrix_unchecked(black_box(m)),
+        glam: || Quat::from_mat3(&black_box(m)),
+        nalgebra: || na::UnitQuaternion::from_rotation_matrix(&black_box(nm)));
+    op!("euler_to_quat_zyx",
+        rot: || Rotation::from_euler_unchecked(ZYX, black_box(e)),
+        glam: || { let e = black_box(e); Quat::from_euler(EulerRot::ZYX, e[0], e[1], e[2]) },
+        nalgebra: || { let e = black_box(e); na::UnitQuaternion::from_euler_angles(e[2], e[1], e[0]) });
+    op!("euler_to_quat_zxz",
+        rot: || Rotation::from_euler_unchecked(ZXZ, black_box(e)),
+        glam: || { let e = black_box(e); Quat::from_euler(EulerRot::ZXZ, e[0], e[1], e[2]) });
+    op!("quat_to_euler_zyx",
+        rot: || black_box(r).to_euler(ZYX),
+        glam: || black_box(q).to_euler(EulerRot::ZYX),
+        nalgebra: || black_box(nq).euler_angles());
+    op!("quat_to_euler_zxz",
+        rot: || black_box(r).to_euler(ZXZ),
+        glam: || black_box(q).to_euler(EulerRot::ZXZ));
+    op!("quat_mul",
+        rot: || black_box(r) * black_box(s),
+        glam: || black_box(q) * black_box(p),
+        nalgebra: || black_box(nq) * black_box(np));
+    op!("rotate_vec3",
+        rot: || black_box(r) * black_box(v),
+        glam: || black_box(q) * black_box(v),
+        nalgebra: || black_box(nq) * black_box(nv));
+    op!("slerp",
+        rot: || black_box(r).slerp(black_box(s), black_box(0.3)),
+        glam: || black_box(q).slerp(black_box(p), black_box(0.3)),
+        nalgebra: || black_box(nq).slerp(&black_box(np), black_box(0.3)));
+    op!("rotvec_to_quat",
+        rot: || Rotation::from_rotvec_unchecked(black_box(v)),
+        glam: || Quat::from_scaled_axis(black_box(v)),
+        nalgebra: || na::UnitQuaternion::from_scaled_axis(black_box(nv)));
+}
+
+/// `batch/<op>`: the batch kernel, a plain loop over glam's and nalgebra's per-element call,
+/// and for the large N a memcpy of the larger side's bytes (input or output).
+fn batch(c: &mut Criterion) {
+    for n in [SMALL, LARGE] {
+        let d = Data::new(n);
+        let mut oq = vec![Quat::IDENTITY; n];
+        let mut om = vec![Mat3::IDENTITY; n];
+        let mut oe = vec![[0.0f32; 3]; n];
+        let mut ov = vec![Vec3::ZERO; n];
+        let mut nuq = vec![na::UnitQuaternion::<f32>::identity(); n];
+        let mut num = vec![na::Rotation3::<f32>::identity(); n];
+        let mut nue = vec![(0.0f32, 0.0f32, 0.0f32); n];
+        let mut nuv = vec![na::Vector3::<f32>::zeros(); n];
+        let src = vec![0u8; 36 * n];
+        let mut dst = vec![0u8; 36 * n];
+        macro_rules! op {
+            ($name:literal, bytes: $bytes:expr, rot: $rot:expr, glam: $glam:expr
+             $(, nalgebra: $na:expr)?) => {{
+                let mut g = c.benchmark_group(concat!("batch/", $name));
+                g.throughput(Throughput::Elements(n as u64));
+                if n == LARGE {
+                    g.sample_size(20)
+                        .sampling_mode(SamplingMode::Flat)
+                        .warm_up_time(Duration::from_millis(300))
+                        .measurement_time(Duration::from_secs(2));
+                }
+                g.bench_with_input(BenchmarkId::new("rot", n), &n, |b, _| b.iter($rot));
+                g.bench_with_input(BenchmarkId::new("glam", n), &n, |b, _| b.iter($glam));
+                $(g.bench_with_input(BenchmarkId::new("nalgebra", n), &n, |b, _| b.iter($na));)?
+                if n == LARGE {
+                    let bytes = $bytes * n;
+                    g.bench_with_input(BenchmarkId::new("memcpy", n), &n, |b, _| {
+                        b.iter(|| dst[..bytes].copy_from_slice(black_box(&src[..bytes])))
+                    });
+                }
+                g.finish();
+            }};
+        }
+        op!("quat_to_mat3", bytes: 36,
+            rot: || batch::quat_to_mat3(black_box(&d.q), &mut om).unwrap(),
+            glam: || for (q, o) in black_box(&d.q).iter().zip(om.iter_mut()) { *o = Mat3::from_quat(*q) },
+            nalgebra: || for (q, o) in black_box(&d.nq).iter().zip(num.iter_mut()) { *o = q.to_rotation_matrix() });
+        op!("mat3_to_quat", bytes: 36,
+            rot: || batch::mat3_to_quat(black_box(&d.m), &mut oq).unwrap(),
+            glam: || for (m, o) in black_box(&d.m).iter().zip(oq.iter_mut()) { *o = Quat::from_mat3(m) },
+            nalgebra: || for (m, o) in black_box(&d.nm).iter().zip(nuq.iter_mut()) { *o = na::UnitQuaternion::from_rotation_matrix(m) });
+        op!("euler_to_quat_zyx", bytes: 16,
+            rot: || batch::euler_to_quat(ZYX, black_box(&d.e), &mut oq).unwrap(),
+            glam: || for (e, o) in black_box(&d.e).iter().zip(oq.iter_mut()) { *o = Quat::from_euler(EulerRot::ZYX, e[0], e[1], e[2]) },
+            nalgebra: || for (e, o) in black_box(&d.e).iter().zip(nuq.iter_mut()) { *o = na::UnitQuaternion::from_euler_angles(e[2], e[1], e[0]) });
+        op!("euler_to_quat_zxz", bytes: 16,
+            rot: || batch::euler_to_quat(ZXZ, black_box(&d.e), &mut oq).unwrap(),
+            glam: || for (e, o) in black_box(&d.e).iter().zip(oq.iter_mut()) { *o = Quat::from_euler(EulerRot::ZXZ, e[0], e[1], e[2]) });
+        op!("quat_to_euler_zyx", bytes: 16,
+            rot: || batch::quat_to_euler(ZYX, black_box(&d.q), &mut oe).unwrap(),
+            glam: || for (q, o) in black_box(&d.q).iter().zip(oe.iter_mut()) { let (a, b, c) = q.to_euler(EulerRot::ZYX); *o = [a, b, c] },
+            nalgebra: || for (q, o) in black_box(&d.nq).iter().zip(nue.iter_mut()) { *o = q.euler_angles() });
+        op!("quat_to_euler_zxz", bytes: 16,
+            rot: || batch::quat_to_euler(ZXZ, black_box(&d.q), &mut oe).unwrap(),
+            glam: || for (q, o) in black_box(&d.q).iter().zip(oe.iter_mut()) { let (a, b, c) = q.to_euler(EulerRot::ZXZ); *o = [a, b, c] });
+        op!("quat_mul", bytes: 32,
+            rot: || batch::quat_mul(black_box(&d.q), black_box(&d.p), &mut oq).unwrap(),
+            glam: || for ((a, b), o) in black_box(&d.q).iter().zip(&d.p).zip(oq.iter_mut()) { *o = *a * *b },
+            nalgebra: || for ((a, b), o) in black_box(&d.nq).iter().zip(&d.np).zip(nuq.iter_mut()) { *o = a * b });
+        op!("rotate_vec3", bytes: 28,
+            rot: || batch::rotate(black_box(&d.q), black_box(&d.v), &mut ov).unwrap(),
+            glam: || for ((q, v), o) in black_box(&d.q).iter().zip(&d.v).zip(ov.iter_mut()) { *o = *q * *v },
+            nalgebra: || for ((q, v), o) in black_box(&d.nq).iter().zip(&d.nv).zip(nuv.iter_mut()) { *o = q * v });
+        op!("slerp", bytes: 32,
+            rot: || batch::slerp(black_box(&d.r), black_box(&d.s), 0.3, &mut oq).unwrap(),
+            glam: || for ((a, b), o) in black_box(&d.q).iter().zip(&d.p).zip(oq.iter_mut()) { *o = a.slerp(*b, 0.3) },
+            nalgebra: || for ((a, b), o) in black_box(&d.nq).iter().zip(&d.np).zip(nuq.iter_mut()) { *o = a.slerp(b, 0.3) });
+        op!("rotvec_to_quat", bytes: 16,
+            rot: || batch::rotvec_to_quat(black_box(&d.v), &mut oq).unwrap(),
+            glam: || for (v, o) in black_box(&d.v).iter().zip(oq.iter_mut()) { *o = Quat::from_scaled_axis(*v) },
+            nalgebra: || for (v, o) in black_box(&d.nv).iter().zip(nuq.iter_mut()) { *o = na::UnitQuaternion::from_scaled_axis(*v) });
+        black_box((&oq, &om, &oe, &ov, &nuq, &num, &nue, &nuv));
+    }
+}
+
+fn config() -> Criterion {
+    Criterion::default()
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_millis(800))
+        .sample_size(30)
+}
+
+criterion_group! { name = scalar_benches; config = config(); targets = scalar }
+criterion_group! { name = batch_benches; config = config(); targets = batch }
+criterion_main!(scalar_benches, batch_benches);

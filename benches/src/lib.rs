@@ -1,0 +1,1 @@
+//! Nothing: the benches are in `benches/rot.rs`; see `benches/README.md`.
