@@ -34,7 +34,7 @@ case "${1:-test}" in
   test)
     build
     step "clippy (wasm32, with the tests)"
-    cargo clippy --quiet -p rot-wasm --target wasm32-unknown-unknown --all-targets -- -D warnings
+    cargo clippy --quiet -p rot-wasm --no-deps --target wasm32-unknown-unknown --all-targets -- -D warnings
     step "wasm-bindgen tests: Node, then headless Chromium"
     CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
       cargo test -p rot-wasm --target wasm32-unknown-unknown

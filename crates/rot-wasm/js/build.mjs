@@ -3,7 +3,8 @@
 //   node crates/rot-wasm/js/build.mjs path/to/rot_wasm.wasm
 //
 // Steps: wasm-bindgen (CLI 0.2.130, `--target web` glue) → wasm-opt -O3 (npm binaryen 132; the
-// result is cached by input hash, since it takes seconds) → tsc (declarations, strict) →
+// result is cached by input hash, since it takes seconds) → the error message templates
+// (examples/messages.rs, on the host) → tsc (declarations, strict) →
 // esbuild (Node CommonJS bundle, its ESM re-export, browser ESM bundle) → package.json, README.
 // scripts/wasm.sh calls this after `cargo build --profile wasm` with +simd128.
 import { execFileSync } from 'node:child_process';
@@ -52,14 +53,25 @@ if (!existsSync(cached)) {
   rmSync(`${cached}.tmp`);
 }
 
-// 3. Declarations (strict type check of the sources on the way).
+// 3. rot-core's error texts as templates (printed on the host from its Display), so the .wasm
+// needs no float formatting.
+const messages = execFileSync('cargo', ['run', '--quiet', '-p', 'rot-wasm', '--example', 'messages'], {
+  cwd: root,
+  encoding: 'utf8',
+  stdio: ['ignore', 'pipe', 'inherit'],
+  env: { ...process.env, CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS: '' },
+});
+JSON.parse(messages);
+writeFileSync(join(work, 'messages.json'), messages);
+
+// 4. Declarations (strict type check of the sources on the way).
 run(join(bin, 'tsc'), ['-p', join(here, 'tsconfig.json')]);
 const dts = readFileSync(join(work, 'types/index.d.ts'), 'utf8');
 if (/#glue|import\s/.test(dts)) {
   throw new Error('index.d.ts refers to the private glue module; keep raw types out of the public API');
 }
 
-// 4. Bundles.
+// 5. Bundles.
 rmSync(pkg, { recursive: true, force: true });
 mkdirSync(dist, { recursive: true });
 copyFileSync(cached, join(dist, 'rot_wasm_bg.wasm'));
@@ -91,7 +103,7 @@ writeFileSync(
 writeFileSync(join(dist, 'index.d.ts'), dts);
 writeFileSync(join(dist, 'index.d.cts'), dts);
 
-// 5. package.json and README.
+// 6. package.json and README.
 const version = /\[workspace\.package\][^[]*?version\s*=\s*"([^"]+)"/s.exec(readFileSync(join(root, 'Cargo.toml'), 'utf8'))[1];
 const manifest = {
   name: 'rot-wasm',

@@ -14,8 +14,8 @@
 //!   [`SCRATCH_IN`] numbers of input for the functions that take more than a few numbers, such
 //!   as a 3x3 matrix). JS reads and writes it through one `Float64Array` view.
 //! * **Status codes.** A fallible function returns `0` (done) or `1` (refused); then
-//!   [`error_message`] says why (rot-core's [`Error`] text) and [`error_index`] which element
-//!   of a batch it was. JS turns that into a `RangeError`.
+//!   [`error_kind`] and its fields say why and [`error_index`] which element of a batch it
+//!   was; JS turns that into a `RangeError` with rot-core's text (see [`error_message`]).
 //! * **Batch buffers.** Each precision has four reusable buffers ("slots", [`buffer_f32`],
 //!   [`buffer_f64`]): JS copies its inputs into slots 0–2, calls a kernel with the element
 //!   count, and copies the result out of slot 3. The kernels check every length against the
@@ -42,6 +42,9 @@ pub const SCRATCH_OUT: usize = 20;
 /// Numbers of input after the output part (the largest input is a squad: four quaternions).
 pub const SCRATCH_IN: usize = 20;
 const SCRATCH_LEN: usize = SCRATCH_OUT + SCRATCH_IN;
+/// Batch buffers per precision: slots 0–2 (inputs) and 3 (output) are JS's, 4 and 5 are the
+/// kernels' temporaries (normalised quaternions).
+const SLOTS: usize = 6;
 
 /// Why a call was refused.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -103,8 +106,8 @@ impl From<Error> for Fail {
 thread_local! {
     static LAST: Cell<Option<Fail>> = const { Cell::new(None) };
     static SCRATCH: [Cell<f64>; SCRATCH_LEN] = const { [const { Cell::new(0.0) }; SCRATCH_LEN] };
-    static BUF32: RefCell<[Vec<f32>; 4]> = const { RefCell::new([Vec::new(), Vec::new(), Vec::new(), Vec::new()]) };
-    static BUF64: RefCell<[Vec<f64>; 4]> = const { RefCell::new([Vec::new(), Vec::new(), Vec::new(), Vec::new()]) };
+    static BUF32: RefCell<[Vec<f32>; SLOTS]> = const { RefCell::new([const { Vec::new() }; SLOTS]) };
+    static BUF64: RefCell<[Vec<f64>; SLOTS]> = const { RefCell::new([const { Vec::new() }; SLOTS]) };
 }
 
 /// Records `f` as the last error and returns the status `1`.
@@ -213,14 +216,72 @@ pub fn set_scratch_input(values: &[f64]) {
     });
 }
 
-/// Why the last refused call was refused (rot-core's error text).
-#[wasm_bindgen]
+/// Why the last refused call was refused, as text (rot-core's `Display` of its [`Error`]).
+///
+/// Not exported: formatting a float (the deviation of a non-orthonormal matrix) would link
+/// core's float formatting, 12 KB gzipped, into the package. JS builds the same text from
+/// [`error_kind`], [`error_number`], [`error_detail`] and the message templates that
+/// `examples/messages.rs` prints from rot-core's `Display` at build time (one source of text).
 #[must_use]
 pub fn error_message() -> String {
     LAST.with(|l| match l.get() {
         Some(f) => f.why.to_string(),
         None => String::from("no error"),
     })
+}
+
+/// The kind of the last refusal, the key of the message templates: 1 `NonFinite`, 2
+/// `ZeroNorm`, 3 `NotOrthonormal`, 4 `Reflection`, 5 `Singular`, 6 `NotRotationMat4`, 7
+/// `InvalidSequence`, 8 `LengthMismatch`, 9 `OutOfRange`, 10 out of memory; 0 for no error, 11
+/// for an error kind this crate does not know yet.
+#[wasm_bindgen]
+#[must_use]
+pub fn error_kind() -> u32 {
+    LAST.with(|l| l.get().map_or(0, |f| kind_of(f.why).0))
+}
+
+/// Number `i` (0 or 1) of the last refusal: the deviation of a non-orthonormal matrix, the
+/// expected and found lengths of a mismatch, the bytes that could not be allocated.
+#[wasm_bindgen]
+#[must_use]
+pub fn error_number(i: u32) -> f64 {
+    LAST.with(|l| {
+        l.get()
+            .and_then(|f| kind_of(f.why).1.get(i as usize).copied())
+            .unwrap_or(f64::NAN)
+    })
+}
+
+/// The text field of the last refusal (the reason of an invalid sequence, what is out of
+/// range), or an empty string.
+#[wasm_bindgen]
+#[must_use]
+pub fn error_detail() -> String {
+    LAST.with(|l| match l.get().map(|f| f.why) {
+        Some(Failure::Core(Error::InvalidSequence { reason })) => String::from(reason),
+        Some(Failure::Core(Error::OutOfRange { what })) => String::from(what),
+        _ => String::new(),
+    })
+}
+
+/// The kind number (see [`error_kind`]) and the numbers of a refusal.
+#[must_use]
+pub fn kind_of(f: Failure) -> (u32, [f64; 2]) {
+    match f {
+        Failure::Core(e) => match e {
+            Error::NonFinite => (1, [0.0; 2]),
+            Error::ZeroNorm => (2, [0.0; 2]),
+            Error::NotOrthonormal { deviation } => (3, [deviation, 0.0]),
+            Error::Reflection => (4, [0.0; 2]),
+            Error::Singular => (5, [0.0; 2]),
+            Error::NotRotationMat4 => (6, [0.0; 2]),
+            Error::InvalidSequence { .. } => (7, [0.0; 2]),
+            Error::LengthMismatch { expected, found } => (8, [expected as f64, found as f64]),
+            Error::OutOfRange { .. } => (9, [0.0; 2]),
+            _ => (11, [0.0; 2]),
+        },
+        Failure::OutOfMemory { bytes } => (10, [bytes as f64, 0.0]),
+    }
 }
 
 /// The batch element the last refusal concerns, or `-1` if it concerns no one element.
@@ -527,7 +588,7 @@ pub fn squad_intermediate() {
 pub fn mean(n: usize, weighted: bool) -> u32 {
     let r = BUF64.with(|b| -> Result<R64, Fail> {
         let b = b.try_borrow().map_err(|_| busy())?;
-        let [q, w, _, _] = &*b;
+        let [q, w, ..] = &*b;
         let q = take(q, n, 4)?;
         let rotations: Vec<R64> = q.chunks_exact(4).map(|c| rq_at(c, 0)).collect::<Vec<R64>>();
         if weighted {
@@ -565,7 +626,7 @@ impl RawSpline {
     pub fn create(n: usize) -> Option<RawSpline> {
         let made = BUF64.with(|b| -> Result<RawSpline, Fail> {
             let b = b.try_borrow().map_err(|_| busy())?;
-            let [t, q, _, _] = &*b;
+            let [t, q, ..] = &*b;
             let times = take(t, n, 1)?.to_vec();
             let keys: Vec<R64> = take(q, n, 4)?
                 .chunks_exact(4)
@@ -613,7 +674,7 @@ impl RawSpline {
     pub fn sample(&self, n: usize, use_squad: bool) -> u32 {
         status(BUF64.with(|b| {
             let mut b = b.try_borrow_mut().map_err(|_| busy())?;
-            let [t, _, _, out] = &mut *b;
+            let [t, _, _, out, ..] = &mut *b;
             let s = Spline::new(&self.times, &self.keys)?;
             let t = take(t, n, 1)?;
             let out = out_mut(out, n, 4)?;
@@ -673,6 +734,7 @@ macro_rules! buffer_fn {
                 let mut b = b.try_borrow_mut().map_err(|_| busy())?;
                 let v = b
                     .get_mut(slot as usize)
+                    .filter(|_| slot <= 3)
                     .ok_or(Fail::new(Error::OutOfRange {
                         what: "buffer slot must be 0, 1, 2 or 3",
                     }))?;
@@ -738,6 +800,9 @@ struct Slots<'a, R> {
     b: &'a [R],
     c: &'a [R],
     out: &'a mut Vec<R>,
+    /// Temporaries for normalised inputs.
+    ta: &'a mut Vec<R>,
+    tb: &'a mut Vec<R>,
 }
 
 /// The first `n·k` numbers of the output buffer, grown to hold them if needed.
@@ -757,13 +822,20 @@ fn run(
     k64: impl FnOnce(Slots<'_, f64>) -> Result<(), Fail>,
 ) -> u32 {
     fn with<R: Copy + Default>(
-        buf: &'static std::thread::LocalKey<RefCell<[Vec<R>; 4]>>,
+        buf: &'static std::thread::LocalKey<RefCell<[Vec<R>; SLOTS]>>,
         k: impl FnOnce(Slots<'_, R>) -> Result<(), Fail>,
     ) -> Result<(), Fail> {
         buf.with(|b| {
             let mut b = b.try_borrow_mut().map_err(|_| busy())?;
-            let [a, bb, c, out] = &mut *b;
-            k(Slots { a, b: bb, c, out })
+            let [a, bb, c, out, ta, tb] = &mut *b;
+            k(Slots {
+                a,
+                b: bb,
+                c,
+                out,
+                ta,
+                tb,
+            })
         })
     }
     status(if double {
@@ -773,65 +845,78 @@ fn run(
     })
 }
 
-/// The batch kernels of one precision: rot-core's per-element API over flat slices.
+/// The batch kernels of one precision, over flat slices: rot-core's batch API (SIMD lanes,
+/// `simd128` here) after the checks that make them safe to call, and rot-core's per-element
+/// API where no batch kernel fits (checked matrices, slerp of many pairs at many `t`).
+///
+/// The checks give the same refusals as the object API: quaternions are normalised first as
+/// `Rotation::from_quat` does (`batch::normalize`, bit for bit; a zero or non-finite one is
+/// reported with rot-core's error for it), angles, vectors and `t` must be finite.
 macro_rules! kernels {
     ($module:ident, $precision:ident) => {
         mod $module {
             use super::{convention, out_mut, take, Fail, Slots};
-            use rot_core::$precision::{Mat3, Quat, Real, Rotation, Vec3};
+            use rot_core::$precision::{batch, Mat3, Quat, Real, Rotation};
             use rot_core::Error;
 
-            /// Rotation `i` of the flat quaternions `q` (or the only one, if `q` holds one),
-            /// checked and normalised by `Rotation::from_quat`.
-            #[inline(always)]
-            fn quat(q: &[Real], i: usize, scalar_first: bool) -> Result<Rotation, Fail> {
-                let at = if q.len() == 4 { 0 } else { 4 * i };
-                match q.get(at..at + 4) {
-                    Some(&[a, b, c, d]) => {
-                        let q = if scalar_first {
-                            Quat::from_xyzw(b, c, d, a)
-                        } else {
-                            Quat::from_xyzw(a, b, c, d)
-                        };
-                        match Rotation::from_quat(q) {
-                            Ok(r) => Ok(r),
-                            Err(e) => Err(bad(e, i)),
+            /// The error for the first non-finite number of `v` (`stride` per element).
+            fn finite(v: &[Real], stride: usize) -> Result<(), Fail> {
+                match v.iter().position(|x| !x.is_finite()) {
+                    Some(i) => Err(Fail::at(Error::NonFinite, i / stride.max(1))),
+                    None => Ok(()),
+                }
+            }
+
+            /// `[w, x, y, z]` ↔ `[x, y, z, w]` for each quaternion of `q`, in place.
+            fn swizzle(q: &mut [Real], to_scalar_last: bool) {
+                for c in q.chunks_exact_mut(4) {
+                    if to_scalar_last {
+                        c.rotate_left(1);
+                    } else {
+                        c.rotate_right(1);
+                    }
+                }
+            }
+
+            /// The `count` quaternions of `q` (given in `[x, y, z, w]` or scalar-first order)
+            /// normalised as `Rotation::from_quat` does, scalar last, in `tmp`; or rot-core's
+            /// refusal of the first zero or non-finite one (`one` = it broadcasts, index 0).
+            fn normalized<'t>(
+                q: &[Real],
+                count: usize,
+                scalar_first: bool,
+                tmp: &'t mut Vec<Real>,
+            ) -> Result<&'t mut [Real], Fail> {
+                let q = take(q, count, 4)?;
+                let t = out_mut(tmp, count, 4)?;
+                let refused = batch::normalize(q, &mut *t).map_err(Fail::new)?;
+                if refused > 0 {
+                    for (i, c) in q.chunks_exact(4).enumerate() {
+                        if let &[x, y, z, w] = c {
+                            Rotation::from_xyzw(x, y, z, w).map_err(|e| Fail::at(e, i))?;
                         }
                     }
-                    _ => Err(short(at + 4, q.len())),
+                }
+                if scalar_first {
+                    swizzle(t, true);
+                }
+                Ok(t)
+            }
+
+            /// The one quaternion of a normalised single-element buffer.
+            fn first(q: &[Real]) -> Quat {
+                match *q {
+                    [x, y, z, w, ..] => Quat::from_xyzw(x, y, z, w),
+                    _ => Quat::IDENTITY,
                 }
             }
 
-            #[cold]
-            #[inline(never)]
-            fn bad(e: Error, i: usize) -> Fail {
-                Fail::at(e, i)
-            }
-
-            #[cold]
-            #[inline(never)]
-            fn short(expected: usize, found: usize) -> Fail {
-                Fail::length(expected, found)
-            }
-
-            /// `q` (4 quaternions or `4n`) after a length check: one quaternion broadcasts.
-            fn quats(q: &[Real], n: usize, count: usize) -> Result<&[Real], Fail> {
-                match count {
-                    1 => take(q, 1, 4),
-                    c if c == n => take(q, n, 4),
-                    c => Err(Fail::length(4 * n, 4 * c)),
-                }
-            }
-
-            #[inline(always)]
-            fn put(o: &mut [Real], r: Rotation, scalar_first: bool) {
-                let q = if scalar_first {
-                    r.to_wxyz()
+            /// `q` (1 or `n` quaternions) after the count check: one quaternion broadcasts.
+            fn count(n: usize, c: usize) -> Result<usize, Fail> {
+                if c == 1 || c == n {
+                    Ok(c)
                 } else {
-                    r.to_xyzw()
-                };
-                for (d, v) in o.iter_mut().zip(q) {
-                    *d = v;
+                    Err(Fail::length(4 * n, 4 * c))
                 }
             }
 
@@ -844,19 +929,16 @@ macro_rules! kernels {
             ) -> Result<(), Fail> {
                 let conv = convention(conv)?;
                 let angles = take(s.a, n, 3)?;
+                finite(angles, 3)?;
                 let out = out_mut(s.out, n, 4)?;
-                for (i, (a, o)) in angles
-                    .chunks_exact(3)
-                    .zip(out.chunks_exact_mut(4))
-                    .enumerate()
-                {
-                    let &[x, y, z] = a else { continue };
-                    let r = if degrees {
-                        Rotation::from_euler_degrees(conv, [x, y, z])
-                    } else {
-                        Rotation::from_euler(conv, [x, y, z])
-                    };
-                    put(o, r.map_err(|e| Fail::at(e, i))?, scalar_first);
+                if degrees {
+                    batch::euler_degrees_to_quat(conv, angles, &mut *out)
+                } else {
+                    batch::euler_to_quat(conv, angles, &mut *out)
+                }
+                .map_err(Fail::new)?;
+                if scalar_first {
+                    swizzle(out, false);
                 }
                 Ok(())
             }
@@ -869,19 +951,14 @@ macro_rules! kernels {
                 scalar_first: bool,
             ) -> Result<(), Fail> {
                 let conv = convention(conv)?;
-                let q = take(s.a, n, 4)?;
+                let q = normalized(s.a, n, scalar_first, s.ta)?;
                 let out = out_mut(s.out, n, 3)?;
-                for (i, o) in out.chunks_exact_mut(3).enumerate() {
-                    let r = quat(q, i, scalar_first)?;
-                    let e = if degrees {
-                        r.to_euler_degrees(conv)
-                    } else {
-                        r.to_euler(conv)
-                    };
-                    for (d, v) in o.iter_mut().zip(e.angles) {
-                        *d = v;
-                    }
+                if degrees {
+                    batch::quat_to_euler_degrees(conv, q, out)
+                } else {
+                    batch::quat_to_euler(conv, q, out)
                 }
+                .map_err(Fail::new)?;
                 Ok(())
             }
 
@@ -891,18 +968,17 @@ macro_rules! kernels {
                 column_major: bool,
                 scalar_first: bool,
             ) -> Result<(), Fail> {
-                let q = take(s.a, n, 4)?;
+                let q = normalized(s.a, n, scalar_first, s.ta)?;
                 let out = out_mut(s.out, n, 9)?;
-                for (i, o) in out.chunks_exact_mut(9).enumerate() {
-                    let m = quat(q, i, scalar_first)?.to_matrix();
-                    let m = if column_major { m } else { m.transpose() };
-                    for (d, v) in o.iter_mut().zip(m.to_cols_array()) {
-                        *d = v;
-                    }
+                if column_major {
+                    batch::quat_to_mat3_colmajor(q, out)
+                } else {
+                    batch::quat_to_mat3(q, out)
                 }
-                Ok(())
+                .map_err(Fail::new)
             }
 
+            /// Checked per element (`Rotation::from_matrix`: orthonormality and determinant).
             pub fn matrices_to_quats(
                 s: Slots<'_, Real>,
                 n: usize,
@@ -917,11 +993,15 @@ macro_rules! kernels {
                     };
                     let m = Mat3::from_cols_array(&cols);
                     let m = if column_major { m } else { m.transpose() };
-                    put(
-                        o,
-                        Rotation::from_matrix(m).map_err(|e| Fail::at(e, i))?,
-                        scalar_first,
-                    );
+                    let r = Rotation::from_matrix(m).map_err(|e| Fail::at(e, i))?;
+                    let q = if scalar_first {
+                        r.to_wxyz()
+                    } else {
+                        r.to_xyzw()
+                    };
+                    for (d, v) in o.iter_mut().zip(q) {
+                        *d = v;
+                    }
                 }
                 Ok(())
             }
@@ -933,12 +1013,19 @@ macro_rules! kernels {
                 nb: usize,
                 scalar_first: bool,
             ) -> Result<(), Fail> {
-                let a = quats(s.a, n, na)?;
-                let b = quats(s.b, n, nb)?;
+                let a = normalized(s.a, count(n, na)?, scalar_first, s.ta)?;
+                let b = normalized(s.b, count(n, nb)?, scalar_first, s.tb)?;
                 let out = out_mut(s.out, n, 4)?;
-                for (i, o) in out.chunks_exact_mut(4).enumerate() {
-                    let r = quat(a, i, scalar_first)? * quat(b, i, scalar_first)?;
-                    put(o, r, scalar_first);
+                if na == n && nb == n {
+                    batch::quat_mul(a, b, &mut *out)
+                } else if na == 1 {
+                    batch::quat_mul_one_many(first(a), b, &mut *out)
+                } else {
+                    batch::quat_mul_many_one(a, first(b), &mut *out)
+                }
+                .map_err(Fail::new)?;
+                if scalar_first {
+                    swizzle(out, false);
                 }
                 Ok(())
             }
@@ -949,21 +1036,16 @@ macro_rules! kernels {
                 nq: usize,
                 scalar_first: bool,
             ) -> Result<(), Fail> {
-                let q = quats(s.a, n, nq)?;
+                let q = normalized(s.a, count(n, nq)?, scalar_first, s.ta)?;
                 let v = take(s.b, n, 3)?;
+                finite(v, 3)?;
                 let out = out_mut(s.out, n, 3)?;
-                for (i, (v, o)) in v.chunks_exact(3).zip(out.chunks_exact_mut(3)).enumerate() {
-                    let &[x, y, z] = v else { continue };
-                    let v = Vec3::new(x, y, z);
-                    if !v.is_finite() {
-                        return Err(Fail::at(Error::NonFinite, i));
-                    }
-                    let w = quat(q, i, scalar_first)? * v;
-                    for (d, x) in o.iter_mut().zip(w.to_array()) {
-                        *d = x;
-                    }
+                if nq == n {
+                    batch::rotate(q, v, out)
+                } else {
+                    batch::rotate_one(Rotation::from_quat_unchecked(first(q)), v, out)
                 }
-                Ok(())
+                .map_err(Fail::new)
             }
 
             #[allow(clippy::too_many_arguments)]
@@ -979,27 +1061,59 @@ macro_rules! kernels {
                 // The f32 kernel takes `t` rounded to f32 (identity for f64).
                 #[allow(clippy::unnecessary_cast)]
                 let t = t as Real;
-                let a = quats(s.a, n, na)?;
-                let b = quats(s.b, n, nb)?;
-                let ts = match nt {
-                    0 => &[][..],
-                    _ if nt == n => take(s.c, n, 1)?,
-                    _ => return Err(Fail::length(n, nt)),
-                };
+                let a = normalized(s.a, count(n, na)?, scalar_first, s.ta)?;
+                let b = normalized(s.b, count(n, nb)?, scalar_first, s.tb)?;
                 let out = out_mut(s.out, n, 4)?;
-                for (i, o) in out.chunks_exact_mut(4).enumerate() {
-                    let t = if nt == 0 {
-                        t
-                    } else {
-                        ts.get(i).copied().unwrap_or(Real::NAN)
-                    };
-                    if !t.is_finite() {
-                        return Err(Fail::at(Error::NonFinite, i));
+                let rot = |q: &[Real], i: usize| match q.get(4 * i..4 * i + 4) {
+                    Some(&[x, y, z, w]) => {
+                        Rotation::from_quat_unchecked(Quat::from_xyzw(x, y, z, w))
                     }
-                    let r = quat(a, i, scalar_first)?.slerp(quat(b, i, scalar_first)?, t);
-                    put(o, r, scalar_first);
+                    _ => Rotation::IDENTITY,
+                };
+                if nt == 0 {
+                    if !t.is_finite() {
+                        return Err(Fail::at(Error::NonFinite, 0));
+                    }
+                    // One `t`: the batch kernel on pairs (a single quaternion is repeated).
+                    let a = if na == n { &*a } else { &*repeat(a, n)? };
+                    let b = if nb == n { &*b } else { &*repeat(b, n)? };
+                    batch::slerp(a, b, t, &mut *out).map_err(Fail::new)?;
+                } else {
+                    let ts = match nt {
+                        _ if nt == n => take(s.c, n, 1)?,
+                        _ => return Err(Fail::length(n, nt)),
+                    };
+                    finite(ts, 1)?;
+                    if na == 1 && nb == 1 {
+                        batch::slerp_many_t(rot(a, 0), rot(b, 0), ts, &mut *out)
+                            .map_err(Fail::new)?;
+                    } else {
+                        // Many pairs at many `t`: no batch kernel; rot-core per element.
+                        for (i, (o, t)) in out.chunks_exact_mut(4).zip(ts).enumerate() {
+                            let (ia, ib) =
+                                (if na == 1 { 0 } else { i }, if nb == 1 { 0 } else { i });
+                            let r = rot(a, ia).slerp(rot(b, ib), *t);
+                            for (d, v) in o.iter_mut().zip(r.to_xyzw()) {
+                                *d = v;
+                            }
+                        }
+                    }
+                }
+                if scalar_first {
+                    swizzle(out, false);
                 }
                 Ok(())
+            }
+
+            /// `n` copies of the single quaternion `q` (a fresh buffer; only for broadcasting
+            /// into the pairwise slerp kernel).
+            fn repeat(q: &[Real], n: usize) -> Result<Vec<Real>, Fail> {
+                let mut v = Vec::new();
+                super::grow(&mut v, n.saturating_mul(4))?;
+                for c in v.chunks_exact_mut(4) {
+                    c.copy_from_slice(q.get(..4).unwrap_or(&[0.0, 0.0, 0.0, 1.0]));
+                }
+                Ok(v)
             }
         }
     };

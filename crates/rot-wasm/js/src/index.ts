@@ -23,6 +23,7 @@
  */
 
 import * as raw from '#glue';
+import templates from '#messages';
 
 // -------------------------------------------------------------------------------------------
 // Memory views (re-created when wasm memory grows, which detaches the old ones).
@@ -79,9 +80,24 @@ function typeName(v: unknown): string {
   return typeof v === 'object' ? `an object (${Object.prototype.toString.call(v)})` : `${typeof v} ${String(v)}`;
 }
 
+/**
+ * Why the wasm side refused its last call: rot-core's error text (the templates are printed
+ * from its `Display` at build time) with the fields of this error filled in.
+ */
+function wasmMessage(): string {
+  const kind = raw.error_kind();
+  const template: string | undefined = (templates as Record<string, string>)[String(kind)];
+  if (template === undefined) return `refused by rot-core (error kind ${kind})`;
+  return template
+    .replace('{e0}', raw.error_number(0).toExponential().replace('e+', 'e'))
+    .replace('{0}', String(raw.error_number(0)))
+    .replace('{1}', String(raw.error_number(1)))
+    .replace('{detail}', raw.error_detail());
+}
+
 /** The last refusal of the wasm side, as a RangeError. */
 function refused(where: string, what: string): RangeError {
-  return new RangeError(`${where}: ${what}: ${raw.error_message()}`);
+  return new RangeError(`${where}: ${what}: ${wasmMessage()}`);
 }
 
 function isNumbers(v: unknown): v is Numbers {

@@ -17,7 +17,13 @@ const p32 = new Float32Array(p64);
 const at = (a, i, k) => Array.from(a.subarray(k * i, k * i + k));
 const f32Rot = (a, i) => Rotation.fromQuat(at(a, i, 4));
 
-test('Float64Array batches equal the object API bit for bit', () => {
+/** Largest |a[i] − b[i]|. */
+const maxdiff = (a, b) => {
+  assert.equal(a.length, b.length);
+  return a.reduce((m, v, i) => Math.max(m, Math.abs(v - b[i])), 0);
+};
+
+test('Float64Array batches (rot-core SIMD kernels) agree with the object API (per-element f64)', () => {
   const angles = new Float64Array(rs.flatMap((r) => r.asEuler('zxy')));
   const q = rot.quatsFromEuler('zxy', angles);
   const e = rot.quatsToEuler('YXZ', q64, { degrees: true });
@@ -27,16 +33,22 @@ test('Float64Array batches equal the object API bit for bit', () => {
   const sl = rot.slerpQuats(q64, p64, 0.3);
   const v = new Float64Array(3 * N).map((_, i) => i - 700);
   const w = rot.rotateVectors(q64, v);
+  const worst = { fromEuler: 0, toEuler: 0, matrix: 0, mul: 0, slerp: 0, rotate: 0 };
   for (let i = 0; i < N; i++) {
     const a = rs[i];
-    assert.deepEqual(at(q, i, 4), Rotation.fromEuler('zxy', at(angles, i, 3)).asQuat());
-    assert.deepEqual(at(e, i, 3), a.asEuler('YXZ', { degrees: true }));
-    assert.deepEqual(at(m, i, 9), a.asMatrix({ columnMajor: true }));
-    assert.deepEqual(at(back, i, 4), Rotation.fromMatrix(a.asMatrix()).asQuat());
-    assert.deepEqual(at(prod, i, 4), a.mul(ss[i]).asQuat());
-    assert.deepEqual(at(sl, i, 4), Rotation.slerp(a, ss[i], 0.3).asQuat());
-    assert.deepEqual(at(w, i, 3), a.apply(at(v, i, 3)));
+    worst.fromEuler = Math.max(worst.fromEuler, quatAngle(at(q, i, 4), Rotation.fromEuler('zxy', at(angles, i, 3)).asQuat()));
+    worst.toEuler = Math.max(worst.toEuler, maxdiff(at(e, i, 3), a.asEuler('YXZ', { degrees: true })));
+    worst.matrix = Math.max(worst.matrix, maxdiff(at(m, i, 9), a.asMatrix({ columnMajor: true })));
+    assert.deepEqual(at(back, i, 4), Rotation.fromMatrix(a.asMatrix({ columnMajor: true }), { columnMajor: true }).asQuat());
+    worst.mul = Math.max(worst.mul, quatAngle(at(prod, i, 4), a.mul(ss[i]).asQuat()));
+    worst.slerp = Math.max(worst.slerp, quatAngle(at(sl, i, 4), Rotation.slerp(a, ss[i], 0.3).asQuat()));
+    worst.rotate = Math.max(worst.rotate, maxdiff(at(w, i, 3), a.apply(at(v, i, 3))) / Math.max(1, Math.hypot(...at(v, i, 3))));
   }
+  for (const [k, x] of Object.entries(worst)) measured(`Float64Array ${k} vs object API`, x);
+  // Measured: from_euler 4.6e-16, to_euler 2.8e-14 degrees (5e-16 rad), matrix 0 and slerp 0
+  // (identical), mul 5.0e-16, rotate 4.7e-16 relative.
+  assert.ok(worst.fromEuler <= 6e-16 && worst.toEuler <= 4e-14 && worst.matrix <= 2.3e-16, JSON.stringify(worst));
+  assert.ok(worst.mul <= 6e-16 && worst.slerp <= 2.3e-16 && worst.rotate <= 5.5e-16, JSON.stringify(worst));
 });
 
 test('Float32Array batches run the f32 path, within f32 bounds of the f64 results', () => {
@@ -65,11 +77,16 @@ test('Float32Array batches run the f32 path, within f32 bounds of the f64 result
 });
 
 test('options: scalarFirst in and out, row-major by default', () => {
-  const sf = rot.quatsFromEuler('ZYX', new Float64Array([0.1, 0.2, 0.3]), { scalarFirst: true });
-  assert.deepEqual(Array.from(sf), Rotation.fromEuler('ZYX', [0.1, 0.2, 0.3]).asQuat({ scalarFirst: true }));
-  assert.deepEqual(Array.from(rot.quatsToMatrices(sf, { scalarFirst: true })), Rotation.fromEuler('ZYX', [0.1, 0.2, 0.3]).asMatrix());
+  const e = [0.1, 0.2, 0.3];
+  const sf = rot.quatsFromEuler('ZYX', new Float64Array(e), { scalarFirst: true });
+  const want = Rotation.fromEuler('ZYX', e);
+  assert.ok(maxdiff(Array.from(sf), want.asQuat({ scalarFirst: true })) <= 3e-16);
+  assert.ok(maxdiff(Array.from(rot.quatsToMatrices(sf, { scalarFirst: true })), want.asMatrix()) <= 3e-16);
+  assert.ok(maxdiff(Array.from(rot.quatsToEuler('ZYX', sf, { scalarFirst: true })), e) <= 3e-16);
   const wxyz = new Float64Array([q64[3], q64[0], q64[1], q64[2]]);
-  assert.deepEqual(Array.from(rot.mulQuats(wxyz, wxyz, { scalarFirst: true })), rs[0].mul(rs[0]).asQuat({ scalarFirst: true }));
+  assert.ok(maxdiff(Array.from(rot.mulQuats(wxyz, wxyz, { scalarFirst: true })), rs[0].mul(rs[0]).asQuat({ scalarFirst: true })) <= 3e-16);
+  const out = rot.rotateVectors(wxyz, new Float64Array([1, 2, 3]), { scalarFirst: true });
+  assert.ok(maxdiff(Array.from(out), rs[0].apply([1, 2, 3])) <= 1e-15);
 });
 
 test('one quaternion broadcasts over many', () => {
@@ -81,14 +98,22 @@ test('one quaternion broadcasts over many', () => {
   const sl = rot.slerpQuats(one, p64, 0.5);
   const ts = new Float64Array(N).map((_, i) => i / N);
   const sl2 = rot.slerpQuats(one, p64.subarray(0, 4), ts);
+  const sl3 = rot.slerpQuats(q64, one, ts); // many pairs at many t
   assert.equal(sl2.length, 4 * N);
+  let worst = 0;
   for (let i = 0; i < N; i++) {
-    assert.deepEqual(at(prod, i, 4), rs[0].mul(ss[i]).asQuat());
-    assert.deepEqual(at(prod2, i, 4), ss[i].mul(rs[0]).asQuat());
-    assert.deepEqual(at(w, i, 3), rs[0].apply([1, 1, 1]));
-    assert.deepEqual(at(sl, i, 4), Rotation.slerp(rs[0], ss[i], 0.5).asQuat());
-    assert.deepEqual(at(sl2, i, 4), Rotation.slerp(rs[0], ss[0], ts[i]).asQuat());
+    worst = Math.max(
+      worst,
+      quatAngle(at(prod, i, 4), rs[0].mul(ss[i]).asQuat()),
+      quatAngle(at(prod2, i, 4), ss[i].mul(rs[0]).asQuat()),
+      maxdiff(at(w, i, 3), rs[0].apply([1, 1, 1])),
+      quatAngle(at(sl, i, 4), Rotation.slerp(rs[0], ss[i], 0.5).asQuat()),
+      quatAngle(at(sl2, i, 4), Rotation.slerp(rs[0], ss[0], ts[i]).asQuat()),
+      quatAngle(at(sl3, i, 4), Rotation.slerp(rs[i], rs[0], ts[i]).asQuat()),
+    );
   }
+  measured('broadcasting batches vs object API: worst', worst);
+  assert.ok(worst <= 1e-15, `${worst}`);
 });
 
 test('out: filled and returned, no allocation; opts may be left out', () => {

@@ -8,7 +8,7 @@
 //! status with a message, never a trap, after which the module keeps working.
 
 use rot_core::f64 as d;
-use rot_core::glam::{DQuat, DVec3, Quat, Vec3};
+use rot_core::glam::{DQuat, Quat, Vec3};
 use rot_core::Convention;
 use rot_wasm as w;
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -144,6 +144,7 @@ fn gimbal_lock_flag_is_the_fourth_number() {
 fn scipy_euler_vectors_come_out_right_in_wasm() {
     let (h, rows) = rows(EULER_FROM);
     let mut worst64: f64 = 0.0;
+    let mut worst_b64: f64 = 0.0;
     let mut worst32: f64 = 0.0;
     for r in &rows {
         let c = conv(field(&h, r, "conv"));
@@ -162,7 +163,8 @@ fn scipy_euler_vectors_come_out_right_in_wasm() {
         assert!(w::write_buffer_f64(0, &[a, b, cc]));
         assert_eq!(w::quats_from_euler(true, 1, c, deg, false), 0);
         let q = w::read_buffer_f64(3, 4);
-        assert_eq!(q, out::<4>().to_vec());
+        let got = d::Rotation::from_xyzw(q[0], q[1], q[2], q[3]).unwrap();
+        worst_b64 = worst_b64.max(got.angle_to(expect));
         if field(&h, r, "f32") == "1" {
             assert!(w::write_buffer_f32(0, &[a as f32, b as f32, cc as f32]));
             assert_eq!(w::quats_from_euler(false, 1, c, deg, false), 0);
@@ -173,11 +175,13 @@ fn scipy_euler_vectors_come_out_right_in_wasm() {
         }
     }
     wasm_bindgen_test::console_log!(
-        "scipy from_euler in wasm: worst f64 {worst64:e}, f32 {worst32:e} rad ({} rows)",
+        "scipy from_euler in wasm ({} rows): worst f64 object {worst64:e}, f64 batch {worst_b64:e}, f32 batch {worst32:e} rad",
         rows.len()
     );
-    // Measured here: 4.7e-16 (f64), 2.2e-7 (f32); the same as rot-core natively.
+    // Measured here: object 4.7e-16 (as rot-core natively), f64 batch (SIMD lanes) 6.4e-16,
+    // f32 batch 2.2e-7.
     assert!(worst64 <= 6e-16, "f64 {worst64:e}");
+    assert!(worst_b64 <= 7e-16, "f64 batch {worst_b64:e}");
     assert!(worst32 <= 2.5e-7, "f32 {worst32:e}");
 }
 
@@ -213,83 +217,128 @@ fn scipy_quaternion_vectors_come_out_right_in_wasm() {
     assert!(worst <= 5e-16, "{worst:e}");
 }
 
-/// Every batch kernel, both precisions, against rot-core's per-element API (bit for bit).
+/// The angle between the rotations of two quaternions given as numbers (any precision).
+fn qangle<R: Copy + Into<f64>>(a: &[R], b: &[R]) -> f64 {
+    let r = |q: &[R]| {
+        d::Rotation::from_xyzw(q[0].into(), q[1].into(), q[2].into(), q[3].into()).unwrap()
+    };
+    r(a).angle_to(r(b))
+}
+
+/// The largest absolute difference of two lists of numbers.
+fn maxdiff<R: Copy + Into<f64>>(a: &[R], b: &[R]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| ((*x).into() - (*y).into()).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Every batch export, both precisions: bit for bit what rot-core's batch API gives for the
+/// same (normalised) input, and within the batch kernels' bounds of rot-core's per-element API.
 #[wasm_bindgen_test]
-fn batch_kernels_match_rot_core_per_element_in_both_precisions() {
+fn batch_exports_are_rot_core_batch_kernels_within_bounds_of_per_element() {
+    use rot_core::batch as b32;
+    use rot_core::f64::batch as b64;
     let mut rng = Rng(11);
-    let n = 64;
+    let n = 67; // not a multiple of any lane count
     let a: Vec<d::Rotation> = (0..n).map(|_| rng.rotation()).collect();
     let b: Vec<d::Rotation> = (0..n).map(|_| rng.rotation()).collect();
     let qa64: Vec<f64> = a.iter().flat_map(|r| r.to_xyzw()).collect();
     let qb64: Vec<f64> = b.iter().flat_map(|r| r.to_xyzw()).collect();
-    let qa32: Vec<f32> = qa64.iter().map(|&x| x as f32).collect();
-    let qb32: Vec<f32> = qb64.iter().map(|&x| x as f32).collect();
+    // f32 inputs: rounded, then normalised in f32 (what the f32 path reads back).
+    let unit32 = |q: &[f64]| -> Vec<f32> {
+        q.chunks(4)
+            .flat_map(|c| {
+                rot_core::Rotation::from_xyzw(c[0] as f32, c[1] as f32, c[2] as f32, c[3] as f32)
+                    .unwrap()
+                    .to_xyzw()
+            })
+            .collect()
+    };
+    let (qa32, qb32) = (unit32(&qa64), unit32(&qb64));
     let r32 = |q: &[f32], i: usize| {
         rot_core::Rotation::from_quat(Quat::from_slice(&q[4 * i..4 * i + 4])).unwrap()
     };
-    let c = conv("zxz");
     let zxz: Convention = "zxz".parse().unwrap();
+    let c = conv("zxz");
+    let mut worst = [0.0f64; 8];
 
     // products
     assert!(w::write_buffer_f64(0, &qa64) && w::write_buffer_f64(1, &qb64));
     assert_eq!(w::mul_quats(true, n, n, n, false), 0);
     let got = w::read_buffer_f64(3, 4 * n);
+    let mut want = vec![0.0; 4 * n];
+    b64::quat_mul(&qa64, &qb64, &mut want).unwrap();
+    assert_eq!(got, want);
     for i in 0..n {
-        assert_eq!(got[4 * i..4 * i + 4], (a[i] * b[i]).to_xyzw());
+        worst[0] = worst[0].max(qangle(&got[4 * i..4 * i + 4], &(a[i] * b[i]).to_xyzw()));
     }
     assert!(w::write_buffer_f32(0, &qa32) && w::write_buffer_f32(1, &qb32));
     assert_eq!(w::mul_quats(false, n, n, n, false), 0);
     let got = w::read_buffer_f32(3, 4 * n);
     for i in 0..n {
-        assert_eq!(
-            got[4 * i..4 * i + 4],
-            (r32(&qa32, i) * r32(&qb32, i)).to_xyzw()
-        );
+        let p = (r32(&qa32, i) * r32(&qb32, i)).to_xyzw();
+        worst[1] = worst[1].max(qangle(&got[4 * i..4 * i + 4], &p));
     }
-    // one quaternion broadcasts
+    // one quaternion broadcasts, on either side
     assert!(w::write_buffer_f32(0, &qa32[..4]));
     assert_eq!(w::mul_quats(false, n, 1, n, false), 0);
     let got = w::read_buffer_f32(3, 4 * n);
     for i in 0..n {
-        assert_eq!(
-            got[4 * i..4 * i + 4],
-            (r32(&qa32, 0) * r32(&qb32, i)).to_xyzw()
-        );
+        let p = (r32(&qa32, 0) * r32(&qb32, i)).to_xyzw();
+        worst[1] = worst[1].max(qangle(&got[4 * i..4 * i + 4], &p));
+    }
+    assert!(w::write_buffer_f32(0, &qa32) && w::write_buffer_f32(1, &qb32[..4]));
+    assert_eq!(w::mul_quats(false, n, n, 1, false), 0);
+    let got = w::read_buffer_f32(3, 4 * n);
+    for i in 0..n {
+        let p = (r32(&qa32, i) * r32(&qb32, 0)).to_xyzw();
+        worst[1] = worst[1].max(qangle(&got[4 * i..4 * i + 4], &p));
     }
 
     // quaternion → Euler, → matrices, slerp, rotate (f32)
     assert!(w::write_buffer_f32(0, &qa32) && w::write_buffer_f32(1, &qb32));
     assert_eq!(w::quats_to_euler(false, n, c, false, false), 0);
     let got = w::read_buffer_f32(3, 3 * n);
+    let mut want = vec![0.0f32; 3 * n];
+    b32::quat_to_euler(zxz, &qa32, &mut want).unwrap();
+    assert_eq!(got, want);
     for i in 0..n {
-        assert_eq!(got[3 * i..3 * i + 3], r32(&qa32, i).to_euler(zxz).angles);
+        let e = [got[3 * i], got[3 * i + 1], got[3 * i + 2]];
+        let back = rot_core::Rotation::from_euler(zxz, e).unwrap();
+        worst[2] = worst[2].max(qangle(&back.to_xyzw(), &qa32[4 * i..4 * i + 4]));
     }
     assert_eq!(w::quats_to_matrices(false, n, false, false), 0);
     let got = w::read_buffer_f32(3, 9 * n);
     for i in 0..n {
-        assert_eq!(
-            got[9 * i..9 * i + 9],
-            r32(&qa32, i).to_matrix().transpose().to_cols_array()
-        );
+        let m = r32(&qa32, i).to_matrix().transpose().to_cols_array();
+        worst[3] = worst[3].max(maxdiff(&got[9 * i..9 * i + 9], &m));
     }
     assert_eq!(w::slerp_quats(false, n, n, n, 0, 0.25, false), 0);
     let got = w::read_buffer_f32(3, 4 * n);
     for i in 0..n {
-        assert_eq!(
-            got[4 * i..4 * i + 4],
-            r32(&qa32, i).slerp(r32(&qb32, i), 0.25).to_xyzw()
-        );
+        let p = r32(&qa32, i).slerp(r32(&qb32, i), 0.25).to_xyzw();
+        worst[4] = worst[4].max(qangle(&got[4 * i..4 * i + 4], &p));
     }
-    let v: Vec<f32> = (0..3 * n).map(|i| i as f32 - 7.5).collect();
+    let v: Vec<f32> = (0..3 * n).map(|i| i as f32 / 7.0 - 5.0).collect();
     assert!(w::write_buffer_f32(1, &v));
     assert_eq!(w::rotate_vectors(false, n, n, false), 0);
     let got = w::read_buffer_f32(3, 3 * n);
     for i in 0..n {
         let x = r32(&qa32, i) * Vec3::from_slice(&v[3 * i..3 * i + 3]);
-        assert_eq!(got[3 * i..3 * i + 3], x.to_array());
+        let scale = x.length().max(1.0) as f64;
+        worst[5] = worst[5].max(maxdiff(&got[3 * i..3 * i + 3], &x.to_array()) / scale);
+    }
+    assert_eq!(w::rotate_vectors(false, n, 1, false), 0); // one rotation for all
+    let got = w::read_buffer_f32(3, 3 * n);
+    for i in 0..n {
+        let x = r32(&qa32, 0) * Vec3::from_slice(&v[3 * i..3 * i + 3]);
+        let scale = x.length().max(1.0) as f64;
+        worst[5] = worst[5].max(maxdiff(&got[3 * i..3 * i + 3], &x.to_array()) / scale);
     }
 
-    // matrices → quaternions (f64), scalar first
+    // matrices → quaternions (f64, per element: checked), scalar first in and out
     let m: Vec<f64> = a
         .iter()
         .flat_map(|r| r.to_matrix().to_cols_array())
@@ -298,14 +347,21 @@ fn batch_kernels_match_rot_core_per_element_in_both_precisions() {
     assert_eq!(w::matrices_to_quats(true, n, true, true), 0);
     let got = w::read_buffer_f64(3, 4 * n);
     for i in 0..n {
-        assert_eq!(
-            got[4 * i..4 * i + 4],
-            d::Rotation::from_matrix(a[i].to_matrix())
-                .unwrap()
-                .to_wxyz()
-        );
+        let want = d::Rotation::from_matrix(a[i].to_matrix())
+            .unwrap()
+            .to_wxyz();
+        assert_eq!(got[4 * i..4 * i + 4], want);
     }
-    // slerp with one t per element (f64)
+    // Euler → quaternion, scalar first (f64)
+    let e: Vec<f64> = a.iter().flat_map(|r| r.to_euler(zxz).angles).collect();
+    assert!(w::write_buffer_f64(0, &e));
+    assert_eq!(w::quats_from_euler(true, n, c, false, true), 0);
+    let got = w::read_buffer_f64(3, 4 * n);
+    for i in 0..n {
+        let g = [got[4 * i + 1], got[4 * i + 2], got[4 * i + 3], got[4 * i]];
+        worst[6] = worst[6].max(qangle(&g, &a[i].to_xyzw()));
+    }
+    // slerp with one t per element: one pair (batch kernel) and many pairs (per element), f64
     let ts: Vec<f64> = (0..n).map(|i| i as f64 / n as f64).collect();
     assert!(
         w::write_buffer_f64(0, &qa64)
@@ -317,7 +373,23 @@ fn batch_kernels_match_rot_core_per_element_in_both_precisions() {
     for i in 0..n {
         assert_eq!(got[4 * i..4 * i + 4], a[i].slerp(b[i], ts[i]).to_xyzw());
     }
-    let _ = DVec3::X;
+    assert!(w::write_buffer_f64(0, &qa64[..4]) && w::write_buffer_f64(1, &qb64[..4]));
+    assert_eq!(w::slerp_quats(true, n, 1, 1, n, 0.0, false), 0);
+    let got = w::read_buffer_f64(3, 4 * n);
+    for i in 0..n {
+        let p = a[0].slerp(b[0], ts[i]).to_xyzw();
+        worst[7] = worst[7].max(qangle(&got[4 * i..4 * i + 4], &p));
+    }
+    wasm_bindgen_test::console_log!(
+        "batch exports vs per-element rot-core: mul f64 {:e}, mul f32 {:e}, to_euler f32 (rebuilt) {:e}, to_matrix f32 {:e}, slerp f32 {:e}, rotate f32 (relative) {:e}, from_euler f64 {:e}, slerp many t f64 {:e}",
+        worst[0], worst[1], worst[2], worst[3], worst[4], worst[5], worst[6], worst[7]
+    );
+    // Measured here: 4.8e-16, 2.1e-7, 2.2e-7, 0 (identical), 1e-16 (identical f32 values),
+    // 2.0e-7, 5.7e-16, 7.9e-17; the f32 references are rot-core's own f32 per-element results.
+    let bounds = [5.5e-16, 2.5e-7, 2.5e-7, 1.2e-7, 1.2e-7, 2.5e-7, 6.5e-16, 2e-16];
+    for (k, (got, bound)) in worst.iter().zip(bounds).enumerate() {
+        assert!(*got <= bound, "kernel {k}: {got:e} > {bound:e}");
+    }
 }
 
 /// Refusals are statuses with rot-core's message, never a trap; the module keeps working.
