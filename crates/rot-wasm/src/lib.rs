@@ -879,21 +879,44 @@ macro_rules! kernels {
             }
 
             /// The `count` quaternions of `q` (given in `[x, y, z, w]` or scalar-first order)
-            /// normalised as `Rotation::from_quat` does, scalar last, in `tmp`; or rot-core's
-            /// refusal of the first zero or non-finite one (`one` = it broadcasts, index 0).
+            /// normalised as `Rotation::from_quat` does, scalar last: `q` itself when every
+            /// one is unit already, else a copy in `tmp`; or rot-core's refusal of the first
+            /// zero or non-finite one.
+            ///
+            /// The skip follows rot-core's rule: it keeps a quaternion with `| |q|² − 1 | ≤ 4ε`
+            /// bit for bit (`Rotation::from_quat`, `batch::normalize`); only such quaternions
+            /// skip (a sum of squares rounded differently at that boundary changes at most the
+            /// last bit of one that is unit to 4ε anyway).
             fn normalized<'t>(
-                q: &[Real],
+                q: &'t [Real],
                 count: usize,
                 scalar_first: bool,
                 tmp: &'t mut Vec<Real>,
-            ) -> Result<&'t mut [Real], Fail> {
+            ) -> Result<&'t [Real], Fail> {
                 let q = take(q, count, 4)?;
+                // Branch-free, so it vectorises: one pass, no early exit.
+                let mut unit = true;
+                for c in q.chunks_exact(4) {
+                    if let &[x, y, z, w] = c {
+                        let n2 = (x * x + y * y) + (z * z + w * w);
+                        unit &= (n2 - 1.0).abs() <= 4.0 * Real::EPSILON;
+                    }
+                }
+                if unit && !scalar_first {
+                    return Ok(q);
+                }
                 let t = out_mut(tmp, count, 4)?;
-                let refused = batch::normalize(q, &mut *t).map_err(Fail::new)?;
-                if refused > 0 {
-                    for (i, c) in q.chunks_exact(4).enumerate() {
-                        if let &[x, y, z, w] = c {
-                            Rotation::from_xyzw(x, y, z, w).map_err(|e| Fail::at(e, i))?;
+                if unit {
+                    for (d, x) in t.iter_mut().zip(q) {
+                        *d = *x;
+                    }
+                } else {
+                    let refused = batch::normalize(q, &mut *t).map_err(Fail::new)?;
+                    if refused > 0 {
+                        for (i, c) in q.chunks_exact(4).enumerate() {
+                            if let &[x, y, z, w] = c {
+                                Rotation::from_xyzw(x, y, z, w).map_err(|e| Fail::at(e, i))?;
+                            }
                         }
                     }
                 }
@@ -1110,8 +1133,11 @@ macro_rules! kernels {
             fn repeat(q: &[Real], n: usize) -> Result<Vec<Real>, Fail> {
                 let mut v = Vec::new();
                 super::grow(&mut v, n.saturating_mul(4))?;
+                let one = q.get(..4).unwrap_or(&[0.0, 0.0, 0.0, 1.0]);
                 for c in v.chunks_exact_mut(4) {
-                    c.copy_from_slice(q.get(..4).unwrap_or(&[0.0, 0.0, 0.0, 1.0]));
+                    for (d, x) in c.iter_mut().zip(one) {
+                        *d = *x;
+                    }
                 }
                 Ok(v)
             }

@@ -264,14 +264,46 @@ function out(): Rotation {
 /** A writable array of numbers (for `out` arguments of the views). */
 export type NumberArray = number[] | Float32Array | Float64Array;
 
-/** Copies `n` numbers of the scratch output into `out` (checked) and returns it. */
-function into<T extends NumberArray>(where: string, out: T, n: number): T {
+/** Checks an `out` argument of a view: an array or typed array of `n` numbers. */
+function checkOut(where: string, out: unknown, n: number): void {
   if (!(Array.isArray(out) || out instanceof Float64Array || out instanceof Float32Array)) {
     throw new TypeError(`${where}: out must be an array, Float32Array or Float64Array of ${n} numbers, got ${typeName(out)}`);
   }
   if (out.length !== n) throw new RangeError(`${where}: out must have length ${n}, got ${out.length}`);
+}
+
+// Copies of the scratch output into a checked `out`, unrolled per size (each its own store
+// sites, so a caller that always passes one array type stays monomorphic).
+function fill3<T extends NumberArray>(out: T): T {
   const h = h64();
-  for (let i = 0; i < n; i++) out[i] = h[OUT + i];
+  const o = OUT;
+  out[0] = h[o];
+  out[1] = h[o + 1];
+  out[2] = h[o + 2];
+  return out;
+}
+
+function fill4<T extends NumberArray>(out: T): T {
+  const h = h64();
+  const o = OUT;
+  out[0] = h[o];
+  out[1] = h[o + 1];
+  out[2] = h[o + 2];
+  out[3] = h[o + 3];
+  return out;
+}
+
+function fill9<T extends NumberArray>(out: T): T {
+  const h = h64();
+  const o = OUT;
+  for (let i = 0; i < 9; i++) out[i] = h[o + i];
+  return out;
+}
+
+function fill16<T extends NumberArray>(out: T): T {
+  const h = h64();
+  const o = OUT;
+  for (let i = 0; i < 16; i++) out[i] = h[o + i];
   return out;
 }
 
@@ -476,8 +508,9 @@ export class Rotation {
   asQuat(opts?: AsQuatOptions, out?: NumberArray): Quat | NumberArray {
     const o = options('Rotation.asQuat', opts, AS_QUAT_OPTS);
     if (o === NO_OPTIONS && out === undefined) return [this.#x, this.#y, this.#z, this.#w];
+    if (out !== undefined) checkOut('Rotation.asQuat', out, 4);
     raw.as_quat(this.#x, this.#y, this.#z, this.#w, o.scalarFirst === true, o.canonical === true);
-    return out === undefined ? out4() : into('Rotation.asQuat', out, 4);
+    return out === undefined ? out4() : fill4(out);
   }
 
   /**
@@ -488,8 +521,9 @@ export class Rotation {
   asMatrix<T extends NumberArray>(opts: MatrixOptions | undefined, out: T): T;
   asMatrix(opts?: MatrixOptions, out?: NumberArray): Matrix3 | NumberArray {
     const o = options('Rotation.asMatrix', opts, MATRIX_OPTS);
+    if (out !== undefined) checkOut('Rotation.asMatrix', out, 9);
     raw.as_matrix(this.#x, this.#y, this.#z, this.#w, o.columnMajor === true);
-    return out === undefined ? out9() : into('Rotation.asMatrix', out, 9);
+    return out === undefined ? out9() : fill9(out);
   }
 
   /**
@@ -499,8 +533,9 @@ export class Rotation {
   asMatrix4(): Matrix4;
   asMatrix4<T extends NumberArray>(out: T): T;
   asMatrix4(out?: NumberArray): Matrix4 | NumberArray {
+    if (out !== undefined) checkOut('Rotation.asMatrix4', out, 16);
     raw.as_matrix4(this.#x, this.#y, this.#z, this.#w);
-    return out === undefined ? out16() : into('Rotation.asMatrix4', out, 16);
+    return out === undefined ? out16() : fill16(out);
   }
 
   /** The rotation vector (axis × angle, `|v| ≤ π`), radians unless `degrees`. */
@@ -572,8 +607,9 @@ export class Rotation {
       return rotateVectors(q, v, out as typeof v | undefined);
     }
     numbers(where, 'v', v, 3);
+    if (out !== undefined) checkOut(where, out, 3);
     if (raw.apply(this.#x, this.#y, this.#z, this.#w, v[0], v[1], v[2]) !== 0) throw refused(where, `v = ${show(v)}`);
-    return out === undefined ? out3() : into(where, out, 3);
+    return out === undefined ? out3() : fill3(out);
   }
 
   /** The rotation angle in `[0, π]` radians (scipy's `magnitude`). */

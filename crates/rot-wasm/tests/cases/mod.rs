@@ -386,7 +386,9 @@ fn batch_exports_are_rot_core_batch_kernels_within_bounds_of_per_element() {
     );
     // Measured here: 4.8e-16, 2.1e-7, 2.2e-7, 0 (identical), 1e-16 (identical f32 values),
     // 2.0e-7, 5.7e-16, 7.9e-17; the f32 references are rot-core's own f32 per-element results.
-    let bounds = [5.5e-16, 2.5e-7, 2.5e-7, 1.2e-7, 1.2e-7, 2.5e-7, 6.5e-16, 2e-16];
+    let bounds = [
+        5.5e-16, 2.5e-7, 2.5e-7, 1.2e-7, 1.2e-7, 2.5e-7, 6.5e-16, 2e-16,
+    ];
     for (k, (got, bound)) in worst.iter().zip(bounds).enumerate() {
         assert!(*got <= bound, "kernel {k}: {got:e} > {bound:e}");
     }
