@@ -65,8 +65,9 @@ JSON.parse(messages);
 writeFileSync(join(work, 'messages.json'), messages);
 
 // 4. Declarations (strict type check of the sources on the way).
+rmSync(join(work, 'types'), { recursive: true, force: true });
 run(join(bin, 'tsc'), ['-p', join(here, 'tsconfig.json')]);
-const dts = readFileSync(join(work, 'types/index.d.ts'), 'utf8');
+const dts = readFileSync(join(work, 'types/crates/rot-wasm/js/src/index.d.ts'), 'utf8');
 if (/#glue|import\s/.test(dts)) {
   throw new Error('index.d.ts refers to the private glue module; keep raw types out of the public API');
 }

@@ -168,6 +168,31 @@ function row(name, times) {
   });
 }
 
+// --- The same batch work with the data in WasmArrays (wasm memory: no copies in or out).
+{
+  const wa = (src) => {
+    const w = rot.WasmArray.f32(src.length);
+    w.array.set(src);
+    return w;
+  };
+  const [wrad, wqa, wqb] = [wa(rad), wa(qa), wa(qb)];
+  const [w4, w3, w9] = [rot.WasmArray.f32(4 * N), rot.WasmArray.f32(3 * N), rot.WasmArray.f32(9 * N)];
+  const resident = [
+    () => rot.quatsFromEuler('ZYX', wrad, w4),
+    () => rot.quatsToEuler('ZYX', wqa, w3),
+    () => rot.mulQuats(wqa, wqb, w4),
+    () => rot.slerpQuats(wqa, wqb, T, w4),
+    () => rot.quatsToMatrices(wqa, { columnMajor: true }, w9),
+  ];
+  const copied = rows.slice();
+  resident.forEach((fn, k) => {
+    const r = copied[k];
+    const rv = time(fn);
+    const best = Math.min(...[r.gl, r.three].filter((x) => x !== undefined));
+    rows.push({ name: `${r.name}, WasmArray`, rot: rv, gl: r.gl, three: r.three, ratio: best / rv });
+  });
+}
+
 // --- Object API, per call: f64 Rotation objects (immutable: every result is a new object or
 // array unless `out` is given) against the idiomatic gl-matrix call, which writes into `out`.
 const objects = [];
@@ -207,7 +232,7 @@ const objects = [];
 const f = (x) => (x === undefined ? '—' : x.toFixed(1));
 if (markdown) {
   console.log(`Node ${process.version}, N = ${N}, ns per element (best of ${PASSES} passes), ratio = faster rival / rot-wasm:\n`);
-  console.log('| batch (Float32Array) | rot-wasm | gl-matrix 3.4.4 | three.js 0.187 | ratio |');
+  console.log('| batch, f32 (Float32Array in and out; WasmArray: data in wasm memory) | rot-wasm | gl-matrix 3.4.4 | three.js 0.187 | ratio |');
   console.log('|---|---:|---:|---:|---:|');
   for (const r of rows) console.log(`| ${r.name} | ${f(r.rot)} | ${f(r.gl)} | ${f(r.three)} | **${r.ratio.toFixed(1)}×** |`);
   console.log('\n| object API, ns per call | rot-wasm | gl-matrix 3.4.4 | rot-wasm / gl-matrix |');

@@ -842,14 +842,83 @@ export interface BatchMatrixOptions extends MatrixOptions, QuatOptions {}
 
 type FloatsCtor = Float32ArrayConstructor | Float64ArrayConstructor;
 
+/** What a batch function reads or fills: a typed array, or a {@link WasmArray} (no copy). */
+export type BatchArray<T extends Floats> = T | WasmArray<T>;
+
+/** The lend/return operation of a WasmArray (set in its static block). */
+let swapInto: (w: WasmArray, slot: number) => boolean;
+
+/**
+ * Numbers that live in wasm memory. The batch functions read and write a WasmArray in place
+ * (its numbers are handed to the kernel without a copy), so a program that keeps its data in
+ * them saves the copies into and out of wasm memory that plain typed arrays cost.
+ *
+ * `array` is a `Float32Array` or `Float64Array` view of the numbers: read and write it like
+ * any typed array. Take it afresh after calling into the module (a view goes stale — length 0
+ * — when wasm memory grows). The memory is freed when the WasmArray is collected, or at once
+ * with `free()`.
+ */
+export class WasmArray<T extends Floats = Floats> {
+  readonly #raw: raw.RawF32 | raw.RawF64;
+  readonly #f64: boolean;
+  /** How many numbers. */
+  readonly length: number;
+  #view: T;
+
+  private constructor(token: symbol, length: number, f64: boolean) {
+    if (token !== TOKEN) throw new TypeError('WasmArray: use WasmArray.f32(length) or WasmArray.f64(length)');
+    const where = f64 ? 'WasmArray.f64' : 'WasmArray.f32';
+    if (!Number.isSafeInteger(length) || length < 0) throw new RangeError(`${where}: length must be an integer >= 0, got ${length}`);
+    const r = f64 ? raw.RawF64.create(length) : raw.RawF32.create(length);
+    if (r === undefined) throw refused(where, `length ${length}`);
+    this.#raw = r;
+    this.#f64 = f64;
+    this.length = length;
+    this.#view = this.#make();
+  }
+
+  /** `length` zeros as f32 (the batch functions run their f32 code on it). */
+  static f32(length: number): WasmArray<Float32Array> {
+    return new WasmArray<Float32Array>(TOKEN, length, false);
+  }
+
+  /** `length` zeros as f64. */
+  static f64(length: number): WasmArray<Float64Array> {
+    return new WasmArray<Float64Array>(TOKEN, length, true);
+  }
+
+  /** A fresh view of the numbers (the same numbers each time). */
+  get array(): T {
+    if (this.#view.length !== this.length || this.#view.byteOffset !== this.#raw.ptr()) this.#view = this.#make();
+    return this.#view;
+  }
+
+  #make(): T {
+    memory ??= raw.module_memory() as WebAssembly.Memory;
+    const ctor = this.#f64 ? Float64Array : Float32Array;
+    return new ctor(memory.buffer, this.#raw.ptr(), this.length) as T;
+  }
+
+  /** Frees the wasm memory now (the WasmArray must not be used afterwards). */
+  free(): void {
+    this.#raw.free();
+  }
+
+  static {
+    swapInto = (w, slot) => w.#raw.swap(slot);
+  }
+}
+
+/** The typed array of a batch argument, checked: `stride` numbers per element. */
 function floats(where: string, name: string, v: unknown, stride: number, what: string): Floats {
-  if (!(v instanceof Float32Array || v instanceof Float64Array)) {
-    throw new TypeError(`${where}: ${name} must be a Float32Array (f32 path) or Float64Array (f64 path) of ${what}, got ${typeName(v)}`);
+  const a = v instanceof WasmArray ? v.array : v;
+  if (!(a instanceof Float32Array || a instanceof Float64Array)) {
+    throw new TypeError(`${where}: ${name} must be a Float32Array (f32 path), Float64Array (f64 path) or WasmArray of ${what}, got ${typeName(v)}`);
   }
-  if (v.length % stride !== 0) {
-    throw new RangeError(`${where}: ${name} must hold ${stride} numbers per ${what.replace(/s$/, '')}, got length ${v.length} (not a multiple of ${stride})`);
+  if (a.length % stride !== 0) {
+    throw new RangeError(`${where}: ${name} must hold ${stride} numbers per ${what.replace(/s$/, '')}, got length ${a.length} (not a multiple of ${stride})`);
   }
-  return v;
+  return a;
 }
 
 function sameType(where: string, name: string, v: Floats, ctor: FloatsCtor): void {
@@ -858,10 +927,11 @@ function sameType(where: string, name: string, v: Floats, ctor: FloatsCtor): voi
   }
 }
 
+/** `out` checked (a `ctor` of `len` numbers), or a new one. */
 function outArrayFor<T extends Floats>(where: string, out: unknown, ctor: { new (n: number): T; name: string }, len: number, name: string): T {
   if (out === undefined) return new ctor(len);
   if (!(out instanceof (ctor as unknown as FloatsCtor))) {
-    throw new TypeError(`${where}: ${name} must be a ${ctor.name} like the input, got ${typeName(out)}`);
+    throw new TypeError(`${where}: ${name} must be a ${ctor.name}, got ${typeName(out)}`);
   }
   if ((out as T).length !== len) {
     throw new RangeError(`${where}: ${name} must have length ${len}, got ${(out as T).length}`);
@@ -871,21 +941,26 @@ function outArrayFor<T extends Floats>(where: string, out: unknown, ctor: { new 
 
 /** The trailing `(opts?, out?)` of a batch call; `opts` may be left out. */
 function optsOut(a: unknown, b: unknown): [unknown, unknown] {
-  if (a instanceof Float32Array || a instanceof Float64Array) return [undefined, a];
+  if (a instanceof Float32Array || a instanceof Float64Array || a instanceof WasmArray) return [undefined, a];
   return [a, b];
 }
 
 interface Input {
   name: string;
+  /** The numbers (a WasmArray's view for a WasmArray). */
   data: Floats;
+  /** The argument as given (a WasmArray is lent to the kernel instead of copied). */
+  arg: unknown;
   stride: number;
   /** Elements in `data` (1 = broadcast). */
   count: number;
 }
 
 /**
- * Copies the inputs into slots 0.., runs `kernel` (which returns a status), copies slot 3 into
- * the result. On a refusal, names the element and shows its numbers in every input.
+ * Puts the inputs into slots 0.. (a WasmArray is lent, a typed array copied), runs `kernel`
+ * (which returns a status), and puts slot 3 into the result (a WasmArray `out` is lent, so the
+ * kernel writes it in place). On a refusal, names the element and shows its numbers in every
+ * input.
  */
 function runBatch<T extends Floats>(
   where: string,
@@ -896,33 +971,69 @@ function runBatch<T extends Floats>(
   outArg: unknown,
   kernel: (double: boolean) => number,
 ): T {
-  const result = outArrayFor(where, outArg, ctor, outStride * n, 'out');
+  const len = outStride * n;
+  const outView = outArg instanceof WasmArray ? (outArg.array as unknown) : outArg;
+  if (outView !== undefined && !(outView instanceof (ctor as unknown as FloatsCtor))) {
+    throw new TypeError(`${where}: out must be a ${ctor.name} (or a WasmArray of it) like the input, got ${typeName(outArg)}`);
+  }
+  if (outView !== undefined && (outView as T).length !== len) {
+    throw new RangeError(`${where}: out must have length ${len}, got ${(outView as T).length}`);
+  }
   const double = (ctor as unknown) === Float64Array;
   const reserve = double ? raw.buffer_f64 : raw.buffer_f32;
-  const ptrs: number[] = [];
-  for (let k = 0; k < inputs.length; k++) {
-    const p = reserve(k, inputs[k].data.length);
-    if (p === 0) throw refused(where, inputs[k].name);
-    ptrs.push(p);
+  // A WasmArray given more than once (say as input and out) is copied, not lent.
+  const args: unknown[] = [...inputs.map((i) => i.arg), outArg];
+  const lendable = (w: unknown) => w instanceof WasmArray && args.indexOf(w) === args.lastIndexOf(w);
+  const lent: [WasmArray, number][] = [];
+  const lend = (w: WasmArray, slot: number) => {
+    if (!swapInto(w, slot)) throw new RangeError(`${where}: the batch buffers are in use (re-entrant call)`);
+    lent.push([w, slot]);
+  };
+  try {
+    const ptrs: number[] = [];
+    for (let k = 0; k < inputs.length; k++) {
+      if (lendable(inputs[k].arg)) {
+        ptrs.push(-1);
+        continue;
+      }
+      const p = reserve(k, inputs[k].data.length);
+      if (p === 0) throw refused(where, inputs[k].name);
+      ptrs.push(p);
+    }
+    const outLent = lendable(outArg);
+    if (!outLent && reserve(3, len) === 0) throw refused(where, 'out');
+    // Reserving may grow memory: take the views after it.
+    const heap = double ? h64() : h32();
+    const bytes = double ? 8 : 4;
+    for (let k = 0; k < inputs.length; k++) {
+      if (ptrs[k] >= 0) heap.set(inputs[k].data, ptrs[k] / bytes);
+    }
+    for (let k = 0; k < inputs.length; k++) if (ptrs[k] < 0) lend(inputs[k].arg as WasmArray, k);
+    if (outLent) lend(outArg as WasmArray, 3);
+    const status = kernel(double);
+    while (lent.length > 0) {
+      const [w, slot] = lent.pop() as [WasmArray, number];
+      swapInto(w, slot);
+    }
+    if (status !== 0) {
+      const i = raw.error_index();
+      if (i < 0) throw refused(where, `${n} elements`);
+      const parts = inputs.map((inp) => {
+        const at = inp.count === 1 ? 0 : i;
+        const s = inp.stride;
+        const data = inp.arg instanceof WasmArray ? inp.arg.array : inp.data;
+        return `${inp.name}[${at * s}..${at * s + s}] = ${show(data.subarray(at * s, at * s + s))}`;
+      });
+      throw refused(where, `element ${i} (${parts.join(', ')})`);
+    }
+    if (outLent) return (outArg as WasmArray<T>).array;
+    const result = (outView as T | undefined) ?? new ctor(len);
+    const from = reserve(3, len) / bytes;
+    result.set((double ? h64() : h32()).subarray(from, from + len));
+    return result;
+  } finally {
+    for (const [w, slot] of lent.reverse()) swapInto(w, slot);
   }
-  if (reserve(3, outStride * n) === 0) throw refused(where, 'out');
-  // Reserving may grow memory: take the views after it.
-  const heap = double ? h64() : h32();
-  const bytes = double ? 8 : 4;
-  for (let k = 0; k < inputs.length; k++) heap.set(inputs[k].data, ptrs[k] / bytes);
-  if (kernel(double) !== 0) {
-    const i = raw.error_index();
-    if (i < 0) throw refused(where, `${n} elements`);
-    const parts = inputs.map((inp) => {
-      const at = inp.count === 1 ? 0 : i;
-      const s = inp.stride;
-      return `${inp.name}[${at * s}..${at * s + s}] = ${show(inp.data.subarray(at * s, at * s + s))}`;
-    });
-    throw refused(where, `element ${i} (${parts.join(', ')})`);
-  }
-  const from = reserve(3, outStride * n) / bytes;
-  result.set((double ? h64() : h32()).subarray(from, from + outStride * n));
-  return result;
 }
 
 /** The count of a broadcastable quaternion input (1 or `n`). */
@@ -941,7 +1052,7 @@ function ctorOf<T extends Floats>(v: T): { new (n: number): T; name: string } {
 /** A batch function of one input array (`stride` numbers per element) and the options `known`. */
 function oneInput<T extends Floats>(
   where: string,
-  data: T,
+  arg: BatchArray<T>,
   name: string,
   stride: number,
   what: string,
@@ -952,11 +1063,11 @@ function oneInput<T extends Floats>(
   conv: number,
   kernel: (double: boolean, n: number, conv: number, o: Record<string, unknown>) => number,
 ): T {
-  floats(where, name, data, stride, what);
+  const data = floats(where, name, arg, stride, what) as T;
   const [opts, out] = optsOut(optsOrOut, maybeOut);
   const o = options(where, opts, known);
   const n = data.length / stride;
-  return runBatch(where, ctorOf(data), [{ name, data, stride, count: n }], outStride, n, out, (d) => kernel(d, n, conv, o));
+  return runBatch(where, ctorOf(data), [{ name, data, arg, stride, count: n }], outStride, n, out, (d) => kernel(d, n, conv, o));
 }
 
 /**
@@ -964,9 +1075,9 @@ function oneInput<T extends Floats>(
  * rotation, `[x, y, z, w]` unless `scalarFirst`).
  * @throws RangeError for an unknown sequence, a length not a multiple of 3, or NaN angles.
  */
-export function quatsFromEuler<T extends Floats>(seq: string, angles: T, opts?: BatchEulerOptions, out?: T): T;
-export function quatsFromEuler<T extends Floats>(seq: string, angles: T, out?: T): T;
-export function quatsFromEuler<T extends Floats>(seq: string, angles: T, optsOrOut?: BatchEulerOptions | T, maybeOut?: T): T {
+export function quatsFromEuler<T extends Floats>(seq: string, angles: BatchArray<T>, opts?: BatchEulerOptions, out?: BatchArray<T>): T;
+export function quatsFromEuler<T extends Floats>(seq: string, angles: BatchArray<T>, out?: BatchArray<T>): T;
+export function quatsFromEuler<T extends Floats>(seq: string, angles: BatchArray<T>, optsOrOut?: unknown, maybeOut?: BatchArray<T>): T {
   return oneInput('quatsFromEuler', angles, 'angles', 3, 'angles', 4, optsOrOut, maybeOut, BATCH_EULER_OPTS, convention('quatsFromEuler', seq),
     (d, n, c, o) => raw.quats_from_euler(d, n, c, o.degrees === true, o.scalarFirst === true));
 }
@@ -976,9 +1087,9 @@ export function quatsFromEuler<T extends Floats>(seq: string, angles: T, optsOrO
  * rotation; at gimbal lock the third angle is 0).
  * @throws RangeError for an unknown sequence, a length not a multiple of 4, NaN or zero quaternions.
  */
-export function quatsToEuler<T extends Floats>(seq: string, quats: T, opts?: BatchEulerOptions, out?: T): T;
-export function quatsToEuler<T extends Floats>(seq: string, quats: T, out?: T): T;
-export function quatsToEuler<T extends Floats>(seq: string, quats: T, optsOrOut?: BatchEulerOptions | T, maybeOut?: T): T {
+export function quatsToEuler<T extends Floats>(seq: string, quats: BatchArray<T>, opts?: BatchEulerOptions, out?: BatchArray<T>): T;
+export function quatsToEuler<T extends Floats>(seq: string, quats: BatchArray<T>, out?: BatchArray<T>): T;
+export function quatsToEuler<T extends Floats>(seq: string, quats: BatchArray<T>, optsOrOut?: unknown, maybeOut?: BatchArray<T>): T {
   return oneInput('quatsToEuler', quats, 'quats', 4, 'quaternions', 3, optsOrOut, maybeOut, BATCH_EULER_OPTS, convention('quatsToEuler', seq),
     (d, n, c, o) => raw.quats_to_euler(d, n, c, o.degrees === true, o.scalarFirst === true));
 }
@@ -988,9 +1099,9 @@ export function quatsToEuler<T extends Floats>(seq: string, quats: T, optsOrOut?
  * unless `columnMajor`).
  * @throws RangeError for a length not a multiple of 4, NaN or zero quaternions.
  */
-export function quatsToMatrices<T extends Floats>(quats: T, opts?: BatchMatrixOptions, out?: T): T;
-export function quatsToMatrices<T extends Floats>(quats: T, out?: T): T;
-export function quatsToMatrices<T extends Floats>(quats: T, optsOrOut?: BatchMatrixOptions | T, maybeOut?: T): T {
+export function quatsToMatrices<T extends Floats>(quats: BatchArray<T>, opts?: BatchMatrixOptions, out?: BatchArray<T>): T;
+export function quatsToMatrices<T extends Floats>(quats: BatchArray<T>, out?: BatchArray<T>): T;
+export function quatsToMatrices<T extends Floats>(quats: BatchArray<T>, optsOrOut?: unknown, maybeOut?: BatchArray<T>): T {
   return oneInput('quatsToMatrices', quats, 'quats', 4, 'quaternions', 9, optsOrOut, maybeOut, BATCH_MATRIX_OPTS, 0,
     (d, n, _, o) => raw.quats_to_matrices(d, n, o.columnMajor === true, o.scalarFirst === true));
 }
@@ -1000,9 +1111,9 @@ export function quatsToMatrices<T extends Floats>(quats: T, optsOrOut?: BatchMat
  * rotation, `w ≥ 0`). Each matrix is checked as by {@link Rotation.fromMatrix}.
  * @throws RangeError for a length not a multiple of 9, NaN, non-orthonormal or reflecting matrices.
  */
-export function matricesToQuats<T extends Floats>(matrices: T, opts?: BatchMatrixOptions, out?: T): T;
-export function matricesToQuats<T extends Floats>(matrices: T, out?: T): T;
-export function matricesToQuats<T extends Floats>(matrices: T, optsOrOut?: BatchMatrixOptions | T, maybeOut?: T): T {
+export function matricesToQuats<T extends Floats>(matrices: BatchArray<T>, opts?: BatchMatrixOptions, out?: BatchArray<T>): T;
+export function matricesToQuats<T extends Floats>(matrices: BatchArray<T>, out?: BatchArray<T>): T;
+export function matricesToQuats<T extends Floats>(matrices: BatchArray<T>, optsOrOut?: unknown, maybeOut?: BatchArray<T>): T {
   return oneInput('matricesToQuats', matrices, 'matrices', 9, 'matrices', 4, optsOrOut, maybeOut, BATCH_MATRIX_OPTS, 0,
     (d, n, _, o) => raw.matrices_to_quats(d, n, o.columnMajor === true, o.scalarFirst === true));
 }
@@ -1012,24 +1123,24 @@ export function matricesToQuats<T extends Floats>(matrices: T, optsOrOut?: Batch
  * quaternion, which is used for every element.
  * @throws RangeError for lengths that do not fit, NaN or zero quaternions.
  */
-export function mulQuats<T extends Floats>(a: T, b: T, opts?: QuatOptions, out?: T): T;
-export function mulQuats<T extends Floats>(a: T, b: T, out?: T): T;
-export function mulQuats<T extends Floats>(a: T, b: T, optsOrOut?: QuatOptions | T, maybeOut?: T): T {
+export function mulQuats<T extends Floats>(a: BatchArray<T>, b: BatchArray<T>, opts?: QuatOptions, out?: BatchArray<T>): T;
+export function mulQuats<T extends Floats>(a: BatchArray<T>, b: BatchArray<T>, out?: BatchArray<T>): T;
+export function mulQuats<T extends Floats>(a: BatchArray<T>, b: BatchArray<T>, optsOrOut?: unknown, maybeOut?: BatchArray<T>): T {
   const where = 'mulQuats';
-  floats(where, 'a', a, 4, 'quaternions');
-  floats(where, 'b', b, 4, 'quaternions');
-  sameType(where, 'b', b, ctorOf(a) as unknown as FloatsCtor);
+  const av = floats(where, 'a', a, 4, 'quaternions') as T;
+  const bv = floats(where, 'b', b, 4, 'quaternions');
+  sameType(where, 'b', bv, ctorOf(av) as unknown as FloatsCtor);
   const [opts, out] = optsOut(optsOrOut, maybeOut);
   const o = options(where, opts, QUAT_OPTS);
-  const n = Math.max(a.length, b.length) / 4;
-  const na = quatCount(where, 'a', a, n, 'element');
-  const nb = quatCount(where, 'b', b, n, 'element');
+  const n = Math.max(av.length, bv.length) / 4;
+  const na = quatCount(where, 'a', av, n, 'element');
+  const nb = quatCount(where, 'b', bv, n, 'element');
   return runBatch(
     where,
-    ctorOf(a),
+    ctorOf(av),
     [
-      { name: 'a', data: a, stride: 4, count: na },
-      { name: 'b', data: b, stride: 4, count: nb },
+      { name: 'a', data: av, arg: a, stride: 4, count: na },
+      { name: 'b', data: bv, arg: b, stride: 4, count: nb },
     ],
     4,
     n,
@@ -1043,23 +1154,23 @@ export function mulQuats<T extends Floats>(a: T, b: T, optsOrOut?: QuatOptions |
  * single quaternion for all vectors.
  * @throws RangeError for lengths that do not fit, NaN vectors, NaN or zero quaternions.
  */
-export function rotateVectors<T extends Floats>(quats: T, vectors: T, opts?: QuatOptions, out?: T): T;
-export function rotateVectors<T extends Floats>(quats: T, vectors: T, out?: T): T;
-export function rotateVectors<T extends Floats>(quats: T, vectors: T, optsOrOut?: QuatOptions | T, maybeOut?: T): T {
+export function rotateVectors<T extends Floats>(quats: BatchArray<T>, vectors: BatchArray<T>, opts?: QuatOptions, out?: BatchArray<T>): T;
+export function rotateVectors<T extends Floats>(quats: BatchArray<T>, vectors: BatchArray<T>, out?: BatchArray<T>): T;
+export function rotateVectors<T extends Floats>(quats: BatchArray<T>, vectors: BatchArray<T>, optsOrOut?: unknown, maybeOut?: BatchArray<T>): T {
   const where = 'rotateVectors';
-  floats(where, 'quats', quats, 4, 'quaternions');
-  floats(where, 'vectors', vectors, 3, 'vectors');
-  sameType(where, 'vectors', vectors, ctorOf(quats) as unknown as FloatsCtor);
+  const qv = floats(where, 'quats', quats, 4, 'quaternions') as T;
+  const vv = floats(where, 'vectors', vectors, 3, 'vectors');
+  sameType(where, 'vectors', vv, ctorOf(qv) as unknown as FloatsCtor);
   const [opts, out] = optsOut(optsOrOut, maybeOut);
   const o = options(where, opts, QUAT_OPTS);
-  const n = vectors.length / 3;
-  const nq = quatCount(where, 'quats', quats, n, 'vector');
+  const n = vv.length / 3;
+  const nq = quatCount(where, 'quats', qv, n, 'vector');
   return runBatch(
     where,
-    ctorOf(quats),
+    ctorOf(qv),
     [
-      { name: 'quats', data: quats, stride: 4, count: nq },
-      { name: 'vectors', data: vectors, stride: 3, count: n },
+      { name: 'quats', data: qv, arg: quats, stride: 4, count: nq },
+      { name: 'vectors', data: vv, arg: vectors, stride: 3, count: n },
     ],
     3,
     n,
@@ -1073,33 +1184,34 @@ export function rotateVectors<T extends Floats>(quats: T, vectors: T, optsOrOut?
  * per element). Either quaternion input may hold a single quaternion.
  * @throws RangeError for lengths that do not fit, NaN or zero quaternions, non-finite `t`.
  */
-export function slerpQuats<T extends Floats>(a: T, b: T, t: number | T, opts?: QuatOptions, out?: T): T;
-export function slerpQuats<T extends Floats>(a: T, b: T, t: number | T, out?: T): T;
-export function slerpQuats<T extends Floats>(a: T, b: T, t: number | T, optsOrOut?: QuatOptions | T, maybeOut?: T): T {
+export function slerpQuats<T extends Floats>(a: BatchArray<T>, b: BatchArray<T>, t: number | BatchArray<T>, opts?: QuatOptions, out?: BatchArray<T>): T;
+export function slerpQuats<T extends Floats>(a: BatchArray<T>, b: BatchArray<T>, t: number | BatchArray<T>, out?: BatchArray<T>): T;
+export function slerpQuats<T extends Floats>(a: BatchArray<T>, b: BatchArray<T>, t: number | BatchArray<T>, optsOrOut?: unknown, maybeOut?: BatchArray<T>): T {
   const where = 'slerpQuats';
-  floats(where, 'a', a, 4, 'quaternions');
-  floats(where, 'b', b, 4, 'quaternions');
-  const ctor = ctorOf(a);
-  sameType(where, 'b', b, ctor as unknown as FloatsCtor);
+  const av = floats(where, 'a', a, 4, 'quaternions') as T;
+  const bv = floats(where, 'b', b, 4, 'quaternions');
+  const ctor = ctorOf(av);
+  sameType(where, 'b', bv, ctor as unknown as FloatsCtor);
   const [opts, out] = optsOut(optsOrOut, maybeOut);
   const o = options(where, opts, QUAT_OPTS);
-  let n = Math.max(a.length, b.length) / 4;
+  let n = Math.max(av.length, bv.length) / 4;
   const inputs: Input[] = [];
   let nt = 0;
   let ts = 0;
+  let tv: Floats | undefined;
   if (typeof t === 'number') {
     ts = t;
   } else {
-    floats(where, 't', t, 1, 'numbers');
-    sameType(where, 't', t, ctor as unknown as FloatsCtor);
-    nt = t.length;
+    tv = floats(where, 't', t, 1, 'numbers');
+    sameType(where, 't', tv, ctor as unknown as FloatsCtor);
+    nt = tv.length;
     if (n === 1) n = nt;
     if (nt !== n) throw new RangeError(`${where}: t must hold one number per element (${n}), got ${nt}`);
   }
-  const na = quatCount(where, 'a', a, n, 'element');
-  const nb = quatCount(where, 'b', b, n, 'element');
-  inputs.push({ name: 'a', data: a, stride: 4, count: na }, { name: 'b', data: b, stride: 4, count: nb });
-  if (typeof t !== 'number') inputs.push({ name: 't', data: t, stride: 1, count: nt });
+  const na = quatCount(where, 'a', av, n, 'element');
+  const nb = quatCount(where, 'b', bv, n, 'element');
+  inputs.push({ name: 'a', data: av, arg: a, stride: 4, count: na }, { name: 'b', data: bv, arg: b, stride: 4, count: nb });
+  if (tv !== undefined) inputs.push({ name: 't', data: tv, arg: t, stride: 1, count: nt });
   return runBatch(where, ctor, inputs, 4, n, out, (d) => raw.slerp_quats(d, n, na, nb, nt, ts, o.scalarFirst === true));
 }
 

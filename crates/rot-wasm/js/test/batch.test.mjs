@@ -147,3 +147,42 @@ test('a large batch grows wasm memory once, then reuses it', () => {
   assert.equal(rot.wasmMemoryBytes(), after);
   assert.deepEqual(Array.from(out.subarray(9 * n - 9)), Array.from(rot.quatsToMatrices(big.subarray(0, 4))));
 });
+
+test('WasmArray: read and written in place, the same numbers as typed arrays', () => {
+  const { WasmArray } = rot;
+  const a = WasmArray.f32(4 * N);
+  const b = WasmArray.f32(4 * N);
+  a.array.set(q32);
+  b.array.set(p32);
+  const out = WasmArray.f32(4 * N);
+  const got = rot.mulQuats(a, b, out);
+  assert.equal(got.buffer, out.array.buffer, 'filled in place');
+  assert.deepEqual(Array.from(out.array), Array.from(rot.mulQuats(q32, p32)));
+  // Mixed: a WasmArray and a typed array; opts before out; a typed-array result.
+  assert.deepEqual(Array.from(rot.mulQuats(a, p32, { scalarFirst: false })), Array.from(rot.mulQuats(q32, p32)));
+  const m = WasmArray.f32(9 * N);
+  rot.quatsToMatrices(a, { columnMajor: true }, m);
+  assert.deepEqual(Array.from(m.array), Array.from(rot.quatsToMatrices(q32, { columnMajor: true })));
+  // The same WasmArray as input and out: computed, then written (copied, not lent twice).
+  rot.mulQuats(a, b, a);
+  assert.deepEqual(Array.from(a.array), Array.from(rot.mulQuats(q32, p32)));
+  const t = WasmArray.f64(N);
+  t.array.fill(0.5);
+  const s64 = rot.slerpQuats(q64.subarray(0, 4), p64.subarray(0, 4), t);
+  assert.equal(s64.length, 4 * N);
+  // Errors name the element and leave the WasmArrays intact.
+  const bad = WasmArray.f64(8);
+  bad.array.set([0, 0, 0, 1, 0, 0, 0, 0]);
+  assert.throws(() => rot.quatsToEuler('ZYX', bad), /element 1 \(quats\[4\.\.8\] = \[0, 0, 0, 0\]\): input has zero length/);
+  assert.deepEqual(Array.from(bad.array), [0, 0, 0, 1, 0, 0, 0, 0]);
+  assert.throws(() => rot.mulQuats(a, WasmArray.f64(4 * N)), TypeError);
+  assert.throws(() => rot.quatsToMatrices(a, WasmArray.f32(9)), /out must have length/);
+  // A stale view (after wasm memory grows) is replaced by `array`.
+  const keep = m.array;
+  rot.quatsToMatrices(new Float32Array(4 * 400000).fill(0.5));
+  assert.equal(keep.length === 0 || keep.length === 9 * N, true);
+  assert.equal(m.array.length, 9 * N);
+  assert.deepEqual(Array.from(m.array.subarray(0, 9)), Array.from(rot.quatsToMatrices(q32.subarray(0, 4), { columnMajor: true })));
+  for (const w of [a, b, out, m, t, bad]) w.free();
+  assert.throws(() => WasmArray.f32(-1), RangeError);
+});

@@ -11,6 +11,7 @@ import {
   quatsToMatrices,
   rotateVectors,
   slerpQuats,
+  WasmArray,
   type EulerResult,
   type Quat,
 } from 'rot-wasm';
@@ -48,6 +49,13 @@ const v64: Float64Array = rotateVectors(a64, new Float64Array(3));
 const s32: Float32Array = slerpQuats(a32, a32, 0.5, new Float32Array(4));
 const s64: Float64Array = slerpQuats(a64, a64, new Float64Array(1));
 
+const wa = WasmArray.f32(8);
+wa.array.set([0, 0, 0, 1, 0, 0, 0, 1]);
+const wOut = WasmArray.f32(8);
+const inPlace: Float32Array = mulQuats(wa, wa, wOut);
+const mixed64: Float64Array = rotateVectors(WasmArray.f64(4), new Float64Array(3));
+wa.free();
+
 // Misuse the types reject:
 // @ts-expect-error the constructor is private: use Rotation.fromQuat(...)
 new Rotation();
@@ -59,7 +67,9 @@ Rotation.fromEuler('ZYX', [0, 0, 0], { degrees: 'yes' });
 quatsToMatrices([0, 0, 0, 1]);
 // @ts-expect-error one precision per call
 mulQuats(new Float32Array(4), new Float64Array(4));
+// @ts-expect-error a WasmArray of f64 where f32 is used
+mulQuats(WasmArray.f32(4), WasmArray.f64(4));
 // @ts-expect-error mul takes a Rotation
 r.mul([0, 0, 0, 1]);
 
-export const used = [mat4, mat3, rotated, x, y, z, w, locked, m9, m16, v, many, angle, same, avg, basis, rows, sq, sampled, a64, e32, m32, q64, p32, v64, s32, s64, spline.length];
+export const used = [inPlace, mixed64, mat4, mat3, rotated, x, y, z, w, locked, m9, m16, v, many, angle, same, avg, basis, rows, sq, sampled, a64, e32, m32, q64, p32, v64, s32, s64, spline.length];
