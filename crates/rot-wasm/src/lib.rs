@@ -18,14 +18,16 @@
 //!   was; JS turns that into a `RangeError` with rot-core's text (see [`error_message`]).
 //! * **Batch buffers.** Each precision has four reusable buffers ("slots", [`buffer_f32`],
 //!   [`buffer_f64`]): JS copies its inputs into slots 0–2, calls a kernel with the element
-//!   count, and copies the result out of slot 3. The kernels check every length against the
-//!   buffers they were given, so wrong counts give an error, never an out-of-bounds access.
+//!   count, and copies the result out of slot 3 — or, for data kept in a JS `WasmArray`
+//!   ([`RawF32`], [`RawF64`]), swaps its `Vec` into the slot and back (no copy). The kernels
+//!   check every length against the buffers they were given, so wrong counts give an error,
+//!   never an out-of-bounds access.
 //! * **No panics.** No indexing that can fail, no `unwrap`, buffers grow with `try_reserve`, and
 //!   all code is safe Rust (`#![deny(unsafe_code)]`; the only `unsafe` is inside the
 //!   `wasm_bindgen` macro expansion).
 //!
-//! The batch functions currently call rot-core's per-element API in a loop; they are the place
-//! where rot-core's slice kernels plug in.
+//! The batch kernels are rot-core's (`rot_core::batch`, SIMD lanes, `simd128` in the package),
+//! called after the checks that make the batch functions refuse what the object API refuses.
 
 #![deny(missing_docs)]
 #![deny(unsafe_code)]
