@@ -93,7 +93,7 @@ fn sin_ratios<L: Lanes<Elem = Real>>(s: L, y: L) -> (L, L) {
     let one = L::splat(1.0);
     // [s, 1 − s] (exact for s in [0, 1]).
     let x = [s, one - s];
-    let x2y = x.map(|x| x * x * y);
+    let x2y = [x[0] * x[0] * y, x[1] * x[1] * y];
     let mut acc = [one, one];
     let mut i = SLERP_U.len();
     while i > 0 {
@@ -113,7 +113,7 @@ fn sin_ratios<L: Lanes<Elem = Real>>(s: L, y: L) -> (L, L) {
 /// comment). Written once for scalars and SIMD lanes (`batch`).
 #[inline(always)]
 pub(crate) fn arc_poly_lanes<L: Lanes<Elem = Real>>(a: [L; 4], b: [L; 4], t: L) -> [L; 4] {
-    let sum: [L; 4] = core::array::from_fn(|i| a[i] + b[i]);
+    let sum = [a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]];
     // |a + b| = 2 cos φ ∈ [√2, 2] for unit a, b with a·b ≥ 0: never zero.
     let len = dot4(sum, sum).sqrt();
     let one = L::splat(1.0);
@@ -129,7 +129,12 @@ pub(crate) fn arc_poly_lanes<L: Lanes<Elem = Real>>(a: [L; 4], b: [L; 4], t: L) 
     let near_m = near * inv_len;
     let wa = L::select(lower, near + far_m, near_m);
     let wb = L::select(lower, far_m, near_m + far);
-    core::array::from_fn(|i| a[i] * wa + b[i] * wb)
+    [
+        a[0] * wa + b[0] * wb,
+        a[1] * wa + b[1] * wb,
+        a[2] * wa + b[2] * wb,
+        a[3] * wa + b[3] * wb,
+    ]
 }
 
 /// [`arc_poly_lanes`] on glam vectors.
@@ -142,7 +147,12 @@ fn arc_poly(a: Vec4, b: Vec4, t: Real) -> Vec4 {
 #[inline(always)]
 pub(crate) fn align_lanes<L: Lanes<Elem = Real>>(a: [L; 4], b: [L; 4]) -> [L; 4] {
     let flip = dot4(a, b).lt(L::splat(0.0));
-    b.map(|c| c.neg_if(flip))
+    [
+        b[0].neg_if(flip),
+        b[1].neg_if(flip),
+        b[2].neg_if(flip),
+        b[3].neg_if(flip),
+    ]
 }
 
 /// Normalised linear interpolation `(1 − t)·a + t·b` (no hemisphere flip), scaled by the
@@ -151,13 +161,18 @@ pub(crate) fn align_lanes<L: Lanes<Elem = Real>>(a: [L; 4], b: [L; 4]) -> [L; 4]
 #[inline(always)]
 pub(crate) fn nlerp_lanes<L: Lanes<Elem = Real>>(a: [L; 4], b: [L; 4], t: L) -> ([L; 4], L::Mask) {
     let u = L::splat(1.0) - t;
-    let v: [L; 4] = core::array::from_fn(|i| a[i] * u + b[i] * t);
+    let v = [
+        a[0] * u + b[0] * t,
+        a[1] * u + b[1] * t,
+        a[2] * u + b[2] * t,
+        a[3] * u + b[3] * t,
+    ];
     let m = v[0].abs().max(v[1].abs()).max(v[2].abs().max(v[3].abs()));
-    let s = v.map(|c| c / m);
+    let s = [v[0] / m, v[1] / m, v[2] / m, v[3] / m];
     let l = dot4(s, s).sqrt();
     // m > 0 and finite (false for NaN).
     let ok = L::splat(0.0).lt(m) & m.lt(L::splat(Real::INFINITY));
-    (s.map(|c| c / l), !ok)
+    ([s[0] / l, s[1] / l, s[2] / l, s[3] / l], !ok)
 }
 
 /// `v / |v|` and `|v|` for a 4-vector, without overflow or underflow, or `None` for zero.

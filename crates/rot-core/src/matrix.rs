@@ -139,15 +139,21 @@ pub(crate) fn pivot_quat<L: Lanes<Elem = Real>>(m: [L; 9]) -> [L; 4] {
     let cx = [one + m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12];
     let cy = [m01 + m10, one - m00 + m11 - m22, m12 + m21, m02 - m20];
     let cz = [m02 + m20, m12 + m21, one - m00 - m11 + m22, m10 - m01];
-    let v: [L; 4] = core::array::from_fn(|i| {
+    let pick = |i: usize| {
         L::select(
             use_w,
             cw[i],
             L::select(use_x, cx[i], L::select(use_y, cy[i], cz[i])),
         )
-    });
-    let flip = v[3].lt(L::splat(0.0));
-    v.map(|c| c.neg_if(flip))
+    };
+    let w = pick(3);
+    let flip = w.lt(L::splat(0.0));
+    [
+        pick(0).neg_if(flip),
+        pick(1).neg_if(flip),
+        pick(2).neg_if(flip),
+        w.neg_if(flip),
+    ]
 }
 
 /// `v / |v|` for a pivot quaternion (`|v| ≥ 1` for a rotation matrix, so neither overflow nor
@@ -156,7 +162,7 @@ pub(crate) fn pivot_quat<L: Lanes<Elem = Real>>(m: [L; 9]) -> [L; 4] {
 #[inline(always)]
 pub(crate) fn scale_to_unit<L: Lanes<Elem = Real>>(v: [L; 4]) -> [L; 4] {
     let len = dot4(v, v).sqrt();
-    v.map(|c| c / len)
+    [v[0] / len, v[1] / len, v[2] / len, v[3] / len]
 }
 
 /// The unit quaternion `[x, y, z, w]` (`w ≥ 0`) of the rotation matrix with row-major entries

@@ -115,24 +115,31 @@ pub(crate) fn quat_mul_lanes<L: Lanes>(a: [L; 4], b: [L; 4]) -> [L; 4] {
     ]
 }
 
+/// `a × b` in scalars or SIMD lanes.
+#[inline(always)]
+fn cross3<L: Lanes>(a: [L; 3], b: [L; 3]) -> [L; 3] {
+    [
+        a[1].mul_add(b[2], -(a[2] * b[1])),
+        a[2].mul_add(b[0], -(a[0] * b[2])),
+        a[0].mul_add(b[1], -(a[1] * b[0])),
+    ]
+}
+
 /// `q v q*` for a unit quaternion `q = (u, w)`, as `v + w·t + u × t` with `t = 2 u × v`
 /// (15 multiply-adds), in scalars or SIMD lanes.
 #[inline(always)]
 pub(crate) fn rotate_lanes<L: Lanes>(q: [L; 4], v: [L; 3]) -> [L; 3] {
     let [x, y, z, w] = q;
-    let cross = |a: [L; 3], b: [L; 3]| {
-        [
-            a[1].mul_add(b[2], -(a[2] * b[1])),
-            a[2].mul_add(b[0], -(a[0] * b[2])),
-            a[0].mul_add(b[1], -(a[1] * b[0])),
-        ]
-    };
     let u = [x, y, z];
-    let c = cross(u, v);
+    let c = cross3(u, v);
     let two = L::splat(L::Elem::ONE + L::Elem::ONE);
-    let t = c.map(|c| c * two);
-    let ut = cross(u, t);
-    core::array::from_fn(|i| w.mul_add(t[i], v[i] + ut[i]))
+    let t = [c[0] * two, c[1] * two, c[2] * two];
+    let ut = cross3(u, t);
+    [
+        w.mul_add(t[0], v[0] + ut[0]),
+        w.mul_add(t[1], v[1] + ut[1]),
+        w.mul_add(t[2], v[2] + ut[2]),
+    ]
 }
 
 /// The lanes whose quaternion `[x, y, z, w]` is not in [`Rotation::canonical`] form (its first

@@ -10,7 +10,7 @@ use super::interp::{align_lanes, arc_poly_lanes, nlerp_lanes};
 use super::matrix::{quat_of_rows, rows_of_quat};
 use super::rotation::{non_canonical, quat_mul_lanes, rotate_lanes};
 use super::{Mat3, Quat, Real, Rotation, Vec3};
-use crate::batch::dispatch::{map1, map2, run, Flags, Kernel};
+use crate::batch::dispatch::{map1, map2, run, Flags, Kernel, Rec1, Rec2};
 use crate::batch::lanes::Lanes;
 pub use crate::batch::Backend;
 use crate::{Convention, Error};
@@ -133,130 +133,193 @@ macro_rules! kernel {
     };
 }
 
+/// Defines the work on one vector of records of a one-input kernel ([`Rec1`]).
+macro_rules! rec1 {
+    ($name:ident { $($f:ident: $t:ty),* $(,)? }: $ki:literal -> $ko:literal,
+     |$s:ident, $L:ident, $x:pat_param| $body:expr) => {
+        #[derive(Clone, Copy)]
+        struct $name {
+            $($f: $t,)*
+        }
+        impl Rec1<Real, $ki, $ko> for $name {
+            #[inline(always)]
+            fn call<$L: Lanes<Elem = Real>>(&self, $x: [$L; $ki]) -> ([$L; $ko], u32) {
+                #[allow(unused_variables)]
+                let $s = self;
+                $body
+            }
+        }
+    };
+}
+
+/// Defines the work on one vector of records of a two-input kernel ([`Rec2`]).
+macro_rules! rec2 {
+    ($name:ident { $($f:ident: $t:ty),* $(,)? }: $ka:literal, $kb:literal -> $ko:literal,
+     |$s:ident, $L:ident, $a:pat_param, $b:pat_param| $body:expr) => {
+        #[derive(Clone, Copy)]
+        struct $name {
+            $($f: $t,)*
+        }
+        impl Rec2<Real, $ka, $kb, $ko> for $name {
+            #[inline(always)]
+            fn call<$L: Lanes<Elem = Real>>(&self, $a: [$L; $ka], $b: [$L; $kb]) -> [$L; $ko] {
+                #[allow(unused_variables)]
+                let $s = self;
+                $body
+            }
+        }
+    };
+}
+
+rec1!(QuatToMat3Rec { col: bool }: 4 -> 9, |s, L, q| (transpose_if(s.col, rows_of_quat(q)), 0));
 kernel!(QuatToMat3 { q: &'a [Real], m: &'a mut [Real], col: bool } -> (), |k, L| {
-    map1::<L, 4, 9>(k.q, k.m, IDENTITY, &mut Flags::new(None), |q| {
-        (transpose_if(k.col, rows_of_quat(q)), 0)
-    });
+    let f = QuatToMat3Rec { col: k.col };
+    map1::<L, 4, 9>(k.q, k.m, IDENTITY, &mut Flags::new(None), &f);
 });
 
+rec1!(Mat3ToQuatRec { col: bool }: 9 -> 4, |s, L, m| (quat_of_rows(transpose_if(s.col, m)), 0));
 kernel!(Mat3ToQuat { m: &'a [Real], q: &'a mut [Real], col: bool } -> (), |k, L| {
-    map1::<L, 9, 4>(k.m, k.q, IDENTITY9, &mut Flags::new(None), |m| {
-        (quat_of_rows(transpose_if(k.col, m)), 0)
-    });
+    let f = Mat3ToQuatRec { col: k.col };
+    map1::<L, 9, 4>(k.m, k.q, IDENTITY9, &mut Flags::new(None), &f);
 });
 
+rec1!(EulerToQuatRec { l: Layout, scale: Real }: 3 -> 4, |s, L, e| {
+    let h = L::splat(s.scale);
+    (quat_from_half_angles(s.l, [e[0] * h, e[1] * h, e[2] * h]), 0)
+});
 kernel!(EulerToQuat { l: Layout, e: &'a [Real], q: &'a mut [Real], scale: Real } -> (), |k, L| {
-    let h = L::splat(k.scale);
-    map1::<L, 3, 4>(k.e, k.q, ZERO3, &mut Flags::new(None), |e| {
-        (quat_from_half_angles(k.l, e.map(|a| a * h)), 0)
-    });
+    let f = EulerToQuatRec { l: k.l, scale: k.scale };
+    map1::<L, 3, 4>(k.e, k.q, ZERO3, &mut Flags::new(None), &f);
 });
 
+rec1!(QuatToEulerRec { l: Layout, scale: Real }: 4 -> 3, |s, L, q| {
+    let (a, lock) = euler_from_quat(s.l, q);
+    let k = L::splat(s.scale);
+    ([a[0] * k, a[1] * k, a[2] * k], L::bitmask(lock))
+});
 kernel!(QuatToEuler {
     l: Layout, q: &'a [Real], e: &'a mut [Real], flags: Option<&'a mut [bool]>, scale: Real
 } -> usize, |k, L| {
     let mut flags = Flags::new(k.flags);
-    let s = L::splat(k.scale);
-    map1::<L, 4, 3>(k.q, k.e, IDENTITY, &mut flags, |q| {
-        let (angles, lock) = euler_from_quat(k.l, q);
-        (angles.map(|a| a * s), L::bitmask(lock))
-    });
+    let f = QuatToEulerRec { l: k.l, scale: k.scale };
+    map1::<L, 4, 3>(k.q, k.e, IDENTITY, &mut flags, &f);
     flags.count
 });
 
+rec2!(QuatMulRec {}: 4, 4 -> 4, |s, L, a, b| quat_mul_lanes(a, b));
 kernel!(QuatMul { a: &'a [Real], b: &'a [Real], out: &'a mut [Real] } -> (), |k, L| {
-    map2::<L, 4, 4, 4>(k.a, k.b, k.out, (IDENTITY, IDENTITY), quat_mul_lanes);
+    map2::<L, 4, 4, 4>(k.a, k.b, k.out, (IDENTITY, IDENTITY), &QuatMulRec {});
 });
 
+rec1!(QuatMulOneRec { one: [Real; 4], one_left: bool }: 4 -> 4, |s, L, b| {
+    let one = [L::splat(s.one[0]), L::splat(s.one[1]), L::splat(s.one[2]), L::splat(s.one[3])];
+    let p = if s.one_left { quat_mul_lanes(one, b) } else { quat_mul_lanes(b, one) };
+    (p, 0)
+});
 kernel!(QuatMulOne { one: [Real; 4], one_left: bool, b: &'a [Real], out: &'a mut [Real] }
     -> (), |k, L| {
-    let one = k.one.map(L::splat);
-    map1::<L, 4, 4>(k.b, k.out, IDENTITY, &mut Flags::new(None), |b| {
-        let p = if k.one_left { quat_mul_lanes(one, b) } else { quat_mul_lanes(b, one) };
-        (p, 0)
-    });
+    let f = QuatMulOneRec { one: k.one, one_left: k.one_left };
+    map1::<L, 4, 4>(k.b, k.out, IDENTITY, &mut Flags::new(None), &f);
 });
 
+rec2!(RotateRec {}: 4, 3 -> 3, |s, L, q, v| rotate_lanes(q, v));
 kernel!(Rotate { q: &'a [Real], v: &'a [Real], out: &'a mut [Real] } -> (), |k, L| {
-    map2::<L, 4, 3, 3>(k.q, k.v, k.out, (IDENTITY, ZERO3), rotate_lanes);
+    map2::<L, 4, 3, 3>(k.q, k.v, k.out, (IDENTITY, ZERO3), &RotateRec {});
 });
 
+rec1!(RotateOneRec { rows: [Real; 9] }: 3 -> 3, |s, L, v| {
+    let m = |i: usize| L::splat(s.rows[i]);
+    let [x, y, z] = v;
+    let row = |r: usize| m(3 * r).mul_add(x, m(3 * r + 1).mul_add(y, m(3 * r + 2) * z));
+    ([row(0), row(1), row(2)], 0)
+});
 kernel!(RotateOne { rows: [Real; 9], v: &'a [Real], out: &'a mut [Real] } -> (), |k, L| {
-    let m = k.rows.map(L::splat);
-    map1::<L, 3, 3>(k.v, k.out, ZERO3, &mut Flags::new(None), |[x, y, z]| {
-        let row = |r: usize| m[3 * r].mul_add(x, m[3 * r + 1].mul_add(y, m[3 * r + 2] * z));
-        ([row(0), row(1), row(2)], 0)
-    });
+    let f = RotateOneRec { rows: k.rows };
+    map1::<L, 3, 3>(k.v, k.out, ZERO3, &mut Flags::new(None), &f);
 });
 
+rec2!(SlerpRec { t: Real }: 4, 4 -> 4, |s, L, a, b| {
+    arc_poly_lanes(a, align_lanes(a, b), L::splat(s.t))
+});
 kernel!(Slerp { a: &'a [Real], b: &'a [Real], t: Real, out: &'a mut [Real] } -> (), |k, L| {
-    let t = L::splat(k.t);
-    map2::<L, 4, 4, 4>(k.a, k.b, k.out, (IDENTITY, IDENTITY), |a, b| {
-        arc_poly_lanes(a, align_lanes(a, b), t)
-    });
+    map2::<L, 4, 4, 4>(k.a, k.b, k.out, (IDENTITY, IDENTITY), &SlerpRec { t: k.t });
 });
 
+rec1!(SlerpManyTRec { a: [Real; 4], b: [Real; 4] }: 1 -> 4, |s, L, t| {
+    let a = [L::splat(s.a[0]), L::splat(s.a[1]), L::splat(s.a[2]), L::splat(s.a[3])];
+    let b = [L::splat(s.b[0]), L::splat(s.b[1]), L::splat(s.b[2]), L::splat(s.b[3])];
+    (arc_poly_lanes(a, align_lanes(a, b), t[0]), 0)
+});
 kernel!(SlerpManyT { a: [Real; 4], b: [Real; 4], t: &'a [Real], out: &'a mut [Real] }
     -> (), |k, L| {
-    let a = k.a.map(L::splat);
-    let b = align_lanes(a, k.b.map(L::splat));
-    map1::<L, 1, 4>(k.t, k.out, [0.0], &mut Flags::new(None), |[t]| {
-        (arc_poly_lanes(a, b, t), 0)
-    });
+    let f = SlerpManyTRec { a: k.a, b: k.b };
+    map1::<L, 1, 4>(k.t, k.out, [0.0], &mut Flags::new(None), &f);
 });
 
+rec2!(NlerpRec { t: Real }: 4, 4 -> 4, |s, L, a, b| {
+    let (u, degenerate) = nlerp_lanes(a, align_lanes(a, b), L::splat(s.t));
+    [
+        L::select(degenerate, a[0], u[0]),
+        L::select(degenerate, a[1], u[1]),
+        L::select(degenerate, a[2], u[2]),
+        L::select(degenerate, a[3], u[3]),
+    ]
+});
 kernel!(Nlerp { a: &'a [Real], b: &'a [Real], t: Real, out: &'a mut [Real] } -> (), |k, L| {
-    let t = L::splat(k.t);
-    map2::<L, 4, 4, 4>(k.a, k.b, k.out, (IDENTITY, IDENTITY), |a, b| {
-        let (u, degenerate) = nlerp_lanes(a, align_lanes(a, b), t);
-        core::array::from_fn(|i| L::select(degenerate, a[i], u[i]))
-    });
+    map2::<L, 4, 4, 4>(k.a, k.b, k.out, (IDENTITY, IDENTITY), &NlerpRec { t: k.t });
 });
 
-kernel!(RotvecToQuat { v: &'a [Real], q: &'a mut [Real] } -> (), |k, L| {
+rec1!(RotvecToQuatRec {}: 3 -> 4, |s, L, v| {
     let half = L::splat(0.5);
-    map1::<L, 3, 4>(k.v, k.q, ZERO3, &mut Flags::new(None), |v| {
-        (exp_pure_lanes(v.map(|c| c * half)), 0)
-    });
+    (exp_pure_lanes([v[0] * half, v[1] * half, v[2] * half]), 0)
+});
+kernel!(RotvecToQuat { v: &'a [Real], q: &'a mut [Real] } -> (), |k, L| {
+    map1::<L, 3, 4>(k.v, k.q, ZERO3, &mut Flags::new(None), &RotvecToQuatRec {});
 });
 
-kernel!(QuatToRotvec { q: &'a [Real], v: &'a mut [Real] } -> (), |k, L| {
+rec1!(QuatToRotvecRec {}: 4 -> 3, |s, L, q| {
+    let flip = non_canonical(q);
     let two = L::splat(2.0);
-    map1::<L, 4, 3>(k.q, k.v, IDENTITY, &mut Flags::new(None), |q| {
-        let flip = non_canonical(q);
-        (ln_unit_lanes(q.map(|c| c.neg_if(flip))).map(|c| c * two), 0)
-    });
+    let h = ln_unit_lanes([q[0].neg_if(flip), q[1].neg_if(flip), q[2].neg_if(flip), q[3].neg_if(flip)]);
+    ([h[0] * two, h[1] * two, h[2] * two], 0)
+});
+kernel!(QuatToRotvec { q: &'a [Real], v: &'a mut [Real] } -> (), |k, L| {
+    map1::<L, 4, 3>(k.q, k.v, IDENTITY, &mut Flags::new(None), &QuatToRotvecRec {});
 });
 
+rec2!(AxisAngleToQuatRec {}: 3, 1 -> 4, |s, L, axis, angle| {
+    quat_from_axis_angle_lanes(axis, angle[0])
+});
 kernel!(AxisAngleToQuat { axes: &'a [Real], angles: &'a [Real], q: &'a mut [Real] } -> (), |k, L| {
-    map2::<L, 3, 1, 4>(k.axes, k.angles, k.q, ([1.0, 0.0, 0.0], [0.0]), |axis, [angle]| {
-        quat_from_axis_angle_lanes(axis, angle)
-    });
+    let pad = ([1.0, 0.0, 0.0], [0.0]);
+    map2::<L, 3, 1, 4>(k.axes, k.angles, k.q, pad, &AxisAngleToQuatRec {});
 });
 
+rec1!(QuatToAxisAngleRec {}: 4 -> 4, |s, L, q| (axis_angle_lanes(q), 0));
 kernel!(QuatToAxisAngle { q: &'a [Real], out: &'a mut [Real] } -> (), |k, L| {
-    map1::<L, 4, 4>(k.q, k.out, IDENTITY, &mut Flags::new(None), |q| {
-        (axis_angle_lanes(q), 0)
-    });
+    map1::<L, 4, 4>(k.q, k.out, IDENTITY, &mut Flags::new(None), &QuatToAxisAngleRec {});
 });
 
+rec1!(SinCosRec {}: 1 -> 2, |s, L, x| {
+    let (sin, cos) = x[0].sin_cos();
+    ([sin, cos], 0)
+});
 kernel!(SinCos { x: &'a [Real], out: &'a mut [Real] } -> (), |k, L| {
-    map1::<L, 1, 2>(k.x, k.out, [0.0], &mut Flags::new(None), |[x]| {
-        let (s, c) = x.sin_cos();
-        ([s, c], 0)
-    });
+    map1::<L, 1, 2>(k.x, k.out, [0.0], &mut Flags::new(None), &SinCosRec {});
 });
 
+rec2!(Atan2Rec {}: 1, 1 -> 1, |s, L, y, x| [y[0].atan2(x[0])]);
 kernel!(Atan2 { y: &'a [Real], x: &'a [Real], out: &'a mut [Real] } -> (), |k, L| {
-    map2::<L, 1, 1, 1>(k.y, k.x, k.out, ([0.0], [1.0]), |[y], [x]| [y.atan2(x)]);
+    map2::<L, 1, 1, 1>(k.y, k.x, k.out, ([0.0], [1.0]), &Atan2Rec {});
 });
 
+rec1!(NormalizeRec {}: 4 -> 4, |s, L, q| {
+    let (u, bad) = normalize_lanes(q);
+    (u, L::bitmask(bad))
+});
 kernel!(Normalize { q: &'a [Real], out: &'a mut [Real] } -> usize, |k, L| {
     let mut flags = Flags::new(None);
-    map1::<L, 4, 4>(k.q, k.out, IDENTITY, &mut flags, |q| {
-        let (u, bad) = normalize_lanes(q);
-        (u, L::bitmask(bad))
-    });
+    map1::<L, 4, 4>(k.q, k.out, IDENTITY, &mut flags, &NormalizeRec {});
     flags.count
 });
 
@@ -266,7 +329,12 @@ kernel!(Normalize { q: &'a [Real], out: &'a mut [Real] } -> usize, |k, L| {
 #[inline(always)]
 fn axis_angle_lanes<L: Lanes<Elem = Real>>(q: [L; 4]) -> [L; 4] {
     let flip = non_canonical(q);
-    let [x, y, z, w] = q.map(|c| c.neg_if(flip));
+    let [x, y, z, w] = [
+        q[0].neg_if(flip),
+        q[1].neg_if(flip),
+        q[2].neg_if(flip),
+        q[3].neg_if(flip),
+    ];
     let zero = L::splat(0.0);
     let m = x.abs().max(y.abs()).max(z.abs());
     let null = m.eq(zero);
@@ -291,13 +359,14 @@ fn normalize_lanes<L: Lanes<Elem = Real>>(q: [L; 4]) -> ([L; 4], L::Mask) {
     let n2 = super::rotation::dot4(q, q);
     let unit = (n2 - L::splat(1.0)).abs().le(L::splat(4.0 * Real::EPSILON));
     let m = q[0].abs().max(q[1].abs()).max(q[2].abs().max(q[3].abs()));
-    let s = q.map(|c| c / m);
+    let s = [q[0] / m, q[1] / m, q[2] / m, q[3] / m];
     let l = super::rotation::dot4(s, s).sqrt();
     // m > 0 and finite, and no NaN among the components (then |s| ∈ [1, 2]; else NaN).
     let inf = L::splat(Real::INFINITY);
     let ok = L::splat(0.0).lt(m) & m.lt(inf) & l.lt(inf);
     let nan = L::splat(Real::NAN);
-    let out = core::array::from_fn(|i| L::select(unit, q[i], L::select(ok, s[i] / l, nan)));
+    let pick = |i: usize| L::select(unit, q[i], L::select(ok, s[i] / l, nan));
+    let out = [pick(0), pick(1), pick(2), pick(3)];
     (out, !(unit | ok))
 }
 

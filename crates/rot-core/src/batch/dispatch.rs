@@ -92,6 +92,21 @@ unsafe fn run_avx2<E: Simd, K: Kernel<E>>(k: K) -> K::Output {
     k.run::<E::Avx2>()
 }
 
+/// A kernel's work on one vector of records (`KI` values each) giving records of `KO` values
+/// and a bit mask of flags. A trait method, not a closure, so that `#[inline(always)]` carries
+/// it into the backend's `#[target_feature]` function: a closure is compiled on its own,
+/// without those features, and its intrinsics then stay calls.
+pub(crate) trait Rec1<E: Elem, const KI: usize, const KO: usize> {
+    /// The records from one vector of records.
+    fn call<L: Lanes<Elem = E>>(&self, x: [L; KI]) -> ([L; KO], u32);
+}
+
+/// As [`Rec1`] for two inputs (no flags).
+pub(crate) trait Rec2<E: Elem, const KA: usize, const KB: usize, const KO: usize> {
+    /// The records from one vector of records of each input.
+    fn call<L: Lanes<Elem = E>>(&self, a: [L; KA], b: [L; KB]) -> [L; KO];
+}
+
 /// The largest `LANES · K` of any backend and record size (16 lanes of 9 values).
 const MAX_CHUNK: usize = 144;
 
@@ -145,13 +160,13 @@ pub(crate) fn map1<L: Lanes, const KI: usize, const KO: usize>(
     dst: &mut [L::Elem],
     pad: [L::Elem; KI],
     flags: &mut Flags<'_>,
-    mut f: impl FnMut([L; KI]) -> ([L; KO], u32),
+    f: &impl Rec1<L::Elem, KI, KO>,
 ) {
     let n = L::LANES;
     let mut si = src.chunks_exact(n * KI);
     let mut di = dst.chunks_exact_mut(n * KO);
     for (s, d) in (&mut si).zip(&mut di) {
-        let (out, bits) = f(L::load_aos::<KI>(s));
+        let (out, bits) = f.call(L::load_aos::<KI>(s));
         L::store_aos::<KO>(&out, d);
         flags.push(bits, n);
     }
@@ -166,7 +181,7 @@ pub(crate) fn map1<L: Lanes, const KI: usize, const KO: usize>(
     for (i, x) in inb.iter_mut().take(n * KI).enumerate() {
         *x = s.get(i).copied().unwrap_or(pad[i % KI]);
     }
-    let (out, bits) = f(L::load_aos::<KI>(&inb[..(n * KI).min(MAX_CHUNK)]));
+    let (out, bits) = f.call(L::load_aos::<KI>(&inb[..(n * KI).min(MAX_CHUNK)]));
     L::store_aos::<KO>(&out, &mut outb[..(n * KO).min(MAX_CHUNK)]);
     for (d, o) in d.iter_mut().zip(outb) {
         *d = o;
@@ -181,14 +196,14 @@ pub(crate) fn map2<L: Lanes, const KA: usize, const KB: usize, const KO: usize>(
     b: &[L::Elem],
     dst: &mut [L::Elem],
     pad: ([L::Elem; KA], [L::Elem; KB]),
-    mut f: impl FnMut([L; KA], [L; KB]) -> [L; KO],
+    f: &impl Rec2<L::Elem, KA, KB, KO>,
 ) {
     let n = L::LANES;
     let mut ai = a.chunks_exact(n * KA);
     let mut bi = b.chunks_exact(n * KB);
     let mut di = dst.chunks_exact_mut(n * KO);
     for ((a, b), d) in (&mut ai).zip(&mut bi).zip(&mut di) {
-        let out = f(L::load_aos::<KA>(a), L::load_aos::<KB>(b));
+        let out = f.call(L::load_aos::<KA>(a), L::load_aos::<KB>(b));
         L::store_aos::<KO>(&out, d);
     }
     let (a, b, d) = (ai.remainder(), bi.remainder(), di.into_remainder());
@@ -204,7 +219,7 @@ pub(crate) fn map2<L: Lanes, const KA: usize, const KB: usize, const KO: usize>(
     for (i, x) in bb.iter_mut().take(n * KB).enumerate() {
         *x = b.get(i).copied().unwrap_or(pad.1[i % KB]);
     }
-    let out = f(
+    let out = f.call(
         L::load_aos::<KA>(&ab[..(n * KA).min(MAX_CHUNK)]),
         L::load_aos::<KB>(&bb[..(n * KB).min(MAX_CHUNK)]),
     );

@@ -21,12 +21,6 @@ pub(crate) mod x86;
 
 /// The scalar types, with the constants of the vectorised maths (`vmath.rs`).
 pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
-    /// `π`.
-    const PI: Self;
-    /// `π/2`.
-    const FRAC_PI_2: Self;
-    /// `π/4`.
-    const FRAC_PI_4: Self;
     /// `2/π`.
     const FRAC_2_PI: Self;
     /// `π/4 = hi + lo` with `hi` short enough (21 bits in f32, 50 in f64) that `m·hi` is exact
@@ -59,9 +53,6 @@ pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
 // 3.4e-18; cos: 9.5e-11, 4.7e-20).
 #[allow(clippy::excessive_precision)]
 impl Elem for f32 {
-    const PI: f32 = core::f32::consts::PI;
-    const FRAC_PI_2: f32 = core::f32::consts::FRAC_PI_2;
-    const FRAC_PI_4: f32 = core::f32::consts::FRAC_PI_4;
     const FRAC_2_PI: f32 = core::f32::consts::FRAC_2_PI;
     const FRAC_PI_4_SPLIT: [f32; 2] = [0.785_398, 1.569_582_4e-7];
     const ROUND_MAGIC: f32 = 12_582_912.0;
@@ -87,9 +78,6 @@ impl Elem for f32 {
 
 #[allow(clippy::excessive_precision)]
 impl Elem for f64 {
-    const PI: f64 = core::f64::consts::PI;
-    const FRAC_PI_2: f64 = core::f64::consts::FRAC_PI_2;
-    const FRAC_PI_4: f64 = core::f64::consts::FRAC_PI_4;
     const FRAC_2_PI: f64 = core::f64::consts::FRAC_2_PI;
     const FRAC_PI_4_SPLIT: [f64; 2] = [
         0.785_398_163_397_448_278_999_490_867_136,
