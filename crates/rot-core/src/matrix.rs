@@ -135,24 +135,38 @@ pub(crate) fn pivot_quat<L: Lanes<Elem = Real>>(m: [L; 9]) -> [L; 4] {
     let use_x = !use_w & m00.ge(m11) & m00.ge(m22);
     let use_y = !use_w & !use_x & m11.ge(m22);
     // 4w·(x, y, z, w), 4x·(x, y, z, w), 4y·(…), 4z·(…).
-    let cw = [m21 - m12, m02 - m20, m10 - m01, one + trace];
-    let cx = [one + m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12];
-    let cy = [m01 + m10, one - m00 + m11 - m22, m12 + m21, m02 - m20];
-    let cz = [m02 + m20, m12 + m21, one - m00 - m11 + m22, m10 - m01];
-    let pick = |i: usize| {
-        L::select(
-            use_w,
-            cw[i],
-            L::select(use_x, cx[i], L::select(use_y, cy[i], cz[i])),
-        )
+    let cw = || [m21 - m12, m02 - m20, m10 - m01, one + trace];
+    let cx = || [one + m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12];
+    let cy = || [m01 + m10, one - m00 + m11 - m22, m12 + m21, m02 - m20];
+    let cz = || [m02 + m20, m12 + m21, one - m00 - m11 + m22, m10 - m01];
+    let v = if L::LANES == 1 {
+        // One lane: branch, and form only the chosen candidate.
+        if L::any(use_w) {
+            cw()
+        } else if L::any(use_x) {
+            cx()
+        } else if L::any(use_y) {
+            cy()
+        } else {
+            cz()
+        }
+    } else {
+        let (w, x, y, z) = (cw(), cx(), cy(), cz());
+        let pick = |i: usize| {
+            L::select(
+                use_w,
+                w[i],
+                L::select(use_x, x[i], L::select(use_y, y[i], z[i])),
+            )
+        };
+        [pick(0), pick(1), pick(2), pick(3)]
     };
-    let w = pick(3);
-    let flip = w.lt(L::splat(0.0));
+    let flip = v[3].lt(L::splat(0.0));
     [
-        pick(0).neg_if(flip),
-        pick(1).neg_if(flip),
-        pick(2).neg_if(flip),
-        w.neg_if(flip),
+        v[0].neg_if(flip),
+        v[1].neg_if(flip),
+        v[2].neg_if(flip),
+        v[3].neg_if(flip),
     ]
 }
 
@@ -329,6 +343,7 @@ impl Rotation {
     /// the quaternion has `w ≥ 0`. Finite input with entries of moderate size gives a unit
     /// quaternion (the pivot is at least 1), meaningless if `m` is not near a rotation; entries
     /// beyond about `√Real::MAX` or non-finite ones give NaN or zero components. Never panics.
+    #[inline]
     #[must_use]
     pub fn from_matrix_unchecked(m: Mat3) -> Rotation {
         let q = quat_of_rows::<Real>(entries(m));
@@ -414,6 +429,7 @@ impl Rotation {
     /// not reach the matrix; the homogeneous diagonal also avoids the cancellation of
     /// `1 − 2(y² + z²)`. Measured: f32 entries within 1.7e-7 of the f64 matrix of the same
     /// rotation; `max |MᵀM − I|` at most 3.8e-7 (f32) and 8.9e-16 (f64).
+    #[inline]
     #[must_use]
     pub fn to_matrix(self) -> Mat3 {
         Mat3::from_cols_array(&rows_of_quat::<Real>(self.to_quat().to_array())).transpose()
