@@ -230,19 +230,11 @@ pub(crate) fn euler_from_quat<L: Lanes<Elem = Real>>(l: Layout, q: [L; 4]) -> ([
     let lock = at_zero | at_pi;
     let uv = (nu * nv).sqrt();
     let two = L::splat(2.0);
-    let middle = if l.tait_bryan {
-        let pole = L::select(
-            at_zero,
-            L::splat(-consts::FRAC_PI_2),
-            L::splat(consts::FRAC_PI_2),
-        );
-        L::select(lock, pole, (two * (w * xj - xi * xk)).atan2(uv))
+    // The middle angle's atan2 arguments (its value is replaced at lock).
+    let (my, mx) = if l.tait_bryan {
+        (two * (w * xj - xi * xk), uv)
     } else {
-        L::select(
-            at_zero,
-            L::splat(0.0),
-            L::select(at_pi, L::splat(consts::PI), (two * uv).atan2(nu - nv)),
-        )
+        (two * uv, nu - nv)
     };
     // Step 3: first = arg(u v̄), third = arg(u v). At lock the negligible factor is replaced by
     // the other one (conjugated for extrinsic), so that the computation's third angle
@@ -256,9 +248,27 @@ pub(crate) fn euler_from_quat<L: Lanes<Elem = Real>>(l: Layout, q: [L; 4]) -> ([
         L::select(at_zero, sign(extrinsic, b), d),
     );
     let zero = L::splat(0.0);
-    // `+ 0.0` turns a −0 into +0.
-    let first = (b * c - a * d).atan2(a * c + b * d) + zero;
-    let third = sign(l.tait_bryan && e, a * d + b * c).atan2(a * c - b * d) + zero;
+    // first = atan2(b c − a d, a c + b d), third = atan2(±(a d + b c), a c − b d), the three
+    // atan2 at once; `+ 0.0` turns a −0 into +0.
+    let [m, first, third] = L::atan2_3(
+        [my, b * c - a * d, sign(l.tait_bryan && e, a * d + b * c)],
+        [mx, a * c + b * d, a * c - b * d],
+    );
+    let (first, third) = (first + zero, third + zero);
+    let middle = if l.tait_bryan {
+        let pole = L::select(
+            at_zero,
+            L::splat(-consts::FRAC_PI_2),
+            L::splat(consts::FRAC_PI_2),
+        );
+        L::select(lock, pole, m)
+    } else {
+        L::select(
+            at_zero,
+            L::splat(0.0),
+            L::select(at_pi, L::splat(consts::PI), m),
+        )
+    };
     let angles = if l.intrinsic {
         [third, middle, first]
     } else {

@@ -38,7 +38,7 @@
 use super::params::{SLERP_U, SLERP_V};
 use super::rotation::dot4;
 use super::{Quat, Real, Rotation, Vec3, Vec4};
-use crate::batch::lanes::Lanes;
+use crate::batch::lanes::{Elem, Lanes};
 use crate::math;
 use crate::Error;
 
@@ -86,26 +86,33 @@ pub fn lerp_monotone(a: Vec3, b: Vec3, t: Real) -> Vec3 {
 // Kernels
 // ---------------------------------------------------------------------------------------------
 
-/// `(sin(sφ)/sin φ, sin((1−s)φ)/sin φ)` for `y = cos φ − 1`, by the polynomial described in
-/// the file comment: two independent Horner chains (in every SIMD lane for `batch`).
+/// `sin(xφ)/sin φ` for `y = cos φ − 1`, by the polynomial described in the file comment.
 #[inline(always)]
-fn sin_ratios<L: Lanes<Elem = Real>>(s: L, y: L) -> (L, L) {
+fn sin_ratio<L: Lanes<Elem = Real>>(x: L, y: L) -> L {
     let one = L::splat(1.0);
-    // [s, 1 − s] (exact for s in [0, 1]).
-    let x = [s, one - s];
-    let x2y = [x[0] * x[0] * y, x[1] * x[1] * y];
-    let mut acc = [one, one];
+    let x2y = x * x * y;
+    let mut acc = one;
     let mut i = SLERP_U.len();
     while i > 0 {
         i -= 1;
-        let u = L::splat(SLERP_U[i]);
-        let vy = L::splat(SLERP_V[i]) * y;
-        acc = [
-            one + (x2y[0] * u - vy) * acc[0],
-            one + (x2y[1] * u - vy) * acc[1],
-        ];
+        acc = one + (x2y * L::splat(SLERP_U[i]) - L::splat(SLERP_V[i]) * y) * acc;
     }
-    (x[0] * acc[0], x[1] * acc[1])
+    x * acc
+}
+
+/// `(sin(sφ)/sin φ, sin((1−s)φ)/sin φ)`: [`sin_ratio`] at `s` and `1 − s` (exact for `s` in
+/// `[0, 1]`), in every SIMD lane for `batch`; for one lane, both at once in the lanes of the
+/// target's baseline vectors (the same arithmetic in half the time).
+#[inline(always)]
+fn sin_ratios<L: Lanes<Elem = Real>>(s: L, y: L) -> (L, L) {
+    type P = <Real as Elem>::Pair;
+    if L::LANES == 1 && P::LANES >= 2 {
+        let (s, y) = (s.lane(0), y.lane(0));
+        let x = P::from_fn(|i| if i == 0 { s } else { 1.0 - s });
+        let r = sin_ratio(x, P::splat(y));
+        return (L::splat(r.lane(0)), L::splat(r.lane(1)));
+    }
+    (sin_ratio(s, y), sin_ratio(L::splat(1.0) - s, y))
 }
 
 /// The point at `t ∈ [0, 1]` on the great arc from `a` to `b` (quaternions `[x, y, z, w]`),

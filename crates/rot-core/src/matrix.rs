@@ -171,12 +171,21 @@ pub(crate) fn pivot_quat<L: Lanes<Elem = Real>>(m: [L; 9]) -> [L; 4] {
 }
 
 /// `v / |v|` for a pivot quaternion (`|v| ≥ 1` for a rotation matrix, so neither overflow nor
-/// underflow for entries of moderate size). Four divisions rather than one reciprocal and four
-/// products: that would add an ulp to `||q| − 1|` (measured 1.8e-7 instead of 1.2e-7 in f32).
+/// underflow for entries of moderate size).
+///
+/// One lane (the per-element API): four divisions, in one glam `Vec4` division; one reciprocal
+/// and four products would add an ulp to `||q| − 1|` (1.8e-7 instead of 1.2e-7 in f32). SIMD
+/// lanes (batch): the reciprocal, since four vector divisions would take most of the kernel's
+/// time; `||q| − 1|` stays within the batch bound (`tests/batch.rs`).
 #[inline(always)]
 pub(crate) fn scale_to_unit<L: Lanes<Elem = Real>>(v: [L; 4]) -> [L; 4] {
-    let len = dot4(v, v).sqrt();
-    [v[0] / len, v[1] / len, v[2] / len, v[3] / len]
+    if L::LANES == 1 {
+        let v = Vec4::new(v[0].lane(0), v[1].lane(0), v[2].lane(0), v[3].lane(0));
+        let q = v / v.length();
+        return [L::splat(q.x), L::splat(q.y), L::splat(q.z), L::splat(q.w)];
+    }
+    let inv = L::splat(1.0) / dot4(v, v).sqrt();
+    [v[0] * inv, v[1] * inv, v[2] * inv, v[3] * inv]
 }
 
 /// The unit quaternion `[x, y, z, w]` (`w ≥ 0`) of the rotation matrix with row-major entries
@@ -432,13 +441,19 @@ impl Rotation {
     #[inline]
     #[must_use]
     pub fn to_matrix(self) -> Mat3 {
-        Mat3::from_cols_array(&rows_of_quat::<Real>(self.to_quat().to_array())).transpose()
+        let r = rows_of_quat::<Real>(self.to_quat().to_array());
+        Mat3::from_cols(
+            Vec3::new(r[0], r[3], r[6]),
+            Vec3::new(r[1], r[4], r[7]),
+            Vec3::new(r[2], r[5], r[8]),
+        )
     }
 
     /// The rotation matrix as row-major rows (`rows[i][j]` is row `i`, column `j`).
     #[must_use]
     pub fn to_rows(self) -> [[Real; 3]; 3] {
-        self.to_matrix().transpose().to_cols_array_2d()
+        let r = rows_of_quat::<Real>(self.to_quat().to_array());
+        [[r[0], r[1], r[2]], [r[3], r[4], r[5]], [r[6], r[7], r[8]]]
     }
 
     /// The rotation of a 4x4 homogeneous matrix: checked upper 3x3 as in

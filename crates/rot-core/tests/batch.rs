@@ -129,12 +129,18 @@ macro_rules! batch_suite {
                     b.mat3_to_quat(&m, &mut a).unwrap();
                     b.mat3_to_quat(&rows, &mut c).unwrap();
                     b.mat3_colmajor_to_quat(&cols, &mut d).unwrap();
+                    let mut worst_unit = 0.0f64;
                     for i in 0..m.len() {
                         let want = Rotation::from_matrix_unchecked(m[i]).to_quat();
-                        assert_eq!(a[i], want, "{:?}", b.backend());
-                        assert_eq!(c[i], want.to_array());
-                        assert_eq!(d[i].to_quat(), want);
+                        // The same pivot; the vector lanes scale by one reciprocal (an ulp).
+                        let diff = rot_core::glam::$Vec4::from(a[i] - want).abs().max_element();
+                        assert!(f64::from(diff) <= 2.0 * f64::from(Real::EPSILON), "{:?}", b.backend());
+                        assert_eq!(c[i], a[i].to_array());
+                        assert_eq!(d[i].to_quat(), a[i]);
+                        worst_unit = worst_unit.max(unit_err(a[i]));
                     }
+                    eprintln!("measured {} {}: mat3_to_quat unit {worst_unit:e}", stringify!($Real), b.backend().name());
+                    assert!(worst_unit <= $unit, "{worst_unit:e}");
                 }
             }
 

@@ -44,6 +44,10 @@ pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
     /// rather than left to right (glam's order for `f64`), so that the lanes agree with glam
     /// to the bit.
     const DOT_PAIRWISE: bool;
+    /// A vector type of at least two lanes of this scalar (the baseline SIMD of the target, or
+    /// the scalar itself without one), in which the one-lane code evaluates independent
+    /// computations at once (slerp's two weights, Euler's three `atan2`).
+    type Pair: Lanes<Elem = Self>;
     /// `x` converted from `f64` (rounded).
     fn from_f64(x: f64) -> Self;
 }
@@ -60,6 +64,7 @@ impl Elem for f32 {
     const PIO2: [f32; 3] = [1.570_800_8, -4.453_584_6e-6, -8.705_516e-10];
     const SINCOS_LIMIT: f32 = 6000.0;
     const DOT_PAIRWISE: bool = true;
+    type Pair = pair::F32;
     const ATAN: &'static [f32] = &[
         -0.333_333_27,
         0.199_994_99,
@@ -92,6 +97,7 @@ impl Elem for f64 {
     ];
     const SINCOS_LIMIT: f64 = 1.5e6;
     const DOT_PAIRWISE: bool = false;
+    type Pair = pair::F64;
     const ATAN: &'static [f64] = &[
         -0.333_333_333_333_333_129_196_191_4,
         0.199_999_999_999_934_446_245_016_7,
@@ -127,6 +133,31 @@ impl Elem for f64 {
     fn from_f64(x: f64) -> f64 {
         x
     }
+}
+
+/// The baseline vector types of the target ([`Elem::Pair`]).
+mod pair {
+    #[cfg(target_arch = "x86_64")]
+    pub(crate) use super::x86::{F32x4 as F32, F64x2 as F64};
+
+    #[cfg(target_arch = "aarch64")]
+    pub(crate) use super::neon::{F32x4 as F32, F64x2 as F64};
+
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    pub(crate) use super::wasm::{F32x4 as F32, F64x2 as F64};
+
+    #[cfg(not(any(
+        target_arch = "x86_64",
+        target_arch = "aarch64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    )))]
+    pub(crate) type F32 = f32;
+    #[cfg(not(any(
+        target_arch = "x86_64",
+        target_arch = "aarch64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    )))]
+    pub(crate) type F64 = f64;
 }
 
 /// A comparison result per lane (`bool` for scalars, all-ones/all-zeros bits for vectors).
@@ -208,6 +239,13 @@ pub(crate) trait Lanes:
     }
 
     // Provided: derived operations, the same for every backend.
+
+    /// `atan2(y[i], x[i])` for three pairs; one-lane types evaluate them in the lanes of
+    /// [`Elem::Pair`] when that has four lanes (the same arithmetic, a third of the time).
+    #[inline(always)]
+    fn atan2_3(y: [Self; 3], x: [Self; 3]) -> [Self; 3] {
+        [y[0].atan2(x[0]), y[1].atan2(x[1]), y[2].atan2(x[2])]
+    }
 
     /// `self > o`.
     #[inline(always)]
@@ -346,6 +384,18 @@ macro_rules! scalar_lanes {
                     crate::batch::vmath::atan2(self, x)
                 } else {
                     crate::math::atan2(self, x)
+                }
+            }
+            #[inline(always)]
+            fn atan2_3(y: [$t; 3], x: [$t; 3]) -> [$t; 3] {
+                type P = <$t as Elem>::Pair;
+                if $poly_atan2 && P::LANES >= 4 {
+                    let yv = P::from_fn(|i| if i < 3 { y[i % 3] } else { 0.0 });
+                    let xv = P::from_fn(|i| if i < 3 { x[i % 3] } else { 1.0 });
+                    let r = crate::batch::vmath::atan2(yv, xv);
+                    [r.lane(0), r.lane(1), r.lane(2)]
+                } else {
+                    [y[0].atan2(x[0]), y[1].atan2(x[1]), y[2].atan2(x[2])]
                 }
             }
             #[inline(always)]
