@@ -94,7 +94,12 @@ macro_rules! vmath_suite {
             fn near_ulp(c: f64, d: i32) -> f64 {
                 let mut x = c as Real;
                 for _ in 0..d.abs() {
-                    x = if d > 0 { x.next_up() } else { x.next_down() };
+                    // c > 0: the neighbouring floats by their bits.
+                    x = Real::from_bits(if d > 0 {
+                        x.to_bits() + 1
+                    } else {
+                        x.to_bits() - 1
+                    });
                 }
                 f64::from(x)
             }

@@ -15,6 +15,16 @@
 //!
 //! (ulp of the result; the f64 figures include the standard library's own rounding.)
 
+// Without a SIMD backend (thumbv*, wasm without simd128) only `atan2` is used (by f32 scalars).
+#![cfg_attr(
+    not(any(
+        target_arch = "x86_64",
+        target_arch = "aarch64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    )),
+    allow(dead_code)
+)]
+
 use super::lanes::{Elem, Lanes};
 use crate::math::Float;
 

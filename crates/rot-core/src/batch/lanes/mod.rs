@@ -19,7 +19,16 @@ pub(crate) mod wasm;
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod x86;
 
-/// The scalar types, with the constants of the vectorised maths (`vmath.rs`).
+/// The scalar types, with the constants of the vectorised maths (`vmath.rs`; the `sin_cos`
+/// ones are unused on targets without SIMD lanes).
+#[cfg_attr(
+    not(any(
+        target_arch = "x86_64",
+        target_arch = "aarch64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    )),
+    allow(dead_code)
+)]
 pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
     /// `2/π`.
     const FRAC_2_PI: Self;
@@ -58,6 +67,8 @@ pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
 #[allow(clippy::excessive_precision)]
 impl Elem for f32 {
     const FRAC_2_PI: f32 = core::f32::consts::FRAC_2_PI;
+    // The high part is π/4 cut to 21 bits on purpose (not `FRAC_PI_4`).
+    #[allow(clippy::approx_constant)]
     const FRAC_PI_4_SPLIT: [f32; 2] = [0.785_398, 1.569_582_4e-7];
     const ROUND_MAGIC: f32 = 12_582_912.0;
     // 12 + 12 bits, then the rest: exact products for |k| ≤ 2^12.
@@ -84,6 +95,8 @@ impl Elem for f32 {
 #[allow(clippy::excessive_precision)]
 impl Elem for f64 {
     const FRAC_2_PI: f64 = core::f64::consts::FRAC_2_PI;
+    // The high part is π/4 cut to 50 bits on purpose (not `FRAC_PI_4`).
+    #[allow(clippy::approx_constant)]
     const FRAC_PI_4_SPLIT: [f64; 2] = [
         0.785_398_163_397_448_278_999_490_867_136,
         3.061_616_997_868_382_943_065_165e-17,
@@ -395,7 +408,11 @@ macro_rules! scalar_lanes {
                     let r = crate::batch::vmath::atan2(yv, xv);
                     [r.lane(0), r.lane(1), r.lane(2)]
                 } else {
-                    [y[0].atan2(x[0]), y[1].atan2(x[1]), y[2].atan2(x[2])]
+                    [
+                        Lanes::atan2(y[0], x[0]),
+                        Lanes::atan2(y[1], x[1]),
+                        Lanes::atan2(y[2], x[2]),
+                    ]
                 }
             }
             #[inline(always)]

@@ -256,6 +256,32 @@ mod aos {
         }
     }
 
+    /// Three channels from four records of three (`[x0 y0 z0 x1] [y1 z1 x2 y2] [z2 x3 y3 z3]`),
+    /// in the lanes of 128-bit vectors or each 128-bit half of 256-bit ones; `$s` is the
+    /// shuffle (`_mm_shuffle_ps` / `_mm256_shuffle_ps`).
+    macro_rules! deinterleave3 {
+        ($s:ident, $a:expr, $b:expr, $c:expr) => {{
+            let (a, b, c) = ($a, $b, $c);
+            let x = $s::<0b10_00_11_00>(a, $s::<0b01_01_10_10>(b, c));
+            let y = $s::<0b10_00_10_00>($s::<0b00_00_01_01>(a, b), $s::<0b10_10_11_11>(b, c));
+            let z = $s::<0b10_00_10_00>($s::<0b01_01_10_10>(a, b), $s::<0b11_11_00_00>(c, c));
+            [x, y, z]
+        }};
+    }
+    pub(super) use deinterleave3;
+
+    /// The inverse of [`deinterleave3`]: four records of three from three channels.
+    macro_rules! interleave3 {
+        ($s:ident, $lo:ident, $hi:ident, $x:expr, $y:expr, $z:expr) => {{
+            let (x, y, z) = ($x, $y, $z);
+            let a = $s::<0b10_00_01_00>($lo(x, y), $s::<0b01_01_00_00>(z, x));
+            let b = $s::<0b01_00_10_00>($s::<0b01_01_01_01>(y, z), $hi(x, y));
+            let c = $s::<0b10_00_10_00>($s::<0b11_11_10_10>(z, x), $s::<0b11_11_11_11>(y, z));
+            [a, b, c]
+        }};
+    }
+    pub(super) use interleave3;
+
     /// `[v[c % N]]` as an array of `K` (for `K == N`, the identity; the modulo keeps the
     /// indexing panic-free for the other `K`, where it is never called).
     #[inline(always)]
@@ -278,6 +304,14 @@ impl Aos for F32x4 {
                 let r = unsafe { [0, 4, 8, 12].map(|o| _mm_loadu_ps(p.add(o))) };
                 // SAFETY: SSE2 only.
                 let t = unsafe { aos::transpose4_ps(r) };
+                Some(aos::resize(t.map(F32x4)))
+            }
+            3 if src.len() >= 12 => {
+                // SAFETY: 12 values are readable at `p`; SSE2 only.
+                let t = unsafe {
+                    let r = [0, 4, 8].map(|o| _mm_loadu_ps(p.add(o)));
+                    aos::deinterleave3!(_mm_shuffle_ps, r[0], r[1], r[2])
+                };
                 Some(aos::resize(t.map(F32x4)))
             }
             9 if src.len() >= 36 => {
@@ -311,6 +345,24 @@ impl Aos for F32x4 {
                 for (o, x) in [0, 4, 8, 12].into_iter().zip(r) {
                     // SAFETY: the highest value written is at 12 + 3 < 16.
                     unsafe { _mm_storeu_ps(p.add(o), x) };
+                }
+                true
+            }
+            3 if dst.len() >= 12 => {
+                let ch = |c: usize| v[c % K].0;
+                // SAFETY: 12 values are writable at `p`; SSE2 only.
+                unsafe {
+                    let r = aos::interleave3!(
+                        _mm_shuffle_ps,
+                        _mm_unpacklo_ps,
+                        _mm_unpackhi_ps,
+                        ch(0),
+                        ch(1),
+                        ch(2)
+                    );
+                    for (o, x) in [0, 4, 8].into_iter().zip(r) {
+                        _mm_storeu_ps(p.add(o), x);
+                    }
                 }
                 true
             }
@@ -363,6 +415,14 @@ impl Aos for F32x8 {
                 let t = unsafe { aos::transpose4_ps256(r) };
                 Some(aos::resize(t.map(F32x8)))
             }
+            3 if src.len() >= 24 => {
+                // Records 0..4 in the low halves, 4..8 in the high halves; the highest value
+                // read is at 12 + 8 + 3 = 23 < 24.
+                let r = [0, 4, 8].map(|o| pair(o, 3, 0));
+                // SAFETY: AVX enabled.
+                let t = unsafe { aos::deinterleave3!(_mm256_shuffle_ps, r[0], r[1], r[2]) };
+                Some(aos::resize(t.map(F32x8)))
+            }
             9 if src.len() >= 72 => {
                 // The highest value read is at 9·7 + 4 + 3 = 70 < 72.
                 let lo = [0, 1, 2, 3].map(|e| pair(0, 9, e));
@@ -400,6 +460,24 @@ impl Aos for F32x8 {
                 // The highest value written is at 4·7 + 3 = 31 < 32.
                 for (e, x) in r.into_iter().enumerate() {
                     put(0, 4, e, x);
+                }
+                true
+            }
+            3 if dst.len() >= 24 => {
+                // SAFETY: AVX enabled.
+                let r = unsafe {
+                    aos::interleave3!(
+                        _mm256_shuffle_ps,
+                        _mm256_unpacklo_ps,
+                        _mm256_unpackhi_ps,
+                        ch(0),
+                        ch(1),
+                        ch(2)
+                    )
+                };
+                // The highest value written is at 12 + 8 + 3 = 23 < 24.
+                for (o, x) in [0, 4, 8].into_iter().zip(r) {
+                    put(o, 3, 0, x);
                 }
                 true
             }
