@@ -115,51 +115,109 @@ fn sin_ratios<L: Lanes<Elem = Real>>(s: L, y: L) -> (L, L) {
     (sin_ratio(s, y), sin_ratio(L::splat(1.0) - s, y))
 }
 
+/// A quaternion as slerp's kernel sees it, a 4-vector with scalars `S`: glam's `Vec4` (SIMD
+/// within one quaternion, scalars `Real`) for the per-element API, or `[L; 4]` (one quaternion
+/// per lane of `L`) for the batch kernels. The kernel below is written once over this.
+pub(crate) trait Quat4: Copy {
+    /// The scalars (one per quaternion).
+    type S: Lanes<Elem = Real>;
+    /// `self + o`.
+    fn add(self, o: Self) -> Self;
+    /// `self · o`, summed in glam's order for this precision (see `dot4`).
+    fn dot(self, o: Self) -> Self::S;
+    /// `self·wa + o·wb`.
+    fn weighted(self, wa: Self::S, o: Self, wb: Self::S) -> Self;
+    /// `−self` where `m`.
+    fn neg_if(self, m: <Self::S as Lanes>::Mask) -> Self;
+}
+
+impl Quat4 for Vec4 {
+    type S = Real;
+    #[inline(always)]
+    fn add(self, o: Vec4) -> Vec4 {
+        self + o
+    }
+    #[inline(always)]
+    fn dot(self, o: Vec4) -> Real {
+        Vec4::dot(self, o)
+    }
+    #[inline(always)]
+    fn weighted(self, wa: Real, o: Vec4, wb: Real) -> Vec4 {
+        self * wa + o * wb
+    }
+    #[inline(always)]
+    fn neg_if(self, m: bool) -> Vec4 {
+        if m {
+            -self
+        } else {
+            self
+        }
+    }
+}
+
+impl<L: Lanes<Elem = Real>> Quat4 for [L; 4] {
+    type S = L;
+    #[inline(always)]
+    fn add(self, o: [L; 4]) -> [L; 4] {
+        [
+            self[0] + o[0],
+            self[1] + o[1],
+            self[2] + o[2],
+            self[3] + o[3],
+        ]
+    }
+    #[inline(always)]
+    fn dot(self, o: [L; 4]) -> L {
+        dot4(self, o)
+    }
+    #[inline(always)]
+    fn weighted(self, wa: L, o: [L; 4], wb: L) -> [L; 4] {
+        [
+            self[0] * wa + o[0] * wb,
+            self[1] * wa + o[1] * wb,
+            self[2] * wa + o[2] * wb,
+            self[3] * wa + o[3] * wb,
+        ]
+    }
+    #[inline(always)]
+    fn neg_if(self, m: L::Mask) -> [L; 4] {
+        [
+            self[0].neg_if(m),
+            self[1].neg_if(m),
+            self[2].neg_if(m),
+            self[3].neg_if(m),
+        ]
+    }
+}
+
 /// The point at `t ∈ [0, 1]` on the great arc from `a` to `b` (quaternions `[x, y, z, w]`),
 /// assuming `a·b ≥ 0` and unit inputs: the trigonometry-free, branch-free kernel (see the file
-/// comment). Written once for scalars and SIMD lanes (`batch`).
+/// comment), for one quaternion (`Vec4`) or one per SIMD lane (`batch`).
 #[inline(always)]
-pub(crate) fn arc_poly_lanes<L: Lanes<Elem = Real>>(a: [L; 4], b: [L; 4], t: L) -> [L; 4] {
-    let sum = [a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]];
+pub(crate) fn arc_poly<Q: Quat4>(a: Q, b: Q, t: Q::S) -> Q {
+    let sum = a.add(b);
     // |a + b| = 2 cos φ ∈ [√2, 2] for unit a, b with a·b ≥ 0: never zero.
-    let len = dot4(sum, sum).sqrt();
-    let one = L::splat(1.0);
-    let two = L::splat(2.0);
+    let len = sum.dot(sum).sqrt();
+    let one = Q::S::splat(1.0);
+    let two = Q::S::splat(2.0);
     let inv_len = one / len;
-    let y = L::splat(0.5) * len - one;
-    let lower = t.le(L::splat(0.5));
+    let y = Q::S::splat(0.5) * len - one;
+    let lower = t.le(Q::S::splat(0.5));
     // Both exact in binary floating point for t in [0, 1].
-    let s = L::select(lower, two * t, two * t - one);
+    let s = Q::S::select(lower, two * t, two * t - one);
     let (far, near) = sin_ratios(s, y);
     // Lower half: near·a + far·m; upper half: near·m + far·b; with m = (a + b)/len.
     let far_m = far * inv_len;
     let near_m = near * inv_len;
-    let wa = L::select(lower, near + far_m, near_m);
-    let wb = L::select(lower, far_m, near_m + far);
-    [
-        a[0] * wa + b[0] * wb,
-        a[1] * wa + b[1] * wb,
-        a[2] * wa + b[2] * wb,
-        a[3] * wa + b[3] * wb,
-    ]
+    let wa = Q::S::select(lower, near + far_m, near_m);
+    let wb = Q::S::select(lower, far_m, near_m + far);
+    a.weighted(wa, b, wb)
 }
 
-/// [`arc_poly_lanes`] on glam vectors.
+/// `b` or `−b`, whichever is on `a`'s hemisphere (`a·b ≥ 0`), for one quaternion or lanes.
 #[inline(always)]
-fn arc_poly(a: Vec4, b: Vec4, t: Real) -> Vec4 {
-    Vec4::from_array(arc_poly_lanes::<Real>(a.to_array(), b.to_array(), t))
-}
-
-/// `b` or `−b`, whichever is on `a`'s hemisphere (`a·b ≥ 0`), in scalars or SIMD lanes.
-#[inline(always)]
-pub(crate) fn align_lanes<L: Lanes<Elem = Real>>(a: [L; 4], b: [L; 4]) -> [L; 4] {
-    let flip = dot4(a, b).lt(L::splat(0.0));
-    [
-        b[0].neg_if(flip),
-        b[1].neg_if(flip),
-        b[2].neg_if(flip),
-        b[3].neg_if(flip),
-    ]
+pub(crate) fn align<Q: Quat4>(a: Q, b: Q) -> Q {
+    b.neg_if(a.dot(b).lt(Q::S::splat(0.0)))
 }
 
 /// Normalised linear interpolation `(1 − t)·a + t·b` (no hemisphere flip), scaled by the
@@ -235,12 +293,6 @@ fn arc(a: Vec4, b: Vec4, t: Real) -> Vec4 {
     } else {
         arc_trig(a, b, t)
     }
-}
-
-/// `b` or `−b`, whichever is on `a`'s hemisphere (`a·b ≥ 0`).
-#[inline(always)]
-fn align(a: Vec4, b: Vec4) -> Vec4 {
-    Vec4::from_array(align_lanes::<Real>(a.to_array(), b.to_array()))
 }
 
 #[inline(always)]

@@ -362,6 +362,25 @@ macro_rules! batch_suite {
             }
 
             #[test]
+            fn outputs_beyond_the_caches_are_streamed_with_the_same_values() {
+                // ≥ 8 MiB of output: written with non-temporal stores (when 16-byte aligned).
+                let n = (9 << 20) / (9 * core::mem::size_of::<Real>()) + 3;
+                let r: Vec<Rotation> = quats(64).into_iter().cycle().take(n).collect();
+                for b in backends() {
+                    let mut m = vec![[0.0 as Real; 9]; n];
+                    b.quat_to_mat3(&r, &mut m).unwrap();
+                    let mut p = vec![Quat::IDENTITY; n];
+                    b.quat_mul(&r, &r, &mut p).unwrap();
+                    for i in (0..n).step_by(97).chain(n - 9..n) {
+                        assert_eq!(&m[i], bytemuck_rows(&r[i].to_rows()), "{:?}", b.backend());
+                        let want = r[i].to_quat() * r[i].to_quat();
+                        let d = rot_core::glam::$Vec4::from(p[i] - want).abs().max_element();
+                        assert!(f64::from(d) <= $fma);
+                    }
+                }
+            }
+
+            #[test]
             fn mismatched_lengths_are_errors_not_panics() {
                 let q = [Quat::IDENTITY; 5];
                 let mut m = [[0.0 as Real; 9]; 4];

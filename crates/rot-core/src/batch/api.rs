@@ -6,7 +6,7 @@
 
 use super::axis_angle::{exp_pure_lanes, ln_unit_lanes, quat_from_axis_angle_lanes};
 use super::euler::{euler_from_quat, layout_of, quat_from_half_angles, Layout};
-use super::interp::{align_lanes, arc_poly_lanes, nlerp_lanes};
+use super::interp::{align, arc_poly, nlerp_lanes};
 use super::matrix::{quat_of_rows, rows_of_quat};
 use super::rotation::{non_canonical, quat_mul_lanes, rotate_lanes};
 use super::{Mat3, Quat, Real, Rotation, Vec3};
@@ -239,7 +239,7 @@ kernel!(RotateOne { rows: [Real; 9], v: &'a [Real], out: &'a mut [Real] } -> (),
 });
 
 rec2!(SlerpRec { t: Real }: 4, 4 -> 4, |s, L, a, b| {
-    arc_poly_lanes(a, align_lanes(a, b), L::splat(s.t))
+    arc_poly(a, align(a, b), L::splat(s.t))
 });
 kernel!(Slerp { a: &'a [Real], b: &'a [Real], t: Real, out: &'a mut [Real] } -> (), |k, L| {
     map2::<L, 4, 4, 4>(k.a, k.b, k.out, (IDENTITY, IDENTITY), &SlerpRec { t: k.t });
@@ -248,7 +248,7 @@ kernel!(Slerp { a: &'a [Real], b: &'a [Real], t: Real, out: &'a mut [Real] } -> 
 rec1!(SlerpManyTRec { a: [Real; 4], b: [Real; 4] }: 1 -> 4, |s, L, t| {
     let a = [L::splat(s.a[0]), L::splat(s.a[1]), L::splat(s.a[2]), L::splat(s.a[3])];
     let b = [L::splat(s.b[0]), L::splat(s.b[1]), L::splat(s.b[2]), L::splat(s.b[3])];
-    (arc_poly_lanes(a, align_lanes(a, b), t[0]), 0)
+    (arc_poly(a, align(a, b), t[0]), 0)
 });
 kernel!(SlerpManyT { a: [Real; 4], b: [Real; 4], t: &'a [Real], out: &'a mut [Real] }
     -> (), |k, L| {
@@ -257,7 +257,7 @@ kernel!(SlerpManyT { a: [Real; 4], b: [Real; 4], t: &'a [Real], out: &'a mut [Re
 });
 
 rec2!(NlerpRec { t: Real }: 4, 4 -> 4, |s, L, a, b| {
-    let (u, degenerate) = nlerp_lanes(a, align_lanes(a, b), L::splat(s.t));
+    let (u, degenerate) = nlerp_lanes(a, align(a, b), L::splat(s.t));
     [
         L::select(degenerate, a[0], u[0]),
         L::select(degenerate, a[1], u[1]),

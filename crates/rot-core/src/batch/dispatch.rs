@@ -107,6 +107,32 @@ pub(crate) trait Rec2<E: Elem, const KA: usize, const KB: usize, const KO: usize
     fn call<L: Lanes<Elem = E>>(&self, a: [L; KA], b: [L; KB]) -> [L; KO];
 }
 
+/// Outputs at least this large (bytes) are written with non-temporal stores where the backend
+/// has them: far beyond the caches, so caching them would only evict the input and cost a
+/// read of every output line before it is written.
+const STREAM_BYTES: usize = 8 << 20;
+
+/// Stores one vector of records to `d`: through a stack buffer and non-temporal stores when
+/// `stream`, else directly.
+#[inline(always)]
+fn put<L: Lanes, const K: usize>(out: &[L; K], d: &mut [L::Elem], stream: bool) {
+    if stream {
+        let mut buf = [L::Elem::ZERO; MAX_CHUNK];
+        let n = d.len().min(MAX_CHUNK);
+        L::store_aos::<K>(out, &mut buf[..n]);
+        if L::stream(&buf[..n], d) {
+            return;
+        }
+    }
+    L::store_aos::<K>(out, d);
+}
+
+/// Whether to stream the output `dst` (large, and aligned for the stores).
+#[inline(always)]
+fn streaming<L: Lanes>(dst: &[L::Elem]) -> bool {
+    core::mem::size_of_val(dst) >= STREAM_BYTES && dst.as_ptr() as usize % 16 == 0
+}
+
 /// The largest `LANES · K` of any backend and record size (16 lanes of 9 values).
 const MAX_CHUNK: usize = 144;
 
@@ -163,12 +189,16 @@ pub(crate) fn map1<L: Lanes, const KI: usize, const KO: usize>(
     f: &impl Rec1<L::Elem, KI, KO>,
 ) {
     let n = L::LANES;
+    let stream = streaming::<L>(dst);
     let mut si = src.chunks_exact(n * KI);
     let mut di = dst.chunks_exact_mut(n * KO);
     for (s, d) in (&mut si).zip(&mut di) {
         let (out, bits) = f.call(L::load_aos::<KI>(s));
-        L::store_aos::<KO>(&out, d);
+        put::<L, KO>(&out, d, stream);
         flags.push(bits, n);
+    }
+    if stream {
+        L::stream_fence();
     }
     let s = si.remainder();
     let d = di.into_remainder();
@@ -199,12 +229,16 @@ pub(crate) fn map2<L: Lanes, const KA: usize, const KB: usize, const KO: usize>(
     f: &impl Rec2<L::Elem, KA, KB, KO>,
 ) {
     let n = L::LANES;
+    let stream = streaming::<L>(dst);
     let mut ai = a.chunks_exact(n * KA);
     let mut bi = b.chunks_exact(n * KB);
     let mut di = dst.chunks_exact_mut(n * KO);
     for ((a, b), d) in (&mut ai).zip(&mut bi).zip(&mut di) {
         let out = f.call(L::load_aos::<KA>(a), L::load_aos::<KB>(b));
-        L::store_aos::<KO>(&out, d);
+        put::<L, KO>(&out, d, stream);
+    }
+    if stream {
+        L::stream_fence();
     }
     let (a, b, d) = (ai.remainder(), bi.remainder(), di.into_remainder());
     if a.is_empty() {

@@ -251,6 +251,19 @@ pub(crate) trait Lanes:
         scatter_aos(v, dst)
     }
 
+    /// Copies `src` into `dst` (as long) with non-temporal stores, which bypass the caches, if
+    /// the backend has them and `dst` is 16-byte aligned and a multiple of 16 bytes long;
+    /// returns false (and writes nothing) otherwise. Follow with [`Lanes::stream_fence`].
+    #[inline(always)]
+    fn stream(src: &[Self::Elem], dst: &mut [Self::Elem]) -> bool {
+        let _ = (src, dst);
+        false
+    }
+
+    /// Orders the non-temporal stores of [`Lanes::stream`] before any later store.
+    #[inline(always)]
+    fn stream_fence() {}
+
     // Provided: derived operations, the same for every backend.
 
     /// `atan2(y[i], x[i])` for three pairs; one-lane types evaluate them in the lanes of

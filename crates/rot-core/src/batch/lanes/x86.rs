@@ -26,7 +26,8 @@ macro_rules! x86_lanes {
         set1: $set1:expr, loadu: $loadu:expr, storeu: $storeu:expr,
         fma: $fma:expr, sqrt: $sqrt:expr, and: $and:expr, or: $or:expr, andnot: $andnot:expr,
         min: $min:expr, max: $max:expr, lt: $lt:expr, le: $le:expr, eq: $eq:expr,
-        sign: $sign:expr, select: $select:expr, movemask: $movemask:expr
+        sign: $sign:expr, select: $select:expr, movemask: $movemask:expr,
+        stream: $stream:expr
     ) => {
         #[derive(Clone, Copy, Debug)]
         #[repr(transparent)]
@@ -128,6 +129,25 @@ macro_rules! x86_lanes {
                 vmath::atan2(self, x)
             }
             #[inline(always)]
+            fn stream(src: &[$elem], dst: &mut [$elem]) -> bool {
+                const PER: usize = 16 / core::mem::size_of::<$elem>();
+                if dst.as_ptr() as usize % 16 != 0 || dst.len() % PER != 0 || src.len() != dst.len()
+                {
+                    return false;
+                }
+                for (s, d) in src.chunks_exact(PER).zip(dst.chunks_exact_mut(PER)) {
+                    // SAFETY: `s` and `d` hold 16 bytes each, `d` 16-byte aligned (checked:
+                    // `dst` is, and every chunk is 16 bytes further); SSE2 only.
+                    unsafe { ($stream)(d.as_mut_ptr(), s.as_ptr()) };
+                }
+                true
+            }
+            #[inline(always)]
+            fn stream_fence() {
+                // SAFETY: SSE only.
+                unsafe { _mm_sfence() }
+            }
+            #[inline(always)]
             fn load_aos<const K: usize>(src: &[$elem]) -> [$t; K] {
                 <$t as Aos>::load::<K>(src).unwrap_or_else(|| gather_aos(src))
             }
@@ -159,7 +179,8 @@ x86_lanes!(F32x4, M32x4, __m128, f32, 4,
     lt: _mm_cmplt_ps, le: _mm_cmple_ps, eq: _mm_cmpeq_ps,
     sign: |a| _mm_castsi128_ps(_mm_srai_epi32::<31>(_mm_castps_si128(a))),
     select: |m, a, b| _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)),
-    movemask: _mm_movemask_ps
+    movemask: _mm_movemask_ps,
+    stream: |d, s| _mm_stream_ps(d, _mm_loadu_ps(s))
 );
 
 vector_ops!(F64x2, add: _mm_add_pd, sub: _mm_sub_pd, mul: _mm_mul_pd, div: _mm_div_pd,
@@ -173,7 +194,8 @@ x86_lanes!(F64x2, M64x2, __m128d, f64, 2,
     sign: |a| _mm_castsi128_pd(_mm_shuffle_epi32::<0b11_11_01_01>(
         _mm_srai_epi32::<31>(_mm_castpd_si128(a)))),
     select: |m, a, b| _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b)),
-    movemask: _mm_movemask_pd
+    movemask: _mm_movemask_pd,
+    stream: |d, s| _mm_stream_pd(d, _mm_loadu_pd(s))
 );
 
 // --- AVX2 + FMA -----------------------------------------------------------------------------
@@ -188,7 +210,8 @@ x86_lanes!(F32x8, M32x8, __m256, f32, 8,
     eq: _mm256_cmp_ps::<_CMP_EQ_OQ>,
     sign: |a| _mm256_castsi256_ps(_mm256_srai_epi32::<31>(_mm256_castps_si256(a))),
     select: |m, a, b| _mm256_blendv_ps(b, a, m),
-    movemask: _mm256_movemask_ps
+    movemask: _mm256_movemask_ps,
+    stream: |d, s| _mm_stream_ps(d, _mm_loadu_ps(s))
 );
 
 vector_ops!(F64x4, add: _mm256_add_pd, sub: _mm256_sub_pd, mul: _mm256_mul_pd,
@@ -202,7 +225,8 @@ x86_lanes!(F64x4, M64x4, __m256d, f64, 4,
     sign: |a| _mm256_castsi256_pd(_mm256_shuffle_epi32::<0b11_11_01_01>(
         _mm256_srai_epi32::<31>(_mm256_castpd_si256(a)))),
     select: |m, a, b| _mm256_blendv_pd(b, a, m),
-    movemask: _mm256_movemask_pd
+    movemask: _mm256_movemask_pd,
+    stream: |d, s| _mm_stream_pd(d, _mm_loadu_pd(s))
 );
 
 /// Specialised transposes between records of `K` values and lanes, for the record sizes the
@@ -235,6 +259,31 @@ mod aos {
                 _mm_movelh_ps(t2, t3),
                 _mm_movehl_ps(t3, t2),
             ]
+        }
+    }
+
+    /// The last row of [`transpose4_ps`] (lane 3 of each input), in three shuffles.
+    ///
+    /// # Safety
+    /// SSE must be available.
+    #[inline(always)]
+    pub(super) unsafe fn last_of4_ps(r: [__m128; 4]) -> __m128 {
+        // SAFETY: the caller guarantees the instructions are available.
+        unsafe { _mm_movehl_ps(_mm_unpackhi_ps(r[2], r[3]), _mm_unpackhi_ps(r[0], r[1])) }
+    }
+
+    /// As [`last_of4_ps`], in each 128-bit half (AVX).
+    ///
+    /// # Safety
+    /// AVX must be available.
+    #[inline(always)]
+    pub(super) unsafe fn last_of4_ps256(r: [__m256; 4]) -> __m256 {
+        // SAFETY: the caller guarantees the instructions are available.
+        unsafe {
+            _mm256_shuffle_ps::<0b11_10_11_10>(
+                _mm256_unpackhi_ps(r[0], r[1]),
+                _mm256_unpackhi_ps(r[2], r[3]),
+            )
         }
     }
 
@@ -318,9 +367,13 @@ impl Aos for F32x4 {
                 // SAFETY: the highest value read is at 9·3 + 4 + 3 = 34 < 36.
                 let lo = unsafe { [0, 9, 18, 27].map(|o| _mm_loadu_ps(p.add(o))) };
                 let hi = unsafe { [4, 13, 22, 31].map(|o| _mm_loadu_ps(p.add(o))) };
+                // Channel 8: the last lane of the values 5..9 of each record.
+                // SAFETY: the highest value read is at 9·3 + 5 + 3 = 35 < 36.
+                let tail = unsafe { [5, 14, 23, 32].map(|o| _mm_loadu_ps(p.add(o))) };
                 // SAFETY: SSE2 only.
                 let (a, b) = unsafe { (aos::transpose4_ps(lo), aos::transpose4_ps(hi)) };
-                let last = F32x4::from_fn(|i| src.get(9 * i + 8).copied().unwrap_or(0.0));
+                // SAFETY: SSE2 only.
+                let last = F32x4(unsafe { aos::last_of4_ps(tail) });
                 let all = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]].map(F32x4);
                 Some(core::array::from_fn(
                     |c| if c < 8 { all[c % 8] } else { last },
@@ -427,9 +480,13 @@ impl Aos for F32x8 {
                 // The highest value read is at 9·7 + 4 + 3 = 70 < 72.
                 let lo = [0, 1, 2, 3].map(|e| pair(0, 9, e));
                 let hi = [0, 1, 2, 3].map(|e| pair(4, 9, e));
+                // Channel 8: the last lane of the values 5..9 of each record (the highest
+                // value read is at 9·7 + 5 + 3 = 71 < 72).
+                let tail = [0, 1, 2, 3].map(|e| pair(5, 9, e));
                 // SAFETY: AVX enabled.
                 let (a, b) = unsafe { (aos::transpose4_ps256(lo), aos::transpose4_ps256(hi)) };
-                let last = F32x8::from_fn(|i| src.get(9 * i + 8).copied().unwrap_or(0.0));
+                // SAFETY: AVX enabled.
+                let last = F32x8(unsafe { aos::last_of4_ps256(tail) });
                 let all = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]].map(F32x8);
                 Some(core::array::from_fn(
                     |c| if c < 8 { all[c % 8] } else { last },
