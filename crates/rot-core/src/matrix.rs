@@ -135,28 +135,57 @@ pub(crate) fn pivot_quat<L: Lanes<Elem = Real>>(m: [L; 9]) -> [L; 4] {
     let use_x = !use_w & m00.ge(m11) & m00.ge(m22);
     let use_y = !use_w & !use_x & m11.ge(m22);
     // 4w·(x, y, z, w), 4x·(x, y, z, w), 4y·(…), 4z·(…).
-    let cw = [m21 - m12, m02 - m20, m10 - m01, one + trace];
-    let cx = [one + m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12];
-    let cy = [m01 + m10, one - m00 + m11 - m22, m12 + m21, m02 - m20];
-    let cz = [m02 + m20, m12 + m21, one - m00 - m11 + m22, m10 - m01];
-    let v: [L; 4] = core::array::from_fn(|i| {
-        L::select(
-            use_w,
-            cw[i],
-            L::select(use_x, cx[i], L::select(use_y, cy[i], cz[i])),
-        )
-    });
+    let cw = || [m21 - m12, m02 - m20, m10 - m01, one + trace];
+    let cx = || [one + m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12];
+    let cy = || [m01 + m10, one - m00 + m11 - m22, m12 + m21, m02 - m20];
+    let cz = || [m02 + m20, m12 + m21, one - m00 - m11 + m22, m10 - m01];
+    let v = if L::LANES == 1 {
+        // One lane: branch, and form only the chosen candidate.
+        if L::any(use_w) {
+            cw()
+        } else if L::any(use_x) {
+            cx()
+        } else if L::any(use_y) {
+            cy()
+        } else {
+            cz()
+        }
+    } else {
+        let (w, x, y, z) = (cw(), cx(), cy(), cz());
+        let pick = |i: usize| {
+            L::select(
+                use_w,
+                w[i],
+                L::select(use_x, x[i], L::select(use_y, y[i], z[i])),
+            )
+        };
+        [pick(0), pick(1), pick(2), pick(3)]
+    };
     let flip = v[3].lt(L::splat(0.0));
-    v.map(|c| c.neg_if(flip))
+    [
+        v[0].neg_if(flip),
+        v[1].neg_if(flip),
+        v[2].neg_if(flip),
+        v[3].neg_if(flip),
+    ]
 }
 
 /// `v / |v|` for a pivot quaternion (`|v| ≥ 1` for a rotation matrix, so neither overflow nor
-/// underflow for entries of moderate size). Four divisions rather than one reciprocal and four
-/// products: that would add an ulp to `||q| − 1|` (measured 1.8e-7 instead of 1.2e-7 in f32).
+/// underflow for entries of moderate size).
+///
+/// One lane (the per-element API): four divisions, in one glam `Vec4` division; one reciprocal
+/// and four products would add an ulp to `||q| − 1|` (1.8e-7 instead of 1.2e-7 in f32). SIMD
+/// lanes (batch): the reciprocal, since four vector divisions would take most of the kernel's
+/// time; `||q| − 1|` stays within the batch bound (`tests/batch.rs`).
 #[inline(always)]
 pub(crate) fn scale_to_unit<L: Lanes<Elem = Real>>(v: [L; 4]) -> [L; 4] {
-    let len = dot4(v, v).sqrt();
-    v.map(|c| c / len)
+    if L::LANES == 1 {
+        let v = Vec4::new(v[0].lane(0), v[1].lane(0), v[2].lane(0), v[3].lane(0));
+        let q = v / v.length();
+        return [L::splat(q.x), L::splat(q.y), L::splat(q.z), L::splat(q.w)];
+    }
+    let inv = L::splat(1.0) / dot4(v, v).sqrt();
+    [v[0] * inv, v[1] * inv, v[2] * inv, v[3] * inv]
 }
 
 /// The unit quaternion `[x, y, z, w]` (`w ≥ 0`) of the rotation matrix with row-major entries
@@ -323,6 +352,7 @@ impl Rotation {
     /// the quaternion has `w ≥ 0`. Finite input with entries of moderate size gives a unit
     /// quaternion (the pivot is at least 1), meaningless if `m` is not near a rotation; entries
     /// beyond about `√Real::MAX` or non-finite ones give NaN or zero components. Never panics.
+    #[inline]
     #[must_use]
     pub fn from_matrix_unchecked(m: Mat3) -> Rotation {
         let q = quat_of_rows::<Real>(entries(m));
@@ -408,15 +438,22 @@ impl Rotation {
     /// not reach the matrix; the homogeneous diagonal also avoids the cancellation of
     /// `1 − 2(y² + z²)`. Measured: f32 entries within 1.7e-7 of the f64 matrix of the same
     /// rotation; `max |MᵀM − I|` at most 3.8e-7 (f32) and 8.9e-16 (f64).
+    #[inline]
     #[must_use]
     pub fn to_matrix(self) -> Mat3 {
-        Mat3::from_cols_array(&rows_of_quat::<Real>(self.to_quat().to_array())).transpose()
+        let r = rows_of_quat::<Real>(self.to_quat().to_array());
+        Mat3::from_cols(
+            Vec3::new(r[0], r[3], r[6]),
+            Vec3::new(r[1], r[4], r[7]),
+            Vec3::new(r[2], r[5], r[8]),
+        )
     }
 
     /// The rotation matrix as row-major rows (`rows[i][j]` is row `i`, column `j`).
     #[must_use]
     pub fn to_rows(self) -> [[Real; 3]; 3] {
-        self.to_matrix().transpose().to_cols_array_2d()
+        let r = rows_of_quat::<Real>(self.to_quat().to_array());
+        [[r[0], r[1], r[2]], [r[3], r[4], r[5]], [r[6], r[7], r[8]]]
     }
 
     /// The rotation of a 4x4 homogeneous matrix: checked upper 3x3 as in

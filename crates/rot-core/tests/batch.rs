@@ -129,12 +129,18 @@ macro_rules! batch_suite {
                     b.mat3_to_quat(&m, &mut a).unwrap();
                     b.mat3_to_quat(&rows, &mut c).unwrap();
                     b.mat3_colmajor_to_quat(&cols, &mut d).unwrap();
+                    let mut worst_unit = 0.0f64;
                     for i in 0..m.len() {
                         let want = Rotation::from_matrix_unchecked(m[i]).to_quat();
-                        assert_eq!(a[i], want, "{:?}", b.backend());
-                        assert_eq!(c[i], want.to_array());
-                        assert_eq!(d[i].to_quat(), want);
+                        // The same pivot; the vector lanes scale by one reciprocal (an ulp).
+                        let diff = rot_core::glam::$Vec4::from(a[i] - want).abs().max_element();
+                        assert!(f64::from(diff) <= 2.0 * f64::from(Real::EPSILON), "{:?}", b.backend());
+                        assert_eq!(c[i], a[i].to_array());
+                        assert_eq!(d[i].to_quat(), a[i]);
+                        worst_unit = worst_unit.max(unit_err(a[i]));
                     }
+                    eprintln!("measured {} {}: mat3_to_quat unit {worst_unit:e}", stringify!($Real), b.backend().name());
+                    assert!(worst_unit <= $unit, "{worst_unit:e}");
                 }
             }
 
@@ -351,6 +357,25 @@ macro_rules! batch_suite {
                                 .unwrap();
                             assert_eq!(&part[..], &full[start..start + len], "{:?}", b.backend());
                         }
+                    }
+                }
+            }
+
+            #[test]
+            fn outputs_beyond_the_caches_are_streamed_with_the_same_values() {
+                // ≥ 8 MiB of output: written with non-temporal stores (when 16-byte aligned).
+                let n = (9 << 20) / (9 * core::mem::size_of::<Real>()) + 3;
+                let r: Vec<Rotation> = quats(64).into_iter().cycle().take(n).collect();
+                for b in backends() {
+                    let mut m = vec![[0.0 as Real; 9]; n];
+                    b.quat_to_mat3(&r, &mut m).unwrap();
+                    let mut p = vec![Quat::IDENTITY; n];
+                    b.quat_mul(&r, &r, &mut p).unwrap();
+                    for i in (0..n).step_by(97).chain(n - 9..n) {
+                        assert_eq!(&m[i], bytemuck_rows(&r[i].to_rows()), "{:?}", b.backend());
+                        let want = r[i].to_quat() * r[i].to_quat();
+                        let d = rot_core::glam::$Vec4::from(p[i] - want).abs().max_element();
+                        assert!(f64::from(d) <= $fma);
                     }
                 }
             }

@@ -26,7 +26,8 @@ macro_rules! x86_lanes {
         set1: $set1:expr, loadu: $loadu:expr, storeu: $storeu:expr,
         fma: $fma:expr, sqrt: $sqrt:expr, and: $and:expr, or: $or:expr, andnot: $andnot:expr,
         min: $min:expr, max: $max:expr, lt: $lt:expr, le: $le:expr, eq: $eq:expr,
-        sign: $sign:expr, select: $select:expr, movemask: $movemask:expr
+        sign: $sign:expr, select: $select:expr, movemask: $movemask:expr,
+        stream: $stream:expr
     ) => {
         #[derive(Clone, Copy, Debug)]
         #[repr(transparent)]
@@ -128,6 +129,25 @@ macro_rules! x86_lanes {
                 vmath::atan2(self, x)
             }
             #[inline(always)]
+            fn stream(src: &[$elem], dst: &mut [$elem]) -> bool {
+                const PER: usize = 16 / core::mem::size_of::<$elem>();
+                if dst.as_ptr() as usize % 16 != 0 || dst.len() % PER != 0 || src.len() != dst.len()
+                {
+                    return false;
+                }
+                for (s, d) in src.chunks_exact(PER).zip(dst.chunks_exact_mut(PER)) {
+                    // SAFETY: `s` and `d` hold 16 bytes each, `d` 16-byte aligned (checked:
+                    // `dst` is, and every chunk is 16 bytes further); SSE2 only.
+                    unsafe { ($stream)(d.as_mut_ptr(), s.as_ptr()) };
+                }
+                true
+            }
+            #[inline(always)]
+            fn stream_fence() {
+                // SAFETY: SSE only.
+                unsafe { _mm_sfence() }
+            }
+            #[inline(always)]
             fn load_aos<const K: usize>(src: &[$elem]) -> [$t; K] {
                 <$t as Aos>::load::<K>(src).unwrap_or_else(|| gather_aos(src))
             }
@@ -159,7 +179,8 @@ x86_lanes!(F32x4, M32x4, __m128, f32, 4,
     lt: _mm_cmplt_ps, le: _mm_cmple_ps, eq: _mm_cmpeq_ps,
     sign: |a| _mm_castsi128_ps(_mm_srai_epi32::<31>(_mm_castps_si128(a))),
     select: |m, a, b| _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)),
-    movemask: _mm_movemask_ps
+    movemask: _mm_movemask_ps,
+    stream: |d, s| _mm_stream_ps(d, _mm_loadu_ps(s))
 );
 
 vector_ops!(F64x2, add: _mm_add_pd, sub: _mm_sub_pd, mul: _mm_mul_pd, div: _mm_div_pd,
@@ -173,7 +194,8 @@ x86_lanes!(F64x2, M64x2, __m128d, f64, 2,
     sign: |a| _mm_castsi128_pd(_mm_shuffle_epi32::<0b11_11_01_01>(
         _mm_srai_epi32::<31>(_mm_castpd_si128(a)))),
     select: |m, a, b| _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b)),
-    movemask: _mm_movemask_pd
+    movemask: _mm_movemask_pd,
+    stream: |d, s| _mm_stream_pd(d, _mm_loadu_pd(s))
 );
 
 // --- AVX2 + FMA -----------------------------------------------------------------------------
@@ -188,7 +210,8 @@ x86_lanes!(F32x8, M32x8, __m256, f32, 8,
     eq: _mm256_cmp_ps::<_CMP_EQ_OQ>,
     sign: |a| _mm256_castsi256_ps(_mm256_srai_epi32::<31>(_mm256_castps_si256(a))),
     select: |m, a, b| _mm256_blendv_ps(b, a, m),
-    movemask: _mm256_movemask_ps
+    movemask: _mm256_movemask_ps,
+    stream: |d, s| _mm_stream_ps(d, _mm_loadu_ps(s))
 );
 
 vector_ops!(F64x4, add: _mm256_add_pd, sub: _mm256_sub_pd, mul: _mm256_mul_pd,
@@ -202,7 +225,8 @@ x86_lanes!(F64x4, M64x4, __m256d, f64, 4,
     sign: |a| _mm256_castsi256_pd(_mm256_shuffle_epi32::<0b11_11_01_01>(
         _mm256_srai_epi32::<31>(_mm256_castpd_si256(a)))),
     select: |m, a, b| _mm256_blendv_pd(b, a, m),
-    movemask: _mm256_movemask_pd
+    movemask: _mm256_movemask_pd,
+    stream: |d, s| _mm_stream_pd(d, _mm_loadu_pd(s))
 );
 
 /// Specialised transposes between records of `K` values and lanes, for the record sizes the
@@ -238,6 +262,31 @@ mod aos {
         }
     }
 
+    /// The last row of [`transpose4_ps`] (lane 3 of each input), in three shuffles.
+    ///
+    /// # Safety
+    /// SSE must be available.
+    #[inline(always)]
+    pub(super) unsafe fn last_of4_ps(r: [__m128; 4]) -> __m128 {
+        // SAFETY: the caller guarantees the instructions are available.
+        unsafe { _mm_movehl_ps(_mm_unpackhi_ps(r[2], r[3]), _mm_unpackhi_ps(r[0], r[1])) }
+    }
+
+    /// As [`last_of4_ps`], in each 128-bit half (AVX).
+    ///
+    /// # Safety
+    /// AVX must be available.
+    #[inline(always)]
+    pub(super) unsafe fn last_of4_ps256(r: [__m256; 4]) -> __m256 {
+        // SAFETY: the caller guarantees the instructions are available.
+        unsafe {
+            _mm256_shuffle_ps::<0b11_10_11_10>(
+                _mm256_unpackhi_ps(r[0], r[1]),
+                _mm256_unpackhi_ps(r[2], r[3]),
+            )
+        }
+    }
+
     /// As [`transpose4_ps`], in each 128-bit half (AVX).
     #[inline(always)]
     pub(super) unsafe fn transpose4_ps256(r: [__m256; 4]) -> [__m256; 4] {
@@ -255,6 +304,32 @@ mod aos {
             ]
         }
     }
+
+    /// Three channels from four records of three (`[x0 y0 z0 x1] [y1 z1 x2 y2] [z2 x3 y3 z3]`),
+    /// in the lanes of 128-bit vectors or each 128-bit half of 256-bit ones; `$s` is the
+    /// shuffle (`_mm_shuffle_ps` / `_mm256_shuffle_ps`).
+    macro_rules! deinterleave3 {
+        ($s:ident, $a:expr, $b:expr, $c:expr) => {{
+            let (a, b, c) = ($a, $b, $c);
+            let x = $s::<0b10_00_11_00>(a, $s::<0b01_01_10_10>(b, c));
+            let y = $s::<0b10_00_10_00>($s::<0b00_00_01_01>(a, b), $s::<0b10_10_11_11>(b, c));
+            let z = $s::<0b10_00_10_00>($s::<0b01_01_10_10>(a, b), $s::<0b11_11_00_00>(c, c));
+            [x, y, z]
+        }};
+    }
+    pub(super) use deinterleave3;
+
+    /// The inverse of [`deinterleave3`]: four records of three from three channels.
+    macro_rules! interleave3 {
+        ($s:ident, $lo:ident, $hi:ident, $x:expr, $y:expr, $z:expr) => {{
+            let (x, y, z) = ($x, $y, $z);
+            let a = $s::<0b10_00_01_00>($lo(x, y), $s::<0b01_01_00_00>(z, x));
+            let b = $s::<0b01_00_10_00>($s::<0b01_01_01_01>(y, z), $hi(x, y));
+            let c = $s::<0b10_00_10_00>($s::<0b11_11_10_10>(z, x), $s::<0b11_11_11_11>(y, z));
+            [a, b, c]
+        }};
+    }
+    pub(super) use interleave3;
 
     /// `[v[c % N]]` as an array of `K` (for `K == N`, the identity; the modulo keeps the
     /// indexing panic-free for the other `K`, where it is never called).
@@ -280,13 +355,25 @@ impl Aos for F32x4 {
                 let t = unsafe { aos::transpose4_ps(r) };
                 Some(aos::resize(t.map(F32x4)))
             }
+            3 if src.len() >= 12 => {
+                // SAFETY: 12 values are readable at `p`; SSE2 only.
+                let t = unsafe {
+                    let r = [0, 4, 8].map(|o| _mm_loadu_ps(p.add(o)));
+                    aos::deinterleave3!(_mm_shuffle_ps, r[0], r[1], r[2])
+                };
+                Some(aos::resize(t.map(F32x4)))
+            }
             9 if src.len() >= 36 => {
                 // SAFETY: the highest value read is at 9·3 + 4 + 3 = 34 < 36.
                 let lo = unsafe { [0, 9, 18, 27].map(|o| _mm_loadu_ps(p.add(o))) };
                 let hi = unsafe { [4, 13, 22, 31].map(|o| _mm_loadu_ps(p.add(o))) };
+                // Channel 8: the last lane of the values 5..9 of each record.
+                // SAFETY: the highest value read is at 9·3 + 5 + 3 = 35 < 36.
+                let tail = unsafe { [5, 14, 23, 32].map(|o| _mm_loadu_ps(p.add(o))) };
                 // SAFETY: SSE2 only.
                 let (a, b) = unsafe { (aos::transpose4_ps(lo), aos::transpose4_ps(hi)) };
-                let last = F32x4::from_fn(|i| src.get(9 * i + 8).copied().unwrap_or(0.0));
+                // SAFETY: SSE2 only.
+                let last = F32x4(unsafe { aos::last_of4_ps(tail) });
                 let all = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]].map(F32x4);
                 Some(core::array::from_fn(
                     |c| if c < 8 { all[c % 8] } else { last },
@@ -311,6 +398,24 @@ impl Aos for F32x4 {
                 for (o, x) in [0, 4, 8, 12].into_iter().zip(r) {
                     // SAFETY: the highest value written is at 12 + 3 < 16.
                     unsafe { _mm_storeu_ps(p.add(o), x) };
+                }
+                true
+            }
+            3 if dst.len() >= 12 => {
+                let ch = |c: usize| v[c % K].0;
+                // SAFETY: 12 values are writable at `p`; SSE2 only.
+                unsafe {
+                    let r = aos::interleave3!(
+                        _mm_shuffle_ps,
+                        _mm_unpacklo_ps,
+                        _mm_unpackhi_ps,
+                        ch(0),
+                        ch(1),
+                        ch(2)
+                    );
+                    for (o, x) in [0, 4, 8].into_iter().zip(r) {
+                        _mm_storeu_ps(p.add(o), x);
+                    }
                 }
                 true
             }
@@ -363,13 +468,25 @@ impl Aos for F32x8 {
                 let t = unsafe { aos::transpose4_ps256(r) };
                 Some(aos::resize(t.map(F32x8)))
             }
+            3 if src.len() >= 24 => {
+                // Records 0..4 in the low halves, 4..8 in the high halves; the highest value
+                // read is at 12 + 8 + 3 = 23 < 24.
+                let r = [0, 4, 8].map(|o| pair(o, 3, 0));
+                // SAFETY: AVX enabled.
+                let t = unsafe { aos::deinterleave3!(_mm256_shuffle_ps, r[0], r[1], r[2]) };
+                Some(aos::resize(t.map(F32x8)))
+            }
             9 if src.len() >= 72 => {
                 // The highest value read is at 9·7 + 4 + 3 = 70 < 72.
                 let lo = [0, 1, 2, 3].map(|e| pair(0, 9, e));
                 let hi = [0, 1, 2, 3].map(|e| pair(4, 9, e));
+                // Channel 8: the last lane of the values 5..9 of each record (the highest
+                // value read is at 9·7 + 5 + 3 = 71 < 72).
+                let tail = [0, 1, 2, 3].map(|e| pair(5, 9, e));
                 // SAFETY: AVX enabled.
                 let (a, b) = unsafe { (aos::transpose4_ps256(lo), aos::transpose4_ps256(hi)) };
-                let last = F32x8::from_fn(|i| src.get(9 * i + 8).copied().unwrap_or(0.0));
+                // SAFETY: AVX enabled.
+                let last = F32x8(unsafe { aos::last_of4_ps256(tail) });
                 let all = [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]].map(F32x8);
                 Some(core::array::from_fn(
                     |c| if c < 8 { all[c % 8] } else { last },
@@ -400,6 +517,24 @@ impl Aos for F32x8 {
                 // The highest value written is at 4·7 + 3 = 31 < 32.
                 for (e, x) in r.into_iter().enumerate() {
                     put(0, 4, e, x);
+                }
+                true
+            }
+            3 if dst.len() >= 24 => {
+                // SAFETY: AVX enabled.
+                let r = unsafe {
+                    aos::interleave3!(
+                        _mm256_shuffle_ps,
+                        _mm256_unpacklo_ps,
+                        _mm256_unpackhi_ps,
+                        ch(0),
+                        ch(1),
+                        ch(2)
+                    )
+                };
+                // The highest value written is at 12 + 8 + 3 = 23 < 24.
+                for (o, x) in [0, 4, 8].into_iter().zip(r) {
+                    put(o, 3, 0, x);
                 }
                 true
             }
