@@ -223,7 +223,7 @@ const objects = [];
       () => { for (let i = 0; i < M; i++) mat3.fromQuat(gm, gq[i]); }],
     ['r.apply(v, out)', 'vec3.transformQuat', () => { for (let i = 0; i < M; i++) rs[i].apply(v3, o3); },
       () => { for (let i = 0; i < M; i++) vec3.transformQuat(gv, v, gq[i]); }],
-    ['r.apply([x, y, z]) (new array)', 'vec3.transformQuat', () => { for (let i = 0; i < M; i++) rs[i].apply([1, 2, 3]); },
+    ['r.apply([x, y, z]) (new input and output arrays)', 'vec3.transformQuat', () => { for (let i = 0; i < M; i++) rs[i].apply([1, 2, 3]); },
       () => { for (let i = 0; i < M; i++) vec3.transformQuat(gv, v, gq[i]); }],
   ];
   for (const [name, glName, a, b] of pairs) objects.push({ name, glName, rot: per(a), gl: per(b) });
