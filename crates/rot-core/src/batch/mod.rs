@@ -6,7 +6,7 @@
 //! matrices as `[f32; 9]`, `[[f32; 3]; 3]` or 9 flat values, row-major, or glam's
 //! (column-major) `Mat3`, and the `_colmajor` variants for column-major arrays (WebGL) — and
 //! fills an output slice of the same number of records. Any length works; mismatched lengths
-//! are an [`Error::LengthMismatch`](crate::Error::LengthMismatch), never a panic.
+//! are an [`Error::LengthMismatch`], never a panic.
 //!
 //! ```
 //! use rot_core::{batch, glam::Quat, Convention};
