@@ -1,0 +1,143 @@
+//! Vectorised `sin`/`cos` and `atan2`: polynomials evaluated in every lane at once, with no
+//! table and no branch on the data (one rare, whole-vector branch for huge `sin_cos`
+//! arguments). Used by the vector [`Lanes`] types; scalars use the standard library or `libm`.
+//!
+//! The coefficients are near-minimax fits (`fit.py`, Lawson's reweighted least squares in
+//! 60-digit arithmetic), whose own error is far below half an ulp; what remains is the rounding
+//! of the arithmetic. Measured bounds, against the standard library (which is within 1 ulp of
+//! the exact value), over dense samples of the whole domain (`tests/batch_vmath.rs`):
+//!
+//! | function | f32 (SSE2, AVX2+FMA) | f64 (SSE2, AVX2+FMA) |
+//! |---|---|---|
+//! | `sin_cos`, `\|x\| ≤ 16` | 0.86 ulp | 1.0 ulp |
+//! | `sin_cos`, any `x` | 2.2 ulp (near zeros of sin/cos at `\|x\|` in the thousands), 5.1e-8 absolute | 1.0 ulp, 1.1e-16 absolute |
+//! | `atan2`, any `(y, x)` | 1.42 ulp | 1.0 ulp |
+//!
+//! (ulp of the result; the f64 figures include the standard library's own rounding.)
+
+// Without a SIMD backend (thumbv*, wasm without simd128) only `atan2` is used (by f32 scalars).
+#![cfg_attr(
+    not(any(
+        target_arch = "x86_64",
+        target_arch = "aarch64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    )),
+    allow(dead_code)
+)]
+
+use super::lanes::{Elem, Lanes};
+use crate::math::Float;
+
+/// `(sin x, cos x)` in every lane.
+///
+/// Cody-Waite reduction by `π/2` in three parts (exact products for `|x| ≤ SINCOS_LIMIT`),
+/// then the minimax polynomials for `sin` and `cos` on `[−π/4, π/4]` and the quadrant's swap
+/// and signs, all by selects. Lanes with `|x|` beyond `SINCOS_LIMIT` (6000 in f32, 1.5e6 in
+/// f64), and infinities, are recomputed by the scalar library, which reduces exactly; NaN
+/// gives NaN.
+#[inline(always)]
+pub(crate) fn sin_cos<L: Lanes>(x: L) -> (L, L) {
+    let magic = L::splat(L::Elem::ROUND_MAGIC);
+    // k = round(x·2/π), exactly representable; r = x − k·π/2 in three parts.
+    let k = (x * L::splat(L::Elem::FRAC_2_PI) + magic) - magic;
+    let [p1, p2, p3] = L::Elem::PIO2;
+    // y = x − k·p1 is exact; r + e = y − k·p2 − k·p3 to twice the working precision (the
+    // error of the subtraction recovered exactly, Dekker's Fast2Sum, since |y| ≥ |k·p2|).
+    let y = x - k * L::splat(p1);
+    let kp2 = k * L::splat(p2);
+    let r = y - kp2;
+    let e = ((y - r) - kp2) - k * L::splat(p3);
+    let r = r + e;
+    let e = e - (r - (y - kp2));
+    let r2 = r * r;
+    // sin(r + e) = r + (r³·P(r²) + e) and cos(r + e) = (1 − r²/2) + (r⁴·Q(r²) − r·e), the
+    // rounding of 1 − r²/2 recovered as in fdlibm's kernel: both within an ulp.
+    let s = r + (r * r2).mul_add(r2.poly(L::Elem::SIN), e);
+    let half = L::splat(L::Elem::from_f64(0.5));
+    let one = L::splat(L::Elem::ONE);
+    let hz = half * r2;
+    let w = one - hz;
+    let c = w + (((one - w) - hz) + (r2 * r2).mul_add(r2.poly(L::Elem::COS), -(r * e)));
+    // k mod 4 from q = k − 4·round(k/4) ∈ {−2, …, 2} and k − 2·round(k/2) ∈ {−1, 0, 1}.
+    let quarter = L::splat(L::Elem::from_f64(0.25));
+    let four = L::splat(L::Elem::from_f64(4.0));
+    let two = L::splat(L::Elem::from_f64(2.0));
+    let q = k - four * ((k * quarter + magic) - magic);
+    let odd = !(k - two * ((k * half + magic) - magic)).eq(L::splat(L::Elem::ZERO));
+    let (sin, cos) = (L::select(odd, c, s), L::select(odd, s, c));
+    // k ≡ 2, 3 (mod 4): sin negated; k ≡ 1, 2: cos negated.
+    let (h, m) = (
+        L::splat(L::Elem::from_f64(1.5)),
+        L::splat(L::Elem::from_f64(0.5)),
+    );
+    let sin = sin.neg_if(q.lt(-m) | q.gt(h));
+    let cos = cos.neg_if(q.gt(m) | q.lt(-h));
+    let big = x.abs().gt(L::splat(L::Elem::SINCOS_LIMIT));
+    if L::any(big) {
+        return sin_cos_scalar_lanes(x, big, sin, cos);
+    }
+    (sin, cos)
+}
+
+/// The lanes of `big` recomputed by the scalar library (kept out of line: it is rare).
+#[inline(never)]
+#[cold]
+fn sin_cos_scalar_lanes<L: Lanes>(x: L, big: L::Mask, sin: L, cos: L) -> (L, L) {
+    let bits = L::bitmask(big);
+    let pick = |i: usize| bits & (1 << i) != 0;
+    let s = L::from_fn(|i| {
+        if pick(i) {
+            crate::math::sin_cos(x.lane(i)).0
+        } else {
+            sin.lane(i)
+        }
+    });
+    let c = L::from_fn(|i| {
+        if pick(i) {
+            crate::math::sin_cos(x.lane(i)).1
+        } else {
+            cos.lane(i)
+        }
+    });
+    (s, c)
+}
+
+/// `atan2(y, x)` in every lane, in `[−π, π]`, with the standard library's signs of zero
+/// (`atan2(±0, +0) = ±0`, `atan2(±0, −0) = ±π`).
+///
+/// With `a = min(|x|, |y|)`, `b = max(|x|, |y|)`: `t = a/b`, or `t = (a − b)/(a + b)` (and
+/// `+π/4`) when `a > b/2`, one division either way; then the odd minimax polynomial on
+/// `|t| ≤ 1/2` and the octant's reflections `π/2 − r`, `π − r` and sign, added as one sum of
+/// `m·π/4` (in two parts) and `±atan(t)`. The switch at `1/2`
+/// (rather than the usual `tan(π/8)`) makes `a − b` exact (Sterbenz), which saves an ulp.
+/// NaN in either argument gives NaN; infinite arguments give NaN (not needed by any kernel).
+#[inline(always)]
+pub(crate) fn atan2<L: Lanes>(y: L, x: L) -> L {
+    let zero = L::splat(L::Elem::ZERO);
+    let (ax, ay) = (x.abs(), y.abs());
+    let (lo, hi) = (ax.min(ay), ax.max(ay));
+    let reduce = lo.gt(hi * L::splat(L::Elem::from_f64(0.5)));
+    let num = L::select(reduce, lo - hi, lo);
+    let den = L::select(reduce, lo + hi, hi);
+    // 0/0 (both arguments zero) gives t = 0.
+    let t = L::select(den.eq(zero), zero, num / den);
+    let t2 = t * t;
+    let p = (t * t2) * t2.poly(L::Elem::ATAN);
+    // The octant: θ = m·π/4 ± atan(t) with m ∈ {0, …, 4} (reduction: m = 1; |y| > |x|: the
+    // reflection π/2 − θ; x < 0: π − θ), added in one step with π/4 in two parts, so that the
+    // result is rounded once (no ulp lost to rounding π/4, π/2 or π and reflecting).
+    let one = L::splat(L::Elem::ONE);
+    let swap = ay.gt(ax);
+    let x_neg = x.sign_negative();
+    let m = L::select(reduce, one, zero);
+    let m = L::select(swap, one + one - m, m);
+    let four = L::splat(L::Elem::from_f64(4.0));
+    let m = L::select(x_neg, four - m, m);
+    let negate = (swap & !x_neg) | (x_neg & !swap);
+    let [hi, lo] = L::Elem::FRAC_PI_4_SPLIT.map(L::splat);
+    let r = (m * hi) + (t.neg_if(negate) + m.mul_add(lo, p.neg_if(negate)));
+    // NaN (and infinite) arguments: x·0 is NaN, else ±0 (which leaves r ≥ 0 unchanged).
+    let zero_x = x * zero;
+    let r = r + (zero_x.abs() + (y * zero).abs());
+    r.neg_if(y.sign_negative())
+}
