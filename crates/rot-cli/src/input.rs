@@ -108,6 +108,15 @@ fn is_sep(b: u8) -> bool {
     b == b',' || is_space(b)
 }
 
+/// The length of `line` without its trailing whitespace.
+fn trimmed_end(line: &[u8]) -> usize {
+    let mut end = line.len();
+    while end > 0 && is_space(line[end - 1]) {
+        end -= 1;
+    }
+    end
+}
+
 /// The numbers of a line, between separators of commas and/or whitespace.
 ///
 /// `line` has its comment already removed. Returns `Ok(false)` for a blank line, `Ok(true)`
@@ -155,18 +164,21 @@ pub fn parse_numbers<F: Real>(
             while i < n && is_space(line[i]) {
                 i += 1;
             }
-            if i == n || line[i] == b',' {
+            if i == n {
+                // A comma ends the line: the number is missing right after it (trailing
+                // whitespace, such as the `\r` of a CRLF line end, does not move the column).
+                return Err(FieldError::Empty {
+                    pos: trimmed_end(line),
+                });
+            }
+            if line[i] == b',' {
                 return Err(FieldError::Empty { pos: i });
             }
         }
     }
     if count < out.len() {
-        let mut end = n;
-        while end > 0 && is_space(line[end - 1]) {
-            end -= 1;
-        }
         return Err(FieldError::TooFew {
-            pos: end,
+            pos: trimmed_end(line),
             found: count,
         });
     }
@@ -278,6 +290,7 @@ mod tests {
         assert_eq!(parse("1,,3", 3), Err(FieldError::Empty { pos: 2 }));
         assert_eq!(parse(",1,2,3", 3), Err(FieldError::Empty { pos: 0 }));
         assert_eq!(parse("1,2,3,", 3), Err(FieldError::Empty { pos: 6 }));
+        assert_eq!(parse("1,2,3, \r", 3), Err(FieldError::Empty { pos: 6 }));
         assert_eq!(
             parse("1,2,3,4 5", 3),
             Err(FieldError::TooMany { pos: 6, found: 5 })

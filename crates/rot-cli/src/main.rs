@@ -16,16 +16,10 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 
-mod input;
-mod jobs;
-mod precision;
-mod repr;
-mod run;
-
-use jobs::{Convert, QuatOrder, Slerp};
-use precision::{Precision, F32, F64};
-use repr::{Options, Repr};
-use run::{Settings, EXIT_BAD_INPUT, EXIT_IO};
+use rot_cli::jobs::{self, Convert, QuatOrder, Slerp};
+use rot_cli::precision::{Precision, F32, F64};
+use rot_cli::repr::{Options, Repr};
+use rot_cli::run::{self, Settings, EXIT_BAD_INPUT, EXIT_IO};
 
 const AFTER_HELP: &str = "\
 Input: one rotation per line; numbers separated by commas and/or whitespace. Blank lines and

@@ -246,9 +246,11 @@ fn euler_from_quat(l: Layout, q: Quat) -> EulerAngles {
         (a, b, c, d)
     };
     let e3 = if l.tait_bryan { e } else { 1.0 };
-    // `+ 0.0` turns a −0 into +0.
-    let first = math::atan2(b * c - a * d, a * c + b * d) + 0.0;
-    let third = math::atan2(e3 * (a * d + b * c), a * c - b * d) + 0.0;
+    // `+ 0.0` turns a −0 into +0: in the results, and in the sines, whose zeros can carry
+    // either sign (a Tait-Bryan `a = w − q_j` is +0 for `q` and `−q` alike while the other
+    // factors flip), so that `atan2(±0, x < 0)` cannot give `−π` for `q` and `π` for `−q`.
+    let first = math::atan2((b * c - a * d) + 0.0, a * c + b * d) + 0.0;
+    let third = math::atan2(e3 * (a * d + b * c) + 0.0, a * c - b * d) + 0.0;
     let angles = if l.intrinsic {
         [third, middle, first]
     } else {

@@ -67,7 +67,9 @@ pub fn lerp(a: Vec3, b: Vec3, t: Real) -> Vec3 {
 ///
 /// Monotone in `t` (each component moves one way only, even after rounding) and exact at
 /// `t = 0`, but at `t = 1` it gives `a + (b − a)`, which can differ from `b` by an ulp of the
-/// larger of `|a|`, `|b|`. Use [`lerp`] when the end point must be hit exactly.
+/// larger of `|a|`, `|b|`. Use [`lerp`] when the end point must be hit exactly. Where `b − a`
+/// overflows (components of opposite signs near `Real::MAX`), that component is evaluated on
+/// halves and doubled, so the result is never NaN for finite input and `t` in `[0, 1]`.
 ///
 /// ```
 /// use rot_core::{glam::Vec3, lerp_monotone};
@@ -77,7 +79,14 @@ pub fn lerp(a: Vec3, b: Vec3, t: Real) -> Vec3 {
 #[inline]
 #[must_use]
 pub fn lerp_monotone(a: Vec3, b: Vec3, t: Real) -> Vec3 {
-    a + (b - a) * t
+    let d = b - a;
+    let direct = a + d * t;
+    if d.is_finite() {
+        return direct;
+    }
+    // Only the components whose difference overflowed (both ends huge, so halving is exact).
+    let (ha, hb) = (a * 0.5, b * 0.5);
+    Vec3::select(d.is_finite_mask(), direct, (ha + (hb - ha) * t) * 2.0)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -167,7 +176,11 @@ fn arc_trig(a: Vec4, b: Vec4, t: Real) -> Vec4 {
     let (dir, s) = normalize4_with_len(e).unwrap_or((perpendicular4(p), 0.0));
     // tan θ = |e|·|p| / (p·o) for p, o of any length.
     let theta = math::atan2(s * math::sqrt(pp), d);
-    let (sn, cs) = math::sin_cos(u * theta);
+    // For |u| near Real::MAX the angle overflows; clamped, it is as right as any other (its
+    // ulp is far beyond 2π), and sin_cos(±inf) would be NaN.
+    #[allow(clippy::manual_clamp)]
+    let angle = (u * theta).max(-Real::MAX).min(Real::MAX);
+    let (sn, cs) = math::sin_cos(angle);
     p * cs + dir * sn
 }
 
@@ -425,7 +438,9 @@ impl Rotation {
         }
         let inner = arc(q0, q1, t);
         let outer = arc(s0, s1, t);
-        rot(arc(inner, outer, 2.0 * t * (1.0 - t)))
+        // 2t(1 − t) overflows to −inf for |t| beyond ~1e19 (f32): clamp (see `arc_trig`).
+        let u = (2.0 * t * (1.0 - t)).max(-Real::MAX);
+        rot(arc(inner, outer, u))
     }
 
     /// Shoemake's helper rotation for the key `cur` between `prev` and `next`, for keys at

@@ -297,10 +297,26 @@ impl Rotation {
     }
 
     /// Rotates the vector `v` (`R v`). Same as `self * v`.
+    ///
+    /// Finite for every finite `v` with `|v| ≤ Real::MAX`: glam's product forms intermediate
+    /// terms up to `2|v|`, so when those overflow (`|v|` beyond `MAX/2`) the product is taken
+    /// on `v/4` and scaled back (both exact, powers of two).
     #[inline]
     #[must_use]
     pub fn rotate(self, v: Vec3) -> Vec3 {
-        self.0 * v
+        let r = self.0 * v;
+        if r.is_finite() {
+            r
+        } else {
+            self.rotate_huge(v)
+        }
+    }
+
+    /// [`Rotation::rotate`] for vectors whose product overflowed (or non-finite ones).
+    #[cold]
+    #[inline(never)]
+    fn rotate_huge(self, v: Vec3) -> Vec3 {
+        (self.0 * (v * 0.25)) * 4.0
     }
 }
 
@@ -323,10 +339,10 @@ impl MulAssign for Rotation {
 
 impl Mul<Vec3> for Rotation {
     type Output = Vec3;
-    /// Rotates a vector: `r * v` is `R v`.
+    /// Rotates a vector: `r * v` is `R v` ([`Rotation::rotate`]).
     #[inline]
     fn mul(self, v: Vec3) -> Vec3 {
-        self.0 * v
+        self.rotate(v)
     }
 }
 

@@ -1,0 +1,270 @@
+//! Target `cli`: the `rot` CLI's streaming pipeline (`rot_cli::run::run`: line reader,
+//! tokenizer, `convert` and `slerp` jobs, output and messages) on in-memory input.
+//!
+//! Input: a flags byte (bit 0 `--f32`, 1 `--skip-invalid`, 2 `--header`, 3 `--degrees`,
+//! 4 `--orthonormalize`, 5 the `slerp` job instead of `convert`, 6 `--quat-order wxyz`), the
+//! `--from` and `--to` representations (`b % 8`: quat-xyzw, quat-wxyz, matrix,
+//! matrix-colmajor, rotvec, axis-angle, euler, ypr), the Euler convention
+//! (`Convention::ALL[b % 24]`), the number of slerp parameters (`b % 3 + 1`) and three bytes
+//! for them (`b / 255`), then the input text.
+//!
+//! Asserted: exit status 0 or 2; stdout is rows of finite numbers, as many as the output
+//! holds (unit quaternions for quaternion output); stderr is UTF-8 made of `error: line L,
+//! column C: …` (last, with L and C inside the input) and warnings; every valid row before the
+//! fault is written (the input cut before line L converts to the same stdout, exit 0); under
+//! `--skip-invalid` exit 0 and the count is right; a missing final newline, and CRLF line ends
+//! instead of LF, change nothing.
+
+use rot_cli::jobs::{Convert, QuatOrder, Slerp};
+use rot_cli::precision::{Precision, F32, F64};
+use rot_cli::repr::{Options, Repr};
+use rot_cli::run::{self, Settings};
+use rot_core::Convention;
+
+/// One configuration of `rot`.
+#[derive(Clone, Copy)]
+struct Config {
+    f32: bool,
+    skip: bool,
+    header: bool,
+    options: Options,
+    slerp: bool,
+    order: QuatOrder,
+    from: Repr,
+    to: Repr,
+    ts: [u8; 3],
+    nts: usize,
+}
+
+/// What a run produced.
+#[derive(Debug, PartialEq)]
+struct Run {
+    status: u8,
+    out: Vec<u8>,
+    err: String,
+}
+
+fn repr(b: u8, c: Convention) -> Repr {
+    match b % 8 {
+        0 => Repr::QuatXyzw,
+        1 => Repr::QuatWxyz,
+        2 => Repr::Matrix,
+        3 => Repr::MatrixColMajor,
+        4 => Repr::Rotvec,
+        5 => Repr::AxisAngle,
+        6 => Repr::Euler(c),
+        _ => Repr::Euler(Convention::YAW_PITCH_ROLL),
+    }
+}
+
+fn exec_in<P: Precision>(cfg: &Config, input: &[u8]) -> Run {
+    let settings = Settings {
+        header: cfg.header,
+        skip_invalid: cfg.skip,
+        progress_total: None,
+        input_name: "fuzz input".into(),
+    };
+    let (mut out, mut err) = (Vec::new(), Vec::new());
+    let status = if cfg.slerp {
+        let texts: Vec<String> = cfg.ts[..cfg.nts]
+            .iter()
+            .map(|&b| format!("{}", f64::from(b) / 255.0))
+            .collect();
+        let ts = rot_cli::jobs::parse_ts::<P::Real>(&texts).expect("t in [0, 1]");
+        let mut job = Slerp {
+            ts,
+            order: cfg.order,
+        };
+        run::run::<P, _, _, _, _>(&mut job, input, &mut out, &mut err, &settings)
+    } else {
+        let mut job = Convert {
+            from: cfg.from,
+            to: cfg.to,
+            options: cfg.options,
+        };
+        run::run::<P, _, _, _, _>(&mut job, input, &mut out, &mut err, &settings)
+    };
+    Run {
+        status,
+        out,
+        err: String::from_utf8(err).expect("stderr is UTF-8"),
+    }
+}
+
+fn exec(cfg: &Config, input: &[u8]) -> Run {
+    if cfg.f32 {
+        exec_in::<F32>(cfg, input)
+    } else {
+        exec_in::<F64>(cfg, input)
+    }
+}
+
+/// `error: line L, column C: …` → `(L, C)`.
+fn location(msg: &str, prefix: &str) -> Option<(usize, usize)> {
+    let rest = msg.strip_prefix(prefix)?;
+    let (line, rest) = rest.split_once(", column ")?;
+    let (col, _) = rest.split_once(": ")?;
+    Some((line.parse().ok()?, col.parse().ok()?))
+}
+
+/// The checks on one run's output.
+fn check_output(cfg: &Config, input: &[u8], r: &Run) {
+    assert!(r.status == 0 || r.status == 2, "exit status {}", r.status);
+    let lines: Vec<&[u8]> = input.split(|&b| b == b'\n').collect();
+    // stdout: rows of finite numbers.
+    let out = std::str::from_utf8(&r.out).expect("stdout is UTF-8");
+    assert!(out.is_empty() || out.ends_with('\n'));
+    let width = if cfg.slerp { 4 } else { cfg.to.arity() };
+    let quat_out = cfg.slerp || matches!(cfg.to, Repr::QuatXyzw | Repr::QuatWxyz);
+    let tol = if cfg.f32 { crate::TOL32 } else { crate::TOL64 };
+    for row in out.lines() {
+        let v: Vec<f64> = row
+            .split(',')
+            .map(|x| {
+                x.parse()
+                    .unwrap_or_else(|_| panic!("bad number {x:?} in {row:?}"))
+            })
+            .collect();
+        assert_eq!(v.len(), width, "{row:?}");
+        assert!(crate::finite(&v), "{row:?}");
+        if quat_out {
+            crate::within!(
+                "cli/quaternion output unit",
+                crate::unit_err(&v),
+                tol.unit,
+                row
+            );
+        }
+    }
+    // stderr: located errors and warnings.
+    let msgs: Vec<&str> = r.err.lines().collect();
+    for (k, m) in msgs.iter().enumerate() {
+        let last = k + 1 == msgs.len();
+        let loc = if let Some(loc) = location(m, "error: line ") {
+            assert!(last && r.status == 2 && !cfg.skip, "{m}");
+            Some(loc)
+        } else if m.starts_with("warning: skipped ") {
+            assert!(last && cfg.skip, "{m}");
+            None
+        } else if m.ends_with(": gimbal lock, third angle set to 0") {
+            None
+        } else {
+            let loc = location(m, "warning: line ");
+            assert!(
+                loc.is_some() && cfg.skip && m.ends_with(" (line skipped)"),
+                "{m}"
+            );
+            loc
+        };
+        if let Some((l, c)) = loc {
+            assert!(
+                l >= 1 && l <= lines.len(),
+                "{m}: the input has {} lines",
+                lines.len()
+            );
+            assert!(
+                c >= 1 && c <= lines[l - 1].len() + 1,
+                "{m}: line {l} is {:?}",
+                String::from_utf8_lossy(lines[l - 1])
+            );
+        }
+    }
+    if r.status == 2 {
+        assert!(
+            msgs.last().is_some_and(|m| m.starts_with("error: line ")),
+            "{msgs:?}"
+        );
+    }
+}
+
+/// The fuzz target.
+pub fn run(data: &[u8]) {
+    let mut b = crate::Bytes::new(data);
+    let flags = b.u8();
+    let (from, to, conv, nts) = (b.u8(), b.u8(), b.u8(), b.u8());
+    let ts = [b.u8(), b.u8(), b.u8()];
+    let input = b.rest();
+    let c = Convention::ALL[usize::from(conv) % 24];
+    let cfg = Config {
+        f32: flags & 1 != 0,
+        skip: flags & 2 != 0,
+        header: flags & 4 != 0,
+        options: Options {
+            degrees: flags & 8 != 0,
+            orthonormalize: flags & 16 != 0,
+        },
+        slerp: flags & 32 != 0,
+        order: if flags & 64 != 0 {
+            QuatOrder::Wxyz
+        } else {
+            QuatOrder::Xyzw
+        },
+        from: repr(from, c),
+        to: repr(to, c),
+        ts,
+        nts: usize::from(nts) % 3 + 1,
+    };
+    let r = exec(&cfg, input);
+    check_output(&cfg, input, &r);
+
+    // Every valid row before the fault is written: the input cut before the bad line gives
+    // the same output, and no error.
+    if r.status == 2 {
+        let last = r.err.lines().last().unwrap_or_default();
+        let (l, _) = location(last, "error: line ").expect("located error");
+        let cut: usize = input
+            .split(|&b| b == b'\n')
+            .take(l - 1)
+            .map(|line| line.len() + 1)
+            .sum();
+        let before = exec(&cfg, &input[..cut.min(input.len())]);
+        assert_eq!(before.status, 0, "{:?}", before.err);
+        assert_eq!(before.out, r.out, "rows before line {l}");
+        let warnings: Vec<&str> = r
+            .err
+            .lines()
+            .filter(|m| !m.starts_with("error: "))
+            .collect();
+        assert_eq!(before.err.lines().collect::<Vec<_>>(), warnings);
+    }
+    // --skip-invalid goes on where the plain run stopped, and counts.
+    if cfg.skip {
+        assert_eq!(r.status, 0);
+        let plain = exec(&Config { skip: false, ..cfg }, input);
+        assert!(r.out.starts_with(&plain.out));
+        let skipped = r
+            .err
+            .lines()
+            .filter(|m| m.ends_with(" (line skipped)"))
+            .count();
+        let rows =
+            r.out.iter().filter(|&&b| b == b'\n').count() / if cfg.slerp { cfg.nts } else { 1 };
+        match r.err.lines().last() {
+            Some(m) if m.starts_with("warning: skipped ") => {
+                let s = if skipped == 1 { "" } else { "s" };
+                assert_eq!(
+                    m,
+                    format!("warning: skipped {skipped} invalid line{s}, {rows} rows converted")
+                );
+            }
+            _ => assert_eq!(skipped, 0),
+        }
+    }
+    // A truncated last line (no final newline) reads as if the newline were there.
+    if !input.ends_with(b"\n") {
+        let mut full = input.to_vec();
+        full.push(b'\n');
+        assert_eq!(exec(&cfg, &full), r, "with a final newline");
+    }
+    // CRLF line ends change nothing.
+    if input.contains(&b'\n') {
+        let mut crlf = Vec::with_capacity(input.len() * 2);
+        for &b in input {
+            if b == b'\n' {
+                crlf.push(b'\r');
+            }
+            crlf.push(b);
+        }
+        assert_eq!(exec(&cfg, &crlf), r, "with CRLF line ends");
+    }
+}
