@@ -64,6 +64,7 @@ run_all() {
 }
 
 cmd=${1:-smoke}
+[[ $cmd == list ]] || bash scripts/setup.sh >/dev/null
 case $cmd in
   list) printf '%s\n' "${TARGETS[@]}" ;;
   smoke)

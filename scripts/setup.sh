@@ -37,4 +37,20 @@ if ! command -v qemu-system-arm >/dev/null 2>&1; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends qemu-system-arm
 fi
 
+# --- Fuzzing (scripts/fuzz.sh): the nightly toolchain and cargo-fuzz ---------------------------
+if ! rustup toolchain list | grep -q '^nightly'; then
+  log "rustup toolchain install nightly"
+  rustup toolchain install nightly --profile minimal
+fi
+if [[ "$(cargo +nightly fuzz --version 2>/dev/null || true)" != "cargo-fuzz 0.13.2" ]]; then
+  log "cargo +nightly install cargo-fuzz --version 0.13.2"
+  cargo +nightly install cargo-fuzz --version 0.13.2
+fi
+# fuzz/seeds.py writes the seed corpora.
+if ! command -v python3 >/dev/null 2>&1; then
+  log "apt-get install python3"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends python3
+fi
+
 log "ready"

@@ -41,4 +41,9 @@ RUSTDOCFLAGS="-D warnings" cargo doc -p rot-core --no-deps --all-features
 step "cargo package"
 cargo package -p rot-core --allow-dirty --quiet
 
+step "fuzz: every target for a 20 s smoke run (longer runs: scripts/fuzz.sh run|long, see README)"
+cargo fmt --manifest-path fuzz/Cargo.toml -- --check
+cargo clippy --quiet --manifest-path fuzz/Cargo.toml --lib -- -D warnings
+bash scripts/fuzz.sh smoke
+
 step "all passed"

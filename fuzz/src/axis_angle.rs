@@ -19,6 +19,9 @@ pub struct In<T> {
     q: [T; 4],
 }
 
+/// A rotation, its rotation vector and its power `t` (if `t` is finite).
+type Views = ([f64; 4], [f64; 3], Option<[f64; 4]>);
+
 /// What one precision computed, for the comparison.
 pub struct Out {
     /// The inputs after the mode was applied.
@@ -28,7 +31,7 @@ pub struct Out {
     from_axis_angle: Option<[f64; 4]>,
     from_rotvec: Option<[f64; 4]>,
     /// The rotation used for the views, its rotation vector, and its power `t`.
-    rot: Option<([f64; 4], [f64; 3], Option<[f64; 4]>)>,
+    rot: Option<Views>,
 }
 
 fn read<T: Num>(b: &mut Bytes) -> In<T> {

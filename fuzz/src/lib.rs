@@ -16,6 +16,9 @@
 //! With `ROT_FUZZ_WORST=1` in the environment, every bound prints the worst value seen so far
 //! whenever it grows (`worst <name>: <value>`), so a long run reports measured worst cases.
 
+// `!(x >= 0.0)` is true for NaN: the checks say so on purpose.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::OnceLock;
 
@@ -120,7 +123,7 @@ pub const TOL32: Tol = Tol {
     unit: 3e-7,
     angle: 1e-6,
     eps: f32::EPSILON as f64,
-    tiny: 1.401298464324817e-45,
+    tiny: 1.401_298_5e-45,
     max: f32::MAX as f64,
     name: "f32",
 };
@@ -130,7 +133,7 @@ pub const TOL64: Tol = Tol {
     unit: 1e-15,
     angle: 1e-13,
     eps: f64::EPSILON,
-    tiny: 4.9406564584124654e-324,
+    tiny: 5e-324,
     max: f64::MAX,
     name: "f64",
 };

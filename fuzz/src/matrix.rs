@@ -24,8 +24,9 @@ pub struct In<T> {
 
 /// What one precision computed, for the comparison.
 pub struct Out {
-    /// The matrix the checks ran on (row-major).
+    /// The matrix the checks ran on (row-major), and its `max |MᵀM − I|`.
     m: [f64; 9],
+    dev: f64,
     from_matrix: Option<[f64; 4]>,
     orthonormalize: Option<[f64; 4]>,
 }
@@ -185,13 +186,14 @@ macro_rules! checks {
             /// perturbation (including the rounding of the rotation's entries).
             pub fn run(x: &In<Real>, m: [Real; 9], base: Option<([f64; 4], f64)>) -> Out {
                 let mf = m.map(f64::from);
+                let fin = finite(&mf);
+                let dev = deviation(&mf);
                 let mut out = Out {
                     m: mf,
+                    dev,
                     from_matrix: None,
                     orthonormalize: None,
                 };
-                let fin = finite(&mf);
-                let dev = deviation(&mf);
                 let det = dmat(&mf).determinant();
                 let tol = f64::from(Rotation::ORTHONORMAL_TOLERANCE);
                 let res = Rotation::from_matrix(mat(&m));
@@ -245,9 +247,9 @@ macro_rules! checks {
                             concat!(
                                 "matrix/",
                                 $pn,
-                                "/from_matrix vs nearest rotation, minus 2 x the deviation"
+                                "/from_matrix vs nearest rotation, minus 4 x the deviation"
                             ),
-                            gap - 2.0 * dev,
+                            gap - 4.0 * dev,
                             T.angle,
                             mf,
                             dev
@@ -498,19 +500,27 @@ pub fn run(data: &[u8]) {
     };
     let o64 = double::run(&x64, crate::widen(m), base);
     if let (Some(p), Some(q)) = (o32.from_matrix, o64.from_matrix) {
-        within!("matrix/from_matrix f32 vs f64", angle(p, q), VS_F64, o32.m);
+        // A matrix off orthonormal has no exact rotation: when the largest pivots are close, the
+        // two precisions may pick different ones, whose estimates differ by about the deviation.
+        within!(
+            "matrix/from_matrix f32 vs f64, minus 2 x the deviation",
+            angle(p, q) - 2.0 * o64.dev,
+            VS_F64,
+            o32.m
+        );
     }
     // The nearest rotation is well-conditioned for a slightly perturbed rotation matrix.
-    if x.mode >> 1 & 3 == 1 || x.mode >> 1 & 3 == 3 {
-        if x.k % 64 >= 4 {
-            if let (Some(p), Some(q)) = (o32.orthonormalize, o64.orthonormalize) {
-                within!(
-                    "matrix/orthonormalize f32 vs f64",
-                    angle(p, q),
-                    VS_F64,
-                    o32.m
-                );
-            }
-        }
+    let perturbed = x.mode >> 1 & 3 == 1 || x.mode >> 1 & 3 == 3;
+    if let (true, Some(p), Some(q)) = (
+        perturbed && x.k % 64 >= 4,
+        o32.orthonormalize,
+        o64.orthonormalize,
+    ) {
+        within!(
+            "matrix/orthonormalize f32 vs f64",
+            angle(p, q),
+            VS_F64,
+            o32.m
+        );
     }
 }

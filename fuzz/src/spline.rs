@@ -137,7 +137,8 @@ macro_rules! checks {
                             .zip(&arr(*a))
                             .map(|(p, q)| p * q)
                             .sum();
-                        assert!(d >= 0.0);
+                        // (Within rounding of 0 the sign is a free choice.)
+                        assert!(d >= -8.0 * T.eps, "{aligned:?}");
                     }
                 }
                 out
@@ -212,20 +213,30 @@ macro_rules! checks {
                     );
                     if i + 1 < n && h > 0.0 {
                         assert_eq!(sl, keys[i].slerp(keys[i + 1], h));
-                        // The hot-loop form of the documentation: the same rotation.
+                        // The hot-loop form of the documentation: the same rotation (unless a
+                        // key or helper is a half turn from its neighbour, where the
+                        // hemispheres are a free choice).
                         let (h0, h1) = (s.helper(i).unwrap(), s.helper(i + 1).unwrap());
-                        within!(
-                            concat!(
-                                "spline/",
-                                $pn,
-                                "/squad = keys[i].squad(helper(i), helper(i+1), keys[i+1], h)"
-                            ),
-                            sq.angle_to(keys[i].squad(h0, h1, keys[i + 1], h)) as f64,
-                            T.angle,
-                            times,
-                            keys,
-                            t
-                        );
+                        let dot = |a: Rotation, b: Rotation| {
+                            f64::from(a.to_quat().dot(b.to_quat()).abs())
+                        };
+                        let clear = keys.windows(2).all(|w| dot(w[0], w[1]) > 8.0 * T.eps)
+                            && dot(h0, keys[i]) > 8.0 * T.eps
+                            && dot(h1, keys[i + 1]) > 8.0 * T.eps;
+                        if clear {
+                            within!(
+                                concat!(
+                                    "spline/",
+                                    $pn,
+                                    "/squad = keys[i].squad(helper(i), helper(i+1), keys[i+1], h)"
+                                ),
+                                sq.angle_to(keys[i].squad(h0, h1, keys[i + 1], h)) as f64,
+                                T.angle,
+                                times,
+                                keys,
+                                t
+                            );
+                        }
                     }
                     samples.push((arr(sl), arr(sq)));
                 }
