@@ -227,6 +227,22 @@ def spline():
     return numeric("spline", 51, heads, s)
 
 
+def batch():
+    w = Writer("batch")
+    for prec in (32, 64):
+        specials = names(prec)
+        for kernel in range(24):
+            for mode in (2, 6, 10, 0):  # valid, valid typed, valid short, raw
+                for n in (0, 1, 3, 4, 5, 8, 9, 17, 23):
+                    head = bytes([mode | bit(prec), kernel, 0 if n % 2 else 1, n, 5])
+                    body = [0.3, -0.2, 0.1, 0.9, 0.5, -0.7, 0.25, 1.5, 0.4] * 24
+                    w.add(f"{prec}-k{kernel}-m{mode}-n{n}", head + num(prec, 0.5) + b"".join(num(prec, v) for v in body))
+            for s_ in specials:
+                head = bytes([2 | bit(prec), kernel, 0, 9, 5])
+                w.add(f"{prec}-k{kernel}-{s_}", head + num(prec, s_) + b"".join(num(prec, s_) for _ in range(24 * 9)))
+    return w.n
+
+
 def parse():
     w = Writer("parse")
     texts = ["ZYX", "zyx", "xyz", "XYX", "zxz", " ZYX\t", "ZyX", "ZZY", "ZYXZ", "ZY", "", "XYZ\n",
@@ -274,5 +290,5 @@ def cli():
 
 
 if __name__ == "__main__":
-    counts = {f.__name__: f() for f in (quat, matrix, euler, parse, axis_angle, plane, interp, spline, cli)}
+    counts = {f.__name__: f() for f in (quat, matrix, euler, parse, axis_angle, plane, interp, spline, batch, cli)}
     print("seeds: " + ", ".join(f"{k} {v}" for k, v in counts.items()))

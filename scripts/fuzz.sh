@@ -15,7 +15,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-TARGETS=(quat matrix euler parse axis_angle plane interp spline cli)
+TARGETS=(quat matrix euler parse axis_angle plane interp spline batch cli)
 LOGS=fuzz/artifacts/logs
 # Safe Rust throughout: no sanitizer (faster), debug assertions and overflow checks on (the
 # cargo-fuzz default), 4 KiB inputs, 10 s per input at most.
@@ -46,6 +46,14 @@ run_one() {
   fi
 }
 
+# summary TARGET: the worst case of each bound in the last run (each printed line is a new
+# maximum, so the last one per bound), and the exec count.
+summary() {
+  local log=$LOGS/$1.log
+  echo "[fuzz] $1: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?') execs"
+  grep '^worst' "$log" | awk -F': ' '{w[$1]=$0} END {for (k in w) print "  " w[k]}' | sort || true
+}
+
 # run_all SECONDS [worst]: every target, two at a time (the machines have 2 cores).
 run_all() {
   local secs=$1 mode=${2:-} status=0
@@ -73,14 +81,16 @@ case $cmd in
     ;;
   long)
     build
-    run_all "${2:-600}" worst
-    echo "[fuzz] logs and worst cases: $LOGS/*.log (grep '^worst' for the measured bounds)"
+    status=0
+    run_all "${2:-600}" worst || status=1
+    for t in "${TARGETS[@]}"; do summary "$t"; done
+    exit $status
     ;;
   run)
     t=${2:?usage: fuzz.sh run TARGET [SECONDS]}
     build
     run_one "$t" "${3:-600}" worst
-    grep '^worst' "$LOGS/$t.log" | awk '{v=$NF; $NF=""; w[$0]=v} END {for (k in w) print k w[k]}' | sort
+    summary "$t"
     ;;
   *)
     echo "usage: fuzz.sh [smoke [SECONDS] | run TARGET [SECONDS] | long [SECONDS] | list]" >&2

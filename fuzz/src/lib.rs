@@ -13,8 +13,9 @@
 //! also runs through the `f64` body, and the two results are compared: the `f32` path must be
 //! within [`VS_F64`] rad of the `f64` path on the same input.
 //!
-//! With `ROT_FUZZ_WORST=1` in the environment, every bound prints the worst value seen so far
-//! whenever it grows (`worst <name>: <value>`), so a long run reports measured worst cases.
+//! With `ROT_FUZZ_WORST=1` in the environment, every bound prints its worst case so far
+//! whenever it grows (`worst <name>: <value> of <limit> (<percent>%)`, the largest fraction of
+//! the limit used), so a long run reports measured worst cases.
 
 // `!(x >= 0.0)` is true for NaN: the checks say so on purpose.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -25,6 +26,7 @@ use std::sync::OnceLock;
 use rot_core::glam::DQuat;
 
 pub mod axis_angle;
+pub mod batch;
 pub mod cli;
 pub mod euler;
 pub mod interp;
@@ -209,15 +211,25 @@ impl Worst {
         }
     }
 
-    /// Records `x` (≥ 0).
-    pub fn see(&self, x: f64) {
+    /// Records `x` (≥ 0) against its `limit`: the worst is the largest fraction of the limit
+    /// used (so bounds with an allowance for subnormal rounding report that fairly).
+    pub fn see(&self, x: f64, limit: f64) {
         if !report_worst() {
             return;
         }
+        let ratio = if limit > 0.0 && limit.is_finite() {
+            x / limit
+        } else {
+            x
+        };
         let old = f64::from_bits(self.bits.load(Ordering::Relaxed));
-        if x > old {
-            self.bits.store(x.to_bits(), Ordering::Relaxed);
-            eprintln!("worst {}: {x:.3e}", self.name);
+        if ratio > old {
+            self.bits.store(ratio.to_bits(), Ordering::Relaxed);
+            eprintln!(
+                "worst {}: {x:.3e} of {limit:.3e} ({:.0}%)",
+                self.name,
+                100.0 * ratio
+            );
         }
     }
 }
@@ -230,7 +242,7 @@ macro_rules! within {
         let value: f64 = $value;
         let limit: f64 = $limit;
         static WORST: $crate::Worst = $crate::Worst::new($name);
-        WORST.see(value);
+        WORST.see(value, limit);
         assert!(
             value <= limit,
             "{}: {:e} exceeds the bound {:e}{}",
