@@ -72,7 +72,8 @@ run_all() {
 }
 
 cmd=${1:-smoke}
-[[ $cmd == list ]] || bash scripts/setup.sh >/dev/null
+# Installs what it needs first (scripts/setup.sh; skipped when scripts/test.sh already ran it).
+[[ $cmd == list || ${ROT_SETUP_DONE:-0} == 1 ]] || bash scripts/setup.sh >/dev/null
 case $cmd in
   list) printf '%s\n' "${TARGETS[@]}" ;;
   smoke)

@@ -46,9 +46,12 @@ RUSTDOCFLAGS="-D warnings" cargo doc -p rot-core --no-deps --all-features
 step "cargo package"
 cargo package -p rot-core --allow-dirty --quiet
 
+step "wasm package (crates/rot-wasm): build, wasm-bindgen tests in Node and Chromium, JS tests, npm pack"
+ROT_SETUP_DONE=1 bash scripts/wasm.sh test
+
 step "fuzz: every target for a 20 s smoke run (longer runs: scripts/fuzz.sh run|long, see README)"
 cargo fmt --manifest-path fuzz/Cargo.toml -- --check
 cargo clippy --quiet --manifest-path fuzz/Cargo.toml --lib -- -D warnings
-bash scripts/fuzz.sh smoke
+ROT_SETUP_DONE=1 bash scripts/fuzz.sh smoke
 
 step "all passed"
