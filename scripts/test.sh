@@ -49,9 +49,11 @@ cargo package -p rot-core --allow-dirty --quiet
 step "wasm package (crates/rot-wasm): build, wasm-bindgen tests in Node and Chromium, JS tests, npm pack"
 ROT_SETUP_DONE=1 bash scripts/wasm.sh test
 
-step "fuzz: every target for a 20 s smoke run (longer runs: scripts/fuzz.sh run|long, see README)"
+step "bad input: fuzz targets for a 20 s smoke run each (longer: scripts/fuzz.sh run|long), JS misuse"
 cargo fmt --manifest-path fuzz/Cargo.toml -- --check
 cargo clippy --quiet --manifest-path fuzz/Cargo.toml --lib -- -D warnings
 ROT_SETUP_DONE=1 bash scripts/fuzz.sh smoke
+# Every export of the npm package (built by the wasm stage above) with wrong types and values.
+node --test crates/rot-wasm/tests/misuse.test.mjs
 
 step "all passed"
