@@ -677,7 +677,10 @@ macro_rules! checks {
                                 ai,
                                 angles[i]
                             );
-                            recs.push(Rec::Quat(got[i]));
+                            // |v| is rounded in each precision: compared across precisions
+                            // only where that rounding is below the bound.
+                            let exact = x.kernel == 19 || 2.0 * 1.2e-7 * size <= 1e-7;
+                            recs.push(if exact { Rec::Quat(got[i]) } else { Rec::None });
                         }
                         recs
                     }

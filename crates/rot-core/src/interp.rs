@@ -38,7 +38,7 @@
 use super::params::{SLERP_U, SLERP_V};
 use super::rotation::dot4;
 use super::{Quat, Real, Rotation, Vec3, Vec4};
-use crate::batch::lanes::Lanes;
+use crate::batch::lanes::{Elem, Lanes};
 use crate::math;
 use crate::Error;
 
@@ -95,26 +95,33 @@ pub fn lerp_monotone(a: Vec3, b: Vec3, t: Real) -> Vec3 {
 // Kernels
 // ---------------------------------------------------------------------------------------------
 
-/// `(sin(sφ)/sin φ, sin((1−s)φ)/sin φ)` for `y = cos φ − 1`, by the polynomial described in
-/// the file comment: two independent Horner chains (in every SIMD lane for `batch`).
+/// `sin(xφ)/sin φ` for `y = cos φ − 1`, by the polynomial described in the file comment.
 #[inline(always)]
-fn sin_ratios<L: Lanes<Elem = Real>>(s: L, y: L) -> (L, L) {
+fn sin_ratio<L: Lanes<Elem = Real>>(x: L, y: L) -> L {
     let one = L::splat(1.0);
-    // [s, 1 − s] (exact for s in [0, 1]).
-    let x = [s, one - s];
-    let x2y = x.map(|x| x * x * y);
-    let mut acc = [one, one];
+    let x2y = x * x * y;
+    let mut acc = one;
     let mut i = SLERP_U.len();
     while i > 0 {
         i -= 1;
-        let u = L::splat(SLERP_U[i]);
-        let vy = L::splat(SLERP_V[i]) * y;
-        acc = [
-            one + (x2y[0] * u - vy) * acc[0],
-            one + (x2y[1] * u - vy) * acc[1],
-        ];
+        acc = one + (x2y * L::splat(SLERP_U[i]) - L::splat(SLERP_V[i]) * y) * acc;
     }
-    (x[0] * acc[0], x[1] * acc[1])
+    x * acc
+}
+
+/// `(sin(sφ)/sin φ, sin((1−s)φ)/sin φ)`: [`sin_ratio`] at `s` and `1 − s` (exact for `s` in
+/// `[0, 1]`), in every SIMD lane for `batch`; for one lane, both at once in the lanes of the
+/// target's baseline vectors (the same arithmetic in half the time).
+#[inline(always)]
+fn sin_ratios<L: Lanes<Elem = Real>>(s: L, y: L) -> (L, L) {
+    type P = <Real as Elem>::Pair;
+    if L::LANES == 1 && P::LANES >= 2 {
+        let (s, y) = (s.lane(0), y.lane(0));
+        let x = P::from_fn(|i| if i == 0 { s } else { 1.0 - s });
+        let r = sin_ratio(x, P::splat(y));
+        return (L::splat(r.lane(0)), L::splat(r.lane(1)));
+    }
+    (sin_ratio(s, y), sin_ratio(L::splat(1.0) - s, y))
 }
 
 /// The point at `t ∈ [0, 1]` on the great arc from `a` to `b` (quaternions `[x, y, z, w]`),
@@ -122,7 +129,7 @@ fn sin_ratios<L: Lanes<Elem = Real>>(s: L, y: L) -> (L, L) {
 /// comment). Written once for scalars and SIMD lanes (`batch`).
 #[inline(always)]
 pub(crate) fn arc_poly_lanes<L: Lanes<Elem = Real>>(a: [L; 4], b: [L; 4], t: L) -> [L; 4] {
-    let sum: [L; 4] = core::array::from_fn(|i| a[i] + b[i]);
+    let sum = [a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]];
     // |a + b| = 2 cos φ ∈ [√2, 2] for unit a, b with a·b ≥ 0: never zero.
     let len = dot4(sum, sum).sqrt();
     let one = L::splat(1.0);
@@ -138,7 +145,12 @@ pub(crate) fn arc_poly_lanes<L: Lanes<Elem = Real>>(a: [L; 4], b: [L; 4], t: L) 
     let near_m = near * inv_len;
     let wa = L::select(lower, near + far_m, near_m);
     let wb = L::select(lower, far_m, near_m + far);
-    core::array::from_fn(|i| a[i] * wa + b[i] * wb)
+    [
+        a[0] * wa + b[0] * wb,
+        a[1] * wa + b[1] * wb,
+        a[2] * wa + b[2] * wb,
+        a[3] * wa + b[3] * wb,
+    ]
 }
 
 /// [`arc_poly_lanes`] on glam vectors.
@@ -151,7 +163,12 @@ fn arc_poly(a: Vec4, b: Vec4, t: Real) -> Vec4 {
 #[inline(always)]
 pub(crate) fn align_lanes<L: Lanes<Elem = Real>>(a: [L; 4], b: [L; 4]) -> [L; 4] {
     let flip = dot4(a, b).lt(L::splat(0.0));
-    b.map(|c| c.neg_if(flip))
+    [
+        b[0].neg_if(flip),
+        b[1].neg_if(flip),
+        b[2].neg_if(flip),
+        b[3].neg_if(flip),
+    ]
 }
 
 /// Normalised linear interpolation `(1 − t)·a + t·b` (no hemisphere flip), scaled by the
@@ -160,13 +177,18 @@ pub(crate) fn align_lanes<L: Lanes<Elem = Real>>(a: [L; 4], b: [L; 4]) -> [L; 4]
 #[inline(always)]
 pub(crate) fn nlerp_lanes<L: Lanes<Elem = Real>>(a: [L; 4], b: [L; 4], t: L) -> ([L; 4], L::Mask) {
     let u = L::splat(1.0) - t;
-    let v: [L; 4] = core::array::from_fn(|i| a[i] * u + b[i] * t);
+    let v = [
+        a[0] * u + b[0] * t,
+        a[1] * u + b[1] * t,
+        a[2] * u + b[2] * t,
+        a[3] * u + b[3] * t,
+    ];
     let m = v[0].abs().max(v[1].abs()).max(v[2].abs().max(v[3].abs()));
-    let s = v.map(|c| c / m);
+    let s = [v[0] / m, v[1] / m, v[2] / m, v[3] / m];
     let l = dot4(s, s).sqrt();
     // m > 0 and finite (false for NaN).
     let ok = L::splat(0.0).lt(m) & m.lt(L::splat(Real::INFINITY));
-    (s.map(|c| c / l), !ok)
+    ([s[0] / l, s[1] / l, s[2] / l, s[3] / l], !ok)
 }
 
 /// `v / |v|` and `|v|` for a 4-vector, without overflow or underflow, or `None` for zero.

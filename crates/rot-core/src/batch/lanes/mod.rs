@@ -19,14 +19,17 @@ pub(crate) mod wasm;
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod x86;
 
-/// The scalar types, with the constants of the vectorised maths (`vmath.rs`).
+/// The scalar types, with the constants of the vectorised maths (`vmath.rs`; the `sin_cos`
+/// ones are unused on targets without SIMD lanes).
+#[cfg_attr(
+    not(any(
+        target_arch = "x86_64",
+        target_arch = "aarch64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    )),
+    allow(dead_code)
+)]
 pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
-    /// `π`.
-    const PI: Self;
-    /// `π/2`.
-    const FRAC_PI_2: Self;
-    /// `π/4`.
-    const FRAC_PI_4: Self;
     /// `2/π`.
     const FRAC_2_PI: Self;
     /// `π/4 = hi + lo` with `hi` short enough (21 bits in f32, 50 in f64) that `m·hi` is exact
@@ -50,6 +53,10 @@ pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
     /// rather than left to right (glam's order for `f64`), so that the lanes agree with glam
     /// to the bit.
     const DOT_PAIRWISE: bool;
+    /// A vector type of at least two lanes of this scalar (the baseline SIMD of the target, or
+    /// the scalar itself without one), in which the one-lane code evaluates independent
+    /// computations at once (slerp's two weights, Euler's three `atan2`).
+    type Pair: Lanes<Elem = Self>;
     /// `x` converted from `f64` (rounded).
     fn from_f64(x: f64) -> Self;
 }
@@ -59,16 +66,16 @@ pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
 // 3.4e-18; cos: 9.5e-11, 4.7e-20).
 #[allow(clippy::excessive_precision)]
 impl Elem for f32 {
-    const PI: f32 = core::f32::consts::PI;
-    const FRAC_PI_2: f32 = core::f32::consts::FRAC_PI_2;
-    const FRAC_PI_4: f32 = core::f32::consts::FRAC_PI_4;
     const FRAC_2_PI: f32 = core::f32::consts::FRAC_2_PI;
+    // The high part is π/4 cut to 21 bits on purpose (not `FRAC_PI_4`).
+    #[allow(clippy::approx_constant)]
     const FRAC_PI_4_SPLIT: [f32; 2] = [0.785_398, 1.569_582_4e-7];
     const ROUND_MAGIC: f32 = 12_582_912.0;
     // 12 + 12 bits, then the rest: exact products for |k| ≤ 2^12.
     const PIO2: [f32; 3] = [1.570_800_8, -4.453_584_6e-6, -8.705_516e-10];
     const SINCOS_LIMIT: f32 = 6000.0;
     const DOT_PAIRWISE: bool = true;
+    type Pair = pair::F32;
     const ATAN: &'static [f32] = &[
         -0.333_333_27,
         0.199_994_99,
@@ -87,10 +94,9 @@ impl Elem for f32 {
 
 #[allow(clippy::excessive_precision)]
 impl Elem for f64 {
-    const PI: f64 = core::f64::consts::PI;
-    const FRAC_PI_2: f64 = core::f64::consts::FRAC_PI_2;
-    const FRAC_PI_4: f64 = core::f64::consts::FRAC_PI_4;
     const FRAC_2_PI: f64 = core::f64::consts::FRAC_2_PI;
+    // The high part is π/4 cut to 50 bits on purpose (not `FRAC_PI_4`).
+    #[allow(clippy::approx_constant)]
     const FRAC_PI_4_SPLIT: [f64; 2] = [
         0.785_398_163_397_448_278_999_490_867_136,
         3.061_616_997_868_382_943_065_165e-17,
@@ -104,6 +110,7 @@ impl Elem for f64 {
     ];
     const SINCOS_LIMIT: f64 = 1.5e6;
     const DOT_PAIRWISE: bool = false;
+    type Pair = pair::F64;
     const ATAN: &'static [f64] = &[
         -0.333_333_333_333_333_129_196_191_4,
         0.199_999_999_999_934_446_245_016_7,
@@ -139,6 +146,31 @@ impl Elem for f64 {
     fn from_f64(x: f64) -> f64 {
         x
     }
+}
+
+/// The baseline vector types of the target ([`Elem::Pair`]).
+mod pair {
+    #[cfg(target_arch = "x86_64")]
+    pub(crate) use super::x86::{F32x4 as F32, F64x2 as F64};
+
+    #[cfg(target_arch = "aarch64")]
+    pub(crate) use super::neon::{F32x4 as F32, F64x2 as F64};
+
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    pub(crate) use super::wasm::{F32x4 as F32, F64x2 as F64};
+
+    #[cfg(not(any(
+        target_arch = "x86_64",
+        target_arch = "aarch64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    )))]
+    pub(crate) type F32 = f32;
+    #[cfg(not(any(
+        target_arch = "x86_64",
+        target_arch = "aarch64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    )))]
+    pub(crate) type F64 = f64;
 }
 
 /// A comparison result per lane (`bool` for scalars, all-ones/all-zeros bits for vectors).
@@ -220,6 +252,13 @@ pub(crate) trait Lanes:
     }
 
     // Provided: derived operations, the same for every backend.
+
+    /// `atan2(y[i], x[i])` for three pairs; one-lane types evaluate them in the lanes of
+    /// [`Elem::Pair`] when that has four lanes (the same arithmetic, a third of the time).
+    #[inline(always)]
+    fn atan2_3(y: [Self; 3], x: [Self; 3]) -> [Self; 3] {
+        [y[0].atan2(x[0]), y[1].atan2(x[1]), y[2].atan2(x[2])]
+    }
 
     /// `self > o`.
     #[inline(always)]
@@ -358,6 +397,22 @@ macro_rules! scalar_lanes {
                     crate::batch::vmath::atan2(self, x)
                 } else {
                     crate::math::atan2(self, x)
+                }
+            }
+            #[inline(always)]
+            fn atan2_3(y: [$t; 3], x: [$t; 3]) -> [$t; 3] {
+                type P = <$t as Elem>::Pair;
+                if $poly_atan2 && P::LANES >= 4 {
+                    let yv = P::from_fn(|i| if i < 3 { y[i % 3] } else { 0.0 });
+                    let xv = P::from_fn(|i| if i < 3 { x[i % 3] } else { 1.0 });
+                    let r = crate::batch::vmath::atan2(yv, xv);
+                    [r.lane(0), r.lane(1), r.lane(2)]
+                } else {
+                    [
+                        Lanes::atan2(y[0], x[0]),
+                        Lanes::atan2(y[1], x[1]),
+                        Lanes::atan2(y[2], x[2]),
+                    ]
                 }
             }
             #[inline(always)]
