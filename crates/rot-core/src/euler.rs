@@ -249,9 +249,15 @@ pub(crate) fn euler_from_quat<L: Lanes<Elem = Real>>(l: Layout, q: [L; 4]) -> ([
     );
     let zero = L::splat(0.0);
     // first = atan2(b c − a d, a c + b d), third = atan2(±(a d + b c), a c − b d), the three
-    // atan2 at once; `+ 0.0` turns a −0 into +0.
+    // atan2 at once. `+ 0.0` turns a −0 into +0: in the results, and in the sines, whose zeros
+    // can carry either sign (a Tait-Bryan `a = w − q_j` is +0 for `q` and `−q` alike while the
+    // other factors flip), so that `atan2(±0, x < 0)` cannot give `−π` for `q` and `π` for `−q`.
     let [m, first, third] = L::atan2_3(
-        [my, b * c - a * d, sign(l.tait_bryan && e, a * d + b * c)],
+        [
+            my,
+            (b * c - a * d) + zero,
+            sign(l.tait_bryan && e, a * d + b * c) + zero,
+        ],
         [mx, a * c + b * d, a * c - b * d],
     );
     let (first, third) = (first + zero, third + zero);
