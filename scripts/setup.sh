@@ -37,4 +37,23 @@ if ! command -v qemu-system-arm >/dev/null 2>&1; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends qemu-system-arm
 fi
 
+# --- Demo page (demo/): Chromium for its headless test, its npm packages ---------------------------
+# Debian's Chromium (playwright-core drives /usr/bin/chromium; it never downloads a browser).
+# The rot-wasm browser tests install the same packages: whichever runs first does it, once.
+if [ ! -x /usr/bin/chromium ] || ! command -v chromedriver >/dev/null 2>&1; then
+  log "apt-get install chromium chromium-driver"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends chromium chromium-driver
+fi
+# npm ci only when demo/package-lock.json changed since the last install (stamp in node_modules).
+# rot-wasm is a link to crates/rot-wasm/pkg (built by the test suite / scripts/demo.sh), so a
+# rebuilt package needs no reinstall.
+demo_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/demo"
+demo_lock_sum=$(sha256sum "$demo_dir/package-lock.json" | cut -d' ' -f1)
+if [ "$(cat "$demo_dir/node_modules/.rot-setup-stamp" 2>/dev/null || true)" != "$demo_lock_sum" ]; then
+  log "npm ci (demo/)"
+  (cd "$demo_dir" && npm ci --no-audit --no-fund --loglevel=error)
+  echo "$demo_lock_sum" >"$demo_dir/node_modules/.rot-setup-stamp"
+fi
+
 log "ready"

@@ -41,4 +41,8 @@ RUSTDOCFLAGS="-D warnings" cargo doc -p rot-core --no-deps --all-features
 step "cargo package"
 cargo package -p rot-core --allow-dirty --quiet
 
+step "demo page in headless Chromium (playwright-core): loads, draws, read-outs = rot-wasm, gimbal lock"
+# Screenshots: demo/test-artifacts/*.png
+(cd demo && node --test --test-reporter=spec test/)
+
 step "all passed"

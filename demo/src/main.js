@@ -1,0 +1,557 @@
+// The demo page: UI state, the rot-wasm calls, and what to draw. See ../README.md.
+import { Rotation, RotationSpline, spherical, DEG, about } from './rot.js';
+import { createScene } from './scene.js';
+import { num, vec, deg } from './format.js';
+
+const $ = (id) => document.getElementById(id);
+
+// ------------------------------------------------------------------------------ conventions
+const TAIT_BRYAN = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
+const PROPER = ['XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'];
+const isExtrinsic = (seq) => seq === seq.toLowerCase();
+const isProper = (seq) => seq[0].toLowerCase() === seq[2].toLowerCase();
+const UNIT = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
+const GREEK = ['α', 'β', 'γ'];
+const NEAR_DEG = 8; // "approaching gimbal lock" warning, degrees from the singular middle angle
+
+/** Ring layout, outer → inner: for each ring the axis letter and the index of its angle. */
+function ringLayout(seq) {
+  const axes = seq.toLowerCase().split('');
+  // intrinsic "ABC": R = R_A(α)·R_B(β)·R_C(γ): outer ring A carries the rest.
+  // extrinsic "abc": R = R_c(γ)·R_b(β)·R_a(α): the last (world) rotation is the outer ring.
+  const order = isExtrinsic(seq) ? [2, 1, 0] : [0, 1, 2];
+  return order.map((i) => ({ axis: axes[i], angle: i }));
+}
+
+/** Middle angle range in degrees and its singular values. */
+function middleRange(seq) {
+  return isProper(seq) ? { min: 0, max: 180, singular: [0, 180] } : { min: -90, max: 90, singular: [-90, 90] };
+}
+
+function distanceToLock(seq, beta) {
+  return Math.min(...middleRange(seq).singular.map((s) => Math.abs(beta - s)));
+}
+
+// ------------------------------------------------------------------------------------ state
+const state = {
+  mode: 'euler',
+  seq: 'ZYX',
+  angles: [-55, 25, 15],
+  keys: [],
+  sel: 0,
+  t: 0,
+  playing: false,
+  follow: 'slerp',
+  methods: { euler: true, nlerp: true, slerp: true, squad: true },
+  sph: { r: 2, theta: 50, phi: 120 },
+  anim: null, // the gimbal-lock demonstration, when running
+};
+
+const METHODS = {
+  euler: { name: 'Euler-angle lerp', color: 0xff6b6b, css: '#ff6b6b', desc: 'lerp each angle (current convention)' },
+  nlerp: { name: 'nlerp', color: 0xffc34d, css: '#ffc34d', desc: 'lerp the quaternion, normalise' },
+  slerp: { name: 'slerp', color: 0x5ad1ff, css: '#5ad1ff', desc: 'great arc, constant speed' },
+  squad: { name: 'squad spline', color: 0xc08bff, css: '#c08bff', desc: 'smooth (C¹) through all keys' },
+};
+
+const EXAMPLE_KEYS = [
+  [0, 0, 0],
+  [100, 35, 20],
+  [170, -25, 120],
+  [-100, 40, -60],
+];
+
+// -------------------------------------------------------------------------------- the scene
+const sphToCart = (r, theta, phi) => spherical.toCartesian(r, theta, phi);
+const view = createScene($('view'), $('labels'), sphToCart);
+
+// ------------------------------------------------------------------------------- Euler panel
+function buildSeqSelect() {
+  const groups = $('seq').querySelectorAll('optgroup');
+  const lists = [TAIT_BRYAN, PROPER, TAIT_BRYAN.map((s) => s.toLowerCase()), PROPER.map((s) => s.toLowerCase())];
+  lists.forEach((list, g) => {
+    for (const s of list) {
+      const o = document.createElement('option');
+      o.value = s;
+      o.textContent = s === 'ZYX' ? 'ZYX — yaw, pitch, roll' : s;
+      groups[g].appendChild(o);
+    }
+  });
+  $('seq').value = state.seq;
+}
+
+function buildAngleRows() {
+  const root = $('angles');
+  root.innerHTML = '';
+  for (let i = 0; i < 3; i++) {
+    const row = document.createElement('div');
+    row.className = 'angle';
+    row.innerHTML = `<span class="name"></span><input type="range" step="0.1" id="angle-${i}">
+      <input type="number" step="0.1" id="angle-${i}-num" aria-label="angle ${i + 1} in degrees">
+      <span class="range"><span class="lo"></span><span class="hi"></span></span>`;
+    root.appendChild(row);
+    const slider = row.querySelector('input[type=range]');
+    const box = row.querySelector('input[type=number]');
+    const onSlider = () => {
+      stopLockDemo();
+      state.angles[i] = Number(slider.value);
+      box.value = slider.value;
+      updateEuler();
+    };
+    slider.addEventListener('input', onSlider);
+    slider.addEventListener('change', onSlider);
+    box.addEventListener('change', () => {
+      const v = Number(box.value);
+      if (!Number.isFinite(v)) return;
+      stopLockDemo();
+      const lo = Number(slider.min);
+      const hi = Number(slider.max);
+      state.angles[i] = Math.min(hi, Math.max(lo, v));
+      syncAngleInputs();
+      updateEuler();
+    });
+  }
+}
+
+function configureAngleRows() {
+  const seq = state.seq;
+  const mid = middleRange(seq);
+  const ypr = seq === 'ZYX' ? ['yaw', 'pitch', 'roll'] : null;
+  for (let i = 0; i < 3; i++) {
+    const row = $('angles').children[i];
+    const axis = seq[i].toLowerCase();
+    const ax = isExtrinsic(seq) ? axis : axis.toUpperCase();
+    row.querySelector('.name').innerHTML = `${GREEK[i]} <span class="ax ${axis}">${ax}</span>${ypr ? ` <span class="sub">${ypr[i]}</span>` : ''}`;
+    const slider = row.querySelector('input[type=range]');
+    const [lo, hi] = i === 1 ? [mid.min, mid.max] : [-180, 180];
+    for (const el of row.querySelectorAll('input')) { el.min = lo; el.max = hi; }
+    row.querySelector('.lo').textContent = `${lo}°`;
+    row.querySelector('.hi').textContent = `${hi}°`;
+    slider.title = i === 1 ? `singular at ${mid.singular.join('° and ')}°` : '';
+  }
+  const axes = seq.toLowerCase().split('');
+  const frame = isExtrinsic(seq) ? 'fixed world axes' : 'the turning body axes';
+  const product = isExtrinsic(seq)
+    ? `R = R<sub>${axes[2]}</sub>(γ)·R<sub>${axes[1]}</sub>(β)·R<sub>${axes[0]}</sub>(α)`
+    : `R = R<sub>${axes[0]}</sub>(α)·R<sub>${axes[1]}</sub>(β)·R<sub>${axes[2]}</sub>(γ)`;
+  $('seq-explain').innerHTML = `<b>${seq}</b> ${isExtrinsic(seq) ? 'extrinsic' : 'intrinsic'}, ${isProper(seq) ? 'proper Euler' : 'Tait-Bryan'}:
+    turn α about ${axes[0]}, then β about ${axes[1]}, then γ about ${axes[2]}, each about ${frame}. ${product}.
+    Singular middle angle: ${mid.singular.map((s) => `${s}°`).join(' or ')}.`;
+  const layout = ringLayout(seq);
+  view.layoutRings(layout.map((l) => l.axis), layout.map((l) => `${GREEK[l.angle]} (${isExtrinsic(seq) ? l.axis : l.axis.toUpperCase()})`));
+}
+
+function syncAngleInputs() {
+  for (let i = 0; i < 3; i++) {
+    const v = Math.round(state.angles[i] * 1000) / 1000;
+    $(`angle-${i}`).value = v;
+    $(`angle-${i}-num`).value = v;
+  }
+}
+
+/** The rotation the Euler sliders describe. */
+const eulerRotation = () => Rotation.fromEuler(state.seq, state.angles, { degrees: true });
+
+function updateEuler() {
+  const r = eulerRotation();
+  if (state.mode === 'euler') {
+    view.setPlane(r.asQuat());
+    showReadouts(r, `from ${state.seq} [${state.angles.map((a) => deg(a, 1)).join(', ')}]`);
+  }
+
+  // gimbal rings: each ring turns about its own axis, carried by the rings outside it
+  const layout = ringLayout(state.seq);
+  let carried = Rotation.identity();
+  const ringQuats = [];
+  for (const l of layout) {
+    carried = carried.mul(Rotation.fromAxisAngle(UNIT[l.axis], state.angles[l.angle], { degrees: true }));
+    ringQuats.push(carried.asQuat());
+  }
+  view.setRings(ringQuats);
+  $('out-rings').textContent = `Δ = ${carried.angleTo(r).toExponential(1)} rad  (inner ring vs fromEuler)`;
+
+  // gimbal lock: the package's flag, plus a warning while approaching it
+  const checked = r.asEulerChecked(state.seq, { degrees: true });
+  const dist = distanceToLock(state.seq, state.angles[1]);
+  const ind = $('gimbal-indicator');
+  const mid = `β (${isExtrinsic(state.seq) ? state.seq[1] : state.seq[1].toUpperCase()})`;
+  const outer = layout[0].axis;
+  const inner = layout[2].axis;
+  let level;
+  if (checked.gimbalLock) {
+    level = 'locked';
+    ind.querySelector('.text').textContent =
+      `GIMBAL LOCK — ${mid} = ${deg(state.angles[1], 1)}: the outer (${outer}) and inner (${inner}) rings are aligned; α and γ turn about one axis`;
+  } else if (dist < NEAR_DEG) {
+    level = 'near';
+    ind.querySelector('.text').textContent = `near gimbal lock — ${mid} is ${deg(dist, 1)} from the singularity`;
+  } else {
+    level = 'ok';
+    ind.querySelector('.text').textContent = `no gimbal lock — ${mid} is ${deg(dist, 1)} from the singularity`;
+  }
+  ind.className = level;
+  ind.dataset.state = level;
+  view.highlightRings(level === 'ok' ? [] : [0, 2], level);
+  for (let i = 0; i < 3; i++) $('angles').children[i].classList.toggle('singular', i === 1 && level === 'locked');
+
+  const back = $('out-euler');
+  back.textContent = `${state.seq} ${vec(checked.angles, 3)}°${checked.gimbalLock ? '\ngimbal lock: third angle set to 0' : ''}`;
+  back.classList.toggle('locked', checked.gimbalLock);
+  back.dataset.gimbalLock = String(checked.gimbalLock);
+}
+
+/** Live read-outs of a rotation. */
+function showReadouts(r, source) {
+  $('readout-src').textContent = source;
+  const xyzw = Array.from(r.asQuat());
+  const wxyz = Array.from(r.asQuat({ scalarFirst: true }));
+  const m = Array.from(r.asMatrix());
+  const aa = r.asAxisAngle({ degrees: true });
+  const rv = Array.from(r.asRotvec());
+  const set = (id, text, exact) => {
+    const el = $(id);
+    el.textContent = text;
+    el.dataset.exact = JSON.stringify(exact);
+  };
+  set('out-quat-xyzw', vec(xyzw), xyzw);
+  set('out-quat-wxyz', vec(wxyz), wxyz);
+  set('out-matrix', [0, 3, 6].map((i) => vec(m.slice(i, i + 3))).join('\n'), m);
+  set('out-axis-angle', `${vec(aa.axis, 4)}  ${deg(aa.angle, 3)}`, aa);
+  set('out-rotvec', vec(rv), rv);
+}
+
+function setSeq(seq) {
+  // keep the orientation: the package converts it to the new convention's canonical angles
+  const r = eulerRotation();
+  state.seq = seq;
+  state.angles = Array.from(r.asEulerChecked(seq, { degrees: true }).angles);
+  configureAngleRows();
+  syncAngleInputs();
+  updateEuler();
+  updateInterp(true);
+}
+
+// ---------------------------------------------------- the gimbal-lock demonstration (button)
+const ease = (u) => (u < 0.5 ? 2 * u * u : 1 - 2 * (1 - u) * (1 - u));
+
+function startLockDemo() {
+  if (state.anim) { stopLockDemo(); return; }
+  setMode('euler');
+  const seq = state.seq;
+  const mid = middleRange(seq);
+  const b0 = state.angles[1];
+  const target = mid.singular.reduce((best, s) => (Math.abs(s - b0) < Math.abs(best - b0) ? s : best));
+  const a0 = state.angles[0];
+  const g0 = state.angles[2];
+  const layout = ringLayout(seq);
+  const outer = GREEK[layout[0].angle];
+  const inner = GREEK[layout[2].angle];
+  const steps = [
+    { dur: 1.8, text: `Turning the middle angle β toward ${target}°…`, f: (u) => { state.angles[1] = b0 + (target - b0) * ease(u); } },
+    { dur: 1.6, text: `β = ${target}°: the outer and inner rings now lie in one plane — gimbal lock.`, f: () => {} },
+    { dur: 2.4, text: `Turn ${outer} (outer ring)…`, f: (u) => { state.angles[layout[0].angle] = (layout[0].angle === 0 ? a0 : g0) + 50 * Math.sin(Math.PI * u); } },
+    { dur: 2.4, text: `…now turn ${inner} (inner ring): the aircraft makes the very same motion. One degree of freedom is gone.`,
+      f: (u) => { state.angles[layout[2].angle] = (layout[2].angle === 0 ? a0 : g0) + 50 * Math.sin(Math.PI * u); } },
+    { dur: 3.5, text: 'No setting of α and γ can turn the aircraft about the third direction now; only β leaves the lock. Quaternions have no such point.', f: () => {} },
+  ];
+  state.anim = { steps, i: 0, t0: performance.now() };
+  $('btn-lock-demo').textContent = 'Stop';
+  $('caption').hidden = false;
+  $('caption').textContent = steps[0].text;
+}
+
+function stepLockDemo(now) {
+  const a = state.anim;
+  if (!a) return;
+  let step = a.steps[a.i];
+  let u = (now - a.t0) / 1000 / step.dur;
+  if (u >= 1) {
+    step.f(1);
+    state.angles = state.angles.map((x) => Math.round(x * 10) / 10);
+    a.i += 1;
+    a.t0 = now;
+    if (a.i >= a.steps.length) { stopLockDemo(); updateAfterAnim(); return; }
+    step = a.steps[a.i];
+    u = 0;
+    $('caption').textContent = step.text;
+  }
+  step.f(Math.min(1, u));
+  state.angles = state.angles.map((x) => Math.round(x * 10) / 10); // on the sliders' 0.1° grid
+  updateAfterAnim();
+}
+
+function updateAfterAnim() {
+  syncAngleInputs();
+  updateEuler();
+}
+
+function stopLockDemo() {
+  if (!state.anim) return;
+  state.anim = null;
+  $('btn-lock-demo').textContent = 'Show gimbal lock';
+  $('caption').hidden = true;
+}
+
+// ------------------------------------------------------------------------ interpolation panel
+function keyFromEuler(seq, angles) {
+  return { seq, angles: angles.slice(), rot: Rotation.fromEuler(seq, angles, { degrees: true }) };
+}
+
+function resetKeys() {
+  state.keys = EXAMPLE_KEYS.map((a) => keyFromEuler('ZYX', a));
+  state.sel = 0;
+}
+
+function renderKeyList() {
+  const ol = $('keys');
+  ol.innerHTML = '';
+  state.keys.forEach((k, i) => {
+    const li = document.createElement('li');
+    li.classList.toggle('sel', i === state.sel);
+    li.innerHTML = `<span class="ang">${k.seq} ${k.angles.map((a) => deg(a, 1)).join(', ')}</span><span class="mono">q ${vec(k.rot.asQuat(), 2)}</span>`;
+    li.addEventListener('click', () => { state.sel = i; updateInterp(true); });
+    ol.appendChild(li);
+  });
+  $('btn-key-del').disabled = state.keys.length <= 2;
+  $('btn-key-add').disabled = state.keys.length >= 8;
+}
+
+function buildMethodControls() {
+  const fs = $('methods');
+  for (const [id, m] of Object.entries(METHODS)) {
+    const show = document.createElement('label');
+    show.innerHTML = `<input type="checkbox" data-method="${id}" ${state.methods[id] ? 'checked' : ''}>
+      <span class="sw" style="background:${m.css}"></span><span>${m.name}<br><span class="desc">${m.desc}</span></span>`;
+    const follow = document.createElement('label');
+    follow.innerHTML = `<input type="radio" name="follow" value="${id}" ${state.follow === id ? 'checked' : ''}> fly`;
+    fs.append(show, follow);
+    show.querySelector('input').addEventListener('change', (e) => { state.methods[id] = e.target.checked; updateInterp(true); });
+    follow.querySelector('input').addEventListener('change', () => { state.follow = id; updateInterp(false); });
+  }
+}
+
+let spline = null;
+
+/** The orientation each method gives at global time t ∈ [0, n−1] (keyframe i at t = i). */
+function interpAt(method, t) {
+  const ks = state.keys;
+  const n = ks.length;
+  const tt = Math.min(Math.max(t, 0), n - 1);
+  const i = Math.min(Math.floor(tt), n - 2);
+  const u = tt - i;
+  switch (method) {
+    case 'euler': {
+      // the naive way: interpolate the numbers, in the convention chosen on the Euler tab
+      const a = ks[i].rot.asEuler(state.seq, { degrees: true });
+      const b = ks[i + 1].rot.asEuler(state.seq, { degrees: true });
+      return Rotation.fromEuler(state.seq, [0, 1, 2].map((j) => a[j] + (b[j] - a[j]) * u), { degrees: true });
+    }
+    case 'nlerp': return Rotation.nlerp(ks[i].rot, ks[i + 1].rot, u);
+    case 'slerp': return Rotation.slerp(ks[i].rot, ks[i + 1].rot, u);
+    case 'squad': return spline.at(tt);
+    default: throw new Error(`unknown method ${method}`);
+  }
+}
+
+const SAMPLES = 60; // per segment
+const NOSE = [1, 0, 0];
+
+function nosePoint(r) {
+  return Array.from(r.apply(NOSE), (c) => c * view.INTERP_R);
+}
+
+function updateInterp(rebuild) {
+  if (rebuild) {
+    renderKeyList();
+    const times = state.keys.map((_, i) => i);
+    spline = new RotationSpline(times, state.keys.map((k) => k.rot));
+    const spec = {};
+    for (const id of Object.keys(METHODS)) {
+      const pts = [];
+      const n = state.keys.length - 1;
+      for (let s = 0; s <= SAMPLES * n; s++) pts.push(...nosePoint(interpAt(id, s / SAMPLES)));
+      spec[id] = { color: METHODS[id].color, points: pts, visible: state.methods[id] };
+    }
+    view.setTrails(spec);
+    view.setKeys(state.keys.map((k) => nosePoint(k.rot)), state.sel);
+    $('t').max = String(state.keys.length - 1);
+    $('interp-note').innerHTML = `Keyframes sit at t = 0, 1, …, ${state.keys.length - 1}. Euler lerp runs in <b>${state.seq}</b>
+      (change it on the Euler tab) and is the only method whose path depends on the convention.`;
+  }
+  state.t = Math.min(state.t, state.keys.length - 1);
+  for (const id of Object.keys(METHODS)) view.setHead(id, nosePoint(interpAt(id, state.t)));
+  if (state.mode === 'interp') {
+    const r = interpAt(state.follow, state.t);
+    view.setPlane(r.asQuat());
+    showReadouts(r, `${METHODS[state.follow].name} at t = ${state.t.toFixed(3)}`);
+  }
+  $('t').value = String(state.t);
+  $('t-out').textContent = state.t.toFixed(3);
+}
+
+function setPlaying(on) {
+  state.playing = on;
+  $('btn-play').textContent = on ? 'Pause' : 'Play';
+  lastFrame = performance.now();
+}
+
+// --------------------------------------------------------------------------- spherical panel
+function updateSpherical() {
+  const { r, theta, phi } = state.sph;
+  const p = sphToCart(r, theta * DEG, phi * DEG);
+  const back = spherical.fromCartesian(p);
+  const foot = [p[0], p[1], 0];
+  const arc = (n, f) => { const out = []; for (let k = 0; k <= n; k++) out.push(...f(k / n)); return out; };
+  const rt = Math.min(0.55, r * 0.45);
+  const thetaArc = arc(48, (u) => sphToCart(rt, u * theta * DEG, phi * DEG));
+  const phiArc = arc(48, (u) => sphToCart(rt * 1.25, Math.PI / 2, u * phi * DEG));
+  view.setSpherical({
+    r, p, foot, thetaArc, phiArc,
+    phiRay: foot,
+    thetaLabel: sphToCart(rt + 0.18, 0.5 * theta * DEG, phi * DEG),
+    phiLabel: sphToCart(rt * 1.25 + 0.18, Math.PI / 2, 0.5 * phi * DEG),
+  });
+  const set = (id, text, exact) => { $(id).textContent = text; $(id).dataset.exact = JSON.stringify(exact); };
+  set('out-sph', `(${num(back.r, 4).trim()}, ${deg(back.theta / DEG, 2)}, ${deg(back.phi / DEG, 2)})${back.singular && back.singular !== 'none' ? `  ${back.singular}` : ''}`, back);
+  set('out-cart', vec(p, 4), p);
+  $('sph-r-out').textContent = r.toFixed(2);
+  $('sph-theta-out').textContent = deg(theta, 1);
+  $('sph-phi-out').textContent = deg(phi, 1);
+  $('sph-r').value = r;
+  $('sph-theta').value = theta;
+  $('sph-phi').value = phi;
+}
+
+function bindSpherical() {
+  for (const [id, key] of [['sph-r', 'r'], ['sph-theta', 'theta'], ['sph-phi', 'phi']]) {
+    $(id).addEventListener('input', () => { state.sph[key] = Number($(id).value); updateSpherical(); });
+  }
+  $('sph-note').textContent = spherical.source === 'rot-wasm'
+    ? 'Both directions are computed by rot-wasm (θ = atan2(ρ, z), φ = atan2(y, x); at a pole φ = 0).'
+    : `Note: this tab's conversion is ${spherical.source}. Everything else on the page is the package's.`;
+
+  // dragging on the sphere
+  const canvas = $('view');
+  const THREE = view.THREE;
+  const ray = new THREE.Raycaster();
+  const ndc = new THREE.Vector2();
+  let dragging = false;
+  const hit = (ev) => {
+    const rect = canvas.getBoundingClientRect();
+    ndc.set(((ev.clientX - rect.left) / rect.width) * 2 - 1, -((ev.clientY - rect.top) / rect.height) * 2 + 1);
+    ray.setFromCamera(ndc, view.camera);
+    return ray.intersectObject(view.sphereShell, false)[0];
+  };
+  const moveTo = (h) => {
+    const s = spherical.fromCartesian([h.point.x, h.point.y, h.point.z]);
+    state.sph.theta = Math.round((s.theta / DEG) * 10) / 10;
+    state.sph.phi = Math.round((s.phi / DEG) * 10) / 10;
+    updateSpherical();
+  };
+  canvas.addEventListener('pointerdown', (ev) => {
+    if (state.mode !== 'sphere') return;
+    const h = hit(ev);
+    if (!h) return;
+    dragging = true;
+    view.controls.enabled = false;
+    canvas.setPointerCapture(ev.pointerId);
+    moveTo(h);
+  });
+  canvas.addEventListener('pointermove', (ev) => {
+    if (!dragging) return;
+    const h = hit(ev);
+    if (h) moveTo(h);
+  });
+  const end = () => { dragging = false; view.controls.enabled = true; };
+  canvas.addEventListener('pointerup', end);
+  canvas.addEventListener('pointercancel', end);
+}
+
+// --------------------------------------------------------------------------------- the tabs
+function setMode(mode) {
+  state.mode = mode;
+  for (const b of document.querySelectorAll('#tabs button')) b.setAttribute('aria-selected', String(b.dataset.mode === mode));
+  for (const p of document.querySelectorAll('.mode-panel')) p.hidden = p.dataset.mode !== mode;
+  $('readouts').hidden = mode === 'sphere';
+  $('gimbal-indicator').hidden = mode !== 'euler';
+  if (mode !== 'euler') stopLockDemo();
+  view.setMode(mode);
+  const legend = $('legend');
+  legend.innerHTML = '';
+  if (mode === 'interp') {
+    for (const m of Object.values(METHODS)) legend.insertAdjacentHTML('beforeend', `<span><span class="sw" style="background:${m.css}"></span>${m.name}</span>`);
+  } else if (mode === 'euler') {
+    legend.innerHTML = '<span>rings: outer = first rotation applied to the body frame, inner = last · drag to orbit, wheel to zoom</span>';
+  } else {
+    legend.innerHTML = '<span><span class="sw" style="background:#ff8bd0"></span>θ polar</span><span><span class="sw" style="background:#7fe3ff"></span>φ azimuth</span>';
+  }
+  if (mode === 'euler') updateEuler();
+  if (mode === 'interp') updateInterp(false);
+  if (mode === 'sphere') updateSpherical();
+}
+
+// ------------------------------------------------------------------------------------ wiring
+function bind() {
+  $('seq').addEventListener('change', (e) => setSeq(e.target.value));
+  for (const b of document.querySelectorAll('#tabs button')) b.addEventListener('click', () => setMode(b.dataset.mode));
+  $('btn-lock-demo').addEventListener('click', startLockDemo);
+  $('btn-zero').addEventListener('click', () => {
+    stopLockDemo();
+    state.angles = [0, isProper(state.seq) ? 45 : 0, 0];
+    syncAngleInputs();
+    updateEuler();
+  });
+  $('btn-random').addEventListener('click', () => {
+    stopLockDemo();
+    state.angles = Array.from(Rotation.random().asEulerChecked(state.seq, { degrees: true }).angles, (a) => Math.round(a * 10) / 10);
+    syncAngleInputs();
+    updateEuler();
+  });
+  $('btn-key-add').addEventListener('click', () => {
+    state.keys.push(keyFromEuler(state.seq, state.angles));
+    state.sel = state.keys.length - 1;
+    updateInterp(true);
+  });
+  $('btn-key-set').addEventListener('click', () => {
+    state.keys[state.sel] = keyFromEuler(state.seq, state.angles);
+    updateInterp(true);
+  });
+  $('btn-key-del').addEventListener('click', () => {
+    if (state.keys.length <= 2) return;
+    state.keys.splice(state.sel, 1);
+    state.sel = Math.min(state.sel, state.keys.length - 1);
+    updateInterp(true);
+  });
+  $('btn-key-reset').addEventListener('click', () => { resetKeys(); updateInterp(true); });
+  $('btn-play').addEventListener('click', () => setPlaying(!state.playing));
+  $('t').addEventListener('input', () => { setPlaying(false); state.t = Number($('t').value); updateInterp(false); });
+}
+
+let lastFrame = performance.now();
+function frame(now) {
+  if (state.anim) stepLockDemo(now);
+  if (state.playing) {
+    const n = state.keys.length - 1;
+    state.t += ((now - lastFrame) / 1000) * 0.45;
+    if (state.t > n) state.t = 0;
+    updateInterp(false);
+  }
+  lastFrame = now;
+  view.render();
+  requestAnimationFrame(frame);
+}
+
+buildSeqSelect();
+buildAngleRows();
+buildMethodControls();
+configureAngleRows();
+syncAngleInputs();
+resetKeys();
+bind();
+bindSpherical();
+updateInterp(true);
+setMode('euler');
+$('status').textContent = `rot-wasm ${about.version}${about.simd ? ' (SIMD)' : ''} ready`;
+$('status').className = 'ready';
+document.body.dataset.ready = 'true';
+requestAnimationFrame(frame);

@@ -1,0 +1,196 @@
+// The demo page in headless Chromium (playwright-core, Debian's /usr/bin/chromium), served from
+// localhost by serve.mjs. Expected values come from the same rot-wasm package imported in Node.
+//
+//   node --test demo/test/          (scripts/test.sh runs it; screenshots go to demo/test-artifacts/)
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { Rotation } from 'rot-wasm';
+import { startServer } from '../serve.mjs';
+import { vec } from '../src/format.js';
+
+const HERE = dirname(fileURLToPath(import.meta.url));
+const ARTIFACTS = join(HERE, '..', 'test-artifacts');
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+
+let server;
+let url;
+let context;
+let page;
+let profile;
+const problems = []; // console errors, page errors, failed requests
+
+before(async () => {
+  mkdirSync(ARTIFACTS, { recursive: true });
+  ({ server, url } = await startServer({ port: 0, quiet: true }));
+  profile = mkdtempSync(join(tmpdir(), 'rot-demo-chromium-'));
+  context = await chromium.launchPersistentContext(profile, {
+    executablePath: CHROMIUM,
+    headless: true,
+    viewport: { width: 1400, height: 860 },
+    args: [
+      '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', '--no-first-run',
+      // WebGL without a GPU: SwiftShader, asked for explicitly (the silent fallback is deprecated)
+      '--enable-unsafe-swiftshader',
+    ],
+  });
+  page = context.pages()[0] ?? (await context.newPage());
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
+  page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 15000 });
+});
+
+after(async () => {
+  await context?.close();
+  server?.close();
+  if (profile) rmSync(profile, { recursive: true, force: true });
+});
+
+/** Moves a range input the way a user's drag does: set the value, fire input and change. */
+async function setSlider(id, value) {
+  return page.evaluate(([id, value]) => {
+    const el = document.getElementById(id);
+    el.value = String(value);
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+    el.dispatchEvent(new Event('change', { bubbles: true }));
+    return Number(el.value); // what the slider holds after snapping to its step
+  }, [id, value]);
+}
+
+async function setConvention(seq) {
+  await page.selectOption('#seq', seq);
+}
+
+async function setAngles(angles) {
+  const held = [];
+  for (let i = 0; i < 3; i++) held.push(await setSlider(`angle-${i}`, angles[i]));
+  return held;
+}
+
+const readout = (id) => page.$eval(`#${id}`, (el) => ({ text: el.textContent, exact: JSON.parse(el.dataset.exact) }));
+
+/** Non-background pixels and distinct colours of the WebGL canvas (drawn into a 2D canvas). */
+async function canvasStats() {
+  return page.evaluate(() => {
+    const src = document.getElementById('view');
+    const c = document.createElement('canvas');
+    c.width = src.width;
+    c.height = src.height;
+    const g = c.getContext('2d');
+    g.drawImage(src, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    const bg = [d[0], d[1], d[2]];
+    let lit = 0;
+    const colours = new Set();
+    for (let i = 0; i < d.length; i += 4 * 7) {
+      if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 24) lit++;
+      colours.add((d[i] >> 3) << 10 | (d[i + 1] >> 3) << 5 | (d[i + 2] >> 3));
+    }
+    return { lit, samples: d.length / (4 * 7), colours: colours.size, width: c.width, height: c.height };
+  });
+}
+
+test('the page loads rot-wasm and draws on the canvas (non-blank pixels)', async () => {
+  const s = await canvasStats();
+  assert.ok(s.width > 300 && s.height > 300, `canvas ${s.width}x${s.height}`);
+  assert.ok(s.lit / s.samples > 0.05, `only ${s.lit} of ${s.samples} sampled pixels differ from the background`);
+  assert.ok(s.colours > 50, `only ${s.colours} distinct colours: nothing shaded was drawn`);
+  assert.match(await page.textContent('#status'), /ready/);
+});
+
+test('setting the sliders shows exactly the quaternion the package computes (both orders)', async () => {
+  for (const [seq, angles] of [['ZYX', [12.3, -45.6, 78.9]], ['xzy', [-170.2, 33.3, 5.5]], ['ZXZ', [40, 120.5, -65.1]], ['yxy', [0.1, 179.9, -0.1]]]) {
+    await setConvention(seq);
+    const held = await setAngles(angles);
+    assert.deepEqual(held, angles, `slider values for ${seq}`);
+    const r = Rotation.fromEuler(seq, held, { degrees: true });
+    const xyzw = await readout('out-quat-xyzw');
+    const wxyz = await readout('out-quat-wxyz');
+    assert.deepEqual(xyzw.exact, r.asQuat(), `${seq} ${held}: quaternion [x, y, z, w]`);
+    assert.deepEqual(wxyz.exact, r.asQuat({ scalarFirst: true }), `${seq} ${held}: quaternion [w, x, y, z]`);
+    assert.equal(xyzw.text, vec(r.asQuat()));
+    assert.equal(wxyz.text, vec(r.asQuat({ scalarFirst: true })));
+    assert.deepEqual((await readout('out-matrix')).exact, r.asMatrix(), `${seq}: matrix`);
+    assert.deepEqual((await readout('out-rotvec')).exact, r.asRotvec(), `${seq}: rotation vector`);
+    assert.deepEqual((await readout('out-axis-angle')).exact, r.asAxisAngle({ degrees: true }), `${seq}: axis-angle`);
+  }
+});
+
+test('a gimbal-lock configuration shows the indicator, and leaving it clears it', async () => {
+  const state = () => page.$eval('#gimbal-indicator', (el) => ({ state: el.dataset.state, text: el.textContent, visible: !el.hidden }));
+  for (const [seq, locked, free] of [['ZYX', [30, 90, 10], [30, 60, 10]], ['xyz', [-20, -90, 45], [-20, -80, 45]], ['ZXZ', [25, 0, 40], [25, 45, 40]], ['yzy', [5, 180, -5], [5, 150, -5]]]) {
+    await setConvention(seq);
+    await setAngles(locked);
+    assert.equal(Rotation.fromEuler(seq, locked, { degrees: true }).asEulerChecked(seq).gimbalLock, true, `package: ${seq} ${locked} is locked`);
+    let s = await state();
+    assert.equal(s.state, 'locked', `${seq} ${locked}: ${s.text}`);
+    assert.ok(s.visible);
+    assert.match(s.text, /GIMBAL LOCK/);
+    assert.equal(await page.$eval('#out-euler', (el) => el.dataset.gimbalLock), 'true');
+    await setAngles(free);
+    s = await state();
+    assert.notEqual(s.state, 'locked', `${seq} ${free}: ${s.text}`);
+  }
+  await setConvention('ZYX');
+  await setAngles([-55, 25, 15]);
+  await page.screenshot({ path: join(ARTIFACTS, 'euler.png') });
+});
+
+test('the "Show gimbal lock" button animates the middle angle into the lock', async () => {
+  await setConvention('ZYX');
+  await setAngles([-55, 25, 15]);
+  await page.click('#btn-lock-demo');
+  await page.waitForFunction(() => document.getElementById('gimbal-indicator').dataset.state === 'locked', null, { timeout: 5000 });
+  assert.equal(await page.$eval('#angle-1', (el) => Number(el.value)), 90);
+  assert.equal(await page.isVisible('#caption'), true);
+  await page.waitForTimeout(2500); // the outer ring turning, at lock
+  await page.screenshot({ path: join(ARTIFACTS, 'gimbal-lock.png') });
+  await page.click('#btn-lock-demo'); // stop
+  assert.equal(await page.isVisible('#caption'), false);
+});
+
+test('interpolation tab: trails are drawn and the aircraft follows the chosen method', async () => {
+  await setConvention('ZYX');
+  await page.click('#tabs button[data-mode="interp"]');
+  await page.evaluate(() => { const t = document.getElementById('t'); t.value = '1.5'; t.dispatchEvent(new Event('input', { bubbles: true })); });
+  const q = await readout('out-quat-xyzw');
+  // keyframes 2 and 3 of the examples (ZYX degrees); slerp halfway between them
+  const k2 = Rotation.fromEuler('ZYX', [100, 35, 20], { degrees: true });
+  const k3 = Rotation.fromEuler('ZYX', [170, -25, 120], { degrees: true });
+  assert.deepEqual(q.exact, Rotation.slerp(k2, k3, 0.5).asQuat());
+  const s = await canvasStats();
+  assert.ok(s.lit / s.samples > 0.05);
+  await page.screenshot({ path: join(ARTIFACTS, 'interpolation.png') });
+});
+
+test('spherical tab: dragging the point changes (θ, φ) and the read-outs agree', async () => {
+  await page.click('#tabs button[data-mode="sphere"]');
+  const before = await readout('out-sph');
+  const box = await page.$eval('#view', (el) => { const r = el.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; });
+  const cx = box.x + box.w / 2;
+  const cy = box.y + box.h / 2;
+  await page.mouse.move(cx + 40, cy - 60);
+  await page.mouse.down();
+  await page.mouse.move(cx + 90, cy - 20, { steps: 5 });
+  await page.mouse.up();
+  const after = await readout('out-sph');
+  assert.notDeepEqual(after.exact, before.exact, 'the drag moved the point');
+  const cart = (await readout('out-cart')).exact;
+  // the point stays on the sphere of the chosen radius, and the two read-outs describe one point
+  const r = await page.$eval('#sph-r', (el) => Number(el.value));
+  assert.ok(Math.abs(after.exact.r - r) < 1e-12, `r = ${after.exact.r}, slider ${r}`);
+  assert.ok(Math.abs(Math.hypot(...cart) - r) < 1e-12);
+  await page.screenshot({ path: join(ARTIFACTS, 'spherical.png') });
+});
+
+test('no console errors, page errors or failed requests during the whole session', () => {
+  assert.deepEqual(problems, []);
+});
