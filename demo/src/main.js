@@ -42,16 +42,17 @@ const state = {
   t: 0,
   playing: false,
   follow: 'slerp',
-  methods: { euler: true, nlerp: true, slerp: true, squad: true },
+  methods: { slerp: true, nlerp: true, squad: true, euler: true },
   sph: { r: 2, theta: 50, phi: 120 },
   anim: null, // the gimbal-lock demonstration, when running
 };
 
 const METHODS = {
-  euler: { name: 'Euler-angle lerp', color: 0xff6b6b, css: '#ff6b6b', desc: 'lerp each angle (current convention)' },
-  nlerp: { name: 'nlerp', color: 0xffc34d, css: '#ffc34d', desc: 'lerp the quaternion, normalise' },
-  slerp: { name: 'slerp', color: 0x5ad1ff, css: '#5ad1ff', desc: 'great arc, constant speed' },
-  squad: { name: 'squad spline', color: 0xc08bff, css: '#c08bff', desc: 'smooth (C¹) through all keys' },
+  // slerp first and wide, nlerp on top and thin: they share one path, both stay visible
+  slerp: { name: 'slerp', color: 0x5ad1ff, css: '#5ad1ff', width: 6, desc: 'great arc, constant speed' },
+  nlerp: { name: 'nlerp', color: 0xffc34d, css: '#ffc34d', width: 2.2, desc: 'lerp the quaternion, normalise' },
+  squad: { name: 'squad spline', color: 0xc08bff, css: '#c08bff', width: 3.2, desc: 'smooth (C¹) through all keys' },
+  euler: { name: 'Euler-angle lerp', color: 0xff6b6b, css: '#ff6b6b', width: 3.2, desc: 'lerp each angle (current convention)' },
 };
 
 const EXAMPLE_KEYS = [
@@ -175,13 +176,14 @@ function updateEuler() {
   const dist = distanceToLock(state.seq, state.angles[1]);
   const ind = $('gimbal-indicator');
   const mid = `β (${isExtrinsic(state.seq) ? state.seq[1] : state.seq[1].toUpperCase()})`;
-  const outer = layout[0].axis;
-  const inner = layout[2].axis;
+  const letter = (a) => (isExtrinsic(state.seq) ? a : a.toUpperCase());
+  const outer = `${GREEK[layout[0].angle]} ${letter(layout[0].axis)}`;
+  const inner = `${GREEK[layout[2].angle]} ${letter(layout[2].axis)}`;
   let level;
   if (checked.gimbalLock) {
     level = 'locked';
     ind.querySelector('.text').textContent =
-      `GIMBAL LOCK — ${mid} = ${deg(state.angles[1], 1)}: the outer (${outer}) and inner (${inner}) rings are aligned; α and γ turn about one axis`;
+      `GIMBAL LOCK — ${mid} = ${deg(state.angles[1], 1)}: outer ring (${outer}) and inner ring (${inner}) aligned, they turn about one axis`;
   } else if (dist < NEAR_DEG) {
     level = 'near';
     ind.querySelector('.text').textContent = `near gimbal lock — ${mid} is ${deg(dist, 1)} from the singularity`;
@@ -222,6 +224,7 @@ function showReadouts(r, source) {
 
 function setSeq(seq) {
   // keep the orientation: the package converts it to the new convention's canonical angles
+  stopLockDemo();
   const r = eulerRotation();
   state.seq = seq;
   state.angles = Array.from(r.asEulerChecked(seq, { degrees: true }).angles);
@@ -308,7 +311,7 @@ function renderKeyList() {
   state.keys.forEach((k, i) => {
     const li = document.createElement('li');
     li.classList.toggle('sel', i === state.sel);
-    li.innerHTML = `<span class="ang">${k.seq} ${k.angles.map((a) => deg(a, 1)).join(', ')}</span><span class="mono">q ${vec(k.rot.asQuat(), 2)}</span>`;
+    li.innerHTML = `<span class="ang">${k.seq} ${k.angles.map((a) => `${Number(a.toFixed(1))}°`).join(', ')}</span><span class="mono">q ${vec(k.rot.asQuat(), 2)}</span>`;
     li.addEventListener('click', () => { state.sel = i; updateInterp(true); });
     ol.appendChild(li);
   });
@@ -353,7 +356,8 @@ function interpAt(method, t) {
   }
 }
 
-const SAMPLES = 60; // per segment
+const SAMPLES = 60; // trail points per segment
+const TICKS = 10; // tick marks per segment, at equal steps of t: they show the speed
 const NOSE = [1, 0, 0];
 
 function nosePoint(r) {
@@ -368,21 +372,28 @@ function updateInterp(rebuild) {
     const spec = {};
     for (const id of Object.keys(METHODS)) {
       const pts = [];
+      const ticks = [];
       const n = state.keys.length - 1;
-      for (let s = 0; s <= SAMPLES * n; s++) pts.push(...nosePoint(interpAt(id, s / SAMPLES)));
-      spec[id] = { color: METHODS[id].color, points: pts, visible: state.methods[id] };
+      for (let s = 0; s <= SAMPLES * n; s++) {
+        const p = nosePoint(interpAt(id, s / SAMPLES));
+        pts.push(...p);
+        if (s % (SAMPLES / TICKS) === 0) ticks.push(...p);
+      }
+      spec[id] = { color: METHODS[id].color, width: METHODS[id].width, points: pts, ticks, visible: state.methods[id] };
     }
     view.setTrails(spec);
     view.setKeys(state.keys.map((k) => nosePoint(k.rot)), state.sel);
     $('t').max = String(state.keys.length - 1);
-    $('interp-note').innerHTML = `Keyframes sit at t = 0, 1, …, ${state.keys.length - 1}. Euler lerp runs in <b>${state.seq}</b>
-      (change it on the Euler tab) and is the only method whose path depends on the convention.`;
+    $('interp-note').innerHTML = `Keyframes sit at t = 0, 1, …, ${state.keys.length - 1}; dots on the trails mark equal steps
+      of t (0.1), so their spacing shows the speed. nlerp takes slerp's path at uneven speed; squad bends the path to pass
+      the keys smoothly; Euler lerp runs in <b>${state.seq}</b> (change it on the Euler tab), the only path that depends on the convention.`;
   }
   state.t = Math.min(state.t, state.keys.length - 1);
   for (const id of Object.keys(METHODS)) view.setHead(id, nosePoint(interpAt(id, state.t)));
   if (state.mode === 'interp') {
     const r = interpAt(state.follow, state.t);
     view.setPlane(r.asQuat());
+    view.setNoseRay(nosePoint(r));
     showReadouts(r, `${METHODS[state.follow].name} at t = ${state.t.toFixed(3)}`);
   }
   $('t').value = String(state.t);
@@ -414,6 +425,7 @@ function updateSpherical() {
   const set = (id, text, exact) => { $(id).textContent = text; $(id).dataset.exact = JSON.stringify(exact); };
   set('out-sph', `(${num(back.r, 4).trim()}, ${deg(back.theta / DEG, 2)}, ${deg(back.phi / DEG, 2)})${back.singular && back.singular !== 'none' ? `  ${back.singular}` : ''}`, back);
   set('out-cart', vec(p, 4), p);
+  $('out-sph-rad').textContent = `(${num(back.r, 4).trim()}, ${num(back.theta, 4).trim()}, ${num(back.phi, 4).trim()}) rad`;
   $('sph-r-out').textContent = r.toFixed(2);
   $('sph-theta-out').textContent = deg(theta, 1);
   $('sph-phi-out').textContent = deg(phi, 1);

@@ -9,7 +9,7 @@ import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
 
 export const AXIS_COLORS = { x: 0xff5a5a, y: 0x5ad16a, z: 0x4f8dff };
-const LOCK_COLOUR = 0xff3b5c;
+const LOCK_COLOUR = 0xffc933; // gold: distinct from the red x axis
 const UNIT = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
 
 /** A text label that follows a 3D point. */
@@ -215,13 +215,16 @@ export function createScene(canvas, labelRoot, toCartesian) {
   scene.add(ringGroup);
 
   // interpolation: sphere of nose directions, trails, keyframe markers, moving dots
-  const INTERP_R = 2.0;
+  const INTERP_R = 2.2;
   const interp = new THREE.Group();
   interp.add(wireSphere(INTERP_R, 0.07, toCartesian));
   const keyGroup = new THREE.Group();
   interp.add(keyGroup);
   const trails = {};
   const heads = {};
+  const ticks = {};
+  const noseRay = fatLine(0xffffff, 1.5, true);
+  interp.add(noseRay);
   scene.add(interp);
 
   // spherical coordinates
@@ -283,6 +286,7 @@ export function createScene(canvas, labelRoot, toCartesian) {
     },
     setMode(mode) {
       dirty = true;
+      plane.scale.setScalar(mode === 'interp' ? 0.85 : 1.3);
       ringGroup.visible = mode === 'euler';
       interp.visible = mode === 'interp';
       sph.visible = mode === 'sphere';
@@ -305,25 +309,36 @@ export function createScene(canvas, labelRoot, toCartesian) {
         const colour = on && level === 'locked' ? LOCK_COLOUR : AXIS_COLORS[axis];
         mat.color.setHex(colour);
         axleMat.color.setHex(colour);
-        mat.emissive.setHex(on ? (level === 'locked' ? 0x66001a : 0x4a3000) : 0x000000);
-        r.userData.tag.element.style.color = on && level === 'locked' ? '#ff3b5c' : '';
+        mat.emissive.setHex(on ? (level === 'locked' ? 0x5a4000 : 0x4a3000) : 0x000000);
+        r.userData.tag.element.style.color = on && level === 'locked' ? '#ffc933' : '';
       });
     },
     INTERP_R,
-    /** Trails: { name: { color, points: [x,y,z,...] } } */
+    /** Trails: { name: { color, points: [x,y,z, ...], ticks: [x,y,z, ...], visible } } */
     setTrails(spec) {
       dirty = true;
-      for (const [name, { color, points, visible }] of Object.entries(spec)) {
+      for (const [name, { color, width = 3.2, points, ticks: tickPoints, visible }] of Object.entries(spec)) {
         if (!trails[name]) {
-          trails[name] = fatLine(color, 3.2);
-          heads[name] = dot(0.06, color);
-          interp.add(trails[name], heads[name]);
+          trails[name] = fatLine(color, width);
+          heads[name] = dot(0.065, color);
+          const light = new THREE.Color(color).lerp(new THREE.Color(0xffffff), 0.65);
+          ticks[name] = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({ color: light, size: 4.5, sizeAttenuation: false }));
+          interp.add(trails[name], heads[name], ticks[name]);
           resize();
         }
         trails[name].userData.setPoints(points);
         trails[name].visible = visible && points.length >= 6;
+        ticks[name].geometry.dispose();
+        ticks[name].geometry = new THREE.BufferGeometry();
+        ticks[name].geometry.setAttribute('position', new THREE.Float32BufferAttribute(tickPoints, 3));
+        ticks[name].visible = visible;
         heads[name].visible = visible;
       }
+    },
+    /** The dashed ray from the centre to the nose of the aircraft (interpolation view). */
+    setNoseRay(p) {
+      dirty = true;
+      noseRay.userData.setPoints([0, 0, 0, ...p]);
     },
     setHead(name, p) {
       dirty = true;
