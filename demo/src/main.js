@@ -519,6 +519,14 @@ function bind() {
     syncAngleInputs();
     updateEuler();
   });
+  $('btn-to-key').addEventListener('click', () => {
+    if (state.keys.length >= 8) state.keys.shift();
+    state.keys.push(keyFromEuler(state.seq, state.angles));
+    state.sel = state.keys.length - 1;
+    updateInterp(true);
+    $('btn-to-key').textContent = `+ Keyframe (K${state.keys.length} added)`;
+    setTimeout(() => { $('btn-to-key').textContent = '+ Keyframe'; }, 1500);
+  });
   $('btn-key-add').addEventListener('click', () => {
     state.keys.push(keyFromEuler(state.seq, state.angles));
     state.sel = state.keys.length - 1;

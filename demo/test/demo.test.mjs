@@ -44,6 +44,8 @@ before(async () => {
   page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
   page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
   page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+  // offline: everything comes from the local server (no CDN)
+  page.on('request', (r) => { if (!r.url().startsWith(url) && !r.url().startsWith('data:')) problems.push(`not local: ${r.url()}`); });
   await page.goto(url);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 15000 });
 });
