@@ -493,7 +493,7 @@ function setMode(mode) {
   if (mode === 'interp') {
     for (const m of Object.values(METHODS)) legend.insertAdjacentHTML('beforeend', `<span><span class="sw" style="background:${m.css}"></span>${m.name}</span>`);
   } else if (mode === 'euler') {
-    legend.innerHTML = '<span>rings: outer = first rotation applied to the body frame, inner = last · drag to orbit, wheel to zoom</span>';
+    legend.innerHTML = '<span>rings nest like the factors of R (outer = leftmost) · drag to orbit, wheel to zoom</span>';
   } else {
     legend.innerHTML = '<span><span class="sw" style="background:#ff8bd0"></span>θ polar</span><span><span class="sw" style="background:#7fe3ff"></span>φ azimuth</span>';
   }
