@@ -41,7 +41,11 @@ RUSTDOCFLAGS="-D warnings" cargo doc -p rot-core --no-deps --all-features
 step "cargo package"
 cargo package -p rot-core --allow-dirty --quiet
 
+step "wasm package (crates/rot-wasm): build, wasm-bindgen tests in Node and Chromium, JS tests, npm pack"
+ROT_SETUP_DONE=1 bash scripts/wasm.sh test
+
 step "demo page in headless Chromium (playwright-core): loads, draws, read-outs = rot-wasm, gimbal lock"
+# Uses the package the wasm stage just built (demo/node_modules/rot-wasm links crates/rot-wasm/pkg).
 # Screenshots: demo/test-artifacts/*.png
 (cd demo && node --test --test-reporter=spec test/)
 
