@@ -7,5 +7,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/setup.sh" >/dev/null
-# WASM_BUILD_PLACEHOLDER
+# The page imports the package from crates/rot-wasm/pkg (demo/node_modules/rot-wasm links it):
+# (re)build it, a few seconds when nothing changed.
+ROT_SETUP_DONE=1 bash "$root/scripts/wasm.sh" build >/dev/null
 exec node "$root/demo/serve.mjs" --port "${1:-${PORT:-8765}}"
