@@ -262,6 +262,8 @@ export function createScene(canvas, labelRoot, toCartesian) {
     renderer.setSize(w, h, false);
     labels.setSize(w, h);
     camera.aspect = w / h;
+    // keep at least ~42° across on narrow views (camera set-up, not rotation maths)
+    camera.fov = Math.max(38, (2 * Math.atan(Math.tan((21 * Math.PI) / 180) / camera.aspect) * 180) / Math.PI);
     camera.updateProjectionMatrix();
     for (const m of lineMats()) m.resolution.set(w, h);
   }
