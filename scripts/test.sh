@@ -56,4 +56,9 @@ ROT_SETUP_DONE=1 bash scripts/fuzz.sh smoke
 # Every export of the npm package (built by the wasm stage above) with wrong types and values.
 node --test crates/rot-wasm/tests/misuse.test.mjs
 
+step "demo page in headless Chromium (playwright-core): loads, draws, read-outs = rot-wasm, gimbal lock"
+# Uses the package the wasm stage just built (demo/node_modules/rot-wasm links crates/rot-wasm/pkg).
+# Screenshots: demo/test-artifacts/*.png
+(cd demo && node --test --test-reporter=spec test/)
+
 step "all passed"
