@@ -16,217 +16,110 @@
 
 use core::arch::x86_64::*;
 
-use super::{gather_aos, mask_ops, scatter_aos, vector_ops, Lanes};
-use crate::batch::vmath;
+use super::{gather_aos, scatter_aos, simd_lanes, Lanes};
 
-/// Lane-wise operations shared by the four vector types, from their intrinsics.
-macro_rules! x86_lanes {
-    (
-        $t:ident, $m:ident, $reg:ty, $elem:ty, $n:expr,
-        set1: $set1:expr, loadu: $loadu:expr, storeu: $storeu:expr,
-        fma: $fma:expr, sqrt: $sqrt:expr, and: $and:expr, or: $or:expr, andnot: $andnot:expr,
-        min: $min:expr, max: $max:expr, lt: $lt:expr, le: $le:expr, eq: $eq:expr,
-        sign: $sign:expr, select: $select:expr, movemask: $movemask:expr,
-        stream: $stream:expr
-    ) => {
-        #[derive(Clone, Copy, Debug)]
-        #[repr(transparent)]
-        pub(crate) struct $t(pub(crate) $reg);
-
-        #[derive(Clone, Copy, Debug)]
-        #[repr(transparent)]
-        pub(crate) struct $m(pub(crate) $reg);
-
-        impl Lanes for $t {
-            type Elem = $elem;
-            type Mask = $m;
-            const LANES: usize = $n;
-
-            #[inline(always)]
-            fn splat(x: $elem) -> $t {
-                // SAFETY: the backend's features are enabled (module documentation).
-                $t(unsafe { ($set1)(x) })
-            }
-            #[inline(always)]
-            fn from_fn(f: impl FnMut(usize) -> $elem) -> $t {
-                let a: [$elem; $n] = core::array::from_fn(f);
-                // SAFETY: `a` holds exactly one vector's worth of values; features as above.
-                $t(unsafe { ($loadu)(a.as_ptr()) })
-            }
-            #[inline(always)]
-            fn lane(self, i: usize) -> $elem {
-                let mut a = [0.0; $n];
-                // SAFETY: `a` has room for exactly one vector; features as above.
-                unsafe { ($storeu)(a.as_mut_ptr(), self.0) };
-                a[i % $n]
-            }
-            #[inline(always)]
-            fn mul_add(self, b: $t, c: $t) -> $t {
-                // SAFETY: features as above.
-                $t(unsafe { ($fma)(self.0, b.0, c.0) })
-            }
-            #[inline(always)]
-            fn sqrt(self) -> $t {
-                // SAFETY: features as above.
-                $t(unsafe { ($sqrt)(self.0) })
-            }
-            #[inline(always)]
-            fn abs(self) -> $t {
-                // SAFETY: features as above.
-                $t(unsafe { ($andnot)(($set1)(-0.0), self.0) })
-            }
-            #[inline(always)]
-            fn min(self, o: $t) -> $t {
-                // SAFETY: features as above.
-                $t(unsafe { ($min)(self.0, o.0) })
-            }
-            #[inline(always)]
-            fn max(self, o: $t) -> $t {
-                // SAFETY: features as above.
-                $t(unsafe { ($max)(self.0, o.0) })
-            }
-            #[inline(always)]
-            fn lt(self, o: $t) -> $m {
-                // SAFETY: features as above.
-                $m(unsafe { ($lt)(self.0, o.0) })
-            }
-            #[inline(always)]
-            fn le(self, o: $t) -> $m {
-                // SAFETY: features as above.
-                $m(unsafe { ($le)(self.0, o.0) })
-            }
-            #[inline(always)]
-            fn eq(self, o: $t) -> $m {
-                // SAFETY: features as above.
-                $m(unsafe { ($eq)(self.0, o.0) })
-            }
-            #[inline(always)]
-            fn sign_negative(self) -> $m {
-                // SAFETY: features as above.
-                $m(unsafe { ($sign)(self.0) })
-            }
-            #[inline(always)]
-            fn select(m: $m, a: $t, b: $t) -> $t {
-                // SAFETY: features as above.
-                $t(unsafe { ($select)(m.0, a.0, b.0) })
-            }
-            #[inline(always)]
-            fn any(m: $m) -> bool {
-                // SAFETY: features as above.
-                unsafe { ($movemask)(m.0) != 0 }
-            }
-            #[inline(always)]
-            fn bitmask(m: $m) -> u32 {
-                // SAFETY: features as above.
-                unsafe { ($movemask)(m.0) as u32 }
-            }
-            #[inline(always)]
-            fn sin_cos(self) -> ($t, $t) {
-                vmath::sin_cos(self)
-            }
-            #[inline(always)]
-            fn atan2(self, x: $t) -> $t {
-                vmath::atan2(self, x)
-            }
-            #[inline(always)]
-            fn stream(src: &[$elem], dst: &mut [$elem]) -> bool {
-                const PER: usize = 16 / core::mem::size_of::<$elem>();
-                if dst.as_ptr() as usize % 16 != 0 || dst.len() % PER != 0 || src.len() != dst.len()
-                {
-                    return false;
-                }
-                for (s, d) in src.chunks_exact(PER).zip(dst.chunks_exact_mut(PER)) {
-                    // SAFETY: `s` and `d` hold 16 bytes each, `d` 16-byte aligned (checked:
-                    // `dst` is, and every chunk is 16 bytes further); SSE2 only.
-                    unsafe { ($stream)(d.as_mut_ptr(), s.as_ptr()) };
-                }
-                true
-            }
-            #[inline(always)]
-            fn stream_fence() {
-                // SAFETY: SSE only.
-                unsafe { _mm_sfence() }
-            }
-            #[inline(always)]
-            fn load_aos<const K: usize>(src: &[$elem]) -> [$t; K] {
-                <$t as Aos>::load::<K>(src).unwrap_or_else(|| gather_aos(src))
-            }
-            #[inline(always)]
-            fn store_aos<const K: usize>(v: &[$t; K], dst: &mut [$elem]) {
-                if !<$t as Aos>::store::<K>(v, dst) {
-                    scatter_aos(v, dst)
-                }
+/// The methods every x86 type adds to `simd_lanes!`: the specialised transposes and the
+/// streaming stores.
+macro_rules! x86_extra {
+    ($t:ident, $elem:ty, $stream:expr) => {
+        #[inline(always)]
+        fn load_aos<const K: usize>(src: &[$elem]) -> [$t; K] {
+            <$t as Aos>::load::<K>(src).unwrap_or_else(|| gather_aos(src))
+        }
+        #[inline(always)]
+        fn store_aos<const K: usize>(v: &[$t; K], dst: &mut [$elem]) {
+            if !<$t as Aos>::store::<K>(v, dst) {
+                scatter_aos(v, dst)
             }
         }
-
-        mask_ops!($m,
-            // SAFETY (all three): features as above.
-            and: $and,
-            or: $or,
-            not: |a| ($andnot)(a, ($set1)(<$elem>::from_bits(!0)))
-        );
+        #[inline(always)]
+        fn stream(src: &[$elem], dst: &mut [$elem]) -> bool {
+            const PER: usize = 16 / core::mem::size_of::<$elem>();
+            if dst.as_ptr() as usize % 16 != 0 || dst.len() % PER != 0 || src.len() != dst.len() {
+                return false;
+            }
+            for (s, d) in src.chunks_exact(PER).zip(dst.chunks_exact_mut(PER)) {
+                // SAFETY: `s` and `d` hold 16 bytes each, `d` 16-byte aligned (checked: `dst`
+                // is, and every chunk is 16 bytes further); SSE2 only.
+                unsafe { ($stream)(d.as_mut_ptr(), s.as_ptr()) };
+            }
+            true
+        }
+        #[inline(always)]
+        fn stream_fence() {
+            // SAFETY: SSE only.
+            unsafe { _mm_sfence() }
+        }
     };
 }
 
 // --- SSE2 -----------------------------------------------------------------------------------
 
-vector_ops!(F32x4, add: _mm_add_ps, sub: _mm_sub_ps, mul: _mm_mul_ps, div: _mm_div_ps,
-    neg: |a| _mm_xor_ps(a, _mm_set1_ps(-0.0)));
-x86_lanes!(F32x4, M32x4, __m128, f32, 4,
-    set1: _mm_set1_ps, loadu: _mm_loadu_ps, storeu: _mm_storeu_ps,
+simd_lanes!(F32x4(__m128), M32x4(__m128), f32, 4,
+    splat: _mm_set1_ps, load: _mm_loadu_ps, store: _mm_storeu_ps,
+    add: _mm_add_ps, sub: _mm_sub_ps, mul: _mm_mul_ps, div: _mm_div_ps,
+    neg: |a| _mm_xor_ps(a, _mm_set1_ps(-0.0)),
     fma: |a, b, c| _mm_add_ps(_mm_mul_ps(a, b), c), sqrt: _mm_sqrt_ps,
-    and: _mm_and_ps, or: _mm_or_ps, andnot: _mm_andnot_ps, min: _mm_min_ps, max: _mm_max_ps,
+    abs: |a| _mm_andnot_ps(_mm_set1_ps(-0.0), a), min: _mm_min_ps, max: _mm_max_ps,
     lt: _mm_cmplt_ps, le: _mm_cmple_ps, eq: _mm_cmpeq_ps,
     sign: |a| _mm_castsi128_ps(_mm_srai_epi32::<31>(_mm_castps_si128(a))),
     select: |m, a, b| _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)),
-    movemask: _mm_movemask_ps,
-    stream: |d, s| _mm_stream_ps(d, _mm_loadu_ps(s))
+    and: _mm_and_ps, or: _mm_or_ps,
+    not: |a| _mm_andnot_ps(a, _mm_castsi128_ps(_mm_set1_epi32(-1))),
+    any: |m| _mm_movemask_ps(m) != 0, bits: |m| _mm_movemask_ps(m) as u32,
+    extra: { x86_extra!(F32x4, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s))); }
 );
 
-vector_ops!(F64x2, add: _mm_add_pd, sub: _mm_sub_pd, mul: _mm_mul_pd, div: _mm_div_pd,
-    neg: |a| _mm_xor_pd(a, _mm_set1_pd(-0.0)));
-x86_lanes!(F64x2, M64x2, __m128d, f64, 2,
-    set1: _mm_set1_pd, loadu: _mm_loadu_pd, storeu: _mm_storeu_pd,
+simd_lanes!(F64x2(__m128d), M64x2(__m128d), f64, 2,
+    splat: _mm_set1_pd, load: _mm_loadu_pd, store: _mm_storeu_pd,
+    add: _mm_add_pd, sub: _mm_sub_pd, mul: _mm_mul_pd, div: _mm_div_pd,
+    neg: |a| _mm_xor_pd(a, _mm_set1_pd(-0.0)),
     fma: |a, b, c| _mm_add_pd(_mm_mul_pd(a, b), c), sqrt: _mm_sqrt_pd,
-    and: _mm_and_pd, or: _mm_or_pd, andnot: _mm_andnot_pd, min: _mm_min_pd, max: _mm_max_pd,
+    abs: |a| _mm_andnot_pd(_mm_set1_pd(-0.0), a), min: _mm_min_pd, max: _mm_max_pd,
     lt: _mm_cmplt_pd, le: _mm_cmple_pd, eq: _mm_cmpeq_pd,
     // The sign of each upper 32-bit half, copied to both halves of its lane.
     sign: |a| _mm_castsi128_pd(_mm_shuffle_epi32::<0b11_11_01_01>(
         _mm_srai_epi32::<31>(_mm_castpd_si128(a)))),
     select: |m, a, b| _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b)),
-    movemask: _mm_movemask_pd,
-    stream: |d, s| _mm_stream_pd(d, _mm_loadu_pd(s))
+    and: _mm_and_pd, or: _mm_or_pd,
+    not: |a| _mm_andnot_pd(a, _mm_castsi128_pd(_mm_set1_epi32(-1))),
+    any: |m| _mm_movemask_pd(m) != 0, bits: |m| _mm_movemask_pd(m) as u32,
+    extra: { x86_extra!(F64x2, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s))); }
 );
 
 // --- AVX2 + FMA -----------------------------------------------------------------------------
 
-vector_ops!(F32x8, add: _mm256_add_ps, sub: _mm256_sub_ps, mul: _mm256_mul_ps,
-    div: _mm256_div_ps, neg: |a| _mm256_xor_ps(a, _mm256_set1_ps(-0.0)));
-x86_lanes!(F32x8, M32x8, __m256, f32, 8,
-    set1: _mm256_set1_ps, loadu: _mm256_loadu_ps, storeu: _mm256_storeu_ps,
+simd_lanes!(F32x8(__m256), M32x8(__m256), f32, 8,
+    splat: _mm256_set1_ps, load: _mm256_loadu_ps, store: _mm256_storeu_ps,
+    add: _mm256_add_ps, sub: _mm256_sub_ps, mul: _mm256_mul_ps, div: _mm256_div_ps,
+    neg: |a| _mm256_xor_ps(a, _mm256_set1_ps(-0.0)),
     fma: _mm256_fmadd_ps, sqrt: _mm256_sqrt_ps,
-    and: _mm256_and_ps, or: _mm256_or_ps, andnot: _mm256_andnot_ps, min: _mm256_min_ps, max: _mm256_max_ps,
+    abs: |a| _mm256_andnot_ps(_mm256_set1_ps(-0.0), a), min: _mm256_min_ps, max: _mm256_max_ps,
     lt: _mm256_cmp_ps::<_CMP_LT_OQ>, le: _mm256_cmp_ps::<_CMP_LE_OQ>,
     eq: _mm256_cmp_ps::<_CMP_EQ_OQ>,
     sign: |a| _mm256_castsi256_ps(_mm256_srai_epi32::<31>(_mm256_castps_si256(a))),
     select: |m, a, b| _mm256_blendv_ps(b, a, m),
-    movemask: _mm256_movemask_ps,
-    stream: |d, s| _mm_stream_ps(d, _mm_loadu_ps(s))
+    and: _mm256_and_ps, or: _mm256_or_ps,
+    not: |a| _mm256_andnot_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(-1))),
+    any: |m| _mm256_movemask_ps(m) != 0, bits: |m| _mm256_movemask_ps(m) as u32,
+    extra: { x86_extra!(F32x8, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s))); }
 );
 
-vector_ops!(F64x4, add: _mm256_add_pd, sub: _mm256_sub_pd, mul: _mm256_mul_pd,
-    div: _mm256_div_pd, neg: |a| _mm256_xor_pd(a, _mm256_set1_pd(-0.0)));
-x86_lanes!(F64x4, M64x4, __m256d, f64, 4,
-    set1: _mm256_set1_pd, loadu: _mm256_loadu_pd, storeu: _mm256_storeu_pd,
+simd_lanes!(F64x4(__m256d), M64x4(__m256d), f64, 4,
+    splat: _mm256_set1_pd, load: _mm256_loadu_pd, store: _mm256_storeu_pd,
+    add: _mm256_add_pd, sub: _mm256_sub_pd, mul: _mm256_mul_pd, div: _mm256_div_pd,
+    neg: |a| _mm256_xor_pd(a, _mm256_set1_pd(-0.0)),
     fma: _mm256_fmadd_pd, sqrt: _mm256_sqrt_pd,
-    and: _mm256_and_pd, or: _mm256_or_pd, andnot: _mm256_andnot_pd, min: _mm256_min_pd, max: _mm256_max_pd,
+    abs: |a| _mm256_andnot_pd(_mm256_set1_pd(-0.0), a), min: _mm256_min_pd, max: _mm256_max_pd,
     lt: _mm256_cmp_pd::<_CMP_LT_OQ>, le: _mm256_cmp_pd::<_CMP_LE_OQ>,
     eq: _mm256_cmp_pd::<_CMP_EQ_OQ>,
     sign: |a| _mm256_castsi256_pd(_mm256_shuffle_epi32::<0b11_11_01_01>(
         _mm256_srai_epi32::<31>(_mm256_castpd_si256(a)))),
     select: |m, a, b| _mm256_blendv_pd(b, a, m),
-    movemask: _mm256_movemask_pd,
-    stream: |d, s| _mm_stream_pd(d, _mm_loadu_pd(s))
+    and: _mm256_and_pd, or: _mm256_or_pd,
+    not: |a| _mm256_andnot_pd(a, _mm256_castsi256_pd(_mm256_set1_epi32(-1))),
+    any: |m| _mm256_movemask_pd(m) != 0, bits: |m| _mm256_movemask_pd(m) as u32,
+    extra: { x86_extra!(F64x4, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s))); }
 );
 
 /// Specialised transposes between records of `K` values and lanes, for the record sizes the
