@@ -95,7 +95,9 @@ fn sin_ratio<L: Lanes<Elem = Real>>(x: L, y: L) -> L {
     let mut i = SLERP_U.len();
     while i > 0 {
         i -= 1;
-        acc = one + (x2y * L::splat(SLERP_U[i]) - L::splat(SLERP_V[i]) * y) * acc;
+        // one + (x2y·u − v·y)·acc, fused where the lanes have FMA (the same value otherwise).
+        let factor = x2y.mul_add(L::splat(SLERP_U[i]), -(L::splat(SLERP_V[i]) * y));
+        acc = factor.mul_add(acc, one);
     }
     x * acc
 }
@@ -173,10 +175,10 @@ impl<L: Lanes<Elem = Real>> Quat4 for [L; 4] {
     #[inline(always)]
     fn weighted(self, wa: L, o: [L; 4], wb: L) -> [L; 4] {
         [
-            self[0] * wa + o[0] * wb,
-            self[1] * wa + o[1] * wb,
-            self[2] * wa + o[2] * wb,
-            self[3] * wa + o[3] * wb,
+            self[0].mul_add(wa, o[0] * wb),
+            self[1].mul_add(wa, o[1] * wb),
+            self[2].mul_add(wa, o[2] * wb),
+            self[3].mul_add(wa, o[3] * wb),
         ]
     }
     #[inline(always)]

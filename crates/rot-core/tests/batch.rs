@@ -273,14 +273,25 @@ macro_rules! batch_suite {
                         let mut n = vec![Rotation::IDENTITY; r.len()];
                         b.nlerp(&r, &s, t, &mut n).unwrap();
                         for i in 0..r.len() {
-                            assert_eq!(o[i], r[i].slerp(s[i], t), "{t} {:?}", b.backend());
+                            // Bit for bit without FMA; AVX2 fuses the polynomial's steps.
+                            let want = r[i].slerp(s[i], t);
+                            assert!(ang(q64(o[i].to_quat()), q64(want.to_quat())) <= $fma,
+                                "{t} {:?}", b.backend());
+                            if b.backend() != Backend::Avx2Fma {
+                                assert_eq!(o[i], want, "{t} {:?}", b.backend());
+                            }
+                            assert!(unit_err(o[i].to_quat()) <= $unit);
                             assert_eq!(n[i], r[i].nlerp(s[i], t));
                         }
                     }
                     let mut o = vec![[0.0 as Real; 4]; ts.len()];
                     b.slerp_many_t(r[1], r[2], &ts, &mut o).unwrap();
                     for (t, o) in ts.iter().zip(&o) {
-                        assert_eq!(*o, r[1].slerp(r[2], *t).to_xyzw());
+                        let want = r[1].slerp(r[2], *t).to_quat();
+                        assert!(ang(q64(Quat::from_array(*o)), q64(want)) <= $fma);
+                        if b.backend() != Backend::Avx2Fma {
+                            assert_eq!(*o, want.to_array());
+                        }
                     }
                 }
             }
