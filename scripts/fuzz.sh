@@ -11,12 +11,12 @@
 # fuzz/corpus/<target>/, which keeps what the fuzzer finds (gitignored, like fuzz/artifacts/).
 # A failing input is saved in fuzz/artifacts/<target>/; replay it with
 #   cargo +nightly fuzz run -s none TARGET fuzz/artifacts/TARGET/crash-...
-# Logs of smoke and long runs: fuzz/artifacts/logs/<target>.log (exec counts at the end).
+# Logs: fuzz/artifacts/logs/{smoke,long}/<target>.log (exec counts and worst cases).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 TARGETS=(quat matrix euler parse axis_angle plane interp spline batch cli)
-LOGS=fuzz/artifacts/logs
+LOGS=fuzz/artifacts/logs/smoke # long runs: fuzz/artifacts/logs/long
 # Safe Rust throughout: no sanitizer (faster), debug assertions and overflow checks on (the
 # cargo-fuzz default), 4 KiB inputs, 10 s per input at most.
 FUZZ=(cargo +nightly fuzz)
@@ -81,6 +81,7 @@ case $cmd in
     run_all "${2:-20}"
     ;;
   long)
+    LOGS=fuzz/artifacts/logs/long
     build
     status=0
     run_all "${2:-600}" worst || status=1
@@ -89,6 +90,7 @@ case $cmd in
     ;;
   run)
     t=${2:?usage: fuzz.sh run TARGET [SECONDS]}
+    LOGS=fuzz/artifacts/logs/long
     build
     run_one "$t" "${3:-600}" worst
     summary "$t"
