@@ -33,8 +33,12 @@ run_one() {
   mkdir -p "$LOGS" "fuzz/corpus/$t"
   local env=()
   [[ ${3:-} == worst ]] && env=(ROT_FUZZ_WORST=1)
+  # ROT_FUZZ_RUNS=N: a fixed number of runs from a fixed seed instead of a time budget, so the
+  # test suite's smoke run is the same on every machine (scripts/test.sh sets it).
+  local budget=(-max_total_time="$secs")
+  [[ -n ${ROT_FUZZ_RUNS:-} ]] && budget=(-runs="$ROT_FUZZ_RUNS" -seed=1)
   if env "${env[@]}" "${FUZZ[@]}" run "${BUILD_FLAGS[@]}" "$t" "fuzz/corpus/$t" -- \
-      -max_total_time="$secs" -max_len=4096 -timeout=10 -print_final_stats=1 >"$log" 2>&1; then
+      "${budget[@]}" -max_len=4096 -timeout=10 -print_final_stats=1 >"$log" 2>&1; then
     local execs
     execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
     printf '[fuzz] %-10s ok   %4d s  %12s execs\n' "$t" "$secs" "$execs"
@@ -59,6 +63,8 @@ run_all() {
   local secs=$1 mode=${2:-} status=0
   local pids=() names=()
   for t in "${TARGETS[@]}"; do
+    # ROT_FUZZ_SKIP="a b": targets left out (see scripts/test.sh for why).
+    [[ " ${ROT_FUZZ_SKIP:-} " == *" $t "* ]] && { echo "[fuzz] $t skipped (ROT_FUZZ_SKIP)"; continue; }
     run_one "$t" "$secs" "$mode" &
     pids+=($!)
     names+=("$t")
