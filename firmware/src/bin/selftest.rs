@@ -178,6 +178,45 @@ macro_rules! precision_checks {
             }
         }
 
+        // A batch kernel on its scalar path (thumbv* has no SIMD lanes): quaternion → matrix
+        // and quaternion → Euler over the whole table at once, against the host values.
+        let mut batch_mat = Check::new(concat!(stringify!($m), " batch quat_to_mat3"), $entry);
+        let mut batch_euler = Check::new(concat!(stringify!($m), " batch quat_to_euler"), $rot);
+        let mut qs = [[0.0 as $t; 4]; 32];
+        let n = ROTS.len().min(qs.len());
+        for (slot, case) in qs.iter_mut().zip(ROTS) {
+            *slot = match Rotation::from_quat(quat(case.quat)) {
+                Ok(r) => r.to_xyzw(),
+                Err(_) => [0.0, 0.0, 0.0, 1.0],
+            };
+        }
+        let mut mats = [[0.0 as $t; 9]; 32];
+        let mut angles = [[0.0 as $t; 3]; 32];
+        let conv = Convention::YAW_PITCH_ROLL;
+        match (
+            rot_core::$m::batch::quat_to_mat3(&qs[..n], &mut mats[..n]),
+            rot_core::$m::batch::quat_to_euler(conv, &qs[..n], &mut angles[..n]),
+        ) {
+            (Ok(()), Ok(_locked)) => {
+                for ((m9, e), case) in mats.iter().zip(angles.iter()).zip(ROTS) {
+                    let rows = [
+                        [m9[0], m9[1], m9[2]],
+                        [m9[3], m9[4], m9[5]],
+                        [m9[6], m9[7], m9[8]],
+                    ];
+                    batch_mat.record(rows_err(rows64(rows), case.rows));
+                    match Rotation::from_euler(conv, *e) {
+                        Ok(back) => batch_euler.record(quat_err(to64(back.to_xyzw()), case.quat)),
+                        Err(_) => batch_euler.require(false),
+                    }
+                }
+            }
+            _ => {
+                batch_mat.require(false);
+                batch_euler.require(false);
+            }
+        }
+
         let mut errors = Check::new(concat!(stringify!($m), " typed errors"), 0.0);
         errors.require(Rotation::from_xyzw(0.0, 0.0, 0.0, 0.0) == Err(Error::ZeroNorm));
         errors.require(Rotation::from_xyzw(<$t>::NAN, 0.0, 0.0, 1.0) == Err(Error::NonFinite));
