@@ -75,6 +75,27 @@ macro_rules! exercise {
         let r2 = Rotation2::from_matrix(r2.to_matrix()).unwrap_or(r2);
         acc += (r2 * r2.inverse() * Vec2::new(x[3], x[4])).x + r2.angle();
         acc += rot_core::$m::quat_exp(q).w + rot_core::$m::quat_ln(q).x;
+        // Batch kernels (their scalar path on thumbv*), with matching and mismatched lengths.
+        let qs: [[$t; 4]; 5] = black_box([[x[0], x[1], x[2], x[3]]; 5]);
+        let mut mats = [[0.0 as $t; 9]; 5];
+        let mut short = [[0.0 as $t; 3]; 4];
+        let _ = black_box(rot_core::$m::batch::quat_to_mat3(&qs[..], &mut mats[..]));
+        let _ = black_box(rot_core::$m::batch::mat3_to_quat(
+            &mats[..],
+            &mut [[0.0 as $t; 4]; 5][..],
+        ));
+        let _ = black_box(rot_core::$m::batch::quat_to_euler(
+            conv,
+            &qs[..],
+            &mut short[..],
+        ));
+        let _ = black_box(rot_core::$m::batch::slerp(
+            &qs[..],
+            &qs[..],
+            x[5],
+            &mut [[0.0 as $t; 4]; 5][..],
+        ));
+        black_box((mats, short));
         // Proof that the check can fail: an index the optimiser cannot bound.
         #[cfg(feature = "deliberate-panic")]
         {

@@ -246,6 +246,8 @@ macro_rules! precision_checks {
             &compose,
             &slerp,
             &squad,
+            &batch_mat,
+            &batch_euler,
             &errors,
         ] {
             failed += report(c);
