@@ -544,7 +544,7 @@ macro_rules! checks {
                                 );
                             }
                             // Beyond MAX the result may overflow in one precision only.
-                            let in_range = len <= T.max * (1.0 - 8.0 * T.eps) && len <= 1e38;
+                            let in_range = len <= 1e38;
                             recs.push(if in_range {
                                 Rec::Values(got.to_vec())
                             } else {

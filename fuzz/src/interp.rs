@@ -63,6 +63,10 @@ macro_rules! checks {
             use rot_core::$p::{lerp, lerp_monotone, Quat, Real, Rotation, Vec3};
 
             const T: crate::Tol = $tol;
+            /// Slerp and squad are unit to 3.5e-7 in f32 without renormalisation (documented
+            /// on `Rotation::slerp`), a sixth above the bound of conversions; the same ratio
+            /// in f64.
+            const SLERP_UNIT: f64 = T.unit * 7.0 / 6.0;
 
             fn arr(r: Rotation) -> [f64; 4] {
                 r.to_xyzw().map(f64::from)
@@ -125,7 +129,7 @@ macro_rules! checks {
                     within!(
                         concat!("interp/", $pn, "/slerp unit"),
                         crate::unit_err(&arr(s)),
-                        T.unit,
+                        SLERP_UNIT,
                         a,
                         b,
                         tf
@@ -168,7 +172,7 @@ macro_rules! checks {
                 within!(
                     concat!("interp/", $pn, "/slerp_fast unit"),
                     crate::unit_err(&arr(sf)),
-                    T.unit,
+                    SLERP_UNIT,
                     a,
                     b,
                     tf
@@ -184,7 +188,7 @@ macro_rules! checks {
                     within!(
                         concat!("interp/", $pn, "/slerp_long unit"),
                         crate::unit_err(&arr(sl)),
-                        T.unit,
+                        SLERP_UNIT,
                         a,
                         b,
                         tf
@@ -258,7 +262,7 @@ macro_rules! checks {
                     within!(
                         concat!("interp/", $pn, "/squad unit"),
                         crate::unit_err(&arr(sq)),
-                        T.unit,
+                        SLERP_UNIT,
                         a,
                         b,
                         c,
@@ -432,9 +436,9 @@ pub fn run(data: &[u8]) {
         if clear(a, c) && clear(bb, d) && (0.0..=1.0).contains(&t) {
             // The inner slerps' hemispheres are clear too.
             within!(
-                "interp/squad f32 vs f64",
+                "interp/squad f32 vs f64 (three slerps: twice the bound)",
                 angle(o32.squad, o64.squad),
-                VS_F64,
+                2.0 * VS_F64,
                 a,
                 b,
                 c,

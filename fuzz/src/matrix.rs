@@ -55,6 +55,12 @@ macro_rules! checks {
 
             const T: crate::Tol = $tol;
 
+            /// Within this many ε of singular (reciprocal condition number, computed here in
+            /// f64), rot-core's own estimate in working precision may fall under its threshold
+            /// of 8ε (a nearly rank-deficient determinant and cofactors lose most of their
+            /// digits), so `Singular` and the sign of the determinant are not checked there.
+            const NEAR_SINGULAR: f64 = 1024.0;
+
             fn arr(r: Rotation) -> [f64; 4] {
                 r.to_xyzw().map(f64::from)
             }
@@ -331,8 +337,9 @@ macro_rules! checks {
                         );
                     }
                     Err(Error::Reflection) => assert!(det < 0.0 || dev > 1.0, "{mf:?}"),
+                    // MᵀM − I of a singular M has the eigenvalue −1: an entry ≥ 1/3.
                     Err(Error::Singular) => assert!(
-                        tf >= 1.0 && det.abs() <= 1e-6 * (1.0 + max_abs(mf).powi(3)),
+                        tf >= 1.0 / 3.0 && det.abs() <= 1e-6 * (1.0 + max_abs(mf).powi(3)),
                         "{mf:?} tol {tf:e}"
                     ),
                     Err(e) => panic!("from_matrix_with_tolerance: unexpected {e:?}"),
@@ -379,18 +386,18 @@ macro_rules! checks {
                     }
                     Err(Error::Singular) => {
                         assert!(
-                            rcond <= 64.0 * T.eps,
+                            rcond <= NEAR_SINGULAR * T.eps,
                             "{mf:?}: rcond {rcond:e} called singular"
                         );
                         None
                     }
                     Err(Error::Reflection) => {
-                        assert!(det < 0.0 || rcond <= 64.0 * T.eps, "{mf:?}");
+                        assert!(det < 0.0 || rcond <= NEAR_SINGULAR * T.eps, "{mf:?}");
                         None
                     }
                     Err(e) => panic!("from_matrix_orthonormalize: unexpected {e:?}"),
                     Ok(r) => {
-                        assert!(det > 0.0 || rcond <= 64.0 * T.eps, "{mf:?}");
+                        assert!(det > 0.0 || rcond <= NEAR_SINGULAR * T.eps, "{mf:?}");
                         let got = arr(r);
                         assert!(finite(&got));
                         within!(

@@ -390,15 +390,15 @@ fn compare(a: &Out, b: &Out, x: &In<f64>) {
     assert_eq!(a.arc.is_some(), b.arc.is_some());
     if let (Some(p), Some(q)) = (a.arc, b.arc) {
         // Near 180° the smallest rotation is ill-conditioned: the axis moves by the inputs'
-        // rounding (f32's ε/2 in the normalisation) divided by |û + ŵ|; at 180° any
-        // perpendicular axis is right.
+        // rounding (f32's normalisation, up to ~1.5ε per vector) divided by |û + ŵ|; at 180°
+        // any perpendicular axis is right.
         let (du, dw) = (unit(x.u).unwrap(), unit(x.w).unwrap());
         let s: Vec<f64> = du.iter().zip(&dw).map(|(a, b)| a + b).collect();
         let h = norm(&s);
         if h > 1e-2 {
             within!(
-                "quat/from_rotation_arc f32 vs f64, minus 1.2e-7/|u+w|",
-                angle(p, q) - 1.2e-7 / h,
+                "quat/from_rotation_arc f32 vs f64, minus 8ε/|u+w|",
+                angle(p, q) - 8.0 * crate::TOL32.eps / h,
                 VS_F64,
                 x.u,
                 x.w

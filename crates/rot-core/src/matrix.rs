@@ -306,12 +306,13 @@ impl Rotation {
     /// As [`Rotation::from_matrix`] with a caller-chosen tolerance on `max |MᵀM − I|`.
     ///
     /// The deviation is computed in `f64`; a matrix whose deviation overflows even there is
-    /// refused whatever the tolerance. With a tolerance of 1 or more a singular matrix can pass
+    /// refused whatever the tolerance. With a tolerance of 1/3 or more a singular matrix can pass
     /// the test; it gives [`Error::Singular`].
     ///
     /// # Errors
     /// As [`Rotation::from_matrix`], and [`Error::OutOfRange`] if `tolerance` is negative or
-    /// NaN. [`Error::Singular`] for `det M = 0` (possible only with a tolerance of 1 or more).
+    /// NaN. [`Error::Singular`] for `det M = 0` (possible only with a tolerance of 1/3 or more:
+    /// `MᵀM − I` of a singular `M` has the eigenvalue −1, so an entry of at least 1/3).
     pub fn from_matrix_with_tolerance(m: Mat3, tolerance: Real) -> Result<Rotation, Error> {
         if !m.is_finite() {
             return Err(Error::NonFinite);
