@@ -109,4 +109,13 @@ if [ "$(cat "$demo_dir/node_modules/.rot-setup-stamp" 2>/dev/null || true)" != "
   echo "$demo_lock_sum" >"$demo_dir/node_modules/.rot-setup-stamp"
 fi
 
+# --- aarch64 cross linker and user-mode QEMU: the NEON batch backend's tests run under emulation -
+if ! command -v qemu-aarch64 >/dev/null 2>&1 || ! command -v aarch64-linux-gnu-gcc >/dev/null 2>&1 \
+  || [ ! -d /usr/aarch64-linux-gnu/lib ]; then
+  log "apt-get install qemu-user gcc-aarch64-linux-gnu libc6-dev-arm64-cross"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+    qemu-user gcc-aarch64-linux-gnu libc6-dev-arm64-cross
+fi
+
 log "ready"

@@ -35,6 +35,11 @@ cargo clippy --quiet -p rot-core --target aarch64-unknown-linux-gnu -- -D warnin
 CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-C target-feature=+simd128" \
   cargo clippy --quiet -p rot-core --target wasm32-unknown-unknown -- -D warnings
 
+step "batch kernels on aarch64 (NEON backend against the scalar path), under qemu-user"
+CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_LINKER=aarch64-linux-gnu-gcc \
+CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUNNER="qemu-aarch64 -L /usr/aarch64-linux-gnu" \
+  cargo test --quiet -p rot-core --target aarch64-unknown-linux-gnu --test batch --test batch_vmath
+
 step "firmware: self-test under QEMU (Cortex-M4F, Cortex-M0), no-panic link check, riscv32 build"
 cargo clippy --quiet --manifest-path firmware/Cargo.toml --release --target thumbv7em-none-eabihf \
   --bins -- -D warnings

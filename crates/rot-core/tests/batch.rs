@@ -34,6 +34,13 @@ macro_rules! batch_suite {
                 Backend::available().filter_map(Batch::with_backend).collect()
             }
 
+            /// Whether slerp's results are bit for bit the per-element ones: neither side fuses
+            /// multiply-adds (on x86_64 without AVX2; on aarch64 the per-element path itself runs
+            /// its polynomial in NEON lanes, with FMA).
+            fn exact(b: Backend) -> bool {
+                cfg!(target_arch = "x86_64") && b != Backend::Avx2Fma
+            }
+
             fn q64(q: Quat) -> DQuat {
                 let [x, y, z, w] = q.to_array();
                 DQuat::from_xyzw(x as f64, y as f64, z as f64, w as f64).normalize()
@@ -273,11 +280,11 @@ macro_rules! batch_suite {
                         let mut n = vec![Rotation::IDENTITY; r.len()];
                         b.nlerp(&r, &s, t, &mut n).unwrap();
                         for i in 0..r.len() {
-                            // Bit for bit without FMA; AVX2 fuses the polynomial's steps.
+                            // Bit for bit without FMA (see `exact`), else within rounding.
                             let want = r[i].slerp(s[i], t);
                             assert!(ang(q64(o[i].to_quat()), q64(want.to_quat())) <= $fma,
                                 "{t} {:?}", b.backend());
-                            if b.backend() != Backend::Avx2Fma {
+                            if exact(b.backend()) {
                                 assert_eq!(o[i], want, "{t} {:?}", b.backend());
                             }
                             assert!(unit_err(o[i].to_quat()) <= $unit);
@@ -289,7 +296,7 @@ macro_rules! batch_suite {
                     for (t, o) in ts.iter().zip(&o) {
                         let want = r[1].slerp(r[2], *t).to_quat();
                         assert!(ang(q64(Quat::from_array(*o)), q64(want)) <= $fma);
-                        if b.backend() != Backend::Avx2Fma {
+                        if exact(b.backend()) {
                             assert_eq!(*o, want.to_array());
                         }
                     }
