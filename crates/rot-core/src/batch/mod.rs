@@ -41,10 +41,15 @@
 //! |---|---|---|
 //! | `sin_cos` lanes (`\|x\| ≤ 16`; anywhere) | 0.86 ulp; 2.2 ulp or 5.1e-8 absolute | 1.0 ulp |
 //! | `atan2` lanes | 1.42 ulp | 1.0 ulp |
-//! | every kernel, angle to the f64 per-element result (f32) or to scipy-exact f64 | ≤ 1e-6 rad | ≤ 1e-13 rad |
-//! | returned quaternions, \|\|q\| − 1\| | ≤ 3e-7 | ≤ 1e-15 |
+//! | Euler → quaternion, all 24 conventions (to the f64 result) | 2.9e-7 rad | 6.1e-16 rad |
+//! | quaternion → Euler → rebuilt rotation, near and at lock included | 4.9e-7 rad | 6.7e-16 rad |
+//! | rotation vector / axis-angle round trips | 3.5e-7 rad | 8.8e-16 rad |
+//! | quaternion ↔ matrix, products, rotations, slerp, nlerp, normalise | as the per-element path (bit for bit without FMA, else within 1e-6 / 1e-15) | |
+//! | returned quaternions, \|\|q\| − 1\| | 1.4e-7 | 3.3e-16 |
 //!
-//! See the tests for the measured worst cases per kernel.
+//! The asserted bounds are the crate's: 1e-6 rad and 3e-7 (f32), 1e-13 rad (f64). Print the
+//! measured values with
+//! `cargo test -p rot-core --test batch --test batch_vmath -- --nocapture 2>&1 | grep measured`.
 
 #[cfg(doc)]
 use crate::Error;
