@@ -59,9 +59,7 @@ cargo fmt --manifest-path fuzz/Cargo.toml -- --check
 cargo clippy --quiet --manifest-path fuzz/Cargo.toml --lib -- -D warnings
 # A fixed seed and run count (not a time budget), so CI runs exactly what ran here; longer,
 # time-budgeted runs: scripts/fuzz.sh run|long.
-# `matrix` is left out for now: its harness fails on huge-entry matrices (|m| ~ 3e38) and on
-# singular matrices under tolerances in [1/3, 1); under investigation in issue #8.
-ROT_FUZZ_SKIP="matrix" ROT_FUZZ_RUNS=300000 ROT_SETUP_DONE=1 bash scripts/fuzz.sh smoke
+ROT_FUZZ_RUNS=300000 ROT_SETUP_DONE=1 bash scripts/fuzz.sh smoke
 # Every export of the npm package (built by the wasm stage above) with wrong types and values.
 node --test crates/rot-wasm/tests/misuse.test.mjs
 
