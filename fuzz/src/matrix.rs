@@ -321,6 +321,21 @@ macro_rules! checks {
                 out
             }
 
+            /// The determinant of M (row-major `mf`) with its columns scaled to unit length.
+            fn unit_column_det(mf: &[f64; 9]) -> f64 {
+                let d = dmat(mf);
+                let unit = |v: DVec3| {
+                    let big = v.abs().max_element();
+                    if big == 0.0 {
+                        DVec3::ZERO
+                    } else {
+                        (v / big).normalize()
+                    }
+                };
+                let (a, b, c) = (unit(d.x_axis), unit(d.y_axis), unit(d.z_axis));
+                a.dot(b.cross(c))
+            }
+
             fn with_tolerance(m: &[Real; 9], mf: &[f64; 9], tol: Real, dev: f64, det: f64) {
                 let res = Rotation::from_matrix_with_tolerance(mat(m), tol);
                 let tf = f64::from(tol);
@@ -336,10 +351,15 @@ macro_rules! checks {
                             "{mf:?} tol {tf:e}"
                         );
                     }
-                    Err(Error::Reflection) => assert!(det < 0.0 || dev > 1.0, "{mf:?}"),
+                    // Whether M is singular, and the sign of det M when it is nearly so, are
+                    // decided on M with unit columns (its determinant is at most 1 in size).
+                    Err(Error::Reflection) => {
+                        assert!(det < 0.0 || unit_column_det(mf) < 0.0, "{mf:?}")
+                    }
                     // MᵀM − I of a singular M has the eigenvalue −1: an entry ≥ 1/3.
                     Err(Error::Singular) => assert!(
-                        tf >= 1.0 / 3.0 && det.abs() <= 1e-6 * (1.0 + max_abs(mf).powi(3)),
+                        tf >= 1.0 / 3.0
+                            && unit_column_det(mf).abs() <= 8.0 * T.eps + 8.0 * f64::EPSILON,
                         "{mf:?} tol {tf:e}"
                     ),
                     Err(e) => panic!("from_matrix_with_tolerance: unexpected {e:?}"),

@@ -117,6 +117,25 @@ fn gram_deviation(a: Vec3, b: Vec3, c: Vec3) -> f64 {
     worst
 }
 
+/// The determinant of `m` with each column scaled to unit length, in `f64`: the sign of
+/// `det m`, and how far `m` is from singular whatever the lengths of its columns (no overflow
+/// or underflow for any finite input; a zero column gives 0).
+fn unit_column_det(m: Mat3) -> f64 {
+    let unit = |v: Vec3| {
+        let c = [to_f64(v.x), to_f64(v.y), to_f64(v.z)];
+        let big = math::abs(c[0]).max(math::abs(c[1])).max(math::abs(c[2]));
+        if big == 0.0 {
+            return [0.0; 3];
+        }
+        let s = c.map(|x| x / big);
+        let n = math::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+        s.map(|x| x / n)
+    };
+    let (a, b, c) = (unit(m.x_axis), unit(m.y_axis), unit(m.z_axis));
+    a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+        + a[2] * (b[0] * c[1] - b[1] * c[0])
+}
+
 /// The unnormalised Shepperd/Markley quaternion `[x, y, z, w]` of the matrix with row-major
 /// entries `m` (see the module doc): the candidate built on the largest of `4w², 4x², 4y²,
 /// 4z²`, which is at least 1 for a rotation matrix (the four sum to 4), with `w ≥ 0`.
@@ -311,7 +330,8 @@ impl Rotation {
     ///
     /// # Errors
     /// As [`Rotation::from_matrix`], and [`Error::OutOfRange`] if `tolerance` is negative or
-    /// NaN. [`Error::Singular`] for `det M = 0` (possible only with a tolerance of 1/3 or more:
+    /// NaN. [`Error::Singular`] for a singular `M`: the determinant of `M` with its columns
+    /// scaled to unit length within 8ε of 0 (possible only with a tolerance of 1/3 or more:
     /// `MᵀM − I` of a singular `M` has the eigenvalue −1, so an entry of at least 1/3).
     pub fn from_matrix_with_tolerance(m: Mat3, tolerance: Real) -> Result<Rotation, Error> {
         if !m.is_finite() {
@@ -327,12 +347,20 @@ impl Rotation {
         if deviation > to_f64(tolerance) || deviation.is_infinite() {
             return Err(Error::NotOrthonormal { deviation });
         }
-        let det = m.determinant();
+        // Below a tolerance of 1/3 every eigenvalue of MᵀM is at least 1 − 3·deviation > 0
+        // (Gershgorin), so `det M` is far from 0 and its sign is sure. Above, rounding can flip
+        // the sign of a nearly singular determinant: the column-normalised one decides, and
+        // within 8ε of 0 the matrix is singular.
+        let det = if to_f64(tolerance) < 1.0 / 3.0 {
+            to_f64(m.determinant())
+        } else {
+            unit_column_det(m)
+        };
+        if math::abs(det) <= 8.0 * to_f64(Real::EPSILON) {
+            return Err(Error::Singular);
+        }
         if det < 0.0 {
             return Err(Error::Reflection);
-        }
-        if det == 0.0 {
-            return Err(Error::Singular);
         }
         // The same arithmetic as `from_matrix_unchecked` (so the two agree bit for bit); a
         // huge tolerance can let through entries whose candidate overflows the plain norm:

@@ -541,6 +541,16 @@ macro_rules! matrix_tests {
                 assert_eq!(Rotation::from_matrix_with_tolerance(M3::ZERO, R::INFINITY), Err(Error::Singular));
                 let flat = M3::from_diagonal(V3::new(1.0, 1.0, 0.0));
                 assert_eq!(Rotation::from_matrix_with_tolerance(flat, 1.0), Err(Error::Singular));
+                // Exactly singular, but its determinant rounds to a tiny non-zero of either sign
+                // in working precision (found by the fuzzer): Singular, never Reflection.
+                let (t, b, c): (R, R, R) = (4.881_987_5e-25, 0.747_056_4, 0.747_058_8);
+                let rank2 = M3::from_cols(V3::new(t, t, t), V3::new(t, t, b), V3::new(c, c, c)).transpose(); // rows
+                assert_eq!(Rotation::from_matrix_with_tolerance(rank2, 1.0), Err(Error::Singular));
+                for s in [1.0, -1.0] {
+                    let skew = M3::from_cols(V3::X, V3::new(0.0, 1e-3, 0.0), V3::new(0.0, 0.0, s));
+                    let want = if s > 0.0 { Ok(()) } else { Err(Error::Reflection) };
+                    assert_eq!(Rotation::from_matrix_with_tolerance(skew, 1.0).map(|_| ()), want);
+                }
                 // ... and far-off matrices with det > 0 still give a unit quaternion.
                 let r = Rotation::from_matrix_with_tolerance(M3::from_diagonal(V3::new(3.0, 2.0, 1.0)), R::INFINITY).unwrap();
                 assert!((r.to_quat().length() - 1.0).abs() <= 2.0 * R::EPSILON);
