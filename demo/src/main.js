@@ -1,5 +1,5 @@
 // The demo page: UI state, the rot-wasm calls, and what to draw. See ../README.md.
-import { Rotation, RotationSpline, spherical, DEG, about } from './rot.js';
+import { Rotation, RotationSpline, spherical, about } from './rot.js';
 import { createScene } from './scene.js';
 import { num, vec, deg } from './format.js';
 
@@ -409,21 +409,25 @@ function setPlaying(on) {
 // --------------------------------------------------------------------------- spherical panel
 function updateSpherical() {
   const { r, theta, phi } = state.sph;
-  const p = sphToCart(r, theta * DEG, phi * DEG);
+  const DEGREES = { degrees: true };
+  // The slider values are degrees: the package converts them (no trigonometry on the page).
+  const p = spherical.toCartesian(r, theta, phi, DEGREES);
   const back = spherical.fromCartesian(p);
+  const backDeg = spherical.fromCartesian(p, DEGREES);
   const foot = [p[0], p[1], 0];
   const arc = (n, f) => { const out = []; for (let k = 0; k <= n; k++) out.push(...f(k / n)); return out; };
   const rt = Math.min(0.55, r * 0.45);
-  const thetaArc = arc(48, (u) => sphToCart(rt, u * theta * DEG, phi * DEG));
-  const phiArc = arc(48, (u) => sphToCart(rt * 1.25, Math.PI / 2, u * phi * DEG));
+  const thetaArc = arc(48, (u) => spherical.toCartesian(rt, u * theta, phi, DEGREES));
+  const phiArc = arc(48, (u) => spherical.toCartesian(rt * 1.25, 90, u * phi, DEGREES));
   view.setSpherical({
     r, p, foot, thetaArc, phiArc,
     phiRay: foot,
-    thetaLabel: sphToCart(rt + 0.18, 0.5 * theta * DEG, phi * DEG),
-    phiLabel: sphToCart(rt * 1.25 + 0.18, Math.PI / 2, 0.5 * phi * DEG),
+    thetaLabel: spherical.toCartesian(rt + 0.18, 0.5 * theta, phi, DEGREES),
+    phiLabel: spherical.toCartesian(rt * 1.25 + 0.18, 90, 0.5 * phi, DEGREES),
   });
   const set = (id, text, exact) => { $(id).textContent = text; $(id).dataset.exact = JSON.stringify(exact); };
-  set('out-sph', `(${num(back.r, 4).trim()}, ${deg(back.theta / DEG, 2)}, ${deg(back.phi / DEG, 2)})${back.singular && back.singular !== 'none' ? `  ${back.singular}` : ''}`, back);
+  const flag = back.singularity !== 'none' ? `  ${back.singularity}` : '';
+  set('out-sph', `(${num(backDeg.r, 4).trim()}, ${deg(backDeg.theta, 2)}, ${deg(backDeg.phi, 2)})${flag}`, { ...back, degrees: backDeg });
   set('out-cart', vec(p, 4), p);
   $('out-sph-rad').textContent = `(${num(back.r, 4).trim()}, ${num(back.theta, 4).trim()}, ${num(back.phi, 4).trim()}) rad`;
   $('sph-r-out').textContent = r.toFixed(2);
@@ -438,9 +442,7 @@ function bindSpherical() {
   for (const [id, key] of [['sph-r', 'r'], ['sph-theta', 'theta'], ['sph-phi', 'phi']]) {
     $(id).addEventListener('input', () => { state.sph[key] = Number($(id).value); updateSpherical(); });
   }
-  $('sph-note').textContent = spherical.source === 'rot-wasm'
-    ? 'Both directions are computed by rot-wasm (θ = atan2(ρ, z), φ = atan2(y, x); at a pole φ = 0).'
-    : `Note: this tab's conversion is ${spherical.source}. Everything else on the page is the package's.`;
+  $('sph-note').textContent = 'Both directions are computed by rot-wasm (sphericalToCartesian, sphericalFromCartesian: θ = atan2(ρ, z), φ = atan2(y, x); at a pole φ = 0).';
 
   // dragging on the sphere
   const canvas = $('view');
@@ -455,9 +457,9 @@ function bindSpherical() {
     return ray.intersectObject(view.sphereShell, false)[0];
   };
   const moveTo = (h) => {
-    const s = spherical.fromCartesian([h.point.x, h.point.y, h.point.z]);
-    state.sph.theta = Math.round((s.theta / DEG) * 10) / 10;
-    state.sph.phi = Math.round((s.phi / DEG) * 10) / 10;
+    const s = spherical.fromCartesian([h.point.x, h.point.y, h.point.z], { degrees: true });
+    state.sph.theta = Math.round(s.theta * 10) / 10;
+    state.sph.phi = Math.round(s.phi * 10) / 10;
     updateSpherical();
   };
   canvas.addEventListener('pointerdown', (ev) => {

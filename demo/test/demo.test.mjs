@@ -9,7 +9,7 @@ import { tmpdir } from 'node:os';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
-import { Rotation } from 'rot-wasm';
+import { Rotation, sphericalFromCartesian, sphericalToCartesian } from 'rot-wasm';
 import { startServer } from '../serve.mjs';
 import { vec } from '../src/format.js';
 
@@ -190,7 +190,44 @@ test('spherical tab: dragging the point changes (θ, φ) and the read-outs agree
   const r = await page.$eval('#sph-r', (el) => Number(el.value));
   assert.ok(Math.abs(after.exact.r - r) < 1e-12, `r = ${after.exact.r}, slider ${r}`);
   assert.ok(Math.abs(Math.hypot(...cart) - r) < 1e-12);
+  await checkSphericalReadout('after the drag');
   await page.screenshot({ path: join(ARTIFACTS, 'spherical.png') });
+});
+
+/** A value as it comes back through JSON (the page stores exact values in data-exact: −0 → 0). */
+const viaJson = (v) => JSON.parse(JSON.stringify(v));
+
+/** The spherical read-outs are exactly what the package computes for the slider values. */
+async function checkSphericalReadout(what) {
+  const [r, theta, phi] = await page.$$eval(['#sph-r', '#sph-theta', '#sph-phi'].join(','), (els) => els.map((el) => Number(el.value)));
+  const cart = (await readout('out-cart')).exact;
+  const sph = await readout('out-sph');
+  const want = sphericalToCartesian(r, theta, phi, { degrees: true });
+  assert.deepEqual(cart, viaJson(want), `${what}: (x, y, z) of sliders (${r}, ${theta}°, ${phi}°)`);
+  const back = sphericalFromCartesian(want);
+  assert.deepEqual(sph.exact, viaJson({ ...back, degrees: sphericalFromCartesian(want, { degrees: true }) }), `${what}: (r, θ, φ)`);
+  return { sph, back };
+}
+
+test('spherical tab: the sliders give exactly the (x, y, z) and (r, θ, φ) the package computes, with the pole flag', async () => {
+  await page.click('#tabs button[data-mode="sphere"]');
+  for (const [r, theta, phi] of [[2, 50, 120], [1.37, 123.4, -77.7], [2.5, 90, 180], [0.8, 0, 45], [3, 180, -10]]) {
+    assert.equal(await setSlider('sph-r', r), r);
+    assert.equal(await setSlider('sph-theta', theta), theta);
+    assert.equal(await setSlider('sph-phi', phi), phi);
+    const { sph, back } = await checkSphericalReadout(`sliders (${r}, ${theta}°, ${phi}°)`);
+    // θ = 0 is exactly on the axis; θ = 180° is sin(π) ≈ 1.2e-16 off it (the package's flag,
+    // whatever it is, was compared above).
+    if (theta === 0) {
+      assert.equal(back.singularity, 'pole', `θ = ${theta}° is on the polar axis`);
+      assert.match(sph.text, /pole/, 'the read-out says pole');
+    } else if (theta !== 180) {
+      assert.equal(back.singularity, 'none');
+      assert.doesNotMatch(sph.text, /pole|origin/);
+    }
+  }
+  assert.match(await page.textContent('#sph-note'), /computed by rot-wasm/);
+  assert.doesNotMatch(await page.textContent('#sph-note'), /plain JavaScript/i);
 });
 
 test('no console errors, page errors or failed requests during the whole session', () => {

@@ -35,8 +35,10 @@
 use core::cell::{Cell, RefCell};
 use core::fmt;
 
-use rot_core::f64::{Mat3 as DMat3, Quat as DQuat, Rotation as R64, Spline, Vec3 as DVec3};
-use rot_core::{Convention, Error};
+use rot_core::f64::{
+    Mat3 as DMat3, Quat as DQuat, Rotation as R64, Spherical, Spline, Vec3 as DVec3,
+};
+use rot_core::{Convention, Error, SphericalSingularity};
 use wasm_bindgen::prelude::*;
 
 /// Numbers of output at the start of the scratch area (the largest result is a 4x4 matrix).
@@ -605,6 +607,51 @@ pub fn mean(n: usize, weighted: bool) -> u32 {
             0
         }
         Err(f) => refuse(f),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Spherical coordinates (f64, ISO 80000-2: θ from +z, φ from +x toward +y)
+
+/// `Spherical::new(r, θ, φ)` (checked: finite, `r ≥ 0`; angles in radians, or degrees), then
+/// `to_cartesian`: 3 numbers `[x, y, z]`.
+#[wasm_bindgen]
+pub fn spherical_to_cartesian(r: f64, theta: f64, phi: f64, degrees: bool) -> u32 {
+    let (theta, phi) = if degrees {
+        (theta.to_radians(), phi.to_radians())
+    } else {
+        (theta, phi)
+    };
+    match Spherical::new(r, theta, phi) {
+        Ok(s) => {
+            put(&s.to_cartesian().to_array());
+            0
+        }
+        Err(e) => refuse(Fail::new(e)),
+    }
+}
+
+/// `Spherical::from_cartesian(x, y, z)`: 4 numbers `[r, θ, φ, flag]` (angles in radians, or
+/// degrees), the flag `0` for a regular point, `1` on the polar axis (φ reported as 0), `2` at
+/// the origin (θ and φ reported as 0).
+#[wasm_bindgen]
+pub fn spherical_from_cartesian(x: f64, y: f64, z: f64, degrees: bool) -> u32 {
+    match Spherical::from_cartesian(DVec3::new(x, y, z)) {
+        Ok((s, flag)) => {
+            let flag = match flag {
+                SphericalSingularity::None => 0.0,
+                SphericalSingularity::Pole => 1.0,
+                SphericalSingularity::Origin => 2.0,
+            };
+            let (theta, phi) = if degrees {
+                (s.theta.to_degrees(), s.phi.to_degrees())
+            } else {
+                (s.theta, s.phi)
+            };
+            put(&[s.r, theta, phi, flag]);
+            0
+        }
+        Err(e) => refuse(Fail::new(e)),
     }
 }
 

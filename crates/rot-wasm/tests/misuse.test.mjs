@@ -123,6 +123,8 @@ const exports = [
   ['mulQuats', () => [quats(2), quats(2), { scalarFirst: false }, new Float64Array(8)], (a) => rot.mulQuats(...a)],
   ['rotateVectors', () => [quats(1), new Float64Array([1, 2, 3, 4, 5, 6]), {}, new Float64Array(6)], (a) => rot.rotateVectors(...a)],
   ['slerpQuats', () => [quats(2), quats(2), new Float64Array([0.2, 0.7]), {}, new Float64Array(8)], (a) => rot.slerpQuats(...a)],
+  ['sphericalFromCartesian', () => [[0.3, -1.2, 2], { degrees: true }], (a) => rot.sphericalFromCartesian(...a)],
+  ['sphericalToCartesian', () => [2, 0.5, -1.5, { degrees: false }], (a) => rot.sphericalToCartesian(...a)],
   ['simd', () => [], () => rot.simd()],
   ['version', () => [], () => rot.version()],
   ['wasmMemoryBytes', () => [], () => rot.wasmMemoryBytes()],

@@ -510,3 +510,66 @@ fn mean_of_two_is_the_midpoint() {
     assert!(w::write_buffer_f64(1, &[1.0, -1.0]));
     assert_eq!(w::mean(2, true), 1);
 }
+
+#[wasm_bindgen_test]
+fn spherical_exports_write_what_rot_core_computes_bit_for_bit() {
+    use rot_core::glam::DVec3;
+    use rot_core::SphericalSingularity as S;
+    let mut rng = Rng(11);
+    let mut points: Vec<[f64; 3]> = (0..300)
+        .map(|_| [rng.unit() - 0.5, rng.unit() - 0.5, rng.unit() - 0.5].map(|x| 8.0 * x))
+        .collect();
+    points.extend([
+        [0.0, 0.0, 0.0],
+        [0.0, 0.0, 2.5],
+        [0.0, 0.0, -1.0],
+        [-0.0, 0.0, -0.0],
+        [-1.0, -0.0, 0.0],
+        [1e-310, -3e-310, 2e-310],
+        [1e300, 1e300, -1e300],
+    ]);
+    for p in points {
+        let v = DVec3::from_array(p);
+        let (s, flag) = d::Spherical::from_cartesian(v).unwrap();
+        let want_flag = match flag {
+            S::None => 0.0,
+            S::Pole => 1.0,
+            S::Origin => 2.0,
+        };
+        assert_eq!(w::spherical_from_cartesian(p[0], p[1], p[2], false), 0);
+        assert_eq!(out::<4>(), [s.r, s.theta, s.phi, want_flag], "{p:?}");
+        assert_eq!(w::spherical_from_cartesian(p[0], p[1], p[2], true), 0);
+        assert_eq!(
+            out::<4>(),
+            [s.r, s.theta.to_degrees(), s.phi.to_degrees(), want_flag]
+        );
+        assert_eq!(w::spherical_to_cartesian(s.r, s.theta, s.phi, false), 0);
+        assert_eq!(out::<3>(), s.to_cartesian().to_array());
+        let (td, pd) = (s.theta.to_degrees(), s.phi.to_degrees());
+        assert_eq!(w::spherical_to_cartesian(s.r, td, pd, true), 0);
+        let back = d::Spherical::new(s.r, td.to_radians(), pd.to_radians()).unwrap();
+        assert_eq!(out::<3>(), back.to_cartesian().to_array());
+    }
+    // The flags: on the polar axis and at the origin.
+    assert_eq!(w::spherical_from_cartesian(0.0, 0.0, -3.0, false), 0);
+    assert_eq!(out::<4>(), [3.0, core::f64::consts::PI, 0.0, 1.0]);
+    assert_eq!(w::spherical_from_cartesian(0.0, 0.0, 0.0, true), 0);
+    assert_eq!(out::<4>(), [0.0, 0.0, 0.0, 2.0]);
+    // Refusals are statuses with rot-core's error, and the module keeps working.
+    assert_eq!(w::spherical_to_cartesian(-1.0, 0.0, 0.0, false), 1);
+    assert!(w::error_message().contains("radius must be >= 0"));
+    assert_eq!(w::spherical_to_cartesian(1.0, f64::NAN, 0.0, false), 1);
+    assert_eq!(w::error_kind(), 1);
+    assert_eq!(
+        w::spherical_from_cartesian(f64::INFINITY, 0.0, 0.0, false),
+        1
+    );
+    assert_eq!(w::error_kind(), 1);
+    assert_eq!(
+        w::spherical_from_cartesian(f64::MAX, f64::MAX, 0.0, false),
+        1
+    );
+    assert_eq!(w::error_kind(), 9);
+    assert_eq!(w::spherical_to_cartesian(2.0, 0.0, 0.0, false), 0);
+    assert_eq!(out::<3>(), [0.0, 0.0, 2.0]);
+}

@@ -11,7 +11,11 @@ import {
   quatsToMatrices,
   rotateVectors,
   slerpQuats,
+  sphericalFromCartesian,
+  sphericalToCartesian,
   WasmArray,
+  type SphericalResult,
+  type SphericalSingularity,
   type EulerResult,
   type Quat,
 } from 'rot-wasm';
@@ -49,6 +53,10 @@ const v64: Float64Array = rotateVectors(a64, new Float64Array(3));
 const s32: Float32Array = slerpQuats(a32, a32, 0.5, new Float32Array(4));
 const s64: Float64Array = slerpQuats(a64, a64, new Float64Array(1));
 
+const sph: SphericalResult = sphericalFromCartesian([1, 2, 3], { degrees: true });
+const flag: SphericalSingularity = sph.singularity;
+const cart: [number, number, number] = sphericalToCartesian(sph.r, sph.theta, sph.phi, { degrees: true });
+
 const wa = WasmArray.f32(8);
 wa.array.set([0, 0, 0, 1, 0, 0, 0, 1]);
 const wOut = WasmArray.f32(8);
@@ -69,7 +77,11 @@ quatsToMatrices([0, 0, 0, 1]);
 mulQuats(new Float32Array(4), new Float64Array(4));
 // @ts-expect-error a WasmArray of f64 where f32 is used
 mulQuats(WasmArray.f32(4), WasmArray.f64(4));
+// @ts-expect-error the singularity is one of 'none' | 'pole' | 'origin'
+const badFlag: SphericalSingularity = 'north';
+// @ts-expect-error sphericalToCartesian takes three numbers, not an object
+sphericalToCartesian({ r: 1, theta: 0, phi: 0 });
 // @ts-expect-error mul takes a Rotation
 r.mul([0, 0, 0, 1]);
 
-export const used = [inPlace, mixed64, mat4, mat3, rotated, x, y, z, w, locked, m9, m16, v, many, angle, same, avg, basis, rows, sq, sampled, a64, e32, m32, q64, p32, v64, s32, s64, spline.length];
+export const used = [sph, flag, cart, badFlag, inPlace, mixed64, mat4, mat3, rotated, x, y, z, w, locked, m9, m16, v, many, angle, same, avg, basis, rows, sq, sampled, a64, e32, m32, q64, p32, v64, s32, s64, spline.length];
