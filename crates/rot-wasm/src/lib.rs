@@ -726,7 +726,7 @@ impl RawSpline {
             let [t, _, _, out, ..] = &mut *b;
             let s = Spline::new(&self.times, &self.keys)?;
             let t = take(t, n, 1)?;
-            let out = out_mut(out, n, 4)?;
+            let out = out_vec(out, n, 4)?;
             for (i, (t, o)) in t.iter().zip(out.chunks_exact_mut(4)).enumerate() {
                 if t.is_nan() {
                     return Err(Fail::at(Error::NonFinite, i));
@@ -906,55 +906,226 @@ macro_rules! wasm_array {
 wasm_array!(RawF32, BUF32, f32);
 wasm_array!(RawF64, BUF64, f64);
 
-/// The four buffers of one precision, as the kernels see them.
+/// The buffers of one precision, as the kernels see them: one block of elements of the
+/// inputs (an input that holds one element for all is given whole) and of the output.
 struct Slots<'a, R> {
     a: &'a [R],
     b: &'a [R],
     c: &'a [R],
-    out: &'a mut Vec<R>,
+    out: &'a mut [R],
     /// Temporaries for normalised inputs.
     ta: &'a mut Vec<R>,
     tb: &'a mut Vec<R>,
 }
 
-/// The first `n·k` numbers of the output buffer, grown to hold them if needed.
-fn out_mut<R: Copy + Default>(out: &mut Vec<R>, n: usize, k: usize) -> Result<&mut [R], Fail> {
+/// The first `n·k` numbers of `out`, grown to hold them if needed.
+fn out_vec<R: Copy + Default>(out: &mut Vec<R>, n: usize, k: usize) -> Result<&mut [R], Fail> {
     let len = n
         .checked_mul(k)
         .ok_or(Fail::length(usize::MAX, out.len()))?;
     grow(out, len)?;
+    out_mut(out, n, k)
+}
+
+/// The first `n·k` numbers of the output block, or a length error.
+fn out_mut<R>(out: &mut [R], n: usize, k: usize) -> Result<&mut [R], Fail> {
     let found = out.len();
+    let len = n.checked_mul(k).ok_or(Fail::length(usize::MAX, found))?;
     out.get_mut(..len).ok_or(Fail::length(len, found))
 }
 
-/// Runs `k32` on the `f32` buffers or `k64` on the `f64` ones; returns the status.
+/// Elements per block of a batch call: the kernels run block by block, so that the checks and
+/// the kernel of one block read numbers still in the cache (2048 elements of up to 16 `f64`
+/// are 256 KB), instead of one pass over the whole batch each.
+pub const BLOCK: usize = 2048;
+
+/// The layout of a batch call's buffers: for input slots 0–2, numbers per element (0: the
+/// slot is unused) and element count (`n`, or 1 for one element used for all); numbers per
+/// output element.
+#[derive(Clone, Copy)]
+struct Shape {
+    ins: [(usize, usize); 3],
+    out: usize,
+}
+
+/// A kernel on one block: the buffers, the block's element count, the inputs' counts.
+type BlockKernel<'k, R> = dyn FnMut(Slots<'_, R>, usize, [usize; 3]) -> Result<(), Fail> + 'k;
+
+/// Runs `k32` on the `f32` buffers or `k64` on the `f64` ones, block by block: each call gets
+/// a block of at most [`BLOCK`] of the `n` elements (its size, and the element counts of the
+/// inputs for the block: 1 stays 1) and a refusal names its element in the whole batch.
+/// Returns the status.
 fn run(
     double: bool,
-    k32: impl FnOnce(Slots<'_, f32>) -> Result<(), Fail>,
-    k64: impl FnOnce(Slots<'_, f64>) -> Result<(), Fail>,
+    n: usize,
+    shape: Shape,
+    k32: impl FnMut(Slots<'_, f32>, usize, [usize; 3]) -> Result<(), Fail>,
+    k64: impl FnMut(Slots<'_, f64>, usize, [usize; 3]) -> Result<(), Fail>,
 ) -> u32 {
+    // One block loop per precision (not per kernel): the kernel is called through `dyn`.
+    #[inline(never)]
     fn with<R: Copy + Default>(
         buf: &'static std::thread::LocalKey<RefCell<[Vec<R>; SLOTS]>>,
-        k: impl FnOnce(Slots<'_, R>) -> Result<(), Fail>,
+        n: usize,
+        shape: Shape,
+        k: &mut BlockKernel<'_, R>,
     ) -> Result<(), Fail> {
         buf.with(|b| {
             let mut b = b.try_borrow_mut().map_err(|_| busy())?;
             let [a, bb, c, out, ta, tb] = &mut *b;
-            k(Slots {
-                a,
-                b: bb,
-                c,
-                out,
-                ta,
-                tb,
-            })
+            let ins: [&[R]; 3] = [a, bb, c];
+            // The counts and lengths for the whole batch, before any work.
+            for (&(stride, count), v) in shape.ins.iter().zip(ins) {
+                if stride == 0 {
+                    continue;
+                }
+                if count != 1 && count != n {
+                    return Err(Fail::length(
+                        stride.saturating_mul(n),
+                        stride.saturating_mul(count),
+                    ));
+                }
+                take(v, count, stride)?;
+            }
+            let len = n
+                .checked_mul(shape.out)
+                .ok_or(Fail::length(usize::MAX, out.len()))?;
+            grow(out, len)?;
+            let mut i0 = 0;
+            loop {
+                let i1 = n.min(i0 + BLOCK);
+                let bn = i1 - i0;
+                let part = |k: usize| -> (&[R], usize) {
+                    let (stride, count) = shape.ins[k];
+                    let v: &[R] = ins[k];
+                    match count {
+                        _ if stride == 0 => (&[], 0),
+                        _ if count == n => (v.get(i0 * stride..i1 * stride).unwrap_or(&[]), bn),
+                        _ => (v, count),
+                    }
+                };
+                let ((a, ca), (b, cb), (c, cc)) = (part(0), part(1), part(2));
+                let out = out
+                    .get_mut(i0 * shape.out..i1 * shape.out)
+                    .unwrap_or(&mut []);
+                let slots = Slots {
+                    a,
+                    b,
+                    c,
+                    out,
+                    ta: &mut *ta,
+                    tb: &mut *tb,
+                };
+                k(slots, bn, [ca, cb, cc]).map_err(|f| Fail {
+                    index: f.index.map(|i| i + i0),
+                    ..f
+                })?;
+                i0 = i1;
+                if i0 >= n {
+                    return Ok(());
+                }
+            }
         })
     }
+    let (mut k32, mut k64) = (k32, k64);
     status(if double {
-        with(&BUF64, k64)
+        with(&BUF64, n, shape, &mut k64)
     } else {
-        with(&BUF32, k32)
+        with(&BUF32, n, shape, &mut k32)
     })
+}
+
+/// Whether every quaternion of a flat slice (4 numbers each) is unit to rot-core's rule,
+/// `| (x² + y²) + (z² + w²) − 1 | ≤ 4ε` (NaN is not), in one branch-free pass.
+trait AllUnit: Sized {
+    fn all_unit(q: &[Self]) -> bool;
+}
+
+/// The scalar rule for each quaternion (the loop vectorises only partly).
+macro_rules! all_unit_scalar {
+    ($R:ty, $q:expr) => {{
+        let mut unit = true;
+        for c in $q.chunks_exact(4) {
+            if let &[x, y, z, w] = c {
+                let n2 = (x * x + y * y) + (z * z + w * w);
+                unit &= (n2 - 1.0).abs() <= 4.0 * <$R>::EPSILON;
+            }
+        }
+        unit
+    }};
+}
+
+#[cfg(not(target_feature = "simd128"))]
+impl AllUnit for f32 {
+    fn all_unit(q: &[f32]) -> bool {
+        all_unit_scalar!(f32, q)
+    }
+}
+
+#[cfg(not(target_feature = "simd128"))]
+impl AllUnit for f64 {
+    fn all_unit(q: &[f64]) -> bool {
+        all_unit_scalar!(f64, q)
+    }
+}
+
+/// Four quaternions at a time in `simd128` lanes: squares, then the pairwise sums by
+/// shuffles, in the order of the scalar rule (so the same roundings).
+#[cfg(target_feature = "simd128")]
+impl AllUnit for f32 {
+    fn all_unit(q: &[f32]) -> bool {
+        use core::arch::wasm32::*;
+        let (one, tol) = (f32x4_splat(1.0), f32x4_splat(4.0 * f32::EPSILON));
+        let mut ok = f32x4_eq(one, one);
+        let mut blocks = q.chunks_exact(16);
+        for c in &mut blocks {
+            let &[x0, y0, z0, w0, x1, y1, z1, w1, x2, y2, z2, w2, x3, y3, z3, w3] = c else {
+                continue;
+            };
+            let sq = |x, y, z, w| {
+                let v = f32x4(x, y, z, w);
+                f32x4_mul(v, v)
+            };
+            let (a, b) = (sq(x0, y0, z0, w0), sq(x1, y1, z1, w1));
+            let (c, d) = (sq(x2, y2, z2, w2), sq(x3, y3, z3, w3));
+            // [x²+y², z²+w²] of two quaternions, then of four: (x²+y²) + (z²+w²).
+            let pairs = |a, b| {
+                f32x4_add(
+                    i32x4_shuffle::<0, 2, 4, 6>(a, b),
+                    i32x4_shuffle::<1, 3, 5, 7>(a, b),
+                )
+            };
+            let n2 = pairs(pairs(a, b), pairs(c, d));
+            ok = v128_and(ok, f32x4_le(f32x4_abs(f32x4_sub(n2, one)), tol));
+        }
+        i32x4_all_true(ok) && all_unit_scalar!(f32, blocks.remainder())
+    }
+}
+
+/// Two quaternions at a time in `simd128` lanes, in the order of the scalar rule.
+#[cfg(target_feature = "simd128")]
+impl AllUnit for f64 {
+    fn all_unit(q: &[f64]) -> bool {
+        use core::arch::wasm32::*;
+        let (one, tol) = (f64x2_splat(1.0), f64x2_splat(4.0 * f64::EPSILON));
+        let mut ok = f64x2_eq(one, one);
+        let mut blocks = q.chunks_exact(8);
+        for c in &mut blocks {
+            let &[x0, y0, z0, w0, x1, y1, z1, w1] = c else {
+                continue;
+            };
+            let sq = |x, y| {
+                let v = f64x2(x, y);
+                f64x2_mul(v, v)
+            };
+            let pairs = |a, b| f64x2_add(i64x2_shuffle::<0, 2>(a, b), i64x2_shuffle::<1, 3>(a, b));
+            let xy = pairs(sq(x0, y0), sq(x1, y1));
+            let zw = pairs(sq(z0, w0), sq(z1, w1));
+            let n2 = f64x2_add(xy, zw);
+            ok = v128_and(ok, f64x2_le(f64x2_abs(f64x2_sub(n2, one)), tol));
+        }
+        i64x2_all_true(ok) && all_unit_scalar!(f64, blocks.remainder())
+    }
 }
 
 /// The batch kernels of one precision, over flat slices: rot-core's batch API (SIMD lanes,
@@ -1014,18 +1185,11 @@ macro_rules! kernels {
                 tmp: &'t mut Vec<Real>,
             ) -> Result<&'t [Real], Fail> {
                 let q = take(q, count, 4)?;
-                // Branch-free, so it vectorises: one pass, no early exit.
-                let mut unit = true;
-                for c in q.chunks_exact(4) {
-                    if let &[x, y, z, w] = c {
-                        let n2 = (x * x + y * y) + (z * z + w * w);
-                        unit &= (n2 - 1.0).abs() <= 4.0 * Real::EPSILON;
-                    }
-                }
+                let unit = super::AllUnit::all_unit(q);
                 if unit && !scalar_first {
                     return Ok(q);
                 }
-                let t = out_mut(tmp, count, 4)?;
+                let t = super::out_vec(tmp, count, 4)?;
                 if unit {
                     for (d, x) in t.iter_mut().zip(q) {
                         *d = *x;
@@ -1268,44 +1432,70 @@ kernels!(k32, f32);
 kernels!(k64, f64);
 
 /// Exports a batch kernel of both precisions: `double` picks the `f64` buffers and kernel, else
-/// the `f32` ones; `n` is the element count; the status is `0` or `1` (see [`error_message`]).
+/// the `f32` ones; `n` is the element count, `$shape` the layout of the buffers ([`Shape`]);
+/// the kernel gets each block's size and the block's element counts of the inputs (`$counts`);
+/// the status is `0` or `1` (see [`error_message`]).
 macro_rules! batch_export {
-    ($(#[doc = $doc:literal])* $name:ident($($arg:ident: $ty:ty),*)) => {
+    ($(#[doc = $doc:literal])* $name:ident($n:ident $(, $arg:ident: $ty:ty)*)
+     $shape:expr, |$counts:pat_param| ($($karg:expr),*)) => {
         $(#[doc = $doc])*
         #[wasm_bindgen]
         #[allow(clippy::too_many_arguments)]
-        pub fn $name(double: bool, n: usize, $($arg: $ty),*) -> u32 {
-            run(double, |s| k32::$name(s, n, $($arg),*), |s| k64::$name(s, n, $($arg),*))
+        pub fn $name(double: bool, $n: usize, $($arg: $ty),*) -> u32 {
+            run(
+                double,
+                $n,
+                $shape,
+                |s, bn, $counts| k32::$name(s, bn, $($karg),*),
+                |s, bn, $counts| k64::$name(s, bn, $($karg),*),
+            )
         }
     };
 }
 
+/// No input in this slot.
+const NONE: (usize, usize) = (0, 0);
+
 batch_export!(
     /// Euler angles (slot 0, `3n`) in the convention of index `conv` → quaternions (slot 3, `4n`).
-    quats_from_euler(conv: u32, degrees: bool, scalar_first: bool)
+    quats_from_euler(n, conv: u32, degrees: bool, scalar_first: bool)
+    Shape { ins: [(3, n), NONE, NONE], out: 4 },
+    |_| (conv, degrees, scalar_first)
 );
 batch_export!(
     /// Quaternions (slot 0, `4n`) → canonical Euler angles (slot 3, `3n`).
-    quats_to_euler(conv: u32, degrees: bool, scalar_first: bool)
+    quats_to_euler(n, conv: u32, degrees: bool, scalar_first: bool)
+    Shape { ins: [(4, n), NONE, NONE], out: 3 },
+    |_| (conv, degrees, scalar_first)
 );
 batch_export!(
     /// Quaternions (slot 0, `4n`) → 3x3 matrices (slot 3, `9n`, row-major or column-major).
-    quats_to_matrices(column_major: bool, scalar_first: bool)
+    quats_to_matrices(n, column_major: bool, scalar_first: bool)
+    Shape { ins: [(4, n), NONE, NONE], out: 9 },
+    |_| (column_major, scalar_first)
 );
 batch_export!(
     /// 3x3 matrices (slot 0, `9n`), checked by `from_matrix` → quaternions (slot 3, `4n`).
-    matrices_to_quats(column_major: bool, scalar_first: bool)
+    matrices_to_quats(n, column_major: bool, scalar_first: bool)
+    Shape { ins: [(9, n), NONE, NONE], out: 4 },
+    |_| (column_major, scalar_first)
 );
 batch_export!(
     /// `a[i] * b[i]` for quaternions in slots 0 and 1 (`na`, `nb` each 1 or `n`) → slot 3.
-    mul_quats(na: usize, nb: usize, scalar_first: bool)
+    mul_quats(n, na: usize, nb: usize, scalar_first: bool)
+    Shape { ins: [(4, na), (4, nb), NONE], out: 4 },
+    |[ca, cb, _]| (ca, cb, scalar_first)
 );
 batch_export!(
     /// `q[i] v[i]` for quaternions in slot 0 (`nq` = 1 or `n`) and vectors in slot 1 → slot 3.
-    rotate_vectors(nq: usize, scalar_first: bool)
+    rotate_vectors(n, nq: usize, scalar_first: bool)
+    Shape { ins: [(4, nq), (3, n), NONE], out: 3 },
+    |[cq, _, _]| (cq, scalar_first)
 );
 batch_export!(
     /// Short-way slerp of slots 0 and 1 (`na`, `nb` each 1 or `n`) at `t` (one number, `nt = 0`)
     /// or at the `n` numbers of slot 2 → slot 3.
-    slerp_quats(na: usize, nb: usize, nt: usize, t: f64, scalar_first: bool)
+    slerp_quats(n, na: usize, nb: usize, nt: usize, t: f64, scalar_first: bool)
+    Shape { ins: [(4, na), (4, nb), (usize::from(nt != 0), nt)], out: 4 },
+    |[ca, cb, ct]| (ca, cb, ct, t, scalar_first)
 );

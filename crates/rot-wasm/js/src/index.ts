@@ -293,17 +293,41 @@ function fill4<T extends NumberArray>(out: T): T {
   return out;
 }
 
+// Unrolled: a loop of 9 or 16 copies costs V8 about twice as much.
 function fill9<T extends NumberArray>(out: T): T {
   const h = h64();
   const o = OUT;
-  for (let i = 0; i < 9; i++) out[i] = h[o + i];
+  out[0] = h[o];
+  out[1] = h[o + 1];
+  out[2] = h[o + 2];
+  out[3] = h[o + 3];
+  out[4] = h[o + 4];
+  out[5] = h[o + 5];
+  out[6] = h[o + 6];
+  out[7] = h[o + 7];
+  out[8] = h[o + 8];
   return out;
 }
 
 function fill16<T extends NumberArray>(out: T): T {
   const h = h64();
   const o = OUT;
-  for (let i = 0; i < 16; i++) out[i] = h[o + i];
+  out[0] = h[o];
+  out[1] = h[o + 1];
+  out[2] = h[o + 2];
+  out[3] = h[o + 3];
+  out[4] = h[o + 4];
+  out[5] = h[o + 5];
+  out[6] = h[o + 6];
+  out[7] = h[o + 7];
+  out[8] = h[o + 8];
+  out[9] = h[o + 9];
+  out[10] = h[o + 10];
+  out[11] = h[o + 11];
+  out[12] = h[o + 12];
+  out[13] = h[o + 13];
+  out[14] = h[o + 14];
+  out[15] = h[o + 15];
   return out;
 }
 
@@ -1023,10 +1047,22 @@ interface Input {
 }
 
 /**
+ * Elements per block when typed arrays are copied in and out: each block is copied into the
+ * wasm buffers, computed and copied out while it is still in the cache (the same size as the
+ * wasm side's blocks, `BLOCK` in src/lib.rs).
+ */
+const BLOCK = 2048;
+
+/** A batch kernel call: precision, element count, and the element count of each input (1 or `n`). */
+type BatchKernel = (double: boolean, n: number, counts: number[]) => number;
+
+/**
  * Puts the inputs into slots 0.. (a WasmArray is lent, a typed array copied), runs `kernel`
  * (which returns a status), and puts slot 3 into the result (a WasmArray `out` is lent, so the
- * kernel writes it in place). On a refusal, names the element and shows its numbers in every
- * input.
+ * kernel writes it in place). Typed arrays only, and more than one block of them: copied in,
+ * computed and copied out block by block (through buffers of one block). On a refusal, names
+ * the element and shows its numbers in every input; `out` may then hold results of the
+ * elements before it.
  */
 function runBatch<T extends Floats>(
   where: string,
@@ -1035,7 +1071,7 @@ function runBatch<T extends Floats>(
   outStride: number,
   n: number,
   outArg: unknown,
-  kernel: (double: boolean) => number,
+  kernel: BatchKernel,
 ): T {
   const len = outStride * n;
   const outView = outArg instanceof WasmArray ? (outArg.array as unknown) : outArg;
@@ -1047,9 +1083,53 @@ function runBatch<T extends Floats>(
   }
   const double = (ctor as unknown) === Float64Array;
   const reserve = double ? raw.buffer_f64 : raw.buffer_f32;
+  const bytes = double ? 8 : 4;
+  /** The refusal of the kernel call that covered elements from `first` on. */
+  const failed = (first: number): RangeError => {
+    const e = raw.error_index();
+    if (e < 0) return refused(where, `${n} elements`);
+    const i = e + first;
+    const parts = inputs.map((inp) => {
+      const at = inp.count === 1 ? 0 : i;
+      const s = inp.stride;
+      const data = inp.arg instanceof WasmArray ? inp.arg.array : inp.data;
+      return `${inp.name}[${at * s}..${at * s + s}] = ${show(data.subarray(at * s, at * s + s))}`;
+    });
+    return refused(where, `element ${i} (${parts.join(', ')})`);
+  };
   // A WasmArray given more than once (say as input and out) is copied, not lent.
   const args: unknown[] = [...inputs.map((i) => i.arg), outArg];
   const lendable = (w: unknown) => w instanceof WasmArray && args.indexOf(w) === args.lastIndexOf(w);
+  if (n > BLOCK && !args.some(lendable)) {
+    // Typed arrays: block by block, through buffers of one block.
+    const ptrs = inputs.map((inp, k) => {
+      const p = reserve(k, (inp.count === n ? BLOCK : inp.count) * inp.stride);
+      if (p === 0) throw refused(where, inp.name);
+      return p / bytes;
+    });
+    const op = reserve(3, BLOCK * outStride) / bytes;
+    if (op === 0) throw refused(where, 'out');
+    const result = (outView as T | undefined) ?? new ctor(len);
+    // Reserving may grow memory (and so may a kernel call): take the views after it.
+    let heap = double ? h64() : h32();
+    for (let k = 0; k < inputs.length; k++) if (inputs[k].count !== n) heap.set(inputs[k].data, ptrs[k]);
+    const counts = inputs.map((inp) => inp.count);
+    for (let first = 0; first < n; first += BLOCK) {
+      const end = Math.min(n, first + BLOCK);
+      const bn = end - first;
+      for (let k = 0; k < inputs.length; k++) {
+        const inp = inputs[k];
+        if (inp.count === n) {
+          heap.set(inp.data.subarray(first * inp.stride, end * inp.stride), ptrs[k]);
+          counts[k] = bn;
+        }
+      }
+      if (kernel(double, bn, counts) !== 0) throw failed(first);
+      heap = double ? h64() : h32();
+      result.set(heap.subarray(op, op + bn * outStride), first * outStride);
+    }
+    return result;
+  }
   const lent: [WasmArray, number][] = [];
   const lend = (w: WasmArray, slot: number) => {
     if (!swapInto(w, slot)) throw new RangeError(`${where}: the batch buffers are in use (re-entrant call)`);
@@ -1070,28 +1150,17 @@ function runBatch<T extends Floats>(
     if (!outLent && reserve(3, len) === 0) throw refused(where, 'out');
     // Reserving may grow memory: take the views after it.
     const heap = double ? h64() : h32();
-    const bytes = double ? 8 : 4;
     for (let k = 0; k < inputs.length; k++) {
       if (ptrs[k] >= 0) heap.set(inputs[k].data, ptrs[k] / bytes);
     }
     for (let k = 0; k < inputs.length; k++) if (ptrs[k] < 0) lend(inputs[k].arg as WasmArray, k);
     if (outLent) lend(outArg as WasmArray, 3);
-    const status = kernel(double);
+    const status = kernel(double, n, inputs.map((inp) => inp.count));
     while (lent.length > 0) {
       const [w, slot] = lent.pop() as [WasmArray, number];
       swapInto(w, slot);
     }
-    if (status !== 0) {
-      const i = raw.error_index();
-      if (i < 0) throw refused(where, `${n} elements`);
-      const parts = inputs.map((inp) => {
-        const at = inp.count === 1 ? 0 : i;
-        const s = inp.stride;
-        const data = inp.arg instanceof WasmArray ? inp.arg.array : inp.data;
-        return `${inp.name}[${at * s}..${at * s + s}] = ${show(data.subarray(at * s, at * s + s))}`;
-      });
-      throw refused(where, `element ${i} (${parts.join(', ')})`);
-    }
+    if (status !== 0) throw failed(0);
     if (outLent) return (outArg as WasmArray<T>).array;
     const result = (outView as T | undefined) ?? new ctor(len);
     const from = reserve(3, len) / bytes;
@@ -1133,7 +1202,7 @@ function oneInput<T extends Floats>(
   const [opts, out] = optsOut(optsOrOut, maybeOut);
   const o = options(where, opts, known);
   const n = data.length / stride;
-  return runBatch(where, ctorOf(data), [{ name, data, arg, stride, count: n }], outStride, n, out, (d) => kernel(d, n, conv, o));
+  return runBatch(where, ctorOf(data), [{ name, data, arg, stride, count: n }], outStride, n, out, (d, bn) => kernel(d, bn, conv, o));
 }
 
 /**
@@ -1211,7 +1280,7 @@ export function mulQuats<T extends Floats>(a: BatchArray<T>, b: BatchArray<T>, o
     4,
     n,
     out,
-    (d) => raw.mul_quats(d, n, na, nb, o.scalarFirst === true),
+    (d, bn, c) => raw.mul_quats(d, bn, c[0], c[1], o.scalarFirst === true),
   );
 }
 
@@ -1241,7 +1310,7 @@ export function rotateVectors<T extends Floats>(quats: BatchArray<T>, vectors: B
     3,
     n,
     out,
-    (d) => raw.rotate_vectors(d, n, nq, o.scalarFirst === true),
+    (d, bn, c) => raw.rotate_vectors(d, bn, c[0], o.scalarFirst === true),
   );
 }
 
@@ -1278,7 +1347,7 @@ export function slerpQuats<T extends Floats>(a: BatchArray<T>, b: BatchArray<T>,
   const nb = quatCount(where, 'b', bv, n, 'element');
   inputs.push({ name: 'a', data: av, arg: a, stride: 4, count: na }, { name: 'b', data: bv, arg: b, stride: 4, count: nb });
   if (tv !== undefined) inputs.push({ name: 't', data: tv, arg: t, stride: 1, count: nt });
-  return runBatch(where, ctor, inputs, 4, n, out, (d) => raw.slerp_quats(d, n, na, nb, nt, ts, o.scalarFirst === true));
+  return runBatch(where, ctor, inputs, 4, n, out, (d, bn, c) => raw.slerp_quats(d, bn, c[0], c[1], nt === 0 ? 0 : c[2], ts, o.scalarFirst === true));
 }
 
 // -------------------------------------------------------------------------------------------

@@ -179,10 +179,63 @@ test('WasmArray: read and written in place, the same numbers as typed arrays', (
   assert.throws(() => rot.quatsToMatrices(a, WasmArray.f32(9)), /out must have length/);
   // A stale view (after wasm memory grows) is replaced by `array`.
   const keep = m.array;
-  rot.quatsToMatrices(new Float32Array(4 * 400000).fill(0.5));
+  WasmArray.f32(4 * 400000).free(); // grows wasm memory
   assert.equal(keep.length === 0 || keep.length === 9 * N, true);
   assert.equal(m.array.length, 9 * N);
   assert.deepEqual(Array.from(m.array.subarray(0, 9)), Array.from(rot.quatsToMatrices(q32.subarray(0, 4), { columnMajor: true })));
   for (const w of [a, b, out, m, t, bad]) w.free();
   assert.throws(() => WasmArray.f32(-1), RangeError);
+});
+
+test('batches longer than a block: the same numbers as short batches, broadcasting, errors named in later blocks', () => {
+  const { WasmArray } = rot;
+  const n = 5000; // more than two blocks of 2048, and a partial one
+  const u2 = rng(9);
+  for (const F of [Float32Array, Float64Array]) {
+    const qa = new F(4 * n).map(() => u2() - 0.5); // not unit: normalised first
+    const qb = new F(4 * n).map(() => u2() - 0.5);
+    const ang = new F(3 * n).map(() => 6 * (u2() - 0.5));
+    const vec = new F(3 * n).map(() => u2() - 0.5);
+    const ts = new F(n).map(() => u2());
+    const one = qa.subarray(8, 12);
+    const calls = [
+      ['quatsFromEuler', (x) => rot.quatsFromEuler('ZYX', x[0]), [ang], [3]],
+      ['quatsToEuler', (x) => rot.quatsToEuler('zxz', x[0], { degrees: true }), [qa], [4]],
+      ['quatsToMatrices', (x) => rot.quatsToMatrices(x[0], { columnMajor: true }), [qa], [4]],
+      ['matricesToQuats', (x) => rot.matricesToQuats(x[0]), [rot.quatsToMatrices(qa)], [9]],
+      ['mulQuats', (x) => rot.mulQuats(x[0], x[1]), [qa, qb], [4, 4]],
+      ['mulQuats one', (x) => rot.mulQuats(one, x[0]), [qb], [4]],
+      ['rotateVectors', (x) => rot.rotateVectors(x[0], x[1]), [qa, vec], [4, 3]],
+      ['rotateVectors one', (x) => rot.rotateVectors(one, x[0]), [vec], [3]],
+      ['slerpQuats', (x) => rot.slerpQuats(x[0], x[1], 0.3), [qa, qb], [4, 4]],
+      ['slerpQuats many t', (x) => rot.slerpQuats(x[0], x[1], x[2]), [qa, qb, ts], [4, 4, 1]],
+      ['slerpQuats one pair', (x) => rot.slerpQuats(one, qb.subarray(0, 4), x[0]), [ts], [1]],
+      ['slerpQuats one', (x) => rot.slerpQuats(x[0], one, 0.7), [qa], [4]],
+    ];
+    for (const [name, call, ins, strides] of calls) {
+      const whole = call(ins);
+      // Short batches (one block each), concatenated.
+      const parts = [];
+      for (let s = 0; s < n; s += 700) parts.push(...call(ins.map((x, k) => x.subarray(s * strides[k], Math.min(n, s + 700) * strides[k]))));
+      assert.deepEqual(Array.from(whole), parts, `${F.name} ${name}: block by block = short batches`);
+      // The same in WasmArrays (lent to the kernels, which run block by block in wasm).
+      const ws = ins.map((x) => {
+        const w = F === Float32Array ? WasmArray.f32(x.length) : WasmArray.f64(x.length);
+        w.array.set(x);
+        return w;
+      });
+      assert.deepEqual(Array.from(call(ws)), parts, `${F.name} ${name}: WasmArray`);
+      for (const w of ws) w.free();
+    }
+    // A bad element in a later block, in the second input: named by its index in the batch.
+    const bad = qb.slice();
+    bad.fill(0, 4 * 4500, 4 * 4501);
+    assert.throws(() => rot.mulQuats(qa, bad), /^RangeError: mulQuats: element 4500 \(a\[18000\.\.18004\] = .*, b\[18000\.\.18004\] = \[0, 0, 0, 0\]\): input has zero length/);
+    const badT = ts.slice();
+    badT[4097] = NaN;
+    assert.throws(() => rot.slerpQuats(qa, qb, badT), /^RangeError: slerpQuats: element 4097 .*t\[4097\.\.4098\] = \[NaN\]/);
+    const badA = ang.slice();
+    badA[3 * 2048] = Infinity; // the first element of the second block
+    assert.throws(() => rot.quatsFromEuler('ZYX', badA), /element 2048 /);
+  }
 });
