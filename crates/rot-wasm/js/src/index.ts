@@ -136,37 +136,52 @@ function rotation(where: string, name: string, v: unknown): Rotation {
 type OptionKind = 'boolean' | 'number';
 
 /**
+ * The options a function knows and their types: names and kinds in two arrays (a scan of one to
+ * three names by identity is faster than a keyed lookup, which the many option sets make
+ * megamorphic).
+ */
+interface Known {
+  readonly names: readonly string[];
+  readonly kinds: readonly OptionKind[];
+}
+
+function known(kinds: Record<string, OptionKind>): Known {
+  return { names: Object.keys(kinds), kinds: Object.values(kinds) };
+}
+
+/**
  * Checks an options object: `undefined` or a plain object whose keys are all known and of the
  * right type (a misspelt option would otherwise be ignored quietly).
  */
-function options(where: string, opts: unknown, known: Record<string, OptionKind>): Record<string, unknown> {
+function options(where: string, opts: unknown, known: Known): Record<string, unknown> {
   if (opts === undefined) return NO_OPTIONS;
-  if (opts === null || typeof opts !== 'object' || Array.isArray(opts) || ArrayBuffer.isView(opts)) {
-    throw new TypeError(`${where}: options must be an object like { ${Object.keys(known).join(', ')} }, got ${typeName(opts)}`);
+  if (typeof opts !== 'object' || opts === null || Array.isArray(opts) || ArrayBuffer.isView(opts)) {
+    throw new TypeError(`${where}: options must be an object like { ${known.names.join(', ')} }, got ${typeName(opts)}`);
   }
   const o = opts as Record<string, unknown>;
+  const { names, kinds } = known;
   for (const key in o) {
-    const kind = known[key];
-    if (kind === undefined) {
-      const names = Object.keys(known);
+    const i = names.indexOf(key);
+    if (i < 0) {
       throw new TypeError(`${where}: unknown option ${JSON.stringify(key)} (known: ${names.length ? names.join(', ') : 'none'})`);
     }
     const value = o[key];
-    if (value !== undefined && typeof value !== kind) {
-      throw new TypeError(`${where}: option ${key} must be a ${kind}, got ${typeName(value)}`);
+    if (value !== undefined && typeof value !== kinds[i]) {
+      throw new TypeError(`${where}: option ${key} must be a ${kinds[i]}, got ${typeName(value)}`);
     }
   }
   return o;
 }
 const NO_OPTIONS: Record<string, unknown> = Object.freeze({}) as Record<string, unknown>;
 
-const QUAT_OPTS = { scalarFirst: 'boolean' } as const;
-const AS_QUAT_OPTS = { scalarFirst: 'boolean', canonical: 'boolean' } as const;
-const DEG_OPTS = { degrees: 'boolean' } as const;
-const MATRIX_OPTS = { columnMajor: 'boolean' } as const;
-const FROM_MATRIX_OPTS = { columnMajor: 'boolean', orthonormalize: 'boolean', tolerance: 'number' } as const;
-const BATCH_EULER_OPTS = { degrees: 'boolean', scalarFirst: 'boolean' } as const;
-const BATCH_MATRIX_OPTS = { columnMajor: 'boolean', scalarFirst: 'boolean' } as const;
+const QUAT_OPTS = known({ scalarFirst: 'boolean' });
+const AS_QUAT_OPTS = known({ scalarFirst: 'boolean', canonical: 'boolean' });
+const DEG_OPTS = known({ degrees: 'boolean' });
+const MATRIX_OPTS = known({ columnMajor: 'boolean' });
+const FROM_MATRIX_OPTS = known({ columnMajor: 'boolean', orthonormalize: 'boolean', tolerance: 'number' });
+const BATCH_EULER_OPTS = known({ degrees: 'boolean', scalarFirst: 'boolean' });
+const SAMPLE_OPTS = known({ slerp: 'boolean' });
+const BATCH_MATRIX_OPTS = known({ columnMajor: 'boolean', scalarFirst: 'boolean' });
 
 /** Convention text → index in rot-core's `Convention::ALL` (parsed by rot-core, cached). */
 const conventions = new Map<string, number>();
@@ -839,7 +854,7 @@ export class RotationSpline {
   sample(times: Float64Array, opts?: { slerp?: boolean }, out?: Float64Array): Float64Array {
     const where = 'RotationSpline.sample';
     if (!(times instanceof Float64Array)) throw new TypeError(`${where}: times must be a Float64Array, got ${typeName(times)}`);
-    const o = options(where, opts, { slerp: 'boolean' });
+    const o = options(where, opts, SAMPLE_OPTS);
     const n = times.length;
     const result = outArrayFor(where, out, Float64Array, 4 * n, 'out');
     const tp = raw.buffer_f64(0, n);
@@ -1194,7 +1209,7 @@ function oneInput<T extends Floats>(
   outStride: number,
   optsOrOut: unknown,
   maybeOut: unknown,
-  known: Record<string, OptionKind>,
+  known: Known,
   conv: number,
   kernel: (double: boolean, n: number, conv: number, o: Record<string, unknown>) => number,
 ): T {
