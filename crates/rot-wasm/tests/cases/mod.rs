@@ -573,3 +573,196 @@ fn spherical_exports_write_what_rot_core_computes_bit_for_bit() {
     assert_eq!(w::spherical_to_cartesian(2.0, 0.0, 0.0, false), 0);
     assert_eq!(out::<3>(), [0.0, 0.0, 2.0]);
 }
+
+/// rot-core's batch kernels on the `simd128` backend (the package's) against its scalar
+/// backend (the per-element code), for every record layout the wasm lanes transpose (1, 2, 3,
+/// 4 and 9 values per record, one and two inputs), at lengths with and without a partial last
+/// vector: the arithmetic kernels bit for bit, the ones with vector `sin_cos`/`atan2`
+/// polynomials within `tol` of the library functions.
+macro_rules! simd128_vs_scalar {
+    ($name:ident, $prec:ident, $R:ty, tol: $tol:expr) => {
+        #[wasm_bindgen_test]
+        fn $name() {
+            use rot_core::$prec::batch::{Backend, Batch};
+            use rot_core::$prec::{Quat as Q, Rotation as Rot};
+            let simd = Batch::with_backend(Backend::Simd128).expect("built with +simd128");
+            let scalar = Batch::with_backend(Backend::Scalar).expect("scalar");
+            let mut rng = Rng(0x51AD);
+            let mut worst: f64 = 0.0;
+            for n in [1usize, 2, 3, 4, 5, 7, 8, 37, 1000] {
+                let unit = |rng: &mut Rng| -> Vec<$R> {
+                    (0..n)
+                        .flat_map(|_| {
+                            let q = rng.rotation().to_xyzw();
+                            q.map(|x| x as $R)
+                        })
+                        .collect()
+                };
+                let (qa, qb) = (unit(&mut rng), unit(&mut rng));
+                let num = |rng: &mut Rng, k: usize, s: f64| -> Vec<$R> {
+                    (0..n * k).map(|_| ((rng.unit() - 0.5) * s) as $R).collect()
+                };
+                let (e3, v3, t1) = (
+                    num(&mut rng, 3, 7.0),
+                    num(&mut rng, 3, 4.0),
+                    num(&mut rng, 1, 3.0),
+                );
+                let mut m9 = vec![0.0 as $R; 9 * n];
+                scalar.quat_to_mat3(&qa, &mut m9).unwrap();
+                let one = Rot::from_quat_unchecked(Q::from_slice(&qa[..4]));
+                let two = Rot::from_quat_unchecked(Q::from_slice(&qb[..4]));
+                let conv = Convention::parse("zxz").unwrap();
+                let ypr = Convention::YAW_PITCH_ROLL;
+                // (what, output size per record, exact?, the call on a backend)
+                #[allow(clippy::type_complexity)]
+                let calls: Vec<(&str, usize, bool, Box<dyn Fn(Batch, &mut [$R])>)> = vec![
+                    (
+                        "quat_to_mat3",
+                        9,
+                        true,
+                        Box::new(|b, o| b.quat_to_mat3(&qa, o).unwrap()),
+                    ),
+                    (
+                        "quat_to_mat3_colmajor",
+                        9,
+                        true,
+                        Box::new(|b, o| b.quat_to_mat3_colmajor(&qa, o).unwrap()),
+                    ),
+                    // Not bit for bit: the last bit differs between the backends (as before the
+                    // wasm transposes).
+                    (
+                        "mat3_to_quat",
+                        4,
+                        false,
+                        Box::new(|b, o| b.mat3_to_quat(&m9, o).unwrap()),
+                    ),
+                    (
+                        "quat_mul",
+                        4,
+                        true,
+                        Box::new(|b, o| b.quat_mul(&qa, &qb, o).unwrap()),
+                    ),
+                    (
+                        "quat_mul_one_many",
+                        4,
+                        true,
+                        Box::new(|b, o| b.quat_mul_one_many(one.to_quat(), &qb, o).unwrap()),
+                    ),
+                    (
+                        "rotate",
+                        3,
+                        true,
+                        Box::new(|b, o| b.rotate(&qa, &v3, o).unwrap()),
+                    ),
+                    (
+                        "rotate_one",
+                        3,
+                        true,
+                        Box::new(|b, o| b.rotate_one(one, &v3, o).unwrap()),
+                    ),
+                    (
+                        "normalize",
+                        4,
+                        true,
+                        Box::new(|b, o| {
+                            b.normalize(&e3[..3 * n / 4 * 4], &mut o[..3 * n / 4 * 4])
+                                .unwrap();
+                        }),
+                    ),
+                    (
+                        "nlerp",
+                        4,
+                        true,
+                        Box::new(|b, o| b.nlerp(&qa, &qb, 0.3, o).unwrap()),
+                    ),
+                    (
+                        "euler_to_quat",
+                        4,
+                        false,
+                        Box::new(|b, o| b.euler_to_quat(conv, &e3, o).unwrap()),
+                    ),
+                    (
+                        "quat_to_euler",
+                        3,
+                        false,
+                        Box::new(|b, o| {
+                            b.quat_to_euler(ypr, &qa, o).unwrap();
+                        }),
+                    ),
+                    (
+                        "slerp",
+                        4,
+                        false,
+                        Box::new(|b, o| b.slerp(&qa, &qb, 0.3, o).unwrap()),
+                    ),
+                    (
+                        "slerp_many_t",
+                        4,
+                        false,
+                        Box::new(|b, o| b.slerp_many_t(one, two, &t1, o).unwrap()),
+                    ),
+                    (
+                        "rotvec_to_quat",
+                        4,
+                        false,
+                        Box::new(|b, o| b.rotvec_to_quat(&v3, o).unwrap()),
+                    ),
+                    (
+                        "quat_to_rotvec",
+                        3,
+                        false,
+                        Box::new(|b, o| b.quat_to_rotvec(&qa, o).unwrap()),
+                    ),
+                    (
+                        "axis_angle_to_quat",
+                        4,
+                        false,
+                        Box::new(|b, o| b.axis_angle_to_quat(&v3, &t1, o).unwrap()),
+                    ),
+                    (
+                        "quat_to_axis_angle",
+                        4,
+                        false,
+                        Box::new(|b, o| b.quat_to_axis_angle(&qa, o).unwrap()),
+                    ),
+                    (
+                        "sin_cos",
+                        2,
+                        false,
+                        Box::new(|b, o| b.sin_cos(&t1, o).unwrap()),
+                    ),
+                    (
+                        "atan2",
+                        1,
+                        false,
+                        Box::new(|b, o| b.atan2(&t1, &e3[..n], o).unwrap()),
+                    ),
+                ];
+                for (what, k, exact, call) in &calls {
+                    let (mut s, mut p) = (vec![0.0 as $R; k * n], vec![0.0 as $R; k * n]);
+                    call(simd, &mut s);
+                    call(scalar, &mut p);
+                    if *exact {
+                        let (sb, pb): (Vec<_>, Vec<_>) = (
+                            s.iter().map(|x| x.to_bits()).collect(),
+                            p.iter().map(|x| x.to_bits()).collect(),
+                        );
+                        assert_eq!(sb, pb, "{what} n = {n}: simd128 vs scalar, bit for bit");
+                    } else {
+                        for (i, (x, y)) in s.iter().zip(&p).enumerate() {
+                            let d = (f64::from(*x) - f64::from(*y)).abs();
+                            worst = worst.max(d);
+                            assert!(d <= $tol, "{what} n = {n} [{i}]: simd128 {x} vs scalar {y}");
+                        }
+                    }
+                }
+            }
+            wasm_bindgen_test::console_log!(
+                "measured {} simd128 vs scalar (polynomial kernels): {worst:.2e}",
+                stringify!($prec)
+            );
+        }
+    };
+}
+simd128_vs_scalar!(simd128_f32_kernels_match_the_scalar_backend, f32, f32, tol: 2e-6);
+simd128_vs_scalar!(simd128_f64_kernels_match_the_scalar_backend, f64, f64, tol: 4e-15);
