@@ -161,7 +161,8 @@ function options(where: string, opts: unknown, known: Known): Record<string, unk
   const o = opts as Record<string, unknown>;
   const { names, kinds } = known;
   for (const key in o) {
-    const i = names.indexOf(key);
+    let i = names.length - 1;
+    while (i >= 0 && names[i] !== key) i--;
     if (i < 0) {
       throw new TypeError(`${where}: unknown option ${JSON.stringify(key)} (known: ${names.length ? names.join(', ') : 'none'})`);
     }
