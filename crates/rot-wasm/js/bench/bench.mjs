@@ -4,9 +4,10 @@
 //   bash scripts/wasm.sh bench          (builds the package first)
 //   node crates/rot-wasm/js/bench/bench.mjs [--n 100000] [--markdown]
 //
-// Every row is nanoseconds per element (the best of several timed passes after warm-up: the
-// least disturbed by other work on the machine), and the
-// ratio is the time of the faster of gl-matrix / three.js divided by rot-wasm's.
+// Every row is nanoseconds per element: the median of PASSES timed passes after warm-up, the
+// implementations of a row timed in turn within each pass (so that load from other work on the
+// machine falls on all of them alike); the ratio is the time of the faster of gl-matrix /
+// three.js divided by rot-wasm's.
 import { glMatrix, mat3, quat, vec3 } from 'gl-matrix';
 import * as THREE from 'three';
 import * as rot from '../../pkg/dist/rot-wasm.mjs';
@@ -14,20 +15,31 @@ import * as rot from '../../pkg/dist/rot-wasm.mjs';
 const args = process.argv.slice(2);
 const N = Number(args[args.indexOf('--n') + 1] || 100000) || 100000;
 const markdown = args.includes('--markdown');
-const PASSES = 15;
+const PASSES = 25;
 
 glMatrix.setMatrixArrayType(Float32Array);
 
-/** Best (minimum) ns per element of `fn` (which processes N elements) over PASSES passes. */
-function time(fn) {
-  for (let i = 0; i < 5; i++) fn();
-  const t = [];
+const median = (xs) => {
+  const s = xs.slice().sort((a, b) => a - b);
+  return s[s.length >> 1];
+};
+
+/**
+ * Median ns per element of each function of `fns` (each processes N elements), timed in turn
+ * in each of PASSES passes after five warm-up passes.
+ */
+function timeAll(fns) {
+  const names = Object.keys(fns).filter((k) => fns[k] !== undefined);
+  for (let i = 0; i < 5; i++) for (const k of names) fns[k]();
+  const t = Object.fromEntries(names.map((k) => [k, []]));
   for (let p = 0; p < PASSES; p++) {
-    const t0 = process.hrtime.bigint();
-    fn();
-    t.push(Number(process.hrtime.bigint() - t0) / N);
+    for (const k of names) {
+      const t0 = process.hrtime.bigint();
+      fns[k]();
+      t[k].push(Number(process.hrtime.bigint() - t0) / N);
+    }
   }
-  return Math.min(...t);
+  return Object.fromEntries(names.map((k) => [k, median(t[k])]));
 }
 
 // Deterministic inputs (xorshift), in the layouts users have.
@@ -49,11 +61,23 @@ const out9 = new Float32Array(9 * N);
 const out16 = new Float32Array(16 * N);
 const T = 0.3;
 
+// The same inputs and outputs in WasmArrays (wasm memory: no copies in or out).
+const wasmArray = (src) => {
+  const w = rot.WasmArray.f32(src.length);
+  w.array.set(src);
+  return w;
+};
+const [wrad, wqa, wqb] = [wasmArray(rad), wasmArray(qa), wasmArray(qb)];
+const [w4, w3, w9] = [rot.WasmArray.f32(4 * N), rot.WasmArray.f32(3 * N), rot.WasmArray.f32(9 * N)];
+
 const rows = [];
-function row(name, times) {
-  const rivals = Object.entries(times).filter(([k]) => k !== 'rot' && times[k] !== undefined);
-  const best = Math.min(...rivals.map(([, v]) => v));
+const wasmRows = [];
+/** A row of typed-array batches and its WasmArray row, all timed in turn in each pass. */
+function row(name, fns) {
+  const times = timeAll(fns);
+  const best = Math.min(...['gl', 'three'].filter((k) => times[k] !== undefined).map((k) => times[k]));
   rows.push({ name, rot: times.rot, gl: times.gl, three: times.three, ratio: best / times.rot });
+  wasmRows.push({ name: `${name}, WasmArray`, rot: times.wasm, gl: times.gl, three: times.three, ratio: best / times.wasm });
 }
 
 // --- Euler (intrinsic ZYX = yaw, pitch, roll) → quaternion. gl-matrix's fromEuler(x, y, z) in
@@ -63,20 +87,21 @@ function row(name, times) {
   const e = new THREE.Euler();
   const tq = new THREE.Quaternion();
   row('Euler → quaternion (ZYX)', {
-    rot: time(() => rot.quatsFromEuler('ZYX', rad, out4)),
-    gl: time(() => {
+    rot: () => rot.quatsFromEuler('ZYX', rad, out4),
+    wasm: () => rot.quatsFromEuler('ZYX', wrad, w4),
+    gl: () => {
       for (let i = 0; i < N; i++) {
         quat.fromEuler(q, deg[3 * i + 2], deg[3 * i + 1], deg[3 * i]);
         out4.set(q, 4 * i);
       }
-    }),
-    three: time(() => {
+    },
+    three: () => {
       for (let i = 0; i < N; i++) {
         e.set(rad[3 * i + 2], rad[3 * i + 1], rad[3 * i], 'ZYX');
         tq.setFromEuler(e);
         tq.toArray(out4, 4 * i);
       }
-    }),
+    },
   });
 }
 
@@ -85,8 +110,9 @@ function row(name, times) {
   const e = new THREE.Euler();
   const tq = new THREE.Quaternion();
   row('quaternion → Euler (ZYX)', {
-    rot: time(() => rot.quatsToEuler('ZYX', qa, out3)),
-    three: time(() => {
+    rot: () => rot.quatsToEuler('ZYX', qa, out3),
+    wasm: () => rot.quatsToEuler('ZYX', wqa, w3),
+    three: () => {
       for (let i = 0; i < N; i++) {
         tq.fromArray(qa, 4 * i);
         e.setFromQuaternion(tq, 'ZYX');
@@ -94,7 +120,7 @@ function row(name, times) {
         out3[3 * i + 1] = e.y;
         out3[3 * i + 2] = e.x;
       }
-    }),
+    },
   });
 }
 
@@ -104,8 +130,9 @@ function row(name, times) {
   const y = quat.create();
   const r = quat.create();
   row('quaternion product', {
-    rot: time(() => rot.mulQuats(qa, qb, out4)),
-    gl: time(() => {
+    rot: () => rot.mulQuats(qa, qb, out4),
+    wasm: () => rot.mulQuats(wqa, wqb, w4),
+    gl: () => {
       for (let i = 0; i < N; i++) {
         const k = 4 * i;
         quat.set(x, qa[k], qa[k + 1], qa[k + 2], qa[k + 3]);
@@ -113,10 +140,10 @@ function row(name, times) {
         quat.multiply(r, x, y);
         out4.set(r, k);
       }
-    }),
-    three: time(() => {
+    },
+    three: () => {
       for (let i = 0; i < N; i++) THREE.Quaternion.multiplyQuaternionsFlat(out4, 4 * i, qa, 4 * i, qb, 4 * i);
-    }),
+    },
   });
 }
 
@@ -126,8 +153,9 @@ function row(name, times) {
   const y = quat.create();
   const r = quat.create();
   row('slerp', {
-    rot: time(() => rot.slerpQuats(qa, qb, T, out4)),
-    gl: time(() => {
+    rot: () => rot.slerpQuats(qa, qb, T, out4),
+    wasm: () => rot.slerpQuats(wqa, wqb, T, w4),
+    gl: () => {
       for (let i = 0; i < N; i++) {
         const k = 4 * i;
         quat.set(x, qa[k], qa[k + 1], qa[k + 2], qa[k + 3]);
@@ -135,10 +163,10 @@ function row(name, times) {
         quat.slerp(r, x, y, T);
         out4.set(r, k);
       }
-    }),
-    three: time(() => {
+    },
+    three: () => {
       for (let i = 0; i < N; i++) THREE.Quaternion.slerpFlat(out4, 4 * i, qa, 4 * i, qb, 4 * i, T);
-    }),
+    },
   });
 }
 
@@ -149,49 +177,27 @@ function row(name, times) {
   const tq = new THREE.Quaternion();
   const m4 = new THREE.Matrix4();
   row('quaternion → matrix', {
-    rot: time(() => rot.quatsToMatrices(qa, { columnMajor: true }, out9)),
-    gl: time(() => {
+    rot: () => rot.quatsToMatrices(qa, { columnMajor: true }, out9),
+    wasm: () => rot.quatsToMatrices(wqa, { columnMajor: true }, w9),
+    gl: () => {
       for (let i = 0; i < N; i++) {
         const k = 4 * i;
         quat.set(x, qa[k], qa[k + 1], qa[k + 2], qa[k + 3]);
         mat3.fromQuat(m, x);
         out9.set(m, 9 * i);
       }
-    }),
-    three: time(() => {
+    },
+    three: () => {
       for (let i = 0; i < N; i++) {
         tq.fromArray(qa, 4 * i);
         m4.makeRotationFromQuaternion(tq);
         m4.toArray(out16, 16 * i);
       }
-    }),
+    },
   });
 }
 
-// --- The same batch work with the data in WasmArrays (wasm memory: no copies in or out).
-{
-  const wa = (src) => {
-    const w = rot.WasmArray.f32(src.length);
-    w.array.set(src);
-    return w;
-  };
-  const [wrad, wqa, wqb] = [wa(rad), wa(qa), wa(qb)];
-  const [w4, w3, w9] = [rot.WasmArray.f32(4 * N), rot.WasmArray.f32(3 * N), rot.WasmArray.f32(9 * N)];
-  const resident = [
-    () => rot.quatsFromEuler('ZYX', wrad, w4),
-    () => rot.quatsToEuler('ZYX', wqa, w3),
-    () => rot.mulQuats(wqa, wqb, w4),
-    () => rot.slerpQuats(wqa, wqb, T, w4),
-    () => rot.quatsToMatrices(wqa, { columnMajor: true }, w9),
-  ];
-  const copied = rows.slice();
-  resident.forEach((fn, k) => {
-    const r = copied[k];
-    const rv = time(fn);
-    const best = Math.min(...[r.gl, r.three].filter((x) => x !== undefined));
-    rows.push({ name: `${r.name}, WasmArray`, rot: rv, gl: r.gl, three: r.three, ratio: best / rv });
-  });
-}
+rows.push(...wasmRows);
 
 // --- Object API, per call: f64 Rotation objects (immutable: every result is a new object or
 // array unless `out` is given) against the idiomatic gl-matrix call, which writes into `out`.
@@ -209,7 +215,7 @@ const objects = [];
   const o3 = [0, 0, 0];
   const cm = { columnMajor: true };
   const deg1 = { degrees: true };
-  const per = (fn) => time(() => { for (let k = 0; k < N / M; k++) fn(); });
+  const per = (fn) => () => { for (let k = 0; k < N / M; k++) fn(); };
   const pairs = [
     ['a.mul(b) (new Rotation)', 'quat.multiply', () => { for (let i = 1; i < M; i++) rs[i].mul(rs[i - 1]); },
       () => { for (let i = 1; i < M; i++) quat.multiply(g, gq[i], gq[i - 1]); }],
@@ -226,12 +232,15 @@ const objects = [];
     ['r.apply([x, y, z]) (new input and output arrays)', 'vec3.transformQuat', () => { for (let i = 0; i < M; i++) rs[i].apply([1, 2, 3]); },
       () => { for (let i = 0; i < M; i++) vec3.transformQuat(gv, v, gq[i]); }],
   ];
-  for (const [name, glName, a, b] of pairs) objects.push({ name, glName, rot: per(a), gl: per(b) });
+  for (const [name, glName, a, b] of pairs) {
+    const t = timeAll({ rot: per(a), gl: per(b) });
+    objects.push({ name, glName, rot: t.rot, gl: t.gl });
+  }
 }
 
 const f = (x) => (x === undefined ? '—' : x.toFixed(1));
 if (markdown) {
-  console.log(`Node ${process.version}, N = ${N}, ns per element (best of ${PASSES} passes), ratio = faster rival / rot-wasm:\n`);
+  console.log(`Node ${process.version}, N = ${N}, ns per element (median of ${PASSES} passes, a row's implementations timed in turn), ratio = faster rival / rot-wasm:\n`);
   console.log('| batch, f32 (Float32Array in and out; WasmArray: data in wasm memory) | rot-wasm | gl-matrix 3.4.4 | three.js 0.187 | ratio |');
   console.log('|---|---:|---:|---:|---:|');
   for (const r of rows) console.log(`| ${r.name} | ${f(r.rot)} | ${f(r.gl)} | ${f(r.three)} | **${r.ratio.toFixed(1)}×** |`);
@@ -239,7 +248,7 @@ if (markdown) {
   console.log('|---|---:|---:|---:|');
   for (const o of objects) console.log(`| \`${o.name}\` vs \`${o.glName}\` | ${f(o.rot)} | ${f(o.gl)} | ${(o.rot / o.gl).toFixed(1)}× |`);
 } else {
-  console.log(`Node ${process.version}, N = ${N}, ns/element (best of ${PASSES})`);
+  console.log(`Node ${process.version}, N = ${N}, ns/element (median of ${PASSES})`);
   console.table(rows.map((r) => ({ ...r, rot: +f(r.rot), gl: r.gl && +f(r.gl), three: r.three && +f(r.three), ratio: +r.ratio.toFixed(2) })));
   console.table(objects.map((o) => ({ name: o.name, rot: +f(o.rot), gl: +f(o.gl), 'rot/gl': +(o.rot / o.gl).toFixed(2) })));
 }
