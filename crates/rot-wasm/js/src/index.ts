@@ -326,17 +326,9 @@ function fill9<T extends NumberArray>(out: T): T {
 }
 
 function fill16<T extends NumberArray>(out: T): T {
+  fill9(out);
   const h = h64();
   const o = OUT;
-  out[0] = h[o];
-  out[1] = h[o + 1];
-  out[2] = h[o + 2];
-  out[3] = h[o + 3];
-  out[4] = h[o + 4];
-  out[5] = h[o + 5];
-  out[6] = h[o + 6];
-  out[7] = h[o + 7];
-  out[8] = h[o + 8];
   out[9] = h[o + 9];
   out[10] = h[o + 10];
   out[11] = h[o + 11];
