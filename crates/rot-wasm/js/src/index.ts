@@ -1061,16 +1061,47 @@ interface Input {
  */
 const BLOCK = 2048;
 
-/** A batch kernel call: precision, element count, and the element count of each input (1 or `n`). */
-type BatchKernel = (double: boolean, n: number, counts: number[]) => number;
+/**
+ * A batch kernel call: precision, element count, and the element counts of inputs 0–2 (1 or
+ * `n`; 0 for an input that is not there).
+ */
+type BatchKernel = (double: boolean, n: number, c0: number, c1: number, c2: number) => number;
+
+/** Element count of input `k` for a call on `bn` of the `n` elements (1 stays 1). */
+function countOf(inputs: Input[], k: number, n: number, bn: number): number {
+  if (k >= inputs.length) return 0;
+  const c = inputs[k].count;
+  return c === n ? bn : c;
+}
+
+/** The refusal of the kernel call that covered the elements from `first` on. */
+function batchFailure(where: string, inputs: Input[], n: number, first: number): RangeError {
+  const e = raw.error_index();
+  if (e < 0) return refused(where, `${n} elements`);
+  const i = e + first;
+  const parts = inputs.map((inp) => {
+    const at = inp.count === 1 ? 0 : i;
+    const s = inp.stride;
+    const data = inp.arg instanceof WasmArray ? inp.arg.array : inp.data;
+    return `${inp.name}[${at * s}..${at * s + s}] = ${show(data.subarray(at * s, at * s + s))}`;
+  });
+  return refused(where, `element ${i} (${parts.join(', ')})`);
+}
+
+/** How many times `w` is among the inputs' arguments and `outArg`. */
+function uses(w: unknown, inputs: Input[], outArg: unknown): number {
+  let k = outArg === w ? 1 : 0;
+  for (let i = 0; i < inputs.length; i++) if (inputs[i].arg === w) k++;
+  return k;
+}
 
 /**
  * Puts the inputs into slots 0.. (a WasmArray is lent, a typed array copied), runs `kernel`
  * (which returns a status), and puts slot 3 into the result (a WasmArray `out` is lent, so the
- * kernel writes it in place). Typed arrays only, and more than one block of them: copied in,
- * computed and copied out block by block (through buffers of one block). On a refusal, names
- * the element and shows its numbers in every input; `out` may then hold results of the
- * elements before it.
+ * kernel writes it in place; a WasmArray given more than once, say as input and out, is copied,
+ * not lent). Typed arrays of more than one block are copied in, computed and copied out block
+ * by block (through buffers of one block). On a refusal, names the element and shows its
+ * numbers in every input; `out` may then hold results of the elements before it.
  */
 function runBatch<T extends Floats>(
   where: string,
@@ -1092,60 +1123,51 @@ function runBatch<T extends Floats>(
   const double = (ctor as unknown) === Float64Array;
   const reserve = double ? raw.buffer_f64 : raw.buffer_f32;
   const bytes = double ? 8 : 4;
-  /** The refusal of the kernel call that covered elements from `first` on. */
-  const failed = (first: number): RangeError => {
-    const e = raw.error_index();
-    if (e < 0) return refused(where, `${n} elements`);
-    const i = e + first;
-    const parts = inputs.map((inp) => {
-      const at = inp.count === 1 ? 0 : i;
-      const s = inp.stride;
-      const data = inp.arg instanceof WasmArray ? inp.arg.array : inp.data;
-      return `${inp.name}[${at * s}..${at * s + s}] = ${show(data.subarray(at * s, at * s + s))}`;
-    });
-    return refused(where, `element ${i} (${parts.join(', ')})`);
-  };
-  // A WasmArray given more than once (say as input and out) is copied, not lent.
-  const args: unknown[] = [...inputs.map((i) => i.arg), outArg];
-  const lendable = (w: unknown) => w instanceof WasmArray && args.indexOf(w) === args.lastIndexOf(w);
-  if (n > BLOCK && !args.some(lendable)) {
-    // Typed arrays: block by block, through buffers of one block.
-    const ptrs = inputs.map((inp, k) => {
-      const p = reserve(k, (inp.count === n ? BLOCK : inp.count) * inp.stride);
-      if (p === 0) throw refused(where, inp.name);
-      return p / bytes;
-    });
-    const op = reserve(3, BLOCK * outStride) / bytes;
+  const m = inputs.length;
+  let wasm = outArg instanceof WasmArray;
+  for (let k = 0; k < m; k++) wasm ||= inputs[k].arg instanceof WasmArray;
+  if (!wasm) {
+    // Typed arrays only: copied, in blocks when there is more than one.
+    const block = Math.min(n, BLOCK);
+    const p0 = m > 0 ? reserve(0, (inputs[0].count === n ? block : inputs[0].count) * inputs[0].stride) : 1;
+    const p1 = m > 1 ? reserve(1, (inputs[1].count === n ? block : inputs[1].count) * inputs[1].stride) : 1;
+    const p2 = m > 2 ? reserve(2, (inputs[2].count === n ? block : inputs[2].count) * inputs[2].stride) : 1;
+    if (p0 === 0 || p1 === 0 || p2 === 0) throw refused(where, inputs[p0 === 0 ? 0 : p1 === 0 ? 1 : 2].name);
+    const op = reserve(3, block * outStride) / bytes;
     if (op === 0) throw refused(where, 'out');
+    const ptrs = [p0 / bytes, p1 / bytes, p2 / bytes];
     const result = (outView as T | undefined) ?? new ctor(len);
     // Reserving may grow memory (and so may a kernel call): take the views after it.
     let heap = double ? h64() : h32();
-    for (let k = 0; k < inputs.length; k++) if (inputs[k].count !== n) heap.set(inputs[k].data, ptrs[k]);
-    const counts = inputs.map((inp) => inp.count);
-    for (let first = 0; first < n; first += BLOCK) {
+    for (let k = 0; k < m; k++) if (inputs[k].count !== n || n <= BLOCK) copyIn(heap, inputs[k].data, ptrs[k]);
+    for (let first = 0; first < n || first === 0; first += BLOCK) {
       const end = Math.min(n, first + BLOCK);
       const bn = end - first;
-      for (let k = 0; k < inputs.length; k++) {
-        const inp = inputs[k];
-        if (inp.count === n) {
-          heap.set(inp.data.subarray(first * inp.stride, end * inp.stride), ptrs[k]);
-          counts[k] = bn;
+      if (n > BLOCK) {
+        for (let k = 0; k < m; k++) {
+          const inp = inputs[k];
+          if (inp.count === n) copyIn(heap, inp.data.subarray(first * inp.stride, end * inp.stride), ptrs[k]);
         }
       }
-      if (kernel(double, bn, counts) !== 0) throw failed(first);
+      if (kernel(double, bn, countOf(inputs, 0, n, bn), countOf(inputs, 1, n, bn), countOf(inputs, 2, n, bn)) !== 0) {
+        throw batchFailure(where, inputs, n, first);
+      }
       heap = double ? h64() : h32();
-      result.set(heap.subarray(op, op + bn * outStride), first * outStride);
+      copyOut(result, first * outStride, heap, op, bn * outStride);
+      if (end >= n) break;
     }
     return result;
   }
+  // WasmArrays are lent (swapped into the slots, no copy), typed arrays copied, all at once.
   const lent: [WasmArray, number][] = [];
   const lend = (w: WasmArray, slot: number) => {
     if (!swapInto(w, slot)) throw new RangeError(`${where}: the batch buffers are in use (re-entrant call)`);
     lent.push([w, slot]);
   };
+  const lendable = (w: unknown) => w instanceof WasmArray && uses(w, inputs, outArg) === 1;
   try {
     const ptrs: number[] = [];
-    for (let k = 0; k < inputs.length; k++) {
+    for (let k = 0; k < m; k++) {
       if (lendable(inputs[k].arg)) {
         ptrs.push(-1);
         continue;
@@ -1158,25 +1180,47 @@ function runBatch<T extends Floats>(
     if (!outLent && reserve(3, len) === 0) throw refused(where, 'out');
     // Reserving may grow memory: take the views after it.
     const heap = double ? h64() : h32();
-    for (let k = 0; k < inputs.length; k++) {
-      if (ptrs[k] >= 0) heap.set(inputs[k].data, ptrs[k] / bytes);
+    for (let k = 0; k < m; k++) {
+      if (ptrs[k] >= 0) copyIn(heap, inputs[k].data, ptrs[k] / bytes);
     }
-    for (let k = 0; k < inputs.length; k++) if (ptrs[k] < 0) lend(inputs[k].arg as WasmArray, k);
+    for (let k = 0; k < m; k++) if (ptrs[k] < 0) lend(inputs[k].arg as WasmArray, k);
     if (outLent) lend(outArg as WasmArray, 3);
-    const status = kernel(double, n, inputs.map((inp) => inp.count));
+    const status = kernel(double, n, countOf(inputs, 0, n, n), countOf(inputs, 1, n, n), countOf(inputs, 2, n, n));
     while (lent.length > 0) {
       const [w, slot] = lent.pop() as [WasmArray, number];
       swapInto(w, slot);
     }
-    if (status !== 0) throw failed(0);
+    if (status !== 0) throw batchFailure(where, inputs, n, 0);
     if (outLent) return (outArg as WasmArray<T>).array;
     const result = (outView as T | undefined) ?? new ctor(len);
     const from = reserve(3, len) / bytes;
-    result.set((double ? h64() : h32()).subarray(from, from + len));
+    copyOut(result, 0, double ? h64() : h32(), from, len);
     return result;
   } finally {
     for (const [w, slot] of lent.reverse()) swapInto(w, slot);
   }
+}
+
+/** Below this many numbers a loop copies faster than `TypedArray.set` (a call of ~30 ns). */
+const SMALL = 32;
+
+/** `dst[at..] = src` (a loop for a few numbers, else `set`). */
+function copyIn(dst: Floats, src: Floats, at: number): void {
+  const n = src.length;
+  if (n > SMALL) {
+    dst.set(src, at);
+    return;
+  }
+  for (let i = 0; i < n; i++) dst[at + i] = src[i];
+}
+
+/** `dst[at..at + len] = src[from..from + len]` (a loop for a few numbers, else `set`). */
+function copyOut(dst: Floats, at: number, src: Floats, from: number, len: number): void {
+  if (len > SMALL) {
+    dst.set(src.subarray(from, from + len), at);
+    return;
+  }
+  for (let i = 0; i < len; i++) dst[at + i] = src[from + i];
 }
 
 /** The count of a broadcastable quaternion input (1 or `n`). */
@@ -1288,7 +1332,7 @@ export function mulQuats<T extends Floats>(a: BatchArray<T>, b: BatchArray<T>, o
     4,
     n,
     out,
-    (d, bn, c) => raw.mul_quats(d, bn, c[0], c[1], o.scalarFirst === true),
+    (d, bn, ca, cb) => raw.mul_quats(d, bn, ca, cb, o.scalarFirst === true),
   );
 }
 
@@ -1318,7 +1362,7 @@ export function rotateVectors<T extends Floats>(quats: BatchArray<T>, vectors: B
     3,
     n,
     out,
-    (d, bn, c) => raw.rotate_vectors(d, bn, c[0], o.scalarFirst === true),
+    (d, bn, cq) => raw.rotate_vectors(d, bn, cq, o.scalarFirst === true),
   );
 }
 
@@ -1355,7 +1399,7 @@ export function slerpQuats<T extends Floats>(a: BatchArray<T>, b: BatchArray<T>,
   const nb = quatCount(where, 'b', bv, n, 'element');
   inputs.push({ name: 'a', data: av, arg: a, stride: 4, count: na }, { name: 'b', data: bv, arg: b, stride: 4, count: nb });
   if (tv !== undefined) inputs.push({ name: 't', data: tv, arg: t, stride: 1, count: nt });
-  return runBatch(where, ctor, inputs, 4, n, out, (d, bn, c) => raw.slerp_quats(d, bn, c[0], c[1], nt === 0 ? 0 : c[2], ts, o.scalarFirst === true));
+  return runBatch(where, ctor, inputs, 4, n, out, (d, bn, ca, cb, ct) => raw.slerp_quats(d, bn, ca, cb, ct, ts, o.scalarFirst === true));
 }
 
 // -------------------------------------------------------------------------------------------
