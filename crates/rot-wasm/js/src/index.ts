@@ -136,37 +136,53 @@ function rotation(where: string, name: string, v: unknown): Rotation {
 type OptionKind = 'boolean' | 'number';
 
 /**
+ * The options a function knows and their types: names and kinds in two arrays (a scan of one to
+ * three names by identity is faster than a keyed lookup, which the many option sets make
+ * megamorphic).
+ */
+interface Known {
+  readonly names: readonly string[];
+  readonly kinds: readonly OptionKind[];
+}
+
+function known(kinds: Record<string, OptionKind>): Known {
+  return { names: Object.keys(kinds), kinds: Object.values(kinds) };
+}
+
+/**
  * Checks an options object: `undefined` or a plain object whose keys are all known and of the
  * right type (a misspelt option would otherwise be ignored quietly).
  */
-function options(where: string, opts: unknown, known: Record<string, OptionKind>): Record<string, unknown> {
+function options(where: string, opts: unknown, known: Known): Record<string, unknown> {
   if (opts === undefined) return NO_OPTIONS;
-  if (opts === null || typeof opts !== 'object' || Array.isArray(opts) || ArrayBuffer.isView(opts)) {
-    throw new TypeError(`${where}: options must be an object like { ${Object.keys(known).join(', ')} }, got ${typeName(opts)}`);
+  if (typeof opts !== 'object' || opts === null || Array.isArray(opts) || ArrayBuffer.isView(opts)) {
+    throw new TypeError(`${where}: options must be an object like { ${known.names.join(', ')} }, got ${typeName(opts)}`);
   }
   const o = opts as Record<string, unknown>;
+  const { names, kinds } = known;
   for (const key in o) {
-    const kind = known[key];
-    if (kind === undefined) {
-      const names = Object.keys(known);
+    let i = names.length - 1;
+    while (i >= 0 && names[i] !== key) i--;
+    if (i < 0) {
       throw new TypeError(`${where}: unknown option ${JSON.stringify(key)} (known: ${names.length ? names.join(', ') : 'none'})`);
     }
     const value = o[key];
-    if (value !== undefined && typeof value !== kind) {
-      throw new TypeError(`${where}: option ${key} must be a ${kind}, got ${typeName(value)}`);
+    if (value !== undefined && typeof value !== kinds[i]) {
+      throw new TypeError(`${where}: option ${key} must be a ${kinds[i]}, got ${typeName(value)}`);
     }
   }
   return o;
 }
 const NO_OPTIONS: Record<string, unknown> = Object.freeze({}) as Record<string, unknown>;
 
-const QUAT_OPTS = { scalarFirst: 'boolean' } as const;
-const AS_QUAT_OPTS = { scalarFirst: 'boolean', canonical: 'boolean' } as const;
-const DEG_OPTS = { degrees: 'boolean' } as const;
-const MATRIX_OPTS = { columnMajor: 'boolean' } as const;
-const FROM_MATRIX_OPTS = { columnMajor: 'boolean', orthonormalize: 'boolean', tolerance: 'number' } as const;
-const BATCH_EULER_OPTS = { degrees: 'boolean', scalarFirst: 'boolean' } as const;
-const BATCH_MATRIX_OPTS = { columnMajor: 'boolean', scalarFirst: 'boolean' } as const;
+const QUAT_OPTS = known({ scalarFirst: 'boolean' });
+const AS_QUAT_OPTS = known({ scalarFirst: 'boolean', canonical: 'boolean' });
+const DEG_OPTS = known({ degrees: 'boolean' });
+const MATRIX_OPTS = known({ columnMajor: 'boolean' });
+const FROM_MATRIX_OPTS = known({ columnMajor: 'boolean', orthonormalize: 'boolean', tolerance: 'number' });
+const BATCH_EULER_OPTS = known({ degrees: 'boolean', scalarFirst: 'boolean' });
+const SAMPLE_OPTS = known({ slerp: 'boolean' });
+const BATCH_MATRIX_OPTS = known({ columnMajor: 'boolean', scalarFirst: 'boolean' });
 
 /** Convention text → index in rot-core's `Convention::ALL` (parsed by rot-core, cached). */
 const conventions = new Map<string, number>();
@@ -293,17 +309,33 @@ function fill4<T extends NumberArray>(out: T): T {
   return out;
 }
 
+// Unrolled: a loop of 9 or 16 copies costs V8 about twice as much.
 function fill9<T extends NumberArray>(out: T): T {
   const h = h64();
   const o = OUT;
-  for (let i = 0; i < 9; i++) out[i] = h[o + i];
+  out[0] = h[o];
+  out[1] = h[o + 1];
+  out[2] = h[o + 2];
+  out[3] = h[o + 3];
+  out[4] = h[o + 4];
+  out[5] = h[o + 5];
+  out[6] = h[o + 6];
+  out[7] = h[o + 7];
+  out[8] = h[o + 8];
   return out;
 }
 
 function fill16<T extends NumberArray>(out: T): T {
+  fill9(out);
   const h = h64();
   const o = OUT;
-  for (let i = 0; i < 16; i++) out[i] = h[o + i];
+  out[9] = h[o + 9];
+  out[10] = h[o + 10];
+  out[11] = h[o + 11];
+  out[12] = h[o + 12];
+  out[13] = h[o + 13];
+  out[14] = h[o + 14];
+  out[15] = h[o + 15];
   return out;
 }
 
@@ -815,7 +847,7 @@ export class RotationSpline {
   sample(times: Float64Array, opts?: { slerp?: boolean }, out?: Float64Array): Float64Array {
     const where = 'RotationSpline.sample';
     if (!(times instanceof Float64Array)) throw new TypeError(`${where}: times must be a Float64Array, got ${typeName(times)}`);
-    const o = options(where, opts, { slerp: 'boolean' });
+    const o = options(where, opts, SAMPLE_OPTS);
     const n = times.length;
     const result = outArrayFor(where, out, Float64Array, 4 * n, 'out');
     const tp = raw.buffer_f64(0, n);
@@ -830,6 +862,72 @@ export class RotationSpline {
     result.set(h64().subarray(op, op + 4 * n));
     return result;
   }
+}
+
+// -------------------------------------------------------------------------------------------
+// Spherical coordinates
+
+/**
+ * Where spherical coordinates are degenerate: `'pole'` on the polar axis (x = y = 0, r > 0: the
+ * azimuth is undefined and reported as 0), `'origin'` at the origin (both angles reported as 0),
+ * else `'none'`.
+ */
+export type SphericalSingularity = 'none' | 'pole' | 'origin';
+
+/**
+ * Spherical coordinates (ISO 80000-2, the physics convention): radius `r ≥ 0`, polar angle
+ * `theta` from +z in `[0, π]`, azimuth `phi` from +x toward +y in `(−π, π]`.
+ */
+export interface Spherical {
+  /** Distance from the origin. */
+  r: number;
+  /** Polar angle from +z, `[0, π]` (or `[0, 180]` degrees). */
+  theta: number;
+  /** Azimuth from +x toward +y, `(−π, π]` (or `(−180, 180]` degrees). */
+  phi: number;
+}
+
+/** What {@link sphericalFromCartesian} returns: the coordinates and where they are degenerate. */
+export interface SphericalResult extends Spherical {
+  /** `'pole'` (then `phi` is 0), `'origin'` (then `theta` and `phi` are 0) or `'none'`. */
+  singularity: SphericalSingularity;
+}
+
+const SINGULARITIES: readonly SphericalSingularity[] = ['none', 'pole', 'origin'];
+
+/**
+ * The Cartesian point `[r sinθ cosφ, r sinθ sinφ, r cosθ]` of the spherical coordinates
+ * `(r, theta, phi)` (ISO 80000-2; angles in radians unless `degrees`). Angles outside their
+ * canonical ranges are accepted and name the point they reach (rot-core's `Spherical::new`).
+ * @throws TypeError for a non-number; RangeError for NaN or infinite input or `r < 0`.
+ */
+export function sphericalToCartesian(r: number, theta: number, phi: number, opts?: DegreesOptions): Vec3 {
+  const where = 'sphericalToCartesian';
+  number(where, 'r', r);
+  number(where, 'theta', theta);
+  number(where, 'phi', phi);
+  const o = options(where, opts, DEG_OPTS);
+  if (raw.spherical_to_cartesian(r, theta, phi, o.degrees === true) !== 0) {
+    throw refused(where, `r = ${r}, theta = ${theta}, phi = ${phi}`);
+  }
+  return out3();
+}
+
+/**
+ * The canonical spherical coordinates of the point `v` (3 numbers; ISO 80000-2, angles in
+ * radians unless `degrees`): `r = |v|`, `theta = atan2(hypot(x, y), z)`, `phi = atan2(y, x)`
+ * (rot-core's `Spherical::from_cartesian`: no overflow or underflow in `r`, `−π` reported as
+ * `π`), and whether `v` is on the polar axis or at the origin.
+ * @throws TypeError for a non-array; RangeError for a length other than 3, NaN or infinite
+ * components, or `|v|` beyond the largest finite number.
+ */
+export function sphericalFromCartesian(v: Numbers, opts?: DegreesOptions): SphericalResult {
+  const where = 'sphericalFromCartesian';
+  numbers(where, 'v', v, 3);
+  const o = options(where, opts, DEG_OPTS);
+  if (raw.spherical_from_cartesian(v[0], v[1], v[2], o.degrees === true) !== 0) throw refused(where, `v = ${show(v)}`);
+  const [r, theta, phi, flag] = out4();
+  return { r, theta, phi, singularity: SINGULARITIES[flag] ?? 'none' };
 }
 
 // -------------------------------------------------------------------------------------------
@@ -957,10 +1055,53 @@ interface Input {
 }
 
 /**
+ * Elements per block when typed arrays are copied in and out: each block is copied into the
+ * wasm buffers, computed and copied out while it is still in the cache (the same size as the
+ * wasm side's blocks, `BLOCK` in src/lib.rs).
+ */
+const BLOCK = 2048;
+
+/**
+ * A batch kernel call: precision, element count, and the element counts of inputs 0–2 (1 or
+ * `n`; 0 for an input that is not there).
+ */
+type BatchKernel = (double: boolean, n: number, c0: number, c1: number, c2: number) => number;
+
+/** Element count of input `k` for a call on `bn` of the `n` elements (1 stays 1). */
+function countOf(inputs: Input[], k: number, n: number, bn: number): number {
+  if (k >= inputs.length) return 0;
+  const c = inputs[k].count;
+  return c === n ? bn : c;
+}
+
+/** The refusal of the kernel call that covered the elements from `first` on. */
+function batchFailure(where: string, inputs: Input[], n: number, first: number): RangeError {
+  const e = raw.error_index();
+  if (e < 0) return refused(where, `${n} elements`);
+  const i = e + first;
+  const parts = inputs.map((inp) => {
+    const at = inp.count === 1 ? 0 : i;
+    const s = inp.stride;
+    const data = inp.arg instanceof WasmArray ? inp.arg.array : inp.data;
+    return `${inp.name}[${at * s}..${at * s + s}] = ${show(data.subarray(at * s, at * s + s))}`;
+  });
+  return refused(where, `element ${i} (${parts.join(', ')})`);
+}
+
+/** How many times `w` is among the inputs' arguments and `outArg`. */
+function uses(w: unknown, inputs: Input[], outArg: unknown): number {
+  let k = outArg === w ? 1 : 0;
+  for (let i = 0; i < inputs.length; i++) if (inputs[i].arg === w) k++;
+  return k;
+}
+
+/**
  * Puts the inputs into slots 0.. (a WasmArray is lent, a typed array copied), runs `kernel`
  * (which returns a status), and puts slot 3 into the result (a WasmArray `out` is lent, so the
- * kernel writes it in place). On a refusal, names the element and shows its numbers in every
- * input.
+ * kernel writes it in place; a WasmArray given more than once, say as input and out, is copied,
+ * not lent). Typed arrays of more than one block are copied in, computed and copied out block
+ * by block (through buffers of one block). On a refusal, names the element and shows its
+ * numbers in every input; `out` may then hold results of the elements before it.
  */
 function runBatch<T extends Floats>(
   where: string,
@@ -969,7 +1110,7 @@ function runBatch<T extends Floats>(
   outStride: number,
   n: number,
   outArg: unknown,
-  kernel: (double: boolean) => number,
+  kernel: BatchKernel,
 ): T {
   const len = outStride * n;
   const outView = outArg instanceof WasmArray ? (outArg.array as unknown) : outArg;
@@ -981,17 +1122,52 @@ function runBatch<T extends Floats>(
   }
   const double = (ctor as unknown) === Float64Array;
   const reserve = double ? raw.buffer_f64 : raw.buffer_f32;
-  // A WasmArray given more than once (say as input and out) is copied, not lent.
-  const args: unknown[] = [...inputs.map((i) => i.arg), outArg];
-  const lendable = (w: unknown) => w instanceof WasmArray && args.indexOf(w) === args.lastIndexOf(w);
+  const bytes = double ? 8 : 4;
+  const m = inputs.length;
+  let wasm = outArg instanceof WasmArray;
+  for (let k = 0; k < m; k++) wasm ||= inputs[k].arg instanceof WasmArray;
+  if (!wasm) {
+    // Typed arrays only: copied, in blocks when there is more than one.
+    const block = Math.min(n, BLOCK);
+    const p0 = m > 0 ? reserve(0, (inputs[0].count === n ? block : inputs[0].count) * inputs[0].stride) : 1;
+    const p1 = m > 1 ? reserve(1, (inputs[1].count === n ? block : inputs[1].count) * inputs[1].stride) : 1;
+    const p2 = m > 2 ? reserve(2, (inputs[2].count === n ? block : inputs[2].count) * inputs[2].stride) : 1;
+    if (p0 === 0 || p1 === 0 || p2 === 0) throw refused(where, inputs[p0 === 0 ? 0 : p1 === 0 ? 1 : 2].name);
+    const op = reserve(3, block * outStride) / bytes;
+    if (op === 0) throw refused(where, 'out');
+    const ptrs = [p0 / bytes, p1 / bytes, p2 / bytes];
+    const result = (outView as T | undefined) ?? new ctor(len);
+    // Reserving may grow memory (and so may a kernel call): take the views after it.
+    let heap = double ? h64() : h32();
+    for (let k = 0; k < m; k++) if (inputs[k].count !== n || n <= BLOCK) copyIn(heap, inputs[k].data, ptrs[k]);
+    for (let first = 0; first < n || first === 0; first += BLOCK) {
+      const end = Math.min(n, first + BLOCK);
+      const bn = end - first;
+      if (n > BLOCK) {
+        for (let k = 0; k < m; k++) {
+          const inp = inputs[k];
+          if (inp.count === n) copyIn(heap, inp.data.subarray(first * inp.stride, end * inp.stride), ptrs[k]);
+        }
+      }
+      if (kernel(double, bn, countOf(inputs, 0, n, bn), countOf(inputs, 1, n, bn), countOf(inputs, 2, n, bn)) !== 0) {
+        throw batchFailure(where, inputs, n, first);
+      }
+      heap = double ? h64() : h32();
+      copyOut(result, first * outStride, heap, op, bn * outStride);
+      if (end >= n) break;
+    }
+    return result;
+  }
+  // WasmArrays are lent (swapped into the slots, no copy), typed arrays copied, all at once.
   const lent: [WasmArray, number][] = [];
   const lend = (w: WasmArray, slot: number) => {
     if (!swapInto(w, slot)) throw new RangeError(`${where}: the batch buffers are in use (re-entrant call)`);
     lent.push([w, slot]);
   };
+  const lendable = (w: unknown) => w instanceof WasmArray && uses(w, inputs, outArg) === 1;
   try {
     const ptrs: number[] = [];
-    for (let k = 0; k < inputs.length; k++) {
+    for (let k = 0; k < m; k++) {
       if (lendable(inputs[k].arg)) {
         ptrs.push(-1);
         continue;
@@ -1004,36 +1180,47 @@ function runBatch<T extends Floats>(
     if (!outLent && reserve(3, len) === 0) throw refused(where, 'out');
     // Reserving may grow memory: take the views after it.
     const heap = double ? h64() : h32();
-    const bytes = double ? 8 : 4;
-    for (let k = 0; k < inputs.length; k++) {
-      if (ptrs[k] >= 0) heap.set(inputs[k].data, ptrs[k] / bytes);
+    for (let k = 0; k < m; k++) {
+      if (ptrs[k] >= 0) copyIn(heap, inputs[k].data, ptrs[k] / bytes);
     }
-    for (let k = 0; k < inputs.length; k++) if (ptrs[k] < 0) lend(inputs[k].arg as WasmArray, k);
+    for (let k = 0; k < m; k++) if (ptrs[k] < 0) lend(inputs[k].arg as WasmArray, k);
     if (outLent) lend(outArg as WasmArray, 3);
-    const status = kernel(double);
+    const status = kernel(double, n, countOf(inputs, 0, n, n), countOf(inputs, 1, n, n), countOf(inputs, 2, n, n));
     while (lent.length > 0) {
       const [w, slot] = lent.pop() as [WasmArray, number];
       swapInto(w, slot);
     }
-    if (status !== 0) {
-      const i = raw.error_index();
-      if (i < 0) throw refused(where, `${n} elements`);
-      const parts = inputs.map((inp) => {
-        const at = inp.count === 1 ? 0 : i;
-        const s = inp.stride;
-        const data = inp.arg instanceof WasmArray ? inp.arg.array : inp.data;
-        return `${inp.name}[${at * s}..${at * s + s}] = ${show(data.subarray(at * s, at * s + s))}`;
-      });
-      throw refused(where, `element ${i} (${parts.join(', ')})`);
-    }
+    if (status !== 0) throw batchFailure(where, inputs, n, 0);
     if (outLent) return (outArg as WasmArray<T>).array;
     const result = (outView as T | undefined) ?? new ctor(len);
     const from = reserve(3, len) / bytes;
-    result.set((double ? h64() : h32()).subarray(from, from + len));
+    copyOut(result, 0, double ? h64() : h32(), from, len);
     return result;
   } finally {
     for (const [w, slot] of lent.reverse()) swapInto(w, slot);
   }
+}
+
+/** Below this many numbers a loop copies faster than `TypedArray.set` (a call of ~30 ns). */
+const SMALL = 32;
+
+/** `dst[at..] = src` (a loop for a few numbers, else `set`). */
+function copyIn(dst: Floats, src: Floats, at: number): void {
+  const n = src.length;
+  if (n > SMALL) {
+    dst.set(src, at);
+    return;
+  }
+  for (let i = 0; i < n; i++) dst[at + i] = src[i];
+}
+
+/** `dst[at..at + len] = src[from..from + len]` (a loop for a few numbers, else `set`). */
+function copyOut(dst: Floats, at: number, src: Floats, from: number, len: number): void {
+  if (len > SMALL) {
+    dst.set(src.subarray(from, from + len), at);
+    return;
+  }
+  for (let i = 0; i < len; i++) dst[at + i] = src[from + i];
 }
 
 /** The count of a broadcastable quaternion input (1 or `n`). */
@@ -1059,7 +1246,7 @@ function oneInput<T extends Floats>(
   outStride: number,
   optsOrOut: unknown,
   maybeOut: unknown,
-  known: Record<string, OptionKind>,
+  known: Known,
   conv: number,
   kernel: (double: boolean, n: number, conv: number, o: Record<string, unknown>) => number,
 ): T {
@@ -1067,7 +1254,7 @@ function oneInput<T extends Floats>(
   const [opts, out] = optsOut(optsOrOut, maybeOut);
   const o = options(where, opts, known);
   const n = data.length / stride;
-  return runBatch(where, ctorOf(data), [{ name, data, arg, stride, count: n }], outStride, n, out, (d) => kernel(d, n, conv, o));
+  return runBatch(where, ctorOf(data), [{ name, data, arg, stride, count: n }], outStride, n, out, (d, bn) => kernel(d, bn, conv, o));
 }
 
 /**
@@ -1145,7 +1332,7 @@ export function mulQuats<T extends Floats>(a: BatchArray<T>, b: BatchArray<T>, o
     4,
     n,
     out,
-    (d) => raw.mul_quats(d, n, na, nb, o.scalarFirst === true),
+    (d, bn, ca, cb) => raw.mul_quats(d, bn, ca, cb, o.scalarFirst === true),
   );
 }
 
@@ -1175,7 +1362,7 @@ export function rotateVectors<T extends Floats>(quats: BatchArray<T>, vectors: B
     3,
     n,
     out,
-    (d) => raw.rotate_vectors(d, n, nq, o.scalarFirst === true),
+    (d, bn, cq) => raw.rotate_vectors(d, bn, cq, o.scalarFirst === true),
   );
 }
 
@@ -1212,7 +1399,7 @@ export function slerpQuats<T extends Floats>(a: BatchArray<T>, b: BatchArray<T>,
   const nb = quatCount(where, 'b', bv, n, 'element');
   inputs.push({ name: 'a', data: av, arg: a, stride: 4, count: na }, { name: 'b', data: bv, arg: b, stride: 4, count: nb });
   if (tv !== undefined) inputs.push({ name: 't', data: tv, arg: t, stride: 1, count: nt });
-  return runBatch(where, ctor, inputs, 4, n, out, (d) => raw.slerp_quats(d, n, na, nb, nt, ts, o.scalarFirst === true));
+  return runBatch(where, ctor, inputs, 4, n, out, (d, bn, ca, cb, ct) => raw.slerp_quats(d, bn, ca, cb, ct, ts, o.scalarFirst === true));
 }
 
 // -------------------------------------------------------------------------------------------
