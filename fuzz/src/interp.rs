@@ -63,9 +63,9 @@ macro_rules! checks {
             use rot_core::$p::{lerp, lerp_monotone, Quat, Real, Rotation, Vec3};
 
             const T: crate::Tol = $tol;
-            /// Slerp and squad are unit to 3.5e-7 in f32 without renormalisation (documented
-            /// on `Rotation::slerp`), a sixth above the bound of conversions; the same ratio
-            /// in f64.
+            /// Slerp (and rotate_towards, a slerp) is unit to 3.5e-7 in f32 without
+            /// renormalisation (documented on `Rotation::slerp`), a sixth above the bound of
+            /// conversions; the same ratio in f64. Squad renormalises: the plain unit bound.
             const SLERP_UNIT: f64 = T.unit * 7.0 / 6.0;
 
             fn arr(r: Rotation) -> [f64; 4] {
@@ -232,7 +232,7 @@ macro_rules! checks {
                     within!(
                         concat!("interp/", $pn, "/rotate_towards unit"),
                         crate::unit_err(&arr(rt)),
-                        T.unit,
+                        SLERP_UNIT,
                         a,
                         b,
                         mf
@@ -262,7 +262,7 @@ macro_rules! checks {
                     within!(
                         concat!("interp/", $pn, "/squad unit"),
                         crate::unit_err(&arr(sq)),
-                        SLERP_UNIT,
+                        T.unit,
                         a,
                         b,
                         c,

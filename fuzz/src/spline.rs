@@ -198,7 +198,7 @@ macro_rules! checks {
                     within!(
                         concat!("spline/", $pn, "/slerp unit"),
                         crate::unit_err(&arr(sl)),
-                        T.unit,
+                        T.unit * 7.0 / 6.0, // slerp's documented 3.5e-7 (f32)
                         times,
                         keys,
                         t

@@ -315,6 +315,15 @@ fn v4(r: Rotation) -> Vec4 {
     Vec4::from(r.to_quat())
 }
 
+/// The last arc of squad: from the point on the key arc (`inner`) toward the point on the
+/// helper arc (`outer`) by `u = 2t(1 − t)`. Both are slerp results, unit only to the slerp
+/// bound, and an arc between them would add its rounding to theirs: the result is
+/// renormalised, except at `u = 0` (the keys themselves, which stay exact).
+fn squad_blend(inner: Vec4, outer: Vec4, u: Real) -> Rotation {
+    let r = arc(inner, outer, u);
+    rot(if u == 0.0 { r } else { r.normalize() })
+}
+
 #[inline(always)]
 fn rot(v: Vec4) -> Rotation {
     Rotation::from_quat_unchecked(Quat::from_vec4(v))
@@ -481,7 +490,8 @@ impl Rotation {
     ///
     /// Never overshoots: the result lies on the arc between `self` and `target`, at an angle
     /// `min(max_angle, self.angle_to(target))` from `self` (to rounding). A `max_angle` that is
-    /// zero, negative or NaN gives `self`.
+    /// zero, negative or NaN gives `self`. A slerp: unit to 3.5e-7 (f32) as
+    /// [`Rotation::slerp`].
     ///
     /// ```
     /// use rot_core::Rotation;
@@ -507,7 +517,9 @@ impl Rotation {
     /// Shoemake's spherical quadrangle interpolation between `self` (at `t = 0`) and `end`
     /// (at `t = 1`) with the helper ("intermediate") rotations `helper_start`, `helper_end`:
     ///
-    /// `squad = slerp(slerp(self, end, t), slerp(helper_start, helper_end, t), 2t(1 − t))`.
+    /// `squad = slerp(slerp(self, end, t), slerp(helper_start, helper_end, t), 2t(1 − t))`,
+    /// renormalised (the outer slerp's inputs are only as unit as slerp makes them), so the
+    /// result is unit to 3e-7 (f32).
     ///
     /// K. Shoemake, "Animating rotation with quaternion curves", SIGGRAPH 1985, and the squad
     /// form of his 1987 SIGGRAPH course notes "Quaternion calculus and fast animation".
@@ -546,7 +558,7 @@ impl Rotation {
         let outer = arc(s0, s1, t);
         // 2t(1 − t) overflows to −inf for |t| beyond ~1e19 (f32): clamp (see `arc_trig`).
         let u = (2.0 * t * (1.0 - t)).max(-Real::MAX);
-        rot(arc(inner, outer, u))
+        squad_blend(inner, outer, u)
     }
 
     /// Shoemake's helper rotation for the key `cur` between `prev` and `next`, for keys at
@@ -932,7 +944,7 @@ impl<'a> Spline<'a> {
         let s1 = align(q1, self.helper_at(i + 1, q1));
         let inner = arc(q0, q1, h);
         let outer = arc(align(q0, s0), s1, h);
-        rot(arc(inner, outer, 2.0 * h * (1.0 - h)))
+        squad_blend(inner, outer, 2.0 * h * (1.0 - h))
     }
 
     /// Piecewise slerp between consecutive keys at time `t`: scipy's

@@ -456,3 +456,31 @@ fn f32_squad_spline_tracks_the_f64_one() {
     println!("f32 squad spline vs f64: worst {worst:.2e} rad");
     assert!(worst <= 7e-7, "{worst:e}");
 }
+
+/// Found by the `spline` fuzz target: squad's outer slerp runs between two slerp results,
+/// each unit only to the slerp bound, and added its own rounding (|q| − 1 = 3.6e-7 in f32);
+/// squad renormalises, so it is unit to the plain bound of 3e-7.
+#[test]
+fn f32_squad_is_unit_on_keys_at_the_edge_of_unit() {
+    use rot_core::f32::{Quat, Rotation, Spline};
+    let keys = [
+        [9.283875e-7, 0.0, 1.0, -9.319999e-7],
+        [-0.5, -0.5, -0.5, -0.5],
+        [-4.47e-43, 9.2283e-41, 1.0000001, 3.5172995e-38],
+        [0.5, 0.5, 0.5, 0.5],
+        [0.89401835, 0.0, 0.4480304, 0.0],
+    ]
+    .map(|[x, y, z, w]| Rotation::from_quat(Quat::from_xyzw(x, y, z, w)).unwrap());
+    let times = [0.0, 1.0, 2.0, 4.0, 7.0];
+    let s = Spline::new(&times, &keys).unwrap();
+    let mut worst: f64 = 0.0;
+    for i in 0..=2000 {
+        let t = 1.999 + i as f32 * 1e-6;
+        let q = s.squad(t).to_quat().to_array().map(f64::from);
+        let norm = q.iter().map(|c| c * c).sum::<f64>().sqrt();
+        worst = worst.max((norm - 1.0).abs());
+    }
+    let q = s.squad(1.999_511_6).to_quat().to_array().map(f64::from);
+    worst = worst.max((q.iter().map(|c| c * c).sum::<f64>().sqrt() - 1.0).abs());
+    assert!(worst <= 3e-7, "squad |q| − 1 up to {worst:e}");
+}
