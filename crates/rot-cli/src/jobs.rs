@@ -1,12 +1,17 @@
 //! The subcommands' work on one row: `convert` and `slerp`.
 
-use std::io::Write;
-
 use rot_core::Error;
 
 use crate::precision::{Precision, Real};
-use crate::repr::{self, Options, Repr};
-use crate::run::{Job, Output, RowFail};
+use crate::repr::{self, Options, Repr, MATRIX_TOLERANCE};
+use crate::run::{sized, Block, Fault, Job};
+
+/// The identity `[x, y, z, w]`, put in place of the rows at fault so that every kernel input
+/// is a rotation.
+fn identity<F: Real>() -> [F; 4] {
+    let (zero, one) = (F::from_f64(0.0), F::from_f64(1.0));
+    [zero, zero, zero, one]
+}
 
 /// `rot convert`: one rotation in, the same rotation in another representation out.
 pub struct Convert {
@@ -32,16 +37,148 @@ impl<P: Precision> Job<P> for Convert {
         )
     }
 
-    #[inline]
-    fn row<W: Write>(&mut self, v: &[P::Real], out: &mut Output<W>) -> Result<bool, RowFail> {
-        let r = repr::decode::<P>(self.from, v, self.options).map_err(|e| RowFail::Bad {
-            field: 0,
-            message: repr::describe_error(self.from, e),
-        })?;
-        let mut buf = [P::Real::default(); 9];
-        let (n, lock) = repr::encode::<P>(self.to, r, self.options, &mut buf);
-        out.row(&buf[..n])?;
-        Ok(lock)
+    fn output_shape(&self) -> (usize, usize) {
+        (1, self.to.arity())
+    }
+
+    fn convert(&mut self, input: &[P::Real], block: &mut Block<P::Real>) {
+        let n = input.len() / self.from.arity();
+        decode_block::<P>(self.from, self.options, input, n, block);
+        encode_block::<P>(self.to, self.options, n, block);
+    }
+}
+
+/// The unit quaternions of `n` rows of `repr` in `block.quats` (the identity for the rows at
+/// fault, which go to `block.faults`).
+fn decode_block<P: Precision>(
+    repr: Repr,
+    opt: Options,
+    input: &[P::Real],
+    n: usize,
+    block: &mut Block<P::Real>,
+) {
+    let radians = |a: P::Real| if opt.degrees { a.to_radians() } else { a };
+    let Block {
+        quats,
+        scratch,
+        faults,
+        ..
+    } = block;
+    let q = sized(quats, 4 * n);
+    match repr {
+        Repr::QuatXyzw | Repr::QuatWxyz => {
+            let zero = if repr == Repr::QuatXyzw {
+                P::normalize_block(input, q)
+            } else {
+                let xyzw = sized(scratch, 4 * n);
+                for (d, s) in xyzw.chunks_exact_mut(4).zip(input.chunks_exact(4)) {
+                    d.copy_from_slice(&[s[1], s[2], s[3], s[0]]);
+                }
+                P::normalize_block(xyzw, q)
+            };
+            if zero > 0 {
+                for (row, v) in q.chunks_exact_mut(4).enumerate() {
+                    if !v[0].is_finite() {
+                        v.copy_from_slice(&identity());
+                        faults.push(Fault {
+                            row,
+                            field: 0,
+                            message: repr::describe_error(repr, Error::ZeroNorm),
+                        });
+                    }
+                }
+            }
+        }
+        Repr::Rotvec | Repr::Euler(_) => {
+            let angles = if opt.degrees {
+                let a = sized(scratch, 3 * n);
+                for (d, &s) in a.iter_mut().zip(input) {
+                    *d = s.to_radians();
+                }
+                &*a
+            } else {
+                input
+            };
+            match repr {
+                Repr::Euler(c) => P::euler_block(c, angles, q),
+                _ => P::rotvec_block(angles, q),
+            }
+        }
+        Repr::Matrix | Repr::MatrixColMajor | Repr::AxisAngle => {
+            // Validated one by one (orthonormality, determinant; a robust axis length).
+            let k = repr.arity();
+            for (row, (v, d)) in input.chunks_exact(k).zip(q.chunks_exact_mut(4)).enumerate() {
+                let r = match repr {
+                    Repr::AxisAngle => P::from_axis_angle([v[0], v[1], v[2]], radians(v[3])),
+                    _ => {
+                        let rows = if repr == Repr::Matrix {
+                            [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]]
+                        } else {
+                            [[v[0], v[3], v[6]], [v[1], v[4], v[7]], [v[2], v[5], v[8]]]
+                        };
+                        let tolerance = P::Real::from_f64(MATRIX_TOLERANCE);
+                        P::from_rows(rows, opt.orthonormalize, tolerance)
+                    }
+                };
+                match r {
+                    Ok(r) => d.copy_from_slice(&P::to_xyzw(r)),
+                    Err(e) => {
+                        d.copy_from_slice(&identity());
+                        faults.push(Fault {
+                            row,
+                            field: 0,
+                            message: repr::describe_error(repr, e),
+                        });
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The numbers of `repr` of the `n` quaternions in `block.quats`, into `block.values` (and
+/// the gimbal-lock flags into `block.locked`). Quaternions are written canonical (`w ≥ 0`).
+fn encode_block<P: Precision>(repr: Repr, opt: Options, n: usize, block: &mut Block<P::Real>) {
+    let degrees = |v: &mut [P::Real]| {
+        if opt.degrees {
+            for a in v {
+                *a = a.to_degrees();
+            }
+        }
+    };
+    let q = &block.quats[..4 * n];
+    let out = &mut block.values[..repr.arity() * n];
+    match repr {
+        Repr::QuatXyzw | Repr::QuatWxyz => {
+            for (d, s) in out.chunks_exact_mut(4).zip(q.chunks_exact(4)) {
+                let [x, y, z, w] =
+                    P::to_xyzw_canonical(P::from_unit_xyzw([s[0], s[1], s[2], s[3]]));
+                if repr == Repr::QuatXyzw {
+                    d.copy_from_slice(&[x, y, z, w]);
+                } else {
+                    d.copy_from_slice(&[w, x, y, z]);
+                }
+            }
+        }
+        Repr::Matrix | Repr::MatrixColMajor => {
+            P::matrix_block(q, out, repr == Repr::MatrixColMajor);
+        }
+        Repr::Rotvec => {
+            P::to_rotvec_block(q, out);
+            degrees(out);
+        }
+        Repr::AxisAngle => {
+            P::to_axis_angle_block(q, out);
+            if opt.degrees {
+                for d in out.chunks_exact_mut(4) {
+                    d[3] = d[3].to_degrees();
+                }
+            }
+        }
+        Repr::Euler(c) => {
+            P::to_euler_block(q, c, out, &mut block.locked[..n]);
+            degrees(out);
+        }
     }
 }
 
@@ -93,34 +230,71 @@ impl<P: Precision> Job<P> for Slerp<P::Real> {
         format!("8 numbers (two quaternions {q})")
     }
 
-    #[inline]
-    fn row<W: Write>(&mut self, v: &[P::Real], out: &mut Output<W>) -> Result<bool, RowFail> {
-        let quat = |k: usize| {
-            let q = &v[4 * k..4 * k + 4];
-            let xyzw = match self.order {
-                QuatOrder::Xyzw => [q[0], q[1], q[2], q[3]],
-                QuatOrder::Wxyz => [q[1], q[2], q[3], q[0]],
-            };
-            P::from_xyzw(xyzw).map_err(|e| RowFail::Bad {
-                field: 4 * k,
-                message: match e {
-                    Error::ZeroNorm => format!(
+    fn output_shape(&self) -> (usize, usize) {
+        (self.ts.len(), 4)
+    }
+
+    fn convert(&mut self, input: &[P::Real], block: &mut Block<P::Real>) {
+        let n = input.len() / 8;
+        let Block {
+            values,
+            faults,
+            quats,
+            scratch,
+            scratch2,
+            ..
+        } = block;
+        // Both quaternions of each row as [x, y, z, w] (all first ones, then all second
+        // ones), then normalised.
+        let raw = sized(scratch, 8 * n);
+        let (a, b) = raw.split_at_mut(4 * n);
+        let halves = input.chunks_exact(4);
+        let dst = a
+            .chunks_exact_mut(4)
+            .zip(b.chunks_exact_mut(4))
+            .flat_map(|(a, b)| [a, b]);
+        for (d, s) in dst.zip(halves) {
+            match self.order {
+                QuatOrder::Xyzw => d.copy_from_slice(s),
+                QuatOrder::Wxyz => d.copy_from_slice(&[s[1], s[2], s[3], s[0]]),
+            }
+        }
+        let ua = sized(quats, 4 * n);
+        let ub = sized(scratch2, 8 * n);
+        let (ub, out) = ub.split_at_mut(4 * n);
+        let zero = P::normalize_block(a, ua) + P::normalize_block(b, ub);
+        if zero > 0 {
+            for row in 0..n {
+                let bad = |q: &[P::Real]| !q[4 * row].is_finite();
+                let k = if bad(ua) {
+                    0
+                } else if bad(ub) {
+                    1
+                } else {
+                    continue;
+                };
+                ua[4 * row..4 * row + 4].copy_from_slice(&identity());
+                ub[4 * row..4 * row + 4].copy_from_slice(&identity());
+                faults.push(Fault {
+                    row,
+                    field: 4 * k,
+                    message: format!(
                         "{} quaternion is zero, it has no rotation",
                         ["first", "second"][k]
                     ),
-                    e => e.to_string(),
-                },
-            })
-        };
-        let a = quat(0)?;
-        let b = quat(1)?;
-        for &t in &self.ts {
-            let [x, y, z, w] = P::to_xyzw(P::slerp(a, b, t));
-            match self.order {
-                QuatOrder::Xyzw => out.row(&[x, y, z, w])?,
-                QuatOrder::Wxyz => out.row(&[w, x, y, z])?,
+                });
             }
         }
-        Ok(false)
+        let nt = self.ts.len();
+        for (j, &t) in self.ts.iter().enumerate() {
+            P::slerp_block(ua, ub, t, out);
+            for (row, q) in out.chunks_exact(4).enumerate() {
+                let d = &mut values[4 * (row * nt + j)..][..4];
+                match self.order {
+                    QuatOrder::Xyzw => d.copy_from_slice(q),
+                    QuatOrder::Wxyz => d.copy_from_slice(&[q[3], q[0], q[1], q[2]]),
+                }
+            }
+        }
     }
 }

@@ -90,6 +90,30 @@ pub trait Precision {
     fn to_euler(r: Self::Rot, c: Convention) -> ([Self::Real; 3], bool);
     /// Spherical linear interpolation (rot-core's `Rotation::slerp`), the short way, `t` in `[0, 1]`.
     fn slerp(a: Self::Rot, b: Self::Rot, t: Self::Real) -> Self::Rot;
+    /// The rotation of a unit quaternion `[x, y, z, w]`, unchecked.
+    fn from_unit_xyzw(q: [Self::Real; 4]) -> Self::Rot;
+
+    // Blocks of records through `rot_core::batch` (SIMD lanes). Flat slices of records (4 numbers
+    // per quaternion, 9 per matrix, 3 per vector or triple of angles); lengths are the
+    // caller's to match (one output record per input record), a mismatch panics.
+
+    /// Normalises each quaternion as [`Precision::from_xyzw`]; a zero one gives NaN.
+    /// Returns how many were zero.
+    fn normalize_block(q: &[Self::Real], out: &mut [Self::Real]) -> usize;
+    /// The quaternions of Euler angles (radians).
+    fn euler_block(c: Convention, angles: &[Self::Real], out: &mut [Self::Real]);
+    /// The quaternions of rotation vectors (radians).
+    fn rotvec_block(v: &[Self::Real], out: &mut [Self::Real]);
+    /// The matrices of unit quaternions, row-major or column-major.
+    fn matrix_block(q: &[Self::Real], out: &mut [Self::Real], col_major: bool);
+    /// The rotation vectors (radians) of unit quaternions.
+    fn to_rotvec_block(q: &[Self::Real], out: &mut [Self::Real]);
+    /// The axes and angles (radians) of unit quaternions.
+    fn to_axis_angle_block(q: &[Self::Real], out: &mut [Self::Real]);
+    /// Canonical Euler angles (radians) of unit quaternions, and the gimbal-lock flags.
+    fn to_euler_block(q: &[Self::Real], c: Convention, out: &mut [Self::Real], lock: &mut [bool]);
+    /// Pairwise slerp at one `t` in `[0, 1]`, as [`Precision::slerp`].
+    fn slerp_block(a: &[Self::Real], b: &[Self::Real], t: Self::Real, out: &mut [Self::Real]);
 }
 
 /// Marker for the single-precision path (`--f32`).
@@ -163,20 +187,53 @@ macro_rules! impl_precision {
             fn slerp(a: Rot, b: Rot, t: $real) -> Rot {
                 a.slerp(b, t)
             }
+            #[inline]
+            fn from_unit_xyzw(q: [$real; 4]) -> Rot {
+                Rot::from_quat_unchecked(Quat::from_array(q))
+            }
+            fn normalize_block(q: &[$real], out: &mut [$real]) -> usize {
+                batch::normalize(q, out).expect("one output per record")
+            }
+            fn euler_block(c: Convention, angles: &[$real], out: &mut [$real]) {
+                batch::euler_to_quat(c, angles, out).expect("one output per record")
+            }
+            fn rotvec_block(v: &[$real], out: &mut [$real]) {
+                batch::rotvec_to_quat(v, out).expect("one output per record")
+            }
+            fn matrix_block(q: &[$real], out: &mut [$real], col_major: bool) {
+                if col_major {
+                    batch::quat_to_mat3_colmajor(q, out)
+                } else {
+                    batch::quat_to_mat3(q, out)
+                }
+                .expect("one output per record")
+            }
+            fn to_rotvec_block(q: &[$real], out: &mut [$real]) {
+                batch::quat_to_rotvec(q, out).expect("one output per record")
+            }
+            fn to_axis_angle_block(q: &[$real], out: &mut [$real]) {
+                batch::quat_to_axis_angle(q, out).expect("one output per record")
+            }
+            fn to_euler_block(q: &[$real], c: Convention, out: &mut [$real], lock: &mut [bool]) {
+                batch::quat_to_euler_with_flags(c, q, out, lock).expect("one output per record");
+            }
+            fn slerp_block(a: &[$real], b: &[$real], t: $real, out: &mut [$real]) {
+                batch::slerp(a, b, t, out).expect("one output per record")
+            }
         }
     };
 }
 
 mod single {
     use super::*;
-    use rot_core::f32::Rotation as Rot;
-    use rot_core::glam::{Mat3, Vec3};
+    use rot_core::f32::{batch, Rotation as Rot};
+    use rot_core::glam::{Mat3, Quat, Vec3};
     impl_precision!(F32, f32, Mat3, Vec3);
 }
 
 mod double {
     use super::*;
-    use rot_core::f64::Rotation as Rot;
-    use rot_core::glam::{DMat3, DVec3};
+    use rot_core::f64::{batch, Rotation as Rot};
+    use rot_core::glam::{DMat3, DQuat as Quat, DVec3};
     impl_precision!(F64, f64, DMat3, DVec3);
 }

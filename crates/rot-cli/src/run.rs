@@ -12,30 +12,82 @@ pub const EXIT_BAD_INPUT: u8 = 2;
 /// Exit status for a failure to read or write.
 pub const EXIT_IO: u8 = 1;
 
-/// Why a row could not be converted.
-pub enum RowFail {
-    /// The numbers are not a valid rotation. `field` is the index of the first number at
-    /// fault (the whole row when it is the first).
-    Bad { field: usize, message: String },
-    /// Writing the output failed.
-    Io(io::Error),
+/// A row of a block that is not a valid rotation.
+pub struct Fault {
+    /// The row's index in the block.
+    pub row: usize,
+    /// The index of the first number at fault (0 when the whole row is).
+    pub field: usize,
+    /// Why.
+    pub message: String,
 }
 
-impl From<io::Error> for RowFail {
-    fn from(e: io::Error) -> RowFail {
-        RowFail::Io(e)
+/// A block of rows converted by a [`Job`], and the job's scratch space (reused from block to
+/// block, so a run allocates only while its first blocks grow the buffers).
+pub struct Block<F> {
+    /// The output numbers: for each input row, [`Job::output_shape`]'s rows one after the other.
+    pub values: Vec<F>,
+    /// Per input row: whether its Euler angles are gimbal-locked (the runner warns).
+    pub locked: Vec<bool>,
+    /// The rows that are not rotations, in ascending order; their output is not written.
+    pub faults: Vec<Fault>,
+    /// Scratch: one quaternion `[x, y, z, w]` per row.
+    pub quats: Vec<F>,
+    /// Scratch: more numbers per row.
+    pub scratch: Vec<F>,
+    /// Scratch: more numbers per row.
+    pub scratch2: Vec<F>,
+}
+
+impl<F: Real> Block<F> {
+    /// An empty block.
+    pub fn new() -> Self {
+        Block {
+            values: Vec::new(),
+            locked: Vec::new(),
+            faults: Vec::new(),
+            quats: Vec::new(),
+            scratch: Vec::new(),
+            scratch2: Vec::new(),
+        }
+    }
+
+    /// Empties the results and sizes `values` (`values_per_row` each) and `locked` for `rows`
+    /// rows (all false).
+    pub fn reset(&mut self, rows: usize, values_per_row: usize) {
+        self.values.clear();
+        self.values.resize(rows * values_per_row, F::default());
+        self.locked.clear();
+        self.locked.resize(rows, false);
+        self.faults.clear();
     }
 }
 
-/// One subcommand's work on a row of numbers.
+impl<F: Real> Default for Block<F> {
+    fn default() -> Self {
+        Block::new()
+    }
+}
+
+/// `v` resized to `n` values (contents unspecified, to be overwritten) and borrowed.
+pub fn sized<F: Real>(v: &mut Vec<F>, n: usize) -> &mut [F] {
+    v.resize(n, F::default());
+    &mut v[..n]
+}
+
+/// One subcommand's work on blocks of rows of numbers.
 pub trait Job<P: Precision> {
     /// How many numbers a line holds.
     fn arity(&self) -> usize;
     /// What a line must hold, for messages, e.g. `"4 numbers (quat-xyzw: x, y, z, w)"`.
     fn describe(&self) -> String;
-    /// Converts one row (exactly `arity` finite numbers) and writes its output rows.
-    /// Returns true if the row is gimbal-locked (the caller warns).
-    fn row<W: Write>(&mut self, v: &[P::Real], out: &mut Output<W>) -> Result<bool, RowFail>;
+    /// How many output rows one input row gives, and how many numbers each holds.
+    fn output_shape(&self) -> (usize, usize);
+    /// Converts the rows of `input` (`arity` finite numbers each, one row after the other):
+    /// fills `block` (after [`Block::reset`] for as many rows) with their output numbers,
+    /// gimbal-lock flags and faults. A row's result does not depend on the other rows of the
+    /// block.
+    fn convert(&mut self, input: &[P::Real], block: &mut Block<P::Real>);
 }
 
 /// Buffered output of comma-separated rows in shortest round-trip text.
@@ -213,7 +265,34 @@ struct Runner<W: Write, E: Write> {
     rows: u64,
 }
 
+/// Rows per block at most.
+const BLOCK_ROWS: usize = 2048;
+/// Output numbers per block at most: fewer rows when one row gives many numbers (`slerp`
+/// with many `t`), so memory stays bounded.
+const BLOCK_VALUES: usize = 1 << 15;
+
+/// Parsed rows waiting for their block to be converted.
+struct Pending<F> {
+    /// `arity` numbers per row.
+    values: Vec<F>,
+    /// Each row's line number.
+    lines: Vec<u64>,
+    /// Each row's fields' byte offsets in its line (`arity` per row).
+    starts: Vec<u32>,
+}
+
+impl<F> Pending<F> {
+    fn clear(&mut self) {
+        self.values.clear();
+        self.lines.clear();
+        self.starts.clear();
+    }
+}
+
 impl<W: Write, E: Write> Runner<W, E> {
+    /// Reads, parses and buffers rows; converts and writes them a block at a time. Every
+    /// message about a line goes out after the rows before it are converted (and their
+    /// warnings given), so the messages come in line order and a fault loses nothing before it.
     fn stream<P: Precision, J: Job<P>, R: BufRead>(
         &mut self,
         job: &mut J,
@@ -221,7 +300,15 @@ impl<W: Write, E: Write> Runner<W, E> {
         settings: &Settings,
     ) -> Result<(), Stop> {
         let arity = job.arity();
+        let (per_row, width) = job.output_shape();
+        let cap = (BLOCK_VALUES / (per_row * width).max(1)).clamp(1, BLOCK_ROWS);
         let mut reader = LineReader::new(input, MAX_LINE);
+        let mut block = Block::new();
+        let mut pending = Pending {
+            values: Vec::with_capacity(cap * arity),
+            lines: Vec::with_capacity(cap),
+            starts: Vec::with_capacity(cap * arity),
+        };
         let mut vals = [P::Real::default(); 9];
         let mut starts = [0usize; 9];
         let mut line_no: u64 = 0;
@@ -233,8 +320,9 @@ impl<W: Write, E: Write> Runner<W, E> {
             }
             let line = match reader.next_line() {
                 Ok(Some(line)) => line,
-                Ok(None) => return Ok(()),
+                Ok(None) => return self.convert_block(job, &mut block, &mut pending),
                 Err(e) => {
+                    self.convert_block(job, &mut block, &mut pending)?;
                     self.diag(format_args!("error: reading {}: {e}", settings.input_name));
                     return Err(Stop::Io);
                 }
@@ -243,6 +331,7 @@ impl<W: Write, E: Write> Runner<W, E> {
             let text = match line {
                 Line::Text(t) => t,
                 Line::TooLong(len) => {
+                    self.convert_block(job, &mut block, &mut pending)?;
                     self.bad(
                         line_no,
                         1,
@@ -265,30 +354,68 @@ impl<W: Write, E: Write> Runner<W, E> {
             let body = input::strip_comment(text);
             match input::parse_numbers(body, &mut vals[..arity], &mut starts[..arity]) {
                 Ok(false) => continue,
-                Ok(true) => {}
-                Err(e) => {
-                    let (pos, msg) = describe_field_error::<P::Real>(&e, body, || job.describe());
-                    self.bad(line_no, input::column(text, pos), format_args!("{msg}"))?;
-                    continue;
-                }
-            }
-            match job.row(&vals[..arity], &mut self.out) {
-                Ok(lock) => {
-                    self.rows += 1;
-                    if lock {
-                        self.diag(format_args!(
-                            "warning: line {line_no}: gimbal lock, third angle set to 0"
-                        ));
+                Ok(true) => {
+                    pending.values.extend_from_slice(&vals[..arity]);
+                    pending.lines.push(line_no);
+                    // Lines are at most MAX_LINE (1 MiB) long: offsets fit.
+                    pending
+                        .starts
+                        .extend(starts[..arity].iter().map(|&s| s as u32));
+                    if pending.lines.len() == cap {
+                        self.convert_block(job, &mut block, &mut pending)?;
                     }
                 }
-                Err(RowFail::Bad { field, message }) => {
-                    let pos = starts.get(field).copied().unwrap_or(0);
-                    self.bad(line_no, input::column(text, pos), format_args!("{message}"))?;
-                    continue;
+                Err(e) => {
+                    let (pos, msg) = describe_field_error::<P::Real>(&e, body, || job.describe());
+                    let column = input::column(text, pos);
+                    self.convert_block(job, &mut block, &mut pending)?;
+                    self.bad(line_no, column, format_args!("{msg}"))?;
                 }
-                Err(RowFail::Io(e)) => return Err(self.write_failed(e)),
             }
         }
+    }
+
+    /// Converts the pending rows and writes them (faults reported, gimbal locks warned, in
+    /// line order); empties `pending`.
+    fn convert_block<P: Precision, J: Job<P>>(
+        &mut self,
+        job: &mut J,
+        block: &mut Block<P::Real>,
+        pending: &mut Pending<P::Real>,
+    ) -> Result<(), Stop> {
+        let n = pending.lines.len();
+        if n == 0 {
+            return Ok(());
+        }
+        let arity = job.arity();
+        let (per_row, width) = job.output_shape();
+        block.reset(n, per_row * width);
+        job.convert(&pending.values, block);
+        let mut faults = block.faults.iter().peekable();
+        let rows = block.values.chunks_exact(per_row * width).take(n);
+        for (i, out) in rows.enumerate() {
+            let line_no = pending.lines[i];
+            if let Some(f) = faults.next_if(|f| f.row == i) {
+                // Everything before a parsed field is ASCII (separators and numbers), so its
+                // column is its byte offset + 1.
+                let pos = pending.starts[i * arity + f.field.min(arity - 1)] as usize;
+                self.bad(line_no, pos + 1, format_args!("{}", f.message))?;
+                continue;
+            }
+            for row in out.chunks_exact(width) {
+                if let Err(e) = self.out.row(row) {
+                    return Err(self.write_failed(e));
+                }
+            }
+            self.rows += 1;
+            if block.locked[i] {
+                self.diag(format_args!(
+                    "warning: line {line_no}: gimbal lock, third angle set to 0"
+                ));
+            }
+        }
+        pending.clear();
+        Ok(())
     }
 
     /// A line on stderr, erasing the progress bar first.
