@@ -22,6 +22,8 @@ pub struct LineReader<R> {
     buf: Vec<u8>,
     max: usize,
     consumed: u64,
+    /// Bytes of `inner`'s buffer lent out as the last line, consumed on the next call.
+    lent: usize,
 }
 
 impl<R: BufRead> LineReader<R> {
@@ -32,6 +34,7 @@ impl<R: BufRead> LineReader<R> {
             buf: Vec::with_capacity(256),
             max,
             consumed: 0,
+            lent: 0,
         }
     }
 
@@ -42,7 +45,23 @@ impl<R: BufRead> LineReader<R> {
 
     /// The next line, or `None` at the end of input.
     pub fn next_line(&mut self) -> io::Result<Option<Line<'_>>> {
+        self.inner.consume(std::mem::take(&mut self.lent));
         self.buf.clear();
+        // Fast path: the whole line is in `inner`'s buffer; lend it out without a copy.
+        let found = loop {
+            match self.inner.fill_buf() {
+                Ok(a) => break memchr::memchr(b'\n', a).filter(|&i| i <= self.max),
+                Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+                Err(e) => return Err(e),
+            }
+        };
+        if let Some(i) = found {
+            // `fill_buf` again returns the same, still unconsumed, bytes without reading.
+            let avail = self.inner.fill_buf()?;
+            self.lent = i + 1;
+            self.consumed += self.lent as u64;
+            return Ok(Some(Line::Text(&avail[..i])));
+        }
         let mut len: u64 = 0;
         let mut any = false;
         loop {
@@ -188,8 +207,13 @@ pub fn parse_numbers<F: Real>(
 #[inline]
 fn parse_field<F: Real>(field: &[u8], pos: usize) -> Result<F, FieldError> {
     let len = field.len();
-    let value: F = std::str::from_utf8(field)
-        .ok()
+    // Numbers are ASCII: anything else is not one (and ASCII is UTF-8 without a check).
+    let value: F = field
+        .is_ascii()
+        .then(|| {
+            // SAFETY: ASCII bytes are valid UTF-8.
+            unsafe { std::str::from_utf8_unchecked(field) }
+        })
         .and_then(|s| s.parse().ok())
         .ok_or(FieldError::NotANumber { pos, len })?;
     if value.is_finite() {
