@@ -140,16 +140,20 @@ pub(crate) fn pivot_quat<L: Lanes<Elem = Real>>(m: [L; 9]) -> [L; 4] {
     let cy = || [m01 + m10, one - m00 + m11 - m22, m12 + m21, m02 - m20];
     let cz = || [m02 + m20, m12 + m21, one - m00 - m11 + m22, m10 - m01];
     let v = if L::LANES == 1 {
-        // One lane: branch, and form only the chosen candidate.
-        if L::any(use_w) {
-            cw()
-        } else if L::any(use_x) {
-            cx()
-        } else if L::any(use_y) {
-            cy()
-        } else {
-            cz()
-        }
+        // One lane: the plain scalar code of `pivot_quat_scalar` (the same arithmetic).
+        let e = |x: L| x.lane(0);
+        let v = pivot_quat_scalar([
+            e(m00),
+            e(m01),
+            e(m02),
+            e(m10),
+            e(m11),
+            e(m12),
+            e(m20),
+            e(m21),
+            e(m22),
+        ]);
+        return [L::splat(v.x), L::splat(v.y), L::splat(v.z), L::splat(v.w)];
     } else {
         let (w, x, y, z) = (cw(), cx(), cy(), cz());
         let pick = |i: usize| {
@@ -168,6 +172,31 @@ pub(crate) fn pivot_quat<L: Lanes<Elem = Real>>(m: [L; 9]) -> [L; 4] {
         v[2].neg_if(flip),
         v[3].neg_if(flip),
     ]
+}
+
+/// [`pivot_quat`] on one matrix, as plain scalar code: branches that form only the chosen
+/// candidate, the same comparisons (NaN included) and the same sums, so the same result bit for
+/// bit. Written out rather than instantiated from the lanes code: that form let LLVM pair two
+/// entries into one 8-byte load across an 8-byte boundary, which a just-stored matrix cannot
+/// forward (a store-forwarding stall that tripled the per-element time).
+#[inline(always)]
+fn pivot_quat_scalar(m: [Real; 9]) -> Vec4 {
+    let [m00, m01, m02, m10, m11, m12, m20, m21, m22] = m;
+    let trace = m00 + m11 + m22;
+    let v = if trace >= m00 && trace >= m11 && trace >= m22 {
+        Vec4::new(m21 - m12, m02 - m20, m10 - m01, 1.0 + trace)
+    } else if m00 >= m11 && m00 >= m22 {
+        Vec4::new(1.0 + m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12)
+    } else if m11 >= m22 {
+        Vec4::new(m01 + m10, 1.0 - m00 + m11 - m22, m12 + m21, m02 - m20)
+    } else {
+        Vec4::new(m02 + m20, m12 + m21, 1.0 - m00 - m11 + m22, m10 - m01)
+    };
+    if v.w < 0.0 {
+        -v
+    } else {
+        v
+    }
 }
 
 /// `v / |v|` for a pivot quaternion (`|v| ≥ 1` for a rotation matrix, so neither overflow nor
@@ -226,7 +255,8 @@ pub(crate) fn rows_of_quat<L: Lanes<Elem = Real>>(q: [L; 4]) -> [L; 9] {
 /// The row-major entries of a glam (column-major) matrix.
 #[inline(always)]
 fn entries(m: Mat3) -> [Real; 9] {
-    m.transpose().to_cols_array()
+    let c = m.to_cols_array();
+    [c[0], c[3], c[6], c[1], c[4], c[7], c[2], c[5], c[8]]
 }
 
 /// Frobenius norm squared.
