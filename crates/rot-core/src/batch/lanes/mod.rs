@@ -288,11 +288,16 @@ pub(crate) trait Lanes:
     fn neg_if(self, m: Self::Mask) -> Self {
         Self::select(m, -self, self)
     }
-    /// Horner's scheme: `p[0] + x·(p[1] + x·(…))`.
+    /// Horner's scheme: `p[0] + x·(p[1] + x·(…))`. Starts from the top coefficient itself
+    /// (not `0·x + p[n−1]`, which the compiler may not fold: one multiply-add less on the
+    /// critical path, the same result for every finite `x`).
     #[inline(always)]
     fn poly(self, p: &[Self::Elem]) -> Self {
-        let mut acc = Self::splat(Self::Elem::ZERO);
-        let mut i = p.len();
+        let Some((&top, rest)) = p.split_last() else {
+            return Self::splat(Self::Elem::ZERO);
+        };
+        let mut acc = Self::splat(top);
+        let mut i = rest.len();
         while i > 0 {
             i -= 1;
             acc = acc.mul_add(self, Self::splat(p[i]));
