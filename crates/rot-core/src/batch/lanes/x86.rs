@@ -67,7 +67,15 @@ simd_lanes!(F32x4(__m128), M32x4(__m128), f32, 4,
     and: _mm_and_ps, or: _mm_or_ps,
     not: |a| _mm_andnot_ps(a, _mm_castsi128_ps(_mm_set1_epi32(-1))),
     any: |m| _mm_movemask_ps(m) != 0, bits: |m| _mm_movemask_ps(m) as u32,
-    extra: { x86_extra!(F32x4, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s))); }
+    extra: { x86_extra!(F32x4, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s)));
+        /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
+        /// and `self` costs twice the µops; the same bits).
+        #[inline(always)]
+        fn neg_if(self, m: M32x4) -> F32x4 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F32x4(unsafe { _mm_xor_ps(self.0, _mm_and_ps(m.0, _mm_set1_ps(-0.0))) })
+        }
+    }
 );
 
 simd_lanes!(F64x2(__m128d), M64x2(__m128d), f64, 2,
@@ -84,7 +92,15 @@ simd_lanes!(F64x2(__m128d), M64x2(__m128d), f64, 2,
     and: _mm_and_pd, or: _mm_or_pd,
     not: |a| _mm_andnot_pd(a, _mm_castsi128_pd(_mm_set1_epi32(-1))),
     any: |m| _mm_movemask_pd(m) != 0, bits: |m| _mm_movemask_pd(m) as u32,
-    extra: { x86_extra!(F64x2, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s))); }
+    extra: { x86_extra!(F64x2, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s)));
+        /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
+        /// and `self` costs twice the µops; the same bits).
+        #[inline(always)]
+        fn neg_if(self, m: M64x2) -> F64x2 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F64x2(unsafe { _mm_xor_pd(self.0, _mm_and_pd(m.0, _mm_set1_pd(-0.0))) })
+        }
+    }
 );
 
 // --- AVX2 + FMA -----------------------------------------------------------------------------
@@ -102,7 +118,15 @@ simd_lanes!(F32x8(__m256), M32x8(__m256), f32, 8,
     and: _mm256_and_ps, or: _mm256_or_ps,
     not: |a| _mm256_andnot_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(-1))),
     any: |m| _mm256_movemask_ps(m) != 0, bits: |m| _mm256_movemask_ps(m) as u32,
-    extra: { x86_extra!(F32x8, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s))); }
+    extra: { x86_extra!(F32x8, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s)));
+        /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
+        /// and `self` costs twice the µops; the same bits).
+        #[inline(always)]
+        fn neg_if(self, m: M32x8) -> F32x8 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F32x8(unsafe { _mm256_xor_ps(self.0, _mm256_and_ps(m.0, _mm256_set1_ps(-0.0))) })
+        }
+    }
 );
 
 simd_lanes!(F64x4(__m256d), M64x4(__m256d), f64, 4,
@@ -119,7 +143,15 @@ simd_lanes!(F64x4(__m256d), M64x4(__m256d), f64, 4,
     and: _mm256_and_pd, or: _mm256_or_pd,
     not: |a| _mm256_andnot_pd(a, _mm256_castsi256_pd(_mm256_set1_epi32(-1))),
     any: |m| _mm256_movemask_pd(m) != 0, bits: |m| _mm256_movemask_pd(m) as u32,
-    extra: { x86_extra!(F64x4, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s))); }
+    extra: { x86_extra!(F64x4, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s)));
+        /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
+        /// and `self` costs twice the µops; the same bits).
+        #[inline(always)]
+        fn neg_if(self, m: M64x4) -> F64x4 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F64x4(unsafe { _mm256_xor_pd(self.0, _mm256_and_pd(m.0, _mm256_set1_pd(-0.0))) })
+        }
+    }
 );
 
 /// Specialised transposes between records of `K` values and lanes, for the record sizes the
@@ -337,6 +369,30 @@ impl Aos for F32x4 {
     }
 }
 
+/// Stores the low half of `x` at `lo` and the high half at `hi` (four `f32` each), as two
+/// plain 16-byte stores that the compiler keeps as they are: left to itself, LLVM merges the
+/// halves of neighbouring rows into 32-byte stores, at a `vinsertf128` and a `vperm2f128` per
+/// pair — two shuffle-port µops where `vmovups xmm` and `vextractf128` to memory take none, and
+/// the shuffle port is what bounds the AoS kernels (benches/README.md).
+///
+/// # Safety
+/// 16 bytes must be writable at `lo` and at `hi`; AVX must be available.
+#[inline]
+#[target_feature(enable = "avx")]
+unsafe fn store_halves(lo: *mut f32, hi: *mut f32, x: __m256) {
+    // SAFETY: the caller's guarantees; the asm writes exactly those 32 bytes.
+    unsafe {
+        core::arch::asm!(
+            "vmovups xmmword ptr [{lo}], {x:x}",
+            "vextractf128 xmmword ptr [{hi}], {x}, 1",
+            lo = in(reg) lo,
+            hi = in(reg) hi,
+            x = in(ymm_reg) x,
+            options(nostack, preserves_flags),
+        );
+    }
+}
+
 impl Aos for F32x8 {
     #[inline(always)]
     fn load<const K: usize>(src: &[f32]) -> Option<[F32x8; K]> {
@@ -394,8 +450,7 @@ impl Aos for F32x8 {
         let p = dst.as_mut_ptr();
         // Writes the two halves of `x` as rows `e` and `e + 4` at offset `o`.
         let put = |o: usize, stride: usize, e: usize, x: __m256| unsafe {
-            _mm_storeu_ps(p.add(o + stride * e), _mm256_castps256_ps128(x));
-            _mm_storeu_ps(p.add(o + stride * (e + 4)), _mm256_extractf128_ps::<1>(x));
+            store_halves(p.add(o + stride * e), p.add(o + stride * (e + 4)), x);
         };
         let ch = |c: usize| v[c % K].0;
         match K {
