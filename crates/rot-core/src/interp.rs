@@ -99,14 +99,15 @@ pub fn lerp_monotone(a: Vec3, b: Vec3, t: Real) -> Vec3 {
 #[inline(always)]
 fn sin_ratio<L: Lanes<Elem = Real>>(x: L, y: L) -> L {
     let one = L::splat(1.0);
-    let x2y = x * x * y;
+    let x2 = x * x;
     let mut acc = one;
     let mut i = SLERP_U.len();
     while i > 0 {
         i -= 1;
-        // one + (x2y·u − v·y)·acc, fused where the lanes have FMA (the same value otherwise).
-        let factor = x2y.mul_add(L::splat(SLERP_U[i]), -(L::splat(SLERP_V[i]) * y));
-        acc = factor.mul_add(acc, one);
+        // one + y·(x²·u − v)·acc, fused where the lanes have FMA (the same value otherwise).
+        // `x²·u − v` depends on `t` only: computed once per batch (hoisted out of the loop).
+        let c = x2.mul_add(L::splat(SLERP_U[i]), -L::splat(SLERP_V[i]));
+        acc = (y * c).mul_add(acc, one);
     }
     x * acc
 }
