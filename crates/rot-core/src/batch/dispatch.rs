@@ -192,13 +192,21 @@ pub(crate) fn map1<L: Lanes, const KI: usize, const KO: usize>(
     let stream = streaming::<L>(dst);
     let mut si = src.chunks_exact(n * KI);
     let mut di = dst.chunks_exact_mut(n * KO);
-    for (s, d) in (&mut si).zip(&mut di) {
-        let (out, bits) = f.call(L::load_aos::<KI>(s));
-        put::<L, KO>(&out, d, stream);
-        flags.push(bits, n);
-    }
+    // Two copies of the loop (`put` inlined with `stream` constant in each), so that neither
+    // carries the other's stores.
     if stream {
+        for (s, d) in (&mut si).zip(&mut di) {
+            let (out, bits) = f.call(L::load_aos::<KI>(s));
+            put::<L, KO>(&out, d, true);
+            flags.push(bits, n);
+        }
         L::stream_fence();
+    } else {
+        for (s, d) in (&mut si).zip(&mut di) {
+            let (out, bits) = f.call(L::load_aos::<KI>(s));
+            put::<L, KO>(&out, d, false);
+            flags.push(bits, n);
+        }
     }
     let s = si.remainder();
     let d = di.into_remainder();
@@ -233,12 +241,18 @@ pub(crate) fn map2<L: Lanes, const KA: usize, const KB: usize, const KO: usize>(
     let mut ai = a.chunks_exact(n * KA);
     let mut bi = b.chunks_exact(n * KB);
     let mut di = dst.chunks_exact_mut(n * KO);
-    for ((a, b), d) in (&mut ai).zip(&mut bi).zip(&mut di) {
-        let out = f.call(L::load_aos::<KA>(a), L::load_aos::<KB>(b));
-        put::<L, KO>(&out, d, stream);
-    }
+    // Two copies of the loop, as in `map1`.
     if stream {
+        for ((a, b), d) in (&mut ai).zip(&mut bi).zip(&mut di) {
+            let out = f.call(L::load_aos::<KA>(a), L::load_aos::<KB>(b));
+            put::<L, KO>(&out, d, true);
+        }
         L::stream_fence();
+    } else {
+        for ((a, b), d) in (&mut ai).zip(&mut bi).zip(&mut di) {
+            let out = f.call(L::load_aos::<KA>(a), L::load_aos::<KB>(b));
+            put::<L, KO>(&out, d, false);
+        }
     }
     let (a, b, d) = (ai.remainder(), bi.remainder(), di.into_remainder());
     if a.is_empty() {
