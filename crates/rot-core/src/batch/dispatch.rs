@@ -119,7 +119,7 @@ fn put<L: Lanes, const K: usize>(out: &[L; K], d: &mut [L::Elem], stream: bool) 
     if stream {
         let mut buf = [L::Elem::ZERO; MAX_CHUNK];
         let n = d.len().min(MAX_CHUNK);
-        L::store_aos::<K>(out, &mut buf[..n]);
+        L::store_aos_buffer::<K>(out, &mut buf[..n]);
         if L::stream(&buf[..n], d) {
             return;
         }
@@ -192,21 +192,13 @@ pub(crate) fn map1<L: Lanes, const KI: usize, const KO: usize>(
     let stream = streaming::<L>(dst);
     let mut si = src.chunks_exact(n * KI);
     let mut di = dst.chunks_exact_mut(n * KO);
-    // Two copies of the loop (`put` inlined with `stream` constant in each), so that neither
-    // carries the other's stores.
+    for (s, d) in (&mut si).zip(&mut di) {
+        let (out, bits) = f.call(L::load_aos::<KI>(s));
+        put::<L, KO>(&out, d, stream);
+        flags.push(bits, n);
+    }
     if stream {
-        for (s, d) in (&mut si).zip(&mut di) {
-            let (out, bits) = f.call(L::load_aos::<KI>(s));
-            put::<L, KO>(&out, d, true);
-            flags.push(bits, n);
-        }
         L::stream_fence();
-    } else {
-        for (s, d) in (&mut si).zip(&mut di) {
-            let (out, bits) = f.call(L::load_aos::<KI>(s));
-            put::<L, KO>(&out, d, false);
-            flags.push(bits, n);
-        }
     }
     let s = si.remainder();
     let d = di.into_remainder();
@@ -241,18 +233,12 @@ pub(crate) fn map2<L: Lanes, const KA: usize, const KB: usize, const KO: usize>(
     let mut ai = a.chunks_exact(n * KA);
     let mut bi = b.chunks_exact(n * KB);
     let mut di = dst.chunks_exact_mut(n * KO);
-    // Two copies of the loop, as in `map1`.
+    for ((a, b), d) in (&mut ai).zip(&mut bi).zip(&mut di) {
+        let out = f.call(L::load_aos::<KA>(a), L::load_aos::<KB>(b));
+        put::<L, KO>(&out, d, stream);
+    }
     if stream {
-        for ((a, b), d) in (&mut ai).zip(&mut bi).zip(&mut di) {
-            let out = f.call(L::load_aos::<KA>(a), L::load_aos::<KB>(b));
-            put::<L, KO>(&out, d, true);
-        }
         L::stream_fence();
-    } else {
-        for ((a, b), d) in (&mut ai).zip(&mut bi).zip(&mut di) {
-            let out = f.call(L::load_aos::<KA>(a), L::load_aos::<KB>(b));
-            put::<L, KO>(&out, d, false);
-        }
     }
     let (a, b, d) = (ai.remainder(), bi.remainder(), di.into_remainder());
     if a.is_empty() {

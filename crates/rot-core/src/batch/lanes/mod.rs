@@ -244,6 +244,13 @@ pub(crate) trait Lanes:
         gather_aos(src)
     }
 
+    /// As [`Lanes::store_aos`], into a small buffer that is read right back (the streaming
+    /// stores): the backend may let the compiler keep it in registers.
+    #[inline(always)]
+    fn store_aos_buffer<const K: usize>(v: &[Self; K], dst: &mut [Self::Elem]) {
+        Self::store_aos(v, dst)
+    }
+
     /// Writes `LANES` records of `K` values each to `dst` (the inverse of
     /// [`Lanes::load_aos`]); values that do not fit are dropped.
     #[inline(always)]

@@ -28,7 +28,13 @@ macro_rules! x86_extra {
         }
         #[inline(always)]
         fn store_aos<const K: usize>(v: &[$t; K], dst: &mut [$elem]) {
-            if !<$t as Aos>::store::<K>(v, dst) {
+            if !<$t as Aos>::store::<K>(v, dst, false) {
+                scatter_aos(v, dst)
+            }
+        }
+        #[inline(always)]
+        fn store_aos_buffer<const K: usize>(v: &[$t; K], dst: &mut [$elem]) {
+            if !<$t as Aos>::store::<K>(v, dst, true) {
                 scatter_aos(v, dst)
             }
         }
@@ -159,7 +165,9 @@ simd_lanes!(F64x4(__m256d), M64x4(__m256d), f64, 4,
 /// or too short a slice; the caller then goes lane by lane.
 trait Aos: Lanes {
     fn load<const K: usize>(src: &[Self::Elem]) -> Option<[Self; K]>;
-    fn store<const K: usize>(v: &[Self; K], dst: &mut [Self::Elem]) -> bool;
+    /// `plain`: with the plain store intrinsics, which the compiler may merge or elide (for a
+    /// stack buffer read right back), else as written.
+    fn store<const K: usize>(v: &[Self; K], dst: &mut [Self::Elem], plain: bool) -> bool;
 }
 
 mod aos {
@@ -309,7 +317,7 @@ impl Aos for F32x4 {
     }
 
     #[inline(always)]
-    fn store<const K: usize>(v: &[F32x4; K], dst: &mut [f32]) -> bool {
+    fn store<const K: usize>(v: &[F32x4; K], dst: &mut [f32], _plain: bool) -> bool {
         let p = dst.as_mut_ptr();
         match K {
             1 if dst.len() >= 4 => {
@@ -446,11 +454,17 @@ impl Aos for F32x8 {
     }
 
     #[inline(always)]
-    fn store<const K: usize>(v: &[F32x8; K], dst: &mut [f32]) -> bool {
+    fn store<const K: usize>(v: &[F32x8; K], dst: &mut [f32], plain: bool) -> bool {
         let p = dst.as_mut_ptr();
         // Writes the two halves of `x` as rows `e` and `e + 4` at offset `o`.
         let put = |o: usize, stride: usize, e: usize, x: __m256| unsafe {
-            store_halves(p.add(o + stride * e), p.add(o + stride * (e + 4)), x);
+            let (lo, hi) = (p.add(o + stride * e), p.add(o + stride * (e + 4)));
+            if plain {
+                _mm_storeu_ps(lo, _mm256_castps256_ps128(x));
+                _mm_storeu_ps(hi, _mm256_extractf128_ps::<1>(x));
+            } else {
+                store_halves(lo, hi, x);
+            }
         };
         let ch = |c: usize| v[c % K].0;
         match K {
@@ -542,7 +556,7 @@ impl Aos for F64x2 {
     }
 
     #[inline(always)]
-    fn store<const K: usize>(v: &[F64x2; K], dst: &mut [f64]) -> bool {
+    fn store<const K: usize>(v: &[F64x2; K], dst: &mut [f64], _plain: bool) -> bool {
         let p = dst.as_mut_ptr();
         match K {
             1 if dst.len() >= 2 => {
@@ -613,7 +627,7 @@ impl Aos for F64x4 {
     }
 
     #[inline(always)]
-    fn store<const K: usize>(v: &[F64x4; K], dst: &mut [f64]) -> bool {
+    fn store<const K: usize>(v: &[F64x4; K], dst: &mut [f64], _plain: bool) -> bool {
         let p = dst.as_mut_ptr();
         match K {
             1 if dst.len() >= 4 => {
