@@ -3,7 +3,7 @@
 use rot_core::Error;
 
 use crate::precision::{Precision, Real};
-use crate::repr::{self, Options, Repr, MATRIX_TOLERANCE};
+use crate::repr::{self, Options, Repr};
 use crate::run::{sized, Block, Fault, Job};
 
 /// The identity `[x, y, z, w]`, put in place of the rows at fault so that every kernel input
@@ -57,7 +57,6 @@ fn decode_block<P: Precision>(
     n: usize,
     block: &mut Block<P::Real>,
 ) {
-    let radians = |a: P::Real| if opt.degrees { a.to_radians() } else { a };
     let Block {
         quats,
         scratch,
@@ -108,19 +107,7 @@ fn decode_block<P: Precision>(
             // Validated one by one (orthonormality, determinant; a robust axis length).
             let k = repr.arity();
             for (row, (v, d)) in input.chunks_exact(k).zip(q.chunks_exact_mut(4)).enumerate() {
-                let r = match repr {
-                    Repr::AxisAngle => P::from_axis_angle([v[0], v[1], v[2]], radians(v[3])),
-                    _ => {
-                        let rows = if repr == Repr::Matrix {
-                            [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]]
-                        } else {
-                            [[v[0], v[3], v[6]], [v[1], v[4], v[7]], [v[2], v[5], v[8]]]
-                        };
-                        let tolerance = P::Real::from_f64(MATRIX_TOLERANCE);
-                        P::from_rows(rows, opt.orthonormalize, tolerance)
-                    }
-                };
-                match r {
+                match repr::decode::<P>(repr, v, opt) {
                     Ok(r) => d.copy_from_slice(&P::to_xyzw(r)),
                     Err(e) => {
                         d.copy_from_slice(&identity());

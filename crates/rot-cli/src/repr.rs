@@ -135,7 +135,9 @@ pub fn describe_error(repr: Repr, e: Error) -> String {
     }
 }
 
-/// The rotation the numbers `v` (exactly `repr.arity()` of them, all finite) describe.
+/// The rotation the numbers `v` (exactly `repr.arity()` of them, all finite) describe, one row
+/// at a time (the jobs convert blocks with `rot_core::batch`, and use this for the
+/// representations validated row by row: matrices and axis-angle).
 #[inline]
 pub fn decode<P: Precision>(repr: Repr, v: &[P::Real], opt: Options) -> Result<P::Rot, Error> {
     let angle = |a: P::Real| if opt.degrees { a.to_radians() } else { a };
@@ -155,60 +157,6 @@ pub fn decode<P: Precision>(repr: Repr, v: &[P::Real], opt: Options) -> Result<P
         Repr::Rotvec => P::from_rotvec([angle(v[0]), angle(v[1]), angle(v[2])]),
         Repr::AxisAngle => P::from_axis_angle([v[0], v[1], v[2]], angle(v[3])),
         Repr::Euler(c) => P::from_euler(c, [angle(v[0]), angle(v[1]), angle(v[2])]),
-    }
-}
-
-/// Writes the numbers of `r` in `repr` into `out`; returns how many and whether the Euler
-/// angles are gimbal-locked. Quaternions are written canonical (`w ≥ 0`).
-#[inline]
-pub fn encode<P: Precision>(
-    repr: Repr,
-    r: P::Rot,
-    opt: Options,
-    out: &mut [P::Real; 9],
-) -> (usize, bool) {
-    let angle = |a: P::Real| if opt.degrees { a.to_degrees() } else { a };
-    match repr {
-        Repr::QuatXyzw => {
-            out[..4].copy_from_slice(&P::to_xyzw_canonical(r));
-            (4, false)
-        }
-        Repr::QuatWxyz => {
-            let [x, y, z, w] = P::to_xyzw_canonical(r);
-            out[..4].copy_from_slice(&[w, x, y, z]);
-            (4, false)
-        }
-        Repr::Matrix => {
-            let m = P::to_rows(r);
-            for (i, row) in m.iter().enumerate() {
-                out[3 * i..3 * i + 3].copy_from_slice(row);
-            }
-            (9, false)
-        }
-        Repr::MatrixColMajor => {
-            let m = P::to_rows(r);
-            for (i, row) in m.iter().enumerate() {
-                for (j, &x) in row.iter().enumerate() {
-                    out[3 * j + i] = x;
-                }
-            }
-            (9, false)
-        }
-        Repr::Rotvec => {
-            let [x, y, z] = P::to_rotvec(r);
-            out[..3].copy_from_slice(&[angle(x), angle(y), angle(z)]);
-            (3, false)
-        }
-        Repr::AxisAngle => {
-            let ([x, y, z], a) = P::to_axis_angle(r);
-            out[..4].copy_from_slice(&[x, y, z, angle(a)]);
-            (4, false)
-        }
-        Repr::Euler(c) => {
-            let ([a, b, g], lock) = P::to_euler(r, c);
-            out[..3].copy_from_slice(&[angle(a), angle(b), angle(g)]);
-            (3, lock)
-        }
     }
 }
 

@@ -1,5 +1,6 @@
-//! The streaming loop shared by every subcommand: read a line, parse its numbers, hand them to
-//! a [`Job`], write its rows; report bad lines with their line and column.
+//! The streaming loop shared by every subcommand: read lines, parse their numbers into a block,
+//! hand the block to a [`Job`] (which converts it with `rot_core::batch`), write its rows;
+//! report bad lines with their line and column, in line order.
 
 use std::io::{self, BufRead, Write};
 use std::time::{Duration, Instant};
