@@ -119,7 +119,7 @@ fn put<L: Lanes, const K: usize>(out: &[L; K], d: &mut [L::Elem], stream: bool) 
     if stream {
         let mut buf = [L::Elem::ZERO; MAX_CHUNK];
         let n = d.len().min(MAX_CHUNK);
-        L::store_aos::<K>(out, &mut buf[..n]);
+        L::store_aos_buffer::<K>(out, &mut buf[..n]);
         if L::stream(&buf[..n], d) {
             return;
         }

@@ -244,6 +244,13 @@ pub(crate) trait Lanes:
         gather_aos(src)
     }
 
+    /// As [`Lanes::store_aos`], into a small buffer that is read right back (the streaming
+    /// stores): the backend may let the compiler keep it in registers.
+    #[inline(always)]
+    fn store_aos_buffer<const K: usize>(v: &[Self; K], dst: &mut [Self::Elem]) {
+        Self::store_aos(v, dst)
+    }
+
     /// Writes `LANES` records of `K` values each to `dst` (the inverse of
     /// [`Lanes::load_aos`]); values that do not fit are dropped.
     #[inline(always)]
@@ -288,11 +295,16 @@ pub(crate) trait Lanes:
     fn neg_if(self, m: Self::Mask) -> Self {
         Self::select(m, -self, self)
     }
-    /// Horner's scheme: `p[0] + x·(p[1] + x·(…))`.
+    /// Horner's scheme: `p[0] + x·(p[1] + x·(…))`. Starts from the top coefficient itself
+    /// (not `0·x + p[n−1]`, which the compiler may not fold: one multiply-add less on the
+    /// critical path, the same result for every finite `x`).
     #[inline(always)]
     fn poly(self, p: &[Self::Elem]) -> Self {
-        let mut acc = Self::splat(Self::Elem::ZERO);
-        let mut i = p.len();
+        let Some((&top, rest)) = p.split_last() else {
+            return Self::splat(Self::Elem::ZERO);
+        };
+        let mut acc = Self::splat(top);
+        let mut i = rest.len();
         while i > 0 {
             i -= 1;
             acc = acc.mul_add(self, Self::splat(p[i]));

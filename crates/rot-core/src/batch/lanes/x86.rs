@@ -28,7 +28,13 @@ macro_rules! x86_extra {
         }
         #[inline(always)]
         fn store_aos<const K: usize>(v: &[$t; K], dst: &mut [$elem]) {
-            if !<$t as Aos>::store::<K>(v, dst) {
+            if !<$t as Aos>::store::<K>(v, dst, false) {
+                scatter_aos(v, dst)
+            }
+        }
+        #[inline(always)]
+        fn store_aos_buffer<const K: usize>(v: &[$t; K], dst: &mut [$elem]) {
+            if !<$t as Aos>::store::<K>(v, dst, true) {
                 scatter_aos(v, dst)
             }
         }
@@ -67,7 +73,15 @@ simd_lanes!(F32x4(__m128), M32x4(__m128), f32, 4,
     and: _mm_and_ps, or: _mm_or_ps,
     not: |a| _mm_andnot_ps(a, _mm_castsi128_ps(_mm_set1_epi32(-1))),
     any: |m| _mm_movemask_ps(m) != 0, bits: |m| _mm_movemask_ps(m) as u32,
-    extra: { x86_extra!(F32x4, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s))); }
+    extra: { x86_extra!(F32x4, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s)));
+        /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
+        /// and `self` costs twice the µops; the same bits).
+        #[inline(always)]
+        fn neg_if(self, m: M32x4) -> F32x4 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F32x4(unsafe { _mm_xor_ps(self.0, _mm_and_ps(m.0, _mm_set1_ps(-0.0))) })
+        }
+    }
 );
 
 simd_lanes!(F64x2(__m128d), M64x2(__m128d), f64, 2,
@@ -84,7 +98,15 @@ simd_lanes!(F64x2(__m128d), M64x2(__m128d), f64, 2,
     and: _mm_and_pd, or: _mm_or_pd,
     not: |a| _mm_andnot_pd(a, _mm_castsi128_pd(_mm_set1_epi32(-1))),
     any: |m| _mm_movemask_pd(m) != 0, bits: |m| _mm_movemask_pd(m) as u32,
-    extra: { x86_extra!(F64x2, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s))); }
+    extra: { x86_extra!(F64x2, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s)));
+        /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
+        /// and `self` costs twice the µops; the same bits).
+        #[inline(always)]
+        fn neg_if(self, m: M64x2) -> F64x2 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F64x2(unsafe { _mm_xor_pd(self.0, _mm_and_pd(m.0, _mm_set1_pd(-0.0))) })
+        }
+    }
 );
 
 // --- AVX2 + FMA -----------------------------------------------------------------------------
@@ -102,7 +124,15 @@ simd_lanes!(F32x8(__m256), M32x8(__m256), f32, 8,
     and: _mm256_and_ps, or: _mm256_or_ps,
     not: |a| _mm256_andnot_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(-1))),
     any: |m| _mm256_movemask_ps(m) != 0, bits: |m| _mm256_movemask_ps(m) as u32,
-    extra: { x86_extra!(F32x8, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s))); }
+    extra: { x86_extra!(F32x8, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s)));
+        /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
+        /// and `self` costs twice the µops; the same bits).
+        #[inline(always)]
+        fn neg_if(self, m: M32x8) -> F32x8 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F32x8(unsafe { _mm256_xor_ps(self.0, _mm256_and_ps(m.0, _mm256_set1_ps(-0.0))) })
+        }
+    }
 );
 
 simd_lanes!(F64x4(__m256d), M64x4(__m256d), f64, 4,
@@ -119,7 +149,15 @@ simd_lanes!(F64x4(__m256d), M64x4(__m256d), f64, 4,
     and: _mm256_and_pd, or: _mm256_or_pd,
     not: |a| _mm256_andnot_pd(a, _mm256_castsi256_pd(_mm256_set1_epi32(-1))),
     any: |m| _mm256_movemask_pd(m) != 0, bits: |m| _mm256_movemask_pd(m) as u32,
-    extra: { x86_extra!(F64x4, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s))); }
+    extra: { x86_extra!(F64x4, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s)));
+        /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
+        /// and `self` costs twice the µops; the same bits).
+        #[inline(always)]
+        fn neg_if(self, m: M64x4) -> F64x4 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F64x4(unsafe { _mm256_xor_pd(self.0, _mm256_and_pd(m.0, _mm256_set1_pd(-0.0))) })
+        }
+    }
 );
 
 /// Specialised transposes between records of `K` values and lanes, for the record sizes the
@@ -127,7 +165,9 @@ simd_lanes!(F64x4(__m256d), M64x4(__m256d), f64, 4,
 /// or too short a slice; the caller then goes lane by lane.
 trait Aos: Lanes {
     fn load<const K: usize>(src: &[Self::Elem]) -> Option<[Self; K]>;
-    fn store<const K: usize>(v: &[Self; K], dst: &mut [Self::Elem]) -> bool;
+    /// `plain`: with the plain store intrinsics, which the compiler may merge or elide (for a
+    /// stack buffer read right back), else as written.
+    fn store<const K: usize>(v: &[Self; K], dst: &mut [Self::Elem], plain: bool) -> bool;
 }
 
 mod aos {
@@ -277,7 +317,7 @@ impl Aos for F32x4 {
     }
 
     #[inline(always)]
-    fn store<const K: usize>(v: &[F32x4; K], dst: &mut [f32]) -> bool {
+    fn store<const K: usize>(v: &[F32x4; K], dst: &mut [f32], _plain: bool) -> bool {
         let p = dst.as_mut_ptr();
         match K {
             1 if dst.len() >= 4 => {
@@ -337,6 +377,30 @@ impl Aos for F32x4 {
     }
 }
 
+/// Stores the low half of `x` at `lo` and the high half at `hi` (four `f32` each), as two
+/// plain 16-byte stores that the compiler keeps as they are: left to itself, LLVM merges the
+/// halves of neighbouring rows into 32-byte stores, at a `vinsertf128` and a `vperm2f128` per
+/// pair — two shuffle-port µops where `vmovups xmm` and `vextractf128` to memory take none, and
+/// the shuffle port is what bounds the AoS kernels (benches/README.md).
+///
+/// # Safety
+/// 16 bytes must be writable at `lo` and at `hi`; AVX must be available.
+#[inline]
+#[target_feature(enable = "avx")]
+unsafe fn store_halves(lo: *mut f32, hi: *mut f32, x: __m256) {
+    // SAFETY: the caller's guarantees; the asm writes exactly those 32 bytes.
+    unsafe {
+        core::arch::asm!(
+            "vmovups xmmword ptr [{lo}], {x:x}",
+            "vextractf128 xmmword ptr [{hi}], {x}, 1",
+            lo = in(reg) lo,
+            hi = in(reg) hi,
+            x = in(ymm_reg) x,
+            options(nostack, preserves_flags),
+        );
+    }
+}
+
 impl Aos for F32x8 {
     #[inline(always)]
     fn load<const K: usize>(src: &[f32]) -> Option<[F32x8; K]> {
@@ -390,12 +454,17 @@ impl Aos for F32x8 {
     }
 
     #[inline(always)]
-    fn store<const K: usize>(v: &[F32x8; K], dst: &mut [f32]) -> bool {
+    fn store<const K: usize>(v: &[F32x8; K], dst: &mut [f32], plain: bool) -> bool {
         let p = dst.as_mut_ptr();
         // Writes the two halves of `x` as rows `e` and `e + 4` at offset `o`.
         let put = |o: usize, stride: usize, e: usize, x: __m256| unsafe {
-            _mm_storeu_ps(p.add(o + stride * e), _mm256_castps256_ps128(x));
-            _mm_storeu_ps(p.add(o + stride * (e + 4)), _mm256_extractf128_ps::<1>(x));
+            let (lo, hi) = (p.add(o + stride * e), p.add(o + stride * (e + 4)));
+            if plain {
+                _mm_storeu_ps(lo, _mm256_castps256_ps128(x));
+                _mm_storeu_ps(hi, _mm256_extractf128_ps::<1>(x));
+            } else {
+                store_halves(lo, hi, x);
+            }
         };
         let ch = |c: usize| v[c % K].0;
         match K {
@@ -487,7 +556,7 @@ impl Aos for F64x2 {
     }
 
     #[inline(always)]
-    fn store<const K: usize>(v: &[F64x2; K], dst: &mut [f64]) -> bool {
+    fn store<const K: usize>(v: &[F64x2; K], dst: &mut [f64], _plain: bool) -> bool {
         let p = dst.as_mut_ptr();
         match K {
             1 if dst.len() >= 2 => {
@@ -558,7 +627,7 @@ impl Aos for F64x4 {
     }
 
     #[inline(always)]
-    fn store<const K: usize>(v: &[F64x4; K], dst: &mut [f64]) -> bool {
+    fn store<const K: usize>(v: &[F64x4; K], dst: &mut [f64], _plain: bool) -> bool {
         let p = dst.as_mut_ptr();
         match K {
             1 if dst.len() >= 4 => {
