@@ -33,15 +33,18 @@ run_one() {
   mkdir -p "$LOGS" "fuzz/corpus/$t"
   local env=()
   [[ ${3:-} == worst ]] && env=(ROT_FUZZ_WORST=1)
-  # ROT_FUZZ_RUNS=N: a fixed number of runs from a fixed seed instead of a time budget, so the
-  # test suite's smoke run is the same on every machine (scripts/test.sh sets it).
+  # ROT_FUZZ_SEED=S: libFuzzer's seed (scripts/test.sh sets 1, so every machine starts the same
+  # way). ROT_FUZZ_RUNS=N: a fixed number of runs instead of a time budget (with a fixed seed,
+  # the very same inputs: to replay a run exactly).
   local budget=(-max_total_time="$secs")
-  [[ -n ${ROT_FUZZ_RUNS:-} ]] && budget=(-runs="$ROT_FUZZ_RUNS" -seed=1)
+  [[ -n ${ROT_FUZZ_RUNS:-} ]] && budget=(-runs="$ROT_FUZZ_RUNS")
+  [[ -n ${ROT_FUZZ_SEED:-} ]] && budget+=(-seed="$ROT_FUZZ_SEED")
+  local start=$SECONDS
   if env "${env[@]}" "${FUZZ[@]}" run "${BUILD_FLAGS[@]}" "$t" "fuzz/corpus/$t" -- \
       "${budget[@]}" -max_len=4096 -timeout=10 -print_final_stats=1 >"$log" 2>&1; then
     local execs
     execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
-    printf '[fuzz] %-10s ok   %4d s  %12s execs\n' "$t" "$secs" "$execs"
+    printf '[fuzz] %-10s ok   %4d s  %12s execs\n' "$t" "$((SECONDS - start))" "$execs"
   else
     printf '[fuzz] %-10s FAILED (log: %s)\n' "$t" "$log"
     grep -A12 -m1 'panicked\|ERROR: libFuzzer' "$log" || tail -30 "$log"

@@ -54,12 +54,12 @@ cargo package -p rot-core --allow-dirty --quiet
 step "wasm package (crates/rot-wasm): build, wasm-bindgen tests in Node and Chromium, JS tests, npm pack"
 ROT_SETUP_DONE=1 bash scripts/wasm.sh test
 
-step "bad input: fuzz targets, 600 000 runs each from a fixed seed (longer: scripts/fuzz.sh run|long), JS misuse"
+step "bad input: fuzz targets for 20 s each from a fixed seed (longer: scripts/fuzz.sh run|long), JS misuse"
 cargo fmt --manifest-path fuzz/Cargo.toml -- --check
 cargo clippy --quiet --manifest-path fuzz/Cargo.toml --lib -- -D warnings
-# A fixed seed and run count (not a time budget), so CI runs exactly what ran here; longer,
-# time-budgeted runs: scripts/fuzz.sh run|long.
-ROT_FUZZ_RUNS=600000 ROT_SETUP_DONE=1 bash scripts/fuzz.sh smoke
+# 20 s a target (two at a time) from libFuzzer seed 1 and the seed corpora of fuzz/seeds.py; a
+# failure prints its input and saves it in fuzz/artifacts/ (replay: see scripts/fuzz.sh).
+ROT_FUZZ_SEED=1 ROT_SETUP_DONE=1 bash scripts/fuzz.sh smoke 20
 # Every export of the npm package (built by the wasm stage above) with wrong types and values.
 node --test crates/rot-wasm/tests/misuse.test.mjs
 
