@@ -605,10 +605,17 @@ macro_rules! checks {
                                 continue;
                             }
                             let ti = f(if x.kernel == 15 { ts[i] } else { t });
+                            // nlerp normalises; slerp is unit to its documented 3.5e-7 (f32),
+                            // a sixth above the conversions' bound (see fuzz/src/interp.rs).
+                            let unit = if x.kernel == 16 {
+                                T.unit
+                            } else {
+                                T.unit * 7.0 / 6.0
+                            };
                             within!(
                                 concat!("batch/", $pn, "/slerp unit"),
                                 crate::unit_err(&got[i]),
-                                T.unit,
+                                unit,
                                 x.kernel,
                                 ti
                             );

@@ -411,7 +411,8 @@ impl Rotation {
     ///
     /// Measured worst error (same test as [`Rotation::slerp`], including near-antipodal
     /// quaternion pairs, which take the short way so the dot product is ≥ 0): f32 3.4e-7 rad,
-    /// unit to 3e-7; f64 1.4e-15 rad. Endpoints exact, as for slerp.
+    /// unit to 3.5e-7 as slerp (fuzzing found 3.3e-7); f64 1.4e-15 rad. Endpoints exact, as for
+    /// slerp.
     ///
     /// ```
     /// use rot_core::Rotation;
