@@ -579,12 +579,15 @@ macro_rules! checks {
                         let u = |s: &[Real]| Rotation::from_quat_unchecked(Quat::from_slice(s));
                         let mut want = Vec::new();
                         let mut ambiguous = vec![false; n];
+                        let mut input_dev = vec![0.0; n];
                         for i in 0..n {
                             let (p, q, ti) = if x.kernel == 15 {
                                 (ra, rb, ts[i])
                             } else {
                                 (u(&a[4 * i..4 * i + 4]), u(&c[4 * i..4 * i + 4]), t)
                             };
+                            input_dev[i] = crate::unit_err(&p.to_xyzw().map(f))
+                                .max(crate::unit_err(&q.to_xyzw().map(f)));
                             ambiguous[i] = f(p.to_quat().dot(q.to_quat())).abs() <= 8.0 * T.eps
                                 || !ti.is_finite();
                             want.push(
@@ -605,12 +608,11 @@ macro_rules! checks {
                                 continue;
                             }
                             let ti = f(if x.kernel == 15 { ts[i] } else { t });
-                            // nlerp normalises; slerp is unit to its documented 3.5e-7 (f32),
-                            // a sixth above the conversions' bound (see fuzz/src/interp.rs).
+                            // nlerp normalises; slerp does not (crate::slerp_unit).
                             let unit = if x.kernel == 16 {
                                 T.unit
                             } else {
-                                T.unit * 7.0 / 6.0
+                                crate::slerp_unit(&T, input_dev[i])
                             };
                             within!(
                                 concat!("batch/", $pn, "/slerp unit"),

@@ -63,10 +63,6 @@ macro_rules! checks {
             use rot_core::$p::{lerp, lerp_monotone, Quat, Real, Rotation, Vec3};
 
             const T: crate::Tol = $tol;
-            /// Slerp (and rotate_towards, a slerp) is unit to 3.5e-7 in f32 without
-            /// renormalisation (documented on `Rotation::slerp`), a sixth above the bound of
-            /// conversions; the same ratio in f64. Squad renormalises: the plain unit bound.
-            const SLERP_UNIT: f64 = T.unit * 7.0 / 6.0;
 
             fn arr(r: Rotation) -> [f64; 4] {
                 r.to_xyzw().map(f64::from)
@@ -114,6 +110,8 @@ macro_rules! checks {
                 let ab = dot(arr(a), arr(b));
                 // b on a's hemisphere, as slerp takes it.
                 let bb = if ab < 0.0 { -b } else { b };
+                let slerp_unit =
+                    crate::slerp_unit(&T, crate::unit_err(&arr(a)).max(crate::unit_err(&arr(b))));
                 let theta = f64::from(a.angle_to(b));
                 // Within rounding of a half turn both ways are equally short.
                 let ambiguous = ab.abs() <= 8.0 * T.eps;
@@ -129,7 +127,7 @@ macro_rules! checks {
                     within!(
                         concat!("interp/", $pn, "/slerp unit"),
                         crate::unit_err(&arr(s)),
-                        SLERP_UNIT,
+                        slerp_unit,
                         a,
                         b,
                         tf
@@ -172,7 +170,7 @@ macro_rules! checks {
                 within!(
                     concat!("interp/", $pn, "/slerp_fast unit"),
                     crate::unit_err(&arr(sf)),
-                    SLERP_UNIT,
+                    slerp_unit,
                     a,
                     b,
                     tf
@@ -188,7 +186,7 @@ macro_rules! checks {
                     within!(
                         concat!("interp/", $pn, "/slerp_long unit"),
                         crate::unit_err(&arr(sl)),
-                        SLERP_UNIT,
+                        slerp_unit,
                         a,
                         b,
                         tf
@@ -232,7 +230,7 @@ macro_rules! checks {
                     within!(
                         concat!("interp/", $pn, "/rotate_towards unit"),
                         crate::unit_err(&arr(rt)),
-                        SLERP_UNIT,
+                        slerp_unit,
                         a,
                         b,
                         mf

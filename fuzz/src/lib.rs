@@ -180,6 +180,13 @@ pub fn unit_err(q: &[f64]) -> f64 {
     (norm(q) - 1.0).abs()
 }
 
+/// The unit bound of a slerp result: slerp's documented bound (3.5e-7 in f32, a sixth above
+/// the conversions'), or, if larger, the inputs' own distance from unit plus 1.5ε: slerp does not
+/// renormalise, and a `Rotation` may be up to 2ε off unit (`from_quat` keeps such input as it is).
+pub fn slerp_unit(t: &Tol, input_dev: f64) -> f64 {
+    (t.unit * 7.0 / 6.0).max(input_dev + 1.5 * t.eps)
+}
+
 /// True if every number is finite.
 pub fn finite(v: &[f64]) -> bool {
     v.iter().all(|x| x.is_finite())

@@ -193,12 +193,18 @@ macro_rules! checks {
                     if i + 1 < n && h > 0.0 {
                         assert!(times[i] <= t && t <= times[i + 1]);
                     }
+                    // Results at a key are the key itself, as unit as it is; slerp does not
+                    // renormalise (crate::slerp_unit); squad does, except at keys.
+                    let key_dev = keys
+                        .iter()
+                        .map(|k| crate::unit_err(&arr(*k)))
+                        .fold(0.0, f64::max);
                     let sl = s.slerp(t);
                     let sq = s.squad(t);
                     within!(
                         concat!("spline/", $pn, "/slerp unit"),
                         crate::unit_err(&arr(sl)),
-                        T.unit * 7.0 / 6.0, // slerp's documented 3.5e-7 (f32)
+                        crate::slerp_unit(&T, key_dev),
                         times,
                         keys,
                         t
@@ -206,7 +212,7 @@ macro_rules! checks {
                     within!(
                         concat!("spline/", $pn, "/squad unit"),
                         crate::unit_err(&arr(sq)),
-                        T.unit,
+                        T.unit.max(key_dev),
                         times,
                         keys,
                         t

@@ -364,7 +364,9 @@ impl Rotation {
     /// * `t = 0` gives `self` and `t = 1` gives `end` (or `−end`, see above), bit for bit.
     /// * `t` outside `[0, 1]` extrapolates along the same arc (by trigonometry, still accurate);
     ///   a non-finite `t` gives `self`.
-    /// * The result is unit to within 3.5e-7 (f32) without renormalisation.
+    /// * The result is unit to within 3.5e-7 (f32) without renormalisation, or to the inputs'
+    ///   own distance from unit plus 1.5ε if that is larger ([`Rotation::from_quat`] keeps
+    ///   input up to 2ε off unit as it is).
     ///
     /// For `t ∈ [0, 1]` no trigonometry is evaluated: see [`Rotation::slerp_fast`] for the
     /// method (Eberly 2011, on the half arc). Measured worst error over random, identical,
@@ -521,7 +523,7 @@ impl Rotation {
     ///
     /// `squad = slerp(slerp(self, end, t), slerp(helper_start, helper_end, t), 2t(1 − t))`,
     /// renormalised (the outer slerp's inputs are only as unit as slerp makes them), so the
-    /// result is unit to 3e-7 (f32).
+    /// result is unit to 3e-7 (f32); at `t = 0` and `t = 1` it is the key itself, as given.
     ///
     /// K. Shoemake, "Animating rotation with quaternion curves", SIGGRAPH 1985, and the squad
     /// form of his 1987 SIGGRAPH course notes "Quaternion calculus and fast animation".
