@@ -66,7 +66,7 @@ run_all() {
   local secs=$1 mode=${2:-} status=0
   local pids=() names=()
   for t in "${TARGETS[@]}"; do
-    # ROT_FUZZ_SKIP="a b": targets left out (see scripts/test.sh for why).
+    # ROT_FUZZ_SKIP="a b": targets to leave out of this run.
     [[ " ${ROT_FUZZ_SKIP:-} " == *" $t "* ]] && { echo "[fuzz] $t skipped (ROT_FUZZ_SKIP)"; continue; }
     run_one "$t" "$secs" "$mode" &
     pids+=($!)

@@ -183,6 +183,12 @@ macro_rules! checks {
                         assert_eq!(s.locate(t), (n - 1, 0.0));
                     }
                 }
+                // Results at a key are the key itself, as unit as it is; slerp does not
+                // renormalise (crate::slerp_unit); squad does, except at keys.
+                let key_dev = keys
+                    .iter()
+                    .map(|k| crate::unit_err(&arr(*k)))
+                    .fold(0.0, f64::max);
                 let mut samples = Vec::new();
                 for &t in ts {
                     let (i, h) = s.locate(t);
@@ -193,12 +199,6 @@ macro_rules! checks {
                     if i + 1 < n && h > 0.0 {
                         assert!(times[i] <= t && t <= times[i + 1]);
                     }
-                    // Results at a key are the key itself, as unit as it is; slerp does not
-                    // renormalise (crate::slerp_unit); squad does, except at keys.
-                    let key_dev = keys
-                        .iter()
-                        .map(|k| crate::unit_err(&arr(*k)))
-                        .fold(0.0, f64::max);
                     let sl = s.slerp(t);
                     let sq = s.squad(t);
                     within!(

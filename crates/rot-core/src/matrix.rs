@@ -122,18 +122,16 @@ fn gram_deviation(a: Vec3, b: Vec3, c: Vec3) -> f64 {
 /// or underflow for any finite input; a zero column gives 0).
 fn unit_column_det(m: Mat3) -> f64 {
     let unit = |v: Vec3| {
-        let c = [to_f64(v.x), to_f64(v.y), to_f64(v.z)];
-        let big = math::abs(c[0]).max(math::abs(c[1])).max(math::abs(c[2]));
+        let v = glam::DVec3::new(to_f64(v.x), to_f64(v.y), to_f64(v.z));
+        let big = v.abs().max_element();
         if big == 0.0 {
-            return [0.0; 3];
+            glam::DVec3::ZERO
+        } else {
+            (v / big).normalize()
         }
-        let s = c.map(|x| x / big);
-        let n = math::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-        s.map(|x| x / n)
     };
     let (a, b, c) = (unit(m.x_axis), unit(m.y_axis), unit(m.z_axis));
-    a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-        + a[2] * (b[0] * c[1] - b[1] * c[0])
+    a.dot(b.cross(c))
 }
 
 /// The unnormalised Shepperd/Markley quaternion `[x, y, z, w]` of the matrix with row-major
