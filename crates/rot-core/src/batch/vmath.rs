@@ -30,23 +30,25 @@ use crate::math::Float;
 
 /// `(sin x, cos x)` in every lane.
 ///
-/// Cody-Waite reduction by `π/2` in three parts (exact products for `|x| ≤ SINCOS_LIMIT`),
-/// then the minimax polynomials for `sin` and `cos` on `[−π/4, π/4]` and the quadrant's swap
-/// and signs, all by selects. Lanes with `|x|` beyond `SINCOS_LIMIT` (6000 in f32, 1.5e6 in
-/// f64), and infinities, are recomputed by the scalar library, which reduces exactly; NaN
-/// gives NaN.
+/// Cody-Waite reduction `r = x − k·π/2` by three parts of `π/2` (the first two short enough
+/// that `k·part` is exact for `|x| ≤ SINCOS_LIMIT`), then the minimax polynomials for `sin`
+/// and `cos` on `[−π/4, π/4]`; the quadrant `k mod 4` is read from the integer bits of the
+/// rounding `x·2/π + M` (whose last bits are `k`), and its swap and signs applied by one select
+/// and two sign flips. Lanes with `|x|` beyond `SINCOS_LIMIT` (6000 in f32, 1.5e6 in f64), and
+/// infinities, are recomputed by the scalar library, which reduces exactly; NaN gives NaN.
 #[inline(always)]
 pub(crate) fn sin_cos<L: Lanes>(x: L) -> (L, L) {
     let magic = L::splat(L::Elem::ROUND_MAGIC);
-    // k = round(x·2/π), exactly representable; r = x − k·π/2 in three parts.
-    let k = (x * L::splat(L::Elem::FRAC_2_PI) + magic) - magic;
+    // t = M + k with k = round(x·2/π): its last two bits are k mod 4 (M is a multiple of 4).
+    let t = x.mul_add(L::splat(L::Elem::FRAC_2_PI), magic);
+    let k = t - magic;
     let [p1, p2, p3] = L::Elem::PIO2;
     // y = x − k·p1 is exact; r + e = y − k·p2 − k·p3 to twice the working precision (the
     // error of the subtraction recovered exactly, Dekker's Fast2Sum, since |y| ≥ |k·p2|).
-    let y = x - k * L::splat(p1);
+    let y = k.mul_add(-L::splat(p1), x);
     let kp2 = k * L::splat(p2);
     let r = y - kp2;
-    let e = ((y - r) - kp2) - k * L::splat(p3);
+    let e = k.mul_add(-L::splat(p3), (y - r) - kp2);
     let r = r + e;
     let e = e - (r - (y - kp2));
     let r2 = r * r;
@@ -58,20 +60,12 @@ pub(crate) fn sin_cos<L: Lanes>(x: L) -> (L, L) {
     let hz = half * r2;
     let w = one - hz;
     let c = w + (((one - w) - hz) + (r2 * r2).mul_add(r2.poly(L::Elem::COS), -(r * e)));
-    // k mod 4 from q = k − 4·round(k/4) ∈ {−2, …, 2} and k − 2·round(k/2) ∈ {−1, 0, 1}.
-    let quarter = L::splat(L::Elem::from_f64(0.25));
-    let four = L::splat(L::Elem::from_f64(4.0));
-    let two = L::splat(L::Elem::from_f64(2.0));
-    let q = k - four * ((k * quarter + magic) - magic);
-    let odd = !(k - two * ((k * half + magic) - magic)).eq(L::splat(L::Elem::ZERO));
-    let (sin, cos) = (L::select(odd, c, s), L::select(odd, s, c));
-    // k ≡ 2, 3 (mod 4): sin negated; k ≡ 1, 2: cos negated.
-    let (h, m) = (
-        L::splat(L::Elem::from_f64(1.5)),
-        L::splat(L::Elem::from_f64(0.5)),
-    );
-    let sin = sin.neg_if(q.lt(-m) | q.gt(h));
-    let cos = cos.neg_if(q.gt(m) | q.lt(-h));
+    // Bit 0 of k (odd: sin and cos swap) and bit 1 (k ≡ 2, 3: sin negated) moved to the sign
+    // bit; cos is negated for k ≡ 1, 2, bit 1 of k + 1 (t + 1 is exact).
+    let width = 8 * core::mem::size_of::<L::Elem>() as u32;
+    let odd = t.shl_bits(width - 1).sign_negative();
+    let sin = L::select(odd, c, s).flip_sign(t.shl_bits(width - 2));
+    let cos = L::select(odd, s, c).flip_sign((t + one).shl_bits(width - 2));
     let big = x.abs().gt(L::splat(L::Elem::SINCOS_LIMIT));
     if L::any(big) {
         return sin_cos_scalar_lanes(x, big, sin, cos);

@@ -232,6 +232,9 @@ pub(crate) trait Lanes:
     fn any(m: Self::Mask) -> bool;
     /// Bit `i` is lane `i` of `m`.
     fn bitmask(m: Self::Mask) -> u32;
+    /// The raw bits of each lane shifted left by `n` as an integer of the lane's width
+    /// (`n` < width; a constant in every use, so that it compiles to an immediate shift).
+    fn shl_bits(self, n: u32) -> Self;
     /// `(sin x, cos x)`.
     fn sin_cos(self) -> (Self, Self);
     /// `atan2(self, x)`.
@@ -294,6 +297,12 @@ pub(crate) trait Lanes:
     #[inline(always)]
     fn neg_if(self, m: Self::Mask) -> Self {
         Self::select(m, -self, self)
+    }
+    /// `−self` where the sign bit of `s` is set, else `self` (the sign of `self` exclusive-or
+    /// the sign of `s`; the other bits of `s` do not matter).
+    #[inline(always)]
+    fn flip_sign(self, s: Self) -> Self {
+        self.neg_if(s.sign_negative())
     }
     /// Horner's scheme: `p[0] + x·(p[1] + x·(…))`. Starts from the top coefficient itself
     /// (not `0·x + p[n−1]`, which the compiler may not fold: one multiply-add less on the
@@ -411,6 +420,10 @@ macro_rules! scalar_lanes {
                 u32::from(m)
             }
             #[inline(always)]
+            fn shl_bits(self, n: u32) -> $t {
+                $t::from_bits(self.to_bits().wrapping_shl(n))
+            }
+            #[inline(always)]
             fn sin_cos(self) -> ($t, $t) {
                 crate::math::sin_cos(self)
             }
@@ -476,7 +489,7 @@ macro_rules! simd_lanes {
         fma: $fma:expr, sqrt: $sqrt:expr, abs: $abs:expr, min: $min:expr, max: $max:expr,
         lt: $lt:expr, le: $le:expr, eq: $eq:expr, sign: $sign:expr, select: $select:expr,
         and: $and:expr, or: $or:expr, not: $not:expr, any: $any:expr, bits: $bits:expr,
-        extra: { $($extra:tt)* }
+        shl: $shl:expr, extra: { $($extra:tt)* }
     ) => {
         #[derive(Clone, Copy, Debug)]
         #[repr(transparent)]
@@ -593,6 +606,11 @@ macro_rules! simd_lanes {
             fn bitmask(m: $m) -> u32 {
                 // SAFETY: the backend's instructions are available.
                 unsafe { ($bits)(m.0) }
+            }
+            #[inline(always)]
+            fn shl_bits(self, n: u32) -> $t {
+                // SAFETY: the backend's instructions are available.
+                $t(unsafe { ($shl)(self.0, n) })
             }
             #[inline(always)]
             fn sin_cos(self) -> ($t, $t) {

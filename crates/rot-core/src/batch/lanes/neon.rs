@@ -24,6 +24,7 @@ simd_lanes!(F32x4(float32x4_t), M32x4(uint32x4_t), f32, 4,
         let w: [u32; 4] = [1, 2, 4, 8];
         vaddvq_u32(vandq_u32(m, vld1q_u32(w.as_ptr())))
     },
+    shl: |a, n: u32| vreinterpretq_f32_u32(vshlq_u32(vreinterpretq_u32_f32(a), vdupq_n_s32(n as i32))),
     extra: {}
 );
 
@@ -41,5 +42,6 @@ simd_lanes!(F64x2(float64x2_t), M64x2(uint64x2_t), f64, 2,
         let w: [u64; 2] = [1, 2];
         vaddvq_u64(vandq_u64(m, vld1q_u64(w.as_ptr()))) as u32
     },
+    shl: |a, n: u32| vreinterpretq_f64_u64(vshlq_u64(vreinterpretq_u64_f64(a), vdupq_n_s64(i64::from(n)))),
     extra: {}
 );

@@ -42,7 +42,7 @@ simd_lanes!(F32x4(v128), M32x4(v128), f32, 4,
     lt: f32x4_lt, le: f32x4_le, eq: f32x4_eq, sign: |a| i32x4_shr(a, 31),
     select: |m, a, b| v128_bitselect(a, b, m),
     and: v128_and, or: v128_or, not: v128_not,
-    any: v128_any_true, bits: |m| u32::from(i32x4_bitmask(m)),
+    any: v128_any_true, bits: |m| u32::from(i32x4_bitmask(m)), shl: i32x4_shl,
     extra: { wasm_extra!(F32x4, f32); }
 );
 
@@ -56,7 +56,7 @@ simd_lanes!(F64x2(v128), M64x2(v128), f64, 2,
     lt: f64x2_lt, le: f64x2_le, eq: f64x2_eq, sign: |a| i64x2_shr(a, 63),
     select: |m, a, b| v128_bitselect(a, b, m),
     and: v128_and, or: v128_or, not: v128_not,
-    any: v128_any_true, bits: |m| u32::from(i64x2_bitmask(m)),
+    any: v128_any_true, bits: |m| u32::from(i64x2_bitmask(m)), shl: i64x2_shl,
     extra: { wasm_extra!(F64x2, f64); }
 );
 

@@ -73,6 +73,7 @@ simd_lanes!(F32x4(__m128), M32x4(__m128), f32, 4,
     and: _mm_and_ps, or: _mm_or_ps,
     not: |a| _mm_andnot_ps(a, _mm_castsi128_ps(_mm_set1_epi32(-1))),
     any: |m| _mm_movemask_ps(m) != 0, bits: |m| _mm_movemask_ps(m) as u32,
+    shl: |a, n: u32| _mm_castsi128_ps(_mm_sll_epi32(_mm_castps_si128(a), _mm_cvtsi32_si128(n as i32))),
     extra: { x86_extra!(F32x4, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s)));
         /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
         /// and `self` costs twice the µops; the same bits).
@@ -80,6 +81,12 @@ simd_lanes!(F32x4(__m128), M32x4(__m128), f32, 4,
         fn neg_if(self, m: M32x4) -> F32x4 {
             // SAFETY: the backend's instructions are available (module documentation).
             F32x4(unsafe { _mm_xor_ps(self.0, _mm_and_ps(m.0, _mm_set1_ps(-0.0))) })
+        }
+        /// The sign of `s` exclusive-or'ed into `self`: one `and`, one `xor`.
+        #[inline(always)]
+        fn flip_sign(self, s: F32x4) -> F32x4 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F32x4(unsafe { _mm_xor_ps(self.0, _mm_and_ps(s.0, _mm_set1_ps(-0.0))) })
         }
     }
 );
@@ -98,6 +105,7 @@ simd_lanes!(F64x2(__m128d), M64x2(__m128d), f64, 2,
     and: _mm_and_pd, or: _mm_or_pd,
     not: |a| _mm_andnot_pd(a, _mm_castsi128_pd(_mm_set1_epi32(-1))),
     any: |m| _mm_movemask_pd(m) != 0, bits: |m| _mm_movemask_pd(m) as u32,
+    shl: |a, n: u32| _mm_castsi128_pd(_mm_sll_epi64(_mm_castpd_si128(a), _mm_cvtsi32_si128(n as i32))),
     extra: { x86_extra!(F64x2, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s)));
         /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
         /// and `self` costs twice the µops; the same bits).
@@ -105,6 +113,12 @@ simd_lanes!(F64x2(__m128d), M64x2(__m128d), f64, 2,
         fn neg_if(self, m: M64x2) -> F64x2 {
             // SAFETY: the backend's instructions are available (module documentation).
             F64x2(unsafe { _mm_xor_pd(self.0, _mm_and_pd(m.0, _mm_set1_pd(-0.0))) })
+        }
+        /// The sign of `s` exclusive-or'ed into `self`: one `and`, one `xor`.
+        #[inline(always)]
+        fn flip_sign(self, s: F64x2) -> F64x2 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F64x2(unsafe { _mm_xor_pd(self.0, _mm_and_pd(s.0, _mm_set1_pd(-0.0))) })
         }
     }
 );
@@ -124,6 +138,8 @@ simd_lanes!(F32x8(__m256), M32x8(__m256), f32, 8,
     and: _mm256_and_ps, or: _mm256_or_ps,
     not: |a| _mm256_andnot_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(-1))),
     any: |m| _mm256_movemask_ps(m) != 0, bits: |m| _mm256_movemask_ps(m) as u32,
+    shl: |a, n: u32| _mm256_castsi256_ps(
+        _mm256_sll_epi32(_mm256_castps_si256(a), _mm_cvtsi32_si128(n as i32))),
     extra: { x86_extra!(F32x8, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s)));
         /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
         /// and `self` costs twice the µops; the same bits).
@@ -131,6 +147,12 @@ simd_lanes!(F32x8(__m256), M32x8(__m256), f32, 8,
         fn neg_if(self, m: M32x8) -> F32x8 {
             // SAFETY: the backend's instructions are available (module documentation).
             F32x8(unsafe { _mm256_xor_ps(self.0, _mm256_and_ps(m.0, _mm256_set1_ps(-0.0))) })
+        }
+        /// The sign of `s` exclusive-or'ed into `self`: one `and`, one `xor`.
+        #[inline(always)]
+        fn flip_sign(self, s: F32x8) -> F32x8 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F32x8(unsafe { _mm256_xor_ps(self.0, _mm256_and_ps(s.0, _mm256_set1_ps(-0.0))) })
         }
     }
 );
@@ -149,6 +171,8 @@ simd_lanes!(F64x4(__m256d), M64x4(__m256d), f64, 4,
     and: _mm256_and_pd, or: _mm256_or_pd,
     not: |a| _mm256_andnot_pd(a, _mm256_castsi256_pd(_mm256_set1_epi32(-1))),
     any: |m| _mm256_movemask_pd(m) != 0, bits: |m| _mm256_movemask_pd(m) as u32,
+    shl: |a, n: u32| _mm256_castsi256_pd(
+        _mm256_sll_epi64(_mm256_castpd_si256(a), _mm_cvtsi32_si128(n as i32))),
     extra: { x86_extra!(F64x4, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s)));
         /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
         /// and `self` costs twice the µops; the same bits).
@@ -156,6 +180,12 @@ simd_lanes!(F64x4(__m256d), M64x4(__m256d), f64, 4,
         fn neg_if(self, m: M64x4) -> F64x4 {
             // SAFETY: the backend's instructions are available (module documentation).
             F64x4(unsafe { _mm256_xor_pd(self.0, _mm256_and_pd(m.0, _mm256_set1_pd(-0.0))) })
+        }
+        /// The sign of `s` exclusive-or'ed into `self`: one `and`, one `xor`.
+        #[inline(always)]
+        fn flip_sign(self, s: F64x4) -> F64x4 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F64x4(unsafe { _mm256_xor_pd(self.0, _mm256_and_pd(s.0, _mm256_set1_pd(-0.0))) })
         }
     }
 );
