@@ -35,10 +35,10 @@ macro_rules! batch_suite {
             }
 
             /// Whether slerp's results are bit for bit the per-element ones: neither side fuses
-            /// multiply-adds (on x86_64 without AVX2; on aarch64 the per-element path itself runs
+            /// multiply-adds (on x86_64 without AVX2 or AVX-512; on aarch64 the per-element path itself runs
             /// its polynomial in NEON lanes, with FMA).
             fn exact(b: Backend) -> bool {
-                cfg!(target_arch = "x86_64") && b != Backend::Avx2Fma
+                cfg!(target_arch = "x86_64") && !matches!(b, Backend::Avx2Fma | Backend::Avx512)
             }
 
             fn q64(q: Quat) -> DQuat {

@@ -77,7 +77,7 @@ fn flat_mut<const K: usize, T: Records<K>>(s: &mut [T]) -> &mut [Real] {
 #[inline]
 fn records<const K: usize, T: Records<K>>(s: &[T]) -> Result<usize, Error> {
     let values = s.len() * T::FLOATS;
-    if values % K == 0 {
+    if values.is_multiple_of(K) {
         Ok(values / K)
     } else {
         Err(Error::LengthMismatch {

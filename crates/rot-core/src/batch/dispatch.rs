@@ -2,8 +2,8 @@
 //!
 //! A kernel is a value implementing [`Kernel`]: its generic `run::<L>()` is instantiated once
 //! per backend lane type. [`run`] picks the instantiation; for AVX2 it calls it inside a
-//! `#[target_feature(enable = "avx2,fma")]` function, so the `#[inline(always)]` kernel and lane
-//! operations are compiled with those features.
+//! `#[target_feature(enable = "avx2,fma")]` function (for AVX-512 one with those features too), so
+//! the `#[inline(always)]` kernel and lane operations are compiled with them.
 //!
 //! The record loops ([`map1`], [`map2`]) read slices of records (`K` values each, array of
 //! structures), transpose `LANES` records at a time into lanes, call the kernel's closure and
@@ -31,6 +31,9 @@ pub(crate) trait Simd: Elem + Lanes<Elem = Self> {
     /// AVX2+FMA vectors.
     #[cfg(target_arch = "x86_64")]
     type Avx2: Lanes<Elem = Self>;
+    /// AVX-512 vectors.
+    #[cfg(target_arch = "x86_64")]
+    type Avx512: Lanes<Elem = Self>;
     /// NEON vectors.
     #[cfg(target_arch = "aarch64")]
     type Neon: Lanes<Elem = Self>;
@@ -44,6 +47,8 @@ impl Simd for f32 {
     type Sse2 = super::lanes::x86::F32x4;
     #[cfg(target_arch = "x86_64")]
     type Avx2 = super::lanes::x86::F32x8;
+    #[cfg(target_arch = "x86_64")]
+    type Avx512 = super::lanes::x86::F32x16;
     #[cfg(target_arch = "aarch64")]
     type Neon = super::lanes::neon::F32x4;
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
@@ -55,6 +60,8 @@ impl Simd for f64 {
     type Sse2 = super::lanes::x86::F64x2;
     #[cfg(target_arch = "x86_64")]
     type Avx2 = super::lanes::x86::F64x4;
+    #[cfg(target_arch = "x86_64")]
+    type Avx512 = super::lanes::x86::F64x8;
     #[cfg(target_arch = "aarch64")]
     type Neon = super::lanes::neon::F64x2;
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
@@ -71,6 +78,12 @@ pub(crate) fn run<E: Simd, K: Kernel<E>>(backend: Backend, k: K) -> K::Output {
             // SAFETY: AVX2 and FMA are available (checked just above), which is all that
             // `run_avx2` requires.
             unsafe { run_avx2(k) }
+        }
+        #[cfg(target_arch = "x86_64")]
+        Backend::Avx512 if backend.is_available() => {
+            // SAFETY: AVX-512 F and DQ, AVX2 and FMA are available (checked just above), which
+            // is all that `run_avx512` requires.
+            unsafe { run_avx512(k) }
         }
         #[cfg(target_arch = "x86_64")]
         Backend::Sse2 => k.run::<E::Sse2>(),
@@ -90,6 +103,16 @@ pub(crate) fn run<E: Simd, K: Kernel<E>>(backend: Backend, k: K) -> K::Output {
 #[target_feature(enable = "avx2,fma")]
 unsafe fn run_avx2<E: Simd, K: Kernel<E>>(k: K) -> K::Output {
     k.run::<E::Avx2>()
+}
+
+/// `k` on AVX-512 lanes, compiled with those features.
+///
+/// # Safety
+/// The CPU must support AVX-512 F and DQ, AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512dq,avx2,fma")]
+unsafe fn run_avx512<E: Simd, K: Kernel<E>>(k: K) -> K::Output {
+    k.run::<E::Avx512>()
 }
 
 /// A kernel's work on one vector of records (`KI` values each) giving records of `KO` values
@@ -130,7 +153,7 @@ fn put<L: Lanes, const K: usize>(out: &[L; K], d: &mut [L::Elem], stream: bool) 
 /// Whether to stream the output `dst` (large, and aligned for the stores).
 #[inline(always)]
 fn streaming<L: Lanes>(dst: &[L::Elem]) -> bool {
-    core::mem::size_of_val(dst) >= STREAM_BYTES && dst.as_ptr() as usize % 16 == 0
+    core::mem::size_of_val(dst) >= STREAM_BYTES && (dst.as_ptr() as usize).is_multiple_of(16)
 }
 
 /// The largest `LANES · K` of any backend and record size (16 lanes of 9 values).

@@ -74,6 +74,9 @@ pub enum Backend {
     /// AVX2 with FMA, 8 `f32` or 4 `f64` lanes (x86_64; detected at run time with `std`, or
     /// enabled at compile time with `-C target-feature=+avx2,+fma`).
     Avx2Fma,
+    /// AVX-512 F and DQ (with AVX2 and FMA), 16 `f32` or 8 `f64` lanes and 32 registers
+    /// (x86_64; detected at run time with `std`, or enabled at compile time).
+    Avx512,
     /// NEON, 4 `f32` or 2 `f64` lanes (aarch64 baseline).
     Neon,
     /// wasm `simd128`, 4 `f32` or 2 `f64` lanes (when built with `-C target-feature=+simd128`).
@@ -82,10 +85,11 @@ pub enum Backend {
 
 impl Backend {
     /// Every backend, available here or not.
-    pub const ALL: [Backend; 5] = [
+    pub const ALL: [Backend; 6] = [
         Backend::Scalar,
         Backend::Sse2,
         Backend::Avx2Fma,
+        Backend::Avx512,
         Backend::Neon,
         Backend::Simd128,
     ];
@@ -97,6 +101,7 @@ impl Backend {
             Backend::Scalar => true,
             Backend::Sse2 => cfg!(target_arch = "x86_64"),
             Backend::Avx2Fma => avx2_fma(),
+            Backend::Avx512 => avx512(),
             Backend::Neon => cfg!(target_arch = "aarch64"),
             Backend::Simd128 => cfg!(all(target_arch = "wasm32", target_feature = "simd128")),
         }
@@ -105,7 +110,9 @@ impl Backend {
     /// The fastest available backend.
     #[must_use]
     pub fn best() -> Backend {
-        if avx2_fma() {
+        if avx512() {
+            Backend::Avx512
+        } else if avx2_fma() {
             Backend::Avx2Fma
         } else if cfg!(target_arch = "x86_64") {
             Backend::Sse2
@@ -130,6 +137,7 @@ impl Backend {
             Backend::Scalar => "scalar",
             Backend::Sse2 => "sse2",
             Backend::Avx2Fma => "avx2+fma",
+            Backend::Avx512 => "avx512",
             Backend::Neon => "neon",
             Backend::Simd128 => "simd128",
         }
@@ -150,6 +158,28 @@ fn avx2_fma() -> bool {
             target_arch = "x86_64",
             target_feature = "avx2",
             target_feature = "fma"
+        ))
+    }
+}
+
+/// AVX-512 F and DQ, with AVX2 and FMA: detected at run time with `std`, else whether the build
+/// enables them.
+#[inline]
+fn avx512() -> bool {
+    #[cfg(all(target_arch = "x86_64", feature = "std"))]
+    {
+        avx2_fma()
+            && std::is_x86_feature_detected!("avx512f")
+            && std::is_x86_feature_detected!("avx512dq")
+    }
+    #[cfg(not(all(target_arch = "x86_64", feature = "std")))]
+    {
+        cfg!(all(
+            target_arch = "x86_64",
+            target_feature = "avx2",
+            target_feature = "fma",
+            target_feature = "avx512f",
+            target_feature = "avx512dq"
         ))
     }
 }

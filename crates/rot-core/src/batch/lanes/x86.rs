@@ -1,13 +1,16 @@
-//! x86_64 lanes: SSE2 (`F32x4`, `F64x2`, part of the x86_64 baseline, so always available) and
-//! AVX2+FMA (`F32x8`, `F64x4`, run-time detected under `std`).
+//! x86_64 lanes: SSE2 (`F32x4`, `F64x2`, part of the x86_64 baseline, so always available),
+//! AVX2+FMA (`F32x8`, `F64x4`) and AVX-512 F+DQ (`F32x16`, `F64x8`), both run-time detected
+//! under `std`.
 //!
-//! # Safety of the AVX2 types
+//! # Safety of the AVX2 and AVX-512 types
 //!
-//! Every operation of `F32x8`/`F64x4` executes AVX/AVX2/FMA instructions. Values of these types
-//! are created only inside the kernels instantiated by `dispatch.rs` within
-//! `#[target_feature(enable = "avx2,fma")]` functions, which it calls only after
-//! `is_x86_feature_detected!` has confirmed AVX2 and FMA. That is the invariant every `unsafe`
-//! block below relies on ("the backend's features are enabled"). The SSE2 operations need no
+//! Every operation of `F32x8`/`F64x4` executes AVX/AVX2/FMA instructions, and every operation
+//! of `F32x16`/`F64x8` AVX-512 F/DQ ones (and the AVX2 ones, for their halves). Values of these
+//! types are created only inside the kernels instantiated by `dispatch.rs` within
+//! `#[target_feature(enable = "avx2,fma")]` functions (`F32x8`, `F64x4`) or
+//! `#[target_feature(enable = "avx512f,avx512dq,avx2,fma")]` ones (all four), which it calls
+//! only after `is_x86_feature_detected!` has confirmed those features. That is the invariant
+//! every `unsafe` block below relies on ("the backend's features are enabled"). The SSE2 operations need no
 //! such argument (SSE2 is part of the x86_64 target); their intrinsics are `unsafe` only for
 //! Rust before 1.87, hence `allow(unused_unsafe)`.
 //!
@@ -186,6 +189,70 @@ simd_lanes!(F64x4(__m256d), M64x4(__m256d), f64, 4,
         fn flip_sign(self, s: F64x4) -> F64x4 {
             // SAFETY: the backend's instructions are available (module documentation).
             F64x4(unsafe { _mm256_xor_pd(self.0, _mm256_and_pd(s.0, _mm256_set1_pd(-0.0))) })
+        }
+    }
+);
+
+// --- AVX-512 (F, DQ) -------------------------------------------------------------------------
+
+simd_lanes!(F32x16(__m512), M32x16(__mmask16), f32, 16,
+    splat: _mm512_set1_ps, load: _mm512_loadu_ps, store: _mm512_storeu_ps,
+    add: _mm512_add_ps, sub: _mm512_sub_ps, mul: _mm512_mul_ps, div: _mm512_div_ps,
+    neg: |a| _mm512_xor_ps(a, _mm512_set1_ps(-0.0)),
+    fma: _mm512_fmadd_ps, sqrt: _mm512_sqrt_ps,
+    abs: _mm512_abs_ps, min: _mm512_min_ps, max: _mm512_max_ps,
+    lt: _mm512_cmp_ps_mask::<_CMP_LT_OQ>, le: _mm512_cmp_ps_mask::<_CMP_LE_OQ>,
+    eq: _mm512_cmp_ps_mask::<_CMP_EQ_OQ>,
+    sign: |a| _mm512_movepi32_mask(_mm512_castps_si512(a)),
+    select: |m, a, b| _mm512_mask_blend_ps(m, b, a),
+    and: |a: __mmask16, b: __mmask16| a & b, or: |a: __mmask16, b: __mmask16| a | b,
+    not: |a: __mmask16| !a,
+    any: |m: __mmask16| m != 0, bits: |m: __mmask16| u32::from(m),
+    shl: |a, n: u32| _mm512_castsi512_ps(
+        _mm512_sll_epi32(_mm512_castps_si512(a), _mm_cvtsi32_si128(n as i32))),
+    extra: { x86_extra!(F32x16, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s)));
+        /// `−self` where `m`: one masked `xor` of the sign bit.
+        #[inline(always)]
+        fn neg_if(self, m: M32x16) -> F32x16 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F32x16(unsafe { _mm512_mask_xor_ps(self.0, m.0, self.0, _mm512_set1_ps(-0.0)) })
+        }
+        /// The sign of `s` exclusive-or'ed into `self`: one `and`, one `xor`.
+        #[inline(always)]
+        fn flip_sign(self, s: F32x16) -> F32x16 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F32x16(unsafe { _mm512_xor_ps(self.0, _mm512_and_ps(s.0, _mm512_set1_ps(-0.0))) })
+        }
+    }
+);
+
+simd_lanes!(F64x8(__m512d), M64x8(__mmask8), f64, 8,
+    splat: _mm512_set1_pd, load: _mm512_loadu_pd, store: _mm512_storeu_pd,
+    add: _mm512_add_pd, sub: _mm512_sub_pd, mul: _mm512_mul_pd, div: _mm512_div_pd,
+    neg: |a| _mm512_xor_pd(a, _mm512_set1_pd(-0.0)),
+    fma: _mm512_fmadd_pd, sqrt: _mm512_sqrt_pd,
+    abs: _mm512_abs_pd, min: _mm512_min_pd, max: _mm512_max_pd,
+    lt: _mm512_cmp_pd_mask::<_CMP_LT_OQ>, le: _mm512_cmp_pd_mask::<_CMP_LE_OQ>,
+    eq: _mm512_cmp_pd_mask::<_CMP_EQ_OQ>,
+    sign: |a| _mm512_movepi64_mask(_mm512_castpd_si512(a)),
+    select: |m, a, b| _mm512_mask_blend_pd(m, b, a),
+    and: |a: __mmask8, b: __mmask8| a & b, or: |a: __mmask8, b: __mmask8| a | b,
+    not: |a: __mmask8| !a,
+    any: |m: __mmask8| m != 0, bits: |m: __mmask8| u32::from(m),
+    shl: |a, n: u32| _mm512_castsi512_pd(
+        _mm512_sll_epi64(_mm512_castpd_si512(a), _mm_cvtsi32_si128(n as i32))),
+    extra: { x86_extra!(F64x8, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s)));
+        /// `−self` where `m`: one masked `xor` of the sign bit.
+        #[inline(always)]
+        fn neg_if(self, m: M64x8) -> F64x8 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F64x8(unsafe { _mm512_mask_xor_pd(self.0, m.0, self.0, _mm512_set1_pd(-0.0)) })
+        }
+        /// The sign of `s` exclusive-or'ed into `self`: one `and`, one `xor`.
+        #[inline(always)]
+        fn flip_sign(self, s: F64x8) -> F64x8 {
+            // SAFETY: the backend's instructions are available (module documentation).
+            F64x8(unsafe { _mm512_xor_pd(self.0, _mm512_and_pd(s.0, _mm512_set1_pd(-0.0))) })
         }
     }
 );
@@ -693,3 +760,246 @@ impl Aos for F64x4 {
         }
     }
 }
+
+/// Index vectors of `vpermt2ps`/`vpermt2pd` (lane `i` takes lane `idx[i] mod L` of the first
+/// source, or of the second when `idx[i] & L`) for the 512-bit transposes of `L` lanes (16 or 8),
+/// computed here from the layout rather than written out. Records of 3 values fold the three
+/// source vectors in two steps (the values from the first two, then the rest from the third);
+/// records of 4 use a tree (pairs of channels first).
+mod perm {
+    /// What a transpose step computes.
+    #[derive(Clone, Copy)]
+    pub(super) enum Step {
+        /// Records of 3 in, channel `c`: step 1 (from vectors 0 and 1) or 2 (vector 2).
+        Load3(usize, u8),
+        /// Channels in, records of 3 out, vector `j`: step 1 (channels 0, 1) or 2 (channel 2).
+        Store3(usize, u8),
+        /// Records of 4 in: step 1 (`c` = 0: channels 0, 1; 2: channels 2, 3) from two
+        /// vectors of records.
+        Load4Pairs(usize),
+        /// Records of 4 in: step 2, the low (`h` = 0) or high halves of two pair vectors.
+        Load4Halves(usize),
+        /// Records of 4 out: step 1, pairs of channels, records of the low or high half.
+        Store4Pairs(usize),
+        /// Records of 4 out: step 2, vector `j` (0, 1) of records from two pair vectors.
+        Store4Records(usize),
+    }
+
+    /// The index vector of `step` for `L` lanes (the first `L` entries).
+    pub(super) const fn index(l: usize, step: Step) -> [i32; 16] {
+        let mut v = [0i32; 16];
+        let mut i = 0;
+        while i < l {
+            v[i] = match step {
+                Step::Load3(c, 1) => {
+                    let f = 3 * i + c;
+                    if f < 2 * l {
+                        f
+                    } else {
+                        0
+                    }
+                }
+                Step::Load3(c, _) => {
+                    let f = 3 * i + c;
+                    if f < 2 * l {
+                        i
+                    } else {
+                        l + f - 2 * l
+                    }
+                }
+                Step::Store3(j, 1) => {
+                    let f = l * j + i;
+                    match f % 3 {
+                        0 => f / 3,
+                        1 => l + f / 3,
+                        _ => 0,
+                    }
+                }
+                Step::Store3(j, _) => {
+                    let f = l * j + i;
+                    if f % 3 == 2 {
+                        l + f / 3
+                    } else {
+                        i
+                    }
+                }
+                Step::Load4Pairs(c) => 4 * (i % (l / 2)) + c + i / (l / 2),
+                Step::Load4Halves(h) => {
+                    let half = l / 2;
+                    if i < half {
+                        h * half + i
+                    } else {
+                        l + h * half + i - half
+                    }
+                }
+                Step::Store4Pairs(h) => (i % 2) * l + h * (l / 2) + i / 2,
+                Step::Store4Records(j) => {
+                    let ch = i % 4;
+                    (ch / 2) * l + 2 * (i / 4 + j * (l / 4)) + ch % 2
+                }
+            } as i32;
+            i += 1;
+        }
+        v
+    }
+
+    /// [`index`] for the 16 lanes of `vpermt2ps`.
+    pub(super) const fn index32(step: Step) -> [i32; 16] {
+        index(16, step)
+    }
+
+    /// [`index`] widened to the 8 lanes (64-bit) of `vpermt2pd`.
+    pub(super) const fn index64(step: Step) -> [i64; 8] {
+        let v = index(8, step);
+        let mut w = [0i64; 8];
+        let mut i = 0;
+        while i < 8 {
+            w[i] = v[i] as i64;
+            i += 1;
+        }
+        w
+    }
+}
+
+/// The 512-bit transposes: records of 1, 3 and 4 values by two-source permutes
+/// (`vpermt2ps`/`vpermt2pd`, K·(K−1)... at most 2 per channel), other record sizes as two
+/// 256-bit halves (records `0..LANES/2` and the rest) through the AVX2 transposes.
+macro_rules! aos512 {
+    ($t:ident($reg:ty), $half:ident, $elem:ty, $n:expr, $idx:path, $permute:ident,
+     $ld:ident, $st:ident, $lo:expr, $hi:expr, $join:expr) => {
+        impl Aos for $t {
+            #[inline(always)]
+            fn load<const K: usize>(src: &[$elem]) -> Option<[$t; K]> {
+                use perm::Step::*;
+                if src.len() < $n * K {
+                    return None;
+                }
+                let p = src.as_ptr();
+                // SAFETY: `K·LANES` values are readable at `p` (checked); AVX-512 enabled
+                // (module documentation).
+                unsafe {
+                    let v = |j: usize| $t($ld(p.add($n * j)));
+                    macro_rules! pm {
+                        ($a:expr, $step:expr, $b:expr) => {
+                            $t($permute(
+                                $a.0,
+                                _mm512_loadu_si512(const { $idx($step) }.as_ptr().cast()),
+                                $b.0,
+                            ))
+                        };
+                    }
+                    match K {
+                        1 => return Some(aos::resize([v(0)])),
+                        3 => {
+                            let (a, b, c) = (v(0), v(1), v(2));
+                            return Some(aos::resize([
+                                pm!(pm!(a, Load3(0, 1), b), Load3(0, 2), c),
+                                pm!(pm!(a, Load3(1, 1), b), Load3(1, 2), c),
+                                pm!(pm!(a, Load3(2, 1), b), Load3(2, 2), c),
+                            ]));
+                        }
+                        4 => {
+                            let (a, b, c, d) = (v(0), v(1), v(2), v(3));
+                            let (xy0, zw0) = (pm!(a, Load4Pairs(0), b), pm!(a, Load4Pairs(2), b));
+                            let (xy1, zw1) = (pm!(c, Load4Pairs(0), d), pm!(c, Load4Pairs(2), d));
+                            return Some(aos::resize([
+                                pm!(xy0, Load4Halves(0), xy1),
+                                pm!(xy0, Load4Halves(1), xy1),
+                                pm!(zw0, Load4Halves(0), zw1),
+                                pm!(zw0, Load4Halves(1), zw1),
+                            ]));
+                        }
+                        _ => {}
+                    }
+                }
+                let lo = <$half as Aos>::load::<K>(src.get(..$n / 2 * K)?)?;
+                let hi = <$half as Aos>::load::<K>(src.get($n / 2 * K..$n * K)?)?;
+                // SAFETY: AVX-512 enabled.
+                Some(core::array::from_fn(|c| {
+                    $t(unsafe { ($join)(lo[c].0, hi[c].0) })
+                }))
+            }
+
+            #[inline(always)]
+            fn store<const K: usize>(v: &[$t; K], dst: &mut [$elem], plain: bool) -> bool {
+                use perm::Step::*;
+                if dst.len() < $n * K {
+                    return false;
+                }
+                let p = dst.as_mut_ptr();
+                let ch = |c: usize| v[c % K];
+                // SAFETY: `K·LANES` values are writable at `p` (checked); AVX-512 enabled.
+                unsafe {
+                    let put = |j: usize, x: $t| $st(p.add($n * j), x.0);
+                    macro_rules! pm {
+                        ($a:expr, $step:expr, $b:expr) => {
+                            $t($permute(
+                                $a.0,
+                                _mm512_loadu_si512(const { $idx($step) }.as_ptr().cast()),
+                                $b.0,
+                            ))
+                        };
+                    }
+                    match K {
+                        1 => {
+                            put(0, ch(0));
+                            return true;
+                        }
+                        3 => {
+                            let (x, y, z) = (ch(0), ch(1), ch(2));
+                            put(0, pm!(pm!(x, Store3(0, 1), y), Store3(0, 2), z));
+                            put(1, pm!(pm!(x, Store3(1, 1), y), Store3(1, 2), z));
+                            put(2, pm!(pm!(x, Store3(2, 1), y), Store3(2, 2), z));
+                            return true;
+                        }
+                        4 => {
+                            let xy0 = pm!(ch(0), Store4Pairs(0), ch(1));
+                            let xy1 = pm!(ch(0), Store4Pairs(1), ch(1));
+                            let zw0 = pm!(ch(2), Store4Pairs(0), ch(3));
+                            let zw1 = pm!(ch(2), Store4Pairs(1), ch(3));
+                            put(0, pm!(xy0, Store4Records(0), zw0));
+                            put(1, pm!(xy0, Store4Records(1), zw0));
+                            put(2, pm!(xy1, Store4Records(0), zw1));
+                            put(3, pm!(xy1, Store4Records(1), zw1));
+                            return true;
+                        }
+                        _ => {}
+                    }
+                }
+                let (a, b) = dst.split_at_mut($n / 2 * K);
+                // SAFETY: AVX-512 enabled.
+                let lo = v.map(|x| $half(unsafe { ($lo)(x.0) }));
+                let hi = v.map(|x| $half(unsafe { ($hi)(x.0) }));
+                <$half as Aos>::store::<K>(&lo, a, plain)
+                    && <$half as Aos>::store::<K>(&hi, b, plain)
+            }
+        }
+    };
+}
+
+aos512!(
+    F32x16(__m512),
+    F32x8,
+    f32,
+    16,
+    perm::index32,
+    _mm512_permutex2var_ps,
+    _mm512_loadu_ps,
+    _mm512_storeu_ps,
+    _mm512_castps512_ps256,
+    _mm512_extractf32x8_ps::<1>,
+    |lo, hi| _mm512_insertf32x8::<1>(_mm512_castps256_ps512(lo), hi)
+);
+aos512!(
+    F64x8(__m512d),
+    F64x4,
+    f64,
+    8,
+    perm::index64,
+    _mm512_permutex2var_pd,
+    _mm512_loadu_pd,
+    _mm512_storeu_pd,
+    _mm512_castpd512_pd256,
+    _mm512_extractf64x4_pd::<1>,
+    |lo, hi| _mm512_insertf64x4::<1>(_mm512_castpd256_pd512(lo), hi)
+);
