@@ -606,12 +606,16 @@ impl Aos for F32x8 {
                     put(0, 9, e, lo[e]);
                     put(4, 9, e, hi[e]);
                 }
+                // The ninth values through a stack buffer, read back as plain 4-byte loads
+                // (volatile, else the compiler turns them into `vextractps`, a shuffle-port µop
+                // each).
                 let mut last = [0.0f32; 8];
                 // SAFETY: `last` has room for 8 values; AVX enabled.
                 unsafe { _mm256_storeu_ps(last.as_mut_ptr(), ch(8)) };
-                for (e, x) in last.into_iter().enumerate() {
+                for (e, x) in last.iter().enumerate() {
                     if let Some(d) = dst.get_mut(9 * e + 8) {
-                        *d = x;
+                        // SAFETY: `x` is a valid, aligned reference to an initialised `f32`.
+                        *d = unsafe { core::ptr::read_volatile(x) };
                     }
                 }
                 true
@@ -866,7 +870,7 @@ mod perm {
 /// 256-bit halves (records `0..LANES/2` and the rest) through the AVX2 transposes.
 macro_rules! aos512 {
     ($t:ident($reg:ty), $half:ident, $elem:ty, $n:expr, $idx:path, $permute:ident,
-     $ld:ident, $st:ident, $lo:expr, $hi:expr, $join:expr) => {
+     $ld:ident, $st:ident, $lo:path, $hi:path, $join:ident, $store9:path) => {
         impl Aos for $t {
             #[inline(always)]
             fn load<const K: usize>(src: &[$elem]) -> Option<[$t; K]> {
@@ -878,7 +882,13 @@ macro_rules! aos512 {
                 // SAFETY: `K·LANES` values are readable at `p` (checked); AVX-512 enabled
                 // (module documentation).
                 unsafe {
-                    let v = |j: usize| $t($ld(p.add($n * j)));
+                    // (Macros, not closures: a closure is compiled without the backend's
+                    // features, and the intrinsics in it would stay calls.)
+                    macro_rules! v {
+                        ($j:expr) => {
+                            $t($ld(p.add($n * $j)))
+                        };
+                    }
                     macro_rules! pm {
                         ($a:expr, $step:expr, $b:expr) => {
                             $t($permute(
@@ -889,9 +899,9 @@ macro_rules! aos512 {
                         };
                     }
                     match K {
-                        1 => return Some(aos::resize([v(0)])),
+                        1 => return Some(aos::resize([v!(0)])),
                         3 => {
-                            let (a, b, c) = (v(0), v(1), v(2));
+                            let (a, b, c) = (v!(0), v!(1), v!(2));
                             return Some(aos::resize([
                                 pm!(pm!(a, Load3(0, 1), b), Load3(0, 2), c),
                                 pm!(pm!(a, Load3(1, 1), b), Load3(1, 2), c),
@@ -899,7 +909,7 @@ macro_rules! aos512 {
                             ]));
                         }
                         4 => {
-                            let (a, b, c, d) = (v(0), v(1), v(2), v(3));
+                            let (a, b, c, d) = (v!(0), v!(1), v!(2), v!(3));
                             let (xy0, zw0) = (pm!(a, Load4Pairs(0), b), pm!(a, Load4Pairs(2), b));
                             let (xy1, zw1) = (pm!(c, Load4Pairs(0), d), pm!(c, Load4Pairs(2), d));
                             return Some(aos::resize([
@@ -914,10 +924,12 @@ macro_rules! aos512 {
                 }
                 let lo = <$half as Aos>::load::<K>(src.get(..$n / 2 * K)?)?;
                 let hi = <$half as Aos>::load::<K>(src.get($n / 2 * K..$n * K)?)?;
-                // SAFETY: AVX-512 enabled.
-                Some(core::array::from_fn(|c| {
-                    $t(unsafe { ($join)(lo[c].0, hi[c].0) })
-                }))
+                let mut out = [<$t as Lanes>::splat(0.0); K];
+                for c in 0..K {
+                    // SAFETY: AVX-512 enabled.
+                    out[c] = $t(unsafe { $join!(lo[c].0, hi[c].0) });
+                }
+                Some(out)
             }
 
             #[inline(always)]
@@ -930,7 +942,11 @@ macro_rules! aos512 {
                 let ch = |c: usize| v[c % K];
                 // SAFETY: `K·LANES` values are writable at `p` (checked); AVX-512 enabled.
                 unsafe {
-                    let put = |j: usize, x: $t| $st(p.add($n * j), x.0);
+                    macro_rules! put {
+                        ($j:expr, $x:expr) => {
+                            $st(p.add($n * $j), $x.0)
+                        };
+                    }
                     macro_rules! pm {
                         ($a:expr, $step:expr, $b:expr) => {
                             $t($permute(
@@ -942,14 +958,14 @@ macro_rules! aos512 {
                     }
                     match K {
                         1 => {
-                            put(0, ch(0));
+                            put!(0, ch(0));
                             return true;
                         }
                         3 => {
                             let (x, y, z) = (ch(0), ch(1), ch(2));
-                            put(0, pm!(pm!(x, Store3(0, 1), y), Store3(0, 2), z));
-                            put(1, pm!(pm!(x, Store3(1, 1), y), Store3(1, 2), z));
-                            put(2, pm!(pm!(x, Store3(2, 1), y), Store3(2, 2), z));
+                            put!(0, pm!(pm!(x, Store3(0, 1), y), Store3(0, 2), z));
+                            put!(1, pm!(pm!(x, Store3(1, 1), y), Store3(1, 2), z));
+                            put!(2, pm!(pm!(x, Store3(2, 1), y), Store3(2, 2), z));
                             return true;
                         }
                         4 => {
@@ -957,23 +973,136 @@ macro_rules! aos512 {
                             let xy1 = pm!(ch(0), Store4Pairs(1), ch(1));
                             let zw0 = pm!(ch(2), Store4Pairs(0), ch(3));
                             let zw1 = pm!(ch(2), Store4Pairs(1), ch(3));
-                            put(0, pm!(xy0, Store4Records(0), zw0));
-                            put(1, pm!(xy0, Store4Records(1), zw0));
-                            put(2, pm!(xy1, Store4Records(0), zw1));
-                            put(3, pm!(xy1, Store4Records(1), zw1));
+                            put!(0, pm!(xy0, Store4Records(0), zw0));
+                            put!(1, pm!(xy0, Store4Records(1), zw0));
+                            put!(2, pm!(xy1, Store4Records(0), zw1));
+                            put!(3, pm!(xy1, Store4Records(1), zw1));
                             return true;
                         }
+                        9 if $store9(v, p) => return true,
                         _ => {}
                     }
                 }
                 let (a, b) = dst.split_at_mut($n / 2 * K);
-                // SAFETY: AVX-512 enabled.
-                let lo = v.map(|x| $half(unsafe { ($lo)(x.0) }));
-                let hi = v.map(|x| $half(unsafe { ($hi)(x.0) }));
+                let mut lo = [<$half as Lanes>::splat(0.0); K];
+                let mut hi = lo;
+                for c in 0..K {
+                    // SAFETY: AVX-512 enabled.
+                    (lo[c], hi[c]) = unsafe { ($half($lo(v[c].0)), $half($hi(v[c].0))) };
+                }
                 <$half as Aos>::store::<K>(&lo, a, plain)
                     && <$half as Aos>::store::<K>(&hi, b, plain)
             }
         }
+    };
+}
+
+/// Sixteen records of 9 values from 9 channels (`K` = 9; false, and nothing written, for any
+/// other `K`): in-lane 4×4 transposes of channels 0–3 and 4–7 (records `4L + j` in 128-bit lane
+/// `L` of vector `j`), one `vpermt2ps` per pair of records joining their two halves into 8
+/// values, stored with one 32-byte store per record, and the ninth values through a stack
+/// buffer (24 shuffle-port µops and 32 stores per 16 records, against 2 × 25 of the AVX2
+/// halves).
+///
+/// # Safety
+/// AVX-512 F and DQ must be available; `16·9` values must be writable at `p`.
+#[inline(always)]
+unsafe fn store9_ps<const K: usize>(v: &[F32x16; K], p: *mut f32) -> bool {
+    if K != 9 {
+        return false;
+    }
+    let ch = |c: usize| v[c % K].0;
+    /// Lanes 0 and 1 of `t` and `u` interleaved, then lanes 2 and 3: `[t₀ u₀ | t₁ u₁]` and
+    /// `[t₂ u₂ | t₃ u₃]` (128-bit lanes).
+    const FIRST: [i32; 16] = [0, 1, 2, 3, 16, 17, 18, 19, 4, 5, 6, 7, 20, 21, 22, 23];
+    const SECOND: [i32; 16] = [8, 9, 10, 11, 24, 25, 26, 27, 12, 13, 14, 15, 28, 29, 30, 31];
+    // SAFETY: the caller's guarantees; the highest value written is at 9·15 + 8 < 144.
+    unsafe {
+        let t = transpose4_ps512([ch(0), ch(1), ch(2), ch(3)]);
+        let u = transpose4_ps512([ch(4), ch(5), ch(6), ch(7)]);
+        let (first, second) = (
+            _mm512_loadu_si512(FIRST.as_ptr().cast()),
+            _mm512_loadu_si512(SECOND.as_ptr().cast()),
+        );
+        for j in 0..4 {
+            let a = _mm512_permutex2var_ps(t[j], first, u[j]);
+            let b = _mm512_permutex2var_ps(t[j], second, u[j]);
+            _mm256_storeu_ps(p.add(9 * j), _mm512_castps512_ps256(a));
+            _mm256_storeu_ps(p.add(9 * (4 + j)), _mm512_extractf32x8_ps::<1>(a));
+            _mm256_storeu_ps(p.add(9 * (8 + j)), _mm512_castps512_ps256(b));
+            _mm256_storeu_ps(p.add(9 * (12 + j)), _mm512_extractf32x8_ps::<1>(b));
+        }
+        // Read back as plain loads (volatile: else they become `vextractps`, a shuffle each).
+        let mut last = [0.0f32; 16];
+        _mm512_storeu_ps(last.as_mut_ptr(), ch(8));
+        for (r, x) in last.iter().enumerate() {
+            *p.add(9 * r + 8) = core::ptr::read_volatile(x);
+        }
+    }
+    true
+}
+
+/// No 512-bit special case for records of 9 `f64` (the AVX2 halves serve).
+///
+/// # Safety
+/// None needed: it does nothing.
+#[inline(always)]
+unsafe fn store9_none<const K: usize>(_v: &[F64x8; K], _p: *mut f64) -> bool {
+    false
+}
+
+/// As [`aos::transpose4_ps`], in each 128-bit lane of 512-bit vectors.
+///
+/// # Safety
+/// AVX-512 F must be available.
+#[inline(always)]
+unsafe fn transpose4_ps512(r: [__m512; 4]) -> [__m512; 4] {
+    // SAFETY: the caller's guarantee.
+    unsafe {
+        let t0 = _mm512_unpacklo_ps(r[0], r[1]);
+        let t1 = _mm512_unpacklo_ps(r[2], r[3]);
+        let t2 = _mm512_unpackhi_ps(r[0], r[1]);
+        let t3 = _mm512_unpackhi_ps(r[2], r[3]);
+        [
+            _mm512_shuffle_ps::<0b01_00_01_00>(t0, t1),
+            _mm512_shuffle_ps::<0b11_10_11_10>(t0, t1),
+            _mm512_shuffle_ps::<0b01_00_01_00>(t2, t3),
+            _mm512_shuffle_ps::<0b11_10_11_10>(t2, t3),
+        ]
+    }
+}
+
+/// The upper 256 bits.
+///
+/// # Safety
+/// AVX-512 DQ must be available.
+#[inline(always)]
+unsafe fn upper_half_ps(x: __m512) -> __m256 {
+    // SAFETY: the caller's guarantee.
+    unsafe { _mm512_extractf32x8_ps::<1>(x) }
+}
+
+/// The upper 256 bits.
+///
+/// # Safety
+/// AVX-512 F must be available.
+#[inline(always)]
+unsafe fn upper_half_pd(x: __m512d) -> __m256d {
+    // SAFETY: the caller's guarantee.
+    unsafe { _mm512_extractf64x4_pd::<1>(x) }
+}
+
+/// One 512-bit vector from its lower and upper 256 bits (AVX-512 DQ).
+macro_rules! join_ps {
+    ($lo:expr, $hi:expr) => {
+        _mm512_insertf32x8::<1>(_mm512_castps256_ps512($lo), $hi)
+    };
+}
+
+/// One 512-bit vector from its lower and upper 256 bits (AVX-512 F).
+macro_rules! join_pd {
+    ($lo:expr, $hi:expr) => {
+        _mm512_insertf64x4::<1>(_mm512_castpd256_pd512($lo), $hi)
     };
 }
 
@@ -987,8 +1116,9 @@ aos512!(
     _mm512_loadu_ps,
     _mm512_storeu_ps,
     _mm512_castps512_ps256,
-    _mm512_extractf32x8_ps::<1>,
-    |lo, hi| _mm512_insertf32x8::<1>(_mm512_castps256_ps512(lo), hi)
+    upper_half_ps,
+    join_ps,
+    store9_ps
 );
 aos512!(
     F64x8(__m512d),
@@ -1000,6 +1130,7 @@ aos512!(
     _mm512_loadu_pd,
     _mm512_storeu_pd,
     _mm512_castpd512_pd256,
-    _mm512_extractf64x4_pd::<1>,
-    |lo, hi| _mm512_insertf64x4::<1>(_mm512_castpd256_pd512(lo), hi)
+    upper_half_pd,
+    join_pd,
+    store9_none
 );
