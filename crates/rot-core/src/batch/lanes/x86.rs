@@ -979,7 +979,9 @@ macro_rules! aos512 {
                             put!(3, pm!(xy1, Store4Records(1), zw1));
                             return true;
                         }
-                        9 if $store9(v, p) => return true,
+                        // Not into the streaming stores' stack buffer: its 16-byte reads would
+                        // straddle the 32-byte stores, which the core cannot forward.
+                        9 if !plain && $store9(v, p) => return true,
                         _ => {}
                     }
                 }
