@@ -302,7 +302,8 @@ mod aos {
         unsafe { _mm_movehl_ps(_mm_unpackhi_ps(r[2], r[3]), _mm_unpackhi_ps(r[0], r[1])) }
     }
 
-    /// As [`last_of4_ps`], in each 128-bit half (AVX).
+    /// As [`last_of4_ps`], in each 128-bit half (AVX), in `vshufps` only: in-lane `vshufps`
+    /// issues on two ports here where `vunpck*` has one (`benches/ports.c`).
     ///
     /// # Safety
     /// AVX must be available.
@@ -310,27 +311,28 @@ mod aos {
     pub(super) unsafe fn last_of4_ps256(r: [__m256; 4]) -> __m256 {
         // SAFETY: the caller guarantees the instructions are available.
         unsafe {
-            _mm256_shuffle_ps::<0b11_10_11_10>(
-                _mm256_unpackhi_ps(r[0], r[1]),
-                _mm256_unpackhi_ps(r[2], r[3]),
+            _mm256_shuffle_ps::<0b10_00_10_00>(
+                _mm256_shuffle_ps::<0b11_11_11_11>(r[0], r[1]),
+                _mm256_shuffle_ps::<0b11_11_11_11>(r[2], r[3]),
             )
         }
     }
 
-    /// As [`transpose4_ps`], in each 128-bit half (AVX).
+    /// As [`transpose4_ps`], in each 128-bit half (AVX), in eight `vshufps` (pairs of values
+    /// first, then every other one), for the reason of [`last_of4_ps256`].
     #[inline(always)]
     pub(super) unsafe fn transpose4_ps256(r: [__m256; 4]) -> [__m256; 4] {
         // SAFETY: the caller guarantees the instructions are available.
         unsafe {
-            let t0 = _mm256_unpacklo_ps(r[0], r[1]);
-            let t1 = _mm256_unpacklo_ps(r[2], r[3]);
-            let t2 = _mm256_unpackhi_ps(r[0], r[1]);
-            let t3 = _mm256_unpackhi_ps(r[2], r[3]);
+            let t0 = _mm256_shuffle_ps::<0b01_00_01_00>(r[0], r[1]);
+            let t1 = _mm256_shuffle_ps::<0b11_10_11_10>(r[0], r[1]);
+            let t2 = _mm256_shuffle_ps::<0b01_00_01_00>(r[2], r[3]);
+            let t3 = _mm256_shuffle_ps::<0b11_10_11_10>(r[2], r[3]);
             [
-                _mm256_shuffle_ps::<0b01_00_01_00>(t0, t1),
-                _mm256_shuffle_ps::<0b11_10_11_10>(t0, t1),
-                _mm256_shuffle_ps::<0b01_00_01_00>(t2, t3),
-                _mm256_shuffle_ps::<0b11_10_11_10>(t2, t3),
+                _mm256_shuffle_ps::<0b10_00_10_00>(t0, t2),
+                _mm256_shuffle_ps::<0b11_01_11_01>(t0, t2),
+                _mm256_shuffle_ps::<0b10_00_10_00>(t1, t3),
+                _mm256_shuffle_ps::<0b11_01_11_01>(t1, t3),
             ]
         }
     }
