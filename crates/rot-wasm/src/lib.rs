@@ -1140,7 +1140,7 @@ macro_rules! kernels {
         mod $module {
             use super::{convention, out_mut, take, Fail, Slots};
             use rot_core::$precision::{batch, Mat3, Quat, Real, Rotation};
-            use rot_core::Error;
+            use rot_core::{batch::fused::$precision as fused, Error};
 
             /// The error for the first non-finite number of `v` (`stride` per element).
             fn finite(v: &[Real], stride: usize) -> Result<(), Fail> {
@@ -1275,14 +1275,21 @@ macro_rules! kernels {
                 column_major: bool,
                 scalar_first: bool,
             ) -> Result<(), Fail> {
+                if !scalar_first {
+                    // The unit check in the kernel's pass; the checked path only if one fails.
+                    let q = take(s.a, n, 4)?;
+                    let out = out_mut(s.out, n, 9)?;
+                    if fused::quat_to_mat3(q, out, column_major).map_err(Fail::new)? {
+                        return Ok(());
+                    }
+                }
                 let q = normalized(s.a, n, scalar_first, s.ta)?;
                 let out = out_mut(s.out, n, 9)?;
-                if column_major {
-                    batch::quat_to_mat3_colmajor(q, out)
-                } else {
-                    batch::quat_to_mat3(q, out)
-                }
-                .map_err(Fail::new)
+                // The same kernel on the normalised quaternions: its result is exactly
+                // `batch::quat_to_mat3(_colmajor)`'s, its check no longer needed (one kernel in
+                // the module instead of two).
+                fused::quat_to_mat3(q, out, column_major).map_err(Fail::new)?;
+                Ok(())
             }
 
             /// Checked per element (`Rotation::from_matrix`: orthonormality and determinant).
@@ -1320,11 +1327,20 @@ macro_rules! kernels {
                 nb: usize,
                 scalar_first: bool,
             ) -> Result<(), Fail> {
+                if !scalar_first && na == n && nb == n {
+                    // The unit checks in the kernel's pass; the checked path only if one fails.
+                    let (a, b) = (take(s.a, n, 4)?, take(s.b, n, 4)?);
+                    let out = out_mut(s.out, n, 4)?;
+                    if fused::quat_mul(a, b, out).map_err(Fail::new)? {
+                        return Ok(());
+                    }
+                }
                 let a = normalized(s.a, count(n, na)?, scalar_first, s.ta)?;
                 let b = normalized(s.b, count(n, nb)?, scalar_first, s.tb)?;
                 let out = out_mut(s.out, n, 4)?;
                 if na == n && nb == n {
-                    batch::quat_mul(a, b, &mut *out)
+                    // Exactly `batch::quat_mul` (see `quats_to_matrices`).
+                    fused::quat_mul(a, b, &mut *out).map(|_| ())
                 } else if na == 1 {
                     batch::quat_mul_one_many(first(a), b, &mut *out)
                 } else {
@@ -1368,6 +1384,14 @@ macro_rules! kernels {
                 // The f32 kernel takes `t` rounded to f32 (identity for f64).
                 #[allow(clippy::unnecessary_cast)]
                 let t = t as Real;
+                if !scalar_first && nt == 0 && na == n && nb == n && t.is_finite() {
+                    // The unit checks in the kernel's pass; the checked path only if one fails.
+                    let (a, b) = (take(s.a, n, 4)?, take(s.b, n, 4)?);
+                    let out = out_mut(s.out, n, 4)?;
+                    if fused::slerp(a, b, t, out).map_err(Fail::new)? {
+                        return Ok(());
+                    }
+                }
                 let a = normalized(s.a, count(n, na)?, scalar_first, s.ta)?;
                 let b = normalized(s.b, count(n, nb)?, scalar_first, s.tb)?;
                 let out = out_mut(s.out, n, 4)?;

@@ -55,6 +55,7 @@
 use crate::Error;
 
 pub(crate) mod dispatch;
+pub mod fused;
 pub(crate) mod lanes;
 pub(crate) mod vmath;
 

@@ -1,0 +1,379 @@
+//! Batch kernels with the check of their quaternion inputs fused into the same pass.
+//!
+//! A caller that must refuse what [`Rotation::from_quat`](crate::f32::Rotation::from_quat)
+//! refuses (zero, non-finite) and normalise what it normalises, such as the `rot-wasm` batch
+//! functions, otherwise reads every input twice: once to see whether each quaternion is unit
+//! already (then `from_quat` keeps it bit for bit and no copy is needed), once in the kernel.
+//! These kernels do both in one pass: they compute the result of the unchecked batch kernel
+//! and, from the quaternions already in the lanes, whether every input quaternion is unit by
+//! `from_quat`'s own rule, `| |q|² − 1 | ≤ 4ε` with `|q|²` summed in glam's order (the same
+//! test as [`batch::normalize`](crate::f32::batch::normalize)).
+//!
+//! Each returns `Ok(true)` when every input quaternion passes: `out` then holds exactly what
+//! the kernel of [`crate::f32::batch`] (or [`crate::f64::batch`]) gives, which is exactly what
+//! it gives after normalising the inputs first. `Ok(false)` means that some quaternion does
+//! not pass (it is not unit, zero, or not finite) or that the call is outside the fused
+//! kernel's range: `out` holds unspecified numbers, and the caller normalises the inputs (and
+//! reports the bad ones) and calls the plain batch kernel. Lengths that do not fit are an
+//! [`Error::LengthMismatch`]. Slices are flat (`[x, y, z, w]` per quaternion, 9 numbers per
+//! matrix), as from a JS `Float32Array`; the kernels run on [`Backend::best`].
+//!
+//! ```
+//! use rot_core::batch::fused;
+//! let a = [0.0f32, 0.0, 0.6, 0.8];
+//! let b = [0.6f32, 0.0, 0.0, 0.8];
+//! let mut out = [0.0f32; 4];
+//! assert!(fused::f32::quat_mul(&a, &b, &mut out)?); // unit inputs: out = a·b
+//! let mut plain = [0.0f32; 4];
+//! rot_core::batch::quat_mul(&a, &b, &mut plain)?;
+//! assert_eq!(out, plain);
+//! assert!(!fused::f32::quat_mul(&[0.0, 0.0, 0.0, 2.0], &b, &mut out)?); // not unit
+//! # Ok::<(), rot_core::Error>(())
+//! ```
+
+#[cfg(doc)]
+use crate::batch::Backend;
+#[cfg(doc)]
+use crate::Error;
+
+/// The fused kernels of one precision over its crate module (`f32` or `f64`).
+macro_rules! fused {
+    ($p:ident) => {
+        /// The fused kernels for this precision (see [the module](super)).
+        pub mod $p {
+            use core::cell::Cell;
+
+            use crate::batch::dispatch::{map1, map2, run, Flags, Kernel, Rec1, Rec2};
+            use crate::batch::lanes::Lanes;
+            use crate::batch::Backend;
+            use crate::$p::{align, arc_poly, dot4, quat_mul_lanes, rows_of_quat, Real};
+            use crate::Error;
+
+            const IDENTITY: [Real; 4] = [0.0, 0.0, 0.0, 1.0];
+
+            /// The lanes whose quaternion passes `from_quat`'s unit rule, `| |q|² − 1 | ≤ 4ε`,
+            /// written as `1 − 4ε ≤ |q|² ≤ 1 + 4ε`: the same test (`|q|² − 1` is exact for
+            /// `|q|²` in `[1/2, 2]` by Sterbenz's lemma, both bounds are representable, and both
+            /// forms fail outside that range and for NaN), in two comparisons instead of a
+            /// subtraction, an absolute value and a comparison.
+            #[inline(always)]
+            fn unit<L: Lanes<Elem = Real>>(q: [L; 4]) -> L::Mask {
+                let n2 = dot4(q, q);
+                let tol = 4.0 * Real::EPSILON;
+                L::splat(1.0 - tol).le(n2) & n2.le(L::splat(1.0 + tol))
+            }
+
+            /// Bits `0..LANES` set.
+            #[inline(always)]
+            fn all_lanes<L: Lanes>() -> u32 {
+                (1u32 << L::LANES) - 1
+            }
+
+            /// `Ok` if `s` holds `n` records of `k` numbers (`n` from the first slice).
+            fn fits(s: &[Real], n: usize, k: usize) -> Result<(), Error> {
+                let expected = n * k;
+                if s.len() == expected {
+                    Ok(())
+                } else {
+                    Err(Error::LengthMismatch {
+                        expected,
+                        found: s.len(),
+                    })
+                }
+            }
+
+            /// The quaternion count of a flat slice.
+            fn quats(q: &[Real]) -> Result<usize, Error> {
+                if q.len() % 4 == 0 {
+                    Ok(q.len() / 4)
+                } else {
+                    Err(Error::LengthMismatch {
+                        expected: q.len() - q.len() % 4,
+                        found: q.len(),
+                    })
+                }
+            }
+
+            /// A two-input kernel's work, and whether its inputs pass the rule.
+            struct Checked2<F> {
+                f: F,
+                /// The AND of the bit masks of the lanes whose inputs pass, so far.
+                good: Cell<u32>,
+            }
+
+            impl<F: Rec2<Real, 4, 4, 4>> Rec2<Real, 4, 4, 4> for Checked2<F> {
+                #[inline(always)]
+                fn call<L: Lanes<Elem = Real>>(&self, a: [L; 4], b: [L; 4]) -> [L; 4] {
+                    let ok = L::bitmask(unit(a) & unit(b));
+                    self.good.set(self.good.get() & ok);
+                    self.f.call(a, b)
+                }
+            }
+
+            /// A kernel over two quaternion slices, checked.
+            struct Pairs<'a, F> {
+                a: &'a [Real],
+                b: &'a [Real],
+                out: &'a mut [Real],
+                f: F,
+            }
+
+            impl<F: Rec2<Real, 4, 4, 4>> Kernel<Real> for Pairs<'_, F> {
+                type Output = bool;
+                #[inline(always)]
+                fn run<L: Lanes<Elem = Real>>(self) -> bool {
+                    let c = Checked2 {
+                        f: self.f,
+                        good: Cell::new(u32::MAX),
+                    };
+                    // The padded lanes of a partial last vector hold the identity: unit.
+                    map2::<L, 4, 4, 4>(self.a, self.b, self.out, (IDENTITY, IDENTITY), &c);
+                    c.good.get() & all_lanes::<L>() == all_lanes::<L>()
+                }
+            }
+
+            fn pairs<F: Rec2<Real, 4, 4, 4>>(
+                a: &[Real],
+                b: &[Real],
+                out: &mut [Real],
+                f: F,
+            ) -> Result<bool, Error> {
+                let n = quats(a)?;
+                fits(b, n, 4)?;
+                fits(out, n, 4)?;
+                Ok(run(Backend::best(), Pairs { a, b, out, f }))
+            }
+
+            struct MulRec;
+            impl Rec2<Real, 4, 4, 4> for MulRec {
+                #[inline(always)]
+                fn call<L: Lanes<Elem = Real>>(&self, a: [L; 4], b: [L; 4]) -> [L; 4] {
+                    quat_mul_lanes(a, b)
+                }
+            }
+
+            struct SlerpRec {
+                t: Real,
+            }
+            impl Rec2<Real, 4, 4, 4> for SlerpRec {
+                #[inline(always)]
+                fn call<L: Lanes<Elem = Real>>(&self, a: [L; 4], b: [L; 4]) -> [L; 4] {
+                    arc_poly(a, align(a, b), L::splat(self.t))
+                }
+            }
+
+            /// The products `a[i] · b[i]` (as `batch::quat_mul`), checked in the same pass.
+            ///
+            /// # Errors
+            /// [`Error::LengthMismatch`] unless `b` and `out` are as long as `a`, a multiple
+            /// of 4.
+            pub fn quat_mul(a: &[Real], b: &[Real], out: &mut [Real]) -> Result<bool, Error> {
+                pairs(a, b, out, MulRec)
+            }
+
+            /// Short-way slerp from `a[i]` to `b[i]` at `t` (as `batch::slerp`), checked in
+            /// the same pass; `Ok(false)` also for `t` outside `[0, 1]` (where `batch::slerp`
+            /// runs per element).
+            ///
+            /// # Errors
+            /// As [`quat_mul`].
+            pub fn slerp(a: &[Real], b: &[Real], t: Real, out: &mut [Real]) -> Result<bool, Error> {
+                if !(0.0..=1.0).contains(&t) {
+                    // Checked first, as the other kernels do, before answering.
+                    let n = quats(a)?;
+                    fits(b, n, 4)?;
+                    fits(out, n, 4)?;
+                    return Ok(false);
+                }
+                pairs(a, b, out, SlerpRec { t })
+            }
+
+            /// The matrix kernel's work and the flags of the inputs that fail the rule.
+            struct MatRec {
+                col: bool,
+            }
+            impl Rec1<Real, 4, 9> for MatRec {
+                #[inline(always)]
+                fn call<L: Lanes<Elem = Real>>(&self, q: [L; 4]) -> ([L; 9], u32) {
+                    let m = rows_of_quat(q);
+                    let m = if self.col {
+                        [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]]
+                    } else {
+                        m
+                    };
+                    (m, L::bitmask(unit(q)))
+                }
+            }
+
+            struct Mat<'a> {
+                q: &'a [Real],
+                out: &'a mut [Real],
+                col: bool,
+            }
+            impl Kernel<Real> for Mat<'_> {
+                type Output = bool;
+                #[inline(always)]
+                fn run<L: Lanes<Elem = Real>>(self) -> bool {
+                    let len = self.q.len();
+                    let mut flags = Flags::new(None);
+                    map1::<L, 4, 9>(
+                        self.q,
+                        self.out,
+                        IDENTITY,
+                        &mut flags,
+                        &MatRec { col: self.col },
+                    );
+                    // The flags count the quaternions that pass.
+                    flags.count == len / 4
+                }
+            }
+
+            /// The rotation matrices of the quaternions `q` (as `batch::quat_to_mat3` on flat
+            /// slices, or `batch::quat_to_mat3_colmajor` with `col_major`), checked in the
+            /// same pass.
+            ///
+            /// # Errors
+            /// [`Error::LengthMismatch`] unless `q` holds 4 numbers per quaternion and `out`
+            /// 9 per quaternion.
+            pub fn quat_to_mat3(
+                q: &[Real],
+                out: &mut [Real],
+                col_major: bool,
+            ) -> Result<bool, Error> {
+                let n = quats(q)?;
+                fits(out, n, 9)?;
+                Ok(run(
+                    Backend::best(),
+                    Mat {
+                        q,
+                        out,
+                        col: col_major,
+                    },
+                ))
+            }
+
+            #[cfg(all(test, feature = "std"))]
+            mod tests {
+                use super::*;
+                use crate::$p::batch;
+                use crate::$p::{Quat, Rotation};
+                use std::vec;
+
+                /// Unit quaternions of many rotations, and some that fail the rule.
+                fn inputs(n: usize, bad_at: Option<(usize, [Real; 4])>) -> std::vec::Vec<Real> {
+                    let mut v = std::vec::Vec::new();
+                    for i in 0..n {
+                        let f = i as Real;
+                        let r = Rotation::from_quat(Quat::from_xyzw(
+                            (0.37 * f).sin(),
+                            (0.11 * f + 1.0).cos(),
+                            (0.23 * f).sin() - 0.2,
+                            0.5,
+                        ))
+                        .unwrap();
+                        v.extend_from_slice(&r.to_xyzw());
+                    }
+                    if let Some((i, q)) = bad_at {
+                        v[4 * i..4 * i + 4].copy_from_slice(&q);
+                    }
+                    v
+                }
+
+                #[test]
+                fn unit_inputs_give_the_plain_kernels_results_bit_for_bit() {
+                    for n in [0, 1, 3, 4, 7, 64, 1001] {
+                        let (a, b) = (inputs(n, None), inputs(n + 5, None)[20..].to_vec());
+                        let (mut f, mut p) = (vec![0.0; 4 * n], vec![0.0; 4 * n]);
+                        assert!(quat_mul(&a, &b, &mut f).unwrap());
+                        batch::quat_mul(&a, &b, &mut p).unwrap();
+                        assert_eq!(f, p);
+                        for t in [0.0, 0.3, 1.0] {
+                            assert!(slerp(&a, &b, t, &mut f).unwrap());
+                            batch::slerp(&a, &b, t, &mut p).unwrap();
+                            assert_eq!(f, p);
+                        }
+                        let (mut f, mut p) = (vec![0.0; 9 * n], vec![0.0; 9 * n]);
+                        assert!(quat_to_mat3(&a, &mut f, false).unwrap());
+                        batch::quat_to_mat3(&a, &mut p).unwrap();
+                        assert_eq!(f, p);
+                        assert!(quat_to_mat3(&a, &mut f, true).unwrap());
+                        batch::quat_to_mat3_colmajor(&a, &mut p).unwrap();
+                        assert_eq!(f, p);
+                    }
+                }
+
+                #[test]
+                fn any_quaternion_off_the_rule_anywhere_is_reported() {
+                    let off = 1.0 + 8.0 * Real::EPSILON;
+                    let bad: [[Real; 4]; 5] = [
+                        [0.0; 4],
+                        [0.0, 0.0, 0.0, Real::NAN],
+                        [Real::INFINITY, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, off],
+                        [0.0, 0.0, 0.0, 2.0],
+                    ];
+                    for n in [1, 5, 8, 33] {
+                        for at in [0, n / 2, n - 1] {
+                            for q in bad {
+                                let (a, b) = (inputs(n, Some((at, q))), inputs(n, None));
+                                let mut o = vec![0.0; 4 * n];
+                                assert!(!quat_mul(&a, &b, &mut o).unwrap());
+                                assert!(!quat_mul(&b, &a, &mut o).unwrap());
+                                assert!(!slerp(&a, &b, 0.5, &mut o).unwrap());
+                                assert!(!slerp(&b, &a, 0.5, &mut o).unwrap());
+                                let mut m = vec![0.0; 9 * n];
+                                assert!(!quat_to_mat3(&a, &mut m, true).unwrap());
+                            }
+                        }
+                    }
+                    // Unit to the rule (4ε) passes.
+                    let near = [0.0, 0.0, 0.0, 1.0 + Real::EPSILON];
+                    let (a, b) = (inputs(5, Some((2, near))), inputs(5, None));
+                    assert!(quat_mul(&a, &b, &mut [0.0; 20]).unwrap());
+                }
+
+                #[test]
+                fn the_check_is_from_quats_rule_at_its_boundary() {
+                    use crate::$p::Vec4;
+                    let one = [0.0, 0.0, 0.0, 1.0];
+                    let mut seen = [0usize; 2];
+                    for (i, q) in inputs(200, None).chunks_exact(4).enumerate() {
+                        for k in -14i32..=14 {
+                            let s = 1.0 + (k as Real) * Real::EPSILON / 4.0;
+                            let q: std::vec::Vec<Real> = q.iter().map(|c| c * s).collect();
+                            let n2 = Vec4::from_slice(&q).length_squared();
+                            let rule = (n2 - 1.0).abs() <= 4.0 * Real::EPSILON;
+                            seen[usize::from(rule)] += 1;
+                            let mut o = [0.0; 4];
+                            assert_eq!(quat_mul(&q, &one, &mut o).unwrap(), rule, "{i} {k}");
+                            assert_eq!(slerp(&one, &q, 0.5, &mut o).unwrap(), rule, "{i} {k}");
+                            let mut m = [0.0; 9];
+                            assert_eq!(quat_to_mat3(&q, &mut m, false).unwrap(), rule, "{i} {k}");
+                        }
+                    }
+                    // Both sides of the boundary were tried.
+                    assert!(seen[0] > 100 && seen[1] > 100, "{seen:?}");
+                }
+
+                #[test]
+                fn lengths_that_do_not_fit_are_errors_and_t_out_of_range_is_declined() {
+                    let (a, b) = (inputs(3, None), inputs(2, None));
+                    let mismatch = |r: Result<bool, Error>| {
+                        assert!(matches!(r, Err(Error::LengthMismatch { .. })), "{r:?}");
+                    };
+                    mismatch(quat_mul(&a, &b, &mut [0.0; 12]));
+                    mismatch(quat_mul(&a, &a, &mut [0.0; 8]));
+                    mismatch(quat_mul(&a[..5], &a[..5], &mut [0.0; 5]));
+                    mismatch(slerp(&a, &b, 0.5, &mut [0.0; 12]));
+                    mismatch(slerp(&a, &b, 2.0, &mut [0.0; 12]));
+                    mismatch(quat_to_mat3(&a, &mut [0.0; 26], false));
+                    assert!(!slerp(&a, &a, 1.5, &mut [0.0; 12]).unwrap());
+                    assert!(!slerp(&a, &a, Real::NAN, &mut [0.0; 12]).unwrap());
+                }
+            }
+        }
+    };
+}
+
+fused!(f32);
+fused!(f64);
