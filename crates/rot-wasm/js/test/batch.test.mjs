@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { measured, quatAngle, rng, rot } from './util.mjs';
 
-const { Rotation } = rot;
+const { Rotation, WasmArray } = rot;
 const N = 500;
 const u = rng(5);
 const rs = Array.from({ length: N }, () => Rotation.random(u));
@@ -149,7 +149,6 @@ test('a large batch grows wasm memory once, then reuses it', () => {
 });
 
 test('WasmArray: read and written in place, the same numbers as typed arrays', () => {
-  const { WasmArray } = rot;
   const a = WasmArray.f32(4 * N);
   const b = WasmArray.f32(4 * N);
   a.array.set(q32);
@@ -237,5 +236,81 @@ test('batches longer than a block: the same numbers as short batches, broadcasti
     const badA = ang.slice();
     badA[3 * 2048] = Infinity; // the first element of the second block
     assert.throws(() => rot.quatsFromEuler('ZYX', badA), /element 2048 /);
+  }
+});
+
+test('unit check in the kernel pass: the same numbers and the same errors as the checked path', () => {
+  // Scalar-last inputs take the fused kernels (rot_core::batch::fused), which check that every
+  // quaternion is unit in the kernel's own pass; scalar-first inputs still take the checked path
+  // (unit check, copy, swizzle, normalise if needed, kernel). On the same quaternions both must
+  // give the same numbers bit for bit, and the same RangeError for a bad element.
+  const sf = (q) => {
+    const o = new q.constructor(q.length);
+    for (let i = 0; i < q.length; i += 4) o.set([q[i + 3], q[i], q[i + 1], q[i + 2]], i);
+    return o;
+  };
+  const sl = sf; // [x, y, z, w] → [w, x, y, z]; its inverse:
+  const back = (q) => {
+    const o = new q.constructor(q.length);
+    for (let i = 0; i < q.length; i += 4) o.set([q[i + 1], q[i + 2], q[i + 3], q[i]], i);
+    return o;
+  };
+  const M = 5000; // three blocks of the wasm side
+  const g = rng(77);
+  for (const T of [Float32Array, Float64Array]) {
+    const a = new T(4 * M);
+    const b = new T(4 * M);
+    for (let i = 0; i < M; i++) {
+      a.set(Rotation.random(g).asQuat(), 4 * i);
+      b.set(Rotation.random(g).asQuat(), 4 * i);
+    }
+    // Some blocks clean, some with a quaternion that is not unit (normalised on the checked path).
+    const mixed = a.slice();
+    for (const i of [2100, 2101, 4999]) for (let c = 0; c < 4; c++) mixed[4 * i + c] *= 3;
+    for (const x of [a, mixed]) {
+      const o = { scalarFirst: true };
+      assert.deepEqual(rot.mulQuats(x, b), back(rot.mulQuats(sl(x), sl(b), o)), `${T.name} mulQuats`);
+      assert.deepEqual(rot.mulQuats(b, x), back(rot.mulQuats(sl(b), sl(x), o)), `${T.name} mulQuats`);
+      for (const t of [0, 0.3, 1]) {
+        assert.deepEqual(rot.slerpQuats(x, b, t), back(rot.slerpQuats(sl(x), sl(b), t, o)), `${T.name} slerpQuats ${t}`);
+      }
+      for (const columnMajor of [false, true]) {
+        assert.deepEqual(rot.quatsToMatrices(x, { columnMajor }), rot.quatsToMatrices(sl(x), { columnMajor, scalarFirst: true }), `${T.name} quatsToMatrices`);
+      }
+      // WasmArrays take the same kernels.
+      const w = WasmArray[T === Float32Array ? 'f32' : 'f64'](x.length);
+      w.array.set(x);
+      assert.deepEqual(rot.mulQuats(w, b), rot.mulQuats(x, b));
+      w.free();
+    }
+    // A bad element: the same RangeError, naming the same element, from both paths.
+    for (const bad of [[0, 0, 0, 0], [NaN, NaN, NaN, NaN], [Infinity, Infinity, Infinity, Infinity]]) {
+      for (const i of [0, 2047, 2048, 4999]) {
+        const x = a.slice();
+        x.set(bad, 4 * i);
+        const message = (f) => {
+          try {
+            f();
+          } catch (e) {
+            assert.ok(e instanceof RangeError, String(e));
+            return e.message;
+          }
+          assert.fail('no error');
+        };
+        const pairs = [
+          [() => rot.mulQuats(x, b), () => rot.mulQuats(sl(x), sl(b), { scalarFirst: true })],
+          [() => rot.mulQuats(b, x), () => rot.mulQuats(sl(b), sl(x), { scalarFirst: true })],
+          [() => rot.slerpQuats(x, b, 0.5), () => rot.slerpQuats(sl(x), sl(b), 0.5, { scalarFirst: true })],
+          [() => rot.quatsToMatrices(x), () => rot.quatsToMatrices(sl(x), { scalarFirst: true })],
+        ];
+        for (const [fast, checked] of pairs) {
+          const m = message(fast);
+          assert.match(m, new RegExp(`element ${i} `));
+          // The numbers shown are the input as given (scalar first on the checked path).
+          const text = (t) => t.replace(/= \[[^\]]*\]/g, '= […]');
+          assert.equal(text(m), text(message(checked)));
+        }
+      }
+    }
   }
 });
