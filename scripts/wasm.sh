@@ -7,7 +7,8 @@
 #                                # Chromium; node --test against the package (scipy vectors, bad input, memory);
 #                                # npm pack -> fresh folder -> import/require smoke, tsc --strict, plain page and
 #                                # Vite build in headless Chromium
-#   bash scripts/wasm.sh bench   # build, then the benchmark against gl-matrix and three.js (markdown table)
+#   bash scripts/wasm.sh bench   # build, then the benchmark against gl-matrix and three.js (markdown table),
+#                                # then bench/bounds.mjs: the copies a typed-array batch must make, timed alone
 #   bash scripts/wasm.sh pack    # build, then npm pack into target/rot-wasm-js (prints the tarball)
 #
 # Installs what it needs first (scripts/setup.sh, skipped when scripts/test.sh already ran it).
@@ -47,6 +48,8 @@ case "${1:-test}" in
     build
     step "benchmark (Node $(node --version), N = 100000)"
     node "$js/bench/bench.mjs" --markdown
+    step "what bounds the typed-array rows: the copies alone"
+    node "$js/bench/bounds.mjs"
     ;;
   pack)
     build
