@@ -1036,18 +1036,29 @@ fn run(
 }
 
 /// Whether every quaternion of a flat slice (4 numbers each) is unit to rot-core's rule,
-/// `| (x² + y²) + (z² + w²) − 1 | ≤ 4ε` (NaN is not), in one branch-free pass.
+/// `| |q|² − 1 | ≤ 4ε` (NaN is not), in one branch-free pass, with `|q|²` summed as
+/// `Rotation::from_quat` sums it (glam's `length_squared`: `(x² + z²) + (y² + w²)` in `f32`
+/// with `simd128`, left to right in `f64`), so that a quaternion at the boundary is judged as `from_quat` judges
+/// it.
 trait AllUnit: Sized {
-    fn all_unit(q: &[Self]) -> bool;
+    /// `scalar_first`: the quaternions are `[w, x, y, z]` (summed as the `[x, y, z, w]` they
+    /// become).
+    fn all_unit(q: &[Self], scalar_first: bool) -> bool;
 }
 
-/// The scalar rule for each quaternion (the loop vectorises only partly).
+/// The scalar rule for each quaternion (the loop vectorises only partly); `$n2` sums the squares
+/// in the precision's order.
 macro_rules! all_unit_scalar {
-    ($R:ty, $q:expr) => {{
+    ($R:ty, $q:expr, $scalar_first:expr) => {{
         let mut unit = true;
         for c in $q.chunks_exact(4) {
-            if let &[x, y, z, w] = c {
-                let n2 = (x * x + y * y) + (z * z + w * w);
+            if let &[a, b, c, d] = c {
+                let [x, y, z, w] = if $scalar_first {
+                    [b, c, d, a]
+                } else {
+                    [a, b, c, d]
+                };
+                let n2 = <$R as SumOrder>::n2(x, y, z, w);
                 unit &= (n2 - 1.0).abs() <= 4.0 * <$R>::EPSILON;
             }
         }
@@ -1055,25 +1066,46 @@ macro_rules! all_unit_scalar {
     }};
 }
 
+/// `x² + y² + z² + w²` summed in glam's order for the precision (see [`AllUnit`]).
+trait SumOrder {
+    fn n2(x: Self, y: Self, z: Self, w: Self) -> Self;
+}
+impl SumOrder for f32 {
+    /// glam's SIMD `Vec4` (`simd128`, SSE2) sums in pairs, its scalar one left to right.
+    fn n2(x: f32, y: f32, z: f32, w: f32) -> f32 {
+        if cfg!(any(target_feature = "simd128", target_arch = "x86_64")) {
+            (x * x + z * z) + (y * y + w * w)
+        } else {
+            x * x + y * y + z * z + w * w
+        }
+    }
+}
+impl SumOrder for f64 {
+    fn n2(x: f64, y: f64, z: f64, w: f64) -> f64 {
+        x * x + y * y + z * z + w * w
+    }
+}
+
 #[cfg(not(target_feature = "simd128"))]
 impl AllUnit for f32 {
-    fn all_unit(q: &[f32]) -> bool {
-        all_unit_scalar!(f32, q)
+    fn all_unit(q: &[f32], scalar_first: bool) -> bool {
+        all_unit_scalar!(f32, q, scalar_first)
     }
 }
 
 #[cfg(not(target_feature = "simd128"))]
 impl AllUnit for f64 {
-    fn all_unit(q: &[f64]) -> bool {
-        all_unit_scalar!(f64, q)
+    fn all_unit(q: &[f64], scalar_first: bool) -> bool {
+        all_unit_scalar!(f64, q, scalar_first)
     }
 }
 
 /// Four quaternions at a time in `simd128` lanes: squares, then the pairwise sums by
-/// shuffles, in the order of the scalar rule (so the same roundings).
+/// shuffles, `(x² + z²) + (y² + w²)` as the scalar rule (so the same roundings; the same sum for
+/// `[w, x, y, z]`, since `(w² + y²) + (x² + z²)` is it with each addition's operands swapped).
 #[cfg(target_feature = "simd128")]
 impl AllUnit for f32 {
-    fn all_unit(q: &[f32]) -> bool {
+    fn all_unit(q: &[f32], scalar_first: bool) -> bool {
         use core::arch::wasm32::*;
         let (one, tol) = (f32x4_splat(1.0), f32x4_splat(4.0 * f32::EPSILON));
         let mut ok = f32x4_eq(one, one);
@@ -1088,43 +1120,52 @@ impl AllUnit for f32 {
             };
             let (a, b) = (sq(x0, y0, z0, w0), sq(x1, y1, z1, w1));
             let (c, d) = (sq(x2, y2, z2, w2), sq(x3, y3, z3, w3));
-            // [x²+y², z²+w²] of two quaternions, then of four: (x²+y²) + (z²+w²).
+            // [x²+z², y²+w²] of two quaternions, then of four: (x²+z²) + (y²+w²).
+            let halves = |a, b| {
+                f32x4_add(
+                    i32x4_shuffle::<0, 1, 4, 5>(a, b),
+                    i32x4_shuffle::<2, 3, 6, 7>(a, b),
+                )
+            };
             let pairs = |a, b| {
                 f32x4_add(
                     i32x4_shuffle::<0, 2, 4, 6>(a, b),
                     i32x4_shuffle::<1, 3, 5, 7>(a, b),
                 )
             };
-            let n2 = pairs(pairs(a, b), pairs(c, d));
+            let n2 = pairs(halves(a, b), halves(c, d));
             ok = v128_and(ok, f32x4_le(f32x4_abs(f32x4_sub(n2, one)), tol));
         }
-        i32x4_all_true(ok) && all_unit_scalar!(f32, blocks.remainder())
+        i32x4_all_true(ok) && all_unit_scalar!(f32, blocks.remainder(), scalar_first)
     }
 }
 
-/// Two quaternions at a time in `simd128` lanes, in the order of the scalar rule.
+/// Two quaternions at a time in `simd128` lanes, left to right as the scalar rule.
 #[cfg(target_feature = "simd128")]
 impl AllUnit for f64 {
-    fn all_unit(q: &[f64]) -> bool {
+    fn all_unit(q: &[f64], scalar_first: bool) -> bool {
         use core::arch::wasm32::*;
         let (one, tol) = (f64x2_splat(1.0), f64x2_splat(4.0 * f64::EPSILON));
         let mut ok = f64x2_eq(one, one);
         let mut blocks = q.chunks_exact(8);
         for c in &mut blocks {
-            let &[x0, y0, z0, w0, x1, y1, z1, w1] = c else {
+            let &[a0, b0, c0, d0, a1, b1, c1, d1] = c else {
                 continue;
             };
-            let sq = |x, y| {
-                let v = f64x2(x, y);
+            // One quaternion per lane, components in [x, y, z, w] order, summed left to right.
+            let sq = |u, v| {
+                let v = f64x2(u, v);
                 f64x2_mul(v, v)
             };
-            let pairs = |a, b| f64x2_add(i64x2_shuffle::<0, 2>(a, b), i64x2_shuffle::<1, 3>(a, b));
-            let xy = pairs(sq(x0, y0), sq(x1, y1));
-            let zw = pairs(sq(z0, w0), sq(z1, w1));
-            let n2 = f64x2_add(xy, zw);
+            let [x, y, z, w] = if scalar_first {
+                [sq(b0, b1), sq(c0, c1), sq(d0, d1), sq(a0, a1)]
+            } else {
+                [sq(a0, a1), sq(b0, b1), sq(c0, c1), sq(d0, d1)]
+            };
+            let n2 = f64x2_add(f64x2_add(f64x2_add(x, y), z), w);
             ok = v128_and(ok, f64x2_le(f64x2_abs(f64x2_sub(n2, one)), tol));
         }
-        i64x2_all_true(ok) && all_unit_scalar!(f64, blocks.remainder())
+        i64x2_all_true(ok) && all_unit_scalar!(f64, blocks.remainder(), scalar_first)
     }
 }
 
@@ -1175,9 +1216,9 @@ macro_rules! kernels {
             /// zero or non-finite one.
             ///
             /// The skip follows rot-core's rule: it keeps a quaternion with `| |q|² − 1 | ≤ 4ε`
-            /// bit for bit (`Rotation::from_quat`, `batch::normalize`); only such quaternions
-            /// skip (a sum of squares rounded differently at that boundary changes at most the
-            /// last bit of one that is unit to 4ε anyway).
+            /// bit for bit (`Rotation::from_quat`, `batch::normalize`), with `|q|²` summed in
+            /// the same order ([`AllUnit`]), so exactly the quaternions that `from_quat` keeps
+            /// skip.
             fn normalized<'t>(
                 q: &'t [Real],
                 count: usize,
@@ -1185,27 +1226,42 @@ macro_rules! kernels {
                 tmp: &'t mut Vec<Real>,
             ) -> Result<&'t [Real], Fail> {
                 let q = take(q, count, 4)?;
-                let unit = super::AllUnit::all_unit(q);
+                let unit = super::AllUnit::all_unit(q, scalar_first);
                 if unit && !scalar_first {
                     return Ok(q);
                 }
                 let t = super::out_vec(tmp, count, 4)?;
-                if unit {
+                let refused = if !scalar_first {
+                    batch::normalize(q, &mut *t).map_err(Fail::new)?
+                } else {
+                    // Swizzled first, then normalised: `from_quat` sums |q|² of `[x, y, z, w]`
+                    // (in `f64` the order of the sum decides at the 4ε boundary), through a
+                    // stack buffer since the kernel's input and output cannot be one slice.
                     for (d, x) in t.iter_mut().zip(q) {
                         *d = *x;
                     }
-                } else {
-                    let refused = batch::normalize(q, &mut *t).map_err(Fail::new)?;
-                    if refused > 0 {
-                        for (i, c) in q.chunks_exact(4).enumerate() {
-                            if let &[x, y, z, w] = c {
-                                Rotation::from_xyzw(x, y, z, w).map_err(|e| Fail::at(e, i))?;
+                    swizzle(t, true);
+                    let mut refused = 0;
+                    if !unit {
+                        const CHUNK: usize = 1024;
+                        for c in t.chunks_mut(CHUNK) {
+                            let mut buf = [0.0; CHUNK];
+                            for (b, x) in buf.iter_mut().zip(c.iter()) {
+                                *b = *x;
                             }
+                            let src = buf.get(..c.len()).unwrap_or(&[]);
+                            refused += batch::normalize(src, c).map_err(Fail::new)?;
                         }
                     }
-                }
-                if scalar_first {
-                    swizzle(t, true);
+                    refused
+                };
+                if refused > 0 {
+                    // Zero and non-finite quaternions are so in any component order.
+                    for (i, c) in q.chunks_exact(4).enumerate() {
+                        if let &[x, y, z, w] = c {
+                            Rotation::from_xyzw(x, y, z, w).map_err(|e| Fail::at(e, i))?;
+                        }
+                    }
                 }
                 Ok(t)
             }

@@ -314,3 +314,33 @@ test('unit check in the kernel pass: the same numbers and the same errors as the
     }
   }
 });
+
+test('at the unit boundary (|q|² = 1 ± 4ε) every path keeps or normalises a quaternion as fromQuat does', () => {
+  // Quaternions scaled by 1 + kε/4 (k = −14..14) straddle the rule's boundary. The fused kernels
+  // (scalar last), the checked path (scalar first) and fromQuat (f64) must agree bit for bit:
+  // the checks sum |q|² in from_quat's order, whatever the order of the components.
+  const g = rng(91);
+  for (const [T, eps] of [[Float32Array, 2 ** -23], [Float64Array, 2 ** -52]]) {
+    const M = 29 * 40;
+    const q = new T(4 * M);
+    for (let i = 0; i < M; i++) {
+      const s = 1 + ((i % 29) - 14) * (eps / 4);
+      const r = Rotation.random(g).asQuat();
+      for (let c = 0; c < 4; c++) q[4 * i + c] = r[c] * s;
+    }
+    const one = new T([0, 0, 0, 1]);
+    const fast = rot.mulQuats(q, one);
+    const sf = new T(q.length);
+    for (let i = 0; i < q.length; i += 4) sf.set([q[i + 3], q[i], q[i + 1], q[i + 2]], i);
+    const checked = rot.mulQuats(sf, new T([1, 0, 0, 0]), { scalarFirst: true });
+    for (let i = 0; i < M; i++) {
+      const [w, x, y, z] = checked.subarray(4 * i, 4 * i + 4);
+      assert.deepEqual([x, y, z, w], Array.from(fast.subarray(4 * i, 4 * i + 4)), `${T.name} element ${i}`);
+      if (T === Float64Array) assert.deepEqual(Array.from(fast.subarray(4 * i, 4 * i + 4)), Rotation.fromQuat(q.subarray(4 * i, 4 * i + 4)).asQuat());
+    }
+    // Some were kept and some normalised.
+    let kept = 0;
+    for (let i = 0; i < q.length; i++) kept += fast[i] === q[i] ? 1 : 0;
+    assert.ok(kept > q.length / 4 && kept < q.length, `${T.name}: ${kept} of ${q.length} kept`);
+  }
+});
