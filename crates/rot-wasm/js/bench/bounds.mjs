@@ -7,40 +7,10 @@
 //   node crates/rot-wasm/js/bench/bounds.mjs        (after `bash scripts/wasm.sh build`)
 import * as THREE from 'three';
 import * as rot from '../../pkg/dist/rot-wasm.mjs';
+import { PASSES, SAMPLE_MS, timeAll } from './timing.mjs';
 
 const N = 100000;
 const BLOCK = 2048; // as in src/index.ts and src/lib.rs
-const PASSES = 25;
-const WARM_MS = 1000;
-const SAMPLE_MS = 8;
-const median = (xs) => xs.slice().sort((a, b) => a - b)[xs.length >> 1];
-
-/** Median ns per element of each function (N elements each), as bench.mjs times them. */
-function timeAll(fns) {
-  const names = Object.keys(fns);
-  const spent = Object.fromEntries(names.map((k) => [k, 0]));
-  const calls = Object.fromEntries(names.map((k) => [k, 0]));
-  const until = Date.now() + WARM_MS * names.length;
-  for (let i = 0; i < 5 || Date.now() < until; i++) {
-    for (const k of names) {
-      const t0 = process.hrtime.bigint();
-      fns[k]();
-      spent[k] += Number(process.hrtime.bigint() - t0);
-      calls[k]++;
-    }
-  }
-  const t = Object.fromEntries(names.map((k) => [k, []]));
-  for (let p = 0; p < PASSES; p++) {
-    for (const k of names) {
-      const r = Math.max(1, Math.ceil((SAMPLE_MS * 1e6 * calls[k]) / spent[k]));
-      const t0 = process.hrtime.bigint();
-      for (let i = 0; i < r; i++) fns[k]();
-      t[k].push(Number(process.hrtime.bigint() - t0) / N / r);
-    }
-  }
-  return Object.fromEntries(names.map((k) => [k, median(t[k])]));
-}
-
 const rad = new Float32Array(3 * N).map((_, i) => Math.sin(i) * 3);
 const qa = rot.quatsFromEuler('ZYX', rad);
 const qb = rot.quatsFromEuler('ZYX', rad.slice().reverse());
@@ -71,24 +41,27 @@ function copies(ins, out, kout) {
 
 const tq = new THREE.Quaternion();
 const m4 = new THREE.Matrix4();
-const t = timeAll({
-  productCopies: copies([qa, qb], out4, 4),
-  product: () => rot.mulQuats(qa, qb, out4),
-  productWasm: () => rot.mulQuats(wa, wb, w4),
-  productThree: () => {
-    for (let i = 0; i < N; i++) THREE.Quaternion.multiplyQuaternionsFlat(out4, 4 * i, qa, 4 * i, qb, 4 * i);
+const t = timeAll(
+  {
+    productCopies: copies([qa, qb], out4, 4),
+    product: () => rot.mulQuats(qa, qb, out4),
+    productWasm: () => rot.mulQuats(wa, wb, w4),
+    productThree: () => {
+      for (let i = 0; i < N; i++) THREE.Quaternion.multiplyQuaternionsFlat(out4, 4 * i, qa, 4 * i, qb, 4 * i);
+    },
+    matrixCopies: copies([qa], out9, 9),
+    matrix: () => rot.quatsToMatrices(qa, { columnMajor: true }, out9),
+    matrixWasm: () => rot.quatsToMatrices(wa, { columnMajor: true }, w9),
+    matrixThree: () => {
+      for (let i = 0; i < N; i++) {
+        tq.fromArray(qa, 4 * i);
+        m4.makeRotationFromQuaternion(tq);
+        m4.toArray(out16, 16 * i);
+      }
+    },
   },
-  matrixCopies: copies([qa], out9, 9),
-  matrix: () => rot.quatsToMatrices(qa, { columnMajor: true }, out9),
-  matrixWasm: () => rot.quatsToMatrices(wa, { columnMajor: true }, w9),
-  matrixThree: () => {
-    for (let i = 0; i < N; i++) {
-      tq.fromArray(qa, 4 * i);
-      m4.makeRotationFromQuaternion(tq);
-      m4.toArray(out16, 16 * i);
-    }
-  },
-});
+  N,
+);
 const f = (x) => x.toFixed(2);
 console.log(`Node ${process.version}, N = ${N}, ns per element (median of ${PASSES} samples ≥ ${SAMPLE_MS} ms)\n`);
 console.log('| row | copies alone (in + out) | rot-wasm, WasmArrays (checks + kernel) | rot-wasm, typed arrays (copies + checks + kernel) | three.js 0.187 | time the target allows |');
