@@ -4,43 +4,25 @@
 //   bash scripts/wasm.sh bench          (builds the package first)
 //   node crates/rot-wasm/js/bench/bench.mjs [--n 100000] [--markdown]
 //
-// Every row is nanoseconds per element: the median of PASSES timed passes after warm-up, the
-// implementations of a row timed in turn within each pass (so that load from other work on the
-// machine falls on all of them alike); the ratio is the time of the faster of gl-matrix /
-// three.js divided by rot-wasm's.
+// Every row is nanoseconds per element: the median of PASSES timed passes after WARM_MS of
+// warm-up (samples of at least SAMPLE_MS each), the implementations of a row timed in turn
+// within each pass (so that load from other work on the machine falls on all of them alike);
+// the ratio is the time of the faster of gl-matrix / three.js divided by rot-wasm's.
+//
+// ROT_BENCH_PKG=path/to/pkg times another build of the package (say, one of an older commit,
+// for a before/after comparison); ROT_BENCH_ROWS=slerp,quaternion times only the batch rows
+// whose names start so (and the object API).
 import { glMatrix, mat3, quat, vec3 } from 'gl-matrix';
+import { PASSES, SAMPLE_MS, WARM_MS, timeAll } from './timing.mjs';
 import * as THREE from 'three';
-import * as rot from '../../pkg/dist/rot-wasm.mjs';
+const pkgDir = process.env.ROT_BENCH_PKG ?? new URL('../../pkg', import.meta.url).pathname;
+const rot = await import(`${pkgDir}/dist/rot-wasm.mjs`);
 
 const args = process.argv.slice(2);
 const N = Number(args[args.indexOf('--n') + 1] || 100000) || 100000;
 const markdown = args.includes('--markdown');
-const PASSES = 25;
 
 glMatrix.setMatrixArrayType(Float32Array);
-
-const median = (xs) => {
-  const s = xs.slice().sort((a, b) => a - b);
-  return s[s.length >> 1];
-};
-
-/**
- * Median ns per element of each function of `fns` (each processes N elements), timed in turn
- * in each of PASSES passes after five warm-up passes.
- */
-function timeAll(fns) {
-  const names = Object.keys(fns).filter((k) => fns[k] !== undefined);
-  for (let i = 0; i < 5; i++) for (const k of names) fns[k]();
-  const t = Object.fromEntries(names.map((k) => [k, []]));
-  for (let p = 0; p < PASSES; p++) {
-    for (const k of names) {
-      const t0 = process.hrtime.bigint();
-      fns[k]();
-      t[k].push(Number(process.hrtime.bigint() - t0) / N);
-    }
-  }
-  return Object.fromEntries(names.map((k) => [k, median(t[k])]));
-}
 
 // Deterministic inputs (xorshift), in the layouts users have.
 let seed = 0x2545f491;
@@ -74,7 +56,8 @@ const rows = [];
 const wasmRows = [];
 /** A row of typed-array batches and its WasmArray row, all timed in turn in each pass. */
 function row(name, fns) {
-  const times = timeAll(fns);
+  if (process.env.ROT_BENCH_ROWS && !process.env.ROT_BENCH_ROWS.split(',').some((r) => name.startsWith(r))) return;
+  const times = timeAll(fns, N);
   const best = Math.min(...['gl', 'three'].filter((k) => times[k] !== undefined).map((k) => times[k]));
   rows.push({ name, rot: times.rot, gl: times.gl, three: times.three, ratio: best / times.rot });
   wasmRows.push({ name: `${name}, WasmArray`, rot: times.wasm, gl: times.gl, three: times.three, ratio: best / times.wasm });
@@ -233,14 +216,14 @@ const objects = [];
       () => { for (let i = 0; i < M; i++) vec3.transformQuat(gv, v, gq[i]); }],
   ];
   for (const [name, glName, a, b] of pairs) {
-    const t = timeAll({ rot: per(a), gl: per(b) });
+    const t = timeAll({ rot: per(a), gl: per(b) }, N);
     objects.push({ name, glName, rot: t.rot, gl: t.gl });
   }
 }
 
 const f = (x) => (x === undefined ? '—' : x.toFixed(1));
 if (markdown) {
-  console.log(`Node ${process.version}, N = ${N}, ns per element (median of ${PASSES} passes, a row's implementations timed in turn), ratio = faster rival / rot-wasm:\n`);
+  console.log(`Node ${process.version}, N = ${N}, ns per element (median of ${PASSES} passes of samples ≥ ${SAMPLE_MS} ms after ${WARM_MS} ms of warm-up each, a row's implementations timed in turn), ratio = faster rival / rot-wasm:\n`);
   console.log('| batch, f32 (Float32Array in and out; WasmArray: data in wasm memory) | rot-wasm | gl-matrix 3.4.4 | three.js 0.187 | ratio |');
   console.log('|---|---:|---:|---:|---:|');
   for (const r of rows) console.log(`| ${r.name} | ${f(r.rot)} | ${f(r.gl)} | ${f(r.three)} | **${r.ratio.toFixed(1)}×** |`);
