@@ -314,7 +314,7 @@ impl<W: Write, E: Write> Runner<W, E> {
         let mut starts = [0usize; 9];
         let mut line_no: u64 = 0;
         loop {
-            if line_no % 4096 == 0 {
+            if line_no.is_multiple_of(4096) {
                 if let Some(p) = self.progress.as_mut() {
                     p.draw(&mut self.err, reader.consumed(), self.rows);
                 }
