@@ -75,7 +75,7 @@ fn flat_mut<const K: usize, T: Records<K>>(s: &mut [T]) -> &mut [Real] {
 
 /// How many records of `K` values `s` holds, or the mismatch.
 #[inline]
-fn records<const K: usize, T: Records<K>>(s: &[T]) -> Result<usize, Error> {
+pub(crate) fn records<const K: usize, T: Records<K>>(s: &[T]) -> Result<usize, Error> {
     let values = s.len() * T::FLOATS;
     if values.is_multiple_of(K) {
         Ok(values / K)
@@ -89,7 +89,7 @@ fn records<const K: usize, T: Records<K>>(s: &[T]) -> Result<usize, Error> {
 
 /// `Ok` if `s` holds exactly `n` records of `K` values (length in `s`'s own elements).
 #[inline]
-fn expect<const K: usize, T: Records<K>>(s: &[T], n: usize) -> Result<(), Error> {
+pub(crate) fn expect<const K: usize, T: Records<K>>(s: &[T], n: usize) -> Result<(), Error> {
     let expected = n * K / T::FLOATS;
     if s.len() == expected {
         Ok(())

@@ -46,6 +46,7 @@ macro_rules! fused {
             use crate::batch::dispatch::{map1, map2, run, Flags, Kernel, Rec1, Rec2};
             use crate::batch::lanes::Lanes;
             use crate::batch::Backend;
+            use crate::$p::batch::{expect, records};
             use crate::$p::{align, arc_poly, dot4, quat_mul_lanes, rows_of_quat, Real};
             use crate::Error;
 
@@ -67,31 +68,6 @@ macro_rules! fused {
             #[inline(always)]
             fn all_lanes<L: Lanes>() -> u32 {
                 (1u32 << L::LANES) - 1
-            }
-
-            /// `Ok` if `s` holds `n` records of `k` numbers (`n` from the first slice).
-            fn fits(s: &[Real], n: usize, k: usize) -> Result<(), Error> {
-                let expected = n * k;
-                if s.len() == expected {
-                    Ok(())
-                } else {
-                    Err(Error::LengthMismatch {
-                        expected,
-                        found: s.len(),
-                    })
-                }
-            }
-
-            /// The quaternion count of a flat slice.
-            fn quats(q: &[Real]) -> Result<usize, Error> {
-                if q.len() % 4 == 0 {
-                    Ok(q.len() / 4)
-                } else {
-                    Err(Error::LengthMismatch {
-                        expected: q.len() - q.len() % 4,
-                        found: q.len(),
-                    })
-                }
             }
 
             /// A two-input kernel's work, and whether its inputs pass the rule.
@@ -138,9 +114,9 @@ macro_rules! fused {
                 out: &mut [Real],
                 f: F,
             ) -> Result<bool, Error> {
-                let n = quats(a)?;
-                fits(b, n, 4)?;
-                fits(out, n, 4)?;
+                let n = records::<4, Real>(a)?;
+                expect::<4, Real>(b, n)?;
+                expect::<4, Real>(out, n)?;
                 Ok(run(Backend::best(), Pairs { a, b, out, f }))
             }
 
@@ -180,9 +156,9 @@ macro_rules! fused {
             pub fn slerp(a: &[Real], b: &[Real], t: Real, out: &mut [Real]) -> Result<bool, Error> {
                 if !(0.0..=1.0).contains(&t) {
                     // Checked first, as the other kernels do, before answering.
-                    let n = quats(a)?;
-                    fits(b, n, 4)?;
-                    fits(out, n, 4)?;
+                    let n = records::<4, Real>(a)?;
+                    expect::<4, Real>(b, n)?;
+                    expect::<4, Real>(out, n)?;
                     return Ok(false);
                 }
                 pairs(a, b, out, SlerpRec { t })
@@ -240,8 +216,8 @@ macro_rules! fused {
                 out: &mut [Real],
                 col_major: bool,
             ) -> Result<bool, Error> {
-                let n = quats(q)?;
-                fits(out, n, 9)?;
+                let n = records::<4, Real>(q)?;
+                expect::<9, Real>(out, n)?;
                 Ok(run(
                     Backend::best(),
                     Mat {
