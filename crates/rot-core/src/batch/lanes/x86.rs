@@ -868,8 +868,9 @@ mod perm {
 }
 
 /// The 512-bit transposes: records of 1, 3 and 4 values by two-source permutes
-/// (`vpermt2ps`/`vpermt2pd`, K·(K−1)... at most 2 per channel), other record sizes as two
-/// 256-bit halves (records `0..LANES/2` and the rest) through the AVX2 transposes.
+/// (`vpermt2ps`/`vpermt2pd`, two per channel), records of 9 `f32` written by `$store9`, and
+/// the other cases as two 256-bit halves (records `0..LANES/2` and the rest) through the AVX2
+/// transposes, whose shuffles cost no more than 512-bit ones (one port for both).
 macro_rules! aos512 {
     ($t:ident($reg:ty), $half:ident, $elem:ty, $n:expr, $idx:path, $permute:ident,
      $ld:ident, $st:ident, $lo:path, $hi:path, $join:ident, $store9:path) => {
