@@ -807,10 +807,11 @@ mod perm {
                 }
                 Step::Load3(c, _) => {
                     let f = 3 * i + c;
+                    // Lane f − 2L of the third vector: index L + (f − 2L).
                     if f < 2 * l {
                         i
                     } else {
-                        l + f - 2 * l
+                        f - l
                     }
                 }
                 Step::Store3(j, 1) => {
