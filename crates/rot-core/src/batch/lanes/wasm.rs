@@ -16,9 +16,19 @@ use core::arch::wasm32::*;
 
 use super::{gather_aos, scatter_aos, simd_lanes, Lanes};
 
-/// The transposes every wasm type adds to `simd_lanes!`.
+/// The transposes every wasm type adds to `simd_lanes!`, and sign changes by `and` and `xor`
+/// of the sign bit (the generic forms negate and blend: `v128.bitselect` is three x64
+/// instructions in V8, and the negation a fourth).
 macro_rules! wasm_extra {
     ($t:ident, $elem:ty) => {
+        #[inline(always)]
+        fn neg_if(self, m: Self::Mask) -> $t {
+            $t(v128_xor(self.0, v128_and(m.0, <$t as Lanes>::splat(-0.0).0)))
+        }
+        #[inline(always)]
+        fn flip_sign(self, s: $t) -> $t {
+            $t(v128_xor(self.0, v128_and(s.0, <$t as Lanes>::splat(-0.0).0)))
+        }
         #[inline(always)]
         fn load_aos<const K: usize>(src: &[$elem]) -> [$t; K] {
             <$t as Aos>::load::<K>(src).unwrap_or_else(|| gather_aos(src))
