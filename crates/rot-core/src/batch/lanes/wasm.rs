@@ -23,11 +23,17 @@ macro_rules! wasm_extra {
     ($t:ident, $elem:ty) => {
         #[inline(always)]
         fn neg_if(self, m: Self::Mask) -> $t {
-            $t(v128_xor(self.0, v128_and(m.0, <$t as Lanes>::splat(-0.0).0)))
+            $t(v128_xor(
+                self.0,
+                v128_and(m.0, <$t as Lanes>::splat(-0.0).0),
+            ))
         }
         #[inline(always)]
         fn flip_sign(self, s: $t) -> $t {
-            $t(v128_xor(self.0, v128_and(s.0, <$t as Lanes>::splat(-0.0).0)))
+            $t(v128_xor(
+                self.0,
+                v128_and(s.0, <$t as Lanes>::splat(-0.0).0),
+            ))
         }
         #[inline(always)]
         fn load_aos<const K: usize>(src: &[$elem]) -> [$t; K] {
