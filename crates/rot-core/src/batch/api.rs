@@ -103,7 +103,7 @@ pub(crate) fn expect<const K: usize, T: Records<K>>(s: &[T], n: usize) -> Result
 
 /// The row-major entries from the 9 values of a matrix record, or back (the same permutation).
 #[inline(always)]
-fn transpose_if<L: Copy>(col_major: bool, m: [L; 9]) -> [L; 9] {
+pub(crate) fn transpose_if<L: Copy>(col_major: bool, m: [L; 9]) -> [L; 9] {
     if col_major {
         [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]]
     } else {
@@ -351,13 +351,24 @@ fn axis_angle_lanes<L: Lanes<Elem = Real>>(q: [L; 4]) -> [L; 4] {
     ]
 }
 
+/// The lanes whose quaternion [`Rotation::from_quat`] keeps as it is: `| |q|² − 1 | ≤ 4ε`, with
+/// `|q|²` summed in glam's order, written as `1 − 4ε ≤ |q|² ≤ 1 + 4ε` (the same test: `|q|² − 1`
+/// is exact for `|q|²` in `[1/2, 2]` by Sterbenz's lemma, both bounds are representable, and
+/// both forms fail outside that range and for NaN), in two comparisons instead of a
+/// subtraction, an absolute value and a comparison.
+#[inline(always)]
+pub(crate) fn unit_lanes<L: Lanes<Elem = Real>>(q: [L; 4]) -> L::Mask {
+    let n2 = super::rotation::dot4(q, q);
+    let tol = 4.0 * Real::EPSILON;
+    L::splat(1.0 - tol).le(n2) & n2.le(L::splat(1.0 + tol))
+}
+
 /// The quaternion scaled to unit length as [`Rotation::from_quat`] does it (kept bit for bit
 /// when already unit to `4ε`; otherwise divided by its largest component, then by its length),
 /// and the mask of zero or non-finite quaternions (whose result is NaN).
 #[inline(always)]
 fn normalize_lanes<L: Lanes<Elem = Real>>(q: [L; 4]) -> ([L; 4], L::Mask) {
-    let n2 = super::rotation::dot4(q, q);
-    let unit = (n2 - L::splat(1.0)).abs().le(L::splat(4.0 * Real::EPSILON));
+    let unit = unit_lanes(q);
     let m = q[0].abs().max(q[1].abs()).max(q[2].abs().max(q[3].abs()));
     let s = [q[0] / m, q[1] / m, q[2] / m, q[3] / m];
     let l = super::rotation::dot4(s, s).sqrt();

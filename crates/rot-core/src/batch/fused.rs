@@ -7,7 +7,7 @@
 //! These kernels do both in one pass: they compute the result of the unchecked batch kernel
 //! and, from the quaternions already in the lanes, whether every input quaternion is unit by
 //! `from_quat`'s own rule, `| |q|² − 1 | ≤ 4ε` with `|q|²` summed in glam's order (the same
-//! test as [`batch::normalize`](crate::f32::batch::normalize)).
+//! test as [`batch::normalize`](crate::f32::batch::normalize), and the same code).
 //!
 //! Each returns `Ok(true)` when every input quaternion passes: `out` then holds exactly what
 //! the kernel of [`crate::f32::batch`] (or [`crate::f64::batch`]) gives, which is exactly what
@@ -46,23 +46,11 @@ macro_rules! fused {
             use crate::batch::dispatch::{map1, map2, run, Flags, Kernel, Rec1, Rec2};
             use crate::batch::lanes::Lanes;
             use crate::batch::Backend;
-            use crate::$p::batch::{expect, records};
-            use crate::$p::{align, arc_poly, dot4, quat_mul_lanes, rows_of_quat, Real};
+            use crate::$p::batch::{expect, records, transpose_if, unit_lanes as unit};
+            use crate::$p::{align, arc_poly, quat_mul_lanes, rows_of_quat, Real};
             use crate::Error;
 
             const IDENTITY: [Real; 4] = [0.0, 0.0, 0.0, 1.0];
-
-            /// The lanes whose quaternion passes `from_quat`'s unit rule, `| |q|² − 1 | ≤ 4ε`,
-            /// written as `1 − 4ε ≤ |q|² ≤ 1 + 4ε`: the same test (`|q|² − 1` is exact for
-            /// `|q|²` in `[1/2, 2]` by Sterbenz's lemma, both bounds are representable, and both
-            /// forms fail outside that range and for NaN), in two comparisons instead of a
-            /// subtraction, an absolute value and a comparison.
-            #[inline(always)]
-            fn unit<L: Lanes<Elem = Real>>(q: [L; 4]) -> L::Mask {
-                let n2 = dot4(q, q);
-                let tol = 4.0 * Real::EPSILON;
-                L::splat(1.0 - tol).le(n2) & n2.le(L::splat(1.0 + tol))
-            }
 
             /// Bits `0..LANES` set.
             #[inline(always)]
@@ -114,10 +102,15 @@ macro_rules! fused {
                 out: &mut [Real],
                 f: F,
             ) -> Result<bool, Error> {
+                pair_lengths(a, b, out)?;
+                Ok(run(Backend::best(), Pairs { a, b, out, f }))
+            }
+
+            /// `Ok` if `b` and `out` hold as many quaternions as `a`.
+            fn pair_lengths(a: &[Real], b: &[Real], out: &[Real]) -> Result<(), Error> {
                 let n = records::<4, Real>(a)?;
                 expect::<4, Real>(b, n)?;
-                expect::<4, Real>(out, n)?;
-                Ok(run(Backend::best(), Pairs { a, b, out, f }))
+                expect::<4, Real>(out, n)
             }
 
             struct MulRec;
@@ -156,9 +149,7 @@ macro_rules! fused {
             pub fn slerp(a: &[Real], b: &[Real], t: Real, out: &mut [Real]) -> Result<bool, Error> {
                 if !(0.0..=1.0).contains(&t) {
                     // Checked first, as the other kernels do, before answering.
-                    let n = records::<4, Real>(a)?;
-                    expect::<4, Real>(b, n)?;
-                    expect::<4, Real>(out, n)?;
+                    pair_lengths(a, b, out)?;
                     return Ok(false);
                 }
                 pairs(a, b, out, SlerpRec { t })
@@ -171,13 +162,7 @@ macro_rules! fused {
             impl Rec1<Real, 4, 9> for MatRec {
                 #[inline(always)]
                 fn call<L: Lanes<Elem = Real>>(&self, q: [L; 4]) -> ([L; 9], u32) {
-                    let m = rows_of_quat(q);
-                    let m = if self.col {
-                        [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]]
-                    } else {
-                        m
-                    };
-                    (m, L::bitmask(unit(q)))
+                    (transpose_if(self.col, rows_of_quat(q)), L::bitmask(unit(q)))
                 }
             }
 
