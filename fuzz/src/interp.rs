@@ -430,20 +430,20 @@ pub fn run(data: &[u8]) {
             b,
             x.max_angle
         );
-        let bb = if dot(a, b) < 0.0 { b.map(|e| -e) } else { b };
+        // q on p's hemisphere, as squad aligns its keys and helpers.
+        let align = |p: [f64; 4], q: [f64; 4]| if dot(p, q) < 0.0 { q.map(|e| -e) } else { q };
+        let bb = align(a, b);
         if clear(a, c) && clear(bb, d) && (0.0..=1.0).contains(&t) {
             // The inner slerps' hemispheres are clear too. Squad's last arc joins the points of
             // the key arc and the helper arc the literal way (no shortest-path flip): when they
             // are nearly opposite quaternions (4D angle θ near π, the same rotation the long
             // way round), the f32 rounding of its two ends reaches the result amplified by up
             // to 1/sin θ. Found by the smoke run: θ = 175°, 2.05e-6 from ends 1.2e-7 apart.
-            let align = |p: [f64; 4], q: [f64; 4]| if dot(p, q) < 0.0 { q.map(|e| -e) } else { q };
             let r64 = |q: [f64; 4]| {
                 rot_core::f64::Rotation::from_quat_unchecked(rot_core::glam::DQuat::from_array(q))
             };
-            let q1 = align(a, b);
-            let (s0, s1) = (align(a, c), align(q1, d));
-            let key = r64(a).slerp_long(r64(q1), t).to_quat().to_array();
+            let (s0, s1) = (align(a, c), align(bb, d));
+            let key = r64(a).slerp_long(r64(bb), t).to_quat().to_array();
             let helper = r64(s0).slerp_long(r64(s1), t).to_quat().to_array();
             let cos = dot(key, helper).clamp(-1.0, 1.0);
             let amplify = (1.0 / (1.0 - cos * cos).sqrt()).max(1.0);
