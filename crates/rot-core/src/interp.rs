@@ -290,6 +290,14 @@ fn arc_trig(a: Vec4, b: Vec4, t: Real) -> Vec4 {
     let e1 = delta - p * (p.dot(delta) / pp);
     let e = e1 - p * (p.dot(e1) / pp);
     let (dir, s) = normalize4_with_len(e).unwrap_or((perpendicular4(p), 0.0));
+    // From ends that differ by little more than rounding, `e` is mostly rounding itself and
+    // need not be orthogonal to `p`; a large |u·θ| then turns that into a result far off unit
+    // (found by the `interp` fuzz target: 0.2 off at t = −4e31). One more projection, now of
+    // the unit direction, is orthogonal to working precision; if it leaves less than half (ê
+    // was mostly along p), any perpendicular serves, the angle being rounding too.
+    let r = dir - p * (p.dot(dir) / pp);
+    let l = r.length();
+    let dir = if l >= 0.5 { r / l } else { perpendicular4(p) };
     // tan θ = |e|·|p| / (p·o) for p, o of any length.
     let theta = math::atan2(s * math::sqrt(pp), d);
     // For |u| near Real::MAX the angle overflows; clamped, it is as right as any other (its

@@ -314,3 +314,27 @@ slerp_accuracy!(f32_accuracy, rot_core::f32, f32, rot_core::glam::Vec4,
     angle: 3.5e-7, unit: 3.5e-7, long: 6e-7, extrapolate: 5e-7, nlerp: 3e-7);
 slerp_accuracy!(f64_accuracy, rot_core::f64, f64, rot_core::glam::DVec4,
     angle: 1.3e-15, unit: 1e-15, long: 2e-15, extrapolate: 2e-15, nlerp: 1.2e-15);
+
+/// Ends that differ only by rounding (one a scaled copy of the other), extrapolated to huge
+/// `|t|`: the arc's direction is rounding noise and was far from orthogonal to the start, so
+/// the result came out up to 0.3 off unit (found by the `interp` fuzz target at t = −4e31).
+#[test]
+fn extrapolating_between_ends_equal_to_rounding_stays_unit() {
+    use rot_core::glam::Quat;
+    let a = rot_core::f32::Rotation::from_quat(Quat::from_xyzw(
+        0.3779645, 0.755929, 0.3779645, 0.3779645,
+    ))
+    .unwrap();
+    let b = rot_core::f32::Rotation::from_quat(Quat::from_xyzw(
+        0.37796453, 0.75592905, 0.37796453, 0.37796453,
+    ))
+    .unwrap();
+    for t in [-4.056_482e31f32, -1e30, -1e20, -1e10, -1e5, 1e5, 1e20, 1e30] {
+        let q = a.slerp(b, t).to_quat();
+        assert!(
+            (q.length() - 1.0).abs() <= 3.5e-7,
+            "t = {t:e}: |q| = {}",
+            q.length()
+        );
+    }
+}
