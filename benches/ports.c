@@ -1,11 +1,14 @@
 /* Throughput of the instructions that bound the batch kernels (benches/README.md, "Why the
  * remaining targets are not met"): eight independent instructions per loop iteration, timed
  * over 10^8 iterations, reported per cycle at the clock measured by a chain of dependent
- * `imul` (3 cycles each).
+ * `imul` (3 cycles each). Then the store floor of `batch/quat_to_mat3`: `memset` of the bytes
+ * that N matrices of 9 f32 take (36 B each), best of 15 passes, in ns per matrix.
  *
  *     gcc -O2 benches/ports.c -o /tmp/rot-ports && nice -n -15 /tmp/rot-ports
  */
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 static double now(void) {
@@ -43,5 +46,22 @@ int main(void) {
     TIME("vunpcklps zmm", EIGHT("vunpcklps", "zmm"));
     TIME("vpermt2ps zmm (two-source permute)", EIGHT("vpermt2ps", "zmm"));
     TIME("vblendvps ymm", EIGHT("vblendvps %%ymm10,", "ymm"));
+    for (size_t n = 1024; n <= 16384; n *= 4) {
+        size_t bytes = 36 * n;
+        int passes = (int)(4e8 / bytes);
+        unsigned char *out = aligned_alloc(64, bytes);
+        double best = 1e9;
+        for (int k = 0; k < 15; k++) {
+            double t0 = now();
+            for (int i = 0; i < passes; i++) {
+                memset(out, i, bytes);
+                __asm__ volatile("" ::"r"(out) : "memory");
+            }
+            double ns = (now() - t0) / passes / n * 1e9;
+            best = ns < best ? ns : best;
+        }
+        printf("memset of N = %5zu matrices (%3zu KB)   %5.3f ns per matrix\n", n, bytes >> 10, best);
+        free(out);
+    }
     return 0;
 }
