@@ -1035,140 +1035,6 @@ fn run(
     })
 }
 
-/// Whether every quaternion of a flat slice (4 numbers each) is unit to rot-core's rule,
-/// `| |q|² − 1 | ≤ 4ε` (NaN is not), in one branch-free pass, with `|q|²` summed as
-/// `Rotation::from_quat` sums it (glam's `length_squared`: `(x² + z²) + (y² + w²)` in `f32`
-/// with `simd128`, left to right in `f64`), so that a quaternion at the boundary is judged as `from_quat` judges
-/// it.
-trait AllUnit: Sized {
-    /// `scalar_first`: the quaternions are `[w, x, y, z]` (summed as the `[x, y, z, w]` they
-    /// become).
-    fn all_unit(q: &[Self], scalar_first: bool) -> bool;
-}
-
-/// The scalar rule for each quaternion (the loop vectorises only partly); `$n2` sums the squares
-/// in the precision's order.
-macro_rules! all_unit_scalar {
-    ($R:ty, $q:expr, $scalar_first:expr) => {{
-        let mut unit = true;
-        for c in $q.chunks_exact(4) {
-            if let &[a, b, c, d] = c {
-                let [x, y, z, w] = if $scalar_first {
-                    [b, c, d, a]
-                } else {
-                    [a, b, c, d]
-                };
-                let n2 = <$R as SumOrder>::n2(x, y, z, w);
-                unit &= (n2 - 1.0).abs() <= 4.0 * <$R>::EPSILON;
-            }
-        }
-        unit
-    }};
-}
-
-/// `x² + y² + z² + w²` summed in glam's order for the precision (see [`AllUnit`]).
-trait SumOrder {
-    fn n2(x: Self, y: Self, z: Self, w: Self) -> Self;
-}
-impl SumOrder for f32 {
-    /// glam's SIMD `Vec4` (`simd128`, SSE2) sums in pairs, its scalar one left to right.
-    fn n2(x: f32, y: f32, z: f32, w: f32) -> f32 {
-        if cfg!(any(target_feature = "simd128", target_arch = "x86_64")) {
-            (x * x + z * z) + (y * y + w * w)
-        } else {
-            x * x + y * y + z * z + w * w
-        }
-    }
-}
-impl SumOrder for f64 {
-    fn n2(x: f64, y: f64, z: f64, w: f64) -> f64 {
-        x * x + y * y + z * z + w * w
-    }
-}
-
-#[cfg(not(target_feature = "simd128"))]
-impl AllUnit for f32 {
-    fn all_unit(q: &[f32], scalar_first: bool) -> bool {
-        all_unit_scalar!(f32, q, scalar_first)
-    }
-}
-
-#[cfg(not(target_feature = "simd128"))]
-impl AllUnit for f64 {
-    fn all_unit(q: &[f64], scalar_first: bool) -> bool {
-        all_unit_scalar!(f64, q, scalar_first)
-    }
-}
-
-/// Four quaternions at a time in `simd128` lanes: squares, then the pairwise sums by
-/// shuffles, `(x² + z²) + (y² + w²)` as the scalar rule (so the same roundings; the same sum for
-/// `[w, x, y, z]`, since `(w² + y²) + (x² + z²)` is it with each addition's operands swapped).
-#[cfg(target_feature = "simd128")]
-impl AllUnit for f32 {
-    fn all_unit(q: &[f32], scalar_first: bool) -> bool {
-        use core::arch::wasm32::*;
-        let (one, tol) = (f32x4_splat(1.0), f32x4_splat(4.0 * f32::EPSILON));
-        let mut ok = f32x4_eq(one, one);
-        let mut blocks = q.chunks_exact(16);
-        for c in &mut blocks {
-            let &[x0, y0, z0, w0, x1, y1, z1, w1, x2, y2, z2, w2, x3, y3, z3, w3] = c else {
-                continue;
-            };
-            let sq = |x, y, z, w| {
-                let v = f32x4(x, y, z, w);
-                f32x4_mul(v, v)
-            };
-            let (a, b) = (sq(x0, y0, z0, w0), sq(x1, y1, z1, w1));
-            let (c, d) = (sq(x2, y2, z2, w2), sq(x3, y3, z3, w3));
-            // [x²+z², y²+w²] of two quaternions, then of four: (x²+z²) + (y²+w²).
-            let halves = |a, b| {
-                f32x4_add(
-                    i32x4_shuffle::<0, 1, 4, 5>(a, b),
-                    i32x4_shuffle::<2, 3, 6, 7>(a, b),
-                )
-            };
-            let pairs = |a, b| {
-                f32x4_add(
-                    i32x4_shuffle::<0, 2, 4, 6>(a, b),
-                    i32x4_shuffle::<1, 3, 5, 7>(a, b),
-                )
-            };
-            let n2 = pairs(halves(a, b), halves(c, d));
-            ok = v128_and(ok, f32x4_le(f32x4_abs(f32x4_sub(n2, one)), tol));
-        }
-        i32x4_all_true(ok) && all_unit_scalar!(f32, blocks.remainder(), scalar_first)
-    }
-}
-
-/// Two quaternions at a time in `simd128` lanes, left to right as the scalar rule.
-#[cfg(target_feature = "simd128")]
-impl AllUnit for f64 {
-    fn all_unit(q: &[f64], scalar_first: bool) -> bool {
-        use core::arch::wasm32::*;
-        let (one, tol) = (f64x2_splat(1.0), f64x2_splat(4.0 * f64::EPSILON));
-        let mut ok = f64x2_eq(one, one);
-        let mut blocks = q.chunks_exact(8);
-        for c in &mut blocks {
-            let &[a0, b0, c0, d0, a1, b1, c1, d1] = c else {
-                continue;
-            };
-            // One quaternion per lane, components in [x, y, z, w] order, summed left to right.
-            let sq = |u, v| {
-                let v = f64x2(u, v);
-                f64x2_mul(v, v)
-            };
-            let [x, y, z, w] = if scalar_first {
-                [sq(b0, b1), sq(c0, c1), sq(d0, d1), sq(a0, a1)]
-            } else {
-                [sq(a0, a1), sq(b0, b1), sq(c0, c1), sq(d0, d1)]
-            };
-            let n2 = f64x2_add(f64x2_add(f64x2_add(x, y), z), w);
-            ok = v128_and(ok, f64x2_le(f64x2_abs(f64x2_sub(n2, one)), tol));
-        }
-        i64x2_all_true(ok) && all_unit_scalar!(f64, blocks.remainder(), scalar_first)
-    }
-}
-
 /// The batch kernels of one precision, over flat slices: rot-core's batch API (SIMD lanes,
 /// `simd128` here) after the checks that make them safe to call, and rot-core's per-element
 /// API where no batch kernel fits (checked matrices, slerp of many pairs at many `t`).
@@ -1217,8 +1083,8 @@ macro_rules! kernels {
             ///
             /// The skip follows rot-core's rule: it keeps a quaternion with `| |q|² − 1 | ≤ 4ε`
             /// bit for bit (`Rotation::from_quat`, `batch::normalize`), with `|q|²` summed in
-            /// the same order ([`AllUnit`]), so exactly the quaternions that `from_quat` keeps
-            /// skip.
+            /// the same order (`fused::all_unit`, the same code), so exactly the quaternions that
+            /// `from_quat` keeps skip.
             fn normalized<'t>(
                 q: &'t [Real],
                 count: usize,
@@ -1226,7 +1092,8 @@ macro_rules! kernels {
                 tmp: &'t mut Vec<Real>,
             ) -> Result<&'t [Real], Fail> {
                 let q = take(q, count, 4)?;
-                let unit = super::AllUnit::all_unit(q, scalar_first);
+                // `q` holds exactly `count` quaternions, so the length cannot be refused.
+                let unit = matches!(fused::all_unit(q, scalar_first), Ok(true));
                 if unit && !scalar_first {
                     return Ok(q);
                 }

@@ -213,6 +213,65 @@ macro_rules! fused {
                 ))
             }
 
+            /// The check alone, for kernels without a fused form.
+            struct AllUnit<'a> {
+                q: &'a [Real],
+                scalar_first: bool,
+            }
+            impl Kernel<Real> for AllUnit<'_> {
+                type Output = bool;
+                #[inline(always)]
+                fn run<L: Lanes<Elem = Real>>(self) -> bool {
+                    let n = L::LANES;
+                    let mut good = all_lanes::<L>();
+                    let mut blocks = self.q.chunks_exact(4 * n);
+                    for c in &mut blocks {
+                        let v = L::load_aos::<4>(c);
+                        let v = if self.scalar_first {
+                            [v[1], v[2], v[3], v[0]]
+                        } else {
+                            v
+                        };
+                        good &= L::bitmask(unit(v));
+                    }
+                    // The last, partial vector padded with (½, ½, ½, ½): unit in any order.
+                    let rest = blocks.remainder();
+                    if !rest.is_empty() {
+                        let mut buf = [0.5; 4 * 16];
+                        for (b, x) in buf.iter_mut().zip(rest) {
+                            *b = *x;
+                        }
+                        let v = L::load_aos::<4>(&buf[..(4 * n).min(buf.len())]);
+                        let v = if self.scalar_first {
+                            [v[1], v[2], v[3], v[0]]
+                        } else {
+                            v
+                        };
+                        good &= L::bitmask(unit(v));
+                    }
+                    good == all_lanes::<L>()
+                }
+            }
+
+            /// Whether every quaternion of `q` passes `from_quat`'s rule (the check of the
+            /// kernels above, without a kernel): `q` holds `[x, y, z, w]` per quaternion, or
+            /// `[w, x, y, z]` with `scalar_first` (judged as the `[x, y, z, w]` it becomes).
+            ///
+            /// ```
+            /// use rot_core::batch::fused;
+            /// assert!(fused::f32::all_unit(&[0.0, 0.0, 0.6, 0.8], false)?);
+            /// assert!(!fused::f32::all_unit(&[0.0, 0.0, 0.0, 2.0], false)?);
+            /// assert!(fused::f64::all_unit(&[1.0, 0.0, 0.0, 0.0], true)?);
+            /// # Ok::<(), rot_core::Error>(())
+            /// ```
+            ///
+            /// # Errors
+            /// [`Error::LengthMismatch`] unless `q` holds 4 numbers per quaternion.
+            pub fn all_unit(q: &[Real], scalar_first: bool) -> Result<bool, Error> {
+                records::<4, Real>(q)?;
+                Ok(run(Backend::best(), AllUnit { q, scalar_first }))
+            }
+
             #[cfg(all(test, feature = "std"))]
             mod tests {
                 use super::*;
@@ -294,6 +353,29 @@ macro_rules! fused {
                 }
 
                 #[test]
+                fn all_unit_finds_a_bad_quaternion_anywhere_in_either_order() {
+                    let bad = [[0.0, 0.0, 0.0, 2.0], [0.0; 4], [Real::NAN, 0.0, 0.0, 1.0]];
+                    for n in [1, 3, 16, 17, 33, 100] {
+                        let q = inputs(n, None);
+                        let wxyz: std::vec::Vec<Real> = q
+                            .chunks_exact(4)
+                            .flat_map(|c| [c[3], c[0], c[1], c[2]])
+                            .collect();
+                        assert!(all_unit(&q, false).unwrap(), "{n}");
+                        assert!(all_unit(&wxyz, true).unwrap(), "{n}");
+                        for i in [0, n / 2, n - 1] {
+                            for b in bad {
+                                assert!(
+                                    !all_unit(&inputs(n, Some((i, b))), false).unwrap(),
+                                    "{n} {i}"
+                                );
+                            }
+                        }
+                    }
+                    assert!(all_unit(&[], false).unwrap());
+                }
+
+                #[test]
                 fn the_check_is_from_quats_rule_at_its_boundary() {
                     use crate::$p::Vec4;
                     let one = [0.0, 0.0, 0.0, 1.0];
@@ -310,6 +392,9 @@ macro_rules! fused {
                             assert_eq!(slerp(&one, &q, 0.5, &mut o).unwrap(), rule, "{i} {k}");
                             let mut m = [0.0; 9];
                             assert_eq!(quat_to_mat3(&q, &mut m, false).unwrap(), rule, "{i} {k}");
+                            assert_eq!(all_unit(&q, false).unwrap(), rule, "{i} {k}");
+                            let wxyz = [q[3], q[0], q[1], q[2]];
+                            assert_eq!(all_unit(&wxyz, true).unwrap(), rule, "{i} {k}");
                         }
                     }
                     // Both sides of the boundary were tried.
@@ -328,6 +413,7 @@ macro_rules! fused {
                     mismatch(slerp(&a, &b, 0.5, &mut [0.0; 12]));
                     mismatch(slerp(&a, &b, 2.0, &mut [0.0; 12]));
                     mismatch(quat_to_mat3(&a, &mut [0.0; 26], false));
+                    mismatch(all_unit(&a[..5], false));
                     assert!(!slerp(&a, &a, 1.5, &mut [0.0; 12]).unwrap());
                     assert!(!slerp(&a, &a, Real::NAN, &mut [0.0; 12]).unwrap());
                 }
