@@ -21,7 +21,7 @@
 
 use super::rotation::{dot4, normalize_robust};
 use super::{Mat3, Mat4, Quat, Real, Rotation, Vec3, Vec4};
-use crate::batch::lanes::Lanes;
+use crate::batch::lanes::{Elem, Lanes};
 use crate::math;
 use crate::Error;
 
@@ -269,6 +269,24 @@ pub(crate) fn rows_of_quat<L: Lanes<Elem = Real>>(q: [L; 4]) -> [L; 9] {
     ]
 }
 
+/// [`rows_of_quat`] for one quaternion in 4-lane vectors (glam's `Vec4`, SIMD for `f32`):
+/// the same operations on the same operands, hence the same bits, where the dot product is
+/// summed pairwise as [`dot4`] sums it (`f32`). Returns `[m00, m11, m22, _]`,
+/// `[m10, m02, m21, _]` and `[m01, m20, m12, _]`.
+#[inline(always)]
+fn parts_of_quat(q: Vec4) -> [Vec4; 3] {
+    use glam::swizzles::*;
+    let sq = q * q;
+    // (x² + z²) + (y² + w²) in every lane.
+    let pairs = sq + sq.zwxy();
+    let inv = Vec4::splat(2.0) - (pairs + pairs.yxwz());
+    let s = inv + inv;
+    let u = (q.xxyw() * q.yzzw()) * s; // [xy, xz, yz]·s
+    let v = ((q.wwww() * q) * s).zyxw(); // [wz, wy, wx]·s
+    let diag = ((sq.wwww() + sq) - (sq.yxxw() + sq.zzyw())) * inv;
+    [diag, u + v, u - v]
+}
+
 /// The row-major entries of a glam (column-major) matrix.
 #[inline(always)]
 fn entries(m: Mat3) -> [Real; 9] {
@@ -494,10 +512,20 @@ impl Rotation {
     /// for an exactly unit quaternion), so the few-ulp norm error of a stored quaternion does
     /// not reach the matrix; the homogeneous diagonal also avoids the cancellation of
     /// `1 − 2(y² + z²)`. Measured: f32 entries within 1.7e-7 of the f64 matrix of the same
-    /// rotation; `max |MᵀM − I|` at most 3.8e-7 (f32) and 8.9e-16 (f64).
+    /// rotation; `max |MᵀM − I|` at most 3.8e-7 (f32) and 8.9e-16 (f64). In `f32` the same
+    /// operations run in the quaternion's own 4-lane vector (the batch kernels' results, bit
+    /// for bit).
     #[inline]
     #[must_use]
     pub fn to_matrix(self) -> Mat3 {
+        if <Real as Elem>::DOT_PAIRWISE {
+            let [d, p, m] = parts_of_quat(Vec4::from(self.to_quat()));
+            return Mat3::from_cols(
+                Vec3::new(d.x, p.x, m.y),
+                Vec3::new(m.x, d.y, p.z),
+                Vec3::new(p.y, m.z, d.z),
+            );
+        }
         let r = rows_of_quat::<Real>(self.to_quat().to_array());
         Mat3::from_cols(
             Vec3::new(r[0], r[3], r[6]),
@@ -509,6 +537,10 @@ impl Rotation {
     /// The rotation matrix as row-major rows (`rows[i][j]` is row `i`, column `j`).
     #[must_use]
     pub fn to_rows(self) -> [[Real; 3]; 3] {
+        if <Real as Elem>::DOT_PAIRWISE {
+            let [d, p, m] = parts_of_quat(Vec4::from(self.to_quat()));
+            return [[d.x, m.x, p.y], [p.x, d.y, m.z], [m.y, p.z, d.z]];
+        }
         let r = rows_of_quat::<Real>(self.to_quat().to_array());
         [[r[0], r[1], r[2]], [r[3], r[4], r[5]], [r[6], r[7], r[8]]]
     }
