@@ -353,13 +353,20 @@ impl Rotation {
 
     /// Rotates the vector `v` (`R v`). Same as `self * v`.
     ///
-    /// Finite for every finite `v` with `|v| ≤ Real::MAX`: glam's product forms intermediate
-    /// terms up to `2|v|`, so when those overflow (`|v|` beyond `MAX/2`) the product is taken
-    /// on `v/4` and scaled back (both exact, powers of two).
+    /// As the product with the rotation matrix ([`Rotation::to_matrix`]), `M v`: the matrix
+    /// depends on the rotation alone, so its work overlaps the arrival of `v` (and leaves a
+    /// loop over many vectors), and what depends on `v` is one multiply and two additions
+    /// deep (glam's quaternion product is about three times deeper). Finite for every finite
+    /// `v` with `|v| ≤ Real::MAX`: each partial sum `m₀ v₀ + m₁ v₁` is within `|v|` (a row of
+    /// `M` has unit length), and when the last rounding overflows the product is taken on `v/4`
+    /// and scaled back (both exact, powers of two). Since `M` keeps the stored quaternion's
+    /// norm error out, this is also more accurate than glam's `q v q*`: in `f32` within
+    /// 2.0e-7·|v| of the exact rotation of the stored quaternion, against 3.7e-7 for glam's
+    /// (`tests/matrix.rs`, `f32_rotate_against_f64`).
     #[inline]
     #[must_use]
     pub fn rotate(self, v: Vec3) -> Vec3 {
-        let r = self.0 * v;
+        let r = self.to_matrix() * v;
         if r.is_finite() {
             r
         } else {
@@ -371,7 +378,7 @@ impl Rotation {
     #[cold]
     #[inline(never)]
     fn rotate_huge(self, v: Vec3) -> Vec3 {
-        (self.0 * (v * 0.25)) * 4.0
+        (self.to_matrix() * (v * 0.25)) * 4.0
     }
 }
 

@@ -281,7 +281,8 @@ macro_rules! matrix_tests {
                 for q in all_quats() {
                     let r = rot(q);
                     let p = v(rng.sym(), rng.sym(), rng.sym());
-                    let d = (r.to_matrix() * p - r * p).abs().max_element();
+                    // glam's sandwich product q v q* (`Rotation::rotate` is the matrix's own).
+                    let d = (r.to_matrix() * p - r.to_quat() * p).abs().max_element();
                     worst = worst.max(f64::from(d));
                 }
                 eprintln!("measured {PREC}: |M v − q v q*| = {worst:e}");
@@ -963,6 +964,32 @@ mod f32_vs_f64 {
             worst = worst.max(e);
         }
         eprintln!("measured f32 vs f64: to_matrix max entry error {worst:e}");
+        assert!(worst <= 2.2e-7, "{worst:e}");
+    }
+
+    #[test]
+    fn f32_rotate_against_f64() {
+        // `Rotation::rotate` (M v) against the f64 rotation of the same stored quaternion,
+        // relative to |v|; glam's q v q* on the same quaternion, for comparison.
+        let mut rng = Rng(0x0707);
+        let (mut worst, mut worst_glam): (f64, f64) = (0.0, 0.0);
+        for q in all() {
+            let q32 = Quat::from_xyzw(q[0] as f32, q[1] as f32, q[2] as f32, q[3] as f32);
+            let r32 = rot_core::Rotation::from_quat(q32).unwrap();
+            let r64 = widen(r32);
+            let u = [rng.sym(), rng.sym(), rng.sym()];
+            for v in [u, [1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]] {
+                let v32 = rot_core::glam::Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32);
+                let want = r64 * v32.as_dvec3();
+                let len = v32.as_dvec3().length();
+                worst = worst.max((r32.rotate(v32).as_dvec3() - want).length() / len);
+                worst_glam =
+                    worst_glam.max(((r32.to_quat() * v32).as_dvec3() - want).length() / len);
+            }
+        }
+        eprintln!(
+            "measured f32 vs f64: rotate error / |v| {worst:e} (glam's q v q*: {worst_glam:e})"
+        );
         assert!(worst <= 2.2e-7, "{worst:e}");
     }
 
