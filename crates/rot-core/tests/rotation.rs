@@ -187,6 +187,16 @@ macro_rules! rotation_suite {
             }
 
             #[test]
+            fn composition_is_glams_product_to_the_bit() {
+                let qs = random_quats(2000, 9);
+                for (a, b) in qs.iter().zip(qs.iter().rev()) {
+                    let (a, b) = (Rotation::from_quat(quat(*a)).unwrap(), Rotation::from_quat(quat(*b)).unwrap());
+                    let (got, want) = ((a * b).to_quat(), a.to_quat() * b.to_quat());
+                    assert_eq!(got.to_array().map(Real::to_bits), want.to_array().map(Real::to_bits));
+                }
+            }
+
+            #[test]
             fn rotating_a_vector_equals_the_matrix_product() {
                 for q in random_quats(500, 5) {
                     let r = Rotation::from_quat(quat(q)).unwrap();
