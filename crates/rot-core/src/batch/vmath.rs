@@ -38,28 +38,27 @@ use crate::math::Float;
 /// infinities, are recomputed by the scalar library, which reduces exactly; NaN gives NaN.
 #[inline(always)]
 pub(crate) fn sin_cos<L: Lanes>(x: L) -> (L, L) {
-    let magic = L::splat(L::Elem::ROUND_MAGIC);
+    let c = L::opaque(L::Elem::SINCOS_K);
+    let magic = L::splat(c[0]);
     // t = M + k with k = round(x·2/π): its last two bits are k mod 4 (M is a multiple of 4).
-    let t = x.mul_add(L::splat(L::Elem::FRAC_2_PI), magic);
+    let t = x.mul_add(L::splat(c[1]), magic);
     let k = t - magic;
-    let [p1, p2, p3] = L::Elem::PIO2;
     // y = x − k·p1 is exact; r + e = y − k·p2 − k·p3 to twice the working precision (the
     // error of the subtraction recovered exactly, Dekker's Fast2Sum, since |y| ≥ |k·p2|).
-    let y = k.mul_add(-L::splat(p1), x);
-    let kp2 = k * L::splat(p2);
+    let y = k.mul_add(L::splat(c[2]), x);
+    let kp2 = k * L::splat(c[3]);
     let r = y - kp2;
-    let e = k.mul_add(-L::splat(p3), (y - r) - kp2);
+    let e = k.mul_add(L::splat(c[4]), (y - r) - kp2);
     let r = r + e;
     let e = e - (r - (y - kp2));
     let r2 = r * r;
     // sin(r + e) = r + (r³·P(r²) + e) and cos(r + e) = (1 − r²/2) + (r⁴·Q(r²) − r·e), the
     // rounding of 1 − r²/2 recovered as in fdlibm's kernel: both within an ulp.
-    let s = r + (r * r2).mul_add(r2.poly(L::Elem::SIN), e);
-    let half = L::splat(L::Elem::from_f64(0.5));
-    let one = L::splat(L::Elem::ONE);
+    let s = r + (r * r2).mul_add(r2.poly(L::opaque(L::Elem::SIN)), e);
+    let (half, one) = (L::splat(c[5]), L::splat(c[6]));
     let hz = half * r2;
     let w = one - hz;
-    let c = w + (((one - w) - hz) + (r2 * r2).mul_add(r2.poly(L::Elem::COS), -(r * e)));
+    let c = w + (((one - w) - hz) + (r2 * r2).mul_add(r2.poly(L::opaque(L::Elem::COS)), -(r * e)));
     // Bit 0 of k (odd: sin and cos swap) and bit 1 (k ≡ 2, 3: sin negated) moved to the sign
     // bit; cos is negated for k ≡ 1, 2, bit 1 of k + 1 (t + 1 is exact).
     let width = 8 * core::mem::size_of::<L::Elem>() as u32;

@@ -43,6 +43,9 @@ pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
     const PIO2: [Self; 3];
     /// Largest `|x|` the polynomial `sin_cos` reduces (beyond it: the scalar library).
     const SINCOS_LIMIT: Self;
+    /// `sin_cos`'s other constants in static memory, `[M, 2/π, −p₁, p₂, −p₃, ½, 1]` (`M` the
+    /// `ROUND_MAGIC`, `pᵢ` the `PIO2` parts), for reading through [`Lanes::opaque`].
+    const SINCOS_K: &'static [Self; 7];
     /// `atan(t) = t + t³·P(t²)` on `|t| ≤ 1/2`: the coefficients of `P`, lowest first.
     const ATAN: &'static [Self];
     /// `sin(r) = r + r³·P(r²)` on `|r| ≤ π/4`.
@@ -74,6 +77,15 @@ impl Elem for f32 {
     // 12 + 12 bits, then the rest: exact products for |k| ≤ 2^12.
     const PIO2: [f32; 3] = [1.570_800_8, -4.453_584_6e-6, -8.705_516e-10];
     const SINCOS_LIMIT: f32 = 6000.0;
+    const SINCOS_K: &'static [f32; 7] = &[
+        Self::ROUND_MAGIC,
+        Self::FRAC_2_PI,
+        -Self::PIO2[0],
+        Self::PIO2[1],
+        -Self::PIO2[2],
+        0.5,
+        1.0,
+    ];
     const DOT_PAIRWISE: bool = true;
     type Pair = pair::F32;
     const ATAN: &'static [f32] = &[
@@ -109,6 +121,15 @@ impl Elem for f64 {
         2.022_266_248_795_950_732_399_684_620_094_757_7e-21,
     ];
     const SINCOS_LIMIT: f64 = 1.5e6;
+    const SINCOS_K: &'static [f64; 7] = &[
+        Self::ROUND_MAGIC,
+        Self::FRAC_2_PI,
+        -Self::PIO2[0],
+        Self::PIO2[1],
+        -Self::PIO2[2],
+        0.5,
+        1.0,
+    ];
     const DOT_PAIRWISE: bool = false;
     type Pair = pair::F64;
     const ATAN: &'static [f64] = &[
@@ -281,6 +302,15 @@ pub(crate) trait Lanes:
     #[inline(always)]
     fn atan2_3(y: [Self; 3], x: [Self; 3]) -> [Self; 3] {
         [y[0].atan2(x[0]), y[1].atan2(x[1]), y[2].atan2(x[2])]
+    }
+
+    /// `x` itself. The wasm lanes return it through `black_box`, so that constants read
+    /// through it stay loads from memory: V8 rebuilds every vector constant from immediates
+    /// in every loop iteration (three instructions, and a spill when registers run out),
+    /// where a load-and-splat is one.
+    #[inline(always)]
+    fn opaque<T: ?Sized>(x: &T) -> &T {
+        x
     }
 
     /// `self > o`.

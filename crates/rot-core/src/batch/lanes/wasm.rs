@@ -16,11 +16,16 @@ use core::arch::wasm32::*;
 
 use super::{gather_aos, scatter_aos, simd_lanes, Lanes};
 
-/// The transposes every wasm type adds to `simd_lanes!`, and sign changes by `and` and `xor`
-/// of the sign bit (the generic forms negate and blend: `v128.bitselect` is three x64
-/// instructions in V8, and the negation a fourth).
+/// The transposes every wasm type adds to `simd_lanes!`, sign changes by `and` and `xor` of
+/// the sign bit (the generic forms negate and blend: `v128.bitselect` is three x64
+/// instructions in V8, and the negation a fourth), and constants kept in memory
+/// ([`Lanes::opaque`]).
 macro_rules! wasm_extra {
     ($t:ident, $elem:ty) => {
+        #[inline(always)]
+        fn opaque<T: ?Sized>(x: &T) -> &T {
+            core::hint::black_box(x)
+        }
         #[inline(always)]
         fn neg_if(self, m: Self::Mask) -> $t {
             $t(v128_xor(
