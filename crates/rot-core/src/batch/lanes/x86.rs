@@ -62,6 +62,35 @@ macro_rules! x86_extra {
     };
 }
 
+/// `neg_if` and `flip_sign` by the sign bit, `self ^ (x & −0.0)`: one `and` and one `xor`
+/// (a blend of `−self` and `self` costs twice the µops; the same bits). With `masked`, `neg_if`
+/// is one masked `xor` (AVX-512).
+macro_rules! sign_ops {
+    ($t:ident, $m:ident, $xor:ident, $and:ident, $splat:ident) => {
+        #[inline(always)]
+        fn neg_if(self, m: $m) -> $t {
+            // SAFETY: the backend's instructions are available (module documentation).
+            $t(unsafe { $xor(self.0, $and(m.0, $splat(-0.0))) })
+        }
+        sign_ops!(@flip $t, $xor, $and, $splat);
+    };
+    ($t:ident, $m:ident, $xor:ident, $and:ident, $splat:ident, masked: $mxor:ident) => {
+        #[inline(always)]
+        fn neg_if(self, m: $m) -> $t {
+            // SAFETY: the backend's instructions are available (module documentation).
+            $t(unsafe { $mxor(self.0, m.0, self.0, $splat(-0.0)) })
+        }
+        sign_ops!(@flip $t, $xor, $and, $splat);
+    };
+    (@flip $t:ident, $xor:ident, $and:ident, $splat:ident) => {
+        #[inline(always)]
+        fn flip_sign(self, s: $t) -> $t {
+            // SAFETY: the backend's instructions are available (module documentation).
+            $t(unsafe { $xor(self.0, $and(s.0, $splat(-0.0))) })
+        }
+    };
+}
+
 // --- SSE2 -----------------------------------------------------------------------------------
 
 simd_lanes!(F32x4(__m128), M32x4(__m128), f32, 4,
@@ -78,19 +107,7 @@ simd_lanes!(F32x4(__m128), M32x4(__m128), f32, 4,
     any: |m| _mm_movemask_ps(m) != 0, bits: |m| _mm_movemask_ps(m) as u32,
     shl: |a, n: u32| _mm_castsi128_ps(_mm_sll_epi32(_mm_castps_si128(a), _mm_cvtsi32_si128(n as i32))),
     extra: { x86_extra!(F32x4, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s)));
-        /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
-        /// and `self` costs twice the µops; the same bits).
-        #[inline(always)]
-        fn neg_if(self, m: M32x4) -> F32x4 {
-            // SAFETY: the backend's instructions are available (module documentation).
-            F32x4(unsafe { _mm_xor_ps(self.0, _mm_and_ps(m.0, _mm_set1_ps(-0.0))) })
-        }
-        /// The sign of `s` exclusive-or'ed into `self`: one `and`, one `xor`.
-        #[inline(always)]
-        fn flip_sign(self, s: F32x4) -> F32x4 {
-            // SAFETY: the backend's instructions are available (module documentation).
-            F32x4(unsafe { _mm_xor_ps(self.0, _mm_and_ps(s.0, _mm_set1_ps(-0.0))) })
-        }
+        sign_ops!(F32x4, M32x4, _mm_xor_ps, _mm_and_ps, _mm_set1_ps);
     }
 );
 
@@ -110,19 +127,7 @@ simd_lanes!(F64x2(__m128d), M64x2(__m128d), f64, 2,
     any: |m| _mm_movemask_pd(m) != 0, bits: |m| _mm_movemask_pd(m) as u32,
     shl: |a, n: u32| _mm_castsi128_pd(_mm_sll_epi64(_mm_castpd_si128(a), _mm_cvtsi32_si128(n as i32))),
     extra: { x86_extra!(F64x2, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s)));
-        /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
-        /// and `self` costs twice the µops; the same bits).
-        #[inline(always)]
-        fn neg_if(self, m: M64x2) -> F64x2 {
-            // SAFETY: the backend's instructions are available (module documentation).
-            F64x2(unsafe { _mm_xor_pd(self.0, _mm_and_pd(m.0, _mm_set1_pd(-0.0))) })
-        }
-        /// The sign of `s` exclusive-or'ed into `self`: one `and`, one `xor`.
-        #[inline(always)]
-        fn flip_sign(self, s: F64x2) -> F64x2 {
-            // SAFETY: the backend's instructions are available (module documentation).
-            F64x2(unsafe { _mm_xor_pd(self.0, _mm_and_pd(s.0, _mm_set1_pd(-0.0))) })
-        }
+        sign_ops!(F64x2, M64x2, _mm_xor_pd, _mm_and_pd, _mm_set1_pd);
     }
 );
 
@@ -144,19 +149,7 @@ simd_lanes!(F32x8(__m256), M32x8(__m256), f32, 8,
     shl: |a, n: u32| _mm256_castsi256_ps(
         _mm256_sll_epi32(_mm256_castps_si256(a), _mm_cvtsi32_si128(n as i32))),
     extra: { x86_extra!(F32x8, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s)));
-        /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
-        /// and `self` costs twice the µops; the same bits).
-        #[inline(always)]
-        fn neg_if(self, m: M32x8) -> F32x8 {
-            // SAFETY: the backend's instructions are available (module documentation).
-            F32x8(unsafe { _mm256_xor_ps(self.0, _mm256_and_ps(m.0, _mm256_set1_ps(-0.0))) })
-        }
-        /// The sign of `s` exclusive-or'ed into `self`: one `and`, one `xor`.
-        #[inline(always)]
-        fn flip_sign(self, s: F32x8) -> F32x8 {
-            // SAFETY: the backend's instructions are available (module documentation).
-            F32x8(unsafe { _mm256_xor_ps(self.0, _mm256_and_ps(s.0, _mm256_set1_ps(-0.0))) })
-        }
+        sign_ops!(F32x8, M32x8, _mm256_xor_ps, _mm256_and_ps, _mm256_set1_ps);
     }
 );
 
@@ -177,19 +170,7 @@ simd_lanes!(F64x4(__m256d), M64x4(__m256d), f64, 4,
     shl: |a, n: u32| _mm256_castsi256_pd(
         _mm256_sll_epi64(_mm256_castpd_si256(a), _mm_cvtsi32_si128(n as i32))),
     extra: { x86_extra!(F64x4, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s)));
-        /// `−self` where `m`: one `and` and one `xor` of the sign bit (a blend of `−self`
-        /// and `self` costs twice the µops; the same bits).
-        #[inline(always)]
-        fn neg_if(self, m: M64x4) -> F64x4 {
-            // SAFETY: the backend's instructions are available (module documentation).
-            F64x4(unsafe { _mm256_xor_pd(self.0, _mm256_and_pd(m.0, _mm256_set1_pd(-0.0))) })
-        }
-        /// The sign of `s` exclusive-or'ed into `self`: one `and`, one `xor`.
-        #[inline(always)]
-        fn flip_sign(self, s: F64x4) -> F64x4 {
-            // SAFETY: the backend's instructions are available (module documentation).
-            F64x4(unsafe { _mm256_xor_pd(self.0, _mm256_and_pd(s.0, _mm256_set1_pd(-0.0))) })
-        }
+        sign_ops!(F64x4, M64x4, _mm256_xor_pd, _mm256_and_pd, _mm256_set1_pd);
     }
 );
 
@@ -211,18 +192,7 @@ simd_lanes!(F32x16(__m512), M32x16(__mmask16), f32, 16,
     shl: |a, n: u32| _mm512_castsi512_ps(
         _mm512_sll_epi32(_mm512_castps_si512(a), _mm_cvtsi32_si128(n as i32))),
     extra: { x86_extra!(F32x16, f32, |d, s| _mm_stream_ps(d, _mm_loadu_ps(s)));
-        /// `−self` where `m`: one masked `xor` of the sign bit.
-        #[inline(always)]
-        fn neg_if(self, m: M32x16) -> F32x16 {
-            // SAFETY: the backend's instructions are available (module documentation).
-            F32x16(unsafe { _mm512_mask_xor_ps(self.0, m.0, self.0, _mm512_set1_ps(-0.0)) })
-        }
-        /// The sign of `s` exclusive-or'ed into `self`: one `and`, one `xor`.
-        #[inline(always)]
-        fn flip_sign(self, s: F32x16) -> F32x16 {
-            // SAFETY: the backend's instructions are available (module documentation).
-            F32x16(unsafe { _mm512_xor_ps(self.0, _mm512_and_ps(s.0, _mm512_set1_ps(-0.0))) })
-        }
+        sign_ops!(F32x16, M32x16, _mm512_xor_ps, _mm512_and_ps, _mm512_set1_ps, masked: _mm512_mask_xor_ps);
     }
 );
 
@@ -242,18 +212,7 @@ simd_lanes!(F64x8(__m512d), M64x8(__mmask8), f64, 8,
     shl: |a, n: u32| _mm512_castsi512_pd(
         _mm512_sll_epi64(_mm512_castpd_si512(a), _mm_cvtsi32_si128(n as i32))),
     extra: { x86_extra!(F64x8, f64, |d, s| _mm_stream_pd(d, _mm_loadu_pd(s)));
-        /// `−self` where `m`: one masked `xor` of the sign bit.
-        #[inline(always)]
-        fn neg_if(self, m: M64x8) -> F64x8 {
-            // SAFETY: the backend's instructions are available (module documentation).
-            F64x8(unsafe { _mm512_mask_xor_pd(self.0, m.0, self.0, _mm512_set1_pd(-0.0)) })
-        }
-        /// The sign of `s` exclusive-or'ed into `self`: one `and`, one `xor`.
-        #[inline(always)]
-        fn flip_sign(self, s: F64x8) -> F64x8 {
-            // SAFETY: the backend's instructions are available (module documentation).
-            F64x8(unsafe { _mm512_xor_pd(self.0, _mm512_and_pd(s.0, _mm512_set1_pd(-0.0))) })
-        }
+        sign_ops!(F64x8, M64x8, _mm512_xor_pd, _mm512_and_pd, _mm512_set1_pd, masked: _mm512_mask_xor_pd);
     }
 );
 
