@@ -223,11 +223,13 @@ fn batch(c: &mut Criterion) {
     }
 }
 
+/// 60 samples over 1.5 s per function: the VM's clock is stolen from in bursts of a few hundred
+/// milliseconds, which then shift a few samples, not the median.
 fn config() -> Criterion {
     Criterion::default()
         .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_millis(800))
-        .sample_size(30)
+        .measurement_time(Duration::from_millis(1500))
+        .sample_size(60)
 }
 
 criterion_group! { name = scalar_benches; config = config(); targets = scalar }
