@@ -73,6 +73,17 @@ def main():
         ratio = "—" if gl is None else f"{r / gl:.2f}" + (" ✓" if r / gl <= target else " ✗")
         print(f"| {op} | {fmt_ns(r)} | {fmt_ns(gl) if gl else '—'} | {fmt_ns(na) if na else '—'} | "
               f"{ratio} | ≤ {target} | {f'{r / na:.2f}' if na else '—'} |")
+    loops = [op for op in ("rotate_vec3_pairs", "rotate_vec3_one_rotation", "quat_to_mat3")
+             if (f"loop/{op}", "rot", "4096") in t]
+    if loops:
+        print("\nPer element in a loop (`loop/<op>`, N = 4096): ns per element, and rot's time / glam's "
+              "(no target: the loop's throughput, where `scalar/<op>` times one call).\n")
+        print("| op | rot ns/elem | glam ns/elem | rot/glam |")
+        print("|---|---|---|---|")
+        for op in loops:
+            r, gl = (t.get((f"loop/{op}", f, "4096")) for f in ("rot", "glam"))
+            if r is not None and gl is not None:
+                print(f"| {op} | {r / 4096:.3f} | {gl / 4096:.3f} | {r / gl:.2f} |")
     for n in ("4096", "4194304"):
         print(f"\nBatch, N = {n} (`batch/<op>`): ns per element, and how many times faster rot's "
               "kernel is than the loop (higher is better)" + (", rot / memcpy" if n != "4096" else "") + ".\n")

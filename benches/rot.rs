@@ -232,6 +232,36 @@ fn config() -> Criterion {
         .sample_size(60)
 }
 
-criterion_group! { name = scalar_benches; config = config(); targets = scalar }
+/// `loop/<op>`: rot's per-element call in a plain loop over N = 4096 elements, beside glam's,
+/// the way a program calls it (no target in the issue: here the loop's throughput counts, where
+/// `scalar/<op>` times one call's chain). `rotate_vec3_one_rotation` turns every vector by the
+/// same rotation.
+fn loops(c: &mut Criterion) {
+    let n = SMALL;
+    let d = Data::new(n);
+    let mut ov = vec![Vec3::ZERO; n];
+    let mut om = vec![Mat3::IDENTITY; n];
+    macro_rules! op {
+        ($name:literal, rot: $rot:expr, glam: $glam:expr) => {{
+            let mut g = c.benchmark_group(concat!("loop/", $name));
+            g.throughput(Throughput::Elements(n as u64));
+            g.bench_with_input(BenchmarkId::new("rot", n), &n, |b, _| b.iter($rot));
+            g.bench_with_input(BenchmarkId::new("glam", n), &n, |b, _| b.iter($glam));
+            g.finish();
+        }};
+    }
+    op!("rotate_vec3_pairs",
+        rot: || for ((r, v), o) in black_box(&d.r).iter().zip(&d.v).zip(ov.iter_mut()) { *o = *r * *v },
+        glam: || for ((q, v), o) in black_box(&d.q).iter().zip(&d.v).zip(ov.iter_mut()) { *o = *q * *v });
+    op!("rotate_vec3_one_rotation",
+        rot: || { let r = black_box(d.r[0]); for (v, o) in black_box(&d.v).iter().zip(ov.iter_mut()) { *o = r * *v } },
+        glam: || { let q = black_box(d.q[0]); for (v, o) in black_box(&d.v).iter().zip(ov.iter_mut()) { *o = q * *v } });
+    op!("quat_to_mat3",
+        rot: || for (r, o) in black_box(&d.r).iter().zip(om.iter_mut()) { *o = r.to_matrix() },
+        glam: || for (q, o) in black_box(&d.q).iter().zip(om.iter_mut()) { *o = Mat3::from_quat(*q) });
+    black_box((&ov, &om));
+}
+
+criterion_group! { name = scalar_benches; config = config(); targets = scalar, loops }
 criterion_group! { name = batch_benches; config = config(); targets = batch }
 criterion_main!(scalar_benches, batch_benches);

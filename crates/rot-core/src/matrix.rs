@@ -287,6 +287,23 @@ fn parts_of_quat(q: Vec4) -> [Vec4; 3] {
     [diag, u + v, u - v]
 }
 
+/// `M v` for the rotation matrix `M` of `r`, and whether it is finite ([`Rotation::rotate`]):
+/// in `f32` from [`parts_of_quat`] without assembling `M`, as
+/// `d∘v + (m₀₁, m₁₂, m₂₀)∘v.yzx + (m₀₂, m₁₀, m₂₁)∘v.zxy` (every partial sum two entries of one
+/// row times the matching components of `v`, so within `|v|`); else as `to_matrix() * v`.
+#[inline(always)]
+pub(crate) fn matrix_times(r: Rotation, v: Vec3) -> (Vec3, bool) {
+    if <Real as Elem>::DOT_PAIRWISE {
+        use glam::swizzles::*;
+        let [d, p, m] = parts_of_quat(Vec4::from(r.to_quat()));
+        let v = v.extend(0.0);
+        let s = (d * v + m.xzyw() * v.yzxw()) + p.yxzw() * v.zxyw();
+        return (s.truncate(), s.is_finite());
+    }
+    let s = r.to_matrix() * v;
+    (s, (s.x + s.y + s.z).is_finite())
+}
+
 /// The row-major entries of a glam (column-major) matrix.
 #[inline(always)]
 fn entries(m: Mat3) -> [Real; 9] {

@@ -353,32 +353,24 @@ impl Rotation {
 
     /// Rotates the vector `v` (`R v`). Same as `self * v`.
     ///
-    /// As the product with the rotation matrix ([`Rotation::to_matrix`]), `M v`: the matrix
-    /// depends on the rotation alone, so its work overlaps the arrival of `v` (and leaves a
-    /// loop over many vectors), and what depends on `v` is one multiply and two additions
-    /// deep (glam's quaternion product is about three times deeper). Finite for every finite
-    /// `v` with `|v| ≤ Real::MAX`: each partial sum `m₀ v₀ + m₁ v₁` is within `|v|` (a row of
-    /// `M` has unit length), and when the last rounding overflows the product is taken on `v/4`
-    /// and scaled back (both exact, powers of two). Since `M` keeps the stored quaternion's
-    /// norm error out, this is also more accurate than glam's `q v q*`: in `f32` within
-    /// 2.0e-7·|v| of the exact rotation of the stored quaternion, against 3.7e-7 for glam's
-    /// (`tests/matrix.rs`, `f32_rotate_against_f64`).
+    /// As the product with the rotation matrix, `M v` ([`Rotation::to_matrix`]; in `f32`
+    /// from the matrix's parts without assembling it): `M` depends on the rotation alone, so
+    /// its work overlaps the arrival of `v` and leaves a loop that turns many vectors by one
+    /// rotation, and what depends on `v` is a multiply and two additions deep. Finite for every
+    /// finite `v` with `|v| ≤ Real::MAX`: each partial sum is two entries of a row of `M` (of
+    /// unit length) times the matching components of `v`, so within `|v|`, and when the last
+    /// rounding overflows the product is taken on `v/4` and scaled back (both exact, powers of
+    /// two). Since `M` keeps the stored quaternion's norm error out, this is also more accurate
+    /// than glam's `q v q*`: in `f32` within 2.0e-7·|v| of the exact rotation of the stored
+    /// quaternion, against 3.7e-7 for glam's (`tests/matrix.rs`, `f32_rotate_against_f64`).
     #[inline]
     #[must_use]
     pub fn rotate(self, v: Vec3) -> Vec3 {
-        let r = self.to_matrix() * v;
-        if r.is_finite() {
-            r
-        } else {
-            self.rotate_huge(v)
+        match super::matrix::matrix_times(self, v) {
+            (r, true) => r,
+            // Overflowed (or non-finite input): the same product on v/4, scaled back.
+            _ => super::matrix::matrix_times(self, v * 0.25).0 * 4.0,
         }
-    }
-
-    /// [`Rotation::rotate`] for vectors whose product overflowed (or non-finite ones).
-    #[cold]
-    #[inline(never)]
-    fn rotate_huge(self, v: Vec3) -> Vec3 {
-        (self.to_matrix() * (v * 0.25)) * 4.0
     }
 }
 
