@@ -8,7 +8,7 @@ Ratios are of median times in the same run. `scalar/<op>`: rot's time / glam's (
 nalgebra's), target ≤ 1.0 (quat_to_euler ≤ 0.5, slerp ≤ 0.7). `batch/<op>`: how many times
 faster the batch kernel is than the plain loop over glam's (and nalgebra's) per-element call;
 for N = 4194304 also rot's time / memcpy of the larger side's bytes (target for quat_to_mat3:
-≤ 1.3).
+≤ 1.3). `loop/<op>`: rot's per-element call in a loop, rot's time / glam's (no target).
 """
 import json
 import os

@@ -1,8 +1,9 @@
 //! rot-core beside glam and nalgebra: the per-element API (`scalar/<op>`) and the batch
 //! kernels against a plain loop over each library's per-element call (`batch/<op>`, N = 4096
-//! and N = 4194304, with `memcpy` of the same bytes for the large N). See `README.md`.
+//! and N = 4194304, with `memcpy` of the same bytes for the large N), and the per-element
+//! calls in a loop (`loop/<op>`). See `README.md`.
 //!
-//!     cargo bench -p rot-benches                 # everything (~5 min on 2 cores)
+//!     cargo bench -p rot-benches                 # everything (~6 min on 2 cores)
 //!     cargo bench -p rot-benches -- scalar/      # a filter
 //!     python3 benches/ratios.py                  # the ratio table
 
