@@ -64,6 +64,21 @@ pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
     fn from_f64(x: f64) -> Self;
 }
 
+/// `Elem::SINCOS_K` of a precision, from its other constants.
+macro_rules! sincos_k {
+    () => {
+        &[
+            Self::ROUND_MAGIC,
+            Self::FRAC_2_PI,
+            -Self::PIO2[0],
+            Self::PIO2[1],
+            -Self::PIO2[2],
+            0.5,
+            1.0,
+        ]
+    };
+}
+
 // Coefficients: near-minimax fits by `fit.py` (in this folder), error of the approximation
 // itself far below half an ulp (atan: 2.4e-10 relative in f32, 2.0e-19 in f64; sin: 3.6e-9,
 // 3.4e-18; cos: 9.5e-11, 4.7e-20).
@@ -77,15 +92,7 @@ impl Elem for f32 {
     // 12 + 12 bits, then the rest: exact products for |k| ≤ 2^12.
     const PIO2: [f32; 3] = [1.570_800_8, -4.453_584_6e-6, -8.705_516e-10];
     const SINCOS_LIMIT: f32 = 6000.0;
-    const SINCOS_K: &'static [f32; 7] = &[
-        Self::ROUND_MAGIC,
-        Self::FRAC_2_PI,
-        -Self::PIO2[0],
-        Self::PIO2[1],
-        -Self::PIO2[2],
-        0.5,
-        1.0,
-    ];
+    const SINCOS_K: &'static [f32; 7] = sincos_k!();
     const DOT_PAIRWISE: bool = true;
     type Pair = pair::F32;
     const ATAN: &'static [f32] = &[
@@ -121,15 +128,7 @@ impl Elem for f64 {
         2.022_266_248_795_950_732_399_684_620_094_757_7e-21,
     ];
     const SINCOS_LIMIT: f64 = 1.5e6;
-    const SINCOS_K: &'static [f64; 7] = &[
-        Self::ROUND_MAGIC,
-        Self::FRAC_2_PI,
-        -Self::PIO2[0],
-        Self::PIO2[1],
-        -Self::PIO2[2],
-        0.5,
-        1.0,
-    ];
+    const SINCOS_K: &'static [f64; 7] = sincos_k!();
     const DOT_PAIRWISE: bool = false;
     type Pair = pair::F64;
     const ATAN: &'static [f64] = &[
