@@ -301,7 +301,7 @@ pub(crate) fn matrix_times(r: Rotation, v: Vec3) -> (Vec3, bool) {
         return (s.truncate(), s.is_finite());
     }
     let s = r.to_matrix() * v;
-    (s, (s.x + s.y + s.z).is_finite())
+    (s, s.is_finite())
 }
 
 /// The row-major entries of a glam (column-major) matrix.
@@ -554,12 +554,7 @@ impl Rotation {
     /// The rotation matrix as row-major rows (`rows[i][j]` is row `i`, column `j`).
     #[must_use]
     pub fn to_rows(self) -> [[Real; 3]; 3] {
-        if <Real as Elem>::DOT_PAIRWISE {
-            let [d, p, m] = parts_of_quat(Vec4::from(self.to_quat()));
-            return [[d.x, m.x, p.y], [p.x, d.y, m.z], [m.y, p.z, d.z]];
-        }
-        let r = rows_of_quat::<Real>(self.to_quat().to_array());
-        [[r[0], r[1], r[2]], [r[3], r[4], r[5]], [r[6], r[7], r[8]]]
+        self.to_matrix().transpose().to_cols_array_2d()
     }
 
     /// The rotation of a 4x4 homogeneous matrix: checked upper 3x3 as in

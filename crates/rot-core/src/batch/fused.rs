@@ -218,6 +218,18 @@ macro_rules! fused {
                 q: &'a [Real],
                 scalar_first: bool,
             }
+            impl AllUnit<'_> {
+                /// The bit mask of the lanes whose quaternion passes, read as `[x, y, z, w]`.
+                #[inline(always)]
+                fn passing<L: Lanes<Elem = Real>>(&self, v: [L; 4]) -> u32 {
+                    let v = if self.scalar_first {
+                        [v[1], v[2], v[3], v[0]]
+                    } else {
+                        v
+                    };
+                    L::bitmask(unit(v))
+                }
+            }
             impl Kernel<Real> for AllUnit<'_> {
                 type Output = bool;
                 #[inline(always)]
@@ -226,13 +238,7 @@ macro_rules! fused {
                     let mut good = all_lanes::<L>();
                     let mut blocks = self.q.chunks_exact(4 * n);
                     for c in &mut blocks {
-                        let v = L::load_aos::<4>(c);
-                        let v = if self.scalar_first {
-                            [v[1], v[2], v[3], v[0]]
-                        } else {
-                            v
-                        };
-                        good &= L::bitmask(unit(v));
+                        good &= self.passing(L::load_aos::<4>(c));
                     }
                     // The last, partial vector padded with (½, ½, ½, ½): unit in any order.
                     let rest = blocks.remainder();
@@ -241,13 +247,7 @@ macro_rules! fused {
                         for (b, x) in buf.iter_mut().zip(rest) {
                             *b = *x;
                         }
-                        let v = L::load_aos::<4>(&buf[..(4 * n).min(buf.len())]);
-                        let v = if self.scalar_first {
-                            [v[1], v[2], v[3], v[0]]
-                        } else {
-                            v
-                        };
-                        good &= L::bitmask(unit(v));
+                        good &= self.passing(L::load_aos::<4>(&buf[..(4 * n).min(buf.len())]));
                     }
                     good == all_lanes::<L>()
                 }

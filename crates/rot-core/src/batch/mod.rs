@@ -27,12 +27,14 @@
 //! Inside, records are transposed into structure-of-arrays lanes (2 to 16 at a time) and every
 //! kernel is written once, generic over a small lane trait, and instantiated for each backend:
 //! SSE2 on x86_64 (always there), AVX2+FMA and AVX-512 (F, DQ) chosen at run time when the
-//! `std` feature is on (`is_x86_feature_detected!`; AVX-512 first), NEON on aarch64, `simd128` on wasm32 when compiled with that
-//! target feature, and plain scalars elsewhere (`thumbv*`). The per-element API of this crate is
-//! the one-lane instance of the same kernels, so batch and per-element results follow the same
-//! formulas: they differ only by FMA contraction (AVX2, AVX-512) and by the polynomial `sin`, `cos`,
-//! `atan2` of the vector lanes (bounds in the table below), and records at the end of a slice
-//! are computed in the same vector code as the others (padded), so a record's result does not
+//! `std` feature is on (`is_x86_feature_detected!`; AVX-512 first), NEON on aarch64,
+//! `simd128` on wasm32 when compiled with that target feature, and plain scalars elsewhere
+//! (`thumbv*`). The per-element API of this crate is the one-lane instance of the same kernels
+//! (except `Rotation::rotate`, the product with the rotation's matrix, where the batch kernels
+//! use `v + w·t + u × t`), so batch and per-element results follow the same formulas: they
+//! differ only by FMA contraction (AVX2, AVX-512) and by the polynomial `sin`, `cos`, `atan2`
+//! of the vector lanes (bounds in the table below), and records at the end of a slice are
+//! computed in the same vector code as the others (padded), so a record's result does not
 //! depend on where it sits.
 //!
 //! # Accuracy (measured, `tests/batch.rs` and `tests/batch_vmath.rs`, every backend)
