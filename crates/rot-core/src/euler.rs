@@ -172,9 +172,7 @@ pub(crate) fn quat_from_half_angles<L: Lanes<Elem = Real>>(l: Layout, half: [L; 
     } else {
         half
     };
-    let (s1, c1) = h1.sin_cos();
-    let (s2, c2) = h2.sin_cos();
-    let (s3, c3) = h3.sin_cos();
+    let [(s1, c1), (s2, c2), (s3, c3)] = L::sin_cos_3([h1, h2, h3]);
     let e = l.odd;
     let cc = c1 * c3;
     let ss = s1 * s3;

@@ -180,7 +180,14 @@ macro_rules! batch_suite {
                 let mut rng = Rng::new(0xE7);
                 let (mut worst, mut worst_scalar, mut worst_unit) = (0.0f64, 0.0f64, 0.0f64);
                 for c in Convention::ALL {
-                    let e = euler_inputs(c, &mut rng, 300);
+                    let mut e = euler_inputs(c, &mut rng, 300);
+                    // Angles beyond [−π, π] too (half angles beyond the wide polynomials'
+                    // interval: the reduced `sin_cos`), in a run of their own and mixed in.
+                    let tau = core::f64::consts::TAU as Real;
+                    let far: Vec<[Real; 3]> =
+                        e.iter().take(60).map(|a| [a[0] + tau, a[1] - 2.0 * tau, a[2] + 3.0 * tau]).collect();
+                    e.extend(far);
+                    e[7][0] += tau;
                     for b in backends() {
                         let mut q = vec![Quat::IDENTITY; e.len()];
                         b.euler_to_quat(c, &e, &mut q).unwrap();

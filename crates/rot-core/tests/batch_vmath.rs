@@ -76,7 +76,8 @@ fn atan2_points() -> Vec<(f64, f64)> {
 
 macro_rules! vmath_suite {
     ($name:ident, $Real:ident, $module:ident,
-     sin_ulp: $sin_ulp:expr, sin_ulp_any: $sin_ulp_any:expr, sin_abs: $sin_abs:expr, atan2_ulp: $atan2_ulp:expr) => {
+     sin_ulp: $sin_ulp:expr, sin_ulp_any: $sin_ulp_any:expr, sin_abs: $sin_abs:expr, atan2_ulp: $atan2_ulp:expr,
+     wide_sin_ulp: $wide_sin_ulp:expr, wide_abs: $wide_abs:expr) => {
         mod $name {
             use super::*;
             use rot_core::$module::batch::{Backend, Batch};
@@ -178,6 +179,56 @@ macro_rules! vmath_suite {
                 }
             }
 
+            /// The half-angle `sin_cos` of Euler → quaternion, whose polynomials cover
+            /// `|h| ≤ WIDE_LIMIT` (a little above π/2) with no reduction: read back from the
+            /// quaternion of the extrinsic `xyz` angles `[2h, 0, 0]`, `[sin h, 0, 0, cos h]`
+            /// exactly (the other factors are sin 0 = 0 and cos 0 = 1). `sin` is held to ulps
+            /// of its value, `cos` to absolute error (ulps of 1), which is what the products of a
+            /// quaternion's components need. Beyond the interval the reduced `sin_cos` serves.
+            #[test]
+            fn euler_half_angle_sin_cos_over_the_wide_interval() {
+                use rot_core::{Convention, Frame, Sequence};
+                let c = Convention::new(Sequence::XYZ, Frame::Extrinsic);
+                let mut rng = Rng::new(0x31DE);
+                // The end of the wide interval (a little above π/2).
+                #[allow(clippy::approx_constant)]
+                let end = 1.570_8;
+                let mut h: Vec<f64> = (0..200_000).map(|_| rng.uniform(-end, end)).collect();
+                for _ in 0..20_000 {
+                    h.push(rng.sym() * 10f64.powf(rng.uniform(-30.0, 0.0)));
+                }
+                let top = core::f64::consts::FRAC_PI_2;
+                for d in -40..=40 {
+                    h.push(near_ulp(top, d));
+                    h.push(-near_ulp(top, d));
+                }
+                h.extend([0.0, -0.0, end, -end, end + 1e-4, -end - 1e-4, 3.0, -7.0, 6000.5]);
+                let angles: Vec<[Real; 3]> = h.iter().map(|h| [(2.0 * h) as Real, 0.0, 0.0]).collect();
+                for b in backends() {
+                    let mut q = vec![[0.0 as Real; 4]; angles.len()];
+                    b.euler_to_quat(c, &angles, &mut q).unwrap();
+                    let (mut sin_ulp, mut cos_abs, mut at) = (0.0f64, 0.0f64, 0.0);
+                    for (a, q) in angles.iter().zip(&q) {
+                        let h = f64::from(a[0]) / 2.0;
+                        assert_eq!((q[1], q[2]), (0.0, 0.0));
+                        let u = (f64::from(q[0]) - h.sin()).abs() / ulp(h.sin());
+                        if u > sin_ulp {
+                            (sin_ulp, at) = (u, h);
+                        }
+                        cos_abs = cos_abs.max((f64::from(q[3]) - h.cos()).abs());
+                    }
+                    let cos_ulp1 = cos_abs / f64::from(Real::EPSILON);
+                    eprintln!(
+                        "measured {} {}: Euler half-angle sin_cos: sin {sin_ulp:.3} ulp (at {at:e}), \
+                         cos {cos_abs:e} absolute ({cos_ulp1:.3} ulp of 1)",
+                        stringify!($Real),
+                        b.backend().name()
+                    );
+                    assert!(sin_ulp <= $wide_sin_ulp, "{sin_ulp} ulp at {at:e}");
+                    assert!(cos_abs <= $wide_abs, "{cos_abs:e}");
+                }
+            }
+
             #[test]
             fn nan_in_gives_nan_out() {
                 for b in backends() {
@@ -195,5 +246,7 @@ macro_rules! vmath_suite {
     };
 }
 
-vmath_suite!(single, f32, f32, sin_ulp: 0.9, sin_ulp_any: 2.25, sin_abs: 5.2e-8, atan2_ulp: 1.45);
-vmath_suite!(double, f64, f64, sin_ulp: 1.05, sin_ulp_any: 1.05, sin_abs: 1.12e-16, atan2_ulp: 1.05);
+vmath_suite!(single, f32, f32, sin_ulp: 0.9, sin_ulp_any: 2.25, sin_abs: 5.2e-8, atan2_ulp: 1.45,
+    wide_sin_ulp: 2.1, wide_abs: 7.2e-8);
+vmath_suite!(double, f64, f64, sin_ulp: 1.05, sin_ulp_any: 1.05, sin_abs: 1.12e-16, atan2_ulp: 1.05,
+    wide_sin_ulp: 2.1, wide_abs: 1.2e-16);

@@ -59,6 +59,11 @@ for deg in (2, 3):
 for deg in (5, 6):
     show(f"sin f64, P degree {deg}", *fit(sin_g, lambda s: s, mp.mpf(10) ** -30, q4**2, deg))
     show(f"cos f64, Q degree {deg}", *fit(cos_g, lambda s: s * s, mp.mpf(10) ** -30, q4**2, deg))
+# The wide pair (Euler half angles, |r| <= 1.5708, no reduction): f32 degree 3, f64 degree 7.
+wide = mp.mpf("1.5708") ** 2
+for deg in (3, 7):
+    show(f"sin wide, P degree {deg}", *fit(sin_g, lambda s: s, mp.mpf(10) ** -30, wide, deg))
+    show(f"cos wide, Q degree {deg}", *fit(cos_g, lambda s: s * s, mp.mpf(10) ** -30, wide, deg))
 
 # Cody-Waite split of π/2 into parts whose products with a small integer k are exact.
 def split(bits_list):

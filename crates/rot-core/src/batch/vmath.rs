@@ -12,6 +12,7 @@
 //! | `sin_cos`, `\|x\| ≤ 16` | 0.86 ulp | 1.0 ulp |
 //! | `sin_cos`, any `x` | 2.2 ulp (near zeros of sin/cos at `\|x\|` in the thousands), 5.1e-8 absolute | 1.0 ulp, 1.1e-16 absolute |
 //! | `atan2`, any `(y, x)` | 1.42 ulp | 1.0 ulp |
+//! | `sin_cos_3` (Euler half angles), `\|x\| ≤ 1.5708` | sin 1.93 ulp, cos 0.56 ulp of 1 | sin 2.0 ulp, cos 0.53 ulp of 1 |
 //!
 //! (ulp of the result; the f64 figures include the standard library's own rounding.)
 
@@ -93,6 +94,42 @@ fn sin_cos_scalar_lanes<L: Lanes>(x: L, big: L::Mask, sin: L, cos: L) -> (L, L) 
         }
     });
     (s, c)
+}
+
+/// [`sin_cos`] of three vectors, for Euler angles' halves: when every lane is within
+/// `WIDE_LIMIT` (a little above `π/2`: half of any angle in `[−π, π]`), by polynomials that
+/// cover that whole interval, with no reduction and no quadrant; else as [`sin_cos`].
+///
+/// The wide `cos` is accurate in absolute terms (within about an ulp of 1), not relative ones
+/// near `±π/2`, which is what the products of a quaternion's components need.
+#[inline(always)]
+pub(crate) fn sin_cos_3<L: Lanes>(x: [L; 3]) -> [(L, L); 3] {
+    let wide = L::splat(L::Elem::WIDE_LIMIT);
+    let out = x[0].abs().gt(wide) | x[1].abs().gt(wide) | x[2].abs().gt(wide);
+    if L::any(out) {
+        return sin_cos_3_reduced(x);
+    }
+    [sin_cos_wide(x[0]), sin_cos_wide(x[1]), sin_cos_wide(x[2])]
+}
+
+/// `sin_cos` for `|x| ≤ WIDE_LIMIT` (and NaN): the polynomials alone.
+#[inline(always)]
+fn sin_cos_wide<L: Lanes>(x: L) -> (L, L) {
+    let c = L::opaque(L::Elem::SINCOS_K);
+    let (half, one) = (L::splat(c[5]), L::splat(c[6]));
+    let r2 = x * x;
+    let s = x + (x * r2) * r2.poly(L::opaque(L::Elem::SIN_WIDE));
+    let hz = half * r2;
+    let w = one - hz;
+    let c = w + (((one - w) - hz) + (r2 * r2) * r2.poly(L::opaque(L::Elem::COS_WIDE)));
+    (s, c)
+}
+
+/// [`sin_cos`] of each of the three (out of line: the rarer case).
+#[inline(never)]
+#[cold]
+fn sin_cos_3_reduced<L: Lanes>(x: [L; 3]) -> [(L, L); 3] {
+    [sin_cos(x[0]), sin_cos(x[1]), sin_cos(x[2])]
 }
 
 /// `atan2(y, x)` in every lane, in `[−π, π]`, with the standard library's signs of zero

@@ -52,6 +52,12 @@ pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
     const SIN: &'static [Self];
     /// `cos(r) = 1 − r²/2 + r⁴·Q(r²)` on `|r| ≤ π/4`.
     const COS: &'static [Self];
+    /// `sin(r) = r + r³·P(r²)` on `|r| ≤ WIDE_LIMIT` (no reduction needed).
+    const SIN_WIDE: &'static [Self];
+    /// `cos(r) = 1 − r²/2 + r⁴·Q(r²)` on `|r| ≤ WIDE_LIMIT`.
+    const COS_WIDE: &'static [Self];
+    /// A little above `π/2`: the end of the interval of `SIN_WIDE` and `COS_WIDE`.
+    const WIDE_LIMIT: Self;
     /// Four-term dot products are summed `(x + z) + (y + w)` (glam's SSE2 order for `f32`)
     /// rather than left to right (glam's order for `f64`), so that the lanes agree with glam
     /// to the bit.
@@ -81,7 +87,8 @@ macro_rules! sincos_k {
 
 // Coefficients: near-minimax fits by `fit.py` (in this folder), error of the approximation
 // itself far below half an ulp (atan: 2.4e-10 relative in f32, 2.0e-19 in f64; sin: 3.6e-9,
-// 3.4e-18; cos: 9.5e-11, 4.7e-20).
+// 3.4e-18; cos: 9.5e-11, 4.7e-20; on the wide interval, sin: 4.8e-9, 2.2e-19; cos: 3.9e-10,
+// 9.0e-21).
 #[allow(clippy::excessive_precision)]
 impl Elem for f32 {
     const FRAC_2_PI: f32 = core::f32::consts::FRAC_2_PI;
@@ -105,6 +112,17 @@ impl Elem for f32 {
     ];
     const SIN: &'static [f32] = &[-0.166_666_55, 0.008_332_178, -1.951_729_8e-4];
     const COS: &'static [f32] = &[0.041_666_646, -0.001_388_736_7, 2.443_845e-5];
+    const SIN_WIDE: &'static [f32] =
+        &[-0.166_666_6, 0.008_333_088, -1.981_111_2e-4, 2.608_931_6e-6];
+    const COS_WIDE: &'static [f32] = &[
+        0.041_666_656,
+        -0.001_388_856_9,
+        2.476_930_4e-5,
+        -2.619_380_3e-7,
+    ];
+    // Above π/2 on purpose (the fits' interval ends there), not `FRAC_PI_2`.
+    #[allow(clippy::approx_constant)]
+    const WIDE_LIMIT: f32 = 1.5708;
     #[inline(always)]
     fn from_f64(x: f64) -> f32 {
         x as f32
@@ -162,6 +180,29 @@ impl Elem for f64 {
         2.087_572_367_787_799_839_123_444e-9,
         -1.135_966_955_443_962_522_907_588e-11,
     ];
+    const SIN_WIDE: &'static [f64] = &[
+        -0.166_666_666_666_666_657_440_188_5,
+        0.008_333_333_333_333_212_055_268_364,
+        -1.984_126_984_121_534_841_448_211e-4,
+        2.755_731_921_214_320_667_168_962e-6,
+        -2.505_210_696_125_336_837_354_714e-8,
+        1.605_894_398_580_529_734_816_674e-10,
+        -7.643_098_927_691_292_170_041_837e-13,
+        2.722_268_217_988_065_696_996_635e-15,
+    ];
+    const COS_WIDE: &'static [f64] = &[
+        0.041_666_666_666_666_664_666_111_45,
+        -0.001_388_888_888_888_871_287_270_882,
+        2.480_158_730_152_756_104_583_134e-5,
+        -2.755_731_921_345_941_689_010_004e-7,
+        2.087_675_591_329_911_821_532_144e-9,
+        -1.147_067_958_084_170_783_480_826e-11,
+        4.777_067_485_381_561_092_483_383e-14,
+        -1.513_679_622_569_379_974_072_777e-16,
+    ];
+    // Above π/2 on purpose (the fits' interval ends there), not `FRAC_PI_2`.
+    #[allow(clippy::approx_constant)]
+    const WIDE_LIMIT: f64 = 1.5708;
     #[inline(always)]
     fn from_f64(x: f64) -> f64 {
         x
@@ -257,6 +298,11 @@ pub(crate) trait Lanes:
     fn shl_bits(self, n: u32) -> Self;
     /// `(sin x, cos x)`.
     fn sin_cos(self) -> (Self, Self);
+    /// [`Lanes::sin_cos`] of three values (the vector lanes test them for huge arguments once).
+    #[inline(always)]
+    fn sin_cos_3(x: [Self; 3]) -> [(Self, Self); 3] {
+        x.map(Self::sin_cos)
+    }
     /// `atan2(self, x)`.
     fn atan2(self, x: Self) -> Self;
 
@@ -308,7 +354,7 @@ pub(crate) trait Lanes:
     /// in every loop iteration (three instructions, and a spill when registers run out),
     /// where a load-and-splat is one.
     #[inline(always)]
-    fn opaque<T: ?Sized>(x: &T) -> &T {
+    fn opaque<T>(x: &[T]) -> &[T] {
         x
     }
 
@@ -644,6 +690,10 @@ macro_rules! simd_lanes {
             #[inline(always)]
             fn sin_cos(self) -> ($t, $t) {
                 $crate::batch::vmath::sin_cos(self)
+            }
+            #[inline(always)]
+            fn sin_cos_3(x: [$t; 3]) -> [($t, $t); 3] {
+                $crate::batch::vmath::sin_cos_3(x)
             }
             #[inline(always)]
             fn atan2(self, x: $t) -> $t {

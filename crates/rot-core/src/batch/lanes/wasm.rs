@@ -23,8 +23,11 @@ use super::{gather_aos, scatter_aos, simd_lanes, Lanes};
 macro_rules! wasm_extra {
     ($t:ident, $elem:ty) => {
         #[inline(always)]
-        fn opaque<T: ?Sized>(x: &T) -> &T {
-            core::hint::black_box(x)
+        fn opaque<T>(x: &[T]) -> &[T] {
+            // SAFETY: `black_box` returns its argument unchanged, so this is `x` itself; only
+            // the address is hidden from the optimiser (the length stays a known constant,
+            // so that loops over it are still unrolled).
+            unsafe { core::slice::from_raw_parts(core::hint::black_box(x.as_ptr()), x.len()) }
         }
         #[inline(always)]
         fn neg_if(self, m: Self::Mask) -> $t {
