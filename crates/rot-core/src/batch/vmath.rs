@@ -147,10 +147,11 @@ pub(crate) fn atan2<L: Lanes>(y: L, x: L) -> L {
     let (ax, ay) = (x.abs(), y.abs());
     let (lo, hi) = (ax.min(ay), ax.max(ay));
     let reduce = lo.gt(hi * L::splat(L::Elem::from_f64(0.5)));
-    let num = L::select(reduce, lo - hi, lo);
-    let den = L::select(reduce, lo + hi, hi);
-    // 0/0 (both arguments zero) gives t = 0.
-    let t = L::select(den.eq(zero), zero, num / den);
+    // lo − hi and lo + hi, or lo and hi (adding +0 leaves them exact).
+    let num = lo - hi.keep(reduce);
+    let den = hi + lo.keep(reduce);
+    // 0/0 (both arguments zero) gives t = 0 (den ≥ 0; NaN is restored below).
+    let t = (num / den).keep(den.gt(zero));
     let t2 = t * t;
     let p = (t * t2) * t2.poly(L::Elem::ATAN);
     // The octant: θ = m·π/4 ± atan(t) with m ∈ {0, …, 4} (reduction: m = 1; |y| > |x|: the
@@ -159,15 +160,14 @@ pub(crate) fn atan2<L: Lanes>(y: L, x: L) -> L {
     let one = L::splat(L::Elem::ONE);
     let swap = ay.gt(ax);
     let x_neg = x.sign_negative();
-    let m = L::select(reduce, one, zero);
+    let m = one.keep(reduce);
     let m = L::select(swap, one + one - m, m);
     let four = L::splat(L::Elem::from_f64(4.0));
     let m = L::select(x_neg, four - m, m);
     let negate = (swap & !x_neg) | (x_neg & !swap);
     let [hi, lo] = L::Elem::FRAC_PI_4_SPLIT.map(L::splat);
     let r = (m * hi) + (t.neg_if(negate) + m.mul_add(lo, p.neg_if(negate)));
-    // NaN (and infinite) arguments: x·0 is NaN, else ±0 (which leaves r ≥ 0 unchanged).
-    let zero_x = x * zero;
-    let r = r + (zero_x.abs() + (y * zero).abs());
+    // NaN (and infinite) arguments: x − x is NaN, else +0 (which leaves r ≥ 0 unchanged).
+    let r = r + ((x - x) + (y - y));
     r.neg_if(y.sign_negative())
 }

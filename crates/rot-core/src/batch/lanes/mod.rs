@@ -368,6 +368,11 @@ pub(crate) trait Lanes:
     fn ge(self, o: Self) -> Self::Mask {
         o.le(self)
     }
+    /// `self` where `m`, else `+0` (on wasm one `and`, where a select is three instructions).
+    #[inline(always)]
+    fn keep(self, m: Self::Mask) -> Self {
+        Self::select(m, self, Self::splat(Self::Elem::ZERO))
+    }
     /// `−self` where `m`, else `self`.
     #[inline(always)]
     fn neg_if(self, m: Self::Mask) -> Self {

@@ -30,6 +30,10 @@ macro_rules! wasm_extra {
             unsafe { core::slice::from_raw_parts(core::hint::black_box(x.as_ptr()), x.len()) }
         }
         #[inline(always)]
+        fn keep(self, m: Self::Mask) -> $t {
+            $t(v128_and(self.0, m.0))
+        }
+        #[inline(always)]
         fn neg_if(self, m: Self::Mask) -> $t {
             $t(v128_xor(
                 self.0,
