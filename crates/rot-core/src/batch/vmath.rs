@@ -168,6 +168,7 @@ pub(crate) fn atan2<L: Lanes>(y: L, x: L) -> L {
     let [hi, lo] = L::Elem::FRAC_PI_4_SPLIT.map(L::splat);
     let r = (m * hi) + (t.neg_if(negate) + m.mul_add(lo, p.neg_if(negate)));
     // NaN (and infinite) arguments: x − x is NaN, else +0 (which leaves r ≥ 0 unchanged).
+    #[allow(clippy::eq_op)]
     let r = r + ((x - x) + (y - y));
     r.neg_if(y.sign_negative())
 }
