@@ -1181,14 +1181,20 @@ macro_rules! kernels {
                 scalar_first: bool,
             ) -> Result<(), Fail> {
                 let conv = convention(conv)?;
+                if !scalar_first {
+                    // The unit check in the kernel's pass; the checked path only if one fails.
+                    let q = take(s.a, n, 4)?;
+                    let out = out_mut(s.out, n, 3)?;
+                    if fused::quat_to_euler(conv, q, out, degrees).map_err(Fail::new)? {
+                        return Ok(());
+                    }
+                }
                 let q = normalized(s.a, n, scalar_first, s.ta)?;
                 let out = out_mut(s.out, n, 3)?;
-                if degrees {
-                    batch::quat_to_euler_degrees(conv, q, out)
-                } else {
-                    batch::quat_to_euler(conv, q, out)
-                }
-                .map_err(Fail::new)?;
+                // The same kernel on the normalised quaternions: its angles are exactly
+                // `batch::quat_to_euler(_degrees)`'s, its check no longer needed (one kernel in
+                // the module instead of two).
+                fused::quat_to_euler(conv, q, out, degrees).map_err(Fail::new)?;
                 Ok(())
             }
 

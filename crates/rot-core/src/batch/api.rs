@@ -1059,7 +1059,7 @@ impl Batch {
 const RAD_PER_DEG: Real = 0.017_453_292_519_943_295_769_236_907_684_886_13;
 /// Degrees per radian, correctly rounded.
 #[allow(clippy::excessive_precision)]
-const DEG_PER_RAD: Real = 57.295_779_513_082_320_876_798_154_814_105_17;
+pub(crate) const DEG_PER_RAD: Real = 57.295_779_513_082_320_876_798_154_814_105_17;
 
 /// Free functions: the methods of [`Batch::best`].
 macro_rules! on_best {

@@ -46,9 +46,14 @@ macro_rules! fused {
             use crate::batch::dispatch::{map1, map2, run, Flags, Kernel, Rec1, Rec2};
             use crate::batch::lanes::Lanes;
             use crate::batch::Backend;
-            use crate::$p::batch::{expect, records, transpose_if, unit_lanes as unit};
-            use crate::$p::{align, arc_poly, quat_mul_lanes, rows_of_quat, Real};
-            use crate::Error;
+            use crate::$p::batch::{
+                expect, records, transpose_if, unit_lanes as unit, DEG_PER_RAD,
+            };
+            use crate::$p::{
+                align, arc_poly, euler_from_quat, layout_of, quat_mul_lanes, rows_of_quat, Layout,
+                Real,
+            };
+            use crate::{Convention, Error};
 
             const IDENTITY: [Real; 4] = [0.0, 0.0, 0.0, 1.0];
 
@@ -213,6 +218,61 @@ macro_rules! fused {
                 ))
             }
 
+            /// The Euler kernel's work (radians times `scale`) and the flags of the inputs
+            /// that pass the rule.
+            struct EulerRec {
+                l: Layout,
+                scale: Real,
+            }
+            impl Rec1<Real, 4, 3> for EulerRec {
+                #[inline(always)]
+                fn call<L: Lanes<Elem = Real>>(&self, q: [L; 4]) -> ([L; 3], u32) {
+                    let (a, _) = euler_from_quat(self.l, q);
+                    let k = L::splat(self.scale);
+                    ([a[0] * k, a[1] * k, a[2] * k], L::bitmask(unit(q)))
+                }
+            }
+
+            struct Euler<'a> {
+                q: &'a [Real],
+                out: &'a mut [Real],
+                f: EulerRec,
+            }
+            impl Kernel<Real> for Euler<'_> {
+                type Output = bool;
+                #[inline(always)]
+                fn run<L: Lanes<Elem = Real>>(self) -> bool {
+                    let len = self.q.len();
+                    let mut flags = Flags::new(None);
+                    map1::<L, 4, 3>(self.q, self.out, IDENTITY, &mut flags, &self.f);
+                    // The flags count the quaternions that pass.
+                    flags.count == len / 4
+                }
+            }
+
+            /// The canonical Euler angles of the quaternions `q` in `convention` (as
+            /// `batch::quat_to_euler` on flat slices, or `batch::quat_to_euler_degrees` with
+            /// `degrees`), checked in the same pass.
+            ///
+            /// # Errors
+            /// [`Error::LengthMismatch`] unless `q` holds 4 numbers per quaternion and `out`
+            /// 3 per quaternion.
+            pub fn quat_to_euler(
+                convention: Convention,
+                q: &[Real],
+                out: &mut [Real],
+                degrees: bool,
+            ) -> Result<bool, Error> {
+                let n = records::<4, Real>(q)?;
+                expect::<3, Real>(out, n)?;
+                let scale = if degrees { DEG_PER_RAD } else { 1.0 };
+                let f = EulerRec {
+                    l: layout_of(convention),
+                    scale,
+                };
+                Ok(run(Backend::best(), Euler { q, out, f }))
+            }
+
             /// The check alone, for kernels without a fused form.
             struct AllUnit<'a> {
                 q: &'a [Real],
@@ -319,6 +379,15 @@ macro_rules! fused {
                         assert!(quat_to_mat3(&a, &mut f, true).unwrap());
                         batch::quat_to_mat3_colmajor(&a, &mut p).unwrap();
                         assert_eq!(f, p);
+                        let (mut f, mut p) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
+                        for c in Convention::ALL {
+                            assert!(quat_to_euler(c, &a, &mut f, false).unwrap());
+                            batch::quat_to_euler(c, &a, &mut p).unwrap();
+                            assert_eq!(f, p);
+                            assert!(quat_to_euler(c, &a, &mut f, true).unwrap());
+                            batch::quat_to_euler_degrees(c, &a, &mut p).unwrap();
+                            assert_eq!(f, p);
+                        }
                     }
                 }
 
@@ -343,6 +412,9 @@ macro_rules! fused {
                                 assert!(!slerp(&b, &a, 0.5, &mut o).unwrap());
                                 let mut m = vec![0.0; 9 * n];
                                 assert!(!quat_to_mat3(&a, &mut m, true).unwrap());
+                                let mut e = vec![0.0; 3 * n];
+                                let c = Convention::YAW_PITCH_ROLL;
+                                assert!(!quat_to_euler(c, &a, &mut e, false).unwrap());
                             }
                         }
                     }
@@ -350,6 +422,9 @@ macro_rules! fused {
                     let near = [0.0, 0.0, 0.0, 1.0 + Real::EPSILON];
                     let (a, b) = (inputs(5, Some((2, near))), inputs(5, None));
                     assert!(quat_mul(&a, &b, &mut [0.0; 20]).unwrap());
+                    let c = Convention::YAW_PITCH_ROLL;
+                    assert!(quat_to_euler(c, &a, &mut [0.0; 15], true).unwrap());
+                    assert!(quat_to_euler(c, &a, &mut [0.0; 14], true).is_err());
                 }
 
                 #[test]

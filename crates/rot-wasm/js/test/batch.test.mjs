@@ -45,9 +45,11 @@ test('Float64Array batches (rot-core SIMD kernels) agree with the object API (pe
     worst.rotate = Math.max(worst.rotate, maxdiff(at(w, i, 3), a.apply(at(v, i, 3))) / Math.max(1, Math.hypot(...at(v, i, 3))));
   }
   for (const [k, x] of Object.entries(worst)) measured(`Float64Array ${k} vs object API`, x);
-  // Measured: from_euler 4.6e-16, to_euler 2.8e-14 degrees (5e-16 rad), matrix 0 and slerp 0
-  // (identical), mul 5.0e-16, rotate 4.7e-16 relative.
-  assert.ok(worst.fromEuler <= 6e-16 && worst.toEuler <= 4e-14 && worst.matrix <= 2.3e-16, JSON.stringify(worst));
+  // Measured: from_euler 8.4e-16 (the batch's half-angle sin and cos are polynomials over
+  // |h| <= 1.5708 with no reduction: sin within 2.0 ulp, where the object API's are the
+  // library's), to_euler 2.8e-14 degrees (5e-16 rad), matrix 0 and slerp 0 (identical), mul
+  // 5.0e-16, rotate 4.7e-16 relative.
+  assert.ok(worst.fromEuler <= 9e-16 && worst.toEuler <= 4e-14 && worst.matrix <= 2.3e-16, JSON.stringify(worst));
   assert.ok(worst.mul <= 6e-16 && worst.slerp <= 2.3e-16 && worst.rotate <= 5.5e-16, JSON.stringify(worst));
 });
 
@@ -277,6 +279,9 @@ test('unit check in the kernel pass: the same numbers and the same errors as the
       for (const columnMajor of [false, true]) {
         assert.deepEqual(rot.quatsToMatrices(x, { columnMajor }), rot.quatsToMatrices(sl(x), { columnMajor, scalarFirst: true }), `${T.name} quatsToMatrices`);
       }
+      for (const [seq, degrees] of [['ZYX', false], ['zxz', true], ['YXY', false]]) {
+        assert.deepEqual(rot.quatsToEuler(seq, x, { degrees }), rot.quatsToEuler(seq, sl(x), { degrees, scalarFirst: true }), `${T.name} quatsToEuler ${seq}`);
+      }
       // WasmArrays take the same kernels.
       const w = WasmArray[T === Float32Array ? 'f32' : 'f64'](x.length);
       w.array.set(x);
@@ -302,6 +307,7 @@ test('unit check in the kernel pass: the same numbers and the same errors as the
           [() => rot.mulQuats(b, x), () => rot.mulQuats(sl(b), sl(x), { scalarFirst: true })],
           [() => rot.slerpQuats(x, b, 0.5), () => rot.slerpQuats(sl(x), sl(b), 0.5, { scalarFirst: true })],
           [() => rot.quatsToMatrices(x), () => rot.quatsToMatrices(sl(x), { scalarFirst: true })],
+          [() => rot.quatsToEuler('ZYX', x), () => rot.quatsToEuler('ZYX', sl(x), { scalarFirst: true })],
         ];
         for (const [fast, checked] of pairs) {
           const m = message(fast);
