@@ -167,12 +167,21 @@ fn sign<L: Lanes>(negate: bool, x: L) -> L {
 /// `q_k = ε s₂(c₁s₃ − s₁c₃)`. Intrinsic sequences use the reversed axes and angles.
 #[inline(always)]
 pub(crate) fn quat_from_half_angles<L: Lanes<Elem = Real>>(l: Layout, half: [L; 3]) -> [L; 4] {
+    quat_from_half_angles_checked(l, half).0
+}
+
+/// [`quat_from_half_angles`], and whether every half angle is finite.
+#[inline(always)]
+pub(crate) fn quat_from_half_angles_checked<L: Lanes<Elem = Real>>(
+    l: Layout,
+    half: [L; 3],
+) -> ([L; 4], bool) {
     let [h1, h2, h3] = if l.intrinsic {
         [half[2], half[1], half[0]]
     } else {
         half
     };
-    let [(s1, c1), (s2, c2), (s3, c3)] = L::sin_cos_3([h1, h2, h3]);
+    let ([(s1, c1), (s2, c2), (s3, c3)], finite) = L::sin_cos_3([h1, h2, h3]);
     let e = l.odd;
     let cc = c1 * c3;
     let ss = s1 * s3;
@@ -198,7 +207,7 @@ pub(crate) fn quat_from_half_angles<L: Lanes<Elem = Real>>(l: Layout, half: [L; 
     v[l.j & 3] = qj;
     v[l.k & 3] = qk;
     v[3] = w;
-    v
+    (v, finite)
 }
 
 /// The direct method (see the module documentation) on the quaternion `[x, y, z, w]`: the

@@ -1159,14 +1159,12 @@ macro_rules! kernels {
             ) -> Result<(), Fail> {
                 let conv = convention(conv)?;
                 let angles = take(s.a, n, 3)?;
-                finite(angles, 3)?;
                 let out = out_mut(s.out, n, 4)?;
-                if degrees {
-                    batch::euler_degrees_to_quat(conv, angles, &mut *out)
-                } else {
-                    batch::euler_to_quat(conv, angles, &mut *out)
+                // The finiteness check in the kernel's pass; the search for the culprit only
+                // if one is not.
+                if !fused::euler_to_quat(conv, angles, &mut *out, degrees).map_err(Fail::new)? {
+                    finite(angles, 3)?;
                 }
-                .map_err(Fail::new)?;
                 if scalar_first {
                     swizzle(out, false);
                 }

@@ -5,7 +5,7 @@
 //! [`Backend::best`]; [`Batch`] runs the same kernels on a chosen backend.
 
 use super::axis_angle::{exp_pure_lanes, ln_unit_lanes, quat_from_axis_angle_lanes};
-use super::euler::{euler_from_quat, layout_of, quat_from_half_angles, Layout};
+use super::euler::{euler_from_quat, layout_of, quat_from_half_angles_checked, Layout};
 use super::interp::{align, arc_poly, nlerp_lanes};
 use super::matrix::{quat_of_rows, rows_of_quat};
 use super::rotation::{non_canonical, quat_mul_lanes, rotate_lanes};
@@ -183,13 +183,18 @@ kernel!(Mat3ToQuat { m: &'a [Real], q: &'a mut [Real], col: bool } -> (), |k, L|
     map1::<L, 9, 4>(k.m, k.q, IDENTITY9, &mut Flags::new(None), &f);
 });
 
+// Flags: the records whose angles are all finite (a whole vector's, or none).
 rec1!(EulerToQuatRec { l: Layout, scale: Real }: 3 -> 4, |s, L, e| {
     let h = L::splat(s.scale);
-    (quat_from_half_angles(s.l, [e[0] * h, e[1] * h, e[2] * h]), 0)
+    let (q, finite) = quat_from_half_angles_checked(s.l, [e[0] * h, e[1] * h, e[2] * h]);
+    (q, if finite { u32::MAX } else { 0 })
 });
-kernel!(EulerToQuat { l: Layout, e: &'a [Real], q: &'a mut [Real], scale: Real } -> (), |k, L| {
+// Returns whether every angle is finite.
+kernel!(EulerToQuat { l: Layout, e: &'a [Real], q: &'a mut [Real], scale: Real } -> bool, |k, L| {
     let f = EulerToQuatRec { l: k.l, scale: k.scale };
-    map1::<L, 3, 4>(k.e, k.q, ZERO3, &mut Flags::new(None), &f);
+    let mut flags = Flags::new(None);
+    map1::<L, 3, 4>(k.e, k.q, ZERO3, &mut flags, &f);
+    flags.count == k.e.len() / 3
 });
 
 rec1!(QuatToEulerRec { l: Layout, scale: Real }: 4 -> 3, |s, L, q| {
@@ -564,18 +569,7 @@ impl Batch {
     ) -> Result<(), Error> {
         let n = records(angles)?;
         expect(out, n)?;
-        let (e, q) = (flat(angles), flat_mut(out));
-        let l = layout_of(convention);
-        run(
-            self.backend,
-            EulerToQuat {
-                l,
-                e,
-                q,
-                scale,
-                _life: Default::default(),
-            },
-        );
+        euler_to_quat_finite(self.backend, convention, flat(angles), flat_mut(out), scale)?;
         Ok(())
     }
 
@@ -1060,6 +1054,34 @@ const RAD_PER_DEG: Real = 0.017_453_292_519_943_295_769_236_907_684_886_13;
 /// Degrees per radian, correctly rounded.
 #[allow(clippy::excessive_precision)]
 pub(crate) const DEG_PER_RAD: Real = 57.295_779_513_082_320_876_798_154_814_105_17;
+
+/// Euler → quaternion on flat slices (angles times `scale` are the half angles), and whether
+/// every angle is finite: the kernel of [`Batch::euler_to_quat`] and of
+/// `fused::euler_to_quat`.
+pub(crate) fn euler_to_quat_finite(
+    backend: Backend,
+    convention: Convention,
+    e: &[Real],
+    q: &mut [Real],
+    scale: Real,
+) -> Result<bool, Error> {
+    let n = records::<3, Real>(e)?;
+    expect::<4, Real>(q, n)?;
+    let l = layout_of(convention);
+    Ok(run(
+        backend,
+        EulerToQuat {
+            l,
+            e,
+            q,
+            scale,
+            _life: Default::default(),
+        },
+    ))
+}
+
+/// Half of [`RAD_PER_DEG`]: degrees to half angles in radians.
+pub(crate) const HALF_RAD_PER_DEG: Real = 0.5 * RAD_PER_DEG;
 
 /// Free functions: the methods of [`Batch::best`].
 macro_rules! on_best {

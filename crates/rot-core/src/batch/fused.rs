@@ -47,7 +47,8 @@ macro_rules! fused {
             use crate::batch::lanes::Lanes;
             use crate::batch::Backend;
             use crate::$p::batch::{
-                expect, records, transpose_if, unit_lanes as unit, DEG_PER_RAD,
+                euler_to_quat_finite, expect, records, transpose_if, unit_lanes as unit,
+                DEG_PER_RAD, HALF_RAD_PER_DEG,
             };
             use crate::$p::{
                 align, arc_poly, euler_from_quat, layout_of, quat_mul_lanes, rows_of_quat, Layout,
@@ -273,6 +274,35 @@ macro_rules! fused {
                 Ok(run(Backend::best(), Euler { q, out, f }))
             }
 
+            /// The quaternions of Euler angles (radians, or degrees with `degrees`; as
+            /// `batch::euler_to_quat` and `batch::euler_degrees_to_quat` on flat slices), with
+            /// the check that every angle is finite in the same pass. Here `Ok(false)` means
+            /// that some angle is not finite: `out` then holds the unchecked kernel's
+            /// quaternions, non-finite for those records.
+            ///
+            /// ```
+            /// use rot_core::{batch::fused, Convention};
+            /// let mut q = [0.0f32; 4];
+            /// let c = Convention::YAW_PITCH_ROLL;
+            /// assert!(fused::f32::euler_to_quat(c, &[90.0, 0.0, 0.0], &mut q, true)?);
+            /// assert!((q[2] - 0.5f32.sqrt()).abs() < 1e-6);
+            /// assert!(!fused::f32::euler_to_quat(c, &[f32::NAN, 0.0, 0.0], &mut q, false)?);
+            /// # Ok::<(), rot_core::Error>(())
+            /// ```
+            ///
+            /// # Errors
+            /// [`Error::LengthMismatch`] unless `angles` holds 3 numbers per rotation and `out`
+            /// 4 per rotation.
+            pub fn euler_to_quat(
+                convention: Convention,
+                angles: &[Real],
+                out: &mut [Real],
+                degrees: bool,
+            ) -> Result<bool, Error> {
+                let scale = if degrees { HALF_RAD_PER_DEG } else { 0.5 };
+                euler_to_quat_finite(Backend::best(), convention, angles, out, scale)
+            }
+
             /// The check alone, for kernels without a fused form.
             struct AllUnit<'a> {
                 q: &'a [Real],
@@ -379,6 +409,17 @@ macro_rules! fused {
                         assert!(quat_to_mat3(&a, &mut f, true).unwrap());
                         batch::quat_to_mat3_colmajor(&a, &mut p).unwrap();
                         assert_eq!(f, p);
+                        let angles: std::vec::Vec<Real> =
+                            (0..3 * n).map(|i| (i as Real * 0.77).sin() * 9.0).collect();
+                        let (mut f, mut p) = (vec![0.0; 4 * n], vec![0.0; 4 * n]);
+                        for c in Convention::ALL {
+                            assert!(euler_to_quat(c, &angles, &mut f, false).unwrap());
+                            batch::euler_to_quat(c, &angles, &mut p).unwrap();
+                            assert_eq!(f, p);
+                            assert!(euler_to_quat(c, &angles, &mut f, true).unwrap());
+                            batch::euler_degrees_to_quat(c, &angles, &mut p).unwrap();
+                            assert_eq!(f, p);
+                        }
                         let (mut f, mut p) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
                         for c in Convention::ALL {
                             assert!(quat_to_euler(c, &a, &mut f, false).unwrap());
@@ -418,6 +459,28 @@ macro_rules! fused {
                             }
                         }
                     }
+                    // A non-finite angle anywhere, in a vector of small angles or of large ones.
+                    for n in [1, 5, 8, 33] {
+                        for at in [0, n / 2, 3 * n - 1] {
+                            for bad in [Real::NAN, Real::INFINITY, -Real::INFINITY] {
+                                for big in [0.1, 7.0] {
+                                    let mut e: std::vec::Vec<Real> =
+                                        (0..3 * n).map(|i| big * (i as Real).cos()).collect();
+                                    e[at] = bad;
+                                    let mut q = vec![0.0; 4 * n];
+                                    let c = Convention::YAW_PITCH_ROLL;
+                                    assert!(!euler_to_quat(c, &e, &mut q, false).unwrap());
+                                }
+                            }
+                        }
+                    }
+                    assert!(euler_to_quat(
+                        Convention::YAW_PITCH_ROLL,
+                        &[0.0; 6],
+                        &mut [0.0; 7],
+                        false
+                    )
+                    .is_err());
                     // Unit to the rule (4ε) passes.
                     let near = [0.0, 0.0, 0.0, 1.0 + Real::EPSILON];
                     let (a, b) = (inputs(5, Some((2, near))), inputs(5, None));

@@ -96,20 +96,30 @@ fn sin_cos_scalar_lanes<L: Lanes>(x: L, big: L::Mask, sin: L, cos: L) -> (L, L) 
     (s, c)
 }
 
-/// [`sin_cos`] of three vectors, for Euler angles' halves: when every lane is within
-/// `WIDE_LIMIT` (a little above `π/2`: half of any angle in `[−π, π]`), by polynomials that
-/// cover that whole interval, with no reduction and no quadrant; else as [`sin_cos`].
+/// [`sin_cos`] of three vectors, for Euler angles' halves, and whether every lane is finite:
+/// when every lane is within `WIDE_LIMIT` (a little above `π/2`: half of any angle in
+/// `[−π, π]`), by polynomials that cover that whole interval, with no reduction and no
+/// quadrant; else (NaN and infinities too) as [`sin_cos`].
 ///
 /// The wide `cos` is accurate in absolute terms (within about an ulp of 1), not relative ones
 /// near `±π/2`, which is what the products of a quaternion's components need.
 #[inline(always)]
-pub(crate) fn sin_cos_3<L: Lanes>(x: [L; 3]) -> [(L, L); 3] {
+pub(crate) fn sin_cos_3<L: Lanes>(x: [L; 3]) -> ([(L, L); 3], bool) {
     let wide = L::splat(L::Elem::WIDE_LIMIT);
-    let out = x[0].abs().gt(wide) | x[1].abs().gt(wide) | x[2].abs().gt(wide);
-    if L::any(out) {
+    let inside = x[0].abs().le(wide) & x[1].abs().le(wide) & x[2].abs().le(wide);
+    if L::bitmask(inside) != all_lanes::<L>() {
         return sin_cos_3_reduced(x);
     }
-    [sin_cos_wide(x[0]), sin_cos_wide(x[1]), sin_cos_wide(x[2])]
+    (
+        [sin_cos_wide(x[0]), sin_cos_wide(x[1]), sin_cos_wide(x[2])],
+        true,
+    )
+}
+
+/// Bits `0..LANES` set.
+#[inline(always)]
+fn all_lanes<L: Lanes>() -> u32 {
+    (1u32 << L::LANES) - 1
 }
 
 /// `sin_cos` for `|x| ≤ WIDE_LIMIT` (and NaN): the polynomials alone.
@@ -128,8 +138,13 @@ fn sin_cos_wide<L: Lanes>(x: L) -> (L, L) {
 /// [`sin_cos`] of each of the three (out of line: the rarer case).
 #[inline(never)]
 #[cold]
-fn sin_cos_3_reduced<L: Lanes>(x: [L; 3]) -> [(L, L); 3] {
-    [sin_cos(x[0]), sin_cos(x[1]), sin_cos(x[2])]
+fn sin_cos_3_reduced<L: Lanes>(x: [L; 3]) -> ([(L, L); 3], bool) {
+    let zero = L::splat(L::Elem::ZERO);
+    #[allow(clippy::eq_op)]
+    let finite = x
+        .iter()
+        .all(|v| L::bitmask((*v - *v).eq(zero)) == all_lanes::<L>());
+    ([sin_cos(x[0]), sin_cos(x[1]), sin_cos(x[2])], finite)
 }
 
 /// `atan2(y, x)` in every lane, in `[−π, π]`, with the standard library's signs of zero

@@ -298,10 +298,16 @@ pub(crate) trait Lanes:
     fn shl_bits(self, n: u32) -> Self;
     /// `(sin x, cos x)`.
     fn sin_cos(self) -> (Self, Self);
-    /// [`Lanes::sin_cos`] of three values (the vector lanes test them for huge arguments once).
+    /// [`Lanes::sin_cos`] of three half angles of Euler angles, and whether all are finite
+    /// (the vector lanes: [`vmath::sin_cos_3`](crate::batch::vmath)).
     #[inline(always)]
-    fn sin_cos_3(x: [Self; 3]) -> [(Self, Self); 3] {
-        x.map(Self::sin_cos)
+    fn sin_cos_3(x: [Self; 3]) -> ([(Self, Self); 3], bool) {
+        #[allow(clippy::eq_op)]
+        let finite = x.iter().all(|v| {
+            Self::bitmask((*v - *v).eq(Self::splat(Self::Elem::ZERO))).count_ones() as usize
+                == Self::LANES
+        });
+        (x.map(Self::sin_cos), finite)
     }
     /// `atan2(self, x)`.
     fn atan2(self, x: Self) -> Self;
@@ -697,7 +703,7 @@ macro_rules! simd_lanes {
                 $crate::batch::vmath::sin_cos(self)
             }
             #[inline(always)]
-            fn sin_cos_3(x: [$t; 3]) -> [($t, $t); 3] {
+            fn sin_cos_3(x: [$t; 3]) -> ([($t, $t); 3], bool) {
                 $crate::batch::vmath::sin_cos_3(x)
             }
             #[inline(always)]
