@@ -238,6 +238,12 @@ test('batches longer than a block: the same numbers as short batches, broadcasti
     const badA = ang.slice();
     badA[3 * 2048] = Infinity; // the first element of the second block
     assert.throws(() => rot.quatsFromEuler('ZYX', badA), /element 2048 /);
+    // In a vector of angles beyond [−π, π] (the kernel's other sin_cos path) and at the end too.
+    for (const [i, v] of [[7, NaN], [4999, -Infinity], [1234, NaN]]) {
+      const a = ang.map((x) => 3 * x);
+      a[3 * i + 1] = v;
+      assert.throws(() => rot.quatsFromEuler('zxz', a, { degrees: true }), new RegExp(`element ${i} `));
+    }
   }
 });
 
