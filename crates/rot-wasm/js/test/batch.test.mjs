@@ -242,7 +242,7 @@ test('batches longer than a block: the same numbers as short batches, broadcasti
     for (const [i, v] of [[7, NaN], [4999, -Infinity], [1234, NaN]]) {
       const a = ang.map((x) => 3 * x);
       a[3 * i + 1] = v;
-      assert.throws(() => rot.quatsFromEuler('zxz', a, { degrees: true }), new RegExp(`element ${i} `));
+      assert.throws(() => rot.quatsFromEuler('zxz', a), new RegExp(`element ${i} `));
     }
   }
 });
