@@ -172,24 +172,20 @@ macro_rules! fused {
                 }
             }
 
-            struct Mat<'a> {
+            /// A kernel over one quaternion slice (`KO` numbers out per quaternion) whose work
+            /// flags the inputs that pass the rule: checked when every one does.
+            struct Singles<'a, F, const KO: usize> {
                 q: &'a [Real],
                 out: &'a mut [Real],
-                col: bool,
+                f: F,
             }
-            impl Kernel<Real> for Mat<'_> {
+            impl<F: Rec1<Real, 4, KO>, const KO: usize> Kernel<Real> for Singles<'_, F, KO> {
                 type Output = bool;
                 #[inline(always)]
                 fn run<L: Lanes<Elem = Real>>(self) -> bool {
                     let len = self.q.len();
                     let mut flags = Flags::new(None);
-                    map1::<L, 4, 9>(
-                        self.q,
-                        self.out,
-                        IDENTITY,
-                        &mut flags,
-                        &MatRec { col: self.col },
-                    );
+                    map1::<L, 4, KO>(self.q, self.out, IDENTITY, &mut flags, &self.f);
                     // The flags count the quaternions that pass.
                     flags.count == len / 4
                 }
@@ -209,14 +205,8 @@ macro_rules! fused {
             ) -> Result<bool, Error> {
                 let n = records::<4, Real>(q)?;
                 expect::<9, Real>(out, n)?;
-                Ok(run(
-                    Backend::best(),
-                    Mat {
-                        q,
-                        out,
-                        col: col_major,
-                    },
-                ))
+                let f = MatRec { col: col_major };
+                Ok(run(Backend::best(), Singles::<_, 9> { q, out, f }))
             }
 
             /// The Euler kernel's work (radians times `scale`) and the flags of the inputs
@@ -231,23 +221,6 @@ macro_rules! fused {
                     let (a, _) = euler_from_quat(self.l, q);
                     let k = L::splat(self.scale);
                     ([a[0] * k, a[1] * k, a[2] * k], L::bitmask(unit(q)))
-                }
-            }
-
-            struct Euler<'a> {
-                q: &'a [Real],
-                out: &'a mut [Real],
-                f: EulerRec,
-            }
-            impl Kernel<Real> for Euler<'_> {
-                type Output = bool;
-                #[inline(always)]
-                fn run<L: Lanes<Elem = Real>>(self) -> bool {
-                    let len = self.q.len();
-                    let mut flags = Flags::new(None);
-                    map1::<L, 4, 3>(self.q, self.out, IDENTITY, &mut flags, &self.f);
-                    // The flags count the quaternions that pass.
-                    flags.count == len / 4
                 }
             }
 
@@ -271,7 +244,7 @@ macro_rules! fused {
                     l: layout_of(convention),
                     scale,
                 };
-                Ok(run(Backend::best(), Euler { q, out, f }))
+                Ok(run(Backend::best(), Singles::<_, 3> { q, out, f }))
             }
 
             /// The quaternions of Euler angles (radians, or degrees with `degrees`; as
