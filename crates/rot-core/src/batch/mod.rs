@@ -44,7 +44,7 @@
 //! | `sin_cos` lanes (`\|x\| ≤ 16`; anywhere) | 0.86 ulp; 2.2 ulp or 5.1e-8 absolute | 1.0 ulp |
 //! | `atan2` lanes | 1.42 ulp | 1.0 ulp |
 //! | Euler → quaternion's half-angle `sin_cos` (`\|h\| ≤ 1.5708`: no reduction; beyond, the above) | sin 1.93 ulp, cos 0.56 ulp of 1 (absolute) | sin 2.0 ulp, cos 0.53 ulp of 1 |
-//! | Euler → quaternion, all 24 conventions (to the f64 result) | 2.9e-7 rad | 6.1e-16 rad |
+//! | Euler → quaternion, all 24 conventions (to the f64 result) | 2.6e-7 rad | 6.1e-16 rad |
 //! | quaternion → Euler → rebuilt rotation, near and at lock included | 4.9e-7 rad | 6.7e-16 rad |
 //! | rotation vector / axis-angle round trips | 3.5e-7 rad | 8.8e-16 rad |
 //! | quaternion ↔ matrix, products, rotations, slerp, nlerp, normalise | as the per-element path (bit for bit without FMA, else within 1e-6 / 1e-15) | |
