@@ -3,12 +3,13 @@
 #
 #   bash scripts/wasm.sh build   # the package into crates/rot-wasm/pkg (cargo +simd128, wasm-bindgen,
 #                                # wasm-opt from npm binaryen, tsc, esbuild); fails if the .wasm > 60 KB gzipped
-#   bash scripts/wasm.sh test    # build, then: clippy for wasm32; wasm-bindgen tests in Node and in headless
+#   bash scripts/wasm.sh test    # build, then: clippy for wasm32 (and of crates/rot-wasm/kernels); wasm-bindgen tests in Node and in headless
 #                                # Chromium; node --test against the package (scipy vectors, bad input, memory);
 #                                # npm pack -> fresh folder -> import/require smoke, tsc --strict, plain page and
 #                                # Vite build in headless Chromium
 #   bash scripts/wasm.sh bench   # build, then the benchmark against gl-matrix and three.js (markdown table),
-#                                # then bench/bounds.mjs: the copies a typed-array batch must make, timed alone
+#                                # then bench/bounds.mjs: the copies a typed-array batch must make, timed alone,
+#                                # and bench/kernels.mjs: the batch kernels alone (crates/rot-wasm/kernels)
 #   bash scripts/wasm.sh pack    # build, then npm pack into target/rot-wasm-js (prints the tarball)
 #
 # Installs what it needs first (scripts/setup.sh, skipped when scripts/test.sh already ran it).
@@ -28,6 +29,12 @@ build() {
   node "$js/build.mjs" target/wasm32-unknown-unknown/wasm/rot_wasm.wasm
 }
 
+# crates/rot-wasm/kernels: the batch kernels alone, for bench/kernels.mjs (not in the workspace).
+kernels() {
+  CARGO_TARGET_DIR=target/kernels cargo build --quiet --release --target wasm32-unknown-unknown \
+    --manifest-path crates/rot-wasm/kernels/Cargo.toml
+}
+
 case "${1:-test}" in
   build)
     build
@@ -36,6 +43,8 @@ case "${1:-test}" in
     build
     step "clippy (wasm32, with the tests)"
     cargo clippy --quiet -p rot-wasm --no-deps --target wasm32-unknown-unknown --all-targets -- -D warnings
+    CARGO_TARGET_DIR=target/kernels cargo clippy --quiet --no-deps --target wasm32-unknown-unknown \
+      --manifest-path crates/rot-wasm/kernels/Cargo.toml -- -D warnings
     step "wasm-bindgen tests: Node, then headless Chromium"
     CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
       cargo test -p rot-wasm --target wasm32-unknown-unknown
@@ -50,6 +59,9 @@ case "${1:-test}" in
     node "$js/bench/bench.mjs" --markdown
     step "what bounds the typed-array rows: the copies alone"
     node "$js/bench/bounds.mjs"
+    step "what bounds the kernels: rot-core's batch kernels in a module of their own"
+    kernels
+    node "$js/bench/kernels.mjs" target/kernels/wasm32-unknown-unknown/release/rot_wasm_kernels.wasm
     ;;
   pack)
     build
