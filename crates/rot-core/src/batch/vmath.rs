@@ -110,10 +110,7 @@ pub(crate) fn sin_cos_3<L: Lanes>(x: [L; 3]) -> ([(L, L); 3], bool) {
     if L::bitmask(inside) != all_lanes::<L>() {
         return sin_cos_3_reduced(x);
     }
-    (
-        [sin_cos_wide(x[0]), sin_cos_wide(x[1]), sin_cos_wide(x[2])],
-        true,
-    )
+    (sin_cos_wide(x), true)
 }
 
 /// Bits `0..LANES` set.
@@ -122,17 +119,37 @@ fn all_lanes<L: Lanes>() -> u32 {
     (1u32 << L::LANES) - 1
 }
 
-/// `sin_cos` for `|x| ≤ WIDE_LIMIT` (and NaN): the polynomials alone.
+/// `sin_cos` for `|x| ≤ WIDE_LIMIT` (and NaN) of three vectors: the polynomials alone,
+/// evaluated step by step for the three at once, so that each coefficient is loaded once and
+/// used three times in a row (V8 keeps few vector constants in registers).
 #[inline(always)]
-fn sin_cos_wide<L: Lanes>(x: L) -> (L, L) {
+fn sin_cos_wide<L: Lanes>(x: [L; 3]) -> [(L, L); 3] {
     let c = L::opaque(L::Elem::SINCOS_K);
     let (half, one) = (L::splat(c[5]), L::splat(c[6]));
-    let r2 = x * x;
-    let s = x + (x * r2) * r2.poly(L::opaque(L::Elem::SIN_WIDE));
-    let hz = half * r2;
-    let w = one - hz;
-    let c = w + (((one - w) - hz) + (r2 * r2) * r2.poly(L::opaque(L::Elem::COS_WIDE)));
-    (s, c)
+    let r2 = x.map(|x| x * x);
+    let horner = |p: &[L::Elem]| {
+        let (&top, rest) = p.split_last().unwrap_or((&L::Elem::ZERO, &[]));
+        let mut acc = [L::splat(top); 3];
+        for k in rest.iter().rev() {
+            let k = L::splat(*k);
+            acc = [
+                acc[0].mul_add(r2[0], k),
+                acc[1].mul_add(r2[1], k),
+                acc[2].mul_add(r2[2], k),
+            ];
+        }
+        acc
+    };
+    let ps = horner(L::opaque(L::Elem::SIN_WIDE));
+    let pc = horner(L::opaque(L::Elem::COS_WIDE));
+    let one_sc = |i: usize| {
+        let s = x[i] + (x[i] * r2[i]) * ps[i];
+        let hz = half * r2[i];
+        let w = one - hz;
+        let c = w + (((one - w) - hz) + (r2[i] * r2[i]) * pc[i]);
+        (s, c)
+    };
+    [one_sc(0), one_sc(1), one_sc(2)]
 }
 
 /// [`sin_cos`] of each of the three (out of line: the rarer case).
