@@ -20,8 +20,10 @@ const ROTVEC_TOL: f64 = 1e-15;
 const ROTVEC_TOL_DEG: f64 = 6e-14;
 /// f64 bound on matrix entries.
 const MATRIX_TOL: f64 = 1e-15;
-/// f32 bounds against the f64 reference, inputs rounded to f32 (measured: see the test).
-const F32_QUAT_TOL: f64 = 2e-7;
+/// f32 bounds against the f64 reference, inputs rounded to f32 (measured: see the test; into
+/// quaternions 2.0e-7 for `zxz`, the input rounding plus the batch kernel's half-angle `sin`,
+/// within 1.93 ulp).
+const F32_QUAT_TOL: f64 = 2.5e-7;
 const F32_TOL: f64 = 4e-7;
 
 /// Runs `rot convert --from REPR --to quat-xyzw` on the repr columns of `file` and returns the
