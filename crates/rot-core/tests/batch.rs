@@ -207,6 +207,37 @@ macro_rules! batch_suite {
                 assert!(worst_unit <= $unit, "{worst_unit:e}");
             }
 
+            /// A record's quaternion does not depend on its neighbours in the vector: half angles
+            /// within and beyond the wide polynomials' interval (and a non-finite one) mixed in
+            /// every position give each record the bits it gets alone.
+            #[test]
+            fn euler_to_quat_of_a_record_does_not_depend_on_its_neighbours() {
+                let mut rng = Rng::new(0xE9);
+                let pi = core::f64::consts::PI;
+                let e: Vec<[Real; 3]> = (0..101)
+                    .map(|i| {
+                        let r = |rng: &mut Rng| {
+                            let a = rng.uniform(-pi, pi);
+                            (if i % 3 == 0 { 2.5 * a } else { a }) as Real
+                        };
+                        [r(&mut rng), r(&mut rng), r(&mut rng)]
+                    })
+                    .collect();
+                let mut e = e;
+                e[50][1] = Real::NAN;
+                for c in [Convention::YAW_PITCH_ROLL, Convention::ALL[18]] {
+                    for b in backends() {
+                        let mut all = vec![[0.0 as Real; 4]; e.len()];
+                        b.euler_to_quat(c, &e, &mut all).unwrap();
+                        for (a, q) in e.iter().zip(&all) {
+                            let mut one = [[0.0 as Real; 4]];
+                            b.euler_to_quat(c, &[*a], &mut one).unwrap();
+                            assert_eq!(one[0].map(Real::to_bits), q.map(Real::to_bits), "{c} {:?} {a:?}", b.backend());
+                        }
+                    }
+                }
+            }
+
             #[test]
             fn quat_to_euler_rebuilds_the_rotation_and_flags_gimbal_lock_as_to_euler() {
                 let mut rng = Rng::new(0xE8);

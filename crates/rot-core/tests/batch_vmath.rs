@@ -217,6 +217,13 @@ macro_rules! vmath_suite {
                         }
                         cos_abs = cos_abs.max((f64::from(q[3]) - h.cos()).abs());
                     }
+                    // The wide polynomials did run: their results differ from the reduced
+                    // `sin_cos`'s (`batch::sin_cos`) for some of the points within the interval.
+                    let inner: Vec<Real> = h.iter().take(1000).map(|h| *h as Real).collect();
+                    let mut reduced = vec![[0.0 as Real; 2]; inner.len()];
+                    b.sin_cos(&inner, &mut reduced).unwrap();
+                    let differ = q.iter().zip(&reduced).filter(|(q, r)| q[0] != r[0] || q[3] != r[1]).count();
+                    assert!(differ > 100, "{differ} of 1000 differ from the reduced sin_cos");
                     let cos_ulp1 = cos_abs / f64::from(Real::EPSILON);
                     eprintln!(
                         "measured {} {}: Euler half-angle sin_cos: sin {sin_ulp:.3} ulp (at {at:e}), \

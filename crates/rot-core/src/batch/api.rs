@@ -198,10 +198,22 @@ kernel!(EulerToQuat { l: Layout, e: &'a [Real], q: &'a mut [Real], scale: Real }
 });
 
 rec1!(QuatToEulerRec { l: Layout, scale: Real }: 4 -> 3, |s, L, q| {
-    let (a, lock) = euler_from_quat(s.l, q);
-    let k = L::splat(s.scale);
-    ([a[0] * k, a[1] * k, a[2] * k], L::bitmask(lock))
+    let (a, lock) = scaled_euler_from_quat(s.l, q, s.scale);
+    (a, L::bitmask(lock))
 });
+
+/// The Euler angles of the quaternion lanes `q` (radians times `scale`) and the gimbal-lock
+/// mask: the work of [`Batch::quat_to_euler`]'s kernel and of `fused::quat_to_euler`'s.
+#[inline(always)]
+pub(crate) fn scaled_euler_from_quat<L: Lanes<Elem = Real>>(
+    l: Layout,
+    q: [L; 4],
+    scale: Real,
+) -> ([L; 3], L::Mask) {
+    let (a, lock) = euler_from_quat(l, q);
+    let k = L::splat(scale);
+    ([a[0] * k, a[1] * k, a[2] * k], lock)
+}
 kernel!(QuatToEuler {
     l: Layout, q: &'a [Real], e: &'a mut [Real], flags: Option<&'a mut [bool]>, scale: Real
 } -> usize, |k, L| {

@@ -47,12 +47,11 @@ macro_rules! fused {
             use crate::batch::lanes::Lanes;
             use crate::batch::Backend;
             use crate::$p::batch::{
-                euler_to_quat_finite, expect, records, transpose_if, unit_lanes as unit,
-                DEG_PER_RAD, HALF_RAD_PER_DEG,
+                euler_to_quat_finite, expect, records, scaled_euler_from_quat, transpose_if,
+                unit_lanes as unit, DEG_PER_RAD, HALF_RAD_PER_DEG,
             };
             use crate::$p::{
-                align, arc_poly, euler_from_quat, layout_of, quat_mul_lanes, rows_of_quat, Layout,
-                Real,
+                align, arc_poly, layout_of, quat_mul_lanes, rows_of_quat, Layout, Real,
             };
             use crate::{Convention, Error};
 
@@ -218,9 +217,8 @@ macro_rules! fused {
             impl Rec1<Real, 4, 3> for EulerRec {
                 #[inline(always)]
                 fn call<L: Lanes<Elem = Real>>(&self, q: [L; 4]) -> ([L; 3], u32) {
-                    let (a, _) = euler_from_quat(self.l, q);
-                    let k = L::splat(self.scale);
-                    ([a[0] * k, a[1] * k, a[2] * k], L::bitmask(unit(q)))
+                    let (a, _) = scaled_euler_from_quat(self.l, q, self.scale);
+                    (a, L::bitmask(unit(q)))
                 }
             }
 
@@ -382,8 +380,10 @@ macro_rules! fused {
                         assert!(quat_to_mat3(&a, &mut f, true).unwrap());
                         batch::quat_to_mat3_colmajor(&a, &mut p).unwrap();
                         assert_eq!(f, p);
-                        let angles: std::vec::Vec<Real> =
-                            (0..3 * n).map(|i| (i as Real * 0.77).sin() * 9.0).collect();
+                        // Within [−π, π] (the wide polynomials) and, every fifth, beyond.
+                        let angles: std::vec::Vec<Real> = (0..3 * n)
+                            .map(|i| (i as Real * 0.77).sin() * if i % 5 == 0 { 9.0 } else { 3.0 })
+                            .collect();
                         let (mut f, mut p) = (vec![0.0; 4 * n], vec![0.0; 4 * n]);
                         for c in Convention::ALL {
                             assert!(euler_to_quat(c, &angles, &mut f, false).unwrap());

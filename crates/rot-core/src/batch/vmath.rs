@@ -96,21 +96,55 @@ fn sin_cos_scalar_lanes<L: Lanes>(x: L, big: L::Mask, sin: L, cos: L) -> (L, L) 
     (s, c)
 }
 
-/// [`sin_cos`] of three vectors, for Euler angles' halves, and whether every lane is finite:
-/// when every lane is within `WIDE_LIMIT` (a little above `π/2`: half of any angle in
-/// `[−π, π]`), by polynomials that cover that whole interval, with no reduction and no
-/// quadrant; else (NaN and infinities too) as [`sin_cos`].
+/// [`sin_cos`] of three vectors, for Euler angles' halves, and whether every lane is finite.
+///
+/// Lanes within `WIDE_LIMIT` (a little above `π/2`: half of any angle in `[−π, π]`) take
+/// polynomials that cover that whole interval, with no reduction and no quadrant; the others
+/// (NaN and infinities too) take [`sin_cos`]. The choice is made per lane, so that a record's
+/// result does not depend on its neighbours; when every lane is within (the rule), only the
+/// wide polynomials are computed.
 ///
 /// The wide `cos` is accurate in absolute terms (within about an ulp of 1), not relative ones
 /// near `±π/2`, which is what the products of a quaternion's components need.
+///
+/// No closures here or below: a closure is compiled without the backend's target features,
+/// and its intrinsics then stay calls (see `dispatch.rs`).
 #[inline(always)]
 pub(crate) fn sin_cos_3<L: Lanes>(x: [L; 3]) -> ([(L, L); 3], bool) {
-    let wide = L::splat(L::Elem::WIDE_LIMIT);
-    let inside = x[0].abs().le(wide) & x[1].abs().le(wide) & x[2].abs().le(wide);
-    if L::bitmask(inside) != all_lanes::<L>() {
-        return sin_cos_3_reduced(x);
+    let limit = L::splat(L::Elem::WIDE_LIMIT);
+    let inside = [
+        x[0].abs().le(limit),
+        x[1].abs().le(limit),
+        x[2].abs().le(limit),
+    ];
+    let wide = sin_cos_wide(x);
+    if L::bitmask(inside[0] & inside[1] & inside[2]) == all_lanes::<L>() {
+        return (wide, true);
     }
-    (sin_cos_wide(x), true)
+    let reduced = [sin_cos(x[0]), sin_cos(x[1]), sin_cos(x[2])];
+    (
+        [
+            choose(inside[0], wide[0], reduced[0]),
+            choose(inside[1], wide[1], reduced[1]),
+            choose(inside[2], wide[2], reduced[2]),
+        ],
+        all_finite(x),
+    )
+}
+
+/// `a` in the lanes of `m`, else `b`, for both of a `(sin, cos)` pair.
+#[inline(always)]
+fn choose<L: Lanes>(m: L::Mask, a: (L, L), b: (L, L)) -> (L, L) {
+    (L::select(m, a.0, b.0), L::select(m, a.1, b.1))
+}
+
+/// Whether every lane of the three is finite.
+#[inline(always)]
+pub(crate) fn all_finite<L: Lanes>(x: [L; 3]) -> bool {
+    let zero = L::splat(L::Elem::ZERO);
+    #[allow(clippy::eq_op)]
+    let finite = (x[0] - x[0]).eq(zero) & (x[1] - x[1]).eq(zero) & (x[2] - x[2]).eq(zero);
+    L::bitmask(finite) == all_lanes::<L>()
 }
 
 /// Bits `0..LANES` set.
@@ -119,49 +153,50 @@ fn all_lanes<L: Lanes>() -> u32 {
     (1u32 << L::LANES) - 1
 }
 
-/// `sin_cos` for `|x| ≤ WIDE_LIMIT` (and NaN) of three vectors: the polynomials alone,
+/// `sin_cos` of three vectors by the wide polynomials alone (right for `|x| ≤ WIDE_LIMIT`),
 /// evaluated step by step for the three at once, so that each coefficient is loaded once and
 /// used three times in a row (V8 keeps few vector constants in registers).
 #[inline(always)]
 fn sin_cos_wide<L: Lanes>(x: [L; 3]) -> [(L, L); 3] {
     let c = L::opaque(L::Elem::SINCOS_K);
     let (half, one) = (L::splat(c[5]), L::splat(c[6]));
-    let r2 = x.map(|x| x * x);
-    let horner = |p: &[L::Elem]| {
-        let (&top, rest) = p.split_last().unwrap_or((&L::Elem::ZERO, &[]));
-        let mut acc = [L::splat(top); 3];
-        for k in rest.iter().rev() {
-            let k = L::splat(*k);
-            acc = [
-                acc[0].mul_add(r2[0], k),
-                acc[1].mul_add(r2[1], k),
-                acc[2].mul_add(r2[2], k),
-            ];
-        }
-        acc
-    };
-    let ps = horner(L::opaque(L::Elem::SIN_WIDE));
-    let pc = horner(L::opaque(L::Elem::COS_WIDE));
-    let one_sc = |i: usize| {
-        let s = x[i] + (x[i] * r2[i]) * ps[i];
-        let hz = half * r2[i];
-        let w = one - hz;
-        let c = w + (((one - w) - hz) + (r2[i] * r2[i]) * pc[i]);
-        (s, c)
-    };
-    [one_sc(0), one_sc(1), one_sc(2)]
+    let r2 = [x[0] * x[0], x[1] * x[1], x[2] * x[2]];
+    let ps = poly_3(r2, L::opaque(L::Elem::SIN_WIDE));
+    let pc = poly_3(r2, L::opaque(L::Elem::COS_WIDE));
+    [
+        wide_terms(x[0], r2[0], ps[0], pc[0], half, one),
+        wide_terms(x[1], r2[1], ps[1], pc[1], half, one),
+        wide_terms(x[2], r2[2], ps[2], pc[2], half, one),
+    ]
 }
 
-/// [`sin_cos`] of each of the three (out of line: the rarer case).
-#[inline(never)]
-#[cold]
-fn sin_cos_3_reduced<L: Lanes>(x: [L; 3]) -> ([(L, L); 3], bool) {
-    let zero = L::splat(L::Elem::ZERO);
-    #[allow(clippy::eq_op)]
-    let finite = x
-        .iter()
-        .all(|v| L::bitmask((*v - *v).eq(zero)) == all_lanes::<L>());
-    ([sin_cos(x[0]), sin_cos(x[1]), sin_cos(x[2])], finite)
+/// [`Lanes::poly`] of three vectors at once (the same operations in each).
+#[inline(always)]
+fn poly_3<L: Lanes>(t: [L; 3], p: &[L::Elem]) -> [L; 3] {
+    let Some((&top, rest)) = p.split_last() else {
+        return [L::splat(L::Elem::ZERO); 3];
+    };
+    let mut acc = [L::splat(top); 3];
+    for k in rest.iter().rev() {
+        let k = L::splat(*k);
+        acc = [
+            acc[0].mul_add(t[0], k),
+            acc[1].mul_add(t[1], k),
+            acc[2].mul_add(t[2], k),
+        ];
+    }
+    acc
+}
+
+/// `sin x = x + x³·P(x²)` and `cos x = (1 − x²/2) + x⁴·Q(x²)` from `x`, `r2 = x²` and the
+/// polynomials' values (the rounding of `1 − x²/2` recovered as in fdlibm's kernel).
+#[inline(always)]
+fn wide_terms<L: Lanes>(x: L, r2: L, ps: L, pc: L, half: L, one: L) -> (L, L) {
+    let s = x + (x * r2) * ps;
+    let hz = half * r2;
+    let w = one - hz;
+    let c = w + (((one - w) - hz) + (r2 * r2) * pc);
+    (s, c)
 }
 
 /// `atan2(y, x)` in every lane, in `[−π, π]`, with the standard library's signs of zero

@@ -13,9 +13,11 @@ const file = process.argv[2];
 const { instance } = await WebAssembly.instantiate(readFileSync(file), {});
 const k = instance.exports;
 const N = 100000;
-const base = 1 << 20;
+// The buffers go above all the module has at start (its static data, constants included, and
+// its stack), in memory grown for them.
+const base = k.memory.buffer.byteLength;
 const floats = 40 * N; // 4 quaternion arrays, plus room for matrices
-k.memory.grow(Math.ceil((base + 4 * floats) / 65536) + 1);
+k.memory.grow(Math.ceil((4 * floats) / 65536) + 1);
 const f = new Float32Array(k.memory.buffer);
 const F = (bytes) => bytes / 4;
 // Layout (byte offsets): angles (3N), a, b (4N each), out (9N), spare.

@@ -302,12 +302,8 @@ pub(crate) trait Lanes:
     /// (the vector lanes: [`vmath::sin_cos_3`](crate::batch::vmath)).
     #[inline(always)]
     fn sin_cos_3(x: [Self; 3]) -> ([(Self, Self); 3], bool) {
-        #[allow(clippy::eq_op)]
-        let finite = x.iter().all(|v| {
-            Self::bitmask((*v - *v).eq(Self::splat(Self::Elem::ZERO))).count_ones() as usize
-                == Self::LANES
-        });
-        (x.map(Self::sin_cos), finite)
+        let sc = [x[0].sin_cos(), x[1].sin_cos(), x[2].sin_cos()];
+        (sc, crate::batch::vmath::all_finite(x))
     }
     /// `atan2(self, x)`.
     fn atan2(self, x: Self) -> Self;

@@ -7,7 +7,8 @@
 //! quaternion product spent most of its time moving values one lane at a time).
 //!
 //! The only `unsafe` operations are loads and stores through raw pointers, each within a
-//! slice whose length is checked first (or within local arrays of exactly one vector). (The
+//! slice whose length is checked first (or within local arrays of exactly one vector), and
+//! `opaque`'s rebuilding of a slice from its own pointer and length. (The
 //! shared operator macros wrap every intrinsic in `unsafe`, needed on the other backends:
 //! hence `allow(unused_unsafe)`.)
 #![allow(unused_unsafe)]
