@@ -569,7 +569,7 @@ impl Batch {
         angles: &[E],
         out: &mut [Q],
     ) -> Result<(), Error> {
-        self.euler_to_quat_scaled(convention, angles, out, 0.5 * RAD_PER_DEG)
+        self.euler_to_quat_scaled(convention, angles, out, HALF_RAD_PER_DEG)
     }
 
     fn euler_to_quat_scaled<E: Records<3>, Q: Records<4>>(
@@ -581,7 +581,7 @@ impl Batch {
     ) -> Result<(), Error> {
         let n = records(angles)?;
         expect(out, n)?;
-        euler_to_quat_finite(self.backend, convention, flat(angles), flat_mut(out), scale)?;
+        euler_to_quat_finite(self.backend, convention, flat(angles), flat_mut(out), scale);
         Ok(())
     }
 
@@ -1069,18 +1069,16 @@ pub(crate) const DEG_PER_RAD: Real = 57.295_779_513_082_320_876_798_154_814_105_
 
 /// Euler → quaternion on flat slices (angles times `scale` are the half angles), and whether
 /// every angle is finite: the kernel of [`Batch::euler_to_quat`] and of
-/// `fused::euler_to_quat`.
+/// `fused::euler_to_quat`, whose callers have checked that `q` holds a quaternion per triple.
 pub(crate) fn euler_to_quat_finite(
     backend: Backend,
     convention: Convention,
     e: &[Real],
     q: &mut [Real],
     scale: Real,
-) -> Result<bool, Error> {
-    let n = records::<3, Real>(e)?;
-    expect::<4, Real>(q, n)?;
+) -> bool {
     let l = layout_of(convention);
-    Ok(run(
+    run(
         backend,
         EulerToQuat {
             l,
@@ -1089,7 +1087,7 @@ pub(crate) fn euler_to_quat_finite(
             scale,
             _life: Default::default(),
         },
-    ))
+    )
 }
 
 /// Half of [`RAD_PER_DEG`]: degrees to half angles in radians.

@@ -44,7 +44,7 @@ macro_rules! fused {
             use core::cell::Cell;
 
             use crate::batch::dispatch::{map1, map2, run, Flags, Kernel, Rec1, Rec2};
-            use crate::batch::lanes::Lanes;
+            use crate::batch::lanes::{all_lanes, Lanes};
             use crate::batch::Backend;
             use crate::$p::batch::{
                 euler_to_quat_finite, expect, records, scaled_euler_from_quat, transpose_if,
@@ -56,12 +56,6 @@ macro_rules! fused {
             use crate::{Convention, Error};
 
             const IDENTITY: [Real; 4] = [0.0, 0.0, 0.0, 1.0];
-
-            /// Bits `0..LANES` set.
-            #[inline(always)]
-            fn all_lanes<L: Lanes>() -> u32 {
-                (1u32 << L::LANES) - 1
-            }
 
             /// A two-input kernel's work, and whether its inputs pass the rule.
             struct Checked2<F> {
@@ -270,8 +264,16 @@ macro_rules! fused {
                 out: &mut [Real],
                 degrees: bool,
             ) -> Result<bool, Error> {
+                let n = records::<3, Real>(angles)?;
+                expect::<4, Real>(out, n)?;
                 let scale = if degrees { HALF_RAD_PER_DEG } else { 0.5 };
-                euler_to_quat_finite(Backend::best(), convention, angles, out, scale)
+                Ok(euler_to_quat_finite(
+                    Backend::best(),
+                    convention,
+                    angles,
+                    out,
+                    scale,
+                ))
             }
 
             /// The check alone, for kernels without a fused form.

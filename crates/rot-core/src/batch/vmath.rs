@@ -26,7 +26,7 @@
     allow(dead_code)
 )]
 
-use super::lanes::{Elem, Lanes};
+use super::lanes::{all_lanes, Elem, Lanes};
 use crate::math::Float;
 
 /// `(sin x, cos x)` in every lane.
@@ -145,12 +145,6 @@ pub(crate) fn all_finite<L: Lanes>(x: [L; 3]) -> bool {
     #[allow(clippy::eq_op)]
     let finite = (x[0] - x[0]).eq(zero) & (x[1] - x[1]).eq(zero) & (x[2] - x[2]).eq(zero);
     L::bitmask(finite) == all_lanes::<L>()
-}
-
-/// Bits `0..LANES` set.
-#[inline(always)]
-fn all_lanes<L: Lanes>() -> u32 {
-    (1u32 << L::LANES) - 1
 }
 
 /// `sin_cos` of three vectors by the wide polynomials alone (right for `|x| ≤ WIDE_LIMIT`),

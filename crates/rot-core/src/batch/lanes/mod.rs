@@ -404,6 +404,12 @@ pub(crate) trait Lanes:
     }
 }
 
+/// Bits `0..LANES` set: the [`Lanes::bitmask`] of a mask true in every lane.
+#[inline(always)]
+pub(crate) fn all_lanes<L: Lanes>() -> u32 {
+    (1u32 << L::LANES) - 1
+}
+
 /// [`Lanes::load_aos`] lane by lane (the fallback of the vector implementations).
 #[inline(always)]
 pub(crate) fn gather_aos<L: Lanes, const K: usize>(src: &[L::Elem]) -> [L; K] {
