@@ -32,7 +32,7 @@
 //! with `|t|`: `4.5e-7·(1 + |t|)`), returned quaternions unit to 1.8e-7.
 
 use super::{consts, Quat, Real, Rotation, Vec3, Vec4};
-use crate::batch::lanes::Lanes;
+use crate::simd::Lanes;
 use crate::math::{self, Float};
 use crate::Error;
 

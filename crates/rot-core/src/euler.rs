@@ -33,7 +33,7 @@
 //! costs no trigonometry and no square root.
 
 use super::{consts, params, Quat, Real, Rotation};
-use crate::batch::lanes::Lanes;
+use crate::simd::Lanes;
 use crate::{Convention, Error, Frame};
 
 /// Euler angles as returned by [`Rotation::to_euler`]: canonical angles and the gimbal flag.

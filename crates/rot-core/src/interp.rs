@@ -38,7 +38,7 @@
 use super::params::{SLERP_U, SLERP_V};
 use super::rotation::dot4;
 use super::{Quat, Real, Rotation, Vec3, Vec4};
-use crate::batch::lanes::{Elem, Lanes};
+use crate::simd::{Elem, Lanes};
 use crate::math;
 use crate::Error;
 

@@ -159,6 +159,7 @@ mod convention;
 mod eigen;
 mod error;
 mod math;
+mod simd;
 mod singularity;
 
 pub use convention::{Axis, Convention, Frame, Sequence};

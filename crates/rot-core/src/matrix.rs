@@ -21,7 +21,7 @@
 
 use super::rotation::{dot4, normalize_robust};
 use super::{Mat3, Mat4, Quat, Real, Rotation, Vec3, Vec4};
-use crate::batch::lanes::{Elem, Lanes};
+use crate::simd::{Elem, Lanes};
 use crate::math;
 use crate::Error;
 

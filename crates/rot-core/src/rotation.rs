@@ -6,7 +6,7 @@
 use core::ops::{Mul, MulAssign, Neg};
 
 use super::{Quat, Real, Vec3, Vec4};
-use crate::batch::lanes::Lanes;
+use crate::simd::Lanes;
 use crate::math::{self, Float};
 use crate::Error;
 
@@ -94,7 +94,7 @@ pub(crate) fn normalize3_robust(v: Vec3) -> Result<(Vec3, Real), Error> {
 /// this precision (so that, e.g., the short-way test of slerp agrees with glam's `dot`).
 #[inline(always)]
 pub(crate) fn dot4<L: Lanes>(a: [L; 4], b: [L; 4]) -> L {
-    if <L::Elem as crate::batch::lanes::Elem>::DOT_PAIRWISE {
+    if <L::Elem as crate::simd::Elem>::DOT_PAIRWISE {
         (a[0] * b[0] + a[2] * b[2]) + (a[1] * b[1] + a[3] * b[3])
     } else {
         a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]

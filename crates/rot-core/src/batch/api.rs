@@ -10,9 +10,9 @@ use super::interp::{align, arc_poly, nlerp_lanes};
 use super::matrix::{quat_of_rows, rows_of_quat};
 use super::rotation::{non_canonical, quat_mul_lanes, rotate_lanes};
 use super::{Mat3, Quat, Real, Rotation, Vec3};
-use crate::batch::dispatch::{map1, map2, run, Flags, Kernel, Rec1, Rec2};
-use crate::batch::lanes::Lanes;
-pub use crate::batch::Backend;
+use crate::simd::{map1, map2, run, Flags, Kernel, Rec1, Rec2};
+use crate::simd::Lanes;
+pub use crate::simd::Backend;
 use crate::{Convention, Error};
 
 mod sealed {

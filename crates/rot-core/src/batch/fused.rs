@@ -32,7 +32,7 @@
 //! ```
 
 #[cfg(doc)]
-use crate::batch::Backend;
+use crate::simd::Backend;
 #[cfg(doc)]
 use crate::Error;
 
@@ -43,9 +43,9 @@ macro_rules! fused {
         pub mod $p {
             use core::cell::Cell;
 
-            use crate::batch::dispatch::{map1, map2, run, Flags, Kernel, Rec1, Rec2};
-            use crate::batch::lanes::{all_lanes, Lanes};
-            use crate::batch::Backend;
+            use crate::simd::Backend;
+            use crate::simd::{all_lanes, Lanes};
+            use crate::simd::{map1, map2, run, Flags, Kernel, Rec1, Rec2};
             use crate::$p::batch::{
                 euler_to_quat_finite, expect, records, scaled_euler_from_quat, transpose_if,
                 unit_lanes as unit, DEG_PER_RAD, HALF_RAD_PER_DEG,

@@ -1,119 +1,13 @@
-//! Running a kernel on a backend, and the loops that feed it records.
+//! The loops that feed a kernel records.
 //!
-//! A kernel is a value implementing [`Kernel`]: its generic `run::<L>()` is instantiated once
-//! per backend lane type. [`run`] picks the instantiation; for AVX2 it calls it inside a
-//! `#[target_feature(enable = "avx2,fma")]` function (for AVX-512 one with those features too), so
-//! the `#[inline(always)]` kernel and lane operations are compiled with them.
-//!
-//! The record loops ([`map1`], [`map2`]) read slices of records (`K` values each, array of
-//! structures), transpose `LANES` records at a time into lanes, call the kernel's closure and
-//! transpose the results back. The tail (fewer than `LANES` records) is copied into a padded
-//! stack buffer and run through the same vector code, so every record gets exactly the same
-//! arithmetic wherever it sits in the slice.
+//! [`map1`] and [`map2`] read slices of records (`K` values each, array of structures),
+//! transpose `LANES` records at a time into lanes, call the kernel's work ([`Rec1`], [`Rec2`])
+//! and transpose the results back. The tail (fewer than `LANES` records) is copied into a
+//! padded stack buffer and run through the same vector code, so every record gets exactly the
+//! same arithmetic wherever it sits in the slice.
 
 use super::lanes::{Elem, Lanes};
-use super::Backend;
 use crate::math::Float;
-
-/// A batch computation, generic over the lanes it runs on.
-pub(crate) trait Kernel<E: Elem> {
-    /// What it returns (e.g. a count of flagged records).
-    type Output;
-    /// Runs it on lanes `L`.
-    fn run<L: Lanes<Elem = E>>(self) -> Self::Output;
-}
-
-/// The vector lane types of a scalar type, per backend.
-pub(crate) trait Simd: Elem + Lanes<Elem = Self> {
-    /// SSE2 vectors.
-    #[cfg(target_arch = "x86_64")]
-    type Sse2: Lanes<Elem = Self>;
-    /// AVX2+FMA vectors.
-    #[cfg(target_arch = "x86_64")]
-    type Avx2: Lanes<Elem = Self>;
-    /// AVX-512 vectors.
-    #[cfg(target_arch = "x86_64")]
-    type Avx512: Lanes<Elem = Self>;
-    /// NEON vectors.
-    #[cfg(target_arch = "aarch64")]
-    type Neon: Lanes<Elem = Self>;
-    /// wasm `simd128` vectors.
-    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-    type Simd128: Lanes<Elem = Self>;
-}
-
-impl Simd for f32 {
-    #[cfg(target_arch = "x86_64")]
-    type Sse2 = super::lanes::x86::F32x4;
-    #[cfg(target_arch = "x86_64")]
-    type Avx2 = super::lanes::x86::F32x8;
-    #[cfg(target_arch = "x86_64")]
-    type Avx512 = super::lanes::x86::F32x16;
-    #[cfg(target_arch = "aarch64")]
-    type Neon = super::lanes::neon::F32x4;
-    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-    type Simd128 = super::lanes::wasm::F32x4;
-}
-
-impl Simd for f64 {
-    #[cfg(target_arch = "x86_64")]
-    type Sse2 = super::lanes::x86::F64x2;
-    #[cfg(target_arch = "x86_64")]
-    type Avx2 = super::lanes::x86::F64x4;
-    #[cfg(target_arch = "x86_64")]
-    type Avx512 = super::lanes::x86::F64x8;
-    #[cfg(target_arch = "aarch64")]
-    type Neon = super::lanes::neon::F64x2;
-    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-    type Simd128 = super::lanes::wasm::F64x2;
-}
-
-/// Runs `k` on `backend`, which the caller has checked is available
-/// ([`Backend::is_available`]); an unavailable one runs the scalar code instead.
-#[inline(always)]
-pub(crate) fn run<E: Simd, K: Kernel<E>>(backend: Backend, k: K) -> K::Output {
-    match backend {
-        #[cfg(target_arch = "x86_64")]
-        Backend::Avx2Fma if backend.is_available() => {
-            // SAFETY: AVX2 and FMA are available (checked just above), which is all that
-            // `run_avx2` requires.
-            unsafe { run_avx2(k) }
-        }
-        #[cfg(target_arch = "x86_64")]
-        Backend::Avx512 if backend.is_available() => {
-            // SAFETY: AVX-512 F and DQ, AVX2 and FMA are available (checked just above), which
-            // is all that `run_avx512` requires.
-            unsafe { run_avx512(k) }
-        }
-        #[cfg(target_arch = "x86_64")]
-        Backend::Sse2 => k.run::<E::Sse2>(),
-        #[cfg(target_arch = "aarch64")]
-        Backend::Neon => k.run::<E::Neon>(),
-        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-        Backend::Simd128 => k.run::<E::Simd128>(),
-        _ => k.run::<E>(),
-    }
-}
-
-/// `k` on AVX2+FMA lanes, compiled with those features.
-///
-/// # Safety
-/// The CPU must support AVX2 and FMA.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn run_avx2<E: Simd, K: Kernel<E>>(k: K) -> K::Output {
-    k.run::<E::Avx2>()
-}
-
-/// `k` on AVX-512 lanes, compiled with those features.
-///
-/// # Safety
-/// The CPU must support AVX-512 F and DQ, AVX2 and FMA.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx512dq,avx2,fma")]
-unsafe fn run_avx512<E: Simd, K: Kernel<E>>(k: K) -> K::Output {
-    k.run::<E::Avx512>()
-}
 
 /// A kernel's work on one vector of records (`KI` values each) giving records of `KO` values
 /// and a bit mask of flags. A trait method, not a closure, so that `#[inline(always)]` carries

@@ -19,7 +19,8 @@
 
 use core::arch::x86_64::*;
 
-use super::{gather_aos, scatter_aos, simd_lanes, Lanes};
+use super::lanes::{gather_aos, scatter_aos, Lanes};
+use super::vector::simd_lanes;
 
 /// The methods every x86 type adds to `simd_lanes!`: the specialised transposes and the
 /// streaming stores.

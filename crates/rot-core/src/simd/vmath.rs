@@ -26,7 +26,7 @@
     allow(dead_code)
 )]
 
-use super::lanes::{all_lanes, Elem, Lanes};
+use super::lanes::{all_finite, all_lanes, Elem, Lanes};
 use crate::math::Float;
 
 /// `(sin x, cos x)` in every lane.
@@ -136,15 +136,6 @@ pub(crate) fn sin_cos_3<L: Lanes>(x: [L; 3]) -> ([(L, L); 3], bool) {
 #[inline(always)]
 fn choose<L: Lanes>(m: L::Mask, a: (L, L), b: (L, L)) -> (L, L) {
     (L::select(m, a.0, b.0), L::select(m, a.1, b.1))
-}
-
-/// Whether every lane of the three is finite.
-#[inline(always)]
-pub(crate) fn all_finite<L: Lanes>(x: [L; 3]) -> bool {
-    let zero = L::splat(L::Elem::ZERO);
-    #[allow(clippy::eq_op)]
-    let finite = (x[0] - x[0]).eq(zero) & (x[1] - x[1]).eq(zero) & (x[2] - x[2]).eq(zero);
-    L::bitmask(finite) == all_lanes::<L>()
 }
 
 /// `sin_cos` of three vectors by the wide polynomials alone (right for `|x| ≤ WIDE_LIMIT`),

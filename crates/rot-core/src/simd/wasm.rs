@@ -15,7 +15,8 @@
 
 use core::arch::wasm32::*;
 
-use super::{gather_aos, scatter_aos, simd_lanes, Lanes};
+use super::lanes::{gather_aos, scatter_aos, Lanes};
+use super::vector::simd_lanes;
 
 /// The transposes every wasm type adds to `simd_lanes!`, sign changes by `and` and `xor` of
 /// the sign bit (the generic forms negate and blend: `v128.bitselect` is three x64

@@ -8,7 +8,7 @@
 
 use core::arch::aarch64::*;
 
-use super::{simd_lanes, Lanes};
+use super::vector::simd_lanes;
 
 simd_lanes!(F32x4(float32x4_t), M32x4(uint32x4_t), f32, 4,
     splat: vdupq_n_f32, load: vld1q_f32, store: vst1q_f32,
