@@ -32,14 +32,11 @@
 //! with `|t|`: `4.5e-7·(1 + |t|)`), returned quaternions unit to 1.8e-7.
 
 use super::{consts, Quat, Real, Rotation, Vec3, Vec4};
-use crate::simd::Lanes;
-use crate::math::{self, Float};
+use crate::math;
 use crate::Error;
 
-use super::rotation::normalize3_robust;
-
-/// Below this half angle the series replace the closed forms (see the module docs).
-const CUTOFF: Real = super::params::SMALL_ANGLE_SERIES_CUTOFF;
+use super::kernels::norm::normalize3_robust;
+use super::kernels::rotvec::{exp_pure, ln_unit, quat_from_axis_angle_lanes};
 
 /// Radians per degree, correctly rounded in both precisions (`PI / 180.0` in f32 is not).
 #[allow(clippy::excessive_precision)]
@@ -48,111 +45,6 @@ const RAD_PER_DEG: Real = 0.017_453_292_519_943_295_769_236_907_684_886_13;
 /// turn into 179.99998°); with it `PI` maps to exactly 180.
 #[allow(clippy::excessive_precision)]
 const DEG_PER_RAD: Real = 57.295_779_513_082_320_876_798_154_814_105_17;
-
-/// `exp` of the pure quaternion `(h, 0)`: the unit quaternion `(sin|h|/|h| · h, cos|h|)`,
-/// the rotation by `2|h|` about `h`.
-///
-/// Below the cutoff, `sinc φ = 1 − φ²/6 + φ⁴/120` and `cos φ = 1 − φ²/2 + φ⁴/24` (Grassia 1998,
-/// eq. 5 and 6, written for the half angle). If `|h|²` overflows (`|h| > 1e154` in f64, `1e19`
-/// in f32), the norm is taken on `h` scaled by its largest component; if even `|h|` overflows,
-/// the angle is clamped to `Real::MAX` (its ulp there is far beyond 2π: any angle about the
-/// axis is as right as any other). Never NaN for finite `h`.
-#[inline]
-pub(super) fn exp_pure(h: Vec3) -> Quat {
-    Quat::from_array(exp_pure_lanes::<Real>(h.to_array()))
-}
-
-/// [`exp_pure`] in scalars or SIMD lanes: the series and the closed form are both evaluated and
-/// selected per lane; lanes whose `|h|²` overflows (or is NaN) take the scalar path.
-#[inline(always)]
-pub(crate) fn exp_pure_lanes<L: Lanes<Elem = Real>>(h: [L; 3]) -> [L; 4] {
-    let [x, y, z] = h;
-    let phi2 = x * x + y * y + z * z;
-    let one = L::splat(1.0);
-    let small = phi2.lt(L::splat(CUTOFF * CUTOFF));
-    let series_sinc = one - phi2 * (L::splat(1.0 / 6.0) - phi2 * L::splat(1.0 / 120.0));
-    let series_cos = one - phi2 * (L::splat(0.5) - phi2 * L::splat(1.0 / 24.0));
-    let phi = phi2.sqrt();
-    let (s, c) = phi.sin_cos();
-    let sinc = L::select(small, series_sinc, s / phi);
-    let cos = L::select(small, series_cos, c);
-    let out = [x * sinc, y * sinc, z * sinc, cos];
-    // |h|² overflowed (or h is not finite: garbage in, garbage out, but no panic).
-    let huge = !phi2.le(L::splat(Real::MAX));
-    if L::any(huge) {
-        return fix_lanes(huge, out, |i| {
-            exp_pure_huge(Vec3::new(x.lane(i), y.lane(i), z.lane(i))).to_array()
-        });
-    }
-    out
-}
-
-/// `out` with the lanes of `mask` replaced by `f(lane)` (kept out of line: it is rare).
-#[cold]
-#[inline(never)]
-pub(crate) fn fix_lanes<L: Lanes, const K: usize>(
-    mask: L::Mask,
-    out: [L; K],
-    f: impl Fn(usize) -> [L::Elem; K],
-) -> [L; K] {
-    let bits = L::bitmask(mask);
-    let mut lanes: [[L::Elem; K]; 16] = [[L::Elem::ZERO; K]; 16];
-    for (i, lane) in lanes.iter_mut().enumerate().take(L::LANES) {
-        *lane = if bits & (1 << i) != 0 {
-            f(i)
-        } else {
-            core::array::from_fn(|c| out[c].lane(i))
-        };
-    }
-    core::array::from_fn(|c| L::from_fn(|i| lanes[i % 16][c]))
-}
-
-/// [`exp_pure`] for `|h|²` beyond `Real::MAX` (or not finite).
-fn exp_pure_huge(h: Vec3) -> Quat {
-    let m = h.abs().max_element();
-    let u = h / m;
-    let l = u.length();
-    let mut phi = m * l;
-    if phi > Real::MAX {
-        phi = Real::MAX;
-    }
-    let (s, c) = math::sin_cos(phi);
-    let v = u * (s / l);
-    Quat::from_xyzw(v.x, v.y, v.z, c)
-}
-
-/// `ln` of a unit quaternion `q = (v, w)` with `w ≥ 0`, as the vector part `(θ/2)·n` of the
-/// pure quaternion: `atan2(|v|, w)/|v| · v`, so `|result| ≤ π/2`.
-///
-/// Below the cutoff, `atan2(s, w)/s = (1/w)·(1 − t²/3 + t⁴/5)` with `t = s/w` (the atan series,
-/// which keeps the result consistent with the closed form even for a quaternion a few ulp off
-/// unit length). Assumes `w ≥ 0` (then `w ≈ 1` in the series branch): garbage in, garbage out
-/// otherwise, never a panic.
-#[inline]
-pub(super) fn ln_unit(q: Quat) -> Vec3 {
-    Vec3::from_array(ln_unit_lanes::<Real>(q.to_array()))
-}
-
-/// [`ln_unit`] in scalars or SIMD lanes (series and closed form selected per lane).
-#[inline(always)]
-pub(crate) fn ln_unit_lanes<L: Lanes<Elem = Real>>(q: [L; 4]) -> [L; 3] {
-    let [x, y, z, w] = q;
-    let s2 = x * x + y * y + z * z;
-    let small = s2.lt(L::splat(CUTOFF * CUTOFF));
-    let t2 = s2 / (w * w);
-    let series = (L::splat(1.0) - t2 * (L::splat(1.0 / 3.0) - t2 * L::splat(1.0 / 5.0))) / w;
-    let s = s2.sqrt();
-    let factor = L::select(small, series, s.atan2(w) / s);
-    [x * factor, y * factor, z * factor]
-}
-
-/// The quaternion `(sin(θ/2)·n, cos(θ/2))` of a unit axis `n` and angle `θ`, in scalars or SIMD
-/// lanes.
-#[inline(always)]
-pub(crate) fn quat_from_axis_angle_lanes<L: Lanes<Elem = Real>>(axis: [L; 3], angle: L) -> [L; 4] {
-    let (s, c) = (L::splat(0.5) * angle).sin_cos();
-    [axis[0] * s, axis[1] * s, axis[2] * s, c]
-}
 
 impl Rotation {
     /// The rotation by `angle` radians (counter-clockwise, right-handed) about `axis`, which is

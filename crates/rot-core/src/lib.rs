@@ -171,6 +171,9 @@ pub use singularity::SphericalSingularity;
 /// source, two precisions, no copies.
 macro_rules! shared_sources {
     () => {
+        #[path = "kernels/mod.rs"]
+        pub(crate) mod kernels;
+
         #[path = "rotation.rs"]
         mod rotation;
         pub use rotation::*;

@@ -5,9 +5,11 @@
 
 use core::ops::{Mul, MulAssign, Neg};
 
+use super::kernels::matrix::matrix_times;
+use super::kernels::norm::{length3_small, normalize3_robust, normalize_robust};
+use super::kernels::quat::non_canonical;
 use super::{Quat, Real, Vec3, Vec4};
-use crate::simd::Lanes;
-use crate::math::{self, Float};
+use crate::math;
 use crate::Error;
 
 /// A rotation of 3D space, stored as a unit quaternion (Hamilton, `[x, y, z, w]` in memory).
@@ -36,122 +38,6 @@ impl Default for Rotation {
     fn default() -> Rotation {
         Rotation::IDENTITY
     }
-}
-
-/// `q / |q|` computed without overflow or underflow: the components are first scaled by the
-/// largest magnitude, so quaternions near `Real::MAX` or in the subnormal range normalise
-/// correctly.
-///
-/// Returns `Err(NonFinite)` for NaN or infinite components and `Err(ZeroNorm)` for zero.
-pub(crate) fn normalize_robust(v: Vec4) -> Result<Vec4, Error> {
-    let n2 = v.length_squared();
-    // Already unit to rounding (|q|² within 4ε of 1): keep it bit for bit, so normalising a
-    // unit quaternion (e.g. one read back from its own output) never changes it.
-    if math::abs(n2 - 1.0) <= 4.0 * Real::EPSILON {
-        return Ok(v);
-    }
-    if !v.is_finite() {
-        return Err(Error::NonFinite);
-    }
-    let m = v.abs().max_element();
-    if m == 0.0 {
-        return Err(Error::ZeroNorm);
-    }
-    let s = v / m;
-    Ok(s / s.length())
-}
-
-/// `|v|` without underflow for tiny components (rotation components are ≤ 1, so no overflow).
-#[inline]
-pub(crate) fn length3_small(v: Vec3) -> Real {
-    let n2 = v.length_squared();
-    if n2 >= Real::MIN_POSITIVE {
-        return math::sqrt(n2);
-    }
-    let m = v.abs().max_element();
-    if m == 0.0 {
-        return 0.0;
-    }
-    (v / m).length() * m
-}
-
-/// `v / |v|` for a 3-vector, robust like [`normalize_robust`], together with `|v|`
-/// (which may overflow to infinity; the direction never does).
-pub(crate) fn normalize3_robust(v: Vec3) -> Result<(Vec3, Real), Error> {
-    if !v.is_finite() {
-        return Err(Error::NonFinite);
-    }
-    let m = v.abs().max_element();
-    if m == 0.0 {
-        return Err(Error::ZeroNorm);
-    }
-    let s = v / m;
-    let l = s.length();
-    Ok((s / l, l * m))
-}
-
-/// `a·b` for 4-vectors in scalars or SIMD lanes, summed in the order of glam's dot product of
-/// this precision (so that, e.g., the short-way test of slerp agrees with glam's `dot`).
-#[inline(always)]
-pub(crate) fn dot4<L: Lanes>(a: [L; 4], b: [L; 4]) -> L {
-    if <L::Elem as crate::simd::Elem>::DOT_PAIRWISE {
-        (a[0] * b[0] + a[2] * b[2]) + (a[1] * b[1] + a[3] * b[3])
-    } else {
-        a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
-    }
-}
-
-/// The Hamilton product `a b` of quaternions `[x, y, z, w]`, in scalars or SIMD lanes (the
-/// batch kernels; the per-element API uses glam's, which is SIMD within one quaternion).
-#[inline(always)]
-pub(crate) fn quat_mul_lanes<L: Lanes>(a: [L; 4], b: [L; 4]) -> [L; 4] {
-    let [ax, ay, az, aw] = a;
-    let [bx, by, bz, bw] = b;
-    [
-        aw.mul_add(bx, ax.mul_add(bw, ay.mul_add(bz, -(az * by)))),
-        aw.mul_add(by, ay.mul_add(bw, az.mul_add(bx, -(ax * bz)))),
-        aw.mul_add(bz, az.mul_add(bw, ax.mul_add(by, -(ay * bx)))),
-        aw.mul_add(bw, -ax.mul_add(bx, ay.mul_add(by, az * bz))),
-    ]
-}
-
-/// `a × b` in scalars or SIMD lanes.
-#[inline(always)]
-fn cross3<L: Lanes>(a: [L; 3], b: [L; 3]) -> [L; 3] {
-    [
-        a[1].mul_add(b[2], -(a[2] * b[1])),
-        a[2].mul_add(b[0], -(a[0] * b[2])),
-        a[0].mul_add(b[1], -(a[1] * b[0])),
-    ]
-}
-
-/// `q v q*` for a unit quaternion `q = (u, w)`, as `v + w·t + u × t` with `t = 2 u × v`
-/// (15 multiply-adds), in scalars or SIMD lanes.
-#[inline(always)]
-pub(crate) fn rotate_lanes<L: Lanes>(q: [L; 4], v: [L; 3]) -> [L; 3] {
-    let [x, y, z, w] = q;
-    let u = [x, y, z];
-    let c = cross3(u, v);
-    let two = L::splat(L::Elem::ONE + L::Elem::ONE);
-    let t = [c[0] * two, c[1] * two, c[2] * two];
-    let ut = cross3(u, t);
-    [
-        w.mul_add(t[0], v[0] + ut[0]),
-        w.mul_add(t[1], v[1] + ut[1]),
-        w.mul_add(t[2], v[2] + ut[2]),
-    ]
-}
-
-/// The lanes whose quaternion `[x, y, z, w]` is not in [`Rotation::canonical`] form (its first
-/// non-zero component of `w, x, y, z` is negative).
-#[inline(always)]
-pub(crate) fn non_canonical<L: Lanes>(q: [L; 4]) -> L::Mask {
-    let zero = L::splat(L::Elem::ZERO);
-    let [x, y, z, w] = q;
-    let neg_z = z.lt(zero);
-    let neg_y = y.lt(zero) | (y.eq(zero) & neg_z);
-    let neg_x = x.lt(zero) | (x.eq(zero) & neg_y);
-    w.lt(zero) | (w.eq(zero) & neg_x)
 }
 
 impl Rotation {
@@ -366,10 +252,10 @@ impl Rotation {
     #[inline]
     #[must_use]
     pub fn rotate(self, v: Vec3) -> Vec3 {
-        match super::matrix::matrix_times(self, v) {
+        match matrix_times(self.0, v) {
             (r, true) => r,
             // Overflowed (or non-finite input): the same product on v/4, scaled back.
-            _ => super::matrix::matrix_times(self, v * 0.25).0 * 4.0,
+            _ => matrix_times(self.0, v * 0.25).0 * 4.0,
         }
     }
 }

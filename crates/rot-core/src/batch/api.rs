@@ -4,11 +4,14 @@
 //! [`crate::batch`] describes the layouts, backends and accuracy. The free functions run on
 //! [`Backend::best`]; [`Batch`] runs the same kernels on a chosen backend.
 
-use super::axis_angle::{exp_pure_lanes, ln_unit_lanes, quat_from_axis_angle_lanes};
-use super::euler::{euler_from_quat, layout_of, quat_from_half_angles_checked, Layout};
-use super::interp::{align, arc_poly, nlerp_lanes};
-use super::matrix::{quat_of_rows, rows_of_quat};
-use super::rotation::{non_canonical, quat_mul_lanes, rotate_lanes};
+use super::kernels::arc::{align, arc_poly, nlerp_lanes};
+use super::kernels::euler::{euler_from_quat, layout_of, quat_from_half_angles_checked, Layout};
+use super::kernels::matrix::{quat_of_rows, rows_of_quat};
+use super::kernels::quat::{normalize_lanes, quat_mul_lanes, rotate_lanes};
+use super::kernels::quat::non_canonical;
+use super::kernels::rotvec::{
+    axis_angle_lanes, exp_pure_lanes, ln_unit_lanes, quat_from_axis_angle_lanes,
+};
 use super::{Mat3, Quat, Real, Rotation, Vec3};
 use crate::simd::{map1, map2, run, Flags, Kernel, Rec1, Rec2};
 use crate::simd::Lanes;
@@ -339,64 +342,6 @@ kernel!(Normalize { q: &'a [Real], out: &'a mut [Real] } -> usize, |k, L| {
     map1::<L, 4, 4>(k.q, k.out, IDENTITY, &mut flags, &NormalizeRec {});
     flags.count
 });
-
-/// `[axis, angle]` of the quaternion in canonical form, as [`Rotation::to_axis_angle`]: the
-/// axis is the vector part normalised after scaling by its largest component, the angle
-/// `2·atan2(|v|, w)`; a zero vector part gives `+x` and 0.
-#[inline(always)]
-fn axis_angle_lanes<L: Lanes<Elem = Real>>(q: [L; 4]) -> [L; 4] {
-    let flip = non_canonical(q);
-    let [x, y, z, w] = [
-        q[0].neg_if(flip),
-        q[1].neg_if(flip),
-        q[2].neg_if(flip),
-        q[3].neg_if(flip),
-    ];
-    let zero = L::splat(0.0);
-    let m = x.abs().max(y.abs()).max(z.abs());
-    let null = m.eq(zero);
-    let m1 = L::select(null, L::splat(1.0), m);
-    let u = [x / m1, y / m1, z / m1];
-    let l = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
-    let l1 = L::select(null, L::splat(1.0), l);
-    let angle = L::splat(2.0) * (l * m).atan2(w);
-    [
-        L::select(null, L::splat(1.0), u[0] / l1),
-        L::select(null, zero, u[1] / l1),
-        L::select(null, zero, u[2] / l1),
-        L::select(null, zero, angle),
-    ]
-}
-
-/// The lanes whose quaternion [`Rotation::from_quat`] keeps as it is: `| |q|² − 1 | ≤ 4ε`, with
-/// `|q|²` summed in glam's order, written as `1 − 4ε ≤ |q|² ≤ 1 + 4ε` (the same test: `|q|² − 1`
-/// is exact for `|q|²` in `[1/2, 2]` by Sterbenz's lemma, both bounds are representable, and
-/// both forms fail outside that range and for NaN), in two comparisons instead of a
-/// subtraction, an absolute value and a comparison.
-#[inline(always)]
-pub(crate) fn unit_lanes<L: Lanes<Elem = Real>>(q: [L; 4]) -> L::Mask {
-    let n2 = super::rotation::dot4(q, q);
-    let tol = 4.0 * Real::EPSILON;
-    L::splat(1.0 - tol).le(n2) & n2.le(L::splat(1.0 + tol))
-}
-
-/// The quaternion scaled to unit length as [`Rotation::from_quat`] does it (kept bit for bit
-/// when already unit to `4ε`; otherwise divided by its largest component, then by its length),
-/// and the mask of zero or non-finite quaternions (whose result is NaN).
-#[inline(always)]
-fn normalize_lanes<L: Lanes<Elem = Real>>(q: [L; 4]) -> ([L; 4], L::Mask) {
-    let unit = unit_lanes(q);
-    let m = q[0].abs().max(q[1].abs()).max(q[2].abs().max(q[3].abs()));
-    let s = [q[0] / m, q[1] / m, q[2] / m, q[3] / m];
-    let l = super::rotation::dot4(s, s).sqrt();
-    // m > 0 and finite, and no NaN among the components (then |s| ∈ [1, 2]; else NaN).
-    let inf = L::splat(Real::INFINITY);
-    let ok = L::splat(0.0).lt(m) & m.lt(inf) & l.lt(inf);
-    let nan = L::splat(Real::NAN);
-    let pick = |i: usize| L::select(unit, q[i], L::select(ok, s[i] / l, nan));
-    let out = [pick(0), pick(1), pick(2), pick(3)];
-    (out, !(unit | ok))
-}
 
 /// Runs the batch kernels on one [`Backend`].
 ///

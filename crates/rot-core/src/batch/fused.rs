@@ -48,11 +48,13 @@ macro_rules! fused {
             use crate::simd::{map1, map2, run, Flags, Kernel, Rec1, Rec2};
             use crate::$p::batch::{
                 euler_to_quat_finite, expect, records, scaled_euler_from_quat, transpose_if,
-                unit_lanes as unit, DEG_PER_RAD, HALF_RAD_PER_DEG,
+                DEG_PER_RAD, HALF_RAD_PER_DEG,
             };
-            use crate::$p::{
-                align, arc_poly, layout_of, quat_mul_lanes, rows_of_quat, Layout, Real,
-            };
+            use crate::$p::kernels::arc::{align, arc_poly};
+            use crate::$p::kernels::euler::{layout_of, Layout};
+            use crate::$p::kernels::matrix::rows_of_quat;
+            use crate::$p::kernels::quat::{quat_mul_lanes, unit_lanes as unit};
+            use crate::$p::Real;
             use crate::{Convention, Error};
 
             const IDENTITY: [Real; 4] = [0.0, 0.0, 0.0, 1.0];

@@ -1,0 +1,144 @@
+//! Rotation-vector kernels on the half rotation vector `h = (θ/2)·n`: the exponential of a
+//! pure quaternion and the logarithm of a unit quaternion, with Grassia's series below a small
+//! cutoff, and axis-angle from and to quaternions, in scalars or SIMD lanes. See `axis_angle.rs`.
+
+use super::quat::non_canonical;
+use super::{Quat, Real, Vec3};
+use crate::math::{self, Float};
+use crate::simd::Lanes;
+
+/// Below this half angle the series replace the closed forms (see the module docs).
+const CUTOFF: Real = super::params::SMALL_ANGLE_SERIES_CUTOFF;
+
+/// `exp` of the pure quaternion `(h, 0)`: the unit quaternion `(sin|h|/|h| · h, cos|h|)`,
+/// the rotation by `2|h|` about `h`.
+///
+/// Below the cutoff, `sinc φ = 1 − φ²/6 + φ⁴/120` and `cos φ = 1 − φ²/2 + φ⁴/24` (Grassia 1998,
+/// eq. 5 and 6, written for the half angle). If `|h|²` overflows (`|h| > 1e154` in f64, `1e19`
+/// in f32), the norm is taken on `h` scaled by its largest component; if even `|h|` overflows,
+/// the angle is clamped to `Real::MAX` (its ulp there is far beyond 2π: any angle about the
+/// axis is as right as any other). Never NaN for finite `h`.
+#[inline]
+pub(crate) fn exp_pure(h: Vec3) -> Quat {
+    Quat::from_array(exp_pure_lanes::<Real>(h.to_array()))
+}
+
+/// [`exp_pure`] in scalars or SIMD lanes: the series and the closed form are both evaluated and
+/// selected per lane; lanes whose `|h|²` overflows (or is NaN) take the scalar path.
+#[inline(always)]
+pub(crate) fn exp_pure_lanes<L: Lanes<Elem = Real>>(h: [L; 3]) -> [L; 4] {
+    let [x, y, z] = h;
+    let phi2 = x * x + y * y + z * z;
+    let one = L::splat(1.0);
+    let small = phi2.lt(L::splat(CUTOFF * CUTOFF));
+    let series_sinc = one - phi2 * (L::splat(1.0 / 6.0) - phi2 * L::splat(1.0 / 120.0));
+    let series_cos = one - phi2 * (L::splat(0.5) - phi2 * L::splat(1.0 / 24.0));
+    let phi = phi2.sqrt();
+    let (s, c) = phi.sin_cos();
+    let sinc = L::select(small, series_sinc, s / phi);
+    let cos = L::select(small, series_cos, c);
+    let out = [x * sinc, y * sinc, z * sinc, cos];
+    // |h|² overflowed (or h is not finite: garbage in, garbage out, but no panic).
+    let huge = !phi2.le(L::splat(Real::MAX));
+    if L::any(huge) {
+        return fix_lanes(huge, out, |i| {
+            exp_pure_huge(Vec3::new(x.lane(i), y.lane(i), z.lane(i))).to_array()
+        });
+    }
+    out
+}
+
+/// `out` with the lanes of `mask` replaced by `f(lane)` (kept out of line: it is rare).
+#[cold]
+#[inline(never)]
+pub(crate) fn fix_lanes<L: Lanes, const K: usize>(
+    mask: L::Mask,
+    out: [L; K],
+    f: impl Fn(usize) -> [L::Elem; K],
+) -> [L; K] {
+    let bits = L::bitmask(mask);
+    let mut lanes: [[L::Elem; K]; 16] = [[L::Elem::ZERO; K]; 16];
+    for (i, lane) in lanes.iter_mut().enumerate().take(L::LANES) {
+        *lane = if bits & (1 << i) != 0 {
+            f(i)
+        } else {
+            core::array::from_fn(|c| out[c].lane(i))
+        };
+    }
+    core::array::from_fn(|c| L::from_fn(|i| lanes[i % 16][c]))
+}
+
+/// [`exp_pure`] for `|h|²` beyond `Real::MAX` (or not finite).
+fn exp_pure_huge(h: Vec3) -> Quat {
+    let m = h.abs().max_element();
+    let u = h / m;
+    let l = u.length();
+    let mut phi = m * l;
+    if phi > Real::MAX {
+        phi = Real::MAX;
+    }
+    let (s, c) = math::sin_cos(phi);
+    let v = u * (s / l);
+    Quat::from_xyzw(v.x, v.y, v.z, c)
+}
+
+/// `ln` of a unit quaternion `q = (v, w)` with `w ≥ 0`, as the vector part `(θ/2)·n` of the
+/// pure quaternion: `atan2(|v|, w)/|v| · v`, so `|result| ≤ π/2`.
+///
+/// Below the cutoff, `atan2(s, w)/s = (1/w)·(1 − t²/3 + t⁴/5)` with `t = s/w` (the atan series,
+/// which keeps the result consistent with the closed form even for a quaternion a few ulp off
+/// unit length). Assumes `w ≥ 0` (then `w ≈ 1` in the series branch): garbage in, garbage out
+/// otherwise, never a panic.
+#[inline]
+pub(crate) fn ln_unit(q: Quat) -> Vec3 {
+    Vec3::from_array(ln_unit_lanes::<Real>(q.to_array()))
+}
+
+/// [`ln_unit`] in scalars or SIMD lanes (series and closed form selected per lane).
+#[inline(always)]
+pub(crate) fn ln_unit_lanes<L: Lanes<Elem = Real>>(q: [L; 4]) -> [L; 3] {
+    let [x, y, z, w] = q;
+    let s2 = x * x + y * y + z * z;
+    let small = s2.lt(L::splat(CUTOFF * CUTOFF));
+    let t2 = s2 / (w * w);
+    let series = (L::splat(1.0) - t2 * (L::splat(1.0 / 3.0) - t2 * L::splat(1.0 / 5.0))) / w;
+    let s = s2.sqrt();
+    let factor = L::select(small, series, s.atan2(w) / s);
+    [x * factor, y * factor, z * factor]
+}
+
+/// The quaternion `(sin(θ/2)·n, cos(θ/2))` of a unit axis `n` and angle `θ`, in scalars or SIMD
+/// lanes.
+#[inline(always)]
+pub(crate) fn quat_from_axis_angle_lanes<L: Lanes<Elem = Real>>(axis: [L; 3], angle: L) -> [L; 4] {
+    let (s, c) = (L::splat(0.5) * angle).sin_cos();
+    [axis[0] * s, axis[1] * s, axis[2] * s, c]
+}
+
+/// `[axis, angle]` of the quaternion in canonical form, as [`Rotation::to_axis_angle`]: the
+/// axis is the vector part normalised after scaling by its largest component, the angle
+/// `2·atan2(|v|, w)`; a zero vector part gives `+x` and 0.
+#[inline(always)]
+pub(crate) fn axis_angle_lanes<L: Lanes<Elem = Real>>(q: [L; 4]) -> [L; 4] {
+    let flip = non_canonical(q);
+    let [x, y, z, w] = [
+        q[0].neg_if(flip),
+        q[1].neg_if(flip),
+        q[2].neg_if(flip),
+        q[3].neg_if(flip),
+    ];
+    let zero = L::splat(0.0);
+    let m = x.abs().max(y.abs()).max(z.abs());
+    let null = m.eq(zero);
+    let m1 = L::select(null, L::splat(1.0), m);
+    let u = [x / m1, y / m1, z / m1];
+    let l = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
+    let l1 = L::select(null, L::splat(1.0), l);
+    let angle = L::splat(2.0) * (l * m).atan2(w);
+    [
+        L::select(null, L::splat(1.0), u[0] / l1),
+        L::select(null, zero, u[1] / l1),
+        L::select(null, zero, u[2] / l1),
+        L::select(null, zero, angle),
+    ]
+}
