@@ -198,7 +198,7 @@ macro_rules! shared_sources {
         mod rot2;
         pub use rot2::*;
 
-        #[path = "interp.rs"]
+        #[path = "interp/mod.rs"]
         mod interp;
         pub use interp::*;
 

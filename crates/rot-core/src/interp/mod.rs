@@ -1,0 +1,56 @@
+//! Interpolation of vectors and rotations: lerp, nlerp, slerp, squad, keyframe splines, means.
+//!
+//! This file is compiled once per precision (see `lib.rs`). The user guide ("which one do I
+//! use, and what does it cost") is the documentation of [`Spline`].
+//!
+//! - `lerp.rs`: vectors, `(1 − t)·a + t·b`;
+//! - `slerp.rs`: slerp (Eberly's polynomial on the half arc), `slerp_long`, `nlerp`,
+//!   `rotate_towards`;
+//! - `squad.rs`: squad and its helpers (Shoemake);
+//! - `spline.rs`: [`Spline`], keyframes over borrowed slices;
+//! - `mean.rs`: the chordal mean (Markley et al.).
+
+use super::kernels::arc::{align, arc_poly, nlerp_lanes};
+use super::kernels::rotvec::exp_pure;
+use super::{Quat, Real, Rotation, Vec3, Vec4};
+use crate::math;
+use crate::Error;
+
+mod lerp;
+mod mean;
+mod slerp;
+mod spline;
+mod squad;
+
+pub use lerp::*;
+pub use spline::*;
+
+#[inline(always)]
+fn v4(r: Rotation) -> Vec4 {
+    Vec4::from(r.to_quat())
+}
+
+#[inline(always)]
+fn rot(v: Vec4) -> Rotation {
+    Rotation::from_quat_unchecked(Quat::from_vec4(v))
+}
+
+/// The logarithm of the unit quaternion `q` taken the short way (`w ≥ 0`): `(θ/2)·axis`.
+/// One implementation serves the crate: `axis_angle::ln_unit`.
+#[inline]
+fn ln_short(q: Vec4) -> Vec3 {
+    let q = if q.w < 0.0 { -q } else { q };
+    super::kernels::rotvec::ln_unit(Quat::from_vec4(q))
+}
+
+/// `a⁻¹ b` for unit quaternions as 4-vectors.
+#[inline]
+fn rel(a: Vec4, b: Vec4) -> Vec4 {
+    Vec4::from(Quat::from_vec4(a).conjugate() * Quat::from_vec4(b))
+}
+
+/// `a b` for quaternions as 4-vectors.
+#[inline]
+fn qmul(a: Vec4, b: Vec4) -> Vec4 {
+    Vec4::from(Quat::from_vec4(a) * Quat::from_vec4(b))
+}
