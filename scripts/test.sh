@@ -11,7 +11,7 @@ step() { printf '\n=== %s\n' "$*"; }
 step "format"
 cargo fmt --all -- --check
 # cargo fmt does not follow the `#[path]` modules inside `shared_sources!`: check them directly.
-rustfmt --check --edition 2021 crates/rot-core/src/*.rs
+find crates/rot-core/src -name "*.rs" -print0 | xargs -0 rustfmt --check --edition 2021
 cargo fmt --manifest-path firmware/Cargo.toml -- --check
 
 step "clippy (default features, then all features)"

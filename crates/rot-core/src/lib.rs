@@ -156,7 +156,6 @@ pub use glam;
 
 pub mod batch;
 mod convention;
-mod eigen;
 mod error;
 mod math;
 mod simd;
@@ -174,27 +173,27 @@ macro_rules! shared_sources {
         #[path = "kernels/mod.rs"]
         pub(crate) mod kernels;
 
-        #[path = "rotation.rs"]
+        #[path = "repr/rotation.rs"]
         mod rotation;
         pub use rotation::*;
 
-        #[path = "matrix.rs"]
+        #[path = "repr/matrix.rs"]
         mod matrix;
         pub use matrix::*;
 
-        #[path = "euler.rs"]
+        #[path = "repr/euler.rs"]
         mod euler;
         pub use euler::*;
 
-        #[path = "axis_angle.rs"]
+        #[path = "repr/axis_angle.rs"]
         mod axis_angle;
         pub use axis_angle::*;
 
-        #[path = "spherical.rs"]
+        #[path = "repr/spherical.rs"]
         mod spherical;
         pub use spherical::*;
 
-        #[path = "rot2.rs"]
+        #[path = "repr/rot2.rs"]
         mod rot2;
         pub use rot2::*;
 

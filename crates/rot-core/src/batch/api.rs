@@ -7,15 +7,15 @@
 use super::kernels::arc::{align, arc_poly, nlerp_lanes};
 use super::kernels::euler::{euler_from_quat, layout_of, quat_from_half_angles_checked, Layout};
 use super::kernels::matrix::{quat_of_rows, rows_of_quat};
-use super::kernels::quat::{normalize_lanes, quat_mul_lanes, rotate_lanes};
 use super::kernels::quat::non_canonical;
+use super::kernels::quat::{normalize_lanes, quat_mul_lanes, rotate_lanes};
 use super::kernels::rotvec::{
     axis_angle_lanes, exp_pure_lanes, ln_unit_lanes, quat_from_axis_angle_lanes,
 };
 use super::{Mat3, Quat, Real, Rotation, Vec3};
-use crate::simd::{map1, map2, run, Flags, Kernel, Rec1, Rec2};
-use crate::simd::Lanes;
 pub use crate::simd::Backend;
+use crate::simd::Lanes;
+use crate::simd::{map1, map2, run, Flags, Kernel, Rec1, Rec2};
 use crate::{Convention, Error};
 
 mod sealed {

@@ -103,7 +103,7 @@ fn weighted_mean_impl(rotations: &[Rotation], weights: Option<&[Real]>) -> Resul
             }
         }
     }
-    let v = crate::eigen::top_eigenvector4(m);
+    let v = crate::math::eigen::top_eigenvector4(m);
     let f = first.unwrap_or([0.0, 0.0, 0.0, 1.0]);
     let dot = v[0] * f[0] + v[1] * f[1] + v[2] * f[2] + v[3] * f[3];
     let sign = if dot < 0.0 { -1.0 } else { 1.0 };

@@ -5,6 +5,8 @@
 //! `math::atan2(y, x)`, generic over `f32` and `f64`, so one source compiles for both precisions and
 //! both back ends.
 
+pub(crate) mod eigen;
+
 /// Floating-point operations used by rot's algorithms, implemented for `f32` and `f64`.
 pub(crate) trait Float:
     Copy

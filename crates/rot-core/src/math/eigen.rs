@@ -1,8 +1,8 @@
 //! The one symmetric 4x4 eigen solver of the crate, generic over `f32` and `f64`.
 //!
 //! Two quaternion problems reduce to "the eigenvector of the largest eigenvalue of a symmetric
-//! 4x4 matrix": the nearest rotation to a matrix (Davenport's q-method, `matrix.rs`) and the
-//! chordal mean of rotations (`interp.rs`). Both call [`top_eigenvector4`].
+//! 4x4 matrix": the nearest rotation to a matrix (Davenport's q-method, `repr/matrix.rs`) and the
+//! chordal mean of rotations (`interp/mean.rs`). Both call [`top_eigenvector4`].
 
 use crate::math::{self, Float};
 

@@ -175,7 +175,7 @@ fn davenport_quat(m: Mat3) -> Vec4 {
         [m02 + m20, m12 + m21, m22 - m00 - m11, m10 - m01],
         [m21 - m12, m02 - m20, m10 - m01, m00 + m11 + m22],
     ];
-    let [x, y, z, w] = crate::eigen::top_eigenvector4(a);
+    let [x, y, z, w] = crate::math::eigen::top_eigenvector4(a);
     let q = Vec4::new(x, y, z, w);
     if q.w < 0.0 {
         -q
