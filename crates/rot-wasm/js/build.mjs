@@ -5,7 +5,8 @@
 // Steps: wasm-bindgen (CLI 0.2.130, `--target web` glue) → wasm-opt -O3 (npm binaryen 132; the
 // result is cached by input hash, since it takes seconds) → the error message templates
 // (examples/messages.rs, on the host) → tsc (declarations, strict) →
-// esbuild (Node CommonJS bundle, its ESM re-export, browser ESM bundle) → package.json, README.
+// esbuild (Node CommonJS bundle, its ESM re-export, browser ESM bundle) → package.json, README,
+// the two licence texts of the repository root.
 // scripts/wasm.sh calls this after `cargo build --profile wasm` with +simd128.
 import { execFileSync } from 'node:child_process';
 import { createHash } from 'node:crypto';
@@ -104,7 +105,7 @@ writeFileSync(
 writeFileSync(join(dist, 'index.d.ts'), dts);
 writeFileSync(join(dist, 'index.d.cts'), dts);
 
-// 6. package.json and README.
+// 6. package.json, README and licences.
 const version = /\[workspace\.package\][^[]*?version\s*=\s*"([^"]+)"/s.exec(readFileSync(join(root, 'Cargo.toml'), 'utf8'))[1];
 const manifest = {
   name: 'rot-wasm',
@@ -130,11 +131,12 @@ const manifest = {
     './rot_wasm_bg.wasm': './dist/rot_wasm_bg.wasm',
     './package.json': './package.json',
   },
-  files: ['dist', 'README.md'],
+  files: ['dist', 'README.md', 'LICENSE-MIT', 'LICENSE-APACHE'],
   engines: { node: '>=20' },
 };
 writeFileSync(join(pkg, 'package.json'), `${JSON.stringify(manifest, null, 2)}\n`);
 copyFileSync(join(crate, 'README.md'), join(pkg, 'README.md'));
+for (const f of ['LICENSE-MIT', 'LICENSE-APACHE']) copyFileSync(join(root, f), join(pkg, f));
 
 const wasm = readFileSync(join(dist, 'rot_wasm_bg.wasm'));
 const gz = gzipSync(wasm, { level: 9 }).length;

@@ -49,6 +49,8 @@ await check('npm pack gives a tarball with the package files', () => {
   tarball = join(tmp, info.filename);
   const files = info.files.map((f) => f.path).sort();
   assert.deepEqual(files, [
+    'LICENSE-APACHE',
+    'LICENSE-MIT',
     'README.md',
     'dist/index.d.cts',
     'dist/index.d.ts',
