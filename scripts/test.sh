@@ -45,14 +45,18 @@ cargo clippy --quiet --manifest-path firmware/Cargo.toml --release --target thum
   --bins -- -D warnings
 bash scripts/firmware.sh test
 
-step "docs"
-RUSTDOCFLAGS="-D warnings" cargo doc -p rot-core --no-deps --all-features
+step "docs (as docs.rs builds them: all features, --cfg docsrs)"
+RUSTDOCFLAGS="-D warnings --cfg docsrs" cargo doc -p rot-core --no-deps --all-features
 
-step "cargo package"
-cargo package -p rot-core --allow-dirty --quiet
+step "publish dry run: rot-core and rot-cli packaged together, each built from its package"
+# rot-cli is verified against the packaged rot-core (cargo >= 1.90); nothing is uploaded.
+cargo publish --dry-run -p rot-core -p rot-cli --allow-dirty --quiet
 
 step "wasm package (crates/rot-wasm): build, wasm-bindgen tests in Node and Chromium, JS tests, npm pack"
 ROT_SETUP_DONE=1 bash scripts/wasm.sh test
+
+step "npm publish dry run of the package the wasm stage built (crates/rot-wasm/pkg)"
+(cd crates/rot-wasm/pkg && npm publish --dry-run --loglevel=warn)
 
 step "bad input: fuzz targets for 20 s each from a fixed seed (longer: scripts/fuzz.sh run|long), JS misuse"
 cargo fmt --manifest-path fuzz/Cargo.toml -- --check
