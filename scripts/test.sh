@@ -56,6 +56,7 @@ step "wasm package (crates/rot-wasm): build, wasm-bindgen tests in Node and Chro
 ROT_SETUP_DONE=1 bash scripts/wasm.sh test
 
 step "npm publish dry run of the package the wasm stage built (crates/rot-wasm/pkg)"
+# Nothing is uploaded; npm warns that no one is logged in, and fails on a broken package.json.
 (cd crates/rot-wasm/pkg && npm publish --dry-run --loglevel=warn)
 
 step "bad input: fuzz targets for 20 s each from a fixed seed (longer: scripts/fuzz.sh run|long), JS misuse"
