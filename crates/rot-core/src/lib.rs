@@ -201,7 +201,7 @@ macro_rules! shared_sources {
         mod interp;
         pub use interp::*;
 
-        #[path = "batch/api.rs"]
+        #[path = "batch/precision.rs"]
         pub mod batch;
     };
 }

@@ -57,7 +57,52 @@
 #[cfg(doc)]
 use crate::Error;
 
-pub mod fused;
-
 pub use crate::f32::batch::*;
 pub use crate::simd::Backend;
+
+/// Batch kernels with the check of their quaternion inputs fused into the same pass.
+///
+/// A caller that must refuse what [`Rotation::from_quat`](crate::f32::Rotation::from_quat)
+/// refuses (zero, non-finite) and normalise what it normalises, such as the `rot-wasm` batch
+/// functions, otherwise reads every input twice: once to see whether each quaternion is unit
+/// already (then `from_quat` keeps it bit for bit and no copy is needed), once in the kernel.
+/// These kernels do both in one pass: they compute the result of the unchecked batch kernel
+/// and, from the quaternions already in the lanes, whether every input quaternion is unit by
+/// `from_quat`'s own rule, `| |q|² − 1 | ≤ 4ε` with `|q|²` summed in glam's order (the same
+/// test as [`batch::normalize`](crate::f32::batch::normalize), and the same code).
+///
+/// Each returns `Ok(true)` when every input quaternion passes: `out` then holds exactly what
+/// the kernel of [`crate::f32::batch`] (or [`crate::f64::batch`]) gives, which is exactly what
+/// it gives after normalising the inputs first. `Ok(false)` means that some quaternion does
+/// not pass (it is not unit, zero, or not finite) or that the call is outside the fused
+/// kernel's range: `out` holds unspecified numbers, and the caller normalises the inputs (and
+/// reports the bad ones) and calls the plain batch kernel. Lengths that do not fit are an
+/// [`Error::LengthMismatch`]. Slices are flat (`[x, y, z, w]` per quaternion, 9 numbers per
+/// matrix), as from a JS `Float32Array`; the kernels run on [`Backend::best`].
+///
+/// ```
+/// use rot_core::batch::fused;
+/// let a = [0.0f32, 0.0, 0.6, 0.8];
+/// let b = [0.6f32, 0.0, 0.0, 0.8];
+/// let mut out = [0.0f32; 4];
+/// assert!(fused::f32::quat_mul(&a, &b, &mut out)?); // unit inputs: out = a·b
+/// let mut plain = [0.0f32; 4];
+/// rot_core::batch::quat_mul(&a, &b, &mut plain)?;
+/// assert_eq!(out, plain);
+/// assert!(!fused::f32::quat_mul(&[0.0, 0.0, 0.0, 2.0], &b, &mut out)?); // not unit
+/// # Ok::<(), rot_core::Error>(())
+/// ```
+pub mod fused {
+    /// The fused kernels in `f32` (see [the module](super)).
+    pub mod f32 {
+        pub use crate::f32::batch::fused::{
+            all_unit, euler_to_quat, quat_mul, quat_to_euler, quat_to_mat3, slerp,
+        };
+    }
+    /// The fused kernels in `f64` (see [the module](super)).
+    pub mod f64 {
+        pub use crate::f64::batch::fused::{
+            all_unit, euler_to_quat, quat_mul, quat_to_euler, quat_to_mat3, slerp,
+        };
+    }
+}

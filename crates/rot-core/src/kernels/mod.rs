@@ -9,6 +9,7 @@
 #[allow(unused_imports)]
 use super::{consts, params, Mat3, Quat, Real, Vec3, Vec4};
 
+pub(crate) mod angle;
 pub(crate) mod arc;
 pub(crate) mod euler;
 pub(crate) mod matrix;

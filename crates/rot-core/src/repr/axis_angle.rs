@@ -31,20 +31,13 @@
 //! 4.5e-7, `exp` 6.3e-7 rad, `powf` 5.6e-7 rad for `|t| ≤ 1` (the rounding of `ln q` grows
 //! with `|t|`: `4.5e-7·(1 + |t|)`), returned quaternions unit to 1.8e-7.
 
+use super::kernels::angle::{DEG_PER_RAD, RAD_PER_DEG};
 use super::{consts, Quat, Real, Rotation, Vec3, Vec4};
 use crate::math;
 use crate::Error;
 
 use super::kernels::norm::normalize3_robust;
 use super::kernels::rotvec::{exp_pure, ln_unit, quat_from_axis_angle_lanes};
-
-/// Radians per degree, correctly rounded in both precisions (`PI / 180.0` in f32 is not).
-#[allow(clippy::excessive_precision)]
-const RAD_PER_DEG: Real = 0.017_453_292_519_943_295_769_236_907_684_886_13;
-/// Degrees per radian, correctly rounded (`180.0 / PI` in f32 is 1 ulp low, which turns a half
-/// turn into 179.99998°); with it `PI` maps to exactly 180.
-#[allow(clippy::excessive_precision)]
-const DEG_PER_RAD: Real = 57.295_779_513_082_320_876_798_154_814_105_17;
 
 impl Rotation {
     /// The rotation by `angle` radians (counter-clockwise, right-handed) about `axis`, which is

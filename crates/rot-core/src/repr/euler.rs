@@ -32,6 +32,7 @@
 //! `2·atan2(|u|, |v|)` from `π`) against [`EulerAngles::GIMBAL_LOCK_THRESHOLD`], squared, so it
 //! costs no trigonometry and no square root.
 
+use super::kernels::angle::{DEG_PER_RAD, HALF_RAD_PER_DEG};
 use super::kernels::euler::{euler_from_quat, layout_of, quat_from_half_angles};
 use super::{params, Quat, Real, Rotation};
 use crate::{Convention, Error};
@@ -72,14 +73,6 @@ impl EulerAngles {
     /// are separated, and the returned angles rebuild the rotation to working precision.
     pub const GIMBAL_LOCK_THRESHOLD: Real = params::GIMBAL_LOCK_THRESHOLD;
 }
-
-/// Radians per degree, correctly rounded (`PI / 180.0` in `f32` arithmetic is not).
-#[allow(clippy::excessive_precision)]
-const RAD_PER_DEG: Real = 0.017_453_292_519_943_295_769_236_907_684_886_13;
-/// Degrees per radian, correctly rounded (`180.0 / PI` in `f32` arithmetic is 1 ulp low, which
-/// would turn `π` into `179.99998°`); with it `PI` maps to exactly `180` and `FRAC_PI_2` to `90`.
-#[allow(clippy::excessive_precision)]
-const DEG_PER_RAD: Real = 57.295_779_513_082_320_876_798_154_814_105_17;
 
 /// `Err(NonFinite)` unless all three angles are finite.
 #[inline(always)]
@@ -125,7 +118,7 @@ impl Rotation {
         angles: [Real; 3],
     ) -> Result<Rotation, Error> {
         check_finite(angles)?;
-        let h = 0.5 * RAD_PER_DEG;
+        let h = HALF_RAD_PER_DEG;
         let q = quat_from_half_angles::<Real>(
             layout_of(convention),
             [angles[0] * h, angles[1] * h, angles[2] * h],

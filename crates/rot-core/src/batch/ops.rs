@@ -1,0 +1,481 @@
+//! The batch operations of this precision, one entry each in the table of [`ops!`]: a
+//! method of [`Batch`] and a free function of the same name on [`Batch::best`]. Each
+//! operation's work on one vector of records is a [`Rec1`] or [`Rec2`] defined just above the
+//! table by [`work1!`] or [`work2!`], from the kernels of `kernels/`; the checked twins of
+//! `fused.rs` reuse the same work.
+//!
+//! To add an operation: define its work, add its entry (doc comment, signature, a body that
+//! calls [`Batch::map1`] or [`Batch::map2`]), and, if rot-wasm exports it, its row in
+//! rot-wasm's table.
+
+use super::engine::Batch;
+use super::kernels::angle::{DEG_PER_RAD, HALF_RAD_PER_DEG};
+use super::kernels::arc::{align, arc_poly, nlerp_lanes};
+use super::kernels::euler::{euler_from_quat, layout_of, quat_from_half_angles_checked, Layout};
+use super::kernels::matrix::{quat_of_rows, rows_of_quat};
+use super::kernels::quat::{non_canonical, normalize_lanes, quat_mul_lanes, rotate_lanes};
+use super::kernels::rotvec::{
+    axis_angle_lanes, exp_pure_lanes, ln_unit_lanes, quat_from_axis_angle_lanes,
+};
+use super::records::{flat, flat_mut, records, same_records, transpose_if, Records};
+use super::{Quat, Real, Rotation};
+use crate::simd::{Lanes, Rec1, Rec2};
+use crate::{Convention, Error};
+
+/// Padding of partial last vectors: the identity quaternion.
+pub(crate) const IDENTITY: [Real; 4] = [0.0, 0.0, 0.0, 1.0];
+/// Padding: the identity matrix.
+const IDENTITY9: [Real; 9] = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+/// Padding: the zero vector.
+const ZERO3: [Real; 3] = [0.0; 3];
+
+/// Defines the work of a one-input operation on one vector of records ([`Rec1`]): `KI` values
+/// in, `KO` values and a bit mask of flags out.
+macro_rules! work1 {
+    ($name:ident { $($f:ident: $t:ty),* $(,)? }: $ki:literal -> $ko:literal,
+     |$s:ident, $L:ident, $x:pat_param| $body:expr) => {
+        #[derive(Clone, Copy)]
+        pub(crate) struct $name {
+            $(pub(crate) $f: $t,)*
+        }
+        impl Rec1<Real, $ki, $ko> for $name {
+            #[inline(always)]
+            fn call<$L: Lanes<Elem = Real>>(&self, $x: [$L; $ki]) -> ([$L; $ko], u32) {
+                #[allow(unused_variables)]
+                let $s = self;
+                $body
+            }
+        }
+    };
+}
+
+/// Defines the work of a two-input operation on one vector of records of each ([`Rec2`]).
+macro_rules! work2 {
+    ($name:ident { $($f:ident: $t:ty),* $(,)? }: $ka:literal, $kb:literal -> $ko:literal,
+     |$s:ident, $L:ident, $a:pat_param, $b:pat_param| $body:expr) => {
+        #[derive(Clone, Copy)]
+        pub(crate) struct $name {
+            $(pub(crate) $f: $t,)*
+        }
+        impl Rec2<Real, $ka, $kb, $ko> for $name {
+            #[inline(always)]
+            fn call<$L: Lanes<Elem = Real>>(&self, $a: [$L; $ka], $b: [$L; $kb]) -> [$L; $ko] {
+                #[allow(unused_variables)]
+                let $s = self;
+                $body
+            }
+        }
+    };
+}
+
+/// The table of operations: each entry becomes a method of [`Batch`] and a free function of
+/// the same name, with the same documentation, that runs it on [`Batch::best`].
+macro_rules! ops {
+    ($(
+        $(#[$doc:meta])*
+        fn $name:ident $([$($g:ident: $b:ident<$k:literal>),*])? ($s:ident $(, $a:ident: $t:ty)*)
+            -> $r:ty $body:block
+    )*) => {
+        impl Batch {
+            $(
+                $(#[$doc])*
+                pub fn $name $(<$($g: $b<$k>),*>)? ($s $(, $a: $t)*) -> $r $body
+            )*
+        }
+        $(
+            $(#[$doc])*
+            ///
+            #[doc = concat!("On the fastest backend: [`Batch::", stringify!($name), "`] of [`Batch::best`].")]
+            #[inline]
+            pub fn $name $(<$($g: $b<$k>),*>)? ($($a: $t),*) -> $r {
+                Batch::best().$name($($a),*)
+            }
+        )*
+    };
+}
+
+work1!(QuatToMat3 { col: bool }: 4 -> 9, |s, L, q| (transpose_if(s.col, rows_of_quat(q)), 0));
+work1!(Mat3ToQuat { col: bool }: 9 -> 4, |s, L, m| (quat_of_rows(transpose_if(s.col, m)), 0));
+// Flags: the records whose angles are all finite (a whole vector's, or none).
+work1!(EulerToQuat { l: Layout, scale: Real }: 3 -> 4, |s, L, e| {
+    let h = L::splat(s.scale);
+    let (q, finite) = quat_from_half_angles_checked(s.l, [e[0] * h, e[1] * h, e[2] * h]);
+    (q, if finite { u32::MAX } else { 0 })
+});
+// Flags: the gimbal-locked records.
+work1!(QuatToEuler { l: Layout, scale: Real }: 4 -> 3, |s, L, q| {
+    let (a, lock) = euler_from_quat(s.l, q);
+    let k = L::splat(s.scale);
+    ([a[0] * k, a[1] * k, a[2] * k], L::bitmask(lock))
+});
+work2!(QuatMul {}: 4, 4 -> 4, |s, L, a, b| quat_mul_lanes(a, b));
+work1!(QuatMulOne { one: [Real; 4], one_left: bool }: 4 -> 4, |s, L, b| {
+    let one = s.one.map(L::splat);
+    let p = if s.one_left { quat_mul_lanes(one, b) } else { quat_mul_lanes(b, one) };
+    (p, 0)
+});
+work2!(Rotate {}: 4, 3 -> 3, |s, L, q, v| rotate_lanes(q, v));
+work1!(RotateOne { rows: [Real; 9] }: 3 -> 3, |s, L, v| {
+    let m = |i: usize| L::splat(s.rows[i]);
+    let [x, y, z] = v;
+    let row = |r: usize| m(3 * r).mul_add(x, m(3 * r + 1).mul_add(y, m(3 * r + 2) * z));
+    ([row(0), row(1), row(2)], 0)
+});
+work2!(Slerp { t: Real }: 4, 4 -> 4, |s, L, a, b| arc_poly(a, align(a, b), L::splat(s.t)));
+work1!(SlerpManyT { a: [Real; 4], b: [Real; 4] }: 1 -> 4, |s, L, t| {
+    let (a, b) = (s.a.map(L::splat), s.b.map(L::splat));
+    (arc_poly(a, align(a, b), t[0]), 0)
+});
+work2!(Nlerp { t: Real }: 4, 4 -> 4, |s, L, a, b| {
+    let (u, degenerate) = nlerp_lanes(a, align(a, b), L::splat(s.t));
+    [
+        L::select(degenerate, a[0], u[0]),
+        L::select(degenerate, a[1], u[1]),
+        L::select(degenerate, a[2], u[2]),
+        L::select(degenerate, a[3], u[3]),
+    ]
+});
+work1!(RotvecToQuat {}: 3 -> 4, |s, L, v| {
+    let half = L::splat(0.5);
+    (exp_pure_lanes([v[0] * half, v[1] * half, v[2] * half]), 0)
+});
+work1!(QuatToRotvec {}: 4 -> 3, |s, L, q| {
+    let flip = non_canonical(q);
+    let two = L::splat(2.0);
+    let h = ln_unit_lanes(q.map(|c| c.neg_if(flip)));
+    ([h[0] * two, h[1] * two, h[2] * two], 0)
+});
+work2!(AxisAngleToQuat {}: 3, 1 -> 4, |s, L, axis, angle| {
+    quat_from_axis_angle_lanes(axis, angle[0])
+});
+work1!(QuatToAxisAngle {}: 4 -> 4, |s, L, q| (axis_angle_lanes(q), 0));
+work1!(SinCos {}: 1 -> 2, |s, L, x| {
+    let (sin, cos) = x[0].sin_cos();
+    ([sin, cos], 0)
+});
+work2!(Atan2 {}: 1, 1 -> 1, |s, L, y, x| [y[0].atan2(x[0])]);
+// Flags: the zero or non-finite quaternions.
+work1!(Normalize {}: 4 -> 4, |s, L, q| {
+    let (u, bad) = normalize_lanes(q);
+    (u, L::bitmask(bad))
+});
+
+ops! {
+    /// The rotation matrices of unit quaternions (as [`Rotation::to_matrix`]), row-major
+    /// (`Mat3` elements: glam's column-major).
+    ///
+    /// Assumes unit quaternions (within a few ulp, as a [`Rotation`] stores them; use
+    /// [`Batch::normalize`] first otherwise); garbage in, garbage out, never a panic.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one matrix per quaternion.
+    fn quat_to_mat3[Q: Records<4>, M: Records<9>](self, q: &[Q], out: &mut [M])
+        -> Result<(), Error>
+    {
+        let work = QuatToMat3 { col: M::COL_MAJOR };
+        self.map1(work, IDENTITY, q, out, None).map(drop)
+    }
+
+    /// As [`Batch::quat_to_mat3`], writing each matrix column-major (as WebGL, glam and
+    /// gl-matrix store them).
+    ///
+    /// # Errors
+    /// As [`Batch::quat_to_mat3`].
+    fn quat_to_mat3_colmajor[Q: Records<4>, M: Records<9>](self, q: &[Q], out: &mut [M])
+        -> Result<(), Error>
+    {
+        self.map1(QuatToMat3 { col: true }, IDENTITY, q, out, None).map(drop)
+    }
+
+    /// The quaternions (`w ≥ 0`) of rotation matrices, row-major (`Mat3` elements: glam's
+    /// column-major), by the largest-pivot method as [`Rotation::from_matrix_unchecked`].
+    ///
+    /// No checks: a matrix that is not a rotation gives a meaningless (unit) quaternion; use
+    /// [`Rotation::from_matrix`] per element to validate input.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one quaternion per matrix.
+    fn mat3_to_quat[M: Records<9>, Q: Records<4>](self, m: &[M], out: &mut [Q])
+        -> Result<(), Error>
+    {
+        let work = Mat3ToQuat { col: M::COL_MAJOR };
+        self.map1(work, IDENTITY9, m, out, None).map(drop)
+    }
+
+    /// As [`Batch::mat3_to_quat`], reading each matrix column-major.
+    ///
+    /// # Errors
+    /// As [`Batch::mat3_to_quat`].
+    fn mat3_colmajor_to_quat[M: Records<9>, Q: Records<4>](self, m: &[M], out: &mut [Q])
+        -> Result<(), Error>
+    {
+        self.map1(Mat3ToQuat { col: true }, IDENTITY9, m, out, None).map(drop)
+    }
+
+    /// The quaternions of Euler angles (radians, in the order the axes are named), as
+    /// [`Rotation::from_euler_unchecked`]: any of the 24 conventions.
+    ///
+    /// Non-finite angles give non-finite quaternions (no check, no panic).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one quaternion per triple of angles.
+    fn euler_to_quat[E: Records<3>, Q: Records<4>](
+        self, convention: Convention, angles: &[E], out: &mut [Q]
+    ) -> Result<(), Error> {
+        self.euler_to_quat_finite(convention, angles, out, 0.5).map(drop)
+    }
+
+    /// As [`Batch::euler_to_quat`], angles in degrees.
+    ///
+    /// # Errors
+    /// As [`Batch::euler_to_quat`].
+    fn euler_degrees_to_quat[E: Records<3>, Q: Records<4>](
+        self, convention: Convention, angles: &[E], out: &mut [Q]
+    ) -> Result<(), Error> {
+        self.euler_to_quat_finite(convention, angles, out, HALF_RAD_PER_DEG).map(drop)
+    }
+
+    /// The canonical Euler angles (radians) of quaternions in `convention`, as
+    /// [`Rotation::to_euler`] (Bernardes & Viollet, the same gimbal-lock rule: at lock the
+    /// third angle is 0). Returns how many were gimbal-locked.
+    ///
+    /// Scale-invariant: non-unit quaternions get the angles of their direction.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one triple per quaternion.
+    fn quat_to_euler[Q: Records<4>, E: Records<3>](
+        self, convention: Convention, q: &[Q], out: &mut [E]
+    ) -> Result<usize, Error> {
+        let work = QuatToEuler { l: layout_of(convention), scale: 1.0 };
+        self.map1(work, IDENTITY, q, out, None)
+    }
+
+    /// As [`Batch::quat_to_euler`], also setting `gimbal_lock[i]` for each locked rotation.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one triple and `gimbal_lock` one flag per
+    /// quaternion.
+    fn quat_to_euler_with_flags[Q: Records<4>, E: Records<3>](
+        self, convention: Convention, q: &[Q], out: &mut [E], gimbal_lock: &mut [bool]
+    ) -> Result<usize, Error> {
+        let work = QuatToEuler { l: layout_of(convention), scale: 1.0 };
+        self.map1(work, IDENTITY, q, out, Some(gimbal_lock))
+    }
+
+    /// As [`Batch::quat_to_euler`], angles in degrees.
+    ///
+    /// # Errors
+    /// As [`Batch::quat_to_euler`].
+    fn quat_to_euler_degrees[Q: Records<4>, E: Records<3>](
+        self, convention: Convention, q: &[Q], out: &mut [E]
+    ) -> Result<usize, Error> {
+        let work = QuatToEuler { l: layout_of(convention), scale: DEG_PER_RAD };
+        self.map1(work, IDENTITY, q, out, None)
+    }
+
+    /// Pairwise quaternion products `out[i] = a[i] · b[i]` (`b[i]` applied first).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless the three slices hold as many quaternions.
+    fn quat_mul[A: Records<4>, B: Records<4>, Q: Records<4>](
+        self, a: &[A], b: &[B], out: &mut [Q]
+    ) -> Result<(), Error> {
+        self.map2(QuatMul {}, (IDENTITY, IDENTITY), a, b, out)
+    }
+
+    /// One quaternion times many: `out[i] = a · b[i]`.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds as many quaternions as `b`.
+    fn quat_mul_one_many[B: Records<4>, Q: Records<4>](self, a: Quat, b: &[B], out: &mut [Q])
+        -> Result<(), Error>
+    {
+        let work = QuatMulOne { one: a.to_array(), one_left: true };
+        self.map1(work, IDENTITY, b, out, None).map(drop)
+    }
+
+    /// Many quaternions times one: `out[i] = a[i] · b`.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds as many quaternions as `a`.
+    fn quat_mul_many_one[A: Records<4>, Q: Records<4>](self, a: &[A], b: Quat, out: &mut [Q])
+        -> Result<(), Error>
+    {
+        let work = QuatMulOne { one: b.to_array(), one_left: false };
+        self.map1(work, IDENTITY, a, out, None).map(drop)
+    }
+
+    /// Rotates vectors pairwise: `out[i] = q[i] v[i] q[i]*` (unit quaternions assumed).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless the three slices hold as many records.
+    fn rotate[Q: Records<4>, V: Records<3>, W: Records<3>](
+        self, q: &[Q], v: &[V], out: &mut [W]
+    ) -> Result<(), Error> {
+        self.map2(Rotate {}, (IDENTITY, ZERO3), q, v, out)
+    }
+
+    /// Rotates many vectors by one rotation: `out[i] = R v[i]` (through its matrix).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds as many vectors as `v`.
+    fn rotate_one[V: Records<3>, W: Records<3>](self, r: Rotation, v: &[V], out: &mut [W])
+        -> Result<(), Error>
+    {
+        let work = RotateOne { rows: rows_of_quat::<Real>(r.to_quat().to_array()) };
+        self.map1(work, ZERO3, v, out, None).map(drop)
+    }
+
+    /// Pairwise slerp at one `t`, as [`Rotation::slerp`] (the short way; Eberly's polynomial
+    /// for `t` in `[0, 1]`, trigonometry per element outside it). Unit quaternions assumed.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless the three slices hold as many quaternions.
+    fn slerp[A: Records<4>, B: Records<4>, Q: Records<4>](
+        self, a: &[A], b: &[B], t: Real, out: &mut [Q]
+    ) -> Result<(), Error> {
+        if (0.0..=1.0).contains(&t) {
+            return self.map2(Slerp { t }, (IDENTITY, IDENTITY), a, b, out);
+        }
+        same_records(a, b, out)?;
+        let (a, b, out) = (flat(a), flat(b), flat_mut(out));
+        let pairs = a.chunks_exact(4).zip(b.chunks_exact(4));
+        for ((a, b), o) in pairs.zip(out.chunks_exact_mut(4)) {
+            let r = |c: &[Real]| Rotation::from_quat_unchecked(Quat::from_slice(c));
+            o.copy_from_slice(&r(a).slerp(r(b), t).to_xyzw());
+        }
+        Ok(())
+    }
+
+    /// One pair at many `t`: `out[i] = a.slerp(b, t[i])`, as [`Rotation::slerp`].
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one quaternion per `t`.
+    fn slerp_many_t[Q: Records<4>](self, a: Rotation, b: Rotation, t: &[Real], out: &mut [Q])
+        -> Result<(), Error>
+    {
+        let work = SlerpManyT { a: a.to_xyzw(), b: b.to_xyzw() };
+        self.map1(work, [0.0], t, out, None)?;
+        // Outside [0, 1] (and NaN): the per-element trigonometric path.
+        for (t, o) in t.iter().zip(flat_mut(out).chunks_exact_mut(4)) {
+            if !(0.0..=1.0).contains(t) {
+                o.copy_from_slice(&a.slerp(b, *t).to_xyzw());
+            }
+        }
+        Ok(())
+    }
+
+    /// Pairwise normalised linear interpolation at one `t`, as [`Rotation::nlerp`].
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless the three slices hold as many quaternions.
+    fn nlerp[A: Records<4>, B: Records<4>, Q: Records<4>](
+        self, a: &[A], b: &[B], t: Real, out: &mut [Q]
+    ) -> Result<(), Error> {
+        if t.is_finite() {
+            return self.map2(Nlerp { t }, (IDENTITY, IDENTITY), a, b, out);
+        }
+        same_records(a, b, out)?;
+        flat_mut(out).copy_from_slice(flat(a));
+        Ok(())
+    }
+
+    /// The quaternions of rotation vectors (radians), as [`Rotation::from_rotvec_unchecked`]
+    /// (Grassia's series for tiny angles).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one quaternion per vector.
+    fn rotvec_to_quat[V: Records<3>, Q: Records<4>](self, v: &[V], out: &mut [Q])
+        -> Result<(), Error>
+    {
+        self.map1(RotvecToQuat {}, ZERO3, v, out, None).map(drop)
+    }
+
+    /// The rotation vectors (`|v| ≤ π`) of unit quaternions, as [`Rotation::to_rotvec`].
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one vector per quaternion.
+    fn quat_to_rotvec[Q: Records<4>, V: Records<3>](self, q: &[Q], out: &mut [V])
+        -> Result<(), Error>
+    {
+        self.map1(QuatToRotvec {}, IDENTITY, q, out, None).map(drop)
+    }
+
+    /// The quaternions of unit axes and angles (radians), as
+    /// [`Rotation::from_axis_angle_unchecked`].
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless the slices hold as many axes, angles and quaternions.
+    fn axis_angle_to_quat[V: Records<3>, Q: Records<4>](
+        self, axes: &[V], angles: &[Real], out: &mut [Q]
+    ) -> Result<(), Error> {
+        self.map2(AxisAngleToQuat {}, ([1.0, 0.0, 0.0], [0.0]), axes, angles, out)
+    }
+
+    /// The unit axes and angles (in `[0, π]`) of unit quaternions, as
+    /// [`Rotation::to_axis_angle`] (the identity gives `+x` and 0). `out[i]` is
+    /// `[axis_x, axis_y, axis_z, angle]`.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one record of 4 per quaternion.
+    fn quat_to_axis_angle[Q: Records<4>, A: Records<4>](self, q: &[Q], out: &mut [A])
+        -> Result<(), Error>
+    {
+        self.map1(QuatToAxisAngle {}, IDENTITY, q, out, None).map(drop)
+    }
+
+    /// Quaternions scaled to unit length, as [`Rotation::from_quat`] (robust for huge and
+    /// subnormal components; already-unit ones kept bit for bit). Zero and non-finite
+    /// quaternions give NaN; returns how many there were.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds as many quaternions as `q`.
+    fn normalize[Q: Records<4>, P: Records<4>](self, q: &[Q], out: &mut [P])
+        -> Result<usize, Error>
+    {
+        self.map1(Normalize {}, IDENTITY, q, out, None)
+    }
+
+    /// `[sin x, cos x]` of each `x`: the polynomial of the SIMD lanes (scalar backend: the
+    /// standard library's, or `libm`'s): within 1 ulp for `|x| ≤ 16` (f32: 2.2 ulp, 5.1e-8
+    /// absolute, anywhere); see [`crate::batch`].
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one pair per `x`.
+    fn sin_cos[S: Records<2>](self, x: &[Real], out: &mut [S]) -> Result<(), Error> {
+        self.map1(SinCos {}, [0.0], x, out, None).map(drop)
+    }
+
+    /// `atan2(y[i], x[i])` in `[−π, π]`: the polynomial of the SIMD lanes (scalar backend: the
+    /// standard library's, or `libm`'s), within 1.42 ulp (f32) / 1 ulp (f64); see
+    /// [`crate::batch`]. Infinite arguments give NaN on the vector backends.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless the three slices are equally long.
+    fn atan2(self, y: &[Real], x: &[Real], out: &mut [Real]) -> Result<(), Error> {
+        self.map2(Atan2 {}, ([0.0], [1.0]), y, x, out)
+    }
+}
+
+impl Batch {
+    /// Euler → quaternion (angles times `scale` are the half angles), and whether every angle
+    /// is finite: the work of [`Batch::euler_to_quat`] and of `fused::euler_to_quat`.
+    ///
+    /// # Errors
+    /// As [`Batch::euler_to_quat`].
+    #[inline(always)]
+    pub(crate) fn euler_to_quat_finite<E: Records<3>, Q: Records<4>>(
+        self,
+        convention: Convention,
+        angles: &[E],
+        out: &mut [Q],
+        scale: Real,
+    ) -> Result<bool, Error> {
+        let n = records(angles)?;
+        let work = EulerToQuat {
+            l: layout_of(convention),
+            scale,
+        };
+        Ok(self.map1(work, ZERO3, angles, out, None)? == n)
+    }
+}
