@@ -321,19 +321,20 @@ macro_rules! checks {
                 out
             }
 
-            /// The determinant of M (row-major `mf`) with its columns scaled to unit length.
-            fn unit_column_det(mf: &[f64; 9]) -> f64 {
-                let d = dmat(mf);
-                let unit = |v: DVec3| {
-                    let big = v.abs().max_element();
-                    if big == 0.0 {
-                        DVec3::ZERO
-                    } else {
-                        (v / big).normalize()
-                    }
-                };
-                let (a, b, c) = (unit(d.x_axis), unit(d.y_axis), unit(d.z_axis));
-                a.dot(b.cross(c))
+            /// The reciprocal condition number `|det| / (|M|_F |cof M|_F)` of M (row-major `mf`)
+            /// scaled by its largest entry, and that determinant: rot-core's one singularity
+            /// rule, computed here in f64 (0 for a zero or non-finite M).
+            fn rcond_det(mf: &[f64; 9], det: f64) -> (f64, f64) {
+                let sc = max_abs(mf);
+                if !(finite(mf) && sc > 0.0) {
+                    return (0.0, det);
+                }
+                let d = dmat(&mf.map(|e| e / sc));
+                let (a, b, c) = (d.x_axis, d.y_axis, d.z_axis);
+                let cof = DMat3::from_cols(b.cross(c), c.cross(a), a.cross(b));
+                let fro = |m: DMat3| norm(&m.to_cols_array());
+                let rc = d.determinant().abs() / (fro(d) * fro(cof));
+                (if rc.is_nan() { 0.0 } else { rc }, d.determinant())
             }
 
             fn with_tolerance(m: &[Real; 9], mf: &[f64; 9], tol: Real, dev: f64, det: f64) {
@@ -352,16 +353,20 @@ macro_rules! checks {
                         );
                     }
                     // Whether M is singular, and the sign of det M when it is nearly so, are
-                    // decided on M with unit columns (its determinant is at most 1 in size).
+                    // decided by the one rule (the reciprocal condition number).
                     Err(Error::Reflection) => {
-                        assert!(det < 0.0 || unit_column_det(mf) < 0.0, "{mf:?}")
+                        let (rcond, det) = rcond_det(mf, det);
+                        assert!(det < 0.0 || rcond <= NEAR_SINGULAR * T.eps, "{mf:?}")
                     }
-                    // MᵀM − I of a singular M has the eigenvalue −1: an entry ≥ 1/3.
-                    Err(Error::Singular) => assert!(
-                        tf >= 1.0 / 3.0
-                            && unit_column_det(mf).abs() <= 8.0 * T.eps + 8.0 * f64::EPSILON,
-                        "{mf:?} tol {tf:e}"
-                    ),
+                    // Only a tolerance near 1/3 or above lets a nearly singular M through
+                    // (MᵀM − I of a singular M has the eigenvalue −1: an entry ≥ 1/3).
+                    Err(Error::Singular) => {
+                        let (rcond, _) = rcond_det(mf, det);
+                        assert!(
+                            tf >= 0.3 && rcond <= NEAR_SINGULAR * T.eps,
+                            "{mf:?} tol {tf:e}: rcond {rcond:e} called singular"
+                        )
+                    }
                     Err(e) => panic!("from_matrix_with_tolerance: unexpected {e:?}"),
                     Ok(r) => {
                         assert!(tf >= 0.0 && (dev <= tf * (1.0 + 1e-9) || dev.is_nan()));
@@ -386,19 +391,7 @@ macro_rules! checks {
                 det: f64,
             ) -> Option<[f64; 4]> {
                 let res = Rotation::from_matrix_orthonormalize(mat(m));
-                // The reciprocal condition number |det| / (|M|_F |cof M|_F), on M scaled by
-                // its largest entry (as rot-core computes it, but in f64).
-                let sc = max_abs(mf);
-                let (rcond, det) = if finite(mf) && sc > 0.0 {
-                    let d = dmat(&mf.map(|e| e / sc));
-                    let (a, b, c) = (d.x_axis, d.y_axis, d.z_axis);
-                    let cof = DMat3::from_cols(b.cross(c), c.cross(a), a.cross(b));
-                    let fro = |m: DMat3| norm(&m.to_cols_array());
-                    let rc = d.determinant().abs() / (fro(d) * fro(cof));
-                    (if rc.is_nan() { 0.0 } else { rc }, d.determinant())
-                } else {
-                    (0.0, det)
-                };
+                let (rcond, det) = rcond_det(mf, det);
                 match res {
                     Err(Error::NonFinite) => {
                         assert!(!finite(mf));

@@ -3,11 +3,25 @@
 //! These are also re-exported at the crate root, so `rot_core::Rotation` is
 //! `rot_core::f32::Rotation`. The source is shared with [`crate::f64`](mod@crate::f64); see `lib.rs`.
 
-/// The scalar type of this precision, so code can be written once for both.
-pub type Real = f32;
 pub(crate) use core::f32::consts;
+/// The scalar type of this precision (`f32`), so code can be written once for both.
+pub use core::primitive::f32 as Real;
 /// glam's types of this precision (`Quat`, `Vec3`, ... are `DQuat`, `DVec3`, ... in `f64`).
 pub use glam::{Mat2, Mat3, Mat4, Quat, Vec2, Vec3, Vec4};
+
+/// The values of the public constants of this precision, as literals, so that the
+/// documentation shows the number (`Rotation::ORTHONORMAL_TOLERANCE`, ...).
+macro_rules! public_value {
+    (ORTHONORMAL_TOLERANCE) => {
+        1e-5
+    };
+    (BASIS_TOLERANCE) => {
+        1e-5
+    };
+    (GIMBAL_LOCK_THRESHOLD) => {
+        4.768_371_6e-7 // 4·ε
+    };
+}
 
 /// Precision-specific tolerances and thresholds used by the shared algorithms.
 pub(crate) mod params {
@@ -18,22 +32,9 @@ pub(crate) mod params {
     /// the series are exact to rounding, while the closed forms used above the cutoff stay
     /// accurate far below it (their squares underflow only near 1e-19).
     pub const SMALL_ANGLE_SERIES_CUTOFF: Real = 3.125e-2;
-    /// Default `from_matrix` tolerance on `max |MᵀM − I|`: about 80 ulp of 1.
-    pub const ORTHONORMAL_TOLERANCE: Real = 1e-5;
-    /// Default tolerance on the length and mutual dot products of a basis.
-    pub const BASIS_TOLERANCE: Real = 1e-5;
-    /// Gimbal-lock threshold of `to_euler` (radians): the middle Euler angle is reported locked
-    /// when it is within `4·ε` of its singularity (`±π/2` Tait-Bryan, `0`/`π` proper).
-    ///
-    /// Why `4·ε`: the part of the quaternion that separates the first from the third angle has
-    /// size `sin(δ/2) ≈ δ/2` at distance `δ` from the singularity, while every component of a
-    /// stored unit quaternion (e.g. one built by `from_euler` from `FRAC_PI_2`, itself `0.4·ε`
-    /// away from `π/2` in `f32`) carries rounding of ~`ε/2` to `ε`. At `δ ≤ 4ε` that part is at
-    /// most ~2ε, so its phase (the separation) is rounding noise, and exact-lock inputs built in
-    /// any convention land here (measured worst `δ` of such inputs: `0.73ε`). Setting the
-    /// third angle to 0 there moves the rebuilt rotation by at most `δ ≤ 4ε` rad (within the
-    /// accuracy target); anywhere above it the angles are computed, not forced.
-    pub const GIMBAL_LOCK_THRESHOLD: Real = 4.0 * Real::EPSILON;
+    /// See `EulerAngles::GIMBAL_LOCK_THRESHOLD`, where the choice is explained.
+    pub const GIMBAL_LOCK_THRESHOLD: Real = public_value!(GIMBAL_LOCK_THRESHOLD);
+    const _: () = assert!(GIMBAL_LOCK_THRESHOLD == 4.0 * Real::EPSILON);
     /// Slerp polynomial (see `interp.rs`): `u_i`, `v_i` of the factors `u_i s² − v_i`,
     /// `i = 1..=5`. Terms 1..=3 are the exact Taylor coefficients `1/(i(2i+1))`, `i/(2i+1)`;
     /// terms 4 and 5 were refit (minimax over `s ∈ [0, 1]`, half-arc `φ ∈ [0, π/4]`): the

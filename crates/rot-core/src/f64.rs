@@ -3,14 +3,28 @@
 //! The same API as the crate root, where the `f32` versions live; the source is shared (see
 //! `lib.rs`), so the two can never drift apart.
 
-/// The scalar type of this precision, so code can be written once for both.
-pub type Real = f64;
 pub(crate) use core::f64::consts;
+/// The scalar type of this precision (`f64`), so code can be written once for both.
+pub use core::primitive::f64 as Real;
 /// glam's types of this precision (`Quat`, `Vec3`, ... are `DQuat`, `DVec3`, ... in `f64`).
 pub use glam::{
     DMat2 as Mat2, DMat3 as Mat3, DMat4 as Mat4, DQuat as Quat, DVec2 as Vec2, DVec3 as Vec3,
     DVec4 as Vec4,
 };
+
+/// The values of the public constants of this precision, as literals, so that the
+/// documentation shows the number (`Rotation::ORTHONORMAL_TOLERANCE`, ...).
+macro_rules! public_value {
+    (ORTHONORMAL_TOLERANCE) => {
+        1e-6
+    };
+    (BASIS_TOLERANCE) => {
+        1e-6
+    };
+    (GIMBAL_LOCK_THRESHOLD) => {
+        8.881_784_197_001_252e-16 // 4·ε
+    };
+}
 
 /// Precision-specific tolerances and thresholds used by the shared algorithms.
 pub(crate) mod params {
@@ -21,22 +35,9 @@ pub(crate) mod params {
     /// the series are exact to rounding, while the closed forms used above the cutoff stay
     /// accurate far below it (their squares underflow only near 1e-154).
     pub const SMALL_ANGLE_SERIES_CUTOFF: Real = 9.765_625e-4;
-    /// Default `from_matrix` tolerance on `max |MᵀM − I|`: far above rounding, for matrices typed with ~7 digits.
-    pub const ORTHONORMAL_TOLERANCE: Real = 1e-6;
-    /// Default tolerance on the length and mutual dot products of a basis.
-    pub const BASIS_TOLERANCE: Real = 1e-6;
-    /// Gimbal-lock threshold of `to_euler` (radians): the middle Euler angle is reported locked
-    /// when it is within `4·ε` of its singularity (`±π/2` Tait-Bryan, `0`/`π` proper).
-    ///
-    /// Why `4·ε`: the part of the quaternion that separates the first from the third angle has
-    /// size `sin(δ/2) ≈ δ/2` at distance `δ` from the singularity, while every component of a
-    /// stored unit quaternion (e.g. one built by `from_euler` from `FRAC_PI_2`, itself `0.4·ε`
-    /// away from `π/2` in `f32`) carries rounding of ~`ε/2` to `ε`. At `δ ≤ 4ε` that part is at
-    /// most ~2ε, so its phase (the separation) is rounding noise, and exact-lock inputs built in
-    /// any convention land here (measured worst `δ` of such inputs: `0.73ε`). Setting the
-    /// third angle to 0 there moves the rebuilt rotation by at most `δ ≤ 4ε` rad (within the
-    /// accuracy target); anywhere above it the angles are computed, not forced.
-    pub const GIMBAL_LOCK_THRESHOLD: Real = 4.0 * Real::EPSILON;
+    /// See `EulerAngles::GIMBAL_LOCK_THRESHOLD`, where the choice is explained.
+    pub const GIMBAL_LOCK_THRESHOLD: Real = public_value!(GIMBAL_LOCK_THRESHOLD);
+    const _: () = assert!(GIMBAL_LOCK_THRESHOLD == 4.0 * Real::EPSILON);
     /// Slerp polynomial (see `interp.rs`): `u_i`, `v_i` of the factors `u_i s² − v_i`,
     /// `i = 1..=16`: the exact Taylor coefficients `1/(i(2i+1))`, `i/(2i+1)`, the last pair
     /// scaled by [`MU16`] (Eberly's end correction, refit for the half arc `φ ∈ [0, π/4]`):

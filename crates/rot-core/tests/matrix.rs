@@ -568,10 +568,11 @@ macro_rules! matrix_tests {
                     }
                 }
                 // With an infinite tolerance: refused if the deviation overflows even in f64
-                // (f64 input), else converted (a unit quaternion, meaningless for this input).
+                // (f64 input), else singular by the crate's one rule (its singular values are
+                // `big·√2, big·√2, 1`: a reciprocal condition number far below 8ε).
                 match Rotation::from_matrix_with_tolerance(m, R::INFINITY) {
                     Err(Error::NotOrthonormal { deviation }) => assert_eq!(deviation, f64::INFINITY),
-                    Ok(r) => assert!((r.to_quat().length() - 1.0).abs() <= 2.0 * R::EPSILON),
+                    Err(Error::Singular) => assert_eq!(core::mem::size_of::<R>(), 4),
                     other => panic!("{other:?}"),
                 }
                 // The same columns with a large third column: R_z(−45°) times a diagonal scale.

@@ -34,7 +34,7 @@
 
 use super::kernels::angle::{DEG_PER_RAD, HALF_RAD_PER_DEG};
 use super::kernels::euler::{euler_from_quat, layout_of, quat_from_half_angles};
-use super::{params, Quat, Real, Rotation};
+use super::{Quat, Real, Rotation};
 use crate::{Convention, Error};
 
 /// Euler angles as returned by [`Rotation::to_euler`]: canonical angles and the gimbal flag.
@@ -71,7 +71,17 @@ impl EulerAngles {
     /// Below it the first and third angles cannot be told apart at working precision, and
     /// setting the third one to 0 changes the rotation by at most this angle. Above it they
     /// are separated, and the returned angles rebuild the rotation to working precision.
-    pub const GIMBAL_LOCK_THRESHOLD: Real = params::GIMBAL_LOCK_THRESHOLD;
+    ///
+    /// Why `4·ε`: the part of the quaternion that separates the first from the third angle has
+    /// size `sin(δ/2) ≈ δ/2` at distance `δ` from the singularity, while every component of a
+    /// stored unit quaternion (e.g. one built by `from_euler` from `FRAC_PI_2`, itself `0.4·ε`
+    /// away from `π/2` in `f32`) carries rounding of ~`ε/2` to `ε`. At `δ ≤ 4ε` that part is at
+    /// most ~2ε, so its phase (the separation) is rounding noise, and exact-lock inputs built in
+    /// any convention land here (measured worst `δ` of such inputs: `0.73ε`, `tests/euler.rs`).
+    /// Setting the third angle to 0 there moves the rebuilt rotation by at most `δ ≤ 4ε` rad;
+    /// anywhere above it the angles are computed, not forced. Every other mention of the
+    /// threshold (the batch kernels, the CLI, the JS package) refers to this one.
+    pub const GIMBAL_LOCK_THRESHOLD: Real = public_value!(GIMBAL_LOCK_THRESHOLD);
 }
 
 /// `Err(NonFinite)` unless all three angles are finite.

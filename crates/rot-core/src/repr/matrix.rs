@@ -117,21 +117,38 @@ fn gram_deviation(a: Vec3, b: Vec3, c: Vec3) -> f64 {
     worst
 }
 
-/// The determinant of `m` with each column scaled to unit length, in `f64`: the sign of
-/// `det m`, and how far `m` is from singular whatever the lengths of its columns (no overflow
-/// or underflow for any finite input; a zero column gives 0).
-fn unit_column_det(m: Mat3) -> f64 {
-    let unit = |v: Vec3| {
-        let v = glam::DVec3::new(to_f64(v.x), to_f64(v.y), to_f64(v.z));
-        let big = v.abs().max_element();
-        if big == 0.0 {
-            glam::DVec3::ZERO
-        } else {
-            (v / big).normalize()
-        }
-    };
-    let (a, b, c) = (unit(m.x_axis), unit(m.y_axis), unit(m.z_axis));
-    a.dot(b.cross(c))
+/// The crate's one singularity rule for 3x3 matrices: whether `det m` is positive, or
+/// [`Error::Singular`] when `m` is singular to working precision.
+///
+/// `m` is first divided by its largest entry (so nothing overflows or underflows), giving `x`;
+/// the test is the reciprocal condition number `|det x| / (‖x‖_F ‖cof x‖_F)` (1/3 for a
+/// rotation matrix, 0 for a singular one, independent of the scale of `m`) against `8ε`: at or
+/// below it not even the sign of the determinant is reliable, since the determinant and the
+/// cofactors of a nearly rank-deficient matrix lose most of their digits. The zero matrix, and
+/// any `m` whose estimate is NaN, are singular. `m` must be finite.
+///
+/// Both [`Rotation::from_matrix_with_tolerance`] (when a tolerance of 1/3 or more lets a
+/// nearly singular matrix through its orthonormality test) and
+/// [`Rotation::from_matrix_orthonormalize`] decide with it; it returns `x` and its cofactor
+/// matrix and determinant for the latter's use.
+fn determinant_sign(m: Mat3) -> Result<(bool, Mat3, Real), Error> {
+    let scale = m
+        .x_axis
+        .abs()
+        .max_element()
+        .max(m.y_axis.abs().max_element())
+        .max(m.z_axis.abs().max_element());
+    if scale == 0.0 {
+        return Err(Error::Singular);
+    }
+    // Division (not multiplication by 1/scale, which overflows for subnormal scales).
+    let x = Mat3::from_cols(m.x_axis / scale, m.y_axis / scale, m.z_axis / scale);
+    let (cof, det) = cofactor_det(x);
+    let rcond = math::abs(det) / math::sqrt(frobenius_sq(x) * frobenius_sq(cof));
+    if rcond.is_nan() || rcond <= 8.0 * Real::EPSILON {
+        return Err(Error::Singular);
+    }
+    Ok((det > 0.0, x, det))
 }
 
 /// The row-major entries of a glam (column-major) matrix.
@@ -223,9 +240,12 @@ impl Rotation {
     ///
     /// # Errors
     /// As [`Rotation::from_matrix`], and [`Error::OutOfRange`] if `tolerance` is negative or
-    /// NaN. [`Error::Singular`] for a singular `M`: the determinant of `M` with its columns
-    /// scaled to unit length within 8ε of 0 (possible only with a tolerance of 1/3 or more:
-    /// `MᵀM − I` of a singular `M` has the eigenvalue −1, so an entry of at least 1/3).
+    /// NaN. [`Error::Singular`] for a matrix that is singular to working precision, by the
+    /// crate's one rule (its reciprocal condition number `|det x| / (‖x‖_F ‖cof x‖_F)`, for `m`
+    /// scaled to a largest entry of 1, at most `8ε`; the same rule as
+    /// [`Rotation::from_matrix_orthonormalize`]). Only a tolerance of 1/3 or more lets such a
+    /// matrix through the orthonormality test (`MᵀM − I` of a singular `M` has the eigenvalue
+    /// −1, so an entry of at least 1/3).
     pub fn from_matrix_with_tolerance(m: Mat3, tolerance: Real) -> Result<Rotation, Error> {
         if !m.is_finite() {
             return Err(Error::NonFinite);
@@ -241,18 +261,9 @@ impl Rotation {
             return Err(Error::NotOrthonormal { deviation });
         }
         // Below a tolerance of 1/3 every eigenvalue of MᵀM is at least 1 − 3·deviation > 0
-        // (Gershgorin), so `det M` is far from 0 and its sign is sure. Above, rounding can flip
-        // the sign of a nearly singular determinant: the column-normalised one decides, and
-        // within 8ε of 0 the matrix is singular.
-        let det = if to_f64(tolerance) < 1.0 / 3.0 {
-            to_f64(m.determinant())
-        } else {
-            unit_column_det(m)
-        };
-        if math::abs(det) <= 8.0 * to_f64(Real::EPSILON) {
-            return Err(Error::Singular);
-        }
-        if det < 0.0 {
+        // (Gershgorin), so M is far from singular and the sign of its determinant is sure;
+        // a larger tolerance can let a nearly singular M through, which the one rule refuses.
+        if !determinant_sign(m)?.0 {
             return Err(Error::Reflection);
         }
         // The same arithmetic as `from_matrix_unchecked` (so the two agree bit for bit); a
@@ -313,23 +324,8 @@ impl Rotation {
         if !m.is_finite() {
             return Err(Error::NonFinite);
         }
-        let scale = m
-            .x_axis
-            .abs()
-            .max_element()
-            .max(m.y_axis.abs().max_element())
-            .max(m.z_axis.abs().max_element());
-        if scale == 0.0 {
-            return Err(Error::Singular);
-        }
-        // Division (not multiplication by 1/scale, which overflows for subnormal scales).
-        let x = Mat3::from_cols(m.x_axis / scale, m.y_axis / scale, m.z_axis / scale);
-        let (cof, det) = cofactor_det(x);
-        let rcond = math::abs(det) / math::sqrt(frobenius_sq(x) * frobenius_sq(cof));
-        if rcond.is_nan() || rcond <= 8.0 * Real::EPSILON {
-            return Err(Error::Singular);
-        }
-        if det < 0.0 {
+        let (positive, x, _) = determinant_sign(m)?;
+        if !positive {
             return Err(Error::Reflection);
         }
         let q = davenport_quat(x);

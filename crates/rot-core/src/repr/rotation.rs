@@ -46,11 +46,11 @@ impl Rotation {
 
     /// The largest deviation `max |MᵀM − I|` that [`Rotation::from_matrix`] accepts
     /// (`1e-5` in `f32`, `1e-6` in `f64`).
-    pub const ORTHONORMAL_TOLERANCE: Real = super::params::ORTHONORMAL_TOLERANCE;
+    pub const ORTHONORMAL_TOLERANCE: Real = public_value!(ORTHONORMAL_TOLERANCE);
 
     /// The largest deviation of lengths from 1 and of mutual dot products from 0 that
     /// [`Rotation::from_basis`] accepts (`1e-5` in `f32`, `1e-6` in `f64`).
-    pub const BASIS_TOLERANCE: Real = super::params::BASIS_TOLERANCE;
+    pub const BASIS_TOLERANCE: Real = public_value!(BASIS_TOLERANCE);
 
     /// The identity rotation.
     #[inline]
