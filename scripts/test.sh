@@ -48,6 +48,9 @@ bash scripts/firmware.sh test
 step "docs"
 RUSTDOCFLAGS="-D warnings" cargo doc -p rot-core --no-deps --all-features
 
+step "public API: crates/rot-core/public-api.txt matches the code (else: bash scripts/public-api.sh update)"
+bash scripts/public-api.sh check
+
 step "cargo package"
 cargo package -p rot-core --allow-dirty --quiet
 
