@@ -19,13 +19,20 @@ What is listed, each with its full path:
 An item appears at the path a user names it by. An item declared in a private module and
 re-exported (`pub use rotation::*`) appears where it is re-exported; a re-export of a whole
 public module (`pub use crate::f32::*`) is one `pub use` line rather than a second copy.
-Types in signatures are written with those same paths; foreign types with the path the source
-names them by (`glam_0_33::Quat`), or `crate::Name` (glam's internal module paths differ by
-SIMD backend, so they are never printed). Only items that rustdoc marks public are listed; the
-script stops with an error if the JSON holds anything else.
+Lines sort by the item's path; an impl sorts under this crate's type that it concerns (after the
+type's own line), so everything about `Rotation` stands together.
+Types in signatures are written with those same paths, the standard library's with its own,
+and other crates' as `crate@version::Name` (`glam@0.33::Quat`): rot-core may depend on several
+versions of one crate, and a crate's internal module paths are not what its users write (glam's
+even differ by SIMD backend). The version is the semver-compatible part (`0.33`, `1`), read from
+the dependency file cargo writes beside each crate's metadata, so that a new patch release of a
+dependency changes nothing here while moving to a new glam shows in the diff. Only items that
+rustdoc marks public are listed; the script stops with an error if the JSON holds anything else.
 """
 
 import json
+import os
+import re
 import sys
 
 # Auto traits whose presence is part of a type's contract. (`Freeze`, `UnsafeUnpin` and the
@@ -41,8 +48,8 @@ class Api:
     def __init__(self, doc):
         if doc.get("format_version") != FORMAT_VERSION:
             sys.exit(
-                f"public_api.py: rustdoc JSON format {doc.get('format_version')}, this script reads "
-                f"{FORMAT_VERSION}: check what changed in rustdoc_json_types and update it"
+                f"public_api.py: rustdoc JSON format {doc.get('format_version')}, this script "
+                f"reads {FORMAT_VERSION}: check what changed in rustdoc_json_types and update it"
             )
         if doc.get("includes_private"):
             sys.exit("public_api.py: the JSON was built with --document-private-items")
@@ -54,6 +61,7 @@ class Api:
         self.canonical = {}  # item id -> the path users name it by
         self.lines = set()  # (sort key, rank, line): an item sorts by its path, an impl by its type
         self.reexports = []  # (path, target id, target as written), printed once paths are known
+        self.versions = {}  # external crate id -> "@0.33"
 
     # ---------------------------------------------------------------- walking the modules
 
@@ -98,7 +106,7 @@ class Api:
                 self.emit(path, f"pub use {path} = {self.canonical[i]}")
         for path, i, written in self.reexports:
             local = self.paths.get(str(i), {}).get("crate_id") == 0
-            target = self.canonical.get(i, written) if local else written
+            target = self.canonical.get(i, written) if local else self.declared_path(i, written)
             glob = "::*" if path.endswith("::*") else ""
             self.emit(path, f"pub use {path} = {target}{glob}")
         self.render_impls()
@@ -124,7 +132,8 @@ class Api:
         u = it["inner"]["use"]
         target = self.item(u["id"]) if u["id"] is not None else None
         if u["is_glob"]:
-            if target is not None and u["id"] not in self.declared and self.kind(target) == "module":
+            private = target is not None and u["id"] not in self.declared
+            if private and self.kind(target) == "module":
                 self.walk_module(u["id"], prefix, seen)  # a private module: its items live here
             else:
                 self.reexports.append((f"{prefix}::*", u["id"], u["source"]))
@@ -147,17 +156,44 @@ class Api:
             return self.canonical[i]
         if i is not None and ("reexport", i) in self.canonical:
             return self.canonical[("reexport", i)]
+        return self.declared_path(i, written)
+
+    def declared_path(self, i, written):
+        """Where item `i` is declared: this crate's own path, the standard library's path, or
+        `crate@version::Name` for another crate (it may hold several versions of one crate, and
+        a crate's internal modules are not its public paths: glam's differ by SIMD backend)."""
         entry = self.paths.get(str(i)) if i is not None else None
         if entry is None:
             return written
-        crate = self.krate if entry["crate_id"] == 0 else self.crates[str(entry["crate_id"])]["name"]
         segments = entry["path"]
-        if entry["crate_id"] == 0 or crate in STD_CRATES:
+        if entry["crate_id"] == 0:
+            return "::".join([self.krate] + segments[1:])
+        crate = self.crates[str(entry["crate_id"])]["name"]
+        if crate in STD_CRATES:
             return "::".join([crate] + segments[1:])
-        head = written.split("::")
-        if len(head) > 1 and head[0] not in ("crate", "self", "super", "Self"):
-            return written  # as the source names it, e.g. `glam_0_33::Quat`
-        return f"{crate}::{segments[-1]}"
+        crate += self.version(entry["crate_id"])
+        return crate if len(segments) == 1 else f"{crate}::{segments[-1]}"
+
+    def version(self, crate_id):
+        """`@0.33` (the semver-compatible part of the version) of an external crate, read from
+        the dependency file cargo writes beside its metadata; empty if not found."""
+        krate = self.crates[str(crate_id)]
+        if crate_id not in self.versions:
+            self.versions[crate_id] = ""
+            meta = krate.get("path") or ""
+            base = os.path.basename(meta)
+            stem = base[3:] if base.startswith("lib") else base
+            dep_info = os.path.join(os.path.dirname(meta), stem.rsplit(".", 1)[0] + ".d")
+            name = re.escape(krate["name"]).replace("_", "[-_]")
+            try:
+                with open(dep_info, encoding="utf-8") as f:
+                    found = re.search(rf"[/\\]{name}-(\d+)\.(\d+)\.\d+[^/\\]*[/\\]", f.read())
+            except OSError:
+                found = None
+            if found:
+                major, minor = found.groups()
+                self.versions[crate_id] = f"@{major}" if major != "0" else f"@0.{minor}"
+        return self.versions[crate_id]
 
     # ---------------------------------------------------------------- types
 
@@ -252,7 +288,8 @@ class Api:
             elif k == "outlives":
                 out.append(v)
             elif k == "use":
-                out.append("use<" + ", ".join(str(x.get("lifetime", x.get("param", x))) if isinstance(x, dict) else x for x in v) + ">")
+                names = [next(iter(x.values())) if isinstance(x, dict) else x for x in v]
+                out.append(f"use<{', '.join(names)}>")
         return " + ".join(out)
 
     def poly_trait(self, p):
@@ -281,7 +318,7 @@ class Api:
         return p["name"]
 
     def generics(self, g):
-        """(`<params>`, ` where ...`) of a generics block; synthetic `impl Trait` params are omitted."""
+        """(`<params>`, ` where ...`) of a generics block, without synthetic `impl Trait` params."""
         params = [
             self.param(p)
             for p in g["params"]
@@ -291,14 +328,19 @@ class Api:
         for w in g["where_predicates"]:
             (k, v), = w.items()
             if k == "bound_predicate":
-                preds.append(f"{self.hrtb(v.get('generic_params', []))}{self.ty(v['type'])}: {self.bounds(v['bounds'])}")
+                hrtb = self.hrtb(v.get("generic_params", []))
+                preds.append(f"{hrtb}{self.ty(v['type'])}: {self.bounds(v['bounds'])}")
             elif k == "lifetime_predicate":
                 preds.append(f"{v['lifetime']}: {' + '.join(v['outlives'])}")
             elif k == "eq_predicate":
                 rhs = v["rhs"]
-                rhs = self.ty(rhs["type"]) if "type" in rhs else rhs["constant"].get("value") or rhs["constant"]["expr"]
+                if "type" in rhs:
+                    rhs = self.ty(rhs["type"])
+                else:
+                    rhs = rhs["constant"].get("value") or rhs["constant"]["expr"]
                 preds.append(f"{self.ty(v['lhs'])} = {rhs}")
-        return (f"<{', '.join(params)}>" if params else "", f" where {', '.join(preds)}" if preds else "")
+        params = f"<{', '.join(params)}>" if params else ""
+        return params, f" where {', '.join(preds)}" if preds else ""
 
     @staticmethod
     def header(h):
@@ -332,7 +374,8 @@ class Api:
         ins = ", ".join(self.fn_input(n, t) for n, t in f["sig"]["inputs"])
         if f["sig"].get("is_c_variadic"):
             ins += ", ..."
-        return f"pub {self.header(f['header'])}fn {path}{params}({ins}){self.ret(f['sig']['output'])}{where}"
+        out = self.ret(f["sig"]["output"])
+        return f"pub {self.header(f['header'])}fn {path}{params}({ins}){out}{where}"
 
     @staticmethod
     def attrs(it):
@@ -367,7 +410,11 @@ class Api:
             f = self.item(fid)
             self.check_public(f, owner)
             name = str(n) if tuple_like else f["name"]
-            self.emit(f"{owner}::{name}", f"pub {owner}::{name}: {self.ty(f['inner']['struct_field'])}")
+            self.emit(f"{owner}::{name}", f"pub {owner}::{name}: {self.field_ty(fid)}")
+
+    def field_ty(self, fid):
+        """The type of a field, `_` for a private field of a tuple struct or variant."""
+        return "_" if fid is None else self.ty(self.item(fid)["inner"]["struct_field"])
 
     def render_item(self, path, it):
         k, v = self.kind(it), it["inner"][self.kind(it)]
@@ -385,7 +432,8 @@ class Api:
             if kind == "unit":
                 shape = ";"
             elif "tuple" in kind:
-                shape = "(" + ", ".join("_" if f is None else "pub " + self.ty(self.item(f)["inner"]["struct_field"]) for f in kind["tuple"]) + ")"
+                tys = ("_" if f is None else "pub " + self.field_ty(f) for f in kind["tuple"])
+                shape = f"({', '.join(tys)})"
                 self.fields(path, kind["tuple"], True)
             else:
                 body = kind["plain"]
@@ -404,7 +452,7 @@ class Api:
                 if kind == "plain":
                     self.emit(vpath, f"{self.attrs(var)}{vpath}{disc}")
                 elif "tuple" in kind:
-                    tys = ", ".join("_" if f is None else self.ty(self.item(f)["inner"]["struct_field"]) for f in kind["tuple"])
+                    tys = ", ".join(self.field_ty(f) for f in kind["tuple"])
                     self.emit(vpath, f"{self.attrs(var)}{vpath}({tys}){disc}")
                 else:
                     body = kind["struct"]
@@ -505,7 +553,8 @@ class Api:
                     assoc.append(f"const {item['name']}: {self.ty(item['inner'][k]['type'])}")
             body = f" {{ {'; '.join(sorted(assoc))} }}" if assoc else ""
             key = self.impl_key(im, for_ty)
-            self.emit(key, f"{unsafe}impl{params} {neg}{self.path(trait)} for {for_ty}{where}{body}")
+            head = f"{unsafe}impl{params} {neg}{self.path(trait)}"
+            self.emit(key, f"{head} for {for_ty}{where}{body}")
 
     def local_type(self, t):
         """The path of the first of this crate's items named in type `t`, or None."""
