@@ -22,13 +22,18 @@ cargo clippy -p rot-core --all-targets --no-default-features --features libm -- 
 step "tests (std maths)"
 cargo test --workspace
 
+# Conversions with other glam versions and nalgebra (crates/rot-core/src/interop/).
+interop=glam-0_29,glam-0_30,glam-0_31,glam-0_32,glam-0_33,nalgebra-0_35
+
 step "tests (libm maths, as firmware computes; all optional features)"
-cargo test -p rot-core --no-default-features --features libm,serde,mint,bytemuck
+cargo test -p rot-core --no-default-features --features "libm,serde,mint,bytemuck,$interop"
 
 step "no_std builds for Cortex-M"
 for target in thumbv6m-none-eabi thumbv7em-none-eabihf; do
   cargo build -p rot-core --no-default-features --features libm --target "$target"
 done
+# The foreign crates of the interop features build without std too.
+cargo build -p rot-core --no-default-features --features "libm,$interop" --target thumbv7em-none-eabihf
 
 step "batch backends for other CPUs: NEON (aarch64) and simd128 (wasm32), linted"
 cargo clippy --quiet -p rot-core --target aarch64-unknown-linux-gnu -- -D warnings

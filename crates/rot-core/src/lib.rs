@@ -140,6 +140,42 @@
 //!
 //! `std` (default) or `libm` (maths for `no_std` targets; one of the two is required), `serde`
 //! (rotations as `[x, y, z, w]`, validated on input), `mint`, `bytemuck` (`NoUninit`).
+//!
+//! ### Other glam versions, nalgebra
+//!
+//! rot-core's types are glam 0.34's (re-exported as [`glam`]). A program on another glam (an
+//! engine may pin its own) or on nalgebra turns on the feature that names that crate's version
+//! and passes its own types; each feature works in `no_std` builds, with maths from `std` or
+//! `libm` as rot-core's own.
+//!
+//! | feature | types it converts with (over `f32`, and `f64` for [`f64`](mod@f64)) |
+//! |---|---|
+//! | `glam-0_29`, `glam-0_30`, `glam-0_31`, `glam-0_32`, `glam-0_33` | that glam's `Quat`, `Mat3`, `Mat4`, `Vec3`, `Mat2`, `Vec2` (`DQuat`, `DMat3`, ... in `f64`) |
+//! | `nalgebra-0_35` | `UnitQuaternion`, `Quaternion`, `Rotation3`, `Matrix3`, `Vector3`; `UnitComplex`, `Rotation2`, `Matrix2`, `Vector2` |
+//!
+//! They follow the rules of rot-core's own glam types. `From<Rotation>` (and `From<Rotation2>`)
+//! is a view: bit for bit what [`Rotation::to_quat`], [`Rotation::to_matrix`],
+//! [`Rotation::to_mat4`] or [`Rotation2::to_matrix`] return. `TryFrom` is a checked
+//! constructor: it validates and normalises exactly as [`Rotation::from_quat`],
+//! [`Rotation::from_matrix`], [`Rotation2::from_matrix`] (or, from `UnitComplex`,
+//! [`Rotation2::from_cos_sin`]) do and returns their [`Error`] (nalgebra's unit types are checked
+//! too: `new_unchecked` can hold anything). `rotation * v` rotates the foreign vector as
+//! [`Rotation::rotate`] does, bit for bit. A rotation sent to a foreign quaternion and back is
+//! the same rotation bit for bit (`tests/interop.rs`).
+//! ```
+//! # #[cfg(feature = "nalgebra-0_35")] {
+//! # use nalgebra_0_35 as nalgebra;
+//! use rot_core::{Error, Rotation};
+//! let q = nalgebra::UnitQuaternion::from_euler_angles(0.1_f32, 0.2, 0.3);
+//! let r = Rotation::try_from(q)?;                         // checked, as from_quat
+//! let v = r * nalgebra::Vector3::new(1.0, 0.0, 0.0);      // their vector, rotated by rot
+//! assert!((v - q * nalgebra::Vector3::x()).norm() < 1e-6);
+//! assert_eq!(nalgebra::UnitQuaternion::from(r), q);       // back, bit for bit
+//! let zero = nalgebra::Quaternion::new(0.0_f32, 0.0, 0.0, 0.0);
+//! assert_eq!(Rotation::try_from(zero), Err(Error::ZeroNorm));
+//! # }
+//! # Ok::<(), rot_core::Error>(())
+//! ```
 #![no_std]
 #![deny(missing_docs)]
 #![forbid(unsafe_op_in_unsafe_fn)]
@@ -158,6 +194,7 @@ pub mod batch;
 mod convention;
 mod eigen;
 mod error;
+mod interop;
 mod math;
 mod singularity;
 
