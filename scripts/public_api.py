@@ -28,6 +28,7 @@ even differ by SIMD backend). The version is the semver-compatible part (`0.33`,
 the dependency file cargo writes beside each crate's metadata, so that a new patch release of a
 dependency changes nothing here while moving to a new glam shows in the diff. Only items that
 rustdoc marks public are listed; the script stops with an error if the JSON holds anything else.
+A trait whose supertrait users cannot name is marked `(sealed)` instead of naming it.
 """
 
 import json
@@ -465,9 +466,12 @@ class Api:
                     self.emit(vpath, f"{self.attrs(var)}{vpath} {{ {', '.join(fields)} }}{disc}")
         elif k == "trait":
             params, where = self.generics(v["generics"])
-            sup = f": {self.bounds(v['bounds'])}" if v["bounds"] else ""
+            # A supertrait users cannot name seals the trait: say so rather than print its path.
+            bounds = [b for b in v["bounds"] if not self.unnameable(b)]
+            sealed = " (sealed)" if len(bounds) < len(v["bounds"]) else ""
+            sup = f": {self.bounds(bounds)}" if bounds else ""
             q = ("unsafe " if v["is_unsafe"] else "") + ("auto " if v["is_auto"] else "")
-            emit(f"pub {q}trait {path}{params}{sup}{where}")
+            emit(f"pub {q}trait {path}{params}{sup}{where}{sealed}")
             for ii in v["items"]:
                 self.assoc_item(path, self.item(ii), "trait")
         elif k == "type_alias":
@@ -489,6 +493,15 @@ class Api:
             emit(f"pub extern crate {path}")
         else:
             emit(f"pub {k} {path}")
+
+    def unnameable(self, bound):
+        """True for a bound on a trait of this crate that has no public path."""
+        tb = bound.get("trait_bound")
+        if tb is None:
+            return False
+        tid = tb["trait"]["id"]
+        entry = self.paths.get(str(tid))
+        return bool(entry) and entry["crate_id"] == 0 and tid not in self.canonical
 
     def assoc_item(self, owner, it, context, impl_where=""):
         """An item of a trait definition or an inherent impl, at `owner::name`."""
@@ -535,9 +548,7 @@ class Api:
             name = trait["path"].split("::")[-1]
             if name in INTERNAL_TRAITS or (im["is_synthetic"] and name not in AUTO_TRAITS):
                 continue
-            tid = trait["id"]
-            entry = self.paths.get(str(tid))
-            if entry and entry["crate_id"] == 0 and tid not in self.canonical:
+            if self.unnameable({"trait_bound": {"trait": trait}}):
                 continue  # a trait users cannot name (e.g. a sealing supertrait)
             neg = "!" if im["is_negative"] else ""
             unsafe = "unsafe " if im["is_unsafe"] else ""
