@@ -22,13 +22,18 @@ cargo clippy -p rot-core --all-targets --no-default-features --features libm -- 
 step "tests (std maths)"
 cargo test --workspace
 
+# Conversions with other glam versions and nalgebra (crates/rot-core/src/interop/).
+interop=glam-0_29,glam-0_30,glam-0_31,glam-0_32,glam-0_33,nalgebra-0_35
+
 step "tests (libm maths, as firmware computes; all optional features)"
-cargo test -p rot-core --no-default-features --features libm,serde,mint,bytemuck
+cargo test -p rot-core --no-default-features --features "libm,serde,mint,bytemuck,$interop"
 
 step "no_std builds for Cortex-M"
 for target in thumbv6m-none-eabi thumbv7em-none-eabihf; do
   cargo build -p rot-core --no-default-features --features libm --target "$target"
 done
+# The foreign crates of the interop features build without std too.
+cargo build -p rot-core --no-default-features --features "libm,$interop" --target thumbv7em-none-eabihf
 
 step "batch backends for other CPUs: NEON (aarch64) and simd128 (wasm32), linted"
 cargo clippy --quiet -p rot-core --target aarch64-unknown-linux-gnu -- -D warnings
@@ -47,6 +52,12 @@ bash scripts/firmware.sh test
 
 step "docs (as docs.rs builds them: all features, --cfg docsrs)"
 RUSTDOCFLAGS="-D warnings --cfg docsrs" cargo doc -p rot-core --no-deps --all-features
+
+step "layers: rot-core imports only downward (ARCHITECTURE.md)"
+python3 scripts/layers.py
+
+step "public API: crates/rot-core/public-api.txt matches the code (else: bash scripts/public-api.sh update)"
+bash scripts/public-api.sh check
 
 step "publish dry run: rot-core and rot-cli packaged together, each built from its package"
 # rot-cli is verified against the packaged rot-core (cargo >= 1.90); nothing is uploaded.
