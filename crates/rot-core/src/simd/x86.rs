@@ -323,6 +323,35 @@ mod aos {
     }
     pub(super) use interleave3;
 
+    /// For odd `K`, the last channel of `LANES` records of `K` values, read lane by lane (the
+    /// pair transposes of the `f64` lanes cover channels two at a time).
+    #[inline(always)]
+    pub(super) fn load_odd_channel<L: Lanes, const K: usize>(src: &[L::Elem], out: &mut [L; K]) {
+        if K % 2 == 1 {
+            let c = K - 1;
+            out[c] = L::from_fn(|i| {
+                src.get(i * K + c)
+                    .copied()
+                    .unwrap_or(<L::Elem as crate::math::Float>::ZERO)
+            });
+        }
+    }
+
+    /// For odd `K`, the last channel of `v` written lane by lane into `LANES` records of `K`
+    /// values (the inverse of [`load_odd_channel`]).
+    #[inline(always)]
+    pub(super) fn store_odd_channel<L: Lanes, const K: usize>(v: &[L; K], dst: &mut [L::Elem]) {
+        if K % 2 == 1 {
+            let c = K - 1;
+            let last = v[c % K];
+            for i in 0..L::LANES {
+                if let Some(d) = dst.get_mut(i * K + c) {
+                    *d = last.lane(i);
+                }
+            }
+        }
+    }
+
     /// `[v[c % N]]` as an array of `K` (for `K == N`, the identity; the modulo keeps the
     /// indexing panic-free for the other `K`, where it is never called).
     #[inline(always)]
@@ -608,10 +637,7 @@ impl Aos for F64x2 {
                         o[1] = F64x2(unsafe { _mm_unpackhi_pd(a, b) });
                     }
                 }
-                if K % 2 == 1 {
-                    let c = K - 1;
-                    out[c] = F64x2::from_fn(|i| src.get(i * K + c).copied().unwrap_or(0.0));
-                }
+                aos::load_odd_channel(src, &mut out);
                 Some(out)
             }
             _ => None,
@@ -636,15 +662,7 @@ impl Aos for F64x2 {
                         _mm_storeu_pd(p.add(K + 2 * c), _mm_unpackhi_pd(x, y));
                     }
                 }
-                if K % 2 == 1 {
-                    let c = K - 1;
-                    let last = v[c % K];
-                    for i in 0..2 {
-                        if let Some(d) = dst.get_mut(i * K + c) {
-                            *d = last.lane(i);
-                        }
-                    }
-                }
+                aos::store_odd_channel(v, dst);
                 true
             }
             _ => false,
@@ -679,10 +697,7 @@ impl Aos for F64x4 {
                         o[1] = F64x4(unsafe { _mm256_unpackhi_pd(a, b) });
                     }
                 }
-                if K % 2 == 1 {
-                    let c = K - 1;
-                    out[c] = F64x4::from_fn(|i| src.get(i * K + c).copied().unwrap_or(0.0));
-                }
+                aos::load_odd_channel(src, &mut out);
                 Some(out)
             }
             _ => None,
@@ -711,15 +726,7 @@ impl Aos for F64x4 {
                         _mm_storeu_pd(p.add(2 * c + 3 * K), _mm256_extractf128_pd::<1>(hi));
                     }
                 }
-                if K % 2 == 1 {
-                    let c = K - 1;
-                    let last = v[c % K];
-                    for i in 0..4 {
-                        if let Some(d) = dst.get_mut(i * K + c) {
-                            *d = last.lane(i);
-                        }
-                    }
-                }
+                aos::store_odd_channel(v, dst);
                 true
             }
             _ => false,
