@@ -44,6 +44,7 @@ impl Axis {
     }
 
     /// The axis as a letter; uppercase for intrinsic text, lowercase for extrinsic.
+    #[inline]
     #[must_use]
     pub const fn letter(self, frame: Frame) -> char {
         match (self, frame) {
@@ -131,6 +132,7 @@ impl Sequence {
     ];
 
     /// The three axes in the order they are named.
+    #[inline]
     #[must_use]
     pub const fn axes(self) -> [Axis; 3] {
         use Axis::{X, Y, Z};
@@ -151,6 +153,7 @@ impl Sequence {
     }
 
     /// The sequence with these axes, or `None` if two neighbours are equal (e.g. `XXY`).
+    #[inline]
     #[must_use]
     pub const fn from_axes(axes: [Axis; 3]) -> Option<Sequence> {
         let mut i = 0;
@@ -185,6 +188,7 @@ impl Sequence {
 
     /// The same axes in reverse order (`XYZ` → `ZYX`; proper sequences map to themselves
     /// reversed, `ZXZ` → `ZXZ`).
+    #[inline]
     #[must_use]
     pub const fn reversed(self) -> Sequence {
         let a = self.axes();
@@ -336,6 +340,7 @@ impl Convention {
     }
 
     /// The three-letter text form (`"ZYX"` intrinsic, `"zyx"` extrinsic) as bytes.
+    #[inline]
     #[must_use]
     pub const fn letters(self) -> [u8; 3] {
         let a = self.axes();
@@ -348,6 +353,7 @@ impl Convention {
 }
 
 impl fmt::Display for Convention {
+    #[inline]
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let [a, b, c] = self.letters();
         write!(f, "{}{}{}", a as char, b as char, c as char)
@@ -356,6 +362,7 @@ impl fmt::Display for Convention {
 
 impl FromStr for Convention {
     type Err = Error;
+    #[inline]
     fn from_str(s: &str) -> Result<Convention, Error> {
         Convention::parse(s)
     }
@@ -363,6 +370,7 @@ impl FromStr for Convention {
 
 impl From<Convention> for glam::EulerRot {
     /// glam's names: `XYZ` is intrinsic, `XYZEx` extrinsic, angles in named order (as here).
+    #[inline]
     fn from(c: Convention) -> glam::EulerRot {
         use glam::EulerRot as G;
         use Sequence as S;

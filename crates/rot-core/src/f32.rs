@@ -27,18 +27,18 @@ macro_rules! public_value {
 pub(crate) mod params {
     use super::Real;
     /// Below this half angle (`|ln q|`, or `|v|` of a unit quaternion `(v, w)`), the small-angle
-    /// series of `axis_angle.rs` replace the closed forms: 2⁻⁵. The first dropped terms (`x⁶/7` for
-    /// atan, `x⁶/720` for cos, `x⁶/5040` for sinc) are then below 1.4e-10 relative (under ε/800), so
-    /// the series are exact to rounding, while the closed forms used above the cutoff stay
-    /// accurate far below it (their squares underflow only near 1e-19).
+    /// series of `kernels/rotvec.rs` replace the closed forms: 2⁻⁵, the largest power of two at
+    /// which the first dropped term is under ε/800 relative.
+    /// Derivation: `docs/derivations.md#small-angle-series`.
     pub const SMALL_ANGLE_SERIES_CUTOFF: Real = 3.125e-2;
     /// See `EulerAngles::GIMBAL_LOCK_THRESHOLD`, where the choice is explained.
     pub const GIMBAL_LOCK_THRESHOLD: Real = public_value!(GIMBAL_LOCK_THRESHOLD);
     const _: () = assert!(GIMBAL_LOCK_THRESHOLD == 4.0 * Real::EPSILON);
-    /// Slerp polynomial (see `interp.rs`): `u_i`, `v_i` of the factors `u_i s² − v_i`,
+    /// Slerp polynomial (`kernels/arc.rs`): `u_i`, `v_i` of the factors `u_i s² − v_i`,
     /// `i = 1..=5`. Terms 1..=3 are the exact Taylor coefficients `1/(i(2i+1))`, `i/(2i+1)`;
-    /// terms 4 and 5 were refit (minimax over `s ∈ [0, 1]`, half-arc `φ ∈ [0, π/4]`): the
+    /// terms 4 and 5 are refit (minimax over `s ∈ [0, 1]`, half-arc `φ ∈ [0, π/4]`): the
     /// approximation error is 2.3e-8, a fifth of an f32 ulp of 1.
+    /// Derivation: `docs/derivations.md#slerp-polynomial`.
     pub const SLERP_U: [Real; 5] = [1.0 / 3.0, 0.1, 1.0 / 21.0, 0.026_890_76, 0.027_572_911];
     /// See [`SLERP_U`].
     pub const SLERP_V: [Real; 5] = [1.0 / 3.0, 0.4, 3.0 / 7.0, 0.437_028_32, 0.591_938_2];

@@ -30,18 +30,18 @@ macro_rules! public_value {
 pub(crate) mod params {
     use super::Real;
     /// Below this half angle (`|ln q|`, or `|v|` of a unit quaternion `(v, w)`), the small-angle
-    /// series of `axis_angle.rs` replace the closed forms: 2⁻¹⁰. The first dropped terms (`x⁶/7` for
-    /// atan, `x⁶/720` for cos, `x⁶/5040` for sinc) are then below 1.3e-19 relative (under ε/800), so
-    /// the series are exact to rounding, while the closed forms used above the cutoff stay
-    /// accurate far below it (their squares underflow only near 1e-154).
+    /// series of `kernels/rotvec.rs` replace the closed forms: 2⁻¹⁰, the largest power of two at
+    /// which the first dropped term is under ε/800 relative.
+    /// Derivation: `docs/derivations.md#small-angle-series`.
     pub const SMALL_ANGLE_SERIES_CUTOFF: Real = 9.765_625e-4;
     /// See `EulerAngles::GIMBAL_LOCK_THRESHOLD`, where the choice is explained.
     pub const GIMBAL_LOCK_THRESHOLD: Real = public_value!(GIMBAL_LOCK_THRESHOLD);
     const _: () = assert!(GIMBAL_LOCK_THRESHOLD == 4.0 * Real::EPSILON);
-    /// Slerp polynomial (see `interp.rs`): `u_i`, `v_i` of the factors `u_i s² − v_i`,
+    /// Slerp polynomial (`kernels/arc.rs`): `u_i`, `v_i` of the factors `u_i s² − v_i`,
     /// `i = 1..=16`: the exact Taylor coefficients `1/(i(2i+1))`, `i/(2i+1)`, the last pair
-    /// scaled by [`MU16`] (Eberly's end correction, refit for the half arc `φ ∈ [0, π/4]`):
+    /// scaled by [`MU16`] (Eberly's end correction, fit for the half arc `φ ∈ [0, π/4]`):
     /// the approximation error is 1.9e-17, a tenth of an f64 ulp of 1.
+    /// Derivation: `docs/derivations.md#slerp-polynomial`.
     pub const SLERP_U: [Real; 16] = [
         1.0 / 3.0,
         1.0 / 10.0,

@@ -27,6 +27,7 @@ pub struct Batch {
 
 impl Default for Batch {
     /// [`Batch::best`].
+    #[inline]
     fn default() -> Batch {
         Batch::best()
     }
@@ -34,6 +35,7 @@ impl Default for Batch {
 
 impl Batch {
     /// On the fastest backend available ([`Backend::best`]).
+    #[inline]
     #[must_use]
     pub fn best() -> Batch {
         Batch {
@@ -42,12 +44,14 @@ impl Batch {
     }
 
     /// On `backend`, or `None` if it is not available here.
+    #[inline]
     #[must_use]
     pub fn with_backend(backend: Backend) -> Option<Batch> {
         backend.is_available().then_some(Batch { backend })
     }
 
     /// The backend it runs on.
+    #[inline]
     #[must_use]
     pub fn backend(self) -> Backend {
         self.backend

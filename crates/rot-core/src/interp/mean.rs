@@ -19,6 +19,7 @@ impl Rotation {
     /// let rs = [Rotation::from_rotation_z(0.1), Rotation::from_rotation_z(0.3)];
     /// assert!(Rotation::mean(&rs).unwrap().approx_eq(Rotation::from_rotation_z(0.2), 1e-6));
     /// ```
+    #[inline]
     pub fn mean(rotations: &[Rotation]) -> Result<Rotation, Error> {
         weighted_mean_impl(rotations, None)
     }
@@ -27,7 +28,7 @@ impl Rotation {
     /// [`Rotation::mean`]).
     ///
     /// The 4x4 sum is accumulated in f64 (also in the f32 build) and diagonalised by cyclic
-    /// Jacobi rotations (at most 32 sweeps; 4x4 converges in about 5). Weights are scaled by
+    /// Jacobi rotations (at most 16 sweeps; a 4x4 matrix needs 3 to 5). Weights are scaled by
     /// their largest, so any finite weights work. No heap.
     ///
     /// # Errors

@@ -4,33 +4,14 @@
 //!
 //! Slerp is `q(t) = sin((1−t)θ)/sin θ · a + sin(tθ)/sin θ · b` with `cos θ = a·b ≥ 0` after the
 //! short-way flip. Following D. Eberly, "A Fast and Accurate Algorithm for Computing SLERP",
-//! Journal of Graphics, GPU, and Game Tools 15(3), 2011, the ratio is expanded in `y = cos θ − 1`:
-//!
-//! ```text
-//! sin(sθ)/sin θ = s · (1 + b₁ y (1 + b₂ y (1 + … (1 + b_n y)))),   b_i = (s² − i²)/(i(2i+1))
-//!                                                                      = u_i s² − v_i
-//! ```
-//!
-//! (from the recurrence of the Taylor coefficients of `sin(sθ)/sin θ` in `cos θ − 1`), so
-//! slerp costs a few multiply-adds and no trigonometry, no division by `sin θ`, and is exact
-//! for tiny angles. The adaptation made here: the series converges at the rate `|y|/2` per term,
-//! which on the whole short-way range (`θ ≤ π/2`, `y ∈ [−1, 0]`) needs 12–13 terms for f32
-//! accuracy even with refit coefficients. So the arc is first halved: with the midpoint
-//! `m = (a + b)/|a + b|`, `t ≤ ½` interpolates from `a` to `m` at `2t`, `t > ½` from `m` to
-//! `b` at `2t − 1`; the half arc `φ = θ/2 ≤ π/4` has `y = cos φ − 1 = |a + b|/2 − 1 ∈
-//! [−0.293, 0]`, and 5 terms (f32) or 16 terms (f64) reach a fraction of an ulp. The midpoint is
-//! never formed: its coefficient `1/|a + b|` is folded into the two scalar weights, so the
-//! kernel is one dot product, one square root, one division, two short polynomials and one
-//! weighted sum, without branches (two selects).
-//!
-//! The coefficients are derived here (not taken from the paper): the first terms are the exact
-//! `u_i = 1/(i(2i+1))`, `v_i = i/(2i+1)`; the last term(s) absorb the truncated tail. In f32 the
-//! last two pairs `(u₄, v₄, u₅, v₅)` were refit by iteratively reweighted least squares (a
-//! Lawson-style minimax) of the 4D error `|Δc₀ a + Δc₁ m|` over `s ∈ [0, 1]`, `φ ∈ [0, π/4]`;
-//! in f64 the 16th pair is scaled by one factor `μ`, Eberly's end correction, minimised the
-//! same way in extended precision. Error of the approximation itself: 2.3e-8 (f32), 1.9e-17
-//! (f64). Since `u₁ = v₁` exactly, `b₁(1) = 0` and the weights are exactly 1 and 0 at `t = 0`
-//! and `t = 1`: the endpoints are reproduced bit for bit.
+//! Journal of Graphics, GPU, and Game Tools 15(3), 2011, the ratios are polynomials in
+//! `y = cos θ − 1` with factors `u_i s² − v_i`, so slerp needs no trigonometry and no division by
+//! `sin θ`, and is exact for tiny angles. The adaptation made here: the arc is first halved at
+//! the midpoint `m = (a + b)/|a + b|` (never formed: `1/|a + b|` is folded into the two weights),
+//! where 5 terms (`f32`) or 16 terms (`f64`) reach a fraction of an ulp, with the last
+//! coefficients refit for the half arc. Error of the approximation itself: 2.3e-8 (f32), 1.9e-17
+//! (f64); the endpoints are reproduced bit for bit. The kernel is `kernels::arc::arc_poly`.
+//! Derivation: `docs/derivations.md#slerp-polynomial`.
 
 use super::{align, arc_poly, math, nlerp_lanes, rot, v4, Real, Rotation, Vec4};
 
@@ -56,8 +37,8 @@ fn perpendicular4(p: Vec4) -> Vec4 {
 ///
 /// Writes the arc from the nearer end `p` as `cos(uθ)·p + sin(uθ)·ê` with `ê` the unit
 /// component of the other end orthogonal to `p` and `θ = atan2(|e|, p·o)`, accurate for tiny
-/// angles and for nearly antipodal ends (no division by `sin θ`). For antipodal ends (`ê` undefined) it picks a fixed
-/// perpendicular direction.
+/// angles and for nearly antipodal ends (no division by `sin θ`). For antipodal ends (`ê`
+/// undefined) it picks a fixed perpendicular direction.
 fn arc_trig(a: Vec4, b: Vec4, t: Real) -> Vec4 {
     let d = a.dot(b);
     let lower = t <= 0.5;
@@ -74,9 +55,9 @@ fn arc_trig(a: Vec4, b: Vec4, t: Real) -> Vec4 {
     let (dir, s) = normalize4_with_len(e).unwrap_or((perpendicular4(p), 0.0));
     // From ends that differ by little more than rounding, `e` is mostly rounding itself and
     // need not be orthogonal to `p`; a large |u·θ| then turns that into a result far off unit
-    // (found by the `interp` fuzz target: 0.2 off at t = −4e31). One more projection, now of
-    // the unit direction, is orthogonal to working precision; if it leaves less than half (ê
-    // was mostly along p), any perpendicular serves, the angle being rounding too.
+    // (0.2 off at t = −4e31). One more projection, now of the unit direction, is orthogonal to
+    // working precision; if it leaves less than half (ê was mostly along p), any perpendicular
+    // serves, the angle being rounding too.
     let r = dir - p * (p.dot(dir) / pp);
     let l = r.length();
     let dir = if l >= 0.5 { r / l } else { perpendicular4(p) };
@@ -155,13 +136,12 @@ impl Rotation {
     /// evaluated here on half the arc (`t ≤ ½` from `self` to the midpoint, else from the
     /// midpoint to `end`), where 5 terms (f32) or 16 terms (f64) suffice; the coefficients were
     /// fit for this library. Cost: one square root, one division, two dot products and about
-    /// 25 SIMD multiply-adds (f32; 16 terms in f64); no `sin`, `acos`, `atan2`. On x86_64 it
-    /// takes about 0.6× the time of glam's `Quat::slerp`.
+    /// 25 SIMD multiply-adds (f32; 16 terms in f64); no `sin`, `acos`, `atan2`.
+    /// Derivation: `docs/derivations.md#slerp-polynomial`.
     ///
     /// Measured worst error (same test as [`Rotation::slerp`], including near-antipodal
     /// quaternion pairs, which take the short way so the dot product is ≥ 0): f32 3.4e-7 rad,
-    /// unit to 3.5e-7 as slerp (fuzzing found 3.3e-7); f64 1.4e-15 rad. Endpoints exact, as for
-    /// slerp.
+    /// unit to 3.5e-7 as slerp; f64 1.4e-15 rad. Endpoints exact, as for slerp.
     ///
     /// ```
     /// use rot_core::Rotation;
@@ -252,6 +232,7 @@ impl Rotation {
     /// assert!((step.angle() - 0.25).abs() < 1e-6);
     /// assert_eq!(a.rotate_towards(b, 2.0), b);
     /// ```
+    #[inline]
     #[must_use]
     pub fn rotate_towards(self, target: Rotation, max_angle: Real) -> Rotation {
         if max_angle.is_nan() || max_angle <= 0.0 {

@@ -29,13 +29,13 @@ pub fn align_hemispheres(keys: &mut [Rotation]) {
 ///
 /// # Choosing an interpolation (and what it costs)
 ///
-/// | method | path | speed along it | at the keys | cost per sample (f32, x86_64) |
+/// | method | path | speed along it | at the keys | cost per sample |
 /// |---|---|---|---|---|
-/// | [`Rotation::nlerp`] | the great arc | uneven: 0.64×–1.27× the mean for a half turn, within 0.5 % for 20° | — | ≈ 6 ns: a blend and a normalisation |
-/// | [`Rotation::slerp`], [`Rotation::slerp_fast`] | the great arc | constant | — | ≈ 10 ns (0.6× glam's `Quat::slerp`): a square root, a division, ~25 SIMD multiply-adds, no trigonometry |
-/// | [`Spline::slerp`] | great arcs through the keys | constant per segment | C0: the angular velocity jumps | a binary search + one slerp (≈ 25 ns for 16 keys) |
-/// | [`Spline::squad`] | a smooth curve through the keys | smoothly varying | C1: continuous angular velocity | a binary search, 2 helpers (4 logs, 2 exps) and 3 slerps (≈ 230 ns); with helpers precomputed by [`Spline::helper`], [`Rotation::squad`] costs 3 slerps |
-/// | [`Rotation::mean`] | — | — | — | one pass `Σ wᵢ qᵢqᵢᵀ` + a 4x4 Jacobi solve (≈ 0.9 µs for 16 rotations) |
+/// | [`Rotation::nlerp`] | the great arc | uneven: 0.64×–1.27× the mean for a half turn, within 0.5 % for 20° | — | a blend of the two quaternions and a normalisation (one square root, divisions) |
+/// | [`Rotation::slerp`], [`Rotation::slerp_fast`] | the great arc | constant | — | a dot product, a square root, a division, two polynomials of 5 terms (`f32`; 16 in `f64`) and a weighted sum; no trigonometry |
+/// | [`Spline::slerp`] | great arcs through the keys | constant per segment | C0: the angular velocity jumps | a binary search over the key times and one slerp |
+/// | [`Spline::squad`] | a smooth curve through the keys | smoothly varying | C1: continuous angular velocity | a binary search, 2 helpers (4 logarithms, 2 exponentials) and 3 slerps; with helpers precomputed by [`Spline::helper`], [`Rotation::squad`] costs 3 slerps |
+/// | [`Rotation::mean`] | — | — | — | one pass accumulating `Σ wᵢ qᵢqᵢᵀ` (a 4x4 outer product per rotation, in `f64`) and a 4x4 Jacobi eigen solve |
 ///
 /// * **nlerp** when the steps are small (per-frame blending, smoothing filters): within a
 ///   few degrees it is indistinguishable from slerp, and it is the cheapest.
@@ -186,7 +186,9 @@ impl<'a> Spline<'a> {
     ///
     /// For hot loops over a fixed spline, compute these once per key and call
     /// `keys[i].squad(helper[i], helper[i + 1], keys[i + 1], h)` with `(i, h)` from
-    /// [`Spline::locate`]: the same result, a third of the cost.
+    /// [`Spline::locate`]: the same result, without the helpers' logarithms and exponentials in
+    /// every sample.
+    #[inline]
     #[must_use]
     pub fn helper(&self, i: usize) -> Option<Rotation> {
         self.keys.get(i).map(|k| rot(self.helper_at(i, v4(*k))))
@@ -223,6 +225,7 @@ impl<'a> Spline<'a> {
     /// rotation, `rᵢ · exp(h · rotvec(rᵢ⁻¹ rᵢ₊₁))` — the same rotation as the short-way
     /// [`Rotation::slerp`] used here. Continuous, constant angular velocity on each segment,
     /// clamped outside the key times (scipy raises an error there instead).
+    #[inline]
     #[must_use]
     pub fn slerp(&self, t: Real) -> Rotation {
         let (i, h) = self.locate(t);

@@ -67,6 +67,7 @@ impl Rotation {
     /// `prev` and `next` are first taken on `cur`'s hemisphere, so the result does not depend
     /// on the signs of the inputs. For keys at uneven times use
     /// [`Rotation::squad_intermediate_timed`] (this is it with equal spacings).
+    #[inline]
     #[must_use]
     pub fn squad_intermediate(prev: Rotation, cur: Rotation, next: Rotation) -> Rotation {
         Rotation::squad_intermediate_timed(prev, cur, next, 1.0, 1.0)
@@ -77,13 +78,13 @@ impl Rotation {
     ///
     /// `s = cur · exp(−(dt_prev·ln(cur⁻¹·next) + dt_next·ln(cur⁻¹·prev)) / (2(dt_prev + dt_next)))`
     ///
-    /// Derivation: a squad segment leaves its start key with the log-space velocity
-    /// `(ln(q⁻¹ q_next) + 2 ln(q⁻¹ s))/dt_next` and arrives at its end key with
-    /// `−(ln(q⁻¹ q_prev) + 2 ln(q⁻¹ s))/dt_prev`; equating them gives `s`, and the common
-    /// velocity is the central difference `(ln(q⁻¹q_next) − ln(q⁻¹q_prev))/(dt_prev + dt_next)`.
-    /// With equal spacings this is Shoemake's `−(…)/4`.
+    /// It equates the log-space angular velocity with which the segment before the key arrives
+    /// and the one after it leaves, so the common velocity is the central difference
+    /// `(ln(cur⁻¹·next) − ln(cur⁻¹·prev))/(dt_prev + dt_next)`. With equal spacings this is
+    /// Shoemake's `−(…)/4`. Derivation: `docs/derivations.md#squad-helpers-for-uneven-key-times`.
     ///
     /// Spacings that are not both positive and finite are treated as equal.
+    #[inline]
     #[must_use]
     pub fn squad_intermediate_timed(
         prev: Rotation,

@@ -5,14 +5,14 @@
 //! - `exp_pure(h) = (sinc|h| · h, cos|h|)`, the exponential of a pure quaternion, and
 //! - `ln_unit(q) = atan2(|v|, w)/|v| · v`, the logarithm of a unit quaternion `(v, w)`, `w ≥ 0`.
 //!
-//! Both switch to Taylor series below a small cutoff, as Grassia (1998), "Practical
-//! parameterization of rotations using the exponential map" (J. Graphics Tools 3(3)), § 3
-//! recommends, so that tiny angles neither divide 0 by 0 nor lose digits to underflow of the
-//! squared norm. The cutoff (`params::SMALL_ANGLE_SERIES_CUTOFF`: 2⁻⁵ in `f32`, 2⁻¹⁰ in `f64`) is
-//! chosen so that the first dropped term is under ε/800 of the result: the series is exact to
-//! rounding below it, and the closed form is accurate to a few ulp above it. Angles are
-//! recovered with `atan2(|v|, w)` rather than `acos(w)` or `asin(|v|)`, which lose half their
-//! digits near 0° and 180° respectively.
+//! Both switch to Taylor series below a small cutoff (2⁻⁵ in `f32`, 2⁻¹⁰ in `f64`), as Grassia
+//! (1998), "Practical parameterization of rotations using the exponential map" (J. Graphics
+//! Tools 3(3)), § 3 recommends, so that tiny angles neither divide 0 by 0 nor lose digits to
+//! underflow of the squared norm. Below the cutoff the first dropped term is under ε/800 of the
+//! result (the series is exact to rounding); above it the closed form is accurate to a few ulp.
+//! Angles are recovered with `atan2(|v|, w)` rather than `acos(w)` or `asin(|v|)`, which lose
+//! half their digits near 0° and 180° respectively.
+//! Derivation: `docs/derivations.md#small-angle-series`.
 //!
 //! `Rotation::ln`, `Rotation::to_rotvec` and `Rotation::powf` take the quaternion with `w ≥ 0`
 //! first (the short way round); the general [`quat_exp`] and [`quat_ln`] do not.
@@ -24,9 +24,9 @@
 //! `from_rotvec` within 3.6ε rad of `from_axis_angle`; `to_axis_angle`/`to_rotvec` angles within
 //! 2ε relative near 0° and 2ε absolute near 180°; round trips through axis-angle, rotation
 //! vector and `exp(ln)` within 5.1ε rad; `quat_exp(quat_ln(q))` within `2.2ε·(1 + |ln|q||)`
-//! relative (f64, 3.0ε with the libm back end; 3.7ε in f32); `powf` within 17ε rad of the products it must equal. f64 agrees
-//! with scipy 1.17 to 1e-15 (rotations and rotation vectors). The f32 path, against the f64 path
-//! on the same inputs: `from_axis_angle` 1.8e-7 rad, `from_rotvec` 5.4e-7 rad for `|v| ≤ 2π`
+//! relative (f64, 3.0ε with the libm back end; 3.7ε in f32); `powf` within 17ε rad of the
+//! products it must equal. f64 agrees with scipy 1.17 to 1e-15 (rotations and rotation
+//! vectors). The f32 path, against the f64 path on the same inputs: `from_axis_angle` 1.8e-7 rad, `from_rotvec` 5.4e-7 rad for `|v| ≤ 2π`
 //! (beyond, `|v|` itself is rounded: `ε·|v|`), `to_axis_angle` angle 2.2e-7 rad, `to_rotvec`
 //! 4.5e-7, `exp` 6.3e-7 rad, `powf` 5.6e-7 rad for `|t| ≤ 1` (the rounding of `ln q` grows
 //! with `|t|`: `4.5e-7·(1 + |t|)`), returned quaternions unit to 1.8e-7.
@@ -58,6 +58,7 @@ impl Rotation {
     /// assert_eq!(Rotation::from_axis_angle(Vec3::ZERO, 1.0), Err(Error::ZeroNorm));
     /// # Ok::<(), Error>(())
     /// ```
+    #[inline]
     pub fn from_axis_angle(axis: Vec3, angle: Real) -> Result<Rotation, Error> {
         if !angle.is_finite() {
             return Err(Error::NonFinite);
@@ -88,6 +89,7 @@ impl Rotation {
     /// assert!((axis - -Vec3::Y).length() < 1e-7 && (angle - 0.5).abs() < 1e-7);
     /// assert_eq!(Rotation::IDENTITY.to_axis_angle(), (Vec3::X, 0.0));
     /// ```
+    #[inline]
     #[must_use]
     pub fn to_axis_angle(self) -> (Vec3, Real) {
         let q = self.canonical().to_quat();
@@ -102,9 +104,9 @@ impl Rotation {
     /// The rotation whose rotation vector is `v`: angle `|v|` about `v / |v|`.
     ///
     /// Computed as `q = (sin(θ/2)/θ · v, cos(θ/2))`, `θ = |v|`, with the series of Grassia
-    /// (1998) for tiny `θ` (see the module docs) and no overflow for huge `v` (the angle of a
-    /// vector so long that its ulp exceeds 2π is meaningless, but the result is a unit
-    /// quaternion about the right axis). Same as scipy's `Rotation.from_rotvec`.
+    /// (1998) for tiny `θ` (`docs/derivations.md#small-angle-series`) and no overflow for huge
+    /// `v` (the angle of a vector so long that its ulp exceeds 2π is meaningless, but the result
+    /// is a unit quaternion about the right axis). Same as scipy's `Rotation.from_rotvec`.
     ///
     /// # Errors
     /// [`Error::NonFinite`] for non-finite input (zero gives the identity).
@@ -116,6 +118,7 @@ impl Rotation {
     /// assert_eq!(Rotation::from_rotvec(Vec3::ZERO)?, Rotation::IDENTITY);
     /// # Ok::<(), rot_core::Error>(())
     /// ```
+    #[inline]
     pub fn from_rotvec(v: Vec3) -> Result<Rotation, Error> {
         if !v.is_finite() {
             return Err(Error::NonFinite);
@@ -143,6 +146,7 @@ impl Rotation {
     /// assert!((r * Vec3::Y - Vec3::Z).length() < 1e-6);
     /// # Ok::<(), rot_core::Error>(())
     /// ```
+    #[inline]
     pub fn from_rotvec_degrees(v: Vec3) -> Result<Rotation, Error> {
         Rotation::from_rotvec(v * RAD_PER_DEG)
     }
@@ -159,12 +163,14 @@ impl Rotation {
     /// let v = Rotation::from_rotation_x(-3.0).to_rotvec();
     /// assert!((v - Vec3::new(-3.0, 0.0, 0.0)).length() < 1e-6);
     /// ```
+    #[inline]
     #[must_use]
     pub fn to_rotvec(self) -> Vec3 {
         2.0 * self.ln()
     }
 
     /// The rotation vector in degrees, `|v| ≤ 180` (scipy's `as_rotvec(degrees=True)`).
+    #[inline]
     #[must_use]
     pub fn to_rotvec_degrees(self) -> Vec3 {
         self.to_rotvec() * DEG_PER_RAD
@@ -174,9 +180,9 @@ impl Rotation {
     /// vector part (half the rotation vector).
     ///
     /// Taken on the quaternion in [`Rotation::canonical`] form (`w ≥ 0`, the short way), so
-    /// `|ln| ≤ π/2` and
-    /// `Rotation::exp(r.ln())` is `r` (as [`Rotation::canonical`] stores it). For the logarithm
-    /// of `−q` taken literally, use [`quat_ln`].
+    /// `|ln| ≤ π/2` and `Rotation::exp(r.ln())` is `r` (as [`Rotation::canonical`] stores it).
+    /// For the logarithm of `−q` taken literally, use [`quat_ln`].
+    #[inline]
     #[must_use]
     pub fn ln(self) -> Vec3 {
         ln_unit(self.canonical().to_quat())
@@ -198,6 +204,7 @@ impl Rotation {
     /// assert!(back.angle_to(r) < 1e-7);
     /// # Ok::<(), rot_core::Error>(())
     /// ```
+    #[inline]
     pub fn exp(v: Vec3) -> Result<Rotation, Error> {
         if !v.is_finite() {
             return Err(Error::NonFinite);
@@ -210,8 +217,9 @@ impl Rotation {
     /// Computed as `exp(t · ln q)` on the quaternion with `w ≥ 0`, through the same series as
     /// [`Rotation::ln`] and [`Rotation::exp`], so tiny angles keep their relative accuracy.
     /// `t = 0` gives exactly the identity and `t = 1` exactly `self`; `t = −1` is the inverse
-    /// and `t = 1/2` the square root. A half turn (`w = 0`) turns about the axis of [`Rotation::canonical`]. If
-    /// `|t|` is so large that `t·θ` overflows, the angle is clamped (see [`Rotation::exp`]).
+    /// and `t = 1/2` the square root. A half turn (`w = 0`) turns about the axis of
+    /// [`Rotation::canonical`]. If `|t|` is so large that `t·θ` overflows, the angle is clamped
+    /// (see [`Rotation::exp`]).
     ///
     /// # Errors
     /// [`Error::NonFinite`] for non-finite `t` (or a non-finite `self`, which only

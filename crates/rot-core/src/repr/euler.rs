@@ -6,31 +6,14 @@
 //! scipy does, by reversing the axis order and swapping the first and third angles (intrinsic
 //! `XYZ` with `[a, b, c]` is extrinsic `zyx` with `[c, b, a]`).
 //!
-//! # How the direct method works here
-//!
-//! For an extrinsic sequence with axes `i, j` (and `k`, the remaining axis, `ε = ±1` the parity
-//! of the permutation `(i, j, k)`), the quaternion components are permuted into
-//! `(a, b, c, d) = (w, q_i, q_j, ε q_k)` for a proper sequence (`i j i`), or
-//! `(w − q_j, q_i + ε q_k, w + q_j, ε q_k − q_i)` for a Tait-Bryan one (`i j k`; this is the
-//! quaternion turned by 90° about `j`, scaled by `√2`). Then, with `u = a + ib`, `v = c + id`:
-//! `|u| = cos(θ₂'/2)`, `|v| = sin(θ₂'/2)`, `arg u = (θ₁ + θ₃)/2`, `arg v = (θ₃ − θ₁)/2`, where
-//! `θ₂' = θ₂` (proper) or `θ₂ + π/2` (Tait-Bryan, whose third angle also picks up `ε`).
-//!
-//! This implementation evaluates those relations without any cancellation that costs accuracy:
-//!
-//! * the middle angle is `atan2(2|u||v|, |u|² − |v|²)` (proper) or
-//!   `atan2(2(w q_j − ε q_i q_k), |u||v|)` (Tait-Bryan; the sine is the lecture's
-//!   `2(s q₂ − q₁ q₃)` for `ZYX`). Both equal the paper's `2·atan2(|v|, |u|)` (minus `π/2`), but
-//!   need one square root instead of two, and a tiny Tait-Bryan middle angle keeps its relative
-//!   accuracy instead of being the difference of two numbers near `π/2`;
-//! * the first and third angles are `arg(u·v̄)` and `arg(u·v)`, one `atan2` each, already in
-//!   `[−π, π]` (no wrapping of `arg u ∓ arg v`).
-//!
-//! Near gimbal lock `w ≈ ±q_j` and `q_i ≈ ∓ε q_k`, so the Tait-Bryan sums and differences are
-//! exact (Sterbenz), and the angles are as accurate as the stored quaternion allows. The lock
-//! test compares `|v|` with `|u|` (the distance `2·atan2(|v|, |u|)` of `θ₂'` from 0, or
-//! `2·atan2(|u|, |v|)` from `π`) against [`EulerAngles::GIMBAL_LOCK_THRESHOLD`], squared, so it
-//! costs no trigonometry and no square root.
+//! The quaternion's components are permuted (proper sequences) or turned by 90° about the middle
+//! axis (Tait-Bryan) into two complex numbers `u`, `v`, whose moduli give the middle angle and
+//! whose arguments the other two. The adaptation made here evaluates those relations without
+//! cancellation: the middle angle by one `atan2` of its sine and cosine (one square root), the
+//! first and third as `arg(u·v̄)` and `arg(u·v)` (one `atan2` each, already in `[−π, π]`), and
+//! the gimbal-lock test as a comparison of `|v|²` with `|u|²` scaled by
+//! [`EulerAngles::GIMBAL_LOCK_THRESHOLD`] (no trigonometry, no square root).
+//! Derivation: `docs/derivations.md#quaternion-to-euler-angles`.
 
 use super::kernels::angle::{DEG_PER_RAD, HALF_RAD_PER_DEG};
 use super::kernels::euler::{euler_from_quat, layout_of, quat_from_half_angles};
@@ -151,7 +134,8 @@ impl Rotation {
     /// gimbal-locked.
     ///
     /// Direct method of Bernardes & Viollet (2022) for all 24 conventions (intrinsic ones by
-    /// reversing the axes, as scipy does); see the module documentation for the formulas.
+    /// reversing the axes, as scipy does), evaluated without cancellation.
+    /// Derivation: `docs/derivations.md#quaternion-to-euler-angles`.
     /// `q` and `−q` give identical angles. Gimbal lock is reported only when the middle angle
     /// is within [`EulerAngles::GIMBAL_LOCK_THRESHOLD`] of its singularity; then the third
     /// angle is 0, the middle one exactly singular, the first carries the free angle.
@@ -178,8 +162,7 @@ impl Rotation {
     /// assert!(Rotation::from_euler(ypr, e.angles).unwrap().approx_eq(r, 1e-6));
     /// ```
     // Always inlined: with the convention a constant at the call site (the usual case) its
-    // layout folds away (no table load, no branches on it, no indexed lane reads): per call
-    // 15–20 ns instead of 23–26 ns (f32, `scalar/quat_to_euler_zyx`).
+    // layout folds away (no table load, no branches on it, no indexed lane reads).
     #[inline(always)]
     #[must_use]
     pub fn to_euler(self, convention: Convention) -> EulerAngles {

@@ -2,7 +2,7 @@
 //! matrix (rows `a, b, c` take `a, b, c` onto `x, y, z`).
 //!
 //! glam stores matrices column-major; `from_rows`/`to_rows` take and give row-major arrays, as
-//! a matrix is written out (DESIGN.md).
+//! a matrix is written out.
 //!
 //! Algorithms:
 //! - matrix → quaternion: largest-pivot selection of Shepperd (1978, "Quaternion from rotation
@@ -34,6 +34,7 @@ use crate::Error;
 /// let v = rx(core::f32::consts::FRAC_PI_2) * Vec3::Y;
 /// assert!((v - Vec3::Z).length() < 1e-7);
 /// ```
+#[inline]
 #[must_use]
 pub fn rx(angle: Real) -> Mat3 {
     let (s, c) = math::sin_cos(angle);
@@ -52,6 +53,7 @@ pub fn rx(angle: Real) -> Mat3 {
 /// let v = ry(core::f32::consts::FRAC_PI_2) * Vec3::Z;
 /// assert!((v - Vec3::X).length() < 1e-7);
 /// ```
+#[inline]
 #[must_use]
 pub fn ry(angle: Real) -> Mat3 {
     let (s, c) = math::sin_cos(angle);
@@ -71,6 +73,7 @@ pub fn ry(angle: Real) -> Mat3 {
 /// let v = rz(core::f32::consts::FRAC_PI_2) * Vec3::X;
 /// assert!((v - Vec3::Y).length() < 1e-7);
 /// ```
+#[inline]
 #[must_use]
 pub fn rz(angle: Real) -> Mat3 {
     let (s, c) = math::sin_cos(angle);
@@ -205,11 +208,12 @@ impl Rotation {
     /// The rotation of the 3x3 matrix `m`, checked: `max |MᵀM − I|` must be at most
     /// [`Rotation::ORTHONORMAL_TOLERANCE`] and `det M > 0`.
     ///
-    /// The quaternion comes from the largest-pivot method of Shepperd and Markley (see the
-    /// module documentation) followed by normalisation, so a matrix a hair off orthonormal (as
-    /// typed with 7 digits, or accumulated in floating point) is accepted and gives a rotation
-    /// within about `max |MᵀM − I|` radians of the nearest one. For matrices that have drifted
-    /// further use [`Rotation::from_matrix_orthonormalize`]. The quaternion has `w ≥ 0`.
+    /// The quaternion comes from the largest-pivot method of Shepperd (1978) in Markley's (2008)
+    /// form (`docs/derivations.md#matrix-to-quaternion`) followed by normalisation, so a matrix
+    /// a hair off orthonormal (as typed with 7 digits, or accumulated in floating point) is
+    /// accepted and gives a rotation within about `max |MᵀM − I|` radians of the nearest one.
+    /// For matrices that have drifted further use [`Rotation::from_matrix_orthonormalize`]. The
+    /// quaternion has `w ≥ 0`.
     ///
     /// Measured (adversarial sweeps near 0°, 90° and 180°, axes a hair from the coordinate
     /// axes): quaternion → matrix → quaternion within 2.7e-7 rad (f32) and 6.8e-16 rad (f64);
@@ -228,6 +232,7 @@ impl Rotation {
     /// let mirror = rot_core::glam::Mat3::from_diagonal(Vec3::new(1.0, 1.0, -1.0));
     /// assert_eq!(Rotation::from_matrix(mirror), Err(Error::Reflection));
     /// ```
+    #[inline]
     pub fn from_matrix(m: Mat3) -> Result<Rotation, Error> {
         Rotation::from_matrix_with_tolerance(m, Rotation::ORTHONORMAL_TOLERANCE)
     }
@@ -281,10 +286,11 @@ impl Rotation {
 
     /// The rotation of `m`, assumed to be a rotation matrix (orthonormal, det +1); no checks.
     ///
-    /// Largest-pivot method of Shepperd and Markley (module documentation), then normalised;
+    /// Largest-pivot method of Shepperd (1978) and Markley (2008), then normalised;
     /// the quaternion has `w ≥ 0`. Finite input with entries of moderate size gives a unit
     /// quaternion (the pivot is at least 1), meaningless if `m` is not near a rotation; entries
-    /// beyond about `√Real::MAX` or non-finite ones give NaN or zero components. Never panics.
+    /// beyond about the square root of the largest finite value, or non-finite ones, give NaN or
+    /// zero components. Never panics.
     #[inline]
     #[must_use]
     pub fn from_matrix_unchecked(m: Mat3) -> Rotation {
@@ -346,6 +352,7 @@ impl Rotation {
     ///
     /// # Errors
     /// As [`Rotation::from_matrix`].
+    #[inline]
     pub fn from_rows(rows: [[Real; 3]; 3]) -> Result<Rotation, Error> {
         Rotation::from_matrix(mat3_from_rows(rows))
     }
@@ -353,11 +360,12 @@ impl Rotation {
     /// The rotation matrix, in the homogeneous form `m00 = (w² + x² − y² − z²)/|q|²`,
     /// `m01 = 2(xy − wz)/|q|²`, ... with `1/|q|²` taken to first order as `2 − |q|²` (exactly 1
     /// for an exactly unit quaternion), so the few-ulp norm error of a stored quaternion does
-    /// not reach the matrix; the homogeneous diagonal also avoids the cancellation of
-    /// `1 − 2(y² + z²)`. Measured: f32 entries within 1.7e-7 of the f64 matrix of the same
-    /// rotation; `max |MᵀM − I|` at most 3.8e-7 (f32) and 8.9e-16 (f64). In `f32` the same
-    /// operations run in the quaternion's own 4-lane vector (the batch kernels' results, bit
-    /// for bit).
+    /// not reach the matrix. In `f32` the same operations run in the quaternion's own 4-lane
+    /// vector: the result is the batch kernels' (`batch::quat_to_mat3`), bit for bit.
+    ///
+    /// Measured: f32 entries within 1.7e-7 of the f64 matrix of the same rotation;
+    /// `max |MᵀM − I|` at most 3.8e-7 (f32) and 8.9e-16 (f64) (`tests/matrix.rs`).
+    /// Derivation: `docs/derivations.md#rotation-matrix-of-a-quaternion`.
     #[inline]
     #[must_use]
     pub fn to_matrix(self) -> Mat3 {
@@ -365,6 +373,7 @@ impl Rotation {
     }
 
     /// The rotation matrix as row-major rows (`rows[i][j]` is row `i`, column `j`).
+    #[inline]
     #[must_use]
     pub fn to_rows(self) -> [[Real; 3]; 3] {
         self.to_matrix().transpose().to_cols_array_2d()
@@ -395,6 +404,7 @@ impl Rotation {
     }
 
     /// The 4x4 homogeneous rotation matrix (no translation), as OpenGL uses.
+    #[inline]
     #[must_use]
     pub fn to_mat4(self) -> Mat4 {
         Mat4::from_mat3(self.to_matrix())
@@ -419,6 +429,7 @@ impl Rotation {
     /// [`Error::NonFinite`], [`Error::NotOrthonormal`] (squared lengths off 1 or dot products
     /// off 0 by more than [`Rotation::BASIS_TOLERANCE`]; `deviation` is the largest of them),
     /// [`Error::Reflection`] (left-handed: `a × b = −c`).
+    #[inline]
     pub fn from_basis(a: Vec3, b: Vec3, c: Vec3) -> Result<Rotation, Error> {
         Rotation::from_axes(a, b, c).map(Rotation::inverse)
     }
@@ -444,6 +455,7 @@ impl Rotation {
     }
 
     /// The images of the x, y and z axes: the columns of the matrix.
+    #[inline]
     #[must_use]
     pub fn to_axes(self) -> [Vec3; 3] {
         let m = self.to_matrix();
@@ -459,6 +471,7 @@ fn mat3_from_rows(r: [[Real; 3]; 3]) -> Mat3 {
 
 impl From<Rotation> for Mat3 {
     /// The rotation matrix.
+    #[inline]
     fn from(r: Rotation) -> Mat3 {
         r.to_matrix()
     }
@@ -466,6 +479,7 @@ impl From<Rotation> for Mat3 {
 
 impl From<Rotation> for Mat4 {
     /// The 4x4 homogeneous rotation matrix.
+    #[inline]
     fn from(r: Rotation) -> Mat4 {
         r.to_mat4()
     }
@@ -474,6 +488,7 @@ impl From<Rotation> for Mat4 {
 impl TryFrom<Mat3> for Rotation {
     type Error = Error;
     /// As [`Rotation::from_matrix`].
+    #[inline]
     fn try_from(m: Mat3) -> Result<Rotation, Error> {
         Rotation::from_matrix(m)
     }

@@ -31,6 +31,7 @@ pub struct Rotation2 {
 
 impl Default for Rotation2 {
     /// The identity.
+    #[inline]
     fn default() -> Rotation2 {
         Rotation2::IDENTITY
     }
@@ -44,6 +45,7 @@ impl Rotation2 {
     ///
     /// A non-finite angle gives NaN components (use [`Rotation2::from_cos_sin`] for a checked
     /// constructor); it never panics.
+    #[inline]
     #[must_use]
     pub fn from_angle(angle: Real) -> Rotation2 {
         let (sin, cos) = math::sin_cos(angle);
@@ -52,6 +54,7 @@ impl Rotation2 {
 
     /// The angle in `(−π, π]`, as `atan2(sin, cos)`; a result of `−π` (the half turn reached
     /// from below) is reported as `+π`.
+    #[inline]
     #[must_use]
     pub fn angle(self) -> Real {
         let a = math::atan2(self.sin, self.cos);
@@ -91,18 +94,21 @@ impl Rotation2 {
     }
 
     /// Wraps `(cos, sin)` without checking; assumes `cos² + sin² = 1` to within a few ulp.
+    #[inline]
     #[must_use]
     pub const fn from_cos_sin_unchecked(cos: Real, sin: Real) -> Rotation2 {
         Rotation2 { cos, sin }
     }
 
     /// `(cos θ, sin θ)`.
+    #[inline]
     #[must_use]
     pub fn cos_sin(self) -> (Real, Real) {
         (self.cos, self.sin)
     }
 
     /// The 2x2 matrix `[[cos θ, −sin θ], [sin θ, cos θ]]` (rows; glam stores it by columns).
+    #[inline]
     #[must_use]
     pub fn to_matrix(self) -> Mat2 {
         Mat2::from_cols(
@@ -112,6 +118,7 @@ impl Rotation2 {
     }
 
     /// The matrix as row-major rows: `[[cos θ, −sin θ], [sin θ, cos θ]]`.
+    #[inline]
     #[must_use]
     pub fn to_rows(self) -> [[Real; 2]; 2] {
         [[self.cos, -self.sin], [self.sin, self.cos]]
@@ -122,6 +129,7 @@ impl Rotation2 {
     ///
     /// # Errors
     /// As [`Rotation2::from_matrix`].
+    #[inline]
     pub fn from_rows(rows: [[Real; 2]; 2]) -> Result<Rotation2, Error> {
         Rotation2::from_matrix(Mat2::from_cols_array_2d(&rows).transpose())
     }
@@ -136,6 +144,7 @@ impl Rotation2 {
     /// # Errors
     /// [`Error::NonFinite`], [`Error::NotOrthonormal`], [`Error::Reflection`] (an orthonormal
     /// matrix with det −1; a non-orthonormal one gives `NotOrthonormal`).
+    #[inline]
     pub fn from_matrix(m: Mat2) -> Result<Rotation2, Error> {
         Rotation2::from_matrix_with_tolerance(m, super::Rotation::ORTHONORMAL_TOLERANCE)
     }
@@ -216,6 +225,7 @@ impl Rotation2 {
     }
 
     /// The inverse rotation (by `−θ`).
+    #[inline]
     #[must_use]
     pub fn inverse(self) -> Rotation2 {
         Rotation2 {
@@ -225,6 +235,7 @@ impl Rotation2 {
     }
 
     /// Rotates `v`; the same as `self * v`.
+    #[inline]
     #[must_use]
     pub fn rotate(self, v: Vec2) -> Vec2 {
         self * v
@@ -234,6 +245,7 @@ impl Rotation2 {
 impl Mul for Rotation2 {
     type Output = Rotation2;
     /// Composition (complex multiplication): angles add.
+    #[inline]
     fn mul(self, rhs: Rotation2) -> Rotation2 {
         Rotation2 {
             cos: self.cos * rhs.cos - self.sin * rhs.sin,
@@ -244,6 +256,7 @@ impl Mul for Rotation2 {
 
 impl MulAssign for Rotation2 {
     /// `self = self * rhs`.
+    #[inline]
     fn mul_assign(&mut self, rhs: Rotation2) {
         *self = *self * rhs;
     }
@@ -252,6 +265,7 @@ impl MulAssign for Rotation2 {
 impl Mul<Vec2> for Rotation2 {
     type Output = Vec2;
     /// Rotates a vector: `x' = x cos θ − y sin θ`, `y' = x sin θ + y cos θ`.
+    #[inline]
     fn mul(self, v: Vec2) -> Vec2 {
         Vec2::new(
             v.x * self.cos - v.y * self.sin,
@@ -262,6 +276,7 @@ impl Mul<Vec2> for Rotation2 {
 
 impl From<Rotation2> for Mat2 {
     /// The rotation matrix.
+    #[inline]
     fn from(r: Rotation2) -> Mat2 {
         r.to_matrix()
     }
@@ -270,6 +285,7 @@ impl From<Rotation2> for Mat2 {
 impl TryFrom<Mat2> for Rotation2 {
     type Error = Error;
     /// As [`Rotation2::from_matrix`].
+    #[inline]
     fn try_from(m: Mat2) -> Result<Rotation2, Error> {
         Rotation2::from_matrix(m)
     }

@@ -127,6 +127,7 @@ impl Rotation {
 
     /// The same rotation with the quaternion in canonical form: `w > 0`, or for `w = 0` the
     /// first non-zero of `x, y, z` positive (scipy's rule). `q` and `−q` map to one value.
+    #[inline]
     #[must_use]
     pub fn canonical(self) -> Rotation {
         if non_canonical::<Real>(self.0.to_array()) {
@@ -239,16 +240,13 @@ impl Rotation {
 
     /// Rotates the vector `v` (`R v`). Same as `self * v`.
     ///
-    /// As the product with the rotation matrix, `M v` ([`Rotation::to_matrix`]; in `f32`
-    /// from the matrix's parts without assembling it): `M` depends on the rotation alone, so
-    /// its work overlaps the arrival of `v` and leaves a loop that turns many vectors by one
-    /// rotation, and what depends on `v` is a multiply and two additions deep. Finite for every
-    /// finite `v` with `|v| ≤ Real::MAX`: each partial sum is two entries of a row of `M` (of
-    /// unit length) times the matching components of `v`, so within `|v|`, and when the last
-    /// rounding overflows the product is taken on `v/4` and scaled back (both exact, powers of
-    /// two). Since `M` keeps the stored quaternion's norm error out, this is also more accurate
-    /// than glam's `q v q*`: in `f32` within 2.0e-7·|v| of the exact rotation of the stored
-    /// quaternion, against 3.7e-7 for glam's (`tests/matrix.rs`, `f32_rotate_against_f64`).
+    /// Computed as the product with the rotation matrix, `M v` ([`Rotation::to_matrix`]; in
+    /// `f32` from the matrix's parts without assembling it). `M` depends on the rotation alone,
+    /// so a loop that turns many vectors by one rotation computes it once, and `M` keeps the
+    /// stored quaternion's norm error out of the result: in `f32` within 2.0e-7·|v| of the exact
+    /// rotation of the stored quaternion (`tests/matrix.rs`, `f32_rotate_against_f64`). Finite
+    /// for every finite `v` whose length is finite (no intermediate overflows).
+    /// Derivation: `docs/derivations.md#rotating-a-vector-by-the-matrix`.
     #[inline]
     #[must_use]
     pub fn rotate(self, v: Vec3) -> Vec3 {

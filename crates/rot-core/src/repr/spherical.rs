@@ -37,6 +37,7 @@ impl Spherical {
     ///
     /// # Errors
     /// [`Error::NonFinite`], [`Error::OutOfRange`] for `r < 0`.
+    #[inline]
     pub fn new(r: Real, theta: Real, phi: Real) -> Result<Spherical, Error> {
         if !(r.is_finite() && theta.is_finite() && phi.is_finite()) {
             return Err(Error::NonFinite);
@@ -50,6 +51,7 @@ impl Spherical {
     }
 
     /// The Cartesian point `(r sinθ cosφ, r sinθ sinφ, r cosθ)`.
+    #[inline]
     #[must_use]
     pub fn to_cartesian(self) -> Vec3 {
         self.direction() * self.r
@@ -57,6 +59,7 @@ impl Spherical {
 
     /// The unit vector `(sinθ cosφ, sinθ sinφ, cosθ)`: the direction of the point whatever
     /// its radius.
+    #[inline]
     #[must_use]
     pub fn direction(self) -> Vec3 {
         let (st, ct) = math::sin_cos(self.theta);
@@ -68,14 +71,14 @@ impl Spherical {
     /// `φ = 0`) or at the origin (then `θ = φ = 0`).
     ///
     /// `r = hypot(hypot(x, y), z)`, `θ = atan2(hypot(x, y), z)`, `φ = atan2(y, x)` with `−π`
-    /// (from `y = −0`) reported as `π` and `−0` as `+0`. Components near `Real::MAX` do not
-    /// overflow (as long as `|v|` itself is finite) and subnormal components keep their full
-    /// relative precision. Measured against the `f64` path on the same input, the `f32` angles
-    /// are within 2.5e-7 rad and `r` within 1.2e-7 relative.
+    /// (from `y = −0`) reported as `π` and `−0` as `+0`. Components near the largest finite
+    /// value do not overflow (as long as `|v|` itself is finite) and subnormal components keep
+    /// their full relative precision. Measured against the `f64` path on the same input, the
+    /// `f32` angles are within 2.5e-7 rad and `r` within 1.2e-7 relative (`tests/spherical.rs`).
     ///
     /// # Errors
-    /// [`Error::NonFinite`] for non-finite input; [`Error::OutOfRange`] when `|v|` exceeds
-    /// `Real::MAX` (components near the largest finite number).
+    /// [`Error::NonFinite`] for non-finite input; [`Error::OutOfRange`] when `|v|` exceeds the
+    /// largest finite value (components near it).
     pub fn from_cartesian(v: Vec3) -> Result<(Spherical, SphericalSingularity), Error> {
         if !v.is_finite() {
             return Err(Error::NonFinite);

@@ -35,6 +35,7 @@ impl Backend {
     ];
 
     /// True if this backend can run on this machine (and was compiled in).
+    #[inline]
     #[must_use]
     pub fn is_available(self) -> bool {
         match self {
@@ -48,6 +49,7 @@ impl Backend {
     }
 
     /// The fastest available backend.
+    #[inline]
     #[must_use]
     pub fn best() -> Backend {
         if avx512() {
@@ -66,11 +68,13 @@ impl Backend {
     }
 
     /// The available backends, fastest last.
+    #[inline]
     pub fn available() -> impl Iterator<Item = Backend> {
         Backend::ALL.into_iter().filter(|b| b.is_available())
     }
 
     /// The name, e.g. `"avx2+fma"`.
+    #[inline]
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
