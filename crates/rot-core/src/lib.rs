@@ -108,12 +108,14 @@
 //! | against scipy's reference vectors (every representation) | 4.6e-7 | 1.0e-15 | `tests/scipy_reference.rs` |
 //! | returned quaternions, \|\|q\| − 1\| | 1.8e-7 | 2.3e-16 | all of the above |
 //!
-//! For scale: glam 0.34's `f32` `Quat::to_euler` is off by up to 7.9e-2 rad (4.5°) within 1e-3 rad of
-//! pitch ±90° (ours: 5.3e-7), and scipy's `as_euler` by ~1e-7 rad there (its lock threshold).
 //! rot reports gimbal lock only within `4ε` of the singularity
-//! ([`EulerAngles::GIMBAL_LOCK_THRESHOLD`]), where locking costs at most that much.
+//! ([`EulerAngles::GIMBAL_LOCK_THRESHOLD`]), where locking costs at most that much; a hair
+//! farther away the angles are computed, not forced, and rebuild the rotation to the bounds
+//! above.
+//!
 //! Print the measured values with
 //! `cargo test -p rot-core -- --nocapture --test-threads=1 2>&1 | grep -E "measured|worst"`.
+//! Why the formulas keep these bounds is derived in the repository's `docs/derivations.md`.
 //!
 //! ## Batch kernels
 //!

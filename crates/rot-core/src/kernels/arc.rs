@@ -1,12 +1,14 @@
 //! Arc kernels: slerp by Eberly's polynomial on the half arc, the short-way alignment and nlerp,
-//! written once for glam's `Vec4` and for SIMD lanes. The derivation is in `interp/`'s docs.
+//! written once for glam's `Vec4` and for SIMD lanes.
+//! Derivation: `docs/derivations.md#slerp-polynomial`.
 
 use super::params::{SLERP_U, SLERP_V};
 use super::quat::dot4;
 use super::{Real, Vec4};
 use crate::simd::{Elem, Lanes};
 
-/// `sin(xφ)/sin φ` for `y = cos φ − 1`, by the polynomial described in the file comment.
+/// `sin(xφ)/sin φ` for `y = cos φ − 1`: Eberly's nested polynomial
+/// `x·(1 + y·c₁·(1 + y·c₂·(…)))` with `cᵢ = x²·uᵢ − vᵢ` (`params::SLERP_U`, `SLERP_V`).
 #[inline(always)]
 fn sin_ratio<L: Lanes<Elem = Real>>(x: L, y: L) -> L {
     let one = L::splat(1.0);
@@ -24,8 +26,8 @@ fn sin_ratio<L: Lanes<Elem = Real>>(x: L, y: L) -> L {
 }
 
 /// `(sin(sφ)/sin φ, sin((1−s)φ)/sin φ)`: [`sin_ratio`] at `s` and `1 − s` (exact for `s` in
-/// `[0, 1]`), in every SIMD lane for `batch`; for one lane, both at once in the lanes of the
-/// target's baseline vectors (the same arithmetic in half the time).
+/// `[0, 1]`), in every SIMD lane for `batch`; for one lane, both at once in two lanes of the
+/// target's baseline vector (the same arithmetic, in one vector pass).
 #[inline(always)]
 fn sin_ratios<L: Lanes<Elem = Real>>(s: L, y: L) -> (L, L) {
     type P = <Real as Elem>::Pair;
@@ -114,8 +116,8 @@ impl<L: Lanes<Elem = Real>> Quat4 for [L; 4] {
 }
 
 /// The point at `t ∈ [0, 1]` on the great arc from `a` to `b` (quaternions `[x, y, z, w]`),
-/// assuming `a·b ≥ 0` and unit inputs: the trigonometry-free, branch-free kernel (see the file
-/// comment), for one quaternion (`Vec4`) or one per SIMD lane (`batch`).
+/// assuming `a·b ≥ 0` and unit inputs: the trigonometry-free, branch-free kernel on the half
+/// arc, for one quaternion (`Vec4`) or one per SIMD lane (`batch`).
 #[inline(always)]
 pub(crate) fn arc_poly<Q: Quat4>(a: Q, b: Q, t: Q::S) -> Q {
     let sum = a.add(b);

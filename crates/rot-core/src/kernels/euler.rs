@@ -1,6 +1,6 @@
 //! The Euler kernels: the quaternion of three half angles and the direct method of Bernardes &
 //! Viollet (2022) from the quaternion back to the angles, for all 24 conventions, in scalars or
-//! SIMD lanes. The method and its adaptations are described in `euler.rs`.
+//! SIMD lanes. Derivation: `docs/derivations.md#quaternion-to-euler-angles`.
 
 use super::{consts, params, Real};
 use crate::simd::Lanes;
@@ -135,7 +135,7 @@ pub(crate) fn quat_from_half_angles_checked<L: Lanes<Elem = Real>>(
     (v, finite)
 }
 
-/// The direct method (see the module documentation) on the quaternion `[x, y, z, w]`: the
+/// The direct method of Bernardes & Viollet on the quaternion `[x, y, z, w]`: the
 /// angles (radians, named order) and the gimbal-lock mask. Written once for scalars and SIMD
 /// lanes (`batch`); the lock cases are selects, so every lane computes the same way.
 #[inline(always)]

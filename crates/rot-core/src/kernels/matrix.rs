@@ -1,13 +1,13 @@
 //! Matrix kernels: the rotation matrix of a quaternion and the quaternion of a rotation matrix
 //! (Shepperd's largest pivot in Markley's form), in scalars or SIMD lanes, and `M v` from the
-//! matrix's parts.
+//! matrix's parts. Derivation: `docs/derivations.md#rotation-matrix-of-a-quaternion`.
 
 use super::quat::dot4;
 use super::{Mat3, Quat, Real, Vec3, Vec4};
 use crate::simd::{Elem, Lanes};
 
 /// The unnormalised Shepperd/Markley quaternion `[x, y, z, w]` of the matrix with row-major
-/// entries `m` (see the module doc): the candidate built on the largest of `4w², 4x², 4y²,
+/// entries `m`: the candidate built on the largest of `4w², 4x², 4y²,
 /// 4z²`, which is at least 1 for a rotation matrix (the four sum to 4), with `w ≥ 0`.
 ///
 /// Written once for scalars and SIMD lanes (`batch`): the four candidates are formed and the
@@ -65,9 +65,9 @@ pub(crate) fn pivot_quat<L: Lanes<Elem = Real>>(m: [L; 9]) -> [L; 4] {
 
 /// [`pivot_quat`] on one matrix, as plain scalar code: branches that form only the chosen
 /// candidate, the same comparisons (NaN included) and the same sums, so the same result bit for
-/// bit. Written out rather than instantiated from the lanes code: that form let LLVM pair two
+/// bit. Written out rather than instantiated from the lanes code, whose form lets LLVM pair two
 /// entries into one 8-byte load across an 8-byte boundary, which a just-stored matrix cannot
-/// forward (a store-forwarding stall that tripled the per-element time).
+/// forward (a store-forwarding stall).
 #[inline(always)]
 fn pivot_quat_scalar(m: [Real; 9]) -> Vec4 {
     let [m00, m01, m02, m10, m11, m12, m20, m21, m22] = m;
@@ -92,9 +92,10 @@ fn pivot_quat_scalar(m: [Real; 9]) -> Vec4 {
 /// underflow for entries of moderate size).
 ///
 /// One lane (the per-element API): four divisions, in one glam `Vec4` division; one reciprocal
-/// and four products would add an ulp to `||q| − 1|` (1.8e-7 instead of 1.2e-7 in f32). SIMD
-/// lanes (batch): the reciprocal, since four vector divisions would take most of the kernel's
-/// time; `||q| − 1|` stays within the batch bound (`tests/batch.rs`).
+/// and four products would add an ulp to `||q| − 1|` (a bound of 1.8e-7 where the divisions
+/// keep 1.2e-7, f32). SIMD lanes (batch): the reciprocal and four products, since four vector
+/// divisions would dominate the kernel's work; `||q| − 1|` stays within the batch bound
+/// (`tests/batch.rs`).
 #[inline(always)]
 pub(crate) fn scale_to_unit<L: Lanes<Elem = Real>>(v: [L; 4]) -> [L; 4] {
     if L::LANES == 1 {
@@ -160,10 +161,10 @@ fn parts_of_quat(q: Vec4) -> [Vec4; 3] {
 }
 
 /// `M v` for the rotation matrix `M` of the unit quaternion `q`, and whether it is finite
-/// (`Rotation::rotate`):
-/// in `f32` from [`parts_of_quat`] without assembling `M`, as
-/// `d∘v + (m₀₁, m₁₂, m₂₀)∘v.yzx + (m₀₂, m₁₀, m₂₁)∘v.zxy` (every partial sum two entries of one
-/// row times the matching components of `v`, so within `|v|`); else as `to_matrix() * v`.
+/// (`Rotation::rotate`): in `f32` from [`parts_of_quat`] without assembling `M`, as
+/// `(d∘v + (m₀₁, m₁₂, m₂₀)∘v.yzx) + (m₀₂, m₁₀, m₂₁)∘v.zxy` (every partial sum two entries of
+/// one row times the matching components of `v`, so within `|v|`); else as `to_matrix() * v`.
+/// Derivation: `docs/derivations.md#rotating-a-vector-by-the-matrix`.
 #[inline(always)]
 pub(crate) fn matrix_times(q: Quat, v: Vec3) -> (Vec3, bool) {
     if <Real as Elem>::DOT_PAIRWISE {

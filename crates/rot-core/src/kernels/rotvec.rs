@@ -1,13 +1,14 @@
 //! Rotation-vector kernels on the half rotation vector `h = (θ/2)·n`: the exponential of a
 //! pure quaternion and the logarithm of a unit quaternion, with Grassia's series below a small
-//! cutoff, and axis-angle from and to quaternions, in scalars or SIMD lanes. See `axis_angle.rs`.
+//! cutoff, and axis-angle from and to quaternions, in scalars or SIMD lanes.
+//! Derivation: `docs/derivations.md#small-angle-series`.
 
 use super::quat::non_canonical;
 use super::{Quat, Real, Vec3};
 use crate::math::{self, Float};
 use crate::simd::Lanes;
 
-/// Below this half angle the series replace the closed forms (see the module docs).
+/// Below this half angle the series replace the closed forms (`params`, in `f32.rs`/`f64.rs`).
 const CUTOFF: Real = super::params::SMALL_ANGLE_SERIES_CUTOFF;
 
 /// `exp` of the pure quaternion `(h, 0)`: the unit quaternion `(sin|h|/|h| · h, cos|h|)`,

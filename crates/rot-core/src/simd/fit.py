@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""Fits the polynomial coefficients of batch/vmath.rs (near-minimax, Lawson's iteratively
+"""Fits the polynomial coefficients of simd/vmath.rs (near-minimax, Lawson's iteratively
 reweighted least squares in 60-digit arithmetic with mpmath) and prints them with the error
 of the approximation itself (before rounding of the coefficients and of the arithmetic).
 
-    python3 -m venv .venv && .venv/bin/pip install mpmath && .venv/bin/python crates/rot-core/src/batch/fit.py
+    python3 -m venv .venv && .venv/bin/pip install mpmath && .venv/bin/python crates/rot-core/src/simd/fit.py
 """
 import mpmath as mp
 

@@ -32,7 +32,7 @@ pub(crate) trait Elem: Float + Default + core::fmt::Debug + 'static {
     /// even) for `|x| < 2^(p−2)`.
     const ROUND_MAGIC: Self;
     /// Cody-Waite parts of `π/2` (the first two with few enough bits that `k·part` is exact for
-    /// `|k| ≤ SINCOS_MAX_K`).
+    /// every `k` that `|x| ≤ SINCOS_LIMIT` gives).
     const PIO2: [Self; 3];
     /// Largest `|x|` the polynomial `sin_cos` reduces (beyond it: the scalar library).
     const SINCOS_LIMIT: Self;
@@ -174,7 +174,7 @@ pub(crate) trait Lanes:
     // Provided: derived operations, the same for every backend.
 
     /// `atan2(y[i], x[i])` for three pairs; one-lane types evaluate them in the lanes of
-    /// [`Elem::Pair`] when that has four lanes (the same arithmetic, a third of the time).
+    /// [`Elem::Pair`] when that has four lanes (the same arithmetic, in one vector pass).
     #[inline(always)]
     fn atan2_3(y: [Self; 3], x: [Self; 3]) -> [Self; 3] {
         [y[0].atan2(x[0]), y[1].atan2(x[1]), y[2].atan2(x[2])]

@@ -94,8 +94,8 @@ macro_rules! scalar_lanes {
             #[inline(always)]
             fn atan2(self, x: $t) -> $t {
                 if $poly_atan2 {
-                    // The polynomial of the vector lanes (1.42 ulp, `vmath.rs`): several times
-                    // faster than the library's `atan2f`, and scalar and SIMD paths agree.
+                    // The polynomial of the vector lanes (1.42 ulp, `vmath.rs`): no library
+                    // call, and the scalar and SIMD paths agree.
                     vmath::atan2(self, x)
                 } else {
                     crate::math::atan2(self, x)
@@ -130,8 +130,8 @@ macro_rules! scalar_lanes {
         }
     };
 }
-// f32 scalars use the polynomial `atan2` (per-element `to_euler` is then half glam's time);
-// f64 scalars keep the library's (correctly rounded to 0.5 ulp, which `to_rotvec`'s
+// f32 scalars use the polynomial `atan2` (no library call, and the same results as the SIMD
+// lanes); f64 scalars keep the library's (correctly rounded to 0.5 ulp, which `to_rotvec`'s
 // `|v| ≤ π` bound relies on).
 scalar_lanes!(f32, poly_atan2: true);
 scalar_lanes!(f64, poly_atan2: false);

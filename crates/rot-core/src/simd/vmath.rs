@@ -4,7 +4,8 @@
 //!
 //! The coefficients are near-minimax fits (`fit.py`, Lawson's reweighted least squares in
 //! 60-digit arithmetic), whose own error is far below half an ulp; what remains is the rounding
-//! of the arithmetic. Measured bounds, against the standard library (which is within 1 ulp of
+//! of the arithmetic. Derivation: `docs/derivations.md#vectorised-sin-and-cos` and
+//! `docs/derivations.md#vectorised-atan2`. Measured bounds, against the standard library (which is within 1 ulp of
 //! the exact value), over dense samples of the whole domain (`tests/batch_vmath.rs`):
 //!
 //! | function | f32 (SSE2, AVX2+FMA) | f64 (SSE2, AVX2+FMA) |
@@ -31,12 +32,12 @@ use crate::math::Float;
 
 /// `(sin x, cos x)` in every lane.
 ///
-/// Cody-Waite reduction `r = x − k·π/2` by three parts of `π/2` (the first two short enough
-/// that `k·part` is exact for `|x| ≤ SINCOS_LIMIT`), then the minimax polynomials for `sin`
-/// and `cos` on `[−π/4, π/4]`; the quadrant `k mod 4` is read from the integer bits of the
-/// rounding `x·2/π + M` (whose last bits are `k`), and its swap and signs applied by one select
-/// and two sign flips. Lanes with `|x|` beyond `SINCOS_LIMIT` (6000 in f32, 1.5e6 in f64), and
-/// infinities, are recomputed by the scalar library, which reduces exactly; NaN gives NaN.
+/// Cody-Waite reduction `r = x − k·π/2` by three parts of `π/2` into a remainder of twice the
+/// working precision, then minimax polynomials for `sin` and `cos` on `[−π/4, π/4]`; the
+/// quadrant `k mod 4` is read from the bits of the rounding `x·2/π + M` and applied by one
+/// select and two sign flips. Lanes with `|x|` beyond `SINCOS_LIMIT` (6000 in f32, 1.5e6 in
+/// f64), and infinities, are recomputed by the scalar library, which reduces exactly; NaN gives
+/// NaN. Bounds: the module's table. Derivation: `docs/derivations.md#vectorised-sin-and-cos`.
 #[inline(always)]
 pub(crate) fn sin_cos<L: Lanes>(x: L) -> (L, L) {
     let c = L::opaque(L::Elem::SINCOS_K);
@@ -190,9 +191,10 @@ fn wide_terms<L: Lanes>(x: L, r2: L, ps: L, pc: L, half: L, one: L) -> (L, L) {
 /// With `a = min(|x|, |y|)`, `b = max(|x|, |y|)`: `t = a/b`, or `t = (a − b)/(a + b)` (and
 /// `+π/4`) when `a > b/2`, one division either way; then the odd minimax polynomial on
 /// `|t| ≤ 1/2` and the octant's reflections `π/2 − r`, `π − r` and sign, added as one sum of
-/// `m·π/4` (in two parts) and `±atan(t)`. The switch at `1/2`
-/// (rather than the usual `tan(π/8)`) makes `a − b` exact (Sterbenz), which saves an ulp.
-/// NaN in either argument gives NaN; infinite arguments give NaN (not needed by any kernel).
+/// `m·π/4` (in two parts) and `±atan(t)`. The switch at `1/2` (rather than the usual
+/// `tan(π/8)`) makes `a − b` exact (Sterbenz), which saves an ulp. NaN in either argument gives
+/// NaN; infinite arguments give NaN (not needed by any kernel). Bounds: the module's table.
+/// Derivation: `docs/derivations.md#vectorised-atan2`.
 #[inline(always)]
 pub(crate) fn atan2<L: Lanes>(y: L, x: L) -> L {
     let zero = L::splat(L::Elem::ZERO);

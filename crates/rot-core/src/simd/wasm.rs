@@ -3,8 +3,8 @@
 //! runs. `simd128` has no fused multiply-add: `mul_add` rounds twice.
 //!
 //! Records go in and out of lanes through whole-vector loads and stores and shuffles
-//! ([`Aos`]): lane-by-lane gathers cost more than the arithmetic of the cheaper kernels (a
-//! quaternion product spent most of its time moving values one lane at a time).
+//! ([`Aos`]): lane-by-lane gathers cost more than the arithmetic of the cheaper kernels, such
+//! as a quaternion product.
 //!
 //! The only `unsafe` operations are loads and stores through raw pointers, each within a
 //! slice whose length is checked first (or within local arrays of exactly one vector), and
