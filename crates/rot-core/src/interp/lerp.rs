@@ -26,8 +26,9 @@ pub fn lerp(a: Vec3, b: Vec3, t: Real) -> Vec3 {
 /// Monotone in `t` (each component moves one way only, even after rounding) and exact at
 /// `t = 0`, but at `t = 1` it gives `a + (b − a)`, which can differ from `b` by an ulp of the
 /// larger of `|a|`, `|b|`. Use [`lerp`] when the end point must be hit exactly. Where `b − a`
-/// overflows (components of opposite signs near `Real::MAX`), that component is evaluated on
-/// halves and doubled, so the result is never NaN for finite input and `t` in `[0, 1]`.
+/// overflows (components of opposite signs near the largest finite value), that component is
+/// evaluated on halves and doubled, so the result is never NaN for finite input and `t` in
+/// `[0, 1]`.
 ///
 /// ```
 /// use rot_core::{glam::Vec3, lerp_monotone};
