@@ -1,7 +1,8 @@
 //! Single precision: every rotation type over glam's `f32` types.
 //!
 //! These are also re-exported at the crate root, so `rot_core::Rotation` is
-//! `rot_core::f32::Rotation`. The source is shared with [`crate::f64`](mod@crate::f64); see `lib.rs`.
+//! `rot_core::f32::Rotation`. [`crate::f64`](mod@crate::f64) has the same API, compiled from the
+//! same source.
 
 pub(crate) use core::f32::consts;
 /// The scalar type of this precision (`f32`), so code can be written once for both.

@@ -1,7 +1,7 @@
 //! Double precision: every rotation type over glam's `f64` types (`DQuat`, `DMat3`, ...).
 //!
-//! The same API as the crate root, where the `f32` versions live; the source is shared (see
-//! `lib.rs`), so the two can never drift apart.
+//! The same API as the crate root, where the `f32` versions live; both are compiled from one
+//! source, so the two cannot drift apart.
 
 pub(crate) use core::f64::consts;
 /// The scalar type of this precision (`f64`), so code can be written once for both.

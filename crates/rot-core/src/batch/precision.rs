@@ -1,13 +1,13 @@
 //! Batch kernels of this precision: slice in, slice out, in SIMD lanes.
 //!
-//! This file is compiled once per precision (see `lib.rs`); the module documentation of
 //! [`crate::batch`] describes the layouts, backends and accuracy. The free functions run on
 //! [`Backend::best`]; [`Batch`] runs the same kernels on a chosen backend.
-//!
-//! - `records.rs`: [`Records`], the element types of the slices, and the length checks;
-//! - `engine.rs`: [`Batch`] and the two generic kernels every operation runs through;
-//! - `ops.rs`: the operations, one entry each in one table;
-//! - `fused.rs`: the checked twins (`crate::batch::fused`).
+
+// This file is compiled once per precision (see `shared_sources!` in `lib.rs`):
+// - `records.rs`: [`Records`], the element types of the slices, and the length checks;
+// - `engine.rs`: [`Batch`] and the two generic kernels every operation runs through;
+// - `ops.rs`: the operations, one entry each in one table;
+// - `fused.rs`: the checked twins (`crate::batch::fused`).
 
 use super::{kernels, Quat, Real, Rotation};
 #[allow(unused_imports)]

@@ -13,9 +13,10 @@ mod sealed {
 /// pairs, 1 for scalars.
 ///
 /// Implemented for the flat scalar type (`K` values per record, e.g. a `Float32Array`), for
-/// arrays `[Real; K]`, and for glam's `Quat` and [`Rotation`] (4), `Vec3` (3), `Mat3` and
-/// `[[Real; 3]; 3]` (9). Matrices are row-major (`[[Real; 3]; 3]` is an array of rows),
-/// except glam's `Mat3`, whose memory is column-major and which is read and written as such.
+/// arrays of `K` scalars, and for glam's `Quat` and [`Rotation`] (4), `Vec3` (3), `Mat3` and
+/// arrays of three rows of three scalars (9). Matrices are row-major (an array of three
+/// arrays is an array of rows), except glam's `Mat3`, whose memory is column-major and which
+/// is read and written as such.
 /// Sealed: the kernels rely on each type being exactly `FLOATS` values without padding.
 pub trait Records<const K: usize>: sealed::Sealed<K> + Copy {
     /// How many scalars one element holds (`K`, or 1 for the flat scalar type).

@@ -24,8 +24,8 @@ impl Rotation {
     /// K. Shoemake, "Animating rotation with quaternion curves", SIGGRAPH 1985, and the squad
     /// form of his 1987 SIGGRAPH course notes "Quaternion calculus and fast animation".
     /// Computing the helpers with [`Rotation::squad_intermediate`] from the neighbouring keys
-    /// makes consecutive segments join with a continuous angular velocity (C1); [`Spline`]
-    /// does that for keyframes.
+    /// makes consecutive segments join with a continuous angular velocity (C1);
+    /// [`Spline`](super::Spline) does that for keyframes.
     ///
     /// Signs do not matter: `end` is taken on `self`'s hemisphere, `helper_start` on
     /// `self`'s and `helper_end` on `end`'s, and the slerps inside follow the great arcs
