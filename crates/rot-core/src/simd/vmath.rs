@@ -5,8 +5,10 @@
 //! The coefficients are near-minimax fits (`fit.py`, Lawson's reweighted least squares in
 //! 60-digit arithmetic), whose own error is far below half an ulp; what remains is the rounding
 //! of the arithmetic. Derivation: `docs/derivations.md#vectorised-sin-and-cos` and
-//! `docs/derivations.md#vectorised-atan2`. Measured bounds, against the standard library (which is within 1 ulp of
-//! the exact value), over dense samples of the whole domain (`tests/batch_vmath.rs`):
+//! `docs/derivations.md#vectorised-atan2`.
+//!
+//! Measured bounds, against the standard library (which is within 1 ulp of the exact value),
+//! over dense samples of the whole domain (`tests/batch_vmath.rs`):
 //!
 //! | function | f32 (SSE2, AVX2+FMA) | f64 (SSE2, AVX2+FMA) |
 //! |---|---|---|
