@@ -100,7 +100,7 @@
 //! | conversion | f32 | f64 | test |
 //! |---|---|---|---|
 //! | Euler → quaternion → Euler → quaternion, all 24 conventions | 4.2e-7 | 1.0e-15 | `tests/euler.rs` |
-//! | the same within 1e-9..1e-3 rad of gimbal lock | 5.7e-7 | 1.0e-15 | `tests/euler.rs` |
+//! | the same within 1e-9..1e-3 rad of gimbal lock | 5.9e-7 | 1.0e-15 | `tests/euler.rs` |
 //! | quaternion → matrix → quaternion | 2.7e-7 | 6.8e-16 | `tests/matrix.rs` |
 //! | `to_matrix` orthonormality, max \|MᵀM − I\| | 3.8e-7 | 8.9e-16 | `tests/matrix.rs` |
 //! | nearest rotation of a drifted matrix | 4.1e-7 | 8.2e-16 | `tests/matrix.rs` |
