@@ -9,6 +9,7 @@ use crate::error::Fail;
 use rot_core::Error;
 
 /// The error for the first non-finite number of `v` (`stride` per element).
+#[inline(never)]
 pub(crate) fn finite<R: Precision>(v: &[R], stride: usize) -> Result<(), Fail> {
     // One branch-free pass (it vectorises); the search only on failure.
     let mut all = true;
@@ -25,6 +26,7 @@ pub(crate) fn finite<R: Precision>(v: &[R], stride: usize) -> Result<(), Fail> {
 }
 
 /// `[w, x, y, z]` ↔ `[x, y, z, w]` for each quaternion of `q`, in place.
+#[inline(never)]
 pub(crate) fn swizzle<R>(q: &mut [R], to_scalar_last: bool) {
     for c in q.chunks_exact_mut(4) {
         if to_scalar_last {

@@ -236,16 +236,17 @@ fn blocks<R: Precision>(
         loop {
             let i1 = n.min(i0 + BLOCK);
             let bn = i1 - i0;
-            let part = |k: usize| -> Result<(&[R], usize), Fail> {
+            // Lengths checked above: `count · stride` numbers are there.
+            let part = |k: usize| -> (&[R], usize) {
                 let Input { stride, count, .. } = shape.ins[k];
                 let v: &[R] = ins[k];
-                Ok(match count {
+                match count {
                     _ if stride == 0 => (&[], 0),
                     _ if count == n => (v.get(i0 * stride..i1 * stride).unwrap_or(&[]), bn),
-                    _ => (take(v, count, stride)?, count),
-                })
+                    _ => (v.get(..count * stride).unwrap_or(&[]), count),
+                }
             };
-            let ((a, ca), (b, cb), (c, cc)) = (part(0)?, part(1)?, part(2)?);
+            let ((a, ca), (b, cb), (c, cc)) = (part(0), part(1), part(2));
             let out = out_mut(
                 out.get_mut(i0 * out_stride..).unwrap_or(&mut []),
                 bn,
