@@ -64,10 +64,12 @@ const messages = execFileSync('cargo', ['run', '--quiet', '-p', 'rot-wasm', '--e
 JSON.parse(messages);
 writeFileSync(join(work, 'messages.json'), messages);
 
-// 4. Declarations (strict type check of the sources on the way).
+// 4. Declarations (strict type check of the sources on the way), one file for the package:
+// src/index.ts re-exports the public API from the modules of src/, and the declarations of the
+// names it re-exports are put together in its order.
 rmSync(join(work, 'types'), { recursive: true, force: true });
 run(join(bin, 'tsc'), ['-p', join(here, 'tsconfig.json')]);
-const dts = readFileSync(join(work, 'types/crates/rot-wasm/js/src/index.d.ts'), 'utf8');
+const dts = bundleDeclarations(join(work, 'types/crates/rot-wasm/js/src'));
 if (/#glue|import\s/.test(dts)) {
   throw new Error('index.d.ts refers to the private glue module; keep raw types out of the public API');
 }
@@ -142,4 +144,59 @@ console.log(`[wasm] built ${pkg}: rot-wasm ${version}, .wasm ${wasm.length} byte
 if (gz > 60 * 1024) {
   console.error(`[wasm] the .wasm is ${gz} bytes gzipped, over the 60 KB budget`);
   process.exit(1);
+}
+
+/**
+ * The package's declaration file from tsc's, one per module of src/: the comment that opens
+ * index.d.ts, then each name that it re-exports (`export { a, b } from './m.js'`), in its order,
+ * declared as m.d.ts declares it.
+ */
+function bundleDeclarations(dir) {
+  const index = readFileSync(join(dir, 'index.d.ts'), 'utf8');
+  const body = index.search(/^export /m);
+  const reexport = /^export (?:type )?\{([^}]*)\} from '\.\/([\w-]+)\.js';\n/gm;
+  const rest = index.slice(body).replace(reexport, '');
+  if (body < 0 || rest.trim() !== '') {
+    throw new Error(`src/index.ts must only re-export names from the modules beside it, found: ${rest.trim()}`);
+  }
+  let out = index.slice(0, body);
+  const modules = new Map();
+  for (const [, names, from] of index.matchAll(reexport)) {
+    if (!modules.has(from)) modules.set(from, declarations(readFileSync(join(dir, `${from}.d.ts`), 'utf8')));
+    for (const name of names.split(',').map((n) => n.trim()).filter(Boolean)) {
+      const text = modules.get(from).get(name);
+      if (text === undefined) throw new Error(`index.d.ts re-exports ${name}, which ${from}.d.ts does not declare`);
+      out += text;
+    }
+  }
+  return out;
+}
+
+/**
+ * The exported top-level declarations of a .d.ts as tsc writes it, by name: each with the doc
+ * comment before it and the lines of its body (the overloads of a function together).
+ */
+function declarations(text) {
+  const found = new Map();
+  let name;
+  let comment = '';
+  let inComment = false;
+  for (const line of text.split('\n')) {
+    if (inComment || line.startsWith('/**')) {
+      comment = inComment ? comment + line + '\n' : line + '\n';
+      inComment = !line.includes('*/');
+      continue;
+    }
+    const declared = /^export (?:declare )?(?:abstract class|class|interface|type|function|const|let|enum) ([\w$]+)/.exec(line);
+    if (declared) {
+      name = declared[1];
+      found.set(name, (found.get(name) ?? '') + comment + line + '\n');
+    } else if (name !== undefined && /^[\s})\]]/.test(line) && line !== '') {
+      found.set(name, found.get(name) + line + '\n');
+    } else {
+      name = undefined;
+    }
+    comment = '';
+  }
+  return found;
 }

@@ -1,7 +1,7 @@
 // What bounds the typed-array batch rows (not a test): the time of the copies alone that a
 // batch call on typed arrays must make (JS memory → wasm memory and back, block by block, as
-// `runBatch` in src/index.ts does), next to three.js's time for the same work and the time a
-// target ratio allows. A typed array outside wasm memory cannot be read by wasm code, so these
+// `runBatch` in js/src/batch-run.ts does), next to three.js's time for the same work and the
+// time a target ratio allows. A typed array outside wasm memory cannot be read by wasm code, so these
 // copies are part of every such call, whatever the kernel.
 //
 //   node crates/rot-wasm/js/bench/bounds.mjs        (after `bash scripts/wasm.sh build`)
@@ -10,7 +10,7 @@ import * as rot from '../../pkg/dist/rot-wasm.mjs';
 import { PASSES, SAMPLE_MS, timeAll } from './timing.mjs';
 
 const N = 100000;
-const BLOCK = 2048; // as in src/index.ts and src/lib.rs
+const BLOCK = 2048; // as in js/src/batch-run.ts and src/batch/run.rs
 const rad = new Float32Array(3 * N).map((_, i) => Math.sin(i) * 3);
 const qa = rot.quatsFromEuler('ZYX', rad);
 const qb = rot.quatsFromEuler('ZYX', rad.slice().reverse());

@@ -1,0 +1,116 @@
+// Checks of the arguments of the public functions: numbers, arrays of numbers, option objects
+// (a misspelt option is an error), Euler sequences, typed-array `out` arguments.
+import * as raw from '#glue';
+import { refused, show, typeName } from './errors.js';
+import type { Floats, Numbers } from './types.js';
+
+/** True for a plain array or a typed array of numbers (not BigInt, not a DataView). */
+export function isNumbers(v: unknown): v is Numbers {
+  if (Array.isArray(v)) return true;
+  return ArrayBuffer.isView(v) && !(v instanceof DataView) && !(v instanceof BigInt64Array) && !(v instanceof BigUint64Array);
+}
+
+/** Checks that `v` is an array (plain or typed) of `n` numbers. */
+export function numbers(where: string, name: string, v: unknown, n: number): Numbers {
+  if (!isNumbers(v)) {
+    throw new TypeError(`${where}: ${name} must be an array of ${n} numbers, got ${typeName(v)}`);
+  }
+  if (v.length !== n) {
+    throw new RangeError(`${where}: ${name} must have ${n} numbers, got ${v.length}: ${show(v)}`);
+  }
+  if (Array.isArray(v)) {
+    for (let i = 0; i < n; i++) {
+      if (typeof v[i] !== 'number') {
+        throw new TypeError(`${where}: ${name}[${i}] must be a number, got ${typeName(v[i])}`);
+      }
+    }
+  }
+  return v;
+}
+
+/** Checks that `v` is a number. */
+export function number(where: string, name: string, v: unknown): number {
+  if (typeof v !== 'number') throw new TypeError(`${where}: ${name} must be a number, got ${typeName(v)}`);
+  return v;
+}
+
+type OptionKind = 'boolean' | 'number';
+
+/**
+ * The options a function knows and their types: names and kinds in two arrays (a scan of one to
+ * three names by identity is faster than a keyed lookup, which the many option sets make
+ * megamorphic).
+ */
+export interface Known {
+  readonly names: readonly string[];
+  readonly kinds: readonly OptionKind[];
+}
+
+/** The option set of these names and kinds. */
+function known(kinds: Record<string, OptionKind>): Known {
+  return { names: Object.keys(kinds), kinds: Object.values(kinds) };
+}
+
+/**
+ * Checks an options object: `undefined` or a plain object whose keys are all known and of the
+ * right type (a misspelt option would otherwise be ignored quietly).
+ */
+export function options(where: string, opts: unknown, known: Known): Record<string, unknown> {
+  if (opts === undefined) return NO_OPTIONS;
+  if (typeof opts !== 'object' || opts === null || Array.isArray(opts) || ArrayBuffer.isView(opts)) {
+    throw new TypeError(`${where}: options must be an object like { ${known.names.join(', ')} }, got ${typeName(opts)}`);
+  }
+  const o = opts as Record<string, unknown>;
+  const { names, kinds } = known;
+  for (const key in o) {
+    let i = names.length - 1;
+    while (i >= 0 && names[i] !== key) i--;
+    if (i < 0) {
+      throw new TypeError(`${where}: unknown option ${JSON.stringify(key)} (known: ${names.length ? names.join(', ') : 'none'})`);
+    }
+    const value = o[key];
+    if (value !== undefined && typeof value !== kinds[i]) {
+      throw new TypeError(`${where}: option ${key} must be a ${kinds[i]}, got ${typeName(value)}`);
+    }
+  }
+  return o;
+}
+export const NO_OPTIONS: Record<string, unknown> = Object.freeze({}) as Record<string, unknown>;
+
+export const QUAT_OPTS = known({ scalarFirst: 'boolean' });
+export const AS_QUAT_OPTS = known({ scalarFirst: 'boolean', canonical: 'boolean' });
+export const DEG_OPTS = known({ degrees: 'boolean' });
+export const MATRIX_OPTS = known({ columnMajor: 'boolean' });
+export const FROM_MATRIX_OPTS = known({ columnMajor: 'boolean', orthonormalize: 'boolean', tolerance: 'number' });
+export const BATCH_EULER_OPTS = known({ degrees: 'boolean', scalarFirst: 'boolean' });
+export const SAMPLE_OPTS = known({ slerp: 'boolean' });
+export const BATCH_MATRIX_OPTS = known({ columnMajor: 'boolean', scalarFirst: 'boolean' });
+
+/** Convention text → index in rot-core's `Convention::ALL` (parsed by rot-core, cached). */
+const conventions = new Map<string, number>();
+
+/** The index of the convention `seq` (scipy's text), checked by rot-core. */
+export function convention(where: string, seq: unknown): number {
+  if (typeof seq !== 'string') {
+    throw new TypeError(`${where}: seq must be a string such as 'ZYX' (intrinsic) or 'zyx' (extrinsic), got ${typeName(seq)}`);
+  }
+  const known = conventions.get(seq);
+  if (known !== undefined) return known;
+  const index = raw.parse_convention(seq);
+  if (index < 0) throw refused(where, `sequence ${JSON.stringify(seq)}`);
+  if (conventions.size >= 256) conventions.clear();
+  conventions.set(seq, index);
+  return index;
+}
+
+/** `out` checked (a `ctor` of `len` numbers), or a new one. */
+export function outArrayFor<T extends Floats>(where: string, out: unknown, ctor: { new (n: number): T; name: string }, len: number, name: string): T {
+  if (out === undefined) return new ctor(len);
+  if (!(out instanceof (ctor as unknown as Float32ArrayConstructor | Float64ArrayConstructor))) {
+    throw new TypeError(`${where}: ${name} must be a ${ctor.name}, got ${typeName(out)}`);
+  }
+  if ((out as T).length !== len) {
+    throw new RangeError(`${where}: ${name} must have length ${len}, got ${(out as T).length}`);
+  }
+  return out as T;
+}

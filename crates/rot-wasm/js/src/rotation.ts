@@ -1,0 +1,468 @@
+// The Rotation class: constructors, views, operations and interpolation of one rotation, each
+// a call into the wasm side with the quaternion's four numbers.
+import * as raw from '#glue';
+import { rotateVectors } from './batch.js';
+import {
+  AS_QUAT_OPTS,
+  convention,
+  DEG_OPTS,
+  FROM_MATRIX_OPTS,
+  isNumbers,
+  MATRIX_OPTS,
+  NO_OPTIONS,
+  number,
+  numbers,
+  options,
+  QUAT_OPTS,
+} from './checks.js';
+import { refused, show, typeName } from './errors.js';
+import { checkOut, fill, h64, IN, out16, out3, out4, out9, OUT, writeNumbers } from './memory.js';
+import type {
+  AsQuatOptions,
+  AxisAngle,
+  DegreesOptions,
+  EulerResult,
+  Floats,
+  FromMatrixOptions,
+  Matrix3,
+  Matrix4,
+  MatrixOptions,
+  NumberArray,
+  Numbers,
+  Quat,
+  QuatOptions,
+  Vec3,
+} from './types.js';
+
+const TOKEN = Symbol('rot-wasm');
+
+/** A Rotation of a unit quaternion computed by rot-core (set in the class's static block). */
+let make: (x: number, y: number, z: number, w: number) => Rotation;
+/** Writes the quaternion of `r` to `h[at..at + 4]` (set in the class's static block). */
+let store: (r: Rotation, h: Float64Array | Float32Array, at: number) => void;
+
+/** Reads a quaternion [x, y, z, w] from the scratch output into a new Rotation. */
+export function scratchRotation(): Rotation {
+  const h = h64();
+  return make(h[OUT], h[OUT + 1], h[OUT + 2], h[OUT + 3]);
+}
+
+/** Checks that `v` is a Rotation. */
+export function rotation(where: string, name: string, v: unknown): Rotation {
+  if (!(v instanceof Rotation)) throw new TypeError(`${where}: ${name} must be a Rotation, got ${typeName(v)}`);
+  return v;
+}
+
+/**
+ * A rotation of 3D space (scipy's `Rotation` model), stored as a unit quaternion of f64
+ * numbers. Immutable; make one with the static constructors (`Rotation.fromQuat`, ...).
+ */
+export class Rotation {
+  readonly #x: number;
+  readonly #y: number;
+  readonly #z: number;
+  readonly #w: number;
+
+  /** Use the static constructors (`Rotation.fromQuat(q)`, ...). */
+  private constructor(token: symbol, x: number, y: number, z: number, w: number) {
+    if (token !== TOKEN) {
+      throw new TypeError('Rotation: use a static constructor such as Rotation.fromQuat(q), not new Rotation()');
+    }
+    this.#x = x;
+    this.#y = y;
+    this.#z = z;
+    this.#w = w;
+  }
+
+  static {
+    make = (x, y, z, w) => new Rotation(TOKEN, x, y, z, w);
+    store = (r, h, at) => {
+      h[at] = r.#x;
+      h[at + 1] = r.#y;
+      h[at + 2] = r.#z;
+      h[at + 3] = r.#w;
+    };
+  }
+
+  // ---------------------------------------------------------------------------- constructors
+
+  /** The identity rotation. */
+  static identity(): Rotation {
+    return make(0, 0, 0, 1);
+  }
+
+  /**
+   * The rotation of the quaternion `q` (4 numbers, `[x, y, z, w]` unless `scalarFirst`),
+   * normalised (any non-zero length; huge and tiny lengths work). The sign is kept.
+   * @throws RangeError for NaN, infinite or zero quaternions.
+   */
+  static fromQuat(q: Numbers, opts?: QuatOptions): Rotation {
+    const where = 'Rotation.fromQuat';
+    numbers(where, 'q', q, 4);
+    const o = options(where, opts, QUAT_OPTS);
+    const s = raw.from_quat(
+      o.scalarFirst ? q[1] : q[0],
+      o.scalarFirst ? q[2] : q[1],
+      o.scalarFirst ? q[3] : q[2],
+      o.scalarFirst ? q[0] : q[3],
+    );
+    if (s !== 0) throw refused(where, `q = ${show(q)}`);
+    return scratchRotation();
+  }
+
+  /**
+   * The rotation of a 3x3 matrix: 9 numbers (row-major unless `columnMajor`) or 3 rows of 3.
+   * Checked: `max |MᵀM − I|` at most `tolerance` (default 1e-6) and determinant +1; or with
+   * `orthonormalize`, the nearest rotation of any matrix with positive determinant.
+   * @throws RangeError for NaN, a non-orthonormal matrix (the message gives the deviation) or
+   * a reflection (determinant −1).
+   */
+  static fromMatrix(m: Numbers | ArrayLike<Numbers>, opts?: FromMatrixOptions): Rotation {
+    const where = 'Rotation.fromMatrix';
+    const o = options(where, opts, FROM_MATRIX_OPTS);
+    const h = h64();
+    if (Array.isArray(m) && m.length === 3 && Array.isArray(m[0])) {
+      for (let r = 0; r < 3; r++) {
+        const row = numbers(where, `m[${r}]`, m[r], 3);
+        for (let c = 0; c < 3; c++) h[IN + 3 * r + c] = row[c];
+      }
+    } else {
+      if (isNumbers(m) && m.length !== 9) {
+        throw new RangeError(`${where}: m must be 9 numbers or 3 rows of 3, got ${m.length} entries: ${show(m)}`);
+      }
+      const flat = numbers(where, 'm', m, 9);
+      for (let i = 0; i < 9; i++) h[IN + i] = flat[i];
+    }
+    const s = raw.from_matrix(o.columnMajor === true, o.orthonormalize === true, o.tolerance as number | undefined);
+    if (s !== 0) throw refused(where, `m = ${show(m)}`);
+    return scratchRotation();
+  }
+
+  /**
+   * The rotation whose rotation vector is `v`: angle `|v|` about `v / |v|` (radians unless
+   * `degrees`). The zero vector gives the identity.
+   * @throws RangeError for NaN or infinite components.
+   */
+  static fromRotvec(v: Numbers, opts?: DegreesOptions): Rotation {
+    const where = 'Rotation.fromRotvec';
+    numbers(where, 'v', v, 3);
+    const o = options(where, opts, DEG_OPTS);
+    if (raw.from_rotvec(v[0], v[1], v[2], o.degrees === true) !== 0) throw refused(where, `v = ${show(v)}`);
+    return scratchRotation();
+  }
+
+  /**
+   * The rotation by `angle` (radians unless `degrees`) about `axis` (normalised; right-handed:
+   * counter-clockwise looking down the axis).
+   * @throws RangeError for a zero axis, NaN or infinite input.
+   */
+  static fromAxisAngle(axis: Numbers, angle: number, opts?: DegreesOptions): Rotation {
+    const where = 'Rotation.fromAxisAngle';
+    numbers(where, 'axis', axis, 3);
+    number(where, 'angle', angle);
+    const o = options(where, opts, DEG_OPTS);
+    if (raw.from_axis_angle(axis[0], axis[1], axis[2], angle, o.degrees === true) !== 0) {
+      throw refused(where, `axis = ${show(axis)}, angle = ${angle}`);
+    }
+    return scratchRotation();
+  }
+
+  /**
+   * The rotation with Euler angles `angles` (3 numbers in the order `seq` names its axes,
+   * radians unless `degrees`) in the convention `seq`: scipy's text, `'ZYX'` intrinsic (turns
+   * about the rotated body axes), `'zyx'` extrinsic (fixed axes); all 24 conventions.
+   * Intrinsic `'XYZ'` is `Rx(a)·Ry(b)·Rz(c)`.
+   * @throws RangeError for an unknown sequence such as `'xyq'` or a NaN angle.
+   */
+  static fromEuler(seq: string, angles: Numbers, opts?: DegreesOptions): Rotation {
+    const where = 'Rotation.fromEuler';
+    const c = convention(where, seq);
+    numbers(where, 'angles', angles, 3);
+    const o = options(where, opts, DEG_OPTS);
+    if (raw.from_euler(c, angles[0], angles[1], angles[2], o.degrees === true) !== 0) {
+      throw refused(where, `${seq} angles ${show(angles)}`);
+    }
+    return scratchRotation();
+  }
+
+  /**
+   * The rotation that takes the orthonormal right-handed vectors `a, b, c` onto the x, y and
+   * z axes (the lecture's basis matrix, whose rows are `a, b, c`).
+   * @throws RangeError if the vectors are not orthonormal (to 1e-6) or are left-handed.
+   */
+  static fromBasis(a: Numbers, b: Numbers, c: Numbers): Rotation {
+    const where = 'Rotation.fromBasis';
+    const h = h64();
+    for (const [k, v] of [a, b, c].entries()) {
+      numbers(where, 'abc'[k], v, 3);
+      for (let i = 0; i < 3; i++) h[IN + 3 * k + i] = v[i];
+    }
+    if (raw.from_basis() !== 0) throw refused(where, `a = ${show(a)}, b = ${show(b)}, c = ${show(c)}`);
+    return scratchRotation();
+  }
+
+  /**
+   * A uniformly distributed random rotation (Shoemake's method) from three numbers of `rng`
+   * (default `Math.random`; give a seeded generator for repeatable results).
+   * @throws RangeError if `rng` returns a number outside `[0, 1]`.
+   */
+  static random(rng: () => number = Math.random): Rotation {
+    const where = 'Rotation.random';
+    if (typeof rng !== 'function') throw new TypeError(`${where}: rng must be a function returning numbers in [0, 1), got ${typeName(rng)}`);
+    const u1 = number(where, 'rng()', rng());
+    const u2 = number(where, 'rng()', rng());
+    const u3 = number(where, 'rng()', rng());
+    if (raw.random(u1, u2, u3) !== 0) throw refused(where, `rng() gave ${u1}, ${u2}, ${u3}`);
+    return scratchRotation();
+  }
+
+  // ----------------------------------------------------------------------------------- views
+
+  /**
+   * The unit quaternion, `[x, y, z, w]` unless `scalarFirst`; the sign as stored unless
+   * `canonical`. With `out` (an array or typed array of 4), fills and returns it.
+   */
+  asQuat(opts?: AsQuatOptions): Quat;
+  asQuat<T extends NumberArray>(opts: AsQuatOptions | undefined, out: T): T;
+  asQuat(opts?: AsQuatOptions, out?: NumberArray): Quat | NumberArray {
+    const o = options('Rotation.asQuat', opts, AS_QUAT_OPTS);
+    if (o === NO_OPTIONS && out === undefined) return [this.#x, this.#y, this.#z, this.#w];
+    if (out !== undefined) checkOut('Rotation.asQuat', out, 4);
+    raw.as_quat(this.#x, this.#y, this.#z, this.#w, o.scalarFirst === true, o.canonical === true);
+    return out === undefined ? out4() : fill(out, 4);
+  }
+
+  /**
+   * The 3x3 rotation matrix as 9 numbers, row-major unless `columnMajor`. With `out` (an array
+   * or typed array of 9), fills and returns it (no allocation).
+   */
+  asMatrix(opts?: MatrixOptions): Matrix3;
+  asMatrix<T extends NumberArray>(opts: MatrixOptions | undefined, out: T): T;
+  asMatrix(opts?: MatrixOptions, out?: NumberArray): Matrix3 | NumberArray {
+    const o = options('Rotation.asMatrix', opts, MATRIX_OPTS);
+    if (out !== undefined) checkOut('Rotation.asMatrix', out, 9);
+    raw.as_matrix(this.#x, this.#y, this.#z, this.#w, o.columnMajor === true);
+    return out === undefined ? out9() : fill(out, 9);
+  }
+
+  /**
+   * The 4x4 homogeneous rotation matrix, 16 numbers column-major (for WebGL
+   * `uniformMatrix4fv`). With `out` (an array or typed array of 16), fills and returns it.
+   */
+  asMatrix4(): Matrix4;
+  asMatrix4<T extends NumberArray>(out: T): T;
+  asMatrix4(out?: NumberArray): Matrix4 | NumberArray {
+    if (out !== undefined) checkOut('Rotation.asMatrix4', out, 16);
+    raw.as_matrix4(this.#x, this.#y, this.#z, this.#w);
+    return out === undefined ? out16() : fill(out, 16);
+  }
+
+  /** The rotation vector (axis × angle, `|v| ≤ π`), radians unless `degrees`. */
+  asRotvec(opts?: DegreesOptions): Vec3 {
+    const o = options('Rotation.asRotvec', opts, DEG_OPTS);
+    raw.as_rotvec(this.#x, this.#y, this.#z, this.#w, o.degrees === true);
+    return out3();
+  }
+
+  /** The unit axis and the angle in `[0, π]` (or degrees). The identity gives axis `[1, 0, 0]`. */
+  asAxisAngle(opts?: DegreesOptions): AxisAngle {
+    const o = options('Rotation.asAxisAngle', opts, DEG_OPTS);
+    raw.as_axis_angle(this.#x, this.#y, this.#z, this.#w, o.degrees === true);
+    const [x, y, z, angle] = out4();
+    return { axis: [x, y, z], angle };
+  }
+
+  /**
+   * The canonical Euler angles in the convention `seq` (first and third in `[−π, π]`, middle
+   * in `[−π/2, π/2]` or `[0, π]`). At gimbal lock the third angle is 0; use
+   * {@link Rotation.asEulerChecked} to know when that happened.
+   */
+  asEuler(seq: string, opts?: DegreesOptions): Vec3 {
+    return this.#euler('Rotation.asEuler', seq, opts).angles;
+  }
+
+  /** As {@link Rotation.asEuler}, with the gimbal-lock flag. */
+  asEulerChecked(seq: string, opts?: DegreesOptions): EulerResult {
+    return this.#euler('Rotation.asEulerChecked', seq, opts);
+  }
+
+  #euler(where: string, seq: string, opts: unknown): EulerResult {
+    const c = convention(where, seq);
+    const o = options(where, opts, DEG_OPTS);
+    if (raw.as_euler(this.#x, this.#y, this.#z, this.#w, c, o.degrees === true) !== 0) throw refused(where, seq);
+    const [a, b, d, lock] = out4();
+    return { angles: [a, b, d], gimbalLock: lock === 1 };
+  }
+
+  // ------------------------------------------------------------------------------ operations
+
+  /** The composition `this ∘ other`: applies `other` first, then `this` (scipy's `a * b`). */
+  mul(other: Rotation): Rotation {
+    const b = rotation('Rotation.mul', 'other', other);
+    raw.mul(this.#x, this.#y, this.#z, this.#w, b.#x, b.#y, b.#z, b.#w);
+    return scratchRotation();
+  }
+
+  /** The inverse rotation. */
+  inv(): Rotation {
+    raw.inverse(this.#x, this.#y, this.#z, this.#w);
+    return scratchRotation();
+  }
+
+  /**
+   * Rotates vectors. A plain array of 3 numbers gives a new array of 3 (or fills `out`, an
+   * array of 3). A `Float32Array` or `Float64Array` of `3n` numbers (many vectors) gives a new
+   * typed array of the same type (or fills `out`), through {@link rotateVectors}.
+   * @throws RangeError for NaN components or a length that is not 3 (or a multiple of 3).
+   */
+  apply<T extends Floats>(v: T, out?: T): T;
+  apply(v: Numbers): Vec3;
+  apply(v: Numbers, out: number[]): number[];
+  apply(v: Numbers, out?: NumberArray): Vec3 | NumberArray {
+    const where = 'Rotation.apply';
+    if (v instanceof Float64Array || v instanceof Float32Array) {
+      const q = v instanceof Float32Array ? new Float32Array(4) : new Float64Array(4);
+      store(this, q, 0);
+      return rotateVectors(q, v, out as typeof v | undefined);
+    }
+    numbers(where, 'v', v, 3);
+    if (out !== undefined) checkOut(where, out, 3);
+    if (raw.apply(this.#x, this.#y, this.#z, this.#w, v[0], v[1], v[2]) !== 0) throw refused(where, `v = ${show(v)}`);
+    return out === undefined ? out3() : fill(out, 3);
+  }
+
+  /** The rotation angle in `[0, π]` radians (scipy's `magnitude`). */
+  magnitude(): number {
+    return raw.magnitude(this.#x, this.#y, this.#z, this.#w);
+  }
+
+  /** The angle in `[0, π]` radians of the rotation between `this` and `other`. */
+  angleTo(other: Rotation): number {
+    const b = rotation('Rotation.angleTo', 'other', other);
+    return raw.angle_to(this.#x, this.#y, this.#z, this.#w, b.#x, b.#y, b.#z, b.#w);
+  }
+
+  /**
+   * True if `other` is the same rotation to within `tolerance` radians (default 1e-8, as
+   * scipy's `approx_equal`); `q` and `−q` are equal.
+   */
+  equals(other: Rotation, tolerance = 1e-8): boolean {
+    const where = 'Rotation.equals';
+    number(where, 'tolerance', tolerance);
+    if (!(tolerance >= 0)) throw new RangeError(`${where}: tolerance must be >= 0, got ${tolerance}`);
+    return this.angleTo(rotation(where, 'other', other)) <= tolerance;
+  }
+
+  /** `this` raised to the power `t`: the rotation about the same axis by `t` times the angle. */
+  pow(t: number): Rotation {
+    const where = 'Rotation.pow';
+    number(where, 't', t);
+    if (raw.pow(this.#x, this.#y, this.#z, this.#w, t) !== 0) throw refused(where, `t = ${t}`);
+    return scratchRotation();
+  }
+
+  /**
+   * `this` turned toward `target` by at most `maxAngle` radians, the short way; `target`
+   * itself when it is within reach. Never overshoots.
+   */
+  rotateTowards(target: Rotation, maxAngle: number): Rotation {
+    return Rotation.#between('Rotation.rotateTowards', 2, this, 'this', target, 'target', maxAngle, 'maxAngle');
+  }
+
+
+  /**
+   * Spherical linear interpolation, the short way, at constant angular velocity: `a` at
+   * `t = 0`, `b` at `t = 1` (exactly), extrapolating outside `[0, 1]`.
+   * @throws RangeError for a non-finite `t`.
+   */
+  static slerp(a: Rotation, b: Rotation, t: number): Rotation {
+    return Rotation.#between('Rotation.slerp', 0, a, 'a', b, 'b', t, 't');
+  }
+
+
+  /**
+   * Normalised linear interpolation, the short way: the same path as slerp, not at constant
+   * speed, cheaper.
+   * @throws RangeError for a non-finite `t`.
+   */
+  static nlerp(a: Rotation, b: Rotation, t: number): Rotation {
+    return Rotation.#between('Rotation.nlerp', 1, a, 'a', b, 'b', t, 't');
+  }
+
+
+  /** rot-core's slerp (`kind` 0), nlerp (1) or rotate_towards (2) between two rotations. */
+  static #between(where: string, kind: number, a: unknown, an: string, b: unknown, bn: string, t: unknown, tn: string): Rotation {
+    const p = rotation(where, an, a);
+    const q = rotation(where, bn, b);
+    number(where, tn, t);
+    if (raw.interpolate(kind, p.#x, p.#y, p.#z, p.#w, q.#x, q.#y, q.#z, q.#w, t as number) !== 0) throw refused(where, `${tn} = ${t}`);
+    return scratchRotation();
+  }
+
+  /**
+   * Shoemake's squad from `a` (`t = 0`) to `b` (`t = 1`) with the helper rotations `helperA`,
+   * `helperB` (from {@link Rotation.squadIntermediate}; {@link RotationSpline} does all this
+   * for keyframes).
+   */
+  static squad(a: Rotation, helperA: Rotation, helperB: Rotation, b: Rotation, t: number): Rotation {
+    const where = 'Rotation.squad';
+    const rs = [rotation(where, 'a', a), rotation(where, 'helperA', helperA), rotation(where, 'helperB', helperB), rotation(where, 'b', b)];
+    number(where, 't', t);
+    const h = h64();
+    for (let k = 0; k < 4; k++) store(rs[k], h, IN + 4 * k);
+    if (raw.squad(t) !== 0) throw refused(where, `t = ${t}`);
+    return scratchRotation();
+  }
+
+  /** Shoemake's squad helper rotation for the key `cur` between `prev` and `next` (equal spacing). */
+  static squadIntermediate(prev: Rotation, cur: Rotation, next: Rotation): Rotation {
+    const where = 'Rotation.squadIntermediate';
+    const rs = [rotation(where, 'prev', prev), rotation(where, 'cur', cur), rotation(where, 'next', next)];
+    const h = h64();
+    for (let k = 0; k < 3; k++) store(rs[k], h, IN + 4 * k);
+    raw.squad_intermediate();
+    return scratchRotation();
+  }
+
+  /**
+   * The (weighted) chordal mean of rotations, as scipy's `Rotation.mean`: signs of the
+   * quaternions do not matter.
+   * @throws RangeError for no rotations, a weight count that differs, or negative / NaN weights.
+   */
+  static mean(rotations: readonly Rotation[], weights?: Numbers): Rotation {
+    const where = 'Rotation.mean';
+    if (!Array.isArray(rotations)) throw new TypeError(`${where}: rotations must be an array of Rotation, got ${typeName(rotations)}`);
+    const n = rotations.length;
+    if (weights !== undefined) numbers(where, 'weights', weights, n);
+    writeRotations(where, 'rotations', rotations, 0);
+    if (weights !== undefined) writeNumbers(where, 'weights', weights, 1);
+    if (raw.mean(n, weights !== undefined) !== 0) throw refused(where, `${n} rotations`);
+    return scratchRotation();
+  }
+
+  /** `Rotation(quat-xyzw: [x, y, z, w])`. */
+  toString(): string {
+    return `Rotation(quat-xyzw: [${this.#x}, ${this.#y}, ${this.#z}, ${this.#w}])`;
+  }
+
+  /** `{ x, y, z, w }`, the quaternion (what `JSON.stringify` writes). */
+  toJSON(): { x: number; y: number; z: number; w: number } {
+    return { x: this.#x, y: this.#y, z: this.#z, w: this.#w };
+  }
+
+  /** How Node's `console.log` shows a rotation. */
+  [Symbol.for('nodejs.util.inspect.custom')](): string {
+    return this.toString();
+  }
+}
+
+/** Writes the quaternions of the Rotations `rs` to f64 buffer `slot` (4 numbers each). */
+export function writeRotations(where: string, name: string, rs: readonly unknown[], slot: number): void {
+  const n = rs.length;
+  for (let i = 0; i < n; i++) rotation(where, `${name}[${i}]`, rs[i]);
+  const ptr = raw.buffer_f64(slot, 4 * n);
+  if (ptr === 0) throw refused(where, name);
+  const h = h64();
+  const at = ptr / 8;
+  for (let i = 0; i < n; i++) store(rs[i] as Rotation, h, at + 4 * i);
+}

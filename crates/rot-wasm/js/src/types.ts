@@ -1,0 +1,70 @@
+// The package's public types: numbers in and out, the quaternion, vector and matrix tuples, and
+// the option objects that several functions share.
+
+/** Numbers as given: a plain array or a typed array. */
+export type Numbers = ArrayLike<number>;
+/** The typed arrays of the batch functions: `Float32Array` → f32 path, `Float64Array` → f64. */
+export type Floats = Float32Array | Float64Array;
+/** A quaternion with the scalar last (`[x, y, z, w]`) or first (`[w, x, y, z]`). */
+export type Quat = [number, number, number, number];
+/** Three numbers. */
+export type Vec3 = [number, number, number];
+/** Nine numbers: a 3x3 matrix, row-major unless `columnMajor`. */
+export type Matrix3 = [number, number, number, number, number, number, number, number, number];
+/** Sixteen numbers: a 4x4 matrix, column-major (WebGL's layout). */
+export type Matrix4 = [
+  number, number, number, number, number, number, number, number,
+  number, number, number, number, number, number, number, number,
+];
+
+/** Quaternion order of an input or output (default scalar last, `[x, y, z, w]`). */
+export interface QuatOptions {
+  /** `[w, x, y, z]` instead of `[x, y, z, w]`. */
+  scalarFirst?: boolean;
+}
+/** Options of {@link Rotation.asQuat}. */
+export interface AsQuatOptions extends QuatOptions {
+  /** Return the sign with `w ≥ 0` (scipy's `canonical=True`); by default as stored. */
+  canonical?: boolean;
+}
+/** Angle unit (default radians). */
+export interface DegreesOptions {
+  /** Angles in degrees instead of radians. */
+  degrees?: boolean;
+}
+/** Matrix layout (default row-major, as matrices are written on paper). */
+export interface MatrixOptions {
+  /** The nine numbers are the columns one after the other (WebGL, gl-matrix, glam). */
+  columnMajor?: boolean;
+}
+/** Options of {@link Rotation.fromMatrix}. */
+export interface FromMatrixOptions extends MatrixOptions {
+  /**
+   * Accept any matrix with positive determinant and use its nearest rotation (polar
+   * decomposition), for matrices that drifted or carry a scale. By default a matrix farther
+   * than `tolerance` from orthonormal is refused.
+   */
+  orthonormalize?: boolean;
+  /** Largest accepted `max |MᵀM − I|` (default 1e-6). */
+  tolerance?: number;
+}
+/** Euler angles and whether they are at gimbal lock. */
+export interface EulerResult {
+  /** The three angles in the order the sequence names its axes, canonical ranges. */
+  angles: Vec3;
+  /**
+   * True at gimbal lock (the middle angle at its singularity): then the third angle is 0 and
+   * the first carries the whole free angle.
+   */
+  gimbalLock: boolean;
+}
+/** A unit axis and an angle. */
+export interface AxisAngle {
+  /** Unit axis (`[1, 0, 0]` for the identity). */
+  axis: Vec3;
+  /** Angle in `[0, π]` (or `[0, 180]` degrees). */
+  angle: number;
+}
+
+/** A writable array of numbers (for `out` arguments of the views). */
+export type NumberArray = number[] | Float32Array | Float64Array;
