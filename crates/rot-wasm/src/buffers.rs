@@ -23,7 +23,9 @@ pub(crate) const SLOTS: usize = 7;
 pub(crate) type Buffers<R> = RefCell<[Vec<R>; SLOTS]>;
 
 thread_local! {
+    /// The `f32` batch buffers (`Float32Array` calls).
     pub(crate) static BUF32: Buffers<f32> = const { RefCell::new([const { Vec::new() }; SLOTS]) };
+    /// The `f64` batch buffers (`Float64Array` calls, the object API's lists).
     pub(crate) static BUF64: Buffers<f64> = const { RefCell::new([const { Vec::new() }; SLOTS]) };
 }
 

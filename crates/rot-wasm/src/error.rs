@@ -80,6 +80,7 @@ impl From<Error> for Fail {
 }
 
 thread_local! {
+    /// The last refusal (kept until the next one).
     static LAST: Cell<Option<Fail>> = const { Cell::new(None) };
 }
 

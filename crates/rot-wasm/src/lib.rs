@@ -16,7 +16,7 @@
 //! * **Status codes.** A fallible function returns `0` (done) or `1` (refused); then
 //!   [`error_kind`] and its fields say why and [`error_index`] which element of a batch it
 //!   was; JS turns that into a `RangeError` with rot-core's text (see [`error_message`]).
-//! * **Batch buffers.** Each precision has four reusable buffers ("slots", [`buffer_f32`],
+//! * **Batch buffers.** Each precision has reusable buffers ("slots", [`buffer_f32`],
 //!   [`buffer_f64`]): JS copies its inputs into slots 0–2, calls a kernel with the element
 //!   count, and copies the result out of slot 3 — or, for data kept in a JS `WasmArray`
 //!   ([`RawF32`], [`RawF64`]), swaps its `Vec` into the slot and back (no copy). The kernels

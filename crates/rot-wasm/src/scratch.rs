@@ -18,6 +18,7 @@ pub const SCRATCH_IN: usize = 20;
 const SCRATCH_LEN: usize = SCRATCH_OUT + SCRATCH_IN;
 
 thread_local! {
+    /// The scratch area: [`SCRATCH_OUT`] numbers of output, then [`SCRATCH_IN`] of input.
     static SCRATCH: [Cell<f64>; SCRATCH_LEN] = const { [const { Cell::new(0.0) }; SCRATCH_LEN] };
 }
 

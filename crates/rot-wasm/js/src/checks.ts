@@ -75,15 +75,25 @@ export function options(where: string, opts: unknown, known: Known): Record<stri
   }
   return o;
 }
+
+/** The options of a call that gave none (one object, so that a fast path can tell). */
 export const NO_OPTIONS: Record<string, unknown> = Object.freeze({}) as Record<string, unknown>;
 
+/** `{ scalarFirst }`: the quaternion order of an input or output. */
 export const QUAT_OPTS = known({ scalarFirst: 'boolean' });
+/** `{ scalarFirst, canonical }`: `Rotation.asQuat`'s options. */
 export const AS_QUAT_OPTS = known({ scalarFirst: 'boolean', canonical: 'boolean' });
+/** `{ degrees }`: the angle unit. */
 export const DEG_OPTS = known({ degrees: 'boolean' });
+/** `{ columnMajor }`: the layout of 9 numbers. */
 export const MATRIX_OPTS = known({ columnMajor: 'boolean' });
+/** `{ columnMajor, orthonormalize, tolerance }`: `Rotation.fromMatrix`'s options. */
 export const FROM_MATRIX_OPTS = known({ columnMajor: 'boolean', orthonormalize: 'boolean', tolerance: 'number' });
+/** `{ degrees, scalarFirst }`: the batch Euler functions' options. */
 export const BATCH_EULER_OPTS = known({ degrees: 'boolean', scalarFirst: 'boolean' });
+/** `{ slerp }`: `RotationSpline.sample`'s options. */
 export const SAMPLE_OPTS = known({ slerp: 'boolean' });
+/** `{ columnMajor, scalarFirst }`: the batch matrix functions' options. */
 export const BATCH_MATRIX_OPTS = known({ columnMajor: 'boolean', scalarFirst: 'boolean' });
 
 /** Convention text → index in rot-core's `Convention::ALL` (parsed by rot-core, cached). */

@@ -8,8 +8,9 @@ import type { Matrix3, Matrix4, NumberArray, Numbers, Quat, Vec3 } from './types
 let memory: WebAssembly.Memory | undefined;
 let heap64 = new Float64Array(0);
 let heap32 = new Float32Array(0);
-/** Index in `heap64` of the scratch output and input areas. */
+/** Index in `heap64` of the scratch output area. */
 export let OUT = 0;
+/** Index in `heap64` of the scratch input area. */
 export let IN = 0;
 
 /** The module's `WebAssembly.Memory`. */
@@ -71,25 +72,28 @@ export function fill<T extends NumberArray>(out: T, n: 3 | 4 | 9 | 16): T {
   return out;
 }
 
-// The scratch output as new arrays of 3, 4, 9 and 16 numbers.
+/** The first 3 numbers of the scratch output, as a new array. */
 export function out3(): Vec3 {
   const h = h64();
   const o = OUT;
   return [h[o], h[o + 1], h[o + 2]];
 }
 
+/** The first 4 numbers of the scratch output, as a new array. */
 export function out4(): Quat {
   const h = h64();
   const o = OUT;
   return [h[o], h[o + 1], h[o + 2], h[o + 3]];
 }
 
+/** The first 9 numbers of the scratch output, as a new array. */
 export function out9(): Matrix3 {
   const h = h64();
   const o = OUT;
   return [h[o], h[o + 1], h[o + 2], h[o + 3], h[o + 4], h[o + 5], h[o + 6], h[o + 7], h[o + 8]];
 }
 
+/** The first 16 numbers of the scratch output, as a new array. */
 export function out16(): Matrix4 {
   const h = h64();
   const o = OUT;

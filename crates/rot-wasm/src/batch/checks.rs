@@ -3,10 +3,11 @@
 //! bit; a zero or non-finite one is reported with rot-core's error for it), angles, vectors
 //! and `t` must be finite. Also the reordering of quaternions for `{ scalarFirst: true }`.
 
+use rot_core::Error;
+
 use super::precision::Precision;
 use crate::buffers::{grow, out_vec};
 use crate::error::Fail;
-use rot_core::Error;
 
 /// The error for the first non-finite number of `v` (`stride` per element).
 #[inline(never)]

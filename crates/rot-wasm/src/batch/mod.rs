@@ -15,7 +15,7 @@ mod checks;
 mod precision;
 mod run;
 
-use rot_core::Convention;
+use rot_core::{Convention, Error};
 use wasm_bindgen::prelude::*;
 
 use self::checks::{finite, quat_at, repeat};
@@ -24,7 +24,6 @@ pub use self::run::BLOCK;
 use self::run::{run, Block, Input, Operation, Output, Shape};
 use crate::convention::convention;
 use crate::error::Fail;
-use rot_core::Error;
 
 /// Declares batch exports, one entry each:
 ///
@@ -55,6 +54,7 @@ macro_rules! batch_exports {
         #[wasm_bindgen]
         #[allow(clippy::too_many_arguments)]
         pub fn $name(double: bool, $n: usize, $($arg: $ty,)* scalar_first: bool) -> u32 {
+            /// The values this export's kernels need, made for each block.
             struct Op {
                 $($field: $fty),*
             }

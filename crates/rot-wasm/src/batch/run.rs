@@ -76,6 +76,7 @@ pub(crate) enum Output {
 }
 
 impl Output {
+    /// Numbers per output element.
     fn stride(self) -> usize {
         match self {
             Output::Quat => 4,
