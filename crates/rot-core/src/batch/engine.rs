@@ -58,23 +58,78 @@ impl Batch {
     }
 
     /// Runs `work` on every record of `src` (`KI` values each) into `out` (`KO` each), the
-    /// partial last vector padded with `pad`; returns how many records `work` flagged, and
-    /// writes each record's flag to `flags` if given.
+    /// partial last vector padded with the work's [`Work1::PAD`].
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds one record per record of `src`.
+    #[inline(always)]
+    pub(crate) fn map1<W, S, D, const KI: usize, const KO: usize>(
+        self,
+        work: W,
+        src: &[S],
+        out: &mut [D],
+    ) -> Result<(), Error>
+    where
+        W: Work1<KI, KO>,
+        S: Records<KI>,
+        D: Records<KO>,
+    {
+        self.map1_with::<W, S, D, KI, KO, NO_FLAGS>(work, src, out, None)
+            .map(drop)
+    }
+
+    /// As [`Batch::map1`], returning how many records `work` flagged.
+    ///
+    /// # Errors
+    /// As [`Batch::map1`].
+    #[inline(always)]
+    pub(crate) fn map1_count<W, S, D, const KI: usize, const KO: usize>(
+        self,
+        work: W,
+        src: &[S],
+        out: &mut [D],
+    ) -> Result<usize, Error>
+    where
+        W: Work1<KI, KO>,
+        S: Records<KI>,
+        D: Records<KO>,
+    {
+        self.map1_with::<W, S, D, KI, KO, COUNT_FLAGS>(work, src, out, None)
+    }
+
+    /// As [`Batch::map1_count`], also writing each record's flag to `flags` if given.
     ///
     /// # Errors
     /// [`Error::LengthMismatch`] unless `flags` (if given) and `out` hold one flag and one
     /// record per record of `src` (checked in that order).
     #[inline(always)]
-    pub(crate) fn map1<W, S, D, const KI: usize, const KO: usize>(
+    pub(crate) fn map1_flags<W, S, D, const KI: usize, const KO: usize>(
         self,
         work: W,
-        pad: [Real; KI],
         src: &[S],
         out: &mut [D],
         flags: Option<&mut [bool]>,
     ) -> Result<usize, Error>
     where
-        W: Rec1<Real, KI, KO>,
+        W: Work1<KI, KO>,
+        S: Records<KI>,
+        D: Records<KO>,
+    {
+        self.map1_with::<W, S, D, KI, KO, WRITE_FLAGS>(work, src, out, flags)
+    }
+
+    /// The three above: `FLAGS` says what is made of the flags (decided at compile time, so
+    /// that a kernel that needs none does no work for them).
+    #[inline(always)]
+    fn map1_with<W, S, D, const KI: usize, const KO: usize, const FLAGS: u8>(
+        self,
+        work: W,
+        src: &[S],
+        out: &mut [D],
+        flags: Option<&mut [bool]>,
+    ) -> Result<usize, Error>
+    where
+        W: Work1<KI, KO>,
         S: Records<KI>,
         D: Records<KO>,
     {
@@ -87,18 +142,17 @@ impl Batch {
         }
         expect(out, n)?;
         let (src, dst) = (flat(src), flat_mut(out));
-        let k = Map1 {
+        let k = Map1::<W, KI, KO, FLAGS> {
             work,
             src,
             dst,
-            pad,
             flags,
         };
         Ok(run(self.backend, k))
     }
 
     /// Runs `work` on every pair of records of `a` and `b` (`KA` and `KB` values each) into
-    /// `out` (`KO` each), the partial last vectors padded with `pad`.
+    /// `out` (`KO` each), the partial last vectors padded with the work's [`Work2::PAD`].
     ///
     /// # Errors
     /// [`Error::LengthMismatch`] unless `b` and `out` hold one record per record of `a`.
@@ -106,53 +160,78 @@ impl Batch {
     pub(crate) fn map2<W, A, B, D, const KA: usize, const KB: usize, const KO: usize>(
         self,
         work: W,
-        pad: ([Real; KA], [Real; KB]),
         a: &[A],
         b: &[B],
         out: &mut [D],
     ) -> Result<(), Error>
     where
-        W: Rec2<Real, KA, KB, KO>,
+        W: Work2<KA, KB, KO>,
         A: Records<KA>,
         B: Records<KB>,
         D: Records<KO>,
     {
         same_records(a, b, out)?;
         let (a, b, dst) = (flat(a), flat(b), flat_mut(out));
-        let k = Map2 {
-            work,
-            a,
-            b,
-            dst,
-            pad,
-        };
+        let k = Map2 { work, a, b, dst };
         run(self.backend, k);
         Ok(())
     }
 }
 
+/// A one-input operation's work on one vector of records, and the records that pad a partial
+/// last vector.
+pub(crate) trait Work1<const KI: usize, const KO: usize>: Rec1<Real, KI, KO> {
+    /// The values of the unused lanes of a partial last vector: a record on which the work
+    /// computes nothing that can fail (the identity quaternion, the identity matrix, zero).
+    const PAD: [Real; KI];
+}
+
+/// A two-input operation's work, and the records that pad partial last vectors.
+pub(crate) trait Work2<const KA: usize, const KB: usize, const KO: usize>:
+    Rec2<Real, KA, KB, KO>
+{
+    /// The values of the unused lanes of partial last vectors of each input.
+    const PAD: ([Real; KA], [Real; KB]);
+}
+
+/// [`Map1`]'s `FLAGS`: the flags are ignored.
+const NO_FLAGS: u8 = 0;
+/// [`Map1`]'s `FLAGS`: the flags are counted.
+const COUNT_FLAGS: u8 = 1;
+/// [`Map1`]'s `FLAGS`: the flags are counted and written to `flags` if given.
+const WRITE_FLAGS: u8 = 2;
+
 /// The kernel of a one-input operation: `work` over the records of `src` into `dst` (as many
-/// records), counting the flags `work` sets.
-struct Map1<'a, W, const KI: usize, const KO: usize> {
+/// records), and what `FLAGS` asks of the flags `work` sets.
+struct Map1<'a, W, const KI: usize, const KO: usize, const FLAGS: u8> {
     /// The operation's work on one vector of records.
     work: W,
     /// `KI` values per record.
     src: &'a [Real],
     /// `KO` values per record.
     dst: &'a mut [Real],
-    /// The values of the unused lanes of a partial last vector.
-    pad: [Real; KI],
     /// Where each record's flag goes, if anywhere.
     flags: Option<&'a mut [bool]>,
 }
 
-impl<W: Rec1<Real, KI, KO>, const KI: usize, const KO: usize> Kernel<Real> for Map1<'_, W, KI, KO> {
+impl<W: Work1<KI, KO>, const KI: usize, const KO: usize, const FLAGS: u8> Kernel<Real>
+    for Map1<'_, W, KI, KO, FLAGS>
+{
     type Output = usize;
     #[inline(always)]
     fn run<L: Lanes<Elem = Real>>(self) -> usize {
-        let mut flags = Flags::new(self.flags);
-        map1::<L, KI, KO>(self.src, self.dst, self.pad, &mut flags, &self.work);
-        flags.count
+        let out = if FLAGS == WRITE_FLAGS {
+            self.flags
+        } else {
+            None
+        };
+        let mut flags = Flags::new(out);
+        map1::<L, KI, KO>(self.src, self.dst, W::PAD, &mut flags, &self.work);
+        if FLAGS == NO_FLAGS {
+            0
+        } else {
+            flags.count
+        }
     }
 }
 
@@ -167,16 +246,14 @@ pub(crate) struct Map2<'a, W, const KA: usize, const KB: usize, const KO: usize>
     pub(crate) b: &'a [Real],
     /// `KO` values per record.
     pub(crate) dst: &'a mut [Real],
-    /// The values of the unused lanes of partial last vectors.
-    pub(crate) pad: ([Real; KA], [Real; KB]),
 }
 
-impl<W: Rec2<Real, KA, KB, KO>, const KA: usize, const KB: usize, const KO: usize> Kernel<Real>
+impl<W: Work2<KA, KB, KO>, const KA: usize, const KB: usize, const KO: usize> Kernel<Real>
     for Map2<'_, W, KA, KB, KO>
 {
     type Output = ();
     #[inline(always)]
     fn run<L: Lanes<Elem = Real>>(self) {
-        map2::<L, KA, KB, KO>(self.a, self.b, self.dst, self.pad, &self.work);
+        map2::<L, KA, KB, KO>(self.a, self.b, self.dst, W::PAD, &self.work);
     }
 }

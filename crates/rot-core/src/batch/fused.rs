@@ -3,11 +3,11 @@
 
 use core::cell::Cell;
 
-use super::engine::{Batch, Map2};
+use super::engine::{Batch, Map2, Work1, Work2};
 use super::kernels::angle::{DEG_PER_RAD, HALF_RAD_PER_DEG};
 use super::kernels::euler::layout_of;
 use super::kernels::quat::unit_lanes;
-use super::ops::{QuatMul, QuatToEuler, QuatToMat3, Slerp, IDENTITY};
+use super::ops::{QuatMul, QuatToEuler, QuatToMat3, Slerp};
 use super::records::{records, same_records, Records};
 use super::Real;
 use crate::simd::{all_lanes, run, Backend, Kernel, Lanes, Rec1, Rec2};
@@ -17,6 +17,10 @@ use crate::{Convention, Error};
 /// that pass `from_quat`'s rule.
 #[derive(Clone, Copy)]
 struct Checked1<W>(W);
+
+impl<W: Work1<4, KO>, const KO: usize> Work1<4, KO> for Checked1<W> {
+    const PAD: [Real; 4] = W::PAD;
+}
 
 impl<W: Rec1<Real, 4, KO>, const KO: usize> Rec1<Real, 4, KO> for Checked1<W> {
     #[inline(always)]
@@ -44,7 +48,7 @@ impl<W: Rec2<Real, 4, 4, 4>> Rec2<Real, 4, 4, 4> for Checked2<W> {
 /// The kernel of a checked two-input operation: true if every input passes.
 struct Pairs<'a, W>(Map2<'a, W, 4, 4, 4>);
 
-impl<W: Rec2<Real, 4, 4, 4>> Kernel<Real> for Pairs<'_, W> {
+impl<W: Work2<4, 4, 4>> Kernel<Real> for Pairs<'_, W> {
     type Output = bool;
     #[inline(always)]
     fn run<L: Lanes<Elem = Real>>(self) -> bool {
@@ -54,33 +58,25 @@ impl<W: Rec2<Real, 4, 4, 4>> Kernel<Real> for Pairs<'_, W> {
             good: Cell::new(u32::MAX),
         };
         // The padded lanes of a partial last vector hold the identity: unit.
-        let (a, b, dst, pad) = (m.a, m.b, m.dst, m.pad);
-        crate::simd::map2::<L, 4, 4, 4>(a, b, dst, pad, &work);
+        crate::simd::map2::<L, 4, 4, 4>(m.a, m.b, m.dst, W::PAD, &work);
         work.good.get() & all_lanes::<L>() == all_lanes::<L>()
     }
 }
 
 /// `work` over the pairs of quaternions of `a` and `b`, checked.
-fn pairs<W: Rec2<Real, 4, 4, 4>>(
+fn pairs<W: Work2<4, 4, 4>>(
     work: W,
     a: &[Real],
     b: &[Real],
     dst: &mut [Real],
 ) -> Result<bool, Error> {
     same_records::<_, _, _, 4, 4, 4>(a, b, dst)?;
-    let pad = (IDENTITY, IDENTITY);
-    let m = Map2 {
-        work,
-        a,
-        b,
-        dst,
-        pad,
-    };
+    let m = Map2 { work, a, b, dst };
     Ok(run(Backend::best(), Pairs(m)))
 }
 
 /// `work` over the quaternions of `q`, checked: true if every one passes.
-fn singles<W: Rec1<Real, 4, KO>, const KO: usize>(
+fn singles<W: Work1<4, KO>, const KO: usize>(
     work: W,
     q: &[Real],
     out: &mut [Real],
@@ -89,7 +85,7 @@ where
     Real: Records<KO>,
 {
     let n = records::<4, Real>(q)?;
-    Ok(Batch::best().map1(Checked1(work), IDENTITY, q, out, None)? == n)
+    Ok(Batch::best().map1_count(Checked1(work), q, out)? == n)
 }
 
 /// The products `a[i] · b[i]` (as `batch::quat_mul`), checked in the same pass.

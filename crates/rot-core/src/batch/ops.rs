@@ -8,7 +8,7 @@
 //! calls [`Batch::map1`] or [`Batch::map2`]), and, if rot-wasm exports it, its row in
 //! rot-wasm's table.
 
-use super::engine::Batch;
+use super::engine::{Batch, Work1, Work2};
 use super::kernels::angle::{DEG_PER_RAD, HALF_RAD_PER_DEG};
 use super::kernels::arc::{align, arc_poly, nlerp_lanes};
 use super::kernels::euler::{euler_from_quat, layout_of, quat_from_half_angles_checked, Layout};
@@ -23,7 +23,7 @@ use crate::simd::{Lanes, Rec1, Rec2};
 use crate::{Convention, Error};
 
 /// Padding of partial last vectors: the identity quaternion.
-pub(crate) const IDENTITY: [Real; 4] = [0.0, 0.0, 0.0, 1.0];
+const IDENTITY: [Real; 4] = [0.0, 0.0, 0.0, 1.0];
 /// Padding: the identity matrix.
 const IDENTITY9: [Real; 9] = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
 /// Padding: the zero vector.
@@ -32,7 +32,7 @@ const ZERO3: [Real; 3] = [0.0; 3];
 /// Defines the work of a one-input operation on one vector of records ([`Rec1`]): `KI` values
 /// in, `KO` values and a bit mask of flags out.
 macro_rules! work1 {
-    ($name:ident { $($f:ident: $t:ty),* $(,)? }: $ki:literal -> $ko:literal,
+    ($name:ident { $($f:ident: $t:ty),* $(,)? }: $ki:literal -> $ko:literal, pad $pad:expr,
      |$s:ident, $L:ident, $x:pat_param| $body:expr) => {
         #[derive(Clone, Copy)]
         pub(crate) struct $name {
@@ -46,12 +46,16 @@ macro_rules! work1 {
                 $body
             }
         }
+        impl Work1<$ki, $ko> for $name {
+            const PAD: [Real; $ki] = $pad;
+        }
     };
 }
 
 /// Defines the work of a two-input operation on one vector of records of each ([`Rec2`]).
 macro_rules! work2 {
     ($name:ident { $($f:ident: $t:ty),* $(,)? }: $ka:literal, $kb:literal -> $ko:literal,
+     pad $pa:expr, $pb:expr,
      |$s:ident, $L:ident, $a:pat_param, $b:pat_param| $body:expr) => {
         #[derive(Clone, Copy)]
         pub(crate) struct $name {
@@ -64,6 +68,9 @@ macro_rules! work2 {
                 let $s = self;
                 $body
             }
+        }
+        impl Work2<$ka, $kb, $ko> for $name {
+            const PAD: ([Real; $ka], [Real; $kb]) = ($pa, $pb);
         }
     };
 }
@@ -94,39 +101,39 @@ macro_rules! ops {
     };
 }
 
-work1!(QuatToMat3 { col: bool }: 4 -> 9, |s, L, q| (transpose_if(s.col, rows_of_quat(q)), 0));
-work1!(Mat3ToQuat { col: bool }: 9 -> 4, |s, L, m| (quat_of_rows(transpose_if(s.col, m)), 0));
+work1!(QuatToMat3 { col: bool }: 4 -> 9, pad IDENTITY, |s, L, q| (transpose_if(s.col, rows_of_quat(q)), 0));
+work1!(Mat3ToQuat { col: bool }: 9 -> 4, pad IDENTITY9, |s, L, m| (quat_of_rows(transpose_if(s.col, m)), 0));
 // Flags: the records whose angles are all finite (a whole vector's, or none).
-work1!(EulerToQuat { l: Layout, scale: Real }: 3 -> 4, |s, L, e| {
+work1!(EulerToQuat { l: Layout, scale: Real }: 3 -> 4, pad ZERO3, |s, L, e| {
     let h = L::splat(s.scale);
     let (q, finite) = quat_from_half_angles_checked(s.l, [e[0] * h, e[1] * h, e[2] * h]);
     (q, if finite { u32::MAX } else { 0 })
 });
 // Flags: the gimbal-locked records.
-work1!(QuatToEuler { l: Layout, scale: Real }: 4 -> 3, |s, L, q| {
+work1!(QuatToEuler { l: Layout, scale: Real }: 4 -> 3, pad IDENTITY, |s, L, q| {
     let (a, lock) = euler_from_quat(s.l, q);
     let k = L::splat(s.scale);
     ([a[0] * k, a[1] * k, a[2] * k], L::bitmask(lock))
 });
-work2!(QuatMul {}: 4, 4 -> 4, |s, L, a, b| quat_mul_lanes(a, b));
-work1!(QuatMulOne { one: [Real; 4], one_left: bool }: 4 -> 4, |s, L, b| {
+work2!(QuatMul {}: 4, 4 -> 4, pad IDENTITY, IDENTITY, |s, L, a, b| quat_mul_lanes(a, b));
+work1!(QuatMulOne { one: [Real; 4], one_left: bool }: 4 -> 4, pad IDENTITY, |s, L, b| {
     let one = s.one.map(L::splat);
     let p = if s.one_left { quat_mul_lanes(one, b) } else { quat_mul_lanes(b, one) };
     (p, 0)
 });
-work2!(Rotate {}: 4, 3 -> 3, |s, L, q, v| rotate_lanes(q, v));
-work1!(RotateOne { rows: [Real; 9] }: 3 -> 3, |s, L, v| {
+work2!(Rotate {}: 4, 3 -> 3, pad IDENTITY, ZERO3, |s, L, q, v| rotate_lanes(q, v));
+work1!(RotateOne { rows: [Real; 9] }: 3 -> 3, pad ZERO3, |s, L, v| {
     let m = |i: usize| L::splat(s.rows[i]);
     let [x, y, z] = v;
     let row = |r: usize| m(3 * r).mul_add(x, m(3 * r + 1).mul_add(y, m(3 * r + 2) * z));
     ([row(0), row(1), row(2)], 0)
 });
-work2!(Slerp { t: Real }: 4, 4 -> 4, |s, L, a, b| arc_poly(a, align(a, b), L::splat(s.t)));
-work1!(SlerpManyT { a: [Real; 4], b: [Real; 4] }: 1 -> 4, |s, L, t| {
+work2!(Slerp { t: Real }: 4, 4 -> 4, pad IDENTITY, IDENTITY, |s, L, a, b| arc_poly(a, align(a, b), L::splat(s.t)));
+work1!(SlerpManyT { a: [Real; 4], b: [Real; 4] }: 1 -> 4, pad [0.0], |s, L, t| {
     let (a, b) = (s.a.map(L::splat), s.b.map(L::splat));
     (arc_poly(a, align(a, b), t[0]), 0)
 });
-work2!(Nlerp { t: Real }: 4, 4 -> 4, |s, L, a, b| {
+work2!(Nlerp { t: Real }: 4, 4 -> 4, pad IDENTITY, IDENTITY, |s, L, a, b| {
     let (u, degenerate) = nlerp_lanes(a, align(a, b), L::splat(s.t));
     [
         L::select(degenerate, a[0], u[0]),
@@ -135,27 +142,27 @@ work2!(Nlerp { t: Real }: 4, 4 -> 4, |s, L, a, b| {
         L::select(degenerate, a[3], u[3]),
     ]
 });
-work1!(RotvecToQuat {}: 3 -> 4, |s, L, v| {
+work1!(RotvecToQuat {}: 3 -> 4, pad ZERO3, |s, L, v| {
     let half = L::splat(0.5);
     (exp_pure_lanes([v[0] * half, v[1] * half, v[2] * half]), 0)
 });
-work1!(QuatToRotvec {}: 4 -> 3, |s, L, q| {
+work1!(QuatToRotvec {}: 4 -> 3, pad IDENTITY, |s, L, q| {
     let flip = non_canonical(q);
     let two = L::splat(2.0);
     let h = ln_unit_lanes(q.map(|c| c.neg_if(flip)));
     ([h[0] * two, h[1] * two, h[2] * two], 0)
 });
-work2!(AxisAngleToQuat {}: 3, 1 -> 4, |s, L, axis, angle| {
+work2!(AxisAngleToQuat {}: 3, 1 -> 4, pad [1.0, 0.0, 0.0], [0.0], |s, L, axis, angle| {
     quat_from_axis_angle_lanes(axis, angle[0])
 });
-work1!(QuatToAxisAngle {}: 4 -> 4, |s, L, q| (axis_angle_lanes(q), 0));
-work1!(SinCos {}: 1 -> 2, |s, L, x| {
+work1!(QuatToAxisAngle {}: 4 -> 4, pad IDENTITY, |s, L, q| (axis_angle_lanes(q), 0));
+work1!(SinCos {}: 1 -> 2, pad [0.0], |s, L, x| {
     let (sin, cos) = x[0].sin_cos();
     ([sin, cos], 0)
 });
-work2!(Atan2 {}: 1, 1 -> 1, |s, L, y, x| [y[0].atan2(x[0])]);
+work2!(Atan2 {}: 1, 1 -> 1, pad [0.0], [1.0], |s, L, y, x| [y[0].atan2(x[0])]);
 // Flags: the zero or non-finite quaternions.
-work1!(Normalize {}: 4 -> 4, |s, L, q| {
+work1!(Normalize {}: 4 -> 4, pad IDENTITY, |s, L, q| {
     let (u, bad) = normalize_lanes(q);
     (u, L::bitmask(bad))
 });
@@ -173,7 +180,7 @@ ops! {
         -> Result<(), Error>
     {
         let work = QuatToMat3 { col: M::COL_MAJOR };
-        self.map1(work, IDENTITY, q, out, None).map(drop)
+        self.map1(work, q, out).map(drop)
     }
 
     /// As [`Batch::quat_to_mat3`], writing each matrix column-major (as WebGL, glam and
@@ -184,7 +191,7 @@ ops! {
     fn quat_to_mat3_colmajor[Q: Records<4>, M: Records<9>](self, q: &[Q], out: &mut [M])
         -> Result<(), Error>
     {
-        self.map1(QuatToMat3 { col: true }, IDENTITY, q, out, None).map(drop)
+        self.map1(QuatToMat3 { col: true }, q, out).map(drop)
     }
 
     /// The quaternions (`w ≥ 0`) of rotation matrices, row-major (`Mat3` elements: glam's
@@ -199,7 +206,7 @@ ops! {
         -> Result<(), Error>
     {
         let work = Mat3ToQuat { col: M::COL_MAJOR };
-        self.map1(work, IDENTITY9, m, out, None).map(drop)
+        self.map1(work, m, out).map(drop)
     }
 
     /// As [`Batch::mat3_to_quat`], reading each matrix column-major.
@@ -209,7 +216,7 @@ ops! {
     fn mat3_colmajor_to_quat[M: Records<9>, Q: Records<4>](self, m: &[M], out: &mut [Q])
         -> Result<(), Error>
     {
-        self.map1(Mat3ToQuat { col: true }, IDENTITY9, m, out, None).map(drop)
+        self.map1(Mat3ToQuat { col: true }, m, out).map(drop)
     }
 
     /// The quaternions of Euler angles (radians, in the order the axes are named), as
@@ -247,7 +254,7 @@ ops! {
         self, convention: Convention, q: &[Q], out: &mut [E]
     ) -> Result<usize, Error> {
         let work = QuatToEuler { l: layout_of(convention), scale: 1.0 };
-        self.map1(work, IDENTITY, q, out, None)
+        self.map1_flags(work, q, out, None)
     }
 
     /// As [`Batch::quat_to_euler`], also setting `gimbal_lock[i]` for each locked rotation.
@@ -259,7 +266,7 @@ ops! {
         self, convention: Convention, q: &[Q], out: &mut [E], gimbal_lock: &mut [bool]
     ) -> Result<usize, Error> {
         let work = QuatToEuler { l: layout_of(convention), scale: 1.0 };
-        self.map1(work, IDENTITY, q, out, Some(gimbal_lock))
+        self.map1_flags(work, q, out, Some(gimbal_lock))
     }
 
     /// As [`Batch::quat_to_euler`], angles in degrees.
@@ -270,7 +277,7 @@ ops! {
         self, convention: Convention, q: &[Q], out: &mut [E]
     ) -> Result<usize, Error> {
         let work = QuatToEuler { l: layout_of(convention), scale: DEG_PER_RAD };
-        self.map1(work, IDENTITY, q, out, None)
+        self.map1_flags(work, q, out, None)
     }
 
     /// Pairwise quaternion products `out[i] = a[i] · b[i]` (`b[i]` applied first).
@@ -280,7 +287,7 @@ ops! {
     fn quat_mul[A: Records<4>, B: Records<4>, Q: Records<4>](
         self, a: &[A], b: &[B], out: &mut [Q]
     ) -> Result<(), Error> {
-        self.map2(QuatMul {}, (IDENTITY, IDENTITY), a, b, out)
+        self.map2(QuatMul {}, a, b, out)
     }
 
     /// One quaternion times many: `out[i] = a · b[i]`.
@@ -291,7 +298,7 @@ ops! {
         -> Result<(), Error>
     {
         let work = QuatMulOne { one: a.to_array(), one_left: true };
-        self.map1(work, IDENTITY, b, out, None).map(drop)
+        self.map1(work, b, out).map(drop)
     }
 
     /// Many quaternions times one: `out[i] = a[i] · b`.
@@ -302,7 +309,7 @@ ops! {
         -> Result<(), Error>
     {
         let work = QuatMulOne { one: b.to_array(), one_left: false };
-        self.map1(work, IDENTITY, a, out, None).map(drop)
+        self.map1(work, a, out).map(drop)
     }
 
     /// Rotates vectors pairwise: `out[i] = q[i] v[i] q[i]*` (unit quaternions assumed).
@@ -312,7 +319,7 @@ ops! {
     fn rotate[Q: Records<4>, V: Records<3>, W: Records<3>](
         self, q: &[Q], v: &[V], out: &mut [W]
     ) -> Result<(), Error> {
-        self.map2(Rotate {}, (IDENTITY, ZERO3), q, v, out)
+        self.map2(Rotate {}, q, v, out)
     }
 
     /// Rotates many vectors by one rotation: `out[i] = R v[i]` (through its matrix).
@@ -323,7 +330,7 @@ ops! {
         -> Result<(), Error>
     {
         let work = RotateOne { rows: rows_of_quat::<Real>(r.to_quat().to_array()) };
-        self.map1(work, ZERO3, v, out, None).map(drop)
+        self.map1(work, v, out).map(drop)
     }
 
     /// Pairwise slerp at one `t`, as [`Rotation::slerp`] (the short way; Eberly's polynomial
@@ -335,7 +342,7 @@ ops! {
         self, a: &[A], b: &[B], t: Real, out: &mut [Q]
     ) -> Result<(), Error> {
         if (0.0..=1.0).contains(&t) {
-            return self.map2(Slerp { t }, (IDENTITY, IDENTITY), a, b, out);
+            return self.map2(Slerp { t }, a, b, out);
         }
         same_records(a, b, out)?;
         let (a, b, out) = (flat(a), flat(b), flat_mut(out));
@@ -355,7 +362,7 @@ ops! {
         -> Result<(), Error>
     {
         let work = SlerpManyT { a: a.to_xyzw(), b: b.to_xyzw() };
-        self.map1(work, [0.0], t, out, None)?;
+        self.map1(work, t, out)?;
         // Outside [0, 1] (and NaN): the per-element trigonometric path.
         for (t, o) in t.iter().zip(flat_mut(out).chunks_exact_mut(4)) {
             if !(0.0..=1.0).contains(t) {
@@ -373,7 +380,7 @@ ops! {
         self, a: &[A], b: &[B], t: Real, out: &mut [Q]
     ) -> Result<(), Error> {
         if t.is_finite() {
-            return self.map2(Nlerp { t }, (IDENTITY, IDENTITY), a, b, out);
+            return self.map2(Nlerp { t }, a, b, out);
         }
         same_records(a, b, out)?;
         flat_mut(out).copy_from_slice(flat(a));
@@ -388,7 +395,7 @@ ops! {
     fn rotvec_to_quat[V: Records<3>, Q: Records<4>](self, v: &[V], out: &mut [Q])
         -> Result<(), Error>
     {
-        self.map1(RotvecToQuat {}, ZERO3, v, out, None).map(drop)
+        self.map1(RotvecToQuat {}, v, out).map(drop)
     }
 
     /// The rotation vectors (`|v| ≤ π`) of unit quaternions, as [`Rotation::to_rotvec`].
@@ -398,7 +405,7 @@ ops! {
     fn quat_to_rotvec[Q: Records<4>, V: Records<3>](self, q: &[Q], out: &mut [V])
         -> Result<(), Error>
     {
-        self.map1(QuatToRotvec {}, IDENTITY, q, out, None).map(drop)
+        self.map1(QuatToRotvec {}, q, out).map(drop)
     }
 
     /// The quaternions of unit axes and angles (radians), as
@@ -409,7 +416,7 @@ ops! {
     fn axis_angle_to_quat[V: Records<3>, Q: Records<4>](
         self, axes: &[V], angles: &[Real], out: &mut [Q]
     ) -> Result<(), Error> {
-        self.map2(AxisAngleToQuat {}, ([1.0, 0.0, 0.0], [0.0]), axes, angles, out)
+        self.map2(AxisAngleToQuat {}, axes, angles, out)
     }
 
     /// The unit axes and angles (in `[0, π]`) of unit quaternions, as
@@ -421,7 +428,7 @@ ops! {
     fn quat_to_axis_angle[Q: Records<4>, A: Records<4>](self, q: &[Q], out: &mut [A])
         -> Result<(), Error>
     {
-        self.map1(QuatToAxisAngle {}, IDENTITY, q, out, None).map(drop)
+        self.map1(QuatToAxisAngle {}, q, out).map(drop)
     }
 
     /// Quaternions scaled to unit length, as [`Rotation::from_quat`] (robust for huge and
@@ -433,7 +440,7 @@ ops! {
     fn normalize[Q: Records<4>, P: Records<4>](self, q: &[Q], out: &mut [P])
         -> Result<usize, Error>
     {
-        self.map1(Normalize {}, IDENTITY, q, out, None)
+        self.map1_count(Normalize {}, q, out)
     }
 
     /// `[sin x, cos x]` of each `x`: the polynomial of the SIMD lanes (scalar backend: the
@@ -443,7 +450,7 @@ ops! {
     /// # Errors
     /// [`Error::LengthMismatch`] unless `out` holds one pair per `x`.
     fn sin_cos[S: Records<2>](self, x: &[Real], out: &mut [S]) -> Result<(), Error> {
-        self.map1(SinCos {}, [0.0], x, out, None).map(drop)
+        self.map1(SinCos {}, x, out).map(drop)
     }
 
     /// `atan2(y[i], x[i])` in `[−π, π]`: the polynomial of the SIMD lanes (scalar backend: the
@@ -453,7 +460,7 @@ ops! {
     /// # Errors
     /// [`Error::LengthMismatch`] unless the three slices are equally long.
     fn atan2(self, y: &[Real], x: &[Real], out: &mut [Real]) -> Result<(), Error> {
-        self.map2(Atan2 {}, ([0.0], [1.0]), y, x, out)
+        self.map2(Atan2 {}, y, x, out)
     }
 }
 
@@ -476,6 +483,6 @@ impl Batch {
             l: layout_of(convention),
             scale,
         };
-        Ok(self.map1(work, ZERO3, angles, out, None)? == n)
+        Ok(self.map1_count(work, angles, out)? == n)
     }
 }
