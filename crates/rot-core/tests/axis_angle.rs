@@ -23,6 +23,21 @@ pub struct Bounds {
     powf_ulp: f64,
 }
 
+/// Deterministic xorshift64* stream for the sweeps of every module below.
+struct Xorshift(u64);
+impl Xorshift {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    /// Uniform in [-1, 1).
+    fn sym(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+    }
+}
+
 macro_rules! precision_tests {
     ($m:ident, $R:ident, $V3:ident, $Q:ident, $b:expr, tiny_exp10 = $tiny:expr, huge = $huge:expr) => {
         mod $m {
@@ -44,18 +59,20 @@ macro_rules! precision_tests {
                 eprintln!("[{}] {name}: worst = {:.3e} {unit}", stringify!($m), worst);
             }
 
-            /// Deterministic xorshift64* stream for sweeps.
-            struct Rng(u64);
-            impl Rng {
-                fn next(&mut self) -> u64 {
-                    self.0 ^= self.0 >> 12;
-                    self.0 ^= self.0 << 25;
-                    self.0 ^= self.0 >> 27;
-                    self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
-                }
+            use super::Xorshift as Rng;
+
+            /// The sweeps' inputs in this precision.
+            trait Sweep {
                 /// Uniform in [-1, 1).
+                fn uniform(&mut self) -> R;
+                /// A random unit vector.
+                fn unit_vector(&mut self) -> V3;
+                /// A random rotation.
+                fn rotation(&mut self) -> Rotation;
+            }
+            impl Sweep for Rng {
                 fn uniform(&mut self) -> R {
-                    ((self.next() >> 11) as f64 / (1u64 << 52) as f64 - 1.0) as R
+                    self.sym() as R
                 }
                 fn unit_vector(&mut self) -> V3 {
                     loop {
@@ -724,16 +741,20 @@ mod f32_against_f64 {
         (upq(r.to_quat()).length() - 1.0).abs()
     }
 
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
-        }
+    use super::Xorshift as Rng;
+
+    /// The sweeps' inputs in f32.
+    trait Sweep {
+        /// Uniform in [-1, 1).
+        fn uniform(&mut self) -> f32;
+        /// A vector of three uniform components.
+        fn vec(&mut self) -> Vec3;
+        /// An angle of the whole range or an adversarial one.
+        fn angle(&mut self, i: usize) -> f32;
+    }
+    impl Sweep for Rng {
         fn uniform(&mut self) -> f32 {
-            ((self.next() >> 11) as f64 / (1u64 << 52) as f64 - 1.0) as f32
+            self.sym() as f32
         }
         fn vec(&mut self) -> Vec3 {
             Vec3::new(self.uniform(), self.uniform(), self.uniform())

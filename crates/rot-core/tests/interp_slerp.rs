@@ -164,6 +164,23 @@ macro_rules! slerp_accuracy {
                     }
                     self.unit = self.unit.max(u);
                 }
+                /// Prints the worst cases of `what` and asserts them within the bounds.
+                fn report(&self, what: &str, angle_bound: f64, unit_bound: f64) {
+                    println!(
+                        "{}: {what} worst angle {:.3e} rad ({}), unit {:.3e}",
+                        stringify!($name),
+                        self.angle,
+                        self.what,
+                        self.unit
+                    );
+                    assert!(
+                        self.angle <= angle_bound,
+                        "angle {:e} at {}",
+                        self.angle,
+                        self.what
+                    );
+                    assert!(self.unit <= unit_bound, "unit {:e}", self.unit);
+                }
             }
 
             /// Runs `f` over every pair and t, compares with the exact short-way arc.
@@ -189,29 +206,13 @@ macro_rules! slerp_accuracy {
             #[test]
             fn slerp_is_within_bound_of_the_exact_great_arc() {
                 let w = sweep(|a, b, t| a.slerp(b, t), true);
-                println!(
-                    "{}: slerp worst angle {:.3e} rad ({}), unit {:.3e}",
-                    stringify!($name),
-                    w.angle,
-                    w.what,
-                    w.unit
-                );
-                assert!(w.angle <= $angle_bound, "angle {:e} at {}", w.angle, w.what);
-                assert!(w.unit <= $unit_bound, "unit {:e}", w.unit);
+                w.report("slerp", $angle_bound, $unit_bound);
             }
 
             #[test]
             fn slerp_fast_is_within_bound_of_the_exact_great_arc() {
                 let w = sweep(|a, b, t| a.slerp_fast(b, t), true);
-                println!(
-                    "{}: slerp_fast worst angle {:.3e} rad ({}), unit {:.3e}",
-                    stringify!($name),
-                    w.angle,
-                    w.what,
-                    w.unit
-                );
-                assert!(w.angle <= $angle_bound, "angle {:e} at {}", w.angle, w.what);
-                assert!(w.unit <= $unit_bound, "unit {:e}", w.unit);
+                w.report("slerp_fast", $angle_bound, $unit_bound);
             }
 
             #[test]
@@ -232,15 +233,7 @@ macro_rules! slerp_accuracy {
                         w.see(family, t as f64, got, great_arc(a, b, t as f64));
                     }
                 }
-                println!(
-                    "{}: slerp_long worst angle {:.3e} rad ({}), unit {:.3e}",
-                    stringify!($name),
-                    w.angle,
-                    w.what,
-                    w.unit
-                );
-                assert!(w.angle <= $long_bound, "angle {:e} at {}", w.angle, w.what);
-                assert!(w.unit <= $long_bound, "unit {:e}", w.unit);
+                w.report("slerp_long", $long_bound, $long_bound);
             }
 
             #[test]
@@ -258,16 +251,8 @@ macro_rules! slerp_accuracy {
                         w.see(family, t, got, great_arc(a, b, t));
                     }
                 }
-                println!(
-                    "{}: slerp extrapolation worst angle {:.3e} rad ({}), unit {:.3e}",
-                    stringify!($name),
-                    w.angle,
-                    w.what,
-                    w.unit
-                );
                 // Extrapolation to |t| ≤ 2 amplifies the rounding of the inputs.
-                assert!(w.angle <= $ext_bound, "angle {:e} at {}", w.angle, w.what);
-                assert!(w.unit <= $unit_bound, "unit {:e}", w.unit);
+                w.report("slerp extrapolation", $ext_bound, $unit_bound);
             }
 
             #[test]

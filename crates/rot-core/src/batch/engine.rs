@@ -58,82 +58,29 @@ impl Batch {
     }
 
     /// Runs `work` on every record of `src` (`KI` values each) into `out` (`KO` each), the
-    /// partial last vector padded with the work's [`Work1::PAD`].
+    /// partial last vector padded with the work's [`Work1::PAD`]; returns how many records
+    /// `work` flagged, if `flags` counts them ([`NoFlags`]: 0), and writes each record's flag
+    /// where `flags` says.
     ///
     /// # Errors
-    /// [`Error::LengthMismatch`] unless `out` holds one record per record of `src`.
+    /// [`Error::LengthMismatch`] unless the flags' slice (if any) and `out` hold one flag and
+    /// one record per record of `src` (checked in that order).
     #[inline(always)]
-    pub(crate) fn map1<W, S, D, const KI: usize, const KO: usize>(
+    pub(crate) fn map1<'f, W, F, S, D, const KI: usize, const KO: usize>(
         self,
         work: W,
         src: &[S],
         out: &mut [D],
-    ) -> Result<(), Error>
-    where
-        W: Work1<KI, KO>,
-        S: Records<KI>,
-        D: Records<KO>,
-    {
-        self.map1_with::<W, S, D, KI, KO, NO_FLAGS>(work, src, out, None)
-            .map(drop)
-    }
-
-    /// As [`Batch::map1`], returning how many records `work` flagged.
-    ///
-    /// # Errors
-    /// As [`Batch::map1`].
-    #[inline(always)]
-    pub(crate) fn map1_count<W, S, D, const KI: usize, const KO: usize>(
-        self,
-        work: W,
-        src: &[S],
-        out: &mut [D],
+        flags: F,
     ) -> Result<usize, Error>
     where
         W: Work1<KI, KO>,
-        S: Records<KI>,
-        D: Records<KO>,
-    {
-        self.map1_with::<W, S, D, KI, KO, COUNT_FLAGS>(work, src, out, None)
-    }
-
-    /// As [`Batch::map1_count`], also writing each record's flag to `flags` if given.
-    ///
-    /// # Errors
-    /// [`Error::LengthMismatch`] unless `flags` (if given) and `out` hold one flag and one
-    /// record per record of `src` (checked in that order).
-    #[inline(always)]
-    pub(crate) fn map1_flags<W, S, D, const KI: usize, const KO: usize>(
-        self,
-        work: W,
-        src: &[S],
-        out: &mut [D],
-        flags: Option<&mut [bool]>,
-    ) -> Result<usize, Error>
-    where
-        W: Work1<KI, KO>,
-        S: Records<KI>,
-        D: Records<KO>,
-    {
-        self.map1_with::<W, S, D, KI, KO, WRITE_FLAGS>(work, src, out, flags)
-    }
-
-    /// The three above: `FLAGS` says what is made of the flags (decided at compile time, so
-    /// that a kernel that needs none does no work for them).
-    #[inline(always)]
-    fn map1_with<W, S, D, const KI: usize, const KO: usize, const FLAGS: u8>(
-        self,
-        work: W,
-        src: &[S],
-        out: &mut [D],
-        flags: Option<&mut [bool]>,
-    ) -> Result<usize, Error>
-    where
-        W: Work1<KI, KO>,
+        F: Flagging<'f>,
         S: Records<KI>,
         D: Records<KO>,
     {
         let n = records(src)?;
+        let flags = flags.slice();
         if let Some(f) = flags.as_deref().filter(|f| f.len() != n) {
             return Err(Error::LengthMismatch {
                 expected: n,
@@ -142,11 +89,12 @@ impl Batch {
         }
         expect(out, n)?;
         let (src, dst) = (flat(src), flat_mut(out));
-        let k = Map1::<W, KI, KO, FLAGS> {
+        let k = Map1::<W, F, KI, KO> {
             work,
             src,
             dst,
             flags,
+            mode: core::marker::PhantomData,
         };
         Ok(run(self.backend, k))
     }
@@ -194,43 +142,73 @@ pub(crate) trait Work2<const KA: usize, const KB: usize, const KO: usize>:
     const PAD: ([Real; KA], [Real; KB]);
 }
 
-/// [`Map1`]'s `FLAGS`: the flags are ignored.
-const NO_FLAGS: u8 = 0;
-/// [`Map1`]'s `FLAGS`: the flags are counted.
-const COUNT_FLAGS: u8 = 1;
-/// [`Map1`]'s `FLAGS`: the flags are counted and written to `flags` if given.
-const WRITE_FLAGS: u8 = 2;
+/// What [`Batch::map1`] makes of the flags an operation's work sets, decided at compile time,
+/// so that a kernel that needs none does no work for them.
+pub(crate) trait Flagging<'a> {
+    /// The flags are counted.
+    const COUNTS: bool;
+    /// Where each record's flag goes, if anywhere.
+    fn slice(self) -> Option<&'a mut [bool]>;
+}
+
+/// The flags are ignored.
+pub(crate) struct NoFlags;
+/// The flags are counted.
+pub(crate) struct CountFlags;
+/// The flags are counted, and written to the slice if there is one.
+pub(crate) struct WriteFlags<'a>(pub(crate) Option<&'a mut [bool]>);
+
+impl Flagging<'_> for NoFlags {
+    const COUNTS: bool = false;
+    #[inline(always)]
+    fn slice(self) -> Option<&'static mut [bool]> {
+        None
+    }
+}
+
+impl Flagging<'_> for CountFlags {
+    const COUNTS: bool = true;
+    #[inline(always)]
+    fn slice(self) -> Option<&'static mut [bool]> {
+        None
+    }
+}
+
+impl<'a> Flagging<'a> for WriteFlags<'a> {
+    const COUNTS: bool = true;
+    #[inline(always)]
+    fn slice(self) -> Option<&'a mut [bool]> {
+        self.0
+    }
+}
 
 /// The kernel of a one-input operation: `work` over the records of `src` into `dst` (as many
-/// records), and what `FLAGS` asks of the flags `work` sets.
-struct Map1<'a, W, const KI: usize, const KO: usize, const FLAGS: u8> {
+/// records), and what `F` asks of the flags `work` sets.
+struct Map1<'a, W, F, const KI: usize, const KO: usize> {
     /// The operation's work on one vector of records.
     work: W,
     /// `KI` values per record.
     src: &'a [Real],
     /// `KO` values per record.
     dst: &'a mut [Real],
-    /// Where each record's flag goes, if anywhere.
+    /// Where each record's flag goes, if anywhere (always `None` unless `F` writes them).
     flags: Option<&'a mut [bool]>,
+    /// What is made of the flags.
+    mode: core::marker::PhantomData<F>,
 }
 
-impl<W: Work1<KI, KO>, const KI: usize, const KO: usize, const FLAGS: u8> Kernel<Real>
-    for Map1<'_, W, KI, KO, FLAGS>
+impl<'f, W: Work1<KI, KO>, F: Flagging<'f>, const KI: usize, const KO: usize> Kernel<Real>
+    for Map1<'_, W, F, KI, KO>
 {
     type Output = usize;
     #[inline(always)]
     fn run<L: Lanes<Elem = Real>>(self) -> usize {
-        let out = if FLAGS == WRITE_FLAGS {
-            self.flags
-        } else {
-            None
-        };
-        let mut flags = Flags::new(out);
+        let mut flags = Flags::new(self.flags);
         map1::<L, KI, KO>(self.src, self.dst, W::PAD, &mut flags, &self.work);
-        if FLAGS == NO_FLAGS {
-            0
-        } else {
+        if F::COUNTS {
             flags.count
+        } else {
+            0
         }
     }
 }

@@ -3,7 +3,7 @@
 
 use core::cell::Cell;
 
-use super::engine::{Batch, Map2, Work1, Work2};
+use super::engine::{Batch, CountFlags, Map2, Work1, Work2};
 use super::kernels::angle::{DEG_PER_RAD, HALF_RAD_PER_DEG};
 use super::kernels::euler::layout_of;
 use super::kernels::quat::unit_lanes;
@@ -85,7 +85,7 @@ where
     Real: Records<KO>,
 {
     let n = records::<4, Real>(q)?;
-    Ok(Batch::best().map1_count(Checked1(work), q, out)? == n)
+    Ok(Batch::best().map1(Checked1(work), q, out, CountFlags)? == n)
 }
 
 /// The products `a[i] · b[i]` (as `batch::quat_mul`), checked in the same pass.

@@ -8,7 +8,7 @@
 //! calls [`Batch::map1`] or [`Batch::map2`]), and, if rot-wasm exports it, its row in
 //! rot-wasm's table.
 
-use super::engine::{Batch, Work1, Work2};
+use super::engine::{Batch, CountFlags, NoFlags, Work1, Work2, WriteFlags};
 use super::kernels::angle::{DEG_PER_RAD, HALF_RAD_PER_DEG};
 use super::kernels::arc::{align, arc_poly, nlerp_lanes};
 use super::kernels::euler::{euler_from_quat, layout_of, quat_from_half_angles_checked, Layout};
@@ -180,7 +180,7 @@ ops! {
         -> Result<(), Error>
     {
         let work = QuatToMat3 { col: M::COL_MAJOR };
-        self.map1(work, q, out).map(drop)
+        self.map1(work, q, out, NoFlags).map(drop)
     }
 
     /// As [`Batch::quat_to_mat3`], writing each matrix column-major (as WebGL, glam and
@@ -191,7 +191,7 @@ ops! {
     fn quat_to_mat3_colmajor[Q: Records<4>, M: Records<9>](self, q: &[Q], out: &mut [M])
         -> Result<(), Error>
     {
-        self.map1(QuatToMat3 { col: true }, q, out).map(drop)
+        self.map1(QuatToMat3 { col: true }, q, out, NoFlags).map(drop)
     }
 
     /// The quaternions (`w ≥ 0`) of rotation matrices, row-major (`Mat3` elements: glam's
@@ -206,7 +206,7 @@ ops! {
         -> Result<(), Error>
     {
         let work = Mat3ToQuat { col: M::COL_MAJOR };
-        self.map1(work, m, out).map(drop)
+        self.map1(work, m, out, NoFlags).map(drop)
     }
 
     /// As [`Batch::mat3_to_quat`], reading each matrix column-major.
@@ -216,7 +216,7 @@ ops! {
     fn mat3_colmajor_to_quat[M: Records<9>, Q: Records<4>](self, m: &[M], out: &mut [Q])
         -> Result<(), Error>
     {
-        self.map1(Mat3ToQuat { col: true }, m, out).map(drop)
+        self.map1(Mat3ToQuat { col: true }, m, out, NoFlags).map(drop)
     }
 
     /// The quaternions of Euler angles (radians, in the order the axes are named), as
@@ -254,7 +254,7 @@ ops! {
         self, convention: Convention, q: &[Q], out: &mut [E]
     ) -> Result<usize, Error> {
         let work = QuatToEuler { l: layout_of(convention), scale: 1.0 };
-        self.map1_flags(work, q, out, None)
+        self.map1(work, q, out, WriteFlags(None))
     }
 
     /// As [`Batch::quat_to_euler`], also setting `gimbal_lock[i]` for each locked rotation.
@@ -266,7 +266,7 @@ ops! {
         self, convention: Convention, q: &[Q], out: &mut [E], gimbal_lock: &mut [bool]
     ) -> Result<usize, Error> {
         let work = QuatToEuler { l: layout_of(convention), scale: 1.0 };
-        self.map1_flags(work, q, out, Some(gimbal_lock))
+        self.map1(work, q, out, WriteFlags(Some(gimbal_lock)))
     }
 
     /// As [`Batch::quat_to_euler`], angles in degrees.
@@ -277,7 +277,7 @@ ops! {
         self, convention: Convention, q: &[Q], out: &mut [E]
     ) -> Result<usize, Error> {
         let work = QuatToEuler { l: layout_of(convention), scale: DEG_PER_RAD };
-        self.map1_flags(work, q, out, None)
+        self.map1(work, q, out, WriteFlags(None))
     }
 
     /// Pairwise quaternion products `out[i] = a[i] · b[i]` (`b[i]` applied first).
@@ -298,7 +298,7 @@ ops! {
         -> Result<(), Error>
     {
         let work = QuatMulOne { one: a.to_array(), one_left: true };
-        self.map1(work, b, out).map(drop)
+        self.map1(work, b, out, NoFlags).map(drop)
     }
 
     /// Many quaternions times one: `out[i] = a[i] · b`.
@@ -309,7 +309,7 @@ ops! {
         -> Result<(), Error>
     {
         let work = QuatMulOne { one: b.to_array(), one_left: false };
-        self.map1(work, a, out).map(drop)
+        self.map1(work, a, out, NoFlags).map(drop)
     }
 
     /// Rotates vectors pairwise: `out[i] = q[i] v[i] q[i]*` (unit quaternions assumed).
@@ -330,7 +330,7 @@ ops! {
         -> Result<(), Error>
     {
         let work = RotateOne { rows: rows_of_quat::<Real>(r.to_quat().to_array()) };
-        self.map1(work, v, out).map(drop)
+        self.map1(work, v, out, NoFlags).map(drop)
     }
 
     /// Pairwise slerp at one `t`, as [`Rotation::slerp`] (the short way; Eberly's polynomial
@@ -362,7 +362,7 @@ ops! {
         -> Result<(), Error>
     {
         let work = SlerpManyT { a: a.to_xyzw(), b: b.to_xyzw() };
-        self.map1(work, t, out)?;
+        self.map1(work, t, out, NoFlags)?;
         // Outside [0, 1] (and NaN): the per-element trigonometric path.
         for (t, o) in t.iter().zip(flat_mut(out).chunks_exact_mut(4)) {
             if !(0.0..=1.0).contains(t) {
@@ -395,7 +395,7 @@ ops! {
     fn rotvec_to_quat[V: Records<3>, Q: Records<4>](self, v: &[V], out: &mut [Q])
         -> Result<(), Error>
     {
-        self.map1(RotvecToQuat {}, v, out).map(drop)
+        self.map1(RotvecToQuat {}, v, out, NoFlags).map(drop)
     }
 
     /// The rotation vectors (`|v| ≤ π`) of unit quaternions, as [`Rotation::to_rotvec`].
@@ -405,7 +405,7 @@ ops! {
     fn quat_to_rotvec[Q: Records<4>, V: Records<3>](self, q: &[Q], out: &mut [V])
         -> Result<(), Error>
     {
-        self.map1(QuatToRotvec {}, q, out).map(drop)
+        self.map1(QuatToRotvec {}, q, out, NoFlags).map(drop)
     }
 
     /// The quaternions of unit axes and angles (radians), as
@@ -428,7 +428,7 @@ ops! {
     fn quat_to_axis_angle[Q: Records<4>, A: Records<4>](self, q: &[Q], out: &mut [A])
         -> Result<(), Error>
     {
-        self.map1(QuatToAxisAngle {}, q, out).map(drop)
+        self.map1(QuatToAxisAngle {}, q, out, NoFlags).map(drop)
     }
 
     /// Quaternions scaled to unit length, as [`Rotation::from_quat`] (robust for huge and
@@ -440,7 +440,7 @@ ops! {
     fn normalize[Q: Records<4>, P: Records<4>](self, q: &[Q], out: &mut [P])
         -> Result<usize, Error>
     {
-        self.map1_count(Normalize {}, q, out)
+        self.map1(Normalize {}, q, out, CountFlags)
     }
 
     /// `[sin x, cos x]` of each `x`: the polynomial of the SIMD lanes (scalar backend: the
@@ -450,7 +450,7 @@ ops! {
     /// # Errors
     /// [`Error::LengthMismatch`] unless `out` holds one pair per `x`.
     fn sin_cos[S: Records<2>](self, x: &[Real], out: &mut [S]) -> Result<(), Error> {
-        self.map1(SinCos {}, x, out).map(drop)
+        self.map1(SinCos {}, x, out, NoFlags).map(drop)
     }
 
     /// `atan2(y[i], x[i])` in `[−π, π]`: the polynomial of the SIMD lanes (scalar backend: the
@@ -483,6 +483,6 @@ impl Batch {
             l: layout_of(convention),
             scale,
         };
-        Ok(self.map1_count(work, angles, out)? == n)
+        Ok(self.map1(work, angles, out, CountFlags)? == n)
     }
 }
