@@ -61,8 +61,7 @@ fn exec_in<P: Precision>(cfg: &Config, input: &[u8]) -> Run {
     let settings = Settings {
         header: cfg.header,
         skip_invalid: cfg.skip,
-        progress_total: None,
-        input_name: "fuzz input".into(),
+        ..Settings::plain("fuzz input")
     };
     let (mut out, mut err) = (Vec::new(), Vec::new());
     let status = if cfg.slerp {

@@ -266,6 +266,249 @@ pub fn strip_comment(line: &[u8]) -> &[u8] {
     }
 }
 
+/// How the fields of a table line are separated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Delim {
+    /// One byte: `,`, `\t` or `;` (each occurrence separates two fields; empty fields count).
+    Byte(u8),
+    /// Runs of spaces and tabs (leading and trailing ones ignored).
+    Whitespace,
+}
+
+impl Delim {
+    /// The delimiters `--delimiter` accepts, for messages.
+    pub const NAMES: &'static str = "comma (,), tab (\\t), semicolon (;), whitespace (space)";
+
+    /// Parses `--delimiter`: `,` / `comma`, `\t` / `tab` (or a tab character), `;` /
+    /// `semicolon`, `space` / `whitespace` / ` `.
+    pub fn parse(s: &str) -> Result<Delim, String> {
+        Ok(match s {
+            "," | "comma" => Delim::Byte(b','),
+            "\t" | "\\t" | "tab" => Delim::Byte(b'\t'),
+            ";" | "semicolon" => Delim::Byte(b';'),
+            " " | "space" | "whitespace" => Delim::Whitespace,
+            _ => {
+                return Err(format!(
+                    "unknown delimiter \"{}\"; expected {}",
+                    s.escape_debug(),
+                    Delim::NAMES
+                ))
+            }
+        })
+    }
+
+    /// The delimiter of a line: the most frequent of `,`, tab and `;` outside quotes (in that
+    /// order on a tie), or whitespace when the line has none of them.
+    pub fn detect(line: &[u8]) -> Delim {
+        let mut counts = [0usize; 3];
+        let mut quoted = false;
+        for &b in line {
+            match b {
+                b'"' => quoted = !quoted,
+                b',' if !quoted => counts[0] += 1,
+                b'\t' if !quoted => counts[1] += 1,
+                b';' if !quoted => counts[2] += 1,
+                _ => {}
+            }
+        }
+        let best = (0..3).max_by_key(|&k| (counts[k], 3 - k)).unwrap_or(0);
+        if counts[best] == 0 {
+            Delim::Whitespace
+        } else {
+            Delim::Byte([b',', b'\t', b';'][best])
+        }
+    }
+
+    /// The byte written between fields (a space for whitespace).
+    pub fn byte(self) -> u8 {
+        match self {
+            Delim::Byte(b) => b,
+            Delim::Whitespace => b' ',
+        }
+    }
+}
+
+/// What is wrong with a table line's quoting; `pos` is a byte offset in the line.
+#[derive(Debug, PartialEq)]
+pub enum SplitError {
+    /// A quoted field whose closing quote is missing (fields spanning lines are not read).
+    Unclosed { pos: usize },
+    /// Text after a quoted field's closing quote, before the next delimiter.
+    AfterQuote { pos: usize },
+}
+
+impl SplitError {
+    /// The byte offset and the message.
+    pub fn describe(&self) -> (usize, String) {
+        match *self {
+            SplitError::Unclosed { pos } => (
+                pos,
+                "quoted field is not closed on its line (a field may not span lines)".into(),
+            ),
+            SplitError::AfterQuote { pos } => (
+                pos,
+                "text after the closing quote of a quoted field (write a quote inside one as \"\")"
+                    .into(),
+            ),
+        }
+    }
+}
+
+#[inline]
+fn is_blank(b: u8) -> bool {
+    b == b' ' || b == b'\t'
+}
+
+/// The end of a quoted field that starts at `open` (the offset of its `"`): the offset just
+/// after its closing quote (`""` inside is a quote).
+#[inline]
+fn closing_quote(line: &[u8], open: usize) -> Result<usize, SplitError> {
+    let mut j = open + 1;
+    loop {
+        match memchr::memchr(b'"', &line[j..]) {
+            None => return Err(SplitError::Unclosed { pos: open }),
+            Some(k) => {
+                j += k + 1;
+                if line.get(j) == Some(&b'"') {
+                    j += 1;
+                } else {
+                    return Ok(j);
+                }
+            }
+        }
+    }
+}
+
+/// Splits a table line (without its line end) into fields, RFC 4180 style: `spans` gets each
+/// field's raw text as `(start, end)` byte offsets, quotes and surrounding spaces included, so
+/// that a field can be written back exactly as it was. A field whose first non-space byte is
+/// `"` is quoted: delimiters inside it are text, `""` is a quote. Empty fields are fields.
+pub fn split_fields(
+    line: &[u8],
+    delim: Delim,
+    spans: &mut Vec<(u32, u32)>,
+) -> Result<(), SplitError> {
+    let n = line.len();
+    // Lines are at most MAX_LINE (1 MiB) long: offsets fit in u32.
+    let span = |a: usize, b: usize| (a as u32, b as u32);
+    match delim {
+        Delim::Byte(d) => {
+            let mut i = 0;
+            loop {
+                let mut j = i;
+                while j < n && line[j] == b' ' {
+                    j += 1;
+                }
+                let end = if j < n && line[j] == b'"' {
+                    let mut e = closing_quote(line, j)?;
+                    while e < n && line[e] == b' ' {
+                        e += 1;
+                    }
+                    if e < n && line[e] != d {
+                        return Err(SplitError::AfterQuote { pos: e });
+                    }
+                    e
+                } else {
+                    memchr::memchr(d, &line[j..]).map_or(n, |k| j + k)
+                };
+                spans.push(span(i, end));
+                if end == n {
+                    return Ok(());
+                }
+                i = end + 1;
+            }
+        }
+        Delim::Whitespace => {
+            let mut i = 0;
+            loop {
+                while i < n && is_blank(line[i]) {
+                    i += 1;
+                }
+                if i == n {
+                    return Ok(());
+                }
+                let start = i;
+                if line[i] == b'"' {
+                    i = closing_quote(line, i)?;
+                    if i < n && !is_blank(line[i]) {
+                        return Err(SplitError::AfterQuote { pos: i });
+                    }
+                } else {
+                    while i < n && !is_blank(line[i]) {
+                        i += 1;
+                    }
+                }
+                spans.push(span(start, i));
+            }
+        }
+    }
+}
+
+/// A field's text for reading a number: without surrounding spaces and quotes. Returns the
+/// text and its byte offset in the line.
+#[inline]
+pub fn number_text(line: &[u8], (start, end): (u32, u32)) -> (&[u8], usize) {
+    let (mut a, mut b) = (start as usize, end as usize);
+    while a < b && is_blank(line[a]) {
+        a += 1;
+    }
+    while b > a && is_blank(line[b - 1]) {
+        b -= 1;
+    }
+    if b - a >= 2 && line[a] == b'"' && line[b - 1] == b'"' {
+        a += 1;
+        b -= 1;
+    }
+    (&line[a..b], a)
+}
+
+/// A field's value as text: without surrounding spaces, unquoted (`""` read as `"`).
+pub fn unquote(raw: &[u8]) -> std::borrow::Cow<'_, [u8]> {
+    let (mut a, mut b) = (0, raw.len());
+    while a < b && is_blank(raw[a]) {
+        a += 1;
+    }
+    while b > a && is_blank(raw[b - 1]) {
+        b -= 1;
+    }
+    let t = &raw[a..b];
+    if t.len() >= 2 && t[0] == b'"' && t[t.len() - 1] == b'"' {
+        let inner = &t[1..t.len() - 1];
+        if memchr::memchr(b'"', inner).is_none() {
+            return inner.into();
+        }
+        let mut v = Vec::with_capacity(inner.len());
+        let mut k = 0;
+        while k < inner.len() {
+            v.push(inner[k]);
+            k += if inner[k] == b'"' && inner.get(k + 1) == Some(&b'"') {
+                2
+            } else {
+                1
+            };
+        }
+        v.into()
+    } else {
+        t.into()
+    }
+}
+
+/// Parses one number field (already without spaces and quotes) at byte offset `pos`.
+#[inline]
+pub fn parse_number<F: Real>(field: &[u8], pos: usize) -> Result<F, FieldError> {
+    if field.is_empty() {
+        return Err(FieldError::Empty { pos });
+    }
+    parse_field(field, pos)
+}
+
+/// A 64-bit integer field (a time stamp in microseconds or nanoseconds), exactly: no rounding
+/// through a float. Surrounding spaces and quotes are allowed.
+pub fn parse_i64(field: &[u8]) -> Option<i64> {
+    let t = unquote(field);
+    std::str::from_utf8(&t).ok()?.parse().ok()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -351,5 +594,63 @@ mod tests {
         let mut out = [0f32; 1];
         parse_numbers(b"1.00000017881393432617187499", &mut out, &mut [0]).unwrap();
         assert_eq!(out[0], 1.0 + f32::EPSILON);
+    }
+
+    fn split(line: &str, d: Delim) -> Result<Vec<String>, SplitError> {
+        let mut spans = Vec::new();
+        split_fields(line.as_bytes(), d, &mut spans)?;
+        Ok(spans
+            .iter()
+            .map(|&(a, b)| line[a as usize..b as usize].to_string())
+            .collect())
+    }
+
+    #[test]
+    fn rfc_4180_fields_keep_their_raw_text() {
+        let c = Delim::Byte(b',');
+        assert_eq!(
+            split(r#"1,"a, ""b""",,x y "#, c).unwrap(),
+            ["1", r#""a, ""b""""#, "", "x y "]
+        );
+        assert_eq!(split("", c).unwrap(), [""]);
+        assert_eq!(split("a,", c).unwrap(), ["a", ""]);
+        assert_eq!(split(r#" "q" ,2"#, c).unwrap(), [r#" "q" "#, "2"]);
+        assert_eq!(split(r#"1,"open"#, c), Err(SplitError::Unclosed { pos: 2 }));
+        assert_eq!(
+            split(r#"1,"a"b,2"#, c),
+            Err(SplitError::AfterQuote { pos: 5 })
+        );
+        // A quote inside an unquoted field is text.
+        assert_eq!(split(r#"5"x,2"#, c).unwrap(), [r#"5"x"#, "2"]);
+        let w = Delim::Whitespace;
+        assert_eq!(
+            split("  1\t 2 \"a b\"  ", w).unwrap(),
+            ["1", "2", "\"a b\""]
+        );
+        assert_eq!(split("   ", w).unwrap(), Vec::<String>::new());
+    }
+
+    #[test]
+    fn the_delimiter_is_the_most_frequent_outside_quotes() {
+        assert_eq!(Delim::detect(b"a,b,c"), Delim::Byte(b','));
+        assert_eq!(Delim::detect(b"a\tb\tc"), Delim::Byte(b'\t'));
+        assert_eq!(Delim::detect(b"a;b;c,d"), Delim::Byte(b';'));
+        assert_eq!(Delim::detect(b"\"a,b,c\";d"), Delim::Byte(b';'));
+        assert_eq!(Delim::detect(b"1 2 3"), Delim::Whitespace);
+        assert_eq!(Delim::parse("tab").unwrap(), Delim::Byte(b'\t'));
+        assert!(Delim::parse("|").unwrap_err().contains("unknown delimiter"));
+    }
+
+    #[test]
+    fn fields_unquote_and_integers_stay_exact() {
+        assert_eq!(&*unquote(br#" "a ""b"" c" "#), br#"a "b" c"#);
+        assert_eq!(&*unquote(b" plain "), b"plain");
+        assert_eq!(number_text(br#"x, "1.5" ,y"#, (2, 9)), (&b"1.5"[..], 4));
+        assert_eq!(
+            parse_i64(b"1700000000123456789"),
+            Some(1_700_000_000_123_456_789)
+        );
+        assert_eq!(parse_i64(b"\"-42\""), Some(-42));
+        assert_eq!(parse_i64(b"1.5"), None);
     }
 }

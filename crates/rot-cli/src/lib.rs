@@ -1,6 +1,7 @@
-//! The library behind the `rot` command-line converter: the line reader and number tokenizer
-//! ([`input`]), the representations ([`repr`]), the two precisions ([`precision`]), the
-//! subcommands' work on a row ([`jobs`]) and the streaming loop ([`run`]).
+//! The library behind the `rot` command-line converter: the line reader, number tokenizer and
+//! CSV field splitter ([`input`]), column lists and table layouts ([`table`]), the
+//! representations ([`repr`]), the two precisions ([`precision`]), the subcommands' work on
+//! blocks of rows ([`jobs`]), the streaming loop ([`run`]) and the writer ([`output`]).
 //!
 //! The binary (`src/main.rs`) parses the arguments and calls [`run::run`]; the library exists
 //! so that the same pipeline can be driven from tests and fuzz targets (`fuzz/`) on in-memory
@@ -8,6 +9,8 @@
 
 pub mod input;
 pub mod jobs;
+pub mod output;
 pub mod precision;
 pub mod repr;
 pub mod run;
+pub mod table;

@@ -1,7 +1,9 @@
-//! `rot`: converts streams of rotations between representations, one rotation per line.
+//! `rot`: converts streams of rotations between representations, one rotation per line, or
+//! the rotation columns of a table (CSV, TSV, whitespace) with every other column kept.
 //!
 //! ```text
 //! echo 30,45,60 | rot convert --from euler:ZYX --to quat-wxyz --degrees
+//! rot convert --header --columns 'q[0]..q[3]' --from quat-wxyz --to ypr --degrees log.csv
 //! rot slerp --t 0,0.5,1 pairs.csv
 //! ```
 //!
@@ -14,22 +16,32 @@ use std::io::{self, BufRead, BufReader, IsTerminal};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Args, Parser, Subcommand};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 
-use rot_cli::jobs::{self, Convert, QuatOrder, Slerp};
+use rot_cli::input::{self, Delim};
+use rot_cli::jobs::{self, Apply, Binary, BinaryOp, Mean, QuatOrder, Slerp, Unary, UnaryOp};
+use rot_cli::output::{Format, NumberStyle};
 use rot_cli::precision::{Precision, F32, F64};
-use rot_cli::repr::{Options, Repr};
-use rot_cli::run::{self, Settings, EXIT_BAD_INPUT, EXIT_IO};
+use rot_cli::repr::{self, Options, Repr};
+use rot_cli::run::{self, ColumnSet, Job, Settings, TableSettings, EXIT_BAD_INPUT, EXIT_IO};
+use rot_cli::table::ColumnSpec;
 
 const AFTER_HELP: &str = "\
-Input: one rotation per line; numbers separated by commas and/or whitespace. Blank lines and
-everything after '#' are ignored; CRLF line ends and a UTF-8 byte-order mark are accepted.
-Output: comma-separated, the shortest text that reads back as exactly the same number.
+Input without --columns: one rotation per line; numbers separated by commas and/or whitespace;
+blank lines and everything after '#' are ignored.
+Input with --columns (or --delimiter): a table. Fields are separated by the delimiter found on
+the first line (comma, tab, semicolon, or whitespace; --delimiter to say), RFC 4180 quotes
+allowed; every line has as many fields as the first. The columns read are replaced by the
+output, written where the first of them was; every other field passes through byte for byte.
+COLUMNS lists header names (with --header), 1-based numbers, or ranges: 'q[0]..q[3]', 2-5,
+qw,qx,qy,qz. A name with a comma is written in double quotes.
+CRLF line ends and a UTF-8 byte-order mark are accepted. Output: the shortest text that reads
+back as exactly the same number (--precision N: N significant digits).
 
 Exit status: 0 success (also when --skip-invalid skipped lines), 2 bad input or arguments
 (every row before the bad line is written), 1 read or write failure.";
 
-/// Convert streams of 3D rotations between representations.
+/// Convert and combine streams of 3D rotations.
 ///
 /// Conventions: Hamilton quaternions, active rotations, right-handed axes, row-major matrices.
 /// Angles are radians unless --degrees.
@@ -42,7 +54,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Convert each line from one representation to another
+    /// Convert each rotation from one representation to another
     ///
     /// REPR is one of:
     ///   quat-xyzw        quaternion x, y, z, w (scalar last); normalised on input,
@@ -57,6 +69,25 @@ enum Command {
     ///   ypr              yaw, pitch, roll = euler:ZYX
     #[command(verbatim_doc_comment, after_help = AFTER_HELP)]
     Convert(ConvertArgs),
+    /// The inverse of each rotation (the transpose of its matrix)
+    #[command(after_help = AFTER_HELP)]
+    Inverse(InverseArgs),
+    /// Compose two rotations on each line (a·b: b first, then a), or each rotation with a
+    /// fixed one (--by)
+    #[command(after_help = AFTER_HELP)]
+    Compose(ComposeArgs),
+    /// Rotate the vector on each line by the line's rotation (or a fixed one, --by)
+    ///
+    /// Without --columns a line holds the vector x, y, z, then the rotation.
+    #[command(after_help = AFTER_HELP)]
+    Apply(ApplyArgs),
+    /// The angle between the two rotations on each line, in [0, pi] (or degrees)
+    #[command(after_help = AFTER_HELP)]
+    Angle(AngleArgs),
+    /// The weighted chordal mean of the rotations (scipy's Rotation.mean), of the whole
+    /// input or of each group of contiguous lines (--group-by); memory stays flat
+    #[command(after_help = AFTER_HELP)]
+    Mean(MeanArgs),
     /// Interpolate between two quaternions on each line (spherical, the short way).
     ///
     /// Each line holds two quaternions (8 numbers); for each t, one output line with the
@@ -66,20 +97,159 @@ enum Command {
 }
 
 #[derive(Args)]
-struct ConvertArgs {
-    /// Representation of the input lines.
-    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
-    from: Repr,
-    /// Representation of the output lines.
-    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
-    to: Repr,
-    /// Angles in and out in degrees (Euler angles, axis-angle angle, rotation-vector length).
+struct RotationArgs {
+    /// Angles in and out in degrees (Euler angles, axis-angle angle, rotation-vector length,
+    /// the angle of `rot angle`, and --by).
     #[arg(long)]
     degrees: bool,
     /// Matrices: take the nearest rotation instead of refusing one farther than 1e-6 from
     /// orthonormal (a reflection is still refused).
     #[arg(long)]
     orthonormalize: bool,
+}
+
+impl RotationArgs {
+    fn options(&self) -> Options {
+        Options {
+            degrees: self.degrees,
+            orthonormalize: self.orthonormalize,
+        }
+    }
+}
+
+#[derive(Args)]
+struct ConvertArgs {
+    /// Representation of the input rotations.
+    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    from: Repr,
+    /// Representation of the output rotations.
+    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    to: Repr,
+    /// The rotation's columns.
+    #[arg(long, value_name = "COLUMNS")]
+    columns: Option<String>,
+    #[command(flatten)]
+    rot: RotationArgs,
+    #[command(flatten)]
+    common: CommonArgs,
+}
+
+#[derive(Args)]
+struct InverseArgs {
+    /// Representation of the input rotations.
+    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    from: Repr,
+    /// Representation of the output (default: --from).
+    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    to: Option<Repr>,
+    /// The rotation's columns.
+    #[arg(long, value_name = "COLUMNS")]
+    columns: Option<String>,
+    #[command(flatten)]
+    rot: RotationArgs,
+    #[command(flatten)]
+    common: CommonArgs,
+}
+
+/// `--order` of `rot compose --by`.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Order {
+    /// by · q: the fixed rotation is applied after the line's (a turn of the world frame).
+    After,
+    /// q · by: the fixed rotation is applied first (a turn of the body frame).
+    Before,
+}
+
+#[derive(Args)]
+struct ComposeArgs {
+    /// Representation of the first rotation.
+    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    from: Repr,
+    /// Representation of the second rotation (default: --from).
+    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    from2: Option<Repr>,
+    /// Representation of the output (default: --from).
+    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    to: Option<Repr>,
+    /// The first rotation's columns.
+    #[arg(long, value_name = "COLUMNS")]
+    columns: Option<String>,
+    /// The second rotation's columns.
+    #[arg(long, value_name = "COLUMNS", conflicts_with = "by")]
+    columns2: Option<String>,
+    /// A fixed rotation instead of a second one on each line: REPR:NUMBERS, such as
+    /// euler:ZYX:30,0,0 (with --degrees) or quat-xyzw:0,0,0.7071,0.7071.
+    #[arg(long, value_name = "REPR:NUMBERS", allow_hyphen_values = true)]
+    by: Option<String>,
+    /// With --by: apply the fixed rotation after the line's (by·q) or before it (q·by).
+    #[arg(long, value_enum, default_value = "after", requires = "by")]
+    order: Order,
+    #[command(flatten)]
+    rot: RotationArgs,
+    #[command(flatten)]
+    common: CommonArgs,
+}
+
+#[derive(Args)]
+struct ApplyArgs {
+    /// Representation of the rotation.
+    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    from: Option<Repr>,
+    /// The vector's columns (3).
+    #[arg(long, value_name = "COLUMNS")]
+    vectors: Option<String>,
+    /// The rotation's columns.
+    #[arg(long, value_name = "COLUMNS", conflicts_with = "by")]
+    columns: Option<String>,
+    /// A fixed rotation for every vector: REPR:NUMBERS, such as euler:ZYX:90,0,0.
+    #[arg(long, value_name = "REPR:NUMBERS", allow_hyphen_values = true)]
+    by: Option<String>,
+    #[command(flatten)]
+    rot: RotationArgs,
+    #[command(flatten)]
+    common: CommonArgs,
+}
+
+#[derive(Args)]
+struct AngleArgs {
+    /// Representation of the first rotation.
+    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    from: Repr,
+    /// Representation of the second rotation (default: --from).
+    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    from2: Option<Repr>,
+    /// The first rotation's columns.
+    #[arg(long, value_name = "COLUMNS")]
+    columns: Option<String>,
+    /// The second rotation's columns.
+    #[arg(long, value_name = "COLUMNS")]
+    columns2: Option<String>,
+    #[command(flatten)]
+    rot: RotationArgs,
+    #[command(flatten)]
+    common: CommonArgs,
+}
+
+#[derive(Args)]
+struct MeanArgs {
+    /// Representation of the input rotations.
+    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    from: Repr,
+    /// Representation of the mean (default: --from).
+    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    to: Option<Repr>,
+    /// The rotation's columns.
+    #[arg(long, value_name = "COLUMNS")]
+    columns: Option<String>,
+    /// The column holding each rotation's weight (>= 0).
+    #[arg(long, value_name = "COLUMN")]
+    weights: Option<String>,
+    /// One mean per group of contiguous lines with the same value in this column (written
+    /// first on each output row); a value that comes back after another group is an error.
+    #[arg(long, value_name = "COLUMN")]
+    group_by: Option<String>,
+    #[command(flatten)]
+    rot: RotationArgs,
     #[command(flatten)]
     common: CommonArgs,
 }
@@ -98,6 +268,9 @@ struct SlerpArgs {
     /// Order of the numbers of each quaternion, in and out.
     #[arg(long, value_enum, default_value = "xyzw")]
     quat_order: QuatOrder,
+    /// The two quaternions' columns (8).
+    #[arg(long, value_name = "COLUMNS")]
+    columns: Option<String>,
     #[command(flatten)]
     common: CommonArgs,
 }
@@ -107,9 +280,24 @@ struct CommonArgs {
     /// Compute in single precision (f32) instead of f64.
     #[arg(long = "f32")]
     f32: bool,
-    /// Skip the first line (a header).
+    /// The first line holds column names: read them (for COLUMNS) and write a header with
+    /// names for the output's columns.
     #[arg(long)]
     header: bool,
+    /// Names for the output's columns in the header (and JSON keys), comma-separated.
+    #[arg(long, value_name = "A,B,...")]
+    names: Option<String>,
+    /// Field delimiter of a table: comma, tab, semicolon or space (runs of whitespace);
+    /// detected on the first line if absent.
+    #[arg(long, value_name = "DELIM", value_parser = parse_delim)]
+    delimiter: Option<Delim>,
+    /// Output format (default: CSV; a table keeps its own delimiter).
+    #[arg(long, value_enum)]
+    format: Option<Format>,
+    /// Write numbers with N significant digits (1 to 17) instead of the shortest text that
+    /// reads back exactly.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(1..=17))]
+    precision: Option<u8>,
     /// Report bad lines on stderr, skip them and go on; print a count at the end.
     #[arg(long)]
     skip_invalid: bool,
@@ -120,6 +308,10 @@ struct CommonArgs {
 
 fn parse_repr(s: &str) -> Result<Repr, String> {
     s.parse()
+}
+
+fn parse_delim(s: &str) -> Result<Delim, String> {
+    Delim::parse(s)
 }
 
 /// An opened input: the reader, its name for messages, its size when it is a regular file.
@@ -146,31 +338,161 @@ fn open(file: &Option<PathBuf>) -> Result<Opened, String> {
     }
 }
 
-fn settings(common: &CommonArgs, name: String, size: Option<u64>) -> Settings {
-    Settings {
-        header: common.header,
-        skip_invalid: common.skip_invalid,
-        progress_total: size.filter(|_| io::stderr().is_terminal()),
-        input_name: name,
+/// One column set of a command: its option's text (or the default range), count and what.
+struct Set<'a> {
+    option: &'static str,
+    spec: Option<&'a str>,
+    count: usize,
+    what: String,
+}
+
+fn set<'a>(option: &'static str, spec: &'a Option<String>, count: usize, what: String) -> Set<'a> {
+    Set {
+        option,
+        spec: spec.as_deref(),
+        count,
+        what,
     }
 }
 
-fn convert<P: Precision>(args: &ConvertArgs) -> u8 {
-    let (input, name, size) = match open(&args.common.file) {
+fn rotation_what(r: Repr) -> String {
+    format!("{r} ({})", r.fields())
+}
+
+/// The run's settings: a table when any column option or --delimiter is given (each set
+/// without its option takes the next columns in order: 1-4, 5-8, ...).
+fn settings(
+    common: &CommonArgs,
+    sets: Vec<Set<'_>>,
+    out_set: usize,
+    extra: &[(&'static str, &Option<String>)],
+    group_by: Option<&str>,
+) -> Result<Settings, String> {
+    let any = sets.iter().any(|s| s.spec.is_some())
+        || extra.iter().any(|(_, s)| s.is_some())
+        || group_by.is_some()
+        || common.delimiter.is_some();
+    let table = if any {
+        let mut next = 1;
+        let mut out = Vec::new();
+        let mut parse = |option: &str, spec: Option<&str>, count: usize| {
+            let text = match spec {
+                Some(s) => s.to_string(),
+                None => format!("{next}-{}", next + count - 1),
+            };
+            next += count;
+            ColumnSpec::parse(option, &text)
+        };
+        for s in &sets {
+            out.push(ColumnSet {
+                spec: parse(s.option, s.spec, s.count)?,
+                count: s.count,
+                what: s.what.clone(),
+            });
+        }
+        for (option, spec) in extra {
+            if let Some(spec) = spec {
+                out.push(ColumnSet {
+                    spec: parse(option, Some(spec), 1)?,
+                    count: 1,
+                    what: "a weight".into(),
+                });
+            }
+        }
+        let group_by = group_by
+            .map(|g| ColumnSpec::parse("--group-by", g))
+            .transpose()?;
+        let specs = out.iter().map(|s| &s.spec).chain(group_by.as_ref());
+        for spec in specs {
+            if spec.uses_names() && !common.header {
+                return Err(format!(
+                    "{}: column names need --header (or give 1-based column numbers)",
+                    spec.what
+                ));
+            }
+        }
+        Some(TableSettings {
+            sets: out,
+            out_set,
+            delimiter: common.delimiter,
+            group_by,
+        })
+    } else {
+        None
+    };
+    if common.names.is_some() && !common.header && common.format != Some(Format::Jsonl) {
+        return Err("--names names the header's new columns: it needs --header".into());
+    }
+    Ok(Settings {
+        header: common.header,
+        skip_invalid: common.skip_invalid,
+        progress_total: None,
+        input_name: String::new(),
+        table,
+        names: common
+            .names
+            .as_ref()
+            .map(|n| n.split(',').map(|s| s.trim().to_string()).collect()),
+        format: common.format,
+        style: NumberStyle {
+            precision: common.precision.map(usize::from),
+        },
+    })
+}
+
+/// Parses `--by REPR:NUMBERS` into a rotation.
+fn parse_by<P: Precision>(text: &str, options: Options) -> Result<P::Rot, String> {
+    let (repr, nums) = text.rsplit_once(':').ok_or_else(|| {
+        format!("--by \"{text}\": expected REPR:NUMBERS, such as euler:ZYX:30,0,0")
+    })?;
+    let repr: Repr = repr.parse().map_err(|e| format!("--by \"{text}\": {e}"))?;
+    let mut v = vec![P::Real::default(); repr.arity()];
+    let mut starts = vec![0; repr.arity()];
+    match input::parse_numbers(nums.as_bytes(), &mut v, &mut starts) {
+        Ok(true) => {}
+        _ => {
+            return Err(format!(
+                "--by \"{text}\": expected {} finite numbers after \"{repr}:\" ({})",
+                repr.arity(),
+                repr.fields()
+            ))
+        }
+    }
+    repr::decode::<P>(repr, &v, options)
+        .map_err(|e| format!("--by \"{text}\": {}", repr::describe_error(repr, e)))
+}
+
+/// Opens the input and runs `job`.
+fn go<P: Precision, J: Job<P>>(
+    job: &mut J,
+    common: &CommonArgs,
+    settings: Result<Settings, String>,
+) -> u8 {
+    let mut settings = match settings {
+        Ok(s) => s,
+        Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+    };
+    if let Some(names) = &settings.names {
+        let want = job.output_names().len();
+        if names.len() != want {
+            return fail(
+                EXIT_BAD_INPUT,
+                &format!(
+                    "--names gives {} names; the output has {want} columns ({})",
+                    names.len(),
+                    job.output_names().join(",")
+                ),
+            );
+        }
+    }
+    let (input, name, size) = match open(&common.file) {
         Ok(x) => x,
         Err(msg) => return fail(EXIT_IO, &msg),
     };
-    let mut job = Convert {
-        from: args.from,
-        to: args.to,
-        options: Options {
-            degrees: args.degrees,
-            orthonormalize: args.orthonormalize,
-        },
-    };
-    let settings = settings(&args.common, name, size);
+    settings.input_name = name;
+    settings.progress_total = size.filter(|_| io::stderr().is_terminal());
     run::run::<P, _, _, _, _>(
-        &mut job,
+        job,
         input,
         io::stdout().lock(),
         io::stderr().lock(),
@@ -178,27 +500,144 @@ fn convert<P: Precision>(args: &ConvertArgs) -> u8 {
     )
 }
 
-fn slerp<P: Precision>(args: &SlerpArgs) -> u8 {
-    let ts = match jobs::parse_ts::<P::Real>(&args.t) {
+fn convert<P: Precision>(a: &ConvertArgs) -> u8 {
+    let mut job = Unary::<P::Rot> {
+        from: a.from,
+        to: a.to,
+        options: a.rot.options(),
+        op: UnaryOp::Nothing,
+    };
+    let sets = vec![set(
+        "--columns",
+        &a.columns,
+        a.from.arity(),
+        rotation_what(a.from),
+    )];
+    go::<P, _>(&mut job, &a.common, settings(&a.common, sets, 0, &[], None))
+}
+
+fn inverse<P: Precision>(a: &InverseArgs) -> u8 {
+    let mut job = Unary::<P::Rot> {
+        from: a.from,
+        to: a.to.unwrap_or(a.from),
+        options: a.rot.options(),
+        op: UnaryOp::Inverse,
+    };
+    let sets = vec![set(
+        "--columns",
+        &a.columns,
+        a.from.arity(),
+        rotation_what(a.from),
+    )];
+    go::<P, _>(&mut job, &a.common, settings(&a.common, sets, 0, &[], None))
+}
+
+fn compose<P: Precision>(a: &ComposeArgs) -> u8 {
+    let options = a.rot.options();
+    let to = a.to.unwrap_or(a.from);
+    let first = set(
+        "--columns",
+        &a.columns,
+        a.from.arity(),
+        rotation_what(a.from),
+    );
+    if let Some(by) = &a.by {
+        let by = match parse_by::<P>(by, options) {
+            Ok(r) => r,
+            Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+        };
+        let mut job = Unary::<P::Rot> {
+            from: a.from,
+            to,
+            options,
+            op: UnaryOp::ComposeWith {
+                by,
+                after: a.order == Order::After,
+            },
+        };
+        let s = settings(&a.common, vec![first], 0, &[], None);
+        return go::<P, _>(&mut job, &a.common, s);
+    }
+    let b = a.from2.unwrap_or(a.from);
+    let mut job = Binary::<P::Real>::new(a.from, b, options, BinaryOp::Compose(to));
+    let second = set("--columns2", &a.columns2, b.arity(), rotation_what(b));
+    let s = settings(&a.common, vec![first, second], 0, &[], None);
+    go::<P, _>(&mut job, &a.common, s)
+}
+
+fn apply<P: Precision>(a: &ApplyArgs) -> u8 {
+    let options = a.rot.options();
+    let vectors = set("--vectors", &a.vectors, 3, "a vector (x, y, z)".into());
+    if let Some(by) = &a.by {
+        let by = match parse_by::<P>(by, options) {
+            Ok(r) => r,
+            Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+        };
+        let mut job = Apply::<P::Rot, P::Real>::new(Repr::QuatXyzw, options, Some(by));
+        let s = settings(&a.common, vec![vectors], 0, &[], None);
+        return go::<P, _>(&mut job, &a.common, s);
+    }
+    let Some(from) = a.from else {
+        return fail(
+            EXIT_BAD_INPUT,
+            "rot apply needs --from REPR (the rotation on each line) or --by REPR:NUMBERS",
+        );
+    };
+    let mut job = Apply::<P::Rot, P::Real>::new(from, options, None);
+    let rotation = set("--columns", &a.columns, from.arity(), rotation_what(from));
+    let s = settings(&a.common, vec![vectors, rotation], 0, &[], None);
+    go::<P, _>(&mut job, &a.common, s)
+}
+
+fn angle<P: Precision>(a: &AngleArgs) -> u8 {
+    let b = a.from2.unwrap_or(a.from);
+    let mut job = Binary::<P::Real>::new(a.from, b, a.rot.options(), BinaryOp::Angle);
+    let sets = vec![
+        set(
+            "--columns",
+            &a.columns,
+            a.from.arity(),
+            rotation_what(a.from),
+        ),
+        set("--columns2", &a.columns2, b.arity(), rotation_what(b)),
+    ];
+    go::<P, _>(&mut job, &a.common, settings(&a.common, sets, 0, &[], None))
+}
+
+fn mean<P: Precision>(a: &MeanArgs) -> u8 {
+    let to = a.to.unwrap_or(a.from);
+    let mut job = Mean::<P::Real>::new(a.from, to, a.rot.options(), a.weights.is_some());
+    let sets = vec![set(
+        "--columns",
+        &a.columns,
+        a.from.arity(),
+        rotation_what(a.from),
+    )];
+    let s = settings(
+        &a.common,
+        sets,
+        0,
+        &[("--weights", &a.weights)],
+        a.group_by.as_deref(),
+    );
+    go::<P, _>(&mut job, &a.common, s)
+}
+
+fn slerp<P: Precision>(a: &SlerpArgs) -> u8 {
+    let ts = match jobs::parse_ts::<P::Real>(&a.t) {
         Ok(ts) => ts,
         Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
     };
-    let (input, name, size) = match open(&args.common.file) {
-        Ok(x) => x,
-        Err(msg) => return fail(EXIT_IO, &msg),
-    };
     let mut job = Slerp {
         ts,
-        order: args.quat_order,
+        order: a.quat_order,
     };
-    let settings = settings(&args.common, name, size);
-    run::run::<P, _, _, _, _>(
-        &mut job,
-        input,
-        io::stdout().lock(),
-        io::stderr().lock(),
-        &settings,
-    )
+    let what = match a.quat_order {
+        QuatOrder::Xyzw => "two quaternions (x, y, z, w)",
+        QuatOrder::Wxyz => "two quaternions (w, x, y, z)",
+    };
+    let sets = vec![set("--columns", &a.columns, 8, what.into())];
+    go::<P, _>(&mut job, &a.common, settings(&a.common, sets, 0, &[], None))
 }
 
 fn fail(status: u8, msg: &str) -> u8 {
@@ -208,11 +647,23 @@ fn fail(status: u8, msg: &str) -> u8 {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    macro_rules! both {
+        ($f:ident, $a:expr) => {
+            if $a.common.f32 {
+                $f::<F32>($a)
+            } else {
+                $f::<F64>($a)
+            }
+        };
+    }
     let status = match &cli.command {
-        Command::Convert(a) if a.common.f32 => convert::<F32>(a),
-        Command::Convert(a) => convert::<F64>(a),
-        Command::Slerp(a) if a.common.f32 => slerp::<F32>(a),
-        Command::Slerp(a) => slerp::<F64>(a),
+        Command::Convert(a) => both!(convert, a),
+        Command::Inverse(a) => both!(inverse, a),
+        Command::Compose(a) => both!(compose, a),
+        Command::Apply(a) => both!(apply, a),
+        Command::Angle(a) => both!(angle, a),
+        Command::Mean(a) => both!(mean, a),
+        Command::Slerp(a) => both!(slerp, a),
     };
     ExitCode::from(status)
 }

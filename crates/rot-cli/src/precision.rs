@@ -10,7 +10,16 @@ use std::str::FromStr;
 use rot_core::{Convention, Error};
 
 /// A float type the CLI parses, converts and prints.
-pub trait Real: Copy + Default + PartialOrd + FromStr + Display + zmij::Float + 'static {
+pub trait Real:
+    Copy
+    + Default
+    + PartialOrd
+    + FromStr
+    + Display
+    + std::ops::Neg<Output = Self>
+    + zmij::Float
+    + 'static
+{
     /// `"f32"` or `"f64"`, for messages.
     const NAME: &'static str;
     /// True unless NaN or infinite.
@@ -23,6 +32,8 @@ pub trait Real: Copy + Default + PartialOrd + FromStr + Display + zmij::Float + 
     fn from_f64(x: f64) -> Self;
     /// `+0.0` for `-0.0`, every other value unchanged.
     fn without_negative_zero(self) -> Self;
+    /// The same value as f64 (exact).
+    fn to_f64(self) -> f64;
 }
 
 macro_rules! impl_real {
@@ -48,6 +59,10 @@ macro_rules! impl_real {
             #[inline]
             fn without_negative_zero(self) -> Self {
                 self + 0.0
+            }
+            #[inline]
+            fn to_f64(self) -> f64 {
+                f64::from(self)
             }
         }
     };
@@ -114,6 +129,16 @@ pub trait Precision {
     fn to_euler_block(q: &[Self::Real], c: Convention, out: &mut [Self::Real], lock: &mut [bool]);
     /// Pairwise slerp at one `t` in `[0, 1]`, as [`Precision::slerp`].
     fn slerp_block(a: &[Self::Real], b: &[Self::Real], t: Self::Real, out: &mut [Self::Real]);
+    /// Pairwise products `a[i] · b[i]` of unit quaternions (`b[i]` applied first).
+    fn mul_block(a: &[Self::Real], b: &[Self::Real], out: &mut [Self::Real]);
+    /// `one · b[i]` (`left`) or `b[i] · one` for each unit quaternion `b[i]`.
+    fn mul_one_block(one: Self::Rot, left: bool, b: &[Self::Real], out: &mut [Self::Real]);
+    /// Rotates each vector `v[i]` by the unit quaternion `q[i]`.
+    fn rotate_block(q: &[Self::Real], v: &[Self::Real], out: &mut [Self::Real]);
+    /// Rotates each vector by one rotation.
+    fn rotate_one_block(r: Self::Rot, v: &[Self::Real], out: &mut [Self::Real]);
+    /// The angle in `[0, π]` between two unit quaternions' rotations (`Rotation::angle_to`).
+    fn angle_between(a: [Self::Real; 4], b: [Self::Real; 4]) -> Self::Real;
 }
 
 /// Marker for the single-precision path (`--f32`).
@@ -219,6 +244,28 @@ macro_rules! impl_precision {
             }
             fn slerp_block(a: &[$real], b: &[$real], t: $real, out: &mut [$real]) {
                 batch::slerp(a, b, t, out).expect("one output per record")
+            }
+            fn mul_block(a: &[$real], b: &[$real], out: &mut [$real]) {
+                batch::quat_mul(a, b, out).expect("one output per record")
+            }
+            fn mul_one_block(one: Rot, left: bool, b: &[$real], out: &mut [$real]) {
+                if left {
+                    batch::quat_mul_one_many(one.to_quat(), b, out)
+                } else {
+                    batch::quat_mul_many_one(b, one.to_quat(), out)
+                }
+                .expect("one output per record")
+            }
+            fn rotate_block(q: &[$real], v: &[$real], out: &mut [$real]) {
+                batch::rotate(q, v, out).expect("one output per record")
+            }
+            fn rotate_one_block(r: Rot, v: &[$real], out: &mut [$real]) {
+                batch::rotate_one(r, v, out).expect("one output per record")
+            }
+            #[inline]
+            fn angle_between(a: [$real; 4], b: [$real; 4]) -> $real {
+                let (a, b) = (Self::from_unit_xyzw(a), Self::from_unit_xyzw(b));
+                a.angle_to(b)
             }
         }
     };

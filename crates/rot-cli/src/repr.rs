@@ -55,6 +55,34 @@ impl Repr {
     }
 }
 
+impl Repr {
+    /// The names of the numbers, for a header: `qx,qy,qz,qw`, `m11…m33` (row `i`, column `j`),
+    /// `rx,ry,rz`, `ax,ay,az,angle`, `yaw,pitch,roll` for intrinsic ZYX, else the axes with
+    /// their place (`Z1,X2,Z3` intrinsic, `z1,x2,z3` extrinsic).
+    pub fn names(self) -> Vec<String> {
+        let v = |n: &[&str]| n.iter().map(|s| s.to_string()).collect();
+        match self {
+            Repr::QuatXyzw => v(&["qx", "qy", "qz", "qw"]),
+            Repr::QuatWxyz => v(&["qw", "qx", "qy", "qz"]),
+            Repr::Matrix => (0..9)
+                .map(|k| format!("m{}{}", k / 3 + 1, k % 3 + 1))
+                .collect(),
+            Repr::MatrixColMajor => (0..9)
+                .map(|k| format!("m{}{}", k % 3 + 1, k / 3 + 1))
+                .collect(),
+            Repr::Rotvec => v(&["rx", "ry", "rz"]),
+            Repr::AxisAngle => v(&["ax", "ay", "az", "angle"]),
+            Repr::Euler(c) if c == Convention::YAW_PITCH_ROLL => v(&["yaw", "pitch", "roll"]),
+            Repr::Euler(c) => c
+                .to_string()
+                .chars()
+                .enumerate()
+                .map(|(k, a)| format!("{a}{}", k + 1))
+                .collect(),
+        }
+    }
+}
+
 impl fmt::Display for Repr {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
@@ -186,6 +214,17 @@ mod tests {
             let r: Repr = format!("euler:{c}").parse().unwrap();
             assert_eq!(r, Repr::Euler(c));
         }
+    }
+
+    #[test]
+    fn header_names_follow_the_representation() {
+        let n = |s: &str| s.parse::<Repr>().unwrap().names().join(",");
+        assert_eq!(n("quat-wxyz"), "qw,qx,qy,qz");
+        assert_eq!(n("matrix"), "m11,m12,m13,m21,m22,m23,m31,m32,m33");
+        assert_eq!(n("matrix-colmajor"), "m11,m21,m31,m12,m22,m32,m13,m23,m33");
+        assert_eq!(n("ypr"), "yaw,pitch,roll");
+        assert_eq!(n("euler:ZXZ"), "Z1,X2,Z3");
+        assert_eq!(n("euler:zyx"), "z1,y2,x3");
     }
 
     #[test]

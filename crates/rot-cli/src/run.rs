@@ -5,8 +5,12 @@
 use std::io::{self, BufRead, Write};
 use std::time::{Duration, Instant};
 
-use crate::input::{self, FieldError, Line, LineReader, MAX_LINE};
+use std::collections::HashSet;
+
+use crate::input::{self, Delim, FieldError, Line, LineReader, MAX_LINE};
+use crate::output::{Format, NumberStyle, Output};
 use crate::precision::{Precision, Real};
+use crate::table::{self, ColumnSpec, Table};
 
 /// Exit status for bad input (and usage errors, as clap uses).
 pub const EXIT_BAD_INPUT: u8 = 2;
@@ -84,55 +88,29 @@ pub trait Job<P: Precision> {
     fn describe(&self) -> String;
     /// How many output rows one input row gives, and how many numbers each holds.
     fn output_shape(&self) -> (usize, usize);
+    /// The names of an output row's numbers (a header's, JSON's keys).
+    fn output_names(&self) -> Vec<String>;
     /// Converts the rows of `input` (`arity` finite numbers each, one row after the other):
     /// fills `block` (after [`Block::reset`] for as many rows) with their output numbers,
     /// gimbal-lock flags and faults. A row's result does not depend on the other rows of the
     /// block.
     fn convert(&mut self, input: &[P::Real], block: &mut Block<P::Real>);
-}
-
-/// Buffered output of comma-separated rows in shortest round-trip text.
-pub struct Output<W: Write> {
-    w: io::BufWriter<W>,
-    line: Vec<u8>,
-    fmt: zmij::Buffer,
-}
-
-impl<W: Write> Output<W> {
-    /// Output to `w`, buffered.
-    pub fn new(w: W) -> Self {
-        Output {
-            w: io::BufWriter::with_capacity(64 * 1024, w),
-            line: Vec::with_capacity(256),
-            fmt: zmij::Buffer::new(),
-        }
+    /// True for a job that reduces groups of rows to one (`mean`): each converted row is
+    /// given to [`Job::fold`] instead of written, and [`Job::emit`] gives a group's result.
+    fn reduces(&self) -> bool {
+        false
     }
-
-    /// Writes one row: the numbers separated by commas, then `\n`. The numbers are finite;
-    /// a negative zero is written as `0.0`.
-    #[inline]
-    pub fn row<F: Real>(&mut self, values: &[F]) -> io::Result<()> {
-        self.line.clear();
-        for (i, &v) in values.iter().enumerate() {
-            if i > 0 {
-                self.line.push(b',');
-            }
-            let text = self.fmt.format_finite(v.without_negative_zero());
-            self.line.extend_from_slice(text.as_bytes());
-        }
-        self.line.push(b'\n');
-        self.w.write_all(&self.line)
-    }
-
-    /// Flushes everything written so far.
-    pub fn flush(&mut self) -> io::Result<()> {
-        self.w.flush()
+    /// Adds a converted row (its output numbers) to the current group.
+    fn fold(&mut self, _row: &[P::Real]) {}
+    /// The current group's output row and its gimbal-lock flag; starts a new group.
+    fn emit(&mut self) -> Result<(&[P::Real], bool), String> {
+        Err("this command does not reduce rows".into())
     }
 }
 
 /// How a run is set up.
 pub struct Settings {
-    /// Skip the first line.
+    /// The first line holds names: read them, write a header.
     pub header: bool,
     /// Report bad lines, skip them, go on.
     pub skip_invalid: bool,
@@ -140,6 +118,52 @@ pub struct Settings {
     pub progress_total: Option<u64>,
     /// Where the input comes from, for messages.
     pub input_name: String,
+    /// Read lines as tables (`--columns`, `--delimiter`); `None`: lines of numbers only.
+    pub table: Option<TableSettings>,
+    /// `--names`: the output's names instead of the job's.
+    pub names: Option<Vec<String>>,
+    /// `--format`; `None`: CSV (a table keeps its delimiter).
+    pub format: Option<Format>,
+    /// `--precision`.
+    pub style: NumberStyle,
+}
+
+impl Settings {
+    /// Lines of numbers, comma-separated output, shortest round-trip text.
+    pub fn plain(input_name: &str) -> Settings {
+        Settings {
+            header: false,
+            skip_invalid: false,
+            progress_total: None,
+            input_name: input_name.into(),
+            table: None,
+            names: None,
+            format: None,
+            style: NumberStyle::default(),
+        }
+    }
+}
+
+/// One set of columns a job reads (a rotation, a vector, a weight).
+pub struct ColumnSet {
+    /// Which columns.
+    pub spec: ColumnSpec,
+    /// How many numbers the set holds.
+    pub count: usize,
+    /// What they are, for messages: `"quat-xyzw (x, y, z, w)"`.
+    pub what: String,
+}
+
+/// How a table is read.
+pub struct TableSettings {
+    /// The job's column sets, in the order of its numbers.
+    pub sets: Vec<ColumnSet>,
+    /// The set whose first column receives the output.
+    pub out_set: usize,
+    /// `--delimiter`; `None`: detected on the first line.
+    pub delimiter: Option<Delim>,
+    /// `rot mean --group-by`: the column whose value groups contiguous lines.
+    pub group_by: Option<ColumnSpec>,
 }
 
 /// The progress bar: redrawn at most every 150 ms, erased at the end.
@@ -219,15 +243,25 @@ where
     W: Write,
     E: Write,
 {
+    let sep = match settings.format {
+        None | Some(Format::Csv) => Some(b','),
+        Some(Format::Tsv) => Some(b'\t'),
+        Some(Format::Jsonl) => None,
+    };
     let mut runner = Runner {
-        out: Output::new(stdout),
+        out: Output::with(stdout, sep, settings.style),
         err: io::BufWriter::new(stderr),
         progress: settings.progress_total.map(Progress::new),
         skip_invalid: settings.skip_invalid,
         skipped: 0,
         rows: 0,
+        names: settings.names.clone().unwrap_or_else(|| job.output_names()),
+        table: None,
+        group: Group::default(),
     };
-    let result = runner.stream::<P, J, R>(job, input, settings);
+    let result = runner
+        .stream::<P, J, R>(job, input, settings)
+        .and_then(|()| runner.end_group(job));
     let flushed = runner.out.flush();
     if let Some(p) = runner.progress.as_mut() {
         p.clear(&mut runner.err);
@@ -257,6 +291,19 @@ where
     status
 }
 
+/// The group `rot mean` is folding.
+#[derive(Default)]
+struct Group {
+    /// Rows folded into it.
+    open: bool,
+    /// Its key's raw text (`--group-by`).
+    key: Vec<u8>,
+    /// Its last line.
+    last_line: u64,
+    /// The keys of the groups already written, to refuse one that comes back.
+    seen: HashSet<Vec<u8>>,
+}
+
 struct Runner<W: Write, E: Write> {
     out: Output<W>,
     err: io::BufWriter<E>,
@@ -264,6 +311,11 @@ struct Runner<W: Write, E: Write> {
     skip_invalid: bool,
     skipped: u64,
     rows: u64,
+    /// The output's names.
+    names: Vec<String>,
+    /// The table's layout, once its first line is read.
+    table: Option<Table>,
+    group: Group,
 }
 
 /// Rows per block at most.
@@ -271,6 +323,8 @@ const BLOCK_ROWS: usize = 2048;
 /// Output numbers per block at most: fewer rows when one row gives many numbers (`slerp`
 /// with many `t`), so memory stays bounded.
 const BLOCK_VALUES: usize = 1 << 15;
+/// Bytes of table lines held per block at most.
+const BLOCK_BYTES: usize = 1 << 20;
 
 /// Parsed rows waiting for their block to be converted.
 struct Pending<F> {
@@ -278,8 +332,13 @@ struct Pending<F> {
     values: Vec<F>,
     /// Each row's line number.
     lines: Vec<u64>,
-    /// Each row's fields' byte offsets in its line (`arity` per row).
+    /// Each row's numbers' byte offsets in its line (`arity` per row).
     starts: Vec<u32>,
+    /// Tables: the rows' lines one after the other, and where each starts.
+    text: Vec<u8>,
+    text_at: Vec<usize>,
+    /// Tables: each row's field spans (`nfields` per row), relative to its line.
+    spans: Vec<(u32, u32)>,
 }
 
 impl<F> Pending<F> {
@@ -287,7 +346,27 @@ impl<F> Pending<F> {
         self.values.clear();
         self.lines.clear();
         self.starts.clear();
+        self.text.clear();
+        self.text_at.clear();
+        self.spans.clear();
     }
+
+    /// Row `i`'s line and field spans (tables).
+    fn line(&self, i: usize, nfields: usize) -> (&[u8], &[(u32, u32)]) {
+        let end = self.text_at.get(i + 1).copied().unwrap_or(self.text.len());
+        (
+            &self.text[self.text_at[i]..end],
+            &self.spans[i * nfields..(i + 1) * nfields],
+        )
+    }
+}
+
+/// A table line and its field spans.
+type TableLine<'a> = (&'a [u8], &'a [(u32, u32)]);
+
+/// A table line without the `\r` of a CRLF line end.
+fn without_cr(t: &[u8]) -> &[u8] {
+    t.strip_suffix(b"\r").unwrap_or(t)
 }
 
 impl<W: Write, E: Write> Runner<W, E> {
@@ -309,10 +388,15 @@ impl<W: Write, E: Write> Runner<W, E> {
             values: Vec::with_capacity(cap * arity),
             lines: Vec::with_capacity(cap),
             starts: Vec::with_capacity(cap * arity),
+            text: Vec::new(),
+            text_at: Vec::new(),
+            spans: Vec::new(),
         };
-        let mut vals = [P::Real::default(); 9];
-        let mut starts = [0usize; 9];
+        let mut vals = vec![P::Real::default(); arity];
+        let mut starts = vec![0usize; arity];
+        let mut spans: Vec<(u32, u32)> = Vec::new();
         let mut line_no: u64 = 0;
+        let mut header_pending = settings.header;
         loop {
             if line_no.is_multiple_of(4096) {
                 if let Some(p) = self.progress.as_mut() {
@@ -333,46 +417,185 @@ impl<W: Write, E: Write> Runner<W, E> {
                 Line::Text(t) => t,
                 Line::TooLong(len) => {
                     self.convert_block(job, &mut block, &mut pending)?;
-                    self.bad(
-                        line_no,
-                        1,
-                        format_args!(
-                            "line is {len} bytes long, more than the limit of {MAX_LINE} \
-                             bytes (1 MiB)"
-                        ),
-                    )?;
+                    let msg = format_args!(
+                        "line is {len} bytes long, more than the limit of {MAX_LINE} bytes (1 MiB)"
+                    );
+                    if header_pending || (settings.table.is_some() && self.table.is_none()) {
+                        // The first line sets up the table: nothing to skip to.
+                        self.diag(format_args!("error: line {line_no}, column 1: {msg}"));
+                        return Err(Stop::BadInput);
+                    }
+                    self.bad(line_no, 1, msg)?;
                     continue;
                 }
             };
             let text = if line_no == 1 {
-                if settings.header {
-                    continue;
-                }
                 input::strip_bom(text)
             } else {
                 text
             };
-            let body = input::strip_comment(text);
-            match input::parse_numbers(body, &mut vals[..arity], &mut starts[..arity]) {
-                Ok(false) => continue,
-                Ok(true) => {
-                    pending.values.extend_from_slice(&vals[..arity]);
-                    pending.lines.push(line_no);
-                    // Lines are at most MAX_LINE (1 MiB) long: offsets fit.
-                    pending
-                        .starts
-                        .extend(starts[..arity].iter().map(|&s| s as u32));
-                    if pending.lines.len() == cap {
+            let Some(ts) = &settings.table else {
+                if header_pending {
+                    header_pending = false;
+                    if !self.out.is_json() {
+                        let names = self.names.clone();
+                        self.write_text_row(&names)?;
+                    }
+                    continue;
+                }
+                // Lines of numbers.
+                let body = input::strip_comment(text);
+                match input::parse_numbers(body, &mut vals, &mut starts) {
+                    Ok(false) => continue,
+                    Ok(true) => {
+                        pending.values.extend_from_slice(&vals);
+                        pending.lines.push(line_no);
+                        // Lines are at most MAX_LINE (1 MiB) long: offsets fit.
+                        pending.starts.extend(starts.iter().map(|&s| s as u32));
+                        if pending.lines.len() == cap {
+                            self.convert_block(job, &mut block, &mut pending)?;
+                        }
+                    }
+                    Err(e) => {
+                        let (pos, msg) =
+                            describe_field_error::<P::Real>(&e, body, || job.describe());
+                        let column = input::column(text, pos);
                         self.convert_block(job, &mut block, &mut pending)?;
+                        self.bad(line_no, column, format_args!("{msg}"))?;
                     }
                 }
-                Err(e) => {
-                    let (pos, msg) = describe_field_error::<P::Real>(&e, body, || job.describe());
-                    let column = input::column(text, pos);
-                    self.convert_block(job, &mut block, &mut pending)?;
-                    self.bad(line_no, column, format_args!("{msg}"))?;
+                continue;
+            };
+            // A table line.
+            let text = without_cr(text);
+            if text.iter().all(|&b| b == b' ' || b == b'\t') {
+                continue;
+            }
+            if self.table.is_none() {
+                let delim = ts.delimiter.unwrap_or_else(|| Delim::detect(text));
+                spans.clear();
+                if let Err(e) = input::split_fields(text, delim, &mut spans) {
+                    let (pos, msg) = e.describe();
+                    self.diag(format_args!(
+                        "error: line {line_no}, column {}: {msg}",
+                        input::column(text, pos)
+                    ));
+                    return Err(Stop::BadInput);
+                }
+                let names = if header_pending {
+                    match table::header_names(text, &spans) {
+                        Ok(n) => Some(n),
+                        Err((pos, msg)) => {
+                            self.diag(format_args!(
+                                "error: line {line_no}, column {}: {msg}",
+                                input::column(text, pos)
+                            ));
+                            return Err(Stop::BadInput);
+                        }
+                    }
+                } else {
+                    None
+                };
+                let found_in = if names.is_some() {
+                    "the header".to_string()
+                } else {
+                    format!("line {line_no}")
+                };
+                let t = match layout(ts, delim, spans.len(), names, &found_in) {
+                    Ok(t) => t,
+                    Err(msg) => {
+                        self.diag(format_args!("error: {msg}"));
+                        return Err(Stop::BadInput);
+                    }
+                };
+                if header_pending {
+                    header_pending = false;
+                    self.out.set_table(delim, settings.format);
+                    let r = if job.reduces() {
+                        let mut names = Vec::new();
+                        if let Some(g) = t.group {
+                            names.push(t.name(g));
+                        }
+                        names.extend(self.names.iter().cloned());
+                        self.out.text_row(&names)
+                    } else {
+                        self.out.table_header(text, &spans, &t, &self.names)
+                    };
+                    self.table = Some(t);
+                    if let Err(e) = r {
+                        return Err(self.write_failed(e));
+                    }
+                    continue;
+                }
+                self.out.set_table(delim, settings.format);
+                self.table = Some(t);
+            }
+            let Some(t) = &self.table else { continue };
+            spans.clear();
+            if let Err(e) = input::split_fields(text, t.delim, &mut spans) {
+                let (pos, msg) = e.describe();
+                self.convert_block(job, &mut block, &mut pending)?;
+                self.bad(line_no, input::column(text, pos), format_args!("{msg}"))?;
+                continue;
+            }
+            if spans.len() != t.nfields {
+                let (pos, found) = (
+                    if spans.len() > t.nfields {
+                        spans[t.nfields].0 as usize
+                    } else {
+                        text.len()
+                    },
+                    spans.len(),
+                );
+                let msg = format!(
+                    "expected {} fields (as {}), found {found}",
+                    t.nfields,
+                    if t.names.is_some() {
+                        "the header has"
+                    } else {
+                        "the first line has"
+                    }
+                );
+                self.convert_block(job, &mut block, &mut pending)?;
+                self.bad(line_no, input::column(text, pos), format_args!("{msg}"))?;
+                continue;
+            }
+            let mut failed = None;
+            for (k, &f) in t.selected.iter().enumerate() {
+                let (field, pos) = input::number_text(text, spans[f]);
+                match input::parse_number::<P::Real>(field, pos) {
+                    Ok(v) => {
+                        vals[k] = v;
+                        starts[k] = pos;
+                    }
+                    Err(e) => {
+                        failed = Some(describe_field_error::<P::Real>(&e, text, || job.describe()));
+                        break;
+                    }
                 }
             }
+            if let Some((pos, msg)) = failed {
+                self.convert_block(job, &mut block, &mut pending)?;
+                self.bad(line_no, input::column(text, pos), format_args!("{msg}"))?;
+                continue;
+            }
+            pending.values.extend_from_slice(&vals);
+            pending.lines.push(line_no);
+            pending.starts.extend(starts.iter().map(|&s| s as u32));
+            pending.text_at.push(pending.text.len());
+            pending.text.extend_from_slice(text);
+            pending.spans.extend_from_slice(&spans);
+            if pending.lines.len() == cap || pending.text.len() >= BLOCK_BYTES {
+                self.convert_block(job, &mut block, &mut pending)?;
+            }
+        }
+    }
+
+    /// Writes a text row (a header).
+    fn write_text_row(&mut self, names: &[String]) -> Result<(), Stop> {
+        match self.out.text_row(names) {
+            Ok(()) => Ok(()),
+            Err(e) => Err(self.write_failed(e)),
         }
     }
 
@@ -392,19 +615,53 @@ impl<W: Write, E: Write> Runner<W, E> {
         let (per_row, width) = job.output_shape();
         block.reset(n, per_row * width);
         job.convert(&pending.values, block);
+        let table = self.table.take();
+        let result = self.write_block(job, block, pending, table.as_ref(), arity, per_row, width);
+        self.table = table;
+        pending.clear();
+        result
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn write_block<P: Precision, J: Job<P>>(
+        &mut self,
+        job: &mut J,
+        block: &Block<P::Real>,
+        pending: &Pending<P::Real>,
+        table: Option<&Table>,
+        arity: usize,
+        per_row: usize,
+        width: usize,
+    ) -> Result<(), Stop> {
+        let n = pending.lines.len();
         let mut faults = block.faults.iter().peekable();
         let rows = block.values.chunks_exact(per_row * width).take(n);
         for (i, out) in rows.enumerate() {
             let line_no = pending.lines[i];
+            let line = table.map(|t| pending.line(i, t.nfields));
             if let Some(f) = faults.next_if(|f| f.row == i) {
-                // Everything before a parsed field is ASCII (separators and numbers), so its
-                // column is its byte offset + 1.
                 let pos = pending.starts[i * arity + f.field.min(arity - 1)] as usize;
-                self.bad(line_no, pos + 1, format_args!("{}", f.message))?;
+                // Lines of numbers: everything before a parsed field is ASCII (separators and
+                // numbers), so its column is its byte offset + 1.
+                let column = match line {
+                    Some((text, _)) => input::column(text, pos),
+                    None => pos + 1,
+                };
+                self.bad(line_no, column, format_args!("{}", f.message))?;
+                continue;
+            }
+            if job.reduces() {
+                self.fold_row(job, out, line, table, line_no)?;
                 continue;
             }
             for row in out.chunks_exact(width) {
-                if let Err(e) = self.out.row(row) {
+                let r = match (line, table) {
+                    (Some((text, spans)), Some(t)) => {
+                        self.out.table_row(text, spans, t, row, &self.names)
+                    }
+                    _ => self.out.row(row, &self.names),
+                };
+                if let Err(e) = r {
                     return Err(self.write_failed(e));
                 }
             }
@@ -415,8 +672,97 @@ impl<W: Write, E: Write> Runner<W, E> {
                 ));
             }
         }
-        pending.clear();
         Ok(())
+    }
+
+    /// `mean`: a row into its group; a new key ends the group before (written).
+    fn fold_row<P: Precision, J: Job<P>>(
+        &mut self,
+        job: &mut J,
+        row: &[P::Real],
+        line: Option<TableLine<'_>>,
+        table: Option<&Table>,
+        line_no: u64,
+    ) -> Result<(), Stop> {
+        let key: &[u8] = match (line, table.and_then(|t| t.group)) {
+            (Some((text, spans)), Some(g)) => {
+                let (a, b) = spans[g];
+                &text[a as usize..b as usize]
+            }
+            _ => b"",
+        };
+        if self.group.open && self.group.key != key {
+            if self.group.seen.contains(key) {
+                let (text, spans) = line.unwrap_or((b"", &[]));
+                let g = table.and_then(|t| t.group).unwrap_or(0);
+                let pos = spans.get(g).map_or(0, |s| s.0 as usize);
+                return self.bad(
+                    line_no,
+                    input::column(text, pos),
+                    format_args!(
+                        "group {} comes back after other groups (groups must be contiguous \
+                         lines; sort the input by this column first)",
+                        input::quote(key)
+                    ),
+                );
+            }
+            let (key_text, table_copy) = (self.group.key.clone(), table.cloned());
+            self.write_group(job, &key_text, table_copy.as_ref())?;
+        }
+        if !self.group.open {
+            self.group.open = true;
+            self.group.key.clear();
+            self.group.key.extend_from_slice(key);
+        }
+        self.group.last_line = line_no;
+        job.fold(row);
+        self.rows += 1;
+        Ok(())
+    }
+
+    /// Writes the open group's result and closes it.
+    fn write_group<P: Precision, J: Job<P>>(
+        &mut self,
+        job: &mut J,
+        key: &[u8],
+        table: Option<&Table>,
+    ) -> Result<(), Stop> {
+        self.group.open = false;
+        self.group.seen.insert(key.to_vec());
+        let last = self.group.last_line;
+        let group = table.and_then(|t| t.group);
+        let r = match job.emit() {
+            Ok((values, locked)) => {
+                let name = group.map(|g| table.map_or(String::new(), |t| t.name(g)));
+                let k = name.as_deref().map(|n| (n, key));
+                let w = self.out.keyed_row(k, values, &self.names);
+                (w, locked)
+            }
+            Err(msg) => {
+                return self.bad(last, 1, format_args!("{msg}"));
+            }
+        };
+        if let Err(e) = r.0 {
+            return Err(self.write_failed(e));
+        }
+        if r.1 {
+            self.diag(format_args!(
+                "warning: line {last}: gimbal lock, third angle set to 0"
+            ));
+        }
+        Ok(())
+    }
+
+    /// At the end of input: the last group of a reduction.
+    fn end_group<P: Precision, J: Job<P>>(&mut self, job: &mut J) -> Result<(), Stop> {
+        if !self.group.open {
+            return Ok(());
+        }
+        let key = std::mem::take(&mut self.group.key);
+        let table = self.table.take();
+        let r = self.write_group(job, &key, table.as_ref());
+        self.table = table;
+        r
     }
 
     /// A line on stderr, erasing the progress bar first.
@@ -454,6 +800,63 @@ impl<W: Write, E: Write> Runner<W, E> {
             Stop::Io
         }
     }
+}
+
+/// The table of `ts`'s sets over a first line of `nfields` fields (with the header's `names`).
+fn layout(
+    ts: &TableSettings,
+    delim: Delim,
+    nfields: usize,
+    names: Option<Vec<String>>,
+    found_in: &str,
+) -> Result<Table, String> {
+    let mut selected = Vec::new();
+    let mut out_first = 0;
+    for (k, set) in ts.sets.iter().enumerate() {
+        let cols = set.spec.resolve(names.as_deref(), nfields, found_in)?;
+        if cols.len() != set.count {
+            return Err(format!(
+                "{} selects {} column{}; {} needs {}",
+                set.spec.what,
+                cols.len(),
+                if cols.len() == 1 { "" } else { "s" },
+                set.what,
+                set.count
+            ));
+        }
+        if k == ts.out_set {
+            out_first = selected.len();
+        }
+        selected.extend(cols);
+    }
+    let group = match &ts.group_by {
+        Some(spec) => {
+            let cols = spec.resolve(names.as_deref(), nfields, found_in)?;
+            if cols.len() != 1 {
+                return Err(format!("{} must name one column", spec.what));
+            }
+            Some(cols[0])
+        }
+        None => None,
+    };
+    let name = |i: usize| match &names {
+        Some(n) => format!("{} (\"{}\")", i + 1, n[i].escape_debug()),
+        None => (i + 1).to_string(),
+    };
+    for (a, &i) in selected.iter().enumerate() {
+        if selected[..a].contains(&i) {
+            return Err(format!("column {} is read twice", name(i)));
+        }
+        if group == Some(i) {
+            return Err(format!(
+                "column {} is both read as a number and the group",
+                name(i)
+            ));
+        }
+    }
+    let mut t = Table::new(delim, nfields, selected, out_first, names);
+    t.group = group;
+    Ok(t)
 }
 
 /// The byte offset and message for a tokenizer error.

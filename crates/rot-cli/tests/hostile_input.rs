@@ -250,17 +250,22 @@ fn crlf_line_ends_give_the_same_messages_as_lf_and_cr_alone_is_not_a_line_end() 
 fn empty_and_header_only_inputs_give_empty_output() {
     let mut header = Q2W.to_vec();
     header.push("--header");
-    for (args, input) in [
-        (&Q2W[..], "\u{feff}\r\n"),
-        (&Q2W[..], "  \t \r\n\n# x,y,z,w\n"),
-        (&header[..], ""),
-        (&header[..], "x,y,z,w"),
-        (&header[..], "\u{feff}x,y,z,w\r\n\r\n"),
+    let mut table = header.clone();
+    table.extend(["--columns", "x..w"]);
+    for (args, input, out) in [
+        (&Q2W[..], "\u{feff}\r\n", ""),
+        (&Q2W[..], "  \t \r\n\n# x,y,z,w\n", ""),
+        (&header[..], "", ""),
+        // A header alone gives the output's header alone.
+        (&header[..], "x,y,z,w", "qw,qx,qy,qz\n"),
+        (&header[..], "\u{feff}x,y,z,w\r\n\r\n", "qw,qx,qy,qz\n"),
+        (&table[..], "", ""),
+        (&table[..], "\u{feff}x,y,z,w\r\n\r\n", "qw,qx,qy,qz\n"),
     ] {
         let r = rot(args, input.as_bytes());
         assert_eq!(
             (r.status, r.stdout.as_str(), r.stderr.as_str()),
-            (0, "", ""),
+            (0, out, ""),
             "{input:?}"
         );
     }

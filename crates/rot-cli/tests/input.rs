@@ -30,7 +30,7 @@ fn crlf_bom_comments_blank_lines_and_separators_are_accepted() {
 }
 
 #[test]
-fn header_skips_the_first_line_even_with_a_bom() {
+fn header_reads_the_first_line_and_writes_the_output_names_even_with_a_bom() {
     let out = rot_ok(
         &[
             "convert",
@@ -42,7 +42,7 @@ fn header_skips_the_first_line_even_with_a_bom() {
         ],
         "\u{feff}x,y,z,w\r\n0,0,0,1\r\n",
     );
-    assert_eq!(out, "1.0,0.0,0.0,0.0\n");
+    assert_eq!(out, "qw,qx,qy,qz\n1.0,0.0,0.0,0.0\n");
     // Without --header the header is bad input at line 1, column 1 (the BOM is not counted).
     let (out, err) = fails(&Q2W, "\u{feff}x,y,z,w\n0,0,0,1\n".as_bytes());
     assert_eq!(out, "");
