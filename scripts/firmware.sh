@@ -12,11 +12,20 @@ cd "$(dirname "$0")/../firmware"
 # target → QEMU board (runner in firmware/.cargo/config.toml)
 boards=("thumbv7em-none-eabihf:mps2-an386 (Cortex-M4F)" "thumbv6m-none-eabi:microbit (Cortex-M0, no FPU)")
 
-llvm_size() {
-  local sysroot
-  sysroot=$(rustc --print sysroot)
-  "$sysroot/lib/rustlib/x86_64-unknown-linux-gnu/bin/llvm-size" "$@"
+# llvm-size and llvm-objdump come with rustup's llvm-tools component, which a fresh machine
+# lacks: installed on first use.
+llvm_tool() {
+  local bin
+  bin="$(rustc --print sysroot)/lib/rustlib/$(rustc -vV | sed -n 's/^host: //p')/bin/$1"
+  if [ ! -x "$bin" ]; then
+    echo "[firmware] rustup component add llvm-tools (for $1)" >&2
+    rustup component add llvm-tools >&2
+  fi
+  shift
+  "$bin" "$@"
 }
+
+llvm_size() { llvm_tool llvm-size "$@"; }
 
 text_rodata() { # ELF → bytes of .text + .rodata
   llvm_size -A "$1" | awk '$1 == ".text" || $1 == ".rodata" { s += $2 } END { print s + 0 }'
@@ -48,6 +57,10 @@ test)
     --target riscv32imac-unknown-none-elf)
   ;;
 size)
+  # The thumb targets, for a fresh machine that has not run scripts/setup.sh.
+  for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
+    rustup target list --installed | grep -qx "$target" || rustup target add "$target" >&2
+  done
   variants=("" size-from-euler size-to-euler size-to-matrix size-mul size-slerp size-slerp-fast size-all size-all-fast)
   printf '| features | %s | %s |\n|---|---|---|\n' thumbv7em-none-eabihf thumbv6m-none-eabi
   for f in "${variants[@]}"; do
@@ -64,7 +77,7 @@ find-panics)
   target=${2:-thumbv7em-none-eabihf}
   CARGO_PROFILE_RELEASE_DEBUG=1 cargo build --quiet --release --target "$target" --bin nopanic \
     --features find-panics
-  "$(rustc --print sysroot)/lib/rustlib/x86_64-unknown-linux-gnu/bin/llvm-objdump" -d -l --demangle \
+  llvm_tool llvm-objdump -d -l --demangle \
     "target/$target/release/nopanic" | grep -B12 "bl.*<core::panicking" | grep -E "^; /" || true
   ;;
 *)
