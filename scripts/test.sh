@@ -22,6 +22,18 @@ cargo clippy -p rot-core --all-targets --no-default-features --features libm -- 
 step "tests (std maths)"
 cargo test --workspace
 
+step "the README's cheap commands, as a new user types them: the main job, cargo install, firmware size"
+# The README's worked examples of rot are checked by crates/rot-cli/tests/readme.rs (above).
+main_job=$(echo 30,45,60 | bash scripts/run.sh convert --from euler:ZYX --to quat-wxyz --degrees)
+echo "$main_job"
+[[ "$main_job" == 0.82236317190599*,0.36042340565035*,0.43967973954090*,0.02226002671473* ]] ||
+  { echo "FAIL: the main job printed the wrong quaternion" >&2; exit 1; }
+install_root=$(mktemp -d)
+cargo install --quiet --path crates/rot-cli --root "$install_root" --target-dir target
+"$install_root/bin/rot" --version
+rm -rf "$install_root"
+bash scripts/firmware.sh size
+
 step "tests (libm maths, as firmware computes; all optional features)"
 cargo test -p rot-core --no-default-features --features libm,serde,mint,bytemuck
 
