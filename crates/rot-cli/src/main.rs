@@ -442,9 +442,11 @@ fn settings(
 
 /// Parses `--by REPR:NUMBERS` into a rotation.
 fn parse_by<P: Precision>(text: &str, options: Options) -> Result<P::Rot, String> {
-    let (repr, nums) = text.rsplit_once(':').ok_or_else(|| {
-        format!("--by \"{text}\": expected REPR:NUMBERS, such as euler:ZYX:30,0,0")
-    })?;
+    let form = || format!("--by \"{text}\": expected REPR:NUMBERS, such as euler:ZYX:30,0,0");
+    if text.parse::<Repr>().is_ok() {
+        return Err(form());
+    }
+    let (repr, nums) = text.rsplit_once(':').ok_or_else(form)?;
     let repr: Repr = repr.parse().map_err(|e| format!("--by \"{text}\": {e}"))?;
     let mut v = vec![P::Real::default(); repr.arity()];
     let mut starts = vec![0; repr.arity()];

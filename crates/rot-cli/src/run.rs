@@ -692,22 +692,22 @@ impl<W: Write, E: Write> Runner<W, E> {
             _ => b"",
         };
         if self.group.open && self.group.key != key {
-            if self.group.seen.contains(key) {
-                let (text, spans) = line.unwrap_or((b"", &[]));
-                let g = table.and_then(|t| t.group).unwrap_or(0);
-                let pos = spans.get(g).map_or(0, |s| s.0 as usize);
-                return self.bad(
-                    line_no,
-                    input::column(text, pos),
-                    format_args!(
-                        "group {} comes back after other groups (groups must be contiguous \
-                         lines; sort the input by this column first)",
-                        input::quote(key)
-                    ),
-                );
-            }
             let (key_text, table_copy) = (self.group.key.clone(), table.cloned());
             self.write_group(job, &key_text, table_copy.as_ref())?;
+        }
+        if !self.group.open && self.group.seen.contains(key) {
+            let (text, spans) = line.unwrap_or((b"", &[]));
+            let g = table.and_then(|t| t.group).unwrap_or(0);
+            let pos = spans.get(g).map_or(0, |s| s.0 as usize);
+            return self.bad(
+                line_no,
+                input::column(text, pos),
+                format_args!(
+                    "group {} comes back after other groups (groups must be contiguous \
+                     lines; sort the input by this column first)",
+                    input::quote(key)
+                ),
+            );
         }
         if !self.group.open {
             self.group.open = true;

@@ -12,8 +12,36 @@ fn line(k: u64, out: &mut Vec<u8>) {
     writeln!(out, "{a},{b},0.25,0.75").unwrap();
 }
 
+/// A table line `k`: a time stamp, the quaternion, a quoted name.
+fn table_line(k: u64, out: &mut Vec<u8>) {
+    let a = (k % 1000) as f64 * 1e-3;
+    writeln!(
+        out,
+        "{},{a},0.5,0.25,0.75,\"n {}\"",
+        1_700_000_000_000_000_000 + k,
+        k % 7
+    )
+    .unwrap();
+}
+
+/// A line `k` of group `k / 1000`: the group, the quaternion.
+fn grouped_line(k: u64, out: &mut Vec<u8>) {
+    let a = (k % 1000) as f64 * 1e-3;
+    writeln!(out, "g{},{a},0.5,0.25,0.75", k / 1000).unwrap();
+}
+
 /// Streams `n` lines through `rot ARGS`; returns (output lines, peak RSS in KiB or None).
 fn stream(n: u64, args: &[&str], fields: usize) -> (u64, Option<u64>) {
+    stream_with(n, args, fields, line)
+}
+
+/// Streams `n` lines made by `gen` through `rot ARGS`; returns (output lines, peak RSS).
+fn stream_with(
+    n: u64,
+    args: &[&str],
+    fields: usize,
+    gen: fn(u64, &mut Vec<u8>),
+) -> (u64, Option<u64>) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
         .args(args)
         .stdin(Stdio::piped())
@@ -26,7 +54,7 @@ fn stream(n: u64, args: &[&str], fields: usize) -> (u64, Option<u64>) {
     let writer = std::thread::spawn(move || {
         let mut chunk = Vec::with_capacity(1 << 16);
         for k in 0..n {
-            line(k, &mut chunk);
+            gen(k, &mut chunk);
             if chunk.len() > 60_000 {
                 stdin.write_all(&chunk).unwrap();
                 chunk.clear();
@@ -78,6 +106,49 @@ fn two_million_lines_stream_through_a_pipe_in_flat_memory() {
     if let Some(kib) = hwm {
         eprintln!("peak RSS for {n} lines: {kib} KiB");
         assert!(kib < 8 * 1024, "peak RSS {kib} KiB (measured 4.1 MiB)");
+    }
+}
+
+#[test]
+fn a_table_with_pass_through_and_a_grouped_mean_stream_in_flat_memory() {
+    let n = 1_000_000;
+    let (count, hwm) = stream_with(
+        n,
+        &[
+            "convert",
+            "--columns",
+            "2-5",
+            "--from",
+            "quat-xyzw",
+            "--to",
+            "ypr",
+        ],
+        5,
+        table_line,
+    );
+    assert_eq!(count, n);
+    if let Some(kib) = hwm {
+        eprintln!("peak RSS for a table of {n} lines: {kib} KiB");
+        assert!(kib < 8 * 1024, "peak RSS {kib} KiB");
+    }
+    let (count, hwm) = stream_with(
+        n,
+        &[
+            "mean",
+            "--columns",
+            "2-5",
+            "--from",
+            "quat-xyzw",
+            "--group-by",
+            "1",
+        ],
+        5,
+        grouped_line,
+    );
+    assert_eq!(count, n / 1000, "one row per group");
+    if let Some(kib) = hwm {
+        eprintln!("peak RSS for the mean of {} groups: {kib} KiB", n / 1000);
+        assert!(kib < 8 * 1024, "peak RSS {kib} KiB");
     }
 }
 
