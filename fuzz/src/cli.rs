@@ -2,14 +2,16 @@
 //! tokenizer, `convert` and `slerp` jobs, output and messages) on in-memory input.
 //!
 //! Input: a flags byte (bit 0 `--f32`, 1 `--skip-invalid`, 2 `--header`, 3 `--degrees`,
-//! 4 `--orthonormalize`, 5 the `slerp` job instead of `convert`, 6 `--quat-order wxyz`), the
-//! `--from` and `--to` representations (`b % 8`: quat-xyzw, quat-wxyz, matrix,
+//! 4 `--orthonormalize`, 5 the `slerp` job instead of `convert`, 6 `--quat-order wxyz`, 7 a
+//! table: `--columns` by index after `conv / 24 % 3` pass-through columns, the delimiter
+//! detected), the `--from` and `--to` representations (`b % 8`: quat-xyzw, quat-wxyz, matrix,
 //! matrix-colmajor, rotvec, axis-angle, euler, ypr), the Euler convention
 //! (`Convention::ALL[b % 24]`), the number of slerp parameters (`b % 3 + 1`) and three bytes
 //! for them (`b / 255`), then the input text.
 //!
 //! Asserted: exit status 0 or 2; stdout is rows of finite numbers, as many as the output
-//! holds (unit quaternions for quaternion output); stderr is UTF-8 made of `error: line L,
+//! holds (unit quaternions for quaternion output; tables: any bytes, their fields passed
+//! through); stderr is UTF-8 made of `error: line L,
 //! column C: …` (last, with L and C inside the input) and warnings; every valid row before the
 //! fault is written (the input cut before line L converts to the same stdout, exit 0); under
 //! `--skip-invalid` exit 0 and the count is right; a missing final newline, and CRLF line ends
@@ -18,7 +20,8 @@
 use rot_cli::jobs::{Convert, QuatOrder, Slerp};
 use rot_cli::precision::{Precision, F32, F64};
 use rot_cli::repr::{Options, Repr};
-use rot_cli::run::{self, Settings};
+use rot_cli::run::{self, ColumnSet, Settings, TableSettings};
+use rot_cli::table::ColumnSpec;
 use rot_core::Convention;
 
 /// One configuration of `rot`.
@@ -34,6 +37,8 @@ struct Config {
     to: Repr,
     ts: [u8; 3],
     nts: usize,
+    /// Tables: the pass-through columns before the rotation's.
+    table: Option<usize>,
 }
 
 /// What a run produced.
@@ -58,9 +63,22 @@ fn repr(b: u8, c: Convention) -> Repr {
 }
 
 fn exec_in<P: Precision>(cfg: &Config, input: &[u8]) -> Run {
+    let arity = if cfg.slerp { 8 } else { cfg.from.arity() };
+    let table = cfg.table.map(|off| TableSettings {
+        sets: vec![ColumnSet {
+            spec: ColumnSpec::parse("--columns", &format!("{}-{}", off + 1, off + arity))
+                .expect("a column range"),
+            count: arity,
+            what: "the rotation".into(),
+        }],
+        out_set: 0,
+        delimiter: None,
+        group_by: None,
+    });
     let settings = Settings {
         header: cfg.header,
         skip_invalid: cfg.skip,
+        table,
         ..Settings::plain("fuzz input")
     };
     let (mut out, mut err) = (Vec::new(), Vec::new());
@@ -110,13 +128,19 @@ fn location(msg: &str, prefix: &str) -> Option<(usize, usize)> {
 fn check_output(cfg: &Config, input: &[u8], r: &Run) {
     assert!(r.status == 0 || r.status == 2, "exit status {}", r.status);
     let lines: Vec<&[u8]> = input.split(|&b| b == b'\n').collect();
+    assert!(r.out.is_empty() || r.out.ends_with(b"\n"));
+    if cfg.table.is_some() {
+        // Pass-through fields are the input's bytes: only the messages are checked.
+        check_messages(cfg, &lines, r);
+        return;
+    }
     // stdout: rows of finite numbers.
     let out = std::str::from_utf8(&r.out).expect("stdout is UTF-8");
-    assert!(out.is_empty() || out.ends_with('\n'));
+    let header = cfg.header && !out.is_empty();
     let width = if cfg.slerp { 4 } else { cfg.to.arity() };
     let quat_out = cfg.slerp || matches!(cfg.to, Repr::QuatXyzw | Repr::QuatWxyz);
     let tol = if cfg.f32 { crate::TOL32 } else { crate::TOL64 };
-    for row in out.lines() {
+    for row in out.lines().skip(usize::from(header)) {
         let v: Vec<f64> = row
             .split(',')
             .map(|x| {
@@ -135,13 +159,24 @@ fn check_output(cfg: &Config, input: &[u8], r: &Run) {
             );
         }
     }
-    // stderr: located errors and warnings.
+    check_messages(cfg, &lines, r);
+}
+
+/// stderr: located errors and warnings, inside the input.
+fn check_messages(cfg: &Config, lines: &[&[u8]], r: &Run) {
     let msgs: Vec<&str> = r.err.lines().collect();
+    let header_table = cfg.table.is_some() && cfg.header;
     for (k, m) in msgs.iter().enumerate() {
         let last = k + 1 == msgs.len();
         let loc = if let Some(loc) = location(m, "error: line ") {
-            assert!(last && r.status == 2 && !cfg.skip, "{m}");
+            // Under --skip-invalid only a table's header can end the run.
+            assert!(last && r.status == 2 && (!cfg.skip || header_table), "{m}");
             Some(loc)
+        } else if cfg.table.is_some() && last && r.status == 2 && m.starts_with("error: ") {
+            // The columns do not fit the table's first line (or header): said without a
+            // location, as an argument error.
+            assert!(!m.starts_with("error: line "), "{m}");
+            None
         } else if m.starts_with("warning: skipped ") {
             assert!(last && cfg.skip, "{m}");
             None
@@ -170,7 +205,7 @@ fn check_output(cfg: &Config, input: &[u8], r: &Run) {
     }
     if r.status == 2 {
         assert!(
-            msgs.last().is_some_and(|m| m.starts_with("error: line ")),
+            msgs.last().is_some_and(|m| m.starts_with("error: ")),
             "{msgs:?}"
         );
     }
@@ -202,15 +237,21 @@ pub fn run(data: &[u8]) {
         to: repr(to, c),
         ts,
         nts: usize::from(nts) % 3 + 1,
+        table: (flags & 128 != 0).then_some(usize::from(conv / 24) % 3),
     };
     let r = exec(&cfg, input);
     check_output(&cfg, input, &r);
 
     // Every valid row before the fault is written: the input cut before the bad line gives
     // the same output, and no error.
-    if r.status == 2 {
-        let last = r.err.lines().last().unwrap_or_default();
-        let (l, _) = location(last, "error: line ").expect("located error");
+    let last = r.err.lines().last().unwrap_or_default();
+    let located = location(last, "error: line ");
+    if r.status == 2 && located.is_none() {
+        // The columns do not fit the table: nothing was written.
+        assert!(cfg.table.is_some(), "{last}");
+        assert!(r.out.is_empty());
+    }
+    if let (2, Some((l, _))) = (r.status, located) {
         let cut: usize = input
             .split(|&b| b == b'\n')
             .take(l - 1)
@@ -227,8 +268,8 @@ pub fn run(data: &[u8]) {
         assert_eq!(before.err.lines().collect::<Vec<_>>(), warnings);
     }
     // --skip-invalid goes on where the plain run stopped, and counts.
-    if cfg.skip {
-        assert_eq!(r.status, 0);
+    if cfg.skip && !(r.status == 2 && cfg.table.is_some() && cfg.header) {
+        assert_eq!(r.status, 0, "{}", r.err);
         let plain = exec(&Config { skip: false, ..cfg }, input);
         assert!(r.out.starts_with(&plain.out));
         let skipped = r
@@ -236,8 +277,9 @@ pub fn run(data: &[u8]) {
             .lines()
             .filter(|m| m.ends_with(" (line skipped)"))
             .count();
-        let rows =
-            r.out.iter().filter(|&&b| b == b'\n').count() / if cfg.slerp { cfg.nts } else { 1 };
+        let header = usize::from(cfg.header && !r.out.is_empty());
+        let rows = (r.out.iter().filter(|&&b| b == b'\n').count() - header)
+            / if cfg.slerp { cfg.nts } else { 1 };
         match r.err.lines().last() {
             Some(m) if m.starts_with("warning: skipped ") => {
                 let s = if skipped == 1 { "" } else { "s" };
@@ -255,8 +297,8 @@ pub fn run(data: &[u8]) {
         full.push(b'\n');
         assert_eq!(exec(&cfg, &full), r, "with a final newline");
     }
-    // CRLF line ends change nothing.
-    if input.contains(&b'\n') {
+    // CRLF line ends change nothing (a table keeps a lone `\r` of its own as a field's text).
+    if input.contains(&b'\n') && !(cfg.table.is_some() && input.contains(&b'\r')) {
         let mut crlf = Vec::with_capacity(input.len() * 2);
         for &b in input {
             if b == b'\n' {

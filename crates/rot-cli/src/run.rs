@@ -420,10 +420,19 @@ impl<W: Write, E: Write> Runner<W, E> {
                     let msg = format_args!(
                         "line is {len} bytes long, more than the limit of {MAX_LINE} bytes (1 MiB)"
                     );
-                    if header_pending || (settings.table.is_some() && self.table.is_none()) {
-                        // The first line sets up the table: nothing to skip to.
+                    if settings.table.is_some() && self.table.is_none() && header_pending {
+                        // A table's header sets up its shape: nothing to skip to.
                         self.diag(format_args!("error: line {line_no}, column 1: {msg}"));
                         return Err(Stop::BadInput);
+                    }
+                    if header_pending {
+                        // Lines of numbers: the header is not read, only skipped.
+                        header_pending = false;
+                        let names = self.names.clone();
+                        if !self.out.is_json() {
+                            self.write_text_row(&names)?;
+                        }
+                        continue;
                     }
                     self.bad(line_no, 1, msg)?;
                     continue;
@@ -476,11 +485,16 @@ impl<W: Write, E: Write> Runner<W, E> {
                 spans.clear();
                 if let Err(e) = input::split_fields(text, delim, &mut spans) {
                     let (pos, msg) = e.describe();
-                    self.diag(format_args!(
-                        "error: line {line_no}, column {}: {msg}",
-                        input::column(text, pos)
-                    ));
-                    return Err(Stop::BadInput);
+                    let column = input::column(text, pos);
+                    if header_pending {
+                        // The header is the table's shape: nothing to skip to.
+                        self.diag(format_args!(
+                            "error: line {line_no}, column {column}: {msg}"
+                        ));
+                        return Err(Stop::BadInput);
+                    }
+                    self.bad(line_no, column, format_args!("{msg}"))?;
+                    continue;
                 }
                 let names = if header_pending {
                     match table::header_names(text, &spans) {
@@ -503,6 +517,11 @@ impl<W: Write, E: Write> Runner<W, E> {
                 };
                 let t = match layout(ts, delim, spans.len(), names, &found_in) {
                     Ok(t) => t,
+                    Err(msg) if !header_pending && self.skip_invalid => {
+                        // A first line that does not fit the columns: the next may.
+                        self.bad(line_no, 1, format_args!("{msg}"))?;
+                        continue;
+                    }
                     Err(msg) => {
                         self.diag(format_args!("error: {msg}"));
                         return Err(Stop::BadInput);
