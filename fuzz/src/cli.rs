@@ -291,8 +291,9 @@ pub fn run(data: &[u8]) {
             _ => assert_eq!(skipped, 0),
         }
     }
-    // A truncated last line (no final newline) reads as if the newline were there.
-    if !input.ends_with(b"\n") {
+    // A truncated last line (no final newline) reads as if the newline were there (empty
+    // input has no last line: a newline would add one, which --header reads).
+    if !input.is_empty() && !input.ends_with(b"\n") {
         let mut full = input.to_vec();
         full.push(b'\n');
         assert_eq!(exec(&cfg, &full), r, "with a final newline");

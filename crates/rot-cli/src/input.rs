@@ -160,17 +160,28 @@ pub fn parse_numbers<F: Real>(
     let mut count = 0;
     while i < n {
         let start = i;
-        while i < n && !is_sep(line[i]) {
-            i += 1;
-        }
-        let field = &line[start..i];
         let Some(slot) = out.get_mut(count) else {
             return Err(FieldError::TooMany {
                 pos: start,
                 found: count_fields(line),
             });
         };
-        *slot = parse_field(field, start)?;
+        // The number is read where it stands; the field must end right after it.
+        match F::parse_prefix(&line[start..]) {
+            Some((v, len)) if start + len == n || is_sep(line[start + len]) => {
+                i = start + len;
+                *slot = finite(v, &line[start..i], start)?;
+            }
+            _ => {
+                while i < n && !is_sep(line[i]) {
+                    i += 1;
+                }
+                return Err(FieldError::NotANumber {
+                    pos: start,
+                    len: i - start,
+                });
+            }
+        }
         if let Some(s) = starts.get_mut(count) {
             *s = start;
         }
@@ -204,24 +215,26 @@ pub fn parse_numbers<F: Real>(
     Ok(true)
 }
 
+/// `value`, parsed from `field` at byte offset `pos`, if finite.
 #[inline]
-fn parse_field<F: Real>(field: &[u8], pos: usize) -> Result<F, FieldError> {
+fn finite<F: Real>(value: F, field: &[u8], pos: usize) -> Result<F, FieldError> {
     let len = field.len();
-    // Numbers are ASCII: anything else is not one (and ASCII is UTF-8 without a check).
-    let value: F = field
-        .is_ascii()
-        .then(|| {
-            // SAFETY: ASCII bytes are valid UTF-8.
-            unsafe { std::str::from_utf8_unchecked(field) }
-        })
-        .and_then(|s| s.parse().ok())
-        .ok_or(FieldError::NotANumber { pos, len })?;
     if value.is_finite() {
         Ok(value)
     } else if field.iter().any(|b| matches!(b, b'i' | b'I' | b'n' | b'N')) {
         Err(FieldError::NotFinite { pos, len })
     } else {
         Err(FieldError::Overflow { pos, len })
+    }
+}
+
+/// One whole field as a number (Rust's float syntax).
+#[inline]
+fn parse_field<F: Real>(field: &[u8], pos: usize) -> Result<F, FieldError> {
+    let len = field.len();
+    match F::parse_prefix(field) {
+        Some((v, used)) if used == len => finite(v, field, pos),
+        _ => Err(FieldError::NotANumber { pos, len }),
     }
 }
 

@@ -26,9 +26,13 @@ pub struct NumberStyle {
     pub precision: Option<usize>,
 }
 
-/// Buffered output of rows.
+/// Bytes of output gathered before they are written.
+const OUT_BUFFER: usize = 64 * 1024;
+
+/// Buffered output of rows: rows are written straight into one buffer, handed to the writer
+/// when it holds 64 KiB.
 pub struct Output<W: Write> {
-    w: io::BufWriter<W>,
+    w: W,
     line: Vec<u8>,
     fmt: zmij::Buffer,
     style: NumberStyle,
@@ -48,8 +52,8 @@ impl<W: Write> Output<W> {
     /// Output to `w` with `sep` between fields (`None`: JSON lines).
     pub fn with(w: W, sep: Option<u8>, style: NumberStyle) -> Self {
         Output {
-            w: io::BufWriter::with_capacity(64 * 1024, w),
-            line: Vec::with_capacity(256),
+            w,
+            line: Vec::with_capacity(OUT_BUFFER + 4096),
             fmt: zmij::Buffer::new(),
             style,
             sep,
@@ -81,7 +85,7 @@ impl<W: Write> Output<W> {
         match self.style.precision {
             None => {
                 let text = self.fmt.format_finite(v);
-                self.line.extend_from_slice(text.as_bytes());
+                push_short(&mut self.line, text.as_bytes());
             }
             Some(p) => push_significant(&mut self.line, v.to_f64(), p),
         }
@@ -100,7 +104,6 @@ impl<W: Write> Output<W> {
     /// Writes one row of numbers (`names` are the JSON keys).
     #[inline]
     pub fn row<F: Real>(&mut self, values: &[F], names: &[String]) -> io::Result<()> {
-        self.line.clear();
         match self.sep {
             Some(sep) => self.numbers(values, sep),
             None => {
@@ -117,7 +120,7 @@ impl<W: Write> Output<W> {
             }
         }
         self.line.push(b'\n');
-        self.w.write_all(&self.line)
+        self.end_row()
     }
 
     /// Writes a row keyed by a text field first (`rot mean --group-by`): the key (raw, as it
@@ -128,7 +131,6 @@ impl<W: Write> Output<W> {
         values: &[F],
         names: &[String],
     ) -> io::Result<()> {
-        self.line.clear();
         match self.sep {
             Some(sep) => {
                 if let Some((_, raw)) = key {
@@ -157,13 +159,12 @@ impl<W: Write> Output<W> {
             }
         }
         self.line.push(b'\n');
-        self.w.write_all(&self.line)
+        self.end_row()
     }
 
     /// Writes a text row (a header): `names` joined by the separator, quoted where needed.
     pub fn text_row(&mut self, names: &[String]) -> io::Result<()> {
         let Some(sep) = self.sep else { return Ok(()) };
-        self.line.clear();
         for (i, n) in names.iter().enumerate() {
             if i > 0 {
                 self.line.push(sep);
@@ -171,7 +172,7 @@ impl<W: Write> Output<W> {
             push_field(&mut self.line, n.as_bytes(), sep);
         }
         self.line.push(b'\n');
-        self.w.write_all(&self.line)
+        self.end_row()
     }
 
     /// The pass-through fields `from..to` of a table row, each after a separator if anything
@@ -216,7 +217,6 @@ impl<W: Write> Output<W> {
         values: &[F],
         out_names: &[String],
     ) -> io::Result<()> {
-        self.line.clear();
         match self.sep {
             Some(sep) => {
                 let mut wrote = false;
@@ -243,7 +243,7 @@ impl<W: Write> Output<W> {
             }),
         }
         self.line.push(b'\n');
-        self.w.write_all(&self.line)
+        self.end_row()
     }
 
     /// Writes a table's header: as [`Output::table_row`] with the output's names in place of
@@ -256,7 +256,6 @@ impl<W: Write> Output<W> {
         out_names: &[String],
     ) -> io::Result<()> {
         let Some(sep) = self.sep else { return Ok(()) };
-        self.line.clear();
         let mut wrote = false;
         self.pass_through(line, spans, table, sep, 0..table.out_at, &mut wrote);
         for n in out_names {
@@ -269,7 +268,7 @@ impl<W: Write> Output<W> {
         let n = spans.len();
         self.pass_through(line, spans, table, sep, table.out_at + 1..n, &mut wrote);
         self.line.push(b'\n');
-        self.w.write_all(&self.line)
+        self.end_row()
     }
 
     fn json_table_row(
@@ -306,9 +305,63 @@ impl<W: Write> Output<W> {
         self.line.push(if object { b'}' } else { b']' });
     }
 
-    /// Flushes everything written so far.
+    /// After a row: hands the buffer to the writer once it holds 64 KiB.
+    #[inline]
+    fn end_row(&mut self) -> io::Result<()> {
+        if self.line.len() >= OUT_BUFFER {
+            self.write_out()
+        } else {
+            Ok(())
+        }
+    }
+
+    fn write_out(&mut self) -> io::Result<()> {
+        let r = self.w.write_all(&self.line);
+        self.line.clear();
+        r
+    }
+
+    /// Writes and flushes everything written so far.
     pub fn flush(&mut self) -> io::Result<()> {
+        self.write_out()?;
         self.w.flush()
+    }
+}
+
+/// Appends `s` (a number's text, at most 32 bytes) by two overlapping moves of a fixed size,
+/// which compile inline, where `extend_from_slice` calls `memcpy` for each number.
+#[inline(always)]
+fn push_short(buf: &mut Vec<u8>, s: &[u8]) {
+    let n = s.len();
+    if !(4..=32).contains(&n) {
+        buf.extend_from_slice(s);
+        return;
+    }
+    buf.reserve(32);
+    let at = buf.len();
+    // SAFETY: `buf` has room for 32 more bytes and `s` holds `n` bytes, 4 <= n <= 32; each
+    // copy reads and writes `k <= n` bytes from offset 0 and from `n - k`, inside both.
+    unsafe {
+        let (src, dst) = (s.as_ptr(), buf.as_mut_ptr().add(at));
+        let k = if n >= 16 {
+            16
+        } else if n >= 8 {
+            8
+        } else {
+            4
+        };
+        macro_rules! two {
+            ($k:literal) => {{
+                std::ptr::copy_nonoverlapping(src, dst, $k);
+                std::ptr::copy_nonoverlapping(src.add(n - $k), dst.add(n - $k), $k);
+            }};
+        }
+        match k {
+            16 => two!(16),
+            8 => two!(8),
+            _ => two!(4),
+        }
+        buf.set_len(at + n);
     }
 }
 
@@ -469,6 +522,16 @@ mod tests {
         assert_eq!(sig(0.0001234567, 3), "0.000123");
         assert_eq!(sig(0.0, 5), "0");
         assert_eq!(sig(std::f64::consts::PI, 17), "3.1415926535897931");
+    }
+
+    #[test]
+    fn short_copies_append_exactly() {
+        for n in 0..=40 {
+            let s: Vec<u8> = (0..n as u8).map(|k| b'a' + k % 26).collect();
+            let mut b = b"x".to_vec();
+            push_short(&mut b, &s);
+            assert_eq!(&b[1..], &s[..], "{n}");
+        }
     }
 
     #[test]

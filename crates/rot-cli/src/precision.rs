@@ -34,6 +34,9 @@ pub trait Real:
     fn without_negative_zero(self) -> Self;
     /// The same value as f64 (exact).
     fn to_f64(self) -> f64;
+    /// The number at the start of `text` (Rust's float syntax, correctly rounded to this
+    /// type) and how many bytes it takes; `None` if `text` does not start with one.
+    fn parse_prefix(text: &[u8]) -> Option<(Self, usize)>;
 }
 
 macro_rules! impl_real {
@@ -63,6 +66,10 @@ macro_rules! impl_real {
             #[inline]
             fn to_f64(self) -> f64 {
                 f64::from(self)
+            }
+            #[inline]
+            fn parse_prefix(text: &[u8]) -> Option<(Self, usize)> {
+                fast_float2::parse_partial::<$t, _>(text).ok()
             }
         }
     };

@@ -57,10 +57,11 @@ impl<F: Real> Block<F> {
         }
     }
 
-    /// Empties the results and sizes `values` (`values_per_row` each) and `locked` for `rows`
-    /// rows (all false).
+    /// Empties the results and sizes `values` (`values_per_row` each, contents unspecified)
+    /// and `locked` for `rows` rows (all false).
     pub fn reset(&mut self, rows: usize, values_per_row: usize) {
-        self.values.clear();
+        // The job writes every value of the rows not at fault (the others are not read):
+        // old values need no clearing.
         self.values.resize(rows * values_per_row, F::default());
         self.locked.clear();
         self.locked.resize(rows, false);
@@ -323,6 +324,8 @@ const BLOCK_ROWS: usize = 2048;
 /// Output numbers per block at most: fewer rows when one row gives many numbers (`slerp`
 /// with many `t`), so memory stays bounded.
 const BLOCK_VALUES: usize = 1 << 15;
+/// Numbers a row holds at most (`compose` of two matrices).
+pub const MAX_ARITY: usize = 18;
 /// Bytes of table lines held per block at most.
 const BLOCK_BYTES: usize = 1 << 20;
 
@@ -392,7 +395,12 @@ impl<W: Write, E: Write> Runner<W, E> {
             text_at: Vec::new(),
             spans: Vec::new(),
         };
-        let mut vals = vec![P::Real::default(); arity];
+        // At most 18 numbers a row (two matrices).
+        let mut vals = [P::Real::default(); MAX_ARITY];
+        assert!(
+            arity <= MAX_ARITY,
+            "a job reads at most {MAX_ARITY} numbers a row"
+        );
         let mut starts = vec![0usize; arity];
         let mut spans: Vec<(u32, u32)> = Vec::new();
         let mut line_no: u64 = 0;
@@ -454,10 +462,13 @@ impl<W: Write, E: Write> Runner<W, E> {
                 }
                 // Lines of numbers.
                 let body = input::strip_comment(text);
-                match input::parse_numbers(body, &mut vals, &mut starts) {
+                match input::parse_numbers(body, &mut vals[..arity], &mut starts) {
                     Ok(false) => continue,
                     Ok(true) => {
-                        pending.values.extend_from_slice(&vals);
+                        // One push each: no call to memcpy for a few numbers.
+                        for &v in &vals[..arity] {
+                            pending.values.push(v);
+                        }
                         pending.lines.push(line_no);
                         // Lines are at most MAX_LINE (1 MiB) long: offsets fit.
                         pending.starts.extend(starts.iter().map(|&s| s as u32));
@@ -598,7 +609,9 @@ impl<W: Write, E: Write> Runner<W, E> {
                 self.bad(line_no, input::column(text, pos), format_args!("{msg}"))?;
                 continue;
             }
-            pending.values.extend_from_slice(&vals);
+            for &v in &vals[..arity] {
+                pending.values.push(v);
+            }
             pending.lines.push(line_no);
             pending.starts.extend(starts.iter().map(|&s| s as u32));
             pending.text_at.push(pending.text.len());
