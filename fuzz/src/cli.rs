@@ -6,8 +6,8 @@
 //! table: `--columns` by index after `conv / 24 % 3` pass-through columns, the delimiter
 //! detected), the `--from` and `--to` representations (`b % 8`: quat-xyzw, quat-wxyz, matrix,
 //! matrix-colmajor, rotvec, axis-angle, euler, ypr), the Euler convention
-//! (`Convention::ALL[b % 24]`), the number of slerp parameters (`b % 3 + 1`) and three bytes
-//! for them (`b / 255`), then the input text.
+//! (`Convention::ALL[b % 24]`), the number of slerp parameters (`b % 3 + 1`; `b / 3` odd: read
+//! on a second thread) and three bytes for them (`b / 255`), then the input text.
 //!
 //! Asserted: exit status 0 or 2; stdout is rows of finite numbers, as many as the output
 //! holds (unit quaternions for quaternion output; tables: any bytes, their fields passed
@@ -39,6 +39,8 @@ struct Config {
     nts: usize,
     /// Tables: the pass-through columns before the rotation's.
     table: Option<usize>,
+    /// Read and parse on a second thread.
+    threads: bool,
 }
 
 /// What a run produced.
@@ -79,6 +81,7 @@ fn exec_in<P: Precision>(cfg: &Config, input: &[u8]) -> Run {
         header: cfg.header,
         skip_invalid: cfg.skip,
         table,
+        threads: cfg.threads,
         ..Settings::plain("fuzz input")
     };
     let (mut out, mut err) = (Vec::new(), Vec::new());
@@ -238,6 +241,7 @@ pub fn run(data: &[u8]) {
         ts,
         nts: usize::from(nts) % 3 + 1,
         table: (flags & 128 != 0).then_some(usize::from(conv / 24) % 3),
+        threads: (nts / 3) % 2 == 1,
     };
     let r = exec(&cfg, input);
     check_output(&cfg, input, &r);
@@ -267,6 +271,19 @@ pub fn run(data: &[u8]) {
             .collect();
         assert_eq!(before.err.lines().collect::<Vec<_>>(), warnings);
     }
+    // One thread or two: the same run.
+    assert_eq!(
+        exec(
+            &Config {
+                threads: !cfg.threads,
+                ..cfg
+            },
+            input
+        ),
+        r,
+        "threads: {}",
+        !cfg.threads
+    );
     // --skip-invalid goes on where the plain run stopped, and counts.
     if cfg.skip && !(r.status == 2 && cfg.table.is_some() && cfg.header) {
         assert_eq!(r.status, 0, "{}", r.err);

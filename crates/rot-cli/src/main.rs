@@ -301,6 +301,10 @@ struct CommonArgs {
     /// Report bad lines on stderr, skip them and go on; print a count at the end.
     #[arg(long)]
     skip_invalid: bool,
+    /// 2: read and parse on a second thread while the first converts and writes; 1: one
+    /// thread.
+    #[arg(long, value_name = "N", default_value = "2", value_parser = clap::value_parser!(u8).range(1..=2))]
+    threads: u8,
     /// Input file; standard input if absent or "-".
     #[arg(value_name = "FILE")]
     file: Option<PathBuf>,
@@ -315,7 +319,7 @@ fn parse_delim(s: &str) -> Result<Delim, String> {
 }
 
 /// An opened input: the reader, its name for messages, its size when it is a regular file.
-type Opened = (Box<dyn BufRead>, String, Option<u64>);
+type Opened = (Box<dyn BufRead + Send>, String, Option<u64>);
 
 /// Opens FILE, or standard input for none or "-".
 fn open(file: &Option<PathBuf>) -> Result<Opened, String> {
@@ -331,7 +335,7 @@ fn open(file: &Option<PathBuf>) -> Result<Opened, String> {
             ))
         }
         _ => Ok((
-            Box::new(BufReader::with_capacity(128 * 1024, io::stdin().lock())),
+            Box::new(BufReader::with_capacity(128 * 1024, io::stdin())),
             "standard input".into(),
             None,
         )),
@@ -437,6 +441,7 @@ fn settings(
         style: NumberStyle {
             precision: common.precision.map(usize::from),
         },
+        threads: common.threads > 1,
     })
 }
 

@@ -18,6 +18,8 @@ pub trait Real:
     + Display
     + std::ops::Neg<Output = Self>
     + zmij::Float
+    + Send
+    + Sync
     + 'static
 {
     /// `"f32"` or `"f64"`, for messages.

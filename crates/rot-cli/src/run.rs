@@ -6,6 +6,7 @@ use std::io::{self, BufRead, Write};
 use std::time::{Duration, Instant};
 
 use std::collections::HashSet;
+use std::sync::mpsc;
 
 use crate::input::{self, Delim, FieldError, Line, LineReader, MAX_LINE};
 use crate::output::{Format, NumberStyle, Output};
@@ -127,6 +128,8 @@ pub struct Settings {
     pub format: Option<Format>,
     /// `--precision`.
     pub style: NumberStyle,
+    /// Read and parse on a second thread while this one converts and writes.
+    pub threads: bool,
 }
 
 impl Settings {
@@ -141,6 +144,7 @@ impl Settings {
             names: None,
             format: None,
             style: NumberStyle::default(),
+            threads: false,
         }
     }
 }
@@ -240,7 +244,7 @@ pub fn run<P, J, R, W, E>(job: &mut J, input: R, stdout: W, stderr: E, settings:
 where
     P: Precision,
     J: Job<P>,
-    R: BufRead,
+    R: BufRead + Send,
     W: Write,
     E: Write,
 {
@@ -342,9 +346,24 @@ struct Pending<F> {
     text_at: Vec<usize>,
     /// Tables: each row's field spans (`nfields` per row), relative to its line.
     spans: Vec<(u32, u32)>,
+    /// Bytes of input read up to the end of the block (for the progress bar).
+    consumed: u64,
 }
 
 impl<F> Pending<F> {
+    /// An empty block for `cap` rows of `arity` numbers.
+    fn new(cap: usize, arity: usize) -> Self {
+        Pending {
+            values: Vec::with_capacity(cap * arity),
+            lines: Vec::with_capacity(cap),
+            starts: Vec::with_capacity(cap * arity),
+            text: Vec::new(),
+            text_at: Vec::new(),
+            spans: Vec::new(),
+            consumed: 0,
+        }
+    }
+
     fn clear(&mut self) {
         self.values.clear();
         self.lines.clear();
@@ -372,31 +391,57 @@ fn without_cr(t: &[u8]) -> &[u8] {
     t.strip_suffix(b"\r").unwrap_or(t)
 }
 
-impl<W: Write, E: Write> Runner<W, E> {
-    /// Reads, parses and buffers rows; converts and writes them a block at a time. Every
-    /// message about a line goes out after the rows before it are converted (and their
-    /// warnings given), so the messages come in line order and a fault loses nothing before it.
-    fn stream<P: Precision, J: Job<P>, R: BufRead>(
-        &mut self,
-        job: &mut J,
+/// A header line's text and field spans.
+type HeaderLine = (Vec<u8>, Vec<(u32, u32)>);
+
+/// What the reading thread hands to the writing one, in line order.
+enum Msg<F> {
+    /// A block of parsed rows.
+    Rows(Pending<F>),
+    /// A bad line: skipped with a warning, or the end of the run.
+    Bad {
+        line: u64,
+        column: usize,
+        msg: String,
+    },
+    /// The end of the run: `error: {0}` (bad input).
+    Fatal(String),
+    /// The end of the run: `error: {0}` (a read failure).
+    ReadFailed(String),
+    /// Lines of numbers with `--header`: the header line was read.
+    PlainHeader,
+    /// A table's layout, from its first line; with its header's text and spans.
+    Table {
+        table: Table,
+        header: Option<HeaderLine>,
+    },
+}
+
+/// The reading side of a run: lines in, parsed rows and messages out.
+struct Reader<'a> {
+    settings: &'a Settings,
+    arity: usize,
+    cap: usize,
+    /// What a line of numbers holds, for messages.
+    describe: String,
+}
+
+impl Reader<'_> {
+    /// Reads every line of `input`, parses it and sends blocks of rows and messages (in
+    /// line order) through `send`, which returns false once the writing side has stopped.
+    /// `spare` gives an empty block to fill.
+    fn produce<F: Real, R: BufRead>(
+        &self,
         input: R,
-        settings: &Settings,
-    ) -> Result<(), Stop> {
-        let arity = job.arity();
-        let (per_row, width) = job.output_shape();
-        let cap = (BLOCK_VALUES / (per_row * width).max(1)).clamp(1, BLOCK_ROWS);
+        send: &mut dyn FnMut(Msg<F>) -> bool,
+        spare: &mut dyn FnMut() -> Pending<F>,
+    ) {
+        let (arity, cap, settings) = (self.arity, self.cap, self.settings);
+        let skip = settings.skip_invalid;
         let mut reader = LineReader::new(input, MAX_LINE);
-        let mut block = Block::new();
-        let mut pending = Pending {
-            values: Vec::with_capacity(cap * arity),
-            lines: Vec::with_capacity(cap),
-            starts: Vec::with_capacity(cap * arity),
-            text: Vec::new(),
-            text_at: Vec::new(),
-            spans: Vec::new(),
-        };
+        let mut pending = spare();
         // At most 18 numbers a row (two matrices).
-        let mut vals = [P::Real::default(); MAX_ARITY];
+        let mut vals = [F::default(); MAX_ARITY];
         assert!(
             arity <= MAX_ARITY,
             "a job reads at most {MAX_ARITY} numbers a row"
@@ -405,45 +450,72 @@ impl<W: Write, E: Write> Runner<W, E> {
         let mut spans: Vec<(u32, u32)> = Vec::new();
         let mut line_no: u64 = 0;
         let mut header_pending = settings.header;
-        loop {
-            if line_no.is_multiple_of(4096) {
-                if let Some(p) = self.progress.as_mut() {
-                    p.draw(&mut self.err, reader.consumed(), self.rows);
+        let mut table: Option<Table> = None;
+        let mut consumed;
+        // Sends the rows so far, then `msg`; false to stop reading.
+        macro_rules! send {
+            ($msg:expr) => {{
+                if !pending.lines.is_empty() {
+                    pending.consumed = consumed;
+                    let full = std::mem::replace(&mut pending, spare());
+                    if !send(Msg::Rows(full)) {
+                        return;
+                    }
                 }
-            }
+                if !send($msg) {
+                    return;
+                }
+            }};
+        }
+        // A bad line: sent; the end of reading unless --skip-invalid.
+        macro_rules! bad {
+            ($line:expr, $column:expr, $msg:expr) => {{
+                // Evaluated before the line's borrow of the reader ends.
+                let (line, column, msg) = ($line, $column, $msg);
+                send!(Msg::Bad { line, column, msg });
+                if !skip {
+                    return;
+                }
+                continue;
+            }};
+        }
+        macro_rules! fatal {
+            ($msg:expr) => {{
+                let msg = $msg;
+                send!(Msg::Fatal(msg));
+                return;
+            }};
+        }
+        loop {
+            // Input read before this line, for the progress bar (the line borrows the reader).
+            consumed = reader.consumed();
             let line = match reader.next_line() {
                 Ok(Some(line)) => line,
-                Ok(None) => return self.convert_block(job, &mut block, &mut pending),
+                Ok(None) => break,
                 Err(e) => {
-                    self.convert_block(job, &mut block, &mut pending)?;
-                    self.diag(format_args!("error: reading {}: {e}", settings.input_name));
-                    return Err(Stop::Io);
+                    let msg = format!("reading {}: {e}", settings.input_name);
+                    send!(Msg::ReadFailed(msg));
+                    return;
                 }
             };
             line_no += 1;
             let text = match line {
                 Line::Text(t) => t,
                 Line::TooLong(len) => {
-                    self.convert_block(job, &mut block, &mut pending)?;
-                    let msg = format_args!(
+                    let msg = format!(
                         "line is {len} bytes long, more than the limit of {MAX_LINE} bytes (1 MiB)"
                     );
-                    if settings.table.is_some() && self.table.is_none() && header_pending {
+                    if settings.table.is_some() && table.is_none() && header_pending {
                         // A table's header sets up its shape: nothing to skip to.
-                        self.diag(format_args!("error: line {line_no}, column 1: {msg}"));
-                        return Err(Stop::BadInput);
+                        fatal!(format!("line {line_no}, column 1: {msg}"));
                     }
                     if header_pending {
                         // Lines of numbers: the header is not read, only skipped.
                         header_pending = false;
-                        let names = self.names.clone();
-                        if !self.out.is_json() {
-                            self.write_text_row(&names)?;
-                        }
+                        send!(Msg::PlainHeader);
                         continue;
                     }
-                    self.bad(line_no, 1, msg)?;
-                    continue;
+                    bad!(line_no, 1, msg);
                 }
             };
             let text = if line_no == 1 {
@@ -454,10 +526,7 @@ impl<W: Write, E: Write> Runner<W, E> {
             let Some(ts) = &settings.table else {
                 if header_pending {
                     header_pending = false;
-                    if !self.out.is_json() {
-                        let names = self.names.clone();
-                        self.write_text_row(&names)?;
-                    }
+                    send!(Msg::PlainHeader);
                     continue;
                 }
                 // Lines of numbers.
@@ -473,15 +542,16 @@ impl<W: Write, E: Write> Runner<W, E> {
                         // Lines are at most MAX_LINE (1 MiB) long: offsets fit.
                         pending.starts.extend(starts.iter().map(|&s| s as u32));
                         if pending.lines.len() == cap {
-                            self.convert_block(job, &mut block, &mut pending)?;
+                            pending.consumed = consumed;
+                            let full = std::mem::replace(&mut pending, spare());
+                            if !send(Msg::Rows(full)) {
+                                return;
+                            }
                         }
                     }
                     Err(e) => {
-                        let (pos, msg) =
-                            describe_field_error::<P::Real>(&e, body, || job.describe());
-                        let column = input::column(text, pos);
-                        self.convert_block(job, &mut block, &mut pending)?;
-                        self.bad(line_no, column, format_args!("{msg}"))?;
+                        let (pos, msg) = describe_field_error::<F>(&e, body, &self.describe);
+                        bad!(line_no, input::column(text, pos), msg);
                     }
                 }
                 continue;
@@ -491,7 +561,7 @@ impl<W: Write, E: Write> Runner<W, E> {
             if text.iter().all(|&b| b == b' ' || b == b'\t') {
                 continue;
             }
-            if self.table.is_none() {
+            if table.is_none() {
                 let delim = ts.delimiter.unwrap_or_else(|| Delim::detect(text));
                 spans.clear();
                 if let Err(e) = input::split_fields(text, delim, &mut spans) {
@@ -499,24 +569,17 @@ impl<W: Write, E: Write> Runner<W, E> {
                     let column = input::column(text, pos);
                     if header_pending {
                         // The header is the table's shape: nothing to skip to.
-                        self.diag(format_args!(
-                            "error: line {line_no}, column {column}: {msg}"
-                        ));
-                        return Err(Stop::BadInput);
+                        fatal!(format!("line {line_no}, column {column}: {msg}"));
                     }
-                    self.bad(line_no, column, format_args!("{msg}"))?;
-                    continue;
+                    bad!(line_no, column, msg);
                 }
                 let names = if header_pending {
                     match table::header_names(text, &spans) {
                         Ok(n) => Some(n),
-                        Err((pos, msg)) => {
-                            self.diag(format_args!(
-                                "error: line {line_no}, column {}: {msg}",
-                                input::column(text, pos)
-                            ));
-                            return Err(Stop::BadInput);
-                        }
+                        Err((pos, msg)) => fatal!(format!(
+                            "line {line_no}, column {}: {msg}",
+                            input::column(text, pos)
+                        )),
                     }
                 } else {
                     None
@@ -528,86 +591,58 @@ impl<W: Write, E: Write> Runner<W, E> {
                 };
                 let t = match layout(ts, delim, spans.len(), names, &found_in) {
                     Ok(t) => t,
-                    Err(msg) if !header_pending && self.skip_invalid => {
-                        // A first line that does not fit the columns: the next may.
-                        self.bad(line_no, 1, format_args!("{msg}"))?;
-                        continue;
-                    }
-                    Err(msg) => {
-                        self.diag(format_args!("error: {msg}"));
-                        return Err(Stop::BadInput);
-                    }
+                    // A first line that does not fit the columns: the next may.
+                    Err(msg) if !header_pending && skip => bad!(line_no, 1, msg),
+                    Err(msg) => fatal!(msg),
                 };
+                table = Some(t.clone());
+                let header = header_pending.then(|| (text.to_vec(), spans.clone()));
+                send!(Msg::Table { table: t, header });
                 if header_pending {
                     header_pending = false;
-                    self.out.set_table(delim, settings.format);
-                    let r = if job.reduces() {
-                        let mut names = Vec::new();
-                        if let Some(g) = t.group {
-                            names.push(t.name(g));
-                        }
-                        names.extend(self.names.iter().cloned());
-                        self.out.text_row(&names)
-                    } else {
-                        self.out.table_header(text, &spans, &t, &self.names)
-                    };
-                    self.table = Some(t);
-                    if let Err(e) = r {
-                        return Err(self.write_failed(e));
-                    }
                     continue;
                 }
-                self.out.set_table(delim, settings.format);
-                self.table = Some(t);
             }
-            let Some(t) = &self.table else { continue };
+            let Some(t) = &table else { continue };
             spans.clear();
             if let Err(e) = input::split_fields(text, t.delim, &mut spans) {
                 let (pos, msg) = e.describe();
-                self.convert_block(job, &mut block, &mut pending)?;
-                self.bad(line_no, input::column(text, pos), format_args!("{msg}"))?;
-                continue;
+                bad!(line_no, input::column(text, pos), msg);
             }
             if spans.len() != t.nfields {
-                let (pos, found) = (
-                    if spans.len() > t.nfields {
-                        spans[t.nfields].0 as usize
-                    } else {
-                        text.len()
-                    },
-                    spans.len(),
-                );
+                let pos = if spans.len() > t.nfields {
+                    spans[t.nfields].0 as usize
+                } else {
+                    text.len()
+                };
                 let msg = format!(
-                    "expected {} fields (as {}), found {found}",
+                    "expected {} fields (as {}), found {}",
                     t.nfields,
                     if t.names.is_some() {
                         "the header has"
                     } else {
                         "the first line has"
-                    }
+                    },
+                    spans.len()
                 );
-                self.convert_block(job, &mut block, &mut pending)?;
-                self.bad(line_no, input::column(text, pos), format_args!("{msg}"))?;
-                continue;
+                bad!(line_no, input::column(text, pos), msg);
             }
             let mut failed = None;
             for (k, &f) in t.selected.iter().enumerate() {
                 let (field, pos) = input::number_text(text, spans[f]);
-                match input::parse_number::<P::Real>(field, pos) {
+                match input::parse_number::<F>(field, pos) {
                     Ok(v) => {
                         vals[k] = v;
                         starts[k] = pos;
                     }
                     Err(e) => {
-                        failed = Some(describe_field_error::<P::Real>(&e, text, || job.describe()));
+                        failed = Some(describe_field_error::<F>(&e, text, &self.describe));
                         break;
                     }
                 }
             }
             if let Some((pos, msg)) = failed {
-                self.convert_block(job, &mut block, &mut pending)?;
-                self.bad(line_no, input::column(text, pos), format_args!("{msg}"))?;
-                continue;
+                bad!(line_no, input::column(text, pos), msg);
             }
             for &v in &vals[..arity] {
                 pending.values.push(v);
@@ -618,9 +653,159 @@ impl<W: Write, E: Write> Runner<W, E> {
             pending.text.extend_from_slice(text);
             pending.spans.extend_from_slice(&spans);
             if pending.lines.len() == cap || pending.text.len() >= BLOCK_BYTES {
-                self.convert_block(job, &mut block, &mut pending)?;
+                pending.consumed = consumed;
+                let full = std::mem::replace(&mut pending, spare());
+                if !send(Msg::Rows(full)) {
+                    return;
+                }
             }
         }
+        if !pending.lines.is_empty() {
+            pending.consumed = reader.consumed();
+            send(Msg::Rows(pending));
+        }
+    }
+}
+
+impl<W: Write, E: Write> Runner<W, E> {
+    /// Takes one message of the reading side: converts and writes a block of rows (faults
+    /// reported, gimbal locks warned, in line order), or reports a bad line, or sets up the
+    /// table. `Err` ends the run.
+    fn take<P: Precision, J: Job<P>>(
+        &mut self,
+        job: &mut J,
+        msg: Msg<P::Real>,
+        block: &mut Block<P::Real>,
+        settings: &Settings,
+    ) -> Result<Option<Pending<P::Real>>, Stop> {
+        match msg {
+            Msg::Rows(mut p) => {
+                if let Some(pr) = self.progress.as_mut() {
+                    pr.draw(&mut self.err, p.consumed, self.rows);
+                }
+                self.convert_block(job, block, &mut p)?;
+                Ok(Some(p))
+            }
+            Msg::Bad { line, column, msg } => {
+                self.bad(line, column, format_args!("{msg}"))?;
+                Ok(None)
+            }
+            Msg::Fatal(msg) => {
+                if let Err(e) = self.out.flush() {
+                    return Err(self.write_failed(e));
+                }
+                self.diag(format_args!("error: {msg}"));
+                Err(Stop::BadInput)
+            }
+            Msg::ReadFailed(msg) => {
+                if let Err(e) = self.out.flush() {
+                    return Err(self.write_failed(e));
+                }
+                self.diag(format_args!("error: {msg}"));
+                Err(Stop::Io)
+            }
+            Msg::PlainHeader => {
+                if !self.out.is_json() {
+                    let names = self.names.clone();
+                    self.write_text_row(&names)?;
+                }
+                Ok(None)
+            }
+            Msg::Table { table, header } => {
+                self.out.set_table(table.delim, settings.format);
+                if let Some((text, spans)) = header {
+                    let r = if job.reduces() {
+                        let mut names = Vec::new();
+                        if let Some(g) = table.group {
+                            names.push(table.name(g));
+                        }
+                        names.extend(self.names.iter().cloned());
+                        self.out.text_row(&names)
+                    } else {
+                        self.out.table_header(&text, &spans, &table, &self.names)
+                    };
+                    if let Err(e) = r {
+                        return Err(self.write_failed(e));
+                    }
+                }
+                self.table = Some(table);
+                Ok(None)
+            }
+        }
+    }
+
+    /// Reads `input` on a second thread (lines, fields, numbers) while this one converts
+    /// and writes, blocks of rows passing between them in line order; or all on this
+    /// thread for small inputs.
+    fn stream<P: Precision, J: Job<P>, R: BufRead + Send>(
+        &mut self,
+        job: &mut J,
+        input: R,
+        settings: &Settings,
+    ) -> Result<(), Stop> {
+        let arity = job.arity();
+        let (per_row, width) = job.output_shape();
+        let cap = (BLOCK_VALUES / (per_row * width).max(1)).clamp(1, BLOCK_ROWS);
+        let reader = Reader {
+            settings,
+            arity,
+            cap,
+            describe: job.describe(),
+        };
+        let new_block = || Pending::new(cap, arity);
+        let mut block = Block::new();
+        if !settings.threads {
+            // One pool of emptied blocks for both closures.
+            let pool = std::cell::RefCell::new(Vec::<Pending<P::Real>>::new());
+            let mut result = Ok(());
+            let mut send = |m: Msg<P::Real>| match self.take(job, m, &mut block, settings) {
+                Ok(Some(mut p)) => {
+                    p.clear();
+                    pool.borrow_mut().push(p);
+                    true
+                }
+                Ok(None) => true,
+                Err(e) => {
+                    result = Err(e);
+                    false
+                }
+            };
+            let mut spare = || pool.borrow_mut().pop().unwrap_or_else(new_block);
+            reader.produce(input, &mut send, &mut spare);
+            return result;
+        }
+        std::thread::scope(|scope| {
+            // At most 2 blocks wait between the two sides: memory stays bounded (a block
+            // is being filled, 2 wait, one is converted).
+            let (tx, rx) = mpsc::sync_channel::<Msg<P::Real>>(2);
+            let (back, spares) = mpsc::channel::<Pending<P::Real>>();
+            let reading = scope.spawn(move || {
+                let mut send = |m| tx.send(m).is_ok();
+                let mut spare = || spares.try_recv().unwrap_or_else(|_| new_block());
+                reader.produce(input, &mut send, &mut spare);
+            });
+            let mut result = Ok(());
+            for msg in rx.iter() {
+                match self.take(job, msg, &mut block, settings) {
+                    Ok(Some(mut p)) => {
+                        p.clear();
+                        let _ = back.send(p);
+                    }
+                    Ok(None) => {}
+                    Err(e) => {
+                        result = Err(e);
+                        break;
+                    }
+                }
+            }
+            // The reading side stops at its next send.
+            drop(rx);
+            if reading.join().is_err() {
+                // A panic on the reading side: said by the panic hook already.
+                result = Err(Stop::Io);
+            }
+            result
+        })
     }
 
     /// Writes a text row (a header).
@@ -892,11 +1077,7 @@ fn layout(
 }
 
 /// The byte offset and message for a tokenizer error.
-fn describe_field_error<F: Real>(
-    e: &FieldError,
-    line: &[u8],
-    what: impl FnOnce() -> String,
-) -> (usize, String) {
+fn describe_field_error<F: Real>(e: &FieldError, line: &[u8], what: &str) -> (usize, String) {
     let field = |pos: usize, len: usize| input::quote(&line[pos..pos + len]);
     match *e {
         FieldError::NotANumber { pos, len } => {
@@ -911,7 +1092,7 @@ fn describe_field_error<F: Real>(
         ),
         FieldError::Empty { pos } => (pos, "empty field (a number is missing)".to_string()),
         FieldError::TooMany { pos, found } | FieldError::TooFew { pos, found } => {
-            (pos, format!("expected {}, found {found}", what()))
+            (pos, format!("expected {what}, found {found}"))
         }
     }
 }

@@ -97,58 +97,71 @@ fn peak_rss_kib(pid: u32) -> Option<u64> {
 #[test]
 fn two_million_lines_stream_through_a_pipe_in_flat_memory() {
     let n = 2_000_000;
-    let (count, hwm) = stream(
-        n,
-        &["convert", "--from", "quat-xyzw", "--to", "quat-wxyz"],
-        4,
-    );
-    assert_eq!(count, n, "one output line per input line");
-    if let Some(kib) = hwm {
-        eprintln!("peak RSS for {n} lines: {kib} KiB");
-        assert!(kib < 8 * 1024, "peak RSS {kib} KiB (measured 4.1 MiB)");
+    for threads in ["1", "2"] {
+        let (count, hwm) = stream(
+            n,
+            &[
+                "convert",
+                "--from",
+                "quat-xyzw",
+                "--to",
+                "quat-wxyz",
+                "--threads",
+                threads,
+            ],
+            4,
+        );
+        assert_eq!(count, n, "one output line per input line");
+        if let Some(kib) = hwm {
+            eprintln!("peak RSS for {n} lines, {threads} thread(s): {kib} KiB");
+            assert!(kib < 8 * 1024, "peak RSS {kib} KiB (measured 4.1-4.8 MiB)");
+        }
     }
 }
 
 #[test]
 fn a_table_with_pass_through_and_a_grouped_mean_stream_in_flat_memory() {
+    // Flat: ten times the lines, the same peak (blocks in flight between the reading and the
+    // writing thread are bounded; measured 5.7 MiB in release, 8.6 MiB in debug builds).
+    let table = [
+        "convert",
+        "--columns",
+        "2-5",
+        "--from",
+        "quat-xyzw",
+        "--to",
+        "ypr",
+    ];
+    let mean = [
+        "mean",
+        "--columns",
+        "2-5",
+        "--from",
+        "quat-xyzw",
+        "--group-by",
+        "1",
+    ];
+    let (count, small) = stream_with(100_000, &table, 5, table_line);
+    assert_eq!(count, 100_000);
     let n = 1_000_000;
-    let (count, hwm) = stream_with(
-        n,
-        &[
-            "convert",
-            "--columns",
-            "2-5",
-            "--from",
-            "quat-xyzw",
-            "--to",
-            "ypr",
-        ],
-        5,
-        table_line,
-    );
+    let (count, big) = stream_with(n, &table, 5, table_line);
     assert_eq!(count, n);
-    if let Some(kib) = hwm {
-        eprintln!("peak RSS for a table of {n} lines: {kib} KiB");
-        assert!(kib < 8 * 1024, "peak RSS {kib} KiB");
-    }
-    let (count, hwm) = stream_with(
-        n,
-        &[
-            "mean",
-            "--columns",
-            "2-5",
-            "--from",
-            "quat-xyzw",
-            "--group-by",
-            "1",
-        ],
-        5,
-        grouped_line,
-    );
+    let (count, grouped) = stream_with(n, &mean, 5, grouped_line);
     assert_eq!(count, n / 1000, "one row per group");
-    if let Some(kib) = hwm {
-        eprintln!("peak RSS for the mean of {} groups: {kib} KiB", n / 1000);
-        assert!(kib < 8 * 1024, "peak RSS {kib} KiB");
+    if let (Some(small), Some(big), Some(grouped)) = (small, big, grouped) {
+        eprintln!(
+            "peak RSS: table of 100 000 lines {small} KiB, of {n} lines {big} KiB; mean of \
+             {} groups {grouped} KiB",
+            n / 1000
+        );
+        assert!(
+            big < small + 1024,
+            "peak RSS grows with the input: {small} -> {big} KiB"
+        );
+        assert!(
+            big < 12 * 1024 && grouped < 12 * 1024,
+            "{big} {grouped} KiB"
+        );
     }
 }
 
