@@ -412,3 +412,42 @@ fn mean_refuses_a_group_that_comes_back_and_bad_weights() {
         (0, "", "")
     );
 }
+
+#[test]
+fn f32_compose_inverse_apply_and_angle_match_scipy_to_single_precision() {
+    let ops = data("ops.csv");
+    let pairs = cut(&ops, &[0..8]);
+    let f32_run = |args: &[&str], input: &str| {
+        let mut a = args.to_vec();
+        a.push("--f32");
+        parse_rows(&rot_ok(&a, input))
+    };
+    let w = worst(
+        &f32_run(&["compose", "--from", "quat-xyzw"], &pairs),
+        &expected(0..4),
+        quat_diff,
+    );
+    eprintln!("--f32 compose: worst {w:e}");
+    assert!(w <= 1e-7, "{w:e}"); // measured 6.2e-8
+    let w = worst(
+        &f32_run(&["inverse", "--from", "quat-xyzw"], &cut(&ops, &[0..4])),
+        &expected(4..8),
+        quat_diff,
+    );
+    eprintln!("--f32 inverse: worst {w:e}");
+    assert!(w <= 6e-8, "{w:e}"); // measured 5.0e-8 (the inputs rounded to f32)
+    let got = f32_run(
+        &["apply", "--from", "quat-xyzw"],
+        &cut(&ops, &[8..11, 0..4]),
+    );
+    let w = worst(&got, &expected(8..11), |g, w| {
+        max_diff(g, w) / w.iter().map(|x| x * x).sum::<f64>().sqrt()
+    });
+    eprintln!("--f32 apply: worst {w:e} of |v|");
+    assert!(w <= 2.5e-7, "{w:e}"); // measured 1.9e-7
+    let got = f32_run(&["angle", "--from", "quat-xyzw"], &pairs);
+    let w = worst(&got, &expected(11..12), max_diff);
+    eprintln!("--f32 angle: worst {w:e} rad");
+    // Measured 1.7e-7: the quaternions' rounding to f32 moves the angle by up to about 2 ε.
+    assert!(w <= 2.5e-7, "{w:e}");
+}
