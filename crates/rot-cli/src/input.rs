@@ -1,4 +1,5 @@
-//! Reading input: a line reader with bounded memory and the number tokenizer.
+//! Reading input: a line reader with bounded memory, the number tokenizer of plain lines, and
+//! the RFC 4180 field splitter of tables (with delimiter detection).
 
 use std::io::{self, BufRead};
 

@@ -1,6 +1,9 @@
-//! The streaming loop shared by every subcommand: read lines, parse their numbers into a block,
-//! hand the block to a [`Job`] (which converts it with `rot_core::batch`), write its rows;
-//! report bad lines with their line and column, in line order.
+//! The streaming loop shared by every subcommand. A reading side (on a second thread unless
+//! `threads` is off) reads lines, splits a table's fields and parses the numbers into blocks
+//! of rows; the writing side hands each block to a [`Job`] (which converts it with
+//! `rot_core::batch`) and writes its rows, the pass-through fields of a table in place, or
+//! folds them into groups (`mean`). Bad lines are reported with their line and column, in
+//! line order, after every row before them is written.
 
 use std::io::{self, BufRead, Write};
 use std::time::{Duration, Instant};
