@@ -553,3 +553,47 @@ fn f32_tables_read_the_same_columns() {
     eprintln!("flight log --f32: worst {w:e} degrees");
     assert!(w <= 2e-5, "{w:e}"); // measured 1.4e-5 (2.5e-7 rad)
 }
+
+#[test]
+fn slerp_and_inverse_read_tables_too() {
+    // slerp: one output row per t, each with the pass-through fields.
+    let out = rot_ok(
+        &[
+            "slerp",
+            "--header",
+            "--t",
+            "0,1",
+            "--columns",
+            "a1..b4",
+            "--quat-order",
+            "wxyz",
+        ],
+        "t,a1,a2,a3,a4,b1,b2,b3,b4,note\n5,1,0,0,0,0,0,0,1,\"x, y\"\n",
+    );
+    assert_eq!(
+        out,
+        "t,qw,qx,qy,qz,note\n5,1.0,0.0,0.0,0.0,\"x, y\"\n5,0.0,0.0,0.0,1.0,\"x, y\"\n"
+    );
+    let out = rot_ok(
+        &["inverse", "--columns", "2-5", "--from", "quat-xyzw"],
+        "a,0,0,0.6,0.8,b\n",
+    );
+    assert_eq!(out, "a,0.0,0.0,-0.6,0.8,b\n");
+    let r = rot(
+        &[
+            "mean",
+            "--columns",
+            "1-4",
+            "--from",
+            "quat-xyzw",
+            "--group-by",
+            "4",
+        ],
+        b"0,0,0,1\n",
+    );
+    assert_eq!(r.status, 2);
+    assert_eq!(
+        r.stderr,
+        "error: column 4 is both read as a number and the group\n"
+    );
+}
