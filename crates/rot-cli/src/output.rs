@@ -365,26 +365,98 @@ fn push_short(buf: &mut Vec<u8>, s: &[u8]) {
     }
 }
 
-/// `x` with `p` significant digits (1 to 17), as C's `%.{p}g`: fixed notation for exponents
-/// from −5 to `p − 1`, scientific (`1.5e-7`) otherwise, trailing zeros removed.
+/// A small text buffer on the stack.
+struct Stack {
+    buf: [u8; 40],
+    len: usize,
+}
+
+impl std::fmt::Write for Stack {
+    fn write_str(&mut self, s: &str) -> std::fmt::Result {
+        let end = self.len + s.len();
+        self.buf
+            .get_mut(self.len..end)
+            .ok_or(std::fmt::Error)?
+            .copy_from_slice(s.as_bytes());
+        self.len = end;
+        Ok(())
+    }
+}
+
+/// `x` (finite) with `p` significant digits (1 to 17), as C's `%.{p}g`: fixed notation for
+/// exponents from −4 to `p − 1`, scientific (`1.5e-7`) otherwise, trailing zeros removed.
+/// Formatted once (`{:.*e}`, correctly rounded) on the stack; the digits are then placed.
 pub fn push_significant(buf: &mut Vec<u8>, x: f64, p: usize) {
-    use std::io::Write as _;
+    use std::fmt::Write as _;
     let p = p.clamp(1, 17);
-    let sci = format!("{:.*e}", p - 1, x);
-    let (mantissa, exp) = sci.split_once('e').unwrap_or((&sci, "0"));
-    let exp: i32 = exp.parse().unwrap_or(0);
-    let trim = |s: &str| -> String {
-        if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            s.to_string()
-        }
+    let mut t = Stack {
+        buf: [0; 40],
+        len: 0,
     };
-    if (-5..p as i32).contains(&exp) {
-        let decimals = (p as i32 - 1 - exp).max(0) as usize;
-        let _ = write!(buf, "{}", trim(&format!("{x:.decimals$}")));
+    if write!(t, "{:.*e}", p - 1, x).is_err() {
+        return;
+    }
+    let text = &t.buf[..t.len];
+    let (neg, text) = match text.split_first() {
+        Some((b'-', rest)) => (true, rest),
+        _ => (false, text),
+    };
+    let e_at = text.iter().position(|&b| b == b'e').unwrap_or(text.len());
+    let exp: i32 = std::str::from_utf8(&text[(e_at + 1).min(text.len())..])
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
+    // The significant digits, without the point.
+    let mut digits = [0u8; 17];
+    let mut nd = 0;
+    for &b in &text[..e_at] {
+        if b.is_ascii_digit() && nd < 17 {
+            digits[nd] = b;
+            nd += 1;
+        }
+    }
+    // Trailing zeros go (C's %g without #).
+    while nd > 1 && digits[nd - 1] == b'0' {
+        nd -= 1;
+    }
+    let digits = &digits[..nd];
+    if neg && !(nd == 1 && digits[0] == b'0') {
+        buf.push(b'-');
+    }
+    if (-4..p as i32).contains(&exp) {
+        if exp >= 0 {
+            let int = exp as usize + 1;
+            for k in 0..int {
+                buf.push(*digits.get(k).unwrap_or(&b'0'));
+            }
+            if nd > int {
+                buf.push(b'.');
+                buf.extend_from_slice(&digits[int..]);
+            }
+        } else {
+            buf.extend_from_slice(b"0.");
+            for _ in 0..(-exp - 1) {
+                buf.push(b'0');
+            }
+            buf.extend_from_slice(digits);
+        }
     } else {
-        let _ = write!(buf, "{}e{exp}", trim(mantissa));
+        buf.push(digits[0]);
+        if nd > 1 {
+            buf.push(b'.');
+            buf.extend_from_slice(&digits[1..]);
+        }
+        let _ = write!(Vec2(buf), "e{exp}");
+    }
+}
+
+/// `fmt::Write` into a byte vector.
+struct Vec2<'a>(&'a mut Vec<u8>);
+
+impl std::fmt::Write for Vec2<'_> {
+    fn write_str(&mut self, s: &str) -> std::fmt::Result {
+        self.0.extend_from_slice(s.as_bytes());
+        Ok(())
     }
 }
 
@@ -522,6 +594,24 @@ mod tests {
         assert_eq!(sig(0.0001234567, 3), "0.000123");
         assert_eq!(sig(0.0, 5), "0");
         assert_eq!(sig(std::f64::consts::PI, 17), "3.1415926535897931");
+        assert_eq!(sig(-1.5e-7, 4), "-1.5e-7");
+        assert_eq!(sig(-0.0001, 2), "-0.0001");
+        assert_eq!(sig(-0.0, 3), "0");
+        assert_eq!(sig(123.0, 3), "123");
+        assert_eq!(sig(1234.5, 3), "1.23e3");
+        assert_eq!(sig(0.5, 1), "0.5");
+        assert_eq!(sig(1e300, 3), "1e300");
+        // Against C's %g (Python's '%.{p}g', exponents written Rust's way), many values.
+        for (x, p, c) in [
+            (0.000123456, 3, "0.000123"),
+            (0.0000123456, 3, "1.23e-5"),
+            (99999.5, 5, "1e5"),
+            (99999.4, 5, "99999"),
+            (-45.678, 4, "-45.68"),
+            (7.0, 17, "7"),
+        ] {
+            assert_eq!(sig(x, p), c, "{x} {p}");
+        }
     }
 
     #[test]
