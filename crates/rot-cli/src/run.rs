@@ -1,12 +1,20 @@
-//! The streaming loop shared by every subcommand: read lines, parse their numbers into a block,
-//! hand the block to a [`Job`] (which converts it with `rot_core::batch`), write its rows;
-//! report bad lines with their line and column, in line order.
+//! The streaming loop shared by every subcommand. A reading side (on a second thread unless
+//! `threads` is off) reads lines, splits a table's fields and parses the numbers into blocks
+//! of rows; the writing side hands each block to a [`Job`] (which converts it with
+//! `rot_core::batch`) and writes its rows, the pass-through fields of a table in place, or
+//! folds them into groups (`mean`). Bad lines are reported with their line and column, in
+//! line order, after every row before them is written.
 
 use std::io::{self, BufRead, Write};
 use std::time::{Duration, Instant};
 
-use crate::input::{self, FieldError, Line, LineReader, MAX_LINE};
+use std::collections::HashSet;
+use std::sync::mpsc;
+
+use crate::input::{self, Delim, FieldError, Line, LineReader, MAX_LINE};
+use crate::output::{Format, NumberStyle, Output};
 use crate::precision::{Precision, Real};
+use crate::table::{self, ColumnSpec, Table};
 
 /// Exit status for bad input (and usage errors, as clap uses).
 pub const EXIT_BAD_INPUT: u8 = 2;
@@ -53,10 +61,11 @@ impl<F: Real> Block<F> {
         }
     }
 
-    /// Empties the results and sizes `values` (`values_per_row` each) and `locked` for `rows`
-    /// rows (all false).
+    /// Empties the results and sizes `values` (`values_per_row` each, contents unspecified)
+    /// and `locked` for `rows` rows (all false).
     pub fn reset(&mut self, rows: usize, values_per_row: usize) {
-        self.values.clear();
+        // The job writes every value of the rows not at fault (the others are not read):
+        // old values need no clearing.
         self.values.resize(rows * values_per_row, F::default());
         self.locked.clear();
         self.locked.resize(rows, false);
@@ -84,55 +93,29 @@ pub trait Job<P: Precision> {
     fn describe(&self) -> String;
     /// How many output rows one input row gives, and how many numbers each holds.
     fn output_shape(&self) -> (usize, usize);
+    /// The names of an output row's numbers (a header's, JSON's keys).
+    fn output_names(&self) -> Vec<String>;
     /// Converts the rows of `input` (`arity` finite numbers each, one row after the other):
     /// fills `block` (after [`Block::reset`] for as many rows) with their output numbers,
     /// gimbal-lock flags and faults. A row's result does not depend on the other rows of the
     /// block.
     fn convert(&mut self, input: &[P::Real], block: &mut Block<P::Real>);
-}
-
-/// Buffered output of comma-separated rows in shortest round-trip text.
-pub struct Output<W: Write> {
-    w: io::BufWriter<W>,
-    line: Vec<u8>,
-    fmt: zmij::Buffer,
-}
-
-impl<W: Write> Output<W> {
-    /// Output to `w`, buffered.
-    pub fn new(w: W) -> Self {
-        Output {
-            w: io::BufWriter::with_capacity(64 * 1024, w),
-            line: Vec::with_capacity(256),
-            fmt: zmij::Buffer::new(),
-        }
+    /// True for a job that reduces groups of rows to one (`mean`): each converted row is
+    /// given to [`Job::fold`] instead of written, and [`Job::emit`] gives a group's result.
+    fn reduces(&self) -> bool {
+        false
     }
-
-    /// Writes one row: the numbers separated by commas, then `\n`. The numbers are finite;
-    /// a negative zero is written as `0.0`.
-    #[inline]
-    pub fn row<F: Real>(&mut self, values: &[F]) -> io::Result<()> {
-        self.line.clear();
-        for (i, &v) in values.iter().enumerate() {
-            if i > 0 {
-                self.line.push(b',');
-            }
-            let text = self.fmt.format_finite(v.without_negative_zero());
-            self.line.extend_from_slice(text.as_bytes());
-        }
-        self.line.push(b'\n');
-        self.w.write_all(&self.line)
-    }
-
-    /// Flushes everything written so far.
-    pub fn flush(&mut self) -> io::Result<()> {
-        self.w.flush()
+    /// Adds a converted row (its output numbers) to the current group.
+    fn fold(&mut self, _row: &[P::Real]) {}
+    /// The current group's output row and its gimbal-lock flag; starts a new group.
+    fn emit(&mut self) -> Result<(&[P::Real], bool), String> {
+        Err("this command does not reduce rows".into())
     }
 }
 
 /// How a run is set up.
 pub struct Settings {
-    /// Skip the first line.
+    /// The first line holds names: read them, write a header.
     pub header: bool,
     /// Report bad lines, skip them, go on.
     pub skip_invalid: bool,
@@ -140,6 +123,55 @@ pub struct Settings {
     pub progress_total: Option<u64>,
     /// Where the input comes from, for messages.
     pub input_name: String,
+    /// Read lines as tables (`--columns`, `--delimiter`); `None`: lines of numbers only.
+    pub table: Option<TableSettings>,
+    /// `--names`: the output's names instead of the job's.
+    pub names: Option<Vec<String>>,
+    /// `--format`; `None`: CSV (a table keeps its delimiter).
+    pub format: Option<Format>,
+    /// `--precision`.
+    pub style: NumberStyle,
+    /// Read and parse on a second thread while this one converts and writes.
+    pub threads: bool,
+}
+
+impl Settings {
+    /// Lines of numbers, comma-separated output, shortest round-trip text.
+    pub fn plain(input_name: &str) -> Settings {
+        Settings {
+            header: false,
+            skip_invalid: false,
+            progress_total: None,
+            input_name: input_name.into(),
+            table: None,
+            names: None,
+            format: None,
+            style: NumberStyle::default(),
+            threads: false,
+        }
+    }
+}
+
+/// One set of columns a job reads (a rotation, a vector, a weight).
+pub struct ColumnSet {
+    /// Which columns.
+    pub spec: ColumnSpec,
+    /// How many numbers the set holds.
+    pub count: usize,
+    /// What they are, for messages: `"quat-xyzw (x, y, z, w)"`.
+    pub what: String,
+}
+
+/// How a table is read.
+pub struct TableSettings {
+    /// The job's column sets, in the order of its numbers.
+    pub sets: Vec<ColumnSet>,
+    /// The set whose first column receives the output.
+    pub out_set: usize,
+    /// `--delimiter`; `None`: detected on the first line.
+    pub delimiter: Option<Delim>,
+    /// `rot mean --group-by`: the column whose value groups contiguous lines.
+    pub group_by: Option<ColumnSpec>,
 }
 
 /// The progress bar: redrawn at most every 150 ms, erased at the end.
@@ -215,19 +247,29 @@ pub fn run<P, J, R, W, E>(job: &mut J, input: R, stdout: W, stderr: E, settings:
 where
     P: Precision,
     J: Job<P>,
-    R: BufRead,
+    R: BufRead + Send,
     W: Write,
     E: Write,
 {
+    let sep = match settings.format {
+        None | Some(Format::Csv) => Some(b','),
+        Some(Format::Tsv) => Some(b'\t'),
+        Some(Format::Jsonl) => None,
+    };
     let mut runner = Runner {
-        out: Output::new(stdout),
+        out: Output::with(stdout, sep, settings.style),
         err: io::BufWriter::new(stderr),
         progress: settings.progress_total.map(Progress::new),
         skip_invalid: settings.skip_invalid,
         skipped: 0,
         rows: 0,
+        names: settings.names.clone().unwrap_or_else(|| job.output_names()),
+        table: None,
+        group: Group::default(),
     };
-    let result = runner.stream::<P, J, R>(job, input, settings);
+    let result = runner
+        .stream::<P, J, R>(job, input, settings)
+        .and_then(|()| runner.end_group(job));
     let flushed = runner.out.flush();
     if let Some(p) = runner.progress.as_mut() {
         p.clear(&mut runner.err);
@@ -257,6 +299,19 @@ where
     status
 }
 
+/// The group `rot mean` is folding.
+#[derive(Default)]
+struct Group {
+    /// Rows folded into it.
+    open: bool,
+    /// Its key's raw text (`--group-by`).
+    key: Vec<u8>,
+    /// Its last line.
+    last_line: u64,
+    /// The keys of the groups already written, to refuse one that comes back.
+    seen: HashSet<Vec<u8>>,
+}
+
 struct Runner<W: Write, E: Write> {
     out: Output<W>,
     err: io::BufWriter<E>,
@@ -264,6 +319,11 @@ struct Runner<W: Write, E: Write> {
     skip_invalid: bool,
     skipped: u64,
     rows: u64,
+    /// The output's names.
+    names: Vec<String>,
+    /// The table's layout, once its first line is read.
+    table: Option<Table>,
+    group: Group,
 }
 
 /// Rows per block at most.
@@ -271,6 +331,10 @@ const BLOCK_ROWS: usize = 2048;
 /// Output numbers per block at most: fewer rows when one row gives many numbers (`slerp`
 /// with many `t`), so memory stays bounded.
 const BLOCK_VALUES: usize = 1 << 15;
+/// Numbers a row holds at most (`compose` of two matrices).
+pub const MAX_ARITY: usize = 18;
+/// Bytes of table lines held per block at most.
+const BLOCK_BYTES: usize = 1 << 20;
 
 /// Parsed rows waiting for their block to be converted.
 struct Pending<F> {
@@ -278,23 +342,405 @@ struct Pending<F> {
     values: Vec<F>,
     /// Each row's line number.
     lines: Vec<u64>,
-    /// Each row's fields' byte offsets in its line (`arity` per row).
+    /// Each row's numbers' byte offsets in its line (`arity` per row).
     starts: Vec<u32>,
+    /// Tables: the rows' lines one after the other, and where each starts.
+    text: Vec<u8>,
+    text_at: Vec<usize>,
+    /// Tables: each row's field spans (`nfields` per row), relative to its line.
+    spans: Vec<(u32, u32)>,
+    /// Bytes of input read up to the end of the block (for the progress bar).
+    consumed: u64,
 }
 
 impl<F> Pending<F> {
+    /// An empty block for `cap` rows of `arity` numbers.
+    fn new(cap: usize, arity: usize) -> Self {
+        Pending {
+            values: Vec::with_capacity(cap * arity),
+            lines: Vec::with_capacity(cap),
+            starts: Vec::with_capacity(cap * arity),
+            text: Vec::new(),
+            text_at: Vec::new(),
+            spans: Vec::new(),
+            consumed: 0,
+        }
+    }
+
     fn clear(&mut self) {
         self.values.clear();
         self.lines.clear();
         self.starts.clear();
+        self.text.clear();
+        self.text_at.clear();
+        self.spans.clear();
+    }
+
+    /// Row `i`'s line and field spans (tables).
+    fn line(&self, i: usize, nfields: usize) -> (&[u8], &[(u32, u32)]) {
+        let end = self.text_at.get(i + 1).copied().unwrap_or(self.text.len());
+        (
+            &self.text[self.text_at[i]..end],
+            &self.spans[i * nfields..(i + 1) * nfields],
+        )
+    }
+}
+
+/// A table line and its field spans.
+type TableLine<'a> = (&'a [u8], &'a [(u32, u32)]);
+
+/// A table line without the `\r` of a CRLF line end.
+fn without_cr(t: &[u8]) -> &[u8] {
+    t.strip_suffix(b"\r").unwrap_or(t)
+}
+
+/// A header line's text and field spans.
+type HeaderLine = (Vec<u8>, Vec<(u32, u32)>);
+
+/// What the reading thread hands to the writing one, in line order.
+enum Msg<F> {
+    /// A block of parsed rows.
+    Rows(Pending<F>),
+    /// A bad line: skipped with a warning, or the end of the run.
+    Bad {
+        line: u64,
+        column: usize,
+        msg: String,
+    },
+    /// The end of the run: `error: {0}` (bad input).
+    Fatal(String),
+    /// The end of the run: `error: {0}` (a read failure).
+    ReadFailed(String),
+    /// Lines of numbers with `--header`: the header line was read.
+    PlainHeader,
+    /// A table's layout, from its first line; with its header's text and spans.
+    Table {
+        table: Table,
+        header: Option<HeaderLine>,
+    },
+}
+
+/// The reading side of a run: lines in, parsed rows and messages out.
+struct Reader<'a> {
+    settings: &'a Settings,
+    arity: usize,
+    cap: usize,
+    /// What a line of numbers holds, for messages.
+    describe: String,
+}
+
+impl Reader<'_> {
+    /// Reads every line of `input`, parses it and sends blocks of rows and messages (in
+    /// line order) through `send`, which returns false once the writing side has stopped.
+    /// `spare` gives an empty block to fill.
+    fn produce<F: Real, R: BufRead>(
+        &self,
+        input: R,
+        send: &mut dyn FnMut(Msg<F>) -> bool,
+        spare: &mut dyn FnMut() -> Pending<F>,
+    ) {
+        let (arity, cap, settings) = (self.arity, self.cap, self.settings);
+        let skip = settings.skip_invalid;
+        let mut reader = LineReader::new(input, MAX_LINE);
+        let mut pending = spare();
+        // At most 18 numbers a row (two matrices).
+        let mut vals = [F::default(); MAX_ARITY];
+        assert!(
+            arity <= MAX_ARITY,
+            "a job reads at most {MAX_ARITY} numbers a row"
+        );
+        let mut starts = vec![0usize; arity];
+        let mut spans: Vec<(u32, u32)> = Vec::new();
+        let mut line_no: u64 = 0;
+        let mut header_pending = settings.header;
+        let mut table: Option<Table> = None;
+        let mut consumed;
+        // Sends the rows so far, then `msg`; false to stop reading.
+        macro_rules! send {
+            ($msg:expr) => {{
+                if !pending.lines.is_empty() {
+                    pending.consumed = consumed;
+                    let full = std::mem::replace(&mut pending, spare());
+                    if !send(Msg::Rows(full)) {
+                        return;
+                    }
+                }
+                if !send($msg) {
+                    return;
+                }
+            }};
+        }
+        // A bad line: sent; the end of reading unless --skip-invalid.
+        macro_rules! bad {
+            ($line:expr, $column:expr, $msg:expr) => {{
+                // Evaluated before the line's borrow of the reader ends.
+                let (line, column, msg) = ($line, $column, $msg);
+                send!(Msg::Bad { line, column, msg });
+                if !skip {
+                    return;
+                }
+                continue;
+            }};
+        }
+        macro_rules! fatal {
+            ($msg:expr) => {{
+                let msg = $msg;
+                send!(Msg::Fatal(msg));
+                return;
+            }};
+        }
+        loop {
+            // Input read before this line, for the progress bar (the line borrows the reader).
+            consumed = reader.consumed();
+            let line = match reader.next_line() {
+                Ok(Some(line)) => line,
+                Ok(None) => break,
+                Err(e) => {
+                    let msg = format!("reading {}: {e}", settings.input_name);
+                    send!(Msg::ReadFailed(msg));
+                    return;
+                }
+            };
+            line_no += 1;
+            let text = match line {
+                Line::Text(t) => t,
+                Line::TooLong(len) => {
+                    let msg = format!(
+                        "line is {len} bytes long, more than the limit of {MAX_LINE} bytes (1 MiB)"
+                    );
+                    if settings.table.is_some() && table.is_none() && header_pending {
+                        // A table's header sets up its shape: nothing to skip to.
+                        fatal!(format!("line {line_no}, column 1: {msg}"));
+                    }
+                    if header_pending {
+                        // Lines of numbers: the header is not read, only skipped.
+                        header_pending = false;
+                        send!(Msg::PlainHeader);
+                        continue;
+                    }
+                    bad!(line_no, 1, msg);
+                }
+            };
+            let text = if line_no == 1 {
+                input::strip_bom(text)
+            } else {
+                text
+            };
+            let Some(ts) = &settings.table else {
+                if header_pending {
+                    header_pending = false;
+                    send!(Msg::PlainHeader);
+                    continue;
+                }
+                // Lines of numbers.
+                let body = input::strip_comment(text);
+                match input::parse_numbers(body, &mut vals[..arity], &mut starts) {
+                    Ok(false) => continue,
+                    Ok(true) => {
+                        // One push each: no call to memcpy for a few numbers.
+                        for &v in &vals[..arity] {
+                            pending.values.push(v);
+                        }
+                        pending.lines.push(line_no);
+                        // Lines are at most MAX_LINE (1 MiB) long: offsets fit.
+                        pending.starts.extend(starts.iter().map(|&s| s as u32));
+                        if pending.lines.len() == cap {
+                            pending.consumed = consumed;
+                            let full = std::mem::replace(&mut pending, spare());
+                            if !send(Msg::Rows(full)) {
+                                return;
+                            }
+                        }
+                    }
+                    Err(e) => {
+                        let (pos, msg) = describe_field_error::<F>(&e, body, &self.describe);
+                        bad!(line_no, input::column(text, pos), msg);
+                    }
+                }
+                continue;
+            };
+            // A table line.
+            let text = without_cr(text);
+            if text.iter().all(|&b| b == b' ' || b == b'\t') {
+                continue;
+            }
+            if table.is_none() {
+                let delim = ts.delimiter.unwrap_or_else(|| Delim::detect(text));
+                spans.clear();
+                if let Err(e) = input::split_fields(text, delim, &mut spans) {
+                    let (pos, msg) = e.describe();
+                    let column = input::column(text, pos);
+                    if header_pending {
+                        // The header is the table's shape: nothing to skip to.
+                        fatal!(format!("line {line_no}, column {column}: {msg}"));
+                    }
+                    bad!(line_no, column, msg);
+                }
+                let names = if header_pending {
+                    match table::header_names(text, &spans) {
+                        Ok(n) => Some(n),
+                        Err((pos, msg)) => fatal!(format!(
+                            "line {line_no}, column {}: {msg}",
+                            input::column(text, pos)
+                        )),
+                    }
+                } else {
+                    None
+                };
+                let found_in = if names.is_some() {
+                    "the header".to_string()
+                } else {
+                    format!("line {line_no}")
+                };
+                let t = match layout(ts, delim, spans.len(), names, &found_in) {
+                    Ok(t) => t,
+                    // A first line that does not fit the columns: the next may.
+                    Err(msg) if !header_pending && skip => bad!(line_no, 1, msg),
+                    Err(msg) => fatal!(msg),
+                };
+                table = Some(t.clone());
+                let header = header_pending.then(|| (text.to_vec(), spans.clone()));
+                send!(Msg::Table { table: t, header });
+                if header_pending {
+                    header_pending = false;
+                    continue;
+                }
+            }
+            let Some(t) = &table else { continue };
+            spans.clear();
+            if let Err(e) = input::split_fields(text, t.delim, &mut spans) {
+                let (pos, msg) = e.describe();
+                bad!(line_no, input::column(text, pos), msg);
+            }
+            if spans.len() != t.nfields {
+                let pos = if spans.len() > t.nfields {
+                    spans[t.nfields].0 as usize
+                } else {
+                    text.len()
+                };
+                let msg = format!(
+                    "expected {} fields (as {}), found {}",
+                    t.nfields,
+                    if t.names.is_some() {
+                        "the header has"
+                    } else {
+                        "the first line has"
+                    },
+                    spans.len()
+                );
+                bad!(line_no, input::column(text, pos), msg);
+            }
+            let mut failed = None;
+            for (k, &f) in t.selected.iter().enumerate() {
+                let (field, pos) = input::number_text(text, spans[f]);
+                match input::parse_number::<F>(field, pos) {
+                    Ok(v) => {
+                        vals[k] = v;
+                        starts[k] = pos;
+                    }
+                    Err(e) => {
+                        failed = Some(describe_field_error::<F>(&e, text, &self.describe));
+                        break;
+                    }
+                }
+            }
+            if let Some((pos, msg)) = failed {
+                bad!(line_no, input::column(text, pos), msg);
+            }
+            for &v in &vals[..arity] {
+                pending.values.push(v);
+            }
+            pending.lines.push(line_no);
+            pending.starts.extend(starts.iter().map(|&s| s as u32));
+            pending.text_at.push(pending.text.len());
+            pending.text.extend_from_slice(text);
+            pending.spans.extend_from_slice(&spans);
+            if pending.lines.len() == cap || pending.text.len() >= BLOCK_BYTES {
+                pending.consumed = consumed;
+                let full = std::mem::replace(&mut pending, spare());
+                if !send(Msg::Rows(full)) {
+                    return;
+                }
+            }
+        }
+        if !pending.lines.is_empty() {
+            pending.consumed = reader.consumed();
+            send(Msg::Rows(pending));
+        }
     }
 }
 
 impl<W: Write, E: Write> Runner<W, E> {
-    /// Reads, parses and buffers rows; converts and writes them a block at a time. Every
-    /// message about a line goes out after the rows before it are converted (and their
-    /// warnings given), so the messages come in line order and a fault loses nothing before it.
-    fn stream<P: Precision, J: Job<P>, R: BufRead>(
+    /// Takes one message of the reading side: converts and writes a block of rows (faults
+    /// reported, gimbal locks warned, in line order), or reports a bad line, or sets up the
+    /// table. `Err` ends the run.
+    fn take<P: Precision, J: Job<P>>(
+        &mut self,
+        job: &mut J,
+        msg: Msg<P::Real>,
+        block: &mut Block<P::Real>,
+        settings: &Settings,
+    ) -> Result<Option<Pending<P::Real>>, Stop> {
+        match msg {
+            Msg::Rows(mut p) => {
+                if let Some(pr) = self.progress.as_mut() {
+                    pr.draw(&mut self.err, p.consumed, self.rows);
+                }
+                self.convert_block(job, block, &mut p)?;
+                Ok(Some(p))
+            }
+            Msg::Bad { line, column, msg } => {
+                self.bad(line, column, format_args!("{msg}"))?;
+                Ok(None)
+            }
+            Msg::Fatal(msg) => {
+                if let Err(e) = self.out.flush() {
+                    return Err(self.write_failed(e));
+                }
+                self.diag(format_args!("error: {msg}"));
+                Err(Stop::BadInput)
+            }
+            Msg::ReadFailed(msg) => {
+                if let Err(e) = self.out.flush() {
+                    return Err(self.write_failed(e));
+                }
+                self.diag(format_args!("error: {msg}"));
+                Err(Stop::Io)
+            }
+            Msg::PlainHeader => {
+                if !self.out.is_json() {
+                    let names = self.names.clone();
+                    self.write_text_row(&names)?;
+                }
+                Ok(None)
+            }
+            Msg::Table { table, header } => {
+                self.out.set_table(table.delim, settings.format);
+                if let Some((text, spans)) = header {
+                    let r = if job.reduces() {
+                        let mut names = Vec::new();
+                        if let Some(g) = table.group {
+                            names.push(table.name(g));
+                        }
+                        names.extend(self.names.iter().cloned());
+                        self.out.text_row(&names)
+                    } else {
+                        self.out.table_header(&text, &spans, &table, &self.names)
+                    };
+                    if let Err(e) = r {
+                        return Err(self.write_failed(e));
+                    }
+                }
+                self.table = Some(table);
+                Ok(None)
+            }
+        }
+    }
+
+    /// Reads `input` on a second thread (lines, fields, numbers) while this one converts
+    /// and writes, blocks of rows passing between them in line order; or all on this
+    /// thread for small inputs.
+    fn stream<P: Precision, J: Job<P>, R: BufRead + Send>(
         &mut self,
         job: &mut J,
         input: R,
@@ -303,76 +749,73 @@ impl<W: Write, E: Write> Runner<W, E> {
         let arity = job.arity();
         let (per_row, width) = job.output_shape();
         let cap = (BLOCK_VALUES / (per_row * width).max(1)).clamp(1, BLOCK_ROWS);
-        let mut reader = LineReader::new(input, MAX_LINE);
-        let mut block = Block::new();
-        let mut pending = Pending {
-            values: Vec::with_capacity(cap * arity),
-            lines: Vec::with_capacity(cap),
-            starts: Vec::with_capacity(cap * arity),
+        let reader = Reader {
+            settings,
+            arity,
+            cap,
+            describe: job.describe(),
         };
-        let mut vals = [P::Real::default(); 9];
-        let mut starts = [0usize; 9];
-        let mut line_no: u64 = 0;
-        loop {
-            if line_no.is_multiple_of(4096) {
-                if let Some(p) = self.progress.as_mut() {
-                    p.draw(&mut self.err, reader.consumed(), self.rows);
+        let new_block = || Pending::new(cap, arity);
+        let mut block = Block::new();
+        if !settings.threads {
+            // One pool of emptied blocks for both closures.
+            let pool = std::cell::RefCell::new(Vec::<Pending<P::Real>>::new());
+            let mut result = Ok(());
+            let mut send = |m: Msg<P::Real>| match self.take(job, m, &mut block, settings) {
+                Ok(Some(mut p)) => {
+                    p.clear();
+                    pool.borrow_mut().push(p);
+                    true
                 }
-            }
-            let line = match reader.next_line() {
-                Ok(Some(line)) => line,
-                Ok(None) => return self.convert_block(job, &mut block, &mut pending),
+                Ok(None) => true,
                 Err(e) => {
-                    self.convert_block(job, &mut block, &mut pending)?;
-                    self.diag(format_args!("error: reading {}: {e}", settings.input_name));
-                    return Err(Stop::Io);
+                    result = Err(e);
+                    false
                 }
             };
-            line_no += 1;
-            let text = match line {
-                Line::Text(t) => t,
-                Line::TooLong(len) => {
-                    self.convert_block(job, &mut block, &mut pending)?;
-                    self.bad(
-                        line_no,
-                        1,
-                        format_args!(
-                            "line is {len} bytes long, more than the limit of {MAX_LINE} \
-                             bytes (1 MiB)"
-                        ),
-                    )?;
-                    continue;
-                }
-            };
-            let text = if line_no == 1 {
-                if settings.header {
-                    continue;
-                }
-                input::strip_bom(text)
-            } else {
-                text
-            };
-            let body = input::strip_comment(text);
-            match input::parse_numbers(body, &mut vals[..arity], &mut starts[..arity]) {
-                Ok(false) => continue,
-                Ok(true) => {
-                    pending.values.extend_from_slice(&vals[..arity]);
-                    pending.lines.push(line_no);
-                    // Lines are at most MAX_LINE (1 MiB) long: offsets fit.
-                    pending
-                        .starts
-                        .extend(starts[..arity].iter().map(|&s| s as u32));
-                    if pending.lines.len() == cap {
-                        self.convert_block(job, &mut block, &mut pending)?;
+            let mut spare = || pool.borrow_mut().pop().unwrap_or_else(new_block);
+            reader.produce(input, &mut send, &mut spare);
+            return result;
+        }
+        std::thread::scope(|scope| {
+            // At most 2 blocks wait between the two sides: memory stays bounded (a block
+            // is being filled, 2 wait, one is converted).
+            let (tx, rx) = mpsc::sync_channel::<Msg<P::Real>>(2);
+            let (back, spares) = mpsc::channel::<Pending<P::Real>>();
+            let reading = scope.spawn(move || {
+                let mut send = |m| tx.send(m).is_ok();
+                let mut spare = || spares.try_recv().unwrap_or_else(|_| new_block());
+                reader.produce(input, &mut send, &mut spare);
+            });
+            let mut result = Ok(());
+            for msg in rx.iter() {
+                match self.take(job, msg, &mut block, settings) {
+                    Ok(Some(mut p)) => {
+                        p.clear();
+                        let _ = back.send(p);
+                    }
+                    Ok(None) => {}
+                    Err(e) => {
+                        result = Err(e);
+                        break;
                     }
                 }
-                Err(e) => {
-                    let (pos, msg) = describe_field_error::<P::Real>(&e, body, || job.describe());
-                    let column = input::column(text, pos);
-                    self.convert_block(job, &mut block, &mut pending)?;
-                    self.bad(line_no, column, format_args!("{msg}"))?;
-                }
             }
+            // The reading side stops at its next send.
+            drop(rx);
+            if reading.join().is_err() {
+                // A panic on the reading side: said by the panic hook already.
+                result = Err(Stop::Io);
+            }
+            result
+        })
+    }
+
+    /// Writes a text row (a header).
+    fn write_text_row(&mut self, names: &[String]) -> Result<(), Stop> {
+        match self.out.text_row(names) {
+            Ok(()) => Ok(()),
+            Err(e) => Err(self.write_failed(e)),
         }
     }
 
@@ -392,19 +835,53 @@ impl<W: Write, E: Write> Runner<W, E> {
         let (per_row, width) = job.output_shape();
         block.reset(n, per_row * width);
         job.convert(&pending.values, block);
+        let table = self.table.take();
+        let result = self.write_block(job, block, pending, table.as_ref(), arity, per_row, width);
+        self.table = table;
+        pending.clear();
+        result
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn write_block<P: Precision, J: Job<P>>(
+        &mut self,
+        job: &mut J,
+        block: &Block<P::Real>,
+        pending: &Pending<P::Real>,
+        table: Option<&Table>,
+        arity: usize,
+        per_row: usize,
+        width: usize,
+    ) -> Result<(), Stop> {
+        let n = pending.lines.len();
         let mut faults = block.faults.iter().peekable();
         let rows = block.values.chunks_exact(per_row * width).take(n);
         for (i, out) in rows.enumerate() {
             let line_no = pending.lines[i];
+            let line = table.map(|t| pending.line(i, t.nfields));
             if let Some(f) = faults.next_if(|f| f.row == i) {
-                // Everything before a parsed field is ASCII (separators and numbers), so its
-                // column is its byte offset + 1.
                 let pos = pending.starts[i * arity + f.field.min(arity - 1)] as usize;
-                self.bad(line_no, pos + 1, format_args!("{}", f.message))?;
+                // Lines of numbers: everything before a parsed field is ASCII (separators and
+                // numbers), so its column is its byte offset + 1.
+                let column = match line {
+                    Some((text, _)) => input::column(text, pos),
+                    None => pos + 1,
+                };
+                self.bad(line_no, column, format_args!("{}", f.message))?;
+                continue;
+            }
+            if job.reduces() {
+                self.fold_row(job, out, line, table, line_no)?;
                 continue;
             }
             for row in out.chunks_exact(width) {
-                if let Err(e) = self.out.row(row) {
+                let r = match (line, table) {
+                    (Some((text, spans)), Some(t)) => {
+                        self.out.table_row(text, spans, t, row, &self.names)
+                    }
+                    _ => self.out.row(row, &self.names),
+                };
+                if let Err(e) = r {
                     return Err(self.write_failed(e));
                 }
             }
@@ -415,8 +892,97 @@ impl<W: Write, E: Write> Runner<W, E> {
                 ));
             }
         }
-        pending.clear();
         Ok(())
+    }
+
+    /// `mean`: a row into its group; a new key ends the group before (written).
+    fn fold_row<P: Precision, J: Job<P>>(
+        &mut self,
+        job: &mut J,
+        row: &[P::Real],
+        line: Option<TableLine<'_>>,
+        table: Option<&Table>,
+        line_no: u64,
+    ) -> Result<(), Stop> {
+        let key: &[u8] = match (line, table.and_then(|t| t.group)) {
+            (Some((text, spans)), Some(g)) => {
+                let (a, b) = spans[g];
+                &text[a as usize..b as usize]
+            }
+            _ => b"",
+        };
+        if self.group.open && self.group.key != key {
+            let (key_text, table_copy) = (self.group.key.clone(), table.cloned());
+            self.write_group(job, &key_text, table_copy.as_ref())?;
+        }
+        if !self.group.open && self.group.seen.contains(key) {
+            let (text, spans) = line.unwrap_or((b"", &[]));
+            let g = table.and_then(|t| t.group).unwrap_or(0);
+            let pos = spans.get(g).map_or(0, |s| s.0 as usize);
+            return self.bad(
+                line_no,
+                input::column(text, pos),
+                format_args!(
+                    "group {} comes back after other groups (groups must be contiguous \
+                     lines; sort the input by this column first)",
+                    input::quote(key)
+                ),
+            );
+        }
+        if !self.group.open {
+            self.group.open = true;
+            self.group.key.clear();
+            self.group.key.extend_from_slice(key);
+        }
+        self.group.last_line = line_no;
+        job.fold(row);
+        self.rows += 1;
+        Ok(())
+    }
+
+    /// Writes the open group's result and closes it.
+    fn write_group<P: Precision, J: Job<P>>(
+        &mut self,
+        job: &mut J,
+        key: &[u8],
+        table: Option<&Table>,
+    ) -> Result<(), Stop> {
+        self.group.open = false;
+        self.group.seen.insert(key.to_vec());
+        let last = self.group.last_line;
+        let group = table.and_then(|t| t.group);
+        let r = match job.emit() {
+            Ok((values, locked)) => {
+                let name = group.map(|g| table.map_or(String::new(), |t| t.name(g)));
+                let k = name.as_deref().map(|n| (n, key));
+                let w = self.out.keyed_row(k, values, &self.names);
+                (w, locked)
+            }
+            Err(msg) => {
+                return self.bad(last, 1, format_args!("{msg}"));
+            }
+        };
+        if let Err(e) = r.0 {
+            return Err(self.write_failed(e));
+        }
+        if r.1 {
+            self.diag(format_args!(
+                "warning: line {last}: gimbal lock, third angle set to 0"
+            ));
+        }
+        Ok(())
+    }
+
+    /// At the end of input: the last group of a reduction.
+    fn end_group<P: Precision, J: Job<P>>(&mut self, job: &mut J) -> Result<(), Stop> {
+        if !self.group.open {
+            return Ok(());
+        }
+        let key = std::mem::take(&mut self.group.key);
+        let table = self.table.take();
+        let r = self.write_group(job, &key, table.as_ref());
+        self.table = table;
+        r
     }
 
     /// A line on stderr, erasing the progress bar first.
@@ -456,12 +1022,65 @@ impl<W: Write, E: Write> Runner<W, E> {
     }
 }
 
+/// The table of `ts`'s sets over a first line of `nfields` fields (with the header's `names`).
+fn layout(
+    ts: &TableSettings,
+    delim: Delim,
+    nfields: usize,
+    names: Option<Vec<String>>,
+    found_in: &str,
+) -> Result<Table, String> {
+    let mut selected = Vec::new();
+    let mut out_first = 0;
+    for (k, set) in ts.sets.iter().enumerate() {
+        let cols = set.spec.resolve(names.as_deref(), nfields, found_in)?;
+        if cols.len() != set.count {
+            return Err(format!(
+                "{} selects {} column{}; {} needs {}",
+                set.spec.what,
+                cols.len(),
+                if cols.len() == 1 { "" } else { "s" },
+                set.what,
+                set.count
+            ));
+        }
+        if k == ts.out_set {
+            out_first = selected.len();
+        }
+        selected.extend(cols);
+    }
+    let group = match &ts.group_by {
+        Some(spec) => {
+            let cols = spec.resolve(names.as_deref(), nfields, found_in)?;
+            if cols.len() != 1 {
+                return Err(format!("{} must name one column", spec.what));
+            }
+            Some(cols[0])
+        }
+        None => None,
+    };
+    let name = |i: usize| match &names {
+        Some(n) => format!("{} (\"{}\")", i + 1, n[i].escape_debug()),
+        None => (i + 1).to_string(),
+    };
+    for (a, &i) in selected.iter().enumerate() {
+        if selected[..a].contains(&i) {
+            return Err(format!("column {} is read twice", name(i)));
+        }
+        if group == Some(i) {
+            return Err(format!(
+                "column {} is both read as a number and the group",
+                name(i)
+            ));
+        }
+    }
+    let mut t = Table::new(delim, nfields, selected, out_first, names);
+    t.group = group;
+    Ok(t)
+}
+
 /// The byte offset and message for a tokenizer error.
-fn describe_field_error<F: Real>(
-    e: &FieldError,
-    line: &[u8],
-    what: impl FnOnce() -> String,
-) -> (usize, String) {
+fn describe_field_error<F: Real>(e: &FieldError, line: &[u8], what: &str) -> (usize, String) {
     let field = |pos: usize, len: usize| input::quote(&line[pos..pos + len]);
     match *e {
         FieldError::NotANumber { pos, len } => {
@@ -476,7 +1095,7 @@ fn describe_field_error<F: Real>(
         ),
         FieldError::Empty { pos } => (pos, "empty field (a number is missing)".to_string()),
         FieldError::TooMany { pos, found } | FieldError::TooFew { pos, found } => {
-            (pos, format!("expected {}, found {found}", what()))
+            (pos, format!("expected {what}, found {found}"))
         }
     }
 }

@@ -12,8 +12,36 @@ fn line(k: u64, out: &mut Vec<u8>) {
     writeln!(out, "{a},{b},0.25,0.75").unwrap();
 }
 
+/// A table line `k`: a time stamp, the quaternion, a quoted name.
+fn table_line(k: u64, out: &mut Vec<u8>) {
+    let a = (k % 1000) as f64 * 1e-3;
+    writeln!(
+        out,
+        "{},{a},0.5,0.25,0.75,\"n {}\"",
+        1_700_000_000_000_000_000 + k,
+        k % 7
+    )
+    .unwrap();
+}
+
+/// A line `k` of group `k / 1000`: the group, the quaternion.
+fn grouped_line(k: u64, out: &mut Vec<u8>) {
+    let a = (k % 1000) as f64 * 1e-3;
+    writeln!(out, "g{},{a},0.5,0.25,0.75", k / 1000).unwrap();
+}
+
 /// Streams `n` lines through `rot ARGS`; returns (output lines, peak RSS in KiB or None).
 fn stream(n: u64, args: &[&str], fields: usize) -> (u64, Option<u64>) {
+    stream_with(n, args, fields, line)
+}
+
+/// Streams `n` lines made by `gen` through `rot ARGS`; returns (output lines, peak RSS).
+fn stream_with(
+    n: u64,
+    args: &[&str],
+    fields: usize,
+    gen: fn(u64, &mut Vec<u8>),
+) -> (u64, Option<u64>) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
         .args(args)
         .stdin(Stdio::piped())
@@ -26,7 +54,7 @@ fn stream(n: u64, args: &[&str], fields: usize) -> (u64, Option<u64>) {
     let writer = std::thread::spawn(move || {
         let mut chunk = Vec::with_capacity(1 << 16);
         for k in 0..n {
-            line(k, &mut chunk);
+            gen(k, &mut chunk);
             if chunk.len() > 60_000 {
                 stdin.write_all(&chunk).unwrap();
                 chunk.clear();
@@ -69,15 +97,71 @@ fn peak_rss_kib(pid: u32) -> Option<u64> {
 #[test]
 fn two_million_lines_stream_through_a_pipe_in_flat_memory() {
     let n = 2_000_000;
-    let (count, hwm) = stream(
-        n,
-        &["convert", "--from", "quat-xyzw", "--to", "quat-wxyz"],
-        4,
-    );
-    assert_eq!(count, n, "one output line per input line");
-    if let Some(kib) = hwm {
-        eprintln!("peak RSS for {n} lines: {kib} KiB");
-        assert!(kib < 8 * 1024, "peak RSS {kib} KiB (measured 4.1 MiB)");
+    for threads in ["1", "2"] {
+        let (count, hwm) = stream(
+            n,
+            &[
+                "convert",
+                "--from",
+                "quat-xyzw",
+                "--to",
+                "quat-wxyz",
+                "--threads",
+                threads,
+            ],
+            4,
+        );
+        assert_eq!(count, n, "one output line per input line");
+        if let Some(kib) = hwm {
+            eprintln!("peak RSS for {n} lines, {threads} thread(s): {kib} KiB");
+            assert!(kib < 8 * 1024, "peak RSS {kib} KiB (measured 4.1-4.8 MiB)");
+        }
+    }
+}
+
+#[test]
+fn a_table_with_pass_through_and_a_grouped_mean_stream_in_flat_memory() {
+    // Flat: ten times the lines, the same peak (blocks in flight between the reading and the
+    // writing thread are bounded; measured 5.7 MiB in release, 8.6 MiB in debug builds).
+    let table = [
+        "convert",
+        "--columns",
+        "2-5",
+        "--from",
+        "quat-xyzw",
+        "--to",
+        "ypr",
+    ];
+    let mean = [
+        "mean",
+        "--columns",
+        "2-5",
+        "--from",
+        "quat-xyzw",
+        "--group-by",
+        "1",
+    ];
+    let (count, small) = stream_with(100_000, &table, 5, table_line);
+    assert_eq!(count, 100_000);
+    let n = 1_000_000;
+    let (count, big) = stream_with(n, &table, 5, table_line);
+    assert_eq!(count, n);
+    let (count, grouped) = stream_with(n, &mean, 5, grouped_line);
+    assert_eq!(count, n / 1000, "one row per group");
+    if let (Some(small), Some(big), Some(grouped)) = (small, big, grouped) {
+        eprintln!(
+            "peak RSS: table of 100 000 lines {small} KiB, of {n} lines {big} KiB; mean of \
+             {} groups {grouped} KiB",
+            n / 1000
+        );
+        assert!(
+            big < small + 1024,
+            "peak RSS grows with the input: {small} -> {big} KiB"
+        );
+        assert!(
+            big < 12 * 1024 && grouped < 12 * 1024,
+            "{big} {grouped} KiB"
+        );
     }
 }
 
