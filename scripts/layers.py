@@ -24,6 +24,7 @@ LAYERS = {
     "repr": 4,
     "interp": 5,
     "batch": 6,
+    "frames": 6,
     "interop": 6,
 }
 # Names every shared file may assume from its precision module (ARCHITECTURE.md's contract).

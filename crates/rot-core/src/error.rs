@@ -39,6 +39,13 @@ pub enum Error {
         /// The length it was given.
         found: usize,
     },
+    /// Axes that must form a frame or an axis sequence do not: two frame axes on one line, a
+    /// frame name or letter not known, world and body changes of different handedness, or
+    /// Davenport axes whose middle one is not perpendicular to the others; `reason` says which.
+    InvalidAxes {
+        /// What is wrong, e.g. `"two axes point along the same line"`.
+        reason: &'static str,
+    },
     /// A numeric argument is out of its allowed range; `what` names it.
     OutOfRange {
         /// Which argument, and its allowed range, e.g. `"radius must be >= 0"`.
@@ -66,6 +73,7 @@ impl fmt::Display for Error {
             Error::LengthMismatch { expected, found } => {
                 write!(f, "length mismatch: expected {expected}, found {found}")
             }
+            Error::InvalidAxes { reason } => write!(f, "invalid axes: {reason}"),
             Error::OutOfRange { what } => write!(f, "out of range: {what}"),
         }
     }

@@ -193,6 +193,8 @@ pub use glam;
 pub mod batch;
 mod convention;
 mod error;
+#[path = "frames/axes.rs"]
+mod frame_axes;
 mod interop;
 mod math;
 mod simd;
@@ -200,6 +202,7 @@ mod singularity;
 
 pub use convention::{Axis, Convention, Frame, Sequence};
 pub use error::Error;
+pub use frame_axes::{Attitude, Axes, BasisChange, Direction, SignedAxis};
 pub use singularity::SphericalSingularity;
 
 /// The sources shared by both precisions. Each precision module (`f32.rs`, `f64.rs`) defines
@@ -237,6 +240,9 @@ macro_rules! shared_sources {
         #[path = "interp/mod.rs"]
         mod interp;
         pub use interp::*;
+
+        #[path = "frames/reexpress.rs"]
+        mod reexpress;
 
         #[path = "batch/precision.rs"]
         pub mod batch;

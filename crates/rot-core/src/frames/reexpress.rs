@@ -1,0 +1,96 @@
+//! Rotations re-expressed between named frames ([`Axes`]): an operator as `C R Cᵀ`, an attitude
+//! as `C_w R C_bᵀ`.
+//!
+//! This file is compiled once per precision (see `lib.rs`); the frame types themselves carry no
+//! numbers and are shared (`axes.rs`).
+
+use super::{Mat3, Quat, Real, Rotation, Vec3};
+use crate::{Attitude, BasisChange};
+
+/// The rotation of a proper signed permutation (one of the 24 rotations of the cube): its
+/// quaternion components are `0`, `±1`, `±1/2` or `±√½`, each correctly rounded.
+#[inline]
+fn rotation_of(c: BasisChange) -> Rotation {
+    let r = c.rows();
+    let f = |i: usize, j: usize| Real::from(r[i][j]);
+    let m = Mat3::from_cols(
+        Vec3::new(f(0, 0), f(1, 0), f(2, 0)),
+        Vec3::new(f(0, 1), f(1, 1), f(2, 1)),
+        Vec3::new(f(0, 2), f(1, 2), f(2, 2)),
+    );
+    Rotation::from_matrix_unchecked(m)
+}
+
+impl Rotation {
+    /// This rotation as an operator in another frame: `C R Cᵀ`, where `change` takes
+    /// coordinates of the frame `R` acts in to the new frame (`Axes::to`).
+    ///
+    /// `C R Cᵀ` is a proper rotation also when `C` changes handedness: the quaternion's vector
+    /// part is a pseudovector and transforms by `det(C)·C`, its scalar part stays. Exact: the
+    /// result's components are the input's, permuted and sign-flipped (no arithmetic), so it is
+    /// the same rotation, as re-expressing its matrix by [`BasisChange::matrix`]: their matrices differ by at
+    /// most 1.5 ulp, the rounding of `to_matrix` (`tests/frames.rs`, every pair of named frames). Rotation vectors and angular velocities
+    /// transform the same way ([`BasisChange::pseudovector`]).
+    ///
+    /// A glTF node's rotation (its local axes in its parent's, both glTF) imported into Unreal
+    /// (a model's front, glTF `+z`, becomes Unreal's forward `+x`):
+    /// ```
+    /// use rot_core::{glam::Vec3, Axes, Rotation};
+    /// let node = Rotation::from_rotation_y(0.5);                 // glTF: a turn about up (+y)
+    /// let unreal = node.reexpress_operator(Axes::GLTF.to(Axes::UNREAL));
+    /// // In Unreal, left-handed with z up, the same turn is about z (with the opposite sign, as
+    /// // the handedness changes).
+    /// assert!(unreal.approx_eq(Rotation::from_rotation_z(-0.5), 1e-6));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn reexpress_operator(self, change: BasisChange) -> Rotation {
+        let [x, y, z, w] = self.to_xyzw();
+        let [x, y, z] = change.pseudovector([x, y, z]);
+        Rotation::from_quat_unchecked(Quat::from_xyzw(x, y, z, w))
+    }
+
+    /// This attitude (body axes to world axes) re-expressed with new world and body axes:
+    /// `R′ = C_w R C_bᵀ` ([`Attitude`] holds `C_w` and `C_b`).
+    ///
+    /// Computed as `(C_w R C_wᵀ)·D` with `D = C_w C_bᵀ`: the first factor exactly, as
+    /// [`Rotation::reexpress_operator`], then one quaternion product with the constant `D` (a
+    /// multiple of 90°). When `D` is the identity or a half-turn about a frame axis (its
+    /// quaternion components are 0 and ±1) the result is exact; otherwise the product costs at
+    /// most 1.3e-7 rad in `f32` and 6.2e-16 rad in `f64` (measured against the matrix form
+    /// `C_w M C_bᵀ` for every pair of world pairs and body pairs of named frames,
+    /// `tests/frames.rs`). Euler angles of the result: ask them in the target's own convention
+    /// (`to_euler`); body angular velocities transform by [`Attitude::body_rate`].
+    ///
+    /// A PX4 attitude (FRD body in NED world) to ROS (FLU body in ENU world), as mavros does:
+    /// ```
+    /// use rot_core::{glam::Vec3, Attitude, Axes, Rotation};
+    /// let px4_to_ros = Attitude::new(Axes::NED, Axes::FRD, Axes::ENU, Axes::FLU).unwrap();
+    /// // PX4: yaw 90° (nose east), a turn about down.
+    /// let px4 = Rotation::from_yaw_pitch_roll(core::f32::consts::FRAC_PI_2, 0.0, 0.0).unwrap();
+    /// let ros = px4.reexpress(px4_to_ros);
+    /// assert!((ros * Vec3::X - Vec3::X).length() < 1e-6);        // ROS: forward is east (+x)
+    /// // ROS: facing east is yaw 0 (ENU yaw counts from east, counter-clockwise).
+    /// assert!(ros.approx_eq(Rotation::IDENTITY, 1e-6));
+    /// ```
+    /// A ROS attitude (FLU body in ENU world) to Unity (a Unity object's axes in Unity's
+    /// world, Unity `+z` north):
+    /// ```
+    /// use rot_core::{glam::Vec3, Attitude, Axes, Rotation};
+    /// let ros_to_unity = Attitude::new(Axes::ENU, Axes::FLU, Axes::UNITY, Axes::UNITY).unwrap();
+    /// let ros = Rotation::from_rotation_z(core::f32::consts::FRAC_PI_2); // facing north
+    /// let unity = ros.reexpress(ros_to_unity);
+    /// assert!(unity.approx_eq(Rotation::IDENTITY, 1e-6));           // Unity: facing +z, north
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn reexpress(self, attitude: Attitude) -> Rotation {
+        let inner = self.reexpress_operator(attitude.world());
+        let d = attitude.offset();
+        if d == BasisChange::IDENTITY {
+            inner
+        } else {
+            inner * rotation_of(d)
+        }
+    }
+}
