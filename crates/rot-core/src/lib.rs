@@ -237,6 +237,10 @@ macro_rules! shared_sources {
         mod rot2;
         pub use rot2::*;
 
+        #[path = "repr/swing_twist.rs"]
+        mod swing_twist;
+        pub use swing_twist::*;
+
         #[path = "interp/mod.rs"]
         mod interp;
         pub use interp::*;
