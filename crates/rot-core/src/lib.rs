@@ -237,6 +237,13 @@ macro_rules! shared_sources {
         mod rot2;
         pub use rot2::*;
 
+        #[path = "repr/mrp.rs"]
+        mod mrp;
+
+        #[path = "repr/davenport.rs"]
+        mod davenport;
+        pub use davenport::*;
+
         #[path = "repr/swing_twist.rs"]
         mod swing_twist;
         pub use swing_twist::*;
