@@ -23,7 +23,7 @@ step "tests (std maths)"
 cargo test --workspace
 
 # Conversions with other glam versions and nalgebra (crates/rot-core/src/interop/).
-interop=glam-0_29,glam-0_30,glam-0_31,glam-0_32,glam-0_33,nalgebra-0_35
+interop=glam-0_29,glam-0_30,glam-0_31,glam-0_32,glam-0_33,nalgebra-0_35,rand_core-0_10
 
 step "tests (libm maths, as firmware computes; all optional features)"
 cargo test -p rot-core --no-default-features --features "libm,serde,mint,bytemuck,$interop"

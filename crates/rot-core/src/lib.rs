@@ -244,6 +244,9 @@ macro_rules! shared_sources {
         mod davenport;
         pub use davenport::*;
 
+        #[path = "repr/random.rs"]
+        mod random;
+
         #[path = "repr/swing_twist.rs"]
         mod swing_twist;
         pub use swing_twist::*;
