@@ -431,6 +431,41 @@ macro_rules! frames_suite {
             }
 
             #[test]
+            fn unity_and_unreal_euler_presets() {
+                let mut rng = common::Rng::new(15);
+                let d = |x: Real| x.to_radians();
+                for _ in 0..500 {
+                    let a = [rng.uniform(-89.0, 89.0), rng.uniform(-179.0, 179.0), rng.uniform(-179.0, 179.0)].map(|x| x as Real);
+                    // Unity: R = Ry(y) Rx(x) Rz(z).
+                    let u = Rotation::from_unity_euler_degrees(a).unwrap();
+                    let q = Rotation::from_rotation_y(d(a[1])) * Rotation::from_rotation_x(d(a[0])) * Rotation::from_rotation_z(d(a[2]));
+                    assert!(u.approx_eq(q, (8.0 * EPS) as Real));
+                    let back = u.to_unity_euler_degrees();
+                    for i in 0..3 {
+                        assert!((back.angles[i] - a[i]).abs() <= (2e3 * EPS) as Real, "{back:?} {a:?}");
+                    }
+                    // Unreal: FRotator::Quaternion's formula.
+                    let [p, y, r] = [d(a[0]) / 2.0, d(a[1]) / 2.0, d(a[2]) / 2.0];
+                    let (sp, cp, sy, cy, sr, cr) = (p.sin(), p.cos(), y.sin(), y.cos(), r.sin(), r.cos());
+                    let ue = Quat::from_xyzw(
+                        cr * sp * sy - sr * cp * cy,
+                        -cr * sp * cy - sr * cp * sy,
+                        cr * cp * sy - sr * sp * cy,
+                        cr * cp * cy + sr * sp * sy,
+                    );
+                    let got = Rotation::from_unreal_rotator_degrees(a).unwrap();
+                    assert!(got.approx_eq(Rotation::from_quat(ue).unwrap(), (8.0 * EPS) as Real));
+                    let back = got.to_unreal_rotator_degrees();
+                    for i in 0..3 {
+                        assert!((back.angles[i] - a[i]).abs() <= (2e3 * EPS) as Real, "{back:?} {a:?}");
+                    }
+                }
+                let lock = Rotation::from_unreal_rotator_degrees([90.0, 10.0, 20.0]).unwrap().to_unreal_rotator_degrees();
+                assert!(lock.gimbal_lock && lock.angles[2] == 0.0 && lock.angles[2].is_sign_positive());
+                assert_eq!(Rotation::from_unity_euler_degrees([Real::NAN, 0.0, 0.0]), Err(Error::NonFinite));
+            }
+
+            #[test]
             fn worked_examples() {
                 use core::$m::consts::FRAC_PI_2;
                 // PX4 (NED/FRD) to ROS (ENU/FLU): yaw 0 in NED (nose north) is yaw 90° in ENU.

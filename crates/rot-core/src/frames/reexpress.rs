@@ -4,8 +4,11 @@
 //! This file is compiled once per precision (see `lib.rs`); the frame types themselves carry no
 //! numbers and are shared (`axes.rs`).
 
-use super::{Mat3, Quat, Real, Rotation, Vec3};
-use crate::{Attitude, BasisChange};
+use super::{EulerAngles, Mat3, Quat, Real, Rotation, Vec3};
+use crate::{Attitude, BasisChange, Convention, Error, Sequence};
+
+/// Unity's Euler order: `z`, then `x`, then `y` about the fixed axes (`R = R_y R_x R_z`).
+const UNITY: Convention = Convention::intrinsic(Sequence::YXZ);
 
 /// The rotation of a proper signed permutation (one of the 24 rotations of the cube): its
 /// quaternion components are `0`, `±1`, `±1/2` or `±√½`, each correctly rounded.
@@ -91,6 +94,73 @@ impl Rotation {
             inner
         } else {
             inner * rotation_of(d)
+        }
+    }
+
+    /// Unity's `Quaternion.Euler(x, y, z)`: degrees `[x, y, z]`, turned about `z`, then `x`,
+    /// then `y` of Unity's fixed axes (`R = R_y(y)·R_x(x)·R_z(z)`, rot's intrinsic `YXZ` with
+    /// the angles reordered). The rotation is one of Unity's axes ([`Axes::UNITY`](crate::Axes::UNITY)):
+    /// re-express a rotation into them first ([`Rotation::reexpress`]).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] if an angle is NaN or infinite.
+    ///
+    /// ```
+    /// use rot_core::Rotation;
+    /// let r = Rotation::from_unity_euler_degrees([10.0, 20.0, 30.0]).unwrap();
+    /// let q = Rotation::from_rotation_y(20f32.to_radians())
+    ///     * Rotation::from_rotation_x(10f32.to_radians())
+    ///     * Rotation::from_rotation_z(30f32.to_radians());
+    /// assert!(r.approx_eq(q, 1e-6));
+    /// ```
+    pub fn from_unity_euler_degrees(xyz: [Real; 3]) -> Result<Rotation, Error> {
+        let [x, y, z] = xyz;
+        Rotation::from_euler_degrees(UNITY, [y, x, z])
+    }
+
+    /// The Unity Euler angles `[x, y, z]` in degrees of this rotation (in Unity's axes), as
+    /// [`Rotation::from_unity_euler_degrees`] takes them, in rot's canonical ranges: `x` in
+    /// `[−90, 90]`, `y` and `z` in `[−180, 180]` (Unity's `eulerAngles` gives the same angles
+    /// modulo 360). At gimbal lock (`x = ±90`) `z` is 0.
+    #[must_use]
+    pub fn to_unity_euler_degrees(self) -> EulerAngles {
+        let e = self.to_euler_degrees(UNITY);
+        let [y, x, z] = e.angles;
+        EulerAngles {
+            angles: [x, y, z],
+            gimbal_lock: e.gimbal_lock,
+        }
+    }
+
+    /// Unreal Engine's `FRotator(pitch, yaw, roll)` in degrees, as `FRotator::Quaternion`
+    /// converts it: `q = q_z(yaw)·q_y(−pitch)·q_x(−roll)` in Unreal's axes
+    /// ([`Axes::UNREAL`](crate::Axes::UNREAL); positive pitch raises the nose, positive roll
+    /// lowers the right wing).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] if an angle is NaN or infinite.
+    ///
+    /// ```
+    /// use rot_core::{glam::Vec3, Rotation};
+    /// let nose_up = Rotation::from_unreal_rotator_degrees([30.0, 0.0, 0.0]).unwrap();
+    /// assert!((nose_up * Vec3::X).z > 0.49); // forward (+x) tilts up (+z)
+    /// ```
+    pub fn from_unreal_rotator_degrees(pitch_yaw_roll: [Real; 3]) -> Result<Rotation, Error> {
+        let [p, y, r] = pitch_yaw_roll;
+        Rotation::from_euler_degrees(Convention::YAW_PITCH_ROLL, [y, -p, -r])
+    }
+
+    /// The `FRotator` angles `[pitch, yaw, roll]` in degrees of this rotation (in Unreal's
+    /// axes): pitch in `[−90, 90]`, yaw and roll in `[−180, 180]`; at gimbal lock
+    /// (`pitch = ±90`) roll is 0.
+    #[must_use]
+    pub fn to_unreal_rotator_degrees(self) -> EulerAngles {
+        let e = self.to_euler_degrees(Convention::YAW_PITCH_ROLL);
+        let [y, p, r] = e.angles;
+        // −0.0 + 0.0 = +0.0: a zero roll at gimbal lock stays +0.
+        EulerAngles {
+            angles: [-p + 0.0, y, -r + 0.0],
+            gimbal_lock: e.gimbal_lock,
         }
     }
 }
