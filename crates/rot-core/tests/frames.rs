@@ -217,6 +217,32 @@ fn ros_unity_connector_conventions() {
 }
 
 #[test]
+fn attitude_from_text() {
+    let a = Attitude::parse("NED/FRD", "ENU/FLU").unwrap();
+    assert_eq!(
+        a,
+        Attitude::new(Axes::NED, Axes::FRD, Axes::ENU, Axes::FLU).unwrap()
+    );
+    assert_eq!(Attitude::parse(" ned / frd", "ENU/FLU").unwrap(), a);
+    assert_eq!(
+        Attitude::parse("ENU/FLU", "Unity").unwrap(),
+        Attitude::new(Axes::ENU, Axes::FLU, Axes::UNITY, Axes::UNITY).unwrap()
+    );
+    for (f, t) in [
+        ("NED/FRD/X", "ENU"),
+        ("NED/", "ENU"),
+        ("", "ENU"),
+        ("NED", "ENU/XYZ"),
+        ("ENU", "Unity/FLU"),
+    ] {
+        assert!(
+            matches!(Attitude::parse(f, t), Err(Error::InvalidAxes { .. })),
+            "{f} {t}"
+        );
+    }
+}
+
+#[test]
 fn attitude_rejects_mixed_handedness() {
     for (w0, b0, w1, b1) in [
         (Axes::ENU, Axes::FLU, Axes::UNITY, Axes::FLU),
@@ -390,6 +416,7 @@ macro_rules! frames_suite {
                 let mut worst = 0.0f64;
                 let mut exact = 0usize;
                 let mut total = 0usize;
+                let mut worst_euler = 0.0f64;
                 for w0 in &fs {
                     for w1 in &fs {
                         for b0 in &fs {
@@ -419,6 +446,19 @@ macro_rules! frames_suite {
                                         assert_eq!(x, y, "{w0}/{b0} -> {w1}/{b1}");
                                         exact += 1;
                                     }
+                                    // Body and world angular velocities: an increment on
+                                    // either side re-expresses as the rate re-expressed.
+                                    let w = Vec3::new(0.3, -0.2, 0.7);
+                                    let step = |v: [Real; 3]| Rotation::from_rotvec(Vec3::from_array(v)).unwrap();
+                                    let body = (*r * step(w.to_array())).reexpress(att);
+                                    assert!(body.approx_eq(got * step(att.body_rate(w.to_array())), (16.0 * EPS) as Real));
+                                    let world = (step(w.to_array()) * *r).reexpress(att);
+                                    assert!(world.approx_eq(step(att.world_rate(w.to_array())) * got, (16.0 * EPS) as Real));
+                                    // Euler angles in a target sequence (one per combination).
+                                    let conv = Convention::ALL[total % 24];
+                                    let e = got.to_euler(conv);
+                                    let back = Rotation::from_euler(conv, e.angles).unwrap();
+                                    worst_euler = worst_euler.max(angle64(as64(back), want));
                                     // And back.
                                     assert!(got.reexpress(att.inverse()).approx_eq(*r, (4.0 * EPS) as Real));
                                 }
@@ -426,8 +466,9 @@ macro_rules! frames_suite {
                         }
                     }
                 }
-                println!("measured attitude: {total} frame combinations, worst angle vs f64 matrix form {worst:.2e} ({exact} exact cases)");
+                println!("measured attitude: {total} frame combinations, worst angle vs f64 matrix form {worst:.2e} ({exact} exact cases); Euler angles in the target sequence, rebuilt: {worst_euler:.2e}");
                 assert!(worst <= $att, "{worst}");
+                assert!(worst_euler <= 12.0 * EPS, "{worst_euler}");
             }
 
             #[test]

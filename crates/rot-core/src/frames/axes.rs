@@ -699,6 +699,43 @@ impl Attitude {
         Ok(Attitude { world, body })
     }
 
+    /// The re-expression between two frame texts, each a world/body pair `"WORLD/BODY"` or one
+    /// frame `"F"` (world and body both `F`: then, with one frame on both sides, the operator
+    /// form `C R Cᵀ`). Frame names as [`Axes`]'s [`FromStr`]. This is what a command line's
+    /// `--from-frame NED/FRD --to-frame ENU/FLU` or a JS `{ world: [...], body: [...] }` needs.
+    ///
+    /// # Errors
+    /// [`Error::InvalidAxes`] for an unknown frame, more than one `/`, or world and body changes
+    /// of different handedness.
+    ///
+    /// ```
+    /// use rot_core::{Attitude, Axes};
+    /// let a = Attitude::parse("NED/FRD", "ENU/FLU").unwrap();
+    /// assert_eq!(a, Attitude::new(Axes::NED, Axes::FRD, Axes::ENU, Axes::FLU).unwrap());
+    /// let op = Attitude::parse("glTF", "Unreal").unwrap();
+    /// assert_eq!(op, Attitude::operator(Axes::GLTF.to(Axes::UNREAL)));
+    /// assert!(Attitude::parse("ENU/FLU", "Unity/FLU").is_err()); // a reflection
+    /// ```
+    pub fn parse(from: &str, to: &str) -> Result<Attitude, Error> {
+        let pair = |s: &str| -> Result<(Axes, Axes), Error> {
+            let mut parts = s.split('/');
+            let world: Axes = parts.next().unwrap_or("").trim().parse()?;
+            let body = match parts.next() {
+                Some(b) => b.trim().parse()?,
+                None => world,
+            };
+            if parts.next().is_some() {
+                return Err(Error::InvalidAxes {
+                    reason: "expected WORLD/BODY or one frame",
+                });
+            }
+            Ok((world, body))
+        };
+        let (w0, b0) = pair(from)?;
+        let (w1, b1) = pair(to)?;
+        Attitude::new(w0, b0, w1, b1)
+    }
+
     /// The operator re-expression `C R Cᵀ` as an attitude (the same change on both sides).
     #[must_use]
     pub const fn operator(change: BasisChange) -> Attitude {
