@@ -289,6 +289,33 @@ def cli():
     return w.n
 
 
+def frames():
+    # Header: mode (bit 0 precision, bit 1 perpendicular Davenport axes), four frame bytes
+    # (mod 48: signed permutations), a signed-axis byte; then q[4] axis[3] dav[9] angles[3]
+    # p[3] u[3].
+    def heads(prec):
+        for perp in (0, 1):
+            for frames_ in ((0, 0, 0, 0), (3, 9, 17, 40), (1, 46, 5, 23)):
+                yield f"p{perp}-f{frames_[1]}", bytes([perp << 1 | bit(prec), *frames_, 4])
+    h = lambda p: bytes([2 | bit(p), 0, 5, 11, 30, 1])
+    dav = [0.0, 0, 1.0] + [0.0, 1.0, 0] + [1.0, 0, 1.0]
+    s = [
+        ("half-turn-axis", h, [0.0, 0.6, 0.8, 0.0] + [1.0, 0, 0] + dav + [0.3, 0.2, 0.1] + [1.0, 0, 0] + [0.0, 0.0, 0.0]),
+        ("twist-pi", h, [0.0, 0.0, 1.0, 0.0] + [0.0, 0, 1.0] + dav + [0.3, "pi", 0.1] + [0.0, 0, 0] + ["one_minus_eps", 0.5, 0.0]),
+        ("davenport-lock", h, [0.0, 0.0, 0.0, 1.0] + ["min_subnormal", 0, 1.0] + dav + [0.3, 0.0, 0.1] + ["max", "max", 0] + [0.5, 0.5, 0.5]),
+        ("mrp-shadow-huge", h, [0.1, 0.2, 0.3, 0.9] + [0.0, 0, 0] + dav + [0.0, 0.0, 0.0] + ["min_subnormal", 0, 0] + [1.0, 0.5, 0.5]),
+    ]
+    n = numeric("frames", 25, heads, s)
+    # Frame text after the numbers: names, letters, world/body pairs (split in the middle).
+    w = Writer("frames")
+    w.n = n
+    for prec in (32, 64):
+        body = bytes([bit(prec), 0, 1, 2, 3, 4]) + b"".join(num(prec, 0.5) for _ in range(25))
+        for t in ["ENU", "NED/FRDENU/FLU", "Unity", "three.js", "RDF", "glTFUnreal", "NSU", "ENX", "\ufeffENU", "FLU/", ""]:
+            w.add(f"{prec}-text", body + t.encode("utf-8"))
+    return w.n
+
+
 if __name__ == "__main__":
-    counts = {f.__name__: f() for f in (quat, matrix, euler, parse, axis_angle, plane, interp, spline, batch, cli)}
+    counts = {f.__name__: f() for f in (quat, matrix, euler, parse, axis_angle, plane, interp, spline, batch, cli, frames)}
     print("seeds: " + ", ".join(f"{k} {v}" for k, v in counts.items()))

@@ -29,6 +29,7 @@ pub mod axis_angle;
 pub mod batch;
 pub mod cli;
 pub mod euler;
+pub mod frames;
 pub mod interp;
 pub mod matrix;
 pub mod parse;

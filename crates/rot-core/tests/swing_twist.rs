@@ -207,4 +207,4 @@ macro_rules! swing_twist_suite {
 }
 
 swing_twist_suite!(f32_swing_twist, f32, f32, rebuild: 2.9e-7, axial: 4.3e-7);
-swing_twist_suite!(f64_swing_twist, f64, f64, rebuild: 6.5e-16, axial: 2.5e-16);
+swing_twist_suite!(f64_swing_twist, f64, f64, rebuild: 7.1e-16, axial: 2.8e-16);

@@ -20,7 +20,7 @@
 use super::kernels::euler::{euler_from_quat, layout_of};
 use super::kernels::norm::normalize3_robust;
 use super::EulerAngles;
-use super::{Quat, Real, Rotation, Vec3};
+use super::{Quat, Real, Rotation, Vec3, Vec4};
 use crate::math;
 use crate::{Axis, Convention, Error, Frame, Sequence};
 
@@ -154,7 +154,7 @@ impl DavenportAxes {
 impl Rotation {
     /// The rotation with Davenport angles `angles` (radians, in the order the axes are named)
     /// about `axes`: extrinsic `R = R₃(γ) R₂(β) R₁(α)`, intrinsic `R = R₁(α) R₂(β) R₃(γ)`, the
-    /// product of the three axis-angle quaternions (as scipy's `from_davenport`).
+    /// product of the three axis-angle quaternions (as scipy's `from_davenport`), renormalised.
     ///
     /// Accuracy: agrees with scipy to 2.3e-15 rad in `f64` (`tests/scipy_frames.rs`: random
     /// axes, angles up to 10 rad, the neighbourhood of gimbal lock).
@@ -169,10 +169,14 @@ impl Rotation {
         let q1 = Rotation::from_axis_angle_unchecked(n1, angles[0]);
         let q2 = Rotation::from_axis_angle_unchecked(n2, angles[1]);
         let q3 = Rotation::from_axis_angle_unchecked(n3, angles[2]);
-        Ok(match axes.frame {
+        let q = match axes.frame {
             Frame::Extrinsic => q3 * (q2 * q1),
             Frame::Intrinsic => (q1 * q2) * q3,
-        })
+        };
+        // Two products of rounded factors drift up to 3ε from unit: renormalised (the length
+        // is within a few ε of 1, never 0).
+        let v = Vec4::from(q.to_quat());
+        Ok(Rotation::from_quat_unchecked(Quat::from_vec4(v / v.length())))
     }
 
     /// The Davenport angles of this rotation about `axes` and whether they are gimbal-locked.

@@ -5,15 +5,15 @@
 //! perpendicular to `n`. With `v⊥ = v − p n`, the swing of `q = swing·twist` is
 //! `(w v⊥ + p n × v⊥, r²)/r` and that of `q = twist·swing` is `(w v⊥ − p n × v⊥, r²)/r`: the
 //! twist is the same, the swings are each other's conjugates by the twist. These closed forms
-//! (the products `q t*` and `t* q` expanded) give the swing's scalar part exactly `r` and an
-//! axial part that is only the rounding of `v⊥`, so the swing axis stays perpendicular to `n`
-//! to working precision. This is the decomposition of Dobrowolski (2015), "Swing-twist
+//! (the products `q t*` and `t* q` expanded) give the swing's scalar part `r` and an axial part
+//! that is only the rounding of `v⊥`, so the swing axis stays perpendicular to `n` to working
+//! precision (then renormalised: a stored quaternion may be up to 2ε off unit). This is the decomposition of Dobrowolski (2015), "Swing-twist
 //! decomposition in Clifford algebra", arXiv:1506.05481, written out in components.
 //!
 //! This file is compiled once per precision (see `lib.rs`).
 
 use super::kernels::norm::normalize3_robust;
-use super::{consts, Quat, Real, Rotation, Vec3};
+use super::{consts, Quat, Real, Rotation, Vec3, Vec4};
 use crate::math;
 use crate::Error;
 
@@ -60,8 +60,8 @@ impl Rotation {
     /// undefined): see [`SwingTwist::degenerate`]. Accuracy (measured, `tests/swing_twist.rs`,
     /// random rotations and axes, tiny twists and swings down to 1e-30 rad, within 1e-12..1e-3
     /// of the degenerate case): `swing * twist` rebuilds `self` to 2.9e-7 rad in `f32` and
-    /// 6.5e-16 rad in `f64`; the swing's axial component (its quaternion's part along the axis)
-    /// is at most 4.3e-7 (`f32`) and 2.5e-16 (`f64`); a tiny twist's angle keeps its relative
+    /// 7.1e-16 rad in `f64`; the swing's axial component (its quaternion's part along the axis)
+    /// is at most 4.3e-7 (`f32`) and 2.8e-16 (`f64`); a tiny twist's angle keeps its relative
     /// accuracy (to 1 ulp).
     ///
     /// # Errors
@@ -126,7 +126,10 @@ impl Rotation {
         } else {
             perp * w - turn
         } / r;
-        let swing = Rotation::from_quat_unchecked(Quat::from_xyzw(s.x, s.y, s.z, r));
+        // |swing| = |q| in exact arithmetic: renormalised (|s| ≥ r > 4ε), so that a stored
+        // quaternion's own drift from unit (up to 2ε) does not add to the rounding here.
+        let s = Vec4::new(s.x, s.y, s.z, r);
+        let swing = Rotation::from_quat_unchecked(Quat::from_vec4(s / s.length()));
         // 2·atan2(p, w) with w ≥ 0 is in [−π, π]; at w = 0 it is ±π.
         let twist_angle = (2.0 * math::atan2(p, w)).clamp(-consts::PI, consts::PI);
         Ok(SwingTwist {
