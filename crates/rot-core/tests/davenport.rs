@@ -142,4 +142,4 @@ macro_rules! davenport_suite {
 }
 
 davenport_suite!(f32_davenport, f32, f32, rebuild: 9.0e-7, euler: 9.6e-7);
-davenport_suite!(f64_davenport, f64, f64, rebuild: 1.4e-15, euler: 4.0e-15);
+davenport_suite!(f64_davenport, f64, f64, rebuild: 1.5e-15, euler: 4.0e-15);

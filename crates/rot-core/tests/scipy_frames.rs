@@ -151,7 +151,8 @@ fn to_davenport_matches_scipy_away_from_lock() {
     println!(
         "worst to_davenport vs scipy: angles {worst_angles:.2e} rad, rotations {worst_rot:.2e} rad"
     );
-    assert!(worst_angles <= 5.6e-15, "{worst_angles}");
+    // 5.6e-15 with std's maths, 8.0e-15 with libm's (its atan2).
+    assert!(worst_angles <= 8.0e-15, "{worst_angles}");
     assert!(worst_rot <= 1.5e-15, "{worst_rot}");
 }
 

@@ -189,10 +189,10 @@ impl Rotation {
     /// the reduction to Euler `xyx` in the module documentation.
     ///
     /// Accuracy (measured, `tests/davenport.rs` and `tests/scipy_frames.rs`): the rotation
-    /// rebuilt from the angles is within 1.4e-15 rad (`f64`) and 8.9e-7 rad (`f32`, axes rounded
+    /// rebuilt from the angles is within 1.5e-15 rad (`f64`) and 8.9e-7 rad (`f32`, axes rounded
     /// to `f32`) of the input, also within 1e-15..1e-3 rad of gimbal lock; at least 0.05 rad
-    /// from lock the angles agree with scipy's to 5.6e-15 rad (the rotations they give to
-    /// 1.5e-15 rad). Nearer to lock scipy's angles are off by up to its 1e-7 rad lock
+    /// from lock the angles agree with scipy's to 5.6e-15 rad (8.0e-15 with `libm`'s maths;
+    /// the rotations they give to 1.5e-15 rad). Nearer to lock scipy's angles are off by up to its 1e-7 rad lock
     /// threshold, rot's keep the bound above. Axes that are perpendicular only to within
     /// `δ ≤` [`DavenportAxes::ORTHOGONALITY_TOLERANCE`] cost about `δ` more: the reduction
     /// assumes them perpendicular.
