@@ -115,6 +115,36 @@ fn every_signed_permutation_is_a_frame_and_round_trips_as_text() {
 }
 
 #[test]
+fn frames_from_directions_and_serde() {
+    use Direction::*;
+    assert_eq!(
+        Axes::try_from([Right, Forward, Up]).unwrap().name(),
+        Some("ENU")
+    );
+    let flu = Axes::try_from([Forward, Left, Up]).unwrap();
+    assert_eq!((flu.name(), flu.to_string().as_str()), (None, "FLU")); // NWU has these axes too
+    assert_eq!(
+        Axes::try_from([Forward, Right, Down]).unwrap().to_string(),
+        "FRD"
+    );
+    assert!(matches!(
+        Axes::try_from([Up, Up, Left]),
+        Err(Error::InvalidAxes { .. })
+    ));
+    assert_eq!(<[Direction; 3]>::from(Axes::NED), [Forward, Right, Down]);
+    #[cfg(feature = "serde")]
+    {
+        let json = serde_json::to_string(&Axes::UNITY).unwrap();
+        assert_eq!(json, r#"["Right","Up","Forward"]"#);
+        assert_eq!(
+            serde_json::from_str::<Axes>(&json).unwrap().name(),
+            Some("Unity")
+        );
+        assert!(serde_json::from_str::<Axes>(r#"["Up","Up","Left"]"#).is_err());
+    }
+}
+
+#[test]
 fn bad_frame_text_is_a_typed_error() {
     for s in ["", "EN", "ENUU", "ENX", "NSU", "FNU", "UUU", "unity!", "Ｅ"] {
         let e = s.parse::<Axes>().unwrap_err();

@@ -199,11 +199,52 @@ impl SignedAxis {
 /// assert!("ENX".parse::<Axes>().is_err() && "ENE".parse::<Axes>().is_err());
 /// ```
 #[derive(Clone, Copy, Debug)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Axes {
     dirs: [Direction; 3],
-    #[cfg_attr(feature = "serde", serde(skip))]
     name: Option<&'static str>,
+}
+
+/// The checked constructor [`Axes::new`] from `[x, y, z]` (also what `serde` reads: a frame is
+/// stored as its three directions, validated on input). The result has the name of the table
+/// when only one named frame has these axes (`ENU`, `Unity`, ...).
+impl TryFrom<[Direction; 3]> for Axes {
+    type Error = Error;
+    fn try_from(d: [Direction; 3]) -> Result<Axes, Error> {
+        let a = Axes::new(d[0], d[1], d[2])?;
+        // A named frame gets its name back where the axes have one name only: NED and FRD
+        // (NWU and FLU) share their axes, and stay unnamed (they print as FRD and FLU).
+        for n in Axes::ALL_NAMED {
+            let shared = matches!(n.name, Some("NED" | "FRD" | "NWU" | "FLU"));
+            if n.dirs == a.dirs && !shared {
+                return Ok(n);
+            }
+        }
+        Ok(a)
+    }
+}
+
+/// A frame is stored as its three directions (`["Right", "Up", "Forward"]`).
+#[cfg(feature = "serde")]
+impl serde::Serialize for Axes {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        serde::Serialize::serialize(&self.dirs, s)
+    }
+}
+
+/// Read as three directions and validated as [`Axes::new`] does.
+#[cfg(feature = "serde")]
+impl<'de> serde::Deserialize<'de> for Axes {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Axes, D::Error> {
+        let dirs = <[Direction; 3] as serde::Deserialize>::deserialize(d)?;
+        Axes::try_from(dirs).map_err(serde::de::Error::custom)
+    }
+}
+
+/// Where `x`, `y`, `z` point ([`Axes::directions`]).
+impl From<Axes> for [Direction; 3] {
+    fn from(a: Axes) -> [Direction; 3] {
+        a.dirs
+    }
 }
 
 impl PartialEq for Axes {
