@@ -31,7 +31,7 @@ impl Rotation {
     /// exceeds 1, so `|p|²` never overflows (huge `p` tend to the identity). Accuracy (measured):
     /// within 3.1e-16 rad of scipy's `from_mrp` (`tests/scipy_frames.rs`); `from_mrp` of
     /// [`to_mrp`](Rotation::to_mrp) or of the shadow rebuilds the rotation to 4.5e-7 rad in
-    /// `f32` and 8.3e-16 rad in `f64` (`tests/mrp.rs`, random rotations and 1e-30..1e-1 rad
+    /// `f32` and 8.3e-16 rad in `f64` (`tests/mrp.rs`, random rotations and 1e-29..1 rad
     /// from 0 and from π).
     ///
     /// # Errors
