@@ -195,6 +195,8 @@ pub use glam;
 pub mod batch;
 mod convention;
 mod error;
+#[path = "frames/axes.rs"]
+mod frame_axes;
 mod interop;
 mod math;
 mod simd;
@@ -202,6 +204,7 @@ mod singularity;
 
 pub use convention::{Axis, Convention, Frame, Sequence};
 pub use error::Error;
+pub use frame_axes::{Attitude, Axes, BasisChange, Direction, SignedAxis};
 pub use singularity::SphericalSingularity;
 
 /// The sources shared by both precisions. Each precision module (`f32.rs`, `f64.rs`) defines
@@ -236,9 +239,26 @@ macro_rules! shared_sources {
         mod rot2;
         pub use rot2::*;
 
+        #[path = "repr/mrp.rs"]
+        mod mrp;
+
+        #[path = "repr/davenport.rs"]
+        mod davenport;
+        pub use davenport::*;
+
+        #[path = "repr/random.rs"]
+        mod random;
+
+        #[path = "repr/swing_twist.rs"]
+        mod swing_twist;
+        pub use swing_twist::*;
+
         #[path = "interp/mod.rs"]
         mod interp;
         pub use interp::*;
+
+        #[path = "frames/reexpress.rs"]
+        mod reexpress;
 
         #[path = "batch/precision.rs"]
         pub mod batch;
