@@ -176,7 +176,9 @@ impl Rotation {
         // Two products of rounded factors drift up to 3ε from unit: renormalised (the length
         // is within a few ε of 1, never 0).
         let v = Vec4::from(q.to_quat());
-        Ok(Rotation::from_quat_unchecked(Quat::from_vec4(v / v.length())))
+        Ok(Rotation::from_quat_unchecked(Quat::from_vec4(
+            v / v.length(),
+        )))
     }
 
     /// The Davenport angles of this rotation about `axes` and whether they are gimbal-locked.
