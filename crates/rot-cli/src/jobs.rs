@@ -382,32 +382,37 @@ impl<P: Precision> Job<P> for Unary<P::Rot> {
     }
 }
 
+impl Convert {
+    /// The same conversion as a [`Unary`] job that does nothing to the rotation.
+    fn unary<R>(&self) -> Unary<R> {
+        Unary {
+            from: self.from,
+            to: self.to,
+            options: self.options,
+            op: UnaryOp::Nothing,
+        }
+    }
+}
+
 impl<P: Precision> Job<P> for Convert {
     fn arity(&self) -> usize {
-        self.from.arity()
+        Job::<P>::arity(&self.unary::<P::Rot>())
     }
 
     fn describe(&self) -> String {
-        format!(
-            "{} numbers ({}: {})",
-            self.from.arity(),
-            self.from,
-            self.from.fields()
-        )
+        Job::<P>::describe(&self.unary::<P::Rot>())
     }
 
     fn output_shape(&self) -> (usize, usize) {
-        (1, self.to.arity())
+        Job::<P>::output_shape(&self.unary::<P::Rot>())
     }
 
     fn output_names(&self) -> Vec<String> {
-        self.to.names()
+        Job::<P>::output_names(&self.unary::<P::Rot>())
     }
 
     fn convert(&mut self, input: &[P::Real], block: &mut Block<P::Real>) {
-        let n = input.len() / self.from.arity();
-        decode_block::<P>(self.from, self.options, input, n, block);
-        encode_block::<P>(self.to, self.options, n, block);
+        Job::<P>::convert(&mut self.unary::<P::Rot>(), input, block);
     }
 }
 
