@@ -359,8 +359,9 @@ fn set<'a>(option: &'static str, spec: &'a Option<String>, count: usize, what: S
     }
 }
 
-fn rotation_what(r: Repr) -> String {
-    format!("{r} ({})", r.fields())
+/// The set of `option` (`spec`) that holds a rotation in `r`.
+fn rotation_set<'a>(option: &'static str, spec: &'a Option<String>, r: Repr) -> Set<'a> {
+    set(option, spec, r.arity(), format!("{r} ({})", r.fields()))
 }
 
 /// The run's settings: a table when any column option or --delimiter is given (each set
@@ -507,67 +508,51 @@ fn go<P: Precision, J: Job<P>>(
     )
 }
 
-fn convert<P: Precision>(a: &ConvertArgs) -> u8 {
+/// Runs a [`Unary`] job on the rotations of `columns` (all of a plain line).
+fn unary<P: Precision>(
+    from: Repr,
+    to: Repr,
+    options: Options,
+    op: UnaryOp<P::Rot>,
+    columns: &Option<String>,
+    common: &CommonArgs,
+) -> u8 {
     let mut job = Unary::<P::Rot> {
-        from: a.from,
-        to: a.to,
-        options: a.rot.options(),
-        op: UnaryOp::Nothing,
+        from,
+        to,
+        options,
+        op,
     };
-    let sets = vec![set(
-        "--columns",
-        &a.columns,
-        a.from.arity(),
-        rotation_what(a.from),
-    )];
-    go::<P, _>(&mut job, &a.common, settings(&a.common, sets, 0, &[], None))
+    let sets = vec![rotation_set("--columns", columns, from)];
+    go::<P, _>(&mut job, common, settings(common, sets, 0, &[], None))
+}
+
+fn convert<P: Precision>(a: &ConvertArgs) -> u8 {
+    let op = UnaryOp::Nothing;
+    unary::<P>(a.from, a.to, a.rot.options(), op, &a.columns, &a.common)
 }
 
 fn inverse<P: Precision>(a: &InverseArgs) -> u8 {
-    let mut job = Unary::<P::Rot> {
-        from: a.from,
-        to: a.to.unwrap_or(a.from),
-        options: a.rot.options(),
-        op: UnaryOp::Inverse,
-    };
-    let sets = vec![set(
-        "--columns",
-        &a.columns,
-        a.from.arity(),
-        rotation_what(a.from),
-    )];
-    go::<P, _>(&mut job, &a.common, settings(&a.common, sets, 0, &[], None))
+    let (to, op) = (a.to.unwrap_or(a.from), UnaryOp::Inverse);
+    unary::<P>(a.from, to, a.rot.options(), op, &a.columns, &a.common)
 }
 
 fn compose<P: Precision>(a: &ComposeArgs) -> u8 {
     let options = a.rot.options();
     let to = a.to.unwrap_or(a.from);
-    let first = set(
-        "--columns",
-        &a.columns,
-        a.from.arity(),
-        rotation_what(a.from),
-    );
     if let Some(by) = &a.by {
         let by = match parse_by::<P>(by, options) {
             Ok(r) => r,
             Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
         };
-        let mut job = Unary::<P::Rot> {
-            from: a.from,
-            to,
-            options,
-            op: UnaryOp::ComposeWith {
-                by,
-                after: a.order == Order::After,
-            },
-        };
-        let s = settings(&a.common, vec![first], 0, &[], None);
-        return go::<P, _>(&mut job, &a.common, s);
+        let after = a.order == Order::After;
+        let op = UnaryOp::ComposeWith { by, after };
+        return unary::<P>(a.from, to, options, op, &a.columns, &a.common);
     }
     let b = a.from2.unwrap_or(a.from);
     let mut job = Binary::<P::Real>::new(a.from, b, options, BinaryOp::Compose(to));
-    let second = set("--columns2", &a.columns2, b.arity(), rotation_what(b));
+    let first = rotation_set("--columns", &a.columns, a.from);
+    let second = rotation_set("--columns2", &a.columns2, b);
     let s = settings(&a.common, vec![first, second], 0, &[], None);
     go::<P, _>(&mut job, &a.common, s)
 }
@@ -591,7 +576,7 @@ fn apply<P: Precision>(a: &ApplyArgs) -> u8 {
         );
     };
     let mut job = Apply::<P::Rot, P::Real>::new(from, options, None);
-    let rotation = set("--columns", &a.columns, from.arity(), rotation_what(from));
+    let rotation = rotation_set("--columns", &a.columns, from);
     let s = settings(&a.common, vec![vectors, rotation], 0, &[], None);
     go::<P, _>(&mut job, &a.common, s)
 }
@@ -600,13 +585,8 @@ fn angle<P: Precision>(a: &AngleArgs) -> u8 {
     let b = a.from2.unwrap_or(a.from);
     let mut job = Binary::<P::Real>::new(a.from, b, a.rot.options(), BinaryOp::Angle);
     let sets = vec![
-        set(
-            "--columns",
-            &a.columns,
-            a.from.arity(),
-            rotation_what(a.from),
-        ),
-        set("--columns2", &a.columns2, b.arity(), rotation_what(b)),
+        rotation_set("--columns", &a.columns, a.from),
+        rotation_set("--columns2", &a.columns2, b),
     ];
     go::<P, _>(&mut job, &a.common, settings(&a.common, sets, 0, &[], None))
 }
@@ -614,12 +594,7 @@ fn angle<P: Precision>(a: &AngleArgs) -> u8 {
 fn mean<P: Precision>(a: &MeanArgs) -> u8 {
     let to = a.to.unwrap_or(a.from);
     let mut job = Mean::<P::Real>::new(a.from, to, a.rot.options(), a.weights.is_some());
-    let sets = vec![set(
-        "--columns",
-        &a.columns,
-        a.from.arity(),
-        rotation_what(a.from),
-    )];
+    let sets = vec![rotation_set("--columns", &a.columns, a.from)];
     let s = settings(
         &a.common,
         sets,
