@@ -104,27 +104,12 @@ impl<W: Write> Output<W> {
     /// Writes one row of numbers (`names` are the JSON keys).
     #[inline]
     pub fn row<F: Real>(&mut self, values: &[F], names: &[String]) -> io::Result<()> {
-        match self.sep {
-            Some(sep) => self.numbers(values, sep),
-            None => {
-                self.line.push(b'{');
-                for (i, (&v, name)) in values.iter().zip(names).enumerate() {
-                    if i > 0 {
-                        self.line.push(b',');
-                    }
-                    json_string(&mut self.line, name.as_bytes());
-                    self.line.push(b':');
-                    self.number(v);
-                }
-                self.line.push(b'}');
-            }
-        }
-        self.line.push(b'\n');
-        self.end_row()
+        self.keyed_row(None, values, names)
     }
 
     /// Writes a row keyed by a text field first (`rot mean --group-by`): the key (raw, as it
     /// was in the input, or unquoted into JSON), then the numbers.
+    #[inline]
     pub fn keyed_row<F: Real>(
         &mut self,
         key: Option<(&str, &[u8])>,
