@@ -7,7 +7,6 @@ mod common;
 use common::*;
 
 use std::io::{Read, Write};
-use std::process::{Command, Stdio};
 
 const Q2W: [&str; 5] = ["convert", "--from", "quat-xyzw", "--to", "quat-wxyz"];
 const ID_WXYZ: &str = "1.0,0.0,0.0,0.0\n";
@@ -89,13 +88,7 @@ fn utf16_and_nul_filled_input_is_refused_at_line_1_column_1() {
 /// Streams `input` into `rot ARGS` through a pipe; returns (status, stdout, stderr, peak RSS
 /// in KiB from /proc, read once all input is in).
 fn piped(args: &[&str], input: Vec<u8>) -> (i32, String, String, Option<u64>) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let mut child = spawn(args);
     let pid = child.id();
     let mut stdin = child.stdin.take().unwrap();
     let feeder = std::thread::spawn(move || {
@@ -104,29 +97,21 @@ fn piped(args: &[&str], input: Vec<u8>) -> (i32, String, String, Option<u64>) {
                 break;
             }
         }
-        let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok();
+        let hwm = peak_rss_kib(pid);
         drop(stdin);
-        status.and_then(|s| {
-            let line = s.lines().find(|l| l.starts_with("VmHWM:"))?.to_string();
-            line.split_whitespace().nth(1)?.parse().ok()
-        })
+        hwm
     });
-    let mut out = String::new();
-    child
-        .stdout
-        .take()
-        .unwrap()
-        .read_to_string(&mut out)
-        .unwrap();
-    let mut err = String::new();
-    child
-        .stderr
-        .take()
-        .unwrap()
-        .read_to_string(&mut err)
-        .unwrap();
+    let out = read_text(child.stdout.take().unwrap());
+    let err = read_text(child.stderr.take().unwrap());
     let status = child.wait().unwrap().code().unwrap();
     (status, out, err, feeder.join().unwrap())
+}
+
+/// All that `pipe` gives until it closes, as UTF-8.
+fn read_text(mut pipe: impl Read) -> String {
+    let mut text = String::new();
+    pipe.read_to_string(&mut text).unwrap();
+    text
 }
 
 #[test]
@@ -237,11 +222,10 @@ fn crlf_line_ends_give_the_same_messages_as_lf_and_cr_alone_is_not_a_line_end() 
         );
     }
     // Old Mac line ends: one line of eight numbers, said so.
-    let r = rot(&Q2W, b"0,0,0,1\r0,0,1,1\r");
-    assert_eq!(r.status, 2);
-    assert_eq!(r.stdout, "");
+    let (out, err) = fails(&Q2W, b"0,0,0,1\r0,0,1,1\r");
+    assert_eq!(out, "");
     assert_eq!(
-        r.stderr,
+        err,
         "error: line 1, column 9: expected 4 numbers (quat-xyzw: x, y, z, w), found 8\n"
     );
 }
@@ -291,13 +275,7 @@ fn slerp_on_junk_is_located_and_keeps_the_rows_before() {
 #[test]
 fn a_closed_output_pipe_ends_the_run_quietly() {
     // `rot ... | head -1`: the reader goes away; rot stops without an error message.
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
-        .args(Q2W)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let mut child = spawn(&Q2W);
     let mut stdin = child.stdin.take().unwrap();
     let feeder = std::thread::spawn(move || {
         let chunk = "0,0,0,1\n".repeat(8192);
@@ -311,13 +289,7 @@ fn a_closed_output_pipe_ends_the_run_quietly() {
     child.stdout.take().unwrap().read_exact(&mut first).unwrap();
     assert_eq!(&first, ID_WXYZ.as_bytes());
     // stdout is dropped here: the pipe is closed.
-    let mut err = String::new();
-    child
-        .stderr
-        .take()
-        .unwrap()
-        .read_to_string(&mut err)
-        .unwrap();
+    let err = read_text(child.stderr.take().unwrap());
     let status = child.wait().unwrap();
     feeder.join().unwrap();
     assert_eq!(status.code(), Some(0), "{err}");

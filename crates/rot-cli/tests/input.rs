@@ -6,17 +6,6 @@ use common::*;
 
 const Q2W: [&str; 5] = ["convert", "--from", "quat-xyzw", "--to", "quat-wxyz"];
 
-/// Runs a quaternion conversion that must fail on `input`; returns (stdout, stderr).
-fn fails(args: &[&str], input: &[u8]) -> (String, String) {
-    let r = rot(args, input);
-    assert_eq!(
-        r.status, 2,
-        "exit status 2 on bad input; stderr: {}",
-        r.stderr
-    );
-    (r.stdout, r.stderr)
-}
-
 #[test]
 fn crlf_bom_comments_blank_lines_and_separators_are_accepted() {
     let input = "\u{feff}0,0,0,1\r\n# a comment\r\n\r\n   \t\n0 0 1 1 # trailing comment\r\n\
@@ -32,14 +21,7 @@ fn crlf_bom_comments_blank_lines_and_separators_are_accepted() {
 #[test]
 fn header_reads_the_first_line_and_writes_the_output_names_even_with_a_bom() {
     let out = rot_ok(
-        &[
-            "convert",
-            "--from",
-            "quat-xyzw",
-            "--to",
-            "quat-wxyz",
-            "--header",
-        ],
+        &argv("convert --from quat-xyzw --to quat-wxyz --header"),
         "\u{feff}x,y,z,w\r\n0,0,0,1\r\n",
     );
     assert_eq!(out, "qw,qx,qy,qz\n1.0,0.0,0.0,0.0\n");
@@ -266,14 +248,7 @@ fn orthonormalize_takes_the_nearest_rotation_but_still_refuses_reflections() {
     );
     assert_eq!(r.status, 2);
     let out = rot_ok(
-        &[
-            "convert",
-            "--from",
-            "matrix",
-            "--to",
-            "matrix",
-            "--orthonormalize",
-        ],
+        &argv("convert --from matrix --to matrix --orthonormalize"),
         drifted,
     );
     let m = &parse_rows(&out)[0];
@@ -286,14 +261,7 @@ fn orthonormalize_takes_the_nearest_rotation_but_still_refuses_reflections() {
         "antisymmetric part only: {m:?}"
     );
     let r = rot(
-        &[
-            "convert",
-            "--from",
-            "matrix",
-            "--to",
-            "quat-xyzw",
-            "--orthonormalize",
-        ],
+        &argv("convert --from matrix --to quat-xyzw --orthonormalize"),
         b"-1,0,0,0,1,0,0,0,1\n",
     );
     assert_eq!(r.status, 2);

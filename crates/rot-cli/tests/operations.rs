@@ -8,10 +8,6 @@
 mod common;
 use common::*;
 
-fn data(name: &str) -> String {
-    std::fs::read_to_string(data_path(name)).expect("test data file")
-}
-
 /// The columns `cols` of each row of a plain CSV, as text lines.
 fn cut(text: &str, cols: &[std::ops::Range<usize>]) -> String {
     let mut s = String::new();
@@ -34,14 +30,6 @@ fn expected(cols: std::ops::Range<usize>) -> Vec<Vec<f64>> {
         .collect()
 }
 
-fn worst(got: &[Vec<f64>], want: &[Vec<f64>], diff: impl Fn(&[f64], &[f64]) -> f64) -> f64 {
-    assert_eq!(got.len(), want.len(), "one output row per input row");
-    got.iter()
-        .zip(want)
-        .map(|(g, w)| diff(g, w))
-        .fold(0.0, f64::max)
-}
-
 #[test]
 fn compose_of_two_rotations_per_line_matches_scipy() {
     let ops = data("ops.csv");
@@ -51,15 +39,7 @@ fn compose_of_two_rotations_per_line_matches_scipy() {
     assert!(w <= 4.5e-16, "{w:e}");
     // As a table: the second rotation's columns are read too; the vector passes through.
     let table = rot_ok(
-        &[
-            "compose",
-            "--from",
-            "quat-xyzw",
-            "--columns",
-            "1-4",
-            "--columns2",
-            "5-8",
-        ],
+        &argv("compose --from quat-xyzw --columns 1-4 --columns2 5-8"),
         &ops,
     );
     let want: String = out
@@ -82,15 +62,7 @@ fn compose_of_two_rotations_per_line_matches_scipy() {
         .map(|(a, b)| format!("{a},{b}\n"))
         .collect();
     let out2 = rot_ok(
-        &[
-            "compose",
-            "--from",
-            "quat-xyzw",
-            "--from2",
-            "matrix",
-            "--to",
-            "quat-xyzw",
-        ],
+        &argv("compose --from quat-xyzw --from2 matrix --to quat-xyzw"),
         &mixed,
     );
     let w = worst(&parse_rows(&out2), &expected(0..4), quat_diff);
@@ -101,16 +73,7 @@ fn compose_of_two_rotations_per_line_matches_scipy() {
 fn compose_with_a_fixed_rotation_before_or_after() {
     // A yaw of 90° after the identity, and after / before a roll of 90°.
     let out = rot_ok(
-        &[
-            "compose",
-            "--from",
-            "euler:ZYX",
-            "--to",
-            "euler:ZYX",
-            "--degrees",
-            "--by",
-            "euler:ZYX:90,0,0",
-        ],
+        &argv("compose --from euler:ZYX --to euler:ZYX --degrees --by euler:ZYX:90,0,0"),
         "0,0,0\n0,0,90\n",
     );
     let rows = parse_rows(&out);
@@ -217,15 +180,7 @@ fn apply_rotates_vectors_as_scipy_does() {
     // A table: the vector's columns get the result, the rotation's are read and dropped,
     // the second rotation passes through.
     let table = rot_ok(
-        &[
-            "apply",
-            "--from",
-            "quat-xyzw",
-            "--vectors",
-            "9-11",
-            "--columns",
-            "1-4",
-        ],
+        &argv("apply --from quat-xyzw --vectors 9-11 --columns 1-4"),
         &ops,
     );
     for ((t, o), i) in table.lines().zip(out.lines()).zip(ops.lines()) {
@@ -275,16 +230,7 @@ fn angle_between_two_estimators_matches_scipy_down_to_tiny_angles() {
         assert_eq!(d[0], r[0].to_degrees());
     }
     let table = rot_ok(
-        &[
-            "angle",
-            "--header",
-            "--from",
-            "quat-xyzw",
-            "--columns",
-            "a1..a4",
-            "--columns2",
-            "b1..b4",
-        ],
+        &argv("angle --header --from quat-xyzw --columns a1..a4 --columns2 b1..b4"),
         "t,a1,a2,a3,a4,b1,b2,b3,b4\n7,0,0,0,1,0,0,1,0\n",
     );
     assert_eq!(table, format!("t,angle\n7,{:?}\n", std::f64::consts::PI));
@@ -301,18 +247,7 @@ fn mean_per_group_with_weights_matches_scipy() {
     let want = read_csv("mean.expected.csv");
     let input = data("mean.csv");
     let out = rot_ok(
-        &[
-            "mean",
-            "--header",
-            "--from",
-            "quat-xyzw",
-            "--columns",
-            "qx..qw",
-            "--weights",
-            "weight",
-            "--group-by",
-            "group",
-        ],
+        &argv("mean --header --from quat-xyzw --columns qx..qw --weights weight --group-by group"),
         &input,
     );
     let lines: Vec<&str> = out.lines().collect();
@@ -335,16 +270,7 @@ fn mean_per_group_with_weights_matches_scipy() {
     assert!(w <= 1e-15, "{w:e}");
     // Unweighted.
     let out = rot_ok(
-        &[
-            "mean",
-            "--header",
-            "--from",
-            "quat-xyzw",
-            "--columns",
-            "3-6",
-            "--group-by",
-            "1",
-        ],
+        &argv("mean --header --from quat-xyzw --columns 3-6 --group-by 1"),
         &input,
     );
     let w = out
@@ -376,41 +302,24 @@ fn mean_per_group_with_weights_matches_scipy() {
 
 #[test]
 fn mean_refuses_a_group_that_comes_back_and_bad_weights() {
-    let args = [
-        "mean",
-        "--from",
-        "quat-xyzw",
-        "--columns",
-        "2-5",
-        "--weights",
-        "6",
-        "--group-by",
-        "1",
-    ];
-    let r = rot(&args, b"a,0,0,0,1,1\nb,0,0,0,1,1\na,0,0,0,1,1\n");
-    assert_eq!(r.status, 2);
-    assert_eq!(r.stdout, "a,0.0,0.0,0.0,1.0\nb,0.0,0.0,0.0,1.0\n");
+    let args = argv("mean --from quat-xyzw --columns 2-5 --weights 6 --group-by 1");
+    let (out, err) = fails(&args, b"a,0,0,0,1,1\nb,0,0,0,1,1\na,0,0,0,1,1\n");
+    assert_eq!(out, "a,0.0,0.0,0.0,1.0\nb,0.0,0.0,0.0,1.0\n");
     assert_eq!(
-        r.stderr,
+        err,
         "error: line 3, column 1: group \"a\" comes back after other groups (groups must be \
          contiguous lines; sort the input by this column first)\n"
     );
-    let r = rot(&args, b"a,0,0,0,1,1\na,0,0,1,1,-2\n");
-    assert_eq!(r.status, 2);
-    assert_eq!(r.stderr, "error: line 2, column 11: weight is negative\n");
-    let r = rot(&args, b"a,0,0,0,1,0\na,0,0,1,1,0\nb,0,0,0,1,1\n");
-    assert_eq!(r.status, 2);
-    assert_eq!(r.stdout, "");
+    let (_, err) = fails(&args, b"a,0,0,0,1,1\na,0,0,1,1,-2\n");
+    assert_eq!(err, "error: line 2, column 11: weight is negative\n");
+    let (out, err) = fails(&args, b"a,0,0,0,1,0\na,0,0,1,1,0\nb,0,0,0,1,1\n");
+    assert_eq!(out, "");
     assert_eq!(
-        r.stderr,
+        err,
         "error: line 2, column 1: the weights sum to zero: the mean is undefined\n"
     );
     // Empty input: nothing to average, nothing written.
-    let r = rot(&args, b"");
-    assert_eq!(
-        (r.status, r.stdout.as_str(), r.stderr.as_str()),
-        (0, "", "")
-    );
+    assert_eq!(rot_ok(&args, ""), "");
 }
 
 #[test]

@@ -286,14 +286,7 @@ fn ypr_is_intrinsic_zyx() {
 fn thirty_45_60_degrees_zyx_is_the_readme_example() {
     // scipy: R.from_euler('ZYX', [30, 45, 60], degrees=True).as_quat(scalar_first=True)
     let out = rot_ok(
-        &[
-            "convert",
-            "--from",
-            "euler:ZYX",
-            "--to",
-            "quat-wxyz",
-            "--degrees",
-        ],
+        &argv("convert --from euler:ZYX --to quat-wxyz --degrees"),
         "30,45,60\n",
     );
     let got = &parse_rows(&out)[0];
@@ -426,14 +419,7 @@ fn into_quat_f32(rows: &[Vec<f64>], n: usize, repr: &str) -> f64 {
 fn f32_output_is_the_shortest_f32_text() {
     let rows = read_csv("quats.csv");
     let out = rot_ok(
-        &[
-            "convert",
-            "--f32",
-            "--from",
-            "quat-xyzw",
-            "--to",
-            "axis-angle",
-        ],
+        &argv("convert --f32 --from quat-xyzw --to axis-angle"),
         &lines_of(&rows, 0..4),
     );
     for field in out.lines().flat_map(|l| l.split(',')) {

@@ -2,8 +2,10 @@
 //! output is counted as it comes, and the peak resident set of `rot` is read from
 //! /proc/PID/status (VmHWM) just before its input is closed.
 
+mod common;
+use common::*;
+
 use std::io::{BufRead, BufReader, Write};
-use std::process::{Command, Stdio};
 
 /// The generated line `k`: a quaternion that varies with `k` (never zero).
 fn line(k: u64, out: &mut Vec<u8>) {
@@ -42,13 +44,7 @@ fn stream_with(
     fields: usize,
     gen: fn(u64, &mut Vec<u8>),
 ) -> (u64, Option<u64>) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let mut child = spawn(args);
     let pid = child.id();
     let mut stdin = child.stdin.take().unwrap();
     let writer = std::thread::spawn(move || {
@@ -88,12 +84,6 @@ fn stream_with(
     (count, hwm)
 }
 
-fn peak_rss_kib(pid: u32) -> Option<u64> {
-    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
-    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
-    line.split_whitespace().nth(1)?.parse().ok()
-}
-
 #[test]
 fn two_million_lines_stream_through_a_pipe_in_flat_memory() {
     let n = 2_000_000;
@@ -123,24 +113,8 @@ fn two_million_lines_stream_through_a_pipe_in_flat_memory() {
 fn a_table_with_pass_through_and_a_grouped_mean_stream_in_flat_memory() {
     // Flat: ten times the lines, the same peak (blocks in flight between the reading and the
     // writing thread are bounded; measured 5.7 MiB in release, 8.6 MiB in debug builds).
-    let table = [
-        "convert",
-        "--columns",
-        "2-5",
-        "--from",
-        "quat-xyzw",
-        "--to",
-        "ypr",
-    ];
-    let mean = [
-        "mean",
-        "--columns",
-        "2-5",
-        "--from",
-        "quat-xyzw",
-        "--group-by",
-        "1",
-    ];
+    let table = argv("convert --columns 2-5 --from quat-xyzw --to ypr");
+    let mean = argv("mean --columns 2-5 --from quat-xyzw --group-by 1");
     let (count, small) = stream_with(100_000, &table, 5, table_line);
     assert_eq!(count, 100_000);
     let n = 1_000_000;

@@ -7,10 +7,6 @@ use common::*;
 
 use std::f64::consts::PI;
 
-fn data(name: &str) -> String {
-    std::fs::read_to_string(data_path(name)).expect("test data file")
-}
-
 fn path(name: &str) -> String {
     data_path(name).to_str().unwrap().to_string()
 }
@@ -68,28 +64,10 @@ fn check_pass_through(input: &str, output: &str, taken: &[usize], width: usize) 
     rows
 }
 
-fn worst(got: &[Vec<f64>], want: &[Vec<f64>], diff: impl Fn(&[f64], &[f64]) -> f64) -> f64 {
-    assert_eq!(got.len(), want.len());
-    got.iter()
-        .zip(want)
-        .map(|(g, w)| diff(g, w))
-        .fold(0.0, f64::max)
-}
-
 #[test]
 fn flight_log_scalar_first_to_yaw_pitch_roll_degrees_keeps_timestamps() {
     let out = run_file(
-        &[
-            "convert",
-            "--header",
-            "--columns",
-            "q[0]..q[3]",
-            "--from",
-            "quat-wxyz",
-            "--to",
-            "ypr",
-            "--degrees",
-        ],
+        &argv("convert --header --columns q[0]..q[3] --from quat-wxyz --to ypr --degrees"),
         "flight-log.csv",
     );
     let input = data("flight-log.csv");
@@ -108,20 +86,8 @@ fn flight_log_scalar_first_to_yaw_pitch_roll_degrees_keeps_timestamps() {
     assert!(w <= 1e-13, "{w:e}"); // measured 6.4e-14
                                   // The same by index and by an index range.
     for cols in ["2-5", "2,3,4,5", "2..5"] {
-        let again = run_file(
-            &[
-                "convert",
-                "--header",
-                "--columns",
-                cols,
-                "--from",
-                "quat-wxyz",
-                "--to",
-                "ypr",
-                "--degrees",
-            ],
-            "flight-log.csv",
-        );
+        let args = format!("convert --header --columns {cols} --from quat-wxyz --to ypr --degrees");
+        let again = run_file(&argv(&args), "flight-log.csv");
         assert_eq!(again, out, "--columns {cols}");
     }
 }
@@ -129,16 +95,10 @@ fn flight_log_scalar_first_to_yaw_pitch_roll_degrees_keeps_timestamps() {
 #[test]
 fn ros_export_by_field_names_keeps_nanosecond_stamps_exactly() {
     let out = run_file(
-        &[
-            "convert",
-            "--header",
-            "--columns",
-            "field.pose.orientation.x..field.pose.orientation.w",
-            "--from",
-            "quat-xyzw",
-            "--to",
-            "ypr",
-        ],
+        &argv(
+            "convert --header --columns field.pose.orientation.x..field.pose.orientation.w \
+             --from quat-xyzw --to ypr",
+        ),
         "ros-pose.csv",
     );
     let input = data("ros-pose.csv");
@@ -162,15 +122,7 @@ fn ros_export_by_field_names_keeps_nanosecond_stamps_exactly() {
 #[test]
 fn ros2_csv_without_header_by_index_to_matrix() {
     let out = run_file(
-        &[
-            "convert",
-            "--columns",
-            "7-10",
-            "--from",
-            "quat-xyzw",
-            "--to",
-            "matrix",
-        ],
+        &argv("convert --columns 7-10 --from quat-xyzw --to matrix"),
         "ros2-pose.csv",
     );
     let got = check_pass_through(&data("ros2-pose.csv"), &out, &[6, 7, 8, 9], 9);
@@ -234,16 +186,7 @@ fn mocap_names_with_commas_and_quotes_pass_through_exactly() {
 #[test]
 fn tab_semicolon_and_whitespace_delimiters_are_detected_or_given() {
     let csv = data("flight-log.csv");
-    let args = [
-        "convert",
-        "--header",
-        "--columns",
-        "2-5",
-        "--from",
-        "quat-wxyz",
-        "--to",
-        "ypr",
-    ];
+    let args = argv("convert --header --columns 2-5 --from quat-wxyz --to ypr");
     let want = rot_ok(&args, &csv);
     for (sep, name) in [
         ("\t", "tab"),
@@ -265,15 +208,7 @@ fn tab_semicolon_and_whitespace_delimiters_are_detected_or_given() {
     }
     // A semicolon file with decimal points and a comma inside a quoted field.
     let out = rot_ok(
-        &[
-            "convert",
-            "--columns",
-            "2-5",
-            "--from",
-            "quat-wxyz",
-            "--to",
-            "quat-wxyz",
-        ],
+        &argv("convert --columns 2-5 --from quat-wxyz --to quat-wxyz"),
         "1;0;0;0;1;\"a;b, c\"\n",
     );
     assert_eq!(out, "1;0.0;0.0;0.0;1.0;\"a;b, c\"\n");
@@ -287,15 +222,7 @@ fn integer_time_columns_pass_through_as_their_exact_text() {
     // none is read as a number, each is written back as it was.
     let input = "1700000000123456789, 007 ,-5,,\"1700000000123456790\",0,0,0,1\n";
     let out = rot_ok(
-        &[
-            "convert",
-            "--columns",
-            "6-9",
-            "--from",
-            "quat-xyzw",
-            "--to",
-            "quat-wxyz",
-        ],
+        &argv("convert --columns 6-9 --from quat-xyzw --to quat-wxyz"),
         input,
     );
     assert_eq!(
@@ -311,18 +238,10 @@ fn integer_time_columns_pass_through_as_their_exact_text() {
 #[test]
 fn json_lines_keep_integer_stamps_as_numbers_and_names_as_keys() {
     let out = run_file(
-        &[
-            "convert",
-            "--header",
-            "--columns",
-            "field.pose.orientation.x..field.pose.orientation.w",
-            "--from",
-            "quat-xyzw",
-            "--to",
-            "quat-wxyz",
-            "--format",
-            "jsonl",
-        ],
+        &argv(
+            "convert --header --columns field.pose.orientation.x..field.pose.orientation.w \
+             --from quat-xyzw --to quat-wxyz --format jsonl",
+        ),
         "ros-pose.csv",
     );
     let first = out.lines().next().unwrap();
@@ -340,30 +259,12 @@ fn json_lines_keep_integer_stamps_as_numbers_and_names_as_keys() {
     assert_eq!(out.lines().count(), 16, "no header line in JSON lines");
     // Without a header: arrays; plain lines: objects keyed by the output's names.
     let out = rot_ok(
-        &[
-            "convert",
-            "--columns",
-            "2-5",
-            "--from",
-            "quat-xyzw",
-            "--to",
-            "ypr",
-            "--format",
-            "jsonl",
-        ],
+        &argv("convert --columns 2-5 --from quat-xyzw --to ypr --format jsonl"),
         "\"a\",0,0,0,1\n",
     );
     assert_eq!(out, "[\"a\",0.0,0.0,0.0]\n");
     let out = rot_ok(
-        &[
-            "convert",
-            "--from",
-            "quat-xyzw",
-            "--to",
-            "ypr",
-            "--format",
-            "jsonl",
-        ],
+        &argv("convert --from quat-xyzw --to ypr --format jsonl"),
         "0,0,0,1\n",
     );
     assert_eq!(out, "{\"yaw\":0.0,\"pitch\":0.0,\"roll\":0.0}\n");
@@ -380,26 +281,10 @@ fn precision_and_tsv_and_names() {
     );
     assert_eq!(out, "t\tpsi\ttheta\tphi\n10\t30\t45\t60\n");
     let out = rot_ok(
-        &[
-            "convert",
-            "--from",
-            "euler:ZYX",
-            "--to",
-            "quat-wxyz",
-            "--degrees",
-            "--precision",
-            "3",
-        ],
+        &argv("convert --from euler:ZYX --to quat-wxyz --degrees --precision 3"),
         "30,45,60\n",
     );
     assert_eq!(out, "0.822,0.36,0.44,0.0223\n");
-}
-
-/// Runs `rot ARGS` on `input`; asserts exit status 2 and returns (stdout, stderr).
-fn fails(args: &[&str], input: &str) -> (String, String) {
-    let r = rot(args, input.as_bytes());
-    assert_eq!(r.status, 2, "exit status 2; stderr: {}", r.stderr);
-    (r.stdout, r.stderr)
 }
 
 #[test]
@@ -466,16 +351,7 @@ fn column_errors_say_what_is_wrong() {
 
 #[test]
 fn bad_table_lines_are_located_and_the_rows_before_written() {
-    let args = [
-        "convert",
-        "--header",
-        "--columns",
-        "qx..qw",
-        "--from",
-        "quat-xyzw",
-        "--to",
-        "quat-xyzw",
-    ];
+    let args = argv("convert --header --columns qx..qw --from quat-xyzw --to quat-xyzw");
     let head = "name,qx,qy,qz,qw,note\n\"é, x\",0,0,0,1,ok\n";
     let good = "name,qx,qy,qz,qw,note\n\"é, x\",0.0,0.0,0.0,1.0,ok\n";
     for (bad, want) in [
@@ -506,15 +382,7 @@ fn bad_table_lines_are_located_and_the_rows_before_written() {
     }
     // Without a header the first line sets the count.
     let (out, err) = fails(
-        &[
-            "convert",
-            "--columns",
-            "1-4",
-            "--from",
-            "quat-xyzw",
-            "--to",
-            "quat-xyzw",
-        ],
+        &argv("convert --columns 1-4 --from quat-xyzw --to quat-xyzw"),
         "0,0,0,1,a\n0,0,0,1\n",
     );
     assert_eq!(out, "0.0,0.0,0.0,1.0,a\n");
@@ -527,18 +395,7 @@ fn bad_table_lines_are_located_and_the_rows_before_written() {
 #[test]
 fn f32_tables_read_the_same_columns() {
     let out = run_file(
-        &[
-            "convert",
-            "--f32",
-            "--header",
-            "--columns",
-            "q[0]..q[3]",
-            "--from",
-            "quat-wxyz",
-            "--to",
-            "ypr",
-            "--degrees",
-        ],
+        &argv("convert --f32 --header --columns q[0]..q[3] --from quat-wxyz --to ypr --degrees"),
         "flight-log.csv",
     );
     let (_, body) = out.split_once('\n').unwrap();
@@ -558,16 +415,7 @@ fn f32_tables_read_the_same_columns() {
 fn slerp_and_inverse_read_tables_too() {
     // slerp: one output row per t, each with the pass-through fields.
     let out = rot_ok(
-        &[
-            "slerp",
-            "--header",
-            "--t",
-            "0,1",
-            "--columns",
-            "a1..b4",
-            "--quat-order",
-            "wxyz",
-        ],
+        &argv("slerp --header --t 0,1 --columns a1..b4 --quat-order wxyz"),
         "t,a1,a2,a3,a4,b1,b2,b3,b4,note\n5,1,0,0,0,0,0,0,1,\"x, y\"\n",
     );
     assert_eq!(
@@ -580,15 +428,7 @@ fn slerp_and_inverse_read_tables_too() {
     );
     assert_eq!(out, "a,0.0,0.0,-0.6,0.8,b\n");
     let r = rot(
-        &[
-            "mean",
-            "--columns",
-            "1-4",
-            "--from",
-            "quat-xyzw",
-            "--group-by",
-            "4",
-        ],
+        &argv("mean --columns 1-4 --from quat-xyzw --group-by 4"),
         b"0,0,0,1\n",
     );
     assert_eq!(r.status, 2);

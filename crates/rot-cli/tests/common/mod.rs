@@ -4,7 +4,7 @@
 
 use std::io::Write;
 use std::path::PathBuf;
-use std::process::{Command, Stdio};
+use std::process::{Child, Command, Stdio};
 
 /// What a run of `rot` produced.
 pub struct Run {
@@ -13,15 +13,32 @@ pub struct Run {
     pub status: i32,
 }
 
-/// Runs `rot ARGS` with `input` on stdin.
-pub fn rot(args: &[&str], input: &[u8]) -> Run {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rot"))
+/// The arguments of a command line, split at white space (`"convert --from ypr"`).
+pub fn argv(line: &str) -> Vec<&str> {
+    line.split_whitespace().collect()
+}
+
+/// Starts `rot ARGS` with stdin, stdout and stderr piped.
+pub fn spawn(args: &[&str]) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_rot"))
         .args(args)
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
-        .expect("spawn rot");
+        .expect("spawn rot")
+}
+
+/// The peak resident set of process `pid` in KiB (VmHWM in /proc/PID/status), if there is one.
+pub fn peak_rss_kib(pid: u32) -> Option<u64> {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
+}
+
+/// Runs `rot ARGS` with `input` on stdin.
+pub fn rot(args: &[&str], input: &[u8]) -> Run {
+    let mut child = spawn(args);
     let mut stdin = child.stdin.take().unwrap();
     let input = input.to_vec();
     let writer = std::thread::spawn(move || {
@@ -45,11 +62,28 @@ pub fn rot_ok(args: &[&str], input: &str) -> String {
     r.stdout
 }
 
+/// Runs `rot ARGS` on `input`; asserts exit status 2 and returns (stdout, stderr).
+pub fn fails(args: &[&str], input: impl AsRef<[u8]>) -> (String, String) {
+    let r = rot(args, input.as_ref());
+    assert_eq!(
+        r.status, 2,
+        "rot {args:?}: exit status 2; stderr: {}",
+        r.stderr
+    );
+    (r.stdout, r.stderr)
+}
+
+/// The path of a file in tests/data.
 pub fn data_path(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("tests")
         .join("data")
         .join(name)
+}
+
+/// The text of a file in tests/data.
+pub fn data(name: &str) -> String {
+    std::fs::read_to_string(data_path(name)).expect("test data file")
 }
 
 /// The rows of a reference CSV (lines starting with `#` skipped), all numeric.
@@ -92,6 +126,15 @@ pub fn lines_of(rows: &[Vec<f64>], cols: std::ops::Range<usize>) -> String {
         s.push('\n');
     }
     s
+}
+
+/// The largest `diff` of a row of `got` from the row of `want` beside it.
+pub fn worst(got: &[Vec<f64>], want: &[Vec<f64>], diff: impl Fn(&[f64], &[f64]) -> f64) -> f64 {
+    assert_eq!(got.len(), want.len(), "one output row per input row");
+    got.iter()
+        .zip(want)
+        .map(|(g, w)| diff(g, w))
+        .fold(0.0, f64::max)
 }
 
 /// Largest componentwise difference.
