@@ -21,7 +21,8 @@ Inputs (laid out as the tools that make them write them):
 - `ops.csv` (plain numbers): pairs of quaternions `a`, `b` and a vector `v`.
 - `mean.csv`: `group,weight,qx,qy,qz,qw`, groups of contiguous rows.
 
-scipy's results, one row per input row (`#` header line, Python's repr of each double):
+scipy's results, one row per input row (`#` header line, Python's repr of each double;
+written by generate.py's `write`):
 
 - `flight-log.ypr-deg.csv`: yaw, pitch, roll in degrees (`as_euler("ZYX", degrees=True)`).
 - `ros-pose.ypr.csv`: yaw, pitch, roll in radians.
@@ -34,23 +35,16 @@ scipy's results, one row per input row (`#` header line, Python's repr of each d
 """
 
 import os
+import sys
 
 import numpy as np
 from scipy.spatial.transform import Rotation as R
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from generate import fmt, write  # noqa: E402
+
 RNG = np.random.default_rng(20261219)
-
-
-def fmt(x):
-    return repr(float(x))
-
-
-def write_expected(name, header, rows):
-    with open(os.path.join(HERE, name), "w", newline="\n") as f:
-        f.write("# " + ",".join(header) + "\n")
-        for row in rows:
-            f.write(",".join(fmt(x) for x in row) + "\n")
 
 
 def write_text(name, lines):
@@ -90,7 +84,7 @@ def flight_log():
     write_text("flight-log.csv", lines)
     wxyz = np.array(texts)
     r = R.from_quat(wxyz, scalar_first=True)
-    write_expected("flight-log.ypr-deg.csv", ["yaw", "pitch", "roll"], r.as_euler("ZYX", degrees=True))
+    write("flight-log.ypr-deg.csv", ["yaw", "pitch", "roll"], r.as_euler("ZYX", degrees=True))
 
 
 def ros_pose():
@@ -116,9 +110,9 @@ def ros_pose():
     write_text("ros-pose.csv", lines)
     write_text("ros2-pose.csv", ros2)
     r = R.from_quat(q)
-    write_expected("ros-pose.ypr.csv", ["yaw", "pitch", "roll"], r.as_euler("ZYX"))
+    write("ros-pose.ypr.csv", ["yaw", "pitch", "roll"], r.as_euler("ZYX"))
     m = r.as_matrix().reshape(n, 9)
-    write_expected("ros2-pose.matrix.csv", [f"m{i}{j}" for i in "123" for j in "123"], m)
+    write("ros2-pose.matrix.csv", [f"m{i}{j}" for i in "123" for j in "123"], m)
 
 
 def mocap():
@@ -136,7 +130,7 @@ def mocap():
         o = ",".join(fmt(x) for x in q[k])
         lines.append(f"{k + 1},{k / 120:.6f},{name},{o},{p},{quality}")
     write_text("mocap.csv", lines)
-    write_expected("mocap.rotvec.csv", ["rx", "ry", "rz"], R.from_quat(q).as_rotvec())
+    write("mocap.rotvec.csv", ["rx", "ry", "rz"], R.from_quat(q).as_rotvec())
 
 
 def ops():
@@ -159,7 +153,7 @@ def ops():
     ang = (a.inv() * b).magnitude()
     exp = [np.concatenate([ab[k], inv[k], av[k], [ang[k]]]) for k in range(n)]
     header = [f"ab{c}" for c in "xyzw"] + [f"inv{c}" for c in "xyzw"] + ["vx", "vy", "vz", "angle"]
-    write_expected("ops.expected.csv", header, exp)
+    write("ops.expected.csv", header, exp)
 
 
 def mean():
@@ -183,7 +177,7 @@ def mean():
     exp.append(np.concatenate([everything, everything]))
     write_text("mean.csv", lines)
     header = [f"w{c}" for c in "xyzw"] + [f"u{c}" for c in "xyzw"]
-    write_expected("mean.expected.csv", header, exp)
+    write("mean.expected.csv", header, exp)
 
 
 if __name__ == "__main__":
