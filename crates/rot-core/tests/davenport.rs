@@ -11,15 +11,11 @@ macro_rules! davenport_suite {
     ($name:ident, $m:ident, $t:ty, rebuild: $rebuild:expr, euler: $euler:expr) => {
         mod $name {
             use super::common;
-            use rot_core::$m::{DavenportAxes, Quat, Rotation, Vec3};
+            use rot_core::$m::{DavenportAxes, Rotation, Vec3};
             use rot_core::{Convention, Error, Frame};
             type Real = $t;
             const EPS: Real = <$t>::EPSILON;
             const PI: Real = core::$m::consts::PI;
-
-            fn rng_rot(rng: &mut common::Rng) -> Rotation {
-                Rotation::from_quat(Quat::from_array(rng.quat().map(|c| c as Real))).unwrap()
-            }
 
             /// Random axes with the middle one perpendicular to the others.
             fn rng_axes(rng: &mut common::Rng, frame: Frame) -> DavenportAxes {
@@ -58,7 +54,7 @@ macro_rules! davenport_suite {
                         assert!((lo + PI / 2.0).abs() <= 2.0 * EPS && (hi - PI / 2.0).abs() <= 2.0 * EPS, "{c:?}");
                     }
                     for _ in 0..300 {
-                        let r = rng_rot(&mut rng);
+                        let r = rng.rotation::<Rotation>();
                         let e = r.to_euler(c);
                         let d = r.to_davenport(&axes);
                         assert_eq!(e.gimbal_lock, d.gimbal_lock);
@@ -91,7 +87,7 @@ macro_rules! davenport_suite {
                         let axes = rng_axes(&mut rng, frame);
                         let [lo, hi] = axes.middle_range();
                         for _ in 0..10 {
-                            let r = rng_rot(&mut rng);
+                            let r = rng.rotation::<Rotation>();
                             let e = r.to_davenport(&axes);
                             assert!(lo <= e.angles[1] && e.angles[1] <= hi, "{e:?} {lo} {hi}");
                             assert!(e.angles[0].abs() <= PI && e.angles[2].abs() <= PI);

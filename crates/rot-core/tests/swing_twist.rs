@@ -17,9 +17,6 @@ macro_rules! swing_twist_suite {
             const EPS: Real = <$t>::EPSILON;
             const PI: Real = core::$m::consts::PI;
 
-            fn rng_rot(rng: &mut common::Rng) -> Rotation {
-                Rotation::from_quat(Quat::from_array(rng.quat().map(|c| c as Real))).unwrap()
-            }
             fn rng_axis(rng: &mut common::Rng) -> Vec3 {
                 Vec3::from_array(rng.unit3().map(|c| c as Real))
             }
@@ -30,7 +27,7 @@ macro_rules! swing_twist_suite {
                 let mut v = Vec::new();
                 for _ in 0..2000 {
                     let n = rng_axis(&mut rng);
-                    v.push((rng_rot(&mut rng), n * (0.5 + 3.0 * rng.unit() as Real)));
+                    v.push((rng.rotation(), n * (0.5 + 3.0 * rng.unit() as Real)));
                 }
                 for k in 0..30 {
                     let n = rng_axis(&mut rng);

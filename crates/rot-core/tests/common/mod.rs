@@ -62,3 +62,29 @@ impl Rng {
         self.unit_n()
     }
 }
+
+/// The rotations of both precisions, for the suites written once for both.
+pub trait TestRotation: Sized {
+    /// The rotation of the unit quaternion `[x, y, z, w]`, rounded to this precision.
+    fn from_xyzw(q: [f64; 4]) -> Self;
+}
+
+macro_rules! test_rotation {
+    ($m:ident, $t:ty) => {
+        impl TestRotation for rot_core::$m::Rotation {
+            fn from_xyzw(q: [f64; 4]) -> Self {
+                let q = rot_core::$m::Quat::from_array(q.map(|c| c as $t));
+                rot_core::$m::Rotation::from_quat(q).unwrap()
+            }
+        }
+    };
+}
+test_rotation!(f32, f32);
+test_rotation!(f64, f64);
+
+impl Rng {
+    /// A uniformly distributed random rotation ([`Rng::quat`]) in either precision.
+    pub fn rotation<R: TestRotation>(&mut self) -> R {
+        R::from_xyzw(self.quat())
+    }
+}
