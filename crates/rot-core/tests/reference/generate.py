@@ -70,9 +70,10 @@ class Csv:
         print(f"{self.name}: {len(self.rows)} rows, {os.path.getsize(path)} bytes")
 
 
-def unit_vector():
+def unit_vector(gen):
+    """A uniformly distributed random unit vector drawn from the generator `gen`."""
     while True:
-        v = rng.uniform(-1.0, 1.0, 3)
+        v = gen.uniform(-1.0, 1.0, 3)
         n = np.linalg.norm(v)
         if 0.1 < n <= 1.0:
             return v / n
@@ -103,7 +104,7 @@ for _ in range(40):
     add_quat("nonunit", f32r(rng.normal(size=4) * 10.0 ** rng.uniform(-30, 30)))
 for d in SMALL:
     for _ in range(4):
-        n = unit_vector()
+        n = unit_vector(rng)
         s = 10.0 ** rng.uniform(-2, 2)
         add_quat("near_identity", f32r(np.append(d * n, 1.0) * s))
         add_quat("near_180", f32r(np.append(n, d * rng.choice([-1.0, 1.0])) * s))
@@ -112,7 +113,7 @@ for _ in range(30):
     add_quat("antipodal", q)
     add_quat("antipodal", -q)
 for d in SMALL[::3]:
-    n = f32r(unit_vector())
+    n = f32r(unit_vector(rng))
     add_quat("antipodal", f32r(np.append(d * n, -1.0)))
     add_quat("antipodal", f32r(np.append(-n, d)))
 for q in [[0, 0, 0, 1], [0, 0, 0, -1], [1, 0, 0, 0], [0, -1, 0, 0], [0, 0, 1, 0],
@@ -137,17 +138,17 @@ def add_rotvec(kind, v, unit="rad"):
 
 add_rotvec("zero", [0.0, 0.0, 0.0])
 for _ in range(100):
-    add_rotvec("random", f32r(unit_vector() * rng.uniform(0, math.pi)))
+    add_rotvec("random", f32r(unit_vector(rng) * rng.uniform(0, math.pi)))
 for _ in range(40):
-    add_rotvec("long", f32r(unit_vector() * rng.uniform(math.pi, 50.0)))
+    add_rotvec("long", f32r(unit_vector(rng) * rng.uniform(math.pi, 50.0)))
 for d in SMALL + [1e-20, 1e-30]:
     for _ in range(5):
-        add_rotvec("tiny", f32r(unit_vector() * d * rng.uniform(0.5, 2.0)))
+        add_rotvec("tiny", f32r(unit_vector(rng) * d * rng.uniform(0.5, 2.0)))
 for d in [1e-200, 1e-300]:
-    add_rotvec("tiny", unit_vector() * d)
+    add_rotvec("tiny", unit_vector(rng) * d)
 for d in SMALL:
     for sign in [-1.0, 1.0]:
-        v = unit_vector() * (math.pi + sign * d)
+        v = unit_vector(rng) * (math.pi + sign * d)
         add_rotvec("near_pi", v)
         add_rotvec("near_pi", f32r(v))
 for k in [1.0, 2.0, 3.0]:
@@ -156,7 +157,7 @@ for k in [1.0, 2.0, 3.0]:
 for v in [[90, 0, 0], [0, 180, 0], [0, 0, -270], [360, 0, 0], [45, 45, 0], [1e-7, 0, 0]]:
     add_rotvec("degrees", v, "deg")
 for _ in range(20):
-    add_rotvec("degrees", f32r(unit_vector() * rng.uniform(0, 720.0)), "deg")
+    add_rotvec("degrees", f32r(unit_vector(rng) * rng.uniform(0, 720.0)), "deg")
 
 # --------------------------------------------------------------------------------------------
 # Euler conventions: scipy text, uppercase intrinsic, lowercase extrinsic; 24 of them.
@@ -242,7 +243,7 @@ for conv in CONVENTIONS:
         n += add_euler_to(conv, "antipodal", -f32r(rng.normal(size=4)))
     n = 0
     while n < 3:
-        q = np.append(unit_vector(), rng.choice(SMALL) * rng.choice([-1.0, 1.0]))
+        q = np.append(unit_vector(rng), rng.choice(SMALL) * rng.choice([-1.0, 1.0]))
         n += add_euler_to(conv, "near_180", f32r(q))
 
 # --------------------------------------------------------------------------------------------
@@ -267,10 +268,10 @@ for _ in range(60):
     add_matrix("random", R.random(rng=rng).as_matrix())
 for d in SMALL:
     for _ in range(2):
-        add_matrix("near_identity", R.from_rotvec(unit_vector() * d).as_matrix())
-        add_matrix("near_180", R.from_rotvec(unit_vector() * (math.pi - d)).as_matrix())
+        add_matrix("near_identity", R.from_rotvec(unit_vector(rng) * d).as_matrix())
+        add_matrix("near_180", R.from_rotvec(unit_vector(rng) * (math.pi - d)).as_matrix())
 for _ in range(10):
-    add_matrix("half_turn", R.from_rotvec(unit_vector() * math.pi).as_matrix())
+    add_matrix("half_turn", R.from_rotvec(unit_vector(rng) * math.pi).as_matrix())
 for axis in np.eye(3):
     for theta in [math.pi - 1e-6, math.pi - 0.1, 2.5, math.pi / 2]:
         add_matrix("axis", R.from_rotvec(axis * theta).as_matrix())

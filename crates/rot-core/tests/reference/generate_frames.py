@@ -5,8 +5,9 @@ which tests/scipy_frames.rs checks rot-core against.
     python3 -m venv .venv && .venv/bin/pip install scipy
     .venv/bin/python crates/rot-core/tests/reference/generate_frames.py
 
-Deterministic (its own fixed seed); uses the CSV writer of generate.py (importing it computes
-that file's tables without writing them). See README.md in this folder for the columns.
+Deterministic (its own fixed seed, passed to generate.py's unit_vector); uses the CSV writer
+of generate.py (importing it computes that file's tables without writing them). See README.md
+in this folder for the columns.
 """
 
 import math
@@ -19,25 +20,17 @@ import scipy
 from scipy.spatial.transform import Rotation as R
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from generate import SMALL, Csv  # noqa: E402
+from generate import SMALL, Csv, unit_vector  # noqa: E402
 
 SEED = 20261219
 rng = np.random.default_rng(SEED)
-
-
-def unit_vector():
-    while True:
-        v = rng.uniform(-1.0, 1.0, 3)
-        n = np.linalg.norm(v)
-        if 0.1 < n <= 1.0:
-            return v / n
 
 
 def perpendicular(n):
     """A random unit vector perpendicular to the unit vector `n` (to rounding: Gram-Schmidt
     twice, so that the axes' own non-perpendicularity does not dominate the comparison)."""
     while True:
-        v = unit_vector()
+        v = unit_vector(rng)
         v = v - np.dot(v, n) * n
         if np.linalg.norm(v) > 0.1:
             v = v / np.linalg.norm(v)
@@ -63,13 +56,13 @@ def add_mrp_to(kind, q):
 
 
 for _ in range(200):
-    add_mrp_from("random", unit_vector() * rng.uniform(0.0, 1.0))
+    add_mrp_from("random", unit_vector(rng) * rng.uniform(0.0, 1.0))
 for _ in range(60):
-    add_mrp_from("shadow", unit_vector() * 10.0 ** rng.uniform(0.0, 6.0))
+    add_mrp_from("shadow", unit_vector(rng) * 10.0 ** rng.uniform(0.0, 6.0))
 for d in SMALL:
-    add_mrp_from("near_identity", unit_vector() * d)
-    add_mrp_from("near_180", unit_vector() * (1.0 - d))
-    add_mrp_from("near_180", unit_vector() * (1.0 + d))
+    add_mrp_from("near_identity", unit_vector(rng) * d)
+    add_mrp_from("near_180", unit_vector(rng) * (1.0 - d))
+    add_mrp_from("near_180", unit_vector(rng) * (1.0 + d))
 for p in [[0, 0, 0], [1, 0, 0], [0, -1, 0], [0, 0, 1], [0.6, 0.8, 0], [3, 4, 0]]:
     add_mrp_from("exact", p)
 
@@ -78,7 +71,7 @@ for _ in range(200):
 for _ in range(40):
     add_mrp_to("nonunit", rng.normal(size=4) * 10.0 ** rng.uniform(-20, 20))
 for d in SMALL:
-    n = unit_vector()
+    n = unit_vector(rng)
     add_mrp_to("near_identity", np.append(d * n, 1.0))
     add_mrp_to("near_identity", np.append(d * n, -1.0))
     for s in [1.0, -1.0]:
@@ -105,7 +98,7 @@ dav_to = Csv("davenport_to.csv",
 
 def random_axes():
     """Three axes with the middle one perpendicular to the others (lambda anywhere)."""
-    n2 = unit_vector()
+    n2 = unit_vector(rng)
     return np.array([perpendicular(n2), n2, perpendicular(n2)])
 
 
@@ -182,7 +175,7 @@ for order in ["e", "i"]:
             add_dav_to("euler_axes", axes, order, R.from_davenport(axes, order, t).as_quat())
     # Nearly degenerate lambda (third axis close to +-first) and exactly pi/2.
     for _ in range(20):
-        n2 = unit_vector()
+        n2 = unit_vector(rng)
         n1 = perpendicular(n2)
         for d in [1e-6, 1e-3, math.pi / 2, math.pi - 1e-3]:
             n3 = R.from_rotvec(n2 * d).apply(n1)
