@@ -94,6 +94,7 @@ fn exec_in<P: Precision>(cfg: &Config, input: &[u8]) -> Run {
         let mut job = Slerp {
             ts,
             order: cfg.order,
+            frames: None,
         };
         run::run::<P, _, _, _, _>(&mut job, input, &mut out, &mut err, &settings)
     } else {

@@ -1,11 +1,25 @@
 //! The subcommands' work on blocks of rows: `convert`, `inverse`, `compose`, `apply`, `angle`,
 //! `mean` and `slerp`.
+//!
+//! With `--from-frame`/`--to-frame` (`frames`: an [`Attitude`]) every job gives its result
+//! re-expressed in the target frames: the rotations read are re-expressed (`inverse`, `slerp`),
+//! or, where that is the same thing, the result (`convert`, `compose` — its product, so that a
+//! fixed rotation applied after an attitude turns the world and one applied before turns the
+//! body — `mean`); `apply` writes the rotated vector's coordinates in the target world frame
+//! (`C_w (R v)`, a position); `angle` is the same in every frame.
 
-use rot_core::Error;
+use rot_core::{Attitude, Error};
 
 use crate::precision::{Precision, Real};
 use crate::repr::{self, Options, Repr};
 use crate::run::{sized, Block, Fault, Job};
+
+/// Re-expresses the `[x, y, z, w]` unit quaternions `q` by `frames`, if any.
+fn reframe<P: Precision>(frames: Option<Attitude>, q: &mut [P::Real]) {
+    if let Some(a) = frames {
+        P::reexpress_block(a, q);
+    }
+}
 
 /// The identity `[x, y, z, w]`, put in place of the rows at fault so that every kernel input
 /// is a rotation.
@@ -177,6 +191,8 @@ pub struct Slerp<F> {
     pub ts: Vec<F>,
     /// The order of both input quaternions and of the output.
     pub order: QuatOrder,
+    /// `--from-frame`/`--to-frame`: both quaternions re-expressed before interpolating.
+    pub frames: Option<Attitude>,
 }
 
 /// Parses the `--t` list: finite numbers in `[0, 1]`.
@@ -272,6 +288,8 @@ impl<P: Precision> Job<P> for Slerp<P::Real> {
                 });
             }
         }
+        reframe::<P>(self.frames, ua);
+        reframe::<P>(self.frames, ub);
         let nt = self.ts.len();
         for (j, &t) in self.ts.iter().enumerate() {
             P::slerp_block(ua, ub, t, out);
@@ -336,6 +354,9 @@ pub struct Unary<R> {
     pub options: Options,
     /// What is done to the rotation.
     pub op: UnaryOp<R>,
+    /// `--from-frame`/`--to-frame`: the input re-expressed before an inverse, the result
+    /// otherwise (the product of `ComposeWith`).
+    pub frames: Option<Attitude>,
 }
 
 impl<P: Precision> Job<P> for Unary<P::Rot> {
@@ -364,8 +385,9 @@ impl<P: Precision> Job<P> for Unary<P::Rot> {
         let n = input.len() / self.from.arity();
         decode_block::<P>(self.from, self.options, input, n, block);
         match self.op {
-            UnaryOp::Nothing => {}
+            UnaryOp::Nothing => reframe::<P>(self.frames, &mut block.quats[..4 * n]),
             UnaryOp::Inverse => {
+                reframe::<P>(self.frames, &mut block.quats[..4 * n]);
                 for q in block.quats[..4 * n].chunks_exact_mut(4) {
                     let [x, y, z, w] = [q[0], q[1], q[2], q[3]];
                     q.copy_from_slice(&[-x, -y, -z, w]);
@@ -376,6 +398,7 @@ impl<P: Precision> Job<P> for Unary<P::Rot> {
                 let out = sized(scratch, 4 * n);
                 P::mul_one_block(by, after, &quats[..4 * n], out);
                 quats[..4 * n].copy_from_slice(out);
+                reframe::<P>(self.frames, &mut quats[..4 * n]);
             }
         }
         encode_block::<P>(self.to, self.options, n, block);
@@ -430,6 +453,8 @@ pub struct Binary<F> {
     pub options: Options,
     /// What is computed.
     pub op: BinaryOp,
+    /// `--from-frame`/`--to-frame`: the product re-expressed (the angle needs nothing).
+    pub frames: Option<Attitude>,
     parts: [Vec<F>; 2],
     quats_b: Vec<F>,
     faults: [Vec<Fault>; 2],
@@ -443,6 +468,7 @@ impl<F: Real> Binary<F> {
             b,
             options,
             op,
+            frames: None,
             parts: [Vec::new(), Vec::new()],
             quats_b: Vec::new(),
             faults: [Vec::new(), Vec::new()],
@@ -516,6 +542,7 @@ impl<P: Precision> Job<P> for Binary<P::Real> {
                 let out = sized(scratch, 4 * n);
                 P::mul_block(&quats[..4 * n], qb, out);
                 quats[..4 * n].copy_from_slice(out);
+                reframe::<P>(self.frames, &mut quats[..4 * n]);
                 encode_block::<P>(to, self.options, n, block);
             }
             BinaryOp::Angle => {
@@ -547,6 +574,9 @@ pub struct Apply<R, F> {
     pub options: Options,
     /// The fixed rotation (`--by`).
     pub by: Option<R>,
+    /// `--from-frame`/`--to-frame`: the rotated vector written in the target world frame
+    /// (`C_w (R v)`: a position transforms by `C`).
+    pub frames: Option<Attitude>,
     parts: [Vec<F>; 2],
 }
 
@@ -557,6 +587,7 @@ impl<R, F: Real> Apply<R, F> {
             from,
             options,
             by,
+            frames: None,
             parts: [Vec::new(), Vec::new()],
         }
     }
@@ -621,6 +652,13 @@ impl<P: Precision> Job<P> for Apply<P::Rot, P::Real> {
                 P::rotate_block(&quats[..4 * n], &self.parts[0], &mut values[..3 * n]);
             }
         }
+        if let Some(a) = self.frames {
+            let n = input.len() / <Self as Job<P>>::arity(self);
+            for v in block.values[..3 * n].chunks_exact_mut(3) {
+                let w = a.world().vector([v[0], v[1], v[2]]);
+                v.copy_from_slice(&w);
+            }
+        }
     }
 }
 
@@ -636,6 +674,9 @@ pub struct Mean<F> {
     pub options: Options,
     /// Rows carry a weight after the rotation.
     pub weighted: bool,
+    /// `--from-frame`/`--to-frame`: each mean re-expressed (the chordal mean commutes with
+    /// re-expression, a rotation on each side).
+    pub frames: Option<Attitude>,
     sum: [[f64; 4]; 4],
     first: Option<[f64; 4]>,
     rows: u64,
@@ -650,6 +691,7 @@ impl<F: Real> Mean<F> {
             to,
             options,
             weighted,
+            frames: None,
             sum: [[0.0; 4]; 4],
             first: None,
             rows: 0,
@@ -785,6 +827,12 @@ impl<P: Precision> Job<P> for Mean<P::Real> {
         let mut q = m.to_xyzw();
         if q.iter().zip(&first).map(|(a, b)| a * b).sum::<f64>() < 0.0 {
             q = q.map(|x| -x);
+        }
+        if let Some(a) = self.frames {
+            // Re-expression is linear in the quaternion: the sign chosen above is kept.
+            let r =
+                rot_core::f64::Rotation::from_quat_unchecked(rot_core::glam::DQuat::from_array(q));
+            q = r.reexpress(a).to_xyzw();
         }
         let out = &mut self.out;
         out.reset(1, self.to.arity());

@@ -7,6 +7,7 @@
 //! so that the same pipeline can be driven from tests and fuzz targets (`fuzz/`) on in-memory
 //! input. It is not a stable API.
 
+pub mod frames;
 pub mod input;
 pub mod jobs;
 pub mod output;

@@ -17,7 +17,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use rot_core::Attitude;
 
+use rot_cli::frames::{self, FrameSpec};
 use rot_cli::input::{self, Delim};
 use rot_cli::jobs::{self, Apply, Binary, BinaryOp, Mean, QuatOrder, Slerp, Unary, UnaryOp};
 use rot_cli::output::{Format, NumberStyle};
@@ -94,6 +96,8 @@ enum Command {
     /// interpolated quaternion, in the same order as the input.
     #[command(after_help = AFTER_HELP)]
     Slerp(SlerpArgs),
+    /// Print the named frames of --from-frame and --to-frame: where x, y, z point, handedness
+    Frames,
 }
 
 #[derive(Args)]
@@ -131,6 +135,8 @@ struct ConvertArgs {
     #[command(flatten)]
     rot: RotationArgs,
     #[command(flatten)]
+    frames: FrameArgs,
+    #[command(flatten)]
     common: CommonArgs,
 }
 
@@ -147,6 +153,8 @@ struct InverseArgs {
     columns: Option<String>,
     #[command(flatten)]
     rot: RotationArgs,
+    #[command(flatten)]
+    frames: FrameArgs,
     #[command(flatten)]
     common: CommonArgs,
 }
@@ -187,6 +195,8 @@ struct ComposeArgs {
     #[command(flatten)]
     rot: RotationArgs,
     #[command(flatten)]
+    frames: FrameArgs,
+    #[command(flatten)]
     common: CommonArgs,
 }
 
@@ -207,6 +217,8 @@ struct ApplyArgs {
     #[command(flatten)]
     rot: RotationArgs,
     #[command(flatten)]
+    frames: FrameArgs,
+    #[command(flatten)]
     common: CommonArgs,
 }
 
@@ -226,6 +238,8 @@ struct AngleArgs {
     columns2: Option<String>,
     #[command(flatten)]
     rot: RotationArgs,
+    #[command(flatten)]
+    frames: FrameArgs,
     #[command(flatten)]
     common: CommonArgs,
 }
@@ -251,6 +265,8 @@ struct MeanArgs {
     #[command(flatten)]
     rot: RotationArgs,
     #[command(flatten)]
+    frames: FrameArgs,
+    #[command(flatten)]
     common: CommonArgs,
 }
 
@@ -272,7 +288,33 @@ struct SlerpArgs {
     #[arg(long, value_name = "COLUMNS")]
     columns: Option<String>,
     #[command(flatten)]
+    frames: FrameArgs,
+    #[command(flatten)]
     common: CommonArgs,
+}
+
+#[derive(Args)]
+struct FrameArgs {
+    /// The frames of the rotations read: WORLD/BODY for attitudes (body axes to world axes,
+    /// such as NED/FRD), one frame for rotations within one space (such as ENU); with
+    /// --to-frame. `rot frames` lists the names.
+    #[arg(long, value_name = "FRAME", value_parser = parse_frame, requires = "to_frame")]
+    from_frame: Option<FrameSpec>,
+    /// The frames of the output, as --from-frame (a pair for a pair, one frame for one):
+    /// C_w R C_bᵀ for attitudes, C R Cᵀ for one frame; `apply` writes vectors as positions
+    /// (C_w v).
+    #[arg(long, value_name = "FRAME", value_parser = parse_frame, requires = "from_frame")]
+    to_frame: Option<FrameSpec>,
+}
+
+impl FrameArgs {
+    /// The re-expression asked for, if any.
+    fn attitude(&self) -> Result<Option<Attitude>, String> {
+        match (self.from_frame, self.to_frame) {
+            (Some(f), Some(t)) => frames::attitude(f, t).map(Some),
+            _ => Ok(None),
+        }
+    }
 }
 
 #[derive(Args)]
@@ -311,6 +353,10 @@ struct CommonArgs {
 }
 
 fn parse_repr(s: &str) -> Result<Repr, String> {
+    s.parse()
+}
+
+fn parse_frame(s: &str) -> Result<FrameSpec, String> {
     s.parse()
 }
 
@@ -508,11 +554,16 @@ fn go<P: Precision, J: Job<P>>(
 }
 
 fn convert<P: Precision>(a: &ConvertArgs) -> u8 {
+    let frames = match a.frames.attitude() {
+        Ok(f) => f,
+        Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+    };
     let mut job = Unary::<P::Rot> {
         from: a.from,
         to: a.to,
         options: a.rot.options(),
         op: UnaryOp::Nothing,
+        frames,
     };
     let sets = vec![set(
         "--columns",
@@ -524,11 +575,16 @@ fn convert<P: Precision>(a: &ConvertArgs) -> u8 {
 }
 
 fn inverse<P: Precision>(a: &InverseArgs) -> u8 {
+    let frames = match a.frames.attitude() {
+        Ok(f) => f,
+        Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+    };
     let mut job = Unary::<P::Rot> {
         from: a.from,
         to: a.to.unwrap_or(a.from),
         options: a.rot.options(),
         op: UnaryOp::Inverse,
+        frames,
     };
     let sets = vec![set(
         "--columns",
@@ -540,6 +596,10 @@ fn inverse<P: Precision>(a: &InverseArgs) -> u8 {
 }
 
 fn compose<P: Precision>(a: &ComposeArgs) -> u8 {
+    let frames = match a.frames.attitude() {
+        Ok(f) => f,
+        Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+    };
     let options = a.rot.options();
     let to = a.to.unwrap_or(a.from);
     let first = set(
@@ -561,18 +621,24 @@ fn compose<P: Precision>(a: &ComposeArgs) -> u8 {
                 by,
                 after: a.order == Order::After,
             },
+            frames,
         };
         let s = settings(&a.common, vec![first], 0, &[], None);
         return go::<P, _>(&mut job, &a.common, s);
     }
     let b = a.from2.unwrap_or(a.from);
     let mut job = Binary::<P::Real>::new(a.from, b, options, BinaryOp::Compose(to));
+    job.frames = frames;
     let second = set("--columns2", &a.columns2, b.arity(), rotation_what(b));
     let s = settings(&a.common, vec![first, second], 0, &[], None);
     go::<P, _>(&mut job, &a.common, s)
 }
 
 fn apply<P: Precision>(a: &ApplyArgs) -> u8 {
+    let frames = match a.frames.attitude() {
+        Ok(f) => f,
+        Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+    };
     let options = a.rot.options();
     let vectors = set("--vectors", &a.vectors, 3, "a vector (x, y, z)".into());
     if let Some(by) = &a.by {
@@ -581,6 +647,7 @@ fn apply<P: Precision>(a: &ApplyArgs) -> u8 {
             Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
         };
         let mut job = Apply::<P::Rot, P::Real>::new(Repr::QuatXyzw, options, Some(by));
+        job.frames = frames;
         let s = settings(&a.common, vec![vectors], 0, &[], None);
         return go::<P, _>(&mut job, &a.common, s);
     }
@@ -591,13 +658,20 @@ fn apply<P: Precision>(a: &ApplyArgs) -> u8 {
         );
     };
     let mut job = Apply::<P::Rot, P::Real>::new(from, options, None);
+    job.frames = frames;
     let rotation = set("--columns", &a.columns, from.arity(), rotation_what(from));
     let s = settings(&a.common, vec![vectors, rotation], 0, &[], None);
     go::<P, _>(&mut job, &a.common, s)
 }
 
 fn angle<P: Precision>(a: &AngleArgs) -> u8 {
+    let frames = match a.frames.attitude() {
+        Ok(f) => f,
+        Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+    };
     let b = a.from2.unwrap_or(a.from);
+    // The angle between two rotations is the same in every frame: the frames are only checked.
+    let _ = frames;
     let mut job = Binary::<P::Real>::new(a.from, b, a.rot.options(), BinaryOp::Angle);
     let sets = vec![
         set(
@@ -612,8 +686,13 @@ fn angle<P: Precision>(a: &AngleArgs) -> u8 {
 }
 
 fn mean<P: Precision>(a: &MeanArgs) -> u8 {
+    let frames = match a.frames.attitude() {
+        Ok(f) => f,
+        Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+    };
     let to = a.to.unwrap_or(a.from);
     let mut job = Mean::<P::Real>::new(a.from, to, a.rot.options(), a.weights.is_some());
+    job.frames = frames;
     let sets = vec![set(
         "--columns",
         &a.columns,
@@ -631,6 +710,10 @@ fn mean<P: Precision>(a: &MeanArgs) -> u8 {
 }
 
 fn slerp<P: Precision>(a: &SlerpArgs) -> u8 {
+    let frames = match a.frames.attitude() {
+        Ok(f) => f,
+        Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+    };
     let ts = match jobs::parse_ts::<P::Real>(&a.t) {
         Ok(ts) => ts,
         Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
@@ -638,6 +721,7 @@ fn slerp<P: Precision>(a: &SlerpArgs) -> u8 {
     let mut job = Slerp {
         ts,
         order: a.quat_order,
+        frames,
     };
     let what = match a.quat_order {
         QuatOrder::Xyzw => "two quaternions (x, y, z, w)",
@@ -671,6 +755,10 @@ fn main() -> ExitCode {
         Command::Angle(a) => both!(angle, a),
         Command::Mean(a) => both!(mean, a),
         Command::Slerp(a) => both!(slerp, a),
+        Command::Frames => {
+            print!("{}", frames::table());
+            0
+        }
     };
     ExitCode::from(status)
 }

@@ -7,7 +7,7 @@
 use std::fmt::Display;
 use std::str::FromStr;
 
-use rot_core::{Convention, Error};
+use rot_core::{Attitude, Convention, Error};
 
 /// A float type the CLI parses, converts and prints.
 pub trait Real:
@@ -148,6 +148,9 @@ pub trait Precision {
     fn rotate_one_block(r: Self::Rot, v: &[Self::Real], out: &mut [Self::Real]);
     /// The angle in `[0, π]` between two unit quaternions' rotations (`Rotation::angle_to`).
     fn angle_between(a: [Self::Real; 4], b: [Self::Real; 4]) -> Self::Real;
+    /// Re-expresses each unit quaternion `[x, y, z, w]` in place (`Rotation::reexpress`:
+    /// `C_w R C_bᵀ`, exact for an operator's `C R Cᵀ`).
+    fn reexpress_block(a: Attitude, q: &mut [Self::Real]);
 }
 
 /// Marker for the single-precision path (`--f32`).
@@ -275,6 +278,12 @@ macro_rules! impl_precision {
             fn angle_between(a: [$real; 4], b: [$real; 4]) -> $real {
                 let (a, b) = (Self::from_unit_xyzw(a), Self::from_unit_xyzw(b));
                 a.angle_to(b)
+            }
+            fn reexpress_block(a: Attitude, q: &mut [$real]) {
+                for v in q.chunks_exact_mut(4) {
+                    let r = Self::from_unit_xyzw([v[0], v[1], v[2], v[3]]).reexpress(a);
+                    v.copy_from_slice(&r.to_xyzw());
+                }
             }
         }
     };
