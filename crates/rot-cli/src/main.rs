@@ -5,6 +5,7 @@
 //! echo 30,45,60 | rot convert --from euler:ZYX --to quat-wxyz --degrees
 //! rot convert --header --columns 'q[0]..q[3]' --from quat-wxyz --to ypr --degrees log.csv
 //! rot slerp --t 0,0.5,1 pairs.csv
+//! rot convert --from quat-wxyz --to quat-xyzw --from-frame NED/FRD --to-frame ENU/FLU px4.csv
 //! ```
 //!
 //! Exit status: 0 on success (also when `--skip-invalid` skipped lines), 2 on bad input or bad
