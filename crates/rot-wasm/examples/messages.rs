@@ -28,6 +28,7 @@ fn main() {
         }),
         Failure::Core(Error::OutOfRange { what: DETAIL }),
         Failure::OutOfMemory { bytes: A },
+        Failure::Core(Error::InvalidAxes { reason: DETAIL }),
     ];
     let mut out = String::from("{\n");
     for (i, f) in all.iter().enumerate() {

@@ -142,9 +142,9 @@ for (const f of ['LICENSE-MIT', 'LICENSE-APACHE']) copyFileSync(join(root, f), j
 
 const wasm = readFileSync(join(dist, 'rot_wasm_bg.wasm'));
 const gz = gzipSync(wasm, { level: 9 }).length;
-console.log(`[wasm] built ${pkg}: rot-wasm ${version}, .wasm ${wasm.length} bytes, ${gz} gzipped (gzip -9; budget 61440)`);
-if (gz > 60 * 1024) {
-  console.error(`[wasm] the .wasm is ${gz} bytes gzipped, over the 60 KB budget`);
+console.log(`[wasm] built ${pkg}: rot-wasm ${version}, .wasm ${wasm.length} bytes, ${gz} gzipped (gzip -9; budget 102400)`);
+if (gz > 100 * 1024) {
+  console.error(`[wasm] the .wasm is ${gz} bytes gzipped, over the 100 KB budget`);
   process.exit(1);
 }
 

@@ -1,8 +1,8 @@
 //! The object API's constructors (`f64`): each checks its input as rot-core does and writes
 //! the quaternion `[x, y, z, w]` of the rotation to the scratch output, or refuses.
 
-use rot_core::f64::{Mat3 as DMat3, Rotation as R64, Vec3 as DVec3};
-use rot_core::Error;
+use rot_core::f64::{DavenportAxes, Mat3 as DMat3, Rotation as R64, Vec3 as DVec3};
+use rot_core::{Error, Frame};
 use wasm_bindgen::prelude::*;
 
 use crate::convention::convention;
@@ -72,6 +72,43 @@ pub fn from_basis() -> u32 {
         DVec3::new(b0, b1, b2),
         DVec3::new(c0, c1, c2),
     ))
+}
+
+/// The Davenport axes in the scratch input (9 numbers, the three axes one after the other),
+/// intrinsic or extrinsic, checked by rot-core's `DavenportAxes::new`.
+pub(crate) fn davenport_axes(intrinsic: bool) -> Result<DavenportAxes, Error> {
+    let [a0, a1, a2, b0, b1, b2, c0, c1, c2] = input::<9>();
+    let frame = if intrinsic {
+        Frame::Intrinsic
+    } else {
+        Frame::Extrinsic
+    };
+    DavenportAxes::new(
+        [
+            DVec3::new(a0, a1, a2),
+            DVec3::new(b0, b1, b2),
+            DVec3::new(c0, c1, c2),
+        ],
+        frame,
+    )
+}
+
+/// The rotation with Davenport angles `a, b, c` (radians, or degrees) about the axes in the
+/// scratch input ([`davenport_axes`]): rot-core's `from_davenport`.
+#[wasm_bindgen]
+pub fn from_davenport(intrinsic: bool, a: f64, b: f64, c: f64, degrees: bool) -> u32 {
+    let angles = if degrees {
+        [a.to_radians(), b.to_radians(), c.to_radians()]
+    } else {
+        [a, b, c]
+    };
+    put_result(davenport_axes(intrinsic).and_then(|axes| R64::from_davenport(&axes, angles)))
+}
+
+/// The rotation with modified Rodrigues parameters `(x, y, z)`: rot-core's `from_mrp`.
+#[wasm_bindgen]
+pub fn from_mrp(x: f64, y: f64, z: f64) -> u32 {
+    put_result(R64::from_mrp(DVec3::new(x, y, z)))
 }
 
 /// A uniformly distributed rotation from three independent uniform numbers in `[0, 1)`.

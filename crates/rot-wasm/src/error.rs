@@ -114,8 +114,8 @@ pub fn error_message() -> String {
 
 /// The kind of the last refusal, the key of the message templates: 1 `NonFinite`, 2
 /// `ZeroNorm`, 3 `NotOrthonormal`, 4 `Reflection`, 5 `Singular`, 6 `NotRotationMat4`, 7
-/// `InvalidSequence`, 8 `LengthMismatch`, 9 `OutOfRange`, 10 out of memory; 0 for no error, 11
-/// for an error kind this crate does not know yet.
+/// `InvalidSequence`, 8 `LengthMismatch`, 9 `OutOfRange`, 10 out of memory, 12 `InvalidAxes`; 0
+/// for no error, 11 for an error kind this crate does not know yet.
 #[wasm_bindgen]
 #[must_use]
 pub fn error_kind() -> u32 {
@@ -134,14 +134,15 @@ pub fn error_number(i: u32) -> f64 {
     })
 }
 
-/// The text field of the last refusal (the reason of an invalid sequence, what is out of
-/// range), or an empty string.
+/// The text field of the last refusal (the reason of an invalid sequence or of invalid axes,
+/// what is out of range), or an empty string.
 #[wasm_bindgen]
 #[must_use]
 pub fn error_detail() -> String {
     LAST.with(|l| match l.get().map(|f| f.why) {
         Some(Failure::Core(Error::InvalidSequence { reason })) => String::from(reason),
         Some(Failure::Core(Error::OutOfRange { what })) => String::from(what),
+        Some(Failure::Core(Error::InvalidAxes { reason })) => String::from(reason),
         _ => String::new(),
     })
 }
@@ -160,6 +161,7 @@ pub fn kind_of(f: Failure) -> (u32, [f64; 2]) {
             Error::InvalidSequence { .. } => (7, [0.0; 2]),
             Error::LengthMismatch { expected, found } => (8, [expected as f64, found as f64]),
             Error::OutOfRange { .. } => (9, [0.0; 2]),
+            Error::InvalidAxes { .. } => (12, [0.0; 2]),
             _ => (11, [0.0; 2]),
         },
         Failure::OutOfMemory { bytes } => (10, [bytes as f64, 0.0]),

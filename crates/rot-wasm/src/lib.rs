@@ -38,9 +38,10 @@
 //! | `buffers.rs` | the batch buffers (slots) of each precision, reserved and read by JS |
 //! | `wasm_array.rs` | [`RawF32`], [`RawF64`]: numbers in wasm memory, lent to the kernels |
 //! | `convention.rs` | Euler conventions by index ([`parse_convention`]) |
-//! | `constructors.rs` | `from_quat`, `from_matrix`, `from_euler`, …, `random` |
-//! | `views.rs` | `as_quat`, `as_matrix`, `as_euler`, … |
-//! | `operations.rs` | `mul`, `inverse`, `apply`, `magnitude`, `angle_to`, `pow` |
+//! | `constructors.rs` | `from_quat`, `from_matrix`, `from_euler`, `from_davenport`, `from_mrp`, …, `random` |
+//! | `views.rs` | `as_quat`, `as_matrix`, `as_euler`, `as_davenport`, `as_mrp`, … |
+//! | `operations.rs` | `mul`, `inverse`, `apply`, `magnitude`, `angle_to`, `pow`, `swing_twist` |
+//! | `frames.rs` | named frames by code ([`parse_axes`]) and [`reexpress`] |
 //! | `interpolation.rs` | slerp, nlerp, rotate-towards, squad, the chordal mean |
 //! | `spline.rs` | [`RawSpline`], the keys of a JS `RotationSpline` |
 //! | `spherical.rs` | spherical coordinates |
@@ -54,6 +55,7 @@ mod buffers;
 mod constructors;
 mod convention;
 mod error;
+mod frames;
 mod interpolation;
 mod operations;
 mod scratch;
@@ -72,20 +74,24 @@ pub use buffers::{
     buffer_f32, buffer_f64, read_buffer_f32, read_buffer_f64, write_buffer_f32, write_buffer_f64,
 };
 pub use constructors::{
-    from_axis_angle, from_basis, from_euler, from_matrix, from_quat, from_rotvec, random,
+    from_axis_angle, from_basis, from_davenport, from_euler, from_matrix, from_mrp, from_quat,
+    from_rotvec, random,
 };
 pub use convention::parse_convention;
 pub use error::{
     error_detail, error_index, error_kind, error_message, error_number, kind_of, Failure,
 };
+pub use frames::{parse_axes, reexpress};
 pub use interpolation::{interpolate, mean, squad, squad_intermediate};
-pub use operations::{angle_to, apply, inverse, magnitude, mul, pow};
+pub use operations::{angle_to, apply, inverse, magnitude, mul, pow, swing_twist};
 pub use scratch::{
     scratch, scratch_in_ptr, scratch_ptr, set_scratch_input, SCRATCH_IN, SCRATCH_OUT,
 };
 pub use spherical::{spherical_from_cartesian, spherical_to_cartesian};
 pub use spline::RawSpline;
-pub use views::{as_axis_angle, as_euler, as_matrix, as_matrix4, as_quat, as_rotvec};
+pub use views::{
+    as_axis_angle, as_davenport, as_euler, as_matrix, as_matrix4, as_mrp, as_quat, as_rotvec,
+};
 pub use wasm_array::{RawF32, RawF64};
 
 /// The module's `WebAssembly.Memory` (JS reads the scratch area and the buffers through it).

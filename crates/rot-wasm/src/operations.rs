@@ -53,3 +53,44 @@ pub fn angle_to(ax: f64, ay: f64, az: f64, aw: f64, bx: f64, by: f64, bz: f64, b
 pub fn pow(x: f64, y: f64, z: f64, w: f64, t: f64) -> u32 {
     put_result(js_rotation(x, y, z, w).powf(t))
 }
+
+/// The swing-twist decomposition about `(ax, ay, az)` (normalised): `r = swing · twist` (twist
+/// first) with `swing_first`, else `r = twist · swing` (rot-core's `swing_twist` and
+/// `twist_swing`). 10 numbers out: the swing's quaternion, the twist's, the twist angle
+/// (radians, or degrees), the degenerate flag (`1` or `0`).
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn swing_twist(
+    x: f64,
+    y: f64,
+    z: f64,
+    w: f64,
+    ax: f64,
+    ay: f64,
+    az: f64,
+    swing_first: bool,
+    degrees: bool,
+) -> u32 {
+    let r = js_rotation(x, y, z, w);
+    let axis = DVec3::new(ax, ay, az);
+    let st = if swing_first {
+        r.swing_twist(axis)
+    } else {
+        r.twist_swing(axis)
+    };
+    match st {
+        Ok(st) => {
+            let [sx, sy, sz, sw] = st.swing.to_xyzw();
+            let [tx, ty, tz, tw] = st.twist.to_xyzw();
+            let angle = if degrees {
+                st.twist_angle.to_degrees()
+            } else {
+                st.twist_angle
+            };
+            let flag = f64::from(u8::from(st.degenerate));
+            put(&[sx, sy, sz, sw, tx, ty, tz, tw, angle, flag]);
+            0
+        }
+        Err(e) => refuse(Fail::new(e)),
+    }
+}

@@ -3,8 +3,11 @@
 
 use wasm_bindgen::prelude::*;
 
+use rot_core::Error;
+
+use crate::constructors::davenport_axes;
 use crate::convention::convention;
-use crate::error::refuse;
+use crate::error::{refuse, Fail};
 use crate::scratch::{js_rotation, put};
 
 /// The quaternion, scalar last or first, as stored or in rot-core's canonical form (`w ≥ 0`).
@@ -68,5 +71,43 @@ pub fn as_euler(x: f64, y: f64, z: f64, w: f64, conv: u32, degrees: bool) -> u32
     };
     let [a, b, c] = e.angles;
     put(&[a, b, c, f64::from(u8::from(e.gimbal_lock))]);
+    0
+}
+
+/// The Davenport angles (radians, or degrees) about the axes in the scratch input (see
+/// `from_davenport`) and the gimbal-lock flag (`1` or `0`) as the fourth number: rot-core's
+/// `to_davenport`. Refused if the axes are.
+#[wasm_bindgen]
+pub fn as_davenport(x: f64, y: f64, z: f64, w: f64, intrinsic: bool, degrees: bool) -> u32 {
+    let axes = match davenport_axes(intrinsic) {
+        Ok(a) => a,
+        Err(e) => return refuse(Fail::new(e)),
+    };
+    let e = js_rotation(x, y, z, w).to_davenport(&axes);
+    let [a, b, c] = if degrees {
+        e.angles.map(f64::to_degrees)
+    } else {
+        e.angles
+    };
+    put(&[a, b, c, f64::from(u8::from(e.gimbal_lock))]);
+    0
+}
+
+/// The modified Rodrigues parameters of norm at most 1 (rot-core's `to_mrp`), or with `shadow`
+/// the shadow set (`to_mrp_shadow`), which the identity does not have (refused: `OutOfRange`).
+#[wasm_bindgen]
+pub fn as_mrp(x: f64, y: f64, z: f64, w: f64, shadow: bool) -> u32 {
+    let r = js_rotation(x, y, z, w);
+    let p = if shadow {
+        match r.to_mrp_shadow() {
+            Some(p) => p,
+            None => return refuse(Fail::new(Error::OutOfRange {
+                what: "the identity has no shadow set (nor has a rotation within 1e-308 rad of it)",
+            })),
+        }
+    } else {
+        r.to_mrp()
+    };
+    put(&p.to_array());
     0
 }

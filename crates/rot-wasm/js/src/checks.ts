@@ -34,7 +34,7 @@ export function number(where: string, name: string, v: unknown): number {
   return v;
 }
 
-type OptionKind = 'boolean' | 'number';
+type OptionKind = 'boolean' | 'number' | 'string' | 'object';
 
 /**
  * The options a function knows and their types: names and kinds in two arrays (a scan of one to
@@ -70,7 +70,7 @@ export function options(where: string, opts: unknown, known: Known): Record<stri
     }
     const value = o[key];
     if (value !== undefined && typeof value !== kinds[i]) {
-      throw new TypeError(`${where}: option ${key} must be a ${kinds[i]}, got ${typeName(value)}`);
+      throw new TypeError(`${where}: option ${key} must be ${kinds[i] === 'object' ? 'an' : 'a'} ${kinds[i]}, got ${typeName(value)}`);
     }
   }
   return o;
@@ -81,14 +81,24 @@ export const NO_OPTIONS: Record<string, unknown> = Object.freeze({}) as Record<s
 
 /** `{ scalarFirst }`: the quaternion order of an input or output. */
 export const QUAT_OPTS = known({ scalarFirst: 'boolean' });
-/** `{ scalarFirst, canonical }`: `Rotation.asQuat`'s options. */
-export const AS_QUAT_OPTS = known({ scalarFirst: 'boolean', canonical: 'boolean' });
+/** `{ scalarFirst, reexpress }`: `Rotation.fromQuat`'s options. */
+export const FROM_QUAT_OPTS = known({ scalarFirst: 'boolean', reexpress: 'object' });
+/** `{ scalarFirst, canonical, reexpress }`: `Rotation.asQuat`'s options. */
+export const AS_QUAT_OPTS = known({ scalarFirst: 'boolean', canonical: 'boolean', reexpress: 'object' });
 /** `{ degrees }`: the angle unit. */
 export const DEG_OPTS = known({ degrees: 'boolean' });
-/** `{ columnMajor }`: the layout of 9 numbers. */
-export const MATRIX_OPTS = known({ columnMajor: 'boolean' });
-/** `{ columnMajor, orthonormalize, tolerance }`: `Rotation.fromMatrix`'s options. */
-export const FROM_MATRIX_OPTS = known({ columnMajor: 'boolean', orthonormalize: 'boolean', tolerance: 'number' });
+/** `{ degrees, reexpress }`: the angle unit and a change of frames (`Rotation`'s). */
+export const DEG_FRAME_OPTS = known({ degrees: 'boolean', reexpress: 'object' });
+/** `{ reexpress }`: a change of frames. */
+export const FRAME_OPTS = known({ reexpress: 'object' });
+/** `{ columnMajor, reexpress }`: `Rotation.asMatrix`'s options. */
+export const MATRIX_OPTS = known({ columnMajor: 'boolean', reexpress: 'object' });
+/** `{ columnMajor, orthonormalize, tolerance, reexpress }`: `Rotation.fromMatrix`'s options. */
+export const FROM_MATRIX_OPTS = known({ columnMajor: 'boolean', orthonormalize: 'boolean', tolerance: 'number', reexpress: 'object' });
+/** `{ shadow, reexpress }`: `Rotation.asMrp`'s options. */
+export const MRP_OPTS = known({ shadow: 'boolean', reexpress: 'object' });
+/** `{ order, degrees }`: `Rotation.swingTwist`'s options. */
+export const SWING_TWIST_OPTS = known({ order: 'string', degrees: 'boolean' });
 /** `{ degrees, scalarFirst }`: the batch Euler functions' options. */
 export const BATCH_EULER_OPTS = known({ degrees: 'boolean', scalarFirst: 'boolean' });
 /** `{ slerp }`: `RotationSpline.sample`'s options. */

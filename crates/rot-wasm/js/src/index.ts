@@ -37,7 +37,13 @@ export type {
   EulerResult,
   AxisAngle,
   NumberArray,
+  DavenportFrame,
+  DavenportAxes,
+  MrpOptions,
+  SwingTwistOptions,
 } from './types.js';
+export type { FrameName, Reexpression, ReexpressOptions } from './frames.js';
+export type { SwingTwist } from './rotation.js';
 export { Rotation } from './rotation.js';
 export { RotationSpline } from './spline.js';
 export type { SphericalSingularity, Spherical, SphericalResult } from './spherical.js';

@@ -5,21 +5,28 @@ import { rotateVectors } from './batch.js';
 import {
   AS_QUAT_OPTS,
   convention,
-  DEG_OPTS,
+  DEG_FRAME_OPTS,
+  FRAME_OPTS,
   FROM_MATRIX_OPTS,
+  FROM_QUAT_OPTS,
   isNumbers,
   MATRIX_OPTS,
+  MRP_OPTS,
   NO_OPTIONS,
   number,
   numbers,
   options,
-  QUAT_OPTS,
+  SWING_TWIST_OPTS,
 } from './checks.js';
 import { refused, show, typeName } from './errors.js';
+import { reexpression } from './frames.js';
+import type { Reexpression, ReexpressOptions } from './frames.js';
 import { checkOut, fill, h64, IN, out16, out3, out4, out9, OUT, writeNumbers } from './memory.js';
 import type {
   AsQuatOptions,
   AxisAngle,
+  DavenportAxes,
+  DavenportFrame,
   DegreesOptions,
   EulerResult,
   Floats,
@@ -27,10 +34,12 @@ import type {
   Matrix3,
   Matrix4,
   MatrixOptions,
+  MrpOptions,
   NumberArray,
   Numbers,
   Quat,
   QuatOptions,
+  SwingTwistOptions,
   Vec3,
 } from './types.js';
 
@@ -45,6 +54,40 @@ let store: (r: Rotation, h: Float64Array | Float32Array, at: number) => void;
 export function scratchRotation(): Rotation {
   const h = h64();
   return make(h[OUT], h[OUT + 1], h[OUT + 2], h[OUT + 3]);
+}
+
+/** The two factors of {@link Rotation.swingTwist}. */
+export interface SwingTwist {
+  /** The rotation about an axis perpendicular to the decomposition axis (its quaternion's `w ≥ 0`). */
+  swing: Rotation;
+  /** The rotation about the decomposition axis. */
+  twist: Rotation;
+  /** The twist's angle about the normalised axis, right-handed, in `[−π, π]` (or degrees). */
+  twistAngle: number;
+  /**
+   * True if the rotation turns the axis by a half-turn (to within 4ε): the twist is undefined
+   * there and reported as the identity (`twistAngle` 0), the swing is the whole rotation.
+   */
+  degenerate: boolean;
+}
+
+/** Checks Davenport axes (3 vectors of 3 numbers) and writes them to the scratch input. */
+function writeAxes(where: string, axes: unknown): void {
+  if (!Array.isArray(axes)) throw new TypeError(`${where}: axes must be an array of 3 axes of 3 numbers, got ${typeName(axes)}`);
+  if (axes.length !== 3) throw new RangeError(`${where}: axes must be 3 axes of 3 numbers, got ${axes.length}: ${show(axes)}`);
+  const h = h64();
+  for (let k = 0; k < 3; k++) {
+    const v = numbers(where, `axes[${k}]`, axes[k], 3);
+    for (let i = 0; i < 3; i++) h[IN + 3 * k + i] = v[i];
+  }
+}
+
+/** True for `'intrinsic'`, false for `'extrinsic'`. */
+function intrinsic(where: string, frame: unknown): boolean {
+  if (frame === 'intrinsic') return true;
+  if (frame === 'extrinsic') return false;
+  if (typeof frame !== 'string') throw new TypeError(`${where}: frame must be 'intrinsic' or 'extrinsic', got ${typeName(frame)}`);
+  throw new RangeError(`${where}: frame must be 'intrinsic' or 'extrinsic', got ${JSON.stringify(frame)}`);
 }
 
 /** Checks that `v` is a Rotation. */
@@ -96,10 +139,10 @@ export class Rotation {
    * normalised (any non-zero length; huge and tiny lengths work). The sign is kept.
    * @throws RangeError for NaN, infinite or zero quaternions.
    */
-  static fromQuat(q: Numbers, opts?: QuatOptions): Rotation {
+  static fromQuat(q: Numbers, opts?: QuatOptions & ReexpressOptions): Rotation {
     const where = 'Rotation.fromQuat';
     numbers(where, 'q', q, 4);
-    const o = options(where, opts, QUAT_OPTS);
+    const o = options(where, opts, FROM_QUAT_OPTS);
     const s = raw.from_quat(
       o.scalarFirst ? q[1] : q[0],
       o.scalarFirst ? q[2] : q[1],
@@ -107,7 +150,7 @@ export class Rotation {
       o.scalarFirst ? q[0] : q[3],
     );
     if (s !== 0) throw refused(where, `q = ${show(q)}`);
-    return scratchRotation();
+    return Rotation.#framed(where, o);
   }
 
   /**
@@ -135,7 +178,7 @@ export class Rotation {
     }
     const s = raw.from_matrix(o.columnMajor === true, o.orthonormalize === true, o.tolerance as number | undefined);
     if (s !== 0) throw refused(where, `m = ${show(m)}`);
-    return scratchRotation();
+    return Rotation.#framed(where, o);
   }
 
   /**
@@ -143,12 +186,12 @@ export class Rotation {
    * `degrees`). The zero vector gives the identity.
    * @throws RangeError for NaN or infinite components.
    */
-  static fromRotvec(v: Numbers, opts?: DegreesOptions): Rotation {
+  static fromRotvec(v: Numbers, opts?: DegreesOptions & ReexpressOptions): Rotation {
     const where = 'Rotation.fromRotvec';
     numbers(where, 'v', v, 3);
-    const o = options(where, opts, DEG_OPTS);
+    const o = options(where, opts, DEG_FRAME_OPTS);
     if (raw.from_rotvec(v[0], v[1], v[2], o.degrees === true) !== 0) throw refused(where, `v = ${show(v)}`);
-    return scratchRotation();
+    return Rotation.#framed(where, o);
   }
 
   /**
@@ -156,15 +199,15 @@ export class Rotation {
    * counter-clockwise looking down the axis).
    * @throws RangeError for a zero axis, NaN or infinite input.
    */
-  static fromAxisAngle(axis: Numbers, angle: number, opts?: DegreesOptions): Rotation {
+  static fromAxisAngle(axis: Numbers, angle: number, opts?: DegreesOptions & ReexpressOptions): Rotation {
     const where = 'Rotation.fromAxisAngle';
     numbers(where, 'axis', axis, 3);
     number(where, 'angle', angle);
-    const o = options(where, opts, DEG_OPTS);
+    const o = options(where, opts, DEG_FRAME_OPTS);
     if (raw.from_axis_angle(axis[0], axis[1], axis[2], angle, o.degrees === true) !== 0) {
       throw refused(where, `axis = ${show(axis)}, angle = ${angle}`);
     }
-    return scratchRotation();
+    return Rotation.#framed(where, o);
   }
 
   /**
@@ -174,15 +217,57 @@ export class Rotation {
    * Intrinsic `'XYZ'` is `Rx(a)·Ry(b)·Rz(c)`.
    * @throws RangeError for an unknown sequence such as `'xyq'` or a NaN angle.
    */
-  static fromEuler(seq: string, angles: Numbers, opts?: DegreesOptions): Rotation {
+  static fromEuler(seq: string, angles: Numbers, opts?: DegreesOptions & ReexpressOptions): Rotation {
     const where = 'Rotation.fromEuler';
     const c = convention(where, seq);
     numbers(where, 'angles', angles, 3);
-    const o = options(where, opts, DEG_OPTS);
+    const o = options(where, opts, DEG_FRAME_OPTS);
     if (raw.from_euler(c, angles[0], angles[1], angles[2], o.degrees === true) !== 0) {
       throw refused(where, `${seq} angles ${show(angles)}`);
     }
-    return scratchRotation();
+    return Rotation.#framed(where, o);
+  }
+
+  /**
+   * The rotation with Davenport angles `angles` (3 numbers in the order of `axes`, radians
+   * unless `degrees`) about three arbitrary `axes` (normalised; the middle one perpendicular
+   * to the first and the third), turned about the fixed axes (`'extrinsic'`: `R₃ R₂ R₁`) or
+   * the rotated ones (`'intrinsic'`: `R₁ R₂ R₃`), as scipy's `from_davenport`. Axes of an
+   * orthonormal basis give Euler angles.
+   * @throws TypeError for a non-array or a frame that is not a string; RangeError for NaN or
+   * infinite input, a zero axis, a middle axis that is not perpendicular to the others, or a
+   * frame other than `'intrinsic'` and `'extrinsic'`.
+   */
+  static fromDavenport(axes: DavenportAxes, frame: DavenportFrame, angles: Numbers, opts?: DegreesOptions & ReexpressOptions): Rotation {
+    const where = 'Rotation.fromDavenport';
+    writeAxes(where, axes);
+    const i = intrinsic(where, frame);
+    numbers(where, 'angles', angles, 3);
+    const o = options(where, opts, DEG_FRAME_OPTS);
+    if (raw.from_davenport(i, angles[0], angles[1], angles[2], o.degrees === true) !== 0) {
+      throw refused(where, `axes ${show(axes)} ${frame}, angles ${show(angles)}`);
+    }
+    return Rotation.#framed(where, o);
+  }
+
+  /**
+   * The rotation with modified Rodrigues parameters `p` (3 numbers, `n·tan(θ/4)` for the
+   * angle `θ` about the unit axis `n`). Every finite `p` is a rotation: `|p| ≤ 1` up to π,
+   * `|p| > 1` a shadow set (`−p/|p|²` is the same rotation), `[0, 0, 0]` the identity.
+   * @throws RangeError for NaN or infinite components.
+   */
+  static fromMrp(p: Numbers, opts?: ReexpressOptions): Rotation {
+    const where = 'Rotation.fromMrp';
+    numbers(where, 'p', p, 3);
+    const o = options(where, opts, FRAME_OPTS);
+    if (raw.from_mrp(p[0], p[1], p[2]) !== 0) throw refused(where, `p = ${show(p)}`);
+    return Rotation.#framed(where, o);
+  }
+
+  /** The rotation in the scratch output, re-expressed if the options `o` say so. */
+  static #framed(where: string, o: Record<string, unknown>): Rotation {
+    const r = scratchRotation();
+    return o.reexpress === undefined ? r : r.#reexpressed(where, 'reexpress', 'reexpress.', o.reexpress);
   }
 
   /**
@@ -222,13 +307,14 @@ export class Rotation {
    * The unit quaternion, `[x, y, z, w]` unless `scalarFirst`; the sign as stored unless
    * `canonical`. With `out` (an array or typed array of 4), fills and returns it.
    */
-  asQuat(opts?: AsQuatOptions): Quat;
-  asQuat<T extends NumberArray>(opts: AsQuatOptions | undefined, out: T): T;
-  asQuat(opts?: AsQuatOptions, out?: NumberArray): Quat | NumberArray {
+  asQuat(opts?: AsQuatOptions & ReexpressOptions): Quat;
+  asQuat<T extends NumberArray>(opts: (AsQuatOptions & ReexpressOptions) | undefined, out: T): T;
+  asQuat(opts?: AsQuatOptions & ReexpressOptions, out?: NumberArray): Quat | NumberArray {
     const o = options('Rotation.asQuat', opts, AS_QUAT_OPTS);
     if (o === NO_OPTIONS && out === undefined) return [this.#x, this.#y, this.#z, this.#w];
     if (out !== undefined) checkOut('Rotation.asQuat', out, 4);
-    raw.as_quat(this.#x, this.#y, this.#z, this.#w, o.scalarFirst === true, o.canonical === true);
+    const r = this.#viewed('Rotation.asQuat', o);
+    raw.as_quat(r.#x, r.#y, r.#z, r.#w, o.scalarFirst === true, o.canonical === true);
     return out === undefined ? out4() : fill(out, 4);
   }
 
@@ -236,12 +322,13 @@ export class Rotation {
    * The 3x3 rotation matrix as 9 numbers, row-major unless `columnMajor`. With `out` (an array
    * or typed array of 9), fills and returns it (no allocation).
    */
-  asMatrix(opts?: MatrixOptions): Matrix3;
-  asMatrix<T extends NumberArray>(opts: MatrixOptions | undefined, out: T): T;
-  asMatrix(opts?: MatrixOptions, out?: NumberArray): Matrix3 | NumberArray {
+  asMatrix(opts?: MatrixOptions & ReexpressOptions): Matrix3;
+  asMatrix<T extends NumberArray>(opts: (MatrixOptions & ReexpressOptions) | undefined, out: T): T;
+  asMatrix(opts?: MatrixOptions & ReexpressOptions, out?: NumberArray): Matrix3 | NumberArray {
     const o = options('Rotation.asMatrix', opts, MATRIX_OPTS);
     if (out !== undefined) checkOut('Rotation.asMatrix', out, 9);
-    raw.as_matrix(this.#x, this.#y, this.#z, this.#w, o.columnMajor === true);
+    const r = this.#viewed('Rotation.asMatrix', o);
+    raw.as_matrix(r.#x, r.#y, r.#z, r.#w, o.columnMajor === true);
     return out === undefined ? out9() : fill(out, 9);
   }
 
@@ -258,16 +345,18 @@ export class Rotation {
   }
 
   /** The rotation vector (axis × angle, `|v| ≤ π`), radians unless `degrees`. */
-  asRotvec(opts?: DegreesOptions): Vec3 {
-    const o = options('Rotation.asRotvec', opts, DEG_OPTS);
-    raw.as_rotvec(this.#x, this.#y, this.#z, this.#w, o.degrees === true);
+  asRotvec(opts?: DegreesOptions & ReexpressOptions): Vec3 {
+    const o = options('Rotation.asRotvec', opts, DEG_FRAME_OPTS);
+    const r = this.#viewed('Rotation.asRotvec', o);
+    raw.as_rotvec(r.#x, r.#y, r.#z, r.#w, o.degrees === true);
     return out3();
   }
 
   /** The unit axis and the angle in `[0, π]` (or degrees). The identity gives axis `[1, 0, 0]`. */
-  asAxisAngle(opts?: DegreesOptions): AxisAngle {
-    const o = options('Rotation.asAxisAngle', opts, DEG_OPTS);
-    raw.as_axis_angle(this.#x, this.#y, this.#z, this.#w, o.degrees === true);
+  asAxisAngle(opts?: DegreesOptions & ReexpressOptions): AxisAngle {
+    const o = options('Rotation.asAxisAngle', opts, DEG_FRAME_OPTS);
+    const r = this.#viewed('Rotation.asAxisAngle', o);
+    raw.as_axis_angle(r.#x, r.#y, r.#z, r.#w, o.degrees === true);
     const [x, y, z, angle] = out4();
     return { axis: [x, y, z], angle };
   }
@@ -277,21 +366,84 @@ export class Rotation {
    * in `[−π/2, π/2]` or `[0, π]`). At gimbal lock the third angle is 0; use
    * {@link Rotation.asEulerChecked} to know when that happened.
    */
-  asEuler(seq: string, opts?: DegreesOptions): Vec3 {
+  asEuler(seq: string, opts?: DegreesOptions & ReexpressOptions): Vec3 {
     return this.#euler('Rotation.asEuler', seq, opts).angles;
   }
 
   /** As {@link Rotation.asEuler}, with the gimbal-lock flag. */
-  asEulerChecked(seq: string, opts?: DegreesOptions): EulerResult {
+  asEulerChecked(seq: string, opts?: DegreesOptions & ReexpressOptions): EulerResult {
     return this.#euler('Rotation.asEulerChecked', seq, opts);
   }
 
   #euler(where: string, seq: string, opts: unknown): EulerResult {
     const c = convention(where, seq);
-    const o = options(where, opts, DEG_OPTS);
-    if (raw.as_euler(this.#x, this.#y, this.#z, this.#w, c, o.degrees === true) !== 0) throw refused(where, seq);
+    const o = options(where, opts, DEG_FRAME_OPTS);
+    const r = this.#viewed(where, o);
+    if (raw.as_euler(r.#x, r.#y, r.#z, r.#w, c, o.degrees === true) !== 0) throw refused(where, seq);
     const [a, b, d, lock] = out4();
     return { angles: [a, b, d], gimbalLock: lock === 1 };
+  }
+
+  /**
+   * The Davenport angles about `axes` (as {@link Rotation.fromDavenport} takes them) and
+   * whether they are at gimbal lock, as scipy's `as_davenport`: first and third angle in
+   * `[−π, π]`, the middle one in `[−λ, π − λ]` (`λ`: the angle from the first turned axis to
+   * the last, about their cross product; Euler axes give Euler ranges). At gimbal lock the third
+   * angle is 0 and the first carries the free angle.
+   * @throws as {@link Rotation.fromDavenport} for bad axes or frame.
+   */
+  asDavenport(axes: DavenportAxes, frame: DavenportFrame, opts?: DegreesOptions & ReexpressOptions): EulerResult {
+    const where = 'Rotation.asDavenport';
+    writeAxes(where, axes);
+    const i = intrinsic(where, frame);
+    const o = options(where, opts, DEG_FRAME_OPTS);
+    const r = this.#viewed(where, o);
+    if (raw.as_davenport(r.#x, r.#y, r.#z, r.#w, i, o.degrees === true) !== 0) throw refused(where, `axes ${show(axes)} ${frame}`);
+    const [a, b, d, lock] = out4();
+    return { angles: [a, b, d], gimbalLock: lock === 1 };
+  }
+
+  /**
+   * The modified Rodrigues parameters `n·tan(θ/4)` of norm at most 1 (the angle `θ` in
+   * `[0, π]`; at exactly π those of the quaternion with `w ≥ 0` and its first non-zero
+   * component positive, so `q` and `−q` agree), or with `shadow` the shadow set `−p/|p|²`.
+   * @throws RangeError for `shadow` of the identity, which has none.
+   */
+  asMrp(opts?: MrpOptions & ReexpressOptions): Vec3 {
+    const where = 'Rotation.asMrp';
+    const o = options(where, opts, MRP_OPTS);
+    const r = this.#viewed(where, o);
+    if (raw.as_mrp(r.#x, r.#y, r.#z, r.#w, o.shadow === true) !== 0) throw refused(where, `shadow of ${r}`);
+    return out3();
+  }
+
+  /** `this`, re-expressed if the options `o` of a view say so. */
+  #viewed(where: string, o: Record<string, unknown>): Rotation {
+    return o.reexpress === undefined ? this : this.#reexpressed(where, 'reexpress', 'reexpress.', o.reexpress);
+  }
+
+  // ------------------------------------------------------------------------------ frames
+
+  /**
+   * This rotation in other frames: `{ world: [fromWorld, toWorld], body: [fromBody, toBody] }`
+   * for an attitude (body axes to world axes: `C_w R C_bᵀ`), `{ frames: [from, to] }` for an
+   * operator within one space (`C R Cᵀ`). Exact up to one product with a multiple of 90°
+   * (rot-core's `Rotation::reexpress`, within 6.2e-16 rad of the matrix form).
+   * @throws TypeError for a malformed `frames` object or a frame that is not a string;
+   * RangeError for an unknown frame or world and body changes of different handedness.
+   * @example
+   * // PX4 (FRD body in NED world) to ROS (FLU body in ENU world), as mavros does
+   * ros = px4.reexpress({ world: ['NED', 'ENU'], body: ['FRD', 'FLU'] });
+   */
+  reexpress(change: Reexpression): Rotation {
+    return this.#reexpressed('Rotation.reexpress', 'change', '', change);
+  }
+
+  #reexpressed(where: string, name: string, prefix: string, spec: unknown): Rotation {
+    const f = reexpression(where, name, prefix, spec);
+    const [fw, fb, tw, tb] = f.codes;
+    if (raw.reexpress(this.#x, this.#y, this.#z, this.#w, fw, fb, tw, tb) !== 0) throw refused(where, f.text);
+    return scratchRotation();
   }
 
   // ------------------------------------------------------------------------------ operations
@@ -359,6 +511,35 @@ export class Rotation {
     number(where, 't', t);
     if (raw.pow(this.#x, this.#y, this.#z, this.#w, t) !== 0) throw refused(where, `t = ${t}`);
     return scratchRotation();
+  }
+
+  /**
+   * The swing-twist decomposition about `axis` (3 numbers, normalised): the twist about the
+   * axis and the swing about an axis perpendicular to it, `this = swing.mul(twist)` (the twist
+   * first; `{ order: 'twistSwing' }` for `this = twist.mul(swing)`). `twistAngle` is the
+   * twist's angle (radians unless `degrees`). Where the rotation turns the axis by a half-turn
+   * the twist is undefined: `degenerate` is true, the twist the identity.
+   * @throws RangeError for a zero, NaN or infinite axis or an unknown `order`.
+   */
+  swingTwist(axis: Numbers, opts?: SwingTwistOptions): SwingTwist {
+    const where = 'Rotation.swingTwist';
+    numbers(where, 'axis', axis, 3);
+    const o = options(where, opts, SWING_TWIST_OPTS);
+    const order = o.order ?? 'swingTwist';
+    if (order !== 'swingTwist' && order !== 'twistSwing') {
+      throw new RangeError(`${where}: order must be 'swingTwist' or 'twistSwing', got ${JSON.stringify(order)}`);
+    }
+    if (raw.swing_twist(this.#x, this.#y, this.#z, this.#w, axis[0], axis[1], axis[2], order === 'swingTwist', o.degrees === true) !== 0) {
+      throw refused(where, `axis = ${show(axis)}`);
+    }
+    const h = h64();
+    const at = OUT;
+    return {
+      swing: make(h[at], h[at + 1], h[at + 2], h[at + 3]),
+      twist: make(h[at + 4], h[at + 5], h[at + 6], h[at + 7]),
+      twistAngle: h[at + 8],
+      degenerate: h[at + 9] === 1,
+    };
   }
 
   /**

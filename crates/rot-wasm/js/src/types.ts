@@ -68,3 +68,24 @@ export interface AxisAngle {
 
 /** A writable array of numbers (for `out` arguments of the views). */
 export type NumberArray = number[] | Float32Array | Float64Array;
+
+/** How Davenport angles turn: about the fixed axes (`'extrinsic'`) or the rotated ones (`'intrinsic'`). */
+export type DavenportFrame = 'intrinsic' | 'extrinsic';
+/**
+ * Three Davenport axes, each 3 numbers (any non-zero length: normalised), in the order the
+ * turns are named; the middle one perpendicular to the first and the third (to 1e-7).
+ */
+export type DavenportAxes = readonly [Numbers, Numbers, Numbers];
+/** Options of {@link Rotation.asMrp}. */
+export interface MrpOptions {
+  /** The shadow set `−p/|p|²` (norm ≥ 1) instead of the set of norm ≤ 1. */
+  shadow?: boolean;
+}
+/** Options of {@link Rotation.swingTwist}. */
+export interface SwingTwistOptions extends DegreesOptions {
+  /**
+   * `'swingTwist'` (default): `r = swing.mul(twist)`, the twist applied first;
+   * `'twistSwing'`: `r = twist.mul(swing)`. The twist is the same in both orders.
+   */
+  order?: 'swingTwist' | 'twistSwing';
+}

@@ -87,9 +87,9 @@ const cases = [
   ['rng not a function', () => Rotation.random(42), TypeError, /rng must be a function/],
   ['equals with negative tolerance', () => r.equals(r, -1), RangeError, /tolerance must be >= 0/],
   // options
-  ['misspelt option', () => Rotation.fromQuat([0, 0, 0, 1], { scalarfirst: true }), TypeError, /unknown option "scalarfirst" \(known: scalarFirst\)/],
+  ['misspelt option', () => Rotation.fromQuat([0, 0, 0, 1], { scalarfirst: true }), TypeError, /unknown option "scalarfirst" \(known: scalarFirst, reexpress\)/],
   ['option of the wrong type', () => Rotation.fromEuler('ZYX', [0, 0, 0], { degrees: 'yes' }), TypeError, /option degrees must be a boolean, got string yes/],
-  ['options not an object', () => r.asMatrix(true), TypeError, /options must be an object like \{ columnMajor \}, got boolean true/],
+  ['options not an object', () => r.asMatrix(true), TypeError, /options must be an object like \{ columnMajor, reexpress \}, got boolean true/],
   ['batch option misspelt', () => rot.quatsToMatrices(f64(4), { columnmajor: true }), TypeError, /unknown option "columnmajor" \(known: columnMajor, scalarFirst\)/],
 ];
 
