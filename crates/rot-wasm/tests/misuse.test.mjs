@@ -76,6 +76,20 @@ function bad() {
     () => ({ degrees: 1 }),
     () => ({ columnMajor: true, orthonormalize: true, tolerance: NaN }),
     () => ({ slerp: null }),
+    () => ({ reexpress: { frames: ['ENU', 'NSU'] } }),
+    () => ({ reexpress: 'ENU' }),
+    () => ({ world: ['NED', 'ENU'] }),
+    () => ({ world: ['NED', 'Unity'], body: ['FRD', 'FLU'] }),
+    () => ({ frames: ['ENU', 'Mars'] }),
+    () => ({ frames: ['ENU', 'Unity', 'NED'] }),
+    () => ['NED', 'ENU'],
+    () => 'intrinsic',
+    () => 'Extrinsic',
+    () => [[0, 0, 1], [1, 0, 1], [1, 0, 0]],
+    () => [[0, 0, 0], [0, 1, 0], [1, 0, 0]],
+    () => [[0, 0, 1], [0, 1, 0]],
+    () => ({ order: 'twist' }),
+    () => ({ shadow: 1 }),
   ];
   return pick(kinds)();
 }
@@ -83,13 +97,15 @@ function bad() {
 /** Every export, by the name its messages use, with valid arguments and a call. */
 const exports = [
   ['Rotation.identity', () => [], () => Rotation.identity()],
-  ['Rotation.fromQuat', () => [[0.1, 0.2, 0.3, 0.9], { scalarFirst: false }], (a) => Rotation.fromQuat(...a)],
+  ['Rotation.fromQuat', () => [[0.1, 0.2, 0.3, 0.9], { scalarFirst: false, reexpress: { frames: ['ENU', 'NED'] } }], (a) => Rotation.fromQuat(...a)],
   ['Rotation.fromMatrix', () => [[1, 0, 0, 0, 1, 0, 0, 0, 1], { columnMajor: false, orthonormalize: false, tolerance: 1e-6 }], (a) => Rotation.fromMatrix(...a)],
   ['Rotation.fromRotvec', () => [[0.1, 0.2, 0.3], { degrees: false }], (a) => Rotation.fromRotvec(...a)],
   ['Rotation.fromAxisAngle', () => [[0, 0, 1], 0.5, { degrees: false }], (a) => Rotation.fromAxisAngle(...a)],
   ['Rotation.fromEuler', () => ['ZYX', [0.3, 0.2, 0.1], { degrees: false }], (a) => Rotation.fromEuler(...a)],
   ['Rotation.fromBasis', () => [[0, 1, 0], [0, 0, 1], [1, 0, 0]], (a) => Rotation.fromBasis(...a)],
   ['Rotation.random', () => [() => 0.25], (a) => Rotation.random(...a)],
+  ['Rotation.fromDavenport', () => [[[0, 0, 1], [0, 1, 0], [1, 0, 1]], 'extrinsic', [0.3, 0.2, 0.1], { degrees: false, reexpress: { frames: ['glTF', 'Unreal'] } }], (a) => Rotation.fromDavenport(...a)],
+  ['Rotation.fromMrp', () => [[0.1, -0.2, 0.3], { reexpress: { world: ['NED', 'ENU'], body: ['FRD', 'FLU'] } }], (a) => Rotation.fromMrp(...a)],
   ['Rotation.slerp', () => [r1, r2, 0.3], (a) => Rotation.slerp(...a)],
   ['Rotation.nlerp', () => [r1, r2, 0.3], (a) => Rotation.nlerp(...a)],
   ['Rotation.squad', () => [r1, r1, r2, r2, 0.3], (a) => Rotation.squad(...a)],
@@ -100,8 +116,12 @@ const exports = [
   ['Rotation.asMatrix4', () => [new Float32Array(16)], (a) => r1.asMatrix4(...a)],
   ['Rotation.asRotvec', () => [{ degrees: true }], (a) => r1.asRotvec(...a)],
   ['Rotation.asAxisAngle', () => [{ degrees: true }], (a) => r1.asAxisAngle(...a)],
-  ['Rotation.asEuler', () => ['zxz', { degrees: false }], (a) => r1.asEuler(...a)],
+  ['Rotation.asEuler', () => ['zxz', { degrees: false, reexpress: { world: ['ENU', 'Unity'], body: ['FLU', 'Unity'] } }], (a) => r1.asEuler(...a)],
   ['Rotation.asEulerChecked', () => ['XYZ', { degrees: true }], (a) => r1.asEulerChecked(...a)],
+  ['Rotation.asDavenport', () => [[[0, 0, 1], [0, 1, 0], [1, 0, 1]], 'intrinsic', { degrees: true, reexpress: { frames: ['ENU', 'Unity'] } }], (a) => r1.asDavenport(...a)],
+  ['Rotation.asMrp', () => [{ shadow: true, reexpress: { frames: ['RDF', 'RUB'] } }], (a) => r1.asMrp(...a)],
+  ['Rotation.reexpress', () => [{ world: ['NED', 'ENU'], body: ['FRD', 'FLU'] }], (a) => r1.reexpress(...a)],
+  ['Rotation.swingTwist', () => [[0, 0, 1], { order: 'twistSwing', degrees: true }], (a) => r1.swingTwist(...a)],
   ['Rotation.mul', () => [r2], (a) => r1.mul(...a)],
   ['Rotation.inv', () => [], (a) => r1.inv(...a)],
   ['Rotation.apply', () => [new Float64Array([1, 2, 3, 4, 5, 6]), new Float64Array(6)], (a) => r1.apply(...a)],
@@ -137,7 +157,11 @@ const KNOWN_OTHER_NAME = { 'Rotation.apply': ['rotateVectors: '] };
 
 /** A returned value must be valid: rotations unit, numbers not NaN. */
 function checkResult(name, v) {
-  if (v instanceof Rotation) {
+  if (v && typeof v === 'object' && v.swing instanceof Rotation) {
+    checkResult(name, v.swing);
+    checkResult(name, v.twist);
+    assert.ok(Number.isFinite(v.twistAngle) && typeof v.degenerate === 'boolean', `${name} returned ${JSON.stringify(v)}`);
+  } else if (v instanceof Rotation) {
     const q = v.asQuat();
     assert.ok(q.every(Number.isFinite), `${name} returned a rotation with ${q}`);
     assert.ok(Math.abs(Math.hypot(...q) - 1) <= 4e-16 * 8, `${name} returned a non-unit rotation ${q}`);
