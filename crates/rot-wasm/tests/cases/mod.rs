@@ -574,6 +574,116 @@ fn spherical_exports_write_what_rot_core_computes_bit_for_bit() {
     assert_eq!(out::<3>(), [0.0, 0.0, 2.0]);
 }
 
+#[wasm_bindgen_test]
+fn frame_swing_twist_davenport_mrp_exports_write_what_rot_core_computes_bit_for_bit() {
+    use rot_core::f64::DavenportAxes;
+    use rot_core::glam::DVec3;
+    use rot_core::{Attitude, Axes, Frame};
+    let code = |text: &str| {
+        let c = w::parse_axes(text);
+        assert!(c >= 0, "{text}: {}", w::error_message());
+        c as u32
+    };
+    let mut rng = Rng(19);
+    let axes = [
+        DVec3::new(0.0, 0.0, 1.0),
+        DVec3::new(0.0, 1.0, 0.0),
+        DVec3::new(1.0, 0.0, 1.0),
+    ];
+    for _ in 0..100 {
+        let a = rng.rotation();
+        let [x, y, z, q] = a.to_xyzw();
+        for (fw, fb, tw, tb) in [
+            ("NED", "FRD", "ENU", "FLU"),
+            ("ENU", "FLU", "Unity", "Unity"),
+            ("glTF", "glTF", "Unreal", "Unreal"),
+            ("RDF", "ESD", "RUB", "NWU"),
+        ] {
+            let att = Attitude::new(
+                fw.parse::<Axes>().unwrap(),
+                fb.parse::<Axes>().unwrap(),
+                tw.parse::<Axes>().unwrap(),
+                tb.parse::<Axes>().unwrap(),
+            );
+            let status = w::reexpress(x, y, z, q, code(fw), code(fb), code(tw), code(tb));
+            match att {
+                Ok(att) => {
+                    assert_eq!(status, 0);
+                    assert_eq!(out::<4>(), a.reexpress(att).to_xyzw());
+                }
+                Err(_) => assert_eq!((status, w::error_kind()), (1, 12)),
+            }
+        }
+        let n = DVec3::new(rng.unit() - 0.5, rng.unit() - 0.5, rng.unit() - 0.5);
+        for swing_first in [true, false] {
+            assert_eq!(
+                w::swing_twist(x, y, z, q, n.x, n.y, n.z, swing_first, false),
+                0
+            );
+            let st = if swing_first {
+                a.swing_twist(n)
+            } else {
+                a.twist_swing(n)
+            }
+            .unwrap();
+            let [sx, sy, sz, sw] = st.swing.to_xyzw();
+            let [tx, ty, tz, tw] = st.twist.to_xyzw();
+            let flag = f64::from(u8::from(st.degenerate));
+            assert_eq!(
+                out::<10>(),
+                [sx, sy, sz, sw, tx, ty, tz, tw, st.twist_angle, flag]
+            );
+        }
+        for frame in [Frame::Intrinsic, Frame::Extrinsic] {
+            let d = DavenportAxes::new(axes, frame).unwrap();
+            let intrinsic = frame == Frame::Intrinsic;
+            let flat: Vec<f64> = axes.iter().flat_map(|v| v.to_array()).collect();
+            w::set_scratch_input(&flat);
+            assert_eq!(w::as_davenport(x, y, z, q, intrinsic, false), 0);
+            let e = a.to_davenport(&d);
+            let lock = f64::from(u8::from(e.gimbal_lock));
+            assert_eq!(out::<4>(), [e.angles[0], e.angles[1], e.angles[2], lock]);
+            w::set_scratch_input(&flat);
+            assert_eq!(w::from_davenport(intrinsic, 0.1, -0.2, 0.3, false), 0);
+            assert_eq!(
+                out_rot(),
+                d::Rotation::from_davenport(&d, [0.1, -0.2, 0.3]).unwrap()
+            );
+        }
+        assert_eq!(w::as_mrp(x, y, z, q, false), 0);
+        assert_eq!(out::<3>(), a.to_mrp().to_array());
+        assert_eq!(w::as_mrp(x, y, z, q, true), 0);
+        assert_eq!(out::<3>(), a.to_mrp_shadow().unwrap().to_array());
+        let p = a.to_mrp();
+        assert_eq!(w::from_mrp(p.x, p.y, p.z), 0);
+        assert_eq!(out_rot(), d::Rotation::from_mrp(p).unwrap());
+    }
+    // Refusals: statuses with rot-core's kind, never traps.
+    assert_eq!(w::parse_axes("NSU"), -1);
+    assert_eq!(w::error_kind(), 12);
+    assert!(
+        w::error_detail().contains("same line"),
+        "{}",
+        w::error_detail()
+    );
+    assert_eq!(w::reexpress(0.0, 0.0, 0.0, 1.0, 216, 0, 0, 0), 1);
+    assert_eq!(w::error_kind(), 9);
+    assert_eq!(w::reexpress(0.0, 0.0, 0.0, 1.0, 0, 0, 0, 0), 1); // forward thrice
+    assert_eq!(w::error_kind(), 12);
+    assert_eq!(
+        w::swing_twist(0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, true, false),
+        1
+    );
+    assert_eq!(w::error_kind(), 2);
+    w::set_scratch_input(&[0.0, 0.0, 1.0, 1.0, 0.0, 1.0, 1.0, 0.0, 0.0]);
+    assert_eq!(w::from_davenport(false, 0.0, 0.0, 0.0, false), 1);
+    assert_eq!(w::error_kind(), 12);
+    assert_eq!(w::as_mrp(0.0, 0.0, 0.0, 1.0, true), 1);
+    assert_eq!(w::error_kind(), 9);
+    assert_eq!(w::from_mrp(f64::NAN, 0.0, 0.0), 1);
+    assert_eq!(w::error_kind(), 1);
+}
+
 /// rot-core's batch kernels on the `simd128` backend (the package's) against its scalar
 /// backend (the per-element code), for every record layout the wasm lanes transpose (1, 2, 3,
 /// 4 and 9 values per record, one and two inputs), at lengths with and without a partial last

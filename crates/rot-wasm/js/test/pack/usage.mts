@@ -18,6 +18,8 @@ import {
   type SphericalSingularity,
   type EulerResult,
   type Quat,
+  type Reexpression,
+  type SwingTwist,
 } from 'rot-wasm';
 
 const r: Rotation = Rotation.fromEuler('ZYX', [0.1, 0.2, 0.3]);
@@ -64,6 +66,18 @@ const inPlace: Float32Array = mulQuats(wa, wa, wOut);
 const mixed64: Float64Array = rotateVectors(WasmArray.f64(4), new Float64Array(3));
 wa.free();
 
+// Frames, swing-twist, Davenport angles, MRP.
+const px4ToRos: Reexpression = { world: ['NED', 'ENU'], body: ['FRD', 'FLU'] };
+const ros: Rotation = r.reexpress(px4ToRos);
+const unity: Rotation = r.reexpress({ frames: ['ENU', 'Unity'] });
+const rosQuat: Quat = r.asQuat({ reexpress: px4ToRos, scalarFirst: true });
+const fromPx4: Rotation = Rotation.fromQuat(q, { reexpress: { frames: ['glTF', 'RDF'] } });
+const st: SwingTwist = r.swingTwist([0, 0, 1], { order: 'twistSwing', degrees: true });
+const twistAngle: number = st.twistAngle;
+const dav: EulerResult = r.asDavenport([[0, 0, 1], [0, 1, 0], [1, 0, 1]], 'extrinsic', { degrees: true });
+const fromDav: Rotation = Rotation.fromDavenport([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'intrinsic', dav.angles);
+const p: [number, number, number] = Rotation.fromMrp([0, 0, 0.1]).asMrp({ shadow: true });
+
 // Misuse the types reject:
 // @ts-expect-error the constructor is private: use Rotation.fromQuat(...)
 new Rotation();
@@ -83,5 +97,13 @@ const badFlag: SphericalSingularity = 'north';
 sphericalToCartesian({ r: 1, theta: 0, phi: 0 });
 // @ts-expect-error mul takes a Rotation
 r.mul([0, 0, 0, 1]);
+// @ts-expect-error an attitude needs both pairs
+r.reexpress({ world: ['NED', 'ENU'] });
+// @ts-expect-error a pair is [from, to]
+r.reexpress({ frames: ['NED'] });
+// @ts-expect-error the order is 'swingTwist' or 'twistSwing'
+r.swingTwist([0, 0, 1], { order: 'twist' });
+// @ts-expect-error the Davenport frame is 'intrinsic' or 'extrinsic'
+Rotation.fromDavenport([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'body', [0, 0, 0]);
 
-export const used = [sph, flag, cart, badFlag, inPlace, mixed64, mat4, mat3, rotated, x, y, z, w, locked, m9, m16, v, many, angle, same, avg, basis, rows, sq, sampled, a64, e32, m32, q64, p32, v64, s32, s64, spline.length];
+export const used = [ros, unity, rosQuat, fromPx4, twistAngle, fromDav, p, sph, flag, cart, badFlag, inPlace, mixed64, mat4, mat3, rotated, x, y, z, w, locked, m9, m16, v, many, angle, same, avg, basis, rows, sq, sampled, a64, e32, m32, q64, p32, v64, s32, s64, spline.length];
