@@ -105,7 +105,7 @@ test('every pair of named frames: operator C R Cᵀ and attitude C_w R C_bᵀ ma
   measured(`reexpress attitude vs C_w M C_bᵀ, ${11 ** 4 - refused} pairs of pairs: worst matrix entry`, att);
   assert.ok(refused > 0);
   assert.ok(op <= 4.5e-16, `${op}`);
-  assert.ok(att <= 1.2e-15, `${att}`);
+  assert.ok(att <= 4.5e-16, `${att}`);
 });
 
 test('the reexpress option on constructors and views is reexpress before or after', () => {
@@ -189,7 +189,7 @@ test('swing-twist: swing·twist (or twist·swing) rebuilds the rotation, the twi
   measured('swingTwist: worst rebuild (rad)', rebuild);
   measured('swingTwist: worst swing component along the axis', across);
   measured('swingTwist: worst twist component across the axis', along);
-  assert.ok(rebuild <= 1.2e-15, `${rebuild}`);
+  assert.ok(rebuild <= 8e-16, `${rebuild}`); // rot-core's 7.1e-16, then one product
   assert.ok(across <= 4e-16, `${across}`);
   assert.ok(along <= 4e-16, `${along}`);
   // Hand-checked: a twist of 0.7 about z after a swing of 0.3 about x.
