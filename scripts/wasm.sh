@@ -2,7 +2,7 @@
 # rot-wasm, the npm package for browsers and Node (crates/rot-wasm): build, test, benchmark.
 #
 #   bash scripts/wasm.sh build   # the package into crates/rot-wasm/pkg (cargo +simd128, wasm-bindgen,
-#                                # wasm-opt from npm binaryen, tsc, esbuild); fails if the .wasm > 60 KB gzipped
+#                                # wasm-opt from npm binaryen, tsc, esbuild); fails if the .wasm > 100 KB gzipped
 #   bash scripts/wasm.sh test    # build, then: clippy for wasm32 (and of crates/rot-wasm/kernels); wasm-bindgen tests in Node and in headless
 #                                # Chromium; node --test against the package (scipy vectors, bad input, memory);
 #                                # npm pack -> fresh folder -> import/require smoke, tsc --strict, plain page and
