@@ -9,7 +9,7 @@ use std::{env, fs, path::PathBuf};
 
 use rot_core::f64::Rotation;
 use rot_core::glam::DVec3;
-use rot_core::Convention;
+use rot_core::{Attitude, Axes, Convention};
 
 /// Small deterministic generator (64-bit LCG), so the cases are the same on every build.
 struct Lcg(u64);
@@ -173,6 +173,85 @@ fn main() {
             )
             .unwrap();
         }
+    }
+    s.push_str("];\n");
+
+    // Frames: each rotation above as a PX4 attitude (FRD body in NED world) re-expressed for
+    // ROS (FLU body in ENU world), and as an operator in ENU axes re-expressed in Unity's. Plus
+    // PX4 yaw-pitch-roll attitudes (yaw 90°: nose east, which is ROS's yaw 0).
+    let px4_to_ros = Attitude::new(Axes::NED, Axes::FRD, Axes::ENU, Axes::FLU).unwrap();
+    let enu_to_unity = Axes::ENU.to(Axes::UNITY);
+    let mut frame_rots = rots.clone();
+    for ypr in [[half_pi, 0.0, 0.0], [0.5, 0.2, -0.1], [-2.0, 1.2, 3.0]] {
+        let r = Rotation::from_yaw_pitch_roll(ypr[0], ypr[1], ypr[2]).unwrap();
+        let [x, y, z, w] = r.to_xyzw().map(|c| c as f32 as f64);
+        frame_rots.push(Rotation::from_xyzw(x, y, z, w).unwrap());
+    }
+    s.push_str("pub const FRAMES: &[FrameCase] = &[\n");
+    for r in &frame_rots {
+        writeln!(
+            s,
+            "    FrameCase {{ quat: {}, rows: [{}, {}, {}], ned_frd_to_enu_flu: {}, enu_to_unity: {} }},",
+            arr(&r.to_xyzw()),
+            arr(&r.to_rows()[0]),
+            arr(&r.to_rows()[1]),
+            arr(&r.to_rows()[2]),
+            arr(&r.reexpress(px4_to_ros).to_xyzw()),
+            arr(&r.reexpress_operator(enu_to_unity).to_xyzw()),
+        )
+        .unwrap();
+    }
+    s.push_str("];\n");
+
+    // Swing-twist: the rotations above about a random axis (not unit) and about z; tiny twists
+    // and tiny swings; the axis turned by π (degenerate) and a little less. `conditioned` marks
+    // the cases where the twist is well-conditioned (r = √(w² + p²) ≥ 0.1), so that an f32
+    // result can be held to the host's value.
+    s.push_str("pub const SWING: &[SwingCase] = &[\n");
+    let f32_vec = |v: DVec3| DVec3::from_array(v.to_array().map(|c| c as f32 as f64));
+    let f32_rot = |r: Rotation| {
+        let [x, y, z, w] = r.to_xyzw().map(|c| c as f32 as f64);
+        Rotation::from_xyzw(x, y, z, w).unwrap()
+    };
+    let mut swing_cases: Vec<(Rotation, DVec3)> = Vec::new();
+    for r in &rots {
+        let n = DVec3::new(rng.next() - 0.5, rng.next() - 0.5, rng.next() - 0.5) * 3.0;
+        swing_cases.push((*r, f32_vec(n)));
+        swing_cases.push((*r, DVec3::Z));
+    }
+    for tiny in [1e-30, 1e-12, 1e-6] {
+        let big = rng.angle();
+        // A tiny twist under a big swing, a big twist under a tiny swing.
+        let a = Rotation::from_rotation_x(big) * Rotation::from_rotation_z(tiny);
+        let b = Rotation::from_rotation_x(tiny) * Rotation::from_rotation_z(big);
+        swing_cases.push((f32_rot(a), DVec3::Z));
+        swing_cases.push((f32_rot(b), DVec3::Z));
+    }
+    // The axis turned by exactly π (degenerate: w = p = 0), and by π − 2e-3 (r = 1e-3).
+    swing_cases.push((Rotation::from_xyzw(1.0, 0.0, 0.0, 0.0).unwrap(), DVec3::Z));
+    let near =
+        Rotation::from_rotation_x(std::f64::consts::PI - 2e-3) * Rotation::from_rotation_z(0.4);
+    swing_cases.push((f32_rot(near), DVec3::Z));
+    for (r, n) in swing_cases {
+        let st = r.swing_twist(n).unwrap();
+        let ts = r.twist_swing(n).unwrap();
+        let [x, y, z, w] = r.to_xyzw();
+        let unit = n.normalize();
+        let p = DVec3::new(x, y, z).dot(unit);
+        let conditioned = (w * w + p * p).sqrt() >= 0.1;
+        writeln!(
+            s,
+            "    SwingCase {{ quat: {}, axis: {}, swing_twist: {}, twist_swing: {}, twist: {}, \
+             twist_angle: {:?}, degenerate: {}, conditioned: {conditioned} }},",
+            arr(&r.to_xyzw()),
+            arr(&n.to_array()),
+            arr(&st.swing.to_xyzw()),
+            arr(&ts.swing.to_xyzw()),
+            arr(&st.twist.to_xyzw()),
+            st.twist_angle,
+            st.degenerate,
+        )
+        .unwrap();
     }
     s.push_str("];\n");
 

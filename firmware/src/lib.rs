@@ -48,13 +48,47 @@ pub struct SquadCase {
     pub quat: [f64; 4],
 }
 
+/// A rotation re-expressed in other frames, as the host computed it.
+pub struct FrameCase {
+    /// The rotation, `[x, y, z, w]`.
+    pub quat: [f64; 4],
+    /// Its matrix rows (row-major).
+    pub rows: [[f64; 3]; 3],
+    /// As an attitude of FRD body axes in NED world axes (PX4), re-expressed as one of FLU body
+    /// axes in ENU world axes (ROS): `C_w R C_bᵀ`.
+    pub ned_frd_to_enu_flu: [f64; 4],
+    /// As an operator in ENU axes, re-expressed in Unity's (left-handed) axes: `C R Cᵀ`.
+    pub enu_to_unity: [f64; 4],
+}
+
+/// A swing-twist case: a rotation, an axis (not unit), the host's decompositions.
+pub struct SwingCase {
+    /// The rotation, `[x, y, z, w]`.
+    pub quat: [f64; 4],
+    /// The decomposition axis, not normalised.
+    pub axis: [f64; 3],
+    /// The swing of `q = swing · twist`.
+    pub swing_twist: [f64; 4],
+    /// The swing of `q = twist · swing`.
+    pub twist_swing: [f64; 4],
+    /// The twist (the same in both orders).
+    pub twist: [f64; 4],
+    /// The twist's angle about the normalised axis.
+    pub twist_angle: f64,
+    /// The host found the axis turned by π (the twist undefined, reported as the identity).
+    pub degenerate: bool,
+    /// The twist is well-conditioned here (its norm part `√(w² + (v·n)²)` is at least 0.1), so
+    /// a result in f32 can be held to the host's value; elsewhere only to its own invariants.
+    pub conditioned: bool,
+}
+
 // Generated data: exact float literals (some happen to equal π).
 #[allow(clippy::approx_constant)]
 mod expected {
-    use super::{EulerCase, RotCase, SlerpCase, SquadCase};
+    use super::{EulerCase, FrameCase, RotCase, SlerpCase, SquadCase, SwingCase};
     include!(concat!(env!("OUT_DIR"), "/expected.rs"));
 }
-pub use expected::{EULER, ROTS, SLERP, SQUAD};
+pub use expected::{EULER, FRAMES, ROTS, SLERP, SQUAD, SWING};
 
 /// The worst error seen by one named check, against its bound.
 pub struct Check {

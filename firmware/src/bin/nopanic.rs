@@ -75,6 +75,40 @@ macro_rules! exercise {
         let r2 = Rotation2::from_matrix(r2.to_matrix()).unwrap_or(r2);
         acc += (r2 * r2.inverse() * Vec2::new(x[3], x[4])).x + r2.angle();
         acc += rot_core::$m::quat_exp(q).w + rot_core::$m::quat_ln(q).x;
+        // Named frames chosen at run time: re-expression of attitudes and operators, rates,
+        // the engines' Euler presets; swing-twist in both orders.
+        use rot_core::{Attitude, Axes, Direction, SignedAxis};
+        let dirs = black_box([Direction::Up, Direction::Right, Direction::Forward]);
+        let user = Axes::new(dirs[0], dirs[1], dirs[2]).unwrap_or(Axes::ENU);
+        let named = black_box("NED").parse::<Axes>().unwrap_or(user);
+        let north = user
+            .with_north(black_box(SignedAxis::NegY))
+            .unwrap_or(named);
+        let world = Axes::try_from(black_box(dirs)).unwrap_or(north);
+        let att = Attitude::new(named, user, world, black_box(Axes::FLU))
+            .unwrap_or(Attitude::operator(named.to(north)));
+        // Not here: `Attitude::parse`, whose `str::split` links core's slice-index panic (a
+        // path that cannot run, but that this check cannot tell apart from one that can).
+        let att = Attitude::new(named, named, black_box(Axes::UNITY), Axes::UNITY)
+            .and_then(|a| Attitude::from_changes(a.world(), att.body()))
+            .unwrap_or(att);
+        let ra = z.reexpress(att).reexpress_operator(att.inverse().offset());
+        let change = north.to(world);
+        acc += ra.angle() + att.matrix(ra.to_rows())[2][1] + change.matrix(l.to_rows())[1][0];
+        acc += att.body_rate([x[0], x[1], x[2]])[0] + att.world_rate([x[3], x[4], x[5]])[1];
+        acc += change.vector([x[6], x[7], x[8]])[2] + change.pseudovector([x[9], x[10], x[11]])[0];
+        acc += <$t>::from(change.determinant() + i8::from(user.is_left_handed()));
+        let unity = Rotation::from_unity_euler_degrees([x[0], x[1], x[2]]).unwrap_or(ra);
+        let unreal = Rotation::from_unreal_rotator_degrees([x[3], x[4], x[5]]).unwrap_or(unity);
+        acc +=
+            unity.to_unity_euler_degrees().angles[0] + unreal.to_unreal_rotator_degrees().angles[2];
+        if let Ok(st) = unreal.swing_twist(v) {
+            acc += st.twist_angle + st.swing.angle() + st.twist.angle();
+            acc += <$t>::from(u8::from(st.degenerate));
+        }
+        if let Ok(ts) = ra.twist_swing(w) {
+            acc += ts.twist_angle + (ts.twist * ts.swing).angle();
+        }
         // Batch kernels (their scalar path on thumbv*), with matching and mismatched lengths.
         let qs: [[$t; 4]; 5] = black_box([[x[0], x[1], x[2], x[3]]; 5]);
         let mut mats = [[0.0 as $t; 9]; 5];

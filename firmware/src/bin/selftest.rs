@@ -9,9 +9,18 @@
 use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprintln};
 use rot_core::f64::Rotation as R64;
-use rot_core::glam::DQuat;
-use rot_core::{Convention, Error};
-use rot_firmware::{Check, EULER, ROTS, SLERP, SQUAD};
+use rot_core::glam::{DQuat, DVec3};
+use rot_core::{Attitude, Axes, BasisChange, Convention, Error};
+use rot_firmware::{Check, EULER, FRAMES, ROTS, SLERP, SQUAD, SWING};
+
+/// A PX4 attitude (FRD body in NED world) to ROS (FLU body in ENU world), built at compile time.
+const PX4_TO_ROS: Attitude = match Attitude::new(Axes::NED, Axes::FRD, Axes::ENU, Axes::FLU) {
+    Ok(a) => a,
+    Err(_) => panic!("NED/FRD to ENU/FLU keeps handedness on both sides"),
+};
+
+/// ENU axes to Unity's (left-handed, Unity +z north), built at compile time.
+const ENU_TO_UNITY: BasisChange = Axes::ENU.to(Axes::UNITY);
 
 /// Angle between a target-computed quaternion (any precision, cast to f64, renormalised) and
 /// a host quaternion.
@@ -47,9 +56,15 @@ fn mat_mul(a: [[f64; 3]; 3], b: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
 }
 
 /// Runs every check in one precision. `$m` is `f32` or `f64`; bounds are (rotation error in
-/// rad, unit-norm error, matrix entry error, slerp error).
+/// rad, unit-norm error, matrix entry error, slerp error, attitude re-expression error, swing-twist
+/// rebuild error, swing axial component, tiny twist angle relative error). The frame and
+/// swing-twist bounds are rot-core's documented ones (its `tests/frames.rs` and
+/// `tests/swing_twist.rs`); a tiny twist's angle is held to 2 ulp.
 macro_rules! precision_checks {
-    ($m:ident, $t:ty, $rot:expr, $unit:expr, $entry:expr, $slerp:expr) => {{
+    (
+        $m:ident, $t:ty, $rot:expr, $unit:expr, $entry:expr, $slerp:expr,
+        $frame:expr, $rebuild:expr, $axial:expr, $tiny:expr
+    ) => {{
         use rot_core::$m::{Quat, Rotation, Vec3};
         let to64 = |q: [$t; 4]| q.map(|c| c as f64);
         let rows64 = |r: [[$t; 3]; 3]| r.map(|row| row.map(|c| c as f64));
@@ -217,6 +232,114 @@ macro_rules! precision_checks {
             }
         }
 
+        // Frames. The host's quaternions are f32-exact and unit, taken as they are, so that the
+        // exact operator check sees the very components the host permuted.
+        let mut attitude = Check::new(
+            concat!(stringify!($m), " reexpress NED/FRD->ENU/FLU"),
+            $frame,
+        );
+        let mut attitude_m = Check::new(
+            concat!(stringify!($m), " reexpress = Cw M Cb^T"),
+            2.0 * $entry,
+        );
+        let mut operator = Check::new(
+            concat!(stringify!($m), " reexpress_op ENU->Unity exact"),
+            0.0,
+        );
+        let mut operator_m = Check::new(
+            concat!(stringify!($m), " reexpress_op = C M C^T"),
+            2.0 * $entry,
+        );
+        for case in FRAMES {
+            let r = Rotation::from_quat_unchecked(quat(case.quat));
+            let a = r.reexpress(PX4_TO_ROS);
+            attitude.record(quat_err(to64(a.to_xyzw()), case.ned_frd_to_enu_flu));
+            attitude_m.record(rows_err(rows64(a.to_rows()), PX4_TO_ROS.matrix(case.rows)));
+            // ... and back.
+            let back = a.reexpress(PX4_TO_ROS.inverse());
+            attitude.record(quat_err(to64(back.to_xyzw()), case.quat));
+            let o = r.reexpress_operator(ENU_TO_UNITY);
+            operator.require(o.to_xyzw() == case.enu_to_unity.map(|c| c as $t));
+            operator.require(o.reexpress_operator(ENU_TO_UNITY.transpose()) == r);
+            operator_m.record(rows_err(
+                rows64(o.to_rows()),
+                ENU_TO_UNITY.matrix(case.rows),
+            ));
+        }
+        let mut tables = Check::new(concat!(stringify!($m), " frame changes"), 0.0);
+        tables.require(ENU_TO_UNITY.determinant() == -1 && PX4_TO_ROS.offset().determinant() == 1);
+        tables.require(Axes::NED.to(Axes::ENU).vector([1.0 as $t, 2.0, 3.0]) == [2.0, 1.0, -3.0]);
+        tables.require(
+            Axes::FLU
+                .to(Axes::UNITY)
+                .pseudovector([0.0 as $t, 0.0, 0.5])
+                == [0.0, -0.5, 0.0],
+        );
+        tables.require(Attitude::parse("NED/FRD", "ENU/FLU") == Ok(PX4_TO_ROS));
+        tables.require(matches!(
+            Attitude::new(Axes::ENU, Axes::FLU, Axes::UNITY, Axes::FLU),
+            Err(Error::InvalidAxes { .. })
+        ));
+        tables.require("RDF".parse::<Axes>() == Ok(Axes::RDF) && "ENX".parse::<Axes>().is_err());
+        // PX4 yaw 90° (nose east) is ROS's yaw 0.
+        let half_pi = core::$m::consts::FRAC_PI_2;
+        tables.require(match Rotation::from_yaw_pitch_roll(half_pi, 0.0, 0.0) {
+            Ok(east) => (east.reexpress(PX4_TO_ROS).angle_to(Rotation::IDENTITY) as f64) <= $rot,
+            Err(_) => false,
+        });
+
+        // Swing-twist, both orders.
+        let mut st_host = Check::new(concat!(stringify!($m), " swing-twist = host"), $rot);
+        let mut st_rebuild = Check::new(concat!(stringify!($m), " swing-twist rebuild"), $rebuild);
+        let mut st_axial = Check::new(concat!(stringify!($m), " swing axis perp. to axis"), $axial);
+        let mut st_tiny = Check::new(
+            concat!(stringify!($m), " tiny twist angle, relative"),
+            $tiny,
+        );
+        let mut st_flags = Check::new(concat!(stringify!($m), " swing-twist degenerate flag"), 0.0);
+        for case in SWING {
+            let r = Rotation::from_quat_unchecked(quat(case.quat));
+            let axis = vec3(case.axis);
+            let (st, ts) = match (r.swing_twist(axis), r.twist_swing(axis)) {
+                (Ok(st), Ok(ts)) => (st, ts),
+                _ => {
+                    st_flags.require(false);
+                    continue;
+                }
+            };
+            st_flags.require(
+                st.degenerate == case.degenerate
+                    && ts.degenerate == case.degenerate
+                    && st.twist == ts.twist
+                    && st.twist_angle == ts.twist_angle,
+            );
+            st_rebuild.record(quat_err(to64((st.swing * st.twist).to_xyzw()), case.quat));
+            st_rebuild.record(quat_err(to64((ts.twist * ts.swing).to_xyzw()), case.quat));
+            let n = DVec3::new(axis.x as f64, axis.y as f64, axis.z as f64).normalize();
+            for s in [st.swing, ts.swing] {
+                let [x, y, z, _] = to64(s.to_xyzw());
+                st_axial.record(DVec3::new(x, y, z).dot(n).abs());
+            }
+            if case.conditioned {
+                st_host.record(quat_err(to64(st.swing.to_xyzw()), case.swing_twist));
+                st_host.record(quat_err(to64(ts.swing.to_xyzw()), case.twist_swing));
+                st_host.record(quat_err(to64(st.twist.to_xyzw()), case.twist));
+                st_host.record((st.twist_angle as f64 - case.twist_angle).abs());
+            }
+            if case.twist_angle != 0.0 && case.twist_angle.abs() < 1e-3 {
+                st_tiny.record((st.twist_angle as f64 / case.twist_angle - 1.0).abs());
+            }
+        }
+        // A zero or non-finite axis is a typed error.
+        st_flags.require(matches!(
+            Rotation::IDENTITY.swing_twist(Vec3::ZERO),
+            Err(Error::ZeroNorm)
+        ));
+        st_flags.require(matches!(
+            Rotation::IDENTITY.twist_swing(Vec3::new(<$t>::NAN, 0.0, 1.0)),
+            Err(Error::NonFinite)
+        ));
+
         let mut errors = Check::new(concat!(stringify!($m), " typed errors"), 0.0);
         errors.require(Rotation::from_xyzw(0.0, 0.0, 0.0, 0.0) == Err(Error::ZeroNorm));
         errors.require(Rotation::from_xyzw(<$t>::NAN, 0.0, 0.0, 1.0) == Err(Error::NonFinite));
@@ -248,6 +371,16 @@ macro_rules! precision_checks {
             &squad,
             &batch_mat,
             &batch_euler,
+            &attitude,
+            &attitude_m,
+            &operator,
+            &operator_m,
+            &tables,
+            &st_host,
+            &st_rebuild,
+            &st_axial,
+            &st_tiny,
+            &st_flags,
             &errors,
         ] {
             failed += report(c);
@@ -260,7 +393,7 @@ macro_rules! precision_checks {
 fn report(c: &Check) -> u32 {
     let ok = c.failures == 0;
     hprintln!(
-        "{:<32} {:>4} cases  worst {:>20} e-18  bound {:>20} e-18  {}",
+        "{:<34} {:>4} cases  worst {:>20} e-18  bound {:>20} e-18  {}",
         c.name,
         c.cases,
         c.worst_atto(),
@@ -280,8 +413,11 @@ fn main() -> ! {
             "Cortex-M0"
         }
     );
-    let failed = precision_checks!(f32, f32, 1e-6, 3e-7, 3e-7, 3.5e-7)
-        + precision_checks!(f64, f64, 1e-13, 1e-15, 1e-14, 1e-14);
+    let failed =
+        precision_checks!(f32, f32, 1e-6, 3e-7, 3e-7, 3.5e-7, 1.3e-7, 2.9e-7, 4.3e-7, 2.4e-7)
+            + precision_checks!(
+                f64, f64, 1e-13, 1e-15, 1e-14, 1e-14, 6.2e-16, 7.1e-16, 2.8e-16, 4.5e-16
+            );
     if failed == 0 {
         hprintln!("all checks passed");
         debug::exit(debug::EXIT_SUCCESS);
