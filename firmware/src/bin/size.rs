@@ -1,6 +1,8 @@
 //! Size probe: a minimal firmware that uses only the rot-core APIs its cargo features name
 //! (`size-from-euler`, `size-to-euler`, `size-to-matrix`, `size-mul`, `size-slerp`,
-//! `size-slerp-fast`), f32 only.
+//! `size-slerp-fast`, `size-reexpress`, `size-reexpress-operator`, `size-swing-twist`), f32
+//! only. The frames of the re-expressions are chosen at run time (hidden from the optimiser),
+//! so their general code is measured; with frames fixed at compile time it folds to less.
 //! `scripts/firmware.sh` reports `.text + .rodata` for each, at opt-level "s" with LTO. Its
 //! panic handler cannot link, so it is also a no-panic proof for those APIs.
 #![no_std]
@@ -9,7 +11,7 @@
 use core::hint::black_box;
 use cortex_m_rt::entry;
 #[allow(unused_imports)]
-use rot_core::{Convention, Rotation};
+use rot_core::{Attitude, Axes, Convention, Rotation};
 
 #[entry]
 fn main() -> ! {
@@ -41,6 +43,23 @@ fn main() -> ! {
         #[cfg(feature = "size-slerp-fast")]
         {
             r = r.slerp_fast(black_box(Rotation::IDENTITY), x[3]);
+        }
+        #[cfg(feature = "size-reexpress")]
+        {
+            let ned_frd_to_enu_flu = Attitude::new(Axes::NED, Axes::FRD, Axes::ENU, Axes::FLU);
+            if let Ok(a) = black_box(ned_frd_to_enu_flu) {
+                r = r.reexpress(a);
+            }
+        }
+        #[cfg(feature = "size-reexpress-operator")]
+        {
+            r = r.reexpress_operator(black_box(Axes::ENU.to(Axes::UNITY)));
+        }
+        #[cfg(feature = "size-swing-twist")]
+        {
+            if let Ok(st) = r.swing_twist(black_box(rot_core::glam::Vec3::Z)) {
+                r = st.swing;
+            }
         }
         black_box(r);
     }
