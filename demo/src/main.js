@@ -65,6 +65,14 @@ const EXAMPLE_KEYS = [
 // -------------------------------------------------------------------------------- the scene
 const sphToCart = (r, theta, phi) => spherical.toCartesian(r, theta, phi);
 const view = createScene($('view'), $('labels'), sphToCart);
+if (!view.webgl) {
+  // No 3D view: say why; the panel's controls and read-outs work as before.
+  $('no-webgl').hidden = false;
+  $('view').hidden = true;
+  $('labels').hidden = true;
+  $('legend').hidden = true;
+  document.body.dataset.webgl = 'false';
+}
 
 // ------------------------------------------------------------------------------- Euler panel
 function buildSeqSelect() {
@@ -492,6 +500,7 @@ function setMode(mode) {
   view.setMode(mode);
   const legend = $('legend');
   legend.innerHTML = '';
+  if (!view.webgl) legend.hidden = true;
   if (mode === 'interp') {
     for (const m of Object.values(METHODS)) legend.insertAdjacentHTML('beforeend', `<span><span class="sw" style="background:${m.css}"></span>${m.name}</span>`);
   } else if (mode === 'euler') {
@@ -573,7 +582,7 @@ bind();
 bindSpherical();
 updateInterp(true);
 setMode('euler');
-$('status').textContent = `rot-wasm ${about.version}${about.simd ? ' (SIMD)' : ''} ready`;
+$('status').textContent = `rot-wasm ${about.version}${about.simd ? ' (SIMD)' : ''} ready${view.webgl ? '' : ' (no WebGL: no 3D view)'}`;
 $('status').className = 'ready';
 document.body.dataset.ready = 'true';
 requestAnimationFrame(frame);

@@ -176,11 +176,39 @@ function fatLine(color, width, dashed = false) {
   return line;
 }
 
-/** Builds the whole scene. Returns handles main.js drives. */
+/**
+ * True if this browser gives a WebGL 2 context (what three.js draws with). Probed on a scratch
+ * canvas, so that three.js is never asked for a context it cannot have (WebGL turned off, a
+ * blocklisted GPU, a headless browser without it).
+ */
+export function hasWebGL() {
+  try {
+    return document.createElement('canvas').getContext('webgl2') !== null;
+  } catch {
+    return false;
+  }
+}
+
+/** The renderer, or null where WebGL is missing (or three.js cannot start it). */
+function createRenderer(canvas) {
+  if (!hasWebGL()) return null;
+  try {
+    const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    renderer.setClearColor(0x0f1419);
+    return renderer;
+  } catch {
+    return null;
+  }
+}
+
+/**
+ * Builds the whole scene. Returns handles main.js drives. Without WebGL (`webgl: false`) the
+ * scene is still built and driven the same way, and nothing is drawn: main.js says so, and the
+ * controls and read-outs, which never depend on the drawing, keep working.
+ */
 export function createScene(canvas, labelRoot, toCartesian) {
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
-  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
-  renderer.setClearColor(0x0f1419);
+  const renderer = createRenderer(canvas);
   const labels = new CSS2DRenderer({ element: labelRoot });
 
   const scene = new THREE.Scene();
@@ -259,7 +287,7 @@ export function createScene(canvas, labelRoot, toCartesian) {
     dirty = true;
     const w = canvas.clientWidth || 800;
     const h = canvas.clientHeight || 600;
-    renderer.setSize(w, h, false);
+    renderer?.setSize(w, h, false);
     labels.setSize(w, h);
     camera.aspect = w / h;
     // keep at least ~42° across on narrow views (camera set-up, not rotation maths)
@@ -275,12 +303,14 @@ export function createScene(canvas, labelRoot, toCartesian) {
   return {
     renderer, scene, camera, controls, resize,
     THREE,
+    /** False where WebGL is missing: nothing is drawn. */
+    webgl: renderer !== null,
     /** Marks the picture out of date; the next animation frame draws it. */
     invalidate() { dirty = true; },
     /** Draws a frame if anything changed (or the camera is still gliding): idle pages stay idle. */
     render() {
       const moved = controls.update();
-      if (!dirty && !moved) return false;
+      if (!renderer || (!dirty && !moved)) return false;
       dirty = false;
       renderer.render(scene, camera);
       labels.render(scene, camera);

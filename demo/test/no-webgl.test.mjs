@@ -1,0 +1,142 @@
+// The demo page in headless Chromium with WebGL turned off (as in headless Firefox, or with a
+// blocklisted GPU): the page says that the 3D view needs WebGL, and every control and read-out
+// still works, with exactly the values the rot-wasm package computes in Node.
+//
+//   node --test demo/test/          (scripts/test.sh runs it; a screenshot goes to demo/test-artifacts/)
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { Rotation, sphericalToCartesian } from 'rot-wasm';
+import { startServer } from '../serve.mjs';
+
+const HERE = dirname(fileURLToPath(import.meta.url));
+const ARTIFACTS = join(HERE, '..', 'test-artifacts');
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+
+let server;
+let context;
+let page;
+let profile;
+const problems = []; // console errors, page errors, failed requests
+
+before(async () => {
+  mkdirSync(ARTIFACTS, { recursive: true });
+  let url;
+  ({ server, url } = await startServer({ port: 0, quiet: true }));
+  profile = mkdtempSync(join(tmpdir(), 'rot-demo-chromium-'));
+  context = await chromium.launchPersistentContext(profile, {
+    executablePath: CHROMIUM,
+    headless: true,
+    viewport: { width: 1400, height: 860 },
+    args: [
+      '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', '--no-first-run',
+      // no WebGL at all (and no SwiftShader fallback)
+      '--disable-webgl', '--disable-3d-apis',
+    ],
+  });
+  page = context.pages()[0] ?? (await context.newPage());
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
+  page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 15000 });
+});
+
+after(async () => {
+  await context?.close();
+  server?.close();
+  if (profile) rmSync(profile, { recursive: true, force: true });
+});
+
+/** Moves a range input the way a user's drag does: set the value, fire input and change. */
+async function setSlider(id, value) {
+  return page.evaluate(([id, value]) => {
+    const el = document.getElementById(id);
+    el.value = String(value);
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+    el.dispatchEvent(new Event('change', { bubbles: true }));
+    return Number(el.value);
+  }, [id, value]);
+}
+
+const readout = (id) => page.$eval(`#${id}`, (el) => ({ text: el.textContent, exact: JSON.parse(el.dataset.exact) }));
+
+test('without WebGL the browser really has none (the premise of this file)', async () => {
+  assert.equal(await page.evaluate(() => document.createElement('canvas').getContext('webgl2')), null);
+  assert.equal(await page.evaluate(() => document.createElement('canvas').getContext('webgl')), null);
+});
+
+test('without WebGL the page loads, says the 3D view needs WebGL, and hides the canvas', async () => {
+  assert.match(await page.textContent('#status'), /ready/);
+  assert.doesNotMatch(await page.textContent('#status'), /loading/);
+  assert.equal(await page.getAttribute('body', 'data-webgl'), 'false');
+  assert.equal(await page.isVisible('#no-webgl'), true);
+  assert.match(await page.textContent('#no-webgl'), /3D view needs WebGL/);
+  assert.equal(await page.isVisible('#view'), false);
+  // every tab's controls are there
+  for (const id of ['seq', 'angle-0', 'angle-1', 'angle-2', 'btn-lock-demo', 'btn-random', 'btn-to-key']) {
+    assert.equal(await page.isVisible(`#${id}`), true, `#${id} is visible`);
+  }
+  await page.screenshot({ path: join(ARTIFACTS, 'no-webgl.png') });
+});
+
+test('without WebGL the Euler sliders give exactly the package\'s read-outs', async () => {
+  for (const [seq, angles] of [['ZYX', [12.3, -45.6, 78.9]], ['xzy', [-170.2, 33.3, 5.5]], ['ZXZ', [40, 120.5, -65.1]]]) {
+    await page.selectOption('#seq', seq);
+    const held = [];
+    for (let i = 0; i < 3; i++) held.push(await setSlider(`angle-${i}`, angles[i]));
+    assert.deepEqual(held, angles);
+    const r = Rotation.fromEuler(seq, held, { degrees: true });
+    assert.deepEqual((await readout('out-quat-xyzw')).exact, r.asQuat(), `${seq}: quaternion`);
+    assert.deepEqual((await readout('out-quat-wxyz')).exact, r.asQuat({ scalarFirst: true }));
+    assert.deepEqual((await readout('out-matrix')).exact, r.asMatrix(), `${seq}: matrix`);
+    assert.deepEqual((await readout('out-rotvec')).exact, r.asRotvec(), `${seq}: rotation vector`);
+    assert.deepEqual((await readout('out-axis-angle')).exact, r.asAxisAngle({ degrees: true }));
+  }
+});
+
+test('without WebGL the gimbal-lock indicator and its animation work', async () => {
+  const state = () => page.$eval('#gimbal-indicator', (el) => el.dataset.state);
+  await page.selectOption('#seq', 'ZYX');
+  for (const [i, v] of [30, 90, 10].entries()) await setSlider(`angle-${i}`, v);
+  assert.equal(await state(), 'locked');
+  await setSlider('angle-1', 25);
+  assert.notEqual(await state(), 'locked');
+  await page.click('#btn-lock-demo');
+  await page.waitForFunction(() => document.getElementById('gimbal-indicator').dataset.state === 'locked', null, { timeout: 5000 });
+  assert.equal(await page.$eval('#angle-1', (el) => Number(el.value)), 90);
+  await page.click('#btn-lock-demo'); // stop
+  assert.equal(await page.isVisible('#caption'), false);
+});
+
+test('without WebGL the interpolation tab follows its t slider', async () => {
+  await page.click('#tabs button[data-mode="interp"]');
+  await setSlider('t', 1.5);
+  const k2 = Rotation.fromEuler('ZYX', [100, 35, 20], { degrees: true });
+  const k3 = Rotation.fromEuler('ZYX', [170, -25, 120], { degrees: true });
+  assert.deepEqual((await readout('out-quat-xyzw')).exact, Rotation.slerp(k2, k3, 0.5).asQuat());
+  assert.equal(await page.textContent('#t-out'), '1.500');
+});
+
+test('without WebGL the spherical sliders give the package\'s (x, y, z)', async () => {
+  await page.click('#tabs button[data-mode="sphere"]');
+  for (const [r, theta, phi] of [[2, 50, 120], [1.37, 123.4, -77.7]]) {
+    await setSlider('sph-r', r);
+    await setSlider('sph-theta', theta);
+    await setSlider('sph-phi', phi);
+    const want = JSON.parse(JSON.stringify(sphericalToCartesian(r, theta, phi, { degrees: true })));
+    assert.deepEqual((await readout('out-cart')).exact, want);
+  }
+  await page.click('#tabs button[data-mode="euler"]');
+  assert.equal(await page.isVisible('#no-webgl'), true, 'the note stays on every tab');
+});
+
+test('without WebGL: no console errors, page errors or failed requests', () => {
+  assert.deepEqual(problems, []);
+});
