@@ -2,6 +2,7 @@
 import { Rotation, RotationSpline, spherical, about } from './rot.js';
 import { createScene } from './scene.js';
 import { num, vec, deg } from './format.js';
+import { FRAMES, PRESETS, frameAxes, axisLetters, reexpressAttitude } from './frames.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -489,6 +490,51 @@ function bindSpherical() {
   canvas.addEventListener('pointercancel', end);
 }
 
+// ------------------------------------------------------------------------------ frames panel
+function buildFrameSelects() {
+  for (const [id, value] of [['frame-a', 'NED/FRD'], ['frame-b', 'ENU/FLU']]) {
+    const sel = $(id);
+    for (const [pair, what] of Object.entries(PRESETS)) {
+      const o = document.createElement('option');
+      o.value = pair;
+      o.textContent = `${pair} — ${what}`;
+      sel.appendChild(o);
+    }
+    sel.value = value;
+    sel.addEventListener('change', updateFrames);
+  }
+}
+
+/** The Euler tab's attitude re-expressed for one world/body pair, its read-outs, its drawing. */
+function frameSide(r, key, pair) {
+  const [world, body] = pair.split('/');
+  // rot's reference is NWU world, FLU body (the scene's axes): re-express the matrix exactly,
+  // then the package makes the rotation of it.
+  const r2 = Rotation.fromMatrix(reexpressAttitude(Array.from(r.asMatrix()), world, body));
+  const q = Array.from(r2.asQuat());
+  const e = r2.asEulerChecked('ZYX', { degrees: true });
+  const m = Array.from(r2.asMatrix());
+  const set = (id, text, exact) => { $(id).textContent = text; $(id).dataset.exact = JSON.stringify(exact); };
+  $(`${key}-name`).textContent = pair;
+  set(`out-${key}-quat`, vec(q), q);
+  set(`out-${key}-ypr`, `${vec(e.angles, 3)}°${e.gimbalLock ? '\ngimbal lock' : ''}`, { angles: Array.from(e.angles), gimbalLock: e.gimbalLock });
+  set(`out-${key}-matrix`, [0, 3, 6].map((i) => vec(m.slice(i, i + 3))).join('\n'), m);
+  const names = (f) => axisLetters(f).map((l, i) => `${'xyz'[i]} ${l}`);
+  return { worldDirs: frameAxes(world), worldNames: names(world), bodyDirs: frameAxes(body), bodyNames: names(body), title: pair };
+}
+
+function updateFrames() {
+  const r = eulerRotation();
+  const specs = [frameSide(r, 'fa', $('frame-a').value), frameSide(r, 'fb', $('frame-b').value)];
+  if (state.mode === 'frames') {
+    view.setFrames(Array.from(r.asQuat()), specs);
+    showReadouts(r, `in the drawing's axes (NWU world, FLU body), from ${state.seq} [${state.angles.map((a) => deg(a, 1)).join(', ')}]`);
+  }
+  const left = FRAMES[$('frame-a').value.split('/')[0]].note;
+  const right = FRAMES[$('frame-b').value.split('/')[0]].note;
+  $('frames-note').textContent = `World frames: ${left} (left), ${right} (right). Set the attitude on the Euler tab. Both sides are the same rotation in space; only the axes it is written in differ.`;
+}
+
 // --------------------------------------------------------------------------------- the tabs
 function setMode(mode) {
   state.mode = mode;
@@ -505,12 +551,15 @@ function setMode(mode) {
     for (const m of Object.values(METHODS)) legend.insertAdjacentHTML('beforeend', `<span><span class="sw" style="background:${m.css}"></span>${m.name}</span>`);
   } else if (mode === 'euler') {
     legend.innerHTML = '<span>rings nest like the factors of R (outer = leftmost) · drag to orbit, wheel to zoom</span>';
+  } else if (mode === 'frames') {
+    legend.innerHTML = '<span>long arrows: world axes · short arrows: body axes · x red, y green, z blue</span>';
   } else {
     legend.innerHTML = '<span><span class="sw" style="background:#ff8bd0"></span>θ polar</span><span><span class="sw" style="background:#7fe3ff"></span>φ azimuth</span>';
   }
   if (mode === 'euler') updateEuler();
   if (mode === 'interp') updateInterp(false);
   if (mode === 'sphere') updateSpherical();
+  if (mode === 'frames') updateFrames();
 }
 
 // ------------------------------------------------------------------------------------ wiring
@@ -575,6 +624,7 @@ function frame(now) {
 buildSeqSelect();
 buildAngleRows();
 buildMethodControls();
+buildFrameSelects();
 configureAngleRows();
 syncAngleInputs();
 resetKeys();

@@ -64,7 +64,7 @@ function plate(points, depth) {
 }
 
 /** A small aircraft: nose along body +x, left wing along +y, fin up along +z. */
-function aircraft() {
+function aircraft({ bodyTriad = true } = {}) {
   const g = new THREE.Group();
   const skin = new THREE.MeshStandardMaterial({ color: 0xe8ecf1, roughness: 0.45, metalness: 0.15 });
   const dark = new THREE.MeshStandardMaterial({ color: 0x9aa6b4, roughness: 0.5, metalness: 0.2 });
@@ -97,7 +97,7 @@ function aircraft() {
   green.position.set(-0.17, -0.87, -0.02);
 
   g.add(body, nose, canopy, wing, tail, finMesh, red, green);
-  g.add(triad(1.25, 0.014, { x: 'x_b', y: 'y_b', z: 'z_b' }, 1, 'small'));
+  if (bodyTriad) g.add(triad(1.25, 0.014, { x: 'x_b', y: 'y_b', z: 'z_b' }, 1, 'small'));
   return g;
 }
 
@@ -177,6 +177,27 @@ function fatLine(color, width, dashed = false) {
 }
 
 /**
+ * A frame's axes: arrows along three reference directions (`dirs`, ± unit vectors: the frame's
+ * x, y, z), coloured x red, y green, z blue, labelled with `names`. Rebuilt by `set`.
+ */
+function frameTriad(length, radius, labelCls = '') {
+  const g = new THREE.Group();
+  g.userData.set = (dirs, names) => {
+    g.clear();
+    ['x', 'y', 'z'].forEach((a, i) => {
+      const arr = arrow(length, radius, AXIS_COLORS[a]);
+      // drawing layout: the arrow's +x turned onto the direction (a ± unit vector)
+      arr.quaternion.setFromUnitVectors(new THREE.Vector3(1, 0, 0), new THREE.Vector3(...dirs[i]));
+      g.add(arr);
+      const l = label(names[i], `${a} ${labelCls}`);
+      l.position.set(...dirs[i].map((c) => c * (length + 0.18)));
+      g.add(l);
+    });
+  };
+  return g;
+}
+
+/**
  * True if this browser gives a WebGL 2 context (what three.js draws with). Probed on a scratch
  * canvas, so that three.js is never asked for a context it cannot have (WebGL turned off, a
  * blocklisted GPU, a headless browser without it).
@@ -231,7 +252,8 @@ export function createScene(canvas, labelRoot, toCartesian) {
   grid.rotation.x = Math.PI / 2; // GridHelper lies in xz; the world floor here is the xy plane
   grid.position.z = -0.001;
   scene.add(grid);
-  scene.add(triad(3.1, 0.012, { x: 'X', y: 'Y', z: 'Z' }, 0.55));
+  const reference = triad(3.1, 0.012, { x: 'X', y: 'Y', z: 'Z' }, 0.55);
+  scene.add(reference);
 
   const plane = aircraft();
   plane.scale.setScalar(1.3);
@@ -273,6 +295,29 @@ export function createScene(canvas, labelRoot, toCartesian) {
   lPhi.element.style.color = '#7fe3ff';
   sph.add(sphPoint, sphRadius, sphDrop, sphFoot, sphTheta, sphPhi, sphPhiRay, lTheta, lPhi, lPoint);
   scene.add(sph);
+
+  // frames: the same aircraft twice, side by side, each with the axes of one world/body pair
+  const framesGroup = new THREE.Group();
+  const RIGHT = new THREE.Vector3().crossVectors(
+    new THREE.Vector3().subVectors(new THREE.Vector3(0, 0, 0.1), camera.position), camera.up,
+  ).normalize();
+  const sides = [-1, 1].map((sign) => {
+    const g = new THREE.Group();
+    g.position.copy(RIGHT).multiplyScalar(sign * 1.85);
+    const craft = aircraft({ bodyTriad: false });
+    craft.scale.setScalar(0.75);
+    const body = frameTriad(0.95, 0.013, 'small');
+    const holder = new THREE.Group(); // turns with the aircraft; the body axes live in it
+    holder.add(craft, body);
+    const world = frameTriad(1.45, 0.016);
+    const title = label('', 'title');
+    title.position.set(0, 0, 1.85);
+    g.add(holder, world, title);
+    framesGroup.add(g);
+    return { holder, body, world, title };
+  });
+  framesGroup.visible = false;
+  scene.add(framesGroup);
 
   const lineMats = () => {
     const out = [];
@@ -322,7 +367,24 @@ export function createScene(canvas, labelRoot, toCartesian) {
       ringGroup.visible = mode === 'euler';
       interp.visible = mode === 'interp';
       sph.visible = mode === 'sphere';
-      plane.visible = mode !== 'sphere';
+      framesGroup.visible = mode === 'frames';
+      reference.visible = mode !== 'frames'; // each side draws its own world axes
+      plane.visible = mode !== 'sphere' && mode !== 'frames';
+    },
+    /**
+     * Frames view: the aircraft's orientation (quaternion [x, y, z, w], in the drawing's reference
+     * axes) and, for each side, its world and body frames' axes (reference directions) and labels.
+     */
+    setFrames(q, specs) {
+      dirty = true;
+      sides.forEach((side, i) => {
+        const s = specs[i];
+        setQuat(side.holder, q);
+        if (side.title.element.textContent === s.title) return; // same frames: axes as drawn
+        side.world.userData.set(s.worldDirs, s.worldNames);
+        side.body.userData.set(s.bodyDirs, s.bodyNames);
+        side.title.element.textContent = s.title;
+      });
     },
     /** Orientation of the aircraft, quaternion [x, y, z, w]. */
     setPlane(q) { setQuat(plane, q); },

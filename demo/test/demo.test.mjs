@@ -12,6 +12,7 @@ import { chromium } from 'playwright-core';
 import { Rotation, sphericalFromCartesian, sphericalToCartesian } from 'rot-wasm';
 import { startServer } from '../serve.mjs';
 import { vec } from '../src/format.js';
+import { PRESETS, reexpressAttitude } from '../src/frames.js';
 
 const HERE = dirname(fileURLToPath(import.meta.url));
 const ARTIFACTS = join(HERE, '..', 'test-artifacts');
@@ -228,6 +229,57 @@ test('spherical tab: the sliders give exactly the (x, y, z) and (r, θ, φ) the 
   }
   assert.match(await page.textContent('#sph-note'), /computed by rot-wasm/);
   assert.doesNotMatch(await page.textContent('#sph-note'), /plain JavaScript/i);
+});
+
+test('frames tab: one attitude in two frames, as the package computes it, with the right angles', async () => {
+  await page.click('#tabs button[data-mode="euler"]');
+  await setConvention('ZYX');
+  const side = async (k) => ({
+    quat: (await readout(`out-${k}-quat`)).exact,
+    ypr: (await readout(`out-${k}-ypr`)).exact,
+    matrix: (await readout(`out-${k}-matrix`)).exact,
+  });
+  const close = (a, b, what) => a.forEach((x, i) => assert.ok(Math.abs(x - b[i]) < 1e-9, `${what}: ${a} vs ${b}`));
+  // the Euler tab's angles are an attitude of FLU body axes in NWU world axes (the drawing's)
+  for (const [angles, ned, enu] of [
+    [[0, 0, 0], [0, 0, 0], [90, 0, 0]], // facing north, level: PX4 yaw 0, ROS yaw 90° (from east)
+    [[-55, 25, 15], [55, -25, 15], [35, 25, 15]], // 55° east of north, nose up 25°, right wing down 15°
+  ]) {
+    await setAngles(angles);
+    await page.click('#tabs button[data-mode="frames"]');
+    await page.selectOption('#frame-a', 'NED/FRD');
+    await page.selectOption('#frame-b', 'ENU/FLU');
+    close((await side('fa')).ypr.angles, ned, `NED/FRD yaw-pitch-roll of ${angles}`);
+    close((await side('fb')).ypr.angles, enu, `ENU/FLU yaw-pitch-roll of ${angles}`);
+    await page.click('#tabs button[data-mode="euler"]');
+  }
+  // every preset: exactly the package's rotation of the re-expressed matrix; a frame with itself
+  // as body and world sees the reference's identity (facing north, level) as the identity
+  const r = Rotation.fromEuler('ZYX', [-55, 25, 15], { degrees: true });
+  for (const [angles, rot] of [[[-55, 25, 15], r], [[0, 0, 0], Rotation.identity()]]) {
+    await setAngles(angles);
+    await page.click('#tabs button[data-mode="frames"]');
+    for (const pair of Object.keys(PRESETS)) {
+      await page.selectOption('#frame-b', pair);
+      const [world, body] = pair.split('/');
+      const want = Rotation.fromMatrix(reexpressAttitude(Array.from(rot.asMatrix()), world, body));
+      const got = await side('fb');
+      assert.deepEqual(got.quat, viaJson(Array.from(want.asQuat())), `${pair} at ${angles}: quaternion`);
+      assert.deepEqual(got.matrix, viaJson(Array.from(want.asMatrix())), `${pair}: matrix`);
+      if (world === body && angles.every((a) => a === 0)) {
+        assert.ok(want.angleTo(Rotation.identity()) < 1e-15, `${pair}: facing north, level is the identity`);
+      }
+    }
+    await page.click('#tabs button[data-mode="euler"]');
+  }
+  await page.click('#tabs button[data-mode="frames"]');
+  await page.selectOption('#frame-b', 'ENU/FLU');
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  const s = await canvasStats();
+  // two aircraft and their axes on the grid: fewer lit pixels than the Euler tab's rings
+  assert.ok(s.lit / s.samples > 0.02 && s.colours > 50, `the frames view is drawn: ${JSON.stringify(s)}`);
+  await page.screenshot({ path: join(ARTIFACTS, 'frames.png') });
+  await page.click('#tabs button[data-mode="euler"]');
 });
 
 test('no console errors, page errors or failed requests during the whole session', () => {

@@ -12,6 +12,7 @@ import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { Rotation, sphericalToCartesian } from 'rot-wasm';
 import { startServer } from '../serve.mjs';
+import { reexpressAttitude } from '../src/frames.js';
 
 const HERE = dirname(fileURLToPath(import.meta.url));
 const ARTIFACTS = join(HERE, '..', 'test-artifacts');
@@ -135,6 +136,21 @@ test('without WebGL the spherical sliders give the package\'s (x, y, z)', async 
   }
   await page.click('#tabs button[data-mode="euler"]');
   assert.equal(await page.isVisible('#no-webgl'), true, 'the note stays on every tab');
+});
+
+test('without WebGL the frames tab shows both frames\' numbers', async () => {
+  await page.click('#tabs button[data-mode="frames"]');
+  await page.selectOption('#frame-a', 'NED/FRD');
+  await page.selectOption('#frame-b', 'Unity/Unity');
+  const angles = await page.$$eval(['#angle-0', '#angle-1', '#angle-2'].join(','), (els) => els.map((el) => Number(el.value)));
+  const seq = await page.$eval('#seq', (el) => el.value);
+  const r = Rotation.fromEuler(seq, angles, { degrees: true });
+  for (const [k, world, body] of [['fa', 'NED', 'FRD'], ['fb', 'Unity', 'Unity']]) {
+    const want = Rotation.fromMatrix(reexpressAttitude(Array.from(r.asMatrix()), world, body));
+    assert.deepEqual((await readout(`out-${k}-quat`)).exact, JSON.parse(JSON.stringify(Array.from(want.asQuat()))), `${world}/${body}`);
+  }
+  assert.equal(await page.isVisible('#no-webgl'), true);
+  await page.click('#tabs button[data-mode="euler"]');
 });
 
 test('without WebGL: no console errors, page errors or failed requests', () => {
