@@ -87,8 +87,7 @@ macro_rules! exercise {
         let world = Axes::try_from(black_box(dirs)).unwrap_or(north);
         let att = Attitude::new(named, user, world, black_box(Axes::FLU))
             .unwrap_or(Attitude::operator(named.to(north)));
-        // Not here: `Attitude::parse`, whose `str::split` links core's slice-index panic (a
-        // path that cannot run, but that this check cannot tell apart from one that can).
+        let att = Attitude::parse(black_box("NED/FRD"), black_box("ENU/FLU")).unwrap_or(att);
         let att = Attitude::new(named, named, black_box(Axes::UNITY), Axes::UNITY)
             .and_then(|a| Attitude::from_changes(a.world(), att.body()))
             .unwrap_or(att);

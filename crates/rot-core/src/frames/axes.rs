@@ -758,19 +758,23 @@ impl Attitude {
     /// assert!(Attitude::parse("ENU/FLU", "Unity/FLU").is_err()); // a reflection
     /// ```
     pub fn parse(from: &str, to: &str) -> Result<Attitude, Error> {
+        // The '/' found by a byte scan and the halves cut with `get`, so that no slice-index
+        // panic path is linked in (the firmware's no-panic build calls this).
         let pair = |s: &str| -> Result<(Axes, Axes), Error> {
-            let mut parts = s.split('/');
-            let world: Axes = parts.next().unwrap_or("").trim().parse()?;
-            let body = match parts.next() {
-                Some(b) => b.trim().parse()?,
-                None => world,
+            let two = Err(Error::InvalidAxes {
+                reason: "expected WORLD/BODY or one frame",
+            });
+            let Some(i) = s.bytes().position(|b| b == b'/') else {
+                let world: Axes = s.trim().parse()?;
+                return Ok((world, world));
             };
-            if parts.next().is_some() {
-                return Err(Error::InvalidAxes {
-                    reason: "expected WORLD/BODY or one frame",
-                });
+            let (Some(w), Some(b)) = (s.get(..i), s.get(i + 1..)) else {
+                return two;
+            };
+            if b.bytes().any(|c| c == b'/') {
+                return two;
             }
-            Ok((world, body))
+            Ok((w.trim().parse()?, b.trim().parse()?))
         };
         let (w0, b0) = pair(from)?;
         let (w1, b1) = pair(to)?;
