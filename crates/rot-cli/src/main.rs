@@ -583,12 +583,28 @@ fn unary<P: Precision>(
 
 fn convert<P: Precision>(a: &ConvertArgs) -> u8 {
     let op = UnaryOp::Nothing;
-    unary::<P>(a.from, a.to, a.rot.options(), op, &a.columns, &a.frames, &a.common)
+    unary::<P>(
+        a.from,
+        a.to,
+        a.rot.options(),
+        op,
+        &a.columns,
+        &a.frames,
+        &a.common,
+    )
 }
 
 fn inverse<P: Precision>(a: &InverseArgs) -> u8 {
     let (to, op) = (a.to.unwrap_or(a.from), UnaryOp::Inverse);
-    unary::<P>(a.from, to, a.rot.options(), op, &a.columns, &a.frames, &a.common)
+    unary::<P>(
+        a.from,
+        to,
+        a.rot.options(),
+        op,
+        &a.columns,
+        &a.frames,
+        &a.common,
+    )
 }
 
 fn compose<P: Precision>(a: &ComposeArgs) -> u8 {
