@@ -60,6 +60,19 @@ if ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends chromium chromium-driver
 fi
+# Firefox ESR (SpiderMonkey) from Debian and geckodriver from crates.io: the second engine of the
+# browser tests (wasm-bindgen-test-runner finds geckodriver through $GECKODRIVER; the page tests
+# drive it through selenium-webdriver).
+if ! command -v firefox-esr >/dev/null 2>&1; then
+  log "apt-get install firefox-esr"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends firefox-esr
+fi
+geckodriver_version=0.37.1
+if [[ "$(geckodriver --version 2>/dev/null | head -n1 | cut -d' ' -f2)" != "$geckodriver_version" ]]; then
+  log "cargo install geckodriver --version $geckodriver_version (about 2 minutes)"
+  cargo install geckodriver --version "$geckodriver_version" --locked --force
+fi
 node_major=$(node --version 2>/dev/null | sed -E 's/^v([0-9]+).*/\1/')
 if [[ -z "$node_major" || "$node_major" -lt 20 ]]; then
   log "Node.js 20 or newer is needed for the wasm package (found: $(node --version 2>/dev/null || echo none))"

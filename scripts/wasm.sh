@@ -4,12 +4,14 @@
 #   bash scripts/wasm.sh build   # the package into crates/rot-wasm/pkg (cargo +simd128, wasm-bindgen,
 #                                # wasm-opt from npm binaryen, tsc, esbuild); fails if the .wasm > 100 KB gzipped
 #   bash scripts/wasm.sh test    # build, then: clippy for wasm32 (and of crates/rot-wasm/kernels); wasm-bindgen tests in Node and in headless
-#                                # Chromium; node --test against the package (scipy vectors, bad input, memory);
-#                                # npm pack -> fresh folder -> import/require smoke, tsc --strict, plain page and
-#                                # Vite build in headless Chromium
+#                                # Chromium and headless Firefox ESR; node --test against the package (scipy vectors, bad input,
+#                                # memory); npm pack -> fresh folder -> import/require smoke, tsc --strict, plain page and
+#                                # Vite build in headless Chromium and headless Firefox ESR
 #   bash scripts/wasm.sh bench   # build, then the benchmark against gl-matrix and three.js (markdown table),
 #                                # then bench/bounds.mjs: the copies a typed-array batch must make, timed alone,
 #                                # and bench/kernels.mjs: the batch kernels alone (crates/rot-wasm/kernels)
+#   bash scripts/wasm.sh bench-browsers  # build, then bench.mjs's rows in headless Chromium and headless Firefox ESR
+#                                # (one markdown table per engine; not part of `test`)
 #   bash scripts/wasm.sh pack    # build, then npm pack into target/rot-wasm-js (prints the tarball)
 #
 # Installs what it needs first (scripts/setup.sh, skipped when scripts/test.sh already ran it).
@@ -45,12 +47,19 @@ case "${1:-test}" in
     cargo clippy --quiet -p rot-wasm --no-deps --target wasm32-unknown-unknown --all-targets -- -D warnings
     CARGO_TARGET_DIR=target/kernels cargo clippy --quiet --no-deps --target wasm32-unknown-unknown \
       --manifest-path crates/rot-wasm/kernels/Cargo.toml -- -D warnings
+    # wasm-bindgen-test-runner takes the driver named by $GECKODRIVER or $CHROMEDRIVER (Gecko first
+    # when both are set), else the first one on PATH: each run names its own and unsets the other.
     step "wasm-bindgen tests: Node, then headless Chromium"
-    CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+    env -u GECKODRIVER CHROMEDRIVER="$(command -v chromedriver)" \
+      CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
       cargo test -p rot-wasm --target wasm32-unknown-unknown
+    step "wasm-bindgen browser tests: headless Firefox ESR"
+    env -u CHROMEDRIVER GECKODRIVER="$(command -v geckodriver)" \
+      CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+      cargo test -p rot-wasm --target wasm32-unknown-unknown --test browser
     step "node --test against the built package"
     node --expose-gc --test "$js"/test/*.test.mjs
-    step "npm pack -> fresh folder: import, require, tsc --strict, plain page and Vite build in Chromium"
+    step "npm pack -> fresh folder: import, require, tsc --strict, plain page and Vite build in Chromium and Firefox"
     node "$js/test/pack/run.mjs"
     ;;
   bench)
@@ -63,6 +72,11 @@ case "${1:-test}" in
     kernels
     node "$js/bench/kernels.mjs" target/kernels/wasm32-unknown-unknown/release/rot_wasm_kernels.wasm
     ;;
+  bench-browsers)
+    build
+    step "benchmark in headless browsers (N = 100000)"
+    node "$js/bench/browsers.mjs"
+    ;;
   pack)
     build
     mkdir -p target/rot-wasm-js
@@ -70,7 +84,7 @@ case "${1:-test}" in
       sed 's|^|target/rot-wasm-js/|'
     ;;
   *)
-    echo "usage: bash scripts/wasm.sh [build|test|bench|pack]" >&2
+    echo "usage: bash scripts/wasm.sh [build|test|bench|bench-browsers|pack]" >&2
     exit 2
     ;;
 esac

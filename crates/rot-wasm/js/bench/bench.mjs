@@ -1,8 +1,10 @@
 // Benchmark (not a test): rot-wasm's batch functions and object API against gl-matrix 3.4.4 and
-// three.js 0.187 loops doing the same work over typed arrays, in one run.
+// three.js 0.187 loops doing the same work over typed arrays, in one run. The rows are defined
+// here only; this module runs them in Node, or in a page that imports it (browsers.mjs).
 //
 //   bash scripts/wasm.sh bench          (builds the package first)
 //   node crates/rot-wasm/js/bench/bench.mjs [--n 100000] [--markdown]
+//   bash scripts/wasm.sh bench-browsers (the same rows in headless Chromium and Firefox)
 //
 // Every row is nanoseconds per element: the median of PASSES timed passes after WARM_MS of
 // warm-up (samples of at least SAMPLE_MS each), the implementations of a row timed in turn
@@ -12,15 +14,31 @@
 // ROT_BENCH_PKG=path/to/pkg times another build of the package (say, one of an older commit,
 // for a before/after comparison); ROT_BENCH_ROWS=slerp,quaternion times only the batch rows
 // whose names start so (and the object API).
+//
+// In a page: set `globalThis.rotBench = { rot, N, only }` (the package's browser entry, the
+// element count, the row-name prefixes or null) before importing this module; its export
+// `result` ({ rows, objects, N }) then holds the times, for table.mjs's printTables.
 import { glMatrix, mat3, quat, vec3 } from 'gl-matrix';
-import { PASSES, SAMPLE_MS, WARM_MS, timeAll } from './timing.mjs';
+import { printTables } from './table.mjs';
+import { timeAll } from './timing.mjs';
 import * as THREE from 'three';
-const pkgDir = process.env.ROT_BENCH_PKG ?? new URL('../../pkg', import.meta.url).pathname;
-const rot = await import(`${pkgDir}/dist/rot-wasm.mjs`);
 
-const args = process.argv.slice(2);
-const N = Number(args[args.indexOf('--n') + 1] || 100000) || 100000;
-const markdown = args.includes('--markdown');
+const inNode = globalThis.rotBench === undefined;
+const { rot, N, only, markdown } = inNode ? await nodeOptions() : globalThis.rotBench;
+
+async function nodeOptions() {
+  const pkgDir = process.env.ROT_BENCH_PKG ?? new URL('../../pkg', import.meta.url).pathname;
+  const args = process.argv.slice(2);
+  return {
+    rot: await import(`${pkgDir}/dist/rot-wasm.mjs`),
+    N: Number(args[args.indexOf('--n') + 1] || 100000) || 100000,
+    only: process.env.ROT_BENCH_ROWS ? process.env.ROT_BENCH_ROWS.split(',') : null,
+    markdown: args.includes('--markdown'),
+  };
+}
+
+/** Yields to the event loop (before each row, so that a page stays responsive between rows). */
+const tick = () => new Promise((resolve) => setTimeout(resolve, 0));
 
 glMatrix.setMatrixArrayType(Float32Array);
 
@@ -55,8 +73,9 @@ const [w4, w3, w9] = [rot.WasmArray.f32(4 * N), rot.WasmArray.f32(3 * N), rot.Wa
 const rows = [];
 const wasmRows = [];
 /** A row of typed-array batches and its WasmArray row, all timed in turn in each pass. */
-function row(name, fns) {
-  if (process.env.ROT_BENCH_ROWS && !process.env.ROT_BENCH_ROWS.split(',').some((r) => name.startsWith(r))) return;
+async function row(name, fns) {
+  if (only && !only.some((r) => name.startsWith(r))) return;
+  await tick();
   const times = timeAll(fns, N);
   const best = Math.min(...['gl', 'three'].filter((k) => times[k] !== undefined).map((k) => times[k]));
   rows.push({ name, rot: times.rot, gl: times.gl, three: times.three, ratio: best / times.rot });
@@ -69,7 +88,7 @@ function row(name, fns) {
   const q = quat.create();
   const e = new THREE.Euler();
   const tq = new THREE.Quaternion();
-  row('Euler → quaternion (ZYX)', {
+  await row('Euler → quaternion (ZYX)', {
     rot: () => rot.quatsFromEuler('ZYX', rad, out4),
     wasm: () => rot.quatsFromEuler('ZYX', wrad, w4),
     gl: () => {
@@ -92,7 +111,7 @@ function row(name, fns) {
 {
   const e = new THREE.Euler();
   const tq = new THREE.Quaternion();
-  row('quaternion → Euler (ZYX)', {
+  await row('quaternion → Euler (ZYX)', {
     rot: () => rot.quatsToEuler('ZYX', qa, out3),
     wasm: () => rot.quatsToEuler('ZYX', wqa, w3),
     three: () => {
@@ -112,7 +131,7 @@ function row(name, fns) {
   const x = quat.create();
   const y = quat.create();
   const r = quat.create();
-  row('quaternion product', {
+  await row('quaternion product', {
     rot: () => rot.mulQuats(qa, qb, out4),
     wasm: () => rot.mulQuats(wqa, wqb, w4),
     gl: () => {
@@ -135,7 +154,7 @@ function row(name, fns) {
   const x = quat.create();
   const y = quat.create();
   const r = quat.create();
-  row('slerp', {
+  await row('slerp', {
     rot: () => rot.slerpQuats(qa, qb, T, out4),
     wasm: () => rot.slerpQuats(wqa, wqb, T, w4),
     gl: () => {
@@ -159,7 +178,7 @@ function row(name, fns) {
   const m = mat3.create();
   const tq = new THREE.Quaternion();
   const m4 = new THREE.Matrix4();
-  row('quaternion → matrix', {
+  await row('quaternion → matrix', {
     rot: () => rot.quatsToMatrices(qa, { columnMajor: true }, out9),
     wasm: () => rot.quatsToMatrices(wqa, { columnMajor: true }, w9),
     gl: () => {
@@ -216,22 +235,13 @@ const objects = [];
       () => { for (let i = 0; i < M; i++) vec3.transformQuat(gv, v, gq[i]); }],
   ];
   for (const [name, glName, a, b] of pairs) {
+    await tick();
     const t = timeAll({ rot: per(a), gl: per(b) }, N);
     objects.push({ name, glName, rot: t.rot, gl: t.gl });
   }
 }
 
-const f = (x) => (x === undefined ? '—' : x.toFixed(1));
-if (markdown) {
-  console.log(`Node ${process.version}, N = ${N}, ns per element (median of ${PASSES} passes of samples ≥ ${SAMPLE_MS} ms after ${WARM_MS} ms of warm-up each, a row's implementations timed in turn), ratio = faster rival / rot-wasm:\n`);
-  console.log('| batch, f32 (Float32Array in and out; WasmArray: data in wasm memory) | rot-wasm | gl-matrix 3.4.4 | three.js 0.187 | ratio |');
-  console.log('|---|---:|---:|---:|---:|');
-  for (const r of rows) console.log(`| ${r.name} | ${f(r.rot)} | ${f(r.gl)} | ${f(r.three)} | **${r.ratio.toFixed(1)}×** |`);
-  console.log('\n| object API, ns per call | rot-wasm | gl-matrix 3.4.4 | rot-wasm / gl-matrix |');
-  console.log('|---|---:|---:|---:|');
-  for (const o of objects) console.log(`| \`${o.name}\` vs \`${o.glName}\` | ${f(o.rot)} | ${f(o.gl)} | ${(o.rot / o.gl).toFixed(1)}× |`);
-} else {
-  console.log(`Node ${process.version}, N = ${N}, ns/element (median of ${PASSES})`);
-  console.table(rows.map((r) => ({ ...r, rot: +f(r.rot), gl: r.gl && +f(r.gl), three: r.three && +f(r.three), ratio: +r.ratio.toFixed(2) })));
-  console.table(objects.map((o) => ({ name: o.name, rot: +f(o.rot), gl: +f(o.gl), 'rot/gl': +(o.rot / o.gl).toFixed(2) })));
-}
+/** The times of every row, as printTables takes them. */
+export const result = { rows, objects, N };
+
+if (inNode) printTables(result, { engine: `Node ${process.version}`, markdown });

@@ -1,4 +1,11 @@
-// The timing of the benchmarks (bench.mjs, bounds.mjs): medians of samples taken in turn.
+// The timing of the benchmarks (rows.mjs, bounds.mjs): medians of samples taken in turn, in Node
+// or in a browser page.
+
+/**
+ * Nanoseconds from an arbitrary origin: `performance.now()`, which Node and browsers both have
+ * (Node: sub-microsecond; a cross-origin-isolated page: 5 µs in Chromium, 20 µs in Firefox).
+ */
+const now = () => performance.now() * 1e6;
 
 const median = (xs) => {
   const s = xs.slice().sort((a, b) => a - b);
@@ -42,20 +49,20 @@ export function timeAll(fns, N) {
   const until = Date.now() + WARM_MS * names.length;
   for (let i = 0; i < 5 || Date.now() < until; i++) {
     for (const k of names) {
-      const t0 = process.hrtime.bigint();
+      const t0 = now();
       fns[k]();
-      spent[k] += Number(process.hrtime.bigint() - t0);
+      spent[k] += now() - t0;
       calls[k]++;
     }
   }
-  const reps = Object.fromEntries(names.map((k) => [k, Math.max(1, Math.ceil((SAMPLE_MS * 1e6) / (spent[k] / calls[k])))]));
+  const reps = Object.fromEntries(names.map((k) => [k, Math.max(1, Math.ceil((SAMPLE_MS * 1e6) / Math.max(1, spent[k] / calls[k])))]));
   const t = Object.fromEntries(names.map((k) => [k, []]));
   for (let p = 0; p < PASSES; p++) {
     for (const k of names) {
       const r = reps[k];
-      const t0 = process.hrtime.bigint();
+      const t0 = now();
       for (let i = 0; i < r; i++) fns[k]();
-      t[k].push(Number(process.hrtime.bigint() - t0) / N / r);
+      t[k].push((now() - t0) / N / r);
     }
   }
   return Object.fromEntries(names.map((k) => [k, median(t[k])]));

@@ -1,7 +1,8 @@
 // The package as users get it: `npm pack` → install the tarball into a fresh temp project →
 // smoke tests there (ESM import, CommonJS require), `tsc --noEmit --strict` on usage files, a
-// plain `<script type="module">` page and a Vite build, both loaded in headless Chromium
-// (Debian's /usr/bin/chromium through playwright-core; no browser download).
+// plain `<script type="module">` page and a Vite build, both loaded in each engine of
+// ../engines.mjs: headless Chromium and headless Firefox ESR (Debian's browsers; no download).
+// ROT_ENGINES=firefox (a comma-separated list) runs the page checks in those engines only.
 //
 //   node crates/rot-wasm/js/test/pack/run.mjs     (after the package is built into ../../pkg)
 //
@@ -13,7 +14,7 @@ import { createServer } from 'node:http';
 import { tmpdir } from 'node:os';
 import { dirname, extname, join, normalize } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { ENGINES, launch } from '../engines.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const js = join(here, '../..');
@@ -112,36 +113,39 @@ const expected = {
   batch: Array.from(quatsFromEuler('zyx', new Float32Array([0.1, 0.2, 0.3]))),
 };
 
-const browser = await chromium.launch({
-  executablePath: '/usr/bin/chromium',
-  headless: true,
-  args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-});
+const engines = process.env.ROT_ENGINES ? process.env.ROT_ENGINES.split(',') : ENGINES;
 try {
-  for (const [name, url] of [
-    ['plain <script type="module"> page', `${base}/index.html`],
-    ['Vite-built page', `${base}/vite-dist/index.html`],
-  ]) {
-    await check(`headless Chromium runs the ${name}: same numbers as Node, errors as RangeError`, async () => {
-      const page = await browser.newPage();
-      const problems = [];
-      page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-      page.on('console', (m) => m.type() === 'error' && problems.push(`console: ${m.text()}`));
-      await page.goto(url);
-      await page.waitForFunction(() => window.result !== undefined, null, { timeout: 15000 });
-      const got = await page.evaluate(() => window.result);
-      await page.screenshot({ path: join(tmp, `${got.page}.png`) });
-      await page.close();
-      assert.deepEqual(problems, []);
-      assert.equal(got.simd, true);
-      assert.deepEqual(got.quat, expected.quat);
-      assert.deepEqual(got.euler, expected.euler);
-      assert.deepEqual(got.batch, expected.batch);
-      assert.match(got.error, /^RangeError: Rotation\.fromQuat: q = \[0, 0, 0, 0\]: input has zero length/);
+  for (const engine of engines) {
+    let browser;
+    await check(`headless ${engine} starts`, async () => {
+      browser = await launch(engine);
+      console.log(`     ${browser.label}`);
     });
+    if (!browser) continue;
+    try {
+      for (const [name, url] of [
+        ['plain <script type="module"> page', `${base}/index.html`],
+        ['Vite-built page', `${base}/vite-dist/index.html`],
+      ]) {
+        await check(`${browser.label} runs the ${name}: same numbers as Node, errors as RangeError`, async () => {
+          const page = await browser.open(url);
+          await page.waitFor(() => window.result !== undefined, 15000);
+          const got = await page.evaluate(() => window.result);
+          await page.screenshot(join(tmp, `${got.page}-${engine}.png`));
+          await page.close();
+          assert.deepEqual(page.problems, []);
+          assert.equal(got.simd, true);
+          assert.deepEqual(got.quat, expected.quat);
+          assert.deepEqual(got.euler, expected.euler);
+          assert.deepEqual(got.batch, expected.batch);
+          assert.match(got.error, /^RangeError: Rotation\.fromQuat: q = \[0, 0, 0, 0\]: input has zero length/);
+        });
+      }
+    } finally {
+      await browser.close();
+    }
   }
 } finally {
-  await browser.close();
   server.close();
 }
 
