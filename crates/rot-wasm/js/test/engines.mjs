@@ -4,7 +4,8 @@
 //   const browser = await launch('chromium' | 'firefox');   // browser.label: "Chromium 156.0…"
 //   const page = await browser.open(url);                    // navigates, collects page errors
 //   await page.waitFor(() => window.result !== undefined, 15000);
-//   const got = await page.evaluate(() => window.result);   // a function, no arguments
+//   const got = await page.evaluate(() => window.result);   // a function, no arguments; the
+//                                                            // value crosses as JSON text
 //   await page.screenshot(path); page.problems;              // ["pageerror: …", "console: …"]
 //   await page.close(); await browser.close();
 //
@@ -12,8 +13,16 @@
 // Firefox: Debian's firefox-esr through selenium-webdriver and geckodriver (playwright-core
 // drives only its own patched Firefox build); page errors and console errors come from
 // WebDriver BiDi's log events. Paths can be overridden with CHROMIUM, FIREFOX and GECKODRIVER.
+//
+// `evaluate` returns what JSON.stringify makes of the value in the page, parsed in Node, in both
+// engines: exact for every finite double (-0 becomes 0, NaN null, undefined properties vanish).
+// WebDriver's own number transport is not exact: geckodriver 0.37.1 returns 0.43967973954090955
+// as 0.4396797395409095, one unit in the last place off, so numbers never cross as numbers.
 import { execFileSync } from 'node:child_process';
 import { writeFileSync } from 'node:fs';
+
+/** Parses the JSON text of a page's value (undefined when the value had none). */
+const fromJson = (text) => (text === undefined || text === null ? undefined : JSON.parse(text));
 
 /** The engines every browser check runs in, in order. */
 export const ENGINES = ['chromium', 'firefox'];
@@ -54,7 +63,7 @@ async function launchChromium() {
       await page.goto(url);
       return {
         problems,
-        evaluate: (fn) => page.evaluate(fn),
+        evaluate: async (fn) => fromJson(await page.evaluate(`JSON.stringify((${fn})())`)),
         waitFor: (fn, timeout) => page.waitForFunction(fn, null, { timeout, polling: 100 }),
         screenshot: (path) => page.screenshot({ path }),
         close: () => page.close(),
@@ -94,7 +103,7 @@ async function launchFirefox(prefs) {
       await driver.get(url);
       return {
         problems,
-        evaluate: (fn) => driver.executeScript(fn),
+        evaluate: async (fn) => fromJson(await driver.executeScript(`return JSON.stringify((${fn})());`)),
         waitFor: (fn, timeout) => driver.wait(async () => Boolean(await driver.executeScript(fn)), timeout, `waitFor ${fn} timed out after ${timeout} ms`, 100),
         screenshot: async (path) => writeFileSync(path, Buffer.from(await driver.takeScreenshot(), 'base64')),
         close: () => driver.get('about:blank'),
