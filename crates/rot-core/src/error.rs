@@ -27,6 +27,17 @@ pub enum Error {
     Singular,
     /// A 4x4 matrix is not a pure rotation: its last row is not `(0, 0, 0, 1)` or it translates.
     NotRotationMat4,
+    /// A 4x4 matrix is not an affine (homogeneous) transform: its last row is not
+    /// `(0, 0, 0, 1)`.
+    NotHomogeneous {
+        /// Largest absolute entry of the last row minus `(0, 0, 0, 1)`.
+        deviation: f64,
+    },
+    /// A scale that must be 1 (a rigid transform's, e.g. a glTF node's `scale`) is not.
+    NotUnitScale {
+        /// Largest `|sᵢ − 1|` of the scale factors.
+        deviation: f64,
+    },
     /// A text Euler sequence could not be parsed; `reason` says why.
     InvalidSequence {
         /// What is wrong with the text, e.g. `"expected three axis letters"`.
@@ -68,6 +79,14 @@ impl fmt::Display for Error {
             Error::Singular => f.write_str("matrix is singular, it has no nearest rotation"),
             Error::NotRotationMat4 => f.write_str(
                 "4x4 matrix is not a pure rotation (last row must be 0,0,0,1, no translation)",
+            ),
+            Error::NotHomogeneous { deviation } => write!(
+                f,
+                "4x4 matrix is not homogeneous (last row off 0,0,0,1 by {deviation:e})"
+            ),
+            Error::NotUnitScale { deviation } => write!(
+                f,
+                "a rigid transform has no scale (scale off 1 by {deviation:e})"
             ),
             Error::InvalidSequence { reason } => write!(f, "invalid Euler sequence: {reason}"),
             Error::LengthMismatch { expected, found } => {

@@ -253,6 +253,17 @@ macro_rules! shared_sources {
         mod swing_twist;
         pub use swing_twist::*;
 
+        #[path = "repr/rigid.rs"]
+        mod rigid;
+        pub use rigid::*;
+
+        #[path = "repr/dual_quat.rs"]
+        mod dual_quat;
+        pub use dual_quat::*;
+
+        #[path = "repr/exp_coords.rs"]
+        mod exp_coords;
+
         #[path = "interp/mod.rs"]
         mod interp;
         pub use interp::*;

@@ -1,10 +1,10 @@
 //! Rotations re-expressed between named frames ([`Axes`]): an operator as `C R Cᵀ`, an attitude
-//! as `C_w R C_bᵀ`.
+//! as `C_w R C_bᵀ`; rigid transforms (poses) likewise, their translations as positions (`C t`).
 //!
 //! This file is compiled once per precision (see `lib.rs`); the frame types themselves carry no
 //! numbers and are shared (`axes.rs`).
 
-use super::{EulerAngles, Mat3, Quat, Real, Rotation, Vec3};
+use super::{EulerAngles, Mat3, Quat, Real, RigidTransform, Rotation, Vec3};
 use crate::{Attitude, BasisChange, Convention, Error, Sequence};
 
 /// Unity's Euler order: `z`, then `x`, then `y` about the fixed axes (`R = R_y R_x R_z`).
@@ -162,5 +162,62 @@ impl Rotation {
             angles: [-p + 0.0, y, -r + 0.0],
             gimbal_lock: e.gimbal_lock,
         }
+    }
+}
+
+impl RigidTransform {
+    /// This transform as an operator in another frame: `C T Cᵀ`, the same motion with
+    /// coordinates taken in the target frame of `change` (`Axes::to`): rotation `C R Cᵀ` as
+    /// [`Rotation::reexpress_operator`], translation `C t` (a displacement is a vector).
+    ///
+    /// Exact (components permuted and sign-flipped, no arithmetic), so
+    /// `(C T Cᵀ)(C p) = C (T p)` to the rounding of the two applications.
+    ///
+    /// ```
+    /// use rot_core::{glam::Vec3, Axes, RigidTransform, Rotation};
+    /// // A step 1 east with a left turn, in ENU; the same motion in NED (x north, y east, z down).
+    /// let enu = RigidTransform::from_components(Vec3::X, Rotation::from_rotation_z(0.5))?;
+    /// let ned = enu.reexpress_operator(Axes::ENU.to(Axes::NED));
+    /// assert_eq!(ned.translation(), Vec3::Y);                              // east is NED +y
+    /// assert!(ned.rotation().approx_eq(Rotation::from_rotation_z(-0.5), 1e-7)); // about down
+    /// # Ok::<(), rot_core::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn reexpress_operator(self, change: BasisChange) -> RigidTransform {
+        let [x, y, z] = change.vector(self.translation().to_array());
+        RigidTransform::from_components_unchecked(
+            Vec3::new(x, y, z),
+            self.rotation().reexpress_operator(change),
+        )
+    }
+
+    /// This pose (body coordinates to world coordinates, `p_w = R p_b + t`) re-expressed with
+    /// new world and body axes: `p_w′ = C_w p_w` and `p_b′ = C_b p_b` give
+    /// `R′ = C_w R C_bᵀ` (as [`Rotation::reexpress`], with its bound) and `t′ = C_w t` (exact:
+    /// the body's origin is a position in the world).
+    ///
+    /// A ROS pose (FLU body in ENU world) to Unity (a Unity object in Unity's world):
+    /// ```
+    /// use rot_core::{glam::Vec3, Attitude, Axes, RigidTransform, Rotation};
+    /// let ros_to_unity = Attitude::new(Axes::ENU, Axes::FLU, Axes::UNITY, Axes::UNITY)?;
+    /// // 3 m north and 1 m up, facing north.
+    /// let ros = RigidTransform::from_components(
+    ///     Vec3::new(0.0, 3.0, 1.0),
+    ///     Rotation::from_rotation_z(core::f32::consts::FRAC_PI_2),
+    /// )?;
+    /// let unity = ros.reexpress(ros_to_unity);
+    /// assert_eq!(unity.translation(), Vec3::new(0.0, 1.0, 3.0));  // Unity: y up, z north
+    /// assert!(unity.rotation().approx_eq(Rotation::IDENTITY, 1e-6)); // facing +z
+    /// # Ok::<(), rot_core::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn reexpress(self, attitude: Attitude) -> RigidTransform {
+        let [x, y, z] = attitude.world().vector(self.translation().to_array());
+        RigidTransform::from_components_unchecked(
+            Vec3::new(x, y, z),
+            self.rotation().reexpress(attitude),
+        )
     }
 }

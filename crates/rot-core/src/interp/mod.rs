@@ -1,4 +1,5 @@
-//! Interpolation of vectors and rotations: lerp, nlerp, slerp, squad, keyframe splines, means.
+//! Interpolation of vectors, rotations and rigid transforms: lerp, nlerp, slerp, squad, keyframe
+//! splines, ScLERP, means.
 //!
 //! This file is compiled once per precision (see `lib.rs`). The user guide ("which one do I
 //! use, and what does it cost") is the documentation of [`Spline`].
@@ -8,16 +9,18 @@
 //!   `rotate_towards`;
 //! - `squad.rs`: squad and its helpers (Shoemake);
 //! - `spline.rs`: [`Spline`], keyframes over borrowed slices;
-//! - `mean.rs`: the chordal mean (Markley et al.).
+//! - `mean.rs`: the chordal mean (Markley et al.), and the mean of rigid transforms;
+//! - `screw.rs`: rigid transforms, ScLERP (constant twist) and the decoupled slerp-and-lerp.
 
 use super::kernels::arc::{align, arc_poly, nlerp_lanes};
 use super::kernels::rotvec::exp_pure;
-use super::{Quat, Real, Rotation, Vec3, Vec4};
+use super::{Quat, Real, RigidTransform, Rotation, Vec3, Vec4};
 use crate::math;
 use crate::Error;
 
 mod lerp;
 mod mean;
+mod screw;
 mod slerp;
 mod spline;
 mod squad;
