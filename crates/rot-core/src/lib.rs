@@ -90,6 +90,27 @@
 //! for smooth animation through several keys, **`Rotation::mean`** to average noisy measurements.
 //! What each costs: see [Choosing an interpolation](Spline#choosing-an-interpolation-and-what-it-costs).
 //!
+//! ## Poses: rigid transforms
+//!
+//! [`RigidTransform`] is a rotation then a translation (`p ↦ R p + t`): 4x4 homogeneous
+//! matrices, ROS poses `[x, y, z, qx, qy, qz, qw]`, glTF TRS, dual quaternions ([`DualQuat`]),
+//! exponential coordinates (SE(3) exp and log), ScLERP and the mean, as scipy's
+//! `RigidTransform` has them.
+//! ```
+//! use rot_core::{glam::Vec3, Axes, Attitude, RigidTransform};
+//! let base_to_arm = RigidTransform::from_pose_xyzw([0.5, 0.0, 0.2, 0.0, 0.0, 0.0, 1.0])?;
+//! let arm_to_tool = RigidTransform::from_exp_coords([0.0, 0.0, 1.0, 0.1, 0.0, 0.0])?;
+//! let base_to_tool = base_to_arm * arm_to_tool;            // arm_to_tool applied first
+//! let tip = base_to_tool.transform_point(Vec3::new(0.0, 0.0, 0.05));
+//! assert!((base_to_tool.inverse_transform_point(tip) - Vec3::new(0.0, 0.0, 0.05)).length() < 1e-6);
+//! let halfway = base_to_arm.sclerp(base_to_tool, 0.5);      // along the screw between them
+//! let m = RigidTransform::from_mat4(halfway.to_mat4())?;    // 4x4 homogeneous, checked
+//! assert!(m.approx_eq(halfway, 1e-6, 1e-6));
+//! let ned = base_to_tool.reexpress(Attitude::new(Axes::ENU, Axes::FLU, Axes::NED, Axes::FRD)?);
+//! assert_eq!(ned.translation().z, -base_to_tool.translation().z); // up is −down
+//! # Ok::<(), rot_core::Error>(())
+//! ```
+//!
 //! ## Accuracy (measured worst cases, asserted by the tests named)
 //!
 //! Error is the angle of `R_expected⁻¹ · R_got`, over random inputs and adversarial ones
@@ -106,6 +127,8 @@
 //! | nearest rotation of a drifted matrix | 4.1e-7 | 8.2e-16 | `tests/matrix.rs` |
 //! | rotation vector / axis-angle round trips (\|v\| ≤ 2π) | 5.3e-7 | 5 ulp | `tests/axis_angle.rs` |
 //! | against scipy's reference vectors (every representation) | 4.6e-7 | 1.0e-15 | `tests/scipy_reference.rs` |
+//! | rigid transforms against scipy's `RigidTransform` (rotation; translation relative) | 3.5e-7; 2.5e-7 | 1.5e-15 | `tests/scipy_rigid.rs` |
+//! | SE(3) `exp(log T)` near 0 and π (rotation; translation relative) | 4.0e-7; 3.6e-7 | 8.0e-16; 7.4e-16 | `tests/rigid.rs` |
 //! | returned quaternions, \|\|q\| − 1\| | 1.8e-7 | 2.3e-16 | all of the above |
 //!
 //! rot reports gimbal lock only within `4ε` of the singularity

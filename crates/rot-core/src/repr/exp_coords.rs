@@ -18,6 +18,13 @@
 //! which multiplies a vector no longer than `|ρ|` (or `|t|`): the result keeps a few ε of
 //! relative accuracy, since `|V ρ| ≥ (2/π)|ρ|` for `θ ≤ π`.
 //!
+//! Measured (`tests/rigid.rs`, `tests/scipy_rigid.rs`; rotation angles 1e-15 .. 1e-3 from 0
+//! and from π, translations 1 .. 1e3, and random transforms): `exp(log T)` is within 8.0e-16
+//! rad and 7.4e-16 (translation, relative) of `T` in `f64`, 4.0e-7 rad and 3.6e-7 in `f32`;
+//! `to_exp_coords` in `f32` is within 4.3e-7 rad (rotation vector) and 2.8e-7 (translation
+//! part, relative) of the `f64` path on the same input, and both directions agree with scipy to
+//! 1.5e-15 in `f64`. Tiny rotations keep their rotation vector's relative accuracy (2ε).
+//!
 //! This file is compiled once per precision (see `lib.rs`).
 
 use super::kernels::norm::{length3_small, normalize3_robust};

@@ -29,6 +29,15 @@ use crate::Error;
 /// infinity, as any vector sum would. [`PartialEq`] compares the stored quaternions and
 /// translations; [`RigidTransform::approx_eq`] compares the motions (`q` and `−q` equal).
 ///
+/// # Accuracy (measured, `tests/scipy_rigid.rs`, `tests/rigid.rs`)
+///
+/// Against scipy 1.17.1's `RigidTransform` on adversarial inputs (rotation angles 1e-15 ..
+/// 1e-3 from 0 and from π, translations up to 1e12): matrices, inverse, apply, compose, dual
+/// quaternions, exponential coordinates and the mean agree to 1.5e-15 in `f64` (rotation
+/// entries absolute, translations relative to the inputs' scale); in `f32`, on the same
+/// inputs, to 3.5e-7 (rotations) and 2.5e-7 (translations, relative). Compose and apply in
+/// `f32` are within 1.6e-7 rad and 1.9e-7 (relative) of the `f64` path.
+///
 /// The memory layout is `#[repr(C)]`: the quaternion `[x, y, z, w]`, then the translation
 /// `[x, y, z]` (with padding to the quaternion's alignment where glam aligns it).
 ///
