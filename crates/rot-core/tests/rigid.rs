@@ -576,3 +576,25 @@ rigid_tests!(f32_rigid, f32, f32, Vec3, Vec4, Quat, Mat4, bounds {
     EXP_ROT = 4.0 * f32::EPSILON as f64, EXP_TR = 4.0 * f32::EPSILON as f64,
     F64_ROT = 5e-7, F64_TR = 3e-7, FRAMES = 2.0 * f32::EPSILON as f64,
 });
+
+#[cfg(feature = "serde")]
+#[test]
+fn serde_round_trips_as_a_ros_pose_and_validates() {
+    use rot_core::{glam::Vec3, RigidTransform, Rotation};
+    let t =
+        RigidTransform::from_components(Vec3::new(1.0, -2.0, 3.5), Rotation::from_rotation_y(0.5))
+            .unwrap();
+    let json = serde_json::to_string(&t).unwrap();
+    assert_eq!(
+        serde_json::from_str::<[f32; 7]>(&json).unwrap(),
+        t.to_pose_xyzw()
+    );
+    assert_eq!(serde_json::from_str::<RigidTransform>(&json).unwrap(), t);
+    assert!(serde_json::from_str::<RigidTransform>("[0,0,0,0,0,0,0]").is_err());
+    assert!(serde_json::from_str::<RigidTransform>("[0,0,0,0,0,0]").is_err());
+    let scaled: RigidTransform = serde_json::from_str("[1,2,3,0,0,0,2]").unwrap();
+    assert_eq!(
+        scaled,
+        RigidTransform::from_translation(Vec3::new(1.0, 2.0, 3.0)).unwrap()
+    );
+}

@@ -294,6 +294,11 @@ macro_rules! scipy_rigid {
                     let want = fs(&r, ["dq0", "dq1", "dq2", "dq3", "dq4", "dq5", "dq6", "dq7"]);
                     // (q, d) and (−q, −d) are the same transform; scipy's sign is its matrix
                     // pivot's, rot's the stored quaternion's.
+                    // scipy's sign, as the documentation of `to_dual_quat` states it: the
+                    // largest of |x|, |y|, |z|, |w| of the real part is positive.
+                    let big =
+                        (0..4).fold(0, |b, i| if want[i].abs() > want[b].abs() { i } else { b });
+                    assert!(want[big] > 0.0, "scipy's sign rule at {:?}", want);
                     let dot: f64 = (0..4).map(|i| got[i] * want[i]).sum();
                     let s = if dot < 0.0 { -1.0 } else { 1.0 };
                     let at = || {

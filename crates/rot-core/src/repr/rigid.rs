@@ -451,3 +451,21 @@ impl TryFrom<Mat4> for RigidTransform {
         RigidTransform::from_mat4(m)
     }
 }
+
+#[cfg(feature = "serde")]
+impl serde::Serialize for RigidTransform {
+    /// Serialises as the pose `[x, y, z, qx, qy, qz, qw]` ([`RigidTransform::to_pose_xyzw`]).
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.to_pose_xyzw().serialize(s)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<'de> serde::Deserialize<'de> for RigidTransform {
+    /// Reads `[x, y, z, qx, qy, qz, qw]` and checks it as [`RigidTransform::from_pose_xyzw`]
+    /// (the quaternion normalised; non-finite numbers and a zero quaternion are an error).
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<RigidTransform, D::Error> {
+        let pose = <[Real; 7]>::deserialize(d)?;
+        RigidTransform::from_pose_xyzw(pose).map_err(serde::de::Error::custom)
+    }
+}
