@@ -17,6 +17,7 @@
 //! `1 − sin θ/θ` and `1 − h cot h` costs an absolute error of a few ε in the coefficient,
 //! which multiplies a vector no longer than `|ρ|` (or `|t|`): the result keeps a few ε of
 //! relative accuracy, since `|V ρ| ≥ (2/π)|ρ|` for `θ ≤ π`.
+//! Derivation: `docs/derivations.md#se3-exponential-and-logarithm`.
 //!
 //! Measured (`tests/rigid.rs`, `tests/scipy_rigid.rs`; rotation angles 1e-15 .. 1e-3 from 0
 //! and from π, translations 1 .. 1e3, and random transforms): `exp(log T)` is within 8.0e-16
