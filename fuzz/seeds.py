@@ -316,6 +316,26 @@ def frames():
     return w.n
 
 
+def rigid():
+    def heads(prec):
+        for mode in range(3):
+            for k in ((0,) if mode == 0 else (1, 10, 24, 52, 63)):
+                yield f"mode{mode}-k{k}", bytes([mode << 1 | bit(prec), k])
+    a = [1.0, -2.0, 0.5, 0.1, 0.2, 0.3, 0.9]
+    b = [0.0, 3.0, -1.0, 0.0, 0.0, 1.0, 0.0]
+    rows = [0.0, -1.0, 0.0, 5.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
+    e = [0.0, 0.0, math.pi, 0.0, 0.0, 1.0]
+    dq = [0.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0]
+    tail = [1.0, 1.0, 1.0, 0.3, -0.7, 0.2]
+    s = []
+    for t in (0.0, 1.0, 0.5, -1.0, 2.0, "max", "nan", "inf", 1e30):
+        s.append((f"t-{t}", lambda p: bytes([bit(p), 0]), a + b + rows + e + dq + tail + [t, 1.0, 2.0]))
+    s.append(("half-turns", lambda p: bytes([bit(p), 0]), [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0] + [0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0] + rows + e + dq + tail + [0.5, 1.0, 1.0]))
+    s.append(("huge", lambda p: bytes([bit(p), 0]), ["max", "negmax", "max", 0.1, 0.2, 0.3, 0.9] + ["half_max"] * 3 + [0.0, 0.0, 1.0, 0.0] + rows + ["max"] * 6 + [1.0, 0.0, 0.0, 0.0, "max", "max", 0.0, 0.0] + tail + [0.5, "max", "max"]))
+    s.append(("last-row", lambda p: bytes([bit(p), 0]), a + b + rows[:12] + [0.0, 0.0, -1.0, 1.0] + e + dq + [2.0, 1.0, -1.0] + tail[3:] + [0.5, 0.0, 0.0]))
+    return numeric("rigid", 53, heads, s)
+
+
 if __name__ == "__main__":
-    counts = {f.__name__: f() for f in (quat, matrix, euler, parse, axis_angle, plane, interp, spline, batch, cli, frames)}
+    counts = {f.__name__: f() for f in (quat, matrix, euler, parse, axis_angle, plane, interp, spline, batch, cli, frames, rigid)}
     print("seeds: " + ", ".join(f"{k} {v}" for k, v in counts.items()))

@@ -35,6 +35,7 @@ pub mod matrix;
 pub mod parse;
 pub mod plane;
 pub mod quat;
+pub mod rigid;
 pub mod spline;
 
 /// Reads bytes, numbers and small integers off the front of a fuzz input.

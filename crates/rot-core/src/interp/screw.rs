@@ -9,9 +9,9 @@ impl RigidTransform {
     ///
     /// The motion is a screw: a rotation about one fixed axis in space at constant angular
     /// speed, with a constant speed along that axis, so every point of the body moves on a
-    /// helix (a circle arc, for a motion without translation along the axis). It is what the
-    /// dual quaternion ScLERP of Kavan et al. (2008) computes, here through the exponential
-    /// coordinates ([`RigidTransform::to_exp_coords`]). The relative rotation is taken the
+    /// helix (a circle arc, for a motion without translation along the axis): the screw
+    /// linear interpolation of dual quaternions (`a (a* b)^t`, as Kavan et al. 2008 use it),
+    /// computed here through the exponential coordinates ([`RigidTransform::to_exp_coords`]). The relative rotation is taken the
     /// short way (at most a half turn).
     ///
     /// * `t = 0` gives `self` and `t = 1` gives `end`, bit for bit.

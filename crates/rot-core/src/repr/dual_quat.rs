@@ -2,10 +2,10 @@
 //!
 //! A rigid transform with rotation quaternion `q` and translation `t` is the unit dual
 //! quaternion `q + ε ½ (t, 0) q`: the real part is the rotation, the dual part half the pure
-//! quaternion of the translation times it (Clifford 1873; the form of Kavan et al. 2008,
-//! "Geometric skinning with approximate dual quaternion blending", ACM TOG 27(4), § 3, and of
+//! quaternion of the translation times it (Clifford 1873; the form used by Kavan et al. 2008,
+//! "Geometric skinning with approximate dual quaternion blending", ACM TOG 27(4), and by
 //! scipy's `RigidTransform.as_dual_quat`). Products of dual quaternions are products of
-//! transforms: `dq(b) * dq(a) = dq(b * a)` for the stored signs.
+//! transforms: `dq(b) * dq(a) = dq(b * a)` for the stored signs, to rounding.
 //!
 //! This file is compiled once per precision (see `lib.rs`).
 

@@ -5,9 +5,9 @@
 //! is: `R = exp([φ]×)`, `t = V(φ) ρ` with the left Jacobian of SO(3)
 //! `V(φ) = I + (1 − cos θ)/θ · [n]× + (1 − sin θ/θ) · [n]×²`, and back
 //! `ρ = V⁻¹ t = t − ½ [φ]× t + (1 − (θ/2) cot(θ/2)) · [n]×² t` (the same coordinates as
-//! scipy's `RigidTransform.from_exp_coords`/`as_exp_coords`; the closed forms of Murray, Li &
-//! Sastry, "A Mathematical Introduction to Robotic Manipulation", 1994, § 2.3, written here on
-//! the unit axis and the half angle `h = θ/2`).
+//! scipy's `RigidTransform.from_exp_coords`/`as_exp_coords`; the exponential coordinates of
+//! rigid motion of Murray, Li & Sastry, "A Mathematical Introduction to Robotic Manipulation",
+//! 1994, ch. 2, written here on the unit axis and the half angle `h = θ/2`).
 //!
 //! The coefficients come from one `sin_cos(h)` (and, for the logarithm, from the quaternion's
 //! own `(|v|, w) = (sin h, cos h)`): `(1 − cos θ)/θ = sin²h / h`, `1 − sin θ/θ = 1 − sin h cos h / h`,
