@@ -24,8 +24,9 @@ use rot_cli::frames::{self, FrameSpec};
 use rot_cli::input::{self, Delim};
 use rot_cli::jobs::{self, Apply, Binary, BinaryOp, Mean, QuatOrder, Slerp, Unary, UnaryOp};
 use rot_cli::output::{Format, NumberStyle};
+use rot_cli::poses::{PoseApply, PoseCompose, PoseOp, PoseUnary};
 use rot_cli::precision::{Precision, F32, F64};
-use rot_cli::repr::{self, Options, Repr};
+use rot_cli::repr::{self, AnyRepr, Options, PoseRepr, Repr, POSE_NAMES, REPR_NAMES};
 use rot_cli::run::{self, ColumnSet, Job, Settings, TableSettings, EXIT_BAD_INPUT, EXIT_IO};
 use rot_cli::table::ColumnSpec;
 
@@ -44,10 +45,10 @@ back as exactly the same number (--precision N: N significant digits).
 Exit status: 0 success (also when --skip-invalid skipped lines), 2 bad input or arguments
 (every row before the bad line is written), 1 read or write failure.";
 
-/// Convert and combine streams of 3D rotations.
+/// Convert and combine streams of 3D rotations and poses.
 ///
-/// Conventions: Hamilton quaternions, active rotations, right-handed axes, row-major matrices.
-/// Angles are radians unless --degrees.
+/// Conventions: Hamilton quaternions, active rotations, right-handed axes, row-major matrices;
+/// a pose (rigid transform) maps a point p to R p + t. Angles are radians unless --degrees.
 #[derive(Parser)]
 #[command(name = "rot", version, after_help = AFTER_HELP)]
 struct Cli {
@@ -57,9 +58,9 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Convert each rotation from one representation to another
+    /// Convert each rotation (or pose) from one representation to another
     ///
-    /// REPR is one of:
+    /// REPR is a rotation:
     ///   quat-xyzw        quaternion x, y, z, w (scalar last); normalised on input,
     ///                    written with w >= 0
     ///   quat-wxyz        quaternion w, x, y, z (scalar first); likewise
@@ -70,18 +71,32 @@ enum Command {
     ///   euler:SEQ        Euler angles, SEQ one of the 24 conventions: uppercase "ZYX" is
     ///                    intrinsic, lowercase "zyx" extrinsic (scipy's rule)
     ///   ypr              yaw, pitch, roll = euler:ZYX
+    /// or a pose (a rigid transform: the rotation R, then the translation t):
+    ///   pose-xyzw        position x, y, z, then quaternion qx, qy, qz, qw (ROS's Pose);
+    ///                    the quaternion normalised on input, written with qw >= 0
+    ///   pose-wxyz        position x, y, z, then quaternion qw, qx, qy, qz; likewise
+    ///   matrix4          4x4 homogeneous matrix [[R, t], [0 0 0 1]], 16 numbers row by
+    ///                    row; the last row must be 0 0 0 1 (to 1e-6)
+    ///   exp6             exponential coordinates (scipy's): rotation vector x, y, z, then
+    ///                    the translation part of the twist x, y, z
+    /// A rotation converts to a pose with no translation; a pose does not convert to a
+    /// rotation (the translation would be lost: read the rotation's columns instead).
     #[command(verbatim_doc_comment, after_help = AFTER_HELP)]
     Convert(ConvertArgs),
-    /// The inverse of each rotation (the transpose of its matrix)
+    /// The inverse of each rotation (the transpose of its matrix) or pose (R^T, -R^T t)
     #[command(after_help = AFTER_HELP)]
     Inverse(InverseArgs),
-    /// Compose two rotations on each line (a·b: b first, then a), or each rotation with a
+    /// Compose two rotations or poses on each line (a·b: b first, then a), or each with a
     /// fixed one (--by)
+    ///
+    /// A rotation composed with a pose is the pose with that rotation and no translation;
+    /// the result is then a pose.
     #[command(after_help = AFTER_HELP)]
     Compose(ComposeArgs),
-    /// Rotate the vector on each line by the line's rotation (or a fixed one, --by)
+    /// Rotate the vector on each line by the line's rotation (or a fixed one, --by), or
+    /// transform the point by the line's pose: R p + t (R v with --directions)
     ///
-    /// Without --columns a line holds the vector x, y, z, then the rotation.
+    /// Without --columns a line holds the vector x, y, z, then the rotation or pose.
     #[command(after_help = AFTER_HELP)]
     Apply(ApplyArgs),
     /// The angle between the two rotations on each line, in [0, pi] (or degrees)
@@ -104,11 +119,11 @@ enum Command {
 #[derive(Args)]
 struct RotationArgs {
     /// Angles in and out in degrees (Euler angles, axis-angle angle, rotation-vector length,
-    /// the angle of `rot angle`, and --by).
+    /// exp6's rotation vector, the angle of `rot angle`, and --by).
     #[arg(long)]
     degrees: bool,
-    /// Matrices: take the nearest rotation instead of refusing one farther than 1e-6 from
-    /// orthonormal (a reflection is still refused).
+    /// Matrices (and matrix4's 3x3 block): take the nearest rotation instead of refusing one
+    /// farther than 1e-6 from orthonormal (a reflection is still refused).
     #[arg(long)]
     orthonormalize: bool,
 }
@@ -125,11 +140,11 @@ impl RotationArgs {
 #[derive(Args)]
 struct ConvertArgs {
     /// Representation of the input rotations.
-    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
-    from: Repr,
+    #[arg(long, value_name = "REPR", value_parser = parse_any)]
+    from: AnyRepr,
     /// Representation of the output rotations.
-    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
-    to: Repr,
+    #[arg(long, value_name = "REPR", value_parser = parse_any)]
+    to: AnyRepr,
     /// The rotation's columns.
     #[arg(long, value_name = "COLUMNS")]
     columns: Option<String>,
@@ -144,11 +159,11 @@ struct ConvertArgs {
 #[derive(Args)]
 struct InverseArgs {
     /// Representation of the input rotations.
-    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
-    from: Repr,
+    #[arg(long, value_name = "REPR", value_parser = parse_any)]
+    from: AnyRepr,
     /// Representation of the output (default: --from).
-    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
-    to: Option<Repr>,
+    #[arg(long, value_name = "REPR", value_parser = parse_any)]
+    to: Option<AnyRepr>,
     /// The rotation's columns.
     #[arg(long, value_name = "COLUMNS")]
     columns: Option<String>,
@@ -172,22 +187,24 @@ enum Order {
 #[derive(Args)]
 struct ComposeArgs {
     /// Representation of the first rotation.
-    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
-    from: Repr,
+    #[arg(long, value_name = "REPR", value_parser = parse_any)]
+    from: AnyRepr,
     /// Representation of the second rotation (default: --from).
-    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
-    from2: Option<Repr>,
-    /// Representation of the output (default: --from).
-    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
-    to: Option<Repr>,
+    #[arg(long, value_name = "REPR", value_parser = parse_any)]
+    from2: Option<AnyRepr>,
+    /// Representation of the output (default: --from, or the pose representation read if
+    /// one of the two is a pose).
+    #[arg(long, value_name = "REPR", value_parser = parse_any)]
+    to: Option<AnyRepr>,
     /// The first rotation's columns.
     #[arg(long, value_name = "COLUMNS")]
     columns: Option<String>,
     /// The second rotation's columns.
     #[arg(long, value_name = "COLUMNS", conflicts_with = "by")]
     columns2: Option<String>,
-    /// A fixed rotation instead of a second one on each line: REPR:NUMBERS, such as
-    /// euler:ZYX:30,0,0 (with --degrees) or quat-xyzw:0,0,0.7071,0.7071.
+    /// A fixed rotation or pose instead of a second one on each line: REPR:NUMBERS, such as
+    /// euler:ZYX:30,0,0 (with --degrees), quat-xyzw:0,0,0.7071,0.7071 or
+    /// pose-xyzw:1,0,0,0,0,0,1.
     #[arg(long, value_name = "REPR:NUMBERS", allow_hyphen_values = true)]
     by: Option<String>,
     /// With --by: apply the fixed rotation after the line's (by·q) or before it (q·by).
@@ -203,18 +220,23 @@ struct ComposeArgs {
 
 #[derive(Args)]
 struct ApplyArgs {
-    /// Representation of the rotation.
-    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
-    from: Option<Repr>,
+    /// Representation of the rotation or pose.
+    #[arg(long, value_name = "REPR", value_parser = parse_any)]
+    from: Option<AnyRepr>,
     /// The vector's columns (3).
     #[arg(long, value_name = "COLUMNS")]
     vectors: Option<String>,
-    /// The rotation's columns.
+    /// The rotation's (or pose's) columns.
     #[arg(long, value_name = "COLUMNS", conflicts_with = "by")]
     columns: Option<String>,
-    /// A fixed rotation for every vector: REPR:NUMBERS, such as euler:ZYX:90,0,0.
+    /// A fixed rotation or pose for every vector: REPR:NUMBERS, such as euler:ZYX:90,0,0 or
+    /// pose-xyzw:1,2,3,0,0,0,1.
     #[arg(long, value_name = "REPR:NUMBERS", allow_hyphen_values = true)]
     by: Option<String>,
+    /// The vectors are directions: a pose turns them by its rotation only (R v, no
+    /// translation). A rotation turns points and directions alike.
+    #[arg(long)]
+    directions: bool,
     #[command(flatten)]
     rot: RotationArgs,
     #[command(flatten)]
@@ -226,10 +248,10 @@ struct ApplyArgs {
 #[derive(Args)]
 struct AngleArgs {
     /// Representation of the first rotation.
-    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    #[arg(long, value_name = "REPR", value_parser = parse_rotation)]
     from: Repr,
     /// Representation of the second rotation (default: --from).
-    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    #[arg(long, value_name = "REPR", value_parser = parse_rotation)]
     from2: Option<Repr>,
     /// The first rotation's columns.
     #[arg(long, value_name = "COLUMNS")]
@@ -248,10 +270,10 @@ struct AngleArgs {
 #[derive(Args)]
 struct MeanArgs {
     /// Representation of the input rotations.
-    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    #[arg(long, value_name = "REPR", value_parser = parse_rotation)]
     from: Repr,
     /// Representation of the mean (default: --from).
-    #[arg(long, value_name = "REPR", value_parser = parse_repr)]
+    #[arg(long, value_name = "REPR", value_parser = parse_rotation)]
     to: Option<Repr>,
     /// The rotation's columns.
     #[arg(long, value_name = "COLUMNS")]
@@ -353,8 +375,19 @@ struct CommonArgs {
     file: Option<PathBuf>,
 }
 
-fn parse_repr(s: &str) -> Result<Repr, String> {
+fn parse_any(s: &str) -> Result<AnyRepr, String> {
     s.parse()
+}
+
+/// A rotation representation, for the commands that read rotations only.
+fn parse_rotation(s: &str) -> Result<Repr, String> {
+    match s.parse::<AnyRepr>()? {
+        AnyRepr::Rot(r) => Ok(r),
+        AnyRepr::Pose(p) => Err(format!(
+            "{p} is a pose; this command reads rotations: {REPR_NAMES} (convert, inverse, \
+             compose and apply read poses)"
+        )),
+    }
 }
 
 fn parse_frame(s: &str) -> Result<FrameSpec, String> {
@@ -407,7 +440,12 @@ fn set<'a>(option: &'static str, spec: &'a Option<String>, count: usize, what: S
 }
 
 /// The set of `option` (`spec`) that holds a rotation in `r`.
-fn rotation_set<'a>(option: &'static str, spec: &'a Option<String>, r: Repr) -> Set<'a> {
+fn rotation_set<'a>(
+    option: &'static str,
+    spec: &'a Option<String>,
+    r: impl Into<AnyRepr>,
+) -> Set<'a> {
+    let r = r.into();
     set(option, spec, r.arity(), format!("{r} ({})", r.fields()))
 }
 
@@ -493,14 +531,23 @@ fn settings(
     })
 }
 
-/// Parses `--by REPR:NUMBERS` into a rotation.
-fn parse_by<P: Precision>(text: &str, options: Options) -> Result<P::Rot, String> {
+/// A fixed rotation or pose (`--by`).
+enum By<R, T> {
+    Rot(R),
+    Pose(T),
+}
+
+/// Parses `--by REPR:NUMBERS` into a rotation or a pose, and its representation.
+fn parse_by<P: Precision>(
+    text: &str,
+    options: Options,
+) -> Result<(By<P::Rot, P::Pose>, AnyRepr), String> {
     let form = || format!("--by \"{text}\": expected REPR:NUMBERS, such as euler:ZYX:30,0,0");
-    if text.parse::<Repr>().is_ok() {
+    if text.parse::<AnyRepr>().is_ok() {
         return Err(form());
     }
     let (repr, nums) = text.rsplit_once(':').ok_or_else(form)?;
-    let repr: Repr = repr.parse().map_err(|e| format!("--by \"{text}\": {e}"))?;
+    let repr: AnyRepr = repr.parse().map_err(|e| format!("--by \"{text}\": {e}"))?;
     let mut v = vec![P::Real::default(); repr.arity()];
     let mut starts = vec![0; repr.arity()];
     match input::parse_numbers(nums.as_bytes(), &mut v, &mut starts) {
@@ -513,8 +560,36 @@ fn parse_by<P: Precision>(text: &str, options: Options) -> Result<P::Rot, String
             ))
         }
     }
-    repr::decode::<P>(repr, &v, options)
-        .map_err(|e| format!("--by \"{text}\": {}", repr::describe_error(repr, e)))
+    let by = match repr {
+        AnyRepr::Rot(r) => repr::decode::<P>(r, &v, options)
+            .map(By::Rot)
+            .map_err(|e| format!("--by \"{text}\": {}", repr::describe_error(r, e))),
+        AnyRepr::Pose(_) => repr::decode_pose::<P>(repr, &v, options)
+            .map(By::Pose)
+            .map_err(|(_, msg)| format!("--by \"{text}\": {msg}")),
+    }?;
+    Ok((by, repr))
+}
+
+/// `--by` as a pose (a rotation is the pose with no translation).
+fn by_pose<P: Precision>(by: By<P::Rot, P::Pose>) -> P::Pose {
+    match by {
+        By::Rot(r) => P::pose_from_rotation(r),
+        By::Pose(p) => p,
+    }
+}
+
+/// The output representation of a command whose result is a pose (`why` says which input
+/// is one): `to`, which must be a pose representation.
+fn pose_output(to: AnyRepr, why: &str) -> Result<PoseRepr, String> {
+    match to {
+        AnyRepr::Pose(p) => Ok(p),
+        AnyRepr::Rot(r) => Err(format!(
+            "--to {r}: {why}, and {r} is a rotation: the translation would be lost. Write a \
+             pose ({POSE_NAMES}), or read only the rotation's columns as a rotation (such as \
+             --columns 4-7 --from quat-xyzw for pose-xyzw)"
+        )),
+    }
 }
 
 /// Opens the input and runs `job`.
@@ -555,13 +630,22 @@ fn go<P: Precision, J: Job<P>>(
     )
 }
 
-/// Runs a [`Unary`] job on the rotations of `columns` (all of a plain line), re-expressed by
-/// the frames of `frames` if given.
+/// What `rot convert`, `rot inverse` and `rot compose --by` do, to rotations or poses.
+enum Op<R, T> {
+    Nothing,
+    Inverse,
+    With { by: By<R, T>, after: bool },
+}
+
+/// Runs a [`Unary`] job on the rotations of `columns` (all of a plain line), or a
+/// [`PoseUnary`] job when a pose is read or written (also a rotation fixed by a pose, whose
+/// result is a pose), re-expressed by the frames of `frames` if given.
+#[allow(clippy::too_many_arguments)]
 fn unary<P: Precision>(
-    from: Repr,
-    to: Repr,
+    from: AnyRepr,
+    to: AnyRepr,
     options: Options,
-    op: UnaryOp<P::Rot>,
+    op: Op<P::Rot, P::Pose>,
     columns: &Option<String>,
     frames: &FrameArgs,
     common: &CommonArgs,
@@ -570,24 +654,60 @@ fn unary<P: Precision>(
         Ok(f) => f,
         Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
     };
-    let mut job = Unary::<P::Rot> {
+    let sets = vec![rotation_set("--columns", columns, from)];
+    let rotation_op = match op {
+        Op::Nothing => Some(UnaryOp::Nothing),
+        Op::Inverse => Some(UnaryOp::Inverse),
+        Op::With {
+            by: By::Rot(by),
+            after,
+        } => Some(UnaryOp::ComposeWith { by, after }),
+        Op::With {
+            by: By::Pose(_), ..
+        } => None,
+    };
+    if let (AnyRepr::Rot(from), AnyRepr::Rot(to), Some(op)) = (from, to, rotation_op) {
+        let mut job = Unary::<P::Rot> {
+            from,
+            to,
+            options,
+            op,
+            frames,
+        };
+        return go::<P, _>(&mut job, common, settings(common, sets, 0, &[], None));
+    }
+    let why = match from {
+        AnyRepr::Pose(p) => format!("the input is a pose ({p})"),
+        AnyRepr::Rot(_) => "--by is a pose, and so is the result".into(),
+    };
+    let to = match pose_output(to, &why) {
+        Ok(t) => t,
+        Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+    };
+    let op = match op {
+        Op::Nothing => PoseOp::Nothing,
+        Op::Inverse => PoseOp::Inverse,
+        Op::With { by, after } => PoseOp::ComposeWith {
+            by: by_pose::<P>(by),
+            after,
+        },
+    };
+    let mut job = PoseUnary::<P::Pose> {
         from,
         to,
         options,
         op,
         frames,
     };
-    let sets = vec![rotation_set("--columns", columns, from)];
     go::<P, _>(&mut job, common, settings(common, sets, 0, &[], None))
 }
 
 fn convert<P: Precision>(a: &ConvertArgs) -> u8 {
-    let op = UnaryOp::Nothing;
     unary::<P>(
         a.from,
         a.to,
         a.rot.options(),
-        op,
+        Op::Nothing,
         &a.columns,
         &a.frames,
         &a.common,
@@ -595,12 +715,11 @@ fn convert<P: Precision>(a: &ConvertArgs) -> u8 {
 }
 
 fn inverse<P: Precision>(a: &InverseArgs) -> u8 {
-    let (to, op) = (a.to.unwrap_or(a.from), UnaryOp::Inverse);
     unary::<P>(
         a.from,
-        to,
+        a.to.unwrap_or(a.from),
         a.rot.options(),
-        op,
+        Op::Inverse,
         &a.columns,
         &a.frames,
         &a.common,
@@ -613,22 +732,49 @@ fn compose<P: Precision>(a: &ComposeArgs) -> u8 {
         Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
     };
     let options = a.rot.options();
-    let to = a.to.unwrap_or(a.from);
-    if let Some(by) = &a.by {
-        let by = match parse_by::<P>(by, options) {
+    if let Some(text) = &a.by {
+        let (by, by_repr) = match parse_by::<P>(text, options) {
             Ok(r) => r,
             Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
         };
+        // The output defaults to the pose representation read, if any.
+        let to = a.to.unwrap_or(match (a.from, by_repr) {
+            (AnyRepr::Rot(_), AnyRepr::Pose(_)) => by_repr,
+            _ => a.from,
+        });
         let after = a.order == Order::After;
-        let op = UnaryOp::ComposeWith { by, after };
+        let op = Op::With { by, after };
         return unary::<P>(a.from, to, options, op, &a.columns, &a.frames, &a.common);
     }
     let b = a.from2.unwrap_or(a.from);
-    let mut job = Binary::<P::Real>::new(a.from, b, options, BinaryOp::Compose(to));
-    job.frames = frames;
+    let to = a.to.unwrap_or(match (a.from, b) {
+        (AnyRepr::Rot(_), AnyRepr::Pose(_)) => b,
+        _ => a.from,
+    });
     let first = rotation_set("--columns", &a.columns, a.from);
     let second = rotation_set("--columns2", &a.columns2, b);
     let s = settings(&a.common, vec![first, second], 0, &[], None);
+    if let (AnyRepr::Rot(ra), AnyRepr::Rot(rb), AnyRepr::Rot(to)) = (a.from, b, to) {
+        let mut job = Binary::<P::Real>::new(ra, rb, options, BinaryOp::Compose(to));
+        job.frames = frames;
+        return go::<P, _>(&mut job, &a.common, s);
+    }
+    let why = match (a.from, b) {
+        (AnyRepr::Pose(p), _) => format!("the first input is a pose ({p})"),
+        (_, AnyRepr::Pose(p)) => format!("the second input is a pose ({p})"),
+        _ => "the result is a pose".into(),
+    };
+    let to = match pose_output(to, &why) {
+        Ok(t) => t,
+        Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+    };
+    let mut job = PoseCompose {
+        a: a.from,
+        b,
+        to,
+        options,
+        frames,
+    };
     go::<P, _>(&mut job, &a.common, s)
 }
 
@@ -638,28 +784,62 @@ fn apply<P: Precision>(a: &ApplyArgs) -> u8 {
         Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
     };
     let options = a.rot.options();
-    let vectors = set("--vectors", &a.vectors, 3, "a vector (x, y, z)".into());
+    let what = if a.directions {
+        "a direction (x, y, z)"
+    } else {
+        "a vector (x, y, z)"
+    };
+    let vectors = set("--vectors", &a.vectors, 3, what.into());
     if let Some(by) = &a.by {
         let by = match parse_by::<P>(by, options) {
-            Ok(r) => r,
+            Ok((r, _)) => r,
             Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
         };
-        let mut job = Apply::<P::Rot, P::Real>::new(Repr::QuatXyzw, options, Some(by));
-        job.frames = frames;
         let s = settings(&a.common, vec![vectors], 0, &[], None);
-        return go::<P, _>(&mut job, &a.common, s);
+        return match by {
+            By::Rot(by) => {
+                let mut job = Apply::<P::Rot, P::Real>::new(Repr::QuatXyzw, options, Some(by));
+                job.frames = frames;
+                go::<P, _>(&mut job, &a.common, s)
+            }
+            By::Pose(by) => {
+                let mut job = PoseApply::<P::Pose> {
+                    from: AnyRepr::Pose(PoseRepr::PoseXyzw),
+                    options,
+                    by: Some(by),
+                    directions: a.directions,
+                    frames,
+                };
+                go::<P, _>(&mut job, &a.common, s)
+            }
+        };
     }
     let Some(from) = a.from else {
         return fail(
             EXIT_BAD_INPUT,
-            "rot apply needs --from REPR (the rotation on each line) or --by REPR:NUMBERS",
+            "rot apply needs --from REPR (the rotation or pose on each line) or --by \
+             REPR:NUMBERS",
         );
     };
-    let mut job = Apply::<P::Rot, P::Real>::new(from, options, None);
-    job.frames = frames;
     let rotation = rotation_set("--columns", &a.columns, from);
     let s = settings(&a.common, vec![vectors, rotation], 0, &[], None);
-    go::<P, _>(&mut job, &a.common, s)
+    match from {
+        AnyRepr::Rot(from) => {
+            let mut job = Apply::<P::Rot, P::Real>::new(from, options, None);
+            job.frames = frames;
+            go::<P, _>(&mut job, &a.common, s)
+        }
+        AnyRepr::Pose(_) => {
+            let mut job = PoseApply::<P::Pose> {
+                from,
+                options,
+                by: None,
+                directions: a.directions,
+                frames,
+            };
+            go::<P, _>(&mut job, &a.common, s)
+        }
+    }
 }
 
 fn angle<P: Precision>(a: &AngleArgs) -> u8 {

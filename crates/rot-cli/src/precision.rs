@@ -85,6 +85,8 @@ pub trait Precision {
     type Real: Real;
     /// `rot_core::Rotation` or `rot_core::f64::Rotation`.
     type Rot: Copy;
+    /// `rot_core::RigidTransform` or `rot_core::f64::RigidTransform`.
+    type Pose: Copy;
 
     /// Normalises `[x, y, z, w]`.
     fn from_xyzw(q: [Self::Real; 4]) -> Result<Self::Rot, Error>;
@@ -151,6 +153,31 @@ pub trait Precision {
     /// Re-expresses each unit quaternion `[x, y, z, w]` in place (`Rotation::reexpress`:
     /// `C_w R C_bᵀ`, exact for an operator's `C R Cᵀ`).
     fn reexpress_block(a: Attitude, q: &mut [Self::Real]);
+
+    // Poses (`RigidTransform`: `p ↦ R p + t`), one at a time.
+
+    /// The pose that rotates by `r`, then translates by `t` (finite: the caller's to check).
+    fn pose(t: [Self::Real; 3], r: Self::Rot) -> Self::Pose;
+    /// The pose with rotation `r` and no translation.
+    fn pose_from_rotation(r: Self::Rot) -> Self::Pose;
+    /// The translation and the rotation.
+    fn pose_parts(p: Self::Pose) -> ([Self::Real; 3], Self::Rot);
+    /// From exponential coordinates `[φ, ρ]` (radians), as scipy's `from_exp_coords`.
+    fn pose_from_exp(c: [Self::Real; 6]) -> Result<Self::Pose, Error>;
+    /// The exponential coordinates `[φ, ρ]` (`|φ| ≤ π`), as scipy's `as_exp_coords`.
+    fn pose_to_exp(p: Self::Pose) -> [Self::Real; 6];
+    /// The 4x4 homogeneous matrix, row by row.
+    fn pose_rows4(p: Self::Pose) -> [[Self::Real; 4]; 4];
+    /// `a · b`: `b` applied first.
+    fn pose_mul(a: Self::Pose, b: Self::Pose) -> Self::Pose;
+    /// The inverse pose `(Rᵀ, −Rᵀ t)`.
+    fn pose_inverse(p: Self::Pose) -> Self::Pose;
+    /// `R v + t` (a point).
+    fn pose_point(p: Self::Pose, v: [Self::Real; 3]) -> [Self::Real; 3];
+    /// `R v` (a direction).
+    fn pose_direction(p: Self::Pose, v: [Self::Real; 3]) -> [Self::Real; 3];
+    /// `RigidTransform::reexpress`: `R′ = C_w R C_bᵀ`, `t′ = C_w t`.
+    fn pose_reexpress(p: Self::Pose, a: Attitude) -> Self::Pose;
 }
 
 /// Marker for the single-precision path (`--f32`).
@@ -163,6 +190,7 @@ macro_rules! impl_precision {
         impl Precision for $marker {
             type Real = $real;
             type Rot = Rot;
+            type Pose = Pose;
 
             #[inline]
             fn from_xyzw([x, y, z, w]: [$real; 4]) -> Result<Rot, Error> {
@@ -285,20 +313,64 @@ macro_rules! impl_precision {
                     v.copy_from_slice(&r.to_xyzw());
                 }
             }
+            #[inline]
+            fn pose(t: [$real; 3], r: Rot) -> Pose {
+                Pose::from_components_unchecked($vec3::from_array(t), r)
+            }
+            #[inline]
+            fn pose_from_rotation(r: Rot) -> Pose {
+                Pose::from_rotation(r)
+            }
+            #[inline]
+            fn pose_parts(p: Pose) -> ([$real; 3], Rot) {
+                (p.translation().to_array(), p.rotation())
+            }
+            #[inline]
+            fn pose_from_exp(c: [$real; 6]) -> Result<Pose, Error> {
+                Pose::from_exp_coords(c)
+            }
+            #[inline]
+            fn pose_to_exp(p: Pose) -> [$real; 6] {
+                p.to_exp_coords()
+            }
+            #[inline]
+            fn pose_rows4(p: Pose) -> [[$real; 4]; 4] {
+                p.to_rows4()
+            }
+            #[inline]
+            fn pose_mul(a: Pose, b: Pose) -> Pose {
+                a * b
+            }
+            #[inline]
+            fn pose_inverse(p: Pose) -> Pose {
+                p.inverse()
+            }
+            #[inline]
+            fn pose_point(p: Pose, v: [$real; 3]) -> [$real; 3] {
+                p.transform_point($vec3::from_array(v)).to_array()
+            }
+            #[inline]
+            fn pose_direction(p: Pose, v: [$real; 3]) -> [$real; 3] {
+                p.transform_direction($vec3::from_array(v)).to_array()
+            }
+            #[inline]
+            fn pose_reexpress(p: Pose, a: Attitude) -> Pose {
+                p.reexpress(a)
+            }
         }
     };
 }
 
 mod single {
     use super::*;
-    use rot_core::f32::{batch, Rotation as Rot};
+    use rot_core::f32::{batch, RigidTransform as Pose, Rotation as Rot};
     use rot_core::glam::{Mat3, Quat, Vec3};
     impl_precision!(F32, f32, Mat3, Vec3);
 }
 
 mod double {
     use super::*;
-    use rot_core::f64::{batch, Rotation as Rot};
+    use rot_core::f64::{batch, RigidTransform as Pose, Rotation as Rot};
     use rot_core::glam::{DMat3, DQuat as Quat, DVec3};
     impl_precision!(F64, f64, DMat3, DVec3);
 }

@@ -331,8 +331,8 @@ const BLOCK_ROWS: usize = 2048;
 /// Output numbers per block at most: fewer rows when one row gives many numbers (`slerp`
 /// with many `t`), so memory stays bounded.
 const BLOCK_VALUES: usize = 1 << 15;
-/// Numbers a row holds at most (`compose` of two matrices).
-pub const MAX_ARITY: usize = 18;
+/// Numbers a row holds at most (`compose` of two 4x4 matrices).
+pub const MAX_ARITY: usize = 32;
 /// Bytes of table lines held per block at most.
 const BLOCK_BYTES: usize = 1 << 20;
 
@@ -443,7 +443,7 @@ impl Reader<'_> {
         let skip = settings.skip_invalid;
         let mut reader = LineReader::new(input, MAX_LINE);
         let mut pending = spare();
-        // At most 18 numbers a row (two matrices).
+        // At most MAX_ARITY numbers a row (two 4x4 matrices).
         let mut vals = [F::default(); MAX_ARITY];
         assert!(
             arity <= MAX_ARITY,
