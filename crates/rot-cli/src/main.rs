@@ -537,11 +537,14 @@ enum By<R, T> {
     Pose(T),
 }
 
+/// `--by` in the precision `P`.
+type FixedBy<P> = By<<P as Precision>::Rot, <P as Precision>::Pose>;
+
 /// Parses `--by REPR:NUMBERS` into a rotation or a pose, and its representation.
 fn parse_by<P: Precision>(
     text: &str,
     options: Options,
-) -> Result<(By<P::Rot, P::Pose>, AnyRepr), String> {
+) -> Result<(FixedBy<P>, AnyRepr), String> {
     let form = || format!("--by \"{text}\": expected REPR:NUMBERS, such as euler:ZYX:30,0,0");
     if text.parse::<AnyRepr>().is_ok() {
         return Err(form());
