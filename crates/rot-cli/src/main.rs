@@ -139,13 +139,13 @@ impl RotationArgs {
 
 #[derive(Args)]
 struct ConvertArgs {
-    /// Representation of the input rotations.
+    /// Representation of the input rotations (or poses).
     #[arg(long, value_name = "REPR", value_parser = parse_any)]
     from: AnyRepr,
-    /// Representation of the output rotations.
+    /// Representation of the output rotations (or poses).
     #[arg(long, value_name = "REPR", value_parser = parse_any)]
     to: AnyRepr,
-    /// The rotation's columns.
+    /// The rotation's (or pose's) columns.
     #[arg(long, value_name = "COLUMNS")]
     columns: Option<String>,
     #[command(flatten)]
@@ -158,13 +158,13 @@ struct ConvertArgs {
 
 #[derive(Args)]
 struct InverseArgs {
-    /// Representation of the input rotations.
+    /// Representation of the input rotations (or poses).
     #[arg(long, value_name = "REPR", value_parser = parse_any)]
     from: AnyRepr,
     /// Representation of the output (default: --from).
     #[arg(long, value_name = "REPR", value_parser = parse_any)]
     to: Option<AnyRepr>,
-    /// The rotation's columns.
+    /// The rotation's (or pose's) columns.
     #[arg(long, value_name = "COLUMNS")]
     columns: Option<String>,
     #[command(flatten)]
@@ -186,20 +186,20 @@ enum Order {
 
 #[derive(Args)]
 struct ComposeArgs {
-    /// Representation of the first rotation.
+    /// Representation of the first rotation (or pose).
     #[arg(long, value_name = "REPR", value_parser = parse_any)]
     from: AnyRepr,
-    /// Representation of the second rotation (default: --from).
+    /// Representation of the second rotation or pose (default: --from).
     #[arg(long, value_name = "REPR", value_parser = parse_any)]
     from2: Option<AnyRepr>,
     /// Representation of the output (default: --from, or the pose representation read if
     /// one of the two is a pose).
     #[arg(long, value_name = "REPR", value_parser = parse_any)]
     to: Option<AnyRepr>,
-    /// The first rotation's columns.
+    /// The first rotation's (or pose's) columns.
     #[arg(long, value_name = "COLUMNS")]
     columns: Option<String>,
-    /// The second rotation's columns.
+    /// The second rotation's (or pose's) columns.
     #[arg(long, value_name = "COLUMNS", conflicts_with = "by")]
     columns2: Option<String>,
     /// A fixed rotation or pose instead of a second one on each line: REPR:NUMBERS, such as
@@ -541,10 +541,7 @@ enum By<R, T> {
 type FixedBy<P> = By<<P as Precision>::Rot, <P as Precision>::Pose>;
 
 /// Parses `--by REPR:NUMBERS` into a rotation or a pose, and its representation.
-fn parse_by<P: Precision>(
-    text: &str,
-    options: Options,
-) -> Result<(FixedBy<P>, AnyRepr), String> {
+fn parse_by<P: Precision>(text: &str, options: Options) -> Result<(FixedBy<P>, AnyRepr), String> {
     let form = || format!("--by \"{text}\": expected REPR:NUMBERS, such as euler:ZYX:30,0,0");
     if text.parse::<AnyRepr>().is_ok() {
         return Err(form());

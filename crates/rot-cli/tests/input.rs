@@ -201,7 +201,8 @@ fn unknown_representations_and_sequences_exit_2() {
         ("euler:ZZY", "consecutive axes must differ"),
         ("euler:ZyX", "mixed case"),
         ("euler:ZYXZ", "exactly three axis letters"),
-        ("matrix4", "unknown representation \"matrix4\""),
+        ("mat4", "unknown representation \"mat4\""),
+        ("mat4", "or pose-xyzw, pose-wxyz, matrix4, exp6 (poses)"),
     ] {
         let r = rot(
             &["convert", "--from", from, "--to", "quat-xyzw"],
