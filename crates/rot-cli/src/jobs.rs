@@ -734,6 +734,35 @@ fn psd_as_weighted_quats(mut m: [[f64; 4]; 4]) -> Vec<([f64; 4], f64)> {
     out
 }
 
+/// The weighted chordal L2 mean `[x, y, z, w]` of the unit quaternions whose weighted sum of
+/// outer products is `sum` (`Σ wᵢ qᵢqᵢᵀ`, `rot_core`'s `Rotation::weighted_mean` of the same
+/// sum), with the sign that agrees with `first` (the group's first quaternion).
+///
+/// # Errors
+/// A sum that overflowed, or weights that sum to zero.
+pub fn chordal_mean(sum: [[f64; 4]; 4], first: [f64; 4]) -> Result<[f64; 4], String> {
+    if !sum.iter().flatten().all(|x| x.is_finite()) {
+        return Err("the weights are too large: their sum overflows".into());
+    }
+    let parts = psd_as_weighted_quats(sum);
+    if parts.is_empty() {
+        return Err("the weights sum to zero: the mean is undefined".into());
+    }
+    let rs: Vec<rot_core::f64::Rotation> = parts
+        .iter()
+        .map(|(u, _)| rot_core::f64::Rotation::from_xyzw(u[0], u[1], u[2], u[3]))
+        .collect::<Result<_, _>>()
+        .map_err(|e| e.to_string())?;
+    let ws: Vec<f64> = parts.iter().map(|p| p.1).collect();
+    let m = rot_core::f64::Rotation::weighted_mean(&rs, &ws).map_err(|e| e.to_string())?;
+    let q = m.to_xyzw();
+    if q.iter().zip(&first).map(|(a, b)| a * b).sum::<f64>() < 0.0 {
+        Ok(q.map(|x| -x))
+    } else {
+        Ok(q)
+    }
+}
+
 impl<P: Precision> Job<P> for Mean<P::Real> {
     fn arity(&self) -> usize {
         self.from.arity() + usize::from(self.weighted)
@@ -816,24 +845,7 @@ impl<P: Precision> Job<P> for Mean<P::Real> {
         let sum = std::mem::replace(&mut self.sum, [[0.0; 4]; 4]);
         let first = self.first.take().unwrap_or([0.0, 0.0, 0.0, 1.0]);
         self.rows = 0;
-        if !sum.iter().flatten().all(|x| x.is_finite()) {
-            return Err("the weights are too large: their sum overflows".into());
-        }
-        let parts = psd_as_weighted_quats(sum);
-        if parts.is_empty() {
-            return Err("the weights sum to zero: the mean is undefined".into());
-        }
-        let rs: Vec<rot_core::f64::Rotation> = parts
-            .iter()
-            .map(|(u, _)| rot_core::f64::Rotation::from_xyzw(u[0], u[1], u[2], u[3]))
-            .collect::<Result<_, _>>()
-            .map_err(|e| e.to_string())?;
-        let ws: Vec<f64> = parts.iter().map(|p| p.1).collect();
-        let m = rot_core::f64::Rotation::weighted_mean(&rs, &ws).map_err(|e| e.to_string())?;
-        let mut q = m.to_xyzw();
-        if q.iter().zip(&first).map(|(a, b)| a * b).sum::<f64>() < 0.0 {
-            q = q.map(|x| -x);
-        }
+        let mut q = chordal_mean(sum, first)?;
         if let Some(a) = self.frames {
             // Re-expression is linear in the quaternion: the sign chosen above is kept.
             let r =

@@ -1,7 +1,8 @@
 //! The library behind the `rot` command-line converter: the line reader, number tokenizer and
 //! CSV field splitter ([`input`]), column lists and table layouts ([`table`]), the
 //! representations ([`repr`]), the two precisions ([`precision`]), the subcommands' work on
-//! blocks of rows ([`jobs`], and [`poses`] for rigid transforms), the streaming loop ([`run`]) and the writer ([`output`]).
+//! blocks of rows ([`jobs`]; [`poses`] for rigid transforms), the streaming loop ([`run`]) and
+//! the writer ([`output`]).
 //!
 //! The binary (`src/main.rs`) parses the arguments and calls [`run::run`]; the library exists
 //! so that the same pipeline can be driven from tests and fuzz targets (`fuzz/`) on in-memory

@@ -1,11 +1,12 @@
-//! `rot`: converts streams of rotations between representations, one rotation per line, or
-//! the rotation columns of a table (CSV, TSV, whitespace) with every other column kept.
+//! `rot`: converts streams of rotations (and poses) between representations, one per line,
+//! or the rotation's columns of a table (CSV, TSV, whitespace) with every other column kept.
 //!
 //! ```text
 //! echo 30,45,60 | rot convert --from euler:ZYX --to quat-wxyz --degrees
 //! rot convert --header --columns 'q[0]..q[3]' --from quat-wxyz --to ypr --degrees log.csv
 //! rot slerp --t 0,0.5,1 pairs.csv
 //! rot convert --from quat-wxyz --to quat-xyzw --from-frame NED/FRD --to-frame ENU/FLU px4.csv
+//! rot convert --header --columns x..qw --from pose-xyzw --to matrix4 poses.csv
 //! ```
 //!
 //! Exit status: 0 on success (also when `--skip-invalid` skipped lines), 2 on bad input or bad
@@ -24,7 +25,7 @@ use rot_cli::frames::{self, FrameSpec};
 use rot_cli::input::{self, Delim};
 use rot_cli::jobs::{self, Apply, Binary, BinaryOp, Mean, QuatOrder, Slerp, Unary, UnaryOp};
 use rot_cli::output::{Format, NumberStyle};
-use rot_cli::poses::{PoseApply, PoseCompose, PoseOp, PoseUnary};
+use rot_cli::poses::{PoseApply, PoseCompose, PoseMean, PoseOp, PoseUnary};
 use rot_cli::precision::{Precision, F32, F64};
 use rot_cli::repr::{self, AnyRepr, Options, PoseRepr, Repr, POSE_NAMES, REPR_NAMES};
 use rot_cli::run::{self, ColumnSet, Job, Settings, TableSettings, EXIT_BAD_INPUT, EXIT_IO};
@@ -102,8 +103,9 @@ enum Command {
     /// The angle between the two rotations on each line, in [0, pi] (or degrees)
     #[command(after_help = AFTER_HELP)]
     Angle(AngleArgs),
-    /// The weighted chordal mean of the rotations (scipy's Rotation.mean), of the whole
-    /// input or of each group of contiguous lines (--group-by); memory stays flat
+    /// The weighted chordal mean of the rotations (scipy's Rotation.mean), or of poses (the
+    /// rotations' and the mean translation, scipy's RigidTransform.mean), of the whole input
+    /// or of each group of contiguous lines (--group-by); memory stays flat
     #[command(after_help = AFTER_HELP)]
     Mean(MeanArgs),
     /// Interpolate between two quaternions on each line (spherical, the short way).
@@ -269,13 +271,13 @@ struct AngleArgs {
 
 #[derive(Args)]
 struct MeanArgs {
-    /// Representation of the input rotations.
-    #[arg(long, value_name = "REPR", value_parser = parse_rotation)]
-    from: Repr,
+    /// Representation of the input rotations (or poses).
+    #[arg(long, value_name = "REPR", value_parser = parse_any)]
+    from: AnyRepr,
     /// Representation of the mean (default: --from).
-    #[arg(long, value_name = "REPR", value_parser = parse_rotation)]
-    to: Option<Repr>,
-    /// The rotation's columns.
+    #[arg(long, value_name = "REPR", value_parser = parse_any)]
+    to: Option<AnyRepr>,
+    /// The rotation's (or pose's) columns.
     #[arg(long, value_name = "COLUMNS")]
     columns: Option<String>,
     /// The column holding each rotation's weight (>= 0).
@@ -385,7 +387,7 @@ fn parse_rotation(s: &str) -> Result<Repr, String> {
         AnyRepr::Rot(r) => Ok(r),
         AnyRepr::Pose(p) => Err(format!(
             "{p} is a pose; this command reads rotations: {REPR_NAMES} (convert, inverse, \
-             compose and apply read poses)"
+             compose, apply and mean read poses)"
         )),
     }
 }
@@ -864,8 +866,7 @@ fn mean<P: Precision>(a: &MeanArgs) -> u8 {
         Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
     };
     let to = a.to.unwrap_or(a.from);
-    let mut job = Mean::<P::Real>::new(a.from, to, a.rot.options(), a.weights.is_some());
-    job.frames = frames;
+    let (options, weighted) = (a.rot.options(), a.weights.is_some());
     let sets = vec![rotation_set("--columns", &a.columns, a.from)];
     let s = settings(
         &a.common,
@@ -874,6 +875,18 @@ fn mean<P: Precision>(a: &MeanArgs) -> u8 {
         &[("--weights", &a.weights)],
         a.group_by.as_deref(),
     );
+    if let (AnyRepr::Rot(from), AnyRepr::Rot(to)) = (a.from, to) {
+        let mut job = Mean::<P::Real>::new(from, to, options, weighted);
+        job.frames = frames;
+        return go::<P, _>(&mut job, &a.common, s);
+    }
+    let why = format!("the input is a pose ({})", a.from);
+    let to = match pose_output(to, &why) {
+        Ok(t) => t,
+        Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+    };
+    let mut job = PoseMean::<P::Real>::new(a.from, to, options, weighted);
+    job.frames = frames;
     go::<P, _>(&mut job, &a.common, s)
 }
 

@@ -1,5 +1,5 @@
 //! The subcommands' work on poses (rigid transforms, `p ↦ R p + t`): `convert`, `inverse`,
-//! `compose` and `apply` when a pose representation (`pose-xyzw`, `pose-wxyz`, `matrix4`,
+//! `compose`, `apply` and `mean` when a pose representation (`pose-xyzw`, `pose-wxyz`, `matrix4`,
 //! `exp6`) is read or written.
 //!
 //! A rotation read where a pose is expected is the pose with that rotation and no
@@ -10,7 +10,7 @@
 //!
 //! With `--from-frame`/`--to-frame` poses are re-expressed as rotations are (see
 //! [`crate::jobs`]): the pose read (`convert`, `inverse` before inverting) or the product
-//! (`compose`), by `R′ = C_w R C_bᵀ`, `t′ = C_w t`; `apply` writes the point (or direction)
+//! (`compose`) or the mean (`mean`), by `R′ = C_w R C_bᵀ`, `t′ = C_w t`; `apply` writes the point (or direction)
 //! in the target world axes, `C_w (R p + t)`.
 
 use rot_core::Attitude;
@@ -275,5 +275,145 @@ impl<P: Precision> Job<P> for PoseApply<P::Pose> {
                 });
             }
         }
+    }
+}
+
+/// `rot mean` of poses: the weighted chordal L2 mean of the rotations and the weighted mean
+/// of the translations (scipy's `RigidTransform.mean`), of a stream or of each group of
+/// contiguous lines, in flat memory (`Σ wᵢ qᵢqᵢᵀ`, `Σ wᵢ tᵢ` and `Σ wᵢ`, in f64). A row holds
+/// the pose's numbers, then (with weights) its weight.
+pub struct PoseMean<F> {
+    /// Input representation.
+    pub from: AnyRepr,
+    /// Output representation.
+    pub to: PoseRepr,
+    /// `--degrees`, `--orthonormalize`.
+    pub options: Options,
+    /// Rows carry a weight after the pose.
+    pub weighted: bool,
+    /// `--from-frame`/`--to-frame`: each mean re-expressed (the mean commutes with
+    /// re-expression: a rotation on each side of the rotations, one rotation of the
+    /// translations).
+    pub frames: Option<Attitude>,
+    sum: [[f64; 4]; 4],
+    tsum: [f64; 3],
+    wsum: f64,
+    first: Option<[f64; 4]>,
+    out: Vec<F>,
+}
+
+impl<F> PoseMean<F> {
+    /// The job for poses in `from`, mean in `to`.
+    pub fn new(from: AnyRepr, to: PoseRepr, options: Options, weighted: bool) -> Self {
+        PoseMean {
+            from,
+            to,
+            options,
+            weighted,
+            frames: None,
+            sum: [[0.0; 4]; 4],
+            tsum: [0.0; 3],
+            wsum: 0.0,
+            first: None,
+            out: Vec::new(),
+        }
+    }
+}
+
+impl<P: Precision> Job<P> for PoseMean<P::Real> {
+    fn arity(&self) -> usize {
+        self.from.arity() + usize::from(self.weighted)
+    }
+
+    fn describe(&self) -> String {
+        format!(
+            "{} numbers ({}: {}{})",
+            <Self as Job<P>>::arity(self),
+            self.from,
+            self.from.fields(),
+            if self.weighted { ", then a weight" } else { "" }
+        )
+    }
+
+    /// A converted row: the quaternion `[x, y, z, w]`, the translation, the weight.
+    fn output_shape(&self) -> (usize, usize) {
+        (1, 8)
+    }
+
+    fn output_names(&self) -> Vec<String> {
+        self.to.names()
+    }
+
+    fn reduces(&self) -> bool {
+        true
+    }
+
+    fn convert(&mut self, input: &[P::Real], block: &mut Block<P::Real>) {
+        let k = self.from.arity();
+        let w = usize::from(self.weighted);
+        for (row, v) in input.chunks_exact(k + w).enumerate() {
+            let p = match repr::decode_pose::<P>(self.from, &v[..k], self.options) {
+                Ok(p) => p,
+                Err(e) => {
+                    block.faults.push(fault(row, 0, e));
+                    continue;
+                }
+            };
+            let weight = if self.weighted {
+                v[k]
+            } else {
+                P::Real::from_f64(1.0)
+            };
+            if weight < P::Real::from_f64(0.0) {
+                block.faults.push(Fault {
+                    row,
+                    field: k,
+                    message: "weight is negative".into(),
+                });
+                continue;
+            }
+            let (t, r) = P::pose_parts(p);
+            let d = &mut block.values[8 * row..8 * row + 8];
+            d[..4].copy_from_slice(&P::to_xyzw(r));
+            d[4..7].copy_from_slice(&t);
+            d[7] = weight;
+        }
+    }
+
+    fn fold(&mut self, row: &[P::Real]) {
+        let q: [f64; 4] = std::array::from_fn(|i| row[i].to_f64());
+        let w = row[7].to_f64();
+        for i in 0..4 {
+            for j in 0..4 {
+                self.sum[i][j] += w * q[i] * q[j];
+            }
+        }
+        for i in 0..3 {
+            self.tsum[i] += w * row[4 + i].to_f64();
+        }
+        self.wsum += w;
+        self.first.get_or_insert(q);
+    }
+
+    fn emit(&mut self) -> Result<(&[P::Real], bool), String> {
+        let sum = std::mem::replace(&mut self.sum, [[0.0; 4]; 4]);
+        let tsum = std::mem::replace(&mut self.tsum, [0.0; 3]);
+        let wsum = std::mem::replace(&mut self.wsum, 0.0);
+        let first = self.first.take().unwrap_or([0.0, 0.0, 0.0, 1.0]);
+        let q = crate::jobs::chordal_mean(sum, first)?;
+        if !(tsum.iter().all(|x| x.is_finite()) && wsum.is_finite()) {
+            return Err("the weighted translations are too large: their sum overflows".into());
+        }
+        let t = tsum.map(|x| P::Real::from_f64(x / wsum));
+        let r = P::from_unit_xyzw(q.map(P::Real::from_f64));
+        let mut p = P::pose(t, r);
+        if let Some(a) = self.frames {
+            p = P::pose_reexpress(p, a);
+        }
+        self.out.resize(self.to.arity(), P::Real::from_f64(0.0));
+        if !repr::encode_pose::<P>(self.to, p, self.options, &mut self.out) {
+            return Err(OVERFLOW.into());
+        }
+        Ok((&self.out, false))
     }
 }

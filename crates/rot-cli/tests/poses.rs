@@ -383,13 +383,13 @@ fn a_rotation_is_a_pose_without_translation_and_a_pose_is_not_a_rotation() {
         );
         assert!(err.contains("pose-xyzw, pose-wxyz, matrix4, exp6"), "{err}");
     }
-    for cmd in ["angle --from pose-xyzw", "mean --from exp6"] {
-        let (_, err) = fails(&argv(cmd), "");
-        assert!(
-            err.contains("is a pose; this command reads rotations"),
-            "{err}"
-        );
-    }
+    let (_, err) = fails(&argv("mean --from exp6 --to ypr"), "");
+    assert!(err.contains("the translation would be lost"), "{err}");
+    let (_, err) = fails(&argv("angle --from pose-xyzw"), "");
+    assert!(
+        err.contains("is a pose; this command reads rotations"),
+        "{err}"
+    );
     let (_, err) = fails(&argv("convert --from pose --to matrix4"), "");
     assert!(err.contains("pose-xyzw (x, y, z, qx, qy, qz, qw"), "{err}");
 }
@@ -619,5 +619,63 @@ fn tables_formats_precision_and_threads_work_for_poses() {
         a,
         first.repeat(100),
         "a row's result does not depend on its block"
+    );
+}
+
+#[test]
+fn weighted_mean_of_poses_per_group_agrees_with_scipy() {
+    let file = data_path("pose-mean.csv");
+    let args = "mean --header --columns x..qw --weights weight --group-by group --from pose-xyzw";
+    let mut a = argv(args);
+    a.push(file.to_str().unwrap());
+    let out = rot_ok(&a, "");
+    let mut lines = out.lines();
+    assert_eq!(lines.next().unwrap(), "group,x,y,z,qx,qy,qz,qw");
+    let (names, got): (Vec<&str>, Vec<Vec<f64>>) = lines
+        .map(|l| {
+            let (g, rest) = l.split_once(',').unwrap();
+            (g, rest.split(',').map(|x| x.parse().unwrap()).collect())
+        })
+        .unzip();
+    assert_eq!(names, ["near", "wide", "far", "one"]);
+    let (r, t) = worst2(&got, &read_csv("pose-mean.expected.csv"), pose_err);
+    eprintln!("mean of poses: rotation {r:e}, translation (relative) {t:e}");
+    assert!(r <= 6.7e-16 && t <= 2.3e-16, "{r:e} {t:e}"); // measured 5.0e-16, 1.5e-16
+                                                          // Re-expressed: the mean of the re-expressed poses is the re-expressed mean.
+    let frames = "--from-frame NED/FRD --to-frame ENU/FLU";
+    let framed_args = format!("{args} {frames}");
+    let mut a = argv(&framed_args);
+    a.push(file.to_str().unwrap());
+    let framed = rot_ok(&a, "");
+    let each = rot_ok(
+        &argv(&format!(
+            "convert --header --columns x..qw --from pose-xyzw --to pose-xyzw {frames}"
+        )),
+        &data("pose-mean.csv"),
+    );
+    let of_each = rot_ok(&argv(args), &each);
+    let rows = |t: &str| -> Vec<Vec<f64>> {
+        t.lines()
+            .skip(1)
+            .map(|l| l.split(',').skip(1).map(|x| x.parse().unwrap()).collect())
+            .collect()
+    };
+    let (r, t) = worst2(&rows(&framed), &rows(&of_each), pose_err);
+    eprintln!("mean of poses, re-expressed: rotation {r:e}, translation (relative) {t:e}");
+    // The translations' sums are the same numbers permuted and negated: exact.
+    assert!(r <= 3.4e-16 && t == 0.0, "{r:e} {t:e}"); // measured 2.2e-16
+                                                      // Weights that sum to zero, a negative weight.
+    let (_, err) = fails(
+        &argv("mean --columns 1-7 --weights 8 --from pose-xyzw"),
+        "1,2,3,0,0,0,1,0\n",
+    );
+    assert!(err.contains("the weights sum to zero"), "{err}");
+    let (_, err) = fails(
+        &argv("mean --columns 1-7 --weights 8 --from pose-xyzw"),
+        "1,2,3,0,0,0,1,1\n1,2,3,0,0,0,1,-1\n",
+    );
+    assert!(
+        err.contains("line 2, column 15: weight is negative"),
+        "{err}"
     );
 }

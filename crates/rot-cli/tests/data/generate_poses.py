@@ -22,6 +22,10 @@ shortest text that reads back as the same double. The files:
 - `mocap.inverse.csv`: scipy's inverse (`pose-xyzw`) of each pose of `mocap.csv` (position
   `"Hand, L:X"`..`"Hand, L:Z"`, quaternion `"Hand, L:qx"`..`"Hand, L:qw"`).
 
+- `pose-mean.csv`: a table of groups of poses (`group`, `pose-xyzw` with quaternions of either
+  sign, `weight`), and `pose-mean.expected.csv`: scipy's weighted `RigidTransform.mean` of each
+  group (`pose-xyzw`).
+
 The generator checks that scipy maps each `matrix4` and `exp6` row back to its pose to 1e-12,
 so the columns are references for both directions.
 """
@@ -153,6 +157,30 @@ def exports():
     write("mocap.inverse.csv", ["x", "y", "z", "qx", "qy", "qz", "qw"], out)
 
 
+def means():
+    lines = ["group,x,y,z,qx,qy,qz,qw,weight"]
+    out = []
+    spreads = {"near": 0.2, "wide": 1.5, "far": 10.0, "one": 0.0}
+    for name, spread in spreads.items():
+        n = 1 if name == "one" else 9
+        centre = R.random(rng=RNG)
+        rs = centre * R.from_rotvec(RNG.normal(size=(n, 3)) * min(spread, 0.8))
+        ts = RNG.normal(size=(n, 3)) * spread + RNG.normal(size=3) * 5.0
+        ws = RNG.uniform(0.0, 2.0, size=n)
+        if n > 2:
+            ws[1] = 0.0
+        qs = rs.as_quat()
+        qs[::2] *= -1.0  # either sign: the same rotations
+        for t, q, w in zip(ts, qs, ws):
+            lines.append(f"{name}," + ",".join(fmt(x) for x in list(t) + list(q) + [w]))
+        mean = T.from_components(ts, R.from_quat(qs)).mean(weights=ws)
+        out.append(pose_xyzw(mean))
+    with open(os.path.join(HERE, "pose-mean.csv"), "w", newline="\n") as f:
+        f.write("\n".join(lines) + "\n")
+    write("pose-mean.expected.csv", ["x", "y", "z", "qx", "qy", "qz", "qw"], out)
+
+
 if __name__ == "__main__":
     main()
     exports()
+    means()
