@@ -1,25 +1,29 @@
 //! Target `cli`: the `rot` CLI's streaming pipeline (`rot_cli::run::run`: line reader,
-//! tokenizer, `convert` and `slerp` jobs, output and messages) on in-memory input.
+//! tokenizer, `convert` of rotations and of poses and `slerp` jobs, output and messages) on
+//! in-memory input.
 //!
 //! Input: a flags byte (bit 0 `--f32`, 1 `--skip-invalid`, 2 `--header`, 3 `--degrees`,
 //! 4 `--orthonormalize`, 5 the `slerp` job instead of `convert`, 6 `--quat-order wxyz`, 7 a
 //! table: `--columns` by index after `conv / 24 % 3` pass-through columns, the delimiter
-//! detected), the `--from` and `--to` representations (`b % 8`: quat-xyzw, quat-wxyz, matrix,
-//! matrix-colmajor, rotvec, axis-angle, euler, ypr), the Euler convention
+//! detected), the `--from` and `--to` representations (`b % 12`: quat-xyzw, quat-wxyz, matrix,
+//! matrix-colmajor, rotvec, axis-angle, euler, ypr, pose-xyzw, pose-wxyz, matrix4, exp6; a
+//! pose on either side runs the pose job, writing a pose: pose-xyzw in place of a rotation),
+//! the Euler convention
 //! (`Convention::ALL[b % 24]`), the number of slerp parameters (`b % 3 + 1`; `b / 3` odd: read
 //! on a second thread) and three bytes for them (`b / 255`), then the input text.
 //!
 //! Asserted: exit status 0 or 2; stdout is rows of finite numbers, as many as the output
-//! holds (unit quaternions for quaternion output; tables: any bytes, their fields passed
-//! through); stderr is UTF-8 made of `error: line L,
+//! holds (unit quaternions for quaternion and pose output, a matrix4's last row exactly
+//! `0 0 0 1`; tables: any bytes, their fields passed through); stderr is UTF-8 made of `error: line L,
 //! column C: …` (last, with L and C inside the input) and warnings; every valid row before the
 //! fault is written (the input cut before line L converts to the same stdout, exit 0); under
 //! `--skip-invalid` exit 0 and the count is right; a missing final newline, and CRLF line ends
 //! instead of LF, change nothing.
 
 use rot_cli::jobs::{Convert, QuatOrder, Slerp};
+use rot_cli::poses::{PoseOp, PoseUnary};
 use rot_cli::precision::{Precision, F32, F64};
-use rot_cli::repr::{Options, Repr};
+use rot_cli::repr::{AnyRepr, Options, PoseRepr, Repr};
 use rot_cli::run::{self, ColumnSet, Settings, TableSettings};
 use rot_cli::table::ColumnSpec;
 use rot_core::Convention;
@@ -33,8 +37,8 @@ struct Config {
     options: Options,
     slerp: bool,
     order: QuatOrder,
-    from: Repr,
-    to: Repr,
+    from: AnyRepr,
+    to: AnyRepr,
     ts: [u8; 3],
     nts: usize,
     /// Tables: the pass-through columns before the rotation's.
@@ -51,16 +55,20 @@ struct Run {
     err: String,
 }
 
-fn repr(b: u8, c: Convention) -> Repr {
-    match b % 8 {
-        0 => Repr::QuatXyzw,
-        1 => Repr::QuatWxyz,
-        2 => Repr::Matrix,
-        3 => Repr::MatrixColMajor,
-        4 => Repr::Rotvec,
-        5 => Repr::AxisAngle,
-        6 => Repr::Euler(c),
-        _ => Repr::Euler(Convention::YAW_PITCH_ROLL),
+fn repr(b: u8, c: Convention) -> AnyRepr {
+    match b % 12 {
+        0 => Repr::QuatXyzw.into(),
+        1 => Repr::QuatWxyz.into(),
+        2 => Repr::Matrix.into(),
+        3 => Repr::MatrixColMajor.into(),
+        4 => Repr::Rotvec.into(),
+        5 => Repr::AxisAngle.into(),
+        6 => Repr::Euler(c).into(),
+        7 => Repr::Euler(Convention::YAW_PITCH_ROLL).into(),
+        8 => PoseRepr::PoseXyzw.into(),
+        9 => PoseRepr::PoseWxyz.into(),
+        10 => PoseRepr::Matrix4.into(),
+        _ => PoseRepr::Exp6.into(),
     }
 }
 
@@ -97,11 +105,20 @@ fn exec_in<P: Precision>(cfg: &Config, input: &[u8]) -> Run {
             frames: None,
         };
         run::run::<P, _, _, _, _>(&mut job, input, &mut out, &mut err, &settings)
-    } else {
+    } else if let (AnyRepr::Rot(from), AnyRepr::Rot(to)) = (cfg.from, cfg.to) {
         let mut job = Convert {
-            from: cfg.from,
-            to: cfg.to,
+            from,
+            to,
             options: cfg.options,
+        };
+        run::run::<P, _, _, _, _>(&mut job, input, &mut out, &mut err, &settings)
+    } else {
+        let mut job = PoseUnary::<P::Pose> {
+            from: cfg.from,
+            to: cfg.to.pose().unwrap_or(PoseRepr::PoseXyzw),
+            options: cfg.options,
+            op: PoseOp::Nothing,
+            frames: None,
         };
         run::run::<P, _, _, _, _>(&mut job, input, &mut out, &mut err, &settings)
     };
@@ -142,7 +159,13 @@ fn check_output(cfg: &Config, input: &[u8], r: &Run) {
     let out = std::str::from_utf8(&r.out).expect("stdout is UTF-8");
     let header = cfg.header && !out.is_empty();
     let width = if cfg.slerp { 4 } else { cfg.to.arity() };
-    let quat_out = cfg.slerp || matches!(cfg.to, Repr::QuatXyzw | Repr::QuatWxyz);
+    let quat_out = cfg.slerp || matches!(cfg.to, AnyRepr::Rot(Repr::QuatXyzw | Repr::QuatWxyz));
+    let pose_quat = !cfg.slerp
+        && matches!(
+            cfg.to,
+            AnyRepr::Pose(PoseRepr::PoseXyzw | PoseRepr::PoseWxyz)
+        );
+    let matrix4 = !cfg.slerp && cfg.to == AnyRepr::Pose(PoseRepr::Matrix4);
     let tol = if cfg.f32 { crate::TOL32 } else { crate::TOL64 };
     for row in out.lines().skip(usize::from(header)) {
         let v: Vec<f64> = row
@@ -161,6 +184,17 @@ fn check_output(cfg: &Config, input: &[u8], r: &Run) {
                 tol.unit,
                 row
             );
+        }
+        if pose_quat {
+            crate::within!(
+                "cli/pose quaternion output unit",
+                crate::unit_err(&v[3..]),
+                tol.unit,
+                row
+            );
+        }
+        if matrix4 {
+            assert_eq!(v[12..], [0.0, 0.0, 0.0, 1.0], "{row:?}");
         }
     }
     check_messages(cfg, &lines, r);
@@ -238,7 +272,11 @@ pub fn run(data: &[u8]) {
             QuatOrder::Xyzw
         },
         from: repr(from, c),
-        to: repr(to, c),
+        // A pose is written as a pose.
+        to: match (repr(from, c), repr(to, c)) {
+            (AnyRepr::Pose(_), AnyRepr::Rot(_)) => PoseRepr::PoseXyzw.into(),
+            (_, to) => to,
+        },
         ts,
         nts: usize::from(nts) % 3 + 1,
         table: (flags & 128 != 0).then_some(usize::from(conv / 24) % 3),

@@ -326,8 +326,9 @@ struct FrameArgs {
     #[arg(long, value_name = "FRAME", value_parser = parse_frame, requires = "to_frame")]
     from_frame: Option<FrameSpec>,
     /// The frames of the output, as --from-frame (a pair for a pair, one frame for one):
-    /// C_w R C_bᵀ for attitudes, C R Cᵀ for one frame; `apply` writes the rotated vector in
-    /// the target's world axes.
+    /// C_w R C_bᵀ for attitudes, C R Cᵀ for one frame (a pose's translation as a position:
+    /// C_w t); `apply` writes the rotated vector (or transformed point) in the target's world
+    /// axes.
     #[arg(long, value_name = "FRAME", value_parser = parse_frame, requires = "from_frame")]
     to_frame: Option<FrameSpec>,
 }

@@ -122,6 +122,28 @@ fn compose_inverse_and_apply_agree_with_scipy() {
     eprintln!("compose: rotation {r:e}, translation (relative) {t:e}");
     assert!(r <= 5.6e-16 && t <= 5.6e-16, "{r:e} {t:e}"); // measured 4.4e-16, 4.2e-16
 
+    // The same products from 4x4 matrices (32 numbers a line).
+    let ma = run_rows(
+        "convert --from pose-xyzw --to matrix4",
+        &lines_of(&rows, 0..7),
+    );
+    let mb = run_rows(
+        "convert --from pose-xyzw --to matrix4",
+        &lines_of(&rows, 7..14),
+    );
+    let both: Vec<Vec<f64>> = ma
+        .iter()
+        .zip(&mb)
+        .map(|(a, b)| [&a[..], b].concat())
+        .collect();
+    let ab4 = run_rows(
+        "compose --from matrix4 --to pose-xyzw",
+        &lines_of(&both, 0..32),
+    );
+    let (r, t) = worst2(&ab4, &cols(&rows, 17..24), pose_err);
+    eprintln!("compose of matrix4: rotation {r:e}, translation (relative) {t:e}");
+    assert!(r <= 5.6e-16 && t <= 1e-15, "{r:e} {t:e}"); // measured 4.4e-16, 8.5e-16
+
     let inv = run_rows("inverse --from pose-xyzw", &lines_of(&rows, 0..7));
     let (r, t) = worst2(&inv, &cols(&rows, 24..31), pose_err);
     eprintln!("inverse: rotation {r:e}, translation (relative) {t:e}");
@@ -538,6 +560,23 @@ fn bad_pose_lines_are_located_with_their_column() {
         let (_, err) = fails(&argv(cmd), input);
         assert!(err.starts_with(&format!("error: {want}")), "{cmd}: {err}");
     }
+    // --orthonormalize takes the nearest rotation for matrix4's block too (not its last row).
+    let m = "1,1e-4,0,5, 0,1,0,0, 0,0,1,0, 0,0,0,1\n";
+    let (_, err) = fails(&argv("convert --from matrix4 --to pose-xyzw"), m);
+    assert!(err.contains("matrix is not orthonormal"), "{err}");
+    let out = rot_ok(
+        &argv("convert --from matrix4 --to pose-xyzw --orthonormalize --precision 6"),
+        m,
+    );
+    assert_eq!(out, "5,0,0,0,0,-2.5e-5,1\n");
+    let (_, err) = fails(
+        &argv("convert --from matrix4 --to pose-xyzw --orthonormalize"),
+        "1,0,0,5, 0,1,0,0, 0,0,1,0, 0,0,1e-3,1\n",
+    );
+    assert!(
+        err.contains("column 32: the last row of a matrix4"),
+        "{err}"
+    );
     // The rows before a bad one are written; --skip-invalid goes on.
     let input = "1,2,3,0,0,0,1\n1,2,3,0,0,0,0\n4,5,6,0,0,0,1\n";
     let (out, _) = fails(&argv("convert --from pose-xyzw --to pose-wxyz"), input);
