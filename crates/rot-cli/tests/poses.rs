@@ -205,6 +205,12 @@ fn pose_wxyz_is_the_same_pose_scalar_first_and_headers_name_the_columns() {
         "1,2,3,0.8,0,0,0.6\n",
     );
     assert_eq!(back, "1.0,2.0,3.0,0.0,0.0,0.6,0.8\n");
+    // Normalised on input, as quat-xyzw is (RigidTransform::from_pose_xyzw's rule).
+    let unit = rot_ok(
+        &argv("convert --from pose-xyzw --to pose-xyzw"),
+        "1,2,3,0,0,3,4\n",
+    );
+    assert_eq!(unit, "1.0,2.0,3.0,0.0,0.0,0.6,0.8\n");
     // Written with qw >= 0, as quaternions are.
     let neg = rot_ok(
         &argv("convert --from pose-xyzw --to pose-xyzw"),
