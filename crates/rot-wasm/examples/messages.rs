@@ -29,6 +29,8 @@ fn main() {
         Failure::Core(Error::OutOfRange { what: DETAIL }),
         Failure::OutOfMemory { bytes: A },
         Failure::Core(Error::InvalidAxes { reason: DETAIL }),
+        Failure::Core(Error::NotHomogeneous { deviation: FLOAT }),
+        Failure::Core(Error::NotUnitScale { deviation: FLOAT }),
     ];
     let mut out = String::from("{\n");
     for (i, f) in all.iter().enumerate() {

@@ -114,7 +114,8 @@ pub fn error_message() -> String {
 
 /// The kind of the last refusal, the key of the message templates: 1 `NonFinite`, 2
 /// `ZeroNorm`, 3 `NotOrthonormal`, 4 `Reflection`, 5 `Singular`, 6 `NotRotationMat4`, 7
-/// `InvalidSequence`, 8 `LengthMismatch`, 9 `OutOfRange`, 10 out of memory, 12 `InvalidAxes`; 0
+/// `InvalidSequence`, 8 `LengthMismatch`, 9 `OutOfRange`, 10 out of memory, 12 `InvalidAxes`, 13
+/// `NotHomogeneous`, 14 `NotUnitScale`; 0
 /// for no error, 11 for an error kind this crate does not know yet.
 #[wasm_bindgen]
 #[must_use]
@@ -122,7 +123,8 @@ pub fn error_kind() -> u32 {
     LAST.with(|l| l.get().map_or(0, |f| kind_of(f.why).0))
 }
 
-/// Number `i` (0 or 1) of the last refusal: the deviation of a non-orthonormal matrix, the
+/// Number `i` (0 or 1) of the last refusal: the deviation of a non-orthonormal matrix (of a
+/// 4x4 matrix's last row, of a scale), the
 /// expected and found lengths of a mismatch, the bytes that could not be allocated.
 #[wasm_bindgen]
 #[must_use]
@@ -162,6 +164,8 @@ pub fn kind_of(f: Failure) -> (u32, [f64; 2]) {
             Error::LengthMismatch { expected, found } => (8, [expected as f64, found as f64]),
             Error::OutOfRange { .. } => (9, [0.0; 2]),
             Error::InvalidAxes { .. } => (12, [0.0; 2]),
+            Error::NotHomogeneous { deviation } => (13, [deviation, 0.0]),
+            Error::NotUnitScale { deviation } => (14, [deviation, 0.0]),
             _ => (11, [0.0; 2]),
         },
         Failure::OutOfMemory { bytes } => (10, [bytes as f64, 0.0]),

@@ -32,7 +32,7 @@ fn direction_code(d: Direction) -> u32 {
 
 /// The frame of a code of [`parse_axes`], or an `OutOfRange` refusal (a code JS did not get
 /// from `parse_axes`), or `InvalidAxes` (two axes on one line).
-fn axes(code: u32) -> Result<Axes, Fail> {
+pub(crate) fn axes(code: u32) -> Result<Axes, Fail> {
     let d = |k: u32| DIRECTIONS.get(((code / k) % 6) as usize).copied();
     match (code < 216, d(36), d(6), d(1)) {
         (true, Some(x), Some(y), Some(z)) => Ok(Axes::new(x, y, z)?),

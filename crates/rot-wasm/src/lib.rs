@@ -43,6 +43,7 @@
 //! | `operations.rs` | `mul`, `inverse`, `apply`, `magnitude`, `angle_to`, `pow`, `swing_twist` |
 //! | `frames.rs` | named frames by code ([`parse_axes`]) and [`reexpress`] |
 //! | `interpolation.rs` | slerp, nlerp, rotate-towards, squad, the chordal mean |
+//! | `rigid.rs` | rigid transforms (poses): matrices, components, poses, glTF, dual quaternions, exponential coordinates, composition, ScLERP, means, frames; the kernel of `apply_transforms` |
 //! | `spline.rs` | [`RawSpline`], the keys of a JS `RotationSpline` |
 //! | `spherical.rs` | spherical coordinates |
 //! | `batch/` | the batch exports: one table entry each (`mod.rs`), the run they share (`run.rs`), the input checks (`checks.rs`), both precisions from one source (`precision.rs`) |
@@ -58,6 +59,7 @@ mod error;
 mod frames;
 mod interpolation;
 mod operations;
+mod rigid;
 mod scratch;
 mod spherical;
 mod spline;
@@ -67,8 +69,8 @@ mod wasm_array;
 use wasm_bindgen::prelude::*;
 
 pub use batch::{
-    matrices_to_quats, mul_quats, quats_from_euler, quats_to_euler, quats_to_matrices,
-    rotate_vectors, slerp_quats, BLOCK,
+    apply_transforms, matrices_to_quats, mul_quats, quats_from_euler, quats_to_euler,
+    quats_to_matrices, rotate_vectors, slerp_quats, BLOCK,
 };
 pub use buffers::{
     buffer_f32, buffer_f64, read_buffer_f32, read_buffer_f64, write_buffer_f32, write_buffer_f64,
@@ -84,6 +86,12 @@ pub use error::{
 pub use frames::{parse_axes, reexpress};
 pub use interpolation::{interpolate, mean, squad, squad_intermediate};
 pub use operations::{angle_to, apply, inverse, magnitude, mul, pow, swing_twist};
+pub use rigid::{
+    rigid_apply, rigid_approx_eq, rigid_as_dual_quat, rigid_as_exp_coords, rigid_as_matrix,
+    rigid_from_components, rigid_from_dual_quat, rigid_from_exp_coords, rigid_from_gltf,
+    rigid_from_matrix, rigid_from_pose, rigid_interpolate, rigid_inverse, rigid_mean, rigid_mul,
+    rigid_pow, rigid_reexpress,
+};
 pub use scratch::{
     scratch, scratch_in_ptr, scratch_ptr, set_scratch_input, SCRATCH_IN, SCRATCH_OUT,
 };

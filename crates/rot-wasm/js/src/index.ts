@@ -46,6 +46,18 @@ export type { FrameName, Reexpression, ReexpressOptions } from './frames.js';
 export type { SwingTwist } from './rotation.js';
 export { Rotation } from './rotation.js';
 export { RotationSpline } from './spline.js';
+export type {
+  Pose,
+  ExpCoords,
+  DualQuat,
+  Matrix4Options,
+  ApplyOptions,
+  ApplyTransformsOptions,
+  RigidComponents,
+  GltfTrs,
+  GltfNode,
+} from './rigid.js';
+export { RigidTransform, applyTransforms } from './rigid.js';
 export type { SphericalSingularity, Spherical, SphericalResult } from './spherical.js';
 export { sphericalToCartesian, sphericalFromCartesian } from './spherical.js';
 export type { BatchEulerOptions, BatchMatrixOptions } from './batch.js';

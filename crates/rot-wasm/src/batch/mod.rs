@@ -24,6 +24,7 @@ pub use self::run::BLOCK;
 use self::run::{run, Block, Input, Operation, Output, Shape};
 use crate::convention::convention;
 use crate::error::Fail;
+use crate::rigid::Apply;
 
 /// Declares batch exports, one entry each:
 ///
@@ -166,6 +167,17 @@ batch_exports! {
                 && R::fused_slerp(b.ins[0], b.ins[1], t, b.out)?)
         },
         kernel: |op, b| slerp_normalized(b, R::from_f64(op.t)),
+    }
+
+    /// Rigid transforms (slot 0, `nt` = 1 or `n` ROS poses `[x, y, z, qx, qy, qz, qw]`, or
+    /// `[x, y, z, qw, qx, qy, qz]` if scalar-first, checked as `from_pose_xyzw`) applied to
+    /// points, or with `directions` to directions (slot 1, `np` = 1 or `n`, finite), by each
+    /// transform or with `inverse` its inverse → slot 3 (`3n`). Per element (no batch kernel
+    /// of poses yet).
+    apply_transforms(n, nt: usize, np: usize, inverse: bool, directions: bool) {
+        shape: [Input::unchecked(7, nt), Input::finite(3, np)] => Output::Numbers(3),
+        op: { mode: Apply = Apply::new(inverse, directions) },
+        kernel: |op, b| R::apply_poses(b.ins[0], b.ins[1], b.n, b.out, b.scalar_first, op.mode),
     }
 }
 

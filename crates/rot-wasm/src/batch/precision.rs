@@ -8,6 +8,8 @@ use std::thread::LocalKey;
 use rot_core::{Convention, Error};
 
 use crate::buffers::{Buffers, BUF32, BUF64};
+use crate::error::Fail;
+use crate::rigid::Apply;
 
 /// A precision of the batch functions (`f32` for a JS `Float32Array`, `f64` for a
 /// `Float64Array`): its batch buffers and rot-core's kernels for it, over flat slices (4
@@ -71,6 +73,16 @@ pub(crate) trait Precision: Copy + Default + 'static {
     /// `Rotation::from_matrix` of one matrix (9 numbers, row-major unless `column_major`):
     /// its quaternion `[x, y, z, w]`.
     fn quat_from_matrix(m: [Self; 9], column_major: bool) -> Result<[Self; 4], Error>;
+    /// Rigid transforms (ROS poses, 7 numbers each, one or `n`) applied to `n` vectors (3
+    /// numbers each, one or `n`), per element: `rigid.rs`'s `apply_poses`.
+    fn apply_poses(
+        poses: &[Self],
+        points: &[Self],
+        n: usize,
+        out: &mut [Self],
+        scalar_first: bool,
+        mode: Apply,
+    ) -> Result<(), Fail>;
 }
 
 macro_rules! precision {
@@ -188,6 +200,17 @@ macro_rules! precision {
                     let m = rot_core::$p::Mat3::from_cols_array(&m);
                     let m = if column_major { m } else { m.transpose() };
                     rot_core::$p::Rotation::from_matrix(m).map(|r| r.to_xyzw())
+                }
+
+                fn apply_poses(
+                    poses: &[$p],
+                    points: &[$p],
+                    n: usize,
+                    out: &mut [$p],
+                    scalar_first: bool,
+                    mode: Apply,
+                ) -> Result<(), Fail> {
+                    crate::rigid::$p::apply_poses(poses, points, n, out, scalar_first, mode)
                 }
             }
         };
