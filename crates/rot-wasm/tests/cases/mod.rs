@@ -13,6 +13,8 @@ use rot_core::Convention;
 use rot_wasm as w;
 use wasm_bindgen_test::wasm_bindgen_test;
 
+mod rigid;
+
 const EULER_FROM: &str = include_str!("../../../rot-core/tests/reference/euler_from.csv");
 const QUATERNIONS: &str = include_str!("../../../rot-core/tests/reference/quaternions.csv");
 
