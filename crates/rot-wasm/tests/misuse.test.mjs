@@ -13,7 +13,7 @@ import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { rng as makeRng, rot } from '../js/test/util.mjs';
 
-const { Rotation, RotationSpline } = rot;
+const { Rotation, RotationSpline, RigidTransform } = rot;
 const seed = Number(process.env.ROT_MISUSE_SEED ?? 1);
 const callsPer = Number(process.env.ROT_MISUSE_CALLS ?? 300);
 const rand = makeRng(seed);
@@ -21,6 +21,9 @@ const pick = (xs) => xs[Math.floor(rand() * xs.length)];
 
 const r1 = Rotation.fromEuler('ZYX', [0.3, 0.2, 0.1]);
 const r2 = Rotation.fromRotvec([-0.4, 1.1, 0.2]);
+const t1 = RigidTransform.fromComponents([1, -2, 0.5], r1);
+const t2 = RigidTransform.fromExpCoords([0.3, -0.1, 0.2, 1, 2, 3]);
+const poses = (n, F = Float64Array) => new F(7 * n).map((_, i) => (i % 7 === 6 ? 1 : 0.1 * (i % 7)));
 const quats = (n, F = Float64Array) => new F(4 * n).map((_, i) => (i % 4 === 3 ? 1 : 0.1 * (i % 4)));
 
 /** Wrong values of every kind (fresh each time: some are mutated by the callee as `out`). */
@@ -90,6 +93,11 @@ function bad() {
     () => [[0, 0, 1], [0, 1, 0]],
     () => ({ order: 'twist' }),
     () => ({ shadow: 1 }),
+    () => t1,
+    () => ({ inverse: 'yes' }),
+    () => ({ translation: [0, 0, 0], scale: [2, 1, 1] }),
+    () => new Float64Array(14),
+    () => [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0.5, 1]],
   ];
   return pick(kinds)();
 }
@@ -143,6 +151,30 @@ const exports = [
   ['mulQuats', () => [quats(2), quats(2), { scalarFirst: false }, new Float64Array(8)], (a) => rot.mulQuats(...a)],
   ['rotateVectors', () => [quats(1), new Float64Array([1, 2, 3, 4, 5, 6]), {}, new Float64Array(6)], (a) => rot.rotateVectors(...a)],
   ['slerpQuats', () => [quats(2), quats(2), new Float64Array([0.2, 0.7]), {}, new Float64Array(8)], (a) => rot.slerpQuats(...a)],
+  ['RigidTransform.identity', () => [], () => RigidTransform.identity()],
+  ['RigidTransform.fromMatrix', () => [[[1, 0, 0, 1], [0, 1, 0, 2], [0, 0, 1, 3], [0, 0, 0, 1]], { columnMajor: false }], (a) => RigidTransform.fromMatrix(...a)],
+  ['RigidTransform.fromComponents', () => [[1, 2, 3], r1], (a) => RigidTransform.fromComponents(...a)],
+  ['RigidTransform.fromTranslation', () => [[1, 2, 3]], (a) => RigidTransform.fromTranslation(...a)],
+  ['RigidTransform.fromRotation', () => [r2], (a) => RigidTransform.fromRotation(...a)],
+  ['RigidTransform.fromExpCoords', () => [[0.1, 0.2, 0.3, 1, 2, 3]], (a) => RigidTransform.fromExpCoords(...a)],
+  ['RigidTransform.fromDualQuat', () => [[0, 0, 0, 1, 0.5, 0, 0, 0], { scalarFirst: false }], (a) => RigidTransform.fromDualQuat(...a)],
+  ['RigidTransform.fromPose', () => [[1, 2, 3, 0, 0, 0, 1], { scalarFirst: true }], (a) => RigidTransform.fromPose(...a)],
+  ['RigidTransform.fromGltf', () => [{ translation: [1, 2, 3], rotation: [0, 0, 0, 1], scale: [1, 1, 1] }], (a) => RigidTransform.fromGltf(...a)],
+  ['RigidTransform.asMatrix', () => [{ columnMajor: true }, new Float32Array(16)], (a) => t1.asMatrix(...a)],
+  ['RigidTransform.asExpCoords', () => [], (a) => t1.asExpCoords(...a)],
+  ['RigidTransform.asDualQuat', () => [{ scalarFirst: true }], (a) => t1.asDualQuat(...a)],
+  ['RigidTransform.asPose', () => [{ scalarFirst: true }], (a) => t1.asPose(...a)],
+  ['RigidTransform.apply', () => [[1, 2, 3], { inverse: true }, [0, 0, 0]], (a) => t1.apply(...a)],
+  ['RigidTransform.applyDirections', () => [new Float64Array([1, 2, 3, 4, 5, 6]), { inverse: false }, new Float64Array(6)], (a) => t1.applyDirections(...a)],
+  ['RigidTransform.mul', () => [t2], (a) => t1.mul(...a)],
+  ['RigidTransform.inv', () => [], (a) => t1.inv(...a)],
+  ['RigidTransform.pow', () => [0.5], (a) => t1.pow(...a)],
+  ['RigidTransform.equals', () => [t2, 1e-6, 1e-6], (a) => t1.equals(...a)],
+  ['RigidTransform.reexpress', () => [{ world: ['ENU', 'Unity'], body: ['FLU', 'Unity'] }], (a) => t1.reexpress(...a)],
+  ['RigidTransform.sclerp', () => [t1, t2, 0.3], (a) => RigidTransform.sclerp(...a)],
+  ['RigidTransform.interpolateDecoupled', () => [t1, t2, 0.3], (a) => RigidTransform.interpolateDecoupled(...a)],
+  ['RigidTransform.mean', () => [[t1, t2], [1, 2]], (a) => RigidTransform.mean(...a)],
+  ['applyTransforms', () => [poses(2), new Float64Array([1, 2, 3, 4, 5, 6]), { inverse: true, directions: false, scalarFirst: false }, new Float64Array(6)], (a) => rot.applyTransforms(...a)],
   ['sphericalFromCartesian', () => [[0.3, -1.2, 2], { degrees: true }], (a) => rot.sphericalFromCartesian(...a)],
   ['sphericalToCartesian', () => [2, 0.5, -1.5, { degrees: false }], (a) => rot.sphericalToCartesian(...a)],
   ['simd', () => [], () => rot.simd()],
@@ -161,6 +193,10 @@ function checkResult(name, v) {
     checkResult(name, v.swing);
     checkResult(name, v.twist);
     assert.ok(Number.isFinite(v.twistAngle) && typeof v.degenerate === 'boolean', `${name} returned ${JSON.stringify(v)}`);
+  } else if (v instanceof RigidTransform) {
+    const p = v.asPose();
+    assert.ok(p.every(Number.isFinite), `${name} returned a transform with ${p}`);
+    assert.ok(Math.abs(Math.hypot(...p.slice(3)) - 1) <= 4e-16 * 8, `${name} returned a non-unit rotation ${p}`);
   } else if (v instanceof Rotation) {
     const q = v.asQuat();
     assert.ok(q.every(Number.isFinite), `${name} returned a rotation with ${q}`);

@@ -14,6 +14,13 @@ import {
   sphericalFromCartesian,
   sphericalToCartesian,
   WasmArray,
+  RigidTransform,
+  applyTransforms,
+  type Pose,
+  type ExpCoords,
+  type DualQuat,
+  type GltfTrs,
+  type RigidComponents,
   type SphericalResult,
   type SphericalSingularity,
   type EulerResult,
@@ -78,7 +85,40 @@ const dav: EulerResult = r.asDavenport([[0, 0, 1], [0, 1, 0], [1, 0, 1]], 'extri
 const fromDav: Rotation = Rotation.fromDavenport([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'intrinsic', dav.angles);
 const p: [number, number, number] = Rotation.fromMrp([0, 0, 0.1]).asMrp({ shadow: true });
 
+// Rigid transforms (poses).
+const pose: RigidTransform = RigidTransform.fromComponents([1, 2, 3], r);
+const m4: number[] = pose.asMatrix({ columnMajor: true });
+const rosPose: Pose = pose.asPose({ scalarFirst: false });
+const tw: ExpCoords = pose.asExpCoords();
+const dqs: DualQuat = pose.asDualQuat({ scalarFirst: true });
+const trs: GltfTrs = RigidTransform.fromGltf({ translation: [0, 1, 0], rotation: [0, 0, 0, 1] }).asGltf();
+const comps: RigidComponents = pose.asComponents();
+const moved: [number, number, number] = pose.apply([1, 0, 0], { inverse: true });
+const movedMany: Float64Array = pose.apply(new Float64Array(6));
+const dirs: Float32Array = pose.applyDirections(new Float32Array(3), { inverse: false }, new Float32Array(3));
+const screw: RigidTransform = RigidTransform.sclerp(pose, RigidTransform.fromExpCoords(tw).inv().mul(pose), 0.5).pow(2);
+const avgPose: RigidTransform = RigidTransform.mean([pose, screw], [1, 2]).reexpress({ frames: ['ENU', 'Unity'] });
+const fromRows: RigidTransform = RigidTransform.fromMatrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]);
+const applied32: Float32Array = applyTransforms(new Float32Array(7), new Float32Array(3), { directions: true });
+const applied64: Float64Array = applyTransforms(new Float64Array(7), new Float64Array(3), new Float64Array(3));
+const poseRot: Rotation = pose.rotation;
+const poseT: [number, number, number] = pose.translation;
+const samePose: boolean = pose.equals(screw, 1e-9, 1e-6) && RigidTransform.fromPose(rosPose).equals(RigidTransform.fromDualQuat(dqs, { scalarFirst: true }));
+export const usedPoses = [m4, trs, comps, moved, movedMany, dirs, avgPose, fromRows, applied32, applied64, poseRot, poseT, samePose, RigidTransform.fromTranslation([1, 2, 3]), RigidTransform.fromRotation(r), RigidTransform.interpolateDecoupled(pose, pose, 0.5)];
+
 // Misuse the types reject:
+// @ts-expect-error the constructor is private: use RigidTransform.fromComponents(...)
+new RigidTransform();
+// @ts-expect-error fromComponents takes a Rotation, not a quaternion
+RigidTransform.fromComponents([0, 0, 0], [0, 0, 0, 1]);
+// @ts-expect-error mul takes a RigidTransform
+pose.mul(r);
+// @ts-expect-error applyTransforms takes typed arrays of one precision
+applyTransforms(new Float32Array(7), new Float64Array(3));
+// @ts-expect-error misspelt option
+applyTransforms(new Float64Array(7), new Float64Array(3), { direction: true });
+// @ts-expect-error the translation is read-only
+pose.translation = [0, 0, 0];
 // @ts-expect-error the constructor is private: use Rotation.fromQuat(...)
 new Rotation();
 // @ts-expect-error misspelt option
