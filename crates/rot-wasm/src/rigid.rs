@@ -102,12 +102,13 @@ pub fn rigid_from_pose(
     c: f64,
     d: f64,
 ) -> u32 {
-    let pose = [x, y, z, a, b, c, d];
-    put_transform_result(if scalar_first {
-        T64::from_pose_wxyz(pose)
+    // Scalar first: reordered here, as `from_pose_wxyz` does, so that one checked path is linked.
+    let pose = if scalar_first {
+        [x, y, z, b, c, d, a]
     } else {
-        T64::from_pose_xyzw(pose)
-    })
+        [x, y, z, a, b, c, d]
+    };
+    put_transform_result(T64::from_pose_xyzw(pose))
 }
 
 /// The transform of the glTF node properties in the scratch input (10 numbers: translation,
@@ -412,17 +413,20 @@ macro_rules! apply_poses {
             /// `[x, y, z, qw, qx, qy, qz]` if `scalar_first`), checked as
             /// `RigidTransform::from_pose_xyzw` (or `_wxyz`) checks it; a refusal names
             /// element `i`.
+            // Not inlined: one copy of the checks for the one pose and the many.
+            #[inline(never)]
             fn pose(poses: &[$p], i: usize, scalar_first: bool) -> Result<RigidTransform, Fail> {
-                let p: [$p; 7] = poses
+                let mut p: [$p; 7] = poses
                     .get(7 * i..7 * i + 7)
                     .and_then(|c| c.try_into().ok())
                     .ok_or(Fail::length(7 * (i + 1), poses.len()))?;
-                let t = if scalar_first {
-                    RigidTransform::from_pose_wxyz(p)
-                } else {
-                    RigidTransform::from_pose_xyzw(p)
-                };
-                t.map_err(|e| Fail::at(e, i))
+                if scalar_first {
+                    // [qw, qx, qy, qz] → [qx, qy, qz, qw], as `from_pose_wxyz` reorders.
+                    if let Some(q) = p.get_mut(3..) {
+                        q.rotate_left(1);
+                    }
+                }
+                RigidTransform::from_pose_xyzw(p).map_err(|e| Fail::at(e, i))
             }
 
             /// `mode` applied to each of the `n` vectors (3 numbers each; `points` holds one,
