@@ -104,12 +104,14 @@ const server = createServer((req, res) => {
 await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
 const base = `http://127.0.0.1:${server.address().port}`;
 
-const { Rotation, quatsFromEuler } = await import(join(tmp, 'node_modules/rot-wasm/dist/rot-wasm.mjs'));
+const { Rotation, RigidTransform, applyTransforms, quatsFromEuler } = await import(join(tmp, 'node_modules/rot-wasm/dist/rot-wasm.mjs'));
 const r = Rotation.fromEuler('ZYX', [30, 45, 60], { degrees: true });
 const expected = {
   quat: r.asQuat(),
   euler: r.asEuler('ZYX', { degrees: true }),
   batch: Array.from(quatsFromEuler('zyx', new Float32Array([0.1, 0.2, 0.3]))),
+  pose: RigidTransform.fromComponents([1, 2, 3], r).mul(RigidTransform.fromExpCoords([0.1, 0.2, 0.3, 4, 5, 6])).asMatrix(),
+  poseBatch: Array.from(applyTransforms(new Float32Array([1, 2, 3, 0, 0, 0.6, 0.8]), new Float32Array([1, 0, 0, 0, 1, 0]))),
 };
 
 const browser = await chromium.launch({
@@ -137,6 +139,8 @@ try {
       assert.deepEqual(got.quat, expected.quat);
       assert.deepEqual(got.euler, expected.euler);
       assert.deepEqual(got.batch, expected.batch);
+      assert.deepEqual(got.pose, expected.pose);
+      assert.deepEqual(got.poseBatch, expected.poseBatch);
       assert.match(got.error, /^RangeError: Rotation\.fromQuat: q = \[0, 0, 0, 0\]: input has zero length/);
     });
   }
