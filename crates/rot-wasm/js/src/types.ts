@@ -11,7 +11,10 @@ export type Quat = [number, number, number, number];
 export type Vec3 = [number, number, number];
 /** Nine numbers: a 3x3 matrix, row-major unless `columnMajor`. */
 export type Matrix3 = [number, number, number, number, number, number, number, number, number];
-/** Sixteen numbers: a 4x4 matrix, column-major (WebGL's layout). */
+/**
+ * Sixteen numbers: a 4x4 matrix; column-major (WebGL's layout) from `Rotation.asMatrix4`,
+ * row-major unless `columnMajor` from `RigidTransform.asMatrix`.
+ */
 export type Matrix4 = [
   number, number, number, number, number, number, number, number,
   number, number, number, number, number, number, number, number,
