@@ -172,8 +172,8 @@ batch_exports! {
     /// Rigid transforms (slot 0, `nt` = 1 or `n` ROS poses `[x, y, z, qx, qy, qz, qw]`, or
     /// `[x, y, z, qw, qx, qy, qz]` if scalar-first, checked as `from_pose_xyzw`) applied to
     /// points, or with `directions` to directions (slot 1, `np` = 1 or `n`, finite), by each
-    /// transform or with `inverse` its inverse → slot 3 (`3n`). Per element (no batch kernel
-    /// of poses yet).
+    /// transform or with `inverse` its inverse → slot 3 (`3n`). Per element, through rot-core's
+    /// `RigidTransform` (the object API's operations).
     apply_transforms(n, nt: usize, np: usize, inverse: bool, directions: bool) {
         shape: [Input::unchecked(7, nt), Input::finite(3, np)] => Output::Numbers(3),
         op: { mode: Apply = Apply::new(inverse, directions) },
