@@ -1,6 +1,6 @@
 //! The rigid transform exports (`rigid_*`, `apply_transforms`) in a real wasm engine: each writes
 //! what rot-core's `RigidTransform` computes, bit for bit; scipy's compositions come out right;
-//! refusals are statuses with messages (the new kinds 13 and 14 with their deviation).
+//! refusals are statuses with messages (kinds 13 and 14 with their deviation).
 
 use super::{num, out, rows, Rng};
 use rot_core::f64 as d;
