@@ -472,3 +472,49 @@ batch_suite!(single, f32, f32, Quat, Vec3, Vec4, Mat3,
     accuracy: 1e-6, unit: 3e-7, vs_scalar: 1e-6, fma: 1e-6);
 batch_suite!(double, f64, f64, DQuat, DVec3, DVec4, DMat3,
     accuracy: 1e-13, unit: 1e-15, vs_scalar: 1e-13, fma: 1e-15);
+
+/// `Rotation::to_matrix` (f32: glam's 4-lane vectors) against the scalar backend's lane code
+/// (`f32` lanes of one) on 4 194 304 quaternions: random unit ones, ones off unit by up to
+/// 1e-3, ones with tiny or huge components, and random bit patterns (NaN, infinities and
+/// subnormals included). Bit for bit, every entry (any NaN matches any NaN).
+#[test]
+fn f32_to_matrix_is_the_lane_formula_bit_for_bit_on_four_million_inputs() {
+    use rot_core::batch::{Backend, Batch};
+    use rot_core::glam::{Mat3, Quat};
+    use rot_core::Rotation;
+    let mut rng = Rng::new(0x4D33);
+    let n = 1 << 22;
+    let q: Vec<Quat> = (0..n)
+        .map(|i| {
+            let c = match i % 4 {
+                0 => rng.quat().map(|c| c as f32),
+                1 => {
+                    let s = 1.0 + 1e-3 * rng.sym();
+                    rng.quat().map(|c| (c * s) as f32)
+                }
+                2 => {
+                    let e = 10f64.powf(rng.uniform(-30.0, 18.0));
+                    let mut q = rng.quat().map(|c| (c * e) as f32);
+                    q[(rng.next_u64() % 4) as usize] = rng.sym() as f32;
+                    q
+                }
+                _ => [0; 4].map(|_| f32::from_bits(rng.next_u64() as u32)),
+            };
+            Quat::from_array(c)
+        })
+        .collect();
+    let b = Batch::with_backend(Backend::Scalar).unwrap();
+    let mut lanes = vec![Mat3::ZERO; n];
+    b.quat_to_mat3(&q, &mut lanes).unwrap();
+    let mut mismatches = 0usize;
+    for (q, m) in q.iter().zip(&lanes) {
+        let a = Rotation::from_quat_unchecked(*q)
+            .to_matrix()
+            .to_cols_array();
+        let same = |(x, y): (&f32, f32)| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan());
+        if !a.iter().zip(m.to_cols_array()).all(same) {
+            mismatches += 1;
+        }
+    }
+    assert_eq!(mismatches, 0, "of {n}");
+}

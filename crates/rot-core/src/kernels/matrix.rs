@@ -178,18 +178,41 @@ pub(crate) fn matrix_times(q: Quat, v: Vec3) -> (Vec3, bool) {
     (s, s.is_finite())
 }
 
-/// The rotation matrix of the unit quaternion `q` (`Rotation::to_matrix`): in `f32` from
-/// [`parts_of_quat`] (glam's 4-lane vectors), else from [`rows_of_quat`]; the same bits either
+/// The matrix of [`rows_of_quat`] for one quaternion in 4-lane vectors (glam's `Vec4`, SIMD
+/// for `f32`), assembled column-major: the operations of [`parts_of_quat`] on the same
+/// operands, hence the same bits, with the off-diagonal products laid out so that the matrix
+/// is stored as two 4-lane vectors (`[m00, m10, m20, m01]`, `[m11, m21, m02, m12]`) and `m22`.
+///
+/// With `u = [xy, xz, yz, xz]·s` and `v = [wz, wy, wx, −wy]·s`, `u + v` is
+/// `[m10, m02, m21, m20]` and `u − v` is `[m01, m20, m12, m02]`; its `m02` is
+/// `xz·s − (w·(−y))·s`, which is `xz·s + (w·y)·s` to the bit (negation is exact).
+#[inline(always)]
+fn cols_of_quat(q: Vec4) -> Mat3 {
+    use glam::swizzles::*;
+    let sq = q * q;
+    // (x² + z²) + (y² + w²) in every lane, as `parts_of_quat` sums it.
+    let pairs = sq + sq.zwxy();
+    let inv = Vec4::splat(2.0) - (pairs + pairs.yxwz());
+    let s = inv + inv;
+    // [m00, m11, m22, _]
+    let diag = ((sq.wwww() + sq) - (sq.yxxw() + sq.zzyw())) * inv;
+    let u = (q.xxyx() * q.yzzz()) * s; // [xy, xz, yz, xz]·s
+    let t = q.zyxy();
+    let v = (q.wwww() * Vec4::new(t.x, t.y, t.z, -t.w)) * s; // [wz, wy, wx, −wy]·s
+    let plus = u + v; // [m10, m02, m21, m20]
+    let minus = u - v; // [m01, m20, m12, m02]
+    let a = [diag.x, plus.x, minus.y, minus.x];
+    let b = [diag.y, plus.z, minus.w, minus.z];
+    Mat3::from_cols_array(&[a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], diag.z])
+}
+
+/// The rotation matrix of the unit quaternion `q` (`Rotation::to_matrix`): in `f32` by
+/// [`cols_of_quat`] (glam's 4-lane vectors), else from [`rows_of_quat`]; the same bits either
 /// way.
 #[inline(always)]
 pub(crate) fn matrix_of_quat(q: Quat) -> Mat3 {
     if <Real as Elem>::DOT_PAIRWISE {
-        let [d, p, m] = parts_of_quat(Vec4::from(q));
-        return Mat3::from_cols(
-            Vec3::new(d.x, p.x, m.y),
-            Vec3::new(m.x, d.y, p.z),
-            Vec3::new(p.y, m.z, d.z),
-        );
+        return cols_of_quat(Vec4::from(q));
     }
     let r = rows_of_quat::<Real>(q.to_array());
     Mat3::from_cols(
