@@ -9,6 +9,11 @@ nalgebra's), target ≤ 1.0 (quat_to_euler ≤ 0.5, slerp ≤ 0.7). `batch/<op>`
 faster the batch kernel is than the plain loop over glam's (and nalgebra's) per-element call;
 for N = 4194304 also rot's time / memcpy of the larger side's bytes (target for quat_to_mat3:
 ≤ 1.3). `loop/<op>`: rot's per-element call in a loop, rot's time / glam's (no target).
+
+The header names the machine the benches ran on, from the `machine.json` they write beside
+criterion's results (the CPU's model and vendor as the OS reports them, the features
+`std::arch` detected, the backend rot's batch kernels picked); without it (benches from before
+it existed), the CPU of the machine running this script, marked as such.
 """
 import json
 import os
@@ -41,14 +46,26 @@ def load(root):
     return out
 
 
-def cpu():
+def machine(root):
+    """One line naming the machine of the run: from criterion/machine.json, else this one."""
+    path = Path(root, "criterion", "machine.json")
+    try:
+        m = json.loads(path.read_text())
+        when = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime(path.stat().st_mtime))
+        return (f"{when}, {m['model']} ({m['vendor']}), {m['arch']} {m['os']}, {m['cpus']} logical CPUs; "
+                f"features: {' '.join(m['features']) or 'none detected'}; rot batch backend: {m['backend']}")
+    except (OSError, ValueError, KeyError):
+        pass
+    model = "unknown CPU"
     try:
         for line in open("/proc/cpuinfo"):
             if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
+                model = line.split(":", 1)[1].strip()
+                break
     except OSError:
-        pass
-    return platform.processor() or "unknown CPU"
+        model = platform.processor() or model
+    return (f"{time.strftime('%Y-%m-%d')}, no machine.json: this machine is {model}, "
+            f"{os.cpu_count()} cores (the benches' machine is not recorded)")
 
 
 def fmt_ns(ns):
@@ -60,7 +77,7 @@ def main():
     t = load(root)
     if not t:
         sys.exit(f"no criterion estimates under {root}/criterion: run `cargo bench -p rot-benches` first")
-    print(f"{time.strftime('%Y-%m-%d')}, {cpu()}, {os.cpu_count()} cores\n")
+    print(machine(root) + "\n")
     print("Per element (`scalar/<op>`): median time, and rot's time / the other's (lower is better).\n")
     print("| op | rot | glam | nalgebra | rot/glam | target | rot/nalgebra |")
     print("|---|---|---|---|---|---|---|")

@@ -1,7 +1,9 @@
 //! rot-core beside glam and nalgebra: the per-element API (`scalar/<op>`) and the batch
 //! kernels against a plain loop over each library's per-element call (`batch/<op>`, N = 4096
 //! and N = 4194304, with `memcpy` of the same bytes for the large N), and the per-element
-//! calls in a loop (`loop/<op>`). See `README.md`.
+//! calls in a loop (`loop/<op>`). See `README.md`. It starts by printing the machine (CPU
+//! model and vendor, detected features, rot's batch backend) and writing it to
+//! `target/criterion/machine.json` for `ratios.py`.
 //!
 //!     cargo bench -p rot-benches                 # everything (~6 min on 2 cores)
 //!     cargo bench -p rot-benches -- scalar/      # a filter
@@ -10,12 +12,12 @@
 use std::hint::black_box;
 use std::time::Duration;
 
-use criterion::{
-    criterion_group, criterion_main, BenchmarkId, Criterion, SamplingMode, Throughput,
-};
+use criterion::{criterion_group, BenchmarkId, Criterion, SamplingMode, Throughput};
 use glam::{EulerRot, Mat3, Quat, Vec3};
 use nalgebra as na;
 use rot_core::{batch, Convention, Rotation};
+
+mod machine;
 
 const SMALL: usize = 4096;
 const LARGE: usize = 4_194_304;
@@ -89,6 +91,16 @@ impl Data {
 const ZYX: Convention = Convention::YAW_PITCH_ROLL;
 const ZXZ: Convention = Convention::intrinsic(rot_core::Sequence::ZXZ);
 
+/// The value behind a black-boxed reference: the per-element benches read their inputs through
+/// it, every library alike, so that each call loads its input from memory that no call
+/// writes. (With `black_box(x)` by value the input is spilled to a stack slot each iteration,
+/// and the result, which criterion black-boxes in turn, may be stored over that slot: the next
+/// load then waits on a store-forwarding stall that times the stack layout, not the op.)
+#[inline(always)]
+fn get<T: Copy>(x: &T) -> T {
+    *black_box(x)
+}
+
 /// `scalar/<op>`: one call on black-boxed input, for each library that has the op (nalgebra has
 /// no proper-Euler conversions: its `euler_angles_ordered` takes Tait-Bryan sequences only).
 fn scalar(c: &mut Criterion) {
@@ -105,43 +117,43 @@ fn scalar(c: &mut Criterion) {
         }};
     }
     op!("quat_to_mat3",
-        rot: || black_box(r).to_matrix(),
-        glam: || Mat3::from_quat(black_box(q)),
-        nalgebra: || black_box(nq).to_rotation_matrix());
+        rot: || get(&r).to_matrix(),
+        glam: || Mat3::from_quat(get(&q)),
+        nalgebra: || get(&nq).to_rotation_matrix());
     op!("mat3_to_quat",
-        rot: || Rotation::from_matrix_unchecked(black_box(m)),
-        glam: || Quat::from_mat3(&black_box(m)),
-        nalgebra: || na::UnitQuaternion::from_rotation_matrix(&black_box(nm)));
+        rot: || Rotation::from_matrix_unchecked(get(&m)),
+        glam: || Quat::from_mat3(&get(&m)),
+        nalgebra: || na::UnitQuaternion::from_rotation_matrix(&get(&nm)));
     op!("euler_to_quat_zyx",
-        rot: || Rotation::from_euler_unchecked(ZYX, black_box(e)),
-        glam: || { let e = black_box(e); Quat::from_euler(EulerRot::ZYX, e[0], e[1], e[2]) },
-        nalgebra: || { let e = black_box(e); na::UnitQuaternion::from_euler_angles(e[2], e[1], e[0]) });
+        rot: || Rotation::from_euler_unchecked(ZYX, get(&e)),
+        glam: || { let e = get(&e); Quat::from_euler(EulerRot::ZYX, e[0], e[1], e[2]) },
+        nalgebra: || { let e = get(&e); na::UnitQuaternion::from_euler_angles(e[2], e[1], e[0]) });
     op!("euler_to_quat_zxz",
-        rot: || Rotation::from_euler_unchecked(ZXZ, black_box(e)),
-        glam: || { let e = black_box(e); Quat::from_euler(EulerRot::ZXZ, e[0], e[1], e[2]) });
+        rot: || Rotation::from_euler_unchecked(ZXZ, get(&e)),
+        glam: || { let e = get(&e); Quat::from_euler(EulerRot::ZXZ, e[0], e[1], e[2]) });
     op!("quat_to_euler_zyx",
-        rot: || black_box(r).to_euler(ZYX),
-        glam: || black_box(q).to_euler(EulerRot::ZYX),
-        nalgebra: || black_box(nq).euler_angles());
+        rot: || get(&r).to_euler(ZYX),
+        glam: || get(&q).to_euler(EulerRot::ZYX),
+        nalgebra: || get(&nq).euler_angles());
     op!("quat_to_euler_zxz",
-        rot: || black_box(r).to_euler(ZXZ),
-        glam: || black_box(q).to_euler(EulerRot::ZXZ));
+        rot: || get(&r).to_euler(ZXZ),
+        glam: || get(&q).to_euler(EulerRot::ZXZ));
     op!("quat_mul",
-        rot: || black_box(r) * black_box(s),
-        glam: || black_box(q) * black_box(p),
-        nalgebra: || black_box(nq) * black_box(np));
+        rot: || get(&r) * get(&s),
+        glam: || get(&q) * get(&p),
+        nalgebra: || get(&nq) * get(&np));
     op!("rotate_vec3",
-        rot: || black_box(r) * black_box(v),
-        glam: || black_box(q) * black_box(v),
-        nalgebra: || black_box(nq) * black_box(nv));
+        rot: || get(&r) * get(&v),
+        glam: || get(&q) * get(&v),
+        nalgebra: || get(&nq) * get(&nv));
     op!("slerp",
-        rot: || black_box(r).slerp(black_box(s), black_box(0.3)),
-        glam: || black_box(q).slerp(black_box(p), black_box(0.3)),
-        nalgebra: || black_box(nq).slerp(&black_box(np), black_box(0.3)));
+        rot: || get(&r).slerp(get(&s), get(&0.3)),
+        glam: || get(&q).slerp(get(&p), get(&0.3)),
+        nalgebra: || get(&nq).slerp(&get(&np), get(&0.3)));
     op!("rotvec_to_quat",
-        rot: || Rotation::from_rotvec_unchecked(black_box(v)),
-        glam: || Quat::from_scaled_axis(black_box(v)),
-        nalgebra: || na::UnitQuaternion::from_scaled_axis(black_box(nv)));
+        rot: || Rotation::from_rotvec_unchecked(get(&v)),
+        glam: || Quat::from_scaled_axis(get(&v)),
+        nalgebra: || na::UnitQuaternion::from_scaled_axis(get(&nv)));
 }
 
 /// `batch/<op>`: the batch kernel, a plain loop over glam's and nalgebra's per-element call,
@@ -265,4 +277,10 @@ fn loops(c: &mut Criterion) {
 
 criterion_group! { name = scalar_benches; config = config(); targets = scalar, loops }
 criterion_group! { name = batch_benches; config = config(); targets = batch }
-criterion_main!(scalar_benches, batch_benches);
+/// `criterion_main!`'s `main`, after recording the machine (`machine.rs`).
+fn main() {
+    machine::Machine::detect().record();
+    scalar_benches();
+    batch_benches();
+    Criterion::default().configure_from_args().final_summary();
+}
