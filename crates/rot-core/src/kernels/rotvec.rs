@@ -21,13 +21,33 @@ const CUTOFF: Real = super::params::SMALL_ANGLE_SERIES_CUTOFF;
 /// axis is as right as any other). Never NaN for finite `h`.
 #[inline]
 pub(crate) fn exp_pure(h: Vec3) -> Quat {
-    Quat::from_array(exp_pure_lanes::<Real>(h.to_array()))
+    // One lane: the rare overflow branches to the out-of-line `exp_pure_huge` itself (what
+    // `fix_lanes` would call for the lane), so the common result stays in registers.
+    let (out, huge) = exp_pure_parts::<Real>(h.to_array());
+    if huge {
+        return exp_pure_huge(h);
+    }
+    Quat::from_array(out)
 }
 
 /// [`exp_pure`] in scalars or SIMD lanes: the series and the closed form are both evaluated and
 /// selected per lane; lanes whose `|h|²` overflows (or is NaN) take the scalar path.
 #[inline(always)]
 pub(crate) fn exp_pure_lanes<L: Lanes<Elem = Real>>(h: [L; 3]) -> [L; 4] {
+    let (out, huge) = exp_pure_parts(h);
+    if L::any(huge) {
+        let [x, y, z] = h;
+        return fix_lanes(huge, out, |i| {
+            exp_pure_huge(Vec3::new(x.lane(i), y.lane(i), z.lane(i))).to_array()
+        });
+    }
+    out
+}
+
+/// The closed form and the series of [`exp_pure_lanes`], selected per lane, and the lanes whose
+/// `|h|²` overflowed (or is NaN), whose result is to be replaced.
+#[inline(always)]
+fn exp_pure_parts<L: Lanes<Elem = Real>>(h: [L; 3]) -> ([L; 4], L::Mask) {
     let [x, y, z] = h;
     let phi2 = x * x + y * y + z * z;
     let one = L::splat(1.0);
@@ -38,15 +58,9 @@ pub(crate) fn exp_pure_lanes<L: Lanes<Elem = Real>>(h: [L; 3]) -> [L; 4] {
     let (s, c) = phi.sin_cos();
     let sinc = L::select(small, series_sinc, s / phi);
     let cos = L::select(small, series_cos, c);
-    let out = [x * sinc, y * sinc, z * sinc, cos];
     // |h|² overflowed (or h is not finite: garbage in, garbage out, but no panic).
     let huge = !phi2.le(L::splat(Real::MAX));
-    if L::any(huge) {
-        return fix_lanes(huge, out, |i| {
-            exp_pure_huge(Vec3::new(x.lane(i), y.lane(i), z.lane(i))).to_array()
-        });
-    }
-    out
+    ([x * sinc, y * sinc, z * sinc, cos], huge)
 }
 
 /// `out` with the lanes of `mask` replaced by `f(lane)` (kept out of line: it is rare).
@@ -69,7 +83,9 @@ pub(crate) fn fix_lanes<L: Lanes, const K: usize>(
     core::array::from_fn(|c| L::from_fn(|i| lanes[i % 16][c]))
 }
 
-/// [`exp_pure`] for `|h|²` beyond `Real::MAX` (or not finite).
+/// [`exp_pure`] for `|h|²` beyond `Real::MAX` (or not finite); out of line, as it is rare.
+#[cold]
+#[inline(never)]
 fn exp_pure_huge(h: Vec3) -> Quat {
     let m = h.abs().max_element();
     let u = h / m;
