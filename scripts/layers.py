@@ -23,9 +23,10 @@ LAYERS = {
     "kernels": 3,
     "repr": 4,
     "interp": 5,
-    "batch": 6,
     "frames": 6,
-    "interop": 6,
+    "time": 6,
+    "batch": 7,
+    "interop": 7,
 }
 # Names every shared file may assume from its precision module (ARCHITECTURE.md's contract).
 PRECISION_NAMES = {"Real", "Quat", "Vec2", "Vec3", "Vec4", "Mat2", "Mat3", "Mat4", "consts",

@@ -201,11 +201,14 @@ mod interop;
 mod math;
 mod simd;
 mod singularity;
+#[path = "time/vocabulary.rs"]
+mod time_vocabulary;
 
 pub use convention::{Axis, Convention, Frame, Sequence};
 pub use error::Error;
 pub use frame_axes::{Attitude, Axes, BasisChange, Direction, SignedAxis};
 pub use singularity::SphericalSingularity;
+pub use time_vocabulary::{DeltaAngleMethod, RateFrame, RateMethod};
 
 /// The sources shared by both precisions. Each precision module (`f32.rs`, `f64.rs`) defines
 /// `Real`, the glam types and `params`, then compiles these same files against them: one
@@ -259,6 +262,10 @@ macro_rules! shared_sources {
 
         #[path = "frames/reexpress.rs"]
         mod reexpress;
+
+        #[path = "time/mod.rs"]
+        mod time;
+        pub use time::*;
 
         #[path = "batch/precision.rs"]
         pub mod batch;

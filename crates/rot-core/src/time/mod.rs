@@ -1,0 +1,80 @@
+//! Orientation over time: angular velocity, the exact integration step, gyroscope integrators
+//! and Euler-angle unwrapping.
+//!
+//! This file is compiled once per precision (see `lib.rs`); [`RateFrame`](crate::RateFrame),
+//! [`RateMethod`](crate::RateMethod) and
+//! [`DeltaAngleMethod`](crate::DeltaAngleMethod), which carry no numbers, are shared
+//! (`vocabulary.rs`).
+//!
+//! - `velocity.rs`: [`Rotation::angular_velocity`] between two attitudes, the quaternion
+//!   derivative [`Rotation::derivative`] and its inverse, [`angular_velocities`] along a
+//!   sampled sequence;
+//! - `integrate.rs`: the exact step for a constant rate, [`Rotation::integrate`];
+//! - `gyro.rs`: gyroscope streams, as rate samples ([`RateIntegrator`], [`integrate_rates`])
+//!   or delta-angle increments ([`DeltaAngleIntegrator`], [`integrate_delta_angles`]);
+//! - `unwrap.rs`: [`unwrap_euler`] and [`wrap_euler`] for sequences of Euler triples.
+//!
+//! Every function here takes the frame of `ω` as an explicit [`RateFrame`](crate::RateFrame)
+//! argument, or states that it works in the body frame (gyroscopes).
+
+use super::kernels::rotvec::{exp_pure, ln_unit};
+use super::{consts, EulerAngles, Quat, Real, Rotation, Vec3};
+use crate::{Error, RateFrame};
+
+mod gyro;
+mod integrate;
+mod unwrap;
+mod velocity;
+
+pub use gyro::*;
+pub use unwrap::*;
+pub use velocity::*;
+
+/// `Err(NonFinite)` for a non-finite `dt`, `Err(OutOfRange)` for `dt ≤ 0`.
+#[inline]
+fn check_dt(dt: Real) -> Result<(), Error> {
+    if !dt.is_finite() {
+        return Err(Error::NonFinite);
+    }
+    if dt <= 0.0 {
+        return Err(Error::OutOfRange {
+            what: "dt must be > 0",
+        });
+    }
+    Ok(())
+}
+
+/// The rotation vector of the unit quaternion `q` taken the short way: `2·ln(±q)` with `w ≥ 0`
+/// (`atan2`-based, with the series at tiny angles; no `acos`).
+#[inline]
+fn rotvec_short(q: Quat) -> Vec3 {
+    let q = if q.w < 0.0 { -q } else { q };
+    2.0 * ln_unit(q)
+}
+
+/// The unit quaternion of the rotation vector `phi`: `exp(phi / 2)`, never NaN for finite `phi`.
+#[inline]
+fn quat_of_rotvec(phi: Vec3) -> Quat {
+    exp_pure(0.5 * phi)
+}
+
+/// `a · b` renormalised: the product of two unit quaternions, brought back to unit length so
+/// that long chains of steps do not drift off the unit sphere.
+#[inline]
+fn unit_product(a: Quat, b: Quat) -> Rotation {
+    let p = a * b;
+    let n2 = p.length_squared();
+    // Both factors are unit to a few ulp, so |p|² is within a few ulp of 1: one correction
+    // step of the inverse square root, `(3 − n²)/2`, is exact to rounding there.
+    Rotation::from_quat_unchecked(p * (1.5 - 0.5 * n2))
+}
+
+/// The one step `q ← q · exp(ω dt / 2)` (body) or `exp(ω dt / 2) · q` (world), unit to rounding.
+#[inline]
+fn step(q: Rotation, phi: Vec3, frame: RateFrame) -> Rotation {
+    let e = quat_of_rotvec(phi);
+    match frame {
+        RateFrame::Body => unit_product(q.to_quat(), e),
+        RateFrame::World => unit_product(e, q.to_quat()),
+    }
+}
