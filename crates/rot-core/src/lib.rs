@@ -90,6 +90,26 @@
 //! for smooth animation through several keys, **`Rotation::mean`** to average noisy measurements.
 //! What each costs: see [Choosing an interpolation](Spline#choosing-an-interpolation-and-what-it-costs).
 //!
+//! ## Orientation over time
+//!
+//! The frame of an angular velocity is always an argument ([`RateFrame`]: `Body` or `World`,
+//! `ω_body = R⁻¹ ω_world`):
+//! ```
+//! use rot_core::{glam::Vec3, RateFrame, Rotation};
+//! let a = Rotation::from_rotation_y(1.0);
+//! let w = Vec3::new(0.0, 0.0, 2.0);
+//! let b = a.integrate(w, 0.5, RateFrame::Body)?;          // the exact step, q·exp(ω dt/2)
+//! let back = Rotation::angular_velocity(a, b, 0.5, RateFrame::Body)?;
+//! assert!((back - w).length() < 1e-6);
+//! # Ok::<(), rot_core::Error>(())
+//! ```
+//! [`Rotation::derivative`] and [`Rotation::angular_velocity_from_derivative`] convert between
+//! `ω` and `q̇`; [`angular_velocities`] differentiates a sampled sequence; [`RateIntegrator`]
+//! and [`DeltaAngleIntegrator`] integrate gyroscope samples one at a time, [`integrate_rates`]
+//! and [`integrate_delta_angles`] over slices (methods, orders and measured drift:
+//! [`RateMethod`], [`DeltaAngleMethod`]); [`unwrap_euler`] and [`wrap_euler`] make Euler-angle
+//! series continuous and back.
+//!
 //! ## Accuracy (measured worst cases, asserted by the tests named)
 //!
 //! Error is the angle of `R_expected⁻¹ · R_got`, over random inputs and adversarial ones

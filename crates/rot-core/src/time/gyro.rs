@@ -8,6 +8,7 @@
 //!
 //! Orders are those of the attitude error after a fixed time as the step `h` shrinks, for a
 //! smooth motion (the drift test `tests/time_drift.rs` measures them on a coning motion).
+//! The measured drift of each method is in the documentation of `RateMethod`.
 
 use super::velocity::check_times;
 use super::{check_dt, Error, Real, Rotation, Vec3};

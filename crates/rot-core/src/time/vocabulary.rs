@@ -40,6 +40,19 @@ pub enum RateFrame {
 
 /// How rate samples `ω₀, ω₁` (the body rates at the start and end of a step of length `dt`)
 /// become the step's rotation vector `φ`.
+///
+/// Every method of both input models applies its `φ` exactly (`q ← q · exp(φ/2)`), so they
+/// differ only in how `φ` is estimated. Their drift, measured on a coning motion (`β = 0.1`
+/// rad, 2 Hz, 10⁶ steps at 1 kHz, f64; `tests/time_drift.rs`, the full table with f32 and the
+/// command in `docs/derivations.md#gyro-drift-on-a-coning-motion`):
+///
+/// | method | samples | order | latency | final attitude error (rad) |
+/// |---|---|---|---|---|
+/// | `q += q̇·dt; normalise` (what not to do) | rates | 1 | none | 8.3e-4 |
+/// | [`RateMethod::ZeroOrderHold`] | rates | 1 | none | 8.2e-4 |
+/// | [`RateMethod::SecondOrder`] | rates | 2 | one sample | 1.6e-3 |
+/// | [`DeltaAngleMethod::Uncorrected`] | increments | 2 | none | 1.6e-3 |
+/// | [`DeltaAngleMethod::Coning`] | increments | 3 | none | 5.4e-8 |
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum RateMethod {
@@ -49,12 +62,15 @@ pub enum RateMethod {
     /// The second-order step for a rate that varies linearly over the step:
     /// `φ = ½(ω₀ + ω₁)·dt + (dt²/12)·ω₀ × ω₁`, the trapezoid rule plus the coning term of the
     /// rotation-vector equation (Bortz 1971) for that rate. Second order (global error
-    /// `O(h²)`); needs the sample at the end of the step (one sample of latency).
+    /// `O(h²)`); needs the sample at the end of the step (one sample of latency). Under coning
+    /// it drifts as much as [`DeltaAngleMethod::Uncorrected`]: the drift of the linear-rate
+    /// model itself (`docs/derivations.md#a-coning-motion-in-closed-form`).
     SecondOrder,
 }
 
 /// How delta-angle increments `Δθₖ` (the integral of the body rate over sample interval `k`,
-/// as IMU FIFOs deliver them) become the step's rotation vector `φₖ`.
+/// as IMU FIFOs deliver them) become the step's rotation vector `φₖ` (measured drift: see
+/// [`RateMethod`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum DeltaAngleMethod {
@@ -65,7 +81,8 @@ pub enum DeltaAngleMethod {
     /// The coning correction of Bortz (1971) and Savage (1998, "Strapdown inertial navigation
     /// integration algorithm design, part 1", the one-sample-plus-previous form):
     /// `φₖ = Δθₖ + (1/12)·Δθₖ₋₁ × Δθₖ`, exact to second order for a rate that varies linearly
-    /// across the two intervals (`Δθ₋₁ = 0` for the first increment). Global error `O(h³)`;
-    /// uses the previous increment only (no latency).
+    /// across the two intervals (`Δθ₋₁ = 0` for the first increment). Global error `O(h³)`
+    /// (the dropped terms are of fourth order per step; on the pure coning motion of the drift
+    /// test the measured order is 4); uses the previous increment only (no latency).
     Coning,
 }
