@@ -313,6 +313,43 @@ macro_rules! time_tests {
             }
 
             #[test]
+            fn exact_step_is_unit_for_any_angle() {
+                let a = Rotation::from_rotation_x(0.3);
+                let mut worst = 0.0f64;
+                for e in -30..=30 {
+                    let w = Vec3::new(1.0, -2.0, 0.5) * (10.0 as Real).powi(e);
+                    for f in FRAMES {
+                        for dt in [1e-3 as Real, 1.0, 1e3] {
+                            if let Ok(b) = a.integrate(w, dt, f) {
+                                worst = worst.max(((b.to_quat().length() - 1.0) as f64).abs());
+                            }
+                        }
+                    }
+                }
+                eprintln!("[{}] exact step, worst | |q| − 1 |: {worst:.2e}", stringify!($name));
+                assert!(worst <= 2.0 * EPS);
+            }
+
+            #[test]
+            fn angular_velocity_keeps_its_accuracy_at_tiny_angles() {
+                // Relative to the rate, from a key whose product with the step is exact
+                // (the identity): no acos, which would lose half the digits.
+                let mut worst = 0.0f64;
+                for e in 1..30 {
+                    let theta = (10.0 as Real).powi(-e);
+                    if theta < Real::MIN_POSITIVE * 1e3 {
+                        break;
+                    }
+                    let w = Vec3::new(0.6, -0.8, 0.0) * theta;
+                    let b = Rotation::from_rotvec(w).unwrap();
+                    let got = Rotation::angular_velocity(Rotation::IDENTITY, b, 1.0, RateFrame::Body).unwrap();
+                    worst = worst.max(dist(got, w) / (w.length() as f64));
+                }
+                eprintln!("[{}] angular velocity at tiny angles, worst relative error {worst:.2e}", stringify!($name));
+                assert!(worst <= 4.0 * EPS);
+            }
+
+            #[test]
             fn typed_errors_and_unchanged_state() {
                 let a = Rotation::from_rotation_x(0.3);
                 let w = Vec3::new(0.1, 0.2, 0.3);
