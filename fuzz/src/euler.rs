@@ -53,7 +53,7 @@ macro_rules! checks {
             use core::$p::consts::{FRAC_PI_2, PI};
             use rot_core::glam::EulerRot;
             use rot_core::$p::{Quat, Real, Rotation};
-            use rot_core::{Axis, Convention, Error, Frame};
+            use rot_core::{Axis, Convention, Error, EulerFrame};
 
             const T: crate::Tol = $tol;
 
@@ -151,8 +151,8 @@ macro_rules! checks {
                     let ax = c.axes();
                     let e = [0, 1, 2].map(|i| elementary(ax[i], a[i]));
                     let product = match c.frame {
-                        Frame::Intrinsic => e[0] * e[1] * e[2],
-                        Frame::Extrinsic => e[2] * e[1] * e[0],
+                        EulerFrame::Intrinsic => e[0] * e[1] * e[2],
+                        EulerFrame::Extrinsic => e[2] * e[1] * e[0],
                     };
                     within!(
                         concat!(

@@ -88,7 +88,7 @@ macro_rules! checks {
             use super::{frame, In, Out};
             use crate::{finite, within};
             use rot_core::$p::{DavenportAxes, Quat, Real, Rotation, Vec3};
-            use rot_core::{Attitude, Error, Frame, SignedAxis};
+            use rot_core::{Attitude, Error, EulerFrame, SignedAxis};
 
             const T: crate::Tol = $tol;
 
@@ -212,7 +212,7 @@ macro_rules! checks {
                 } else {
                     raw
                 };
-                for frame in [Frame::Extrinsic, Frame::Intrinsic] {
+                for frame in [EulerFrame::Extrinsic, EulerFrame::Intrinsic] {
                     match DavenportAxes::new(axes, frame) {
                         Ok(dav) => {
                             match Rotation::from_davenport(&dav, x.angles) {

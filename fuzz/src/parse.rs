@@ -6,7 +6,7 @@
 //! the first three bytes also pick axes.
 
 use rot_cli::repr::Repr;
-use rot_core::{Axis, Convention, Error, Frame, Sequence};
+use rot_core::{Axis, Convention, Error, EulerFrame, Sequence};
 
 fn convention(s: &str) {
     let res = Convention::parse(s);
@@ -18,7 +18,7 @@ fn convention(s: &str) {
             assert_eq!(c.to_string(), spelled);
             assert_eq!(&c.letters()[..], spelled.as_bytes());
             let upper = spelled.bytes().all(|b| b.is_ascii_uppercase());
-            assert_eq!(c.frame == Frame::Intrinsic, upper);
+            assert_eq!(c.frame == EulerFrame::Intrinsic, upper);
             assert!(Convention::ALL.contains(&c));
         }
         Err(e @ Error::InvalidSequence { reason }) => {
@@ -71,7 +71,7 @@ pub fn run(data: &[u8]) {
             assert_eq!(seq.is_proper(), axes[0] == axes[2]);
             assert_eq!(seq.is_tait_bryan(), !seq.is_proper());
             assert_eq!(seq.reversed().axes(), [axes[2], axes[1], axes[0]]);
-            for frame in [Frame::Intrinsic, Frame::Extrinsic] {
+            for frame in [EulerFrame::Intrinsic, EulerFrame::Extrinsic] {
                 let c = Convention::new(seq, frame);
                 assert_eq!(Convention::parse(&c.to_string()), Ok(c));
             }

@@ -46,14 +46,14 @@ impl Axis {
     /// The axis as a letter; uppercase for intrinsic text, lowercase for extrinsic.
     #[inline]
     #[must_use]
-    pub const fn letter(self, frame: Frame) -> char {
+    pub const fn letter(self, frame: EulerFrame) -> char {
         match (self, frame) {
-            (Axis::X, Frame::Intrinsic) => 'X',
-            (Axis::Y, Frame::Intrinsic) => 'Y',
-            (Axis::Z, Frame::Intrinsic) => 'Z',
-            (Axis::X, Frame::Extrinsic) => 'x',
-            (Axis::Y, Frame::Extrinsic) => 'y',
-            (Axis::Z, Frame::Extrinsic) => 'z',
+            (Axis::X, EulerFrame::Intrinsic) => 'X',
+            (Axis::Y, EulerFrame::Intrinsic) => 'Y',
+            (Axis::Z, EulerFrame::Intrinsic) => 'Z',
+            (Axis::X, EulerFrame::Extrinsic) => 'x',
+            (Axis::Y, EulerFrame::Extrinsic) => 'y',
+            (Axis::Z, EulerFrame::Extrinsic) => 'z',
         }
     }
 }
@@ -62,7 +62,7 @@ impl Axis {
 /// (intrinsic) or about the fixed world axes (extrinsic).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub enum Frame {
+pub enum EulerFrame {
     /// Each turn is about the axes as already rotated by the previous turns
     /// (text form: uppercase, `"ZYX"`).
     Intrinsic,
@@ -70,14 +70,14 @@ pub enum Frame {
     Extrinsic,
 }
 
-impl Frame {
+impl EulerFrame {
     /// The other frame.
     #[inline]
     #[must_use]
-    pub const fn other(self) -> Frame {
+    pub const fn other(self) -> EulerFrame {
         match self {
-            Frame::Intrinsic => Frame::Extrinsic,
-            Frame::Extrinsic => Frame::Intrinsic,
+            EulerFrame::Intrinsic => EulerFrame::Extrinsic,
+            EulerFrame::Extrinsic => EulerFrame::Intrinsic,
         }
     }
 }
@@ -199,7 +199,7 @@ impl Sequence {
     }
 }
 
-/// One of the 24 Euler-angle conventions: a [`Sequence`] of axes plus a [`Frame`].
+/// One of the 24 Euler-angle conventions: a [`Sequence`] of axes plus an [`EulerFrame`].
 ///
 /// Text form follows scipy: uppercase `"ZYX"` is intrinsic, lowercase `"zyx"` is extrinsic.
 /// Angles are always listed in the order the axes are named. Intrinsic `XYZ` means
@@ -207,10 +207,10 @@ impl Sequence {
 /// reversed (`[c, b, a]`): see [`Convention::equivalent`].
 ///
 /// ```
-/// use rot_core::{Convention, Frame, Sequence};
+/// use rot_core::{Convention, EulerFrame, Sequence};
 /// let c: Convention = "ZYX".parse().unwrap();
 /// assert_eq!(c, Convention::YAW_PITCH_ROLL);
-/// assert_eq!(c.frame, Frame::Intrinsic);
+/// assert_eq!(c.frame, EulerFrame::Intrinsic);
 /// assert_eq!(c.to_string(), "ZYX");
 /// let (e, angles) = c.equivalent([0.1, 0.2, 0.3]);
 /// assert_eq!(e.to_string(), "xyz");
@@ -223,7 +223,7 @@ pub struct Convention {
     /// The axes, in the order they are named.
     pub sequence: Sequence,
     /// Intrinsic (body axes) or extrinsic (world axes).
-    pub frame: Frame,
+    pub frame: EulerFrame,
 }
 
 impl Convention {
@@ -245,7 +245,7 @@ impl Convention {
     /// A convention from its parts.
     #[inline]
     #[must_use]
-    pub const fn new(sequence: Sequence, frame: Frame) -> Convention {
+    pub const fn new(sequence: Sequence, frame: EulerFrame) -> Convention {
         Convention { sequence, frame }
     }
 
@@ -253,14 +253,14 @@ impl Convention {
     #[inline]
     #[must_use]
     pub const fn intrinsic(sequence: Sequence) -> Convention {
-        Convention::new(sequence, Frame::Intrinsic)
+        Convention::new(sequence, EulerFrame::Intrinsic)
     }
 
     /// The extrinsic convention with this sequence (turns about the fixed world axes).
     #[inline]
     #[must_use]
     pub const fn extrinsic(sequence: Sequence) -> Convention {
-        Convention::new(sequence, Frame::Extrinsic)
+        Convention::new(sequence, EulerFrame::Extrinsic)
     }
 
     /// The axes in the order they are named.
@@ -322,8 +322,8 @@ impl Convention {
             upper += usize::from(b.is_ascii_uppercase());
         }
         let frame = match upper {
-            3 => Frame::Intrinsic,
-            0 => Frame::Extrinsic,
+            3 => EulerFrame::Intrinsic,
+            0 => EulerFrame::Extrinsic,
             _ => {
                 return Err(Error::InvalidSequence {
                     reason:
@@ -375,30 +375,30 @@ impl From<Convention> for glam::EulerRot {
         use glam::EulerRot as G;
         use Sequence as S;
         match (c.sequence, c.frame) {
-            (S::XYZ, Frame::Intrinsic) => G::XYZ,
-            (S::XZY, Frame::Intrinsic) => G::XZY,
-            (S::YXZ, Frame::Intrinsic) => G::YXZ,
-            (S::YZX, Frame::Intrinsic) => G::YZX,
-            (S::ZXY, Frame::Intrinsic) => G::ZXY,
-            (S::ZYX, Frame::Intrinsic) => G::ZYX,
-            (S::XYX, Frame::Intrinsic) => G::XYX,
-            (S::XZX, Frame::Intrinsic) => G::XZX,
-            (S::YXY, Frame::Intrinsic) => G::YXY,
-            (S::YZY, Frame::Intrinsic) => G::YZY,
-            (S::ZXZ, Frame::Intrinsic) => G::ZXZ,
-            (S::ZYZ, Frame::Intrinsic) => G::ZYZ,
-            (S::XYZ, Frame::Extrinsic) => G::XYZEx,
-            (S::XZY, Frame::Extrinsic) => G::XZYEx,
-            (S::YXZ, Frame::Extrinsic) => G::YXZEx,
-            (S::YZX, Frame::Extrinsic) => G::YZXEx,
-            (S::ZXY, Frame::Extrinsic) => G::ZXYEx,
-            (S::ZYX, Frame::Extrinsic) => G::ZYXEx,
-            (S::XYX, Frame::Extrinsic) => G::XYXEx,
-            (S::XZX, Frame::Extrinsic) => G::XZXEx,
-            (S::YXY, Frame::Extrinsic) => G::YXYEx,
-            (S::YZY, Frame::Extrinsic) => G::YZYEx,
-            (S::ZXZ, Frame::Extrinsic) => G::ZXZEx,
-            (S::ZYZ, Frame::Extrinsic) => G::ZYZEx,
+            (S::XYZ, EulerFrame::Intrinsic) => G::XYZ,
+            (S::XZY, EulerFrame::Intrinsic) => G::XZY,
+            (S::YXZ, EulerFrame::Intrinsic) => G::YXZ,
+            (S::YZX, EulerFrame::Intrinsic) => G::YZX,
+            (S::ZXY, EulerFrame::Intrinsic) => G::ZXY,
+            (S::ZYX, EulerFrame::Intrinsic) => G::ZYX,
+            (S::XYX, EulerFrame::Intrinsic) => G::XYX,
+            (S::XZX, EulerFrame::Intrinsic) => G::XZX,
+            (S::YXY, EulerFrame::Intrinsic) => G::YXY,
+            (S::YZY, EulerFrame::Intrinsic) => G::YZY,
+            (S::ZXZ, EulerFrame::Intrinsic) => G::ZXZ,
+            (S::ZYZ, EulerFrame::Intrinsic) => G::ZYZ,
+            (S::XYZ, EulerFrame::Extrinsic) => G::XYZEx,
+            (S::XZY, EulerFrame::Extrinsic) => G::XZYEx,
+            (S::YXZ, EulerFrame::Extrinsic) => G::YXZEx,
+            (S::YZX, EulerFrame::Extrinsic) => G::YZXEx,
+            (S::ZXY, EulerFrame::Extrinsic) => G::ZXYEx,
+            (S::ZYX, EulerFrame::Extrinsic) => G::ZYXEx,
+            (S::XYX, EulerFrame::Extrinsic) => G::XYXEx,
+            (S::XZX, EulerFrame::Extrinsic) => G::XZXEx,
+            (S::YXY, EulerFrame::Extrinsic) => G::YXYEx,
+            (S::YZY, EulerFrame::Extrinsic) => G::YZYEx,
+            (S::ZXZ, EulerFrame::Extrinsic) => G::ZXZEx,
+            (S::ZYZ, EulerFrame::Extrinsic) => G::ZYZEx,
         }
     }
 }

@@ -247,7 +247,7 @@ mod singularity;
 #[path = "time/vocabulary.rs"]
 mod time_vocabulary;
 
-pub use convention::{Axis, Convention, Frame, Sequence};
+pub use convention::{Axis, Convention, EulerFrame, Sequence};
 pub use error::Error;
 pub use frame_axes::{Attitude, Axes, BasisChange, Direction, SignedAxis};
 pub use singularity::SphericalSingularity;

@@ -187,8 +187,8 @@ macro_rules! vmath_suite {
             /// quaternion's components need. Beyond the interval the reduced `sin_cos` serves.
             #[test]
             fn euler_half_angle_sin_cos_over_the_wide_interval() {
-                use rot_core::{Convention, Frame, Sequence};
-                let c = Convention::new(Sequence::XYZ, Frame::Extrinsic);
+                use rot_core::{Convention, EulerFrame, Sequence};
+                let c = Convention::new(Sequence::XYZ, EulerFrame::Extrinsic);
                 let mut rng = Rng::new(0x31DE);
                 // The end of the wide interval (a little above π/2).
                 #[allow(clippy::approx_constant)]

@@ -12,13 +12,13 @@ macro_rules! davenport_suite {
         mod $name {
             use super::common;
             use rot_core::$m::{DavenportAxes, Rotation, Vec3};
-            use rot_core::{Convention, Error, Frame};
+            use rot_core::{Convention, Error, EulerFrame};
             type Real = $t;
             const EPS: Real = <$t>::EPSILON;
             const PI: Real = core::$m::consts::PI;
 
             /// Random axes with the middle one perpendicular to the others.
-            fn rng_axes(rng: &mut common::Rng, frame: Frame) -> DavenportAxes {
+            fn rng_axes(rng: &mut common::Rng, frame: EulerFrame) -> DavenportAxes {
                 let n2 = rot_core::glam::DVec3::from_array(rng.unit3());
                 let perp = |rng: &mut common::Rng| {
                     // Gram-Schmidt twice: perpendicular to rounding even when v is near ±n2.
@@ -82,7 +82,7 @@ macro_rules! davenport_suite {
                 let mut worst = 0.0f64;
                 let mut worst_lock = 0.0f64;
                 let mut locked = 0;
-                for frame in [Frame::Extrinsic, Frame::Intrinsic] {
+                for frame in [EulerFrame::Extrinsic, EulerFrame::Intrinsic] {
                     for _ in 0..200 {
                         let axes = rng_axes(&mut rng, frame);
                         let [lo, hi] = axes.middle_range();
@@ -118,7 +118,7 @@ macro_rules! davenport_suite {
 
             #[test]
             fn axes_are_checked() {
-                let f = Frame::Extrinsic;
+                let f = EulerFrame::Extrinsic;
                 assert_eq!(DavenportAxes::new([Vec3::ZERO, Vec3::Y, Vec3::X], f), Err(Error::ZeroNorm));
                 assert_eq!(DavenportAxes::new([Vec3::X, Vec3::new(Real::NAN, 1.0, 0.0), Vec3::X], f), Err(Error::NonFinite));
                 for bad in [[Vec3::X, Vec3::new(1.0, 1.0, 0.0), Vec3::Z], [Vec3::Z, Vec3::X, Vec3::new(1.0, 0.0, 1.0)]] {
@@ -127,10 +127,10 @@ macro_rules! davenport_suite {
                 // Within the tolerance is accepted; the first and third may coincide.
                 let t = DavenportAxes::ORTHOGONALITY_TOLERANCE * 0.5;
                 assert!(DavenportAxes::new([Vec3::X, Vec3::new(t, 1.0, 0.0), Vec3::X], f).is_ok());
-                assert!(DavenportAxes::new([Vec3::X, Vec3::Y, -Vec3::X], Frame::Intrinsic).is_ok());
+                assert!(DavenportAxes::new([Vec3::X, Vec3::Y, -Vec3::X], EulerFrame::Intrinsic).is_ok());
                 let axes = DavenportAxes::from_convention(Convention::YAW_PITCH_ROLL);
                 assert_eq!(axes.axes(), [Vec3::Z, Vec3::Y, Vec3::X]);
-                assert_eq!(axes.frame(), Frame::Intrinsic);
+                assert_eq!(axes.frame(), EulerFrame::Intrinsic);
                 assert_eq!(Rotation::from_davenport(&axes, [0.0, Real::INFINITY, 0.0]), Err(Error::NonFinite));
             }
         }

@@ -39,7 +39,7 @@ macro_rules! euler_suite {
             use rot_core::glam::{DQuat, EulerRot};
             use rot_core::glam::{$Quat as Quat, $Vec3 as Vec3};
             use rot_core::$prec::{EulerAngles, Rotation};
-            use rot_core::{Convention, Error, Frame, Sequence};
+            use rot_core::{Convention, Error, EulerFrame, Sequence};
 
             type Real = $Real;
             const PI: Real = core::$Real::consts::PI;
@@ -316,8 +316,8 @@ macro_rules! euler_suite {
                             Rotation::from_quat(Quat::from_axis_angle(v, angles[k])).unwrap()
                         };
                         let product = match c.frame {
-                            Frame::Intrinsic => turn(0) * turn(1) * turn(2),
-                            Frame::Extrinsic => turn(2) * turn(1) * turn(0),
+                            EulerFrame::Intrinsic => turn(0) * turn(1) * turn(2),
+                            EulerFrame::Extrinsic => turn(2) * turn(1) * turn(0),
                         };
                         assert!(err(a, product) <= REBUILD, "{c}: {:e}", err(a, product));
                         // And the angles read back agree, reversed, away from lock.
@@ -405,8 +405,8 @@ macro_rules! euler_suite {
                                 Rotation::from_quat(Quat::from_axis_angle(v, t)).unwrap()
                             };
                             let p = match c.frame {
-                                Frame::Intrinsic => turn(0, a) * turn(1, middle) * turn(2, g),
-                                Frame::Extrinsic => turn(2, g) * turn(1, middle) * turn(0, a),
+                                EulerFrame::Intrinsic => turn(0, a) * turn(1, middle) * turn(2, g),
+                                EulerFrame::Extrinsic => turn(2, g) * turn(1, middle) * turn(0, a),
                             };
                             let ep = p.to_euler(c);
                             assert!(ep.gimbal_lock, "{c} product {ep:?}");

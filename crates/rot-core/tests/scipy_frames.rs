@@ -7,7 +7,7 @@
 
 use rot_core::f64::{DavenportAxes, Rotation};
 use rot_core::glam::{DQuat, DVec3};
-use rot_core::Frame;
+use rot_core::EulerFrame;
 use std::f64::consts::PI;
 
 const MRP_FROM: &str = include_str!("reference/mrp_from.csv");
@@ -50,9 +50,9 @@ fn quat(r: &impl Fn(&str) -> &'static str, n: [&str; 4]) -> Rotation {
 
 fn axes(r: &impl Fn(&str) -> &'static str) -> DavenportAxes {
     let frame = if r("order") == "e" {
-        Frame::Extrinsic
+        EulerFrame::Extrinsic
     } else {
-        Frame::Intrinsic
+        EulerFrame::Intrinsic
     };
     let a = [
         v3(r, ["a1x", "a1y", "a1z"]),

@@ -2,7 +2,7 @@
 //! the quaternion `[x, y, z, w]` of the rotation to the scratch output, or refuses.
 
 use rot_core::f64::{DavenportAxes, Mat3 as DMat3, Rotation as R64, Vec3 as DVec3};
-use rot_core::{Error, Frame};
+use rot_core::{Error, EulerFrame};
 use wasm_bindgen::prelude::*;
 
 use crate::convention::convention;
@@ -79,9 +79,9 @@ pub fn from_basis() -> u32 {
 pub(crate) fn davenport_axes(intrinsic: bool) -> Result<DavenportAxes, Error> {
     let [a0, a1, a2, b0, b1, b2, c0, c1, c2] = input::<9>();
     let frame = if intrinsic {
-        Frame::Intrinsic
+        EulerFrame::Intrinsic
     } else {
-        Frame::Extrinsic
+        EulerFrame::Extrinsic
     };
     DavenportAxes::new(
         [

@@ -162,7 +162,7 @@ impl SignedAxis {
 /// A named axis convention: where a frame's `x`, `y`, `z` point, as [`Direction`]s of one
 /// common right-handed reference (forward/north, left/west, up).
 ///
-/// Not to be confused with [`Frame`](crate::Frame), which says whether Euler turns are
+/// Not to be confused with [`EulerFrame`](crate::EulerFrame), which says whether Euler turns are
 /// intrinsic or extrinsic. Two `Axes` are equal when their axes point the same way, whatever
 /// their names (`Axes::ENU == "RFU".parse()?`).
 ///

@@ -4,7 +4,7 @@
 
 use super::{consts, params, Real};
 use crate::simd::Lanes;
-use crate::{Convention, Frame};
+use crate::{Convention, EulerFrame};
 
 /// `(tan(τ/2))²` for the threshold `τ`: the lock test is `|v|² ≤ (τ/2)²·|u|²`
 /// (`tan(τ/2) = τ/2` to far below an ulp for `τ` this small).
@@ -31,7 +31,7 @@ pub(crate) struct Layout {
 /// The layout of `c`: intrinsic sequences are reversed into their extrinsic equivalent.
 const fn layout(c: Convention) -> Layout {
     let a = c.axes();
-    let intrinsic = matches!(c.frame, Frame::Intrinsic);
+    let intrinsic = matches!(c.frame, EulerFrame::Intrinsic);
     let (first, second, last) = if intrinsic {
         (a[2], a[1], a[0])
     } else {
@@ -65,8 +65,8 @@ const LAYOUTS: [Layout; 24] = {
 pub(crate) fn layout_of(c: Convention) -> Layout {
     let index = c.sequence as usize
         + match c.frame {
-            Frame::Intrinsic => 0,
-            Frame::Extrinsic => 12,
+            EulerFrame::Intrinsic => 0,
+            EulerFrame::Extrinsic => 12,
         };
     LAYOUTS[index % 24]
 }

@@ -22,7 +22,7 @@ use super::kernels::norm::normalize3_robust;
 use super::EulerAngles;
 use super::{Quat, Real, Rotation, Vec3, Vec4};
 use crate::math;
-use crate::{Axis, Convention, Error, Frame, Sequence};
+use crate::{Axis, Convention, Error, EulerFrame, Sequence};
 
 /// Three rotation axes and a frame (intrinsic or extrinsic) for Davenport angles, validated and
 /// prepared once ([`DavenportAxes::new`]), then used by [`Rotation::from_davenport`] and
@@ -33,19 +33,19 @@ use crate::{Axis, Convention, Error, Frame, Sequence};
 /// give Euler angles ([`DavenportAxes::from_convention`]).
 ///
 /// ```
-/// use rot_core::{glam::Vec3, DavenportAxes, Frame, Rotation};
+/// use rot_core::{glam::Vec3, DavenportAxes, EulerFrame, Rotation};
 /// let tilted = Vec3::new(1.0, 0.0, 1.0);            // 45° between the first and third axes
-/// let axes = DavenportAxes::new([Vec3::Z, Vec3::Y, tilted], Frame::Extrinsic).unwrap();
+/// let axes = DavenportAxes::new([Vec3::Z, Vec3::Y, tilted], EulerFrame::Extrinsic).unwrap();
 /// let r = Rotation::from_davenport(&axes, [0.3, 0.2, -0.4]).unwrap();
 /// let e = r.to_davenport(&axes);
 /// assert!(!e.gimbal_lock);
 /// assert!(Rotation::from_davenport(&axes, e.angles).unwrap().approx_eq(r, 1e-6));
-/// assert!(DavenportAxes::new([Vec3::Z, tilted, Vec3::X], Frame::Extrinsic).is_err());
+/// assert!(DavenportAxes::new([Vec3::Z, tilted, Vec3::X], EulerFrame::Extrinsic).is_err());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DavenportAxes {
     axes: [Vec3; 3],
-    frame: Frame,
+    frame: EulerFrame,
     /// The basis `(n₁, n₂, n₁ × n₂)` of the computation (after the intrinsic swap and the flip
     /// of `n₂` for a negative `λ`), as rows.
     basis: [Vec3; 3],
@@ -63,13 +63,13 @@ impl DavenportAxes {
     pub const ORTHOGONALITY_TOLERANCE: Real = if Real::EPSILON > 1e-10 { 1e-5 } else { 1e-7 };
 
     /// Axes `[n₁, n₂, n₃]` (any length, normalised here) turned about in the order named, each
-    /// turn about the fixed axis (`Frame::Extrinsic`) or the rotated one (`Frame::Intrinsic`).
+    /// turn about the fixed axis (`EulerFrame::Extrinsic`) or the rotated one (`EulerFrame::Intrinsic`).
     ///
     /// # Errors
     /// [`Error::NonFinite`] or [`Error::ZeroNorm`] for an axis that is not finite or zero;
     /// [`Error::InvalidAxes`] if the middle axis is not perpendicular to the first and the third
     /// (within [`DavenportAxes::ORTHOGONALITY_TOLERANCE`]).
-    pub fn new(axes: [Vec3; 3], frame: Frame) -> Result<DavenportAxes, Error> {
+    pub fn new(axes: [Vec3; 3], frame: EulerFrame) -> Result<DavenportAxes, Error> {
         let n = [
             normalize3_robust(axes[0])?.0,
             normalize3_robust(axes[1])?.0,
@@ -86,10 +86,10 @@ impl DavenportAxes {
     }
 
     /// The computation's basis, `λ` and turn for unit axes `n` (no checks).
-    fn prepare(n: [Vec3; 3], frame: Frame) -> DavenportAxes {
+    fn prepare(n: [Vec3; 3], frame: EulerFrame) -> DavenportAxes {
         let (n1, mut n2, n3) = match frame {
-            Frame::Extrinsic => (n[0], n[1], n[2]),
-            Frame::Intrinsic => (n[2], n[1], n[0]),
+            EulerFrame::Extrinsic => (n[0], n[1], n[2]),
+            EulerFrame::Intrinsic => (n[2], n[1], n[0]),
         };
         let mut cross = n1.cross(n2);
         let mut lambda = math::atan2(n3.dot(cross), n3.dot(n1));
@@ -132,7 +132,7 @@ impl DavenportAxes {
     /// Intrinsic or extrinsic.
     #[inline]
     #[must_use]
-    pub fn frame(&self) -> Frame {
+    pub fn frame(&self) -> EulerFrame {
         self.frame
     }
 
@@ -170,8 +170,8 @@ impl Rotation {
         let q2 = Rotation::from_axis_angle_unchecked(n2, angles[1]);
         let q3 = Rotation::from_axis_angle_unchecked(n3, angles[2]);
         let q = match axes.frame {
-            Frame::Extrinsic => q3 * (q2 * q1),
-            Frame::Intrinsic => (q1 * q2) * q3,
+            EulerFrame::Extrinsic => q3 * (q2 * q1),
+            EulerFrame::Intrinsic => (q1 * q2) * q3,
         };
         // Two products of rounded factors drift up to 3ε from unit: renormalised (the length
         // is within a few ε of 1, never 0).

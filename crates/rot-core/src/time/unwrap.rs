@@ -2,7 +2,7 @@
 //! the canonical ranges.
 
 use super::{consts, Error, EulerAngles, Real};
-use crate::{Convention, Frame};
+use crate::{Convention, EulerFrame};
 
 /// The nearest integer to `x` (halves away from zero); `x` itself once it is too large to
 /// have a fraction. No `round` in `core`, so by a cast, which saturates and never panics.
@@ -58,8 +58,8 @@ fn lock_sign(convention: Convention, b: Real) -> Option<Real> {
         let cyclic = (j.index() + 3 - i.index()) % 3 == 1;
         let parity = if cyclic { 1.0 } else { -1.0 };
         let frame = match convention.frame {
-            Frame::Intrinsic => 1.0,
-            Frame::Extrinsic => -1.0,
+            EulerFrame::Intrinsic => 1.0,
+            EulerFrame::Extrinsic => -1.0,
         };
         Some(parity * frame * if s < 0.0 { -1.0 } else { 1.0 })
     }

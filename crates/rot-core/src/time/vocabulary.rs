@@ -11,11 +11,11 @@
 /// to the body measures `ω_body`. In quaternions, `q̇ = ½ q ω_body = ½ ω_world q` (the rates as
 /// pure quaternions).
 ///
-/// This is not the intrinsic/extrinsic choice of an Euler-angle convention ([`Frame`]),
+/// This is not the intrinsic/extrinsic choice of an Euler-angle convention ([`EulerFrame`]),
 /// nor a named axis convention ([`Axes`]).
 ///
 /// [`Rotation`]: crate::Rotation
-/// [`Frame`]: crate::Frame
+/// [`EulerFrame`]: crate::EulerFrame
 /// [`Axes`]: crate::Axes
 ///
 /// ```

@@ -580,7 +580,7 @@ fn spherical_exports_write_what_rot_core_computes_bit_for_bit() {
 fn frame_swing_twist_davenport_mrp_exports_write_what_rot_core_computes_bit_for_bit() {
     use rot_core::f64::DavenportAxes;
     use rot_core::glam::DVec3;
-    use rot_core::{Attitude, Axes, Frame};
+    use rot_core::{Attitude, Axes, EulerFrame};
     let code = |text: &str| {
         let c = w::parse_axes(text);
         assert!(c >= 0, "{text}: {}", w::error_message());
@@ -636,9 +636,9 @@ fn frame_swing_twist_davenport_mrp_exports_write_what_rot_core_computes_bit_for_
                 [sx, sy, sz, sw, tx, ty, tz, tw, st.twist_angle, flag]
             );
         }
-        for frame in [Frame::Intrinsic, Frame::Extrinsic] {
+        for frame in [EulerFrame::Intrinsic, EulerFrame::Extrinsic] {
             let d = DavenportAxes::new(axes, frame).unwrap();
-            let intrinsic = frame == Frame::Intrinsic;
+            let intrinsic = frame == EulerFrame::Intrinsic;
             let flat: Vec<f64> = axes.iter().flat_map(|v| v.to_array()).collect();
             w::set_scratch_input(&flat);
             assert_eq!(w::as_davenport(x, y, z, q, intrinsic, false), 0);
