@@ -111,6 +111,26 @@
 //! # Ok::<(), rot_core::Error>(())
 //! ```
 //!
+//! ## Orientation over time
+//!
+//! The frame of an angular velocity is always an argument ([`RateFrame`]: `Body` or `World`,
+//! `ω_body = R⁻¹ ω_world`):
+//! ```
+//! use rot_core::{glam::Vec3, RateFrame, Rotation};
+//! let a = Rotation::from_rotation_y(1.0);
+//! let w = Vec3::new(0.0, 0.0, 2.0);
+//! let b = a.integrate(w, 0.5, RateFrame::Body)?;          // the exact step, q·exp(ω dt/2)
+//! let back = Rotation::angular_velocity(a, b, 0.5, RateFrame::Body)?;
+//! assert!((back - w).length() < 1e-6);
+//! # Ok::<(), rot_core::Error>(())
+//! ```
+//! [`Rotation::derivative`] and [`Rotation::angular_velocity_from_derivative`] convert between
+//! `ω` and `q̇`; [`angular_velocities`] differentiates a sampled sequence; [`RateIntegrator`]
+//! and [`DeltaAngleIntegrator`] integrate gyroscope samples one at a time, [`integrate_rates`]
+//! and [`integrate_delta_angles`] over slices (methods, orders and measured drift:
+//! [`RateMethod`], [`DeltaAngleMethod`]); [`unwrap_euler`] and [`wrap_euler`] make Euler-angle
+//! series continuous and back.
+//!
 //! ## Accuracy (measured worst cases, asserted by the tests named)
 //!
 //! Error is the angle of `R_expected⁻¹ · R_got`, over random inputs and adversarial ones
@@ -224,11 +244,14 @@ mod interop;
 mod math;
 mod simd;
 mod singularity;
+#[path = "time/vocabulary.rs"]
+mod time_vocabulary;
 
-pub use convention::{Axis, Convention, Frame, Sequence};
+pub use convention::{Axis, Convention, EulerFrame, Sequence};
 pub use error::Error;
 pub use frame_axes::{Attitude, Axes, BasisChange, Direction, SignedAxis};
 pub use singularity::SphericalSingularity;
+pub use time_vocabulary::{DeltaAngleMethod, RateFrame, RateMethod};
 
 /// The sources shared by both precisions. Each precision module (`f32.rs`, `f64.rs`) defines
 /// `Real`, the glam types and `params`, then compiles these same files against them: one
@@ -293,6 +316,10 @@ macro_rules! shared_sources {
 
         #[path = "frames/reexpress.rs"]
         mod reexpress;
+
+        #[path = "time/mod.rs"]
+        mod time;
+        pub use time::*;
 
         #[path = "batch/precision.rs"]
         pub mod batch;
