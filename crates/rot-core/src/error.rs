@@ -51,6 +51,21 @@ pub enum Error {
         /// Which argument, and its allowed range, e.g. `"radius must be >= 0"`.
         what: &'static str,
     },
+    /// Storage handed in by the caller is too short for the input (for example the
+    /// coefficients of a rotation spline).
+    StorageTooSmall {
+        /// The number of entries the input needs.
+        needed: usize,
+        /// The number of entries given.
+        found: usize,
+    },
+    /// An iterative solver did not reach its stated tolerance, so no result is returned
+    /// (for example the rates of a C2 rotation spline through keys whose equations have no
+    /// well-conditioned solution).
+    NotConverged {
+        /// The relative residual it stopped at (NaN or infinite if the iteration diverged).
+        residual: f64,
+    },
 }
 
 impl fmt::Display for Error {
@@ -75,6 +90,18 @@ impl fmt::Display for Error {
             }
             Error::InvalidAxes { reason } => write!(f, "invalid axes: {reason}"),
             Error::OutOfRange { what } => write!(f, "out of range: {what}"),
+            Error::StorageTooSmall { needed, found } => {
+                write!(
+                    f,
+                    "storage too small: needed {needed} entries, found {found}"
+                )
+            }
+            Error::NotConverged { residual } => {
+                write!(
+                    f,
+                    "solver did not converge (relative residual {residual:e})"
+                )
+            }
         }
     }
 }

@@ -187,6 +187,9 @@
 #[cfg(feature = "std")]
 extern crate std;
 
+#[cfg(feature = "alloc")]
+extern crate alloc;
+
 #[cfg(not(any(feature = "std", feature = "libm")))]
 compile_error!("rot-core needs its maths from `std` (default feature) or `libm`: enable one");
 

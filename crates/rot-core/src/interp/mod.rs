@@ -8,6 +8,8 @@
 //!   `rotate_towards`;
 //! - `squad.rs`: squad and its helpers (Shoemake);
 //! - `spline.rs`: [`Spline`], keyframes over borrowed slices;
+//! - `rotation_spline.rs`: [`RotationSpline`], scipy's C2 spline, solved by Newton's method;
+//! - `gltf.rs`: [`GltfSampler`], glTF 2.0's STEP, LINEAR and CUBICSPLINE for rotations;
 //! - `mean.rs`: the chordal mean (Markley et al.).
 
 use super::kernels::arc::{align, arc_poly, nlerp_lanes};
@@ -17,12 +19,16 @@ use crate::math;
 use crate::Error;
 
 mod lerp;
+mod gltf;
 mod mean;
+mod rotation_spline;
 mod slerp;
 mod spline;
 mod squad;
 
 pub use lerp::*;
+pub use gltf::*;
+pub use rotation_spline::*;
 pub use spline::*;
 
 #[inline(always)]
