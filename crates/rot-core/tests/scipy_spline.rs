@@ -202,7 +202,7 @@ fn f32_against_converged_scipy() {
          {:.2e} rel (case {})",
         worst[0], case[0], worst[3], case[3], worst[1], case[1], worst[2], case[2]
     );
-    // Measured 1.1e-4, 2.0e-5·(1 + |p|), 2.0e-5, 3.4e-6: the keys rounded to f32 and the
+    // Measured 1.1e-4, 2.1e-5·(1 + |p|), 2.0e-5, 4.2e-6: the keys rounded to f32 and the
     // f32 arithmetic, amplified by the equations on the worst-conditioned cases.
     assert!(worst[0] <= 2e-4, "rotation {:e}", worst[0]);
     assert!(worst[3] <= 4e-5, "extrapolated rotation {:e}", worst[3]);
@@ -280,8 +280,8 @@ fn f32_against_f64_on_the_same_input() {
          {:.2e} rel (case {}), acceleration {:.2e} rel (case {})",
         worst[0], worst_case[0], worst[1], worst_case[1], worst[2], worst_case[2]
     );
-    // Measured 2.7e-5 rad, 1.5e-6, 1.2e-6.
-    assert!(worst[0] <= 5e-5, "rotation {:e}", worst[0]);
-    assert!(worst[1] <= 3e-6, "rate {:e}", worst[1]);
-    assert!(worst[2] <= 3e-6, "acceleration {:e}", worst[2]);
+    // Measured 1.1e-5 rad, 6.0e-7, 1.2e-6 (the worst-conditioned case, with times 100:1).
+    assert!(worst[0] <= 2e-5, "rotation {:e}", worst[0]);
+    assert!(worst[1] <= 1.5e-6, "rate {:e}", worst[1]);
+    assert!(worst[2] <= 2.5e-6, "acceleration {:e}", worst[2]);
 }

@@ -606,19 +606,34 @@ impl<'a> RotationSpline<'a> {
     /// the key) does not show.
     #[must_use]
     pub fn segment_state(&self, i: usize, t: Real) -> Option<SplineState> {
-        let s = self.coeffs.get(i)?;
-        let key = self.keys.get(i)?;
-        let tau = t - *self.times.get(i)?;
-        let p = ((s.a * tau + s.b) * tau + s.c) * tau;
-        let pd = (3.0 * s.a * tau + 2.0 * s.b) * tau + s.c;
-        let pdd = 6.0 * s.a * tau + 2.0 * s.b;
+        let (key, [p, pd, pdd]) = self.hermite(i, t, 2)?;
         let k = coef::all(p.length_squared());
-        let q = key.to_quat() * exp_pure(0.5 * p);
         Some(SplineState {
-            rotation: Rotation::from_quat_unchecked(q),
+            rotation: Rotation::from_quat_unchecked(key.to_quat() * exp_pure(0.5 * p)),
             rate: rate(p, pd, &k),
             acceleration: rate(p, pdd, &k) + nonlinear(p, pd, &k),
         })
+    }
+
+    /// Segment `i`'s key and its rotation vector with the first `order` derivatives at `t`, in
+    /// the Hermite form `p = h₁₀ h ω + h₀₁ r + h₁₁ h v` (`s = τ/h`), which is exact at both
+    /// ends: `p(0) = 0`, `ṗ(0) = ω`, `p(h) = r`, `ṗ(h) = v` with no rounding.
+    #[inline]
+    fn hermite(&self, i: usize, t: Real, order: u8) -> Option<(Rotation, [Vec3; 3])> {
+        let seg = self.coeffs.get(i)?;
+        let key = *self.keys.get(i)?;
+        let t0 = *self.times.get(i)?;
+        let h = *self.times.get(i + 1)? - t0;
+        let (w, r, v) = (seg.c, seg.w[0], seg.w[2]);
+        let s = (t - t0) / h;
+        let s1 = s - 1.0;
+        let p = (s * s1 * s1 * h) * w + (s * s * (3.0 - 2.0 * s)) * r + (s * s * s1 * h) * v;
+        if order == 0 {
+            return Some((key, [p, Vec3::ZERO, Vec3::ZERO]));
+        }
+        let pd = (s1 * (3.0 * s - 1.0)) * w + (6.0 * s * (1.0 - s) / h) * r + (s * (3.0 * s - 2.0)) * v;
+        let pdd = ((6.0 * s - 4.0) * w + (6.0 * s - 2.0) * v) / h + ((6.0 - 12.0 * s) / (h * h)) * r;
+        Some((key, [p, pd, pdd]))
     }
 
     /// The rotation, body angular rate and body angular acceleration at time `t` (extrapolated
@@ -639,14 +654,9 @@ impl<'a> RotationSpline<'a> {
     #[must_use]
     pub fn at(&self, t: Real) -> Rotation {
         let t = if t.is_nan() { self.times[0] } else { t };
-        let i = self.segment(t);
-        match (self.coeffs.get(i), self.keys.get(i), self.times.get(i)) {
-            (Some(s), Some(key), Some(&t0)) => {
-                let tau = t - t0;
-                let p = ((s.a * tau + s.b) * tau + s.c) * tau;
-                Rotation::from_quat_unchecked(key.to_quat() * exp_pure(0.5 * p))
-            }
-            _ => Rotation::IDENTITY,
+        match self.hermite(self.segment(t), t, 0) {
+            Some((key, [p, ..])) => Rotation::from_quat_unchecked(key.to_quat() * exp_pure(0.5 * p)),
+            None => Rotation::IDENTITY,
         }
     }
 

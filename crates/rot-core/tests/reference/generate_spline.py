@@ -18,6 +18,8 @@ Deterministic (fixed seed). Every float is Python's repr, which round-trips exac
 Rust's `str::parse::<f64>()`. Files (one header line each):
 
 - `spline_keys.csv`: `case,t,x,y,z,w` the keys of each case (quaternions scalar last);
+- `spline_diverged_keys.csv`: the keys of the cases where scipy's fixed point diverges (no
+  reference curve; rot-core's spline through them is checked for continuity instead);
 - `spline_eval.csv`: `case,t,` then for the converged spline the rotation `x,y,z,w`, the rate
   `wx,wy,wz` and the acceleration `ax,ay,az`, then the same nine columns for stock scipy
   (`s_` prefix).
@@ -113,6 +115,7 @@ def main():
     cols = ["x", "y", "z", "w", "wx", "wy", "wz", "ax", "ay", "az"]
     eval_rows = ["case,t," + ",".join(cols[:10]) + "," + ",".join("s_" + c for c in cols)]
     summary = []
+    diverged_rows = ["case,t,x,y,z,w"]
     kept = 0
     for case, (kind, times, rots) in enumerate(cases()):
         stock = spline(times, rots, 10, 1e-9)
@@ -121,6 +124,8 @@ def main():
                 conv = spline(times, rots, 20000, 1e-15)
         except ValueError:
             summary.append(f"case {case} ({kind}): scipy's fixed point diverges, skipped")
+            for t, q in zip(times, rots.as_quat()):
+                diverged_rows.append(",".join([str(case), fmt(t)] + [fmt(c) for c in q]))
             continue
         jump = c2_jump(conv, times)
         jump_stock = c2_jump(stock, times)
@@ -151,6 +156,8 @@ def main():
         f.write("\n".join(keys_rows) + "\n")
     with open(os.path.join(HERE, "spline_eval.csv"), "w") as f:
         f.write("\n".join(eval_rows) + "\n")
+    with open(os.path.join(HERE, "spline_diverged_keys.csv"), "w") as f:
+        f.write("\n".join(diverged_rows) + "\n")
     print("\n".join(summary))
     print(f"scipy {scipy.__version__}, numpy {np.__version__}: {kept} cases written")
 
