@@ -38,7 +38,7 @@ bash scripts/firmware.sh size
 interop=glam-0_29,glam-0_30,glam-0_31,glam-0_32,glam-0_33,nalgebra-0_35,rand_core-0_10
 
 step "tests (libm maths, as firmware computes; all optional features)"
-cargo test -p rot-core --no-default-features --features "libm,serde,mint,bytemuck,$interop"
+cargo test -p rot-core --no-default-features --features "libm,alloc,serde,mint,bytemuck,$interop"
 
 step "no_std builds for Cortex-M"
 for target in thumbv6m-none-eabi thumbv7em-none-eabihf; do

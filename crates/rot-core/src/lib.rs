@@ -90,6 +90,11 @@
 //! for smooth animation through several keys, **`Rotation::mean`** to average noisy measurements.
 //! What each costs: see [Choosing an interpolation](Spline#choosing-an-interpolation-and-what-it-costs).
 //!
+//! **[`RotationSpline`]** is scipy's C2 spline (continuous angular rate and acceleration, in the
+//! body frame), its equations solved by Newton's method to a stated residual, over storage the
+//! caller provides; **[`GltfSampler`]** evaluates a glTF 2.0 rotation channel (`STEP`, `LINEAR`,
+//! `CUBICSPLINE`) from the buffer's data as the specification defines it.
+//!
 //! ## Accuracy (measured worst cases, asserted by the tests named)
 //!
 //! Error is the angle of `R_expected⁻¹ · R_got`, over random inputs and adversarial ones
@@ -142,6 +147,8 @@
 //!
 //! `std` (default) or `libm` (maths for `no_std` targets; one of the two is required), `serde`
 //! (rotations as `[x, y, z, w]`, validated on input), `mint`, `bytemuck` (`NoUninit`).
+//! `alloc` (on with `std`) adds the owning `OwnedRotationSpline`; everything else needs no
+//! allocator.
 //!
 //! ### Other glam versions, nalgebra
 //!

@@ -290,11 +290,12 @@ macro_rules! rotation_spline_tests {
             }
 
             #[test]
-            fn rates_too_fast_for_a_solution_are_not_converged_or_a_c2_curve() {
+            fn wildly_uneven_times_give_a_c2_curve_or_not_converged() {
                 // Keys half a turn apart at tiny, wildly uneven intervals: whatever Newton
                 // returns is either an error or a curve that meets its residual.
                 let mut rng = R::new(10);
                 let (mut converged, mut worst) = (0, 0.0f64);
+                let mut refused = Vec::new();
                 for _ in 0..50 {
                     let n = 8;
                     let mut times = vec![0.0 as Real];
@@ -325,17 +326,37 @@ macro_rules! rotation_spline_tests {
                             );
                         }
                         Err(Error::NotConverged { residual }) => {
-                            assert!(!(residual <= RotationSpline::RESIDUAL_TOLERANCE as f64))
+                            assert!(
+                                residual > RotationSpline::RESIDUAL_TOLERANCE as f64
+                                    || residual.is_nan()
+                            );
+                            refused.push(residual);
                         }
                         Err(e) => panic!("{e}"),
                     }
                 }
                 println!(
                     "measured {}: {converged} of 50 splines with intervals 1e-4 .. 10 converged, \
-                     acceleration jump up to {:.1}ε",
+                     acceleration jump up to {:.1}ε; NotConverged residuals {:?}",
                     stringify!($name),
-                    worst / EPS
+                    worst / EPS,
+                    refused
                 );
+            }
+
+            #[test]
+            fn equations_that_overflow_are_not_converged_never_a_curve() {
+                // Intervals so short that 6r/h² overflows: no residual can be computed.
+                let h = Real::MIN_POSITIVE * 1e3;
+                let times = [0.0, h, 2.0 * h, 3.0 * h];
+                let keys = [0.0, 1.0, 2.0, 3.0].map(Rotation::from_rotation_x);
+                let mut st = [SegmentCoeffs::ZERO; 3];
+                match RotationSpline::new(&times, &keys, &mut st) {
+                    Err(Error::NotConverged { residual }) => assert!(!residual.is_finite()),
+                    other => panic!("{other:?}"),
+                }
+                let e = RotationSpline::new(&times, &keys, &mut st).unwrap_err();
+                assert!(e.to_string().starts_with("solver did not converge"), "{e}");
             }
 
             #[cfg(feature = "alloc")]

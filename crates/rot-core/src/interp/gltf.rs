@@ -68,7 +68,9 @@ impl GltfOutput<'_> {
         match self {
             GltfOutput::Float(v) => v.get(i).map_or(0.0, |&c| Real::from(c)),
             GltfOutput::Byte(v) => v.get(i).map_or(0.0, |&c| (Real::from(c) / 127.0).max(-1.0)),
-            GltfOutput::Short(v) => v.get(i).map_or(0.0, |&c| (Real::from(c) / 32767.0).max(-1.0)),
+            GltfOutput::Short(v) => v
+                .get(i)
+                .map_or(0.0, |&c| (Real::from(c) / 32767.0).max(-1.0)),
         }
     }
 
@@ -76,7 +78,12 @@ impl GltfOutput<'_> {
     #[inline]
     fn quat(&self, i: usize) -> Vec4 {
         let b = 4 * i;
-        Vec4::new(self.get(b), self.get(b + 1), self.get(b + 2), self.get(b + 3))
+        Vec4::new(
+            self.get(b),
+            self.get(b + 1),
+            self.get(b + 2),
+            self.get(b + 3),
+        )
     }
 }
 

@@ -18,16 +18,16 @@ use super::{Quat, Real, Rotation, Vec3, Vec4};
 use crate::math;
 use crate::Error;
 
-mod lerp;
 mod gltf;
+mod lerp;
 mod mean;
 mod rotation_spline;
 mod slerp;
 mod spline;
 mod squad;
 
-pub use lerp::*;
 pub use gltf::*;
+pub use lerp::*;
 pub use rotation_spline::*;
 pub use spline::*;
 

@@ -3,9 +3,9 @@
 //! angular acceleration is continuous; solved by Newton's method to a stated residual.
 //! Derivation: `docs/derivations.md#c2-rotation-spline`.
 
+use super::super::Mat3;
 use super::{exp_pure, ln_short, rel, v4, Error, Real, Rotation, Vec3};
 use crate::math;
-use super::super::Mat3;
 
 /// The coefficients `k(n)` of the rotation-vector calculus below, as power series in `x = n²`
 /// (`n = |r|`) up to a cutoff and closed forms above it.
@@ -107,7 +107,12 @@ mod coef {
     #[inline]
     pub(super) fn all(x: Real) -> [Real; 4] {
         if x < SERIES_X {
-            return [horner(&K1, x), horner(&K2, x), horner(&Q1, x), horner(&Q2, x)];
+            return [
+                horner(&K1, x),
+                horner(&K2, x),
+                horner(&Q1, x),
+                horner(&Q2, x),
+            ];
         }
         let n = math::sqrt(x);
         let (sh, ch) = math::sin_cos(0.5 * n);
@@ -300,31 +305,41 @@ pub struct SplineState {
 /// This is the curve of scipy's `RotationSpline`, with the equations solved to convergence:
 /// scipy stops its fixed-point iteration after 10 rounds (or a relative change of 1e-9), which
 /// can leave a curve that is not C2; here Newton's method on the same equations (the
-/// block-tridiagonal Jacobian, a backtracking step) runs until the largest jump of angular
-/// acceleration at a key is at most [`RotationSpline::RESIDUAL_TOLERANCE`] of the size of the
-/// terms that cancel in it, and a spline that does not get there is
-/// [`Error::NotConverged`], never returned. Formulas: `docs/derivations.md#c2-rotation-spline`.
+/// block-tridiagonal Jacobian, a backtracking step, restarts if it stalls) runs until the
+/// largest jump of angular acceleration at a key is at most
+/// [`RotationSpline::RESIDUAL_TOLERANCE`] of the size of the terms that cancel in it, and a
+/// spline that does not get there is [`Error::NotConverged`], never returned. Formulas: `docs/derivations.md#c2-rotation-spline`.
 ///
 /// # Evaluation
 ///
 /// [`RotationSpline::at`], [`RotationSpline::angular_rate`],
 /// [`RotationSpline::angular_acceleration`] or all three with [`RotationSpline::state`], at any
-/// time: a binary search for the segment, a cubic, one exponential (the rotation), the
-/// Jacobian's coefficients (rate and acceleration). ω and α are in the **body** frame, as scipy
-/// returns them (`ω_world = R ω_body`). At a key's time the segment starting there is used, so
-/// the rotation is the key exactly. **Outside `[times[0], times[last]]` the first and last
-/// cubic extrapolate**, as scipy's do (the squad [`Spline`](super::Spline) clamps instead). A
-/// NaN time is taken as `times[0]`.
+/// time: a binary search for the segment, the cubic (in its Hermite form, exact at both ends of
+/// the segment), one exponential (the rotation), the Jacobian's coefficients (rate and
+/// acceleration). ω and α are in the **body** frame, as scipy returns them
+/// (`ω_world = R ω_body`). At a key's time the segment starting there is used, so the rotation
+/// is that key exactly (the last key: within 8ε); [`RotationSpline::segment_state`] gives the
+/// left-hand limits. **Outside `[times[0], times[last]]` the first and last cubic
+/// extrapolate**, as scipy's do (the squad [`Spline`](super::Spline) clamps instead): the
+/// rotation vector grows as `τ³`, so the rotation turns ever faster away from the end keys. A
+/// NaN time is taken as `times[0]`; an infinite one gives a meaningless (never a panicking)
+/// result.
 ///
-/// Key signs do not matter (`rᵢ` is a rotation's logarithm); the output's quaternion sign
-/// follows `keys[i]` on segment `i`.
+/// Key signs do not matter (`rᵢ` is a rotation's logarithm): flipping keys changes the rates
+/// and accelerations not at all and the output quaternion only in sign, which follows
+/// `keys[i]` on segment `i`.
 ///
 /// # Accuracy (measured, `tests/scipy_spline.rs`, `tests/rotation_spline.rs`)
 ///
-/// In f64, against scipy 1.17.1's algorithm iterated to convergence on random keys at uneven
-/// times (rotations up to 3 rad between keys): rotations within 1e-12 rad, rates and
-/// accelerations within 1e-10 relative. At the keys the rotation is the key; rates and
-/// accelerations from the two sides agree to the residual.
+/// Against scipy 1.17.1's algorithm iterated to convergence, on 75 cases of random keys at
+/// uneven times (turns up to π between keys, times up to 100:1, 30 keys): f64 rotations within
+/// 4.9e-14 rad on `[times[0], times[last]]` and `5.1e-14·(1 + |p|)` rad extrapolated, rates and
+/// accelerations within 5.4e-14 relative to the case's largest. f32 (keys and times rounded to
+/// f32) within 1.1e-4 rad, 2.0e-5 and 4.2e-6 relative; of that, the f32 arithmetic alone
+/// (against f64 on the same rounded input) is 1.1e-5 rad, 6.0e-7 and 1.2e-6 — the equations
+/// amplify rounding on the worst-conditioned cases. At the keys, the two sides agree to 2.8ε
+/// (rate, relative) and 7.6ε (acceleration, relative to the largest acceleration or squared
+/// rate), and meet the keys within 4.5ε rad.
 ///
 /// ```
 /// use rot_core::{glam::Vec3, RotationSpline, SegmentCoeffs};
@@ -381,26 +396,31 @@ fn row(
         -(r0 * (6.0 / (h0 * h0)) + r1 * (6.0 / (h1 * h1))),
     ];
     let f = terms.iter().fold(Vec3::ZERO, |acc, &t| acc + t);
-    let scale = terms.iter().fold(0.0, |acc: Real, t| acc.max(t.abs().max_element()));
+    let scale = terms
+        .iter()
+        .fold(0.0, |acc: Real, t| acc.max(t.abs().max_element()));
     (f, scale)
 }
 
-/// The largest absolute jump over all rows and the largest term (NaN if any is NaN).
+/// The largest absolute jump over all rows, the largest term (NaN if any is NaN), and the sum
+/// of the squared jumps (the merit function of the line search).
 fn residual(
     seg: &[SegmentCoeffs],
     times: &[Real],
     first: Vec3,
     x: impl Fn(&SegmentCoeffs) -> Vec3,
-) -> (Real, Real) {
+) -> (Real, Real, Real) {
     let mut worst: Real = 0.0;
     let mut scale: Real = 0.0;
+    let mut squares: Real = 0.0;
     for j in 0..seg.len() - 1 {
         let (f, s) = row(seg, times, first, j, &x);
         let e = f.abs().max_element();
         worst = if e > worst || e.is_nan() { e } else { worst };
         scale = if s > scale || s.is_nan() { s } else { scale };
+        squares += f.length_squared();
     }
-    (worst, scale)
+    (worst, scale, squares)
 }
 
 impl<'a> RotationSpline<'a> {
@@ -409,7 +429,8 @@ impl<'a> RotationSpline<'a> {
     /// (`64 ε`: `1.4e-14` in f64, `7.6e-6` in f32).
     pub const RESIDUAL_TOLERANCE: Real = 64.0 * Real::EPSILON;
 
-    /// The most Newton steps taken before [`Error::NotConverged`].
+    /// The most Newton steps of one attempt (there are up to four: see
+    /// [`RotationSpline::with_ends`]).
     pub const MAX_ITERATIONS: u32 = 100;
 
     /// How many [`SegmentCoeffs`] a spline through `keys` keys needs: `keys − 1` (0 for fewer
@@ -442,9 +463,14 @@ impl<'a> RotationSpline<'a> {
     /// [`Error::OutOfRange`] for fewer than two keys or times that are not strictly increasing
     /// (or whose differences overflow); [`Error::NonFinite`] for a NaN or infinite time, key
     /// component or end rate; [`Error::StorageTooSmall`] if `coeffs` is shorter than
-    /// [`RotationSpline::coeffs_len`]; [`Error::NotConverged`] if Newton's method does not
-    /// bring the residual under [`RotationSpline::RESIDUAL_TOLERANCE`] within
-    /// [`RotationSpline::MAX_ITERATIONS`] steps (the storage then holds no spline).
+    /// [`RotationSpline::coeffs_len`]; [`Error::NotConverged`] (with the smallest residual
+    /// reached) if Newton's method does not bring the residual under
+    /// [`RotationSpline::RESIDUAL_TOLERANCE`]: from scipy's start (each interior rate the mean
+    /// rate of the segment before its key), with the sum of the squared jumps as the line
+    /// search's merit, then the largest jump, then the same two from the central rates
+    /// `(rₖ₋₁ + rₖ)/(hₖ₋₁ + hₖ)`, each attempt at most [`RotationSpline::MAX_ITERATIONS`]
+    /// steps (the storage then holds no spline). The first attempt that converges gives the
+    /// curve; where scipy's iteration converges, that is its curve.
     ///
     /// ```
     /// use rot_core::{glam::Vec3, EndRates, Error, Rotation, RotationSpline, SegmentCoeffs};
@@ -516,7 +542,7 @@ impl<'a> RotationSpline<'a> {
             }
         };
         let (residual, iterations) = if n >= 2 {
-            solve(seg, times, first)?
+            solve_with_restarts(seg, times, first)?
         } else {
             (0.0, 0)
         };
@@ -572,7 +598,7 @@ impl<'a> RotationSpline<'a> {
         self.residual
     }
 
-    /// The Newton steps the solve took.
+    /// The Newton steps the solve took (over all its attempts).
     #[inline]
     #[must_use]
     pub fn iterations(&self) -> u32 {
@@ -631,8 +657,10 @@ impl<'a> RotationSpline<'a> {
         if order == 0 {
             return Some((key, [p, Vec3::ZERO, Vec3::ZERO]));
         }
-        let pd = (s1 * (3.0 * s - 1.0)) * w + (6.0 * s * (1.0 - s) / h) * r + (s * (3.0 * s - 2.0)) * v;
-        let pdd = ((6.0 * s - 4.0) * w + (6.0 * s - 2.0) * v) / h + ((6.0 - 12.0 * s) / (h * h)) * r;
+        let pd =
+            (s1 * (3.0 * s - 1.0)) * w + (6.0 * s * (1.0 - s) / h) * r + (s * (3.0 * s - 2.0)) * v;
+        let pdd =
+            ((6.0 * s - 4.0) * w + (6.0 * s - 2.0) * v) / h + ((6.0 - 12.0 * s) / (h * h)) * r;
         Some((key, [p, pd, pdd]))
     }
 
@@ -655,7 +683,9 @@ impl<'a> RotationSpline<'a> {
     pub fn at(&self, t: Real) -> Rotation {
         let t = if t.is_nan() { self.times[0] } else { t };
         match self.hermite(self.segment(t), t, 0) {
-            Some((key, [p, ..])) => Rotation::from_quat_unchecked(key.to_quat() * exp_pure(0.5 * p)),
+            Some((key, [p, ..])) => {
+                Rotation::from_quat_unchecked(key.to_quat() * exp_pure(0.5 * p))
+            }
             None => Rotation::IDENTITY,
         }
     }
@@ -675,6 +705,47 @@ impl<'a> RotationSpline<'a> {
     }
 }
 
+/// [`solve`] from scipy's start (each interior rate the mean rate of the segment before its
+/// key) with the sum of squares as the merit function, then, if that stalls, with the largest
+/// jump as the merit, then from the central rates `(r_{k−1} + r_k)/(h_{k−1} + h_k)` with
+/// either; the first that converges, else the smallest residual as [`Error::NotConverged`].
+// `f64::from` widens the f32 residual; in f64 it is the identity.
+#[allow(clippy::useless_conversion)]
+fn solve_with_restarts(
+    seg: &mut [SegmentCoeffs],
+    times: &[Real],
+    first: Vec3,
+) -> Result<(Real, u32), Error> {
+    let m = seg.len() - 1;
+    let mut best = Real::INFINITY;
+    let mut steps = 0;
+    for attempt in 0..4 {
+        for j in 0..m {
+            let h0 = times[j + 1] - times[j];
+            let h1 = times[j + 2] - times[j + 1];
+            seg[j].b = if attempt < 2 {
+                seg[j].w[0] / h0
+            } else {
+                (seg[j].w[0] + seg[j + 1].w[0]) / (h0 + h1)
+            };
+        }
+        match solve(seg, times, first, attempt % 2 == 1) {
+            Ok((residual, iterations)) => return Ok((residual, steps + iterations)),
+            Err((residual, iterations)) => {
+                steps += iterations;
+                best = if residual < best || residual.is_nan() {
+                    residual
+                } else {
+                    best
+                };
+            }
+        }
+    }
+    Err(Error::NotConverged {
+        residual: f64::from(best),
+    })
+}
+
 /// Newton's method on the interior equations. On entry `seg[i].w[0]` is `rᵢ`, `seg[i].b` the
 /// initial rate at key `i + 1` (the last one fixed: the end condition). On success the `b`
 /// fields hold the solved rates; returns the residual and the steps taken.
@@ -682,20 +753,21 @@ impl<'a> RotationSpline<'a> {
 /// Storage during the solve: `b` the rates, `a` a trial step's rates, `c`, `w[1]`, `w[2]`
 /// the columns of `D̃ⱼ⁻¹ Uⱼ` of the block-Thomas elimination, and the right-hand side and then
 /// the step in `a` before the trial.
-// `f64::from` widens the f32 residual; in f64 it is the identity.
-#[allow(clippy::useless_conversion)]
-fn solve(seg: &mut [SegmentCoeffs], times: &[Real], first: Vec3) -> Result<(Real, u32), Error> {
+fn solve(
+    seg: &mut [SegmentCoeffs],
+    times: &[Real],
+    first: Vec3,
+    max_norm: bool,
+) -> Result<(Real, u32), (Real, u32)> {
     let m = seg.len() - 1;
     let tol = RotationSpline::RESIDUAL_TOLERANCE;
-    let (mut worst, mut scale) = residual(seg, times, first, |s| s.b);
+    let (mut worst, mut scale, mut squares) = residual(seg, times, first, |s| s.b);
     let mut iterations = 0;
     let mut improving = true;
     loop {
         let relative = worst / scale.max(Real::MIN_POSITIVE);
         if !(worst.is_finite() && scale.is_finite()) {
-            return Err(Error::NotConverged {
-                residual: f64::from(relative),
-            });
+            return Err((relative, iterations));
         }
         // Converged: at the tolerance, and the last step no longer halved the residual (it is
         // at rounding level), or nothing is left.
@@ -706,9 +778,7 @@ fn solve(seg: &mut [SegmentCoeffs], times: &[Real], first: Vec3) -> Result<(Real
             if worst <= tol * scale {
                 return Ok((relative, iterations));
             }
-            return Err(Error::NotConverged {
-                residual: f64::from(relative),
-            });
+            return Err((relative, iterations));
         }
         iterations += 1;
         for j in 0..m {
@@ -734,9 +804,7 @@ fn solve(seg: &mut [SegmentCoeffs], times: &[Real], first: Vec3) -> Result<(Real
                 (d - l * prev_c, -seg[j].a - l * prev_d)
             };
             let Some(inv) = inverse(dt) else {
-                return Err(Error::NotConverged {
-                    residual: f64::from(relative),
-                });
+                return Err((relative, iterations));
             };
             let cj = if j + 1 < m {
                 inv * (jacobians(seg[j + 1].w[0]).0 * (2.0 / h1))
@@ -758,21 +826,24 @@ fn solve(seg: &mut [SegmentCoeffs], times: &[Real], first: Vec3) -> Result<(Real
             s.a -= cj * next;
             next = s.a;
         }
-        // Backtracking: the full step, else halves of it, until the largest jump decreases.
+        // Backtracking: the full step, else halves of it, until the sum of the squared jumps
+        // decreases (the Newton step is a descent direction of it).
         let mut lambda: Real = 1.0;
         let mut accepted = false;
         for _ in 0..40 {
             for s in seg[..m].iter_mut() {
                 s.c = s.b + lambda * s.a;
             }
-            let (w_t, s_t) = residual(seg, times, first, |s| s.c);
-            if w_t < worst && s_t.is_finite() {
+            let (w_t, s_t, q_t) = residual(seg, times, first, |s| s.c);
+            let lower = if max_norm { w_t < worst } else { q_t < squares };
+            if lower && s_t.is_finite() {
                 for s in seg[..m].iter_mut() {
                     s.b = s.c;
                 }
                 improving = w_t < 0.5 * worst;
                 worst = w_t;
                 scale = s_t;
+                squares = q_t;
                 accepted = true;
                 break;
             }
@@ -783,9 +854,7 @@ fn solve(seg: &mut [SegmentCoeffs], times: &[Real], first: Vec3) -> Result<(Real
             return if worst <= tol * scale {
                 Ok((relative, iterations))
             } else {
-                Err(Error::NotConverged {
-                    residual: f64::from(relative),
-                })
+                Err((relative, iterations))
             };
         }
     }
@@ -832,8 +901,7 @@ impl OwnedRotationSpline {
         keys: &[Rotation],
         ends: EndRates,
     ) -> Result<OwnedRotationSpline, Error> {
-        let mut coeffs =
-            alloc::vec![SegmentCoeffs::ZERO; RotationSpline::coeffs_len(keys.len().min(times.len()))];
+        let mut coeffs = alloc::vec![SegmentCoeffs::ZERO; RotationSpline::coeffs_len(keys.len().min(times.len()))];
         let (residual, iterations) = {
             let s = RotationSpline::with_ends(times, keys, ends, &mut coeffs)?;
             (s.residual, s.iterations)
