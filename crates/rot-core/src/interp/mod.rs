@@ -9,6 +9,8 @@
 //!   `rotate_towards`;
 //! - `squad.rs`: squad and its helpers (Shoemake);
 //! - `spline.rs`: [`Spline`], keyframes over borrowed slices;
+//! - `rotation_spline.rs`: [`RotationSpline`], scipy's C2 spline, solved by Newton's method;
+//! - `gltf.rs`: [`GltfSampler`], glTF 2.0's STEP, LINEAR and CUBICSPLINE for rotations;
 //! - `mean.rs`: the chordal mean (Markley et al.), and the mean of rigid transforms;
 //! - `screw.rs`: rigid transforms, ScLERP (constant twist) and the decoupled slerp-and-lerp.
 
@@ -18,14 +20,18 @@ use super::{Quat, Real, RigidTransform, Rotation, Vec3, Vec4};
 use crate::math;
 use crate::Error;
 
+mod gltf;
 mod lerp;
 mod mean;
+mod rotation_spline;
 mod screw;
 mod slerp;
 mod spline;
 mod squad;
 
+pub use gltf::*;
 pub use lerp::*;
+pub use rotation_spline::*;
 pub use spline::*;
 
 #[inline(always)]
