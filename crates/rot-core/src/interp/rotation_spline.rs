@@ -379,8 +379,18 @@ fn row(
     x: &impl Fn(&SegmentCoeffs) -> Vec3,
 ) -> (Vec3, Real) {
     let m = seg.len() - 1;
-    let (s0, s1) = (&seg[j], &seg[j + 1]);
-    let (h0, h1) = (times[j + 1] - times[j], times[j + 2] - times[j + 1]);
+    // Rows exist for `j < m` only (the callers' loops), where these are all `Some`: a NaN row
+    // otherwise, which fails the solve, rather than a panic path.
+    let (Some(s0), Some(s1), Some(&t0), Some(&t1), Some(&t2)) = (
+        seg.get(j),
+        seg.get(j + 1),
+        times.get(j),
+        times.get(j + 1),
+        times.get(j + 2),
+    ) else {
+        return (Vec3::NAN, Real::NAN);
+    };
+    let (h0, h1) = (t1 - t0, t2 - t1);
     let (r0, r1) = (s0.w[0], s1.w[0]);
     let prev = if j == 0 { first } else { x(&seg[j - 1]) };
     let xj = x(s0);
@@ -518,7 +528,8 @@ impl<'a> RotationSpline<'a> {
                 });
             }
         }
-        let n = RotationSpline::coeffs_len(keys.len());
+        // `times.len() ≥ 2` (checked above), so this is `coeffs_len(keys.len())`.
+        let n = times.len() - 1;
         if coeffs.len() < n {
             return Err(Error::StorageTooSmall {
                 needed: n,
@@ -527,12 +538,12 @@ impl<'a> RotationSpline<'a> {
         }
         let seg = &mut coeffs[..n];
         // Rotation vectors of the segments (w[0]); the rates at their ends (b).
-        for (i, s) in seg.iter_mut().enumerate() {
-            let q = rel(v4(keys[i]), v4(keys[i + 1]));
+        for ((s, k), t) in seg.iter_mut().zip(keys.windows(2)).zip(times.windows(2)) {
+            let q = rel(v4(k[0]), v4(k[1]));
             let r = 2.0 * ln_short(q);
             *s = SegmentCoeffs::ZERO;
             s.w[0] = r;
-            s.b = r / (times[i + 1] - times[i]);
+            s.b = r / (t[1] - t[0]);
         }
         let first = match ends {
             EndRates::Mean => seg[0].b,
@@ -669,7 +680,11 @@ impl<'a> RotationSpline<'a> {
     #[inline]
     #[must_use]
     pub fn state(&self, t: Real) -> SplineState {
-        let t = if t.is_nan() { self.times[0] } else { t };
+        let t = if t.is_nan() {
+            self.times.first().copied().unwrap_or(t)
+        } else {
+            t
+        };
         let i = self.segment(t);
         self.segment_state(i, t).unwrap_or(SplineState {
             rotation: Rotation::IDENTITY,
@@ -681,7 +696,11 @@ impl<'a> RotationSpline<'a> {
     /// The rotation at time `t`: the key itself at a key's time.
     #[must_use]
     pub fn at(&self, t: Real) -> Rotation {
-        let t = if t.is_nan() { self.times[0] } else { t };
+        let t = if t.is_nan() {
+            self.times.first().copied().unwrap_or(t)
+        } else {
+            t
+        };
         match self.hermite(self.segment(t), t, 0) {
             Some((key, [p, ..])) => {
                 Rotation::from_quat_unchecked(key.to_quat() * exp_pure(0.5 * p))
@@ -716,7 +735,17 @@ fn solve_with_restarts(
     times: &[Real],
     first: Vec3,
 ) -> Result<(Real, u32), Error> {
-    let m = seg.len() - 1;
+    // At least two segments and their end times (as the caller checked), the times as a slice
+    // of exactly that length, so that every index below is provably in range (no panic path
+    // in the firmware build).
+    let n = seg.len();
+    let (true, Some(times)) = (n >= 2, times.get(..n + 1)) else {
+        return Err(Error::LengthMismatch {
+            expected: n + 1,
+            found: times.len(),
+        });
+    };
+    let m = n - 1;
     let mut best = Real::INFINITY;
     let mut steps = 0;
     for attempt in 0..4 {
@@ -759,7 +788,13 @@ fn solve(
     first: Vec3,
     max_norm: bool,
 ) -> Result<(Real, u32), (Real, u32)> {
-    let m = seg.len() - 1;
+    // As in `solve_with_restarts`: two segments or more, their end times as a slice of that
+    // length.
+    let n = seg.len();
+    let (true, Some(times)) = (n >= 2, times.get(..n + 1)) else {
+        return Err((Real::NAN, 0));
+    };
+    let m = n - 1;
     let tol = RotationSpline::RESIDUAL_TOLERANCE;
     let (mut worst, mut scale, mut squares) = residual(seg, times, first, |s| s.b);
     let mut iterations = 0;
