@@ -8,8 +8,9 @@ use std::fmt::Write as _;
 use std::{env, fs, path::PathBuf};
 
 use rot_core::f64::Rotation;
+use rot_core::f64::{RateIntegrator, RotationSpline, SegmentCoeffs};
 use rot_core::glam::DVec3;
-use rot_core::{Attitude, Axes, Convention};
+use rot_core::{Attitude, Axes, Convention, RateFrame, RateMethod};
 
 /// Small deterministic generator (64-bit LCG), so the cases are the same on every build.
 struct Lcg(u64);
@@ -250,6 +251,106 @@ fn main() {
             arr(&st.twist.to_xyzw()),
             st.twist_angle,
             st.degenerate,
+        )
+        .unwrap();
+    }
+    s.push_str("];\n");
+
+    // Time: the exact step for a constant rate in both frames (|ω dt| from tiny to several
+    // turns), and the angular velocity back from the two attitudes (|ω dt| below π).
+    s.push_str("pub const STEPS: &[StepCase] = &[\n");
+    for (i, r) in rots.iter().enumerate() {
+        let scale = [1e-6, 0.3, 2.0, 9.0][i % 4];
+        let omega =
+            f32_vec(DVec3::new(rng.next() - 0.5, rng.next() - 0.5, rng.next() - 0.5) * scale);
+        let dt = (0.01 + rng.next() * 0.5) as f32 as f64;
+        let body = r.integrate(omega, dt, RateFrame::Body).unwrap();
+        let world = r.integrate(omega, dt, RateFrame::World).unwrap();
+        // The angular velocity between `r` and an f32-exact end attitude a relative turn of
+        // less than π away.
+        let other = f32_rot(
+            Rotation::from_rotvec(omega.normalize_or_zero() * (rng.next() * 3.0)).unwrap() * *r,
+        );
+        let w_body = Rotation::angular_velocity(*r, other, dt, RateFrame::Body).unwrap();
+        let w_world = Rotation::angular_velocity(*r, other, dt, RateFrame::World).unwrap();
+        writeln!(
+            s,
+            "    StepCase {{ quat: {}, omega: {}, dt: {dt:?}, body: {}, world: {}, other: {}, \
+             rate_body: {}, rate_world: {} }},",
+            arr(&r.to_xyzw()),
+            arr(&omega.to_array()),
+            arr(&body.to_xyzw()),
+            arr(&world.to_xyzw()),
+            arr(&other.to_xyzw()),
+            arr(&w_body.to_array()),
+            arr(&w_world.to_array()),
+        )
+        .unwrap();
+    }
+    s.push_str("];\n");
+
+    // A gyroscope stream: 40 body-rate samples 10 ms apart of a rate that turns and grows
+    // (f32-exact), integrated sample by sample from the first rotation above, by each method.
+    s.push_str("pub const GYRO_RATES: &[[f64; 3]] = &[\n");
+    let mut rates = Vec::new();
+    for k in 0..40 {
+        let t = k as f64 * 0.01;
+        let w = f32_vec(DVec3::new(
+            3.0 * (5.0 * t).cos(),
+            3.0 * (5.0 * t).sin(),
+            0.5 + 4.0 * t,
+        ));
+        writeln!(s, "    {},", arr(&w.to_array())).unwrap();
+        rates.push(w);
+    }
+    s.push_str("];\n");
+    let start = rots[0];
+    for (name, method) in [
+        ("GYRO_ZERO_ORDER_HOLD", RateMethod::ZeroOrderHold),
+        ("GYRO_SECOND_ORDER", RateMethod::SecondOrder),
+    ] {
+        let mut imu = RateIntegrator::new(start, method);
+        let mut last = start;
+        for w in &rates {
+            last = imu.update(*w, 0.01).unwrap();
+        }
+        writeln!(s, "pub const {name}: [f64; 4] = {};", arr(&last.to_xyzw())).unwrap();
+    }
+    writeln!(
+        s,
+        "pub const GYRO_START: [f64; 4] = {};",
+        arr(&start.to_xyzw())
+    )
+    .unwrap();
+
+    // The C2 rotation spline through 6 keys at uneven times (keys and times f32-exact),
+    // sampled inside, at the keys and beyond both ends (extrapolated): rotation, body rate and acceleration.
+    let spline_times: Vec<f64> = [0.0, 0.375, 1.125, 1.5, 2.625, 3.0].to_vec();
+    let spline_keys: Vec<Rotation> = rots[1..7].to_vec();
+    let mut storage = [SegmentCoeffs::ZERO; 5];
+    let spline = RotationSpline::new(&spline_times, &spline_keys, &mut storage).unwrap();
+    writeln!(
+        s,
+        "pub const SPLINE_TIMES: [f64; 6] = {};",
+        arr(&spline_times)
+    )
+    .unwrap();
+    s.push_str("pub const SPLINE_KEYS: [[f64; 4]; 6] = [\n");
+    for k in &spline_keys {
+        writeln!(s, "    {},", arr(&k.to_xyzw())).unwrap();
+    }
+    s.push_str("];\n");
+    s.push_str("pub const SPLINE: &[SplineCase] = &[\n");
+    for t in [
+        -0.25, 0.0, 0.125, 0.375, 0.75, 1.125, 1.3125, 2.0, 2.625, 2.9375, 3.0, 3.25,
+    ] {
+        let st = spline.state(t);
+        writeln!(
+            s,
+            "    SplineCase {{ t: {t:?}, quat: {}, rate: {}, acceleration: {} }},",
+            arr(&st.rotation.to_xyzw()),
+            arr(&st.rate.to_array()),
+            arr(&st.acceleration.to_array()),
         )
         .unwrap();
     }

@@ -82,13 +82,50 @@ pub struct SwingCase {
     pub conditioned: bool,
 }
 
+/// An exact integration step and an angular velocity, as the host computed them.
+pub struct StepCase {
+    /// The start attitude, `[x, y, z, w]`.
+    pub quat: [f64; 4],
+    /// The constant angular velocity (rad/s), f32-exact.
+    pub omega: [f64; 3],
+    /// The step's duration (s), f32-exact.
+    pub dt: f64,
+    /// `integrate(omega, dt, Body)`: `q · exp(ω dt / 2)`.
+    pub body: [f64; 4],
+    /// `integrate(omega, dt, World)`: `exp(ω dt / 2) · q`.
+    pub world: [f64; 4],
+    /// Another attitude, less than a half turn from `quat`.
+    pub other: [f64; 4],
+    /// `angular_velocity(quat, other, dt, Body)`.
+    pub rate_body: [f64; 3],
+    /// `angular_velocity(quat, other, dt, World)`.
+    pub rate_world: [f64; 3],
+}
+
+/// The C2 rotation spline through `SPLINE_KEYS` at `SPLINE_TIMES`, evaluated at one time.
+pub struct SplineCase {
+    /// The time (f32-exact; before the first and after the last key the end cubics extrapolate).
+    pub t: f64,
+    /// The rotation, `[x, y, z, w]`.
+    pub quat: [f64; 4],
+    /// The body angular rate.
+    pub rate: [f64; 3],
+    /// The body angular acceleration.
+    pub acceleration: [f64; 3],
+}
+
 // Generated data: exact float literals (some happen to equal π).
 #[allow(clippy::approx_constant)]
 mod expected {
-    use super::{EulerCase, FrameCase, RotCase, SlerpCase, SquadCase, SwingCase};
+    use super::{
+        EulerCase, FrameCase, RotCase, SlerpCase, SplineCase, SquadCase, StepCase, SwingCase,
+    };
     include!(concat!(env!("OUT_DIR"), "/expected.rs"));
 }
-pub use expected::{EULER, FRAMES, ROTS, SLERP, SQUAD, SWING};
+pub use expected::{
+    EULER, FRAMES, GYRO_RATES, GYRO_SECOND_ORDER, GYRO_START, GYRO_ZERO_ORDER_HOLD, ROTS, SLERP,
+    SPLINE, SPLINE_KEYS, SPLINE_TIMES, SQUAD, STEPS, SWING,
+};
 
 /// The worst error seen by one named check, against its bound.
 pub struct Check {

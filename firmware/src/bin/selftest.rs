@@ -10,8 +10,11 @@ use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprintln};
 use rot_core::f64::Rotation as R64;
 use rot_core::glam::{DQuat, DVec3};
-use rot_core::{Attitude, Axes, BasisChange, Convention, Error};
+use rot_core::{Attitude, Axes, BasisChange, Convention, DeltaAngleMethod, Error};
+use rot_core::{RateFrame, RateMethod};
 use rot_firmware::{Check, EULER, FRAMES, ROTS, SLERP, SQUAD, SWING};
+use rot_firmware::{GYRO_RATES, GYRO_SECOND_ORDER, GYRO_START, GYRO_ZERO_ORDER_HOLD};
+use rot_firmware::{SPLINE, SPLINE_KEYS, SPLINE_TIMES, STEPS};
 
 /// A PX4 attitude (FRD body in NED world) to ROS (FLU body in ENU world), built at compile time.
 const PX4_TO_ROS: Attitude = match Attitude::new(Axes::NED, Axes::FRD, Axes::ENU, Axes::FLU) {
@@ -55,15 +58,30 @@ fn mat_mul(a: [[f64; 3]; 3], b: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
     m
 }
 
+/// Largest component-wise difference of two 3-vectors.
+fn vec_err(a: [f64; 3], b: [f64; 3]) -> f64 {
+    let mut worst = 0.0f64;
+    for (x, y) in a.iter().zip(b.iter()) {
+        let d = (x - y).abs();
+        if d > worst || d.is_nan() {
+            worst = d;
+        }
+    }
+    worst
+}
+
 /// Runs every check in one precision. `$m` is `f32` or `f64`; bounds are (rotation error in
 /// rad, unit-norm error, matrix entry error, slerp error, attitude re-expression error, swing-twist
-/// rebuild error, swing axial component, tiny twist angle relative error). The frame and
-/// swing-twist bounds are rot-core's documented ones (its `tests/frames.rs` and
-/// `tests/swing_twist.rs`); a tiny twist's angle is held to 2 ulp.
+/// rebuild error, swing axial component, tiny twist angle relative error, C2 spline rotation
+/// error, C2 spline rate and acceleration error relative to the largest). The frame,
+/// swing-twist and f32 spline bounds are rot-core's asserted ones (its `tests/frames.rs`,
+/// `tests/swing_twist.rs` and `tests/scipy_spline.rs`, f32 against f64 on the same input); the
+/// f64 spline is held to the rotation bound; a tiny twist's angle is held to 2 ulp.
+/// The time bounds are those of rot-core's `tests/time.rs`, in units of the precision's `ε`.
 macro_rules! precision_checks {
     (
         $m:ident, $t:ty, $rot:expr, $unit:expr, $entry:expr, $slerp:expr,
-        $frame:expr, $rebuild:expr, $axial:expr, $tiny:expr
+        $frame:expr, $rebuild:expr, $axial:expr, $tiny:expr, $spline_rot:expr, $spline_rel:expr
     ) => {{
         use rot_core::$m::{Quat, Rotation, Vec3};
         let to64 = |q: [$t; 4]| q.map(|c| c as f64);
@@ -340,6 +358,176 @@ macro_rules! precision_checks {
             Err(Error::NonFinite)
         ));
 
+        // Time: the exact step in both frames (error per `1 + |ω dt|`, held to 16 ε as
+        // rot-core's tests hold two steps against one), the angular velocity back (its error
+        // times `dt`, the rotation vector's, held to 64 ε), the checked step equal to the
+        // unchecked one bit for bit.
+        let eps = <$t>::EPSILON as f64;
+        let v64 = |v: Vec3| [v.x as f64, v.y as f64, v.z as f64];
+        let mut step = Check::new(
+            concat!(stringify!($m), " exact step, both frames"),
+            16.0 * eps,
+        );
+        let mut velocity = Check::new(
+            concat!(stringify!($m), " angular velocity x dt"),
+            64.0 * eps,
+        );
+        for case in STEPS {
+            let r = Rotation::from_quat_unchecked(quat(case.quat));
+            let (omega, dt) = (vec3(case.omega), case.dt as $t);
+            let phi = 1.0 + (omega.length() * dt) as f64;
+            for (frame, want) in [(RateFrame::Body, case.body), (RateFrame::World, case.world)] {
+                match r.integrate(omega, dt, frame) {
+                    Ok(got) => {
+                        step.record(quat_err(to64(got.to_xyzw()), want) / phi);
+                        unit.record(((got.to_quat().length() as f64) - 1.0).abs());
+                        step.require(got == r.integrate_unchecked(omega, dt, frame));
+                    }
+                    Err(_) => step.require(false),
+                }
+            }
+            let other = Rotation::from_quat_unchecked(quat(case.other));
+            for (frame, want) in [
+                (RateFrame::Body, case.rate_body),
+                (RateFrame::World, case.rate_world),
+            ] {
+                match Rotation::angular_velocity(r, other, dt, frame) {
+                    Ok(w) => velocity.record(vec_err(v64(w), want) * case.dt),
+                    Err(_) => velocity.require(false),
+                }
+            }
+        }
+
+        // A gyroscope stream, one sample at a time, by each rate method: the host's attitude
+        // after 40 samples, to 2 ε of rounding per step (measured in all: 6.8 ε in f32, 0.25 ε
+        // in f64; the two methods' attitudes differ by 2.5e-2 rad); the slice integrator gives the
+        // streaming state's attitudes bit for bit; a rejected sample changes nothing.
+        let n_rates = GYRO_RATES.len();
+        let mut gyro = Check::new(
+            concat!(stringify!($m), " gyro stream, 40 steps"),
+            n_rates as f64 * 2.0 * eps,
+        );
+        let mut gyro_same = Check::new(
+            concat!(stringify!($m), " gyro slices = stream, errors"),
+            0.0,
+        );
+        let start = Rotation::from_quat_unchecked(quat(GYRO_START));
+        let mut rates = [Vec3::ZERO; 40];
+        for (slot, w) in rates.iter_mut().zip(GYRO_RATES) {
+            *slot = vec3(*w);
+        }
+        for (method, want) in [
+            (RateMethod::ZeroOrderHold, GYRO_ZERO_ORDER_HOLD),
+            (RateMethod::SecondOrder, GYRO_SECOND_ORDER),
+        ] {
+            let mut imu = rot_core::$m::RateIntegrator::new(start, method);
+            let mut slices = [Rotation::IDENTITY; 40];
+            let sliced = rot_core::$m::integrate_rates(
+                start,
+                &rates,
+                rot_core::$m::Sampling::Period(0.01),
+                method,
+                &mut slices,
+            );
+            gyro_same.require(sliced.is_ok());
+            for (k, w) in rates.iter().enumerate() {
+                match imu.update(*w, 0.01) {
+                    Ok(q) => {
+                        // The slices hold the attitude at each sample: after the k-th update
+                        // for the second-order step, one sample later for the hold.
+                        let at = if method == RateMethod::SecondOrder {
+                            k
+                        } else {
+                            k + 1
+                        };
+                        if let Some(s) = slices.get(at) {
+                            gyro_same.require(*s == q);
+                        }
+                    }
+                    Err(_) => gyro_same.require(false),
+                }
+            }
+            gyro.record(quat_err(to64(imu.attitude().to_xyzw()), want));
+            let before = imu;
+            gyro_same
+                .require(imu.update(Vec3::new(<$t>::NAN, 0.0, 0.0), 0.01) == Err(Error::NonFinite));
+            gyro_same.require(matches!(
+                imu.update(rates[0], 0.0),
+                Err(Error::OutOfRange { .. })
+            ));
+            gyro_same.require(imu == before);
+        }
+        // Delta angles (the rates times the period): the slices equal the streaming state.
+        let mut deltas = [Vec3::ZERO; 40];
+        for (d, w) in deltas.iter_mut().zip(rates.iter()) {
+            *d = *w * 0.01;
+        }
+        let mut imu = rot_core::$m::DeltaAngleIntegrator::new(start, DeltaAngleMethod::Coning);
+        let mut slices = [Rotation::IDENTITY; 40];
+        gyro_same.require(
+            rot_core::$m::integrate_delta_angles(
+                start,
+                &deltas,
+                DeltaAngleMethod::Coning,
+                &mut slices,
+            )
+            .is_ok(),
+        );
+        for (d, s) in deltas.iter().zip(slices.iter()) {
+            gyro_same.require(imu.update(*d) == Ok(*s));
+        }
+        // Typed errors of the step.
+        gyro_same.require(start.integrate(Vec3::X, 0.0, RateFrame::Body).is_err());
+        gyro_same.require(
+            start.integrate(Vec3::new(<$t>::NAN, 0.0, 0.0), 0.1, RateFrame::World)
+                == Err(Error::NonFinite),
+        );
+        gyro_same.require(
+            start.integrate(Vec3::splat(<$t>::MAX), 4.0, RateFrame::Body) == Err(Error::NonFinite),
+        );
+
+        // The C2 rotation spline in caller storage: built on the target, sampled against the
+        // host (inside, at the keys, extrapolated beyond both ends).
+        let mut spline_rot =
+            Check::new(concat!(stringify!($m), " C2 spline rotation"), $spline_rot);
+        let mut spline_rel = Check::new(
+            concat!(stringify!($m), " C2 spline rate, accel. (rel.)"),
+            $spline_rel,
+        );
+        let times = SPLINE_TIMES.map(|t| t as $t);
+        let keys = SPLINE_KEYS.map(|q| Rotation::from_quat_unchecked(quat(q)));
+        let mut storage = [rot_core::$m::SegmentCoeffs::ZERO; 5];
+        match rot_core::$m::RotationSpline::new(&times, &keys, &mut storage) {
+            Ok(spline) => {
+                let norm = |v: [f64; 3]| DVec3::from_array(v).length();
+                let mut rate_scale = 1.0f64;
+                let mut acc_scale = 1.0f64;
+                for case in SPLINE {
+                    rate_scale = rate_scale.max(norm(case.rate));
+                    acc_scale = acc_scale.max(norm(case.acceleration));
+                }
+                for case in SPLINE {
+                    let st = spline.state(case.t as $t);
+                    spline_rot.record(quat_err(to64(st.rotation.to_xyzw()), case.quat));
+                    spline_rot.record(quat_err(to64(spline.at(case.t as $t).to_xyzw()), case.quat));
+                    spline_rel.record(vec_err(v64(st.rate), case.rate) / rate_scale);
+                    spline_rel.record(vec_err(v64(st.acceleration), case.acceleration) / acc_scale);
+                }
+                for (t, k) in times.iter().zip(keys.iter()) {
+                    spline_rot.record(spline.at(*t).angle_to(*k) as f64);
+                }
+            }
+            Err(_) => spline_rot.require(false),
+        }
+        let mut small = [rot_core::$m::SegmentCoeffs::ZERO; 4];
+        spline_rel.require(matches!(
+            rot_core::$m::RotationSpline::new(&times, &keys, &mut small),
+            Err(Error::StorageTooSmall {
+                needed: 5,
+                found: 4
+            })
+        ));
+
         let mut errors = Check::new(concat!(stringify!($m), " typed errors"), 0.0);
         errors.require(Rotation::from_xyzw(0.0, 0.0, 0.0, 0.0) == Err(Error::ZeroNorm));
         errors.require(Rotation::from_xyzw(<$t>::NAN, 0.0, 0.0, 1.0) == Err(Error::NonFinite));
@@ -381,6 +569,12 @@ macro_rules! precision_checks {
             &st_axial,
             &st_tiny,
             &st_flags,
+            &step,
+            &velocity,
+            &gyro,
+            &gyro_same,
+            &spline_rot,
+            &spline_rel,
             &errors,
         ] {
             failed += report(c);
@@ -413,11 +607,11 @@ fn main() -> ! {
             "Cortex-M0"
         }
     );
-    let failed =
-        precision_checks!(f32, f32, 1e-6, 3e-7, 3e-7, 3.5e-7, 1.3e-7, 2.9e-7, 4.3e-7, 2.4e-7)
-            + precision_checks!(
-                f64, f64, 1e-13, 1e-15, 1e-14, 1e-14, 6.2e-16, 7.1e-16, 2.8e-16, 4.5e-16
-            );
+    let failed = precision_checks!(
+        f32, f32, 1e-6, 3e-7, 3e-7, 3.5e-7, 1.3e-7, 2.9e-7, 4.3e-7, 2.4e-7, 2e-5, 2.5e-6
+    ) + precision_checks!(
+        f64, f64, 1e-13, 1e-15, 1e-14, 1e-14, 6.2e-16, 7.1e-16, 2.8e-16, 4.5e-16, 1e-13, 1e-13
+    );
     if failed == 0 {
         hprintln!("all checks passed");
         debug::exit(debug::EXIT_SUCCESS);

@@ -1,7 +1,8 @@
 //! Size probe: a minimal firmware that uses only the rot-core APIs its cargo features name
 //! (`size-from-euler`, `size-to-euler`, `size-to-matrix`, `size-mul`, `size-slerp`,
-//! `size-slerp-fast`, `size-reexpress`, `size-reexpress-operator`, `size-swing-twist`), f32
-//! only. The frames of the re-expressions are chosen at run time (hidden from the optimiser),
+//! `size-slerp-fast`, `size-reexpress`, `size-reexpress-operator`, `size-swing-twist`,
+//! `size-integrate`, `size-rate-integrator`, `size-angular-velocity`, `size-rotation-spline`),
+//! f32 only. The frames of the re-expressions are chosen at run time (hidden from the optimiser),
 //! so their general code is measured; with frames fixed at compile time it folds to less.
 //! `scripts/firmware.sh` reports `.text + .rodata` for each, at opt-level "s" with LTO. Its
 //! panic handler cannot link, so it is also a no-panic proof for those APIs.
@@ -11,7 +12,7 @@
 use core::hint::black_box;
 use cortex_m_rt::entry;
 #[allow(unused_imports)]
-use rot_core::{Attitude, Axes, Convention, Rotation};
+use rot_core::{glam::Vec3, Attitude, Axes, Convention, Rotation};
 
 #[entry]
 fn main() -> ! {
@@ -59,6 +60,35 @@ fn main() -> ! {
         {
             if let Ok(st) = r.swing_twist(black_box(rot_core::glam::Vec3::Z)) {
                 r = st.swing;
+            }
+        }
+        #[cfg(feature = "size-integrate")]
+        {
+            let frame = black_box(rot_core::RateFrame::Body);
+            r = r.integrate(black_box(Vec3::Z), x[0], frame).unwrap_or(r);
+        }
+        #[cfg(feature = "size-rate-integrator")]
+        {
+            let mut imu =
+                rot_core::RateIntegrator::new(r, black_box(rot_core::RateMethod::SecondOrder));
+            r = imu.update(black_box(Vec3::X), x[1]).unwrap_or(r);
+            r = imu.update(black_box(Vec3::Y), x[1]).unwrap_or(r);
+        }
+        #[cfg(feature = "size-angular-velocity")]
+        {
+            let frame = black_box(rot_core::RateFrame::Body);
+            if let Ok(w) = Rotation::angular_velocity(r, black_box(Rotation::IDENTITY), x[2], frame)
+            {
+                black_box(w);
+            }
+        }
+        #[cfg(feature = "size-rotation-spline")]
+        {
+            let times: [f32; 4] = black_box([0.0, 1.0, 2.5, 3.0]);
+            let keys = black_box([r; 4]);
+            let mut storage = [rot_core::SegmentCoeffs::ZERO; 3];
+            if let Ok(spline) = rot_core::RotationSpline::new(&times, &keys, &mut storage) {
+                black_box(spline.state(x[3]));
             }
         }
         black_box(r);
