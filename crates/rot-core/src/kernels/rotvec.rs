@@ -21,8 +21,16 @@ const CUTOFF: Real = super::params::SMALL_ANGLE_SERIES_CUTOFF;
 /// axis is as right as any other). Never NaN for finite `h`.
 #[inline]
 pub(crate) fn exp_pure(h: Vec3) -> Quat {
-    // One lane: the rare overflow branches to the out-of-line `exp_pure_huge` itself (what
-    // `fix_lanes` would call for the lane), so the common result stays in registers.
+    // One lane: below the cutoff only the series is evaluated (the operations of the lanes'
+    // series, so the same bits as their selection), without the call to `sin_cos`; the rare
+    // overflow branches to the out-of-line `exp_pure_huge` itself (what `fix_lanes` would call
+    // for the lane), so the common result stays in registers.
+    let [x, y, z] = h.to_array();
+    let phi2 = x * x + y * y + z * z;
+    if phi2 < CUTOFF * CUTOFF {
+        let (sinc, cos) = exp_series::<Real>(phi2);
+        return Quat::from_xyzw(x * sinc, y * sinc, z * sinc, cos);
+    }
     let (out, huge) = exp_pure_parts::<Real>(h.to_array());
     if huge {
         return exp_pure_huge(h);
@@ -50,10 +58,8 @@ pub(crate) fn exp_pure_lanes<L: Lanes<Elem = Real>>(h: [L; 3]) -> [L; 4] {
 fn exp_pure_parts<L: Lanes<Elem = Real>>(h: [L; 3]) -> ([L; 4], L::Mask) {
     let [x, y, z] = h;
     let phi2 = x * x + y * y + z * z;
-    let one = L::splat(1.0);
     let small = phi2.lt(L::splat(CUTOFF * CUTOFF));
-    let series_sinc = one - phi2 * (L::splat(1.0 / 6.0) - phi2 * L::splat(1.0 / 120.0));
-    let series_cos = one - phi2 * (L::splat(0.5) - phi2 * L::splat(1.0 / 24.0));
+    let (series_sinc, series_cos) = exp_series(phi2);
     let phi = phi2.sqrt();
     let (s, c) = phi.sin_cos();
     let sinc = L::select(small, series_sinc, s / phi);
@@ -61,6 +67,15 @@ fn exp_pure_parts<L: Lanes<Elem = Real>>(h: [L; 3]) -> ([L; 4], L::Mask) {
     // |h|² overflowed (or h is not finite: garbage in, garbage out, but no panic).
     let huge = !phi2.le(L::splat(Real::MAX));
     ([x * sinc, y * sinc, z * sinc, cos], huge)
+}
+
+/// The series of [`exp_pure`] below the cutoff: `(sinc φ, cos φ)` from `φ² = |h|²`.
+#[inline(always)]
+fn exp_series<L: Lanes<Elem = Real>>(phi2: L) -> (L, L) {
+    let one = L::splat(1.0);
+    let sinc = one - phi2 * (L::splat(1.0 / 6.0) - phi2 * L::splat(1.0 / 120.0));
+    let cos = one - phi2 * (L::splat(0.5) - phi2 * L::splat(1.0 / 24.0));
+    (sinc, cos)
 }
 
 /// `out` with the lanes of `mask` replaced by `f(lane)` (kept out of line: it is rare).
