@@ -9,6 +9,10 @@ nalgebra's), target ≤ 1.0 (quat_to_euler ≤ 0.5, slerp ≤ 0.7). `batch/<op>`
 faster the batch kernel is than the plain loop over glam's (and nalgebra's) per-element call;
 for N = 4194304 also rot's time / memcpy of the larger side's bytes (target for quat_to_mat3:
 ≤ 1.3). `loop/<op>`: rot's per-element call in a loop, rot's time / glam's (no target).
+`time/<op>` (orientation over time, N = 4096 samples): the exact step at 1 kHz and at 10 Hz,
+rot's time / the hand-written glam and nalgebra steps (target ≤ 1.0); the C2 spline's evaluation, its time /
+squad's on the same keys and times (target ≤ 2.0); the gyro integrator's samples per second,
+beside a loop of the hand-written glam and nalgebra steps.
 
 The header names the machine the benches ran on, from the `machine.json` they write beside
 criterion's results (the CPU's model and vendor as the OS reports them, the features
@@ -125,6 +129,49 @@ def main():
             if n != "4096":
                 row += f" {r / mc:.2f} |" if mc else " — |"
             print(row)
+
+    time_tables(t)
+
+
+# Orientation over time: (group, rot's function, the other's, target of rot / other).
+TIME_RATIOS = [
+    ("exact_step", "rot", "glam", 1.0), ("exact_step", "rot", "nalgebra", 1.0),
+    ("exact_step", "rot_checked", "glam", 1.0), ("exact_step", "rot_checked", "nalgebra", 1.0),
+    ("exact_step_10hz", "rot", "glam", 1.0), ("exact_step_10hz", "rot", "nalgebra", 1.0),
+    ("exact_step_10hz", "rot_checked", "glam", 1.0),
+    ("exact_step_10hz", "rot_checked", "nalgebra", 1.0),
+    ("spline_eval", "c2", "squad", 2.0), ("spline_eval", "c2_state", "squad", None),
+    ("gyro_integrate", "rot_zero_order_hold", "glam", None),
+    ("gyro_integrate", "rot_zero_order_hold", "nalgebra", None),
+    ("gyro_integrate", "rot_second_order", "glam", None),
+]
+TIME_N = "4096"
+
+
+def time_tables(t):
+    """The `time/<op>` tables, if the run has them."""
+    if not any(g.startswith("time/") for g, _, _ in t):
+        return
+    print(f"\nOrientation over time (`time/<op>`, N = {TIME_N} samples): ns per sample, and rot's "
+          "time / the other's (lower is better).\n")
+    print("| op | rot function | ns/sample | other | ns/sample | ratio | target |")
+    print("|---|---|---|---|---|---|---|")
+    k = int(TIME_N)
+    for op, rf, of, target in TIME_RATIOS:
+        r, o = t.get((f"time/{op}", rf, TIME_N)), t.get((f"time/{op}", of, TIME_N))
+        if r is None or o is None:
+            continue
+        ok = "" if target is None else (" ✓" if r / o <= target else " ✗")
+        print(f"| {op} | {rf} | {r / k:.2f} | {of} | {o / k:.2f} | {r / o:.2f}{ok} | "
+              f"{f'≤ {target}' if target else '—'} |")
+    fns = [f for f in ("rot_zero_order_hold", "rot_second_order", "glam", "nalgebra")
+           if (f"time/gyro_integrate", f, TIME_N) in t]
+    if fns:
+        print(f"\nGyro integration (`time/gyro_integrate`, {TIME_N} rate samples, each step from the "
+              "last): million samples per second (higher is better).\n")
+        print("| " + " | ".join(fns) + " |")
+        print("|" + "---|" * len(fns))
+        print("| " + " | ".join(f"{k / t[('time/gyro_integrate', f, TIME_N)] * 1e3:.1f}" for f in fns) + " |")
 
 
 if __name__ == "__main__":

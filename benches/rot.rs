@@ -1,7 +1,8 @@
 //! rot-core beside glam and nalgebra: the per-element API (`scalar/<op>`) and the batch
 //! kernels against a plain loop over each library's per-element call (`batch/<op>`, N = 4096
 //! and N = 4194304, with `memcpy` of the same bytes for the large N), and the per-element
-//! calls in a loop (`loop/<op>`). See `README.md`. It starts by printing the machine (CPU
+//! calls in a loop (`loop/<op>`), and orientation over time (`time/<op>`: the exact step, the C2
+//! spline, the gyro integrator). See `README.md`. It starts by printing the machine (CPU
 //! model and vendor, detected features, rot's batch backend) and writing it to
 //! `target/criterion/machine.json` for `ratios.py`.
 //!
@@ -275,12 +276,197 @@ fn loops(c: &mut Criterion) {
     black_box((&ov, &om));
 }
 
+// ===== Orientation over time (`time/<op>`) =====================================================
+//
+// The exact integration step, the C2 rotation spline and the gyroscope integrator, each beside
+// what a user would write without them. Per sample, over N = 4096 samples in a loop (the
+// samples independent, except for the integrators, where each step starts from the last).
+
+/// Samples of the `time/` benches: attitudes, body rates (components up to 3 rad/s), 1 kHz.
+struct TimeData {
+    r: Vec<Rotation>,
+    q: Vec<Quat>,
+    nq: Vec<na::UnitQuaternion<f32>>,
+    w: Vec<Vec3>,
+    nw: Vec<na::Vector3<f32>>,
+    dt: f32,
+}
+
+impl TimeData {
+    fn new(n: usize) -> TimeData {
+        let d = Data::new(n);
+        TimeData {
+            r: d.r,
+            q: d.q,
+            nq: d.nq,
+            nw: d.nv,
+            w: d.v,
+            dt: 0.001,
+        }
+    }
+}
+
+/// Keys for the spline benches: 64 keys at uneven times (0.5–1.5 s apart), each a turn of up
+/// to 1.7 rad from the one before; and 4096 sample times spread over them, in random order.
+fn spline_keys() -> (Vec<f32>, Vec<Rotation>, Vec<f32>) {
+    let mut rng = Rng(0x5711_2E);
+    let mut times = vec![0.0f32];
+    let mut keys = vec![Rotation::IDENTITY];
+    for _ in 1..64 {
+        let t = times[times.len() - 1] + 1.0 + 0.5 * rng.next();
+        let turn = Rotation::from_rotvec_unchecked(rng.vec3() / 3.0);
+        keys.push(keys[keys.len() - 1] * turn);
+        times.push(t);
+    }
+    let end = times[times.len() - 1];
+    let ts = (0..SMALL).map(|_| (rng.next() * 0.5 + 0.5) * end).collect();
+    (times, keys, ts)
+}
+
+/// `time/exact_step` (1 kHz), `time/exact_step_10hz`: the exact step `q · exp(ω dt / 2)`
+/// (body rates) on 4096 independent samples: rot's `integrate_unchecked` and checked `integrate`, glam's
+/// `(q * Quat::from_scaled_axis(ω dt)).normalize()`, nalgebra's
+/// `q * UnitQuaternion::from_scaled_axis(ω dt)` renormalised.
+/// `time/spline_eval`: the C2 `RotationSpline::at` and the squad `Spline::squad` through the
+/// same 64 keys at the same 4096 times (and the C2 spline's `state`: rotation, rate and
+/// acceleration). `time/gyro_integrate`: `integrate_rates` over 4096 rate samples (both
+/// methods) beside a loop of the hand-written glam and nalgebra steps (zero-order hold).
+fn time(c: &mut Criterion) {
+    use rot_core::{RateFrame, RateMethod, RotationSpline, Sampling, SegmentCoeffs, Spline};
+    let n = SMALL;
+    let d = TimeData::new(n);
+    let dt = d.dt;
+    let mut oq = vec![Quat::IDENTITY; n];
+    let mut or = vec![Rotation::IDENTITY; n];
+    let mut onq = vec![na::UnitQuaternion::<f32>::identity(); n];
+
+    // At 1 kHz (|ω dt| ≤ 5.2e-3 rad: rot's exponential takes its series) and at 10 Hz
+    // (|ω dt| up to 0.52 rad: nearly every sample takes the closed form, `sin_cos`).
+    for (group, dt) in [("time/exact_step", d.dt), ("time/exact_step_10hz", 0.1f32)] {
+        let mut g = c.benchmark_group(group);
+        g.throughput(Throughput::Elements(n as u64));
+        g.bench_with_input(BenchmarkId::new("rot", n), &n, |b, _| {
+            b.iter(|| {
+                let dt = get(&dt);
+                for ((r, w), o) in black_box(&d.r).iter().zip(&d.w).zip(or.iter_mut()) {
+                    *o = r.integrate_unchecked(*w, dt, RateFrame::Body);
+                }
+            })
+        });
+        g.bench_with_input(BenchmarkId::new("rot_checked", n), &n, |b, _| {
+            b.iter(|| {
+                let dt = get(&dt);
+                for ((r, w), o) in black_box(&d.r).iter().zip(&d.w).zip(or.iter_mut()) {
+                    *o = r.integrate(*w, dt, RateFrame::Body).unwrap_or(*r);
+                }
+            })
+        });
+        g.bench_with_input(BenchmarkId::new("glam", n), &n, |b, _| {
+            b.iter(|| {
+                let dt = get(&dt);
+                for ((q, w), o) in black_box(&d.q).iter().zip(&d.w).zip(oq.iter_mut()) {
+                    *o = (*q * Quat::from_scaled_axis(*w * dt)).normalize();
+                }
+            })
+        });
+        g.bench_with_input(BenchmarkId::new("nalgebra", n), &n, |b, _| {
+            b.iter(|| {
+                let dt = get(&dt);
+                for ((q, w), o) in black_box(&d.nq).iter().zip(&d.nw).zip(onq.iter_mut()) {
+                    let mut p = q * na::UnitQuaternion::from_scaled_axis(w * dt);
+                    p.renormalize();
+                    *o = p;
+                }
+            })
+        });
+        g.finish();
+    }
+
+    let (times, keys, ts) = spline_keys();
+    let mut storage = vec![SegmentCoeffs::ZERO; RotationSpline::coeffs_len(keys.len())];
+    let c2 = RotationSpline::new(&times, &keys, &mut storage).expect("the C2 spline converges");
+    let squad = Spline::new(&times, &keys).expect("valid keys");
+    let mut ov = vec![Vec3::ZERO; n];
+    let mut g = c.benchmark_group("time/spline_eval");
+    g.throughput(Throughput::Elements(n as u64));
+    g.bench_with_input(BenchmarkId::new("c2", n), &n, |b, _| {
+        b.iter(|| {
+            for (t, o) in black_box(&ts).iter().zip(or.iter_mut()) {
+                *o = c2.at(*t);
+            }
+        })
+    });
+    g.bench_with_input(BenchmarkId::new("squad", n), &n, |b, _| {
+        b.iter(|| {
+            for (t, o) in black_box(&ts).iter().zip(or.iter_mut()) {
+                *o = squad.squad(*t);
+            }
+        })
+    });
+    g.bench_with_input(BenchmarkId::new("c2_state", n), &n, |b, _| {
+        b.iter(|| {
+            for ((t, o), v) in black_box(&ts).iter().zip(or.iter_mut()).zip(ov.iter_mut()) {
+                let s = c2.state(*t);
+                *o = s.rotation;
+                *v = s.rate + s.acceleration;
+            }
+        })
+    });
+    g.finish();
+
+    let mut g = c.benchmark_group("time/gyro_integrate");
+    g.throughput(Throughput::Elements(n as u64));
+    for (name, method) in [
+        ("rot_zero_order_hold", RateMethod::ZeroOrderHold),
+        ("rot_second_order", RateMethod::SecondOrder),
+    ] {
+        g.bench_with_input(BenchmarkId::new(name, n), &n, |b, _| {
+            b.iter(|| {
+                let start = get(&d.r[0]);
+                rot_core::integrate_rates(
+                    start,
+                    black_box(&d.w),
+                    Sampling::Period(dt),
+                    method,
+                    &mut or,
+                )
+                .unwrap()
+            })
+        });
+    }
+    g.bench_with_input(BenchmarkId::new("glam", n), &n, |b, _| {
+        b.iter(|| {
+            let (mut q, dt) = (get(&d.q[0]), get(&dt));
+            for (w, o) in black_box(&d.w).iter().zip(oq.iter_mut()) {
+                *o = q;
+                q = (q * Quat::from_scaled_axis(*w * dt)).normalize();
+            }
+        })
+    });
+    g.bench_with_input(BenchmarkId::new("nalgebra", n), &n, |b, _| {
+        b.iter(|| {
+            let (mut q, dt) = (get(&d.nq[0]), get(&dt));
+            for (w, o) in black_box(&d.nw).iter().zip(onq.iter_mut()) {
+                *o = q;
+                q *= na::UnitQuaternion::from_scaled_axis(w * dt);
+                q.renormalize();
+            }
+        })
+    });
+    g.finish();
+    black_box((&oq, &or, &onq, &ov));
+}
+
+// ===== end of orientation over time =============================================================
+
 criterion_group! { name = scalar_benches; config = config(); targets = scalar, loops }
 criterion_group! { name = batch_benches; config = config(); targets = batch }
+criterion_group! { name = time_benches; config = config(); targets = time }
 /// `criterion_main!`'s `main`, after recording the machine (`machine.rs`).
 fn main() {
     machine::Machine::detect().record();
     scalar_benches();
     batch_benches();
+    time_benches();
     Criterion::default().configure_from_args().final_summary();
 }
