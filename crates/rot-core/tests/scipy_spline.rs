@@ -280,8 +280,9 @@ fn f32_against_f64_on_the_same_input() {
          {:.2e} rel (case {}), acceleration {:.2e} rel (case {})",
         worst[0], worst_case[0], worst[1], worst_case[1], worst[2], worst_case[2]
     );
-    // Measured 1.1e-5 rad, 6.0e-7, 1.2e-6 (the worst-conditioned case, with times 100:1).
+    // Measured 1.1e-5 rad, 6.0e-7, 2.1e-6 (the worst-conditioned cases: intervals up to
+    // 415:1).
     assert!(worst[0] <= 2e-5, "rotation {:e}", worst[0]);
     assert!(worst[1] <= 1.5e-6, "rate {:e}", worst[1]);
-    assert!(worst[2] <= 2.5e-6, "acceleration {:e}", worst[2]);
+    assert!(worst[2] <= 4e-6, "acceleration {:e}", worst[2]);
 }

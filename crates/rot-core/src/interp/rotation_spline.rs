@@ -332,14 +332,14 @@ pub struct SplineState {
 /// # Accuracy (measured, `tests/scipy_spline.rs`, `tests/rotation_spline.rs`)
 ///
 /// Against scipy 1.17.1's algorithm iterated to convergence, on 75 cases of random keys at
-/// uneven times (turns up to π between keys, times up to 100:1, 30 keys): f64 rotations within
-/// 4.9e-14 rad on `[times[0], times[last]]` and `5.1e-14·(1 + |p|)` rad extrapolated, rates and
-/// accelerations within 5.4e-14 relative to the case's largest. f32 (keys and times rounded to
-/// f32) within 1.1e-4 rad, 2.0e-5 and 4.2e-6 relative; of that, the f32 arithmetic alone
-/// (against f64 on the same rounded input) is 1.1e-5 rad, 6.0e-7 and 1.2e-6 — the equations
-/// amplify rounding on the worst-conditioned cases. At the keys, the two sides agree to 2.8ε
-/// (rate, relative) and 7.6ε (acceleration, relative to the largest acceleration or squared
-/// rate), and meet the keys within 4.5ε rad.
+/// uneven times (turns up to π between keys, intervals up to 415:1, up to 30 keys): f64
+/// rotations within 4.9e-14 rad on `[times[0], times[last]]` and `5.1e-14·(1 + |p|)` rad
+/// extrapolated, rates and accelerations within 5.4e-14 relative to the case's largest. f32
+/// (keys and times rounded to f32) within 1.1e-4 rad, 2.1e-5 and 4.2e-6 relative; of that, the
+/// f32 arithmetic alone (against f64 on the same rounded input) is 1.1e-5 rad, 6.0e-7 and
+/// 2.1e-6: the equations amplify rounding on the worst-conditioned cases. At the keys, the two
+/// sides agree to 2.1ε (rate, relative) and 8.1ε (acceleration, relative to the largest
+/// acceleration or squared rate), and meet the keys within 4.5ε rad.
 ///
 /// ```
 /// use rot_core::{glam::Vec3, RotationSpline, SegmentCoeffs};
