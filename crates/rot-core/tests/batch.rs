@@ -19,13 +19,16 @@ macro_rules! batch_suite {
      // Worst angle between a polynomial (sin/cos/atan2) batch result and the per-element one.
      vs_scalar: $vs:expr,
      // Worst |component| difference of FMA-contracted products against glam's.
-     fma: $fma:expr) => {
+     fma: $fma:expr,
+     // Worst error of transformed points and composed translations against the f64 path, and
+     // against the per-element path, relative to the sizes of the inputs.
+     pose_acc: $pose_acc:expr, pose_vs: $pose_vs:expr) => {
         mod $name {
             use super::Rng;
             use rot_core::glam::{DQuat, DVec3};
             use rot_core::glam::{$Mat3 as Mat3, $Quat as Quat, $Vec3 as Vec3};
             use rot_core::$prec::batch::{self, Backend, Batch};
-            use rot_core::$prec::Rotation;
+            use rot_core::$prec::{RigidTransform, Rotation};
             use rot_core::{Convention, Error};
 
             type Real = $Real;
@@ -457,6 +460,164 @@ macro_rules! batch_suite {
                 assert_eq!(batch::mat3_to_quat(&[] as &[Mat3], &mut none), Ok(()));
             }
 
+            /// Random transforms: the adversarial rotations of [`quats`], translations from
+            /// 1e-3 to 1e3 in size; and points up to 10 (one in 7 up to 1e4).
+            fn transforms_and_points(n: usize) -> (Vec<RigidTransform>, Vec<Vec3>) {
+                let mut rng = Rng::new(0x7F0);
+                let r = quats(n);
+                let t: Vec<RigidTransform> = r
+                    .iter()
+                    .map(|r| {
+                        let s = 10f64.powf(rng.uniform(-3.0, 3.0));
+                        let t = Vec3::from_array(rng.unit3().map(|c| (s * c) as Real));
+                        RigidTransform::from_components(t, *r).unwrap()
+                    })
+                    .collect();
+                let p = (0..n)
+                    .map(|i| {
+                        let s = if i % 7 == 3 { 1e4 } else { 10.0 * rng.unit() };
+                        Vec3::from_array(rng.unit3().map(|c| (s * c) as Real))
+                    })
+                    .collect();
+                (t, p)
+            }
+
+            fn t64(t: RigidTransform) -> rot_core::f64::RigidTransform {
+                rot_core::f64::RigidTransform::from_pose_xyzw(t.to_pose_xyzw().map(|c| c as f64)).unwrap()
+            }
+
+            fn v64(v: Vec3) -> DVec3 {
+                DVec3::new(v.x as f64, v.y as f64, v.z as f64)
+            }
+
+            /// `|got − want| / scale` for points.
+            fn rel(got: Vec3, want: DVec3, scale: f64) -> f64 {
+                (v64(got) - want).length() / scale
+            }
+
+            #[test]
+            fn transform_points_equals_transform_point_in_every_layout() {
+                let (t, p) = transforms_and_points(203);
+                let poses: Vec<[Real; 7]> = t.iter().map(|t| t.to_pose_xyzw()).collect();
+                let flat: Vec<Real> = poses.iter().flatten().copied().collect();
+                let (mut worst, mut worst_one, mut worst_scalar) = (0.0f64, 0.0f64, 0.0f64);
+                for b in backends() {
+                    let mut a = vec![Vec3::ZERO; p.len()];
+                    b.transform_points(&t, &p, &mut a).unwrap();
+                    let mut c = vec![[0.0 as Real; 3]; p.len()];
+                    b.transform_points(&poses, &p, &mut c).unwrap();
+                    let flat_p: Vec<Real> = p.iter().flat_map(|p| p.to_array()).collect();
+                    let mut d = vec![0.0 as Real; 3 * p.len()];
+                    b.transform_points(&flat, &flat_p, &mut d).unwrap();
+                    let mut one = vec![Vec3::ZERO; p.len()];
+                    b.transform_points_one(t[5], &p, &mut one).unwrap();
+                    let mut one_flat = vec![0.0 as Real; 3 * p.len()];
+                    b.transform_points_one(t[5], &flat_p, &mut one_flat).unwrap();
+                    for i in 0..p.len() {
+                        // The same kernel on every layout: bit for bit.
+                        assert_eq!(a[i].to_array(), c[i], "{:?}", b.backend());
+                        assert_eq!(&d[3 * i..3 * i + 3], &c[i]);
+                        assert_eq!(&one_flat[3 * i..3 * i + 3], &one[i].to_array());
+                        for (k, got) in [(i, a[i]), (5, one[i])] {
+                            let scale = f64::from(p[i].length() + t[k].translation().length());
+                            let want = t64(t[k]).transform_point(v64(p[i]));
+                            let e = rel(got, want, scale);
+                            if k == i { worst = worst.max(e) } else { worst_one = worst_one.max(e) }
+                            let scalar = t[k].transform_point(p[i]);
+                            worst_scalar = worst_scalar.max(rel(got, v64(scalar), scale));
+                        }
+                    }
+                }
+                eprintln!("measured {}: transform_points {worst:e}, transform_points_one {worst_one:e} (relative to |p| + |t|; vs per-element {worst_scalar:e})", stringify!($Real));
+                assert!(worst <= $pose_acc && worst_one <= $pose_acc, "{worst:e} {worst_one:e}");
+                assert!(worst_scalar <= $pose_vs, "{worst_scalar:e}");
+            }
+
+            #[test]
+            fn compose_equals_mul_in_every_layout() {
+                let (t, _) = transforms_and_points(203);
+                let u: Vec<RigidTransform> = t.iter().rev().copied().collect();
+                let poses: Vec<[Real; 7]> = t.iter().map(|t| t.to_pose_xyzw()).collect();
+                let flat_u: Vec<Real> = u.iter().flat_map(|t| t.to_pose_xyzw()).collect();
+                let (mut worst_r, mut worst_t, mut worst_scalar, mut worst_unit) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+                for b in backends() {
+                    let mut a = vec![RigidTransform::IDENTITY; t.len()];
+                    b.compose(&t, &u, &mut a).unwrap();
+                    let mut c = vec![[0.0 as Real; 7]; t.len()];
+                    b.compose(&poses, &flat_u, &mut c).unwrap();
+                    let mut d = vec![0.0 as Real; 7 * t.len()];
+                    b.compose(&t, &flat_u, &mut d).unwrap();
+                    let mut e = vec![RigidTransform::IDENTITY; t.len()];
+                    b.compose(&poses, &flat_u, &mut e).unwrap();
+                    for i in 0..t.len() {
+                        assert_eq!(a[i].to_pose_xyzw(), c[i], "{:?}", b.backend());
+                        assert_eq!(&d[7 * i..7 * i + 7], &c[i]);
+                        assert_eq!(e[i], a[i]);
+                        let want = t64(t[i]) * t64(u[i]);
+                        let (wt, wr) = want.to_components();
+                        let (gt, gr) = a[i].to_components();
+                        let scale = f64::from(t[i].translation().length() + u[i].translation().length());
+                        worst_r = worst_r.max(ang(q64(gr.to_quat()), wr.to_quat()));
+                        worst_t = worst_t.max(rel(gt, wt, scale));
+                        worst_unit = worst_unit.max(unit_err(gr.to_quat()));
+                        let (st, sr) = (t[i] * u[i]).to_components();
+                        worst_scalar = worst_scalar
+                            .max(ang(q64(gr.to_quat()), q64(sr.to_quat())))
+                            .max(rel(gt, v64(st), scale));
+                    }
+                }
+                eprintln!("measured {}: compose {worst_r:e} rad, translation {worst_t:e} (relative to |t_a| + |t_b|; vs per-element {worst_scalar:e}), unit {worst_unit:e}", stringify!($Real));
+                assert!(worst_r <= $acc && worst_t <= $pose_acc, "{worst_r:e} {worst_t:e}");
+                assert!(worst_scalar <= $pose_vs, "{worst_scalar:e}");
+                assert!(worst_unit <= $unit, "{worst_unit:e}");
+            }
+
+            #[test]
+            fn transform_records_do_not_depend_on_where_they_sit() {
+                let (t, p) = transforms_and_points(90);
+                for b in backends() {
+                    let mut full = vec![Vec3::ZERO; t.len()];
+                    b.transform_points(&t, &p, &mut full).unwrap();
+                    let mut full_c = vec![[0.0 as Real; 7]; t.len()];
+                    b.compose(&t, &t, &mut full_c).unwrap();
+                    for start in [0, 1, 5, 31, 33] {
+                        for len in [0, 1, 7, 15, 16, 17, 33, 40, 57] {
+                            let r = start..start + len;
+                            let mut part = vec![Vec3::ZERO; len];
+                            b.transform_points(&t[r.clone()], &p[r.clone()], &mut part).unwrap();
+                            assert_eq!(&part[..], &full[r.clone()], "{:?}", b.backend());
+                            let mut part_c = vec![RigidTransform::IDENTITY; len];
+                            b.compose(&t[r.clone()], &t[r.clone()], &mut part_c).unwrap();
+                            for (got, want) in part_c.iter().zip(&full_c[r]) {
+                                assert_eq!(got.to_pose_xyzw(), *want);
+                            }
+                        }
+                    }
+                }
+            }
+
+            #[test]
+            fn transform_lengths_that_do_not_fit_are_errors() {
+                let t = [RigidTransform::IDENTITY; 3];
+                let p = [Vec3::X; 3];
+                let mut out = [Vec3::ZERO; 3];
+                let mismatch = |expected, found| Err(Error::LengthMismatch { expected, found });
+                assert_eq!(batch::transform_points(&t, &p[..2], &mut out), mismatch(3, 2));
+                assert_eq!(batch::transform_points(&t, &p, &mut out[..1]), mismatch(3, 1));
+                // Flat poses: 7 values each; flat points: 3 each.
+                let flat = [0.0 as Real; 13];
+                assert_eq!(batch::transform_points(&flat[..], &p[..1], &mut out[..1]), mismatch(7, 13));
+                assert_eq!(batch::transform_points(&flat[..7], &[0.0 as Real; 4][..], &mut out[..1]), mismatch(3, 4));
+                assert_eq!(batch::transform_points_one(t[0], &p, &mut out[..2]), mismatch(3, 2));
+                let mut poses = [[0.0 as Real; 7]; 2];
+                assert_eq!(batch::compose(&t, &t[..2], &mut poses), mismatch(3, 2));
+                assert_eq!(batch::compose(&t[..2], &t[..2], &mut poses[..1]), mismatch(2, 1));
+                assert_eq!(batch::compose(&flat[..], &t[..1], &mut poses[..1]), mismatch(7, 13));
+                // Empty slices are fine.
+                let mut none: [RigidTransform; 0] = [];
+                assert_eq!(batch::compose(&[] as &[Real], &none.clone(), &mut none), Ok(()));
+            }
+
             #[test]
             fn the_best_backend_is_available() {
                 assert!(Backend::best().is_available());
@@ -469,6 +630,6 @@ macro_rules! batch_suite {
 }
 
 batch_suite!(single, f32, f32, Quat, Vec3, Vec4, Mat3,
-    accuracy: 1e-6, unit: 3e-7, vs_scalar: 1e-6, fma: 1e-6);
+    accuracy: 1e-6, unit: 3e-7, vs_scalar: 1e-6, fma: 1e-6, pose_acc: 5e-7, pose_vs: 6e-7);
 batch_suite!(double, f64, f64, DQuat, DVec3, DVec4, DMat3,
-    accuracy: 1e-13, unit: 1e-15, vs_scalar: 1e-13, fma: 1e-15);
+    accuracy: 1e-13, unit: 1e-15, vs_scalar: 1e-13, fma: 1e-15, pose_acc: 1e-15, pose_vs: 1e-15);

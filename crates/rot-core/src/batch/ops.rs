@@ -14,11 +14,15 @@ use super::kernels::arc::{align, arc_poly, nlerp_lanes};
 use super::kernels::euler::{euler_from_quat, layout_of, quat_from_half_angles_checked, Layout};
 use super::kernels::matrix::{quat_of_rows, rows_of_quat};
 use super::kernels::quat::{non_canonical, normalize_lanes, quat_mul_lanes, rotate_lanes};
+use super::kernels::rigid::{affine_point_lanes, compose_lanes, transform_point_lanes};
 use super::kernels::rotvec::{
     axis_angle_lanes, exp_pure_lanes, ln_unit_lanes, quat_from_axis_angle_lanes,
 };
-use super::records::{flat, flat_mut, records, same_records, transpose_if, Records};
-use super::{Quat, Real, Rotation};
+use super::records::{
+    expect, expect_poses, flat, flat_mut, poses, records, same_records, transpose_if, Poses,
+    Records,
+};
+use super::{Quat, Real, RigidTransform, Rotation};
 use crate::simd::{Lanes, Rec1, Rec2};
 use crate::{Convention, Error};
 
@@ -28,6 +32,11 @@ const IDENTITY: [Real; 4] = [0.0, 0.0, 0.0, 1.0];
 const IDENTITY9: [Real; 9] = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
 /// Padding: the zero vector.
 const ZERO3: [Real; 3] = [0.0; 3];
+/// Padding: the identity transform `[x, y, z, qx, qy, qz, qw]`.
+const IDENTITY7: [Real; 7] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+/// How many transforms of a [`RigidTransform`] slice are copied to the stack at a time (a
+/// multiple of every backend's lane count, so that only the last run has a partial vector).
+const STAGE: usize = 32;
 
 /// Defines the work of a one-input operation on one vector of records ([`Rec1`]): `KI` values
 /// in, `KO` values and a bit mask of flags out.
@@ -80,13 +89,13 @@ macro_rules! work2 {
 macro_rules! ops {
     ($(
         $(#[$doc:meta])*
-        fn $name:ident $([$($g:ident: $b:ident<$k:literal>),*])? ($s:ident $(, $a:ident: $t:ty)*)
-            -> $r:ty $body:block
+        fn $name:ident $([$($g:ident: $b:ident $(<$k:literal>)?),*])?
+            ($s:ident $(, $a:ident: $t:ty)*) -> $r:ty $body:block
     )*) => {
         impl Batch {
             $(
                 $(#[$doc])*
-                pub fn $name $(<$($g: $b<$k>),*>)? ($s $(, $a: $t)*) -> $r $body
+                pub fn $name $(<$($g: $b $(<$k>)?),*>)? ($s $(, $a: $t)*) -> $r $body
             )*
         }
         $(
@@ -94,7 +103,7 @@ macro_rules! ops {
             ///
             #[doc = concat!("On the fastest backend: [`Batch::", stringify!($name), "`] of [`Batch::best`].")]
             #[inline]
-            pub fn $name $(<$($g: $b<$k>),*>)? ($($a: $t),*) -> $r {
+            pub fn $name $(<$($g: $b $(<$k>)?),*>)? ($($a: $t),*) -> $r {
                 Batch::best().$name($($a),*)
             }
         )*
@@ -166,6 +175,12 @@ work1!(Normalize {}: 4 -> 4, pad IDENTITY, |s, L, q| {
     let (u, bad) = normalize_lanes(q);
     (u, L::bitmask(bad))
 });
+// Rigid transforms: poses are `[x, y, z, qx, qy, qz, qw]` (see `Poses`).
+work2!(TransformPoints {}: 7, 3 -> 3, pad IDENTITY7, ZERO3, |s, L, pose, p| transform_point_lanes(pose, p));
+work1!(TransformPointsOne { rows: [Real; 9], t: [Real; 3] }: 3 -> 3, pad ZERO3, |s, L, p| {
+    (affine_point_lanes(s.rows.map(L::splat), s.t.map(L::splat), p), 0)
+});
+work2!(Compose {}: 7, 7 -> 7, pad IDENTITY7, IDENTITY7, |s, L, a, b| compose_lanes(a, b));
 
 ops! {
     /// The rotation matrices of unit quaternions (as [`Rotation::to_matrix`]), row-major
@@ -443,6 +458,128 @@ ops! {
         self.map1(Normalize {}, q, out, CountFlags)
     }
 
+    /// Applies transforms to points pairwise: `out[i] = R_i p[i] + t_i`, as
+    /// [`RigidTransform::transform_point`] (to rounding: `R p` here is the quaternion form of
+    /// [`Batch::rotate`], 15 multiply-adds, where the per-element method multiplies by the
+    /// matrix). The rotations are assumed unit.
+    ///
+    /// Transforms are [`Poses`]: `[x, y, z, qx, qy, qz, qw]` per transform (flat, as from a
+    /// `Float32Array`, or `[Real; 7]`) or [`RigidTransform`]s.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless the three slices hold as many transforms, points and
+    /// outputs.
+    ///
+    /// ```
+    /// use rot_core::{batch, glam::Vec3};
+    /// // 1 along x, then a quarter turn about z; 2 along y, no rotation.
+    /// let h = core::f32::consts::FRAC_1_SQRT_2;
+    /// let poses = [1.0, 0.0, 0.0, 0.0, 0.0, h, h, 0.0, 2.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+    /// let mut out = [Vec3::ZERO; 2];
+    /// batch::transform_points(&poses, &[Vec3::X, Vec3::X], &mut out)?;
+    /// assert!((out[0] - Vec3::new(1.0, 1.0, 0.0)).length() < 1e-6);
+    /// assert_eq!(out[1], Vec3::new(1.0, 2.0, 0.0));
+    /// # Ok::<(), rot_core::Error>(())
+    /// ```
+    fn transform_points[T: Poses, P: Records<3>, Q: Records<3>](
+        self, transforms: &[T], points: &[P], out: &mut [Q]
+    ) -> Result<(), Error> {
+        let n = poses(transforms)?;
+        expect(points, n)?;
+        expect(out, n)?;
+        let (p, o) = (flat(points), flat_mut(out));
+        if let Some(t) = T::as_flat(transforms) {
+            return self.map2(TransformPoints {}, t, p, o);
+        }
+        let mut buf = [0.0; 7 * STAGE];
+        for (i, (p, o)) in p.chunks(3 * STAGE).zip(o.chunks_mut(3 * STAGE)).enumerate() {
+            let t = stage(transforms, i * STAGE, p.len() / 3, &mut buf);
+            self.map2(TransformPoints {}, t, p, o)?;
+        }
+        Ok(())
+    }
+
+    /// Applies one transform to many points: `out[i] = R p[i] + t`, through the rotation's
+    /// matrix (computed once, as [`Rotation::to_matrix`]; then 9 multiply-adds a point), equal
+    /// to [`RigidTransform::transform_point`] to rounding.
+    ///
+    /// This is the fast path for many points: the per-element method forms the matrix from the
+    /// quaternion at every call, a stored matrix (as here) does not.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds as many points as `points`.
+    ///
+    /// ```
+    /// use rot_core::{batch, glam::Vec3, RigidTransform, Rotation};
+    /// let t = RigidTransform::from_components(Vec3::Z, Rotation::from_rotation_z(0.5))?;
+    /// let points = [0.0f32, 1.0, 2.0, 3.0, 4.0, 5.0]; // flat, three values a point
+    /// let mut out = [[0.0f32; 3]; 2];
+    /// batch::transform_points_one(t, &points, &mut out)?;
+    /// let want = t.transform_point(Vec3::new(3.0, 4.0, 5.0));
+    /// assert!((Vec3::from_array(out[1]) - want).length() < 1e-5);
+    /// # Ok::<(), rot_core::Error>(())
+    /// ```
+    fn transform_points_one[P: Records<3>, Q: Records<3>](
+        self, transform: RigidTransform, points: &[P], out: &mut [Q]
+    ) -> Result<(), Error> {
+        let (t, r) = transform.to_components();
+        let work = TransformPointsOne {
+            rows: rows_of_quat::<Real>(r.to_quat().to_array()),
+            t: t.to_array(),
+        };
+        self.map1(work, points, out, NoFlags).map(drop)
+    }
+
+    /// Composes transforms pairwise: `out[i] = a[i] * b[i]` (`b[i]` applied first), as
+    /// [`RigidTransform`]'s `Mul` (to rounding): rotation `q_a q_b`, translation `R_a t_b + t_a`.
+    /// The rotations are assumed unit; the products are kept as computed (not renormalised).
+    ///
+    /// Each slice may be of any [`Poses`] type (flat `[x, y, z, qx, qy, qz, qw]` values,
+    /// `[Real; 7]`, or [`RigidTransform`]).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless the three slices hold as many transforms.
+    ///
+    /// ```
+    /// use rot_core::{batch, glam::Vec3, RigidTransform, Rotation};
+    /// let a = [RigidTransform::from_components(Vec3::X, Rotation::from_rotation_z(1.0))?];
+    /// let b = [RigidTransform::from_components(Vec3::Y, Rotation::from_rotation_x(0.5))?];
+    /// let mut out = [[0.0f32; 7]];
+    /// batch::compose(&a, &b, &mut out)?;
+    /// let want = a[0] * b[0];
+    /// assert!(RigidTransform::from_pose_xyzw(out[0])?.approx_eq(want, 1e-6, 1e-6));
+    /// # Ok::<(), rot_core::Error>(())
+    /// ```
+    fn compose[A: Poses, B: Poses, C: Poses](self, a: &[A], b: &[B], out: &mut [C])
+        -> Result<(), Error>
+    {
+        let n = poses(a)?;
+        expect_poses(b, n)?;
+        expect_poses(out, n)?;
+        if let (Some(fa), Some(fb)) = (A::as_flat(a), B::as_flat(b)) {
+            if let Some(fo) = C::as_flat_mut(out) {
+                return self.map2(Compose {}, fa, fb, fo);
+            }
+        }
+        let (mut ab, mut bb, mut ob) = ([0.0; 7 * STAGE], [0.0; 7 * STAGE], [0.0; 7 * STAGE]);
+        for first in (0..n).step_by(STAGE) {
+            let k = STAGE.min(n - first);
+            let (fa, fb) = (stage(a, first, k, &mut ab), stage(b, first, k, &mut bb));
+            match C::as_flat_mut(out).and_then(|o| o.get_mut(7 * first..7 * (first + k))) {
+                Some(fo) => self.map2(Compose {}, fa, fb, fo)?,
+                None => {
+                    let fo = ob.get_mut(..7 * k).unwrap_or_default();
+                    self.map2(Compose {}, fa, fb, fo)?;
+                    for (j, p) in fo.chunks_exact(7).enumerate() {
+                        let p = [p[0], p[1], p[2], p[3], p[4], p[5], p[6]];
+                        C::set_pose(out, first + j, p);
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// `[sin x, cos x]` of each `x`: the polynomial of the SIMD lanes (scalar backend: the
     /// standard library's, or `libm`'s): within 1 ulp for `|x| ≤ 16` (f32: 2.2 ulp, 5.1e-8
     /// absolute, anywhere); see [`crate::batch`].
@@ -485,4 +622,25 @@ impl Batch {
         };
         Ok(self.map1(work, angles, out, CountFlags)? == n)
     }
+}
+
+/// The flat pose values of the transforms `first..first + k` of `s`: a sub-slice where the
+/// memory is flat already, else copied into `buf` (empty if the range is out of bounds, which
+/// the callers' length checks exclude; the kernel's own check then reports it).
+#[inline(always)]
+fn stage<'a, T: Poses>(
+    s: &'a [T],
+    first: usize,
+    k: usize,
+    buf: &'a mut [Real; 7 * STAGE],
+) -> &'a [Real] {
+    if let Some(f) = T::as_flat(s) {
+        return f.get(7 * first..7 * (first + k)).unwrap_or_default();
+    }
+    for (j, slot) in buf.chunks_exact_mut(7).take(k).enumerate() {
+        if let Some(p) = T::pose(s, first + j) {
+            slot.copy_from_slice(&p);
+        }
+    }
+    buf.get(..7 * k).unwrap_or_default()
 }

@@ -9,7 +9,7 @@
 // - `ops.rs`: the operations, one entry each in one table;
 // - `fused.rs`: the checked twins (`crate::batch::fused`).
 
-use super::{kernels, Quat, Real, Rotation};
+use super::{kernels, Quat, Real, RigidTransform, Rotation};
 #[allow(unused_imports)]
 use super::{Mat3, Vec3};
 
@@ -21,4 +21,4 @@ mod records;
 pub use crate::simd::Backend;
 pub use engine::Batch;
 pub use ops::*;
-pub use records::Records;
+pub use records::{Poses, Records};

@@ -15,4 +15,5 @@ pub(crate) mod euler;
 pub(crate) mod matrix;
 pub(crate) mod norm;
 pub(crate) mod quat;
+pub(crate) mod rigid;
 pub(crate) mod rotvec;
