@@ -10,6 +10,9 @@ pub use core::primitive::f32 as Real;
 /// glam's types of this precision (`Quat`, `Vec3`, ... are `DQuat`, `DVec3`, ... in `f64`).
 pub use glam::{Mat2, Mat3, Mat4, Quat, Vec2, Vec3, Vec4};
 
+/// glam's affine transform of this precision (a 3x3 matrix and a translation).
+pub(crate) use glam::Affine3A as Affine3;
+
 /// The values of the public constants of this precision, as literals, so that the
 /// documentation shows the number (`Rotation::ORTHONORMAL_TOLERANCE`, ...).
 macro_rules! public_value {

@@ -12,6 +12,9 @@ pub use glam::{
     DVec4 as Vec4,
 };
 
+/// glam's affine transform of this precision (a 3x3 matrix and a translation).
+pub(crate) use glam::DAffine3 as Affine3;
+
 /// The values of the public constants of this precision, as literals, so that the
 /// documentation shows the number (`Rotation::ORTHONORMAL_TOLERANCE`, ...).
 macro_rules! public_value {

@@ -9,7 +9,7 @@
 use core::ops::{Mul, MulAssign};
 
 use super::matrix::to_f64;
-use super::{Mat3, Mat4, Quat, Real, Rotation, Vec3, Vec4};
+use super::{Affine3, Mat3, Mat4, Quat, Real, Rotation, Vec3, Vec4};
 use crate::Error;
 
 /// A rigid transform (a proper rigid motion, a pose): the rotation `R` then the translation
@@ -403,6 +403,31 @@ impl RigidTransform {
             self.rotation.to_xyzw(),
             [1.0; 3],
         )
+    }
+}
+
+impl RigidTransform {
+    /// The transform as glam's affine type (`Affine3A` in `f32`, `DAffine3` in `f64`): the
+    /// matrix of [`Rotation::to_matrix`] and the translation, stored, so that each
+    /// `transform_point3` on it is 9 multiply-adds and 3 additions.
+    ///
+    /// For one transform applied to many points one at a time: convert once, then apply
+    /// (equal to [`RigidTransform::transform_point`] to rounding, which forms the matrix from
+    /// the quaternion at every call). Slices of points go through `batch::transform_points_one`,
+    /// which does the same in SIMD lanes.
+    ///
+    /// ```
+    /// use rot_core::{glam::Vec3, RigidTransform, Rotation};
+    /// let t = RigidTransform::from_components(Vec3::X, Rotation::from_rotation_z(0.3))?;
+    /// let a = t.to_affine();
+    /// let p = Vec3::new(1.0, 2.0, 3.0);
+    /// assert!((a.transform_point3(p) - t.transform_point(p)).length() < 1e-6);
+    /// # Ok::<(), rot_core::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn to_affine(self) -> Affine3 {
+        Affine3::from_mat3_translation(self.rotation.to_matrix(), self.translation)
     }
 }
 
