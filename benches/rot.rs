@@ -263,6 +263,127 @@ fn loops(c: &mut Criterion) {
     black_box((&ov, &om));
 }
 
+// ---- rigid transforms (poses): `scalar/rigid_*`, `batch/rigid_*` -------------------------------
+// rot's `RigidTransform` beside glam's `Affine3A` (a stored 3x3 matrix and translation) and
+// nalgebra's `Isometry3` (a unit quaternion and translation). `cargo bench -p rot-benches -- rigid`.
+
+/// The inputs of the rigid-transform ops, `n` of each: transforms `t` and `u` (rot, glam,
+/// nalgebra forms of the same), points `v`.
+struct Rigid {
+    t: Vec<rot_core::RigidTransform>,
+    u: Vec<rot_core::RigidTransform>,
+    gt: Vec<glam::Affine3A>,
+    gu: Vec<glam::Affine3A>,
+    nt: Vec<na::Isometry3<f32>>,
+    nu: Vec<na::Isometry3<f32>>,
+    v: Vec<Vec3>,
+    np: Vec<na::Point3<f32>>,
+}
+
+impl Rigid {
+    fn new(n: usize) -> Rigid {
+        let d = Data::new(n);
+        let mut rng = Rng(0x0515);
+        let tr: Vec<Vec3> = (0..2 * n).map(|_| rng.vec3()).collect();
+        let rot = |q: &[Quat], t: &[Vec3]| -> Vec<rot_core::RigidTransform> {
+            q.iter()
+                .zip(t)
+                .map(|(q, t)| {
+                    rot_core::RigidTransform::from_components_unchecked(
+                        *t,
+                        Rotation::from_quat_unchecked(*q),
+                    )
+                })
+                .collect()
+        };
+        let gl = |q: &[Quat], t: &[Vec3]| -> Vec<glam::Affine3A> {
+            q.iter()
+                .zip(t)
+                .map(|(q, t)| glam::Affine3A::from_rotation_translation(*q, *t))
+                .collect()
+        };
+        let nal = |q: &[Quat], t: &[Vec3]| -> Vec<na::Isometry3<f32>> {
+            q.iter()
+                .zip(t)
+                .map(|(q, t)| {
+                    na::Isometry3::from_parts(na::Translation3::new(t.x, t.y, t.z), nq(*q))
+                })
+                .collect()
+        };
+        let (t1, t2) = tr.split_at(n);
+        Rigid {
+            t: rot(&d.q, t1),
+            u: rot(&d.p, t2),
+            gt: gl(&d.q, t1),
+            gu: gl(&d.p, t2),
+            nt: nal(&d.q, t1),
+            nu: nal(&d.p, t2),
+            np: d.v.iter().map(|v| na::Point3::new(v.x, v.y, v.z)).collect(),
+            v: d.v,
+        }
+    }
+}
+
+/// `scalar/rigid_<op>` (one call, as `scalar/<op>`) and `batch/rigid_<op>` (N = 4096: the batch
+/// kernel against a plain loop over each library's per-element call).
+fn rigid(c: &mut Criterion) {
+    let d = Rigid::new(1);
+    let (t, u, gt, gu, nt, nu, v, np) = (
+        d.t[0], d.u[0], d.gt[0], d.gu[0], d.nt[0], d.nu[0], d.v[0], d.np[0],
+    );
+    macro_rules! op {
+        ($name:literal, rot: $rot:expr, glam: $glam:expr, nalgebra: $na:expr) => {{
+            let mut g = c.benchmark_group(concat!("scalar/", $name));
+            g.bench_function("rot", |b| b.iter($rot));
+            g.bench_function("glam", |b| b.iter($glam));
+            g.bench_function("nalgebra", |b| b.iter($na));
+            g.finish();
+        }};
+    }
+    op!("rigid_transform_point",
+        rot: || black_box(t).transform_point(black_box(v)),
+        glam: || black_box(gt).transform_point3(black_box(v)),
+        nalgebra: || black_box(nt).transform_point(&black_box(np)));
+    op!("rigid_compose",
+        rot: || black_box(t) * black_box(u),
+        glam: || black_box(gt) * black_box(gu),
+        nalgebra: || black_box(nt) * black_box(nu));
+
+    let n = SMALL;
+    let d = Rigid::new(n);
+    let mut ov = vec![Vec3::ZERO; n];
+    let mut onp = vec![na::Point3::<f32>::origin(); n];
+    let mut ot = vec![rot_core::RigidTransform::IDENTITY; n];
+    let mut ogt = vec![glam::Affine3A::IDENTITY; n];
+    let mut ont = vec![na::Isometry3::<f32>::identity(); n];
+    macro_rules! op {
+        ($name:literal, rot: $rot:expr, glam: $glam:expr, nalgebra: $na:expr) => {{
+            let mut g = c.benchmark_group(concat!("batch/", $name));
+            g.throughput(Throughput::Elements(n as u64));
+            g.bench_with_input(BenchmarkId::new("rot", n), &n, |b, _| b.iter($rot));
+            g.bench_with_input(BenchmarkId::new("glam", n), &n, |b, _| b.iter($glam));
+            g.bench_with_input(BenchmarkId::new("nalgebra", n), &n, |b, _| b.iter($na));
+            g.finish();
+        }};
+    }
+    op!("rigid_transform_points_one",
+        rot: || batch::transform_points_one(black_box(d.t[0]), black_box(&d.v), &mut ov).unwrap(),
+        glam: || { let a = black_box(d.gt[0]); for (v, o) in black_box(&d.v).iter().zip(ov.iter_mut()) { *o = a.transform_point3(*v) } },
+        nalgebra: || { let a = black_box(d.nt[0]); for (p, o) in black_box(&d.np).iter().zip(onp.iter_mut()) { *o = a.transform_point(p) } });
+    op!("rigid_transform_points_pairs",
+        rot: || batch::transform_points(black_box(&d.t), black_box(&d.v), &mut ov).unwrap(),
+        glam: || for ((a, v), o) in black_box(&d.gt).iter().zip(&d.v).zip(ov.iter_mut()) { *o = a.transform_point3(*v) },
+        nalgebra: || for ((a, p), o) in black_box(&d.nt).iter().zip(&d.np).zip(onp.iter_mut()) { *o = a.transform_point(p) });
+    op!("rigid_compose",
+        rot: || batch::compose(black_box(&d.t), black_box(&d.u), &mut ot).unwrap(),
+        glam: || for ((a, b), o) in black_box(&d.gt).iter().zip(&d.gu).zip(ogt.iter_mut()) { *o = *a * *b },
+        nalgebra: || for ((a, b), o) in black_box(&d.nt).iter().zip(&d.nu).zip(ont.iter_mut()) { *o = a * b });
+    black_box((&ov, &onp, &ot, &ogt, &ont));
+}
+
+criterion_group! { name = rigid_benches; config = config(); targets = rigid }
+// ---- end of rigid transforms -----------------------------------------------------------------
+
 criterion_group! { name = scalar_benches; config = config(); targets = scalar, loops }
 criterion_group! { name = batch_benches; config = config(); targets = batch }
-criterion_main!(scalar_benches, batch_benches);
+criterion_main!(scalar_benches, batch_benches, rigid_benches);

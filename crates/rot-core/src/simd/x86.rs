@@ -218,7 +218,7 @@ simd_lanes!(F64x8(__m512d), M64x8(__mmask8), f64, 8,
 );
 
 /// Specialised transposes between records of `K` values and lanes, for the record sizes the
-/// kernels use most (`K` = 1, 4, 9). `load` returns `None` (and `store` false) for other `K`
+/// kernels use most (`K` = 1, 3, 4, 7, 9; in `f64` 1, 4, 7, 9). `load` returns `None` (and `store` false) for other `K`
 /// or too short a slice; the caller then goes lane by lane.
 trait Aos: Lanes {
     fn load<const K: usize>(src: &[Self::Elem]) -> Option<[Self; K]>;
@@ -384,6 +384,17 @@ impl Aos for F32x4 {
                 };
                 Some(aos::resize(t.map(F32x4)))
             }
+            7 if src.len() >= 28 => {
+                // Values 0..4 and 3..7 of each record, each set transposed (value 3 twice).
+                // SAFETY: the highest value read is at 7·3 + 3 + 3 = 27 < 28; SSE2 only.
+                let (a, b) = unsafe {
+                    let lo = [0, 7, 14, 21].map(|o| _mm_loadu_ps(p.add(o)));
+                    let hi = [3, 10, 17, 24].map(|o| _mm_loadu_ps(p.add(o)));
+                    (aos::transpose4_ps(lo), aos::transpose4_ps(hi))
+                };
+                let all = [a[0], a[1], a[2], a[3], b[1], b[2], b[3]].map(F32x4);
+                Some(aos::resize(all))
+            }
             9 if src.len() >= 36 => {
                 // SAFETY: the highest value read is at 9·3 + 4 + 3 = 34 < 36.
                 let lo = unsafe { [0, 9, 18, 27].map(|o| _mm_loadu_ps(p.add(o))) };
@@ -436,6 +447,21 @@ impl Aos for F32x4 {
                     );
                     for (o, x) in [0, 4, 8].into_iter().zip(r) {
                         _mm_storeu_ps(p.add(o), x);
+                    }
+                }
+                true
+            }
+            7 if dst.len() >= 28 => {
+                let ch = |c: usize| v[c % K].0;
+                // Values 0..4 and 3..7 of each record (value 3 written twice, the same).
+                // SAFETY: SSE2 only.
+                let lo = unsafe { aos::transpose4_ps([ch(0), ch(1), ch(2), ch(3)]) };
+                let hi = unsafe { aos::transpose4_ps([ch(3), ch(4), ch(5), ch(6)]) };
+                for e in 0..4 {
+                    // SAFETY: the highest value written is at 7·3 + 3 + 3 = 27 < 28.
+                    unsafe {
+                        _mm_storeu_ps(p.add(7 * e), lo[e]);
+                        _mm_storeu_ps(p.add(7 * e + 3), hi[e]);
                     }
                 }
                 true
@@ -521,6 +547,16 @@ impl Aos for F32x8 {
                 let t = unsafe { aos::deinterleave3!(_mm256_shuffle_ps, r[0], r[1], r[2]) };
                 Some(aos::resize(t.map(F32x8)))
             }
+            7 if src.len() >= 56 => {
+                // Values 0..4 and 3..7 of each record, each set transposed (value 3 twice);
+                // the highest value read is at 7·7 + 3 + 3 = 55 < 56.
+                let lo = [0, 1, 2, 3].map(|e| pair(0, 7, e));
+                let hi = [0, 1, 2, 3].map(|e| pair(3, 7, e));
+                // SAFETY: AVX enabled.
+                let (a, b) = unsafe { (aos::transpose4_ps256(lo), aos::transpose4_ps256(hi)) };
+                let all = [a[0], a[1], a[2], a[3], b[1], b[2], b[3]].map(F32x8);
+                Some(aos::resize(all))
+            }
             9 if src.len() >= 72 => {
                 // The highest value read is at 9·7 + 4 + 3 = 70 < 72.
                 let lo = [0, 1, 2, 3].map(|e| pair(0, 9, e));
@@ -588,6 +624,18 @@ impl Aos for F32x8 {
                 }
                 true
             }
+            7 if dst.len() >= 56 => {
+                // Values 0..4 and 3..7 of each record (value 3 written twice, the same).
+                // SAFETY: AVX enabled.
+                let lo = unsafe { aos::transpose4_ps256([ch(0), ch(1), ch(2), ch(3)]) };
+                let hi = unsafe { aos::transpose4_ps256([ch(3), ch(4), ch(5), ch(6)]) };
+                // The highest value written is at 7·7 + 3 + 3 = 55 < 56.
+                for e in 0..4 {
+                    put(0, 7, e, lo[e]);
+                    put(3, 7, e, hi[e]);
+                }
+                true
+            }
             9 if dst.len() >= 72 => {
                 // SAFETY: AVX enabled.
                 let lo = unsafe { aos::transpose4_ps256([ch(0), ch(1), ch(2), ch(3)]) };
@@ -626,7 +674,7 @@ impl Aos for F64x2 {
                 Some(aos::resize([F64x2(unsafe { _mm_loadu_pd(p) })]))
             }
             // Pairs of channels (2c, 2c + 1) of records 0 and 1, one unpack each.
-            4 | 9 if src.len() >= 2 * K => {
+            4 | 7 | 9 if src.len() >= 2 * K => {
                 let mut out = [F64x2::splat(0.0); K];
                 for c in 0..K / 2 {
                     // SAFETY: the highest value read is at K + 2c + 1 < 2K.
@@ -653,7 +701,7 @@ impl Aos for F64x2 {
                 unsafe { _mm_storeu_pd(p, v[0].0) };
                 true
             }
-            4 | 9 if dst.len() >= 2 * K => {
+            4 | 7 | 9 if dst.len() >= 2 * K => {
                 for c in 0..K / 2 {
                     let (x, y) = (v[(2 * c) % K].0, v[(2 * c + 1) % K].0);
                     // SAFETY: the highest value written is at K + 2c + 1 < 2K.
@@ -686,7 +734,7 @@ impl Aos for F64x4 {
                 // SAFETY: 4 values are readable at `p`; AVX enabled.
                 Some(aos::resize([F64x4(unsafe { _mm256_loadu_pd(p) })]))
             }
-            4 | 9 if src.len() >= 4 * K => {
+            4 | 7 | 9 if src.len() >= 4 * K => {
                 let mut out = [F64x4::splat(0.0); K];
                 for c in 0..K / 2 {
                     // The highest value read is at 2c + 3K + 1 < 4K.
@@ -713,7 +761,7 @@ impl Aos for F64x4 {
                 unsafe { _mm256_storeu_pd(p, v[0].0) };
                 true
             }
-            4 | 9 if dst.len() >= 4 * K => {
+            4 | 7 | 9 if dst.len() >= 4 * K => {
                 for c in 0..K / 2 {
                     let (x, y) = (v[(2 * c) % K].0, v[(2 * c + 1) % K].0);
                     // SAFETY: AVX enabled; the highest value written is at 2c + 3K + 1 < 4K.
