@@ -7,7 +7,7 @@
 use std::fmt::Write as _;
 use std::{env, fs, path::PathBuf};
 
-use rot_core::f64::Rotation;
+use rot_core::f64::{RigidTransform, Rotation};
 use rot_core::glam::DVec3;
 use rot_core::{Attitude, Axes, Convention};
 
@@ -250,6 +250,41 @@ fn main() {
             arr(&st.twist.to_xyzw()),
             st.twist_angle,
             st.degenerate,
+        )
+        .unwrap();
+    }
+    s.push_str("];\n");
+
+    // Rigid transforms: the rotations above (f32-exact quaternions, taken as the target takes
+    // them) with translations from 1e-3 to 1e3 (f32-exact), composed, inverted and applied to a
+    // point, by the host in f64.
+    s.push_str("pub const RIGID: &[RigidCase] = &[\n");
+    let f32_pose = |r: Rotation, t: DVec3| -> [f64; 7] {
+        let [x, y, z, w] = r.to_xyzw().map(|c| c as f32 as f64);
+        let t = t.to_array().map(|c| c as f32 as f64);
+        [t[0], t[1], t[2], x, y, z, w]
+    };
+    for (i, r) in rots.iter().enumerate() {
+        let scale = 10f64.powf(-3.0 + 6.0 * rng.next());
+        let v = |rng: &mut Lcg, s: f64| {
+            DVec3::new(rng.next() - 0.5, rng.next() - 0.5, rng.next() - 0.5) * s
+        };
+        let a = f32_pose(*r, v(&mut rng, scale));
+        let b = f32_pose(rots[(i * 7 + 3) % rots.len()], v(&mut rng, 10.0));
+        let point = v(&mut rng, 20.0).to_array().map(|c| c as f32 as f64);
+        let (ta, tb) = (
+            RigidTransform::from_pose_xyzw(a).unwrap(),
+            RigidTransform::from_pose_xyzw(b).unwrap(),
+        );
+        writeln!(
+            s,
+            "    RigidCase {{ a: {}, b: {}, point: {}, compose: {}, inverse: {}, apply: {} }},",
+            arr(&a),
+            arr(&b),
+            arr(&point),
+            arr(&(ta * tb).to_pose_xyzw()),
+            arr(&ta.inverse().to_pose_xyzw()),
+            arr(&ta.transform_point(DVec3::from_array(point)).to_array()),
         )
         .unwrap();
     }

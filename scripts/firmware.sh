@@ -61,7 +61,7 @@ size)
   for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
     rustup target list --installed | grep -qx "$target" || rustup target add "$target" >&2
   done
-  variants=("" size-from-euler size-to-euler size-to-matrix size-mul size-slerp size-slerp-fast size-all size-all-fast size-reexpress size-reexpress-operator size-swing-twist)
+  variants=("" size-from-euler size-to-euler size-to-matrix size-mul size-slerp size-slerp-fast size-all size-all-fast size-reexpress size-reexpress-operator size-swing-twist size-rigid-compose size-rigid-inverse size-rigid-apply)
   printf '| features | %s | %s |\n|---|---|---|\n' thumbv7em-none-eabihf thumbv6m-none-eabi
   for f in "${variants[@]}"; do
     row="| ${f:-none (empty firmware)} |"

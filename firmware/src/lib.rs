@@ -82,13 +82,29 @@ pub struct SwingCase {
     pub conditioned: bool,
 }
 
+/// A rigid-transform case: two poses, a point, and the host's compose, inverse and apply.
+pub struct RigidCase {
+    /// The first transform, `[x, y, z, qx, qy, qz, qw]` (f32-exact).
+    pub a: [f64; 7],
+    /// The second transform, the same layout.
+    pub b: [f64; 7],
+    /// A point (f32-exact).
+    pub point: [f64; 3],
+    /// The host's `a * b` (`b` applied first), as a pose.
+    pub compose: [f64; 7],
+    /// The host's `a.inverse()`, as a pose.
+    pub inverse: [f64; 7],
+    /// The host's `a.transform_point(point)`.
+    pub apply: [f64; 3],
+}
+
 // Generated data: exact float literals (some happen to equal π).
 #[allow(clippy::approx_constant)]
 mod expected {
-    use super::{EulerCase, FrameCase, RotCase, SlerpCase, SquadCase, SwingCase};
+    use super::{EulerCase, FrameCase, RigidCase, RotCase, SlerpCase, SquadCase, SwingCase};
     include!(concat!(env!("OUT_DIR"), "/expected.rs"));
 }
-pub use expected::{EULER, FRAMES, ROTS, SLERP, SQUAD, SWING};
+pub use expected::{EULER, FRAMES, RIGID, ROTS, SLERP, SQUAD, SWING};
 
 /// The worst error seen by one named check, against its bound.
 pub struct Check {

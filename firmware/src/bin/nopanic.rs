@@ -129,6 +129,67 @@ macro_rules! exercise {
             &mut [[0.0 as $t; 4]; 5][..],
         ));
         black_box((mats, short));
+        // Rigid transforms: the checked constructors, compose, inverse, apply, interpolation
+        // and means, and their batch kernels (flat poses, records, mismatched lengths).
+        use rot_core::$m::{DualQuat, RigidTransform};
+        let ta = RigidTransform::from_pose_xyzw([x[0], x[1], x[2], x[3], x[4], x[5], x[6]])
+            .unwrap_or(RigidTransform::IDENTITY);
+        let tb = RigidTransform::from_pose_wxyz([x[7], x[8], x[9], x[10], x[11], x[12], x[13]])
+            .unwrap_or(ta);
+        let tc = RigidTransform::from_components(v, r).unwrap_or(tb);
+        let td = RigidTransform::from_translation(w).unwrap_or(tc);
+        let te = RigidTransform::from_mat4(Mat4::from_cols_array(&x)).unwrap_or(td);
+        let tf = RigidTransform::from_rows4([
+            [x[0], x[1], x[2], x[3]],
+            [x[4], x[5], x[6], x[7]],
+            [x[8], x[9], x[10], x[11]],
+            [x[12], x[13], x[14], x[15]],
+        ])
+        .unwrap_or(te);
+        let tg = RigidTransform::from_gltf_trs(
+            [x[0], x[1], x[2]],
+            [x[3], x[4], x[5], x[6]],
+            [x[7], x[8], x[9]],
+        )
+        .unwrap_or(tf);
+        let th =
+            RigidTransform::from_exp_coords([x[0], x[1], x[2], x[3], x[4], x[5]]).unwrap_or(tg);
+        let ti = th.powf(x[15]).unwrap_or(th);
+        let dq = DualQuat::from_xyzw([x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]]);
+        let tj = RigidTransform::from_dual_quat(dq).unwrap_or(ti);
+        let tk = (ta * tb * tc * td).inverse() * te * tf * tg * th * ti * tj;
+        let tl = tk.sclerp(ta, x[1]).interpolate_decoupled(tb, x[2]);
+        let poses = [ta, tb, tc, tl];
+        let tm = RigidTransform::mean(&poses).unwrap_or(tl);
+        let tn = RigidTransform::weighted_mean(&poses, &times).unwrap_or(tm);
+        let p = tn.transform_point(v) + tn.inverse_transform_point(w) + tn.transform_direction(u);
+        acc += p.x + tn.to_exp_coords()[3] + tn.to_mat4().w_axis.x + tn.to_rows4()[0][3];
+        acc += tn.to_dual_quat().dual.x + tn.to_pose_wxyz()[3] + tn.to_gltf_trs().1[0];
+        acc += <$t>::from(u8::from(tn.approx_eq(tk, x[3], x[4])));
+        let flat_poses: [$t; 14] = black_box([x[1]; 14]);
+        let mut moved = [[0.0 as $t; 3]; 2];
+        let _ = black_box(rot_core::$m::batch::transform_points(
+            &flat_poses[..],
+            &[v, w][..],
+            &mut moved[..],
+        ));
+        let _ = black_box(rot_core::$m::batch::transform_points_one(
+            tn,
+            &[u; 3][..],
+            &mut moved[..],
+        ));
+        let mut composed = [RigidTransform::IDENTITY; 2];
+        let _ = black_box(rot_core::$m::batch::compose(
+            &poses[..2],
+            &flat_poses[..],
+            &mut composed[..],
+        ));
+        let _ = black_box(rot_core::$m::batch::compose(
+            &poses[..3],
+            &poses[..2],
+            &mut composed[..],
+        ));
+        black_box((moved, composed));
         // Proof that the check can fail: an index the optimiser cannot bound.
         #[cfg(feature = "deliberate-panic")]
         {

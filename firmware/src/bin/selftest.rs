@@ -11,7 +11,7 @@ use cortex_m_semihosting::{debug, hprintln};
 use rot_core::f64::Rotation as R64;
 use rot_core::glam::{DQuat, DVec3};
 use rot_core::{Attitude, Axes, BasisChange, Convention, Error};
-use rot_firmware::{Check, EULER, FRAMES, ROTS, SLERP, SQUAD, SWING};
+use rot_firmware::{Check, EULER, FRAMES, RIGID, ROTS, SLERP, SQUAD, SWING};
 
 /// A PX4 attitude (FRD body in NED world) to ROS (FLU body in ENU world), built at compile time.
 const PX4_TO_ROS: Attitude = match Attitude::new(Axes::NED, Axes::FRD, Axes::ENU, Axes::FLU) {
@@ -57,15 +57,17 @@ fn mat_mul(a: [[f64; 3]; 3], b: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
 
 /// Runs every check in one precision. `$m` is `f32` or `f64`; bounds are (rotation error in
 /// rad, unit-norm error, matrix entry error, slerp error, attitude re-expression error, swing-twist
-/// rebuild error, swing axial component, tiny twist angle relative error). The frame and
-/// swing-twist bounds are rot-core's documented ones (its `tests/frames.rs` and
-/// `tests/swing_twist.rs`); a tiny twist's angle is held to 2 ulp.
+/// rebuild error, swing axial component, tiny twist angle relative error, rigid-transform
+/// rotation error, rigid-transform translation error relative to the inputs' size). The frame,
+/// swing-twist and rigid-transform bounds are rot-core's documented ones (its
+/// `tests/frames.rs`, `tests/swing_twist.rs` and `RigidTransform`'s accuracy section); a tiny
+/// twist's angle is held to 2 ulp.
 macro_rules! precision_checks {
     (
         $m:ident, $t:ty, $rot:expr, $unit:expr, $entry:expr, $slerp:expr,
-        $frame:expr, $rebuild:expr, $axial:expr, $tiny:expr
+        $frame:expr, $rebuild:expr, $axial:expr, $tiny:expr, $prot:expr, $ptrans:expr
     ) => {{
-        use rot_core::$m::{Quat, Rotation, Vec3};
+        use rot_core::$m::{Quat, RigidTransform, Rotation, Vec3};
         let to64 = |q: [$t; 4]| q.map(|c| c as f64);
         let rows64 = |r: [[$t; 3]; 3]| r.map(|row| row.map(|c| c as f64));
         let quat = |q: [f64; 4]| Quat::from_array(q.map(|c| c as $t));
@@ -340,6 +342,97 @@ macro_rules! precision_checks {
             Err(Error::NonFinite)
         ));
 
+        // Rigid transforms: compose, inverse, apply, per element and in batch (the scalar path).
+        let mut rigid_r = Check::new(concat!(stringify!($m), " rigid compose/inverse rot"), $prot);
+        let mut rigid_t = Check::new(concat!(stringify!($m), " rigid compose/inverse t"), $ptrans);
+        let mut rigid_p = Check::new(concat!(stringify!($m), " rigid apply"), $ptrans);
+        let mut rigid_b = Check::new(
+            concat!(stringify!($m), " batch rigid apply, compose"),
+            $ptrans,
+        );
+        let pose = |p: [f64; 7]| p.map(|c| c as $t);
+        let norm3 = |v: [f64; 3]| DVec3::from_array(v).length();
+        let dist3 = |a: [f64; 3], b: [f64; 3]| norm3([a[0] - b[0], a[1] - b[1], a[2] - b[2]]);
+        // Rotation error and relative translation error of a pose against the host's.
+        let pose_err = |got: [$t; 7], want: [f64; 7], scale: f64| {
+            let g = got.map(|c| c as f64);
+            (
+                quat_err(
+                    [g[3], g[4], g[5], g[6]],
+                    [want[3], want[4], want[5], want[6]],
+                ),
+                dist3([g[0], g[1], g[2]], [want[0], want[1], want[2]]) / scale,
+            )
+        };
+        // The first 8 cases again in batch (small arrays: the Cortex-M0 board has 16 KB of RAM).
+        let mut poses_a = [[0.0 as $t; 7]; 8];
+        let mut poses_b = [RigidTransform::IDENTITY; 8];
+        let mut points = [Vec3::ZERO; 8];
+        let n = RIGID.len().min(poses_a.len());
+        for (i, case) in RIGID.iter().enumerate() {
+            let (a, b) = match (
+                RigidTransform::from_pose_xyzw(pose(case.a)),
+                RigidTransform::from_pose_xyzw(pose(case.b)),
+            ) {
+                (Ok(a), Ok(b)) => (a, b),
+                _ => {
+                    rigid_r.require(false);
+                    continue;
+                }
+            };
+            let p = vec3(case.point);
+            let (na, nb) = (
+                norm3([case.a[0], case.a[1], case.a[2]]),
+                norm3([case.b[0], case.b[1], case.b[2]]),
+            );
+            let (er, et) = pose_err((a * b).to_pose_xyzw(), case.compose, na + nb);
+            rigid_r.record(er);
+            rigid_t.record(et);
+            let (er, et) = pose_err(a.inverse().to_pose_xyzw(), case.inverse, na);
+            rigid_r.record(er);
+            rigid_t.record(et);
+            let q = a.transform_point(p);
+            let scale = na + norm3(case.point);
+            rigid_p.record(dist3([q.x as f64, q.y as f64, q.z as f64], case.apply) / scale);
+            // Back through the inverse.
+            let back = a.inverse_transform_point(q);
+            rigid_p
+                .record(dist3([back.x as f64, back.y as f64, back.z as f64], case.point) / scale);
+            if let (Some(pa), Some(pb), Some(pp)) =
+                (poses_a.get_mut(i), poses_b.get_mut(i), points.get_mut(i))
+            {
+                (*pa, *pb, *pp) = (a.to_pose_xyzw(), b, p);
+            }
+        }
+        let mut moved = [[0.0 as $t; 3]; 8];
+        let mut composed = [RigidTransform::IDENTITY; 8];
+        match (
+            rot_core::$m::batch::transform_points(&poses_a[..n], &points[..n], &mut moved[..n]),
+            rot_core::$m::batch::compose(&poses_a[..n], &poses_b[..n], &mut composed[..n]),
+        ) {
+            (Ok(()), Ok(())) => {
+                for (i, case) in RIGID.iter().enumerate().take(n) {
+                    let m = moved[i].map(|c| c as f64);
+                    let scale = norm3([case.a[0], case.a[1], case.a[2]]) + norm3(case.point);
+                    rigid_b.record(dist3(m, case.apply) / scale);
+                    let scale = norm3([case.a[0], case.a[1], case.a[2]])
+                        + norm3([case.b[0], case.b[1], case.b[2]]);
+                    let (er, et) = pose_err(composed[i].to_pose_xyzw(), case.compose, scale);
+                    rigid_r.record(er);
+                    rigid_b.record(et);
+                }
+            }
+            _ => rigid_b.require(false),
+        }
+        // Lengths that do not fit are typed errors.
+        rigid_b.require(matches!(
+            rot_core::$m::batch::compose(&poses_a[..2], &poses_b[..3], &mut composed[..2]),
+            Err(Error::LengthMismatch {
+                expected: 2,
+                found: 3
+            })
+        ));
+
         let mut errors = Check::new(concat!(stringify!($m), " typed errors"), 0.0);
         errors.require(Rotation::from_xyzw(0.0, 0.0, 0.0, 0.0) == Err(Error::ZeroNorm));
         errors.require(Rotation::from_xyzw(<$t>::NAN, 0.0, 0.0, 1.0) == Err(Error::NonFinite));
@@ -349,6 +442,27 @@ macro_rules! precision_checks {
         );
         errors.require(Rotation::from_axis_angle(Vec3::ZERO, 1.0) == Err(Error::ZeroNorm));
         errors.require(Convention::parse("xyq").is_err());
+        errors.require(
+            RigidTransform::from_pose_xyzw([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+                == Err(Error::ZeroNorm),
+        );
+        errors.require(
+            RigidTransform::from_pose_xyzw([<$t>::NAN, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0])
+                == Err(Error::NonFinite),
+        );
+        errors.require(matches!(
+            RigidTransform::from_rows4([
+                [1.0, 0.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0, 0.0],
+                [0.0, 0.0, 1.0, 0.0],
+                [0.0, 0.0, 0.5, 1.0],
+            ]),
+            Err(Error::NotHomogeneous { .. })
+        ));
+        errors.require(matches!(
+            RigidTransform::from_gltf_trs([0.0; 3], [0.0, 0.0, 0.0, 1.0], [1.0, 2.0, 1.0]),
+            Err(Error::NotUnitScale { .. })
+        ));
         let huge = <$t>::MAX / 2.0;
         errors.require(match Rotation::from_xyzw(huge, huge, 0.0, 0.0) {
             Ok(r) => ((r.to_quat().length() as f64) - 1.0).abs() <= $unit,
@@ -381,6 +495,10 @@ macro_rules! precision_checks {
             &st_axial,
             &st_tiny,
             &st_flags,
+            &rigid_r,
+            &rigid_t,
+            &rigid_p,
+            &rigid_b,
             &errors,
         ] {
             failed += report(c);
@@ -413,11 +531,11 @@ fn main() -> ! {
             "Cortex-M0"
         }
     );
-    let failed =
-        precision_checks!(f32, f32, 1e-6, 3e-7, 3e-7, 3.5e-7, 1.3e-7, 2.9e-7, 4.3e-7, 2.4e-7)
-            + precision_checks!(
-                f64, f64, 1e-13, 1e-15, 1e-14, 1e-14, 6.2e-16, 7.1e-16, 2.8e-16, 4.5e-16
-            );
+    let failed = precision_checks!(
+        f32, f32, 1e-6, 3e-7, 3e-7, 3.5e-7, 1.3e-7, 2.9e-7, 4.3e-7, 2.4e-7, 3.5e-7, 2.5e-7
+    ) + precision_checks!(
+        f64, f64, 1e-13, 1e-15, 1e-14, 1e-14, 6.2e-16, 7.1e-16, 2.8e-16, 4.5e-16, 1.5e-15, 1.5e-15
+    );
     if failed == 0 {
         hprintln!("all checks passed");
         debug::exit(debug::EXIT_SUCCESS);

@@ -1,7 +1,7 @@
 //! Size probe: a minimal firmware that uses only the rot-core APIs its cargo features name
 //! (`size-from-euler`, `size-to-euler`, `size-to-matrix`, `size-mul`, `size-slerp`,
-//! `size-slerp-fast`, `size-reexpress`, `size-reexpress-operator`, `size-swing-twist`), f32
-//! only. The frames of the re-expressions are chosen at run time (hidden from the optimiser),
+//! `size-slerp-fast`, `size-reexpress`, `size-reexpress-operator`, `size-swing-twist`,
+//! `size-rigid-compose`, `size-rigid-inverse`, `size-rigid-apply`), f32 only. The frames of the re-expressions are chosen at run time (hidden from the optimiser),
 //! so their general code is measured; with frames fixed at compile time it folds to less.
 //! `scripts/firmware.sh` reports `.text + .rodata` for each, at opt-level "s" with LTO. Its
 //! panic handler cannot link, so it is also a no-panic proof for those APIs.
@@ -11,7 +11,7 @@
 use core::hint::black_box;
 use cortex_m_rt::entry;
 #[allow(unused_imports)]
-use rot_core::{Attitude, Axes, Convention, Rotation};
+use rot_core::{Attitude, Axes, Convention, RigidTransform, Rotation};
 
 #[entry]
 fn main() -> ! {
@@ -60,6 +60,28 @@ fn main() -> ! {
             if let Ok(st) = r.swing_twist(black_box(rot_core::glam::Vec3::Z)) {
                 r = st.swing;
             }
+        }
+        #[cfg(any(
+            feature = "size-rigid-compose",
+            feature = "size-rigid-inverse",
+            feature = "size-rigid-apply"
+        ))]
+        {
+            #[allow(unused_mut)]
+            let mut t = black_box(RigidTransform::IDENTITY);
+            #[cfg(feature = "size-rigid-compose")]
+            {
+                t = t * black_box(t);
+            }
+            #[cfg(feature = "size-rigid-inverse")]
+            {
+                t = t.inverse();
+            }
+            #[cfg(feature = "size-rigid-apply")]
+            {
+                black_box(t.transform_point(black_box(rot_core::glam::Vec3::X)));
+            }
+            black_box(t);
         }
         black_box(r);
     }

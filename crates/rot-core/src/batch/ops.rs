@@ -36,7 +36,7 @@ const ZERO3: [Real; 3] = [0.0; 3];
 const IDENTITY7: [Real; 7] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
 /// How many transforms of a [`RigidTransform`] slice are copied to the stack at a time (a
 /// multiple of every backend's lane count, so that only the last run has a partial vector).
-const STAGE: usize = 32;
+const STAGE: usize = 16;
 
 /// Defines the work of a one-input operation on one vector of records ([`Rec1`]): `KI` values
 /// in, `KO` values and a bit mask of flags out.
