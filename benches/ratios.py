@@ -9,6 +9,8 @@ nalgebra's), target ≤ 1.0 (quat_to_euler ≤ 0.5, slerp ≤ 0.7). `batch/<op>`
 faster the batch kernel is than the plain loop over glam's (and nalgebra's) per-element call;
 for N = 4194304 also rot's time / memcpy of the larger side's bytes (target for quat_to_mat3:
 ≤ 1.3). `loop/<op>`: rot's per-element call in a loop, rot's time / glam's (no target).
+`scalar/rigid_<op>`, `batch/rigid_<op>`: rigid transforms beside glam's `Affine3A` and
+nalgebra's `Isometry3` (targets: per element ≤ 1.0 of the faster; batch apply ≥ 3× glam's loop).
 """
 import json
 import os
@@ -108,6 +110,45 @@ def main():
             if n != "4096":
                 row += f" {r / mc:.2f} |" if mc else " — |"
             print(row)
+    rigid(t)  # rigid transforms: see `rigid` below
+
+
+# ---- rigid transforms (poses): `scalar/rigid_*`, `batch/rigid_*` -----------------------------
+# Per element: rot's time / the faster of glam's `Affine3A` and nalgebra's `Isometry3`, target
+# <= 1.0 (`rot_affine`: glam's `transform_point3` on `RigidTransform::to_affine`, no target).
+# Batch, N = 4096: how many times faster than glam's loop, target >= 3 for applying to points.
+RIGID_SCALAR = ["rigid_transform_point", "rigid_compose"]
+RIGID_BATCH = {"rigid_transform_points_one": 3, "rigid_transform_points_pairs": 3, "rigid_compose": None}
+
+
+def rigid(t):
+    rows = [op for op in RIGID_SCALAR if (f"scalar/{op}", "rot", None) in t]
+    if rows:
+        print("\nRigid transforms per element (`scalar/rigid_<op>`): median time, and rot's time / the "
+              "faster of glam's `Affine3A` and nalgebra's `Isometry3` (lower is better).\n")
+        print("| op | rot | rot_affine | glam | nalgebra | rot / faster | target |")
+        print("|---|---|---|---|---|---|---|")
+        for op in rows:
+            r, a, gl, na = (t.get((f"scalar/{op}", f, None)) for f in ("rot", "rot_affine", "glam", "nalgebra"))
+            best = min(x for x in (gl, na) if x is not None)
+            print(f"| {op} | {fmt_ns(r)} | {fmt_ns(a) if a else '—'} | {fmt_ns(gl) if gl else '—'} | "
+                  f"{fmt_ns(na) if na else '—'} | {r / best:.2f}{' ✓' if r / best <= 1.0 else ' ✗'} | ≤ 1.0 |")
+    rows = [op for op in RIGID_BATCH if (f"batch/{op}", "rot", "4096") in t]
+    if rows:
+        print("\nRigid transforms in batch, N = 4096 (`batch/rigid_<op>`): ns per element, and how many "
+              "times faster rot's kernel is than the loop (higher is better); `rot` on "
+              "`[x, y, z, qx, qy, qz, qw]` poses, `rot_transforms` on `RigidTransform` slices.\n")
+        print("| op | rot ns/elem | rot_transforms | glam loop | nalgebra loop | × glam | target | × nalgebra |")
+        print("|---|---|---|---|---|---|---|---|")
+        for op in rows:
+            k = 4096
+            r, rt, gl, na = (t.get((f"batch/{op}", f, "4096")) for f in ("rot", "rot_transforms", "glam", "nalgebra"))
+            target = RIGID_BATCH[op]
+            ok = "" if target is None else (" ✓" if gl / r >= target else " ✗")
+            print(f"| {op} | {r / k:.3f} | {f'{rt / k:.3f}' if rt else '—'} | {gl / k:.3f} | "
+                  f"{f'{na / k:.3f}' if na else '—'} | {gl / r:.1f}{ok} | "
+                  f"{f'≥ {target}' if target else '—'} | {f'{na / r:.1f}' if na else '—'} |")
+# ---- end of rigid transforms -----------------------------------------------------------------
 
 
 if __name__ == "__main__":

@@ -276,6 +276,9 @@ struct Rigid {
     gu: Vec<glam::Affine3A>,
     nt: Vec<na::Isometry3<f32>>,
     nu: Vec<na::Isometry3<f32>>,
+    /// `t` and `u` as `[x, y, z, qx, qy, qz, qw]` poses (the flat layout of the batch API).
+    pt: Vec<[f32; 7]>,
+    pu: Vec<[f32; 7]>,
     v: Vec<Vec3>,
     np: Vec<na::Point3<f32>>,
 }
@@ -311,9 +314,12 @@ impl Rigid {
                 .collect()
         };
         let (t1, t2) = tr.split_at(n);
+        let (t, u) = (rot(&d.q, t1), rot(&d.p, t2));
         Rigid {
-            t: rot(&d.q, t1),
-            u: rot(&d.p, t2),
+            pt: t.iter().map(|t| t.to_pose_xyzw()).collect(),
+            pu: u.iter().map(|t| t.to_pose_xyzw()).collect(),
+            t,
+            u,
             gt: gl(&d.q, t1),
             gu: gl(&d.p, t2),
             nt: nal(&d.q, t1),
@@ -324,17 +330,21 @@ impl Rigid {
     }
 }
 
-/// `scalar/rigid_<op>` (one call, as `scalar/<op>`) and `batch/rigid_<op>` (N = 4096: the batch
-/// kernel against a plain loop over each library's per-element call).
+/// `scalar/rigid_<op>` (one call, as `scalar/<op>`; `rot_affine`: `transform_point3` on
+/// `RigidTransform::to_affine`, converted once) and `batch/rigid_<op>` (N = 4096: the batch
+/// kernel on `[x, y, z, qx, qy, qz, qw]` poses, and on `RigidTransform` slices as
+/// `rot_transforms`, against a plain loop over each library's per-element call).
 fn rigid(c: &mut Criterion) {
     let d = Rigid::new(1);
     let (t, u, gt, gu, nt, nu, v, np) = (
         d.t[0], d.u[0], d.gt[0], d.gu[0], d.nt[0], d.nu[0], d.v[0], d.np[0],
     );
+    let ta = t.to_affine();
     macro_rules! op {
-        ($name:literal, rot: $rot:expr, glam: $glam:expr, nalgebra: $na:expr) => {{
+        ($name:literal, rot: $rot:expr, $(rot_affine: $aff:expr,)? glam: $glam:expr, nalgebra: $na:expr) => {{
             let mut g = c.benchmark_group(concat!("scalar/", $name));
             g.bench_function("rot", |b| b.iter($rot));
+            $(g.bench_function("rot_affine", |b| b.iter($aff));)?
             g.bench_function("glam", |b| b.iter($glam));
             g.bench_function("nalgebra", |b| b.iter($na));
             g.finish();
@@ -342,6 +352,7 @@ fn rigid(c: &mut Criterion) {
     }
     op!("rigid_transform_point",
         rot: || black_box(t).transform_point(black_box(v)),
+        rot_affine: || black_box(ta).transform_point3(black_box(v)),
         glam: || black_box(gt).transform_point3(black_box(v)),
         nalgebra: || black_box(nt).transform_point(&black_box(np)));
     op!("rigid_compose",
@@ -354,13 +365,15 @@ fn rigid(c: &mut Criterion) {
     let mut ov = vec![Vec3::ZERO; n];
     let mut onp = vec![na::Point3::<f32>::origin(); n];
     let mut ot = vec![rot_core::RigidTransform::IDENTITY; n];
+    let mut opt = vec![[0.0f32; 7]; n];
     let mut ogt = vec![glam::Affine3A::IDENTITY; n];
     let mut ont = vec![na::Isometry3::<f32>::identity(); n];
     macro_rules! op {
-        ($name:literal, rot: $rot:expr, glam: $glam:expr, nalgebra: $na:expr) => {{
+        ($name:literal, rot: $rot:expr, $(rot_transforms: $rt:expr,)? glam: $glam:expr, nalgebra: $na:expr) => {{
             let mut g = c.benchmark_group(concat!("batch/", $name));
             g.throughput(Throughput::Elements(n as u64));
             g.bench_with_input(BenchmarkId::new("rot", n), &n, |b, _| b.iter($rot));
+            $(g.bench_with_input(BenchmarkId::new("rot_transforms", n), &n, |b, _| b.iter($rt));)?
             g.bench_with_input(BenchmarkId::new("glam", n), &n, |b, _| b.iter($glam));
             g.bench_with_input(BenchmarkId::new("nalgebra", n), &n, |b, _| b.iter($na));
             g.finish();
@@ -371,14 +384,16 @@ fn rigid(c: &mut Criterion) {
         glam: || { let a = black_box(d.gt[0]); for (v, o) in black_box(&d.v).iter().zip(ov.iter_mut()) { *o = a.transform_point3(*v) } },
         nalgebra: || { let a = black_box(d.nt[0]); for (p, o) in black_box(&d.np).iter().zip(onp.iter_mut()) { *o = a.transform_point(p) } });
     op!("rigid_transform_points_pairs",
-        rot: || batch::transform_points(black_box(&d.t), black_box(&d.v), &mut ov).unwrap(),
+        rot: || batch::transform_points(black_box(&d.pt), black_box(&d.v), &mut ov).unwrap(),
+        rot_transforms: || batch::transform_points(black_box(&d.t), black_box(&d.v), &mut ov).unwrap(),
         glam: || for ((a, v), o) in black_box(&d.gt).iter().zip(&d.v).zip(ov.iter_mut()) { *o = a.transform_point3(*v) },
         nalgebra: || for ((a, p), o) in black_box(&d.nt).iter().zip(&d.np).zip(onp.iter_mut()) { *o = a.transform_point(p) });
     op!("rigid_compose",
-        rot: || batch::compose(black_box(&d.t), black_box(&d.u), &mut ot).unwrap(),
+        rot: || batch::compose(black_box(&d.pt), black_box(&d.pu), &mut opt).unwrap(),
+        rot_transforms: || batch::compose(black_box(&d.t), black_box(&d.u), &mut ot).unwrap(),
         glam: || for ((a, b), o) in black_box(&d.gt).iter().zip(&d.gu).zip(ogt.iter_mut()) { *o = *a * *b },
         nalgebra: || for ((a, b), o) in black_box(&d.nt).iter().zip(&d.nu).zip(ont.iter_mut()) { *o = a * b });
-    black_box((&ov, &onp, &ot, &ogt, &ont));
+    black_box((&ov, &onp, &ot, &opt, &ogt, &ont));
 }
 
 criterion_group! { name = rigid_benches; config = config(); targets = rigid }
