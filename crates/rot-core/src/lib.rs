@@ -145,7 +145,8 @@
 //! [`batch`] converts whole slices at once in SIMD lanes (SSE2, AVX2+FMA and AVX-512 detected at
 //! run time, NEON, wasm `simd128`, scalar elsewhere), in the layouts users have (`&[Quat]`, `&[[f32; 4]]`,
 //! flat `&[f32]`): quaternion ↔ matrix, Euler angles in all 24 conventions, products, rotating
-//! vectors, slerp, nlerp, rotation vectors and axis-angle, normalisation. The per-element
+//! vectors, slerp, nlerp, rotation vectors and axis-angle, normalisation, and rigid transforms
+//! applied to points and composed (poses as `[x, y, z, qx, qy, qz, qw]`). The per-element
 //! methods above are the one-lane instances of the same kernels, with the same bounds.
 //! ```
 //! use rot_core::{batch, Convention, Rotation};

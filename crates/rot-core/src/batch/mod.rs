@@ -8,6 +8,13 @@
 //! fills an output slice of the same number of records. Any length works; mismatched lengths
 //! are an [`Error::LengthMismatch`], never a panic.
 //!
+//! Rigid transforms ([`transform_points`], [`transform_points_one`], [`compose`]) take
+//! [`Poses`]: 7 numbers per transform, `[x, y, z, qx, qy, qz, qw]` (the translation, then the
+//! unit quaternion scalar last, as ROS's `geometry_msgs/Pose` and
+//! [`RigidTransform::to_pose_xyzw`](crate::RigidTransform::to_pose_xyzw)), flat or as
+//! `[f32; 7]`, or [`RigidTransform`](crate::RigidTransform)s themselves (copied through the
+//! stack 16 at a time: the flat layouts are the faster).
+//!
 //! ```
 //! use rot_core::{batch, glam::Quat, Convention};
 //! let q = [Quat::from_rotation_z(0.5), Quat::from_rotation_x(1.0), Quat::IDENTITY];
@@ -48,6 +55,8 @@
 //! | quaternion → Euler → rebuilt rotation, near and at lock included | 4.9e-7 rad | 6.7e-16 rad |
 //! | rotation vector / axis-angle round trips | 3.5e-7 rad | 8.8e-16 rad |
 //! | quaternion ↔ matrix, products, rotations, slerp, nlerp, normalise | as the per-element path (bit for bit without FMA, else within 1e-6 / 1e-15) | |
+//! | `transform_points`, `transform_points_one` (to the f64 result, relative to \|p\| + \|t\|) | 3.3e-7, 1.3e-7 | 7.0e-16, 2.1e-16 |
+//! | `compose`: rotation; translation (relative to \|t_a\| + \|t_b\|) | 1.7e-7 rad; 2.9e-7 | 4.1e-16 rad; 6.1e-16 |
 //! | returned quaternions, \|\|q\| − 1\| | 1.4e-7 | 3.3e-16 |
 //!
 //! The asserted bounds are the crate's: 1e-6 rad and 3e-7 (f32), 1e-13 rad (f64). Print the

@@ -23,8 +23,8 @@ mod sealed {
 }
 
 /// Element types of slices that hold records of `K` values: `K` = 4 for quaternions
-/// `[x, y, z, w]`, 3 for vectors and Euler angles, 9 for 3x3 matrices, 2 for `[sin, cos]`
-/// pairs, 1 for scalars.
+/// `[x, y, z, w]`, 3 for vectors and Euler angles, 9 for 3x3 matrices, 7 for rigid transforms
+/// `[x, y, z, qx, qy, qz, qw]` (see [`Poses`]), 2 for `[sin, cos]` pairs, 1 for scalars.
 ///
 /// Implemented for the flat scalar type (`K` values per record, e.g. a `Float32Array`), for
 /// arrays of `K` scalars, and for glam's `Quat` and [`Rotation`] (4), `Vec3` (3), `Mat3` and
