@@ -67,7 +67,7 @@ records!(9: Real => 1; [Real; 9] => 9; [[Real; 3]; 3] => 9; Mat3 => 9, col true;
 ///
 /// Sealed. The flat and array forms are read in place; [`RigidTransform`] slices (whose memory
 /// is the quaternion first, with alignment padding) are copied through a small stack buffer,
-/// a few dozen transforms at a time.
+/// 16 transforms at a time.
 pub trait Poses: sealed::PoseSealed + Copy {}
 
 impl Poses for Real {}
