@@ -57,23 +57,113 @@ function known(kinds: Record<string, OptionKind>): Known {
  */
 export function options(where: string, opts: unknown, known: Known): Record<string, unknown> {
   if (opts === undefined) return NO_OPTIONS;
-  if (typeof opts !== 'object' || opts === null || Array.isArray(opts) || ArrayBuffer.isView(opts)) {
-    throw new TypeError(`${where}: options must be an object like { ${known.names.join(', ')} }, got ${typeName(opts)}`);
-  }
-  const o = opts as Record<string, unknown>;
+  if (isOptionsObject(opts) && knownOptions(opts, known)) return opts as Record<string, unknown>;
+  throw optionsError(where, opts, known);
+}
+
+/**
+ * True for what can be an options object: an object, not null, not an array, not a typed array
+ * or DataView. What an object is never changes, so the last object that passed is remembered and
+ * passes again at once (`ArrayBuffer.isView` is a call the engine does not inline); its keys are
+ * checked on every call.
+ */
+function isOptionsObject(opts: unknown): opts is object {
+  return opts === lastOptions || isNewOptionsObject(opts);
+}
+
+/** {@link isOptionsObject} for an object other than the last one. */
+function isNewOptionsObject(opts: unknown): opts is object {
+  if (typeof opts !== 'object' || opts === null || Array.isArray(opts) || ArrayBuffer.isView(opts)) return false;
+  lastOptions = opts;
+  return true;
+}
+
+/** The last object that {@link isOptionsObject} accepted (at first an object of its own). */
+let lastOptions: object = {};
+
+/**
+ * True if every key of `o` (own and inherited enumerable, as `for…in` lists them) is one of
+ * `known`'s names and its value `undefined` or of its kind. Small and without the messages, so
+ * that the engine inlines it into the calls that check options.
+ */
+function knownOptions(o: object, known: Known): boolean {
   const { names, kinds } = known;
   for (const key in o) {
     let i = names.length - 1;
     while (i >= 0 && names[i] !== key) i--;
+    if (i < 0) return false;
+    const value = (o as Record<string, unknown>)[key];
+    if (value !== undefined && typeof value !== kinds[i]) return false;
+  }
+  return true;
+}
+
+/**
+ * {@link options} for {@link MATRIX_OPTS} (`{ columnMajor, reexpress }`, the matrix view's): the
+ * same check and the same errors, with the names written out, which the engine compares
+ * faster than those of a {@link Known}, and checks of their own, which see only the options
+ * objects of their calls.
+ */
+export function matrixOptions(where: string, opts: unknown): Record<string, unknown> {
+  if (opts === undefined) return NO_OPTIONS;
+  if (isOptionsObject(opts) && matrixKeys(opts)) return opts as Record<string, unknown>;
+  throw optionsError(where, opts, MATRIX_OPTS);
+}
+
+function matrixKeys(o: object): boolean {
+  for (const key in o) {
+    const value = (o as Record<string, unknown>)[key];
+    if (key === 'columnMajor') {
+      if (value !== undefined && typeof value !== 'boolean') return false;
+    } else if (key === 'reexpress') {
+      if (value !== undefined && typeof value !== 'object') return false;
+    } else {
+      return false;
+    }
+  }
+  return true;
+}
+
+/** {@link options} for {@link DEG_FRAME_OPTS} (`{ degrees, reexpress }`), as {@link matrixOptions}. */
+export function degFrameOptions(where: string, opts: unknown): Record<string, unknown> {
+  if (opts === undefined) return NO_OPTIONS;
+  if (isOptionsObject(opts) && degFrameKeys(opts)) return opts as Record<string, unknown>;
+  throw optionsError(where, opts, DEG_FRAME_OPTS);
+}
+
+function degFrameKeys(o: object): boolean {
+  for (const key in o) {
+    const value = (o as Record<string, unknown>)[key];
+    if (key === 'degrees') {
+      if (value !== undefined && typeof value !== 'boolean') return false;
+    } else if (key === 'reexpress') {
+      if (value !== undefined && typeof value !== 'object') return false;
+    } else {
+      return false;
+    }
+  }
+  return true;
+}
+
+/** The error for options that {@link options} refused: what is wrong with the first bad key. */
+function optionsError(where: string, opts: unknown, known: Known): TypeError {
+  const { names, kinds } = known;
+  if (!isOptionsObject(opts)) {
+    return new TypeError(`${where}: options must be an object like { ${names.join(', ')} }, got ${typeName(opts)}`);
+  }
+  const o = opts as Record<string, unknown>;
+  for (const key in o) {
+    const i = names.indexOf(key);
     if (i < 0) {
-      throw new TypeError(`${where}: unknown option ${JSON.stringify(key)} (known: ${names.length ? names.join(', ') : 'none'})`);
+      return new TypeError(`${where}: unknown option ${JSON.stringify(key)} (known: ${names.length ? names.join(', ') : 'none'})`);
     }
     const value = o[key];
     if (value !== undefined && typeof value !== kinds[i]) {
-      throw new TypeError(`${where}: option ${key} must be ${kinds[i] === 'object' ? 'an' : 'a'} ${kinds[i]}, got ${typeName(value)}`);
+      return new TypeError(`${where}: option ${key} must be ${kinds[i] === 'object' ? 'an' : 'a'} ${kinds[i]}, got ${typeName(value)}`);
     }
   }
-  return o;
+  // Only if a getter or a proxy answered differently the second time.
+  return new TypeError(`${where}: options changed while they were read`);
 }
 
 /** The options of a call that gave none (one object, so that a fast path can tell). */
@@ -114,14 +204,23 @@ export function convention(where: string, seq: unknown): number {
   if (typeof seq !== 'string') {
     throw new TypeError(`${where}: seq must be a string such as 'ZYX' (intrinsic) or 'zyx' (extrinsic), got ${typeName(seq)}`);
   }
-  const known = conventions.get(seq);
-  if (known !== undefined) return known;
-  const index = raw.parse_convention(seq);
-  if (index < 0) throw refused(where, `sequence ${JSON.stringify(seq)}`);
-  if (conventions.size >= 256) conventions.clear();
-  conventions.set(seq, index);
+  if (seq === lastSeq) return lastIndex;
+  let index = conventions.get(seq);
+  if (index === undefined) {
+    index = raw.parse_convention(seq);
+    if (index < 0) throw refused(where, `sequence ${JSON.stringify(seq)}`);
+    if (conventions.size >= 256) conventions.clear();
+    conventions.set(seq, index);
+  }
+  lastSeq = seq;
+  lastIndex = index;
   return index;
 }
+
+/** The last convention looked up and its index (a program mostly uses one). */
+let lastSeq: string | undefined;
+let lastIndex = 0;
+
 
 /** `out` checked (a `ctor` of `len` numbers), or a new one. */
 export function outArrayFor<T extends Floats>(where: string, out: unknown, ctor: { new (n: number): T; name: string }, len: number, name: string): T {

@@ -37,10 +37,17 @@ export function h32(): Float32Array {
 
 /** Checks an `out` argument of a view: an array or typed array of `n` numbers. */
 export function checkOut(where: string, out: unknown, n: number): void {
-  if (!(Array.isArray(out) || out instanceof Float64Array || out instanceof Float32Array)) {
-    throw new TypeError(`${where}: out must be an array, Float32Array or Float64Array of ${n} numbers, got ${typeName(out)}`);
+  if (!((Array.isArray(out) || out instanceof Float64Array || out instanceof Float32Array) && out.length === n)) {
+    throw outError(where, out, n);
   }
-  if (out.length !== n) throw new RangeError(`${where}: out must have length ${n}, got ${out.length}`);
+}
+
+/** The error for an `out` that {@link checkOut} refused (apart, so that checkOut stays small). */
+function outError(where: string, out: unknown, n: number): Error {
+  if (!(Array.isArray(out) || out instanceof Float64Array || out instanceof Float32Array)) {
+    return new TypeError(`${where}: out must be an array, Float32Array or Float64Array of ${n} numbers, got ${typeName(out)}`);
+  }
+  return new RangeError(`${where}: out must have length ${n}, got ${out.length}`);
 }
 
 /**

@@ -1,16 +1,18 @@
 // The Rotation class: constructors, views, operations and interpolation of one rotation, each
-// a call into the wasm side with the quaternion's four numbers.
+// a call into the wasm side with the quaternion's four numbers, except three short formulas
+// (product, matrix, vector rotation) that `formulas.ts` computes bit for bit as the wasm side
+// would.
 import * as raw from '#glue';
 import { rotateVectors } from './batch.js';
 import {
   AS_QUAT_OPTS,
   convention,
-  DEG_FRAME_OPTS,
   FRAME_OPTS,
   FROM_MATRIX_OPTS,
   FROM_QUAT_OPTS,
+  degFrameOptions,
   isNumbers,
-  MATRIX_OPTS,
+  matrixOptions,
   MRP_OPTS,
   NO_OPTIONS,
   number,
@@ -19,6 +21,7 @@ import {
   SWING_TWIST_OPTS,
 } from './checks.js';
 import { refused, show, typeName } from './errors.js';
+import { matrixOfQuat, quatProduct, rotateVector } from './formulas.js';
 import { reexpression } from './frames.js';
 import type { Reexpression, ReexpressOptions } from './frames.js';
 import { checkOut, fill, h64, IN, out16, out3, out4, out9, OUT, writeNumbers } from './memory.js';
@@ -49,6 +52,9 @@ const TOKEN = Symbol('rot-wasm');
 let make: (x: number, y: number, z: number, w: number) => Rotation;
 /** Writes the quaternion of `r` to `h[at..at + 4]` (set in the class's static block). */
 let store: (r: Rotation, h: Float64Array | Float32Array, at: number) => void;
+
+/** The results of the formulas computed in JS (a product, a vector or a matrix), before use. */
+const T = new Float64Array(9);
 
 /** Reads a quaternion [x, y, z, w] from the scratch output into a new Rotation. */
 export function scratchRotation(): Rotation {
@@ -189,7 +195,7 @@ export class Rotation {
   static fromRotvec(v: Numbers, opts?: DegreesOptions & ReexpressOptions): Rotation {
     const where = 'Rotation.fromRotvec';
     numbers(where, 'v', v, 3);
-    const o = options(where, opts, DEG_FRAME_OPTS);
+    const o = degFrameOptions(where, opts);
     if (raw.from_rotvec(v[0], v[1], v[2], o.degrees === true) !== 0) throw refused(where, `v = ${show(v)}`);
     return Rotation.#framed(where, o);
   }
@@ -203,7 +209,7 @@ export class Rotation {
     const where = 'Rotation.fromAxisAngle';
     numbers(where, 'axis', axis, 3);
     number(where, 'angle', angle);
-    const o = options(where, opts, DEG_FRAME_OPTS);
+    const o = degFrameOptions(where, opts);
     if (raw.from_axis_angle(axis[0], axis[1], axis[2], angle, o.degrees === true) !== 0) {
       throw refused(where, `axis = ${show(axis)}, angle = ${angle}`);
     }
@@ -220,8 +226,11 @@ export class Rotation {
   static fromEuler(seq: string, angles: Numbers, opts?: DegreesOptions & ReexpressOptions): Rotation {
     const where = 'Rotation.fromEuler';
     const c = convention(where, seq);
-    numbers(where, 'angles', angles, 3);
-    const o = options(where, opts, DEG_FRAME_OPTS);
+    // Checked here rather than by a function that other calls share: the engine's loads of
+    // `v[i]` convert arrays of small integers into arrays of doubles once they have seen both.
+    const plain = Array.isArray(angles) && angles.length === 3 && typeof angles[0] === 'number' && typeof angles[1] === 'number' && typeof angles[2] === 'number';
+    if (!plain) numbers(where, 'angles', angles, 3);
+    const o = degFrameOptions(where, opts);
     if (raw.from_euler(c, angles[0], angles[1], angles[2], o.degrees === true) !== 0) {
       throw refused(where, `${seq} angles ${show(angles)}`);
     }
@@ -243,7 +252,7 @@ export class Rotation {
     writeAxes(where, axes);
     const i = intrinsic(where, frame);
     numbers(where, 'angles', angles, 3);
-    const o = options(where, opts, DEG_FRAME_OPTS);
+    const o = degFrameOptions(where, opts);
     if (raw.from_davenport(i, angles[0], angles[1], angles[2], o.degrees === true) !== 0) {
       throw refused(where, `axes ${show(axes)} ${frame}, angles ${show(angles)}`);
     }
@@ -325,11 +334,27 @@ export class Rotation {
   asMatrix(opts?: MatrixOptions & ReexpressOptions): Matrix3;
   asMatrix<T extends NumberArray>(opts: (MatrixOptions & ReexpressOptions) | undefined, out: T): T;
   asMatrix(opts?: MatrixOptions & ReexpressOptions, out?: NumberArray): Matrix3 | NumberArray {
-    const o = options('Rotation.asMatrix', opts, MATRIX_OPTS);
+    const o = matrixOptions('Rotation.asMatrix', opts);
+    if (out === undefined || o.reexpress !== undefined) return this.#matrix(o, out);
+    checkOut('Rotation.asMatrix', out, 9);
+    // rot-core's `to_matrix`, the same bits (formulas.ts).
+    matrixOfQuat(out, this.#x, this.#y, this.#z, this.#w, o.columnMajor === true);
+    return out;
+  }
+
+  /**
+   * {@link Rotation.asMatrix} as a new array or re-expressed: kept apart so that the common call
+   * (into `out`) stays small enough for the engine to inline whole.
+   */
+  #matrix(o: Record<string, unknown>, out: NumberArray | undefined): Matrix3 | NumberArray {
     if (out !== undefined) checkOut('Rotation.asMatrix', out, 9);
     const r = this.#viewed('Rotation.asMatrix', o);
+    if (out !== undefined) {
+      matrixOfQuat(out, r.#x, r.#y, r.#z, r.#w, o.columnMajor === true);
+      return out;
+    }
     raw.as_matrix(r.#x, r.#y, r.#z, r.#w, o.columnMajor === true);
-    return out === undefined ? out9() : fill(out, 9);
+    return out9();
   }
 
   /**
@@ -346,7 +371,7 @@ export class Rotation {
 
   /** The rotation vector (axis × angle, `|v| ≤ π`), radians unless `degrees`. */
   asRotvec(opts?: DegreesOptions & ReexpressOptions): Vec3 {
-    const o = options('Rotation.asRotvec', opts, DEG_FRAME_OPTS);
+    const o = degFrameOptions('Rotation.asRotvec', opts);
     const r = this.#viewed('Rotation.asRotvec', o);
     raw.as_rotvec(r.#x, r.#y, r.#z, r.#w, o.degrees === true);
     return out3();
@@ -354,7 +379,7 @@ export class Rotation {
 
   /** The unit axis and the angle in `[0, π]` (or degrees). The identity gives axis `[1, 0, 0]`. */
   asAxisAngle(opts?: DegreesOptions & ReexpressOptions): AxisAngle {
-    const o = options('Rotation.asAxisAngle', opts, DEG_FRAME_OPTS);
+    const o = degFrameOptions('Rotation.asAxisAngle', opts);
     const r = this.#viewed('Rotation.asAxisAngle', o);
     raw.as_axis_angle(r.#x, r.#y, r.#z, r.#w, o.degrees === true);
     const [x, y, z, angle] = out4();
@@ -377,7 +402,7 @@ export class Rotation {
 
   #euler(where: string, seq: string, opts: unknown): EulerResult {
     const c = convention(where, seq);
-    const o = options(where, opts, DEG_FRAME_OPTS);
+    const o = degFrameOptions(where, opts);
     const r = this.#viewed(where, o);
     if (raw.as_euler(r.#x, r.#y, r.#z, r.#w, c, o.degrees === true) !== 0) throw refused(where, seq);
     const [a, b, d, lock] = out4();
@@ -396,7 +421,7 @@ export class Rotation {
     const where = 'Rotation.asDavenport';
     writeAxes(where, axes);
     const i = intrinsic(where, frame);
-    const o = options(where, opts, DEG_FRAME_OPTS);
+    const o = degFrameOptions(where, opts);
     const r = this.#viewed(where, o);
     if (raw.as_davenport(r.#x, r.#y, r.#z, r.#w, i, o.degrees === true) !== 0) throw refused(where, `axes ${show(axes)} ${frame}`);
     const [a, b, d, lock] = out4();
@@ -450,9 +475,11 @@ export class Rotation {
 
   /** The composition `this ∘ other`: applies `other` first, then `this` (scipy's `a * b`). */
   mul(other: Rotation): Rotation {
-    const b = rotation('Rotation.mul', 'other', other);
-    raw.mul(this.#x, this.#y, this.#z, this.#w, b.#x, b.#y, b.#z, b.#w);
-    return scratchRotation();
+    const b = other instanceof Rotation ? other : rotation('Rotation.mul', 'other', other);
+    // rot-core's `Rotation * Rotation`, the same bits (formulas.ts).
+    const p = T;
+    quatProduct(p, this.#x, this.#y, this.#z, this.#w, b.#x, b.#y, b.#z, b.#w);
+    return make(p[0], p[1], p[2], p[3]);
   }
 
   /** The inverse rotation. */
@@ -472,15 +499,28 @@ export class Rotation {
   apply(v: Numbers, out: number[]): number[];
   apply(v: Numbers, out?: NumberArray): Vec3 | NumberArray {
     const where = 'Rotation.apply';
-    if (v instanceof Float64Array || v instanceof Float32Array) {
-      const q = v instanceof Float32Array ? new Float32Array(4) : new Float64Array(4);
-      store(this, q, 0);
-      return rotateVectors(q, v, out as typeof v | undefined);
+    // Checked here rather than by a function that other calls share (see fromEuler).
+    if (!(Array.isArray(v) && v.length === 3 && typeof v[0] === 'number' && typeof v[1] === 'number' && typeof v[2] === 'number')) {
+      if (v instanceof Float64Array || v instanceof Float32Array) {
+        const q = v instanceof Float32Array ? new Float32Array(4) : new Float64Array(4);
+        store(this, q, 0);
+        return rotateVectors(q, v, out as typeof v | undefined);
+      }
+      numbers(where, 'v', v, 3);
     }
-    numbers(where, 'v', v, 3);
     if (out !== undefined) checkOut(where, out, 3);
-    if (raw.apply(this.#x, this.#y, this.#z, this.#w, v[0], v[1], v[2]) !== 0) throw refused(where, `v = ${show(v)}`);
-    return out === undefined ? out3() : fill(out, 3);
+    // rot-core's `Rotation * Vec3`, the same bits (formulas.ts) where the result is finite; the
+    // wasm side refuses a non-finite `v` and redoes an overflowing product on `v / 4`.
+    const r = T;
+    if (!rotateVector(r, this.#x, this.#y, this.#z, this.#w, v[0], v[1], v[2])) {
+      if (raw.apply(this.#x, this.#y, this.#z, this.#w, v[0], v[1], v[2]) !== 0) throw refused(where, `v = ${show(v)}`);
+      return out === undefined ? out3() : fill(out, 3);
+    }
+    if (out === undefined) return [r[0], r[1], r[2]];
+    out[0] = r[0];
+    out[1] = r[1];
+    out[2] = r[2];
+    return out;
   }
 
   /** The rotation angle in `[0, π]` radians (scipy's `magnitude`). */
