@@ -18,7 +18,9 @@
  * module keeps working after an error. Nothing needs `free()`: a `Rotation` is a plain JS object
  * holding four numbers.
  *
- * This file only checks and moves numbers: every result is computed by rot-core.
+ * This package only checks and moves numbers: every result is rot-core's, computed in wasm, or
+ * for the product, the matrix and the rotation of a vector by the same floating-point operations
+ * in JS (the same bits; its tests compare them with the wasm code).
  * @module
  */
 

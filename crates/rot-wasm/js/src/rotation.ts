@@ -7,10 +7,10 @@ import { rotateVectors } from './batch.js';
 import {
   AS_QUAT_OPTS,
   convention,
+  degFrameOptions,
   FRAME_OPTS,
   FROM_MATRIX_OPTS,
   FROM_QUAT_OPTS,
-  degFrameOptions,
   isNumbers,
   matrixOptions,
   MRP_OPTS,
@@ -54,7 +54,7 @@ let make: (x: number, y: number, z: number, w: number) => Rotation;
 let store: (r: Rotation, h: Float64Array | Float32Array, at: number) => void;
 
 /** The results of the formulas computed in JS (a product, a vector or a matrix), before use. */
-const T = new Float64Array(9);
+const jsOut = new Float64Array(9);
 
 /** Reads a quaternion [x, y, z, w] from the scratch output into a new Rotation. */
 export function scratchRotation(): Rotation {
@@ -336,7 +336,8 @@ export class Rotation {
   asMatrix(opts?: MatrixOptions & ReexpressOptions, out?: NumberArray): Matrix3 | NumberArray {
     const o = matrixOptions('Rotation.asMatrix', opts);
     if (out === undefined || o.reexpress !== undefined) return this.#matrix(o, out);
-    checkOut('Rotation.asMatrix', out, 9);
+    // checkOut's test, here so that it sees only this call's `out` (checkOut throws the error).
+    if (!((out instanceof Float32Array || out instanceof Float64Array || Array.isArray(out)) && out.length === 9)) checkOut('Rotation.asMatrix', out, 9);
     // rot-core's `to_matrix`, the same bits (formulas.ts).
     matrixOfQuat(out, this.#x, this.#y, this.#z, this.#w, o.columnMajor === true);
     return out;
@@ -477,7 +478,7 @@ export class Rotation {
   mul(other: Rotation): Rotation {
     const b = other instanceof Rotation ? other : rotation('Rotation.mul', 'other', other);
     // rot-core's `Rotation * Rotation`, the same bits (formulas.ts).
-    const p = T;
+    const p = jsOut;
     quatProduct(p, this.#x, this.#y, this.#z, this.#w, b.#x, b.#y, b.#z, b.#w);
     return make(p[0], p[1], p[2], p[3]);
   }
@@ -508,10 +509,11 @@ export class Rotation {
       }
       numbers(where, 'v', v, 3);
     }
-    if (out !== undefined) checkOut(where, out, 3);
+    // checkOut's test, here so that it sees only this call's `out` (checkOut throws the error).
+    if (out !== undefined && !((Array.isArray(out) || out instanceof Float64Array || out instanceof Float32Array) && out.length === 3)) checkOut(where, out, 3);
     // rot-core's `Rotation * Vec3`, the same bits (formulas.ts) where the result is finite; the
     // wasm side refuses a non-finite `v` and redoes an overflowing product on `v / 4`.
-    const r = T;
+    const r = jsOut;
     if (!rotateVector(r, this.#x, this.#y, this.#z, this.#w, v[0], v[1], v[2])) {
       if (raw.apply(this.#x, this.#y, this.#z, this.#w, v[0], v[1], v[2]) !== 0) throw refused(where, `v = ${show(v)}`);
       return out === undefined ? out3() : fill(out, 3);
