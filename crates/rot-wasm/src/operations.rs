@@ -8,7 +8,8 @@ use wasm_bindgen::prelude::*;
 use crate::error::{refuse, Fail};
 use crate::scratch::{js_rotation, put, put_result, put_rot};
 
-/// `a * b`: applies `b` first, then `a`.
+/// `a * b`: applies `b` first, then `a`. (`Rotation.mul` computes the same product in JS,
+/// `js/src/formulas.ts`; `js/test/formulas.test.mjs` compares the two bit for bit.)
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]
 pub fn mul(ax: f64, ay: f64, az: f64, aw: f64, bx: f64, by: f64, bz: f64, bw: f64) {
@@ -21,7 +22,8 @@ pub fn inverse(x: f64, y: f64, z: f64, w: f64) {
     put_rot(js_rotation(x, y, z, w).inverse());
 }
 
-/// `R v` for one vector (3 numbers out).
+/// `R v` for one vector (3 numbers out); refused for a NaN or infinite `v`. (`Rotation.apply`
+/// computes `R v` in JS, `js/src/formulas.ts`, and calls this where that result is not finite.)
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]
 pub fn apply(x: f64, y: f64, z: f64, w: f64, vx: f64, vy: f64, vz: f64) -> u32 {

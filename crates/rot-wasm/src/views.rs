@@ -22,7 +22,8 @@ pub fn as_quat(x: f64, y: f64, z: f64, w: f64, scalar_first: bool, canonical: bo
     });
 }
 
-/// The 3x3 matrix, 9 numbers row-major (or column-major).
+/// The 3x3 matrix, 9 numbers row-major (or column-major). (`Rotation.asMatrix` with an `out`
+/// computes it in JS, `js/src/formulas.ts`, tested bit for bit against this export.)
 #[wasm_bindgen]
 pub fn as_matrix(x: f64, y: f64, z: f64, w: f64, column_major: bool) {
     let m = js_rotation(x, y, z, w).to_matrix();
