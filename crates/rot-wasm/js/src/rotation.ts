@@ -77,6 +77,11 @@ export interface SwingTwist {
   degenerate: boolean;
 }
 
+/** The refusal of Euler angles (apart, so that `fromEuler` stays small enough to inline). */
+function refusedAngles(where: string, seq: string, angles: Numbers): RangeError {
+  return refused(where, `${seq} angles ${show(angles)}`);
+}
+
 /** Checks Davenport axes (3 vectors of 3 numbers) and writes them to the scratch input. */
 function writeAxes(where: string, axes: unknown): void {
   if (!Array.isArray(axes)) throw new TypeError(`${where}: axes must be an array of 3 axes of 3 numbers, got ${typeName(axes)}`);
@@ -231,10 +236,8 @@ export class Rotation {
     const plain = Array.isArray(angles) && angles.length === 3 && typeof angles[0] === 'number' && typeof angles[1] === 'number' && typeof angles[2] === 'number';
     if (!plain) numbers(where, 'angles', angles, 3);
     const o = degFrameOptions(where, opts);
-    if (raw.from_euler(c, angles[0], angles[1], angles[2], o.degrees === true) !== 0) {
-      throw refused(where, `${seq} angles ${show(angles)}`);
-    }
-    return Rotation.#framed(where, o);
+    if (raw.from_euler(c, angles[0], angles[1], angles[2], o.degrees === true) !== 0) throw refusedAngles(where, seq, angles);
+    return o.reexpress === undefined ? scratchRotation() : Rotation.#framed(where, o);
   }
 
   /**
@@ -499,30 +502,49 @@ export class Rotation {
   apply(v: Numbers): Vec3;
   apply(v: Numbers, out: number[]): number[];
   apply(v: Numbers, out?: NumberArray): Vec3 | NumberArray {
-    const where = 'Rotation.apply';
     // Checked here rather than by a function that other calls share (see fromEuler).
     if (!(Array.isArray(v) && v.length === 3 && typeof v[0] === 'number' && typeof v[1] === 'number' && typeof v[2] === 'number')) {
-      if (v instanceof Float64Array || v instanceof Float32Array) {
-        const q = v instanceof Float32Array ? new Float32Array(4) : new Float64Array(4);
-        store(this, q, 0);
-        return rotateVectors(q, v, out as typeof v | undefined);
-      }
-      numbers(where, 'v', v, 3);
+      return this.#applyOther(v, out);
     }
     // checkOut's test, here so that it sees only this call's `out` (checkOut throws the error).
-    if (out !== undefined && !((Array.isArray(out) || out instanceof Float64Array || out instanceof Float32Array) && out.length === 3)) checkOut(where, out, 3);
-    // rot-core's `Rotation * Vec3`, the same bits (formulas.ts) where the result is finite; the
-    // wasm side refuses a non-finite `v` and redoes an overflowing product on `v / 4`.
-    const r = jsOut;
-    if (!rotateVector(r, this.#x, this.#y, this.#z, this.#w, v[0], v[1], v[2])) {
-      if (raw.apply(this.#x, this.#y, this.#z, this.#w, v[0], v[1], v[2]) !== 0) throw refused(where, `v = ${show(v)}`);
-      return out === undefined ? out3() : fill(out, 3);
+    if (out !== undefined && !((Array.isArray(out) || out instanceof Float64Array || out instanceof Float32Array) && out.length === 3)) {
+      checkOut('Rotation.apply', out, 3);
     }
+    // rot-core's `Rotation * Vec3`, the same bits (formulas.ts), where the result is finite.
+    const r = jsOut;
+    if (!rotateVector(r, this.#x, this.#y, this.#z, this.#w, v[0], v[1], v[2])) return this.#applyWasm(v, out);
     if (out === undefined) return [r[0], r[1], r[2]];
     out[0] = r[0];
     out[1] = r[1];
     out[2] = r[2];
     return out;
+  }
+
+  /**
+   * {@link Rotation.apply} on anything but a plain array of 3 numbers: typed arrays of vectors
+   * through {@link rotateVectors}, other arrays of 3 numbers through the wasm side. Apart, as
+   * is {@link Rotation.#applyWasm}, so that the common call stays small enough for the engine
+   * to inline.
+   */
+  #applyOther(v: Numbers, out: NumberArray | undefined): Vec3 | NumberArray {
+    if (v instanceof Float64Array || v instanceof Float32Array) {
+      const q = v instanceof Float32Array ? new Float32Array(4) : new Float64Array(4);
+      store(this, q, 0);
+      return rotateVectors(q, v, out as typeof v | undefined);
+    }
+    numbers('Rotation.apply', 'v', v, 3);
+    return this.#applyWasm(v, out);
+  }
+
+  /**
+   * `R v` by the wasm side: rot-core refuses a NaN or infinite `v` and redoes an overflowing
+   * product on `v / 4`.
+   */
+  #applyWasm(v: Numbers, out: NumberArray | undefined): Vec3 | NumberArray {
+    const where = 'Rotation.apply';
+    if (out !== undefined) checkOut(where, out, 3);
+    if (raw.apply(this.#x, this.#y, this.#z, this.#w, v[0], v[1], v[2]) !== 0) throw refused(where, `v = ${show(v)}`);
+    return out === undefined ? out3() : fill(out, 3);
   }
 
   /** The rotation angle in `[0, π]` radians (scipy's `magnitude`). */
