@@ -82,6 +82,22 @@ pub struct SwingCase {
     pub conditioned: bool,
 }
 
+/// A rigid-transform case: two poses, a point, and the host's compose, inverse and apply.
+pub struct RigidCase {
+    /// The first transform, `[x, y, z, qx, qy, qz, qw]` (f32-exact).
+    pub a: [f64; 7],
+    /// The second transform, the same layout.
+    pub b: [f64; 7],
+    /// A point (f32-exact).
+    pub point: [f64; 3],
+    /// The host's `a * b` (`b` applied first), as a pose.
+    pub compose: [f64; 7],
+    /// The host's `a.inverse()`, as a pose.
+    pub inverse: [f64; 7],
+    /// The host's `a.transform_point(point)`.
+    pub apply: [f64; 3],
+}
+
 /// An exact integration step and an angular velocity, as the host computed them.
 pub struct StepCase {
     /// The start attitude, `[x, y, z, w]`.
@@ -118,13 +134,14 @@ pub struct SplineCase {
 #[allow(clippy::approx_constant)]
 mod expected {
     use super::{
-        EulerCase, FrameCase, RotCase, SlerpCase, SplineCase, SquadCase, StepCase, SwingCase,
+        EulerCase, FrameCase, RigidCase, RotCase, SlerpCase, SplineCase, SquadCase, StepCase,
+        SwingCase,
     };
     include!(concat!(env!("OUT_DIR"), "/expected.rs"));
 }
 pub use expected::{
-    EULER, FRAMES, GYRO_RATES, GYRO_SECOND_ORDER, GYRO_START, GYRO_ZERO_ORDER_HOLD, ROTS, SLERP,
-    SPLINE, SPLINE_KEYS, SPLINE_TIMES, SQUAD, STEPS, SWING,
+    EULER, FRAMES, GYRO_RATES, GYRO_SECOND_ORDER, GYRO_START, GYRO_ZERO_ORDER_HOLD, RIGID, ROTS,
+    SLERP, SPLINE, SPLINE_KEYS, SPLINE_TIMES, SQUAD, STEPS, SWING,
 };
 
 /// The worst error seen by one named check, against its bound.
