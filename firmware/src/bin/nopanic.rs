@@ -182,8 +182,9 @@ macro_rules! exercise {
             &mut storage,
         ) {
             let st = sp.state(x[11]);
-            acc += sp.at(x[12]).angle() + st.rate.x + st.acceleration.y + sp.angular_rate(x[13]).z;
-            acc += sp.angular_acceleration(x[14]).x + sp.residual() + sp.iterations() as $t;
+            // (`angular_rate` and `angular_acceleration` are fields of `state`.)
+            acc += sp.at(x[12]).angle() + st.rate.x + st.acceleration.y;
+            acc += sp.residual() + sp.iterations() as $t;
             if let (Some(s), Some(kr)) = (
                 sp.segment_state(sp.segment(x[15]), x[15]),
                 sp.key_rate(black_box(2)),
