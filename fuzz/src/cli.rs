@@ -84,6 +84,7 @@ fn exec_in<P: Precision>(cfg: &Config, input: &[u8]) -> Run {
         out_set: 0,
         delimiter: None,
         group_by: None,
+        time: None,
     });
     let settings = Settings {
         header: cfg.header,

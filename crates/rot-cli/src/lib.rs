@@ -11,9 +11,11 @@
 pub mod frames;
 pub mod input;
 pub mod jobs;
+pub mod motion;
 pub mod output;
 pub mod poses;
 pub mod precision;
 pub mod repr;
 pub mod run;
+pub mod stamps;
 pub mod table;

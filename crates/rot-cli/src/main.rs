@@ -19,16 +19,18 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use rot_core::Attitude;
+use rot_core::{Attitude, DeltaAngleMethod, RateFrame, RateMethod};
 
 use rot_cli::frames::{self, FrameSpec};
 use rot_cli::input::{self, Delim};
 use rot_cli::jobs::{self, Apply, Binary, BinaryOp, Mean, QuatOrder, Slerp, Unary, UnaryOp};
+use rot_cli::motion::{GyroInput, Integrate, Timing, Unwrap, Velocity};
 use rot_cli::output::{Format, NumberStyle};
 use rot_cli::poses::{PoseApply, PoseCompose, PoseMean, PoseOp, PoseUnary};
-use rot_cli::precision::{Precision, F32, F64};
+use rot_cli::precision::{Precision, Real, F32, F64};
 use rot_cli::repr::{self, AnyRepr, Options, PoseRepr, Repr, POSE_NAMES, REPR_NAMES};
 use rot_cli::run::{self, ColumnSet, Job, Settings, TableSettings, EXIT_BAD_INPUT, EXIT_IO};
+use rot_cli::stamps::TimeUnit;
 use rot_cli::table::ColumnSpec;
 
 const AFTER_HELP: &str = "\
@@ -114,9 +116,67 @@ enum Command {
     /// interpolated quaternion, in the same order as the input.
     #[command(after_help = AFTER_HELP)]
     Slerp(SlerpArgs),
+    /// Integrate a gyroscope stream (x, y, z per line) into the attitude at each line
+    ///
+    /// Rate samples (--input rate, rad/s or deg/s with --degrees) at a fixed --rate HZ or at
+    /// the times of a --time column: the first line's attitude is --initial (default: the
+    /// identity), each later line's the attitude at its time. Delta angles (--input
+    /// delta-angle, the rotation vector of each sample interval, as IMU FIFOs deliver them):
+    /// each line's attitude is the one at the end of its interval.
+    ///
+    /// Methods (rot-core's RateMethod and DeltaAngleMethod):
+    ///   zero-order-hold  rates: each line's rate held until the next line, phi = w0 dt
+    ///                    (first order, no latency)
+    ///   second-order     rates: phi = (w0 + w1) dt / 2 + dt^2/12 w0 x w1 (second order;
+    ///                    needs the next sample: one sample of latency) [default for rates]
+    ///   uncorrected      delta angles: phi = dtheta (second order)
+    ///   coning           delta angles: phi = dtheta_k + 1/12 dtheta_(k-1) x dtheta_k
+    ///                    (Bortz, Savage; third order, no latency) [default for delta angles]
+    /// Each step is applied exactly: q <- q exp(phi / 2). Rates are body rates (what a
+    /// gyroscope strapped to the body measures) unless --frame world.
+    #[command(verbatim_doc_comment, after_help = TIME_HELP)]
+    Integrate(IntegrateArgs),
+    /// The angular velocity at each line of a stream of attitudes (x, y, z in rad/s, or
+    /// deg/s with --degrees)
+    ///
+    /// Central differences on the log map (rot-core's angular_velocities): with w- and w+ the
+    /// constant rates over the intervals before and after a line, of lengths h- and h+,
+    /// w = (h+ w- + h- w+) / (h- + h+), second order for uneven spacing; the first and last
+    /// lines take the rate of their one interval. q and -q between lines change nothing; the
+    /// motion between two lines must be less than a half turn. --frame is required: body
+    /// (the attitude's own axes, what a gyroscope measures) or world (w_world = R w_body).
+    #[command(verbatim_doc_comment, after_help = TIME_HELP)]
+    Velocity(VelocityArgs),
+    /// Unwrap Euler angles into continuous ones (no jumps of 360 degrees, no flips where the
+    /// middle angle passes its limit), or wrap them back into the canonical ranges (--wrap)
+    ///
+    /// Each triple becomes the triple of the same rotation nearest the line before's (rot-core's
+    /// unwrap_euler): each angle moved by a multiple of 2 pi, or the other triple of the same
+    /// rotation, (a + pi, pi - b, c + pi) for Tait-Bryan sequences and (a + pi, -b, c + pi) for
+    /// proper Euler ones, whichever is nearer; at gimbal lock the split between the first
+    /// and third angles is kept from the line before. The first line is left as it is.
+    #[command(verbatim_doc_comment, after_help = AFTER_HELP)]
+    Unwrap(UnwrapArgs),
     /// Print the named frames of --from-frame and --to-frame: where x, y, z point, handedness
     Frames,
 }
+
+const TIME_HELP: &str = "\
+Times: --rate HZ (a fixed period of 1/HZ seconds), or --time COLUMN with --time-unit s, ms,
+us or ns: integer microseconds as PX4 logs write them, 19-digit nanoseconds as ROS writes
+them, or decimal seconds. Time stamps are read exactly (never through a float: an f64
+cannot hold 1.7e18 ns to the nanosecond) and two stamps are differenced as integers before
+the difference is converted to seconds. They must increase strictly from line to line. The
+time column passes through unchanged; without --columns the rotation's (or rate's) columns
+are the other columns.
+
+Input without --columns or --time: one sample per line; numbers separated by commas and/or
+whitespace; blank lines and everything after '#' are ignored. With --columns (or --time, or
+--delimiter): a table, read as by the other commands; the columns read are replaced by the
+output, written where the first of them was; every other field passes through byte for byte.
+
+Exit status: 0 success (also when --skip-invalid skipped lines), 2 bad input or arguments
+(every row before the bad line is written), 1 read or write failure.";
 
 #[derive(Args)]
 struct RotationArgs {
@@ -318,6 +378,156 @@ struct SlerpArgs {
     common: CommonArgs,
 }
 
+/// `--input` of `rot integrate`.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum InputKind {
+    /// Rate samples (rad/s; deg/s with --degrees).
+    Rate,
+    /// Delta-angle increments (radians; degrees with --degrees).
+    DeltaAngle,
+}
+
+/// `--method` of `rot integrate`.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum MethodArg {
+    /// Rates: the rate held over each interval (first order).
+    ZeroOrderHold,
+    /// Rates: trapezoid plus the coning term (second order, one sample of latency).
+    SecondOrder,
+    /// Delta angles: each increment as the rotation vector.
+    Uncorrected,
+    /// Delta angles: with the coning correction (Bortz, Savage).
+    Coning,
+}
+
+/// The frame of an angular velocity (`--frame`).
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum FrameArg {
+    /// The body's own axes (what a strapped-down gyroscope measures): w_body = R^-1 w_world.
+    Body,
+    /// The fixed world axes.
+    World,
+}
+
+impl FrameArg {
+    fn rate_frame(self) -> RateFrame {
+        match self {
+            FrameArg::Body => RateFrame::Body,
+            FrameArg::World => RateFrame::World,
+        }
+    }
+}
+
+#[derive(Args)]
+struct TimingArgs {
+    /// The samples' fixed rate in Hz (a period of 1/HZ seconds between lines).
+    #[arg(long, value_name = "HZ", conflicts_with = "time")]
+    rate: Option<f64>,
+    /// The column of each line's time stamp (header name with --header, or 1-based number);
+    /// needs --time-unit. Passed through unchanged.
+    #[arg(long, value_name = "COLUMN", requires = "time_unit")]
+    time: Option<String>,
+    /// The unit of --time: s (decimal seconds), ms, us (PX4's integer microseconds) or ns
+    /// (ROS's 19-digit nanoseconds).
+    #[arg(long, value_enum, value_name = "UNIT", requires = "time")]
+    time_unit: Option<TimeUnit>,
+}
+
+impl TimingArgs {
+    /// The timing asked for; a fixed rate refuses --skip-invalid (a skipped line's time
+    /// would be lost).
+    fn timing(&self, skip_invalid: bool) -> Result<Timing, String> {
+        match (self.rate, self.time_unit) {
+            (Some(hz), _) => {
+                let period = 1.0 / hz;
+                if !(hz.is_finite() && hz > 0.0 && period.is_finite()) {
+                    return Err(format!(
+                        "--rate {hz}: the rate must be a finite number of Hz above 0"
+                    ));
+                }
+                if skip_invalid {
+                    return Err("--skip-invalid with --rate would lose the time of each \
+                                skipped line: give the times in a column (--time)"
+                        .into());
+                }
+                Ok(Timing::Period(period))
+            }
+            (None, Some(unit)) => Ok(Timing::Stamps(unit)),
+            (None, None) => Err("give the samples' times: --rate HZ (a fixed rate), or \
+                                 --time COLUMN --time-unit s|ms|us|ns"
+                .into()),
+        }
+    }
+}
+
+#[derive(Args)]
+struct IntegrateArgs {
+    /// Representation of the output attitudes.
+    #[arg(long, value_name = "REPR", value_parser = parse_rotation)]
+    to: Repr,
+    /// The three columns of each sample (x, y, z).
+    #[arg(long, value_name = "COLUMNS")]
+    columns: Option<String>,
+    /// What each line holds: rate samples or delta-angle increments.
+    #[arg(long, value_enum, default_value = "rate")]
+    input: InputKind,
+    /// The integration method [default: second-order for rates, coning for delta angles].
+    #[arg(long, value_enum)]
+    method: Option<MethodArg>,
+    /// The attitude at the first sample (before the first increment): REPR:NUMBERS, such
+    /// as quat-wxyz:1,0,0,0 or ypr:90,0,0 (with --degrees). Default: the identity.
+    #[arg(long, value_name = "REPR:NUMBERS", allow_hyphen_values = true)]
+    initial: Option<String>,
+    /// The frame of the rates: body (default: what a gyroscope measures) or world (with
+    /// --method zero-order-hold only: the exact step exp(w dt / 2) q).
+    #[arg(long, value_enum, default_value = "body")]
+    frame: FrameArg,
+    #[command(flatten)]
+    timing: TimingArgs,
+    #[command(flatten)]
+    rot: RotationArgs,
+    #[command(flatten)]
+    common: CommonArgs,
+}
+
+#[derive(Args)]
+struct VelocityArgs {
+    /// Representation of the input attitudes.
+    #[arg(long, value_name = "REPR", value_parser = parse_rotation)]
+    from: Repr,
+    /// The attitude's columns.
+    #[arg(long, value_name = "COLUMNS")]
+    columns: Option<String>,
+    /// The frame of the output (required): body (the attitude's own axes) or world.
+    #[arg(long, value_enum, required = true)]
+    frame: Option<FrameArg>,
+    #[command(flatten)]
+    timing: TimingArgs,
+    #[command(flatten)]
+    rot: RotationArgs,
+    #[command(flatten)]
+    common: CommonArgs,
+}
+
+#[derive(Args)]
+struct UnwrapArgs {
+    /// The Euler convention of the triples: euler:SEQ or ypr.
+    #[arg(long, value_name = "REPR", value_parser = parse_euler)]
+    from: Repr,
+    /// The triple's columns.
+    #[arg(long, value_name = "COLUMNS")]
+    columns: Option<String>,
+    /// Wrap each triple into the canonical ranges instead (first and third angle in
+    /// [-pi, pi], the middle in [-pi/2, pi/2] or [0, pi]).
+    #[arg(long)]
+    wrap: bool,
+    /// Angles in and out in degrees.
+    #[arg(long)]
+    degrees: bool,
+    #[command(flatten)]
+    common: CommonArgs,
+}
+
 #[derive(Args)]
 struct FrameArgs {
     /// The frames of the rotations read: WORLD/BODY for attitudes (body axes to world axes,
@@ -393,6 +603,16 @@ fn parse_rotation(s: &str) -> Result<Repr, String> {
     }
 }
 
+/// Euler angles (`euler:SEQ` or `ypr`), for `rot unwrap`.
+fn parse_euler(s: &str) -> Result<Repr, String> {
+    match parse_rotation(s)? {
+        r @ Repr::Euler(_) => Ok(r),
+        r => Err(format!(
+            "{r} is not Euler angles; unwrap reads euler:SEQ (24 conventions) or ypr"
+        )),
+    }
+}
+
 fn parse_frame(s: &str) -> Result<FrameSpec, String> {
     s.parse()
 }
@@ -461,9 +681,23 @@ fn settings(
     extra: &[(&'static str, &Option<String>)],
     group_by: Option<&str>,
 ) -> Result<Settings, String> {
+    settings_with(common, sets, out_set, extra, group_by, None)
+}
+
+/// [`settings`] with a time column (`--time`): a table, whose sets without their option
+/// take the columns that nothing else reads.
+fn settings_with(
+    common: &CommonArgs,
+    sets: Vec<Set<'_>>,
+    out_set: usize,
+    extra: &[(&'static str, &Option<String>)],
+    group_by: Option<&str>,
+    time: Option<&str>,
+) -> Result<Settings, String> {
     let any = sets.iter().any(|s| s.spec.is_some())
         || extra.iter().any(|(_, s)| s.is_some())
         || group_by.is_some()
+        || time.is_some()
         || common.delimiter.is_some();
     let table = if any {
         let mut next = 1;
@@ -471,6 +705,7 @@ fn settings(
         let mut parse = |option: &str, spec: Option<&str>, count: usize| {
             let text = match spec {
                 Some(s) => s.to_string(),
+                None if time.is_some() => return Ok(ColumnSpec::others(option)),
                 None => format!("{next}-{}", next + count - 1),
             };
             next += count;
@@ -495,7 +730,12 @@ fn settings(
         let group_by = group_by
             .map(|g| ColumnSpec::parse("--group-by", g))
             .transpose()?;
-        let specs = out.iter().map(|s| &s.spec).chain(group_by.as_ref());
+        let time = time.map(|t| ColumnSpec::parse("--time", t)).transpose()?;
+        let specs = out
+            .iter()
+            .map(|s| &s.spec)
+            .chain(group_by.as_ref())
+            .chain(time.as_ref());
         for spec in specs {
             if spec.uses_names() && !common.header {
                 return Err(format!(
@@ -509,6 +749,7 @@ fn settings(
             out_set,
             delimiter: common.delimiter,
             group_by,
+            time,
         })
     } else {
         None
@@ -913,6 +1154,117 @@ fn slerp<P: Precision>(a: &SlerpArgs) -> u8 {
     go::<P, _>(&mut job, &a.common, settings(&a.common, sets, 0, &[], None))
 }
 
+fn integrate<P: Precision>(a: &IntegrateArgs) -> u8 {
+    let options = a.rot.options();
+    let input = match (a.input, a.method) {
+        (InputKind::Rate, None | Some(MethodArg::SecondOrder)) => {
+            GyroInput::Rate(RateMethod::SecondOrder)
+        }
+        (InputKind::Rate, Some(MethodArg::ZeroOrderHold)) => {
+            GyroInput::Rate(RateMethod::ZeroOrderHold)
+        }
+        (InputKind::DeltaAngle, None | Some(MethodArg::Coning)) => {
+            GyroInput::DeltaAngle(DeltaAngleMethod::Coning)
+        }
+        (InputKind::DeltaAngle, Some(MethodArg::Uncorrected)) => {
+            GyroInput::DeltaAngle(DeltaAngleMethod::Uncorrected)
+        }
+        (InputKind::Rate, Some(_)) => {
+            return fail(
+                EXIT_BAD_INPUT,
+                "--method: rate samples take zero-order-hold or second-order (uncorrected \
+                 and coning are for --input delta-angle)",
+            )
+        }
+        (InputKind::DeltaAngle, Some(_)) => {
+            return fail(
+                EXIT_BAD_INPUT,
+                "--method: delta angles take uncorrected or coning (zero-order-hold and \
+                 second-order are for --input rate)",
+            )
+        }
+    };
+    let timing = match input {
+        GyroInput::DeltaAngle(_) => {
+            if a.timing.rate.is_some() || a.timing.time.is_some() {
+                return fail(
+                    EXIT_BAD_INPUT,
+                    "--input delta-angle: each increment is the rotation over its own \
+                     interval, so no --rate or --time is used (a time column passes through \
+                     as any other column)",
+                );
+            }
+            Timing::Period(1.0)
+        }
+        GyroInput::Rate(_) => match a.timing.timing(a.common.skip_invalid) {
+            Ok(t) => t,
+            Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+        },
+    };
+    let frame = a.frame.rate_frame();
+    if frame == RateFrame::World && input != GyroInput::Rate(RateMethod::ZeroOrderHold) {
+        return fail(
+            EXIT_BAD_INPUT,
+            "--frame world: world rates are integrated by the exact step only (--input rate \
+             --method zero-order-hold); gyroscope rates and increments are body rates",
+        );
+    }
+    let initial = match &a.initial {
+        None => P::from_unit_xyzw([0.0, 0.0, 0.0, 1.0].map(<P::Real as Real>::from_f64)),
+        Some(text) => match parse_by::<P>(text, options) {
+            Ok((By::Rot(r), _)) => r,
+            Ok((By::Pose(_), repr)) => {
+                return fail(
+                    EXIT_BAD_INPUT,
+                    &format!("--initial \"{text}\": {repr} is a pose; the attitude is a rotation"),
+                )
+            }
+            Err(msg) => return fail(EXIT_BAD_INPUT, &msg.replacen("--by", "--initial", 1)),
+        },
+    };
+    let mut job = Integrate::<P>::new(a.to, options, input, frame, timing, initial);
+    let what = match input {
+        GyroInput::Rate(_) => "a rate (x, y, z)",
+        GyroInput::DeltaAngle(_) => "a delta angle (x, y, z)",
+    };
+    let sets = vec![set("--columns", &a.columns, 3, what.into())];
+    let s = settings_with(&a.common, sets, 0, &[], None, a.timing.time.as_deref());
+    go::<P, _>(&mut job, &a.common, s)
+}
+
+fn velocity<P: Precision>(a: &VelocityArgs) -> u8 {
+    let timing = match a.timing.timing(a.common.skip_invalid) {
+        Ok(t) => t,
+        Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+    };
+    let Some(frame) = a.frame else {
+        return fail(EXIT_BAD_INPUT, "--frame body|world is required");
+    };
+    let mut job = Velocity::<P>::new(
+        a.from,
+        a.rot.options(),
+        frame.rate_frame(),
+        timing,
+        a.common.skip_invalid,
+    );
+    let sets = vec![rotation_set("--columns", &a.columns, a.from)];
+    let s = settings_with(&a.common, sets, 0, &[], None, a.timing.time.as_deref());
+    go::<P, _>(&mut job, &a.common, s)
+}
+
+fn unwrap<P: Precision>(a: &UnwrapArgs) -> u8 {
+    let Repr::Euler(c) = a.from else {
+        return fail(EXIT_BAD_INPUT, "--from: unwrap reads Euler angles");
+    };
+    let options = Options {
+        degrees: a.degrees,
+        orthonormalize: false,
+    };
+    let mut job = Unwrap::<P::Real>::new(c, options, a.wrap);
+    let sets = vec![rotation_set("--columns", &a.columns, a.from)];
+    go::<P, _>(&mut job, &a.common, settings(&a.common, sets, 0, &[], None))
+}
+
 fn fail(status: u8, msg: &str) -> u8 {
     eprintln!("error: {msg}");
     status
@@ -937,6 +1289,9 @@ fn main() -> ExitCode {
         Command::Angle(a) => both!(angle, a),
         Command::Mean(a) => both!(mean, a),
         Command::Slerp(a) => both!(slerp, a),
+        Command::Integrate(a) => both!(integrate, a),
+        Command::Velocity(a) => both!(velocity, a),
+        Command::Unwrap(a) => both!(unwrap, a),
         Command::Frames => {
             print!("{}", frames::table());
             0

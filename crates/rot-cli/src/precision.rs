@@ -7,7 +7,7 @@
 use std::fmt::Display;
 use std::str::FromStr;
 
-use rot_core::{Attitude, Convention, Error};
+use rot_core::{Attitude, Convention, DeltaAngleMethod, Error, RateFrame, RateMethod};
 
 /// A float type the CLI parses, converts and prints.
 pub trait Real:
@@ -17,6 +17,10 @@ pub trait Real:
     + FromStr
     + Display
     + std::ops::Neg<Output = Self>
+    + std::ops::Add<Output = Self>
+    + std::ops::Sub<Output = Self>
+    + std::ops::Mul<Output = Self>
+    + std::ops::Div<Output = Self>
     + zmij::Float
     + Send
     + Sync
@@ -178,6 +182,41 @@ pub trait Precision {
     fn pose_direction(p: Self::Pose, v: [Self::Real; 3]) -> [Self::Real; 3];
     /// `RigidTransform::reexpress`: `R′ = C_w R C_bᵀ`, `t′ = C_w t`.
     fn pose_reexpress(p: Self::Pose, a: Attitude) -> Self::Pose;
+
+    // Orientation over time (rot-core's time layer), one sample at a time.
+
+    /// `rot_core::RateIntegrator` of this precision.
+    type RateState: Copy;
+    /// `rot_core::DeltaAngleIntegrator` of this precision.
+    type DeltaState: Copy;
+    /// The rotation `r` applied to the vector `v`.
+    fn rotate(r: Self::Rot, v: [Self::Real; 3]) -> [Self::Real; 3];
+    /// `Rotation::angular_velocity(a, b, dt, RateFrame::Body)`: the constant body rate that
+    /// carries `a` to `b` in `dt` seconds.
+    fn interval_rate(a: Self::Rot, b: Self::Rot, dt: Self::Real) -> Result<[Self::Real; 3], Error>;
+    /// `Rotation::integrate`: `r` turned at the constant rate `omega` (in `frame`) for `dt`.
+    fn step(
+        r: Self::Rot,
+        omega: [Self::Real; 3],
+        dt: Self::Real,
+        frame: RateFrame,
+    ) -> Result<Self::Rot, Error>;
+    /// `RateIntegrator::new`.
+    fn rate_integrator(initial: Self::Rot, method: RateMethod) -> Self::RateState;
+    /// `RateIntegrator::update`.
+    fn rate_update(
+        s: &mut Self::RateState,
+        omega: [Self::Real; 3],
+        dt: Self::Real,
+    ) -> Result<Self::Rot, Error>;
+    /// `DeltaAngleIntegrator::new`.
+    fn delta_integrator(initial: Self::Rot, method: DeltaAngleMethod) -> Self::DeltaState;
+    /// `DeltaAngleIntegrator::update`.
+    fn delta_update(s: &mut Self::DeltaState, delta: [Self::Real; 3]) -> Result<Self::Rot, Error>;
+    /// `unwrap_euler`: the triples (radians) made continuous, in place.
+    fn unwrap_euler(c: Convention, angles: &mut [[Self::Real; 3]]) -> Result<(), Error>;
+    /// `wrap_euler`: the triples (radians) back in the canonical ranges, in place.
+    fn wrap_euler(c: Convention, angles: &mut [[Self::Real; 3]]) -> Result<(), Error>;
 }
 
 /// Marker for the single-precision path (`--f32`).
@@ -357,12 +396,54 @@ macro_rules! impl_precision {
             fn pose_reexpress(p: Pose, a: Attitude) -> Pose {
                 p.reexpress(a)
             }
+
+            type RateState = time::RateIntegrator;
+            type DeltaState = time::DeltaAngleIntegrator;
+            #[inline]
+            fn rotate(r: Rot, v: [$real; 3]) -> [$real; 3] {
+                (r * $vec3::from_array(v)).to_array()
+            }
+            #[inline]
+            fn interval_rate(a: Rot, b: Rot, dt: $real) -> Result<[$real; 3], Error> {
+                Rot::angular_velocity(a, b, dt, RateFrame::Body).map(|w| w.to_array())
+            }
+            #[inline]
+            fn step(r: Rot, omega: [$real; 3], dt: $real, frame: RateFrame) -> Result<Rot, Error> {
+                r.integrate($vec3::from_array(omega), dt, frame)
+            }
+            #[inline]
+            fn rate_integrator(initial: Rot, method: RateMethod) -> Self::RateState {
+                time::RateIntegrator::new(initial, method)
+            }
+            #[inline]
+            fn rate_update(
+                s: &mut Self::RateState,
+                omega: [$real; 3],
+                dt: $real,
+            ) -> Result<Rot, Error> {
+                s.update($vec3::from_array(omega), dt)
+            }
+            #[inline]
+            fn delta_integrator(initial: Rot, method: DeltaAngleMethod) -> Self::DeltaState {
+                time::DeltaAngleIntegrator::new(initial, method)
+            }
+            #[inline]
+            fn delta_update(s: &mut Self::DeltaState, delta: [$real; 3]) -> Result<Rot, Error> {
+                s.update($vec3::from_array(delta))
+            }
+            fn unwrap_euler(c: Convention, angles: &mut [[$real; 3]]) -> Result<(), Error> {
+                time::unwrap_euler(c, angles)
+            }
+            fn wrap_euler(c: Convention, angles: &mut [[$real; 3]]) -> Result<(), Error> {
+                time::wrap_euler(c, angles)
+            }
         }
     };
 }
 
 mod single {
     use super::*;
+    use rot_core::f32 as time;
     use rot_core::f32::{batch, RigidTransform as Pose, Rotation as Rot};
     use rot_core::glam::{Mat3, Quat, Vec3};
     impl_precision!(F32, f32, Mat3, Vec3);
@@ -370,6 +451,7 @@ mod single {
 
 mod double {
     use super::*;
+    use rot_core::f64 as time;
     use rot_core::f64::{batch, RigidTransform as Pose, Rotation as Rot};
     use rot_core::glam::{DMat3, DQuat as Quat, DVec3};
     impl_precision!(F64, f64, DMat3, DVec3);

@@ -14,6 +14,7 @@ use std::sync::mpsc;
 use crate::input::{self, Delim, FieldError, Line, LineReader, MAX_LINE};
 use crate::output::{Format, NumberStyle, Output};
 use crate::precision::{Precision, Real};
+use crate::stamps::{self, Stamp};
 use crate::table::{self, ColumnSpec, Table};
 
 /// Exit status for bad input (and usage errors, as clap uses).
@@ -21,11 +22,14 @@ pub const EXIT_BAD_INPUT: u8 = 2;
 /// Exit status for a failure to read or write.
 pub const EXIT_IO: u8 = 1;
 
+/// [`Fault::field`] of a fault in the row's time stamp (`--time`).
+pub const TIME_FIELD: usize = usize::MAX;
+
 /// A row of a block that is not a valid rotation.
 pub struct Fault {
     /// The row's index in the block.
     pub row: usize,
-    /// The index of the first number at fault (0 when the whole row is).
+    /// The index of the first number at fault (0 when the whole row is), or [`TIME_FIELD`].
     pub field: usize,
     /// Why.
     pub message: String,
@@ -46,6 +50,11 @@ pub struct Block<F> {
     pub scratch: Vec<F>,
     /// Scratch: more numbers per row.
     pub scratch2: Vec<F>,
+    /// The rows' time stamps (a table read with a time column), one per row, set by the
+    /// runner before [`Job::convert`]; empty without a time column.
+    pub times: Vec<Stamp>,
+    /// The rows held back by the job ([`Job::holds_back`]), to go before the next block.
+    held: Option<Pending<F>>,
 }
 
 impl<F: Real> Block<F> {
@@ -58,6 +67,8 @@ impl<F: Real> Block<F> {
             quats: Vec::new(),
             scratch: Vec::new(),
             scratch2: Vec::new(),
+            times: Vec::new(),
+            held: None,
         }
     }
 
@@ -98,8 +109,18 @@ pub trait Job<P: Precision> {
     /// Converts the rows of `input` (`arity` finite numbers each, one row after the other):
     /// fills `block` (after [`Block::reset`] for as many rows) with their output numbers,
     /// gimbal-lock flags and faults. A row's result does not depend on the other rows of the
-    /// block.
+    /// block, except for the jobs that follow a stream through time (`integrate`,
+    /// `velocity`, `unwrap`), which keep what they need of the rows before.
     fn convert(&mut self, input: &[P::Real], block: &mut Block<P::Real>);
+    /// After [`Job::convert`]: how many rows at the end of the block have no output yet
+    /// because it needs rows that follow (`velocity`'s central differences). The runner
+    /// writes the others and gives these rows again at the start of the next block (or alone,
+    /// after [`Job::end_of_input`]).
+    fn holds_back(&self) -> usize {
+        0
+    }
+    /// No rows follow the next block: its [`Job::convert`] must give every row an output.
+    fn end_of_input(&mut self) {}
     /// True for a job that reduces groups of rows to one (`mean`): each converted row is
     /// given to [`Job::fold`] instead of written, and [`Job::emit`] gives a group's result.
     fn reduces(&self) -> bool {
@@ -172,6 +193,8 @@ pub struct TableSettings {
     pub delimiter: Option<Delim>,
     /// `rot mean --group-by`: the column whose value groups contiguous lines.
     pub group_by: Option<ColumnSpec>,
+    /// `--time`: the column of time stamps (read exactly, see [`stamps`]; passed through).
+    pub time: Option<ColumnSpec>,
 }
 
 /// The progress bar: redrawn at most every 150 ms, erased at the end.
@@ -349,6 +372,9 @@ struct Pending<F> {
     text_at: Vec<usize>,
     /// Tables: each row's field spans (`nfields` per row), relative to its line.
     spans: Vec<(u32, u32)>,
+    /// Tables with a time column: each row's time stamp and its byte offset in the line.
+    times: Vec<Stamp>,
+    time_starts: Vec<u32>,
     /// Bytes of input read up to the end of the block (for the progress bar).
     consumed: u64,
 }
@@ -363,6 +389,8 @@ impl<F> Pending<F> {
             text: Vec::new(),
             text_at: Vec::new(),
             spans: Vec::new(),
+            times: Vec::new(),
+            time_starts: Vec::new(),
             consumed: 0,
         }
     }
@@ -374,6 +402,36 @@ impl<F> Pending<F> {
         self.text.clear();
         self.text_at.clear();
         self.spans.clear();
+        self.times.clear();
+        self.time_starts.clear();
+    }
+
+    /// Appends rows `from..` of `other` (rows of `arity` numbers; `nfields` spans each for a
+    /// table, none for lines of numbers).
+    fn append_rows(&mut self, other: &Self, from: usize, arity: usize, nfields: usize)
+    where
+        F: Copy,
+    {
+        let n = other.lines.len();
+        self.values
+            .extend_from_slice(&other.values[from * arity..n * arity]);
+        self.lines.extend_from_slice(&other.lines[from..]);
+        self.starts
+            .extend_from_slice(&other.starts[from * arity..n * arity]);
+        if !other.text_at.is_empty() {
+            let base = other.text_at[from];
+            let shift = self.text.len();
+            self.text_at
+                .extend(other.text_at[from..].iter().map(|&a| a - base + shift));
+            self.text.extend_from_slice(&other.text[base..]);
+            self.spans
+                .extend_from_slice(&other.spans[from * nfields..n * nfields]);
+        }
+        if !other.times.is_empty() {
+            self.times.extend_from_slice(&other.times[from..]);
+            self.time_starts
+                .extend_from_slice(&other.time_starts[from..]);
+        }
     }
 
     /// Row `i`'s line and field spans (tables).
@@ -647,6 +705,16 @@ impl Reader<'_> {
             if let Some((pos, msg)) = failed {
                 bad!(line_no, input::column(text, pos), msg);
             }
+            if let Some(ti) = t.time {
+                let (field, pos) = input::number_text(text, spans[ti]);
+                match stamps::parse_stamp(field) {
+                    Ok(stamp) => {
+                        pending.times.push(stamp);
+                        pending.time_starts.push(pos as u32);
+                    }
+                    Err(e) => bad!(line_no, input::column(text, pos), e.describe(field)),
+                }
+            }
             for &v in &vals[..arity] {
                 pending.values.push(v);
             }
@@ -690,10 +758,15 @@ impl<W: Write, E: Write> Runner<W, E> {
                 Ok(Some(p))
             }
             Msg::Bad { line, column, msg } => {
+                if !self.skip_invalid {
+                    // The stream ends before the bad line: rows held back are written first.
+                    self.write_held(job, block)?;
+                }
                 self.bad(line, column, format_args!("{msg}"))?;
                 Ok(None)
             }
             Msg::Fatal(msg) => {
+                self.write_held(job, block)?;
                 if let Err(e) = self.out.flush() {
                     return Err(self.write_failed(e));
                 }
@@ -701,6 +774,7 @@ impl<W: Write, E: Write> Runner<W, E> {
                 Err(Stop::BadInput)
             }
             Msg::ReadFailed(msg) => {
+                self.write_held(job, block)?;
                 if let Err(e) = self.out.flush() {
                     return Err(self.write_failed(e));
                 }
@@ -775,7 +849,7 @@ impl<W: Write, E: Write> Runner<W, E> {
             };
             let mut spare = || pool.borrow_mut().pop().unwrap_or_else(new_block);
             reader.produce(input, &mut send, &mut spare);
-            return result;
+            return result.and_then(|()| self.write_held(job, &mut block));
         }
         std::thread::scope(|scope| {
             // At most 2 blocks wait between the two sides: memory stays bounded (a block
@@ -807,8 +881,21 @@ impl<W: Write, E: Write> Runner<W, E> {
                 // A panic on the reading side: said by the panic hook already.
                 result = Err(Stop::Io);
             }
-            result
+            result.and_then(|()| self.write_held(job, &mut block))
         })
+    }
+
+    /// At the end of the stream: the rows the job held back, converted as the last ones.
+    fn write_held<P: Precision, J: Job<P>>(
+        &mut self,
+        job: &mut J,
+        block: &mut Block<P::Real>,
+    ) -> Result<(), Stop> {
+        let Some(mut held) = block.held.take() else {
+            return Ok(());
+        };
+        job.end_of_input();
+        self.convert_block(job, block, &mut held)
     }
 
     /// Writes a text row (a header).
@@ -827,22 +914,44 @@ impl<W: Write, E: Write> Runner<W, E> {
         block: &mut Block<P::Real>,
         pending: &mut Pending<P::Real>,
     ) -> Result<(), Stop> {
+        let arity = job.arity();
+        let nfields = self.table.as_ref().map_or(0, |t| t.nfields);
+        if let Some(mut held) = block.held.take() {
+            // The rows held back go first.
+            held.append_rows(pending, 0, arity, nfields);
+            std::mem::swap(&mut held, pending);
+        }
         let n = pending.lines.len();
         if n == 0 {
             return Ok(());
         }
-        let arity = job.arity();
         let (per_row, width) = job.output_shape();
         block.reset(n, per_row * width);
+        block.times.clear();
+        block.times.extend_from_slice(&pending.times);
         job.convert(&pending.values, block);
+        let ready = n - job.holds_back().min(n);
+        if ready < n {
+            let mut held = Pending::new(n - ready, arity);
+            held.append_rows(pending, ready, arity, nfields);
+            block.held = Some(held);
+        }
         let table = self.table.take();
-        let result = self.write_block(job, block, pending, table.as_ref(), arity, per_row, width);
+        let result = self.write_block(
+            job,
+            block,
+            pending,
+            table.as_ref(),
+            arity,
+            (ready, per_row, width),
+        );
         self.table = table;
         pending.clear();
         result
     }
 
-    #[allow(clippy::too_many_arguments)]
+    /// Writes the first `n` rows of a converted block (`per_row` output rows of `width`
+    /// numbers each).
     fn write_block<P: Precision, J: Job<P>>(
         &mut self,
         job: &mut J,
@@ -850,17 +959,19 @@ impl<W: Write, E: Write> Runner<W, E> {
         pending: &Pending<P::Real>,
         table: Option<&Table>,
         arity: usize,
-        per_row: usize,
-        width: usize,
+        (n, per_row, width): (usize, usize, usize),
     ) -> Result<(), Stop> {
-        let n = pending.lines.len();
         let mut faults = block.faults.iter().peekable();
         let rows = block.values.chunks_exact(per_row * width).take(n);
         for (i, out) in rows.enumerate() {
             let line_no = pending.lines[i];
             let line = table.map(|t| pending.line(i, t.nfields));
             if let Some(f) = faults.next_if(|f| f.row == i) {
-                let pos = pending.starts[i * arity + f.field.min(arity - 1)] as usize;
+                let pos = if f.field == TIME_FIELD {
+                    pending.time_starts[i] as usize
+                } else {
+                    pending.starts[i * arity + f.field.min(arity - 1)] as usize
+                };
                 // Lines of numbers: everything before a parsed field is ASCII (separators and
                 // numbers), so its column is its byte offset + 1.
                 let column = match line {
@@ -1030,10 +1141,40 @@ fn layout(
     names: Option<Vec<String>>,
     found_in: &str,
 ) -> Result<Table, String> {
+    let single = |spec: &Option<ColumnSpec>| -> Result<Option<usize>, String> {
+        match spec {
+            Some(spec) => {
+                let cols = spec.resolve(names.as_deref(), nfields, found_in)?;
+                if cols.len() != 1 {
+                    return Err(format!("{} must name one column", spec.what));
+                }
+                Ok(Some(cols[0]))
+            }
+            None => Ok(None),
+        }
+    };
+    let group = single(&ts.group_by)?;
+    let time = single(&ts.time)?;
+    let mut resolved = Vec::new();
+    for set in &ts.sets {
+        resolved.push(if set.spec.is_others() {
+            None
+        } else {
+            Some(set.spec.resolve(names.as_deref(), nfields, found_in)?)
+        });
+    }
+    let used: Vec<usize> = resolved
+        .iter()
+        .flatten()
+        .flatten()
+        .copied()
+        .chain(group)
+        .chain(time)
+        .collect();
     let mut selected = Vec::new();
     let mut out_first = 0;
-    for (k, set) in ts.sets.iter().enumerate() {
-        let cols = set.spec.resolve(names.as_deref(), nfields, found_in)?;
+    for (k, (set, cols)) in ts.sets.iter().zip(resolved).enumerate() {
+        let cols = cols.unwrap_or_else(|| (0..nfields).filter(|i| !used.contains(i)).collect());
         if cols.len() != set.count {
             return Err(format!(
                 "{} selects {} column{}; {} needs {}",
@@ -1049,16 +1190,6 @@ fn layout(
         }
         selected.extend(cols);
     }
-    let group = match &ts.group_by {
-        Some(spec) => {
-            let cols = spec.resolve(names.as_deref(), nfields, found_in)?;
-            if cols.len() != 1 {
-                return Err(format!("{} must name one column", spec.what));
-            }
-            Some(cols[0])
-        }
-        None => None,
-    };
     let name = |i: usize| match &names {
         Some(n) => format!("{} (\"{}\")", i + 1, n[i].escape_debug()),
         None => (i + 1).to_string(),
@@ -1073,9 +1204,16 @@ fn layout(
                 name(i)
             ));
         }
+        if time == Some(i) {
+            return Err(format!(
+                "column {} is both read as a number and the time (--time)",
+                name(i)
+            ));
+        }
     }
     let mut t = Table::new(delim, nfields, selected, out_first, names);
     t.group = group;
+    t.time = time;
     Ok(t)
 }
 

@@ -26,6 +26,8 @@ pub struct ColumnSpec {
     /// The option and text as given, for messages (`--columns 'qx,qy'`).
     pub what: String,
     items: Vec<Item>,
+    /// No list given: every column that no other option reads (see [`ColumnSpec::others`]).
+    others: bool,
 }
 
 fn col(text: &str, quoted: bool) -> Result<Col, String> {
@@ -118,7 +120,26 @@ impl ColumnSpec {
         }
         bounds.push((cur, cur_quoted));
         finish_item(&mut bounds).map_err(fail)?;
-        Ok(ColumnSpec { what, items })
+        Ok(ColumnSpec {
+            what,
+            items,
+            others: false,
+        })
+    }
+
+    /// The columns of `option` when it is not given beside a time column: every column that
+    /// no other option reads (`rot integrate --time 1` reads x, y, z from the three others).
+    pub fn others(option: &str) -> ColumnSpec {
+        ColumnSpec {
+            what: format!("{option} (not given: the columns not read otherwise)"),
+            items: Vec::new(),
+            others: true,
+        }
+    }
+
+    /// True for [`ColumnSpec::others`].
+    pub fn is_others(&self) -> bool {
+        self.others
     }
 
     /// True if the list names a column (it then needs `--header`).
@@ -217,6 +238,8 @@ pub struct Table {
     pub names: Option<Vec<String>>,
     /// `rot mean --group-by`: the field whose value groups lines.
     pub group: Option<usize>,
+    /// `--time`: the field of each line's time stamp (passed through).
+    pub time: Option<usize>,
 }
 
 impl Table {
@@ -242,6 +265,7 @@ impl Table {
             out_at,
             names,
             group: None,
+            time: None,
         }
     }
 
