@@ -130,10 +130,17 @@ impl<P: Precision> Integrate<P> {
         block: &Block<P::Real>,
         i: usize,
     ) -> Result<P::Rot, Fault> {
+        let what = match self.input {
+            GyroInput::Rate(_) => "the rate times the time step is not finite",
+            GyroInput::DeltaAngle(_) => "the corrected increment is not finite",
+        };
         let overflow = |e: Error| Fault {
             row: i,
             field: 0,
-            message: format!("the step is not finite ({e}): rate × time step overflows"),
+            message: match e {
+                Error::NonFinite => format!("the step overflows: {what}"),
+                e => e.to_string(),
+            },
         };
         let q = match self.input {
             GyroInput::DeltaAngle(_) => P::delta_update(&mut self.deltas, w).map_err(overflow)?,
@@ -381,10 +388,16 @@ impl<P: Precision> Job<P> for Velocity<P> {
                 }
                 (None, Some((rn, tn))) => rate(r, rn, self.seconds(t, tn)),
                 (Some((rp, tp)), None) => rate(rp, r, self.seconds(tp, t)),
+                // The stream is one attitude; when it ends at a bad row, that row is the
+                // error to report.
                 (None, None) => Err(Fault {
                     row: i,
                     field: 0,
-                    message: "a single attitude: an angular velocity needs at least two".into(),
+                    message: if self.ended {
+                        "a single attitude: an angular velocity needs at least two".into()
+                    } else {
+                        String::new()
+                    },
                 }),
             };
             match omega {

@@ -31,7 +31,8 @@ pub struct Fault {
     pub row: usize,
     /// The index of the first number at fault (0 when the whole row is), or [`TIME_FIELD`].
     pub field: usize,
-    /// Why.
+    /// Why; empty for a row left out without a word, because its output needs a later row
+    /// that is at fault (and reported).
     pub message: String,
 }
 
@@ -967,6 +968,9 @@ impl<W: Write, E: Write> Runner<W, E> {
             let line_no = pending.lines[i];
             let line = table.map(|t| pending.line(i, t.nfields));
             if let Some(f) = faults.next_if(|f| f.row == i) {
+                if f.message.is_empty() {
+                    continue;
+                }
                 let pos = if f.field == TIME_FIELD {
                     pending.time_starts[i] as usize
                 } else {
