@@ -2,7 +2,8 @@
 //! CSV field splitter ([`input`]), column lists and table layouts ([`table`]), the
 //! representations ([`repr`]), the two precisions ([`precision`]), the subcommands' work on
 //! blocks of rows ([`jobs`]; [`poses`] for rigid transforms), the streaming loop ([`run`]) and
-//! the writer ([`output`]).
+//! the writer ([`output`]). [`motion`] has the jobs that follow a stream through time
+//! (`integrate`, `velocity`, `unwrap`), [`stamps`] the exact reading of time columns.
 //!
 //! The binary (`src/main.rs`) parses the arguments and calls [`run::run`]; the library exists
 //! so that the same pipeline can be driven from tests and fuzz targets (`fuzz/`) on in-memory

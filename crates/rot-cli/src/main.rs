@@ -7,6 +7,8 @@
 //! rot slerp --t 0,0.5,1 pairs.csv
 //! rot convert --from quat-wxyz --to quat-xyzw --from-frame NED/FRD --to-frame ENU/FLU px4.csv
 //! rot convert --header --columns x..qw --from pose-xyzw --to matrix4 poses.csv
+//! rot integrate --header --time timestamp --time-unit us --columns 2-4 --to quat-wxyz px4.csv
+//! rot velocity --header --time %time --time-unit ns --columns 5-8 --from quat-xyzw --frame body imu.csv
 //! ```
 //!
 //! Exit status: 0 on success (also when `--skip-invalid` skipped lines), 2 on bad input or bad

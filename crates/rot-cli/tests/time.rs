@@ -75,7 +75,7 @@ fn px4_gyro_rates_integrate_to_scipys_attitudes_time_stamps_kept() {
         let expected: Vec<Vec<f64>> = want.iter().map(|r| r[at..at + 4].to_vec()).collect();
         let err = worst(&got, &expected, quat_diff);
         println!("integrate {method}: worst |q - scipy| = {err:.2e} over 500 samples");
-        assert!(err < 2e-14, "{method}: {err:e}");
+        assert!(err < 1e-14, "{method}: {err:e}");
         // The first sample is the initial attitude, exactly.
         assert_eq!(got[0], [0.0, 0.0, 0.0, 1.0]);
     }
@@ -103,7 +103,7 @@ fn px4_delta_angles_integrate_with_and_without_the_coning_correction() {
         let expected: Vec<Vec<f64>> = want.iter().map(|r| r[at..at + 4].to_vec()).collect();
         let err = worst(&got, &expected, quat_diff);
         println!("delta angles {method:?}: worst |q - scipy| = {err:.2e}");
-        assert!(err < 2e-14, "{method}: {err:e}");
+        assert!(err < 1e-14, "{method}: {err:e}");
     }
     // The two methods differ (by far more than the bound above): the correction is applied.
     let d = worst(
@@ -134,7 +134,7 @@ fn ros_imu_export_gives_central_difference_rates_in_both_frames() {
         let expected: Vec<Vec<f64>> = want.iter().map(|r| r[at..at + 3].to_vec()).collect();
         let err = worst(&got, &expected, max_diff);
         println!("velocity {frame}: worst |w - scipy| = {err:.2e} rad/s over 300 samples");
-        assert!(err < 1e-12, "{frame}: {err:e}");
+        assert!(err < 1e-13, "{frame}: {err:e}");
     }
     // The header stamp is another time column of the same export: the same intervals here.
     let a = rot_ok(
@@ -166,7 +166,7 @@ fn euler_track_unwraps_to_the_continuous_angles_and_wraps_back() {
     let got = columns(&out, 1..4);
     let err = worst(&got, &truth, max_diff);
     println!("unwrap: worst |angle - the motion's| = {err:.2e} degrees");
-    assert!(err < 1e-9, "{err:e}");
+    assert!(err < 1e-11, "{err:e}");
     // The pitch went over 90 degrees and the yaw past 180: the output says so.
     assert!(got.iter().any(|r| r[1] > 120.0) && got.iter().any(|r| r[0] > 300.0));
     // A row left as it was is written back as it was read (the first one here).
@@ -182,7 +182,7 @@ fn euler_track_unwraps_to_the_continuous_angles_and_wraps_back() {
     let back = columns(&wrapped, 1..4);
     let canonical = columns(&input, 1..4);
     let err = worst(&back, &canonical, |a, b| euler_diff(a, b, 360.0));
-    assert!(err < 1e-9, "{err:e}");
+    assert!(err < 1e-11, "{err:e}");
 }
 
 #[test]
@@ -249,7 +249,7 @@ fn walk(n: usize, rng: &mut Lcg) -> Vec<Rotation> {
     (0..n)
         .map(|_| {
             w += DVec3::new(rng.next(), rng.next(), rng.next()) * 0.05;
-            r = r * Rotation::from_rotvec(w * 0.25).unwrap();
+            r *= Rotation::from_rotvec(w * 0.25).unwrap();
             r
         })
         .collect()
