@@ -393,6 +393,22 @@ fn degrees_formats_and_f32_work_as_for_the_other_commands() {
         &input,
     );
     assert_eq!(out.lines().last().unwrap(), "90,0,0");
+    // --initial in degrees is the first line's attitude; 90 deg/s about the body's z after it.
+    let out = rot_ok(
+        &argv("integrate --rate 10 --degrees --initial ypr:30,0,0 --to ypr --precision 6"),
+        &input,
+    );
+    assert_eq!(out.lines().next().unwrap(), "30,0,0");
+    assert_eq!(out.lines().last().unwrap(), "120,0,0");
+    // CRLF line ends, a byte-order mark and quoted stamps, as spreadsheets write them.
+    let out = rot_ok(
+        &argv("integrate --header --time t --time-unit ms --method zero-order-hold --to rotvec"),
+        "\u{feff}t,x,y,z\r\n\"1000\",0,0,2\r\n\"1250\",0,0,2\r\n",
+    );
+    assert_eq!(
+        out,
+        "t,rx,ry,rz\n\"1000\",0.0,0.0,0.0\n\"1250\",0.0,0.0,0.5\n"
+    );
     // Degrees per second out of velocity; JSON lines keep the 19-digit stamps as numbers.
     let out = rot_ok(
         &argv("velocity --header --time t --time-unit ns --from ypr --degrees --frame world --format jsonl --precision 6"),
