@@ -31,6 +31,11 @@ fn main() {
         Failure::Core(Error::InvalidAxes { reason: DETAIL }),
         Failure::Core(Error::NotHomogeneous { deviation: FLOAT }),
         Failure::Core(Error::NotUnitScale { deviation: FLOAT }),
+        Failure::Core(Error::StorageTooSmall {
+            needed: A,
+            found: B,
+        }),
+        Failure::Core(Error::NotConverged { residual: FLOAT }),
     ];
     let mut out = String::from("{\n");
     for (i, f) in all.iter().enumerate() {

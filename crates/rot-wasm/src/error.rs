@@ -124,7 +124,8 @@ pub fn error_kind() -> u32 {
 }
 
 /// Number `i` (0 or 1) of the last refusal: the deviation of a non-orthonormal matrix (of a
-/// 4x4 matrix's last row, of a scale), the
+/// 4x4 matrix's last row, of a scale), the residual of a solver that did not converge, the
+/// needed and found entries of too small storage, the
 /// expected and found lengths of a mismatch, the bytes that could not be allocated.
 #[wasm_bindgen]
 #[must_use]
@@ -166,6 +167,8 @@ pub fn kind_of(f: Failure) -> (u32, [f64; 2]) {
             Error::InvalidAxes { .. } => (12, [0.0; 2]),
             Error::NotHomogeneous { deviation } => (13, [deviation, 0.0]),
             Error::NotUnitScale { deviation } => (14, [deviation, 0.0]),
+            Error::StorageTooSmall { needed, found } => (15, [needed as f64, found as f64]),
+            Error::NotConverged { residual } => (16, [residual, 0.0]),
             _ => (11, [0.0; 2]),
         },
         Failure::OutOfMemory { bytes } => (10, [bytes as f64, 0.0]),

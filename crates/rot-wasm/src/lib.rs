@@ -44,7 +44,10 @@
 //! | `frames.rs` | named frames by code ([`parse_axes`]) and [`reexpress`] |
 //! | `interpolation.rs` | slerp, nlerp, rotate-towards, squad, the chordal mean |
 //! | `rigid.rs` | rigid transforms (poses): matrices, components, poses, glTF, dual quaternions, exponential coordinates, composition, ScLERP, means, frames; the kernel of `apply_transforms` |
-//! | `spline.rs` | [`RawSpline`], the keys of a JS `RotationSpline` |
+//! | `spline.rs` | [`RawSpline`], the keys of a JS `SquadSpline` |
+//! | `rotation_spline.rs` | [`RawRotationSpline`], the C2 spline of a JS `RotationSpline` |
+//! | `gltf.rs` | glTF rotation samplers on the `f32` buffers ([`sample_gltf`], [`gltf_ints`]) |
+//! | `time.rs` | angular velocity, the exact step, the quaternion derivative; the gyro integrators and Euler unwrapping of both precisions |
 //! | `spherical.rs` | spherical coordinates |
 //! | `batch/` | the batch exports: one table entry each (`mod.rs`), the run they share (`run.rs`), the input checks (`checks.rs`), both precisions from one source (`precision.rs`) |
 
@@ -57,12 +60,15 @@ mod constructors;
 mod convention;
 mod error;
 mod frames;
+mod gltf;
 mod interpolation;
 mod operations;
 mod rigid;
+mod rotation_spline;
 mod scratch;
 mod spherical;
 mod spline;
+mod time;
 mod views;
 mod wasm_array;
 
@@ -84,6 +90,7 @@ pub use error::{
     error_detail, error_index, error_kind, error_message, error_number, kind_of, Failure,
 };
 pub use frames::{parse_axes, reexpress};
+pub use gltf::{gltf_ints, sample_gltf};
 pub use interpolation::{interpolate, mean, squad, squad_intermediate};
 pub use operations::{angle_to, apply, inverse, magnitude, mul, pow, swing_twist};
 pub use rigid::{
@@ -92,11 +99,17 @@ pub use rigid::{
     rigid_from_matrix, rigid_from_pose, rigid_interpolate, rigid_inverse, rigid_mean, rigid_mul,
     rigid_pow, rigid_reexpress,
 };
+pub use rotation_spline::RawRotationSpline;
 pub use scratch::{
     scratch, scratch_in_ptr, scratch_ptr, set_scratch_input, SCRATCH_IN, SCRATCH_OUT,
 };
 pub use spherical::{spherical_from_cartesian, spherical_to_cartesian};
 pub use spline::RawSpline;
+pub use time::{
+    angular_velocity, angular_velocity_from_derivative, derivative, integrate,
+    integrate_deltas_f32, integrate_deltas_f64, integrate_rates_f32, integrate_rates_f64,
+    unwrap_euler_f32, unwrap_euler_f64,
+};
 pub use views::{
     as_axis_angle, as_davenport, as_euler, as_matrix, as_matrix4, as_mrp, as_quat, as_rotvec,
 };

@@ -1,5 +1,5 @@
 //! Keyframe splines (`f64`): the keys live on the wasm side in a [`RawSpline`], which the JS
-//! `RotationSpline` holds.
+//! `SquadSpline` holds.
 
 use rot_core::f64::{Rotation as R64, Spline};
 use rot_core::Error;
@@ -10,7 +10,7 @@ use crate::error::{refuse, status, Fail};
 use crate::scratch::{js_rotation_at, put_rot};
 
 /// Keyframes for rot-core's [`Spline`] (squad through the keys, or scipy's piecewise slerp),
-/// owned on the wasm side; the JS `RotationSpline` holds one (freed by wasm-bindgen's
+/// owned on the wasm side; the JS `SquadSpline` holds one (freed by wasm-bindgen's
 /// `FinalizationRegistry` when the JS object is collected).
 #[wasm_bindgen]
 pub struct RawSpline {
