@@ -101,8 +101,33 @@ export const MRP_OPTS = known({ shadow: 'boolean', reexpress: 'object' });
 export const SWING_TWIST_OPTS = known({ order: 'string', degrees: 'boolean' });
 /** `{ degrees, scalarFirst }`: the batch Euler functions' options. */
 export const BATCH_EULER_OPTS = known({ degrees: 'boolean', scalarFirst: 'boolean' });
-/** `{ slerp }`: `RotationSpline.sample`'s options. */
+/** `{ slerp }`: `SquadSpline.sample`'s options. */
 export const SAMPLE_OPTS = known({ slerp: 'boolean' });
+/** `{ frame }`: the frame of an angular velocity. */
+export const RATE_OPTS = known({ frame: 'string' });
+/** `{ frame, scalarFirst }`: the quaternion derivative's options. */
+export const DERIVATIVE_OPTS = known({ frame: 'string', scalarFirst: 'boolean' });
+/** `{ endRates }`: `new RotationSpline`'s options. */
+export const ROTATION_SPLINE_OPTS = known({ endRates: 'object' });
+/** `{ first, last }`: the clamped end rates of a `RotationSpline`. */
+export const END_RATES_OPTS = known({ first: 'object', last: 'object' });
+/** `{ method, rate, period, times, initial }`: `integrateRates`'s options. */
+export const RATES_OPTS = known({ method: 'string', rate: 'number', period: 'number', times: 'object', initial: 'object' });
+/** `{ method, initial }`: `integrateDeltaAngles`'s options. */
+export const DELTAS_OPTS = known({ method: 'string', initial: 'object' });
+
+/**
+ * True for `{ frame: 'world' }`, false for `{ frame: 'body' }`: the frame of an angular
+ * velocity is never implied (`ω_body = R⁻¹ ω_world`).
+ */
+export function rateFrame(where: string, o: Record<string, unknown>): boolean {
+  const f = o.frame;
+  if (f === 'world') return true;
+  if (f === 'body') return false;
+  if (f === undefined) throw new TypeError(`${where}: the frame of the angular velocity is required: { frame: 'body' } or { frame: 'world' }`);
+  throw new RangeError(`${where}: frame must be 'body' or 'world', got ${JSON.stringify(f)}`);
+}
+
 /** `{ columnMajor, scalarFirst }`: the batch matrix functions' options. */
 export const BATCH_MATRIX_OPTS = known({ columnMajor: 'boolean', scalarFirst: 'boolean' });
 

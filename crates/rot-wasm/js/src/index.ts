@@ -41,11 +41,20 @@ export type {
   DavenportAxes,
   MrpOptions,
   SwingTwistOptions,
+  RateFrameName,
+  RateOptions,
+  DerivativeOptions,
 } from './types.js';
 export type { FrameName, Reexpression, ReexpressOptions } from './frames.js';
 export type { SwingTwist } from './rotation.js';
 export { Rotation } from './rotation.js';
-export { RotationSpline } from './spline.js';
+export { SquadSpline } from './spline.js';
+export type { EndRates, RotationSplineOptions } from './rotation-spline.js';
+export { RotationSpline } from './rotation-spline.js';
+export type { RateMethodName, DeltaAngleMethodName, IntegrateRatesOptions, IntegrateDeltaAnglesOptions } from './time.js';
+export { integrateRates, integrateDeltaAngles, unwrapEuler, wrapEuler } from './time.js';
+export type { GltfInterpolation, GltfRotationOutput } from './gltf.js';
+export { sampleGltfRotation } from './gltf.js';
 export type {
   Pose,
   ExpCoords,

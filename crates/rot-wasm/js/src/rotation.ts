@@ -16,6 +16,9 @@ import {
   number,
   numbers,
   options,
+  DERIVATIVE_OPTS,
+  RATE_OPTS,
+  rateFrame,
   SWING_TWIST_OPTS,
 } from './checks.js';
 import { refused, show, typeName } from './errors.js';
@@ -39,6 +42,8 @@ import type {
   Numbers,
   Quat,
   QuatOptions,
+  DerivativeOptions,
+  RateOptions,
   SwingTwistOptions,
   Vec3,
 } from './types.js';
@@ -580,9 +585,81 @@ export class Rotation {
     return scratchRotation();
   }
 
+  // ------------------------------------------------------------------------------ over time
+
+  /**
+   * The constant angular velocity (rad/s) that carries `a` to `b` in `dt` seconds, the short
+   * way, in the frame `{ frame: 'body' }` (the axes of `a`) or `{ frame: 'world' }` (fixed
+   * axes); `ω_body = a⁻¹ ω_world`. Exact for any angle below π, accurate for tiny ones.
+   * @throws TypeError without a frame; RangeError for `dt ≤ 0` or not finite.
+   */
+  static angularVelocity(a: Rotation, b: Rotation, dt: number, opts: RateOptions): Vec3 {
+    const where = 'Rotation.angularVelocity';
+    const p = rotation(where, 'a', a);
+    const q = rotation(where, 'b', b);
+    number(where, 'dt', dt);
+    const world = rateFrame(where, options(where, opts, RATE_OPTS));
+    if (raw.angular_velocity(p.#x, p.#y, p.#z, p.#w, q.#x, q.#y, q.#z, q.#w, dt, world) !== 0) throw refused(where, `dt = ${dt}`);
+    return out3();
+  }
+
+  /**
+   * `this` turned at the constant angular velocity `omega` (rad/s, 3 numbers, in `frame`) for
+   * `dt` seconds: the exact step `q·exp(ω dt/2)` (body) or `exp(ω dt/2)·q` (world), unit for
+   * any `ω dt`.
+   * @throws TypeError without a frame; RangeError for non-finite `omega` or `dt` (or a
+   * product `ω dt` that overflows).
+   */
+  integrate(omega: Numbers, dt: number, opts: RateOptions): Rotation {
+    const where = 'Rotation.integrate';
+    numbers(where, 'omega', omega, 3);
+    number(where, 'dt', dt);
+    const world = rateFrame(where, options(where, opts, RATE_OPTS));
+    if (raw.integrate(this.#x, this.#y, this.#z, this.#w, omega[0], omega[1], omega[2], dt, world) !== 0) {
+      throw refused(where, `omega = ${show(omega)}, dt = ${dt}`);
+    }
+    return scratchRotation();
+  }
+
+  /**
+   * The time derivative of this rotation's quaternion when it turns at `omega` (rad/s, in
+   * `frame`): `q̇ = ½ q ω` (body) or `½ ω q` (world), `[x, y, z, w]` unless `scalarFirst`.
+   * @throws TypeError without a frame; RangeError for a non-finite `omega`.
+   */
+  derivative(omega: Numbers, opts: DerivativeOptions): Quat {
+    const where = 'Rotation.derivative';
+    numbers(where, 'omega', omega, 3);
+    const o = options(where, opts, DERIVATIVE_OPTS);
+    const world = rateFrame(where, o);
+    if (raw.derivative(this.#x, this.#y, this.#z, this.#w, omega[0], omega[1], omega[2], world) !== 0) {
+      throw refused(where, `omega = ${show(omega)}`);
+    }
+    const [x, y, z, w] = out4();
+    return o.scalarFirst === true ? [w, x, y, z] : [x, y, z, w];
+  }
+
+  /**
+   * The angular velocity (in `frame`) of this rotation turning with quaternion derivative
+   * `qdot` (4 numbers, `[x, y, z, w]` unless `scalarFirst`): `ω = 2 q* q̇` (body) or `2 q̇ q*`
+   * (world), the inverse of {@link Rotation.derivative}. The part of `qdot` along `q` (a
+   * change of length) is ignored.
+   * @throws TypeError without a frame; RangeError for a non-finite `qdot`.
+   */
+  angularVelocityFromDerivative(qdot: Numbers, opts: DerivativeOptions): Vec3 {
+    const where = 'Rotation.angularVelocityFromDerivative';
+    numbers(where, 'qdot', qdot, 4);
+    const o = options(where, opts, DERIVATIVE_OPTS);
+    const world = rateFrame(where, o);
+    const f = o.scalarFirst === true;
+    const s = raw.angular_velocity_from_derivative(this.#x, this.#y, this.#z, this.#w,
+      f ? qdot[1] : qdot[0], f ? qdot[2] : qdot[1], f ? qdot[3] : qdot[2], f ? qdot[0] : qdot[3], world);
+    if (s !== 0) throw refused(where, `qdot = ${show(qdot)}`);
+    return out3();
+  }
+
   /**
    * Shoemake's squad from `a` (`t = 0`) to `b` (`t = 1`) with the helper rotations `helperA`,
-   * `helperB` (from {@link Rotation.squadIntermediate}; {@link RotationSpline} does all this
+   * `helperB` (from {@link Rotation.squadIntermediate}; {@link SquadSpline} does all this
    * for keyframes).
    */
   static squad(a: Rotation, helperA: Rotation, helperB: Rotation, b: Rotation, t: number): Rotation {

@@ -1,4 +1,4 @@
-// RotationSpline: keyframes interpolated by squad or piecewise slerp; the keys live on the wasm
+// SquadSpline: keyframes interpolated by squad or piecewise slerp; the keys live on the wasm
 // side (freed when the spline is collected).
 import * as raw from '#glue';
 import { isNumbers, number, numbers, options, outArrayFor, SAMPLE_OPTS } from './checks.js';
@@ -10,9 +10,10 @@ import type { Numbers } from './types.js';
 /**
  * Keyframes `keys[i]` at strictly increasing `times[i]`, interpolated by squad (C1: passes
  * through every key with a continuous angular velocity, also for uneven times) or by scipy's
- * piecewise slerp. Clamped outside the key times.
+ * piecewise slerp. Clamped outside the key times. Not scipy's `RotationSpline`, which is
+ * the C2 spline {@link RotationSpline} (continuous angular acceleration too).
  */
-export class RotationSpline {
+export class SquadSpline {
   readonly #raw: raw.RawSpline;
   readonly #n: number;
 
@@ -21,7 +22,7 @@ export class RotationSpline {
    * or times that are not finite and strictly increasing.
    */
   constructor(times: Numbers, keys: readonly Rotation[]) {
-    const where = 'new RotationSpline';
+    const where = 'new SquadSpline';
     if (!Array.isArray(keys)) throw new TypeError(`${where}: keys must be an array of Rotation, got ${typeName(keys)}`);
     if (!isNumbers(times)) throw new TypeError(`${where}: times must be an array of numbers, got ${typeName(times)}`);
     numbers(where, 'times', times, times.length);
@@ -43,12 +44,12 @@ export class RotationSpline {
 
   /** The squad spline at time `t` (the key itself at a key's time; clamped outside). */
   at(t: number): Rotation {
-    return this.#at('RotationSpline.at', t, true);
+    return this.#at('SquadSpline.at', t, true);
   }
 
   /** scipy's `Slerp` at time `t`: piecewise slerp between consecutive keys (clamped outside). */
   slerpAt(t: number): Rotation {
-    return this.#at('RotationSpline.slerpAt', t, false);
+    return this.#at('SquadSpline.slerpAt', t, false);
   }
 
   #at(where: string, t: number, squad: boolean): Rotation {
@@ -62,7 +63,7 @@ export class RotationSpline {
    * (or `out`). `{ slerp: true }` gives the piecewise slerp instead of squad.
    */
   sample(times: Float64Array, opts?: { slerp?: boolean }, out?: Float64Array): Float64Array {
-    const where = 'RotationSpline.sample';
+    const where = 'SquadSpline.sample';
     if (!(times instanceof Float64Array)) throw new TypeError(`${where}: times must be a Float64Array, got ${typeName(times)}`);
     const o = options(where, opts, SAMPLE_OPTS);
     const n = times.length;

@@ -92,3 +92,13 @@ export interface SwingTwistOptions extends DegreesOptions {
    */
   order?: 'swingTwist' | 'twistSwing';
 }
+
+/** The frame of an angular velocity: the rotating body's axes or the fixed world axes. */
+export type RateFrameName = 'body' | 'world';
+/** The frame of an angular velocity, always given (`ω_body = R⁻¹ ω_world`). */
+export interface RateOptions {
+  /** `'body'`: about the axes of the rotating body; `'world'`: about the fixed axes. */
+  frame: RateFrameName;
+}
+/** Options of {@link Rotation.derivative} and {@link Rotation.angularVelocityFromDerivative}. */
+export interface DerivativeOptions extends RateOptions, QuatOptions {}
