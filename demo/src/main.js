@@ -1,5 +1,5 @@
 // The demo page: UI state, the rot-wasm calls, and what to draw. See ../README.md.
-import { Rotation, RotationSpline, spherical, about } from './rot.js';
+import { Rotation, SquadSpline, spherical, about } from './rot.js';
 import { createScene } from './scene.js';
 import { num, vec, deg } from './format.js';
 import { FRAMES, PRESETS, frameAxes, axisLetters, reexpressAttitude } from './frames.js';
@@ -377,7 +377,7 @@ function updateInterp(rebuild) {
   if (rebuild) {
     renderKeyList();
     const times = state.keys.map((_, i) => i);
-    spline = new RotationSpline(times, state.keys.map((k) => k.rot));
+    spline = new SquadSpline(times, state.keys.map((k) => k.rot));
     const spec = {};
     for (const id of Object.keys(METHODS)) {
       const pts = [];

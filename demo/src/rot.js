@@ -3,7 +3,7 @@
 // draws is computed by the package; the rest of the page passes numbers around and draws them.
 import * as rot from 'rot-wasm';
 
-export const { Rotation, RotationSpline } = rot;
+export const { Rotation, SquadSpline } = rot;
 
 /** Package version and whether its SIMD build is running. */
 export const about = { version: rot.version(), simd: rot.simd() };

@@ -9,6 +9,11 @@ use crate::buffers::{busy, out_vec, take, BUF64};
 use crate::error::{refuse, status, Fail};
 use crate::scratch::{input, js_rotation_at, put};
 
+/// The refusal of a time at which the extrapolation overflows.
+const TOO_FAR: Error = Error::OutOfRange {
+    what: "t is so far outside the key times that the extrapolated spline overflows",
+};
+
 /// rot-core's C2 [`OwnedRotationSpline`] (scipy's `RotationSpline`, its equations solved to
 /// convergence), owned on the wasm side; the JS `RotationSpline` holds one (freed by
 /// wasm-bindgen's `FinalizationRegistry` when the JS object is collected).
@@ -79,7 +84,8 @@ impl RawRotationSpline {
     }
 
     /// The spline at finite `t`: the quaternion `[x, y, z, w]`, the body angular rate and the
-    /// body angular acceleration (10 numbers) to the scratch output.
+    /// body angular acceleration (10 numbers) to the scratch output. Refuses a `t` so far
+    /// outside the key times that the extrapolating end cubic overflows.
     pub fn state(&self, t: f64) -> u32 {
         if !t.is_finite() {
             return refuse(Fail::new(Error::NonFinite));
@@ -87,13 +93,18 @@ impl RawRotationSpline {
         let s = self.spline.state(t);
         let [x, y, z, w] = s.rotation.to_xyzw();
         let (r, a) = (s.rate, s.acceleration);
-        put(&[x, y, z, w, r.x, r.y, r.z, a.x, a.y, a.z]);
+        let v = [x, y, z, w, r.x, r.y, r.z, a.x, a.y, a.z];
+        if v.iter().any(|v| !v.is_finite()) {
+            return refuse(Fail::new(TOO_FAR));
+        }
+        put(&v);
         0
     }
 
     /// The spline at the `n` times of slot 0 of the `f64` buffers, to slot 3: `what` 0 the
     /// quaternions (4 numbers per time), 1 the body angular rates (3), 2 the body angular
-    /// accelerations (3). Refuses a non-finite time (its index recorded).
+    /// accelerations (3). Refuses a non-finite time, or one so far outside the key times that
+    /// the extrapolation overflows (its index recorded).
     pub fn sample(&self, n: usize, what: u32) -> u32 {
         status(BUF64.with(|b| {
             let mut b = b.try_borrow_mut().map_err(|_| busy())?;
@@ -113,11 +124,14 @@ impl RawRotationSpline {
             }
             let out = out_vec(out, n, k)?;
             let s = self.spline.as_spline();
-            for (t, o) in t.iter().zip(out.chunks_exact_mut(k)) {
+            for (i, (t, o)) in t.iter().zip(out.chunks_exact_mut(k)).enumerate() {
                 match what {
                     0 => o.copy_from_slice(&s.at(*t).to_xyzw()),
                     1 => o.copy_from_slice(&s.angular_rate(*t).to_array()),
                     _ => o.copy_from_slice(&s.angular_acceleration(*t).to_array()),
+                }
+                if o.iter().any(|v| !v.is_finite()) {
+                    return Err(Fail::at(TOO_FAR, i));
                 }
             }
             Ok(())

@@ -13,7 +13,7 @@ import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { rng as makeRng, rot } from '../js/test/util.mjs';
 
-const { Rotation, RotationSpline, RigidTransform } = rot;
+const { Rotation, SquadSpline, RotationSpline, RigidTransform } = rot;
 const seed = Number(process.env.ROT_MISUSE_SEED ?? 1);
 const callsPer = Number(process.env.ROT_MISUSE_CALLS ?? 300);
 const rand = makeRng(seed);
@@ -24,6 +24,7 @@ const r2 = Rotation.fromRotvec([-0.4, 1.1, 0.2]);
 const t1 = RigidTransform.fromComponents([1, -2, 0.5], r1);
 const t2 = RigidTransform.fromExpCoords([0.3, -0.1, 0.2, 1, 2, 3]);
 const poses = (n, F = Float64Array) => new F(7 * n).map((_, i) => (i % 7 === 6 ? 1 : 0.1 * (i % 7)));
+const spline = new RotationSpline([0, 1, 3], [r1, r2, r1]);
 const quats = (n, F = Float64Array) => new F(4 * n).map((_, i) => (i % 4 === 3 ? 1 : 0.1 * (i % 4)));
 
 /** Wrong values of every kind (fresh each time: some are mutated by the callee as `out`). */
@@ -79,6 +80,17 @@ function bad() {
     () => ({ degrees: 1 }),
     () => ({ columnMajor: true, orthonormalize: true, tolerance: NaN }),
     () => ({ slerp: null }),
+    () => ({ frame: 'World' }),
+    () => ({ frame: 'body', method: 'coning' }),
+    () => ({ method: 'secondOrder', rate: 0 }),
+    () => ({ method: 'secondOrder', period: 0.01, times: new Float64Array(3) }),
+    () => ({ endRates: { first: [0, 0, NaN], last: [0, 0, 0] } }),
+    () => ({ endRates: [[0, 0, 1], [0, 0, 1]] }),
+    () => 'CUBICSPLINE',
+    () => new Int16Array(8),
+    () => new Uint16Array(8),
+    () => new Float32Array([0, 0, 0]),
+    () => new Float64Array([2, 1, 3]),
     () => ({ reexpress: { frames: ['ENU', 'NSU'] } }),
     () => ({ reexpress: 'ENU' }),
     () => ({ world: ['NED', 'ENU'] }),
@@ -140,10 +152,28 @@ const exports = [
   ['Rotation.rotateTowards', () => [r2, 0.1], (a) => r1.rotateTowards(...a)],
   ['Rotation.toString', () => [], (a) => r1.toString(...a)],
   ['Rotation.toJSON', () => [], (a) => r1.toJSON(...a)],
-  ['new RotationSpline', () => [[0, 1, 3], [r1, r2, r1]], (a) => new RotationSpline(...a)],
-  ['RotationSpline.at', () => [0.5], (a) => new RotationSpline([0, 1], [r1, r2]).at(...a)],
-  ['RotationSpline.slerpAt', () => [0.5], (a) => new RotationSpline([0, 1], [r1, r2]).slerpAt(...a)],
-  ['RotationSpline.sample', () => [new Float64Array([0, 0.5, 1]), { slerp: true }, new Float64Array(12)], (a) => new RotationSpline([0, 1], [r1, r2]).sample(...a)],
+  ['new SquadSpline', () => [[0, 1, 3], [r1, r2, r1]], (a) => new SquadSpline(...a)],
+  ['SquadSpline.at', () => [0.5], (a) => new SquadSpline([0, 1], [r1, r2]).at(...a)],
+  ['SquadSpline.slerpAt', () => [0.5], (a) => new SquadSpline([0, 1], [r1, r2]).slerpAt(...a)],
+  ['SquadSpline.sample', () => [new Float64Array([0, 0.5, 1]), { slerp: true }, new Float64Array(12)], (a) => new SquadSpline([0, 1], [r1, r2]).sample(...a)],
+  ['new RotationSpline', () => [[0, 1, 3], [r1, r2, r1], { endRates: { first: [0, 0, 1], last: [0.5, 0, 0] } }], (a) => new RotationSpline(...a)],
+  ['RotationSpline.at', () => [0.5], (a) => spline.at(...a)],
+  ['RotationSpline.angularRate', () => [0.5], (a) => spline.angularRate(...a)],
+  ['RotationSpline.angularAcceleration', () => [2.5], (a) => spline.angularAcceleration(...a)],
+  ['RotationSpline.sample', () => [new Float32Array([0, 0.5, 1]), new Float32Array(12)], (a) => spline.sample(...a)],
+  ['RotationSpline.angularRates', () => [new Float64Array([0, 0.5, 1]), new Float64Array(9)], (a) => spline.angularRates(...a)],
+  ['RotationSpline.angularAccelerations', () => [new Float64Array([-1, 4])], (a) => spline.angularAccelerations(...a)],
+  ['Rotation.angularVelocity', () => [r1, r2, 0.1, { frame: 'world' }], (a) => Rotation.angularVelocity(...a)],
+  ['Rotation.integrate', () => [[0.1, 0.2, 0.3], 0.01, { frame: 'body' }], (a) => r1.integrate(...a)],
+  ['Rotation.derivative', () => [[0.1, 0.2, 0.3], { frame: 'body', scalarFirst: true }], (a) => r1.derivative(...a)],
+  ['Rotation.angularVelocityFromDerivative', () => [[0.1, 0.2, 0.3, 0], { frame: 'world', scalarFirst: false }], (a) => r1.angularVelocityFromDerivative(...a)],
+  ['integrateRates', () => [new Float64Array([0, 0, 1, 0.1, 0, 1, 0, 0.2, 1]), { method: 'secondOrder', rate: 100, initial: r1 }, new Float64Array(12)], (a) => rot.integrateRates(...a)],
+  ['integrateRates', () => [new Float32Array([0, 0, 1, 0.1, 0, 1]), { method: 'zeroOrderHold', times: new Float32Array([0, 0.01]) }], (a) => rot.integrateRates(...a)],
+  ['integrateDeltaAngles', () => [new Float32Array([0, 0, 0.01, 0.001, 0, 0.01]), { method: 'coning', initial: r2 }, new Float32Array(8)], (a) => rot.integrateDeltaAngles(...a)],
+  ['unwrapEuler', () => ['ZYX', new Float64Array([3, 0.1, 0, -3, 0.1, 0]), { degrees: false }, new Float64Array(6)], (a) => rot.unwrapEuler(...a)],
+  ['wrapEuler', () => ['zxz', new Float32Array([7, -0.5, 0]), { degrees: false }], (a) => rot.wrapEuler(...a)],
+  ['sampleGltfRotation', () => ['CUBICSPLINE', new Float32Array([0, 1]), new Float32Array([0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0]), new Float32Array([0.25, 2])], (a) => rot.sampleGltfRotation(...a)],
+  ['sampleGltfRotation', () => ['LINEAR', new Float32Array([0, 1, 2]), new Int8Array([0, 0, 0, 127, 0, 127, 0, 127, -127, 0, 0, 0]), 1.5, new Float32Array(4)], (a) => rot.sampleGltfRotation(...a)],
   ['quatsFromEuler', () => ['ZYX', new Float64Array([0.3, 0.2, 0.1, 0, 1, 0]), { degrees: false, scalarFirst: false }, new Float64Array(8)], (a) => rot.quatsFromEuler(...a)],
   ['quatsToEuler', () => ['zyx', quats(2), { degrees: true }, new Float64Array(6)], (a) => rot.quatsToEuler(...a)],
   ['quatsToMatrices', () => [quats(2, Float32Array), { columnMajor: true }, new Float32Array(18)], (a) => rot.quatsToMatrices(...a)],
@@ -205,7 +235,7 @@ function checkResult(name, v) {
     for (const x of v) {
       if (typeof x === 'number') assert.ok(!Number.isNaN(x), `${name} returned NaN`);
     }
-  } else if (v && typeof v === 'object' && !(v instanceof RotationSpline)) {
+  } else if (v && typeof v === 'object' && !(v instanceof SquadSpline) && !(v instanceof RotationSpline)) {
     for (const x of Object.values(v).flat()) {
       if (typeof x === 'number') assert.ok(!Number.isNaN(x), `${name} returned NaN in ${JSON.stringify(v)}`);
     }

@@ -3,7 +3,8 @@
 import * as raw from '#glue';
 import { outArrayFor } from './checks.js';
 import { refused, typeName } from './errors.js';
-import { putSlot, takeSlot } from './series.js';
+import { wasmMemory } from './memory.js';
+import { BLOCK, putSlot, takeSlot } from './series.js';
 
 /** A glTF sampler's `interpolation` (the specification's default is `'LINEAR'`). */
 export type GltfInterpolation = 'STEP' | 'LINEAR' | 'CUBICSPLINE';
@@ -54,20 +55,26 @@ export function sampleGltfRotation(
     throw new TypeError(`${where}: t must be a number or a Float32Array of times, got ${typeName(t)}`);
   }
   const m = ts.length;
-  if (out !== undefined) outArrayFor(where, out, Float32Array, 4 * m, 'out');
-  putSlot(where, 'times', times, 0, true);
-  putSlot(where, 't', ts, 2, true);
-  if (kind === 0) {
-    putSlot(where, 'output', output, 1, true);
-  } else {
-    const ptr = raw.gltf_ints(kind, output.length);
-    if (ptr === 0) throw refused(where, `output of length ${output.length}`);
-    const view = kind === 1 ? new Int8Array(raw.module_memory().buffer, ptr, output.length) : new Int16Array(raw.module_memory().buffer, ptr, output.length);
-    view.set(output);
+  const result = outArrayFor(where, out, Float32Array, 4 * m, 'out');
+  // Block by block, so that wasm memory stays small for long arrays of times.
+  for (let at = 0; at < m || at === 0; at += BLOCK) {
+    const b = Math.min(BLOCK, m - at);
+    putSlot(where, 'times', times, 0, true);
+    putSlot(where, 't', t instanceof Float32Array ? t.subarray(at, at + b) : ts, 2, true);
+    if (kind === 0) {
+      putSlot(where, 'output', output, 1, true);
+    } else {
+      const ptr = raw.gltf_ints(kind, output.length);
+      if (ptr === 0) throw refused(where, `output of length ${output.length}`);
+      const view = kind === 1 ? new Int8Array(wasmMemory().buffer, ptr, output.length) : new Int16Array(wasmMemory().buffer, ptr, output.length);
+      view.set(output);
+    }
+    if (raw.sample_gltf(mode, times.length, kind, output.length, b) !== 0) {
+      const i = raw.error_index();
+      throw refused(where, i >= 0 ? (m > 1 ? `t[${at + i}] = ${ts[at + i]}` : `t = ${ts[i]}`) : `${MODES[mode]} sampler of ${times.length} keys`);
+    }
+    result.set(takeSlot(where, Float32Array, 4 * b, undefined, true), 4 * at);
+    if (m === 0) break;
   }
-  if (raw.sample_gltf(mode, times.length, kind, output.length, m) !== 0) {
-    const i = raw.error_index();
-    throw refused(where, i >= 0 ? `t = ${ts[i]}${m > 1 ? ` (times[${i}])` : ''}` : `${MODES[mode]} sampler of ${times.length} keys`);
-  }
-  return takeSlot(where, Float32Array, 4 * m, out, true);
+  return result;
 }

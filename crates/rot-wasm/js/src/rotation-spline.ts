@@ -2,11 +2,11 @@
 // acceleration); rot-core solves its equations to convergence on the wasm side, which keeps the
 // coefficients (freed when the spline is collected).
 import * as raw from '#glue';
-import { END_RATES_OPTS, isNumbers, number, numbers, options, ROTATION_SPLINE_OPTS } from './checks.js';
+import { END_RATES_OPTS, isNumbers, number, numbers, options, outArrayFor, ROTATION_SPLINE_OPTS } from './checks.js';
 import { refused, show, typeName } from './errors.js';
 import { h64, IN, OUT, writeNumbers } from './memory.js';
 import { Rotation, scratchRotation, writeRotations } from './rotation.js';
-import { floatsCtor, putSlot, series, takeSlot } from './series.js';
+import { BLOCK, floatsCtor, putSlot, series, takeSlot } from './series.js';
 import type { Floats, Numbers, Vec3 } from './types.js';
 
 /** The end condition of a {@link RotationSpline}: given angular rates at the first and last key. */
@@ -147,12 +147,19 @@ export class RotationSpline {
   #many<T extends Floats>(where: string, times: T, what: number, k: number, out: unknown): T {
     series(where, 'times', times, 1, 'times');
     const n = times.length;
-    putSlot(where, 'times', times, 0, false);
-    if (this.#raw.sample(n, what) !== 0) {
-      const i = raw.error_index();
-      throw refused(where, i >= 0 ? `times[${i}] = ${times[i]}` : `${n} times`);
+    const result = outArrayFor(where, out, floatsCtor(times), k * n, 'out');
+    // Block by block, so that wasm memory stays small for long arrays.
+    for (let at = 0; at < n || at === 0; at += BLOCK) {
+      const m = Math.min(BLOCK, n - at);
+      putSlot(where, 'times', times.subarray(at, at + m), 0, false);
+      if (this.#raw.sample(m, what) !== 0) {
+        const i = raw.error_index();
+        throw refused(where, i >= 0 ? `times[${at + i}] = ${times[at + i]}` : `${n} times`);
+      }
+      result.set(takeSlot(where, Float64Array, k * m, undefined, false), k * at);
+      if (n === 0) break;
     }
-    return takeSlot(where, floatsCtor(times), k * n, out, false);
+    return result;
   }
 }
 

@@ -7,6 +7,9 @@ import { refused, typeName } from './errors.js';
 import { h32, h64 } from './memory.js';
 import type { Floats } from './types.js';
 
+/** Times per block of the sampling functions (the wasm side's buffers stay this small). */
+export const BLOCK = 4096;
+
 /** A `Float32Array` or `Float64Array` of `stride` numbers per element, checked. */
 export function series(where: string, name: string, v: unknown, stride: number, what: string): Floats {
   if (!(v instanceof Float32Array || v instanceof Float64Array)) {

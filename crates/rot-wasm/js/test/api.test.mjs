@@ -4,7 +4,7 @@ import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { rng, rot, rotCjs } from './util.mjs';
 
-const { Rotation, RotationSpline } = rot;
+const { Rotation, SquadSpline } = rot;
 const D = Math.PI / 180;
 const close = (a, b, tol, msg) => {
   assert.equal(a.length, b.length, msg);
@@ -132,7 +132,7 @@ test('interpolation: slerp, nlerp, squad, spline, mean', () => {
   assert.ok(Math.abs(a.angleTo(b) - 0.8) < 1e-15);
 
   const keys = [Rotation.identity(), Rotation.fromRotvec([0, 0, 1]), Rotation.fromRotvec([1, 0, 0])];
-  const s = new RotationSpline([0, 1, 3], keys);
+  const s = new SquadSpline([0, 1, 3], keys);
   assert.equal(s.length, 3);
   keys.forEach((k, i) => assert.deepEqual(s.at([0, 1, 3][i]).asQuat(), k.asQuat()));
   assert.deepEqual(s.at(-5).asQuat(), keys[0].asQuat(), 'clamped');

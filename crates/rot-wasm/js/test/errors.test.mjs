@@ -4,7 +4,7 @@ import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { rot } from './util.mjs';
 
-const { Rotation, RotationSpline } = rot;
+const { Rotation, SquadSpline } = rot;
 const r = Rotation.fromRotvec([0.1, 0.2, 0.3]);
 const f64 = (n) => new Float64Array(n).map((_, i) => (i % 4 === 3 ? 1 : 0));
 const f32 = (n) => new Float32Array(n).map((_, i) => (i % 4 === 3 ? 1 : 0));
@@ -29,7 +29,7 @@ const cases = [
   ['view out of wrong length', () => r.asMatrix(undefined, new Float64Array(16)), RangeError, /asMatrix: out must have length 9, got 16/],
   ['view out not an array', () => r.asMatrix4({}), TypeError, /asMatrix4: out must be an array, Float32Array or Float64Array of 16 numbers, got an object/],
   ['mean weights count', () => Rotation.mean([r, r], [1]), RangeError, /weights must have 2 numbers, got 1/],
-  ['spline times vs keys', () => new RotationSpline([0, 1], [r]), RangeError, /times and keys must have the same length, got 2 and 1/],
+  ['spline times vs keys', () => new SquadSpline([0, 1], [r]), RangeError, /times and keys must have the same length, got 2 and 1/],
   // NaN and infinity
   ['NaN quaternion', () => Rotation.fromQuat([NaN, 0, 0, 1]), RangeError, /fromQuat: q = \[NaN, 0, 0, 1\]: input contains NaN or infinity/],
   ['infinite Euler angle', () => Rotation.fromEuler('xyz', [0, Infinity, 0]), RangeError, /xyz angles \[0, Infinity, 0\]: input contains NaN or infinity/],
@@ -38,7 +38,7 @@ const cases = [
   ['NaN angle of axis-angle', () => Rotation.fromAxisAngle([0, 0, 1], NaN), RangeError, /angle = NaN: input contains NaN/],
   ['NaN vector to apply', () => r.apply([0, NaN, 0]), RangeError, /v = \[0, NaN, 0\]: input contains NaN/],
   ['NaN slerp t', () => Rotation.slerp(r, r, NaN), RangeError, /slerp: t = NaN/],
-  ['NaN spline time', () => new RotationSpline([0, 1], [r, r]).at(NaN), RangeError, /t = NaN/],
+  ['NaN spline time', () => new SquadSpline([0, 1], [r, r]).at(NaN), RangeError, /t = NaN/],
   ['NaN in batch angles, element named', () => rot.quatsFromEuler('ZYX', new Float64Array([0, 0, 0, 0, NaN, 0])), RangeError, /quatsFromEuler: element 1 \(angles\[3\.\.6\] = \[0, NaN, 0\]\): input contains NaN/],
   ['NaN in batch vectors', () => rot.rotateVectors(f32(4), new Float32Array([1, 2, 3, NaN, 0, 0])), RangeError, /element 1 .*vectors\[3\.\.6\] = \[NaN, 0, 0\]/],
   ['Infinity batch slerp t', () => rot.slerpQuats(f64(4), f64(4), Infinity), RangeError, /element 0.*NaN or infinity/],
@@ -78,10 +78,10 @@ const cases = [
   ['mean of non-Rotations', () => Rotation.mean([r, 5]), TypeError, /rotations\[1\] must be a Rotation, got number 5/],
   ['mean of nothing', () => Rotation.mean([]), RangeError, /mean: 0 rotations: out of range/],
   ['mean of a non-array', () => Rotation.mean(r), TypeError, /rotations must be an array of Rotation/],
-  ['spline keys not Rotations', () => new RotationSpline([0], [[0, 0, 0, 1]]), TypeError, /keys\[0\] must be a Rotation/],
-  ['spline times decreasing', () => new RotationSpline([1, 0], [r, r]), RangeError, /strictly increasing/],
-  ['spline with no keys', () => new RotationSpline([], []), RangeError, /at least one key/],
-  ['spline sample with a plain array', () => new RotationSpline([0], [r]).sample([0.5]), TypeError, /times must be a Float64Array/],
+  ['spline keys not Rotations', () => new SquadSpline([0], [[0, 0, 0, 1]]), TypeError, /keys\[0\] must be a Rotation/],
+  ['spline times decreasing', () => new SquadSpline([1, 0], [r, r]), RangeError, /strictly increasing/],
+  ['spline with no keys', () => new SquadSpline([], []), RangeError, /at least one key/],
+  ['spline sample with a plain array', () => new SquadSpline([0], [r]).sample([0.5]), TypeError, /times must be a Float64Array/],
   ['new Rotation()', () => new Rotation(0, 0, 0, 1), TypeError, /use a static constructor such as Rotation\.fromQuat/],
   ['rng out of range', () => Rotation.random(() => 1.5), RangeError, /random: rng\(\) gave 1\.5.*\[0, 1\]/],
   ['rng not a function', () => Rotation.random(42), TypeError, /rng must be a function/],

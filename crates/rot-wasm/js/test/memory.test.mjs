@@ -6,7 +6,7 @@ import { test } from 'node:test';
 import { setTimeout as sleep } from 'node:timers/promises';
 import { rot } from './util.mjs';
 
-const { Rotation, RotationSpline } = rot;
+const { Rotation, SquadSpline } = rot;
 
 test('a loop creating 10^6 rotations keeps wasm memory bounded (unchanged)', () => {
   let r = Rotation.fromRotvec([0.01, 0.02, 0.03]);
@@ -27,7 +27,7 @@ test('10^5 splines are freed by the FinalizationRegistry (no free() call)', { sk
   const keys = [Rotation.identity(), Rotation.fromRotvec([0, 0, 1]), Rotation.fromRotvec([1, 0, 0])];
   const times = [0, 1, 2];
   const churn = async (n) => {
-    for (let i = 0; i < n; i++) new RotationSpline(times, keys).at(0.5);
+    for (let i = 0; i < n; i++) new SquadSpline(times, keys).at(0.5);
     for (let k = 0; k < 5; k++) {
       globalThis.gc();
       await sleep(10);
@@ -41,7 +41,7 @@ test('10^5 splines are freed by the FinalizationRegistry (no free() call)', { sk
   console.log(`measured wasm memory growth over 10^5 splines: ${rot.wasmMemoryBytes() - warm} bytes`);
   // Control: as many splines kept alive do take memory (beyond the space of one round that
   // `warm` includes), so the measure above would see a leak.
-  const alive = Array.from({ length: 100000 }, () => new RotationSpline(times, keys));
+  const alive = Array.from({ length: 100000 }, () => new SquadSpline(times, keys));
   assert.ok(rot.wasmMemoryBytes() - warm >= 4 << 20, `kept alive: ${rot.wasmMemoryBytes() - warm} bytes`);
   assert.equal(alive.length, 100000);
 });
