@@ -14,6 +14,7 @@ use rot_wasm as w;
 use wasm_bindgen_test::wasm_bindgen_test;
 
 mod rigid;
+mod time;
 
 const EULER_FROM: &str = include_str!("../../../rot-core/tests/reference/euler_from.csv");
 const QUATERNIONS: &str = include_str!("../../../rot-core/tests/reference/quaternions.csv");
