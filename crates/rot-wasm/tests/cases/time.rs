@@ -200,7 +200,7 @@ fn rotation_spline_matches_converged_scipy_in_wasm() {
 fn gltf_sampler_export_matches_rot_core() {
     let times = [0.0f32, 1.0, 3.0];
     let values = [
-        0.0f32, 0.0, 0.0, 1.0, 0.0, 0.7071, 0.0, 0.7071, 0.6, 0.0, 0.0, 0.8,
+        0.0f32, 0.0, 0.0, 1.0, 0.0, 0.6, 0.0, 0.8, 0.6, 0.0, 0.0, 0.8,
     ];
     let ts = [-1.0f32, 0.25, 1.0, 2.0, 5.0];
     for (code, mode) in [
