@@ -6,7 +6,7 @@ import { test } from 'node:test';
 import { setTimeout as sleep } from 'node:timers/promises';
 import { rot } from './util.mjs';
 
-const { Rotation, SquadSpline } = rot;
+const { Rotation, SquadSpline, RotationSpline } = rot;
 
 test('a loop creating 10^6 rotations keeps wasm memory bounded (unchanged)', () => {
   let r = Rotation.fromRotvec([0.01, 0.02, 0.03]);
@@ -23,11 +23,12 @@ test('a loop creating 10^6 rotations keeps wasm memory bounded (unchanged)', () 
   console.log(`measured wasm memory after 10^6 rotations: ${rot.wasmMemoryBytes()} bytes (unchanged)`);
 });
 
-test('10^5 splines are freed by the FinalizationRegistry (no free() call)', { skip: typeof globalThis.gc !== 'function' && 'run with --expose-gc' }, async () => {
+for (const S of [SquadSpline, RotationSpline]) {
+  test(`10^5 ${S.name}s are freed by the FinalizationRegistry (no free() call)`, { skip: typeof globalThis.gc !== 'function' && 'run with --expose-gc' }, async () => {
   const keys = [Rotation.identity(), Rotation.fromRotvec([0, 0, 1]), Rotation.fromRotvec([1, 0, 0])];
   const times = [0, 1, 2];
   const churn = async (n) => {
-    for (let i = 0; i < n; i++) new SquadSpline(times, keys).at(0.5);
+    for (let i = 0; i < n; i++) new S(times, keys).at(0.5);
     for (let k = 0; k < 5; k++) {
       globalThis.gc();
       await sleep(10);
@@ -38,10 +39,11 @@ test('10^5 splines are freed by the FinalizationRegistry (no free() call)', { sk
   for (let round = 0; round < 5; round++) await churn(20000);
   // Unfreed, 10^5 splines of three keys would take over 10 MB.
   assert.ok(rot.wasmMemoryBytes() - warm <= 1 << 20, `${rot.wasmMemoryBytes() - warm} bytes more`);
-  console.log(`measured wasm memory growth over 10^5 splines: ${rot.wasmMemoryBytes() - warm} bytes`);
+  console.log(`measured wasm memory growth over 10^5 ${S.name}s: ${rot.wasmMemoryBytes() - warm} bytes`);
   // Control: as many splines kept alive do take memory (beyond the space of one round that
   // `warm` includes), so the measure above would see a leak.
-  const alive = Array.from({ length: 100000 }, () => new SquadSpline(times, keys));
+  const alive = Array.from({ length: 100000 }, () => new S(times, keys));
   assert.ok(rot.wasmMemoryBytes() - warm >= 4 << 20, `kept alive: ${rot.wasmMemoryBytes() - warm} bytes`);
   assert.equal(alive.length, 100000);
 });
+}

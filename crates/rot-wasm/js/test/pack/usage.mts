@@ -4,6 +4,14 @@
 import {
   Rotation,
   RotationSpline,
+  SquadSpline,
+  integrateRates,
+  integrateDeltaAngles,
+  unwrapEuler,
+  wrapEuler,
+  sampleGltfRotation,
+  type RateOptions,
+  type IntegrateRatesOptions,
   matricesToQuats,
   mulQuats,
   quatsFromEuler,
@@ -49,8 +57,34 @@ const avg: Rotation = Rotation.mean([r, mixed], [1, 2]);
 const basis: Rotation = Rotation.fromBasis([1, 0, 0], [0, 1, 0], [0, 0, 1]);
 const rows: Rotation = Rotation.fromMatrix([[1, 0, 0], [0, 1, 0], [0, 0, 1]], { orthonormalize: true });
 const sq: Rotation = Rotation.squad(r, Rotation.squadIntermediate(r, r, r), r, r, 0.5);
-const spline = new RotationSpline([0, 1], [r, mixed]);
+const spline = new SquadSpline([0, 1], [r, mixed]);
 const sampled: Float64Array = spline.sample(new Float64Array([0.5]), { slerp: true });
+const c2 = new RotationSpline([0, 1, 3], [r, mixed, r], { endRates: { first: [0, 0, 1], last: [0, 0, 0] } });
+const c2at: Rotation = c2.at(0.5);
+const c2rate: [number, number, number] = c2.angularRate(0.5);
+const c2acc: [number, number, number] = c2.angularAcceleration(0.5);
+const c2q: Float32Array = c2.sample(new Float32Array([0.5, 1]));
+const c2w: Float64Array = c2.angularRates(new Float64Array([0.5]));
+const c2a: Float64Array = c2.angularAccelerations(new Float64Array([0.5]), new Float64Array(3));
+const body: RateOptions = { frame: 'body' };
+const omega: [number, number, number] = Rotation.angularVelocity(r, mixed, 0.1, body);
+const stepped: Rotation = r.integrate(omega, 0.1, { frame: 'world' });
+const qdot: [number, number, number, number] = r.derivative(omega, { frame: 'body', scalarFirst: true });
+const back: [number, number, number] = r.angularVelocityFromDerivative(qdot, { frame: 'body', scalarFirst: true });
+const gyroOpts: IntegrateRatesOptions = { method: 'secondOrder', rate: 1000, initial: r };
+const att: Float32Array = integrateRates(new Float32Array(6), gyroOpts);
+const att64: Float64Array = integrateDeltaAngles(new Float64Array(6), { method: 'coning' });
+const un: Float64Array = unwrapEuler('ZYX', new Float64Array(6), { degrees: true });
+const wr: Float32Array = wrapEuler('zxz', new Float32Array(3));
+const gq: Float32Array = sampleGltfRotation('CUBICSPLINE', new Float32Array([0, 1]), new Int16Array(24), new Float32Array([0.5]));
+// @ts-expect-error the frame of an angular velocity is required
+Rotation.angularVelocity(r, mixed, 0.1);
+// @ts-expect-error frames are 'body' or 'world'
+r.integrate(omega, 0.1, { frame: 'fixed' });
+// @ts-expect-error methods are named
+integrateRates(new Float32Array(6), { method: 'rk4', rate: 100 });
+// @ts-expect-error glTF interpolations are the specification's names
+sampleGltfRotation('cubic', new Float32Array([0, 1]), new Float32Array(8), 0);
 
 const a32: Float32Array = quatsFromEuler('ZYX', new Float32Array(3), { degrees: true });
 const a64: Float64Array = quatsFromEuler('ZYX', new Float64Array(3));
@@ -147,3 +181,4 @@ r.swingTwist([0, 0, 1], { order: 'twist' });
 Rotation.fromDavenport([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'body', [0, 0, 0]);
 
 export const used = [ros, unity, rosQuat, fromPx4, twistAngle, fromDav, p, sph, flag, cart, badFlag, inPlace, mixed64, mat4, mat3, rotated, x, y, z, w, locked, m9, m16, v, many, angle, same, avg, basis, rows, sq, sampled, a64, e32, m32, q64, p32, v64, s32, s64, spline.length];
+export const usedTime = [c2at, c2rate, c2acc, c2q, c2w, c2a, omega, stepped, qdot, back, att, att64, un, wr, gq, c2.residual, c2.iterations];
