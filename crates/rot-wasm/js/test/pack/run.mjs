@@ -15,6 +15,7 @@ import { tmpdir } from 'node:os';
 import { dirname, extname, join, normalize } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { ENGINES, launch } from '../engines.mjs';
+import { overTime } from './report.js';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const js = join(here, '../..');
@@ -105,7 +106,8 @@ const server = createServer((req, res) => {
 await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
 const base = `http://127.0.0.1:${server.address().port}`;
 
-const { Rotation, RigidTransform, applyTransforms, quatsFromEuler } = await import(join(tmp, 'node_modules/rot-wasm/dist/rot-wasm.mjs'));
+const installed = await import(join(tmp, 'node_modules/rot-wasm/dist/rot-wasm.mjs'));
+const { Rotation, RigidTransform, applyTransforms, quatsFromEuler } = installed;
 const r = Rotation.fromEuler('ZYX', [30, 45, 60], { degrees: true });
 const expected = {
   quat: r.asQuat(),
@@ -113,6 +115,7 @@ const expected = {
   batch: Array.from(quatsFromEuler('zyx', new Float32Array([0.1, 0.2, 0.3]))),
   pose: RigidTransform.fromComponents([1, 2, 3], r).mul(RigidTransform.fromExpCoords([0.1, 0.2, 0.3, 4, 5, 6])).asMatrix(),
   poseBatch: Array.from(applyTransforms(new Float32Array([1, 2, 3, 0, 0, 0.6, 0.8]), new Float32Array([1, 0, 0, 0, 1, 0]))),
+  time: overTime(installed),
 };
 
 const engines = process.env.ROT_ENGINES ? process.env.ROT_ENGINES.split(',') : ENGINES;
@@ -142,6 +145,7 @@ try {
           assert.deepEqual(got.batch, expected.batch);
           assert.deepEqual(got.pose, expected.pose);
           assert.deepEqual(got.poseBatch, expected.poseBatch);
+          assert.deepEqual(got.time, expected.time);
           assert.match(got.error, /^RangeError: Rotation\.fromQuat: q = \[0, 0, 0, 0\]: input has zero length/);
         });
       }
