@@ -1,8 +1,10 @@
 // The demo page: UI state, the rot-wasm calls, and what to draw. See ../README.md.
-import { Rotation, RotationSpline, spherical, about } from './rot.js';
+import { Rotation, SquadSpline, spherical, about } from './rot.js';
 import { createScene } from './scene.js';
 import { num, vec, deg } from './format.js';
 import { FRAMES, PRESETS, frameAxes, axisLetters, reexpressAttitude } from './frames.js';
+import { CURVES, INTEGRATORS, hasC2, randomKeys, rateCurves, coningMotion, gyroRun } from './time.js';
+import { drawPlot } from './plot.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -377,7 +379,7 @@ function updateInterp(rebuild) {
   if (rebuild) {
     renderKeyList();
     const times = state.keys.map((_, i) => i);
-    spline = new RotationSpline(times, state.keys.map((k) => k.rot));
+    spline = new SquadSpline(times, state.keys.map((k) => k.rot));
     const spec = {};
     for (const id of Object.keys(METHODS)) {
       const pts = [];
@@ -535,18 +537,206 @@ function updateFrames() {
   $('frames-note').textContent = `World frames: ${left} (left), ${right} (right). Set the attitude on the Euler tab. Both sides are the same rotation in space; only the axes it is written in differ.`;
 }
 
+// -------------------------------------------------------------------------------- time panel
+const RAD = Math.PI / 180;
+const GYRO_SECONDS = 120; // the run stops here
+const time = {
+  seed: 1,
+  times: [],
+  keys: [],
+  curves: null,
+  run: null,
+  playing: true,
+  history: null, // { t: [], firstOrder: [], ... } every `every` steps
+  every: 1,
+  worst: null,
+  debt: 0, // simulated seconds owed to the run
+};
+
+function setTimeKeys(times, keys) {
+  time.times = times;
+  time.keys = keys;
+  renderTimeKeys();
+  updateRates();
+}
+
+function renderTimeKeys() {
+  const ol = $('time-keys');
+  ol.innerHTML = '';
+  time.times.forEach((t, i) => {
+    const li = document.createElement('li');
+    li.innerHTML = `<label>t <input type="number" step="0.05" aria-label="time of key ${i + 1} in seconds"></label> s<span class="mono">q ${vec(time.keys[i].asQuat(), 2)}</span>`;
+    const box = li.querySelector('input');
+    box.value = String(t);
+    box.addEventListener('change', () => {
+      const times = time.times.slice();
+      times[i] = Number(box.value);
+      time.times = times;
+      updateRates();
+    });
+    ol.appendChild(li);
+  });
+}
+
+/** |ω(t)| of the three interpolants: recomputed, drawn, and the jumps listed. */
+function updateRates() {
+  const err = $('time-keys-error');
+  try {
+    time.curves = rateCurves(time.times, time.keys);
+    err.hidden = true;
+  } catch (e) {
+    // the package refuses times that are not finite and strictly increasing (a RangeError)
+    time.curves = null;
+    err.hidden = false;
+    err.textContent = `${e.name}: ${e.message}`;
+  }
+  const table = $('rate-readout');
+  for (const row of table.querySelectorAll('tr.method')) row.remove();
+  const exact = { times: time.times, keys: time.keys.map((k) => Array.from(k.asQuat())), c2: hasC2, curves: time.curves };
+  $('rate-plot').dataset.exact = JSON.stringify(exact);
+  if (!time.curves) { drawRates(); return; }
+  for (const [id, m] of Object.entries(CURVES)) {
+    const c = time.curves[id];
+    const tr = document.createElement('tr');
+    tr.className = 'method';
+    tr.dataset.method = id;
+    const max = (a) => (a.length ? Math.max(...a) : 0);
+    tr.innerHTML = `<th><span class="sw" style="background:${m.css}"></span>${m.name}</th>`
+      + (c ? `<td>${max(c.jumps).toExponential(2)}</td><td>${max(c.kinks).toExponential(2)}</td>` : '<td colspan="2">not in this package</td>');
+    table.appendChild(tr);
+  }
+  $('rate-note').textContent = `Jumps and kinks are measured the same way for every curve, from one-sided differences of the package's rotations on each side of the ${time.times.length - 2} inner keys.${hasC2 ? '' : ' This build of rot-wasm has no C² spline: its curve is missing.'}`;
+  drawRates();
+}
+
+function drawRates() {
+  if (state.mode !== 'time') return;
+  const c = time.curves;
+  const series = c ? Object.entries(CURVES).filter(([id]) => c[id]).map(([id, m]) => ({ x: c[id].t, y: c[id].w, css: m.css, width: 2, label: m.name })) : [];
+  drawPlot($('rate-plot'), series, { title: '|ω(t)|  rad/s, body rate of each interpolant (dashed: key times)', xLabel: 't  s', markers: time.times });
+}
+
+function gyroParams() {
+  return {
+    beta: Number($('gyro-beta').value) * RAD,
+    cone: 2 * Math.PI * Number($('gyro-cone').value),
+    spin: 2 * Math.PI * Number($('gyro-spin').value),
+    hz: Number($('gyro-hz').value),
+  };
+}
+
+function resetGyro() {
+  const p = gyroParams();
+  time.run = gyroRun(coningMotion(p), p.hz);
+  time.every = Math.max(1, Math.round(p.hz / 100));
+  time.history = { t: [] };
+  time.worst = {};
+  for (const id of Object.keys(INTEGRATORS)) { time.history[id] = []; time.worst[id] = 0; }
+  time.debt = 0;
+  $('gyro-beta-out').textContent = `${$('gyro-beta').value}°`;
+  $('gyro-cone-out').textContent = `${$('gyro-cone').value} Hz`;
+  $('gyro-spin-out').textContent = `${$('gyro-spin').value} rev/s`;
+  $('gyro-speed-out').textContent = `${$('gyro-speed').value}×`;
+  recordGyro();
+}
+
+function recordGyro() {
+  const e = time.run.errors();
+  time.history.t.push(time.run.time);
+  for (const id of Object.keys(INTEGRATORS)) {
+    time.history[id].push(e[id]);
+    time.worst[id] = Math.max(time.worst[id], e[id]);
+  }
+  showGyro(e);
+}
+
+function showGyro(e) {
+  const table = $('drift-readout');
+  for (const [id, m] of Object.entries(INTEGRATORS)) {
+    let tr = table.querySelector(`tr[data-method="${id}"]`);
+    if (!tr) {
+      tr = document.createElement('tr');
+      tr.dataset.method = id;
+      tr.innerHTML = `<th title="${m.desc}"><span class="sw" style="background:${m.css}"></span>${m.name}</th><td class="now"></td><td class="worst"></td>`;
+      table.appendChild(tr);
+    }
+    tr.querySelector('.now').textContent = e[id].toExponential(2);
+    tr.querySelector('.worst').textContent = time.worst[id].toExponential(2);
+  }
+  const p = gyroParams();
+  table.dataset.exact = JSON.stringify({
+    steps: time.run.steps, time: time.run.time, hz: p.hz, beta: p.beta, cone: p.cone, spin: p.spin, errors: e, worst: time.worst,
+  });
+  $('gyro-time').textContent = `t = ${time.run.time.toFixed(2)} s`;
+  $('btn-gyro-play').textContent = time.playing ? 'Pause' : 'Play';
+}
+
+/** Advances the run by `seconds` of simulated time (whole samples), then redraws. */
+function advanceGyro(seconds) {
+  const run = time.run;
+  time.debt += seconds;
+  let n = Math.min(Math.floor(time.debt / run.dt), 4000);
+  time.debt -= n * run.dt;
+  while (n-- > 0 && run.time < GYRO_SECONDS - 1e-9) {
+    run.step();
+    if (run.steps % time.every === 0) recordGyro();
+  }
+  if (run.time >= GYRO_SECONDS - 1e-9) { time.playing = false; time.debt = 0; showGyro(run.errors()); }
+  drawDrift();
+}
+
+function drawDrift() {
+  if (state.mode !== 'time') return;
+  const h = time.history;
+  const series = Object.entries(INTEGRATORS).map(([id, m]) => ({ x: h.t, y: h[id], css: m.css, width: id === 'firstOrder' ? 2.4 : 1.6, label: m.name }));
+  drawPlot($('drift-plot'), series, {
+    title: 'attitude error (rad, log scale) against the exact coning attitude',
+    xLabel: 't  s', logY: true, xRange: [0, Math.max(10, Math.ceil(time.run.time / 10) * 10)],
+  });
+}
+
+function bindTime() {
+  $('btn-time-random').addEventListener('click', () => {
+    time.seed += 1;
+    const { times, keys } = randomKeys(5, time.seed);
+    setTimeKeys(times, keys);
+  });
+  $('btn-time-from-interp').addEventListener('click', () => {
+    // the Interpolation tab's keys, at uneven times 0, 1.3, 2.0, 3.6, … (repeating gaps)
+    const gaps = [1.3, 0.7, 1.6, 0.9];
+    const times = state.keys.map((_, i) => gaps.slice(0, i).reduce((a, b) => a + b, 0) + (i > 4 ? (i - 4) * 1.1 : 0));
+    setTimeKeys(times.map((t) => Math.round(t * 1000) / 1000), state.keys.map((k) => k.rot));
+  });
+  for (const id of ['gyro-beta', 'gyro-cone', 'gyro-spin', 'gyro-hz']) {
+    $(id).addEventListener(id === 'gyro-hz' ? 'change' : 'input', () => { resetGyro(); drawDrift(); });
+  }
+  $('gyro-speed').addEventListener('input', () => { $('gyro-speed-out').textContent = `${$('gyro-speed').value}×`; });
+  $('btn-gyro-play').addEventListener('click', () => {
+    if (!time.playing && time.run.time >= GYRO_SECONDS - 1e-9) resetGyro();
+    time.playing = !time.playing;
+    showGyro(time.run.errors());
+  });
+  $('btn-gyro-reset').addEventListener('click', () => { resetGyro(); drawDrift(); });
+  window.addEventListener('resize', () => { drawRates(); drawDrift(); });
+}
+
 // --------------------------------------------------------------------------------- the tabs
 function setMode(mode) {
   state.mode = mode;
   for (const b of document.querySelectorAll('#tabs button')) b.setAttribute('aria-selected', String(b.dataset.mode === mode));
   for (const p of document.querySelectorAll('.mode-panel')) p.hidden = p.dataset.mode !== mode;
-  $('readouts').hidden = mode === 'sphere';
+  $('readouts').hidden = mode === 'sphere' || mode === 'time';
+  // the Time tab draws 2D plots in place of the 3D view (they need no WebGL)
+  $('time-plots').hidden = mode !== 'time';
+  $('view').hidden = mode === 'time' || !view.webgl;
+  $('labels').hidden = mode === 'time' || !view.webgl;
+  $('no-webgl').hidden = mode === 'time' || view.webgl;
   $('gimbal-indicator').hidden = mode !== 'euler';
   if (mode !== 'euler') stopLockDemo();
   view.setMode(mode);
   const legend = $('legend');
   legend.innerHTML = '';
-  if (!view.webgl) legend.hidden = true;
+  legend.hidden = !view.webgl || mode === 'time';
   if (mode === 'interp') {
     for (const m of Object.values(METHODS)) legend.insertAdjacentHTML('beforeend', `<span><span class="sw" style="background:${m.css}"></span>${m.name}</span>`);
   } else if (mode === 'euler') {
@@ -560,6 +750,7 @@ function setMode(mode) {
   if (mode === 'interp') updateInterp(false);
   if (mode === 'sphere') updateSpherical();
   if (mode === 'frames') updateFrames();
+  if (mode === 'time') { drawRates(); drawDrift(); }
 }
 
 // ------------------------------------------------------------------------------------ wiring
@@ -616,8 +807,9 @@ function frame(now) {
     if (state.t > n) state.t = 0;
     updateInterp(false);
   }
+  if (state.mode === 'time' && time.playing) advanceGyro(Math.min((now - lastFrame) / 1000, 0.1) * Number($('gyro-speed').value));
   lastFrame = now;
-  view.render();
+  if (state.mode !== 'time') view.render();
   requestAnimationFrame(frame);
 }
 
@@ -630,7 +822,10 @@ syncAngleInputs();
 resetKeys();
 bind();
 bindSpherical();
+bindTime();
 updateInterp(true);
+{ const first = randomKeys(5, time.seed); setTimeKeys(first.times, first.keys); }
+resetGyro();
 setMode('euler');
 $('status').textContent = `rot-wasm ${about.version}${about.simd ? ' (SIMD)' : ''} ready${view.webgl ? '' : ' (no WebGL: no 3D view)'}`;
 $('status').className = 'ready';
