@@ -84,7 +84,7 @@ export function interpolants(times, keys) {
  * keys; and at every inner key the jump of ω (`|ω(t⁺) − ω(t⁻)|`, rad/s) and of the slope of |ω|
  * (a kink, rad/s²), each measured the same way for every curve: one-sided differences of the
  * package's rotations with `d = 1e-4·h` (h the shorter neighbouring segment) for ω, and the
- * slope from |ω| at the key and `100 d` away on each side.
+ * one-sided three-point slope of |ω| from its values at the key and `100 d`, `200 d` away.
  */
 export function rateCurves(times, keys, per = 80) {
   const curves = interpolants(times, keys);
@@ -114,9 +114,11 @@ export function rateCurves(times, keys, per = 80) {
       const right = rateByDifferences(c.at, times[k], d, +1);
       const left = rateByDifferences(c.at, times[k], d, -1);
       jumps.push(norm(sub(right, left)));
+      // the slope of |ω| on each side: the one-sided three-point formula on |ω| at 0, e, 2e
       const e = 100 * d;
-      const slopeRight = (norm(rateByDifferences(c.at, times[k] + e, d, 0)) - norm(right)) / e;
-      const slopeLeft = (norm(left) - norm(rateByDifferences(c.at, times[k] - e, d, 0))) / e;
+      const mag = (dt) => norm(rateByDifferences(c.at, times[k] + dt, d, 0));
+      const slopeRight = (-3 * norm(right) + 4 * mag(e) - mag(2 * e)) / (2 * e);
+      const slopeLeft = (3 * norm(left) - 4 * mag(-e) + mag(-2 * e)) / (2 * e);
       kinks.push(Math.abs(slopeRight - slopeLeft));
     }
     result[id] = { t, w, jumps, kinks };

@@ -13,6 +13,7 @@ import { Rotation, sphericalFromCartesian, sphericalToCartesian } from 'rot-wasm
 import { startServer } from '../serve.mjs';
 import { vec } from '../src/format.js';
 import { PRESETS, reexpressAttitude } from '../src/frames.js';
+import { coningMotion, gyroRun, rateByDifferences } from '../src/time.js';
 
 const HERE = dirname(fileURLToPath(import.meta.url));
 const ARTIFACTS = join(HERE, '..', 'test-artifacts');
@@ -279,6 +280,145 @@ test('frames tab: one attitude in two frames, as the package computes it, with t
   // two aircraft and their axes on the grid: fewer lit pixels than the Euler tab's rings
   assert.ok(s.lit / s.samples > 0.02 && s.colours > 50, `the frames view is drawn: ${JSON.stringify(s)}`);
   await page.screenshot({ path: join(ARTIFACTS, 'frames.png') });
+  await page.click('#tabs button[data-mode="euler"]');
+});
+
+/** Non-background pixels and distinct colours of a 2D canvas of the page. */
+async function canvas2dStats(id) {
+  return page.evaluate((id) => {
+    const c = document.getElementById(id);
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    const bg = [d[0], d[1], d[2]];
+    let lit = 0;
+    const colours = new Set();
+    for (let i = 0; i < d.length; i += 4 * 5) {
+      if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 24) lit++;
+      colours.add((d[i] >> 3) << 10 | (d[i + 1] >> 3) << 5 | (d[i + 2] >> 3));
+    }
+    return { lit, samples: d.length / (4 * 5), colours: colours.size, width: c.width, height: c.height, visible: c.offsetParent !== null };
+  }, id);
+}
+
+const rateData = async () => JSON.parse(await page.$eval('#rate-plot', (el) => el.dataset.exact));
+const driftData = async () => JSON.parse(await page.$eval('#drift-readout', (el) => el.dataset.exact));
+
+test('time tab: both plots are drawn on 2D canvases in place of the 3D view', async () => {
+  await page.click('#tabs button[data-mode="time"]');
+  assert.equal(await page.isVisible('#time-plots'), true);
+  assert.equal(await page.isVisible('#view'), false, 'the 3D view makes room for the plots');
+  for (const id of ['rate-plot', 'drift-plot']) {
+    const s = await canvas2dStats(id);
+    assert.ok(s.visible && s.width > 300 && s.height > 150, `${id}: ${JSON.stringify(s)}`);
+    // axes, grid, labels and the curves: a few per cent of the pixels, in several colours
+    assert.ok(s.lit / s.samples > 0.02 && s.colours > 8, `${id} is drawn: ${JSON.stringify(s)}`);
+  }
+  await page.screenshot({ path: join(ARTIFACTS, 'time.png') });
+});
+
+test('time tab: piecewise slerp\'s plotted |ω| is the package\'s log(qᵢ⁻¹qᵢ₊₁)/hᵢ, jumping at every key', async () => {
+  await page.click('#tabs button[data-mode="time"]');
+  await page.click('#btn-time-random');
+  const { times, keys, curves } = await rateData();
+  const rots = keys.map((q) => Rotation.fromQuat(q));
+  const n = times.length;
+  assert.equal(n, 5);
+  const rates = [];
+  for (let i = 0; i + 1 < n; i++) {
+    const v = rots[i].inv().mul(rots[i + 1]).asRotvec();
+    rates.push(v.map((c) => c / (times[i + 1] - times[i])));
+  }
+  const { t, w } = curves.slerp;
+  // every plotted sample of segment i (its ends are one-sided limits) is |rᵢ|/hᵢ
+  const per = t.length / (n - 1) - 1;
+  for (let i = 0; i + 1 < n; i++) {
+    const want = Math.hypot(...rates[i]);
+    for (let j = 0; j <= per; j++) {
+      const got = w[i * (per + 1) + j];
+      assert.ok(Math.abs(got - want) < 1e-9 * want, `segment ${i}, sample ${j}: ${got} vs ${want}`);
+    }
+  }
+  // ω jumps at each inner key by exactly the difference of the neighbouring segments' rates
+  for (let k = 1; k + 1 < n; k++) {
+    const want = Math.hypot(...rates[k].map((c, j) => c - rates[k - 1][j]));
+    assert.ok(Math.abs(curves.slerp.jumps[k - 1] - want) < 1e-8 * want, `key ${k}: jump ${curves.slerp.jumps[k - 1]} vs ${want}`);
+    assert.ok(want > 0.1, `random keys make a visible jump at key ${k}: ${want}`);
+  }
+});
+
+test('time tab: the C² spline\'s |ω| is continuous at the keys with no kink, squad\'s kinks and slerp\'s jumps', async () => {
+  await page.click('#tabs button[data-mode="time"]');
+  for (let round = 0; round < 3; round++) {
+    await page.click('#btn-time-random');
+    const { c2, curves } = await rateData();
+    assert.equal(c2, true, 'the package has the C² RotationSpline');
+    const slerpJump = Math.max(...curves.slerp.jumps);
+    const squadKink = Math.max(...curves.squad.kinks);
+    // measured the same way for each curve (one-sided differences, second order): the estimator's
+    // own error is ~1e-7 rad/s for ω and ~1e-3 rad/s² for the slope of |ω|
+    assert.ok(slerpJump > 0.1, `slerp jumps: ${slerpJump}`);
+    for (const j of [...curves.squad.jumps, ...curves.c2.jumps]) assert.ok(j < 1e-5, `squad and C² keep ω continuous: ${j}`);
+    assert.ok(squadKink > 0.1, `squad's |ω| has visible kinks: ${curves.squad.kinks}`);
+    for (const k of curves.c2.kinks) assert.ok(k < 1e-2, `the C² spline's |ω| has no kink: ${curves.c2.kinks}`);
+    // and its plotted |ω| at the keys: left and right limits agree
+    const n = curves.c2.t.length;
+    for (let i = 1; i + 1 < n; i++) {
+      if (curves.c2.t[i] === curves.c2.t[i + 1]) {
+        assert.ok(Math.abs(curves.c2.w[i] - curves.c2.w[i + 1]) < 1e-5, `C² |ω| at t = ${curves.c2.t[i]}`);
+      }
+    }
+  }
+});
+
+test('the coning motion\'s closed-form rate and delta angles are those of its closed-form attitude', () => {
+  const motion = coningMotion({ beta: 0.35, cone: 2 * Math.PI * 0.7, spin: 2 * Math.PI * 1.9 });
+  for (const t of [0, 0.123, 1.7, 9.99]) {
+    const fd = rateByDifferences((s) => motion.attitude(s), t, 1e-4);
+    const rate = motion.rate(t);
+    fd.forEach((c, i) => assert.ok(Math.abs(c - rate[i]) < 1e-6, `ω(${t}): ${fd} vs ${rate}`));
+    // ∫ω over a step by Simpson's rule on 64 panels
+    const [t0, t1] = [t, t + 0.02];
+    const m = 64;
+    const simpson = [0, 1, 2].map((i) => {
+      let sum = 0;
+      for (let j = 0; j <= m; j++) sum += (j === 0 || j === m ? 1 : j % 2 ? 4 : 2) * motion.rate(t0 + ((t1 - t0) * j) / m)[i];
+      return (sum * (t1 - t0)) / (3 * m);
+    });
+    const delta = motion.delta(t0, t1);
+    delta.forEach((c, i) => assert.ok(Math.abs(c - simpson[i]) < 1e-13, `Δθ on [${t0}, ${t1}]: ${delta} vs ${simpson}`));
+  }
+});
+
+test('time tab: live, the first-order update\'s error grows far above the exact step\'s', async () => {
+  await page.click('#tabs button[data-mode="time"]');
+  await setSlider('gyro-speed', 20);
+  await page.click('#btn-gyro-reset');
+  const at = async (seconds) => {
+    await page.waitForFunction((s) => JSON.parse(document.getElementById('drift-readout').dataset.exact).time >= s, seconds, { timeout: 20000 });
+    return driftData();
+  };
+  const a = await at(5);
+  await at(20);
+  await page.click('#btn-gyro-play'); // pause: read-outs and numbers from one moment
+  assert.equal((await page.textContent('#btn-gyro-play')).trim(), 'Play');
+  const b = await driftData();
+  const e = (x) => x.errors;
+  // drift: the first-order error keeps growing (about linearly: ~0.016 rad/s here)
+  assert.ok(e(b).firstOrder > 2.5 * e(a).firstOrder, `first order at ${a.time} s: ${e(a).firstOrder}, at ${b.time} s: ${e(b).firstOrder}`);
+  assert.ok(e(b).firstOrder > 0.1, `first order after ${b.time} s: ${e(b).firstOrder}`);
+  // the exact step (same samples, zero-order hold) stays an order of magnitude below, and so do the
+  // second-order and coning-corrected steps; coning correction is the best of them
+  assert.ok(e(b).firstOrder > 10 * b.worst.exact, `first order ${e(b).firstOrder} vs the exact step's worst ${b.worst.exact}`);
+  assert.ok(b.worst.secondOrder < b.worst.exact && b.worst.coning < b.worst.secondOrder / 10, JSON.stringify(b.worst));
+  // the numbers shown are those of the same integration run in Node, step for step (to rounding:
+  // Node's and Chromium's Math.sin may differ in the last bit, which 2000 steps carry on)
+  const run = gyroRun(coningMotion(b), b.hz);
+  for (let k = 0; k < b.steps; k++) run.step();
+  for (const [id, want] of Object.entries(run.errors())) {
+    assert.ok(Math.abs(b.errors[id] - want) < 1e-9 * want, `${id} after ${b.steps} steps: page ${b.errors[id]}, Node ${want}`);
+  }
+  assert.equal((await page.textContent('#drift-readout tr[data-method="firstOrder"] .now')).trim(), b.errors.firstOrder.toExponential(2));
+  await page.screenshot({ path: join(ARTIFACTS, 'time-drift.png') });
+  await page.click('#btn-gyro-play');
   await page.click('#tabs button[data-mode="euler"]');
 });
 

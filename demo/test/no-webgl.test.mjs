@@ -153,6 +153,28 @@ test('without WebGL the frames tab shows both frames\' numbers', async () => {
   await page.click('#tabs button[data-mode="euler"]');
 });
 
+test('without WebGL the Time tab draws its 2D plots and runs the gyro integration', async () => {
+  await page.click('#tabs button[data-mode="time"]');
+  assert.equal(await page.isVisible('#time-plots'), true);
+  assert.equal(await page.isVisible('#no-webgl'), false, 'the Time tab needs no WebGL: no note over its plots');
+  const drawn = (id) => page.evaluate((id) => {
+    const c = document.getElementById(id);
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let lit = 0;
+    for (let i = 0; i < d.length; i += 20) if (Math.abs(d[i] - d[0]) + Math.abs(d[i + 1] - d[1]) + Math.abs(d[i + 2] - d[2]) > 24) lit++;
+    return lit / (d.length / 20);
+  }, id);
+  for (const id of ['rate-plot', 'drift-plot']) assert.ok(await drawn(id) > 0.02, `${id} is drawn`);
+  const time = async () => JSON.parse(await page.$eval('#drift-readout', (el) => el.dataset.exact)).time;
+  const t0 = await time();
+  await page.waitForFunction((t0) => JSON.parse(document.getElementById('drift-readout').dataset.exact).time > t0 + 1, t0, { timeout: 10000 });
+  const { errors } = JSON.parse(await page.$eval('#drift-readout', (el) => el.dataset.exact));
+  assert.ok(errors.firstOrder > errors.coning, JSON.stringify(errors));
+  await page.screenshot({ path: join(ARTIFACTS, 'no-webgl-time.png') });
+  await page.click('#tabs button[data-mode="euler"]');
+  assert.equal(await page.isVisible('#no-webgl'), true, 'the note is back on the 3D tabs');
+});
+
 test('without WebGL: no console errors, page errors or failed requests', () => {
   assert.deepEqual(problems, []);
 });
