@@ -3,7 +3,7 @@ import { Rotation, SquadSpline, spherical, about } from './rot.js';
 import { createScene } from './scene.js';
 import { num, vec, deg } from './format.js';
 import { FRAMES, PRESETS, frameAxes, axisLetters, reexpressAttitude } from './frames.js';
-import { CURVES, INTEGRATORS, hasC2, randomKeys, rateCurves, coningMotion, gyroRun } from './time.js';
+import { CURVES, INTEGRATORS, randomKeys, rateCurves, coningMotion, gyroRun } from './time.js';
 import { drawPlot } from './plot.js';
 
 const $ = (id) => document.getElementById(id);
@@ -592,7 +592,7 @@ function updateRates() {
   }
   const table = $('rate-readout');
   for (const row of table.querySelectorAll('tr.method')) row.remove();
-  const exact = { times: time.times, keys: time.keys.map((k) => Array.from(k.asQuat())), c2: hasC2, curves: time.curves };
+  const exact = { times: time.times, keys: time.keys.map((k) => Array.from(k.asQuat())), curves: time.curves };
   $('rate-plot').dataset.exact = JSON.stringify(exact);
   if (!time.curves) { drawRates(); return; }
   for (const [id, m] of Object.entries(CURVES)) {
@@ -601,18 +601,18 @@ function updateRates() {
     tr.className = 'method';
     tr.dataset.method = id;
     const max = (a) => (a.length ? Math.max(...a) : 0);
-    tr.innerHTML = `<th><span class="sw" style="background:${m.css}"></span>${m.name}</th>`
-      + (c ? `<td>${max(c.jumps).toExponential(2)}</td><td>${max(c.kinks).toExponential(2)}</td>` : '<td colspan="2">not in this package</td>');
+    tr.innerHTML = `<th title="${m.desc}"><span class="sw" style="background:${m.css}"></span>${m.name}</th>`
+      + `<td>${max(c.jumps).toExponential(2)}</td><td>${max(c.kinks).toExponential(2)}</td>`;
     table.appendChild(tr);
   }
-  $('rate-note').textContent = `Jumps and kinks are measured the same way for every curve, from one-sided differences of the package's rotations on each side of the ${time.times.length - 2} inner keys.${hasC2 ? '' : ' This build of rot-wasm has no C² spline: its curve is missing.'}`;
+  $('rate-note').textContent = `Jumps and kinks are measured the same way for every curve, from one-sided differences of the package's rotations on each side of the ${time.times.length - 2} inner keys; the C² curve between keys is the package's angularRate.`;
   drawRates();
 }
 
 function drawRates() {
   if (state.mode !== 'time') return;
   const c = time.curves;
-  const series = c ? Object.entries(CURVES).filter(([id]) => c[id]).map(([id, m]) => ({ x: c[id].t, y: c[id].w, css: m.css, width: 2, label: m.name })) : [];
+  const series = c ? Object.entries(CURVES).map(([id, m]) => ({ x: c[id].t, y: c[id].w, css: m.css, width: 2, label: m.name })) : [];
   drawPlot($('rate-plot'), series, { title: '|ω(t)|  rad/s, body rate of each interpolant (dashed: key times)', xLabel: 't  s', markers: time.times });
 }
 
@@ -627,8 +627,8 @@ function gyroParams() {
 
 function resetGyro() {
   const p = gyroParams();
-  time.run = gyroRun(coningMotion(p), p.hz);
   time.every = Math.max(1, Math.round(p.hz / 100));
+  time.run = gyroRun(coningMotion(p), p.hz, time.every);
   time.history = { t: [] };
   time.worst = {};
   for (const id of Object.keys(INTEGRATORS)) { time.history[id] = []; time.worst[id] = 0; }
@@ -637,17 +637,19 @@ function resetGyro() {
   $('gyro-cone-out').textContent = `${$('gyro-cone').value} Hz`;
   $('gyro-spin-out').textContent = `${$('gyro-spin').value} rev/s`;
   $('gyro-speed-out').textContent = `${$('gyro-speed').value}×`;
-  recordGyro();
+  record([{ time: 0, errors: time.run.errors() }]);
+  showGyro(time.run.errors());
 }
 
-function recordGyro() {
-  const e = time.run.errors();
-  time.history.t.push(time.run.time);
-  for (const id of Object.keys(INTEGRATORS)) {
-    time.history[id].push(e[id]);
-    time.worst[id] = Math.max(time.worst[id], e[id]);
+/** Adds samples `[{ time, errors }]` to the plot's history and the worst errors. */
+function record(samples) {
+  for (const { time: t, errors } of samples) {
+    time.history.t.push(t);
+    for (const id of Object.keys(INTEGRATORS)) {
+      time.history[id].push(errors[id]);
+      time.worst[id] = Math.max(time.worst[id], errors[id]);
+    }
   }
-  showGyro(e);
 }
 
 function showGyro(e) {
@@ -675,13 +677,14 @@ function showGyro(e) {
 function advanceGyro(seconds) {
   const run = time.run;
   time.debt += seconds;
-  let n = Math.min(Math.floor(time.debt / run.dt), 4000);
-  time.debt -= n * run.dt;
-  while (n-- > 0 && run.time < GYRO_SECONDS - 1e-9) {
-    run.step();
-    if (run.steps % time.every === 0) recordGyro();
+  const left = Math.round(GYRO_SECONDS / run.dt) - run.steps;
+  const m = Math.min(Math.floor(time.debt / run.dt), 4000, left);
+  if (m > 0) {
+    time.debt -= m * run.dt;
+    record(run.advance(m));
   }
-  if (run.time >= GYRO_SECONDS - 1e-9) { time.playing = false; time.debt = 0; showGyro(run.errors()); }
+  if (m === left) { time.playing = false; time.debt = 0; }
+  showGyro(run.errors());
   drawDrift();
 }
 

@@ -3,15 +3,9 @@
 // draws is computed by the package; the rest of the page passes numbers around and draws them.
 import * as rot from 'rot-wasm';
 
-export const { Rotation } = rot;
-
-/**
- * The squad spline (C1) and the C2 spline (scipy's `RotationSpline`: continuous angular rate and
- * acceleration). Packages that predate the C2 spline export the squad spline under the name
- * `RotationSpline`; there `C2Spline` is null and the page says that the curve is missing.
- */
-export const SquadSpline = rot.SquadSpline ?? rot.RotationSpline;
-export const C2Spline = rot.SquadSpline ? rot.RotationSpline : null;
+// SquadSpline: squad through the keys (C1), and piecewise slerp; RotationSpline: the C2 spline
+// (scipy's); integrateRates / integrateDeltaAngles: gyro recordings on typed arrays.
+export const { Rotation, SquadSpline, RotationSpline, integrateRates, integrateDeltaAngles } = rot;
 
 /** Package version and whether its SIMD build is running. */
 export const about = { version: rot.version(), simd: rot.simd() };

@@ -1,15 +1,13 @@
 // The Time tab's numbers: the angular rate along three interpolants of the same keys, and gyro
-// integration of a coning motion. Every rotation comes from the rot-wasm package (exp, log,
-// products, slerp, the splines); this file only evaluates the closed-form motion, differences
-// rotation vectors and keeps the first-order update that the tab shows as what not to do.
-// Shared with the test (Node imports it), which recomputes the page's numbers with it.
-import { Rotation, SquadSpline, C2Spline } from './rot.js';
+// integration of a coning motion. Every rotation comes from the rot-wasm package (log, products,
+// the splines, the gyro integrators, the quaternion derivative); this file only evaluates the
+// closed-form motion, differences rotation vectors and makes the first-order update that the
+// tab shows as what not to do. Shared with the test (Node imports it).
+import { Rotation, SquadSpline, RotationSpline, integrateRates, integrateDeltaAngles } from './rot.js';
 
 // ------------------------------------------------------------------------------ small vectors
-const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 const scale = (a, k) => [a[0] * k, a[1] * k, a[2] * k];
-const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 const norm = (a) => Math.hypot(a[0], a[1], a[2]);
 
 /** A seeded generator of uniform numbers in [0, 1) (mulberry32), so that "random" keys repeat. */
@@ -44,9 +42,6 @@ export const CURVES = {
   c2: { name: 'C² RotationSpline', css: '#7ee081', desc: 'scipy\'s RotationSpline: ω and α continuous' },
 };
 
-/** Whether the package has the C² spline (older packages have only squad and slerp). */
-export const hasC2 = C2Spline !== null;
-
 /**
  * The body angular velocity of a curve `at(t) → Rotation` from rotation vectors near `t`:
  * `v(s) = log(q(t)⁻¹ q(t + s))` is smooth in `s` with `v(0) = 0` and `v'(0) = ω_body(t)`, so
@@ -63,20 +58,16 @@ export function rateByDifferences(at, t, d, side = 0) {
 
 /**
  * The three interpolants of `keys` at `times`: `{ slerp, squad, c2 }`, each with `at(t)` and,
- * where the package gives it, `rate(t)` (the exact body rate). `c2` is null without the C² spline.
+ * where the package gives it, `rate(t)` (the C² spline's exact body rate, `angularRate`).
  */
 export function interpolants(times, keys) {
   const squad = new SquadSpline(times, keys);
-  const out = {
+  const c2 = new RotationSpline(times, keys);
+  return {
     slerp: { at: (t) => squad.slerpAt(t), rate: null },
     squad: { at: (t) => squad.at(t), rate: null },
-    c2: null,
+    c2: { at: (t) => c2.at(t), rate: (t) => c2.angularRate(t) },
   };
-  if (C2Spline) {
-    const c2 = new C2Spline(times, keys);
-    out.c2 = { at: (t) => c2.at(t), rate: (t) => Array.from(c2.angularRate(t)) };
-  }
-  return out;
 }
 
 /**
@@ -84,14 +75,13 @@ export function interpolants(times, keys) {
  * keys; and at every inner key the jump of ω (`|ω(t⁺) − ω(t⁻)|`, rad/s) and of the slope of |ω|
  * (a kink, rad/s²), each measured the same way for every curve: one-sided differences of the
  * package's rotations with `d = 1e-4·h` (h the shorter neighbouring segment) for ω, and the
- * one-sided three-point slope of |ω| from its values at the key and `100 d`, `200 d` away.
+ * one-sided four-point slope of |ω| from its values at the key and 1, 2, 3 × `30 d` away.
  */
 export function rateCurves(times, keys, per = 80) {
   const curves = interpolants(times, keys);
   const n = times.length;
   const result = {};
   for (const [id, c] of Object.entries(curves)) {
-    if (!c) { result[id] = null; continue; }
     const t = [];
     const w = [];
     for (let i = 0; i + 1 < n; i++) {
@@ -114,11 +104,12 @@ export function rateCurves(times, keys, per = 80) {
       const right = rateByDifferences(c.at, times[k], d, +1);
       const left = rateByDifferences(c.at, times[k], d, -1);
       jumps.push(norm(sub(right, left)));
-      // the slope of |ω| on each side: the one-sided three-point formula on |ω| at 0, e, 2e
-      const e = 100 * d;
+      // the slope of |ω| on each side: the one-sided four-point formula (third order) on |ω| at
+      // 0, e, 2e, 3e
+      const e = 30 * d;
       const mag = (dt) => norm(rateByDifferences(c.at, times[k] + dt, d, 0));
-      const slopeRight = (-3 * norm(right) + 4 * mag(e) - mag(2 * e)) / (2 * e);
-      const slopeLeft = (3 * norm(left) - 4 * mag(-e) + mag(-2 * e)) / (2 * e);
+      const slopeRight = (-11 * norm(right) + 18 * mag(e) - 9 * mag(2 * e) + 2 * mag(3 * e)) / (6 * e);
+      const slopeLeft = (11 * norm(left) - 18 * mag(-e) + 9 * mag(-2 * e) - 2 * mag(-3 * e)) / (6 * e);
       kinks.push(Math.abs(slopeRight - slopeLeft));
     }
     result[id] = { t, w, jumps, kinks };
@@ -168,76 +159,82 @@ export function coningMotion({ beta, cone, spin }) {
 /** The integrators of the drift plot, in drawing order. */
 export const INTEGRATORS = {
   firstOrder: { name: 'q += q̇·dt; normalise', css: '#ff6b6b', desc: 'first order, rate samples: what not to do' },
-  exact: { name: 'exact step (zero-order hold)', css: '#5ad1ff', desc: 'q ← q·exp(ω₀ dt), rate samples' },
-  secondOrder: { name: 'second order', css: '#ffc34d', desc: 'φ = ½(ω₀+ω₁)dt + dt²/12 ω₀×ω₁, rate samples' },
-  deltaAngles: { name: 'delta angles', css: '#c08bff', desc: 'φ = Δθₖ, uncorrected' },
-  coning: { name: 'coning-corrected', css: '#7ee081', desc: 'φ = Δθₖ + (1/12) Δθₖ₋₁×Δθₖ' },
+  exact: { name: 'exact step (zero-order hold)', css: '#5ad1ff', desc: "integrateRates, method 'zeroOrderHold': q ← q·exp(ω₀ dt)" },
+  secondOrder: { name: 'second order', css: '#ffc34d', desc: "integrateRates, method 'secondOrder': φ = ½(ω₀+ω₁)dt + dt²/12 ω₀×ω₁" },
+  deltaAngles: { name: 'delta angles', css: '#c08bff', desc: "integrateDeltaAngles, method 'uncorrected': φ = Δθₖ" },
+  coning: { name: 'coning-corrected', css: '#7ee081', desc: "integrateDeltaAngles, method 'coning': φ = Δθₖ + (1/12) Δθₖ₋₁×Δθₖ" },
 };
 
-/** The Hamilton product of two quaternions [x, y, z, w]. */
-function qmul(a, b) {
-  return [
-    a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
-    a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
-    a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
-    a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2],
-  ];
-}
+/** Quaternion `k` of a flat array of quaternions [x, y, z, w] as a Rotation. */
+const quatAt = (a, k) => Rotation.fromQuat(a.subarray(4 * k, 4 * k + 4));
 
 /**
  * Every integrator of {@link INTEGRATORS} fed the same samples of `motion` at `hz`, from the exact
- * attitude at t = 0. `step()` advances all of them by one sample interval; `errors()` is the angle
- * (rad) between each integrated attitude and the exact one at the current time.
+ * attitude at t = 0, as a stream: `advance(m)` integrates the next `m` sample intervals (one chunk
+ * of the recording, as an IMU's FIFO delivers it) and returns the errors at every `every`-th
+ * sample of the chunk as `[{ steps, time, errors }]`; `errors()` is the angle (rad) between each
+ * integrated attitude and the exact one now.
  *
- * The exact step is the package's exponential map: `q ← q · Rotation.fromRotvec(φ)`, with `φ`
- * from each method; the first-order update works on the raw quaternion, `q += ½ q ω₀ dt`, then
- * normalises it.
+ * The rate methods and the delta-angle methods are the package's `integrateRates` and
+ * `integrateDeltaAngles` on each chunk, continued from the previous chunk's last attitude: a
+ * rate chunk starts at the last sample (a step needs both ends), and a coning-corrected chunk
+ * one increment early, from the attitude that increment carries to the last one (the correction
+ * needs the previous increment). The first-order update is the page's own, one sample at a
+ * time: `q += Rotation.derivative(ω₀)·dt` (`q̇ = ½ q ω`, body rate), then normalise.
  */
-export function gyroRun(motion, hz) {
+export function gyroRun(motion, hz, every = 1) {
   const dt = 1 / hz;
-  const q0 = motion.attitude(0);
-  const state = {
-    k: 0,
-    naive: Array.from(q0.asQuat()),
-    exact: q0,
-    secondOrder: q0,
-    deltaAngles: q0,
-    coning: q0,
-    previousDelta: null,
+  const start = motion.attitude(0);
+  let k = 0;
+  const now = { firstOrder: start, exact: start, secondOrder: start, deltaAngles: start, coning: start };
+  let previousDelta = null;
+  const errorsOf = (att, steps) => {
+    const want = motion.attitude(steps * dt);
+    return Object.fromEntries(Object.keys(INTEGRATORS).map((id) => [id, att[id].angleTo(want)]));
   };
-  const expStep = (r, phi) => r.mul(Rotation.fromRotvec(phi));
   return {
     dt,
-    get steps() { return state.k; },
-    get time() { return state.k * dt; },
-    step() {
-      const t0 = state.k * dt;
-      const t1 = (state.k + 1) * dt;
-      const w0 = motion.rate(t0);
-      const w1 = motion.rate(t1);
-      // first order: q̇ = ½ q ω (body rate), one Euler step, normalise
-      const qdot = qmul(state.naive, [w0[0], w0[1], w0[2], 0]);
-      const q = state.naive.map((c, i) => c + 0.5 * qdot[i] * dt);
-      const n = Math.hypot(...q);
-      state.naive = q.map((c) => c / n);
-      state.exact = expStep(state.exact, scale(w0, dt));
-      state.secondOrder = expStep(state.secondOrder, add(scale(add(w0, w1), dt / 2), scale(cross(w0, w1), (dt * dt) / 12)));
-      const delta = motion.delta(t0, t1);
-      state.deltaAngles = expStep(state.deltaAngles, delta);
-      const corrected = state.previousDelta ? add(delta, scale(cross(state.previousDelta, delta), 1 / 12)) : delta;
-      state.coning = expStep(state.coning, corrected);
-      state.previousDelta = delta;
-      state.k += 1;
+    get steps() { return k; },
+    get time() { return k * dt; },
+    advance(m) {
+      const recorded = [];
+      if (!(m >= 1)) return recorded;
+      // rate samples at t_k … t_{k+m}; increments over [t_j, t_{j+1}], j = k−1 (if any) … k+m−1
+      const rates = new Float64Array(3 * (m + 1));
+      for (let j = 0; j <= m; j++) rates.set(motion.rate((k + j) * dt), 3 * j);
+      const early = previousDelta ? 1 : 0;
+      const deltas = new Float64Array(3 * (m + early));
+      if (early) deltas.set(previousDelta, 0);
+      for (let j = 0; j < m; j++) deltas.set(motion.delta((k + j) * dt, (k + j + 1) * dt), 3 * (j + early));
+      const zoh = integrateRates(rates, { rate: hz, method: 'zeroOrderHold', initial: now.exact });
+      const second = integrateRates(rates, { rate: hz, method: 'secondOrder', initial: now.secondOrder });
+      const plain = integrateDeltaAngles(deltas.subarray(3 * early), { method: 'uncorrected', initial: now.deltaAngles });
+      const coningStart = early ? now.coning.mul(Rotation.fromRotvec(previousDelta.map((c) => -c))) : now.coning;
+      const coning = integrateDeltaAngles(deltas, { method: 'coning', initial: coningStart });
+      let naive = Array.from(now.firstOrder.asQuat());
+      for (let j = 1; j <= m; j++) {
+        const qdot = Rotation.fromQuat(naive).derivative(rates.subarray(3 * (j - 1), 3 * j), { frame: 'body' });
+        const q = naive.map((c, i) => c + qdot[i] * dt);
+        const n = Math.hypot(...q);
+        naive = q.map((c) => c / n);
+        if ((k + j) % every === 0 || j === m) {
+          const att = {
+            firstOrder: Rotation.fromQuat(naive),
+            exact: quatAt(zoh, j),
+            secondOrder: quatAt(second, j),
+            deltaAngles: quatAt(plain, j - 1),
+            coning: quatAt(coning, j - 1 + early),
+          };
+          if (j === m) Object.assign(now, att);
+          if ((k + j) % every === 0) recorded.push({ steps: k + j, time: (k + j) * dt, errors: errorsOf(att, k + j) });
+        }
+      }
+      previousDelta = Array.from(deltas.subarray(deltas.length - 3));
+      k += m;
+      return recorded;
     },
     errors() {
-      const want = motion.attitude(state.k * dt);
-      return {
-        firstOrder: Rotation.fromQuat(state.naive).angleTo(want),
-        exact: state.exact.angleTo(want),
-        secondOrder: state.secondOrder.angleTo(want),
-        deltaAngles: state.deltaAngles.angleTo(want),
-        coning: state.coning.angleTo(want),
-      };
+      return errorsOf(now, k);
     },
   };
 }

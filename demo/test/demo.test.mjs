@@ -349,16 +349,15 @@ test('time tab: the C² spline\'s |ω| is continuous at the keys with no kink, s
   await page.click('#tabs button[data-mode="time"]');
   for (let round = 0; round < 3; round++) {
     await page.click('#btn-time-random');
-    const { c2, curves } = await rateData();
-    assert.equal(c2, true, 'the package has the C² RotationSpline');
+    const { curves } = await rateData();
     const slerpJump = Math.max(...curves.slerp.jumps);
     const squadKink = Math.max(...curves.squad.kinks);
-    // measured the same way for each curve (one-sided differences, second order): the estimator's
-    // own error is ~1e-7 rad/s for ω and ~1e-3 rad/s² for the slope of |ω|
+    // measured the same way for each curve (one-sided differences): the estimator's own error is
+    // ~1e-7 rad/s for ω and up to ~2e-4 rad/s² for the slope of |ω| (on these keys)
     assert.ok(slerpJump > 0.1, `slerp jumps: ${slerpJump}`);
     for (const j of [...curves.squad.jumps, ...curves.c2.jumps]) assert.ok(j < 1e-5, `squad and C² keep ω continuous: ${j}`);
     assert.ok(squadKink > 0.1, `squad's |ω| has visible kinks: ${curves.squad.kinks}`);
-    for (const k of curves.c2.kinks) assert.ok(k < 1e-2, `the C² spline's |ω| has no kink: ${curves.c2.kinks}`);
+    for (const k of curves.c2.kinks) assert.ok(k < 2e-3, `the C² spline's |ω| has no kink: ${curves.c2.kinks}`);
     // and its plotted |ω| at the keys: left and right limits agree
     const n = curves.c2.t.length;
     for (let i = 1; i + 1 < n; i++) {
@@ -409,10 +408,11 @@ test('time tab: live, the first-order update\'s error grows far above the exact 
   // second-order and coning-corrected steps; coning correction is the best of them
   assert.ok(e(b).firstOrder > 10 * b.worst.exact, `first order ${e(b).firstOrder} vs the exact step's worst ${b.worst.exact}`);
   assert.ok(b.worst.secondOrder < b.worst.exact && b.worst.coning < b.worst.secondOrder / 10, JSON.stringify(b.worst));
-  // the numbers shown are those of the same integration run in Node, step for step (to rounding:
-  // Node's and Chromium's Math.sin may differ in the last bit, which 2000 steps carry on)
+  // the numbers shown are those of the same recording integrated in Node in one chunk (the page
+  // integrates it in chunks, one per animation frame), to rounding: Node's and Chromium's Math.sin
+  // may differ in the last bit, and each chunk boundary rounds once
   const run = gyroRun(coningMotion(b), b.hz);
-  for (let k = 0; k < b.steps; k++) run.step();
+  run.advance(b.steps);
   for (const [id, want] of Object.entries(run.errors())) {
     assert.ok(Math.abs(b.errors[id] - want) < 1e-9 * want, `${id} after ${b.steps} steps: page ${b.errors[id]}, Node ${want}`);
   }
