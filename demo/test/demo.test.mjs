@@ -368,6 +368,42 @@ test('time tab: the C² spline\'s |ω| is continuous at the keys with no kink, s
   }
 });
 
+test('time tab: key times are editable; times out of order are the package\'s RangeError, shown', async () => {
+  await page.click('#tabs button[data-mode="time"]');
+  const setTime = (i, v) => page.evaluate(([i, v]) => {
+    const box = document.querySelectorAll('#time-keys input')[i];
+    box.value = String(v);
+    box.dispatchEvent(new Event('change', { bubbles: true }));
+  }, [i, v]);
+  const before = await rateData();
+  await setTime(2, before.times[1]); // K3 at K2's time
+  assert.equal(await page.isVisible('#time-keys-error'), true);
+  assert.match(await page.textContent('#time-keys-error'), /^RangeError: new SquadSpline: .*strictly increasing/);
+  await setTime(2, (before.times[1] + before.times[3]) / 2);
+  assert.equal(await page.isVisible('#time-keys-error'), false);
+  const after = await rateData();
+  assert.equal(after.times[2], (before.times[1] + before.times[3]) / 2);
+  assert.equal(after.curves.slerp.t.at(-1), after.times.at(-1), 'the plot spans the new times');
+  // the slerp rate of the two segments around the moved key follows from the new times
+  const [k1, k2] = [Rotation.fromQuat(after.keys[1]), Rotation.fromQuat(after.keys[2])];
+  const per = after.curves.slerp.t.length / (after.times.length - 1);
+  const want = Math.hypot(...k1.inv().mul(k2).asRotvec()) / (after.times[2] - after.times[1]);
+  assert.ok(Math.abs(after.curves.slerp.w[per + 1] - want) < 1e-9 * want);
+});
+
+test('time tab: "Keys of the Interpolation tab" plots the Interpolation tab\'s keyframes', async () => {
+  await page.click('#tabs button[data-mode="time"]');
+  await page.click('#btn-time-from-interp');
+  const { times, keys, curves } = await rateData();
+  // the example keyframes (ZYX degrees), unless a test before added its own
+  const want = [[0, 0, 0], [100, 35, 20], [170, -25, 120], [-100, 40, -60]].map((a) => Rotation.fromEuler('ZYX', a, { degrees: true }).asQuat());
+  assert.deepEqual(keys, viaJson(want));
+  assert.equal(times.length, 4);
+  for (let i = 1; i < times.length; i++) assert.ok(times[i] > times[i - 1]);
+  assert.equal(curves.c2.jumps.length, 2);
+  await page.click('#btn-time-random');
+});
+
 test('the coning motion\'s closed-form rate and delta angles are those of its closed-form attitude', () => {
   const motion = coningMotion({ beta: 0.35, cone: 2 * Math.PI * 0.7, spin: 2 * Math.PI * 1.9 });
   for (const t of [0, 0.123, 1.7, 9.99]) {
