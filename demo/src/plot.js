@@ -116,6 +116,8 @@ export function drawPlot(canvas, series, opts = {}) {
   const ly = pad.t + 8;
   for (const s of series) {
     if (!s.label) continue;
+    g.fillStyle = 'rgba(15, 20, 25, 0.85)';
+    g.fillRect(lx - 4, ly - 3, g.measureText(s.label).width + 29, 19);
     g.fillStyle = s.css;
     g.fillRect(lx, ly + 4, 16, 3);
     g.fillStyle = TEXT;
