@@ -586,6 +586,7 @@ function updateRates() {
     err.hidden = true;
   } catch (e) {
     // the package refuses times that are not finite and strictly increasing (a RangeError)
+    if (!(e instanceof RangeError)) throw e;
     time.curves = null;
     err.hidden = false;
     err.textContent = `${e.name}: ${e.message}`;
@@ -705,10 +706,11 @@ function bindTime() {
     setTimeKeys(times, keys);
   });
   $('btn-time-from-interp').addEventListener('click', () => {
-    // the Interpolation tab's keys, at uneven times 0, 1.3, 2.0, 3.6, … (repeating gaps)
+    // the Interpolation tab's keys, at uneven times 0, 1.3, 2.0, 3.6, 4.5, … (the gaps repeat)
     const gaps = [1.3, 0.7, 1.6, 0.9];
-    const times = state.keys.map((_, i) => gaps.slice(0, i).reduce((a, b) => a + b, 0) + (i > 4 ? (i - 4) * 1.1 : 0));
-    setTimeKeys(times.map((t) => Math.round(t * 1000) / 1000), state.keys.map((k) => k.rot));
+    const times = [0];
+    for (let i = 1; i < state.keys.length; i++) times.push(Math.round((times[i - 1] + gaps[(i - 1) % gaps.length]) * 1000) / 1000);
+    setTimeKeys(times, state.keys.map((k) => k.rot));
   });
   for (const id of ['gyro-beta', 'gyro-cone', 'gyro-spin', 'gyro-hz']) {
     $(id).addEventListener(id === 'gyro-hz' ? 'change' : 'input', () => { resetGyro(); drawDrift(); });
