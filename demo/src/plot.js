@@ -36,7 +36,7 @@ export function drawPlot(canvas, series, opts = {}) {
   g.setTransform(dpr, 0, 0, dpr, 0, 0);
   g.fillStyle = '#0f1419';
   g.fillRect(0, 0, w, h);
-  const pad = { l: 62, r: 14, t: 26, b: 36 };
+  const pad = { l: 62, r: 14, t: 46, b: 36 }; // title, then the legend, above the plot
   const fy = opts.logY ? (v) => (v > 0 ? Math.log10(v) : NaN) : (v) => v;
   let [x0, x1] = opts.xRange ?? [Infinity, -Infinity];
   let [y0, y1] = opts.yRange ? opts.yRange.map(fy) : [Infinity, -Infinity];
@@ -112,12 +112,10 @@ export function drawPlot(canvas, series, opts = {}) {
   g.textAlign = 'right';
   if (opts.xLabel) g.fillText(opts.xLabel, w - pad.r, h - 15);
   g.textAlign = 'left';
-  let lx = pad.l + 10;
-  const ly = pad.t + 8;
+  let lx = pad.l;
+  const ly = 26;
   for (const s of series) {
     if (!s.label) continue;
-    g.fillStyle = 'rgba(15, 20, 25, 0.85)';
-    g.fillRect(lx - 4, ly - 3, g.measureText(s.label).width + 29, 19);
     g.fillStyle = s.css;
     g.fillRect(lx, ly + 4, 16, 3);
     g.fillStyle = TEXT;
