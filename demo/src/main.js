@@ -606,7 +606,7 @@ function updateRates() {
       + `<td>${max(c.jumps).toExponential(2)}</td><td>${max(c.kinks).toExponential(2)}</td>`;
     table.appendChild(tr);
   }
-  $('rate-note').textContent = `Jumps and kinks are measured the same way for every curve, from one-sided differences of the package's rotations on each side of the ${time.times.length - 2} inner keys; the C² curve between keys is the package's angularRate.`;
+  $('rate-note').textContent = `Jumps and kinks are measured the same way for every curve, from one-sided differences of the package's rotations on each side of the ${time.times.length - 2} inner keys. Between keys the curves are the package's RotationSpline.angularRate (C²), Rotation.angularVelocity of each segment (slerp) and central differences of SquadSpline.at (squad).`;
   drawRates();
 }
 

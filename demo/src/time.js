@@ -58,13 +58,21 @@ export function rateByDifferences(at, t, d, side = 0) {
 
 /**
  * The three interpolants of `keys` at `times`: `{ slerp, squad, c2 }`, each with `at(t)` and,
- * where the package gives it, `rate(t)` (the C² spline's exact body rate, `angularRate`).
+ * where the package gives it, `rate(t)`, the exact body rate: for piecewise slerp the constant
+ * rate of the segment, `Rotation.angularVelocity(kᵢ, kᵢ₊₁, hᵢ)`; for the C² spline its
+ * `angularRate`.
  */
 export function interpolants(times, keys) {
   const squad = new SquadSpline(times, keys);
   const c2 = new RotationSpline(times, keys);
+  const segmentRates = keys.slice(1).map((k, i) => Rotation.angularVelocity(keys[i], k, times[i + 1] - times[i], { frame: 'body' }));
+  const segment = (t) => {
+    let i = 0;
+    while (i + 2 < times.length && t >= times[i + 1]) i++;
+    return i;
+  };
   return {
-    slerp: { at: (t) => squad.slerpAt(t), rate: null },
+    slerp: { at: (t) => squad.slerpAt(t), rate: (t) => segmentRates[segment(t)] },
     squad: { at: (t) => squad.at(t), rate: null },
     c2: { at: (t) => c2.at(t), rate: (t) => c2.angularRate(t) },
   };

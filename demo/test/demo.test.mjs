@@ -328,7 +328,8 @@ test('time tab: piecewise slerp\'s plotted |ω| is the package\'s log(qᵢ⁻¹q
     rates.push(v.map((c) => c / (times[i + 1] - times[i])));
   }
   const { t, w } = curves.slerp;
-  // every plotted sample of segment i (its ends are one-sided limits) is |rᵢ|/hᵢ
+  // every plotted sample of segment i is |rᵢ|/hᵢ: inside, the package's Rotation.angularVelocity;
+  // at the ends, the one-sided differences of its slerp
   const per = t.length / (n - 1) - 1;
   for (let i = 0; i + 1 < n; i++) {
     const want = Math.hypot(...rates[i]);
