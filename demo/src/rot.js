@@ -3,7 +3,9 @@
 // draws is computed by the package; the rest of the page passes numbers around and draws them.
 import * as rot from 'rot-wasm';
 
-export const { Rotation, SquadSpline } = rot;
+// SquadSpline: squad through the keys (C1), and piecewise slerp; RotationSpline: the C2 spline
+// (scipy's); integrateRates / integrateDeltaAngles: gyro recordings on typed arrays.
+export const { Rotation, SquadSpline, RotationSpline, integrateRates, integrateDeltaAngles } = rot;
 
 /** Package version and whether its SIMD build is running. */
 export const about = { version: rot.version(), simd: rot.simd() };
