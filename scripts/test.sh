@@ -73,6 +73,10 @@ bash scripts/public-api.sh check
 
 step "publish dry run: rot-core and rot-cli packaged together, each built from its package"
 # rot-cli is verified against the packaged rot-core (cargo >= 1.90); nothing is uploaded.
+# Cargo unpacks the packaged crates from its temporary registry into CARGO_HOME and reuses a copy
+# of the same version unpacked by an earlier run, so rot-cli would build against old sources:
+# remove those copies first (crates.io's sources live under index.crates.io-*, not -*).
+rm -rf "${CARGO_HOME:-$HOME/.cargo}"/registry/src/-*/rot-core-* "${CARGO_HOME:-$HOME/.cargo}"/registry/src/-*/rot-cli-*
 cargo publish --dry-run -p rot-core -p rot-cli --allow-dirty --quiet
 
 step "wasm package (crates/rot-wasm): build, wasm-bindgen tests in Node and Chromium, JS tests, npm pack"
