@@ -32,7 +32,7 @@ pub(crate) fn quat_mul_lanes<L: Lanes>(a: [L; 4], b: [L; 4]) -> [L; 4] {
 
 /// `a × b` in scalars or SIMD lanes.
 #[inline(always)]
-fn cross3<L: Lanes>(a: [L; 3], b: [L; 3]) -> [L; 3] {
+pub(crate) fn cross3<L: Lanes>(a: [L; 3], b: [L; 3]) -> [L; 3] {
     [
         a[1].mul_add(b[2], -(a[2] * b[1])),
         a[2].mul_add(b[0], -(a[0] * b[2])),

@@ -1,11 +1,19 @@
 //! Rigid-transform kernels: a pose applied to a point, the product of two poses, and a stored
-//! 3x4 matrix applied to a point, in scalars or SIMD lanes (the batch kernels of `batch/ops.rs`).
+//! 3x4 matrix applied to a point, in scalars or SIMD lanes (the batch kernels of `batch/ops.rs`),
+//! and the per-element rotation of a point that `RigidTransform` uses.
 //!
 //! A pose in lanes is the 7 values `[x, y, z, qx, qy, qz, qw]` (translation, then the unit
 //! quaternion scalar last: ROS's `geometry_msgs/Pose` order, `RigidTransform::to_pose_xyzw`).
+//!
+//! The rotation of a point is the quaternion form `v + k (w c + u × c)` with `c = u × v` and
+//! `k = 2/|q|²` taken to first order as `2(2 − |q|²)` (exactly 2 for an exactly unit
+//! quaternion), which is `q v q* / |q|²` for `q = (u, w)`: the stored quaternion's norm error
+//! (a few ulp) stays out of the result, as it does in `rows_of_quat`. Every partial sum is
+//! bounded by `2|v|`. Derivation: `docs/derivations.md#rotating-a-point-by-the-quaternion`.
 
-use super::quat::{quat_mul_lanes, rotate_lanes};
-use crate::simd::Lanes;
+use super::quat::{cross3, dot4, quat_mul_lanes};
+use super::{Quat, Real, Vec3, Vec4};
+use crate::simd::{Elem, Lanes};
 
 /// The quaternion `[qx, qy, qz, qw]` of a pose.
 #[inline(always)]
@@ -13,11 +21,57 @@ fn quat_of<L: Copy>(pose: [L; 7]) -> [L; 4] {
     [pose[3], pose[4], pose[5], pose[6]]
 }
 
-/// `R p + t` for the pose `(t, q)`, with `R p` as [`rotate_lanes`] computes it
-/// (`p + w·u' + u × u'`, `u' = 2 u × p`, 15 multiply-adds), then 3 additions.
+/// `R v` for the quaternion `q = (u, w)` (unit to a few ulp) as `k (w c + u × c) + v`,
+/// `c = u × v`, `k = 2(2 − |q|²)` (see the module documentation): 6 products and 6
+/// multiply-adds for the two cross products, 4 for `|q|²`, 6 more for the result.
 #[inline(always)]
-pub(crate) fn transform_point_lanes<L: Lanes>(pose: [L; 7], p: [L; 3]) -> [L; 3] {
-    let r = rotate_lanes(quat_of(pose), p);
+pub(crate) fn rotate_point_lanes<L: Lanes<Elem = Real>>(q: [L; 4], v: [L; 3]) -> [L; 3] {
+    let [x, y, z, w] = q;
+    let u = [x, y, z];
+    let inv = L::splat(2.0) - dot4(q, q);
+    let k = inv + inv;
+    let c = cross3(u, v);
+    let uc = cross3(u, c);
+    [
+        k.mul_add(w.mul_add(c[0], uc[0]), v[0]),
+        k.mul_add(w.mul_add(c[1], uc[1]), v[1]),
+        k.mul_add(w.mul_add(c[2], uc[2]), v[2]),
+    ]
+}
+
+/// [`rotate_point_lanes`] for one quaternion and one vector in 4-lane vectors (glam's `Vec4`,
+/// SIMD in `f32`): the same operations on the same operands, hence the same bits (the scalar
+/// lanes do not fuse `mul_add`), where the dot product is summed as [`dot4`] sums it. Returns
+/// `R v` and whether it is finite (else the caller takes the matrix path, which has no
+/// intermediate overflow).
+#[inline(always)]
+pub(crate) fn rotate_point(q: Quat, v: Vec3) -> (Vec3, bool) {
+    if <Real as Elem>::DOT_PAIRWISE {
+        use glam::swizzles::*;
+        let q = Vec4::from(q);
+        let v = v.extend(0.0);
+        let sq = q * q;
+        // (x² + z²) + (y² + w²) in every lane, as `dot4` sums it.
+        let pairs = sq + sq.zwxy();
+        let inv = Vec4::splat(2.0) - (pairs + pairs.yxwz());
+        let k = inv + inv;
+        // a × b in lanes 0..3 as `cross3` computes it (lane 3: 0 for b's lane 3 zero).
+        let qyzx = q.yzxw();
+        let c = (q * v.yzxw() - qyzx * v).yzxw();
+        let uc = (q * c.yzxw() - qyzx * c).yzxw();
+        let r = k * (q.wwww() * c + uc) + v;
+        return (r.truncate(), r.is_finite());
+    }
+    let [x, y, z] = rotate_point_lanes::<Real>(q.to_array(), v.to_array());
+    let r = Vec3::new(x, y, z);
+    (r, r.is_finite())
+}
+
+/// `R p + t` for the pose `(t, q)`, with `R p` as [`rotate_point_lanes`] computes it, then 3
+/// additions.
+#[inline(always)]
+pub(crate) fn transform_point_lanes<L: Lanes<Elem = Real>>(pose: [L; 7], p: [L; 3]) -> [L; 3] {
+    let r = rotate_point_lanes(quat_of(pose), p);
     [r[0] + pose[0], r[1] + pose[1], r[2] + pose[2]]
 }
 
@@ -37,7 +91,7 @@ pub(crate) fn affine_point_lanes<L: Lanes>(rows: [L; 9], t: [L; 3], p: [L; 3]) -
 /// The pose of `a · b` (`b` applied first): rotation `q_a q_b` (the Hamilton product), translation
 /// `R_a t_b + t_a` (the product of the homogeneous matrices).
 #[inline(always)]
-pub(crate) fn compose_lanes<L: Lanes>(a: [L; 7], b: [L; 7]) -> [L; 7] {
+pub(crate) fn compose_lanes<L: Lanes<Elem = Real>>(a: [L; 7], b: [L; 7]) -> [L; 7] {
     let qa = quat_of(a);
     let [x, y, z] = transform_point_lanes(a, [b[0], b[1], b[2]]);
     let [qx, qy, qz, qw] = quat_mul_lanes(qa, quat_of(b));

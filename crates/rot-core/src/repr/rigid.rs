@@ -8,6 +8,7 @@
 
 use core::ops::{Mul, MulAssign};
 
+use super::kernels::rigid::rotate_point;
 use super::matrix::to_f64;
 use super::{Affine3, Mat3, Mat4, Quat, Real, Rotation, Vec3, Vec4};
 use crate::Error;
@@ -177,11 +178,26 @@ impl RigidTransform {
 
     /// The image of the point `p`: `R p + t` (scipy's `apply`).
     ///
-    /// `R p` is [`Rotation::rotate`] (the matrix product, with its bound), then `t` is added.
+    /// `R p` is the quaternion form `p + k (w c + u × c)`, `c = u × p`, with the first-order
+    /// norm correction `k = 2(2 − |q|²)` that keeps the stored quaternion's norm error out of
+    /// the result (the batch kernels' formula, so `batch::transform_points` on the scalar
+    /// backend gives the same bits), then `t` is added. Within 3e-7 relative (`f32`) of the
+    /// `f64` path (`tests/rigid.rs`); where the quaternion form would overflow (`|p|` near the
+    /// largest finite number), [`Rotation::rotate`] (no intermediate overflow) is used.
+    /// Derivation: `docs/derivations.md#rotating-a-point-by-the-quaternion`.
     #[inline]
     #[must_use]
     pub fn transform_point(self, p: Vec3) -> Vec3 {
-        self.rotation.rotate(p) + self.translation
+        self.rotate_point(p) + self.translation
+    }
+
+    /// `R p` as [`RigidTransform::transform_point`] computes it.
+    #[inline(always)]
+    fn rotate_point(self, p: Vec3) -> Vec3 {
+        match rotate_point(self.rotation.to_quat(), p) {
+            (r, true) => r,
+            _ => self.rotation.rotate(p),
+        }
     }
 
     /// The image of the direction (free vector) `v`: `R v`; translations do not move
@@ -433,13 +449,14 @@ impl RigidTransform {
 
 impl Mul for RigidTransform {
     type Output = RigidTransform;
-    /// Composition: `b * a` applies `a` first, then `b`: rotation `R_b R_a`, translation
-    /// `R_b t_a + t_b` (the product of the homogeneous matrices).
+    /// Composition: `b * a` applies `a` first, then `b`: rotation `R_b R_a` (the quaternion
+    /// product), translation `R_b t_a + t_b` (the product of the homogeneous matrices), with
+    /// `R_b t_a` as [`RigidTransform::transform_point`] rotates.
     #[inline]
     fn mul(self, rhs: RigidTransform) -> RigidTransform {
         RigidTransform {
             rotation: self.rotation * rhs.rotation,
-            translation: self.rotation.rotate(rhs.translation) + self.translation,
+            translation: self.rotate_point(rhs.translation) + self.translation,
         }
     }
 }
