@@ -8,7 +8,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use glam::{EulerRot, Mat3, Quat, Vec3};
+use glam::{Affine3A, EulerRot, Mat3, Quat, Vec3};
 use rot_core::{Convention, EulerAngles, Rotation};
 
 #[allow(dead_code)] // the JSON record is the criterion bench's
@@ -134,6 +134,34 @@ fn main() {
         v,
         Quat::IDENTITY,
         |v: &Vec3, o: &mut Quat| *o = Quat::from_scaled_axis(*v)
+    );
+    let (t, u) = (
+        rot_core::RigidTransform::from_components_unchecked(v, r),
+        rot_core::RigidTransform::from_components_unchecked(Vec3::new(-0.4, 0.9, 1.7), s),
+    );
+    let (ga, gb) = (
+        Affine3A::from_rotation_translation(q, v),
+        Affine3A::from_rotation_translation(p, Vec3::new(-0.4, 0.9, 1.7)),
+    );
+    let w = Vec3::new(1.9, 0.2, -0.8);
+    op!(
+        "rigid_transform_point",
+        (t, w),
+        Vec3::ZERO,
+        |a: &(rot_core::RigidTransform, Vec3), o: &mut Vec3| *o = a.0.transform_point(a.1),
+        (ga, w),
+        Vec3::ZERO,
+        |a: &(Affine3A, Vec3), o: &mut Vec3| *o = a.0.transform_point3(a.1)
+    );
+    op!(
+        "rigid_compose",
+        (t, u),
+        rot_core::RigidTransform::IDENTITY,
+        |a: &(rot_core::RigidTransform, rot_core::RigidTransform),
+         o: &mut rot_core::RigidTransform| *o = a.0 * a.1,
+        (ga, gb),
+        Affine3A::IDENTITY,
+        |a: &(Affine3A, Affine3A), o: &mut Affine3A| *o = a.0 * a.1
     );
     println!("| op | rot ns/call | glam ns/call | rot/glam (median of 3) | range |");
     println!("|---|---:|---:|---:|---|");

@@ -37,7 +37,7 @@ use crate::Error;
 /// quaternions, exponential coordinates and the mean agree to 1.5e-15 in `f64` (rotation
 /// entries absolute, translations relative to the inputs' scale); in `f32`, on the same
 /// inputs, to 3.5e-7 (rotations) and 2.5e-7 (translations, relative). Compose and apply in
-/// `f32` are within 1.6e-7 rad and 1.9e-7 (relative) of the `f64` path.
+/// `f32` are within 1.6e-7 rad and 2.9e-7 (relative) of the `f64` path.
 ///
 /// The memory layout is `#[repr(C)]`: the quaternion `[x, y, z, w]`, then the translation
 /// `[x, y, z]` (with padding to the quaternion's alignment where glam aligns it).
@@ -180,8 +180,8 @@ impl RigidTransform {
     ///
     /// `R p` is the quaternion form `p + k (w c + u × c)`, `c = u × p`, with the first-order
     /// norm correction `k = 2(2 − |q|²)` that keeps the stored quaternion's norm error out of
-    /// the result (the batch kernels' formula, so `batch::transform_points` on the scalar
-    /// backend gives the same bits), then `t` is added. Within 3e-7 relative (`f32`) of the
+    /// the result (the batch kernels' formula: in `f32`, `batch::transform_points` on the scalar
+    /// backend gives the same bits), then `t` is added. Within 2.9e-7 relative (`f32`) of the
     /// `f64` path (`tests/rigid.rs`); where the quaternion form would overflow (`|p|` near the
     /// largest finite number), [`Rotation::rotate`] (no intermediate overflow) is used.
     /// Derivation: `docs/derivations.md#rotating-a-point-by-the-quaternion`.
@@ -196,7 +196,7 @@ impl RigidTransform {
     fn rotate_point(self, p: Vec3) -> Vec3 {
         match rotate_point(self.rotation.to_quat(), p) {
             (r, true) => r,
-            _ => self.rotation.rotate(p),
+            _ => rotate_point_huge(self.rotation, p.x, p.y, p.z),
         }
     }
 
@@ -445,6 +445,17 @@ impl RigidTransform {
     pub fn to_affine(self) -> Affine3 {
         Affine3::from_mat3_translation(self.rotation.to_matrix(), self.translation)
     }
+}
+
+/// `R p` for a point whose quaternion-form rotation is not finite (huge or non-finite):
+/// [`Rotation::rotate`], which has no intermediate overflow. Out of line, since it is rare, and
+/// given the point's components as scalars: a `Vec3` argument would be copied to the stack in
+/// 8- and 4-byte pieces, from which the common path would then read it back in vector loads
+/// that the core cannot forward from those stores.
+#[cold]
+#[inline(never)]
+fn rotate_point_huge(r: Rotation, x: Real, y: Real, z: Real) -> Vec3 {
+    r.rotate(Vec3::new(x, y, z))
 }
 
 impl Mul for RigidTransform {
