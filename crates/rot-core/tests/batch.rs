@@ -44,12 +44,6 @@ macro_rules! batch_suite {
                 cfg!(target_arch = "x86_64") && !matches!(b, Backend::Avx2Fma | Backend::Avx512)
             }
 
-            /// Whether the backend fuses multiply-adds (the per-element pose kernels do not: in
-            /// `f32` the transformed points are bit for bit the per-element ones elsewhere).
-            fn fuses(b: Backend) -> bool {
-                matches!(b, Backend::Avx2Fma | Backend::Avx512 | Backend::Neon)
-            }
-
             fn q64(q: Quat) -> DQuat {
                 let [x, y, z, w] = q.to_array();
                 DQuat::from_xyzw(x as f64, y as f64, z as f64, w as f64).normalize()
@@ -531,10 +525,6 @@ macro_rules! batch_suite {
                             if k == i { worst = worst.max(e) } else { worst_one = worst_one.max(e) }
                             let scalar = t[k].transform_point(p[i]);
                             worst_scalar = worst_scalar.max(rel(got, v64(scalar), scale));
-                            if k == i && !fuses(b.backend()) && core::mem::size_of::<Real>() == 4 {
-                                // The per-element formula, in lanes that round as it does.
-                                assert_eq!(got, scalar, "{:?} {i}", b.backend());
-                            }
                         }
                     }
                 }

@@ -459,10 +459,9 @@ ops! {
     }
 
     /// Applies transforms to points pairwise: `out[i] = R_i p[i] + t_i`, as
-    /// [`RigidTransform::transform_point`]: the same formula (the norm-corrected quaternion
-    /// form); in `f32` bit for bit on the backends that do not fuse multiply-adds (scalar,
-    /// SSE2, `simd128`), to rounding on the others. The rotations are assumed unit (to a few
-    /// ulp).
+    /// [`RigidTransform::transform_point`] (to rounding: `R p` here is the norm-corrected
+    /// quaternion form, where the per-element method multiplies by the matrix). The rotations
+    /// are assumed unit (to a few ulp).
     ///
     /// Transforms are [`Poses`]: `[x, y, z, qx, qy, qz, qw]` per transform (flat, as from a
     /// `Float32Array`, or `[Real; 7]`) or [`RigidTransform`]s.

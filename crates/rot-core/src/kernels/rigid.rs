@@ -1,6 +1,5 @@
 //! Rigid-transform kernels: a pose applied to a point, the product of two poses, and a stored
-//! 3x4 matrix applied to a point, in scalars or SIMD lanes (the batch kernels of `batch/ops.rs`),
-//! and the per-element rotation of a point that `RigidTransform` uses.
+//! 3x4 matrix applied to a point, in scalars or SIMD lanes (the batch kernels of `batch/ops.rs`).
 //!
 //! A pose in lanes is the 7 values `[x, y, z, qx, qy, qz, qw]` (translation, then the unit
 //! quaternion scalar last: ROS's `geometry_msgs/Pose` order, `RigidTransform::to_pose_xyzw`).
@@ -12,8 +11,8 @@
 //! bounded by `2|v|`. Derivation: `docs/derivations.md#rotating-a-point-by-the-quaternion`.
 
 use super::quat::{cross3, dot4, quat_mul_lanes};
-use super::{Quat, Real, Vec3, Vec4};
-use crate::simd::{Elem, Lanes};
+use super::Real;
+use crate::simd::Lanes;
 
 /// The quaternion `[qx, qy, qz, qw]` of a pose.
 #[inline(always)]
@@ -37,34 +36,6 @@ pub(crate) fn rotate_point_lanes<L: Lanes<Elem = Real>>(q: [L; 4], v: [L; 3]) ->
         k.mul_add(w.mul_add(c[1], uc[1]), v[1]),
         k.mul_add(w.mul_add(c[2], uc[2]), v[2]),
     ]
-}
-
-/// [`rotate_point_lanes`] for one quaternion and one vector in 4-lane vectors (glam's `Vec4`,
-/// SIMD in `f32`): the same operations on the same operands, hence the same bits (the scalar
-/// lanes do not fuse `mul_add`), where the dot product is summed as [`dot4`] sums it. Returns
-/// `R v` and whether it is finite (else the caller takes the matrix path, which has no
-/// intermediate overflow).
-#[inline(always)]
-pub(crate) fn rotate_point(q: Quat, v: Vec3) -> (Vec3, bool) {
-    if <Real as Elem>::DOT_PAIRWISE {
-        use glam::swizzles::*;
-        let q = Vec4::from(q);
-        let v = v.extend(0.0);
-        let sq = q * q;
-        // (x² + z²) + (y² + w²) in every lane, as `dot4` sums it.
-        let pairs = sq + sq.zwxy();
-        let inv = Vec4::splat(2.0) - (pairs + pairs.yxwz());
-        let k = inv + inv;
-        // a × b in lanes 0..3 as `cross3` computes it (lane 3: 0 for b's lane 3 zero).
-        let qyzx = q.yzxw();
-        let c = (q * v.yzxw() - qyzx * v).yzxw();
-        let uc = (q * c.yzxw() - qyzx * c).yzxw();
-        let r = k * (q.wwww() * c + uc) + v;
-        return (r.truncate(), r.is_finite());
-    }
-    let [x, y, z] = rotate_point_lanes::<Real>(q.to_array(), v.to_array());
-    let r = Vec3::new(x, y, z);
-    (r, r.is_finite())
 }
 
 /// `R p + t` for the pose `(t, q)`, with `R p` as [`rotate_point_lanes`] computes it, then 3

@@ -8,7 +8,7 @@
 
 use core::ops::{Mul, MulAssign};
 
-use super::kernels::rigid::rotate_point;
+use super::kernels::matrix::matrix_times;
 use super::matrix::to_f64;
 use super::{Affine3, Mat3, Mat4, Quat, Real, Rotation, Vec3, Vec4};
 use crate::Error;
@@ -37,7 +37,7 @@ use crate::Error;
 /// quaternions, exponential coordinates and the mean agree to 1.5e-15 in `f64` (rotation
 /// entries absolute, translations relative to the inputs' scale); in `f32`, on the same
 /// inputs, to 3.5e-7 (rotations) and 2.5e-7 (translations, relative). Compose and apply in
-/// `f32` are within 1.6e-7 rad and 2.9e-7 (relative) of the `f64` path.
+/// `f32` are within 1.6e-7 rad and 1.9e-7 (relative) of the `f64` path.
 ///
 /// The memory layout is `#[repr(C)]`: the quaternion `[x, y, z, w]`, then the translation
 /// `[x, y, z]` (with padding to the quaternion's alignment where glam aligns it).
@@ -178,23 +178,17 @@ impl RigidTransform {
 
     /// The image of the point `p`: `R p + t` (scipy's `apply`).
     ///
-    /// `R p` is the quaternion form `p + k (w c + u × c)`, `c = u × p`, with the first-order
-    /// norm correction `k = 2(2 − |q|²)` that keeps the stored quaternion's norm error out of
-    /// the result (the batch kernels' formula: in `f32`, `batch::transform_points` on the scalar
-    /// backend gives the same bits), then `t` is added. Within 2.9e-7 relative (`f32`) of the
-    /// `f64` path (`tests/rigid.rs`); where the quaternion form would overflow (`|p|` near the
-    /// largest finite number), [`Rotation::rotate`] (no intermediate overflow) is used.
-    /// Derivation: `docs/derivations.md#rotating-a-point-by-the-quaternion`.
+    /// `R p` is [`Rotation::rotate`] (the matrix product, with its bound), then `t` is added.
     #[inline]
     #[must_use]
     pub fn transform_point(self, p: Vec3) -> Vec3 {
         self.rotate_point(p) + self.translation
     }
 
-    /// `R p` as [`RigidTransform::transform_point`] computes it.
+    /// `R p` as [`Rotation::rotate`] computes it, with its rare overflow path out of line.
     #[inline(always)]
     fn rotate_point(self, p: Vec3) -> Vec3 {
-        match rotate_point(self.rotation.to_quat(), p) {
+        match matrix_times(self.rotation.to_quat(), p) {
             (r, true) => r,
             _ => rotate_point_huge(self.rotation, p.x, p.y, p.z),
         }
@@ -447,8 +441,8 @@ impl RigidTransform {
     }
 }
 
-/// `R p` for a point whose quaternion-form rotation is not finite (huge or non-finite):
-/// [`Rotation::rotate`], which has no intermediate overflow. Out of line, since it is rare, and
+/// `R p` for a point whose matrix product overflowed (huge or non-finite):
+/// [`Rotation::rotate`], which retries on `p/4`. Out of line, since it is rare, and
 /// given the point's components as scalars: a `Vec3` argument would be copied to the stack in
 /// 8- and 4-byte pieces, from which the common path would then read it back in vector loads
 /// that the core cannot forward from those stores.
@@ -462,7 +456,7 @@ impl Mul for RigidTransform {
     type Output = RigidTransform;
     /// Composition: `b * a` applies `a` first, then `b`: rotation `R_b R_a` (the quaternion
     /// product), translation `R_b t_a + t_b` (the product of the homogeneous matrices), with
-    /// `R_b t_a` as [`RigidTransform::transform_point`] rotates.
+    /// `R_b t_a` as [`Rotation::rotate`] computes it.
     #[inline]
     fn mul(self, rhs: RigidTransform) -> RigidTransform {
         RigidTransform {
