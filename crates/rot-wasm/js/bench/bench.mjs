@@ -18,7 +18,7 @@
 // In a page: set `globalThis.rotBench = { rot, N, only }` (the package's browser entry, the
 // element count, the row-name prefixes or null) before importing this module; its export
 // `result` ({ rows, objects, N }) then holds the times, for table.mjs's printTables.
-import { glMatrix, mat3, quat, vec3 } from 'gl-matrix';
+import { glMatrix, mat3, mat4, quat, vec3 } from 'gl-matrix';
 import { printTables } from './table.mjs';
 import { timeAll } from './timing.mjs';
 import * as THREE from 'three';
@@ -194,6 +194,50 @@ async function row(name, fns) {
         tq.fromArray(qa, 4 * i);
         m4.makeRotationFromQuaternion(tq);
         m4.toArray(out16, 16 * i);
+      }
+    },
+  });
+}
+
+// --- rigid transforms (poses [x, y, z, qx, qy, qz, qw]) applied to points, pose i to point i.
+// gl-matrix and three.js store each transform as a 4x4 matrix (formed once, outside the timing,
+// as glam's Affine3A is), then transform each point by it; rot-wasm reads the 7-number poses
+// (checking and normalising each quaternion, as RigidTransform.fromPose does).
+{
+  const poses = new Float32Array(7 * N);
+  const pts = new Float32Array(3 * N);
+  for (let i = 0; i < N; i++) {
+    for (let c = 0; c < 3; c++) {
+      poses[7 * i + c] = 10 * (rnd() - 0.5);
+      pts[3 * i + c] = 10 * (rnd() - 0.5);
+    }
+    poses.set(qa.subarray(4 * i, 4 * i + 4), 7 * i + 3);
+  }
+  const gmats = Array.from({ length: N }, (_, i) => {
+    const k = 7 * i;
+    const m = mat4.create();
+    mat4.fromRotationTranslation(m, poses.subarray(k + 3, k + 7), poses.subarray(k, k + 3));
+    return m;
+  });
+  const tmats = gmats.map((m) => new THREE.Matrix4().fromArray(m));
+  const [wposes, wpts] = [wasmArray(poses), wasmArray(pts)];
+  const gv = vec3.create();
+  const gp = vec3.create();
+  const tv = new THREE.Vector3();
+  await row('applyTransforms (pose i to point i)', {
+    rot: () => rot.applyTransforms(poses, pts, out3),
+    wasm: () => rot.applyTransforms(wposes, wpts, w3),
+    gl: () => {
+      for (let i = 0; i < N; i++) {
+        const k = 3 * i;
+        vec3.set(gp, pts[k], pts[k + 1], pts[k + 2]);
+        vec3.transformMat4(gv, gp, gmats[i]);
+        out3.set(gv, k);
+      }
+    },
+    three: () => {
+      for (let i = 0; i < N; i++) {
+        tv.fromArray(pts, 3 * i).applyMatrix4(tmats[i]).toArray(out3, 3 * i);
       }
     },
   });
