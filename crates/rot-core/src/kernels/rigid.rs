@@ -3,8 +3,15 @@
 //!
 //! A pose in lanes is the 7 values `[x, y, z, qx, qy, qz, qw]` (translation, then the unit
 //! quaternion scalar last: ROS's `geometry_msgs/Pose` order, `RigidTransform::to_pose_xyzw`).
+//!
+//! The rotation of a point is the quaternion form `v + k (w c + u × c)` with `c = u × v` and
+//! `k = 2/|q|²` taken to first order as `2(2 − |q|²)` (exactly 2 for an exactly unit
+//! quaternion), which is `q v q* / |q|²` for `q = (u, w)`: the stored quaternion's norm error
+//! (a few ulp) stays out of the result, as it does in `rows_of_quat`. Every partial sum is
+//! bounded by `2|v|`. Derivation: `docs/derivations.md#rotating-a-point-by-the-quaternion`.
 
-use super::quat::{quat_mul_lanes, rotate_lanes};
+use super::quat::{cross3, dot4, quat_mul_lanes};
+use super::Real;
 use crate::simd::Lanes;
 
 /// The quaternion `[qx, qy, qz, qw]` of a pose.
@@ -13,11 +20,29 @@ fn quat_of<L: Copy>(pose: [L; 7]) -> [L; 4] {
     [pose[3], pose[4], pose[5], pose[6]]
 }
 
-/// `R p + t` for the pose `(t, q)`, with `R p` as [`rotate_lanes`] computes it
-/// (`p + w·u' + u × u'`, `u' = 2 u × p`, 15 multiply-adds), then 3 additions.
+/// `R v` for the quaternion `q = (u, w)` (unit to a few ulp) as `k (w c + u × c) + v`,
+/// `c = u × v`, `k = 2(2 − |q|²)` (see the module documentation): 6 products and 6
+/// multiply-adds for the two cross products, 4 for `|q|²`, 6 more for the result.
 #[inline(always)]
-pub(crate) fn transform_point_lanes<L: Lanes>(pose: [L; 7], p: [L; 3]) -> [L; 3] {
-    let r = rotate_lanes(quat_of(pose), p);
+pub(crate) fn rotate_point_lanes<L: Lanes<Elem = Real>>(q: [L; 4], v: [L; 3]) -> [L; 3] {
+    let [x, y, z, w] = q;
+    let u = [x, y, z];
+    let inv = L::splat(2.0) - dot4(q, q);
+    let k = inv + inv;
+    let c = cross3(u, v);
+    let uc = cross3(u, c);
+    [
+        k.mul_add(w.mul_add(c[0], uc[0]), v[0]),
+        k.mul_add(w.mul_add(c[1], uc[1]), v[1]),
+        k.mul_add(w.mul_add(c[2], uc[2]), v[2]),
+    ]
+}
+
+/// `R p + t` for the pose `(t, q)`, with `R p` as [`rotate_point_lanes`] computes it, then 3
+/// additions.
+#[inline(always)]
+pub(crate) fn transform_point_lanes<L: Lanes<Elem = Real>>(pose: [L; 7], p: [L; 3]) -> [L; 3] {
+    let r = rotate_point_lanes(quat_of(pose), p);
     [r[0] + pose[0], r[1] + pose[1], r[2] + pose[2]]
 }
 
@@ -37,7 +62,7 @@ pub(crate) fn affine_point_lanes<L: Lanes>(rows: [L; 9], t: [L; 3], p: [L; 3]) -
 /// The pose of `a · b` (`b` applied first): rotation `q_a q_b` (the Hamilton product), translation
 /// `R_a t_b + t_a` (the product of the homogeneous matrices).
 #[inline(always)]
-pub(crate) fn compose_lanes<L: Lanes>(a: [L; 7], b: [L; 7]) -> [L; 7] {
+pub(crate) fn compose_lanes<L: Lanes<Elem = Real>>(a: [L; 7], b: [L; 7]) -> [L; 7] {
     let qa = quat_of(a);
     let [x, y, z] = transform_point_lanes(a, [b[0], b[1], b[2]]);
     let [qx, qy, qz, qw] = quat_mul_lanes(qa, quat_of(b));

@@ -8,6 +8,7 @@
 
 use core::ops::{Mul, MulAssign};
 
+use super::kernels::matrix::matrix_times;
 use super::matrix::to_f64;
 use super::{Affine3, Mat3, Mat4, Quat, Real, Rotation, Vec3, Vec4};
 use crate::Error;
@@ -181,7 +182,16 @@ impl RigidTransform {
     #[inline]
     #[must_use]
     pub fn transform_point(self, p: Vec3) -> Vec3 {
-        self.rotation.rotate(p) + self.translation
+        self.rotate_point(p) + self.translation
+    }
+
+    /// `R p` as [`Rotation::rotate`] computes it, with its rare overflow path out of line.
+    #[inline(always)]
+    fn rotate_point(self, p: Vec3) -> Vec3 {
+        match matrix_times(self.rotation.to_quat(), p) {
+            (r, true) => r,
+            _ => rotate_point_huge(self.rotation, p.x, p.y, p.z),
+        }
     }
 
     /// The image of the direction (free vector) `v`: `R v`; translations do not move
@@ -431,15 +441,27 @@ impl RigidTransform {
     }
 }
 
+/// `R p` for a point whose matrix product overflowed (huge or non-finite):
+/// [`Rotation::rotate`], which retries on `p/4`. Out of line, since it is rare, and
+/// given the point's components as scalars: a `Vec3` argument would be copied to the stack in
+/// 8- and 4-byte pieces, from which the common path would then read it back in vector loads
+/// that the core cannot forward from those stores.
+#[cold]
+#[inline(never)]
+fn rotate_point_huge(r: Rotation, x: Real, y: Real, z: Real) -> Vec3 {
+    r.rotate(Vec3::new(x, y, z))
+}
+
 impl Mul for RigidTransform {
     type Output = RigidTransform;
-    /// Composition: `b * a` applies `a` first, then `b`: rotation `R_b R_a`, translation
-    /// `R_b t_a + t_b` (the product of the homogeneous matrices).
+    /// Composition: `b * a` applies `a` first, then `b`: rotation `R_b R_a` (the quaternion
+    /// product), translation `R_b t_a + t_b` (the product of the homogeneous matrices), with
+    /// `R_b t_a` as [`Rotation::rotate`] computes it.
     #[inline]
     fn mul(self, rhs: RigidTransform) -> RigidTransform {
         RigidTransform {
             rotation: self.rotation * rhs.rotation,
-            translation: self.rotation.rotate(rhs.translation) + self.translation,
+            translation: self.rotate_point(rhs.translation) + self.translation,
         }
     }
 }
