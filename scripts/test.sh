@@ -73,6 +73,10 @@ bash scripts/public-api.sh check
 
 step "publish dry run: rot-core and rot-cli packaged together, each built from its package"
 # rot-cli is verified against the packaged rot-core (cargo >= 1.90); nothing is uploaded.
+# Cargo unpacks the packaged crates from its temporary registry into CARGO_HOME and reuses a copy
+# of the same version unpacked by an earlier run, so rot-cli would build against old sources:
+# remove those copies first (crates.io's sources live under index.crates.io-*, not -*).
+rm -rf "${CARGO_HOME:-$HOME/.cargo}"/registry/src/-*/rot-core-* "${CARGO_HOME:-$HOME/.cargo}"/registry/src/-*/rot-cli-*
 cargo publish --dry-run -p rot-core -p rot-cli --allow-dirty --quiet
 
 step "wasm package (crates/rot-wasm): build, wasm-bindgen tests in Node and Chromium, JS tests, npm pack"
@@ -91,7 +95,7 @@ ROT_FUZZ_SEED=1 ROT_SETUP_DONE=1 bash scripts/fuzz.sh smoke 20
 # Every export of the npm package (built by the wasm stage above) with wrong types and values.
 node --test crates/rot-wasm/tests/misuse.test.mjs
 
-step "demo page in headless Chromium (playwright-core): loads, draws, read-outs = rot-wasm, gimbal lock"
+step "demo page in headless Chromium (playwright-core) and Firefox (its Time tab): loads, draws, read-outs = rot-wasm"
 # Uses the package the wasm stage just built (demo/node_modules/rot-wasm links crates/rot-wasm/pkg).
 # Screenshots: demo/test-artifacts/*.png
 (cd demo && node --test --test-reporter=spec test/)
