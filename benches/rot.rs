@@ -445,7 +445,7 @@ impl TimeData {
 /// Keys for the spline benches: 64 keys at uneven times (0.5–1.5 s apart), each a turn of up
 /// to 1.7 rad from the one before; and 4096 sample times spread over them, in random order.
 fn spline_keys() -> (Vec<f32>, Vec<Rotation>, Vec<f32>) {
-    let mut rng = Rng(0x5711_2E);
+    let mut rng = Rng(0x0057_112E);
     let mut times = vec![0.0f32];
     let mut keys = vec![Rotation::IDENTITY];
     for _ in 1..64 {
