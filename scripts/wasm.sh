@@ -12,6 +12,8 @@
 #                                # and bench/kernels.mjs: the batch kernels alone (crates/rot-wasm/kernels)
 #   bash scripts/wasm.sh bench-browsers  # build, then bench.mjs's rows in headless Chromium and headless Firefox ESR
 #                                # (one markdown table per engine; not part of `test`)
+#   bash scripts/wasm.sh size    # build, then where the .wasm's bytes go (scripts/wasm_size.py on the
+#                                # same module kept with its names: code bytes per function and per crate/module)
 #   bash scripts/wasm.sh pack    # build, then npm pack into target/rot-wasm-js (prints the tarball)
 #
 # Installs what it needs first (scripts/setup.sh, skipped when scripts/test.sh already ran it).
@@ -77,6 +79,16 @@ case "${1:-test}" in
     step "benchmark in headless browsers (N = 100000)"
     node "$js/bench/browsers.mjs"
     ;;
+  size)
+    build
+    step "where the bytes go (wasm-bindgen --keep-debug, wasm-opt -O3 -g: the package's code, with names)"
+    named=target/rot-wasm-js/named
+    rm -rf "$named" && mkdir -p "$named"
+    wasm-bindgen --keep-debug --target web --out-dir "$named" target/wasm32-unknown-unknown/wasm/rot_wasm.wasm
+    "$js/node_modules/.bin/wasm-opt" -O3 -g --enable-simd --enable-bulk-memory --enable-nontrapping-float-to-int \
+      --enable-sign-ext --enable-reference-types --enable-multivalue "$named/rot_wasm_bg.wasm" -o "$named/opt.wasm"
+    python3 scripts/wasm_size.py "$named/opt.wasm" --top 30
+    ;;
   pack)
     build
     mkdir -p target/rot-wasm-js
@@ -84,7 +96,7 @@ case "${1:-test}" in
       sed 's|^|target/rot-wasm-js/|'
     ;;
   *)
-    echo "usage: bash scripts/wasm.sh [build|test|bench|bench-browsers|pack]" >&2
+    echo "usage: bash scripts/wasm.sh [build|test|bench|bench-browsers|size|pack]" >&2
     exit 2
     ;;
 esac
