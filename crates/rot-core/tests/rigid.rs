@@ -11,7 +11,7 @@ use rot_core::{Attitude, Axes, BasisChange, Error};
 mod common;
 use common::Rng as Splitmix;
 
-/// Offsets from 0 and from π: the brief's 1e-9 .. 1e-3 and a few tinier.
+/// Offsets from 0 and from π: 1e-9 .. 1e-3 and a few tinier.
 const SMALL: [f64; 10] = [1e-15, 1e-12, 1e-9, 3e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3];
 
 macro_rules! rigid_tests {

@@ -25,7 +25,7 @@ SEED = 20261213
 HERE = os.path.dirname(os.path.abspath(__file__))
 rng = np.random.default_rng(SEED)
 
-# Offsets from a singular or special point: 1e-9 .. 1e-3 as the brief asks, plus a few tinier.
+# Offsets from a singular or special point: 1e-9 .. 1e-3, plus a few tinier.
 SMALL = [1e-15, 1e-12, 1e-9, 3e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3]
 
 
