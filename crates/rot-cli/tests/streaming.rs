@@ -86,25 +86,34 @@ fn stream_with(
 
 #[test]
 fn two_million_lines_stream_through_a_pipe_in_flat_memory() {
+    // Flat memory: the peak for 2 million lines is that of a run of 200 000 lines (the
+    // binary, the block buffers) plus at most 1 MiB, and far below the input's 48 MB.
     let n = 2_000_000;
+    let small = 200_000;
     for threads in ["1", "2"] {
-        let (count, hwm) = stream(
-            n,
-            &[
-                "convert",
-                "--from",
-                "quat-xyzw",
-                "--to",
-                "quat-wxyz",
-                "--threads",
-                threads,
-            ],
-            4,
-        );
+        let args = [
+            "convert",
+            "--from",
+            "quat-xyzw",
+            "--to",
+            "quat-wxyz",
+            "--threads",
+            threads,
+        ];
+        let (count, hwm) = stream(n, &args, 4);
         assert_eq!(count, n, "one output line per input line");
-        if let Some(kib) = hwm {
-            eprintln!("peak RSS for {n} lines, {threads} thread(s): {kib} KiB");
-            assert!(kib < 8 * 1024, "peak RSS {kib} KiB (measured 4.1-4.8 MiB)");
+        let (small_count, small_hwm) = stream(small, &args, 4);
+        assert_eq!(small_count, small, "one output line per input line");
+        if let (Some(kib), Some(base)) = (hwm, small_hwm) {
+            eprintln!(
+                "peak RSS, {threads} thread(s): {kib} KiB for {n} lines, {base} KiB for {small}"
+            );
+            assert!(
+                kib <= base + 1024,
+                "peak RSS {kib} KiB for {n} lines against {base} KiB for {small} \
+                 (measured: at most 0.22 MiB more)"
+            );
+            assert!(kib < 16 * 1024, "peak RSS {kib} KiB");
         }
     }
 }
