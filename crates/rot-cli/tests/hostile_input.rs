@@ -141,8 +141,10 @@ fn a_10_mb_single_line_is_refused_in_bounded_memory_with_or_without_a_final_newl
         );
         if let Some(kib) = hwm {
             eprintln!("peak RSS with a 10 MB line (newline {newline}): {kib} KiB");
-            // The line buffer stops at 1 MiB; the rest is skipped as it streams by.
-            assert!(kib < 8 * 1024, "peak RSS {kib} KiB");
+            // The line buffer stops at 1 MiB; the rest is skipped as it streams by. The debug
+            // binary alone peaks at 7.3-8.4 MiB (one short line, measured), so a run that held
+            // the 10 MB line would pass 17 MiB; 12 MiB leaves room for the buffer only.
+            assert!(kib < 12 * 1024, "peak RSS {kib} KiB");
         }
     }
 }
