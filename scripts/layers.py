@@ -25,8 +25,9 @@ LAYERS = {
     "interp": 5,
     "frames": 6,
     "time": 6,
-    "batch": 7,
-    "interop": 7,
+    "estimation": 7,
+    "batch": 8,
+    "interop": 8,
 }
 # Names every shared file may assume from its precision module (ARCHITECTURE.md's contract).
 PRECISION_NAMES = {"Real", "Quat", "Vec2", "Vec3", "Vec4", "Mat2", "Mat3", "Mat4", "consts",

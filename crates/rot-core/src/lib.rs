@@ -254,6 +254,8 @@ mod interop;
 mod math;
 mod simd;
 mod singularity;
+#[path = "estimation/vocabulary.rs"]
+mod estimation_vocabulary;
 #[path = "time/vocabulary.rs"]
 mod time_vocabulary;
 
@@ -330,6 +332,10 @@ macro_rules! shared_sources {
         #[path = "time/mod.rs"]
         mod time;
         pub use time::*;
+
+        #[path = "estimation/mod.rs"]
+        mod estimation;
+        pub use estimation::*;
 
         #[path = "batch/precision.rs"]
         pub mod batch;
