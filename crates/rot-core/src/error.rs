@@ -77,6 +77,13 @@ pub enum Error {
         /// The relative residual it stopped at (NaN or infinite if the iteration diverged).
         residual: f64,
     },
+    /// The input does not determine a unique result: no vector pairs, every weight zero, all
+    /// vectors along one line (so a rotation about that line is free), or a magnetic field
+    /// parallel to gravity; `reason` says which.
+    Degenerate {
+        /// What is missing, e.g. `"all vector pairs are collinear"`.
+        reason: &'static str,
+    },
 }
 
 impl fmt::Display for Error {
@@ -121,6 +128,7 @@ impl fmt::Display for Error {
                     "solver did not converge (relative residual {residual:e})"
                 )
             }
+            Error::Degenerate { reason } => write!(f, "degenerate input: {reason}"),
         }
     }
 }

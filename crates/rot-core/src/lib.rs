@@ -248,14 +248,14 @@ pub use glam;
 pub mod batch;
 mod convention;
 mod error;
+#[path = "estimation/vocabulary.rs"]
+mod estimation_vocabulary;
 #[path = "frames/axes.rs"]
 mod frame_axes;
 mod interop;
 mod math;
 mod simd;
 mod singularity;
-#[path = "estimation/vocabulary.rs"]
-mod estimation_vocabulary;
 #[path = "time/vocabulary.rs"]
 mod time_vocabulary;
 
