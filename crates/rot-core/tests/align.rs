@@ -466,7 +466,7 @@ macro_rules! align_tests {
                     }
                 }
                 println!("{}: TRIAD worst error = {worst:.2} ε", stringify!($name));
-                assert!(worst <= 16.0, "{worst}");
+                assert!(worst <= 8.0, "{worst}"); // measured 4.72 (f32), 3.77 (f64)
             }
 
             #[test]
@@ -527,7 +527,8 @@ macro_rules! align_tests {
 align_tests!(f32, rot_core, f32, eps: f32::EPSILON as f64);
 align_tests!(f64, rot_core::f64, f64, eps: f64::EPSILON);
 
-/// Measured worst `error / (ε·σ₁/(σ₂+σ₃))` on well-conditioned exact sets, with headroom.
+/// Measured worst `error / (ε·σ₁/(σ₂+σ₃))` on well-conditioned exact sets (4.82 in f64, 3.77
+/// in f32), with headroom.
 const BOUND_WELL: f64 = 8.0;
-/// The same on adversarial near-degenerate sets.
-const BOUND_NEAR: f64 = 8.0;
+/// The same on adversarial near-degenerate sets (1.73 in f64, 1.74 in f32).
+const BOUND_NEAR: f64 = 3.0;
