@@ -169,6 +169,47 @@ macro_rules! align_tests {
             }
 
             #[test]
+            fn huge_and_tiny_vectors_and_weights_give_the_same_rotation() {
+                // Lengths act as weights only relatively: scaling every a, every b or every
+                // weight by a constant leaves the rotation, and nothing overflows.
+                let mut rng = Rng::new(23);
+                let big = (Real::MAX as f64).sqrt() * 64.0;
+                let small = (Real::MIN_POSITIVE as f64) * 1e3;
+                let mut worst: f64 = 0.0;
+                for k in 0..200 {
+                    let n = 1 + k % 6;
+                    let (_, a, b, w) = exact_set(&mut rng, n);
+                    let mut w = w;
+                    if k % 3 == 0 && n > 1 {
+                        w[0] = INF;
+                    }
+                    let Ok(plain) = Rotation::align_vectors(&a, &b, Some(&w)) else {
+                        continue;
+                    };
+                    for (sa, sb, sw) in [(big, small, 1.0), (small, big, big), (big, big, small)] {
+                        let a2: Vec<Vec3> = a.iter().map(|&u| u * sa as Real).collect();
+                        let b2: Vec<Vec3> = b.iter().map(|&u| u * sb as Real).collect();
+                        let w2: Vec<Real> = w.iter().map(|&x| x * sw as Real).collect();
+                        let fit = align(&a2, &b2, Some(&w2));
+                        let (da, db): (Vec<DVec3>, Vec<DVec3>) =
+                            (a.iter().map(|&u| d(u)).collect(), b.iter().map(|&u| d(u)).collect());
+                        let wf: Vec<f64> = w.iter().map(|&x| if x.is_finite() { x as f64 } else { 1e3 }).collect();
+                        let cond = if n == 1 { 1.0 } else { conditioning(&da, &db, &wf).max(1.0) };
+                        worst = worst.max(ang(fit.rotation, plain.rotation) / (EPS * cond));
+                        assert!(fit.rssd.is_finite() && fit.rssd >= 0.0);
+                        if sa == sb {
+                            // Both sets scaled alike: the rssd scales with them (and √w).
+                            let want = plain.rssd as f64 * sa * sw.sqrt();
+                            let scale = sa * sw.sqrt() * b.iter().map(|u| u.length() as f64).sum::<f64>();
+                            assert!((fit.rssd as f64 - want).abs() <= 16.0 * EPS * scale, "{} {want}", fit.rssd);
+                        }
+                    }
+                }
+                println!("{}: scaled sets, worst change {worst:.2} ε·cond", stringify!($name));
+                assert!(worst <= 8.0, "{worst}"); // measured 3.40 (f32), 3.58 (f64)
+            }
+
+            #[test]
             fn one_pair_is_the_smallest_rotation() {
                 let mut rng = Rng::new(3);
                 for _ in 0..500 {

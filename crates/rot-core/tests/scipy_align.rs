@@ -256,14 +256,13 @@ fn f32_against_the_f64_path_on_the_same_inputs() {
     // to its largest entry, in units of ε_f32·cond (it inherits the conditioning).
     let eps = f32::EPSILON as f64;
     let (mut rot, mut rssd, mut sens) = (Worst::default(), Worst::default(), Worst::default());
-    let mut scipy = Worst::default();
+    let (mut scipy, mut absolute) = (Worst::default(), Worst::default());
     for s in sets().iter().filter(|s| well_conditioned(s) && s.f32_exact) {
         let (fit, wide) = (align32(s).unwrap(), align64(s).unwrap());
         let c = conditioning(s, wide.rotation.to_quat());
-        rot.see(
-            angle(q32(fit.rotation), wide.rotation.to_quat()) / (eps * c),
-            s.id,
-        );
+        let e = angle(q32(fit.rotation), wide.rotation.to_quat());
+        absolute.see(e, s.id);
+        rot.see(e / (eps * c), s.id);
         scipy.see(angle(q32(fit.rotation), s.q) / (eps * c), s.id);
         rssd.see(rel(fit.rssd as f64 - wide.rssd, data_scale(s)) / eps, s.id);
         if let (Some(got), Some(want)) = (fit.sensitivity, wide.sensitivity) {
@@ -272,8 +271,9 @@ fn f32_against_the_f64_path_on_the_same_inputs() {
     }
     println!(
         "f32 vs f64: worst rotation {:.2} ε·cond (set {}; against scipy {:.2}), rssd {:.2} ε·scale \
-         (set {}), sensitivity {:.2} ε·cond (set {})",
-        rot.value, rot.at, scipy.value, rssd.value, rssd.at, sens.value, sens.at
+         (set {}), sensitivity {:.2} ε·cond (set {}); worst rotation {:.2e} rad (set {})",
+        rot.value, rot.at, scipy.value, rssd.value, rssd.at, sens.value, sens.at, absolute.value,
+        absolute.at
     );
     assert!(rot.value <= F32_ROTATION && scipy.value <= F32_ROTATION);
     assert!(rssd.value <= F32_RSSD && sens.value <= F32_SENSITIVITY);
