@@ -135,6 +135,32 @@
 //! [`RateMethod`], [`DeltaAngleMethod`]); [`unwrap_euler`] and [`wrap_euler`] make Euler-angle
 //! series continuous and back.
 //!
+//! ## Orientation from measurements
+//!
+//! [`Rotation::align_vectors`] solves Wahba's problem with scipy's contract and argument order
+//! (`a` the targets, `b` the sources: `R * b[i] ≈ a[i]`; weights, one infinite weight for a
+//! pair aligned exactly, the root-sum-square distance and the sensitivity matrix);
+//! [`Rotation::from_gravity_and_field`] is the attitude (body → world, in any right-handed
+//! world [`Axes`]) from one accelerometer reading (specific force: `+g` up at rest) and one
+//! magnetometer reading, as `align_vectors` with an infinite weight on gravity:
+//! ```
+//! use rot_core::{glam::Vec3, Axes, Rotation};
+//! let truth = Rotation::from_rotation_z(0.4) * Rotation::from_rotation_y(0.1);
+//! let b = [Vec3::X, Vec3::Y, Vec3::Z];
+//! let a = b.map(|v| truth * v);
+//! let fit = Rotation::align_vectors(&a, &b, Some(&[1.0, 2.0, 0.5]))?;
+//! assert!(fit.rotation.angle_to(truth) < 1e-6 && fit.rssd < 1e-6);
+//! // In NED: gravity's reaction points up (−z), the field north and down.
+//! let accel = truth.inverse() * Vec3::new(0.0, 0.0, -9.81);
+//! let mag = truth.inverse() * Vec3::new(0.2, 0.0, 0.4);
+//! let attitude = Rotation::from_gravity_and_field(accel, mag, Axes::NED, 0.0)?;
+//! assert!(attitude.angle_to(truth) < 1e-5);
+//! # Ok::<(), rot_core::Error>(())
+//! ```
+//! Near degeneracy (all pairs close to one line) the attainable error grows like
+//! `ε·σ₁/(σ₂+σ₃)` of the attitude profile matrix `B = Σ wᵢ aᵢ bᵢᵀ`; exactly degenerate input is
+//! [`Error::Degenerate`].
+//!
 //! ## Accuracy (measured worst cases, asserted by the tests named)
 //!
 //! Error is the angle of `R_expected⁻¹ · R_got`, over random inputs and adversarial ones
@@ -153,6 +179,8 @@
 //! | against scipy's reference vectors (every representation) | 4.6e-7 | 1.0e-15 | `tests/scipy_reference.rs` |
 //! | rigid transforms against scipy's `RigidTransform` (rotation; translation relative) | 3.5e-7; 2.5e-7 | 1.5e-15 | `tests/scipy_rigid.rs` |
 //! | SE(3) `exp(log T)` near 0 and π (rotation; translation relative) | 4.0e-7; 3.6e-7 | 8.0e-16; 7.4e-16 | `tests/rigid.rs` |
+//! | `align_vectors`: against scipy (σ₁/(σ₂+σ₃) ≤ 1e3; f32 against f64, in units of ε·σ₁/(σ₂+σ₃)); near degeneracy against the truth, in units of ε·σ₁/(σ₂+σ₃) | 2.4; 1.8 | 4.5e-14; 1.8 | `tests/scipy_align.rs`, `tests/align.rs` |
+//! | `from_gravity_and_field` against the analytic attitude, every right-handed named world | 5.6e-7 | 8.4e-16 | `tests/align.rs` |
 //! | returned quaternions, \|\|q\| − 1\| | 1.8e-7 | 2.3e-16 | all of the above |
 //!
 //! rot reports gimbal lock only within `4ε` of the singularity

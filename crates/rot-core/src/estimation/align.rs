@@ -122,14 +122,18 @@ impl Rotation {
     ///
     /// - `weights`: `None` for all 1; otherwise one per pair, each `≥ 0`, at most one `+∞`.
     ///   The vectors' lengths act as weights too (normalise them for equal weighting).
-    /// - **Several pairs, finite weights**: Davenport's q-method (Davenport 1968; Markley &
-    ///   Mortari, "Quaternion attitude estimation using vector observations", J. Astronautical
-    ///   Sciences 48, 2000): the eigenvector of the largest eigenvalue of the symmetric 4x4
-    ///   matrix `K(B)` of the attitude profile matrix `B = Σ wᵢ aᵢ bᵢᵀ`, by the crate's one
-    ///   symmetric eigen solver (cyclic Jacobi, backward stable). It meets the bounds below
-    ///   without a 3x3 SVD, which `no_std` rot does not have; the eigenvalue gap of `K` is
-    ///   `2(σ₂ + σ₃)` (the singular values of `B`, `σ₃` carrying the sign of `det B`), the
-    ///   same conditioning as Markley's SVD method. `sensitivity` is `Some`.
+    /// - **Several pairs, finite weights**: Davenport's q-method (P. B. Davenport, "A vector
+    ///   approach to the algebra of rotations with applications", NASA TN D-4696, 1968; as
+    ///   surveyed by Markley & Mortari, "Quaternion attitude estimation using vector
+    ///   observations", J. Astronautical Sciences 48, 2000): the eigenvector of the largest
+    ///   eigenvalue of the symmetric 4x4 matrix `K(B)` of the attitude profile matrix
+    ///   `B = Σ wᵢ aᵢ bᵢᵀ`, by the crate's one symmetric eigen solver (cyclic Jacobi, backward
+    ///   stable). Why not Markley's SVD method (Markley, "Attitude determination using vector
+    ///   observations and the singular value decomposition", J. Astronautical Sciences 36,
+    ///   1988), which scipy uses: the eigenvalue gap of `K` is `2(σ₂ + σ₃)` (`σ` the singular
+    ///   values of `B`, `σ₃` carrying the sign of `det B`), so the q-method has the same
+    ///   conditioning and meets the same bounds, without a 3x3 SVD that rot would have to add.
+    ///   `sensitivity` is `Some`.
     /// - **One infinite weight**: that (primary) pair is aligned exactly, its vectors
     ///   normalised, by the smallest rotation; the other pairs then only turn the result about
     ///   the primary target `â` by the angle `atan2(S, C)` that best aligns their components
@@ -147,9 +151,14 @@ impl Rotation {
     /// `λ = tr(Rᵀ B) = σ₁+σ₂+σ₃`, `κ = tr(Rᵀ cof B)` and `ζ = λκ − det B`, which need no SVD.
     ///
     /// **Accuracy.** The attainable rotation error is about `ε·σ₁/(σ₂ + σ₃)` (`ε` the machine
-    /// epsilon): the problem's own conditioning, met by this method; measured constants are in
-    /// the crate's accuracy table. Well-conditioned sets agree with scipy within 1e-12 rad in
-    /// `f64`. With an infinite weight the angle about the primary axis has the error
+    /// epsilon, `σ` the singular values of `B`): rounding the data alone moves the optimum
+    /// that much, and the eigenvector of `K` is accurate to `ε·‖K‖/(λ₁ − λ₂) =
+    /// ε·(σ₁+σ₂+σ₃)/(2(σ₂+σ₃))`. Measured in both precisions: at most `4.9·ε·σ₁/(σ₂+σ₃)` on
+    /// random exact sets, `1.8·ε·σ₁/(σ₂+σ₃)` on adversarial near-degenerate ones
+    /// (`σ₁/(σ₂+σ₃)` up to 1e12). In `f64` well-conditioned sets agree with scipy within
+    /// 4.5e-14 rad, the rssd within 7.5e-12 relative (scipy's `Σ wᵢ(|aᵢ|²+|bᵢ|²) − 2Σσ`
+    /// cancels where the definition does not) and the sensitivity within 1.3e-14 relative.
+    /// With an infinite weight the angle about the primary axis is accurate to about
     /// `ε·Σ wᵢ|aᵢ||bᵢ| / hypot(S, C)`.
     ///
     /// # Errors
