@@ -133,7 +133,8 @@ impl Rotation {
     ///   1988), which scipy uses: the eigenvalue gap of `K` is `2(σ₂ + σ₃)` (`σ` the singular
     ///   values of `B`, `σ₃` carrying the sign of `det B`), so the q-method has the same
     ///   conditioning and meets the same bounds, without a 3x3 SVD that rot would have to add.
-    ///   `sensitivity` is `Some`.
+    ///   `sensitivity` is `Some`. Two pairs take this path too (`B` has rank 2, `σ₃ = 0`): the
+    ///   rotation is unique unless the two are collinear.
     /// - **One infinite weight**: that (primary) pair is aligned exactly, its vectors
     ///   normalised, by the smallest rotation; the other pairs then only turn the result about
     ///   the primary target `â` by the angle `atan2(S, C)` that best aligns their components
