@@ -274,7 +274,8 @@ impl Rotation {
                 c += w * (ci.dot(ai) - ci.dot(ah) * ai.dot(ah));
                 lever += w * ci.length() * ai.length();
             }
-            if !(math::hypot(s, c) > DEGENERATE * lever) {
+            // Finite: every term is a product of numbers of at most √3 and weights of at most 1.
+            if math::hypot(s, c) <= DEGENERATE * lever {
                 return Err(Error::Degenerate {
                     reason: "every other pair is parallel to the infinitely weighted one (or zero)",
                 });
