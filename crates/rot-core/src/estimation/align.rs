@@ -56,7 +56,8 @@ fn minimal_rotation(b: Vec3, a: Vec3) -> Rotation {
             Vec3::Z
         };
         // |eᵢ × a| = sqrt(1 − aᵢ²) ≥ sqrt(2/3) for the smallest |aᵢ|.
-        let axis = e.cross(a).normalize();
+        let axis = e.cross(a);
+        let axis = axis / axis.length();
         Vec4::new(axis.x, axis.y, axis.z, 0.0)
     } else {
         let xyz = b.cross(sum);
@@ -104,11 +105,11 @@ fn rssd(
         return 0.0;
     }
     let mut sum = 0.0;
-    for i in 0..a.len() {
+    for (i, (&ai, &bi)) in a.iter().zip(b).enumerate() {
         if Some(i) == skip {
             continue;
         }
-        let d = a[i] / scale - r * (b[i] / scale);
+        let d = ai / scale - r * (bi / scale);
         sum += weight(i) / max_w * d.length_squared();
     }
     scale * math::sqrt(max_w) * math::sqrt(sum)
@@ -213,12 +214,13 @@ impl Rotation {
                 reason: "no vector pairs",
             });
         }
-        let weight = |i: usize| weights.map_or(1.0, |w| w[i]);
+        // In bounds (the lengths are checked above); `get` keeps the code free of panics.
+        let weight = |i: usize| weights.and_then(|w| w.get(i).copied()).unwrap_or(1.0);
         let (mut max_a, mut max_b, mut max_w): (Real, Real, Real) = (0.0, 0.0, 0.0);
         let mut primary = None;
-        for i in 0..n {
+        for (i, (&ai, &bi)) in a.iter().zip(b).enumerate() {
             let w = weight(i);
-            if !a[i].is_finite() || !b[i].is_finite() || w.is_nan() {
+            if !ai.is_finite() || !bi.is_finite() || w.is_nan() {
                 return Err(Error::NonFinite);
             }
             if w < 0.0 {
@@ -232,12 +234,12 @@ impl Rotation {
                         what: "at most one weight may be infinite",
                     });
                 }
-                primary = Some(i);
+                primary = Some((i, ai, bi));
             } else {
                 max_w = max_w.max(w);
             }
-            max_a = max_a.max(a[i].abs().max_element());
-            max_b = max_b.max(b[i].abs().max_element());
+            max_a = max_a.max(ai.abs().max_element());
+            max_b = max_b.max(bi.abs().max_element());
         }
         let scale = max_a.max(max_b);
         // Every vector divided by the largest component of its set: R is unchanged, nothing
@@ -246,20 +248,20 @@ impl Rotation {
             if max_a > 0.0 { max_a } else { 1.0 },
             if max_b > 0.0 { max_b } else { 1.0 },
         );
-        if n == 1 {
-            let (ah, _) = normalize3_robust(a[0])?;
-            let (bh, _) = normalize3_robust(b[0])?;
+        if let ([a0], [b0]) = (a, b) {
+            let (ah, _) = normalize3_robust(*a0)?;
+            let (bh, _) = normalize3_robust(*b0)?;
             let rotation = minimal_rotation(bh, ah);
-            let skip = primary;
+            let skip = primary.map(|(i, _, _)| i);
             return Ok(Alignment {
                 rotation,
                 rssd: rssd(rotation, a, b, weight, skip, scale, max_w),
                 sensitivity: None,
             });
         }
-        if let Some(p) = primary {
-            let (ah, _) = normalize3_robust(a[p])?;
-            let (bh, _) = normalize3_robust(b[p])?;
+        if let Some((p, ap, bp)) = primary {
+            let (ah, _) = normalize3_robust(ap)?;
+            let (bh, _) = normalize3_robust(bp)?;
             let first = minimal_rotation(bh, ah);
             if max_w == 0.0 {
                 return Err(Error::Degenerate {
@@ -267,9 +269,12 @@ impl Rotation {
                 });
             }
             let (mut s, mut c, mut lever): (Real, Real, Real) = (0.0, 0.0, 0.0);
-            for i in (0..n).filter(|&i| i != p) {
+            for (i, (&ai, &bi)) in a.iter().zip(b).enumerate() {
+                if i == p {
+                    continue;
+                }
                 let w = weight(i) / max_w;
-                let (ai, ci) = (a[i] / sa, first * (b[i] / sb));
+                let (ai, ci) = (ai / sa, first * (bi / sb));
                 s += w * ci.cross(ai).dot(ah);
                 c += w * (ci.dot(ai) - ci.dot(ah) * ai.dot(ah));
                 lever += w * ci.length() * ai.length();
@@ -284,7 +289,7 @@ impl Rotation {
             let rotation = about * first;
             return Ok(Alignment {
                 rotation,
-                rssd: rssd(rotation, a, b, weight, primary, scale, max_w),
+                rssd: rssd(rotation, a, b, weight, Some(p), scale, max_w),
                 sensitivity: None,
             });
         }
@@ -295,10 +300,10 @@ impl Rotation {
         }
         let mut bm = Mat3::ZERO;
         let mut sum_w = 0.0;
-        for i in 0..n {
+        for (i, (&ai, &bi)) in a.iter().zip(b).enumerate() {
             let w = weight(i) / max_w;
             sum_w += w;
-            bm += outer(a[i] * (w / sa), b[i] / sb);
+            bm += outer(ai * (w / sa), bi / sb);
         }
         let rotation = davenport(bm);
         let r = rotation.to_matrix();
