@@ -492,11 +492,29 @@ macro_rules! align_tests {
             }
 
             #[test]
-            fn gravity_and_field_give_the_attitude_in_ned_enu_and_every_world() {
+            fn gravity_and_field_give_the_attitude_in_every_right_handed_world() {
                 let mut rng = Rng::new(17);
                 let mut worst: f64 = 0.0;
-                for world in Axes::ALL_NAMED.into_iter().filter(|w| !w.is_left_handed()) {
-                    for _ in 0..300 {
+                // Every right-handed world: the 24 right-handed triples of directions, named
+                // or not (NED and ENU among them).
+                use rot_core::Direction::*;
+                let all = [Forward, Back, Left, Right, Up, Down];
+                let mut worlds: Vec<Axes> = Vec::new();
+                for x in all {
+                    for y in all {
+                        for z in all {
+                            if let Ok(w) = Axes::new(x, y, z) {
+                                if !w.is_left_handed() {
+                                    worlds.push(w);
+                                }
+                            }
+                        }
+                    }
+                }
+                assert_eq!(worlds.len(), 24);
+                assert!(worlds.contains(&Axes::NED) && worlds.contains(&Axes::ENU));
+                for world in worlds {
+                    for _ in 0..150 {
                         let q = rng.quat();
                         let truth = rot_core::f64::Rotation::from_xyzw(q[0], q[1], q[2], q[3]).unwrap();
                         let dec = rng.uniform(-0.5, 0.5);
@@ -507,7 +525,7 @@ macro_rules! align_tests {
                     }
                 }
                 println!("{}: TRIAD worst error = {worst:.2} ε", stringify!($name));
-                assert!(worst <= 8.0, "{worst}"); // measured 4.72 (f32), 3.77 (f64)
+                assert!(worst <= 8.0, "{worst}"); // measured 4.46 (f32), 5.55 (f64)
             }
 
             #[test]
