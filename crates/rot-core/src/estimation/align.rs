@@ -151,6 +151,7 @@ impl Rotation {
     /// when it is small. scipy's sensitivity matrix is `mean(w)/ζ · (κ I + B Bᵀ)` with
     /// `κ = σ₁σ₂ + σ₂σ₃ + σ₃σ₁` and `ζ = (σ₁+σ₂)(σ₂+σ₃)(σ₃+σ₁)`; here from the invariants
     /// `λ = tr(Rᵀ B) = σ₁+σ₂+σ₃`, `κ = tr(Rᵀ cof B)` and `ζ = λκ − det B`, which need no SVD.
+    /// Derivation: `docs/derivations.md#wahbas-problem`.
     ///
     /// **Accuracy.** The attainable rotation error is about `ε·σ₁/(σ₂ + σ₃)` (`ε` the machine
     /// epsilon, `σ` the singular values of `B`): rounding the data alone moves the optimum
