@@ -158,7 +158,7 @@ impl Rotation {
     /// that much, and the eigenvector of `K` is accurate to `ε·‖K‖/(λ₁ − λ₂) =
     /// ε·(σ₁+σ₂+σ₃)/(2(σ₂+σ₃))`. Measured in both precisions: at most `4.9·ε·σ₁/(σ₂+σ₃)` on
     /// random exact sets, `1.8·ε·σ₁/(σ₂+σ₃)` on adversarial near-degenerate ones
-    /// (`σ₁/(σ₂+σ₃)` up to 1e12). In `f64` well-conditioned sets agree with scipy within
+    /// (`σ₁/(σ₂+σ₃)` up to 1e12 in `f64`). In `f64` well-conditioned sets agree with scipy within
     /// 4.5e-14 rad, the rssd within 7.5e-12 relative (scipy's `Σ wᵢ(|aᵢ|²+|bᵢ|²) − 2Σσ`
     /// cancels where the definition does not) and the sensitivity within 1.3e-14 relative.
     /// With an infinite weight the angle about the primary axis is accurate to about
@@ -171,8 +171,8 @@ impl Rotation {
     /// - [`Error::ZeroNorm`] for a zero vector in a single pair or in the primary pair;
     /// - [`Error::Degenerate`] when the data do not fix the rotation: no pairs; every weight
     ///   zero; for a finite set `ζ ≤ 32ε·λ³` (all pairs collinear, or the set within rounding
-    ///   of it; for a set not near a reflection `ζ/λ³` is within a small factor of
-    ///   `(σ₂+σ₃)/σ₁`), where scipy warns and returns one of the optimal rotations; with an
+    ///   of it; for `det B ≥ 0`, `ζ/λ³` lies between 1/27 and 4 times `(σ₂+σ₃)/σ₁`), where
+    ///   scipy warns and returns one of the optimal rotations; with an
     ///   infinite weight `hypot(S, C) ≤ 32ε·Σ wᵢ|bᵢ||aᵢ|` (every other pair parallel to the
     ///   primary one, zero, or of zero weight), where scipy returns the primary pair's smallest
     ///   rotation.
