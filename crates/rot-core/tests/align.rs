@@ -416,8 +416,8 @@ macro_rules! align_tests {
                     let cond = conditioning(&da, &db, &vec![1.0; a.len()]);
                     prop_assume!(cond < 1e3);
                     let fit = align(&a, &b, None);
-                    // a = R b is exact only to the rounding of R * b.
-                    prop_assert!(ang(fit.rotation, r) <= BOUND_WELL * EPS * cond + 16.0 * EPS * cond,
+                    // a = R b is exact only to the rounding of R * b: the same bound as the sweep above.
+                    prop_assert!(ang(fit.rotation, r) <= BOUND_WELL * EPS * cond,
                         "{} (cond {cond})", ang(fit.rotation, r));
                 }
 
@@ -433,7 +433,7 @@ macro_rules! align_tests {
                     let s = (2.0 as Real).powi(k) * 1.3;
                     let ws: Vec<Real> = w.iter().map(|&x| x * s).collect();
                     let (one, scaled) = (align(&a, b, Some(&w)), align(&a, b, Some(&ws)));
-                    prop_assert!(ang(one.rotation, scaled.rotation) <= 8.0 * BOUND_WELL * EPS * cond);
+                    prop_assert!(ang(one.rotation, scaled.rotation) <= 2.0 * BOUND_WELL * EPS * cond);
                     let rs = (one.rssd * s.sqrt()) as f64;
                     prop_assert!((scaled.rssd as f64 - rs).abs() <= 64.0 * EPS * (rs + 1.0));
                 }
@@ -452,7 +452,7 @@ macro_rules! align_tests {
                     ar.reverse();
                     br.reverse();
                     let (one, other) = (align(&a, b, None), align(&ar, &br, None));
-                    prop_assert!(ang(one.rotation, other.rotation) <= 8.0 * BOUND_WELL * EPS * cond);
+                    prop_assert!(ang(one.rotation, other.rotation) <= 2.0 * BOUND_WELL * EPS * cond);
                     prop_assert!((one.rssd - other.rssd).abs() as f64 <= 64.0 * EPS * (one.rssd as f64 + 1.0));
                 }
 
