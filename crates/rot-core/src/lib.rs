@@ -179,7 +179,7 @@
 //! | against scipy's reference vectors (every representation) | 4.6e-7 | 1.0e-15 | `tests/scipy_reference.rs` |
 //! | rigid transforms against scipy's `RigidTransform` (rotation; translation relative) | 3.5e-7; 2.5e-7 | 1.5e-15 | `tests/scipy_rigid.rs` |
 //! | SE(3) `exp(log T)` near 0 and π (rotation; translation relative) | 4.0e-7; 3.6e-7 | 8.0e-16; 7.4e-16 | `tests/rigid.rs` |
-//! | `align_vectors`: against scipy (σ₁/(σ₂+σ₃) ≤ 1e3; f32 against f64, in units of ε·σ₁/(σ₂+σ₃)); near degeneracy against the truth, in units of ε·σ₁/(σ₂+σ₃) | 2.4; 1.8 | 4.5e-14; 1.8 | `tests/scipy_align.rs`, `tests/align.rs` |
+//! | `align_vectors`: against scipy (σ₁/(σ₂+σ₃) ≤ 1e3; f32 against f64, in units of ε·σ₁/(σ₂+σ₃)); near degeneracy against the truth, in units of ε·σ₁/(σ₂+σ₃) | 2.6; 1.4 | 1.7e-14; 1.5 | `tests/scipy_align.rs`, `tests/align.rs` |
 //! | `from_gravity_and_field` against the analytic attitude, all 24 right-handed world axes | 5.4e-7 | 1.3e-15 | `tests/align.rs` |
 //! | returned quaternions, \|\|q\| − 1\| | 1.8e-7 | 2.3e-16 | all of the above |
 //!

@@ -206,7 +206,47 @@ macro_rules! align_tests {
                     }
                 }
                 println!("{}: scaled sets, worst change {worst:.2} ε·cond", stringify!($name));
-                assert!(worst <= 8.0, "{worst}"); // measured 3.40 (f32), 3.58 (f64)
+                assert!(worst <= 8.0, "{worst}"); // measured 3.53 (f32), 3.58 (f64)
+            }
+
+            #[test]
+            fn huge_inputs_give_a_zero_or_infinite_rssd_never_nan() {
+                // A zero residual of huge vectors and weights is 0; one whose true value
+                // overflows is +∞.
+                let h = Real::MAX / 2.0;
+                let big = Vec3::splat(h);
+                let fit = align(&[big], &[big], Some(&[h]));
+                assert_eq!(fit.rssd, 0.0);
+                let fit = align(&[big, big.cross(Vec3::X)], &[big, big.cross(Vec3::X)], Some(&[h, h]));
+                assert_eq!(fit.rssd, 0.0);
+                let fit = align(&[h * Vec3::X], &[0.5 * h * Vec3::X], Some(&[h]));
+                assert_eq!(fit.rssd, INF);
+                // Finite though the factors are huge and tiny: √w·|a − R b| = 1e-3·√w·h.
+                let w = Real::MIN_POSITIVE;
+                let fit = align(&[h * Vec3::X], &[(1.0 - 1e-3) * h * Vec3::Y], Some(&[w]));
+                let want = 1e-3 * (w as f64).sqrt() * h as f64;
+                assert!((fit.rssd as f64 - want).abs() <= 1e4 * EPS * want, "{} {want}", fit.rssd);
+            }
+
+            #[test]
+            fn large_vectors_of_a_and_b_in_different_pairs_are_not_degenerate() {
+                // aᵢ = sᵢ R eᵢ, bᵢ = eᵢ / sᵢ: B = R whatever the sᵢ, but divided by the largest
+                // components of a and of b it is tiny (its cube underflows).
+                let k = (if EPS > 1e-10 { 1e10 } else { 1e100 }) as Real;
+                let truth = Rotation::from_rotation_z(0.7) * Rotation::from_rotation_x(-0.4);
+                let e = [Vec3::X, Vec3::Y, Vec3::Z];
+                let sc = [k, 1.0, 1.0 / k];
+                let a: Vec<Vec3> = (0..3).map(|i| truth * e[i] * sc[i]).collect();
+                let b: Vec<Vec3> = (0..3).map(|i| e[i] / sc[i]).collect();
+                let a1: Vec<Vec3> = e.iter().map(|&u| truth * u).collect();
+                let (fit, unit) = (align(&a, &b, None), align(&a1, &e, None));
+                assert!(ang(fit.rotation, truth) <= 8.0 * EPS, "{}", ang(fit.rotation, truth));
+                let (sf, su) = (rows(fit.sensitivity.unwrap()), rows(unit.sensitivity.unwrap()));
+                assert!(close9(sf, su, 64.0 * EPS), "{sf:?} {su:?}");
+                // Tiny vectors: the sensitivity overflows to +∞ where it is not zero, never NaN.
+                let tiny: Vec<Vec3> = e.iter().map(|&u| u * Real::MIN_POSITIVE).collect();
+                let fit = align(&tiny, &tiny, None);
+                assert!(rows(fit.sensitivity.unwrap()).iter().all(|x| !x.is_nan()));
             }
 
             #[test]
@@ -586,8 +626,8 @@ macro_rules! align_tests {
 align_tests!(f32, rot_core, f32, eps: f32::EPSILON as f64);
 align_tests!(f64, rot_core::f64, f64, eps: f64::EPSILON);
 
-/// Measured worst `error / (ε·σ₁/(σ₂+σ₃))` on well-conditioned exact sets (4.82 in f64, 3.77
+/// Measured worst `error / (ε·σ₁/(σ₂+σ₃))` on well-conditioned exact sets (4.82 in f64, 4.75
 /// in f32), with headroom.
 const BOUND_WELL: f64 = 8.0;
-/// The same on adversarial near-degenerate sets (1.73 in f64, 1.74 in f32).
+/// The same on adversarial near-degenerate sets (1.43 in f64, 1.36 in f32).
 const BOUND_NEAR: f64 = 3.0;

@@ -350,8 +350,8 @@ fn near_degenerate_sets_against_the_truth_and_scipy() {
 }
 
 /// Measured worst cases with headroom (the measured values print with `--nocapture`).
-const F32_ROTATION: f64 = 4.0; // measured 2.39
+const F32_ROTATION: f64 = 4.0; // measured 2.54
 const F32_RSSD: f64 = 2.0; // measured 0.92
-const F32_SENSITIVITY: f64 = 6.0; // measured 3.56
-const NEAR_F64: f64 = 3.0; // measured 1.34
-const NEAR_F32: f64 = 2.0; // measured 0.93
+const F32_SENSITIVITY: f64 = 6.0; // measured 3.44
+const NEAR_F64: f64 = 2.0; // measured 0.92
+const NEAR_F32: f64 = 1.5; // measured 0.66

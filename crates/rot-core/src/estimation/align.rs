@@ -112,7 +112,17 @@ fn rssd(
         let d = ai / scale - r * (bi / scale);
         sum += weight(i) / max_w * d.length_squared();
     }
-    scale * math::sqrt(max_w) * math::sqrt(sum)
+    if sum == 0.0 {
+        return 0.0;
+    }
+    // The product of the three factors in an order whose intermediate overflows (or
+    // underflows) only if the result does: a factor ≥ 1 meets one ≤ 1 first.
+    let (t, f) = (math::sqrt(sum), math::sqrt(max_w));
+    if (scale >= 1.0) == (f >= 1.0) {
+        t * scale * f
+    } else {
+        scale * f * t
+    }
 }
 
 impl Rotation {
@@ -157,10 +167,10 @@ impl Rotation {
     /// epsilon, `σ` the singular values of `B`): rounding the data alone moves the optimum
     /// that much, and the eigenvector of `K` is accurate to `ε·‖K‖/(λ₁ − λ₂) =
     /// ε·(σ₁+σ₂+σ₃)/(2(σ₂+σ₃))`. Measured in both precisions: at most `4.9·ε·σ₁/(σ₂+σ₃)` on
-    /// random exact sets, `1.8·ε·σ₁/(σ₂+σ₃)` on adversarial near-degenerate ones
+    /// random exact sets, `1.5·ε·σ₁/(σ₂+σ₃)` on adversarial near-degenerate ones
     /// (`σ₁/(σ₂+σ₃)` up to 1e12 in `f64`). In `f64` well-conditioned sets agree with scipy within
-    /// 4.5e-14 rad, the rssd within 7.5e-12 relative (scipy's `Σ wᵢ(|aᵢ|²+|bᵢ|²) − 2Σσ`
-    /// cancels where the definition does not) and the sensitivity within 1.3e-14 relative.
+    /// 1.7e-14 rad, the rssd within 7.5e-12 relative (scipy's `Σ wᵢ(|aᵢ|²+|bᵢ|²) − 2Σσ`
+    /// cancels where the definition does not) and the sensitivity within 1.2e-14 relative.
     /// With an infinite weight the angle about the primary axis is accurate to about
     /// `ε·Σ wᵢ|aᵢ||bᵢ| / hypot(S, C)`.
     ///
@@ -170,7 +180,7 @@ impl Rotation {
     /// - [`Error::OutOfRange`] for a negative weight or a second infinite one;
     /// - [`Error::ZeroNorm`] for a zero vector in a single pair or in the primary pair;
     /// - [`Error::Degenerate`] when the data do not fix the rotation: no pairs; every weight
-    ///   zero; for a finite set `ζ ≤ 32ε·λ³` (all pairs collinear, or the set within rounding
+    ///   zero, or every pair zero; for a finite set `ζ ≤ 32ε·λ³` (all pairs collinear, or the set within rounding
     ///   of it; for `det B ≥ 0`, `ζ/λ³` lies between 1/27 and 4 times `(σ₂+σ₃)/σ₁`), where
     ///   scipy warns and returns one of the optimal rotations; with an
     ///   infinite weight `hypot(S, C) ≤ 32ε·Σ wᵢ|bᵢ||aᵢ|` (every other pair parallel to the
@@ -306,6 +316,16 @@ impl Rotation {
             sum_w += w;
             bm += outer(ai * (w / sa), bi / sb);
         }
+        // B' divided by its largest entry too (it is small when the large vectors of `a` and
+        // of `b` are in different pairs), so that its invariants neither underflow nor lose
+        // the degeneracy test.
+        let mb = bm.abs().to_cols_array().iter().fold(0.0, |m: Real, &x| m.max(x));
+        if mb == 0.0 {
+            return Err(Error::Degenerate {
+                reason: "every vector pair is zero or has zero weight",
+            });
+        }
+        let bm = bm / mb;
         let rotation = davenport(bm);
         let r = rotation.to_matrix();
         let (c0, c1, c2) = (bm.x_axis, bm.y_axis, bm.z_axis);
@@ -320,10 +340,12 @@ impl Rotation {
                     "the vector pairs are collinear (or zero): a rotation about their line is free",
             });
         }
-        // B = max_w·sa·sb·B', and the sensitivity is homogeneous of degree −1 in B with
-        // mean(w) = max_w·mean(w'): the factor is mean(w')/(sa·sb·ζ').
-        let factor = sum_w / n as Real / zeta / sa / sb;
-        let sensitivity = (Mat3::from_diagonal(Vec3::splat(kappa)) + bm * bm.transpose()) * factor;
+        // B = max_w·sa·sb·mb·B'', and the sensitivity is homogeneous of degree −1 in B with
+        // mean(w) = max_w·mean(w'): it is mean(w')/ζ''·(κ'' I + B''B''ᵀ) / (sa·sb·mb), divided
+        // factor by factor so that a huge result is infinite, never 0·∞.
+        let m = (Mat3::from_diagonal(Vec3::splat(kappa)) + bm * bm.transpose())
+            * (sum_w / n as Real / zeta);
+        let sensitivity = m / mb / sa / sb;
         Ok(Alignment {
             rotation,
             rssd: rssd(rotation, a, b, weight, None, scale, max_w),
