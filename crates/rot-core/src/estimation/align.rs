@@ -319,7 +319,11 @@ impl Rotation {
         // B' divided by its largest entry too (it is small when the large vectors of `a` and
         // of `b` are in different pairs), so that its invariants neither underflow nor lose
         // the degeneracy test.
-        let mb = bm.abs().to_cols_array().iter().fold(0.0, |m: Real, &x| m.max(x));
+        let mb = bm
+            .abs()
+            .to_cols_array()
+            .iter()
+            .fold(0.0, |m: Real, &x| m.max(x));
         if mb == 0.0 {
             return Err(Error::Degenerate {
                 reason: "every vector pair is zero or has zero weight",
