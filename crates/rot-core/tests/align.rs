@@ -497,6 +497,38 @@ macro_rules! align_tests {
                 }
 
                 #[test]
+                fn extreme_inputs_give_no_nan(raw in prop::collection::vec(
+                        (any::<u32>(), 0.0..1.0f64), 18), n in 1usize..4, w in 0usize..4,
+                        inf in 0usize..6) {
+                    // Components of every magnitude the precision has (and zeros).
+                    let c: Vec<Real> = raw.iter().map(|&(bits, e)| {
+                        let m = (bits % 2001) as f64 / 1000.0 - 1.0;
+                        let (lo, hi) = if EPS > 1e-10 { (-150.0, 128.0) } else { (-1075.0, 1024.0) };
+                        let e = lo + (hi - lo) * e;
+                        (m * e.exp2()) as Real
+                    }).collect();
+                    let vecs: Vec<Vec3> = c.chunks(3).map(|u| Vec3::new(u[0], u[1], u[2])).collect();
+                    let (a, b) = (&vecs[..n], &vecs[3..3 + n]);
+                    let mut ws: Vec<Real> = c[12..12 + n].iter().map(|x| x.abs()).collect();
+                    if inf < n {
+                        ws[inf] = INF;
+                    }
+                    let weights = if w == 0 { None } else { Some(&ws[..]) };
+                    match Rotation::align_vectors(a, b, weights) {
+                        Ok(fit) => {
+                            let q = fit.rotation.to_quat().length() as f64;
+                            prop_assert!((q - 1.0).abs() <= 4.0 * EPS, "{q}");
+                            prop_assert!(!fit.rssd.is_nan() && fit.rssd >= 0.0);
+                            if let Some(m) = fit.sensitivity {
+                                prop_assert!(rows(m).iter().all(|x| !x.is_nan()), "{m:?}");
+                            }
+                        }
+                        Err(e) => prop_assert!(matches!(e, Error::NonFinite | Error::ZeroNorm
+                            | Error::Degenerate { .. }), "{e}"),
+                    }
+                }
+
+                #[test]
                 fn the_result_is_unit(a in vectors(1..8), b0 in vectors(8..9), inf in 0usize..10) {
                     let b = &b0[..a.len()];
                     let mut w: Vec<Real> = vec![1.0; a.len()];
