@@ -248,19 +248,20 @@ pub use glam;
 pub mod batch;
 mod convention;
 mod error;
+#[path = "estimation/vocabulary.rs"]
+mod estimation_vocabulary;
 #[path = "frames/axes.rs"]
 mod frame_axes;
 mod interop;
 mod math;
 mod simd;
 mod singularity;
-#[path = "estimation/vocabulary.rs"]
-mod estimation_vocabulary;
 #[path = "time/vocabulary.rs"]
 mod time_vocabulary;
 
 pub use convention::{Axis, Convention, EulerFrame, Sequence};
 pub use error::Error;
+pub use estimation_vocabulary::FilterStep;
 pub use frame_axes::{Attitude, Axes, BasisChange, Direction, SignedAxis};
 pub use singularity::SphericalSingularity;
 pub use time_vocabulary::{DeltaAngleMethod, RateFrame, RateMethod};

@@ -1,1 +1,405 @@
-//! See `mod.rs`.
+//! Madgwick's gradient-descent attitude filter (gyroscope and accelerometer, optionally a
+//! magnetometer), and the sample checks and steps both filters share.
+
+use super::{Quat, Real, Rotation, Vec3, Vec4};
+use crate::{math, Error, FilterStep, RateFrame};
+
+/// `Err(NonFinite)` unless every reading and `dt` are finite; then `Err(OutOfRange)` unless
+/// `dt > 0`.
+#[inline]
+pub(super) fn check_sample(readings: [Vec3; 3], dt: Real) -> Result<(), Error> {
+    if !(readings[0].is_finite() & readings[1].is_finite() & readings[2].is_finite())
+        || !dt.is_finite()
+    {
+        return Err(Error::NonFinite);
+    }
+    if dt > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::OutOfRange {
+            what: "dt must be > 0",
+        })
+    }
+}
+
+/// `Err(OutOfRange)` unless the gain is finite and `≥ 0`.
+#[inline]
+pub(super) fn check_gain(gain: Real, what: &'static str) -> Result<(), Error> {
+    if gain.is_finite() && gain >= 0.0 {
+        Ok(())
+    } else {
+        Err(Error::OutOfRange { what })
+    }
+}
+
+/// Whether a gyroscope reading counts as zero for the filters' guard: its squared length is 0
+/// (the reading is zero, or so small that its square underflows; `ahrs` tests `norm(gyr) == 0`,
+/// which is the same test).
+#[inline]
+pub(super) fn is_zero(v: Vec3) -> bool {
+    v.length_squared() == 0.0
+}
+
+/// The direction of a finite reading, or `None` if its squared length is 0 (the filters skip a
+/// correction then, as `ahrs` does for `norm(v) == 0`). A reading so large that its squared
+/// length overflows is scaled first, so its direction is still exact.
+#[inline]
+pub(super) fn direction(v: Vec3) -> Option<Vec3> {
+    let n2 = v.length_squared();
+    if n2 > 0.0 && n2 < Real::INFINITY {
+        Some(v * (1.0 / math::sqrt(n2)))
+    } else if n2 == 0.0 {
+        None
+    } else {
+        Some(direction_of_huge(v))
+    }
+}
+
+/// The direction of a finite vector whose squared length overflows.
+#[cold]
+fn direction_of_huge(v: Vec3) -> Vec3 {
+    let u = v * (1.0 / v.abs().max_element());
+    u * (1.0 / math::sqrt(u.length_squared()))
+}
+
+/// The world's up axis (`+z`) in body coordinates for the attitude `q` (body → world): the third
+/// row of `q`'s matrix, `R(q)ᵀ·[0, 0, 1]`.
+#[inline]
+pub(super) fn up_in_body(q: Quat) -> Vec3 {
+    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
+    Vec3::new(
+        2.0 * (x * z - w * y),
+        2.0 * (w * x + y * z),
+        2.0 * (0.5 - x * x - y * y),
+    )
+}
+
+/// The first-order step `normalise(q + q̇·dt)`, or `Err(NonFinite)` if it is not finite or has
+/// no direction (a step so long that it overflows or cancels `q`).
+#[inline]
+pub(super) fn first_order(q: Quat, qdot: Quat, dt: Real) -> Result<Rotation, Error> {
+    let p = q + qdot * dt;
+    let n2 = p.length_squared();
+    if n2 > 0.0 && n2 < Real::INFINITY {
+        Ok(Rotation::from_quat_unchecked(p * (1.0 / math::sqrt(n2))))
+    } else {
+        Err(Error::NonFinite)
+    }
+}
+
+/// The exact step `q ⊗ exp(ω dt / 2)` of the time layer, or `Err(NonFinite)` if `ω·dt`
+/// overflows.
+#[inline]
+pub(super) fn exact(q: Rotation, omega: Vec3, dt: Real) -> Result<Rotation, Error> {
+    let r = q.integrate_unchecked(omega, dt, RateFrame::Body);
+    if r.to_quat().is_finite() {
+        Ok(r)
+    } else {
+        Err(Error::NonFinite)
+    }
+}
+
+/// `Err(LengthMismatch)` unless `found == expected`.
+#[inline]
+pub(super) fn check_len(expected: usize, found: usize) -> Result<(), Error> {
+    if expected == found {
+        Ok(())
+    } else {
+        Err(Error::LengthMismatch { expected, found })
+    }
+}
+
+/// The pure quaternion `(v, 0)`.
+#[inline]
+pub(super) fn pure(v: Vec3) -> Quat {
+    Quat::from_xyzw(v.x, v.y, v.z, 0.0)
+}
+
+/// Madgwick's attitude filter (Madgwick 2010, "An efficient orientation filter for inertial and
+/// inertial/magnetic sensor arrays", the gradient-descent algorithm of the report, not the
+/// revised AHRS of x-io's later Fusion library), as the `ahrs` package (0.4.0,
+/// `ahrs.filters.Madgwick`) implements it: one update per sample on a plain `Copy` state (no
+/// heap), any sample rate (`dt` per update).
+///
+/// Each update forms `q̇ = ½ q ⊗ ω − β ∇f/|∇f|` from the gyroscope reading `ω` (body axes,
+/// rad/s) and one step of gradient descent on the mismatch `f` between the measured directions
+/// (accelerometer, magnetometer, normalised) and the directions the current attitude predicts,
+/// then advances the attitude by [`FilterStep::FirstOrder`] (`normalise(q + q̇·dt)`, the
+/// default) or [`FilterStep::Exact`].
+///
+/// # Conventions (the same as `ahrs` and Madgwick's C code)
+/// - The attitude `q` maps **body (sensor) coordinates to world coordinates**, as every
+///   [`Rotation`] of rot that describes an orientation: `v_world = q ⊗ v_body ⊗ q*`. Madgwick
+///   calls the same quaternion the orientation of the earth frame relative to the sensor frame
+///   (`ˢₑq̂`). `ahrs` stores it `[w, x, y, z]` (scalar first); rot stores `[x, y, z, w]`
+///   ([`Rotation::from_wxyz`], [`Rotation::to_wxyz`] convert).
+/// - The world's `z` axis is **up**: at rest the accelerometer reads the specific force, `+g`
+///   along up (`[0, 0, +9.81]` when level); only its direction is used, in any unit.
+/// - With a magnetometer the world field is modelled as `[b_x, 0, b_z]`: its horizontal part
+///   along world `+x`. The filter settles in the world axes **x = magnetic north, y = west,
+///   z = up** ([`Axes::NWU`](crate::Axes::NWU)), with the magnetometer in any unit.
+///   `b_x = |(h_x, h_y)|`, `b_z = h_z` with `h = q ⊗ m ⊗ q*` the measured field in world axes
+///   (the report's magnetic distortion compensation).
+/// - The gain `β` has no default here; `ahrs` uses `β = 0.033` when constructed for an IMU and
+///   `0.041` when constructed with magnetometer data (`gain_imu`, `gain_marg`). `ahrs` checks
+///   `β > 0`; rot also accepts `β = 0` (gyroscope integration alone).
+/// - The initial attitude is the identity unless set ([`Madgwick::with_attitude`]); `ahrs`'s
+///   batch mode instead starts from the first sample's attitude (`acc2q`, or `ecompass` in
+///   `NED` for the MARG filter) and applies the updates from the second sample on. `ahrs`'s
+///   `updateIMU(q, gyr, acc, dt)` is one [`Madgwick::update`].
+///
+/// # Guards (as `ahrs`)
+/// - A gyroscope reading whose squared length is 0 (zero, or so small its square underflows)
+///   leaves the attitude unchanged: no correction either.
+/// - An accelerometer reading of squared length 0 skips the correction (gyroscope only), in
+///   both updates; a magnetometer reading of squared length 0 makes
+///   [`Madgwick::update_marg`] the IMU update [`Madgwick::update`].
+/// - Where the mismatch is zero, or its gradient is zero (the measured gravity exactly
+///   opposite the predicted one at the identity: `ahrs` divides 0 by 0 there), the correction
+///   is skipped.
+/// - No fast inverse square root: every normalisation is a true square root and a division.
+///
+/// Non-finite readings or `dt` are rejected with a typed error and leave the state unchanged;
+/// the state is never NaN.
+///
+/// # Accuracy
+/// In `f64`, the attitude agrees with `ahrs` 0.4.0 (same gains, readings, initial attitude)
+/// along runs of thousands of samples to the bound asserted in `tests/ahrs_reference.rs`.
+///
+/// ```
+/// use rot_core::{glam::Vec3, Madgwick, Rotation};
+/// let mut f = Madgwick::new(0.1)?.with_attitude(Rotation::from_rotation_x(0.5));
+/// for _ in 0..2000 {
+///     f.update(Vec3::new(1e-3, 0.0, 0.0), Vec3::new(0.0, 0.0, 9.81), 0.01)?; // level, at rest
+/// }
+/// assert!(f.attitude().angle() < 1e-3); // the tilt has been corrected away
+/// # Ok::<(), rot_core::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Madgwick {
+    attitude: Rotation,
+    gain: Real,
+    step: FilterStep,
+}
+
+impl Madgwick {
+    /// A filter with the gain `β` (rad/s), the identity attitude and [`FilterStep::FirstOrder`].
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] unless `gain` is finite and `≥ 0`.
+    #[inline]
+    pub fn new(gain: Real) -> Result<Madgwick, Error> {
+        check_gain(gain, "gain must be finite and >= 0")?;
+        Ok(Madgwick {
+            attitude: Rotation::IDENTITY,
+            gain,
+            step: FilterStep::FirstOrder,
+        })
+    }
+
+    /// This filter with its attitude (body → world) set to `q`.
+    #[inline]
+    #[must_use]
+    pub const fn with_attitude(self, q: Rotation) -> Madgwick {
+        Madgwick {
+            attitude: q,
+            ..self
+        }
+    }
+
+    /// This filter advancing its attitude by `step`.
+    #[inline]
+    #[must_use]
+    pub const fn with_step(self, step: FilterStep) -> Madgwick {
+        Madgwick { step, ..self }
+    }
+
+    /// The current attitude estimate (body → world).
+    #[inline]
+    #[must_use]
+    pub const fn attitude(&self) -> Rotation {
+        self.attitude
+    }
+
+    /// The gain `β`.
+    #[inline]
+    #[must_use]
+    pub const fn gain(&self) -> Real {
+        self.gain
+    }
+
+    /// The step this filter advances by.
+    #[inline]
+    #[must_use]
+    pub const fn step(&self) -> FilterStep {
+        self.step
+    }
+
+    /// One IMU update: the gyroscope reading `gyr` (body axes, rad/s), the accelerometer
+    /// reading `acc` (specific force, body axes, any unit) and the sample interval `dt`
+    /// (seconds); returns the new attitude (as `ahrs`'s `updateIMU`).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a non-finite reading or `dt` (or a step that overflows),
+    /// [`Error::OutOfRange`] for `dt ≤ 0`; the state is then unchanged.
+    #[inline]
+    pub fn update(&mut self, gyr: Vec3, acc: Vec3, dt: Real) -> Result<Rotation, Error> {
+        check_sample([gyr, acc, Vec3::ZERO], dt)?;
+        if is_zero(gyr) {
+            return Ok(self.attitude);
+        }
+        let q = self.attitude.to_quat();
+        let gradient = match direction(acc) {
+            Some(a) => gradient_imu(q, a),
+            None => Vec4::ZERO,
+        };
+        self.advance(q, gyr, gradient, dt)
+    }
+
+    /// One MARG update: as [`Madgwick::update`] with the magnetometer reading `mag` (body axes,
+    /// any unit) as well (as `ahrs`'s `updateMARG`).
+    ///
+    /// # Errors
+    /// As [`Madgwick::update`]; the state is then unchanged.
+    #[inline]
+    pub fn update_marg(
+        &mut self,
+        gyr: Vec3,
+        acc: Vec3,
+        mag: Vec3,
+        dt: Real,
+    ) -> Result<Rotation, Error> {
+        check_sample([gyr, acc, mag], dt)?;
+        if is_zero(gyr) {
+            return Ok(self.attitude);
+        }
+        let q = self.attitude.to_quat();
+        let gradient = match (direction(acc), direction(mag)) {
+            (Some(a), Some(m)) => gradient_marg(q, a, m),
+            (Some(a), None) => gradient_imu(q, a),
+            (None, _) => Vec4::ZERO,
+        };
+        self.advance(q, gyr, gradient, dt)
+    }
+
+    /// Runs the filter over a recording: `gyr[k]`, `acc[k]` (and `mag[k]`, for the MARG
+    /// filter) are sample `k`, all taken `dt` apart; `out[k]` is the attitude after sample `k`
+    /// (the updates of [`Madgwick::update`] or [`Madgwick::update_marg`], in order). The filter
+    /// is left after the last sample.
+    ///
+    /// # Errors
+    /// Checked before anything is written (the filter is run once on a copy of its state
+    /// first): [`Error::LengthMismatch`] if `acc`, `mag` or `out` differ in length from `gyr`
+    /// (`expected` is `gyr.len()`), and the errors of the updates. On error neither `out` nor
+    /// the filter has changed.
+    pub fn run(
+        &mut self,
+        gyr: &[Vec3],
+        acc: &[Vec3],
+        mag: Option<&[Vec3]>,
+        dt: Real,
+        out: &mut [Rotation],
+    ) -> Result<(), Error> {
+        let n = gyr.len();
+        check_len(n, acc.len())?;
+        check_len(n, out.len())?;
+        if let Some(mag) = mag {
+            check_len(n, mag.len())?;
+        }
+        check_sample([Vec3::ZERO; 3], dt)?;
+        let mut trial = *self;
+        match mag {
+            None => {
+                for (&g, &a) in gyr.iter().zip(acc) {
+                    trial.update(g, a, dt)?;
+                }
+                for ((&g, &a), slot) in gyr.iter().zip(acc).zip(out.iter_mut()) {
+                    *slot = self.update(g, a, dt)?;
+                }
+            }
+            Some(mag) => {
+                for ((&g, &a), &m) in gyr.iter().zip(acc).zip(mag) {
+                    trial.update_marg(g, a, m, dt)?;
+                }
+                for (((&g, &a), &m), slot) in gyr.iter().zip(acc).zip(mag).zip(out.iter_mut()) {
+                    *slot = self.update_marg(g, a, m, dt)?;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// `q̇ = ½ q ⊗ ω − β ĝ` (`ĝ` the normalised gradient, or 0) applied by the filter's step.
+    #[inline]
+    fn advance(&mut self, q: Quat, gyr: Vec3, gradient: Vec4, dt: Real) -> Result<Rotation, Error> {
+        let correction = Quat::from_vec4(gradient * self.gain);
+        let next = match self.step {
+            FilterStep::FirstOrder => {
+                let qdot = q * pure(gyr) * 0.5 - correction;
+                first_order(q, qdot, dt)?
+            }
+            FilterStep::Exact => {
+                // ω = 2·vec(q⁻¹ ⊗ q̇) = ω_gyr − 2·vec(q* ⊗ β ĝ).
+                let omega = gyr - 2.0 * Vec3::from((q.conjugate() * correction).xyz());
+                exact(self.attitude, omega, dt)?
+            }
+        };
+        self.attitude = next;
+        Ok(next)
+    }
+}
+
+/// The normalised gradient `Jᵀf / |Jᵀf|` of the gravity mismatch
+/// `f = R(q)ᵀ·[0, 0, 1] − a` (Madgwick 2010, eqs. 25–26 with `ᴱĝ = [0, 0, 1]`), in glam's
+/// order `[x, y, z, w]`, or 0 where the gradient is 0.
+#[inline]
+fn gradient_imu(q: Quat, a: Vec3) -> Vec4 {
+    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
+    let f = up_in_body(q) - a;
+    let g = f.x * Vec4::new(2.0 * z, -2.0 * w, 2.0 * x, -2.0 * y)
+        + f.y * Vec4::new(2.0 * w, 2.0 * z, 2.0 * y, 2.0 * x)
+        + f.z * Vec4::new(-4.0 * x, -4.0 * y, 0.0, 0.0);
+    normalise_gradient(g)
+}
+
+/// The normalised gradient of the gravity and field mismatch, the field modelled as
+/// `[b_x, 0, b_z]` from the measured field in world axes (Madgwick 2010, eqs. 29–34 and 45–46),
+/// in glam's order, or 0 where the gradient is 0.
+#[inline]
+fn gradient_marg(q: Quat, a: Vec3, m: Vec3) -> Vec4 {
+    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
+    let h = q * m;
+    let bx = math::sqrt(h.x * h.x + h.y * h.y);
+    let bz = h.z;
+    let fa = up_in_body(q) - a;
+    let fm = Vec3::new(
+        2.0 * bx * (0.5 - y * y - z * z) + 2.0 * bz * (x * z - w * y),
+        2.0 * bx * (x * y - w * z) + 2.0 * bz * (w * x + y * z),
+        2.0 * bx * (w * y + x * z) + 2.0 * bz * (0.5 - x * x - y * y),
+    ) - m;
+    let (bx2, bz2) = (2.0 * bx, 2.0 * bz);
+    let g = fa.x * Vec4::new(2.0 * z, -2.0 * w, 2.0 * x, -2.0 * y)
+        + fa.y * Vec4::new(2.0 * w, 2.0 * z, 2.0 * y, 2.0 * x)
+        + fa.z * Vec4::new(-4.0 * x, -4.0 * y, 0.0, 0.0)
+        + fm.x
+            * Vec4::new(
+                bz2 * z,
+                -2.0 * bx2 * y - bz2 * w,
+                -2.0 * bx2 * z + bz2 * x,
+                -bz2 * y,
+            )
+        + fm.y * Vec4::new(bx2 * y + bz2 * w, bx2 * x + bz2 * z, -bx2 * w + bz2 * y, -bx2 * z + bz2 * x)
+        + fm.z * Vec4::new(bx2 * z - 2.0 * bz2 * x, bx2 * w - 2.0 * bz2 * y, bx2 * x, bx2 * y);
+    normalise_gradient(g)
+}
+
+/// `g / |g|`, or 0 where `|g|² = 0` (the correction is skipped) or overflows.
+#[inline]
+fn normalise_gradient(g: Vec4) -> Vec4 {
+    let n2 = g.length_squared();
+    if n2 > 0.0 && n2 < Real::INFINITY {
+        g * (1.0 / math::sqrt(n2))
+    } else {
+        Vec4::ZERO
+    }
+}

@@ -13,6 +13,8 @@
 //! Every attitude here is read as every [`Rotation`] of rot is when it describes an
 //! orientation: it turns body (sensor) coordinates into world coordinates.
 
+use super::{Quat, Real, Rotation, Vec3, Vec4};
+
 mod align;
 mod madgwick;
 mod mahony;
