@@ -388,8 +388,20 @@ fn gradient_marg(q: Quat, a: Vec3, m: Vec3) -> Vec4 {
                 -2.0 * bx2 * z + bz2 * x,
                 -bz2 * y,
             )
-        + fm.y * Vec4::new(bx2 * y + bz2 * w, bx2 * x + bz2 * z, -bx2 * w + bz2 * y, -bx2 * z + bz2 * x)
-        + fm.z * Vec4::new(bx2 * z - 2.0 * bz2 * x, bx2 * w - 2.0 * bz2 * y, bx2 * x, bx2 * y);
+        + fm.y
+            * Vec4::new(
+                bx2 * y + bz2 * w,
+                bx2 * x + bz2 * z,
+                -bx2 * w + bz2 * y,
+                -bx2 * z + bz2 * x,
+            )
+        + fm.z
+            * Vec4::new(
+                bx2 * z - 2.0 * bz2 * x,
+                bx2 * w - 2.0 * bz2 * y,
+                bx2 * x,
+                bx2 * y,
+            );
     normalise_gradient(g)
 }
 
