@@ -340,7 +340,7 @@ fn filters_against_the_truth_over_time() {
             pick(e[3])
         );
         for (i, (got, &bound)) in e.map(pick).into_iter().zip(&r.bounds).enumerate() {
-            if !(got < bound) {
+            if got.is_nan() || got >= bound {
                 failures.push(format!(
                     "{name} {readings} {:?} column {i}: {got:e} >= {bound:e}",
                     r.step

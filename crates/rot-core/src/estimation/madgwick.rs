@@ -140,6 +140,8 @@ pub(super) fn pure(v: Vec3) -> Quat {
 ///   z = up** ([`Axes::NWU`](crate::Axes::NWU)), with the magnetometer in any unit.
 ///   `b_x = |(h_x, h_y)|`, `b_z = h_z` with `h = q ⊗ m ⊗ q*` the measured field in world axes
 ///   (the report's magnetic distortion compensation).
+/// - No gyroscope-bias estimate: the report's bias compensation (its `ζ` term) is not part of
+///   `ahrs`'s filter, nor of rot's ([`Mahony`](super::Mahony) estimates a bias).
 /// - The gain `β` has no default here; `ahrs` uses `β = 0.033` when constructed for an IMU and
 ///   `0.041` when constructed with magnetometer data (`gain_imu`, `gain_marg`). `ahrs` checks
 ///   `β > 0`; rot also accepts `β = 0` (gyroscope integration alone).
@@ -156,15 +158,56 @@ pub(super) fn pure(v: Vec3) -> Quat {
 ///   [`Madgwick::update_marg`] the IMU update [`Madgwick::update`].
 /// - Where the mismatch is zero, or its gradient is zero (the measured gravity exactly
 ///   opposite the predicted one at the identity: `ahrs` divides 0 by 0 there), the correction
-///   is skipped.
+///   is skipped. Any other mismatch, down to rounding size, gives a correction of the full gain
+///   `β` (the gradient is normalised), as in `ahrs` and the C code.
 /// - No fast inverse square root: every normalisation is a true square root and a division.
+/// - A zero magnetometer reading in `ahrs`'s `updateMARG` falls back to `updateIMU` with the
+///   filter's construction-time `Dt` instead of the `dt` passed; rot uses the `dt` passed.
 ///
 /// Non-finite readings or `dt` are rejected with a typed error and leave the state unchanged;
 /// the state is never NaN.
 ///
 /// # Accuracy
-/// In `f64`, the attitude agrees with `ahrs` 0.4.0 (same gains, readings, initial attitude)
-/// along runs of thousands of samples to the bound asserted in `tests/ahrs_reference.rs`.
+/// Against `ahrs` 0.4.0 (same gains, readings, initial attitude; 8 runs of 3000 samples,
+/// both filters, IMU and MARG, fixed and jittered rates, `tests/ahrs_reference.rs`): the f64
+/// attitude within 1.5e-14 rad along the whole runs (6.1e-15 per quaternion component; the
+/// bias of [`Mahony`](super::Mahony) within 2.5e-15 rad/s); the f32 path within 8.0e-6 rad of
+/// the f64 path on the same readings.
+///
+/// # Error against a known truth
+/// A synthetic IMU (`tests/filter_truth.rs`): 120 s at 100 Hz of a smooth motion turning at up
+/// to 1.5 rad/s and swaying (linear acceleration up to 0.1 m/s²), its attitude by fine exact
+/// integration (converged to 1.7e-8 rad), the ideal readings, and the same with white noise
+/// (gyroscope 0.005 rad/s, accelerometer 0.05 m/s², magnetometer 0.5 µT of 48 µT) and a
+/// constant gyroscope bias of (0.01, −0.02, 0.015) rad/s. Each filter starts at the identity,
+/// 1.2 rad from the truth, with `ahrs`'s default gains (Madgwick `β` 0.033 IMU, 0.041 MARG;
+/// Mahony `k_P` 1, `k_I` 0.3) and is fed the motion in its own world axes. Error in radians:
+/// the attitude's for MARG, the tilt's (the up direction's; heading is not observable) for IMU.
+///
+/// | filter | readings | step | error | 1 s | 10 s | 60 s | worst 60–120 s |
+/// |---|---|---|---|---|---|---|---|
+/// | Madgwick IMU | ideal | FirstOrder | tilt | 5.7e-1 | 3.1e-2 | 1.6e-2 | 2.2e-2 |
+/// | Madgwick IMU | ideal | Exact | tilt | 5.7e-1 | 3.0e-2 | 1.5e-2 | 2.2e-2 |
+/// | Madgwick MARG | ideal | FirstOrder | attitude | 1.2e0 | 8.2e-1 | 2.5e-2 | 3.7e-2 |
+/// | Madgwick MARG | ideal | Exact | attitude | 1.2e0 | 8.2e-1 | 2.5e-2 | 3.7e-2 |
+/// | Mahony IMU | ideal | FirstOrder | tilt | 2.0e-1 | 3.5e-2 | 1.2e-2 | 2.2e-2 |
+/// | Mahony IMU | ideal | Exact | tilt | 2.0e-1 | 3.5e-2 | 1.2e-2 | 2.2e-2 |
+/// | Mahony MARG | ideal | FirstOrder | attitude | 1.1e0 | 6.2e-1 | 1.5e-2 | 3.1e-2 |
+/// | Mahony MARG | ideal | Exact | attitude | 1.1e0 | 6.2e-1 | 1.5e-2 | 3.1e-2 |
+/// | Madgwick IMU | noise + bias | FirstOrder | tilt | 5.4e-1 | 1.2e-2 | 1.6e-2 | 2.5e-2 |
+/// | Madgwick IMU | noise + bias | Exact | tilt | 5.4e-1 | 1.2e-2 | 1.6e-2 | 2.5e-2 |
+/// | Madgwick MARG | noise + bias | FirstOrder | attitude | 1.2e0 | 9.1e-1 | 2.3e-2 | 4.8e-2 |
+/// | Madgwick MARG | noise + bias | Exact | attitude | 1.2e0 | 9.1e-1 | 2.3e-2 | 4.7e-2 |
+/// | Mahony IMU | noise + bias | FirstOrder | tilt | 1.9e-1 | 3.9e-2 | 1.2e-2 | 2.2e-2 |
+/// | Mahony IMU | noise + bias | Exact | tilt | 1.9e-1 | 3.9e-2 | 1.2e-2 | 2.2e-2 |
+/// | Mahony MARG | noise + bias | FirstOrder | attitude | 1.1e0 | 6.4e-1 | 1.3e-2 | 3.0e-2 |
+/// | Mahony MARG | noise + bias | Exact | attitude | 1.1e0 | 6.4e-1 | 1.3e-2 | 3.0e-2 |
+///
+/// After convergence the error is set by the filters themselves, not by the step (the two steps
+/// agree to 1e-3 rad): each update compares the new readings with the previous attitude, a lag
+/// of one sample (`|ω|·dt`, up to 0.015 rad here), and the accelerometer's linear acceleration
+/// is taken for gravity (without it the worst errors are about 1.5e-2 rad). Print the table
+/// with `cargo test -p rot-core --test filter_truth -- --nocapture`.
 ///
 /// ```
 /// use rot_core::{glam::Vec3, Madgwick, Rotation};
@@ -340,7 +383,7 @@ impl Madgwick {
             }
             FilterStep::Exact => {
                 // ω = 2·vec(q⁻¹ ⊗ q̇) = ω_gyr − 2·vec(q* ⊗ β ĝ).
-                let omega = gyr - 2.0 * Vec3::from((q.conjugate() * correction).xyz());
+                let omega = gyr - 2.0 * (q.conjugate() * correction).xyz();
                 exact(self.attitude, omega, dt)?
             }
         };

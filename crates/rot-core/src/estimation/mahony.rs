@@ -51,14 +51,17 @@ use crate::{math, Error, FilterStep};
 /// - No fast inverse square root: every normalisation is a true square root and a division.
 ///   (`ahrs` renormalises the predicted field `v̂_m`, which is unit to rounding by
 ///   construction; rot does not repeat that division.)
+/// - A zero magnetometer reading in `ahrs`'s `updateMARG` falls back to `updateIMU` with the
+///   filter's construction-time `Dt` instead of the `dt` passed; rot uses the `dt` passed.
 ///
 /// Non-finite readings or `dt` are rejected with a typed error and leave the state unchanged;
 /// the state is never NaN.
 ///
 /// # Accuracy
-/// In `f64`, the attitude and the bias agree with `ahrs` 0.4.0 (same gains, readings, initial
-/// state) along runs of thousands of samples to the bounds asserted in
-/// `tests/ahrs_reference.rs`.
+/// In `f64` the attitude agrees with `ahrs` 0.4.0 (same gains, readings, initial state) within
+/// 1.5e-14 rad and the bias within 2.5e-15 rad/s along runs of 3000 samples; the error against
+/// a known truth, for both filters, is tabulated under
+/// [Madgwick](super::Madgwick#error-against-a-known-truth).
 ///
 /// ```
 /// use rot_core::{glam::Vec3, Mahony};
