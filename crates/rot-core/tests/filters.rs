@@ -146,6 +146,44 @@ macro_rules! filter_tests {
                 }
             }
 
+            /// At rest at the attitude `truth`, the filter started at the identity settles on
+            /// `truth` when the field is modelled along `field_axis` in its world (z up).
+            fn settles_on(f: F, truth: Rotation, field: Vec3) -> Real {
+                let mut f = f;
+                let acc = truth.inverse() * Vec3::new(0.0, 0.0, 9.81);
+                let mag = truth.inverse() * field;
+                // A gyroscope that reads a tiny rate (an exactly zero reading is a no-op).
+                let gyr = Vec3::new(1e-6, 0.0, 0.0);
+                for _ in 0..20_000 {
+                    f.update(gyr, acc, Some(mag), 0.01).unwrap();
+                }
+                f.attitude().angle_to(truth)
+            }
+
+            #[test]
+            fn madgwick_world_is_north_west_up() {
+                // The field's horizontal part along world +x, down-dipping: x = north, z = up.
+                let truth = Rotation::from_rotation_z(2.0) * Rotation::from_rotation_y(0.4);
+                let field = Vec3::new(20.0, 0.0, -40.0);
+                let f = F::Madgwick(Madgwick::new(0.1).unwrap());
+                let e = settles_on(f, truth, field);
+                assert!(e < 2e-3, "{e}");
+                // The same readings do not bring Mahony there: its field is along +y.
+                let h = F::Mahony(Mahony::new(1.0, 0.3).unwrap());
+                assert!(settles_on(h, truth, field) > 1.5);
+            }
+
+            #[test]
+            fn mahony_world_is_east_north_up() {
+                let truth = Rotation::from_rotation_z(2.0) * Rotation::from_rotation_y(0.4);
+                let field = Vec3::new(0.0, 20.0, -40.0);
+                let h = F::Mahony(Mahony::new(1.0, 0.3).unwrap());
+                let e = settles_on(h, truth, field);
+                assert!(e < 1e-4, "{e}");
+                let f = F::Madgwick(Madgwick::new(0.1).unwrap());
+                assert!(settles_on(f, truth, field) > 1.5);
+            }
+
             #[test]
             fn a_reading_whose_square_overflows_keeps_its_direction() {
                 for f in all(q0()) {
@@ -348,6 +386,23 @@ macro_rules! filter_tests {
                                 }
                             }
                         }
+                    }
+                }
+
+                /// Gravity cannot see heading: turning the IMU filters' world about up (their
+                /// attitude `q` to `Rz(ψ)·q`) turns every later estimate the same way.
+                #[test]
+                fn imu_updates_commute_with_a_turn_about_up(q in rotation(), psi in -3.0..3.0f64,
+                                                            w in vector(3.0), a in vector(10.0)) {
+                    let turn = Rotation::from_rotation_z(psi as Real);
+                    for (x, y) in all(q).into_iter().zip(all(turn * q)) {
+                        let (mut x, mut y) = (x, y);
+                        for _ in 0..50 {
+                            x.update(w, a, None, 0.01).unwrap();
+                            y.update(w, a, None, 0.01).unwrap();
+                        }
+                        let d = (turn * x.attitude()).angle_to(y.attitude());
+                        prop_assert!(d < 400.0 * EPS, "{}", d);
                     }
                 }
 
