@@ -147,7 +147,9 @@ pub(super) fn pure(v: Vec3) -> Quat {
 ///   `β > 0`; rot also accepts `β = 0` (gyroscope integration alone).
 /// - The initial attitude is the identity unless set ([`Madgwick::with_attitude`]); `ahrs`'s
 ///   batch mode instead starts from the first sample's attitude (`acc2q`, or `ecompass` in
-///   `NED` for the MARG filter) and applies the updates from the second sample on. `ahrs`'s
+///   `NED` for the MARG filter) and applies the updates from the second sample on. To start
+///   from the first sample in this filter's own world axes, take
+///   `Rotation::from_gravity_and_field(acc, mag, Axes::NWU, 0.0)`. `ahrs`'s
 ///   `updateIMU(q, gyr, acc, dt)` is one [`Madgwick::update`].
 ///
 /// # Guards (as `ahrs`)

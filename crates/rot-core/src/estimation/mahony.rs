@@ -40,7 +40,9 @@ use crate::{math, Error, FilterStep};
 /// - The initial attitude is the identity and the bias zero unless set
 ///   ([`Mahony::with_attitude`], [`Mahony::with_bias`]); `ahrs`'s batch mode starts from
 ///   `q0` or the first sample's attitude and applies the updates from the second sample on.
-///   `ahrs`'s `updateIMU(q, gyr, acc, dt)` is one [`Mahony::update`].
+///   To start from the first sample in this filter's own world axes, take
+///   `Rotation::from_gravity_and_field(acc, mag, Axes::ENU, 0.0)`. `ahrs`'s
+///   `updateIMU(q, gyr, acc, dt)` is one [`Mahony::update`].
 ///
 /// # Guards (as `ahrs`)
 /// - A gyroscope reading whose squared length is 0 (zero, or so small its square underflows)
