@@ -180,10 +180,8 @@ impl Mahony {
             return Ok(self.attitude);
         }
         let q = self.attitude.to_quat();
-        match direction(acc) {
-            Some(a) => self.advance(q, gyr, Some(a.cross(up_in_body(q))), dt),
-            None => self.advance(q, gyr, None, dt),
-        }
+        let error = direction(acc).map(|a| a.cross(up_in_body(q)));
+        self.advance(q, gyr, error, dt)
     }
 
     /// One MARG update: as [`Mahony::update`] with the magnetometer reading `mag` (body axes,
