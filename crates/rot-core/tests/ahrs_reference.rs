@@ -283,3 +283,26 @@ fn f32_filters_track_the_f64_path() {
     // Measured 5.9e-6 (first order) and 8.0e-6 rad (exact) over 3000-sample runs.
     assert!(overall < 1.2e-5, "f32 against f64: {overall:e}");
 }
+
+/// The exact step is a documented deviation from the reference: how far it takes the filters
+/// from ahrs' first-order runs (the first-order step's truncation, which the corrections keep
+/// bounded).
+#[test]
+fn exact_step_deviates_from_ahrs_by_the_first_order_truncation() {
+    let recs = recordings();
+    let all = expected();
+    let mut worst = 0.0f64;
+    for (i, run) in runs().iter().enumerate() {
+        let mut f = double::Filter::new(run, rot_core::FilterStep::Exact);
+        let states: Vec<_> = recs[run.recording]
+            .iter()
+            .map(|s| f.update(s, run.marg))
+            .collect();
+        for e in all.iter().filter(|e| e.run == i) {
+            worst = worst.max(rotation(states[e.k].0).angle_to(rotation(e.q_wxyz)));
+        }
+    }
+    println!("measured ahrs against FilterStep::Exact: worst angle {worst:.1e} rad");
+    // Measured 6.9e-4 rad: a real difference (the step is not the reference's), kept small.
+    assert!(worst > 1e-4 && worst < 1e-3, "{worst:e}");
+}

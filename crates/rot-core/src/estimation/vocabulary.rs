@@ -31,7 +31,8 @@ pub enum FilterStep {
     /// for the body rate `ω = 2·vec(q⁻¹ ⊗ q̇)` the filter has formed (the part of `q̇` tangent
     /// to the unit sphere; the radial part is what the first-order step's normalisation
     /// removes). No truncation error in the gyroscope integration at any step length; a
-    /// deviation from the reference algorithms (results differ from `ahrs` by the first-order
-    /// step's own error, `O(|ω dt|²)` per sample).
+    /// deviation from the reference algorithms: results differ from `ahrs` by the first-order
+    /// step's own error (on the reference runs of `tests/ahrs_reference.rs`, 100 and 250 Hz,
+    /// rates up to 1.5 rad/s: up to 6.9e-4 rad).
     Exact,
 }
