@@ -55,8 +55,9 @@ pub(super) fn direction(v: Vec3) -> Option<Vec3> {
     }
 }
 
-/// The direction of a finite vector whose squared length overflows.
-#[cold]
+/// The direction of a finite vector whose squared length overflows. Inlined (a call here would
+/// make the common path save and restore its vector registers around it).
+#[inline(always)]
 fn direction_of_huge(v: Vec3) -> Vec3 {
     let u = v * (1.0 / v.abs().max_element());
     u * (1.0 / math::sqrt(u.length_squared()))

@@ -263,8 +263,9 @@ impl Mahony {
     }
 
     /// Integrates the bias with the misalignment `error` (if any), corrects the rate and
-    /// applies the step; commits only a finite result.
-    #[inline]
+    /// applies the step; commits only a finite result. Always inlined: out of line, each update
+    /// would pass the error and the result through memory.
+    #[inline(always)]
     fn advance(
         &mut self,
         q: Quat,
