@@ -247,6 +247,11 @@ macro_rules! align_tests {
                 let tiny: Vec<Vec3> = e.iter().map(|&u| u * Real::MIN_POSITIVE).collect();
                 let fit = align(&tiny, &tiny, None);
                 assert!(rows(fit.sensitivity.unwrap()).iter().all(|x| !x.is_nan()));
+                // Near-subnormal and widely scaled (a set a fuzzer found).
+                let a = [v(2.41e-35, 0.0, 1.0), v(0.0, -1.0, 0.0)];
+                let b = [v(7.35e-40, -0.0, 9.17e-41), v(-0.0, 2.68e-43, 0.0)];
+                let fit = align(&a, &b, None);
+                assert!(rows(fit.sensitivity.unwrap()).iter().all(|x| !x.is_nan()));
             }
 
             #[test]

@@ -23,7 +23,8 @@ pub struct Alignment {
     pub rssd: Real,
     /// scipy's sensitivity matrix `mean(w) / ζ · (κ I + B Bᵀ)` (Markley 1993), proportional
     /// to the covariance of the rotation error as a small rotation vector in the frame of `a`;
-    /// `None` for one pair or with an infinite weight, where it has no meaning.
+    /// `None` for one pair or with an infinite weight, where it has no meaning. Never NaN; for
+    /// sets of tiny (or widely scaled) vectors its entries may overflow to `±∞`.
     pub sensitivity: Option<Mat3>,
 }
 
