@@ -60,7 +60,7 @@ impl Madgwick {
                 let gx = 2.0 * qz * f.x + 2.0 * qw * f.y - 4.0 * qx * f.z;
                 let gy = -2.0 * qw * f.x + 2.0 * qz * f.y - 4.0 * qy * f.z;
                 let gz = 2.0 * qx * f.x + 2.0 * qy * f.y;
-                q_dot = q_dot - unit_gradient(gw, gx, gy, gz) * self.gain; // (eq. 33)
+                q_dot -= unit_gradient(gw, gx, gy, gz) * self.gain; // (eq. 33)
             }
         }
         self.q = first_order(q, q_dot, dt);
@@ -124,7 +124,7 @@ impl Madgwick {
                 for (row, fi) in j.iter().zip(f) {
                     g += Vec4::from_array(*row) * fi;
                 }
-                q_dot = q_dot - unit_gradient(g.x, g.y, g.z, g.w) * self.gain; // (eq. 33)
+                q_dot -= unit_gradient(g.x, g.y, g.z, g.w) * self.gain; // (eq. 33)
             }
         }
         self.q = first_order(q, q_dot, dt);

@@ -9,8 +9,11 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use glam::{Affine3A, EulerRot, Mat3, Quat, Vec3};
+use nalgebra as na;
 use rot_core::{Convention, EulerAngles, Rotation};
 
+#[allow(dead_code)] // the state fields are read by the criterion bench's check only
+mod ahrs_glam;
 #[allow(dead_code)] // the JSON record is the criterion bench's
 mod machine;
 
@@ -163,6 +166,88 @@ fn main() {
         Affine3A::IDENTITY,
         |a: &(Affine3A, Affine3A), o: &mut Affine3A| *o = a.0 * a.1
     );
+    // Orientation over time and from measurements: one exact step at 10 Hz (`|ω dt|` = 0.21
+    // rad; beside nalgebra too, after the table), one filter update (the state carried from call
+    // to call, the same sample each time: every call takes the full path).
+    let w10 = Vec3::new(1.9, 0.2, -0.8);
+    op!(
+        "exact_step_10hz",
+        (r, w10),
+        Rotation::IDENTITY,
+        |a: &(Rotation, Vec3), o: &mut Rotation| *o =
+            a.0.integrate_unchecked(a.1, 0.1, rot_core::RateFrame::Body),
+        (q, w10),
+        Quat::IDENTITY,
+        |a: &(Quat, Vec3), o: &mut Quat| *o = (a.0 * Quat::from_scaled_axis(a.1 * 0.1)).normalize()
+    );
+    let (gyr, acc, mag) = (
+        Vec3::new(0.3, -0.2, 0.1),
+        Vec3::new(0.5, -0.3, 9.7),
+        Vec3::new(20.0, 3.0, -40.0),
+    );
+    let sample = (gyr, acc, mag);
+    type Sample = (Vec3, Vec3, Vec3);
+    let madgwick = rot_core::Madgwick::new(0.041).unwrap().with_attitude(r);
+    let mahony = rot_core::Mahony::new(1.0, 0.3).unwrap().with_attitude(r);
+    let port_madgwick = ahrs_glam::Madgwick { q, gain: 0.041 };
+    let port_mahony = ahrs_glam::Mahony {
+        q,
+        b: Vec3::ZERO,
+        k_p: 1.0,
+        k_i: 0.3,
+    };
+    op!(
+        "madgwick_imu",
+        sample,
+        madgwick,
+        |s: &Sample, f: &mut rot_core::Madgwick| {
+            let _ = f.update(s.0, s.1, 0.01);
+        },
+        sample,
+        port_madgwick,
+        |s: &Sample, f: &mut ahrs_glam::Madgwick| {
+            f.update_imu(s.0, s.1, 0.01);
+        }
+    );
+    op!(
+        "madgwick_marg",
+        sample,
+        madgwick,
+        |s: &Sample, f: &mut rot_core::Madgwick| {
+            let _ = f.update_marg(s.0, s.1, s.2, 0.01);
+        },
+        sample,
+        port_madgwick,
+        |s: &Sample, f: &mut ahrs_glam::Madgwick| {
+            f.update_marg(s.0, s.1, s.2, 0.01);
+        }
+    );
+    op!(
+        "mahony_imu",
+        sample,
+        mahony,
+        |s: &Sample, f: &mut rot_core::Mahony| {
+            let _ = f.update(s.0, s.1, 0.01);
+        },
+        sample,
+        port_mahony,
+        |s: &Sample, f: &mut ahrs_glam::Mahony| {
+            f.update_imu(s.0, s.1, 0.01);
+        }
+    );
+    op!(
+        "mahony_marg",
+        sample,
+        mahony,
+        |s: &Sample, f: &mut rot_core::Mahony| {
+            let _ = f.update_marg(s.0, s.1, s.2, 0.01);
+        },
+        sample,
+        port_mahony,
+        |s: &Sample, f: &mut ahrs_glam::Mahony| {
+            f.update_marg(s.0, s.1, s.2, 0.01);
+        }
+    );
     println!("| op | rot ns/call | glam ns/call | rot/glam (median of 3) | range |");
     println!("|---|---:|---:|---:|---|");
     for (name, rt, gt, r) in rows {
@@ -171,4 +256,39 @@ fn main() {
             r[1], r[0], r[2]
         );
     }
+
+    // The exact step at 10 Hz beside nalgebra's `q * UnitQuaternion::from_scaled_axis(ω dt)`,
+    // renormalised (three rounds alternating, as above).
+    type Na = na::UnitQuaternion<f32>;
+    let nq: Na = na::UnitQuaternion::new_unchecked(na::Quaternion::new(q.w, q.x, q.y, q.z));
+    let nw = na::Vector3::new(w10.x, w10.y, w10.z);
+    let (mut ro, mut no) = (Rotation::IDENTITY, Na::identity());
+    let mut ratios = Vec::new();
+    let (mut rt, mut nt) = (f64::MAX, f64::MAX);
+    for _ in 0..3 {
+        let a = time(
+            |a: &(Rotation, Vec3), o: &mut Rotation| {
+                *o = a.0.integrate_unchecked(a.1, 0.1, rot_core::RateFrame::Body)
+            },
+            &(r, w10),
+            &mut ro,
+        );
+        let b = time(
+            |a: &(Na, na::Vector3<f32>), o: &mut Na| {
+                let mut p = a.0 * na::UnitQuaternion::from_scaled_axis(a.1 * 0.1);
+                p.renormalize();
+                *o = p;
+            },
+            &(nq, nw),
+            &mut no,
+        );
+        ratios.push(a / b);
+        rt = rt.min(a);
+        nt = nt.min(b);
+    }
+    ratios.sort_by(f64::total_cmp);
+    println!(
+        "\n| op | rot ns/call | nalgebra ns/call | rot/nalgebra (median of 3) | range |\n|---|---:|---:|---:|---|\n| exact_step_10hz | {rt:.2} | {nt:.2} | {:.2} | {:.2}–{:.2} |",
+        ratios[1], ratios[0], ratios[2]
+    );
 }

@@ -21,6 +21,11 @@ it existed), the CPU of the machine running this script, marked as such.
 
 `scalar/rigid_<op>`, `batch/rigid_<op>`: rigid transforms beside glam's `Affine3A` and
 nalgebra's `Isometry3` (targets: per element ≤ 1.0 of the faster; batch apply ≥ 3× glam's loop).
+
+`est/<filter>` (orientation from measurements, N = 4096 samples, each update from the last):
+rot's Madgwick and Mahony updates, ns per sample, and rot's time / the glam port of ahrs' code
+(target ≤ 1.0); `est/align_vectors`: per call for n = 3, 10, 100 pairs, and rot's f64 time /
+scipy's when `align_vs_scipy.sh` measured scipy in the same run (`criterion/scipy_align.json`).
 """
 import json
 import os
@@ -132,7 +137,8 @@ def main():
             if n != "4096":
                 row += f" {r / mc:.2f} |" if mc else " — |"
             print(row)
-    rigid(t)  # rigid transforms: see `rigid` below
+    rigid(t)  # rigid transforms: see `rigid` below (it prints the `time/` tables too)
+    est_tables(t, root)
 
 
 # ---- rigid transforms (poses): `scalar/rigid_*`, `batch/rigid_*` -----------------------------
@@ -214,6 +220,50 @@ def time_tables(t):
         print("| " + " | ".join(fns) + " |")
         print("|" + "---|" * len(fns))
         print("| " + " | ".join(f"{k / t[('time/gyro_integrate', f, TIME_N)] * 1e3:.1f}" for f in fns) + " |")
+
+
+# Orientation from measurements: the filters per sample against the glam ports (target <= 1.0),
+# align_vectors per call (and against scipy, if `align_vs_scipy.sh` recorded it).
+EST_FILTERS = ["madgwick_imu", "madgwick_marg", "mahony_imu", "mahony_marg"]
+EST_N = "4096"
+
+
+def est_tables(t, root):
+    """The `est/<op>` tables, if the run has them."""
+    rows = [f for f in EST_FILTERS if (f"est/{f}", "rot", EST_N) in t]
+    if rows:
+        print(f"\nFilters (`est/<filter>`, {EST_N} samples, each update from the last): ns per "
+              "sample, and rot's time / the glam port of ahrs' code (lower is better).\n")
+        print("| filter | rot | rot_exact | rot_run | glam port | rot / glam | target | rot_exact / glam | rot_run / glam |")
+        print("|---|---|---|---|---|---|---|---|---|")
+        k = int(EST_N)
+        for f in rows:
+            r, e, run, gl = (t.get((f"est/{f}", fn, EST_N)) for fn in ("rot", "rot_exact", "rot_run", "glam"))
+            cell = lambda x: f"{x / k:.2f}" if x else "—"
+            ratio = lambda x: f"{x / gl:.2f}" if x and gl else "—"
+            ok = "" if not gl else (" ✓" if r / gl <= 1.0 else " ✗")
+            print(f"| {f} | {cell(r)} | {cell(e)} | {cell(run)} | {cell(gl)} | {ratio(r)}{ok} | ≤ 1.0 | "
+                  f"{ratio(e)} | {ratio(run)} |")
+    ns = [n for n in ("3", "10", "100") if ("est/align_vectors", "rot", n) in t]
+    if not ns:
+        return
+    scipy = {}
+    path = Path(root, "criterion", "scipy_align.json")
+    try:
+        scipy = json.loads(path.read_text())
+    except (OSError, ValueError):
+        pass
+    print("\n`align_vectors` (`est/align_vectors`): per call, rot in f32 and f64; scipy's "
+          "`Rotation.align_vectors` on the same f64 vectors (`align_vs_scipy.sh`), with and without "
+          "the sensitivity matrix (rot always returns it), and rot f64's time / scipy's.\n")
+    print("| n | rot (f32) | rot (f64) | scipy | scipy + sensitivity | rot f64 / scipy | rot f64 / scipy + sensitivity |")
+    print("|---|---|---|---|---|---|---|")
+    for n in ns:
+        r, r64 = t.get(("est/align_vectors", "rot", n)), t.get(("est/align_vectors", "rot_f64", n))
+        s0, s1 = scipy.get(f"plain/{n}"), scipy.get(f"sensitivity/{n}")
+        print(f"| {n} | {fmt_ns(r)} | {fmt_ns(r64) if r64 else '—'} | {fmt_ns(s0) if s0 else '—'} | "
+              f"{fmt_ns(s1) if s1 else '—'} | {f'{r64 / s0:.4f}' if r64 and s0 else '—'} | "
+              f"{f'{r64 / s1:.4f}' if r64 and s1 else '—'} |")
 
 
 if __name__ == "__main__":

@@ -2,7 +2,8 @@
 //! kernels against a plain loop over each library's per-element call (`batch/<op>`, N = 4096
 //! and N = 4194304, with `memcpy` of the same bytes for the large N), and the per-element
 //! calls in a loop (`loop/<op>`), and orientation over time (`time/<op>`: the exact step, the C2
-//! spline, the gyro integrator). See `README.md`. It starts by printing the machine (CPU
+//! spline, the gyro integrator), and orientation from measurements (`est/<op>`: the Madgwick and
+//! Mahony filters beside glam ports of ahrs' code, `align_vectors`). See `README.md`. It starts by printing the machine (CPU
 //! model and vendor, detected features, rot's batch backend) and writing it to
 //! `target/criterion/machine.json` for `ratios.py`.
 //!
@@ -18,6 +19,7 @@ use glam::{EulerRot, Mat3, Quat, Vec3};
 use nalgebra as na;
 use rot_core::{batch, Convention, Rotation};
 
+mod ahrs_glam;
 mod machine;
 
 const SMALL: usize = 4096;
@@ -595,9 +597,209 @@ fn time(c: &mut Criterion) {
 
 // ===== end of orientation over time =============================================================
 
+// ===== Orientation from measurements (`est/<op>`) ==============================================
+//
+// The Madgwick and Mahony filters, one update per sample along a recording (each update from
+// the last, as a filter runs), beside the same algorithms ported from ahrs with glam
+// (`ahrs_glam.rs`); and `align_vectors` for n = 3, 10, 100 pairs (per call; scipy's per-call
+// time on the same vectors comes from `align_vs_scipy.sh`).
+
+/// A synthetic IMU recording at 100 Hz: a smooth body rate, the attitude it integrates to, and
+/// the ideal readings (specific force, +g up; a field of 50 units, 60° dip) with deterministic
+/// noise. The filters' frames do not matter here, only that every branch of the common path
+/// runs (non-zero gyroscope, accelerometer and magnetometer readings).
+struct ImuData {
+    gyr: Vec<Vec3>,
+    acc: Vec<Vec3>,
+    mag: Vec<Vec3>,
+    dt: f32,
+}
+
+impl ImuData {
+    fn new(n: usize) -> ImuData {
+        let mut rng = Rng(0x1A45);
+        let dt = 0.01f32;
+        let up = Vec3::new(0.0, 0.0, 9.81);
+        let field = Vec3::new(25.0, 0.0, -43.3);
+        let mut q = Quat::from_xyzw(0.1, -0.2, 0.3, 0.9).normalize();
+        let (mut gyr, mut acc, mut mag) = (Vec::new(), Vec::new(), Vec::new());
+        for k in 0..n {
+            let t = k as f32 * dt;
+            let w = Vec3::new(
+                0.6 * (0.5 * t).sin(),
+                0.4 * (0.3 * t).cos(),
+                0.2 + 0.1 * (0.7 * t).sin(),
+            );
+            q = (q * Quat::from_scaled_axis(w * dt)).normalize();
+            let inv = q.conjugate();
+            gyr.push(w + rng.vec3() * 0.003);
+            acc.push(inv * up + rng.vec3() * 0.02);
+            mag.push(inv * field + rng.vec3() * 0.2);
+        }
+        ImuData { gyr, acc, mag, dt }
+    }
+}
+
+/// Vector pairs for `align_vectors`: `b` random, `a = R b` plus noise. The same splitmix64
+/// stream as `align_vs_scipy.sh` reads (seed `0xA11C` + n), in f64 and rounded to f32.
+fn align_pairs(n: usize) -> (Vec<[f64; 3]>, Vec<[f64; 3]>) {
+    let mut rng = Rng(0xA11C + n as u64);
+    let mut next = move || {
+        rng.0 = rng.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = rng.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    let r = glam::DQuat::from_xyzw(0.3, -0.5, 0.4, 0.7).normalize();
+    let mut a = Vec::new();
+    let mut b = Vec::new();
+    for _ in 0..n {
+        let v = glam::DVec3::new(next(), next(), next());
+        let noise = glam::DVec3::new(next(), next(), next()) * 0.01;
+        b.push(v.to_array());
+        a.push((r * v + noise).to_array());
+    }
+    (a, b)
+}
+
+/// `est/madgwick_imu`, `est/madgwick_marg`, `est/mahony_imu`, `est/mahony_marg`: per sample over
+/// a 4096-sample recording: rot's `update` / `update_marg` (`rot`, the default first-order step;
+/// `rot_exact`, `FilterStep::Exact`), its slice `run` (`rot_run`: every sample checked before
+/// any is used), and the glam port of ahrs' code (`glam`). `est/align_vectors`: one call on n
+/// pairs, rot in f32 (`rot`) and f64 (`rot_f64`).
+fn est(c: &mut Criterion) {
+    use rot_core::{FilterStep, Madgwick, Mahony};
+    let n = SMALL;
+    let d = ImuData::new(n);
+    let dt = d.dt;
+    let start = Rotation::from_quat_unchecked(Quat::from_xyzw(0.1, -0.2, 0.3, 0.9).normalize());
+    let mut or = vec![Rotation::IDENTITY; n];
+    let mut oq = vec![Quat::IDENTITY; n];
+    let (gain, k_p, k_i) = (0.041f32, 1.0f32, 0.3f32);
+    let madgwick = Madgwick::new(gain).unwrap().with_attitude(start);
+    let mahony = Mahony::new(k_p, k_i).unwrap().with_attitude(start);
+    let port_madgwick = ahrs_glam::Madgwick {
+        q: start.to_quat(),
+        gain,
+    };
+    let port_mahony = ahrs_glam::Mahony {
+        q: start.to_quat(),
+        b: Vec3::ZERO,
+        k_p,
+        k_i,
+    };
+
+    // The port computes what rot computes: the two runs' attitudes agree to f32 rounding.
+    {
+        let (mut f, mut g) = (madgwick, port_madgwick);
+        let (mut h, mut k) = (mahony, port_mahony);
+        let mut worst = 0.0f32;
+        for i in 0..n {
+            let a = f.update_marg(d.gyr[i], d.acc[i], d.mag[i], dt).unwrap();
+            let b = g.update_marg(d.gyr[i], d.acc[i], d.mag[i], dt);
+            let c = h.update_marg(d.gyr[i], d.acc[i], d.mag[i], dt).unwrap();
+            let e = k.update_marg(d.gyr[i], d.acc[i], d.mag[i], dt);
+            worst = worst.max(a.angle_to(Rotation::from_quat_unchecked(b)));
+            worst = worst.max(c.angle_to(Rotation::from_quat_unchecked(e)));
+        }
+        assert!(
+            worst < 1e-3,
+            "the glam ports differ from rot's filters by {worst} rad"
+        );
+        eprintln!(
+            "est: the glam ports and rot's filters agree within {worst:.1e} rad over {n} samples"
+        );
+    }
+
+    macro_rules! filter {
+        ($group:literal, $state:expr, $port:expr,
+         rot: |$f:ident, $i:ident, $dt:ident| $rot:expr,
+         glam: |$g:ident, $j:ident, $gdt:ident| $glam:expr,
+         run: |$r:ident, $rdt:ident| $run:expr) => {{
+            let mut grp = c.benchmark_group(concat!("est/", $group));
+            grp.throughput(Throughput::Elements(n as u64));
+            for (name, step) in [
+                ("rot", FilterStep::FirstOrder),
+                ("rot_exact", FilterStep::Exact),
+            ] {
+                grp.bench_with_input(BenchmarkId::new(name, n), &n, |b, _| {
+                    b.iter(|| {
+                        let (mut $f, $dt) = (get(&$state).with_step(step), get(&dt));
+                        for ($i, o) in or.iter_mut().enumerate() {
+                            *o = $rot.unwrap();
+                        }
+                    })
+                });
+            }
+            grp.bench_with_input(BenchmarkId::new("rot_run", n), &n, |b, _| {
+                b.iter(|| {
+                    let (mut $r, $rdt) = (get(&$state), get(&dt));
+                    $run.unwrap()
+                })
+            });
+            grp.bench_with_input(BenchmarkId::new("glam", n), &n, |b, _| {
+                b.iter(|| {
+                    let (mut $g, $gdt) = (get(&$port), get(&dt));
+                    for ($j, o) in oq.iter_mut().enumerate() {
+                        *o = $glam;
+                    }
+                })
+            });
+            grp.finish();
+        }};
+    }
+    let (gyr, acc, mag) = (black_box(&d.gyr), black_box(&d.acc), black_box(&d.mag));
+    filter!("madgwick_imu", madgwick, port_madgwick,
+        rot: |f, i, dt| f.update(gyr[i], acc[i], dt),
+        glam: |g, i, dt| g.update_imu(gyr[i], acc[i], dt),
+        run: |r, dt| r.run(gyr, acc, None, dt, &mut or));
+    filter!("madgwick_marg", madgwick, port_madgwick,
+        rot: |f, i, dt| f.update_marg(gyr[i], acc[i], mag[i], dt),
+        glam: |g, i, dt| g.update_marg(gyr[i], acc[i], mag[i], dt),
+        run: |r, dt| r.run(gyr, acc, Some(mag), dt, &mut or));
+    filter!("mahony_imu", mahony, port_mahony,
+        rot: |f, i, dt| f.update(gyr[i], acc[i], dt),
+        glam: |g, i, dt| g.update_imu(gyr[i], acc[i], dt),
+        run: |r, dt| r.run(gyr, acc, None, dt, &mut or));
+    filter!("mahony_marg", mahony, port_mahony,
+        rot: |f, i, dt| f.update_marg(gyr[i], acc[i], mag[i], dt),
+        glam: |g, i, dt| g.update_marg(gyr[i], acc[i], mag[i], dt),
+        run: |r, dt| r.run(gyr, acc, Some(mag), dt, &mut or));
+
+    let mut grp = c.benchmark_group("est/align_vectors");
+    for n in [3usize, 10, 100] {
+        let (a, b) = align_pairs(n);
+        let a32: Vec<Vec3> = a
+            .iter()
+            .map(|v| Vec3::from_array(v.map(|x| x as f32)))
+            .collect();
+        let b32: Vec<Vec3> = b
+            .iter()
+            .map(|v| Vec3::from_array(v.map(|x| x as f32)))
+            .collect();
+        let a64: Vec<glam::DVec3> = a.iter().map(|v| glam::DVec3::from_array(*v)).collect();
+        let b64: Vec<glam::DVec3> = b.iter().map(|v| glam::DVec3::from_array(*v)).collect();
+        grp.bench_with_input(BenchmarkId::new("rot", n), &n, |bch, _| {
+            bch.iter(|| Rotation::align_vectors(black_box(&a32), black_box(&b32), None).unwrap())
+        });
+        grp.bench_with_input(BenchmarkId::new("rot_f64", n), &n, |bch, _| {
+            bch.iter(|| {
+                rot_core::f64::Rotation::align_vectors(black_box(&a64), black_box(&b64), None)
+                    .unwrap()
+            })
+        });
+    }
+    grp.finish();
+    black_box((&or, &oq));
+}
+
+// ===== end of orientation from measurements =====================================================
+
 criterion_group! { name = scalar_benches; config = config(); targets = scalar, loops }
 criterion_group! { name = batch_benches; config = config(); targets = batch }
 criterion_group! { name = time_benches; config = config(); targets = time }
+criterion_group! { name = est_benches; config = config(); targets = est }
 /// `criterion_main!`'s `main`, after recording the machine (`machine.rs`).
 fn main() {
     machine::Machine::detect().record();
@@ -605,5 +807,6 @@ fn main() {
     batch_benches();
     rigid_benches();
     time_benches();
+    est_benches();
     Criterion::default().configure_from_args().final_summary();
 }

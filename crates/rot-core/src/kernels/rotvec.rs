@@ -53,13 +53,15 @@ pub(crate) fn mul_exp_pure(q: Quat, h: Vec3, exp_on_left: bool) -> Quat {
     let [x, y, z] = h.to_array();
     let phi2 = x * x + y * y + z * z;
     let wide = <Real as Elem>::WIDE_LIMIT;
-    if !(phi2 <= wide * wide) {
-        return mul_exp_pure_far(q, x, y, z, exp_on_left);
+    if phi2 <= wide * wide {
+        let pure = Quat::from_xyzw(x, y, z, 0.0);
+        let a = if exp_on_left { pure * q } else { q * pure };
+        let (sinc, cos) = exp_wide(phi2);
+        Quat::from_vec4(Vec4::from(a) * sinc + Vec4::from(q) * cos)
+    } else {
+        // Beyond the interval, or NaN.
+        mul_exp_pure_far(q, x, y, z, exp_on_left)
     }
-    let pure = Quat::from_xyzw(x, y, z, 0.0);
-    let a = if exp_on_left { pure * q } else { q * pure };
-    let (sinc, cos) = exp_wide(phi2);
-    Quat::from_vec4(Vec4::from(a) * sinc + Vec4::from(q) * cos)
 }
 
 /// [`mul_exp_pure`] beyond the wide polynomials' interval (out of line: steps of more than half
