@@ -336,6 +336,38 @@ def rigid():
     return numeric("rigid", 53, heads, s)
 
 
+def estimation():
+    # Header: mode (bit 0 precision, bit 1 weights, bit 2 an infinite weight, bit 3 the exact
+    # step), n (1 + n % 6 pairs), k (the infinite pair), the world axes byte (6: NED, 17: ENU);
+    # then a[18] b[18] w[6] accel[3] mag[3] declination gains[3] q[4] bias[3] dt and four
+    # samples of gyr[3] acc[3] mag[3].
+    def heads(prec):
+        for mode in (0, 2, 6, 8, 14):
+            for n, world in ((0, 6), (1, 17), (2, 6), (5, 17)):
+                yield f"m{mode}-n{n}-w{world}", bytes([mode | bit(prec), n, 1, world])
+    h = lambda p: bytes([2 | bit(p), 5, 0, 6])
+    b = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.6, 0.8, 0.0, -0.3, 0.1, 0.9, 0.5, -0.5, 0.7]
+    a = [0.0, 1.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0, -0.8, 0.6, 0.0, -0.1, -0.3, 0.9, 0.5, 0.5, 0.7]
+    w = [1.0, 2.0, 0.5, 1.0, 1.0, 3.0]
+    tri = [0.1, -0.2, 9.8] + [20.0, 1.0, -40.0] + [0.1]
+    gains = [0.041, 1.0, 0.3]
+    state = [0.0, 0.0, 0.0, 1.0] + [0.0, 0.0, 0.0] + [0.01]
+    sample = [0.3, -0.2, 0.1] + [0.2, 0.1, 9.7] + [21.0, 2.0, -41.0]
+    s = [
+        ("imu", h, a + b + w + tri + gains + state + sample * 4),
+        ("zero-gyro", h, a + b + w + tri + gains + state + ([0.0, 0.0, 0.0] + sample[3:]) * 4),
+        ("zero-acc-mag", h, a + b + w + tri + gains + state + (sample[:3] + [0.0] * 6) * 4),
+        ("dt-zero", h, a + b + w + tri + gains + state[:7] + [0.0] + sample * 4),
+        ("dt-negative", h, a + b + w + tri + gains + state[:7] + [-0.01] + sample * 4),
+        ("nan-sample-3", h, a + b + w + tri + gains + state + sample * 2 + sample[:4] + ["nan"] + sample[5:] + sample),
+        ("field-along-gravity", h, a + b + w + [0.0, 0.0, 9.8] + [0.0, "1e-7", -40.0] + [0.0] + gains + state + sample * 4),
+        ("collinear-pairs", h, [1.0, 0, 0] * 6 + [2.0, 0, 0] * 6 + w + tri + gains + state + sample * 4),
+        ("antiparallel-single", lambda p: bytes([bit(p), 0, 0, 17]), [1.0, 0, 0] + a[3:] + [-1.0, 0, 0] + b[3:] + w + tri + gains + state + sample * 4),
+        ("huge-readings", h, a + b + w + ["max", "max", "max"] + ["negmax", 1.0, "max"] + ["1e38"] + ["max", "max", "max"] + state + ["max"] * 36),
+    ]
+    return numeric("estimation", 96, heads, s)
+
+
 if __name__ == "__main__":
-    counts = {f.__name__: f() for f in (quat, matrix, euler, parse, axis_angle, plane, interp, spline, batch, cli, frames, rigid)}
+    counts = {f.__name__: f() for f in (quat, matrix, euler, parse, axis_angle, plane, interp, spline, batch, cli, frames, rigid, estimation)}
     print("seeds: " + ", ".join(f"{k} {v}" for k, v in counts.items()))

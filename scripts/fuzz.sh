@@ -15,7 +15,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-TARGETS=(quat matrix euler parse axis_angle plane interp spline batch cli frames rigid)
+TARGETS=(quat matrix euler parse axis_angle plane interp spline batch cli frames rigid estimation)
 LOGS=fuzz/artifacts/logs/smoke # long runs: fuzz/artifacts/logs/long
 # Safe Rust throughout: no sanitizer (faster), debug assertions and overflow checks on (the
 # cargo-fuzz default), 4 KiB inputs, 10 s per input at most.

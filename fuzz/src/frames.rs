@@ -47,7 +47,7 @@ fn read<T: Num>(b: &mut Bytes) -> In<T> {
 }
 
 /// The signed permutation frame of byte `b` (48 of them; the named ones among them).
-fn frame(b: u8) -> Axes {
+pub(crate) fn frame(b: u8) -> Axes {
     use Direction::*;
     let dirs = [Forward, Back, Left, Right, Up, Down];
     let perms = [

@@ -28,6 +28,7 @@ use rot_core::glam::DQuat;
 pub mod axis_angle;
 pub mod batch;
 pub mod cli;
+pub mod estimation;
 pub mod euler;
 pub mod frames;
 pub mod interp;
