@@ -206,7 +206,47 @@ macro_rules! align_tests {
                     }
                 }
                 println!("{}: scaled sets, worst change {worst:.2} ε·cond", stringify!($name));
-                assert!(worst <= 8.0, "{worst}"); // measured 3.40 (f32), 3.58 (f64)
+                assert!(worst <= 8.0, "{worst}"); // measured 3.53 (f32), 3.58 (f64)
+            }
+
+            #[test]
+            fn huge_inputs_give_a_zero_or_infinite_rssd_never_nan() {
+                // A zero residual of huge vectors and weights is 0; one whose true value
+                // overflows is +∞.
+                let h = Real::MAX / 2.0;
+                let big = Vec3::splat(h);
+                let fit = align(&[big], &[big], Some(&[h]));
+                assert_eq!(fit.rssd, 0.0);
+                let fit = align(&[big, big.cross(Vec3::X)], &[big, big.cross(Vec3::X)], Some(&[h, h]));
+                assert_eq!(fit.rssd, 0.0);
+                let fit = align(&[h * Vec3::X], &[0.5 * h * Vec3::X], Some(&[h]));
+                assert_eq!(fit.rssd, INF);
+                // Finite though the factors are huge and tiny: √w·|a − R b| = 1e-3·√w·h.
+                let w = Real::MIN_POSITIVE;
+                let fit = align(&[h * Vec3::X], &[(1.0 - 1e-3) * h * Vec3::Y], Some(&[w]));
+                let want = 1e-3 * (w as f64).sqrt() * h as f64;
+                assert!((fit.rssd as f64 - want).abs() <= 1e4 * EPS * want, "{} {want}", fit.rssd);
+            }
+
+            #[test]
+            fn large_vectors_of_a_and_b_in_different_pairs_are_not_degenerate() {
+                // aᵢ = sᵢ R eᵢ, bᵢ = eᵢ / sᵢ: B = R whatever the sᵢ, but divided by the largest
+                // components of a and of b it is tiny (its cube underflows).
+                let k = (if EPS > 1e-10 { 1e10 } else { 1e100 }) as Real;
+                let truth = Rotation::from_rotation_z(0.7) * Rotation::from_rotation_x(-0.4);
+                let e = [Vec3::X, Vec3::Y, Vec3::Z];
+                let sc = [k, 1.0, 1.0 / k];
+                let a: Vec<Vec3> = (0..3).map(|i| truth * e[i] * sc[i]).collect();
+                let b: Vec<Vec3> = (0..3).map(|i| e[i] / sc[i]).collect();
+                let a1: Vec<Vec3> = e.iter().map(|&u| truth * u).collect();
+                let (fit, unit) = (align(&a, &b, None), align(&a1, &e, None));
+                assert!(ang(fit.rotation, truth) <= 8.0 * EPS, "{}", ang(fit.rotation, truth));
+                let (sf, su) = (rows(fit.sensitivity.unwrap()), rows(unit.sensitivity.unwrap()));
+                assert!(close9(sf, su, 64.0 * EPS), "{sf:?} {su:?}");
+                // Tiny vectors: the sensitivity overflows to +∞ where it is not zero, never NaN.
+                let tiny: Vec<Vec3> = e.iter().map(|&u| u * Real::MIN_POSITIVE).collect();
+                let fit = align(&tiny, &tiny, None);
+                assert!(rows(fit.sensitivity.unwrap()).iter().all(|x| !x.is_nan()));
             }
 
             #[test]
@@ -416,8 +456,8 @@ macro_rules! align_tests {
                     let cond = conditioning(&da, &db, &vec![1.0; a.len()]);
                     prop_assume!(cond < 1e3);
                     let fit = align(&a, &b, None);
-                    // a = R b is exact only to the rounding of R * b.
-                    prop_assert!(ang(fit.rotation, r) <= BOUND_WELL * EPS * cond + 16.0 * EPS * cond,
+                    // a = R b is exact only to the rounding of R * b: the same bound as the sweep above.
+                    prop_assert!(ang(fit.rotation, r) <= BOUND_WELL * EPS * cond,
                         "{} (cond {cond})", ang(fit.rotation, r));
                 }
 
@@ -433,7 +473,7 @@ macro_rules! align_tests {
                     let s = (2.0 as Real).powi(k) * 1.3;
                     let ws: Vec<Real> = w.iter().map(|&x| x * s).collect();
                     let (one, scaled) = (align(&a, b, Some(&w)), align(&a, b, Some(&ws)));
-                    prop_assert!(ang(one.rotation, scaled.rotation) <= 8.0 * BOUND_WELL * EPS * cond);
+                    prop_assert!(ang(one.rotation, scaled.rotation) <= 2.0 * BOUND_WELL * EPS * cond);
                     let rs = (one.rssd * s.sqrt()) as f64;
                     prop_assert!((scaled.rssd as f64 - rs).abs() <= 64.0 * EPS * (rs + 1.0));
                 }
@@ -452,8 +492,40 @@ macro_rules! align_tests {
                     ar.reverse();
                     br.reverse();
                     let (one, other) = (align(&a, b, None), align(&ar, &br, None));
-                    prop_assert!(ang(one.rotation, other.rotation) <= 8.0 * BOUND_WELL * EPS * cond);
+                    prop_assert!(ang(one.rotation, other.rotation) <= 2.0 * BOUND_WELL * EPS * cond);
                     prop_assert!((one.rssd - other.rssd).abs() as f64 <= 64.0 * EPS * (one.rssd as f64 + 1.0));
+                }
+
+                #[test]
+                fn extreme_inputs_give_no_nan(raw in prop::collection::vec(
+                        (any::<u32>(), 0.0..1.0f64), 18), n in 1usize..4, w in 0usize..4,
+                        inf in 0usize..6) {
+                    // Components of every magnitude the precision has (and zeros).
+                    let c: Vec<Real> = raw.iter().map(|&(bits, e)| {
+                        let m = (bits % 2001) as f64 / 1000.0 - 1.0;
+                        let (lo, hi) = if EPS > 1e-10 { (-150.0, 128.0) } else { (-1075.0, 1024.0) };
+                        let e = lo + (hi - lo) * e;
+                        (m * e.exp2()) as Real
+                    }).collect();
+                    let vecs: Vec<Vec3> = c.chunks(3).map(|u| Vec3::new(u[0], u[1], u[2])).collect();
+                    let (a, b) = (&vecs[..n], &vecs[3..3 + n]);
+                    let mut ws: Vec<Real> = c[12..12 + n].iter().map(|x| x.abs()).collect();
+                    if inf < n {
+                        ws[inf] = INF;
+                    }
+                    let weights = if w == 0 { None } else { Some(&ws[..]) };
+                    match Rotation::align_vectors(a, b, weights) {
+                        Ok(fit) => {
+                            let q = fit.rotation.to_quat().length() as f64;
+                            prop_assert!((q - 1.0).abs() <= 4.0 * EPS, "{q}");
+                            prop_assert!(!fit.rssd.is_nan() && fit.rssd >= 0.0);
+                            if let Some(m) = fit.sensitivity {
+                                prop_assert!(rows(m).iter().all(|x| !x.is_nan()), "{m:?}");
+                            }
+                        }
+                        Err(e) => prop_assert!(matches!(e, Error::NonFinite | Error::ZeroNorm
+                            | Error::Degenerate { .. }), "{e}"),
+                    }
                 }
 
                 #[test]
@@ -492,11 +564,29 @@ macro_rules! align_tests {
             }
 
             #[test]
-            fn gravity_and_field_give_the_attitude_in_ned_enu_and_every_world() {
+            fn gravity_and_field_give_the_attitude_in_every_right_handed_world() {
                 let mut rng = Rng::new(17);
                 let mut worst: f64 = 0.0;
-                for world in Axes::ALL_NAMED.into_iter().filter(|w| !w.is_left_handed()) {
-                    for _ in 0..300 {
+                // Every right-handed world: the 24 right-handed triples of directions, named
+                // or not (NED and ENU among them).
+                use rot_core::Direction::*;
+                let all = [Forward, Back, Left, Right, Up, Down];
+                let mut worlds: Vec<Axes> = Vec::new();
+                for x in all {
+                    for y in all {
+                        for z in all {
+                            if let Ok(w) = Axes::new(x, y, z) {
+                                if !w.is_left_handed() {
+                                    worlds.push(w);
+                                }
+                            }
+                        }
+                    }
+                }
+                assert_eq!(worlds.len(), 24);
+                assert!(worlds.contains(&Axes::NED) && worlds.contains(&Axes::ENU));
+                for world in worlds {
+                    for _ in 0..150 {
                         let q = rng.quat();
                         let truth = rot_core::f64::Rotation::from_xyzw(q[0], q[1], q[2], q[3]).unwrap();
                         let dec = rng.uniform(-0.5, 0.5);
@@ -507,7 +597,7 @@ macro_rules! align_tests {
                     }
                 }
                 println!("{}: TRIAD worst error = {worst:.2} ε", stringify!($name));
-                assert!(worst <= 8.0, "{worst}"); // measured 4.72 (f32), 3.77 (f64)
+                assert!(worst <= 8.0, "{worst}"); // measured 4.46 (f32), 5.55 (f64)
             }
 
             #[test]
@@ -568,8 +658,8 @@ macro_rules! align_tests {
 align_tests!(f32, rot_core, f32, eps: f32::EPSILON as f64);
 align_tests!(f64, rot_core::f64, f64, eps: f64::EPSILON);
 
-/// Measured worst `error / (ε·σ₁/(σ₂+σ₃))` on well-conditioned exact sets (4.82 in f64, 3.77
+/// Measured worst `error / (ε·σ₁/(σ₂+σ₃))` on well-conditioned exact sets (4.82 in f64, 4.75
 /// in f32), with headroom.
 const BOUND_WELL: f64 = 8.0;
-/// The same on adversarial near-degenerate sets (1.73 in f64, 1.74 in f32).
+/// The same on adversarial near-degenerate sets (1.43 in f64, 1.36 in f32).
 const BOUND_NEAR: f64 = 3.0;
