@@ -55,8 +55,9 @@ pub(super) fn direction(v: Vec3) -> Option<Vec3> {
     }
 }
 
-/// The direction of a finite vector whose squared length overflows.
-#[cold]
+/// The direction of a finite vector whose squared length overflows. Inlined (a call here would
+/// make the common path save and restore its vector registers around it).
+#[inline(always)]
 fn direction_of_huge(v: Vec3) -> Vec3 {
     let u = v * (1.0 / v.abs().max_element());
     u * (1.0 / math::sqrt(u.length_squared()))
@@ -147,7 +148,9 @@ pub(super) fn pure(v: Vec3) -> Quat {
 ///   `β > 0`; rot also accepts `β = 0` (gyroscope integration alone).
 /// - The initial attitude is the identity unless set ([`Madgwick::with_attitude`]); `ahrs`'s
 ///   batch mode instead starts from the first sample's attitude (`acc2q`, or `ecompass` in
-///   `NED` for the MARG filter) and applies the updates from the second sample on. `ahrs`'s
+///   `NED` for the MARG filter) and applies the updates from the second sample on. To start
+///   from the first sample in this filter's own world axes, take
+///   `Rotation::from_gravity_and_field(acc, mag, Axes::NWU, 0.0)`. `ahrs`'s
 ///   `updateIMU(q, gyr, acc, dt)` is one [`Madgwick::update`].
 ///
 /// # Guards (as `ahrs`)

@@ -40,7 +40,9 @@ use crate::{math, Error, FilterStep};
 /// - The initial attitude is the identity and the bias zero unless set
 ///   ([`Mahony::with_attitude`], [`Mahony::with_bias`]); `ahrs`'s batch mode starts from
 ///   `q0` or the first sample's attitude and applies the updates from the second sample on.
-///   `ahrs`'s `updateIMU(q, gyr, acc, dt)` is one [`Mahony::update`].
+///   To start from the first sample in this filter's own world axes, take
+///   `Rotation::from_gravity_and_field(acc, mag, Axes::ENU, 0.0)`. `ahrs`'s
+///   `updateIMU(q, gyr, acc, dt)` is one [`Mahony::update`].
 ///
 /// # Guards (as `ahrs`)
 /// - A gyroscope reading whose squared length is 0 (zero, or so small its square underflows)
@@ -178,10 +180,8 @@ impl Mahony {
             return Ok(self.attitude);
         }
         let q = self.attitude.to_quat();
-        match direction(acc) {
-            Some(a) => self.advance(q, gyr, Some(a.cross(up_in_body(q))), dt),
-            None => self.advance(q, gyr, None, dt),
-        }
+        let error = direction(acc).map(|a| a.cross(up_in_body(q)));
+        self.advance(q, gyr, error, dt)
     }
 
     /// One MARG update: as [`Mahony::update`] with the magnetometer reading `mag` (body axes,
@@ -263,8 +263,9 @@ impl Mahony {
     }
 
     /// Integrates the bias with the misalignment `error` (if any), corrects the rate and
-    /// applies the step; commits only a finite result.
-    #[inline]
+    /// applies the step; commits only a finite result. Always inlined: out of line, each update
+    /// would pass the error and the result through memory.
+    #[inline(always)]
     fn advance(
         &mut self,
         q: Quat,
