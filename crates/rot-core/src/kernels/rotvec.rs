@@ -41,8 +41,9 @@ pub(crate) fn exp_pure(h: Vec3) -> Quat {
 /// `q · exp(h)` (`exp_on_left` false) or `exp(h) · q` (true) for the pure quaternion `(h, 0)`,
 /// not renormalised: the product of [`exp_pure`] with `q`, for the exact integration step.
 ///
-/// For `|h| ≤ WIDE_LIMIT` (a little above `π/2`: any turn up to half a revolution) the sine and
-/// cosine come from the wide polynomials of the vectorised maths (`vmath.rs`) in `φ² = |h|²`
+/// Below the small-angle cutoff `sinc φ` and `cos φ` are [`exp_pure`]'s series; from there to
+/// `|h| ≤ WIDE_LIMIT` (a little above `π/2`: any turn up to half a revolution) they come from
+/// the wide polynomials of the vectorised maths (`vmath.rs`) in `φ² = |h|²`
 /// alone: `sinc φ = 1 + φ²·P(φ²)`, `cos φ = (1 − φ²/2) + φ⁴·Q(φ²)` (the rounding of `1 − φ²/2`
 /// recovered as in fdlibm's kernel), evaluated by Estrin's scheme; no square root, division or
 /// library call. The product is split as `sinc φ · (q ⊗ (h, 0)) + cos φ · q`, whose first factor
@@ -56,7 +57,13 @@ pub(crate) fn mul_exp_pure(q: Quat, h: Vec3, exp_on_left: bool) -> Quat {
     if phi2 <= wide * wide {
         let pure = Quat::from_xyzw(x, y, z, 0.0);
         let a = if exp_on_left { pure * q } else { q * pure };
-        let (sinc, cos) = exp_wide(phi2);
+        // Below the cutoff the short series of `exp_pure` (fewer operations; a branch that is
+        // predictable at any steady sample rate).
+        let (sinc, cos) = if phi2 < CUTOFF * CUTOFF {
+            exp_series::<Real>(phi2)
+        } else {
+            exp_wide(phi2)
+        };
         Quat::from_vec4(Vec4::from(a) * sinc + Vec4::from(q) * cos)
     } else {
         // Beyond the interval, or NaN.
