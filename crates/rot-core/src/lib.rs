@@ -161,6 +161,25 @@
 //! `ε·σ₁/(σ₂+σ₃)` of the attitude profile matrix `B = Σ wᵢ aᵢ bᵢᵀ`; exactly degenerate input is
 //! [`Error::Degenerate`].
 //!
+//! [`Madgwick`] and [`Mahony`] fuse a gyroscope with an accelerometer (and a magnetometer), one
+//! update per sample on a plain `Copy` state, as the `ahrs` package (0.4.0) defines them: their
+//! own first-order step by default, the exact step with [`FilterStep::Exact`]:
+//! ```
+//! use rot_core::{glam::Vec3, Madgwick, Mahony};
+//! let mut madgwick = Madgwick::new(0.033)?;
+//! let mut mahony = Mahony::new(1.0, 0.3)?;
+//! let (gyr, acc) = (Vec3::new(0.0, 0.0, 0.1), Vec3::new(0.0, 0.0, 9.81)); // rad/s; at rest, z up
+//! for _ in 0..100 {
+//!     madgwick.update(gyr, acc, 0.01)?; // 100 Hz
+//!     mahony.update(gyr, acc, 0.01)?;
+//! }
+//! assert!(madgwick.attitude().angle_to(mahony.attitude()) < 1e-3); // both turned 0.1 rad about z
+//! assert!(madgwick.update(Vec3::new(f32::NAN, 0.0, 0.0), acc, 0.01).is_err()); // state kept
+//! # Ok::<(), rot_core::Error>(())
+//! ```
+//! Their conventions (world axes, the earth field, gains, guards) and their measured error
+//! against a synthetic IMU's true attitude are in [`Madgwick`]'s and [`Mahony`]'s documentation.
+//!
 //! ## Accuracy (measured worst cases, asserted by the tests named)
 //!
 //! Error is the angle of `R_expected⁻¹ · R_got`, over random inputs and adversarial ones
@@ -181,6 +200,7 @@
 //! | SE(3) `exp(log T)` near 0 and π (rotation; translation relative) | 4.0e-7; 3.6e-7 | 8.0e-16; 7.4e-16 | `tests/rigid.rs` |
 //! | `align_vectors`: against scipy (σ₁/(σ₂+σ₃) ≤ 1e3; f32 against f64, in units of ε·σ₁/(σ₂+σ₃)); near degeneracy against the truth, in units of ε·σ₁/(σ₂+σ₃) | 2.6; 1.4 | 1.7e-14; 1.5 | `tests/scipy_align.rs`, `tests/align.rs` |
 //! | `from_gravity_and_field` against the analytic attitude, all 24 right-handed world axes | 5.4e-7 | 1.3e-15 | `tests/align.rs` |
+//! | `Madgwick`, `Mahony` (IMU and MARG) along runs of 3000 samples: f64 against `ahrs` 0.4.0; f32 against f64 | 5.9e-6 | 1.5e-14 | `tests/ahrs_reference.rs` |
 //! | returned quaternions, \|\|q\| − 1\| | 1.8e-7 | 2.3e-16 | all of the above |
 //!
 //! rot reports gimbal lock only within `4ε` of the singularity
