@@ -9,6 +9,10 @@
 //! rot convert --header --columns x..qw --from pose-xyzw --to matrix4 poses.csv
 //! rot integrate --header --time timestamp --time-unit us --columns 2-4 --to quat-wxyz px4.csv
 //! rot velocity --header --time %time --time-unit ns --columns 5-8 --from quat-xyzw --frame body imu.csv
+//! rot align --header --pairs 4 --a 'M1:X..M4:Z' --b 'B1:X..B4:Z' --to quat-xyzw --rssd markers.csv
+//! rot ahrs --filter madgwick --header --time timestamp --time-unit us \
+//!     --gyro 'gyro_rad[0]..gyro_rad[2]' --accel 'accelerometer_m_s2[0]..accelerometer_m_s2[2]' \
+//!     --to quat-wxyz px4.csv
 //! ```
 //!
 //! Exit status: 0 on success (also when `--skip-invalid` skipped lines), 2 on bad input or bad
@@ -21,8 +25,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use rot_core::{Attitude, DeltaAngleMethod, RateFrame, RateMethod};
+use rot_core::{Attitude, DeltaAngleMethod, FilterStep, RateFrame, RateMethod};
 
+use rot_cli::estimate::{Ahrs, Align, AlignOutput, FilterSpec, Initial};
 use rot_cli::frames::{self, FrameSpec};
 use rot_cli::input::{self, Delim};
 use rot_cli::jobs::{self, Apply, Binary, BinaryOp, Mean, QuatOrder, Slerp, Unary, UnaryOp};
@@ -159,6 +164,66 @@ enum Command {
     /// and third angles is kept from the line before. The first line is left as it is.
     #[command(verbatim_doc_comment, after_help = AFTER_HELP)]
     Unwrap(UnwrapArgs),
+    /// The rotation that best maps vectors b onto vectors a (Wahba's problem, scipy's
+    /// Rotation.align_vectors(a, b, weights)), one per line or one per group of lines
+    ///
+    /// scipy's argument order: a the targets, b the sources. The rotation R minimises
+    /// sum_i w_i |a_i - R b_i|^2, so R b_i is close to a_i (rot-core's
+    /// Rotation::align_vectors). Units do not matter; vectors of different lengths count by
+    /// their lengths (scale them first for directions only).
+    ///
+    /// Layout:
+    ///   --pairs K    each line holds one set: K targets (x, y, z each), then K sources,
+    ///                then (with --weights, K columns) K weights; one rotation per line,
+    ///                written where the first target was (1 <= K <= 9)
+    ///   otherwise    each line holds one pair: a target x, y, z, then a source x, y, z
+    ///                (with --weights, one column: its weight); the pairs of the whole input,
+    ///                or of each group of contiguous lines with the same --group-by value (a
+    ///                frame number), give one rotation, written after the group's value.
+    ///                A group's pairs are held in memory until it ends.
+    /// Groups are marked by a column, not by blank lines: blank lines are ignored everywhere
+    /// in rot, and a column survives sorting, filtering and CSV tools.
+    ///
+    /// Output: the rotation in --to; --rssd adds the root-sum-square distance
+    /// sqrt(sum_i w_i |a_i - R b_i|^2); --sensitivity adds scipy's sensitivity matrix (9
+    /// numbers, row by row), defined for two pairs or more, none weighted infinitely.
+    /// --primary aligns the first pair of each set exactly (scipy's infinite weight) and the
+    /// others only turn about it. One pair gives the minimal rotation between its two
+    /// vectors; sets with no unique answer (zero vectors, all vectors on one line, weights
+    /// all zero) are errors at their line.
+    #[command(verbatim_doc_comment, after_help = AFTER_HELP)]
+    Align(AlignArgs),
+    /// Estimate the attitude along a stream of gyroscope, accelerometer (and magnetometer)
+    /// readings with the Madgwick or the Mahony filter
+    ///
+    /// Each line holds a gyroscope reading (rad/s, deg/s with --degrees), an accelerometer
+    /// reading (specific force, +g upward at rest as accelerometers read it, any unit) and,
+    /// with --mag, a magnetometer reading (any unit); --gyro, --accel and --mag name their
+    /// columns (without them: the next columns in that order). As the ahrs package runs a
+    /// recording: the first line's attitude is --initial; each later line's is the filter
+    /// updated with that line's readings over the time since the line before (--rate HZ,
+    /// or a --time column).
+    ///
+    /// The attitude maps the sensor's axes to the filter's world axes, z up: Madgwick's
+    /// x = magnetic north, y = west (NWU), Mahony's x = east, y = magnetic north (ENU), as
+    /// ahrs writes their reference fields (without a magnetometer the heading is only
+    /// integrated). For PX4's axes, `rot convert --from-frame NWU/FRD --to-frame NED/FRD`
+    /// re-expresses Madgwick's.
+    ///
+    /// Filters (rot-core's Madgwick and Mahony, as the ahrs package, version 0.4.0, has them):
+    ///   madgwick   Madgwick's gradient-descent filter (2010): --gain beta [default 0.033,
+    ///              0.041 with --mag, as ahrs]
+    ///   mahony     Mahony's complementary filter: --kp [default 1], --ki [default 0.3],
+    ///              --initial-bias; --bias writes its gyroscope-bias estimate
+    /// Steps (--step):
+    ///   first-order  q <- normalise(q + dq/dt dt), the filters as defined [default]
+    ///   exact        q <- q exp(w dt / 2) with the corrected rate w, the exact step of
+    ///                rot integrate (a deviation from ahrs)
+    /// --initial REPR:NUMBERS (default: the identity), or --initial triad: the attitude of
+    /// the first line's accelerometer and magnetometer readings (needs --mag; rot-core's
+    /// Rotation::from_gravity_and_field in the filter's world axes, no declination).
+    #[command(verbatim_doc_comment, after_help = TIME_HELP)]
+    Ahrs(AhrsArgs),
     /// Print the named frames of --from-frame and --to-frame: where x, y, z point, handedness
     Frames,
 }
@@ -524,6 +589,115 @@ struct UnwrapArgs {
     #[arg(long)]
     wrap: bool,
     /// Angles in and out in degrees.
+    #[arg(long)]
+    degrees: bool,
+    #[command(flatten)]
+    common: CommonArgs,
+}
+
+#[derive(Args)]
+struct AlignArgs {
+    /// Representation of the output rotations.
+    #[arg(long, value_name = "REPR", value_parser = parse_rotation)]
+    to: Repr,
+    /// Each line holds K pairs (K targets, then K sources) and gives one rotation; without
+    /// it, each line holds one pair and a group of lines gives one rotation.
+    #[arg(long, value_name = "K", value_parser = clap::value_parser!(u8).range(1..=9))]
+    pairs: Option<u8>,
+    /// The targets' columns (3 per pair; scipy's a).
+    #[arg(long = "a", visible_alias = "targets", value_name = "COLUMNS")]
+    a: Option<String>,
+    /// The sources' columns (3 per pair; scipy's b).
+    #[arg(long = "b", visible_alias = "sources", value_name = "COLUMNS")]
+    b: Option<String>,
+    /// The weights' columns (one per pair, each >= 0).
+    #[arg(long, value_name = "COLUMNS")]
+    weights: Option<String>,
+    /// Align the first pair of each set exactly (scipy's infinite weight; its weight column,
+    /// if any, is read but not used).
+    #[arg(long)]
+    primary: bool,
+    /// One rotation per group of contiguous lines with the same value in this column (written
+    /// first on each output row); a value that comes back after another group is an error.
+    #[arg(long, value_name = "COLUMN", conflicts_with = "pairs")]
+    group_by: Option<String>,
+    /// Write the root-sum-square distance after the rotation.
+    #[arg(long)]
+    rssd: bool,
+    /// Write scipy's sensitivity matrix (9 numbers, row by row) after the rotation (and the
+    /// RSSD).
+    #[arg(long, conflicts_with = "primary")]
+    sensitivity: bool,
+    /// Angles out in degrees (Euler angles, axis-angle angle, rotation-vector length).
+    #[arg(long)]
+    degrees: bool,
+    #[command(flatten)]
+    common: CommonArgs,
+}
+
+/// `--filter` of `rot ahrs`.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum FilterArg {
+    /// Madgwick's gradient-descent filter (gain --gain).
+    Madgwick,
+    /// Mahony's complementary filter (gains --kp, --ki).
+    Mahony,
+}
+
+/// `--step` of `rot ahrs`.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum StepArg {
+    /// q <- normalise(q + dq/dt dt): the filters as defined.
+    FirstOrder,
+    /// q <- q exp(w dt / 2): the exact step (a deviation from the reference).
+    Exact,
+}
+
+#[derive(Args)]
+struct AhrsArgs {
+    /// The filter.
+    #[arg(long, value_enum)]
+    filter: FilterArg,
+    /// Representation of the output attitudes.
+    #[arg(long, value_name = "REPR", value_parser = parse_rotation)]
+    to: Repr,
+    /// The gyroscope's columns (x, y, z).
+    #[arg(long, value_name = "COLUMNS")]
+    gyro: Option<String>,
+    /// The accelerometer's columns (x, y, z).
+    #[arg(long, value_name = "COLUMNS")]
+    accel: Option<String>,
+    /// Lines carry a magnetometer reading: its columns (x, y, z); without a list (and
+    /// without lists for --gyro and --accel), the three after the accelerometer's.
+    #[arg(long, value_name = "COLUMNS", num_args = 0..=1, default_missing_value = "")]
+    mag: Option<String>,
+    /// Madgwick's gain beta [default: 0.033, or 0.041 with --mag].
+    #[arg(long, value_name = "BETA", allow_hyphen_values = true)]
+    gain: Option<f64>,
+    /// Mahony's proportional gain [default: 1].
+    #[arg(long, value_name = "KP", allow_hyphen_values = true)]
+    kp: Option<f64>,
+    /// Mahony's integral gain [default: 0.3].
+    #[arg(long, value_name = "KI", allow_hyphen_values = true)]
+    ki: Option<f64>,
+    /// How the attitude advances each sample.
+    #[arg(long, value_enum, default_value = "first-order")]
+    step: StepArg,
+    /// The attitude at the first line: REPR:NUMBERS, such as quat-wxyz:1,0,0,0 or
+    /// ypr:90,0,0 (with --degrees), or triad (from the first line's accelerometer and
+    /// magnetometer). Default: the identity.
+    #[arg(long, value_name = "REPR:NUMBERS|triad", allow_hyphen_values = true)]
+    initial: Option<String>,
+    /// Mahony's initial gyroscope-bias estimate x,y,z (rad/s, deg/s with --degrees).
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    initial_bias: Option<String>,
+    /// Write Mahony's gyroscope-bias estimate (bx, by, bz) after the attitude.
+    #[arg(long)]
+    bias: bool,
+    #[command(flatten)]
+    timing: TimingArgs,
+    /// Gyroscope rates (and --initial-bias, the bias out) in deg/s, angles in and out in
+    /// degrees.
     #[arg(long)]
     degrees: bool,
     #[command(flatten)]
@@ -1267,6 +1441,161 @@ fn unwrap<P: Precision>(a: &UnwrapArgs) -> u8 {
     go::<P, _>(&mut job, &a.common, settings(&a.common, sets, 0, &[], None))
 }
 
+fn align<P: Precision>(a: &AlignArgs) -> u8 {
+    let pairs = a.pairs.map(usize::from);
+    let k = pairs.unwrap_or(1);
+    if a.sensitivity && pairs == Some(1) {
+        return fail(
+            EXIT_BAD_INPUT,
+            "--sensitivity: one pair a line has no sensitivity matrix (scipy defines it for \
+             two pairs or more)",
+        );
+    }
+    let output = AlignOutput {
+        to: a.to,
+        options: Options {
+            degrees: a.degrees,
+            orthonormalize: false,
+        },
+        rssd: a.rssd,
+        sensitivity: a.sensitivity,
+    };
+    let plural = |n: usize, what: &str| {
+        if n == 1 {
+            format!("a {what} (x, y, z)")
+        } else {
+            format!("{n} {what}s (x, y, z each)")
+        }
+    };
+    let mut sets = vec![
+        set("--a", &a.a, 3 * k, plural(k, "target")),
+        set("--b", &a.b, 3 * k, plural(k, "source")),
+    ];
+    if a.weights.is_some() {
+        let what = if k == 1 {
+            "a weight".to_string()
+        } else {
+            format!("{k} weights")
+        };
+        sets.push(set("--weights", &a.weights, k, what));
+    }
+    let mut job = Align::<P>::new(output, pairs, a.weights.is_some(), a.primary);
+    let s = settings(&a.common, sets, 0, &[], a.group_by.as_deref());
+    go::<P, _>(&mut job, &a.common, s)
+}
+
+fn ahrs<P: Precision>(a: &AhrsArgs) -> u8 {
+    let options = Options {
+        degrees: a.degrees,
+        orthonormalize: false,
+    };
+    let timing = match a.timing.timing(a.common.skip_invalid) {
+        Ok(t) => t,
+        Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+    };
+    let real = <P::Real as Real>::from_f64;
+    let mag = a.mag.is_some();
+    let spec = match a.filter {
+        FilterArg::Madgwick => {
+            if a.kp.is_some() || a.ki.is_some() || a.initial_bias.is_some() || a.bias {
+                return fail(
+                    EXIT_BAD_INPUT,
+                    "--kp, --ki, --initial-bias and --bias are Mahony's (--filter mahony); \
+                     Madgwick's one gain is --gain",
+                );
+            }
+            let gain = a.gain.unwrap_or(if mag { 0.041 } else { 0.033 });
+            FilterSpec::Madgwick { gain: real(gain) }
+        }
+        FilterArg::Mahony => {
+            if a.gain.is_some() {
+                return fail(
+                    EXIT_BAD_INPUT,
+                    "--gain is Madgwick's (--filter madgwick); Mahony's gains are --kp and --ki",
+                );
+            }
+            let bias = match &a.initial_bias {
+                None => [real(0.0); 3],
+                Some(text) => {
+                    let mut v = [<P::Real>::default(); 3];
+                    let mut starts = [0; 3];
+                    match input::parse_numbers(text.as_bytes(), &mut v, &mut starts) {
+                        Ok(true) if a.degrees => v.map(|x| x.to_radians()),
+                        Ok(true) => v,
+                        _ => {
+                            return fail(
+                                EXIT_BAD_INPUT,
+                                &format!(
+                                    "--initial-bias \"{text}\": expected 3 finite numbers x,y,z"
+                                ),
+                            )
+                        }
+                    }
+                }
+            };
+            FilterSpec::Mahony {
+                k_p: real(a.kp.unwrap_or(1.0)),
+                k_i: real(a.ki.unwrap_or(0.3)),
+                bias,
+            }
+        }
+    };
+    let step = match a.step {
+        StepArg::FirstOrder => FilterStep::FirstOrder,
+        StepArg::Exact => FilterStep::Exact,
+    };
+    let initial = match a.initial.as_deref() {
+        None => Initial::Fixed(P::from_unit_xyzw([0.0, 0.0, 0.0, 1.0].map(real))),
+        Some("triad") if !mag => {
+            return fail(
+                EXIT_BAD_INPUT,
+                "--initial triad needs a magnetometer reading on each line (--mag)",
+            )
+        }
+        Some("triad") => Initial::Triad,
+        Some(text) => match parse_by::<P>(text, options) {
+            Ok((By::Rot(r), _)) => Initial::Fixed(r),
+            Ok((By::Pose(_), repr)) => {
+                return fail(
+                    EXIT_BAD_INPUT,
+                    &format!("--initial \"{text}\": {repr} is a pose; the attitude is a rotation"),
+                )
+            }
+            Err(msg) => return fail(EXIT_BAD_INPUT, &msg.replacen("--by", "--initial", 1)),
+        },
+    };
+    let mut job = match Ahrs::<P>::new(a.to, options, timing, spec, step, initial, mag, a.bias) {
+        Ok(j) => j,
+        Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
+    };
+    let mag_spec = a.mag.clone().filter(|m| !m.is_empty());
+    if mag && mag_spec.is_none() && (a.gyro.is_some() || a.accel.is_some()) {
+        return fail(
+            EXIT_BAD_INPUT,
+            "--mag: give its columns (--mag COLUMNS), as --gyro and --accel are given",
+        );
+    }
+    let mut sets = vec![
+        set("--gyro", &a.gyro, 3, "a gyroscope reading (x, y, z)".into()),
+        set(
+            "--accel",
+            &a.accel,
+            3,
+            "an accelerometer reading (x, y, z)".into(),
+        ),
+    ];
+    if mag {
+        sets.push(set(
+            "--mag",
+            &mag_spec,
+            3,
+            "a magnetometer reading (x, y, z)".into(),
+        ));
+    }
+    let s = settings_with(&a.common, sets, 0, &[], None, a.timing.time.as_deref());
+    go::<P, _>(&mut job, &a.common, s)
+}
+
 fn fail(status: u8, msg: &str) -> u8 {
     eprintln!("error: {msg}");
     status
@@ -1294,6 +1623,8 @@ fn main() -> ExitCode {
         Command::Integrate(a) => both!(integrate, a),
         Command::Velocity(a) => both!(velocity, a),
         Command::Unwrap(a) => both!(unwrap, a),
+        Command::Align(a) => both!(align, a),
+        Command::Ahrs(a) => both!(ahrs, a),
         Command::Frames => {
             print!("{}", frames::table());
             0

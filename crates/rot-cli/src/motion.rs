@@ -23,7 +23,7 @@ pub enum Timing {
 
 /// The seconds from the previous sample (at `prev`) to the row `i` of `block` under `timing`;
 /// `Err` (a fault) when its time is not after `prev`.
-fn interval<F: Real>(
+pub(crate) fn interval<F: Real>(
     timing: Timing,
     prev: Option<Stamp>,
     block: &Block<F>,
@@ -51,7 +51,7 @@ fn interval<F: Real>(
 }
 
 /// The stamp of row `i` (a stand-in `0` with a fixed rate, where only its presence counts).
-fn stamp_of<F: Real>(timing: Timing, block: &Block<F>, i: usize) -> Stamp {
+pub(crate) fn stamp_of<F: Real>(timing: Timing, block: &Block<F>, i: usize) -> Stamp {
     match timing {
         Timing::Period(_) => 0,
         Timing::Stamps(_) => block.times[i],

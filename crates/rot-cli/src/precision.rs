@@ -7,7 +7,9 @@
 use std::fmt::Display;
 use std::str::FromStr;
 
-use rot_core::{Attitude, Convention, DeltaAngleMethod, Error, RateFrame, RateMethod};
+use rot_core::{
+    Attitude, Axes, Convention, DeltaAngleMethod, Error, FilterStep, RateFrame, RateMethod,
+};
 
 /// A float type the CLI parses, converts and prints.
 pub trait Real:
@@ -217,6 +219,63 @@ pub trait Precision {
     fn unwrap_euler(c: Convention, angles: &mut [[Self::Real; 3]]) -> Result<(), Error>;
     /// `wrap_euler`: the triples (radians) back in the canonical ranges, in place.
     fn wrap_euler(c: Convention, angles: &mut [[Self::Real; 3]]) -> Result<(), Error>;
+
+    // Attitude from measurements (rot-core's estimation layer).
+
+    /// `rot_core::Madgwick` of this precision.
+    type Madgwick: Copy;
+    /// `rot_core::Mahony` of this precision.
+    type Mahony: Copy;
+    /// `Rotation::align_vectors(a, b, weights)` (scipy's order: `rotation · b[i] ≈ a[i]`):
+    /// the rotation, the root-sum-square distance, and the sensitivity matrix (row by row)
+    /// where it is defined.
+    #[allow(clippy::type_complexity)]
+    fn align(
+        a: &[[Self::Real; 3]],
+        b: &[[Self::Real; 3]],
+        weights: Option<&[Self::Real]>,
+    ) -> Result<(Self::Rot, Self::Real, Option<[[Self::Real; 3]; 3]>), Error>;
+    /// `Rotation::from_gravity_and_field`: the attitude (body to `world`) from one
+    /// accelerometer and one magnetometer reading, `declination` in radians.
+    fn gravity_and_field(
+        acc: [Self::Real; 3],
+        mag: [Self::Real; 3],
+        world: Axes,
+        declination: Self::Real,
+    ) -> Result<Self::Rot, Error>;
+    /// `Madgwick::new(gain)` at the attitude `initial`, stepping by `step`.
+    fn madgwick(
+        gain: Self::Real,
+        initial: Self::Rot,
+        step: FilterStep,
+    ) -> Result<Self::Madgwick, Error>;
+    /// `Madgwick::update` (`mag` `None`) or `update_marg`.
+    fn madgwick_update(
+        s: &mut Self::Madgwick,
+        gyr: [Self::Real; 3],
+        acc: [Self::Real; 3],
+        mag: Option<[Self::Real; 3]>,
+        dt: Self::Real,
+    ) -> Result<Self::Rot, Error>;
+    /// `Mahony::new(k_p, k_i)` at the attitude `initial` with the bias estimate `bias`,
+    /// stepping by `step`.
+    fn mahony(
+        k_p: Self::Real,
+        k_i: Self::Real,
+        initial: Self::Rot,
+        bias: [Self::Real; 3],
+        step: FilterStep,
+    ) -> Result<Self::Mahony, Error>;
+    /// `Mahony::update` (`mag` `None`) or `update_marg`.
+    fn mahony_update(
+        s: &mut Self::Mahony,
+        gyr: [Self::Real; 3],
+        acc: [Self::Real; 3],
+        mag: Option<[Self::Real; 3]>,
+        dt: Self::Real,
+    ) -> Result<Self::Rot, Error>;
+    /// `Mahony::bias`: the gyroscope-bias (integral) estimate.
+    fn mahony_bias(s: &Self::Mahony) -> [Self::Real; 3];
 }
 
 /// Marker for the single-precision path (`--f32`).
@@ -436,6 +495,83 @@ macro_rules! impl_precision {
             }
             fn wrap_euler(c: Convention, angles: &mut [[$real; 3]]) -> Result<(), Error> {
                 time::wrap_euler(c, angles)
+            }
+
+            type Madgwick = time::Madgwick;
+            type Mahony = time::Mahony;
+            fn align(
+                a: &[[$real; 3]],
+                b: &[[$real; 3]],
+                weights: Option<&[$real]>,
+            ) -> Result<(Rot, $real, Option<[[$real; 3]; 3]>), Error> {
+                let a: Vec<$vec3> = a.iter().map(|v| $vec3::from_array(*v)).collect();
+                let b: Vec<$vec3> = b.iter().map(|v| $vec3::from_array(*v)).collect();
+                let r = Rot::align_vectors(&a, &b, weights)?;
+                let rows = r.sensitivity.map(|m| m.transpose().to_cols_array_2d());
+                Ok((r.rotation, r.rssd, rows))
+            }
+            fn gravity_and_field(
+                acc: [$real; 3],
+                mag: [$real; 3],
+                world: Axes,
+                declination: $real,
+            ) -> Result<Rot, Error> {
+                Rot::from_gravity_and_field(
+                    $vec3::from_array(acc),
+                    $vec3::from_array(mag),
+                    world,
+                    declination,
+                )
+            }
+            fn madgwick(
+                gain: $real,
+                initial: Rot,
+                step: FilterStep,
+            ) -> Result<time::Madgwick, Error> {
+                Ok(time::Madgwick::new(gain)?
+                    .with_attitude(initial)
+                    .with_step(step))
+            }
+            fn madgwick_update(
+                s: &mut time::Madgwick,
+                gyr: [$real; 3],
+                acc: [$real; 3],
+                mag: Option<[$real; 3]>,
+                dt: $real,
+            ) -> Result<Rot, Error> {
+                let (g, a) = ($vec3::from_array(gyr), $vec3::from_array(acc));
+                match mag {
+                    Some(m) => s.update_marg(g, a, $vec3::from_array(m), dt),
+                    None => s.update(g, a, dt),
+                }
+            }
+            fn mahony(
+                k_p: $real,
+                k_i: $real,
+                initial: Rot,
+                bias: [$real; 3],
+                step: FilterStep,
+            ) -> Result<time::Mahony, Error> {
+                Ok(time::Mahony::new(k_p, k_i)?
+                    .with_attitude(initial)
+                    .with_bias($vec3::from_array(bias))
+                    .with_step(step))
+            }
+            fn mahony_update(
+                s: &mut time::Mahony,
+                gyr: [$real; 3],
+                acc: [$real; 3],
+                mag: Option<[$real; 3]>,
+                dt: $real,
+            ) -> Result<Rot, Error> {
+                let (g, a) = ($vec3::from_array(gyr), $vec3::from_array(acc));
+                match mag {
+                    Some(m) => s.update_marg(g, a, $vec3::from_array(m), dt),
+                    None => s.update(g, a, dt),
+                }
+            }
+            fn mahony_bias(s: &time::Mahony) -> [$real; 3] {
+                s.bias().to_array()
             }
         }
     };

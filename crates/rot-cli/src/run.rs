@@ -355,8 +355,8 @@ const BLOCK_ROWS: usize = 2048;
 /// Output numbers per block at most: fewer rows when one row gives many numbers (`slerp`
 /// with many `t`), so memory stays bounded.
 const BLOCK_VALUES: usize = 1 << 15;
-/// Numbers a row holds at most (`compose` of two 4x4 matrices).
-pub const MAX_ARITY: usize = 32;
+/// Numbers a row holds at most (`align --pairs 9 --weights`: 63).
+pub const MAX_ARITY: usize = 64;
 /// Bytes of table lines held per block at most.
 const BLOCK_BYTES: usize = 1 << 20;
 
@@ -502,7 +502,7 @@ impl Reader<'_> {
         let skip = settings.skip_invalid;
         let mut reader = LineReader::new(input, MAX_LINE);
         let mut pending = spare();
-        // At most MAX_ARITY numbers a row (two 4x4 matrices).
+        // At most MAX_ARITY numbers a row.
         let mut vals = [F::default(); MAX_ARITY];
         assert!(
             arity <= MAX_ARITY,
@@ -1175,10 +1175,33 @@ fn layout(
         .chain(group)
         .chain(time)
         .collect();
+    // The sets without a list share the columns nothing else reads, in order: one set takes
+    // them all (its count is checked below), several take as many as each needs.
+    let mut unused = (0..nfields).filter(|i| !used.contains(i));
+    let others: Vec<&ColumnSet> = ts.sets.iter().filter(|s| s.spec.is_others()).collect();
+    if others.len() > 1 {
+        let have = (0..nfields).filter(|i| !used.contains(i)).count();
+        let need: usize = others.iter().map(|s| s.count).sum();
+        if have != need {
+            let options: Vec<&str> = others
+                .iter()
+                .map(|s| s.spec.what.split(' ').next().unwrap_or(""))
+                .collect();
+            return Err(format!(
+                "{} (not given) read the columns that nothing else reads: {have} in {found_in}, \
+                 they need {need}; give the columns",
+                options.join(", ")
+            ));
+        }
+    }
     let mut selected = Vec::new();
     let mut out_first = 0;
     for (k, (set, cols)) in ts.sets.iter().zip(resolved).enumerate() {
-        let cols = cols.unwrap_or_else(|| (0..nfields).filter(|i| !used.contains(i)).collect());
+        let cols = match cols {
+            Some(c) => c,
+            None if others.len() > 1 => unused.by_ref().take(set.count).collect(),
+            None => unused.by_ref().collect(),
+        };
         if cols.len() != set.count {
             return Err(format!(
                 "{} selects {} column{}; {} needs {}",

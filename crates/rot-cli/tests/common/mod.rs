@@ -6,6 +6,9 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::process::{Child, Command, Stdio};
 
+use rot_core::f64::Rotation;
+use rot_core::glam::DVec3;
+
 /// What a run of `rot` produced.
 pub struct Run {
     pub stdout: String,
@@ -172,4 +175,107 @@ pub fn euler_diff(a: &[f64], b: &[f64], full_turn: f64) -> f64 {
     let d1 = (a[1] - b[1]).abs();
     let d2 = wrap(a[2] - b[2], full_turn).abs();
     d0.max(d1).max(d2)
+}
+
+// ---------------------------------------------------------------------------------------
+// Tables with a header, for the estimation tests (`ahrs.rs`, `align.rs`).
+
+/// The fields of a CSV line (no quotes in these files).
+pub fn fields(line: &str) -> Vec<&str> {
+    line.split(',').collect()
+}
+
+/// A table read from CSV text with a header: the names and the rows of text fields.
+pub struct Table {
+    pub names: Vec<String>,
+    pub rows: Vec<Vec<String>>,
+}
+
+impl Table {
+    pub fn parse(text: &str) -> Table {
+        let mut lines = text.lines();
+        let names = fields(lines.next().unwrap())
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        let rows = lines
+            .map(|l| fields(l).iter().map(|s| s.to_string()).collect())
+            .collect();
+        Table { names, rows }
+    }
+
+    /// The index of column `name`.
+    pub fn col(&self, name: &str) -> usize {
+        self.names
+            .iter()
+            .position(|n| n == name)
+            .unwrap_or_else(|| panic!("no column {name} in {:?}", self.names))
+    }
+
+    /// Row `k`'s number in column `name`.
+    pub fn num(&self, k: usize, name: &str) -> f64 {
+        self.rows[k][self.col(name)].parse().unwrap()
+    }
+
+    /// Row `k`'s vector in the three columns `names`.
+    pub fn vec3(&self, k: usize, names: [&str; 3]) -> DVec3 {
+        DVec3::new(
+            self.num(k, names[0]),
+            self.num(k, names[1]),
+            self.num(k, names[2]),
+        )
+    }
+
+    /// Row `k`'s integer in column `name`.
+    pub fn int(&self, k: usize, name: &str) -> i128 {
+        self.rows[k][self.col(name)].parse().unwrap()
+    }
+}
+
+/// Asserts that the output table keeps every input column not in `read`, byte for byte and in
+/// order, with `width` new columns where the first read column was.
+pub fn keeps_the_other_columns(input: &Table, output: &Table, read: &[usize], width: usize) {
+    let first = *read.iter().min().unwrap();
+    assert_eq!(
+        input.rows.len(),
+        output.rows.len(),
+        "one output line per input line"
+    );
+    let kept = |row: &[String]| -> Vec<String> {
+        (0..row.len())
+            .filter(|i| !read.contains(i))
+            .map(|i| row[i].clone())
+            .collect()
+    };
+    assert_eq!(
+        kept(&input.names)[..first],
+        output.names[..first],
+        "{:?}",
+        output.names
+    );
+    for (i, o) in input.rows.iter().zip(&output.rows) {
+        let mut o = o.clone();
+        o.drain(first..first + width);
+        assert_eq!(kept(i), o);
+    }
+}
+
+/// The quaternion `[x, y, z, w]` with `w ≥ 0` (as rot writes quaternions).
+pub fn canonical(r: Rotation) -> [f64; 4] {
+    r.canonical().to_xyzw()
+}
+
+/// `[x, y, z, w]` from the fields `at..at + 4` of an output row in `w, x, y, z` order.
+pub fn wxyz_at(t: &Table, k: usize, at: usize) -> [f64; 4] {
+    let v: Vec<f64> = (at..at + 4)
+        .map(|i| t.rows[k][i].parse().unwrap())
+        .collect();
+    [v[1], v[2], v[3], v[0]]
+}
+
+/// The angle between two quaternions' rotations (radians).
+pub fn angle_between(a: [f64; 4], b: [f64; 4]) -> f64 {
+    let ra = Rotation::from_xyzw(a[0], a[1], a[2], a[3]).unwrap();
+    let rb = Rotation::from_xyzw(b[0], b[1], b[2], b[3]).unwrap();
+    ra.angle_to(rb)
 }

@@ -1,0 +1,264 @@
+//! `rot align` on motion-capture marker sets, one set per line (wide form) and one marker
+//! per line grouped by frame (long form; `tests/data/generate_estimation.py` writes them and
+//! scipy's `align_vectors` results on them): against rot-core's `Rotation::align_vectors`
+//! called directly (bit for bit) and scipy, and hostile input (line and column in every
+//! error, exit 2).
+
+mod common;
+
+use common::*;
+use rot_core::f64::Rotation;
+use rot_core::glam::DVec3;
+
+/// The vectors of row `k` in the columns `prefix1:X` ... `prefixN:Z`.
+fn markers(t: &Table, k: usize, prefix: &str, n: usize) -> Vec<DVec3> {
+    (1..=n)
+        .map(|i| {
+            let c = |a: &str| format!("{prefix}{i}:{a}");
+            t.vec3(k, [&c("X"), &c("Y"), &c("Z")])
+        })
+        .collect()
+}
+
+#[test]
+fn mocap_marker_sets_align_as_scipy_and_rot_core_one_rotation_per_frame() {
+    let input = data("mocap-markers.csv");
+    let reference = read_csv("mocap-markers.align.csv");
+    let out = rot_ok(
+        &argv(
+            "align --header --pairs 4 --a Marker1:X..Marker4:Z --b Model1:X..Model4:Z \
+             --weights Weight1..Weight4 --to quat-xyzw --rssd --sensitivity",
+        ),
+        &input,
+    );
+    let (tin, tout) = (Table::parse(&input), Table::parse(&out));
+    let mut names = vec!["Frame", "Time (Seconds)", "qx", "qy", "qz", "qw", "rssd"];
+    let s: Vec<String> = (0..9)
+        .map(|k| format!("s{}{}", k / 3 + 1, k % 3 + 1))
+        .collect();
+    names.extend(s.iter().map(String::as_str));
+    assert_eq!(tout.names, names);
+    keeps_the_other_columns(&tin, &tout, &(2..30).collect::<Vec<_>>(), 14);
+    let (mut dq, mut drssd, mut dsens) = (0.0f64, 0.0f64, 0.0f64);
+    for k in 0..tin.rows.len() {
+        let a = markers(&tin, k, "Marker", 4);
+        let b = markers(&tin, k, "Model", 4);
+        let w: Vec<f64> = (1..=4).map(|i| tin.num(k, &format!("Weight{i}"))).collect();
+        let al = Rotation::align_vectors(&a, &b, Some(&w)).unwrap();
+        let got: Vec<f64> = (2..16).map(|i| tout.rows[k][i].parse().unwrap()).collect();
+        assert_eq!(got[..4], canonical(al.rotation), "row {k}");
+        assert_eq!(got[4], al.rssd, "row {k}");
+        let m = al.sensitivity.unwrap().transpose().to_cols_array();
+        assert_eq!(got[5..], m, "row {k}");
+        let r = &reference[k];
+        dq = dq.max(angle_between(
+            [got[0], got[1], got[2], got[3]],
+            [r[0], r[1], r[2], r[3]],
+        ));
+        drssd = drssd.max((got[4] - r[4]).abs() / r[4]);
+        let scale = r[5..14].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        dsens = dsens.max(max_diff(&got[5..], &r[5..14]) / scale);
+    }
+    println!(
+        "align (mocap, 4 markers): worst rotation to scipy {dq:.2e} rad, rssd {drssd:.2e} rel, \
+         sensitivity {dsens:.2e} rel"
+    );
+    assert!(
+        dq < 1e-12 && drssd < 1e-10 && dsens < 1e-10,
+        "{dq:e} {drssd:e} {dsens:e}"
+    );
+}
+
+#[test]
+fn a_primary_marker_is_aligned_exactly_and_the_others_turn_about_it() {
+    let input = data("mocap-markers.csv");
+    let reference = read_csv("mocap-markers.align.csv");
+    let out = rot_ok(
+        &argv(
+            "align --header --pairs 4 --a Marker1:X..Marker4:Z --b Model1:X..Model4:Z \
+             --weights Weight1..Weight4 --primary --to quat-xyzw --rssd",
+        ),
+        &input,
+    );
+    let (tin, tout) = (Table::parse(&input), Table::parse(&out));
+    let mut worst = 0.0f64;
+    for k in 0..tin.rows.len() {
+        let (a, b) = (markers(&tin, k, "Marker", 4), markers(&tin, k, "Model", 4));
+        let mut w: Vec<f64> = (1..=4).map(|i| tin.num(k, &format!("Weight{i}"))).collect();
+        w[0] = f64::INFINITY;
+        let al = Rotation::align_vectors(&a, &b, Some(&w)).unwrap();
+        assert!(al.sensitivity.is_none());
+        let got: Vec<f64> = (2..7).map(|i| tout.rows[k][i].parse().unwrap()).collect();
+        assert_eq!(got[..4], canonical(al.rotation), "row {k}");
+        assert_eq!(got[4], al.rssd);
+        let r = &reference[k][14..];
+        worst = worst.max(angle_between(
+            [got[0], got[1], got[2], got[3]],
+            [r[0], r[1], r[2], r[3]],
+        ));
+        // The primary pair's directions agree.
+        let turned = al.rotation * b[0];
+        let d = (turned.normalize() - a[0].normalize()).length();
+        assert!(d < 1e-15, "row {k}: {d:e}");
+    }
+    println!("align --primary (mocap): worst rotation to scipy {worst:.2e} rad");
+    assert!(worst < 1e-12, "{worst:e}");
+}
+
+#[test]
+fn mocap_long_form_groups_by_frame_one_rotation_per_frame() {
+    let input = data("mocap-long.csv");
+    let reference = read_csv("mocap-long.align.csv");
+    let out = rot_ok(
+        &argv(
+            "align --header --group-by frame --a x..z --b model_x..model_z --weights weight \
+             --to quat-xyzw --rssd --sensitivity",
+        ),
+        &input,
+    );
+    let tout = Table::parse(&out);
+    assert_eq!(
+        tout.names[..7],
+        ["frame", "qx", "qy", "qz", "qw", "rssd", "s11"]
+    );
+    assert_eq!(tout.rows.len(), reference.len());
+    let tin = Table::parse(&input);
+    let (mut dq, mut drssd) = (0.0f64, 0.0f64);
+    for (k, r) in reference.iter().enumerate() {
+        let frame = tout.rows[k][0].clone();
+        assert_eq!(frame.parse::<f64>().unwrap(), r[0]);
+        let rows: Vec<usize> = (0..tin.rows.len())
+            .filter(|&i| tin.rows[i][0] == frame)
+            .collect();
+        let a: Vec<DVec3> = rows.iter().map(|&i| tin.vec3(i, ["x", "y", "z"])).collect();
+        let b: Vec<DVec3> = rows
+            .iter()
+            .map(|&i| tin.vec3(i, ["model_x", "model_y", "model_z"]))
+            .collect();
+        let w: Vec<f64> = rows.iter().map(|&i| tin.num(i, "weight")).collect();
+        let al = Rotation::align_vectors(&a, &b, Some(&w)).unwrap();
+        let got: Vec<f64> = (1..15).map(|i| tout.rows[k][i].parse().unwrap()).collect();
+        assert_eq!(got[..4], canonical(al.rotation), "frame {frame}");
+        assert_eq!(got[4], al.rssd, "frame {frame}");
+        assert_eq!(
+            got[5..],
+            al.sensitivity.unwrap().transpose().to_cols_array()
+        );
+        dq = dq.max(angle_between(
+            [got[0], got[1], got[2], got[3]],
+            [r[1], r[2], r[3], r[4]],
+        ));
+        drssd = drssd.max((got[4] - r[5]).abs() / r[5]);
+    }
+    // Frames with a marker missing, and one with only two, are among them.
+    let sizes: Vec<usize> = reference
+        .iter()
+        .map(|r| {
+            tin.rows
+                .iter()
+                .filter(|x| x[0].parse::<f64>().unwrap() == r[0])
+                .count()
+        })
+        .collect();
+    assert!(
+        sizes.contains(&2) && sizes.contains(&4) && sizes.contains(&5),
+        "{sizes:?}"
+    );
+    println!("align --group-by (mocap long form): worst rotation to scipy {dq:.2e} rad, rssd {drssd:.2e} rel");
+    assert!(dq < 1e-12 && drssd < 1e-10, "{dq:e} {drssd:e}");
+}
+
+#[test]
+fn without_groups_the_whole_input_is_one_set() {
+    // Plain lines: a target, then a source; R = 90 degrees about z takes x to y, y to -x.
+    let out = rot_ok(
+        &argv("align --to rotvec --rssd"),
+        "0 1 0   1 0 0\n-1 0 0   0 1 0\n0 0 2   0 0 2\n",
+    );
+    let a = [DVec3::Y, -DVec3::X, DVec3::Z * 2.0];
+    let b = [DVec3::X, DVec3::Y, DVec3::Z * 2.0];
+    let al = Rotation::align_vectors(&a, &b, None).unwrap();
+    let got = parse_rows(&out);
+    assert_eq!(got.len(), 1);
+    let rv = al.rotation.to_rotvec();
+    assert_eq!(got[0], [rv.x, rv.y, rv.z, al.rssd]);
+    assert!((rv.z - std::f64::consts::FRAC_PI_2).abs() < 1e-15, "{rv:?}");
+    // One pair is the minimal rotation between its vectors; Euler angles in degrees.
+    let out = rot_ok(&argv("align --pairs 1 --to ypr --degrees"), "0 1 0 1 0 0\n");
+    let ypr = parse_rows(&out);
+    assert!(max_diff(&ypr[0], &[90.0, 0.0, 0.0]) < 1e-12, "{ypr:?}");
+}
+
+#[test]
+fn align_errors_name_the_line_and_the_column() {
+    // A negative weight: its field.
+    let (out, err) = fails(
+        &argv("align --pairs 2 --weights 13-14 --to quat-xyzw"),
+        "1,0,0,0,1,0,1,0,0,0,1,0,1,1\n1,0,0,0,1,0,1,0,0,0,1,0,1,-2\n",
+    );
+    assert_eq!(out.lines().count(), 1);
+    assert_eq!(err.trim(), "error: line 2, column 27: weight is negative");
+    // A zero vector has no direction: the line is refused.
+    let (_, err) = fails(
+        &argv("align --pairs 2 --to quat-xyzw"),
+        "1 0 0 0 0 0 1 0 0 0 1 0\n",
+    );
+    assert!(
+        err.starts_with("error: line 1, column 1: no rotation for these pairs: "),
+        "{err}"
+    );
+    // A non-finite number, as everywhere.
+    let (_, err) = fails(&argv("align --pairs 1 --to quat-xyzw"), "1 0 0 NaN 1 0\n");
+    assert_eq!(
+        err.trim(),
+        "error: line 1, column 7: \"NaN\" is not a finite number"
+    );
+    // A group of one pair has no sensitivity matrix: the group's last line.
+    let (out, err) = fails(
+        &argv("align --group-by 1 --a 2-4 --b 5-7 --to quat-xyzw --sensitivity"),
+        "1,1,0,0,0,1,0\n1,0,1,0,-1,0,0\n2,1,0,0,0,0,1\n",
+    );
+    assert_eq!(out.lines().count(), 1, "{out}");
+    assert!(
+        err.starts_with(
+            "error: line 3, column 1: no rotation for this group's pairs: no sensitivity"
+        ),
+        "{err}"
+    );
+    // A group that comes back.
+    let (_, err) = fails(
+        &argv("align --group-by 1 --a 2-4 --b 5-7 --to quat-xyzw"),
+        "1,1,0,0,0,1,0\n2,1,0,0,0,0,1\n1,0,1,0,-1,0,0\n",
+    );
+    assert!(
+        err.contains("line 3, column 1: group \"1\" comes back"),
+        "{err}"
+    );
+    // Arguments.
+    let (_, err) = fails(&argv("align --pairs 1 --sensitivity --to quat-xyzw"), "");
+    assert!(
+        err.contains("one pair a line has no sensitivity matrix"),
+        "{err}"
+    );
+    let r = rot(&argv("align --pairs 10 --to quat-xyzw"), b"");
+    assert_eq!(r.status, 2);
+    let r = rot(&argv("align --primary --sensitivity --to quat-xyzw"), b"");
+    assert_eq!(r.status, 2);
+}
+
+#[test]
+fn align_help_says_scipys_order_and_the_layouts() {
+    let help = rot_ok(&["align", "--help"], "");
+    for needle in [
+        "a the targets, b the sources",
+        "--pairs",
+        "--group-by",
+        "blank lines",
+        "--primary",
+        "--sensitivity",
+        "--targets",
+        "--sources",
+    ] {
+        assert!(help.contains(needle), "{needle}: {help}");
+    }
+}
