@@ -213,7 +213,8 @@ fn ros_raw_imu_mahony_writes_the_attitude_and_the_bias_estimate() {
     let r0 = Rotation::from_xyzw(q0[0], q0[1], q0[2], q0[3]).unwrap();
     let mut f = Mahony::new(1.0, 0.3).unwrap().with_attitude(r0);
     let (mut worst_q, mut worst_b) = (0.0f64, 0.0f64);
-    for k in 0..tin.rows.len() {
+    assert_eq!(reference.len(), tin.rows.len());
+    for (k, r) in reference.iter().enumerate() {
         let got: Vec<f64> = (gx..gx + 7)
             .map(|i| tout.rows[k][i].parse().unwrap())
             .collect();
@@ -226,7 +227,6 @@ fn ros_raw_imu_mahony_writes_the_attitude_and_the_bias_estimate() {
         };
         assert_eq!(got[..4], canonical(want), "row {k}");
         assert_eq!(got[4..], f.bias().to_array(), "row {k}");
-        let r = &reference[k];
         worst_q = worst_q.max(angle_between(
             [got[0], got[1], got[2], got[3]],
             [r[1], r[2], r[3], r[0]],
@@ -313,7 +313,9 @@ fn a_fixed_rate_steps_by_its_period_in_both_precisions() {
         .collect();
     let v = |r: &[f32]| rot_core::glam::Vec3::new(r[0], r[1], r[2]);
     for (k, r) in read.iter().enumerate().skip(1) {
-        let q = f.update(v(&r[..3]), v(&r[3..]), (1.0f64 / 250.0) as f32).unwrap();
+        let q = f
+            .update(v(&r[..3]), v(&r[3..]), (1.0f64 / 250.0) as f32)
+            .unwrap();
         assert_eq!(got[k], q.canonical().to_xyzw(), "f32 row {k}");
     }
 }

@@ -40,7 +40,8 @@ fn mocap_marker_sets_align_as_scipy_and_rot_core_one_rotation_per_frame() {
     assert_eq!(tout.names, names);
     keeps_the_other_columns(&tin, &tout, &(2..30).collect::<Vec<_>>(), 14);
     let (mut dq, mut drssd, mut dsens) = (0.0f64, 0.0f64, 0.0f64);
-    for k in 0..tin.rows.len() {
+    assert_eq!(reference.len(), tin.rows.len());
+    for (k, r) in reference.iter().enumerate() {
         let a = markers(&tin, k, "Marker", 4);
         let b = markers(&tin, k, "Model", 4);
         let w: Vec<f64> = (1..=4).map(|i| tin.num(k, &format!("Weight{i}"))).collect();
@@ -50,7 +51,6 @@ fn mocap_marker_sets_align_as_scipy_and_rot_core_one_rotation_per_frame() {
         assert_eq!(got[4], al.rssd, "row {k}");
         let m = al.sensitivity.unwrap().transpose().to_cols_array();
         assert_eq!(got[5..], m, "row {k}");
-        let r = &reference[k];
         dq = dq.max(angle_between(
             [got[0], got[1], got[2], got[3]],
             [r[0], r[1], r[2], r[3]],
@@ -82,7 +82,8 @@ fn a_primary_marker_is_aligned_exactly_and_the_others_turn_about_it() {
     );
     let (tin, tout) = (Table::parse(&input), Table::parse(&out));
     let mut worst = 0.0f64;
-    for k in 0..tin.rows.len() {
+    assert_eq!(reference.len(), tin.rows.len());
+    for (k, r) in reference.iter().enumerate() {
         let (a, b) = (markers(&tin, k, "Marker", 4), markers(&tin, k, "Model", 4));
         let mut w: Vec<f64> = (1..=4).map(|i| tin.num(k, &format!("Weight{i}"))).collect();
         w[0] = f64::INFINITY;
@@ -91,7 +92,7 @@ fn a_primary_marker_is_aligned_exactly_and_the_others_turn_about_it() {
         let got: Vec<f64> = (2..7).map(|i| tout.rows[k][i].parse().unwrap()).collect();
         assert_eq!(got[..4], canonical(al.rotation), "row {k}");
         assert_eq!(got[4], al.rssd);
-        let r = &reference[k][14..];
+        let r = &r[14..];
         worst = worst.max(angle_between(
             [got[0], got[1], got[2], got[3]],
             [r[0], r[1], r[2], r[3]],
