@@ -486,3 +486,99 @@ fn ahrs_help_names_the_filters_the_steps_and_the_world_axes() {
         assert!(help.contains(needle), "{needle}: {help}");
     }
 }
+
+/// A small deterministic generator of test numbers in [-1, 1).
+struct Lcg(u64);
+
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+    }
+
+    fn vec(&mut self, centre: DVec3, spread: f64) -> DVec3 {
+        centre + DVec3::new(self.next(), self.next(), self.next()) * spread
+    }
+}
+
+#[test]
+fn streams_longer_than_a_block_are_rot_cores_run_bit_for_bit() {
+    // 5000 samples: three blocks of 2048 rows; the filter's state goes on across them.
+    let n = 5000;
+    let mut rng = Lcg(22);
+    let gyr: Vec<DVec3> = (0..n)
+        .map(|_| rng.vec(DVec3::new(0.1, -0.2, 0.4), 0.8))
+        .collect();
+    let acc: Vec<DVec3> = (0..n)
+        .map(|_| rng.vec(DVec3::new(0.3, -0.5, 9.7), 0.6))
+        .collect();
+    let mag: Vec<DVec3> = (0..n)
+        .map(|_| rng.vec(DVec3::new(0.2, 0.05, 0.43), 0.05))
+        .collect();
+    let text: String = (0..n)
+        .map(|k| {
+            let (g, a, m) = (gyr[k], acc[k], mag[k]);
+            format!(
+                "{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?}\n",
+                g.x, g.y, g.z, a.x, a.y, a.z, m.x, m.y, m.z
+            )
+        })
+        .collect();
+    let imu: String = text
+        .lines()
+        .map(|l| l.split(',').take(6).collect::<Vec<_>>().join(",") + "\n")
+        .collect();
+    let initial = Rotation::from_rotvec(DVec3::new(0.2, -0.1, 0.7)).unwrap();
+    let q = initial.to_xyzw();
+    let init = format!("quat-xyzw:{:?},{:?},{:?},{:?}", q[0], q[1], q[2], q[3]);
+    let dt = 1.0 / 200.0;
+    for (args, input, mag_used) in [
+        (
+            format!("--filter madgwick --mag --initial {init}"),
+            &text,
+            true,
+        ),
+        (
+            format!("--filter mahony --kp 0.8 --ki 0.05 --initial {init}"),
+            &imu,
+            false,
+        ),
+        (
+            format!("--filter mahony --mag --step exact --initial {init}"),
+            &text,
+            true,
+        ),
+    ] {
+        let line = format!("ahrs --rate 200 --to quat-xyzw {args}");
+        let one = rot_ok(&argv(&format!("{line} --threads 1")), input);
+        let two = rot_ok(&argv(&format!("{line} --threads 2")), input);
+        assert_eq!(one, two, "{line}");
+        let got = parse_rows(&one);
+        assert_eq!(got.len(), n);
+        // The first line is the initial attitude; `run` filters the rest.
+        let mut want = vec![Rotation::IDENTITY; n];
+        want[0] = initial;
+        let m = mag_used.then_some(&mag[1..]);
+        if args.contains("madgwick") {
+            let mut f = Madgwick::new(0.041).unwrap().with_attitude(initial);
+            f.run(&gyr[1..], &acc[1..], m, dt, &mut want[1..]).unwrap();
+        } else {
+            let (kp, ki, step) = if mag_used {
+                (1.0, 0.3, FilterStep::Exact)
+            } else {
+                (0.8, 0.05, FilterStep::FirstOrder)
+            };
+            let mut f = Mahony::new(kp, ki)
+                .unwrap()
+                .with_attitude(initial)
+                .with_step(step);
+            f.run(&gyr[1..], &acc[1..], m, dt, &mut want[1..]).unwrap();
+        }
+        for (k, (g, w)) in got.iter().zip(&want).enumerate() {
+            assert_eq!(g[..], canonical(*w), "{line}: row {k}");
+        }
+    }
+}

@@ -263,3 +263,58 @@ fn align_help_says_scipys_order_and_the_layouts() {
         assert!(help.contains(needle), "{needle}: {help}");
     }
 }
+
+#[test]
+fn groups_and_sets_across_block_boundaries_are_rot_cores_bit_for_bit() {
+    // 3000 frames of three pairs: as sets of one line (--pairs 3) and as groups of three
+    // lines (9000 lines: groups straddle the blocks of 2048 rows).
+    let mut s = 5u64;
+    let mut next = move || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (s >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+    };
+    let frames = 3000;
+    let mut wide = String::new();
+    let mut long = String::new();
+    let mut want = Vec::new();
+    for f in 0..frames {
+        let truth = Rotation::from_rotvec(DVec3::new(next(), next(), next()) * 2.0).unwrap();
+        let b: Vec<DVec3> = (0..3).map(|_| DVec3::new(next(), next(), next())).collect();
+        let a: Vec<DVec3> = b
+            .iter()
+            .map(|v| truth * *v + DVec3::new(next(), next(), next()) * 0.01)
+            .collect();
+        let w: Vec<f64> = (0..3).map(|_| 1.5 + next()).collect();
+        let nums = |v: &DVec3| format!("{:?},{:?},{:?}", v.x, v.y, v.z);
+        let row: Vec<String> = a.iter().chain(&b).map(nums).collect();
+        let ws: Vec<String> = w.iter().map(|x| format!("{x:?}")).collect();
+        wide.push_str(&format!("{},{}\n", row.join(","), ws.join(",")));
+        for i in 0..3 {
+            long.push_str(&format!("{f},{},{},{:?}\n", nums(&a[i]), nums(&b[i]), w[i]));
+        }
+        let al = Rotation::align_vectors(&a, &b, Some(&w)).unwrap();
+        let mut r = canonical(al.rotation).to_vec();
+        r.push(al.rssd);
+        want.push(r);
+    }
+    for (args, input) in [
+        ("--pairs 3 --weights 19-21", &wide),
+        ("--group-by 1 --a 2-4 --b 5-7 --weights 8", &long),
+    ] {
+        let line = format!("align --to quat-xyzw --rssd {args}");
+        let one = rot_ok(&argv(&format!("{line} --threads 1")), input);
+        let two = rot_ok(&argv(&format!("{line} --threads 2")), input);
+        assert_eq!(one, two, "{line}");
+        let got = parse_rows(&one);
+        assert_eq!(got.len(), frames, "{line}");
+        let skip = usize::from(args.contains("group-by"));
+        for (k, (g, w)) in got.iter().zip(&want).enumerate() {
+            assert_eq!(g[skip..], w[..], "{line}: frame {k}");
+            if skip == 1 {
+                assert_eq!(g[0], k as f64);
+            }
+        }
+    }
+}
