@@ -125,11 +125,24 @@ impl<P: Precision> Align<P> {
         }
         let weights = (self.weighted || self.primary).then_some(&self.w[..]);
         let (r, rssd, sens) = P::align(&self.a, &self.b, weights).map_err(|e| e.to_string())?;
+        if self.output.rssd && !rssd.is_finite() {
+            return Err(format!(
+                "the RSSD overflows {} (the vectors or weights are too large)",
+                P::Real::NAME
+            ));
+        }
         extras[0] = rssd;
         match sens {
             Some(m) => {
                 for (d, s) in extras[1..10].iter_mut().zip(m.iter().flatten()) {
                     *d = *s;
+                }
+                if self.output.sensitivity && !extras[1..10].iter().all(|x| x.is_finite()) {
+                    return Err(format!(
+                        "the sensitivity matrix overflows {} (the set is too close to \
+                         degenerate, or its vectors too small)",
+                        P::Real::NAME
+                    ));
                 }
             }
             None if self.output.sensitivity => return Err(NO_SENSITIVITY.into()),
@@ -340,6 +353,15 @@ enum Filter<P: Precision> {
     Mahony(P::Mahony),
 }
 
+impl<P: Precision> Clone for Filter<P> {
+    fn clone(&self) -> Self {
+        match self {
+            Filter::Madgwick(s) => Filter::Madgwick(*s),
+            Filter::Mahony(s) => Filter::Mahony(*s),
+        }
+    }
+}
+
 /// `rot ahrs`: gyroscope, accelerometer (and magnetometer) readings in, three (or six)
 /// numbers a row, the filter's attitude at each row out, written in `to` (then, with
 /// `bias`, Mahony's bias estimate).
@@ -513,16 +535,30 @@ impl<P: Precision> Job<P> for Ahrs<P> {
         let mut biases = std::mem::take(&mut self.biases);
         let bs = sized(&mut biases, 3 * n);
         for (i, row) in input.chunks_exact(arity).enumerate() {
-            match self.sample(row, block, i) {
+            let mut b = [P::Real::from_f64(0.0); 3];
+            // A row refused here, after the filter took it, leaves the filter as it was.
+            let saved = (self.filter.clone(), self.prev);
+            let result = self.sample(row, block, i).and_then(|r| {
+                b = self.bias_now();
+                if self.options.degrees {
+                    b = b.map(|x| x.to_degrees());
+                }
+                if self.bias && !b.iter().all(|x| x.is_finite()) {
+                    return Err(Fault {
+                        row: i,
+                        field: 0,
+                        message: format!("the bias estimate overflows {}", P::Real::NAME),
+                    });
+                }
+                Ok(r)
+            });
+            match result {
                 Ok(r) => q[4 * i..4 * i + 4].copy_from_slice(&P::to_xyzw(r)),
                 Err(f) => {
+                    (self.filter, self.prev) = saved;
                     q[4 * i..4 * i + 4].copy_from_slice(&identity());
                     block.faults.push(f);
                 }
-            }
-            let mut b = self.bias_now();
-            if self.options.degrees {
-                b = b.map(|x| x.to_degrees());
             }
             bs[3 * i..3 * i + 3].copy_from_slice(&b);
         }

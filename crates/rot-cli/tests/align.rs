@@ -318,3 +318,82 @@ fn groups_and_sets_across_block_boundaries_are_rot_cores_bit_for_bit() {
         }
     }
 }
+
+/// Lines of `width` numbers drawn from extreme values (zeros, subnormals, huge magnitudes).
+fn extreme_lines(n: usize, width: usize, seed: u64) -> String {
+    const VALUES: [&str; 12] = [
+        "0",
+        "-0",
+        "1",
+        "-1",
+        "5e-324",
+        "-2.2e-308",
+        "1e-160",
+        "1e154",
+        "1.7e308",
+        "-1.7e308",
+        "3.4e38",
+        "0.5",
+    ];
+    let mut s = seed;
+    let mut out = String::new();
+    for _ in 0..n {
+        let row: Vec<&str> = (0..width)
+            .map(|_| {
+                s = s
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                VALUES[(s >> 33) as usize % VALUES.len()]
+            })
+            .collect();
+        out.push_str(&row.join(","));
+        out.push('\n');
+    }
+    out
+}
+
+#[test]
+fn extreme_numbers_give_rotations_or_located_errors_never_a_panic() {
+    for (args, width) in [
+        ("align --pairs 3 --to quat-xyzw --rssd --sensitivity", 18),
+        (
+            "align --pairs 2 --weights 13-14 --primary --to matrix --rssd",
+            14,
+        ),
+        ("align --to ypr --rssd", 6),
+        ("ahrs --filter madgwick --rate 1e6 --mag --to quat-wxyz", 9),
+        (
+            "ahrs --filter mahony --rate 0.001 --mag --initial triad --bias --to rotvec",
+            9,
+        ),
+        (
+            "ahrs --filter madgwick --rate 100 --step exact --to euler:zxz",
+            6,
+        ),
+    ] {
+        for seed in 0..8 {
+            let input = extreme_lines(200, width, seed);
+            for extra in ["", " --skip-invalid"] {
+                if extra.is_empty() || !args.contains("--rate") {
+                    let r = rot(&argv(&format!("{args}{extra}")), input.as_bytes());
+                    assert!(r.status == 0 || r.status == 2, "{args}: {}", r.stderr);
+                    for line in r.stderr.lines() {
+                        assert!(
+                            line.starts_with("error: line ")
+                                || line.starts_with("warning: line ")
+                                || line.starts_with("warning: skipped "),
+                            "{args} (seed {seed}): {line}"
+                        );
+                    }
+                    for row in r.stdout.lines() {
+                        assert!(
+                            row.split(',')
+                                .all(|x| x.parse::<f64>().is_ok_and(f64::is_finite)),
+                            "{args} (seed {seed}): {row}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
