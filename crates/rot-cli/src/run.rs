@@ -985,6 +985,17 @@ impl<W: Write, E: Write> Runner<W, E> {
                 self.bad(line_no, column, format_args!("{}", f.message))?;
                 continue;
             }
+            if !out.iter().all(|v| v.is_finite()) {
+                // The writer prints finite numbers only: a result that overflows (a vector
+                // of 1e308 turned, an RSSD of huge vectors) is an error at its line.
+                let pos = pending.starts[i * arity] as usize;
+                let column = match line {
+                    Some((text, _)) => input::column(text, pos),
+                    None => pos + 1,
+                };
+                self.bad(line_no, column, format_args!("{}", not_finite::<P::Real>()))?;
+                continue;
+            }
             if job.reduces() {
                 self.fold_row(job, out, line, table, line_no)?;
                 continue;
@@ -1067,6 +1078,9 @@ impl<W: Write, E: Write> Runner<W, E> {
         let last = self.group.last_line;
         let group = table.and_then(|t| t.group);
         let r = match job.emit() {
+            Ok((values, _)) if !values.iter().all(|v| v.is_finite()) => {
+                return self.bad(last, 1, format_args!("{}", not_finite::<P::Real>()));
+            }
             Ok((values, locked)) => {
                 let name = group.map(|g| table.map_or(String::new(), |t| t.name(g)));
                 let k = name.as_deref().map(|n| (n, key));
@@ -1135,6 +1149,15 @@ impl<W: Write, E: Write> Runner<W, E> {
             Stop::Io
         }
     }
+}
+
+/// The message for a result that is not finite.
+fn not_finite<F: Real>() -> String {
+    format!(
+        "the result is not a finite {} number (it overflows: the input's magnitudes are too \
+         large)",
+        F::NAME
+    )
 }
 
 /// The table of `ts`'s sets over a first line of `nfields` fields (with the header's `names`).

@@ -297,3 +297,31 @@ fn a_closed_output_pipe_ends_the_run_quietly() {
     assert_eq!(status.code(), Some(0), "{err}");
     assert_eq!(err, "");
 }
+
+#[test]
+fn a_result_that_overflows_is_an_error_at_its_line_never_garbage_text() {
+    // Turning (1.7e308, 1.7e308, 0) overflows in the rotation's products: the writer, which
+    // prints finite numbers only, refuses the row at its line.
+    let input = "1,0,0,0,0,0,1\n1.7e308,1.7e308,0,0,0,0.7071067811865476,0.7071067811865476\n";
+    let (out, err) = fails(&["apply", "--from", "quat-xyzw"], input);
+    assert_eq!(out, "1.0,0.0,0.0\n");
+    assert_eq!(
+        err.trim(),
+        "error: line 2, column 1: the result is not a finite f64 number (it overflows: the \
+         input's magnitudes are too large)"
+    );
+    // With --skip-invalid the row is left out and the run goes on.
+    let r = rot(
+        &["apply", "--from", "quat-xyzw", "--skip-invalid"],
+        format!("{input}0,1,0,0,0,0,1\n").as_bytes(),
+    );
+    assert_eq!(r.status, 0);
+    assert_eq!(r.stdout, "1.0,0.0,0.0\n0.0,1.0,0.0\n");
+    assert!(r.stderr.contains("line 2, column 1"), "{}", r.stderr);
+    // In a table, the column is the first number's.
+    let (_, err) = fails(
+        &["apply", "--from", "quat-xyzw", "--vectors", "2-4", "--columns", "5-8"],
+        "a,1.7e308,1.7e308,0,0,0,0.7071067811865476,0.7071067811865476\n",
+    );
+    assert!(err.starts_with("error: line 1, column 3: the result is not"), "{err}");
+}
