@@ -199,10 +199,11 @@ enum Command {
     /// Each line holds a gyroscope reading (rad/s, deg/s with --degrees), an accelerometer
     /// reading (specific force, +g upward at rest as accelerometers read it, any unit) and,
     /// with --mag, a magnetometer reading (any unit); --gyro, --accel and --mag name their
-    /// columns (without them: the next columns in that order). As the ahrs package runs a
-    /// recording: the first line's attitude is --initial; each later line's is the filter
-    /// updated with that line's readings over the time since the line before (--rate HZ,
-    /// or a --time column).
+    /// columns (without --gyro and --accel: the next six columns, or beside a --time column
+    /// the ones nothing else reads, in that order). As the ahrs package runs a recording:
+    /// the first line's attitude is --initial; each later line's is the filter updated with
+    /// that line's readings over the time since the line before (--rate HZ, or a --time
+    /// column).
     ///
     /// The attitude maps the sensor's axes to the filter's world axes, z up: Madgwick's
     /// x = magnetic north, y = west (NWU), Mahony's x = east, y = magnetic north (ENU), as
@@ -667,9 +668,9 @@ struct AhrsArgs {
     /// The accelerometer's columns (x, y, z).
     #[arg(long, value_name = "COLUMNS")]
     accel: Option<String>,
-    /// Lines carry a magnetometer reading: its columns (x, y, z); without a list (and
-    /// without lists for --gyro and --accel), the three after the accelerometer's.
-    #[arg(long, value_name = "COLUMNS", num_args = 0..=1, default_missing_value = "")]
+    /// Lines carry a magnetometer reading: its columns (x, y, z; 7-9 for plain lines of
+    /// nine numbers).
+    #[arg(long, value_name = "COLUMNS")]
     mag: Option<String>,
     /// Madgwick's gain beta [default: 0.033, or 0.041 with --mag].
     #[arg(long, value_name = "BETA", allow_hyphen_values = true)]
@@ -1568,13 +1569,6 @@ fn ahrs<P: Precision>(a: &AhrsArgs) -> u8 {
         Ok(j) => j,
         Err(msg) => return fail(EXIT_BAD_INPUT, &msg),
     };
-    let mag_spec = a.mag.clone().filter(|m| !m.is_empty());
-    if mag && mag_spec.is_none() && (a.gyro.is_some() || a.accel.is_some()) {
-        return fail(
-            EXIT_BAD_INPUT,
-            "--mag: give its columns (--mag COLUMNS), as --gyro and --accel are given",
-        );
-    }
     let mut sets = vec![
         set("--gyro", &a.gyro, 3, "a gyroscope reading (x, y, z)".into()),
         set(
@@ -1587,7 +1581,7 @@ fn ahrs<P: Precision>(a: &AhrsArgs) -> u8 {
     if mag {
         sets.push(set(
             "--mag",
-            &mag_spec,
+            &a.mag,
             3,
             "a magnetometer reading (x, y, z)".into(),
         ));

@@ -445,10 +445,6 @@ fn ahrs_refuses_arguments_that_do_not_fit_the_filter() {
             "--filter mahony --rate 100 --initial-bias 1,2",
             "--initial-bias \"1,2\"",
         ),
-        (
-            "--filter madgwick --rate 100 --gyro 1-3 --accel 4-6 --mag",
-            "--mag: give its columns",
-        ),
     ] {
         let (out, err) = fails(&argv(&format!("ahrs --to quat-xyzw {args}")), input);
         assert_eq!(out, "", "{args}");
@@ -460,7 +456,7 @@ fn ahrs_refuses_arguments_that_do_not_fit_the_filter() {
 fn triad_on_readings_with_no_direction_is_an_error_at_the_first_line() {
     // The field along gravity: no heading.
     let (_, err) = fails(
-        &argv("ahrs --filter madgwick --rate 100 --mag --initial triad --to quat-xyzw"),
+        &argv("ahrs --filter madgwick --rate 100 --mag 7-9 --initial triad --to quat-xyzw"),
         "0,0,0,0,0,9.8,0,0,0.4\n0,0,0,0,0,9.8,0.2,0,0.4\n",
     );
     assert!(
@@ -537,7 +533,7 @@ fn streams_longer_than_a_block_are_rot_cores_run_bit_for_bit() {
     let dt = 1.0 / 200.0;
     for (args, input, mag_used) in [
         (
-            format!("--filter madgwick --mag --initial {init}"),
+            format!("--filter madgwick --mag 7-9 --initial {init}"),
             &text,
             true,
         ),
@@ -547,7 +543,7 @@ fn streams_longer_than_a_block_are_rot_cores_run_bit_for_bit() {
             false,
         ),
         (
-            format!("--filter mahony --mag --step exact --initial {init}"),
+            format!("--filter mahony --mag 7-9 --step exact --initial {init}"),
             &text,
             true,
         ),
@@ -581,4 +577,38 @@ fn streams_longer_than_a_block_are_rot_cores_run_bit_for_bit() {
             assert_eq!(g[..], canonical(*w), "{line}: row {k}");
         }
     }
+}
+
+#[test]
+fn beside_a_time_column_the_columns_not_given_are_the_others_in_order() {
+    let input = "t,gx,gy,gz,ax,ay,az,mx,my,mz\n\
+                 0.00,0.1,0.2,0.3,0.1,0.2,9.8,0.2,0.0,0.4\n\
+                 0.01,0.2,0.1,0.3,0.0,0.3,9.7,0.2,0.1,0.4\n";
+    let out = rot_ok(
+        &argv("ahrs --filter madgwick --header --time t --time-unit s --mag mx..mz --to quat-xyzw"),
+        input,
+    );
+    let t = Table::parse(&out);
+    assert_eq!(t.names, ["t", "qx", "qy", "qz", "qw"]);
+    let mut f = Madgwick::new(0.041).unwrap();
+    let q = f
+        .update_marg(
+            DVec3::new(0.2, 0.1, 0.3),
+            DVec3::new(0.0, 0.3, 9.7),
+            DVec3::new(0.2, 0.1, 0.4),
+            0.01,
+        )
+        .unwrap();
+    let got: Vec<f64> = t.rows[1][1..].iter().map(|x| x.parse().unwrap()).collect();
+    assert_eq!(got, canonical(q));
+    // Without --mag the six columns left are not nine: the count is named.
+    let (_, err) = fails(
+        &argv("ahrs --filter madgwick --header --time t --time-unit s --to quat-xyzw"),
+        input,
+    );
+    assert_eq!(
+        err.trim(),
+        "error: --gyro, --accel (not given) read the columns that nothing else reads: 9 in the \
+         header, they need 6; give the columns"
+    );
 }

@@ -361,9 +361,12 @@ fn extreme_numbers_give_rotations_or_located_errors_never_a_panic() {
             14,
         ),
         ("align --to ypr --rssd", 6),
-        ("ahrs --filter madgwick --rate 1e6 --mag --to quat-wxyz", 9),
         (
-            "ahrs --filter mahony --rate 0.001 --mag --initial triad --bias --to rotvec",
+            "ahrs --filter madgwick --rate 1e6 --mag 7-9 --to quat-wxyz",
+            9,
+        ),
+        (
+            "ahrs --filter mahony --rate 0.001 --mag 7-9 --initial triad --bias --to rotvec",
             9,
         ),
         (

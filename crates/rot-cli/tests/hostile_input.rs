@@ -320,8 +320,19 @@ fn a_result_that_overflows_is_an_error_at_its_line_never_garbage_text() {
     assert!(r.stderr.contains("line 2, column 1"), "{}", r.stderr);
     // In a table, the column is the first number's.
     let (_, err) = fails(
-        &["apply", "--from", "quat-xyzw", "--vectors", "2-4", "--columns", "5-8"],
+        &[
+            "apply",
+            "--from",
+            "quat-xyzw",
+            "--vectors",
+            "2-4",
+            "--columns",
+            "5-8",
+        ],
         "a,1.7e308,1.7e308,0,0,0,0.7071067811865476,0.7071067811865476\n",
     );
-    assert!(err.starts_with("error: line 1, column 3: the result is not"), "{err}");
+    assert!(
+        err.starts_with("error: line 1, column 3: the result is not"),
+        "{err}"
+    );
 }
