@@ -169,8 +169,8 @@ enum Command {
     ///
     /// scipy's argument order: a the targets, b the sources. The rotation R minimises
     /// sum_i w_i |a_i - R b_i|^2, so R b_i is close to a_i (rot-core's
-    /// Rotation::align_vectors). Units do not matter; vectors of different lengths count by
-    /// their lengths (scale them first for directions only).
+    /// Rotation::align_vectors). Any unit; a vector's length weighs like its weight
+    /// (normalise the vectors to align directions only).
     ///
     /// Layout:
     ///   --pairs K    each line holds one set: K targets (x, y, z each), then K sources,
