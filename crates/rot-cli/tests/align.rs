@@ -400,3 +400,35 @@ fn extreme_numbers_give_rotations_or_located_errors_never_a_panic() {
         }
     }
 }
+
+#[test]
+fn f32_sets_are_rot_cores_f32_align_vectors_bit_for_bit() {
+    let input = data("mocap-markers.csv");
+    let out = rot_ok(
+        &argv(
+            "align --f32 --header --pairs 4 --a Marker1:X..Marker4:Z --b Model1:X..Model4:Z \
+             --weights Weight1..Weight4 --to quat-xyzw --rssd",
+        ),
+        &input,
+    );
+    let (tin, tout) = (Table::parse(&input), Table::parse(&out));
+    use rot_core::glam::Vec3;
+    // The numbers as the CLI reads them: the text, correctly rounded to f32.
+    let f = |k: usize, name: &str| -> f32 { tin.rows[k][tin.col(name)].parse().unwrap() };
+    let v = |k: usize, p: &str, i: usize| {
+        Vec3::new(
+            f(k, &format!("{p}{i}:X")),
+            f(k, &format!("{p}{i}:Y")),
+            f(k, &format!("{p}{i}:Z")),
+        )
+    };
+    for k in 0..tin.rows.len() {
+        let a: Vec<Vec3> = (1..=4).map(|i| v(k, "Marker", i)).collect();
+        let b: Vec<Vec3> = (1..=4).map(|i| v(k, "Model", i)).collect();
+        let w: Vec<f32> = (1..=4).map(|i| f(k, &format!("Weight{i}"))).collect();
+        let al = rot_core::Rotation::align_vectors(&a, &b, Some(&w)).unwrap();
+        let got: Vec<f32> = (2..7).map(|i| tout.rows[k][i].parse().unwrap()).collect();
+        assert_eq!(got[..4], al.rotation.canonical().to_xyzw(), "row {k}");
+        assert_eq!(got[4], al.rssd, "row {k}");
+    }
+}
