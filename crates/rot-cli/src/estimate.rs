@@ -362,7 +362,7 @@ impl<P: Precision> Clone for Filter<P> {
     }
 }
 
-/// `rot ahrs`: gyroscope, accelerometer (and magnetometer) readings in, three (or six)
+/// `rot ahrs`: gyroscope, accelerometer (and magnetometer) readings in, six (or nine)
 /// numbers a row, the filter's attitude at each row out, written in `to` (then, with
 /// `bias`, Mahony's bias estimate).
 ///
