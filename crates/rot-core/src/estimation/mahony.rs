@@ -180,10 +180,8 @@ impl Mahony {
             return Ok(self.attitude);
         }
         let q = self.attitude.to_quat();
-        match direction(acc) {
-            Some(a) => self.advance(q, gyr, Some(a.cross(up_in_body(q))), dt),
-            None => self.advance(q, gyr, None, dt),
-        }
+        let error = direction(acc).map(|a| a.cross(up_in_body(q)));
+        self.advance(q, gyr, error, dt)
     }
 
     /// One MARG update: as [`Mahony::update`] with the magnetometer reading `mag` (body axes,
@@ -265,8 +263,9 @@ impl Mahony {
     }
 
     /// Integrates the bias with the misalignment `error` (if any), corrects the rate and
-    /// applies the step; commits only a finite result.
-    #[inline]
+    /// applies the step; commits only a finite result. Always inlined: out of line, each update
+    /// would pass the error and the result through memory.
+    #[inline(always)]
     fn advance(
         &mut self,
         q: Quat,
