@@ -7,9 +7,11 @@
 use std::fmt::Write as _;
 use std::{env, fs, path::PathBuf};
 
-use rot_core::f64::{RateIntegrator, RigidTransform, Rotation, RotationSpline, SegmentCoeffs};
+use rot_core::f64::{
+    Madgwick, Mahony, RateIntegrator, RigidTransform, Rotation, RotationSpline, SegmentCoeffs,
+};
 use rot_core::glam::DVec3;
-use rot_core::{Attitude, Axes, Convention, RateFrame, RateMethod};
+use rot_core::{Attitude, Axes, Convention, FilterStep, RateFrame, RateMethod};
 
 /// Small deterministic generator (64-bit LCG), so the cases are the same on every build.
 struct Lcg(u64);
@@ -390,5 +392,262 @@ fn main() {
     }
     s.push_str("];\n");
 
+    estimation(&mut s, &mut rng, &rots);
+
     fs::write(out.join("expected.rs"), s).unwrap();
+}
+
+/// A vector of random components in `[-scale/2, scale/2)`.
+fn rand_vec(rng: &mut Lcg, scale: f64) -> DVec3 {
+    DVec3::new(rng.next() - 0.5, rng.next() - 0.5, rng.next() - 0.5) * scale
+}
+
+/// A float as a Rust literal (`f64::INFINITY` for an infinite weight).
+fn lit(x: f64) -> String {
+    if x == f64::INFINITY {
+        "f64::INFINITY".into()
+    } else {
+        format!("{x:?}")
+    }
+}
+
+/// `[f64; 3]` literals of vectors.
+fn vecs(v: &[DVec3]) -> String {
+    let items: Vec<String> = v.iter().map(|x| arr(&x.to_array())).collect();
+    format!("[{}]", items.join(", "))
+}
+
+/// Orientation from measurements: `align_vectors`, TRIAD and one update of each filter (IMU and
+/// MARG, both steps), and a short recording through each filter. Every input is f32-exact, so
+/// that both precisions see the same numbers; the readings are those of a known attitude, made
+/// inconsistent on purpose where the filters' corrections must act.
+fn estimation(s: &mut String, rng: &mut Lcg, rots: &[Rotation]) {
+    let f32_vec = |v: DVec3| DVec3::from_array(v.to_array().map(|c| c as f32 as f64));
+    let f32_rot = |r: Rotation| {
+        let [x, y, z, w] = r.to_xyzw().map(|c| c as f32 as f64);
+        Rotation::from_xyzw(x, y, z, w).unwrap()
+    };
+    let f32_of = |x: f64| x as f32 as f64;
+
+    // align_vectors: sources turned by a rotation, then disturbed, so the fit is not exact;
+    // weights of several sizes, one infinite weight (the primary pair), two pairs, one pair.
+    s.push_str("pub const ALIGN: &[AlignCase] = &[\n");
+    for (i, r) in rots.iter().take(8).enumerate() {
+        let n = [4, 6, 3, 2, 5, 1, 4, 3][i];
+        let b: Vec<DVec3> = (0..n).map(|_| f32_vec(rand_vec(rng, 4.0))).collect();
+        let a: Vec<DVec3> = b
+            .iter()
+            .map(|v| f32_vec(*r * *v + rand_vec(rng, 0.2)))
+            .collect();
+        let weights: Option<Vec<f64>> = match i % 4 {
+            0 => None,
+            3 if n > 1 => {
+                let mut w: Vec<f64> = (0..n).map(|_| f32_of(0.5 + rng.next())).collect();
+                w[1] = f64::INFINITY;
+                Some(w)
+            }
+            _ => Some((0..n).map(|_| f32_of(0.1 + 2.0 * rng.next())).collect()),
+        };
+        let al = Rotation::align_vectors(&a, &b, weights.as_deref()).unwrap();
+        let w_text = match &weights {
+            None => "None".to_string(),
+            Some(w) => {
+                let items: Vec<String> = w.iter().map(|x| lit(*x)).collect();
+                format!("Some(&[{}])", items.join(", "))
+            }
+        };
+        let sens = match al.sensitivity {
+            None => "None".to_string(),
+            Some(m) => format!("Some({})", arr(&m.to_cols_array())),
+        };
+        writeln!(
+            s,
+            "    AlignCase {{ a: &{}, b: &{}, weights: {w_text}, quat: {}, rssd: {:?}, \
+             sensitivity: {sens} }},",
+            vecs(&a),
+            vecs(&b),
+            arr(&al.rotation.to_xyzw()),
+            al.rssd,
+        )
+        .unwrap();
+    }
+    s.push_str("];\n");
+
+    // TRIAD: the readings of a known attitude (body → world) in NED and ENU, a field of
+    // inclination 60° (pointing down) with a declination, as the sensors would give them:
+    // specific force (+g up at rest), the field in body axes, at any scale.
+    let (inc_cos, inc_sin) = (60f64.to_radians().cos(), 60f64.to_radians().sin());
+    s.push_str("pub const TRIAD: &[TriadCase] = &[\n");
+    for (i, r) in rots.iter().enumerate() {
+        let enu = i % 2 == 1;
+        let declination = f32_of([0.0, 0.2, -0.35, 1.1][i % 4]);
+        let (ds, dc) = declination.sin_cos();
+        // Up and the field (north component, east component, down component) in world axes.
+        let (up, field) = if enu {
+            (DVec3::Z, DVec3::new(inc_cos * ds, inc_cos * dc, -inc_sin))
+        } else {
+            (
+                DVec3::new(0.0, 0.0, -1.0),
+                DVec3::new(inc_cos * dc, inc_cos * ds, inc_sin),
+            )
+        };
+        let accel = f32_vec(r.inverse() * (up * 9.80665));
+        let mag = f32_vec(r.inverse() * (field * 48.0));
+        let world = if enu { Axes::ENU } else { Axes::NED };
+        let q = Rotation::from_gravity_and_field(accel, mag, world, declination).unwrap();
+        writeln!(
+            s,
+            "    TriadCase {{ truth: {}, enu: {enu}, declination: {declination:?}, accel: {}, \
+             mag: {}, quat: {} }},",
+            arr(&r.to_xyzw()),
+            arr(&accel.to_array()),
+            arr(&mag.to_array()),
+            arr(&q.to_xyzw()),
+        )
+        .unwrap();
+    }
+    s.push_str("];\n");
+
+    // The filters' own reference: world z up, the field in the x-z plane (its north component
+    // along x, pointing down).
+    let up = DVec3::Z;
+    let field = DVec3::new(inc_cos, 0.0, -inc_sin);
+    let (gain, k_p, k_i) = (f32_of(0.1), f32_of(1.0), f32_of(0.3));
+    writeln!(s, "pub const MADGWICK_GAIN: f64 = {gain:?};").unwrap();
+    writeln!(s, "pub const MAHONY_GAINS: [f64; 2] = [{k_p:?}, {k_i:?}];").unwrap();
+    let madgwick = |q: Rotation, step: FilterStep| {
+        Madgwick::new(gain)
+            .unwrap()
+            .with_attitude(q)
+            .with_step(step)
+    };
+    let mahony = |q: Rotation, bias: DVec3, step: FilterStep| {
+        Mahony::new(k_p, k_i)
+            .unwrap()
+            .with_attitude(q)
+            .with_bias(bias)
+            .with_step(step)
+    };
+
+    // One update from a start attitude, of readings of an attitude 0.05–0.3 rad away (so the
+    // corrections act), the gyro a fast turn, the bias already non-zero for Mahony.
+    s.push_str("pub const FILTER_STEPS: &[FilterCase] = &[\n");
+    for (i, r) in rots.iter().take(12).enumerate() {
+        let start = f32_rot(*r);
+        let off = Rotation::from_rotvec(rand_vec(rng, 0.6)).unwrap();
+        let seen = *r * off;
+        let gyr = f32_vec(rand_vec(rng, [0.2, 2.0, 8.0][i % 3]));
+        let acc = f32_vec(seen.inverse() * (up * 9.80665));
+        let mag = f32_vec(seen.inverse() * (field * 48.0));
+        let bias = f32_vec(rand_vec(rng, 0.05));
+        let dt = f32_of([0.01, 0.002, 0.0125][i % 3]);
+        let first = FilterStep::FirstOrder;
+        let m_imu = madgwick(start, first).update(gyr, acc, dt).unwrap();
+        let m_marg = madgwick(start, first)
+            .update_marg(gyr, acc, mag, dt)
+            .unwrap();
+        let m_exact = madgwick(start, FilterStep::Exact)
+            .update_marg(gyr, acc, mag, dt)
+            .unwrap();
+        let mut h_imu = mahony(start, bias, first);
+        let h_imu_q = h_imu.update(gyr, acc, dt).unwrap();
+        let mut h_marg = mahony(start, bias, first);
+        let h_marg_q = h_marg.update_marg(gyr, acc, mag, dt).unwrap();
+        let h_exact = mahony(start, bias, FilterStep::Exact)
+            .update_marg(gyr, acc, mag, dt)
+            .unwrap();
+        writeln!(
+            s,
+            "    FilterCase {{ start: {}, gyr: {}, acc: {}, mag: {}, bias: {}, dt: {dt:?}, \
+             madgwick_imu: {}, madgwick_marg: {}, madgwick_marg_exact: {}, mahony_imu: {}, \
+             mahony_imu_bias: {}, mahony_marg: {}, mahony_marg_bias: {}, \
+             mahony_marg_exact: {} }},",
+            arr(&start.to_xyzw()),
+            arr(&gyr.to_array()),
+            arr(&acc.to_array()),
+            arr(&mag.to_array()),
+            arr(&bias.to_array()),
+            arr(&m_imu.to_xyzw()),
+            arr(&m_marg.to_xyzw()),
+            arr(&m_exact.to_xyzw()),
+            arr(&h_imu_q.to_xyzw()),
+            arr(&h_imu.bias().to_array()),
+            arr(&h_marg_q.to_xyzw()),
+            arr(&h_marg.bias().to_array()),
+            arr(&h_exact.to_xyzw()),
+        )
+        .unwrap();
+    }
+    s.push_str("];\n");
+
+    // A recording: 32 samples 10 ms apart of a turning body, its gyro with a bias of 0.02 rad/s
+    // and its accelerometer and magnetometer with small errors; each filter started 0.2 rad off.
+    let n = 32;
+    let dt = f32_of(0.01);
+    let mut truth = rots[3];
+    let (mut gyr, mut acc, mut mag) = (Vec::new(), Vec::new(), Vec::new());
+    for k in 0..n {
+        let t = k as f64 * dt;
+        let w = DVec3::new(1.5 * (3.0 * t).cos(), 0.8, 2.0 * (2.0 * t).sin());
+        gyr.push(f32_vec(w + DVec3::new(0.02, -0.02, 0.01)));
+        truth = truth.integrate(w, dt, RateFrame::Body).unwrap();
+        acc.push(f32_vec(
+            truth.inverse() * (up * 9.80665) + rand_vec(rng, 0.05),
+        ));
+        mag.push(f32_vec(
+            truth.inverse() * (field * 48.0) + rand_vec(rng, 0.5),
+        ));
+    }
+    let start = f32_rot(rots[3] * Rotation::from_rotation_y(0.2));
+    writeln!(s, "pub const RECORDING_DT: f64 = {dt:?};").unwrap();
+    writeln!(
+        s,
+        "pub const RECORDING_START: [f64; 4] = {};",
+        arr(&start.to_xyzw())
+    )
+    .unwrap();
+    writeln!(
+        s,
+        "pub const RECORDING_GYR: [[f64; 3]; {n}] = {};",
+        vecs(&gyr)
+    )
+    .unwrap();
+    writeln!(
+        s,
+        "pub const RECORDING_ACC: [[f64; 3]; {n}] = {};",
+        vecs(&acc)
+    )
+    .unwrap();
+    writeln!(
+        s,
+        "pub const RECORDING_MAG: [[f64; 3]; {n}] = {};",
+        vecs(&mag)
+    )
+    .unwrap();
+    let mut out = vec![Rotation::IDENTITY; n];
+    for (name, marg) in [("IMU", false), ("MARG", true)] {
+        let mags = marg.then_some(&mag[..]);
+        let mut f = madgwick(start, FilterStep::FirstOrder);
+        f.run(&gyr, &acc, mags, dt, &mut out).unwrap();
+        writeln!(
+            s,
+            "pub const RECORDING_MADGWICK_{name}: [f64; 4] = {};",
+            arr(&out[n - 1].to_xyzw())
+        )
+        .unwrap();
+        let mut h = mahony(start, DVec3::ZERO, FilterStep::FirstOrder);
+        h.run(&gyr, &acc, mags, dt, &mut out).unwrap();
+        writeln!(
+            s,
+            "pub const RECORDING_MAHONY_{name}: [f64; 4] = {};",
+            arr(&out[n - 1].to_xyzw())
+        )
+        .unwrap();
+        writeln!(
+            s,
+            "pub const RECORDING_MAHONY_{name}_BIAS: [f64; 3] = {};",
+            arr(&h.bias().to_array())
+        )
+        .unwrap();
+    }
 }

@@ -130,15 +130,85 @@ pub struct SplineCase {
     pub acceleration: [f64; 3],
 }
 
+/// An `align_vectors` case: targets `a`, sources `b`, optional weights, the host's result.
+pub struct AlignCase {
+    /// The targets (f32-exact): the rotation takes each `b[i]` near `a[i]`.
+    pub a: &'static [[f64; 3]],
+    /// The sources (f32-exact).
+    pub b: &'static [[f64; 3]],
+    /// The weights (f32-exact; at most one infinite), or all 1.
+    pub weights: Option<&'static [f64]>,
+    /// The host's rotation, `[x, y, z, w]`.
+    pub quat: [f64; 4],
+    /// The host's root-sum-square distance.
+    pub rssd: f64,
+    /// The host's sensitivity matrix (column-major), where scipy defines one.
+    pub sensitivity: Option<[f64; 9]>,
+}
+
+/// A TRIAD case: the readings of a known attitude and the host's attitude from them.
+pub struct TriadCase {
+    /// The attitude (body → world) the readings were made from, `[x, y, z, w]`.
+    pub truth: [f64; 4],
+    /// World axes ENU (`true`) or NED (`false`).
+    pub enu: bool,
+    /// Magnetic declination (rad, east positive), f32-exact.
+    pub declination: f64,
+    /// Accelerometer reading, specific force in body axes (+g up at rest), f32-exact.
+    pub accel: [f64; 3],
+    /// Magnetometer reading in body axes, f32-exact.
+    pub mag: [f64; 3],
+    /// The host's `from_gravity_and_field`, `[x, y, z, w]`.
+    pub quat: [f64; 4],
+}
+
+/// One update of each filter from one start, as the host computed it (f32-exact inputs).
+pub struct FilterCase {
+    /// The start attitude, `[x, y, z, w]`.
+    pub start: [f64; 4],
+    /// Gyroscope reading (rad/s).
+    pub gyr: [f64; 3],
+    /// Accelerometer reading.
+    pub acc: [f64; 3],
+    /// Magnetometer reading.
+    pub mag: [f64; 3],
+    /// Mahony's starting bias estimate (rad/s).
+    pub bias: [f64; 3],
+    /// The sample period (s).
+    pub dt: f64,
+    /// Madgwick `update` (gyroscope and accelerometer), first-order step.
+    pub madgwick_imu: [f64; 4],
+    /// Madgwick `update_marg`, first-order step.
+    pub madgwick_marg: [f64; 4],
+    /// Madgwick `update_marg`, the exact step.
+    pub madgwick_marg_exact: [f64; 4],
+    /// Mahony `update`, first-order step.
+    pub mahony_imu: [f64; 4],
+    /// Mahony's bias after `update`.
+    pub mahony_imu_bias: [f64; 3],
+    /// Mahony `update_marg`, first-order step.
+    pub mahony_marg: [f64; 4],
+    /// Mahony's bias after `update_marg`.
+    pub mahony_marg_bias: [f64; 3],
+    /// Mahony `update_marg`, the exact step.
+    pub mahony_marg_exact: [f64; 4],
+}
+
 // Generated data: exact float literals (some happen to equal π).
 #[allow(clippy::approx_constant)]
 mod expected {
     use super::{
-        EulerCase, FrameCase, RigidCase, RotCase, SlerpCase, SplineCase, SquadCase, StepCase,
-        SwingCase,
+        AlignCase, EulerCase, FilterCase, FrameCase, RigidCase, RotCase, SlerpCase, SplineCase,
+        SquadCase, StepCase, SwingCase, TriadCase,
     };
     include!(concat!(env!("OUT_DIR"), "/expected.rs"));
 }
+pub use expected::{
+    ALIGN, FILTER_STEPS, MADGWICK_GAIN, MAHONY_GAINS, RECORDING_ACC, RECORDING_DT, RECORDING_GYR,
+    RECORDING_MADGWICK_IMU, RECORDING_MADGWICK_MARG, RECORDING_MAG, RECORDING_MAHONY_IMU,
+    RECORDING_MAHONY_IMU_BIAS, RECORDING_MAHONY_MARG, RECORDING_MAHONY_MARG_BIAS, RECORDING_START,
+    TRIAD,
+};
 pub use expected::{
     EULER, FRAMES, GYRO_RATES, GYRO_SECOND_ORDER, GYRO_START, GYRO_ZERO_ORDER_HOLD, RIGID, ROTS,
     SLERP, SPLINE, SPLINE_KEYS, SPLINE_TIMES, SQUAD, STEPS, SWING,
@@ -195,4 +265,33 @@ impl Check {
             (self.worst * 1e18) as u64
         }
     }
+}
+
+/// The panic handler of the no-panic proofs (`nopanic`, `nopanic_estimation`): it refers to a
+/// symbol that does not exist, so a firmware links only if no panic is reachable. With the
+/// `find-panics` feature it links (a spin loop), so the call sites can be listed.
+#[macro_export]
+macro_rules! link_time_panic_check {
+    () => {
+        #[cfg(feature = "find-panics")]
+        #[panic_handler]
+        fn panic(_: &core::panic::PanicInfo) -> ! {
+            // Diagnostic build only (`--features find-panics`): links, so the panic call sites
+            // can be listed with `llvm-objdump -d` (see scripts/firmware.sh find-panics).
+            loop {
+                core::hint::spin_loop();
+            }
+        }
+
+        #[cfg(not(feature = "find-panics"))]
+        #[panic_handler]
+        fn panic(_: &core::panic::PanicInfo) -> ! {
+            extern "C" {
+                // Deliberately undefined: referencing it fails the link.
+                fn rot_core_has_a_reachable_panic() -> !;
+            }
+            // SAFETY: never executes; the build fails first if this handler is reachable at all.
+            unsafe { rot_core_has_a_reachable_panic() }
+        }
+    };
 }

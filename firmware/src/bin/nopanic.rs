@@ -2,6 +2,8 @@
 //! on inputs the optimiser cannot see, and whose panic handler refers to a symbol that does not
 //! exist. If any panic path in those APIs were reachable, the link would fail with
 //! `undefined symbol: rot_core_has_a_reachable_panic`. Built by `scripts/firmware.sh`; never run.
+//! The estimation layer (alignment, TRIAD, the attitude filters) has its own proof,
+//! `nopanic_estimation.rs`: both in one image would not fit the Cortex-M0 board's 256 KiB.
 #![no_std]
 #![no_main]
 
@@ -294,23 +296,4 @@ fn main() -> ! {
     }
 }
 
-#[cfg(feature = "find-panics")]
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo) -> ! {
-    // Diagnostic build only (`--features find-panics`): links, so the panic call sites can be
-    // listed with `llvm-objdump -d` (see scripts/firmware.sh find-panics).
-    loop {
-        core::hint::spin_loop();
-    }
-}
-
-#[cfg(not(feature = "find-panics"))]
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo) -> ! {
-    extern "C" {
-        // Deliberately undefined: referencing it fails the link.
-        fn rot_core_has_a_reachable_panic() -> !;
-    }
-    // SAFETY: never executes; the build fails first if this handler is reachable at all.
-    unsafe { rot_core_has_a_reachable_panic() }
-}
+rot_firmware::link_time_panic_check!();

@@ -2,8 +2,11 @@
 //! (`size-from-euler`, `size-to-euler`, `size-to-matrix`, `size-mul`, `size-slerp`,
 //! `size-slerp-fast`, `size-reexpress`, `size-reexpress-operator`, `size-swing-twist`,
 //! `size-rigid-compose`, `size-rigid-inverse`, `size-rigid-apply`, `size-integrate`,
-//! `size-rate-integrator`, `size-angular-velocity`, `size-rotation-spline`), f32 only. The frames of the re-expressions are chosen at run time (hidden from the optimiser),
-//! so their general code is measured; with frames fixed at compile time it folds to less.
+//! `size-rate-integrator`, `size-angular-velocity`, `size-rotation-spline`, `size-align-vectors`,
+//! `size-triad`, `size-madgwick-imu`, `size-madgwick-marg`, `size-mahony-imu`,
+//! `size-mahony-marg`), f32 only. The frames of the re-expressions are chosen at run time
+//! (hidden from the optimiser), so their general code is measured; with frames fixed at compile
+//! time it folds to less. The filters run with their default (first-order) step.
 //! `scripts/firmware.sh` reports `.text + .rodata` for each, at opt-level "s" with LTO. Its
 //! panic handler cannot link, so it is also a no-panic proof for those APIs.
 #![no_std]
@@ -111,6 +114,52 @@ fn main() -> ! {
             let mut storage = [rot_core::SegmentCoeffs::ZERO; 3];
             if let Ok(spline) = rot_core::RotationSpline::new(&times, &keys, &mut storage) {
                 black_box(spline.state(x[3]));
+            }
+        }
+        #[cfg(feature = "size-align-vectors")]
+        {
+            let a = black_box([Vec3::X, Vec3::Y, Vec3::Z, Vec3::ONE]);
+            let b = black_box([Vec3::Y, Vec3::Z, Vec3::X, Vec3::ONE]);
+            let w = black_box([1.0, 2.0, 0.5, 1.0]);
+            if let Ok(al) = Rotation::align_vectors(&a, &b, Some(&w)) {
+                r = al.rotation;
+                black_box((al.rssd, al.sensitivity));
+            }
+        }
+        #[cfg(feature = "size-triad")]
+        {
+            let (g, m) = black_box((Vec3::Z, Vec3::X));
+            r = Rotation::from_gravity_and_field(g, m, black_box(Axes::NED), x[0]).unwrap_or(r);
+        }
+        #[cfg(any(feature = "size-madgwick-imu", feature = "size-madgwick-marg"))]
+        {
+            if let Ok(f) = rot_core::Madgwick::new(x[1]) {
+                let mut f = black_box(f.with_attitude(r));
+                let (g, a) = black_box((Vec3::X, Vec3::Z));
+                #[cfg(feature = "size-madgwick-imu")]
+                {
+                    r = f.update(g, a, x[2]).unwrap_or(r);
+                }
+                #[cfg(feature = "size-madgwick-marg")]
+                {
+                    r = f.update_marg(g, a, black_box(Vec3::Y), x[2]).unwrap_or(r);
+                }
+            }
+        }
+        #[cfg(any(feature = "size-mahony-imu", feature = "size-mahony-marg"))]
+        {
+            if let Ok(f) = rot_core::Mahony::new(x[1], x[2]) {
+                let mut f = black_box(f.with_attitude(r));
+                let (g, a) = black_box((Vec3::X, Vec3::Z));
+                #[cfg(feature = "size-mahony-imu")]
+                {
+                    r = f.update(g, a, x[3]).unwrap_or(r);
+                }
+                #[cfg(feature = "size-mahony-marg")]
+                {
+                    r = f.update_marg(g, a, black_box(Vec3::Y), x[3]).unwrap_or(r);
+                }
+                black_box(f.bias());
             }
         }
         black_box(r);
