@@ -10,7 +10,7 @@ use std::{env, fs, path::PathBuf};
 use rot_core::f64::{
     Madgwick, Mahony, RateIntegrator, RigidTransform, Rotation, RotationSpline, SegmentCoeffs,
 };
-use rot_core::glam::DVec3;
+use rot_core::glam::{DMat3, DVec3};
 use rot_core::{Attitude, Axes, Convention, FilterStep, RateFrame, RateMethod};
 
 /// Small deterministic generator (64-bit LCG), so the cases are the same on every build.
@@ -397,6 +397,41 @@ fn main() {
     fs::write(out.join("expected.rs"), s).unwrap();
 }
 
+/// The singular values of `m`, largest first, the last carrying the sign of `det m` (the
+/// square roots of the eigenvalues of `mᵀm`, by cyclic Jacobi rotations).
+fn singular_values(m: DMat3) -> [f64; 3] {
+    let mut a = (m.transpose() * m).to_cols_array_2d();
+    for _ in 0..50 {
+        let off = a[0][1].abs() + a[0][2].abs() + a[1][2].abs();
+        if off <= 1e-300 {
+            break;
+        }
+        for (p, q) in [(0, 1), (0, 2), (1, 2)] {
+            if a[p][q] == 0.0 {
+                continue;
+            }
+            let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+            let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+            let c = 1.0 / (t * t + 1.0).sqrt();
+            let s = t * c;
+            for k in 0..3 {
+                let (akp, akq) = (a[k][p], a[k][q]);
+                a[k][p] = c * akp - s * akq;
+                a[k][q] = s * akp + c * akq;
+            }
+            for k in 0..3 {
+                let (apk, aqk) = (a[p][k], a[q][k]);
+                a[p][k] = c * apk - s * aqk;
+                a[q][k] = s * apk + c * aqk;
+            }
+        }
+    }
+    let mut sv = [a[0][0], a[1][1], a[2][2]].map(|e| e.max(0.0).sqrt());
+    sv.sort_by(|x, y| y.total_cmp(x));
+    sv[2] *= m.determinant().signum();
+    sv
+}
+
 /// A vector of random components in `[-scale/2, scale/2)`.
 fn rand_vec(rng: &mut Lcg, scale: f64) -> DVec3 {
     DVec3::new(rng.next() - 0.5, rng.next() - 0.5, rng.next() - 0.5) * scale
@@ -430,14 +465,27 @@ fn estimation(s: &mut String, rng: &mut Lcg, rots: &[Rotation]) {
     let f32_of = |x: f64| x as f32 as f64;
 
     // align_vectors: sources turned by a rotation, then disturbed, so the fit is not exact;
-    // weights of several sizes, one infinite weight (the primary pair), two pairs, one pair.
+    // weights of several sizes, one infinite weight (the primary pair), two pairs, one pair,
+    // and two sets nearly collinear (ill-conditioned: `σ₁/(σ₂+σ₃)` of 30 and 200).
     s.push_str("pub const ALIGN: &[AlignCase] = &[\n");
-    for (i, r) in rots.iter().take(8).enumerate() {
-        let n = [4, 6, 3, 2, 5, 1, 4, 3][i];
-        let b: Vec<DVec3> = (0..n).map(|_| f32_vec(rand_vec(rng, 4.0))).collect();
+    for (i, r) in rots.iter().take(10).enumerate() {
+        let n = [4, 6, 3, 2, 5, 1, 4, 3, 5, 4][i];
+        let spread = [4.0, 4.0, 4.0, 4.0, 4.0, 4.0, 4.0, 4.0, 1.0, 0.3][i];
+        let axis = DVec3::new(2.0, -1.0, 0.5);
+        let b: Vec<DVec3> = (0..n)
+            .map(|_| {
+                let v = rand_vec(rng, spread);
+                f32_vec(if spread < 2.0 {
+                    axis * (1.0 + rng.next()) + v
+                } else {
+                    v
+                })
+            })
+            .collect();
+        let noise = if spread < 2.0 { 0.05 } else { 0.2 };
         let a: Vec<DVec3> = b
             .iter()
-            .map(|v| f32_vec(*r * *v + rand_vec(rng, 0.2)))
+            .map(|v| f32_vec(*r * *v + rand_vec(rng, noise)))
             .collect();
         let weights: Option<Vec<f64>> = match i % 4 {
             0 => None,
@@ -449,6 +497,44 @@ fn estimation(s: &mut String, rng: &mut Lcg, rots: &[Rotation]) {
             _ => Some((0..n).map(|_| f32_of(0.1 + 2.0 * rng.next())).collect()),
         };
         let al = Rotation::align_vectors(&a, &b, weights.as_deref()).unwrap();
+        let w = |k: usize| weights.as_ref().map_or(1.0, |w| w[k]);
+        let primary = (0..n).find(|&k| w(k) == f64::INFINITY);
+        // The conditioning of the rotation (rot-core's documented accuracy): `σ₁/(σ₂+σ₃)` of
+        // `B = Σ wᵢ aᵢ bᵢᵀ`; with a primary pair, 1 for its exact alignment plus
+        // `Σ wᵢ|aᵢ||bᵢ| / hypot(S, C)` for the angle about it; 1 for a single pair.
+        let cond = if n == 1 {
+            1.0
+        } else if let Some(p) = primary {
+            let ap = a[p].normalize();
+            let first = Rotation::from_rotation_arc(b[p].normalize(), ap).unwrap();
+            let (mut sum_s, mut sum_c, mut scale) = (0.0, 0.0, 0.0);
+            for k in (0..n).filter(|&k| k != p) {
+                let c = first * b[k];
+                sum_s += w(k) * c.cross(a[k]).dot(ap);
+                sum_c += w(k) * (c.dot(a[k]) - c.dot(ap) * a[k].dot(ap));
+                scale += w(k) * a[k].length() * b[k].length();
+            }
+            1.0 + scale / sum_s.hypot(sum_c)
+        } else {
+            let mut bm = DMat3::ZERO;
+            for k in 0..n {
+                bm += DMat3::from_cols(b[k] * a[k].x, b[k] * a[k].y, b[k] * a[k].z).transpose()
+                    * w(k);
+            }
+            let sv = singular_values(bm);
+            sv[0] / (sv[1] + sv[2])
+        };
+        // The RSSD's relative conditioning: the rounding of each residual `dᵢ = aᵢ − R bᵢ`
+        // reaches it as `Σ wᵢ |dᵢ| (|aᵢ| + |bᵢ|) / rssd²` (in units of ε); the rotation's error
+        // `cond · ε` only at second order (the RSSD is least at the optimum), as
+        // `Σ wᵢ |bᵢ|² cond² / rssd²` (in units of ε²).
+        let (mut first_order, mut second_order) = (0.0, 0.0);
+        for k in (0..n).filter(|&k| Some(k) != primary) {
+            let d = a[k] - al.rotation * b[k];
+            first_order += w(k) * d.length() * (a[k].length() + b[k].length());
+            second_order += w(k) * b[k].length_squared() * cond * cond;
+        }
+        let rssd_cond = [first_order, second_order].map(|c| c / (al.rssd * al.rssd));
         let w_text = match &weights {
             None => "None".to_string(),
             Some(w) => {
@@ -463,11 +549,12 @@ fn estimation(s: &mut String, rng: &mut Lcg, rots: &[Rotation]) {
         writeln!(
             s,
             "    AlignCase {{ a: &{}, b: &{}, weights: {w_text}, quat: {}, rssd: {:?}, \
-             sensitivity: {sens} }},",
+             sensitivity: {sens}, cond: {cond:?}, rssd_cond: {} }},",
             vecs(&a),
             vecs(&b),
             arr(&al.rotation.to_xyzw()),
             al.rssd,
+            arr(&rssd_cond),
         )
         .unwrap();
     }

@@ -1,5 +1,6 @@
 //! Shared parts of rot's test firmware: the expected values computed on the host (see
-//! `build.rs`) and a small worst-case tracker. `no_std`, no heap.
+//! `build.rs`), a small worst-case tracker and its report, and the no-panic proofs' panic
+//! handler. `no_std`, no heap.
 #![no_std]
 
 /// An Euler-angle case: convention text, angles (rad), the host's quaternion `[x, y, z, w]`.
@@ -144,6 +145,13 @@ pub struct AlignCase {
     pub rssd: f64,
     /// The host's sensitivity matrix (column-major), where scipy defines one.
     pub sensitivity: Option<[f64; 9]>,
+    /// The rotation's conditioning: its attainable error is about `cond · ε` (rot-core's
+    /// documented bound; `σ₁/(σ₂+σ₃)` of the attitude profile matrix for finite weights).
+    pub cond: f64,
+    /// The RSSD's relative conditioning: its attainable relative error is about
+    /// `rssd_cond[0] · ε + rssd_cond[1] · ε²` (the residuals' rounding, and the rotation's
+    /// error at second order).
+    pub rssd_cond: [f64; 2],
 }
 
 /// A TRIAD case: the readings of a known attitude and the host's attitude from them.
@@ -265,6 +273,42 @@ impl Check {
             (self.worst * 1e18) as u64
         }
     }
+}
+
+/// Angle between a target-computed quaternion (any precision, cast to f64, renormalised) and
+/// a host quaternion.
+pub fn quat_err(got: [f64; 4], want: [f64; 4]) -> f64 {
+    use rot_core::{f64::Rotation, glam::DQuat};
+    match Rotation::from_quat(DQuat::from_array(got)) {
+        Ok(g) => g.angle_to(Rotation::from_quat_unchecked(DQuat::from_array(want))),
+        Err(_) => f64::INFINITY,
+    }
+}
+
+/// Largest component-wise difference of two 3-vectors.
+pub fn vec_err(a: [f64; 3], b: [f64; 3]) -> f64 {
+    let mut worst = 0.0f64;
+    for (x, y) in a.iter().zip(b.iter()) {
+        let d = (x - y).abs();
+        if d > worst || d.is_nan() {
+            worst = d;
+        }
+    }
+    worst
+}
+
+/// Prints one check's line over semihosting; returns 1 if it failed.
+pub fn report(c: &Check) -> u32 {
+    let ok = c.failures == 0;
+    cortex_m_semihosting::hprintln!(
+        "{:<34} {:>4} cases  worst {:>20} e-18  bound {:>20} e-18  {}",
+        c.name,
+        c.cases,
+        c.worst_atto(),
+        (c.bound * 1e18) as u64,
+        if ok { "ok" } else { "FAIL" }
+    );
+    u32::from(!ok)
 }
 
 /// The panic handler of the no-panic proofs (`nopanic`, `nopanic_estimation`): it refers to a

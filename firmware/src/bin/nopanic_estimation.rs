@@ -25,11 +25,12 @@ macro_rules! exercise {
         let b: [Vec3; 5] = black_box([w, u, v, u, v]);
         let weights: [$t; 5] = black_box([x[13], x[14], x[15], x[0], x[1]]);
         let n = black_box(4usize).min(a.len());
+        let (one, two) = (black_box(1usize).min(n), black_box(2usize).min(n));
         for (pairs, wts) in [
             (n, None),
             (n, Some(&weights[..n])),
-            (black_box(1usize), Some(&weights[..1])),
-            (black_box(2usize), None),
+            (one, Some(&weights[..one])),
+            (two, None),
             (n, Some(&weights[..])),
         ] {
             if let Ok(al) = Rotation::align_vectors(&a[..pairs], &b[..pairs], wts) {
