@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # rot-core on Cortex-M: self-test under QEMU, the no-panic link check, and the size report.
 #
-#   bash scripts/firmware.sh          # test: run the self-test on both boards + no-panic builds
+#   bash scripts/firmware.sh          # test: run the self-tests on both boards + no-panic builds
 #   bash scripts/firmware.sh size     # print the .text + .rodata table (README "Using rot in firmware")
 #   bash scripts/firmware.sh find-panics [TARGET [BIN]]  # source lines of reachable panics
 #                                     # (BIN: nopanic or nopanic_estimation), if the check fails
@@ -40,11 +40,13 @@ test)
   for entry in "${boards[@]}"; do
     target=${entry%%:*}
     board=${entry#*:}
-    echo "--- self-test on $board [$target]"
-    # the runner is QEMU; a hung firmware must not hang the suite
-    timeout 300 cargo run --quiet --release --target "$target" --bin selftest
-    echo "--- no-panic link check [$target]"
     # Two images (the estimation layer in its own), so that each fits the Cortex-M0's flash.
+    for bin in selftest selftest_estimation; do
+      echo "--- $bin on $board [$target]"
+      # the runner is QEMU; a hung firmware must not hang the suite
+      timeout 300 cargo run --quiet --release --target "$target" --bin "$bin"
+    done
+    echo "--- no-panic link check [$target]"
     for bin in "${nopanic_bins[@]}"; do
       cargo build --quiet --release --target "$target" --bin "$bin"
     done
