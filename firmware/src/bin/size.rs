@@ -2,11 +2,12 @@
 //! (`size-from-euler`, `size-to-euler`, `size-to-matrix`, `size-mul`, `size-slerp`,
 //! `size-slerp-fast`, `size-reexpress`, `size-reexpress-operator`, `size-swing-twist`,
 //! `size-rigid-compose`, `size-rigid-inverse`, `size-rigid-apply`, `size-integrate`,
-//! `size-rate-integrator`, `size-angular-velocity`, `size-rotation-spline`, `size-align-vectors`,
-//! `size-triad`, `size-madgwick-imu`, `size-madgwick-marg`, `size-mahony-imu`,
-//! `size-mahony-marg`), f32 only. The frames of the re-expressions are chosen at run time
-//! (hidden from the optimiser), so their general code is measured; with frames fixed at compile
-//! time it folds to less. The filters run with their default (first-order) step.
+//! `size-rate-integrator`, `size-angular-velocity`, `size-rotation-spline`,
+//! `size-align-vectors`, `size-triad`, `size-madgwick-imu`, `size-madgwick-marg`,
+//! `size-mahony-imu`, `size-mahony-marg`, `size-filter-step`), f32 only. The frames of the
+//! re-expressions are chosen at run time (hidden from the optimiser), so their general code is
+//! measured; with frames fixed at compile time it folds to less. The filters run with their default (first-order) step; with
+//! `size-filter-step` the step is chosen at run time (the exact step brings `sinf`/`cosf`).
 //! `scripts/firmware.sh` reports `.text + .rodata` for each, at opt-level "s" with LTO. Its
 //! panic handler cannot link, so it is also a no-panic proof for those APIs.
 #![no_std]
@@ -131,10 +132,17 @@ fn main() -> ! {
             let (g, m) = black_box((Vec3::Z, Vec3::X));
             r = Rotation::from_gravity_and_field(g, m, black_box(Axes::NED), x[0]).unwrap_or(r);
         }
+        // One update of a filter: the gains, the start and the readings hidden from the
+        // optimiser; the step the default first-order one (or, with `size-filter-step`, chosen
+        // at run time).
         #[cfg(any(feature = "size-madgwick-imu", feature = "size-madgwick-marg"))]
         {
             if let Ok(f) = rot_core::Madgwick::new(x[1]) {
-                let mut f = black_box(f.with_attitude(r));
+                let mut f = f.with_attitude(r);
+                #[cfg(feature = "size-filter-step")]
+                {
+                    f = f.with_step(black_box(rot_core::FilterStep::Exact));
+                }
                 let (g, a) = black_box((Vec3::X, Vec3::Z));
                 #[cfg(feature = "size-madgwick-imu")]
                 {
@@ -149,7 +157,11 @@ fn main() -> ! {
         #[cfg(any(feature = "size-mahony-imu", feature = "size-mahony-marg"))]
         {
             if let Ok(f) = rot_core::Mahony::new(x[1], x[2]) {
-                let mut f = black_box(f.with_attitude(r));
+                let mut f = f.with_attitude(r);
+                #[cfg(feature = "size-filter-step")]
+                {
+                    f = f.with_step(black_box(rot_core::FilterStep::Exact));
+                }
                 let (g, a) = black_box((Vec3::X, Vec3::Z));
                 #[cfg(feature = "size-mahony-imu")]
                 {
