@@ -90,7 +90,7 @@ find-panics)
   CARGO_PROFILE_RELEASE_DEBUG=1 cargo build --quiet --release --target "$target" --bin "$bin" \
     --features find-panics
   llvm_tool llvm-objdump -d -l --demangle \
-    "target/$target/release/$bin" | grep -B12 "bl.*<core::panicking" | grep -E "^; /" || true
+    "target/$target/release/$bin" | grep -B12 -E "bl.*<core::(panicking|slice::index)" | grep -E "^; /" || true
   ;;
 *)
   echo "usage: $0 [test|size|find-panics [TARGET [BIN]]]" >&2

@@ -33,7 +33,8 @@ macro_rules! exercise {
             (two, None),
             (n, Some(&weights[..])),
         ] {
-            if let Ok(al) = Rotation::align_vectors(&a[..pairs], &b[..pairs], wts) {
+            let (a, b) = (a.get(..pairs).unwrap_or(&[]), b.get(..pairs).unwrap_or(&[]));
+            if let Ok(al) = Rotation::align_vectors(a, b, wts) {
                 acc += al.rotation.angle() + al.rssd;
                 if let Some(s) = al.sensitivity {
                     acc += s.x_axis.x + s.z_axis.y;
