@@ -72,7 +72,7 @@ size)
   for target in thumbv7em-none-eabihf thumbv6m-none-eabi; do
     rustup target list --installed | grep -qx "$target" || rustup target add "$target" >&2
   done
-  variants=("" size-from-euler size-to-euler size-to-matrix size-mul size-slerp size-slerp-fast size-all size-all-fast size-reexpress size-reexpress-operator size-swing-twist size-rigid-compose size-rigid-inverse size-rigid-apply size-integrate size-rate-integrator size-angular-velocity size-rotation-spline size-align-vectors size-triad size-madgwick-imu size-madgwick-marg size-mahony-imu size-mahony-marg)
+  variants=("" size-from-euler size-to-euler size-to-matrix size-mul size-slerp size-slerp-fast size-all size-all-fast size-reexpress size-reexpress-operator size-swing-twist size-rigid-compose size-rigid-inverse size-rigid-apply size-integrate size-rate-integrator size-angular-velocity size-rotation-spline size-align-vectors size-triad size-madgwick-imu size-madgwick-marg size-mahony-imu size-mahony-marg size-madgwick-marg,size-filter-step size-mahony-marg,size-filter-step)
   printf '| features | %s | %s |\n|---|---|---|\n' thumbv7em-none-eabihf thumbv6m-none-eabi
   for f in "${variants[@]}"; do
     row="| ${f:-none (empty firmware)} |"
