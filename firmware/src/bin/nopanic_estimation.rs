@@ -70,6 +70,7 @@ macro_rules! exercise {
             let _ = black_box(f.run(&gyr[..m], &accs[..m], None, x[8], &mut out[..m]));
             let _ = black_box(f.run(&gyr, &accs[..m], Some(&mags[..]), x[8], &mut out));
             acc += q.angle() + f.attitude().angle() + f.gain();
+            acc += <$t>::from(u8::from(f.step() == FilterStep::Exact));
         }
         if let Ok(h) = Mahony::new(x[9], x[10]) {
             let mut h = h.with_attitude(t).with_bias(u).with_step(step);
@@ -79,6 +80,7 @@ macro_rules! exercise {
             let _ = black_box(h.run(&gyr[..m], &accs[..m], None, x[14], &mut out[..m]));
             let _ = black_box(h.run(&gyr, &accs, Some(&mags[..m]), x[14], &mut out));
             acc += q.angle() + h.attitude().angle() + h.bias().x + h.k_p() + h.k_i();
+            acc += <$t>::from(u8::from(h.step() == FilterStep::Exact));
         }
         acc += black_box(out)[1].angle();
         // Proof that the check can fail: an index the optimiser cannot bound.

@@ -27,11 +27,15 @@ fn gyro_step(q: [f64; 4], w: [f64; 3], dt: f64) -> [f64; 4] {
 /// sensitivity), TRIAD in NED and ENU, one update of Madgwick and of Mahony (IMU and MARG,
 /// both steps), a 32-sample recording through each, the filters' guards and typed errors.
 ///
-/// Bounds, in units of the precision's `ε`: `$align` (the rotation, rad), `$rssd` (RSSD and
-/// sensitivity, relative), `$triad` (rad), `$update` (one filter update, rad; Mahony's bias
-/// relative), `$run` (after the whole recording, rad; bias relative). The readings are f32
-/// roundings of exact ones, so TRIAD is held to the attitude they were made from to 8 ε of
-/// f32 in both precisions.
+/// Bounds, in units of the precision's `ε`, each about twice the worst seen on both boards:
+/// `$align` (the rotation's error in rad divided by the case's conditioning, rot-core's
+/// documented `ε·σ₁/(σ₂+σ₃)` form), `$rssd` and `$sens` (their relative errors divided by
+/// their own conditioning, computed by the host), `$triad` (rad), `$update` (one filter
+/// update, rad; Mahony's bias, relative; the guards against the plain gyro step), `$run` (the
+/// attitudes after the 32-sample recording, rad, and Mahony's bias, relative: ε per sample).
+/// The TRIAD readings are the f32 roundings of exact ones (`ε/2` per component, the heading
+/// amplified by `1/sin θ = 2` for the field's 30° from gravity), so TRIAD is held to the
+/// attitude they were made from to 4 ε of f32 in both precisions.
 macro_rules! estimation_checks {
     (
         $m:ident, $t:ty, $align:expr, $rssd:expr, $sens:expr, $triad:expr, $update:expr,
@@ -103,7 +107,10 @@ macro_rules! estimation_checks {
             Rotation::align_vectors(&a3, &b3[..2], None),
             Err(Error::LengthMismatch { .. })
         ));
-        errors.require(Rotation::align_vectors(&a3[..0], &b3[..0], None).is_err());
+        errors.require(matches!(
+            Rotation::align_vectors(&a3[..0], &b3[..0], None),
+            Err(Error::Degenerate { .. })
+        ));
         errors.require(
             Rotation::align_vectors(
                 &a3,
@@ -112,7 +119,15 @@ macro_rules! estimation_checks {
             ) == Err(Error::NonFinite),
         );
         let two_inf = [<$t>::INFINITY, <$t>::INFINITY, 1.0];
-        errors.require(Rotation::align_vectors(&a3, &b3, Some(&two_inf)).is_err());
+        errors.require(matches!(
+            Rotation::align_vectors(&a3, &b3, Some(&two_inf)),
+            Err(Error::OutOfRange { .. })
+        ));
+        // All pairs along one line: the rotation about it is free.
+        errors.require(matches!(
+            Rotation::align_vectors(&[Vec3::X, Vec3::X * 2.0], &[Vec3::Y, Vec3::Y * 3.0], None),
+            Err(Error::Degenerate { .. })
+        ));
 
         // TRIAD.
         let mut triad = Check::new(
@@ -139,9 +154,20 @@ macro_rules! estimation_checks {
             }
         }
         let (g, m) = (vec3(TRIAD[0].accel), vec3(TRIAD[0].mag));
-        errors.require(Rotation::from_gravity_and_field(g, g * 3.0, Axes::NED, 0.0).is_err());
-        errors.require(Rotation::from_gravity_and_field(Vec3::ZERO, m, Axes::NED, 0.0).is_err());
-        errors.require(Rotation::from_gravity_and_field(g, Vec3::ZERO, Axes::ENU, 0.0).is_err());
+        errors.require(matches!(
+            Rotation::from_gravity_and_field(g, g * 3.0, Axes::NED, 0.0),
+            Err(Error::Degenerate { .. })
+        ));
+        errors.require(
+            Rotation::from_gravity_and_field(Vec3::ZERO, m, Axes::NED, 0.0) == Err(Error::ZeroNorm),
+        );
+        errors.require(
+            Rotation::from_gravity_and_field(g, Vec3::ZERO, Axes::ENU, 0.0) == Err(Error::ZeroNorm),
+        );
+        errors.require(matches!(
+            Rotation::from_gravity_and_field(g, m, Axes::UNITY, 0.0),
+            Err(Error::InvalidAxes { .. })
+        ));
         errors.require(
             Rotation::from_gravity_and_field(g, Vec3::new(<$t>::NAN, 0.0, 1.0), Axes::ENU, 0.0)
                 == Err(Error::NonFinite),
@@ -295,6 +321,12 @@ macro_rules! estimation_checks {
         ));
         errors.require(m0.gain() == gain && h0.k_p() == k_p && h0.k_i() == k_i);
         errors.require(m0.attitude() == Rotation::IDENTITY && h0.bias() == Vec3::ZERO);
+        errors.require(m0.step() == FilterStep::FirstOrder && h0.step() == FilterStep::FirstOrder);
+        let exact = FilterStep::Exact;
+        errors.require(m0.with_step(exact).step() == exact && h0.with_step(exact).step() == exact);
+        // A non-finite bias is replaced by zero (the state is never NaN).
+        let nan_bias = Vec3::new(<$t>::NAN, 0.0, 0.0);
+        errors.require(h0.with_bias(Vec3::X).with_bias(nan_bias).bias() == Vec3::ZERO);
 
         // The recording, by `run` and one sample at a time (the same to the bit).
         let mut run = Check::new(
