@@ -416,8 +416,8 @@ macro_rules! align_tests {
                     let cond = conditioning(&da, &db, &vec![1.0; a.len()]);
                     prop_assume!(cond < 1e3);
                     let fit = align(&a, &b, None);
-                    // a = R b is exact only to the rounding of R * b.
-                    prop_assert!(ang(fit.rotation, r) <= BOUND_WELL * EPS * cond + 16.0 * EPS * cond,
+                    // a = R b is exact only to the rounding of R * b: the same bound as the sweep above.
+                    prop_assert!(ang(fit.rotation, r) <= BOUND_WELL * EPS * cond,
                         "{} (cond {cond})", ang(fit.rotation, r));
                 }
 
@@ -433,7 +433,7 @@ macro_rules! align_tests {
                     let s = (2.0 as Real).powi(k) * 1.3;
                     let ws: Vec<Real> = w.iter().map(|&x| x * s).collect();
                     let (one, scaled) = (align(&a, b, Some(&w)), align(&a, b, Some(&ws)));
-                    prop_assert!(ang(one.rotation, scaled.rotation) <= 8.0 * BOUND_WELL * EPS * cond);
+                    prop_assert!(ang(one.rotation, scaled.rotation) <= 2.0 * BOUND_WELL * EPS * cond);
                     let rs = (one.rssd * s.sqrt()) as f64;
                     prop_assert!((scaled.rssd as f64 - rs).abs() <= 64.0 * EPS * (rs + 1.0));
                 }
@@ -452,7 +452,7 @@ macro_rules! align_tests {
                     ar.reverse();
                     br.reverse();
                     let (one, other) = (align(&a, b, None), align(&ar, &br, None));
-                    prop_assert!(ang(one.rotation, other.rotation) <= 8.0 * BOUND_WELL * EPS * cond);
+                    prop_assert!(ang(one.rotation, other.rotation) <= 2.0 * BOUND_WELL * EPS * cond);
                     prop_assert!((one.rssd - other.rssd).abs() as f64 <= 64.0 * EPS * (one.rssd as f64 + 1.0));
                 }
 
@@ -492,11 +492,29 @@ macro_rules! align_tests {
             }
 
             #[test]
-            fn gravity_and_field_give_the_attitude_in_ned_enu_and_every_world() {
+            fn gravity_and_field_give_the_attitude_in_every_right_handed_world() {
                 let mut rng = Rng::new(17);
                 let mut worst: f64 = 0.0;
-                for world in Axes::ALL_NAMED.into_iter().filter(|w| !w.is_left_handed()) {
-                    for _ in 0..300 {
+                // Every right-handed world: the 24 right-handed triples of directions, named
+                // or not (NED and ENU among them).
+                use rot_core::Direction::*;
+                let all = [Forward, Back, Left, Right, Up, Down];
+                let mut worlds: Vec<Axes> = Vec::new();
+                for x in all {
+                    for y in all {
+                        for z in all {
+                            if let Ok(w) = Axes::new(x, y, z) {
+                                if !w.is_left_handed() {
+                                    worlds.push(w);
+                                }
+                            }
+                        }
+                    }
+                }
+                assert_eq!(worlds.len(), 24);
+                assert!(worlds.contains(&Axes::NED) && worlds.contains(&Axes::ENU));
+                for world in worlds {
+                    for _ in 0..150 {
                         let q = rng.quat();
                         let truth = rot_core::f64::Rotation::from_xyzw(q[0], q[1], q[2], q[3]).unwrap();
                         let dec = rng.uniform(-0.5, 0.5);
@@ -507,7 +525,7 @@ macro_rules! align_tests {
                     }
                 }
                 println!("{}: TRIAD worst error = {worst:.2} ε", stringify!($name));
-                assert!(worst <= 8.0, "{worst}"); // measured 4.72 (f32), 3.77 (f64)
+                assert!(worst <= 8.0, "{worst}"); // measured 4.46 (f32), 5.55 (f64)
             }
 
             #[test]
