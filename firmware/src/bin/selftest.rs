@@ -9,10 +9,12 @@
 use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hprintln};
 use rot_core::f64::Rotation as R64;
-use rot_core::glam::{DQuat, DVec3};
+use rot_core::glam::DVec3;
 use rot_core::{Attitude, Axes, BasisChange, Convention, DeltaAngleMethod, Error};
 use rot_core::{RateFrame, RateMethod};
-use rot_firmware::{Check, EULER, FRAMES, RIGID, ROTS, SLERP, SQUAD, SWING};
+use rot_firmware::{
+    quat_err, report, vec_err, Check, EULER, FRAMES, RIGID, ROTS, SLERP, SQUAD, SWING,
+};
 use rot_firmware::{GYRO_RATES, GYRO_SECOND_ORDER, GYRO_START, GYRO_ZERO_ORDER_HOLD};
 use rot_firmware::{SPLINE, SPLINE_KEYS, SPLINE_TIMES, STEPS};
 
@@ -24,15 +26,6 @@ const PX4_TO_ROS: Attitude = match Attitude::new(Axes::NED, Axes::FRD, Axes::ENU
 
 /// ENU axes to Unity's (left-handed, Unity +z north), built at compile time.
 const ENU_TO_UNITY: BasisChange = Axes::ENU.to(Axes::UNITY);
-
-/// Angle between a target-computed quaternion (any precision, cast to f64, renormalised) and
-/// a host quaternion.
-fn quat_err(got: [f64; 4], want: [f64; 4]) -> f64 {
-    match R64::from_quat(DQuat::from_array(got)) {
-        Ok(g) => g.angle_to(R64::from_quat_unchecked(DQuat::from_array(want))),
-        Err(_) => f64::INFINITY,
-    }
-}
 
 /// Largest entry-wise difference of two 3x3 row arrays.
 fn rows_err(a: [[f64; 3]; 3], b: [[f64; 3]; 3]) -> f64 {
@@ -56,18 +49,6 @@ fn mat_mul(a: [[f64; 3]; 3], b: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
         }
     }
     m
-}
-
-/// Largest component-wise difference of two 3-vectors.
-fn vec_err(a: [f64; 3], b: [f64; 3]) -> f64 {
-    let mut worst = 0.0f64;
-    for (x, y) in a.iter().zip(b.iter()) {
-        let d = (x - y).abs();
-        if d > worst || d.is_nan() {
-            worst = d;
-        }
-    }
-    worst
 }
 
 /// Runs every check in one precision. `$m` is `f32` or `f64`; bounds are (rotation error in
@@ -700,20 +681,6 @@ macro_rules! precision_checks {
         }
         failed
     }};
-}
-
-/// Prints one check's line; returns 1 if it failed.
-fn report(c: &Check) -> u32 {
-    let ok = c.failures == 0;
-    hprintln!(
-        "{:<34} {:>4} cases  worst {:>20} e-18  bound {:>20} e-18  {}",
-        c.name,
-        c.cases,
-        c.worst_atto(),
-        (c.bound * 1e18) as u64,
-        if ok { "ok" } else { "FAIL" }
-    );
-    u32::from(!ok)
 }
 
 #[entry]
