@@ -48,6 +48,7 @@
 //! | `rotation_spline.rs` | [`RawRotationSpline`], the C2 spline of a JS `RotationSpline` |
 //! | `gltf.rs` | glTF rotation samplers on the `f32` buffers ([`sample_gltf`], [`gltf_ints`]) |
 //! | `time.rs` | angular velocity, the exact step, the quaternion derivative; the gyro integrators and Euler unwrapping of both precisions |
+//! | `estimation.rs` | orientation from measurements: align vectors (Wahba), the attitude from gravity and a magnetic field, the Madgwick and Mahony filters (one sample or a recording; the state stays in JS) |
 //! | `spherical.rs` | spherical coordinates |
 //! | `batch/` | the batch exports: one table entry each (`mod.rs`), the run they share (`run.rs`), the input checks (`checks.rs`), both precisions from one source (`precision.rs`) |
 
@@ -59,6 +60,7 @@ mod buffers;
 mod constructors;
 mod convention;
 mod error;
+mod estimation;
 mod frames;
 mod gltf;
 mod interpolation;
@@ -88,6 +90,9 @@ pub use constructors::{
 pub use convention::parse_convention;
 pub use error::{
     error_detail, error_index, error_kind, error_message, error_number, kind_of, Failure,
+};
+pub use estimation::{
+    align_vectors, filter_check, filter_run, filter_update, from_gravity_and_field,
 };
 pub use frames::{parse_axes, reexpress};
 pub use gltf::{gltf_ints, sample_gltf};

@@ -205,6 +205,12 @@ export const END_RATES_OPTS = known({ first: 'object', last: 'object' });
 export const RATES_OPTS = known({ method: 'string', rate: 'number', period: 'number', times: 'object', initial: 'object' });
 /** `{ method, initial }`: `integrateDeltaAngles`'s options. */
 export const DELTAS_OPTS = known({ method: 'string', initial: 'object' });
+/** `{ world, declination, degrees }`: `Rotation.fromGravityAndField`'s options. */
+export const GRAVITY_FIELD_OPTS = known({ world: 'string', declination: 'number', degrees: 'boolean' });
+/** `{ gain, attitude, step }`: `new Madgwick`'s options. */
+export const MADGWICK_OPTS = known({ gain: 'number', attitude: 'object', step: 'string' });
+/** `{ kp, ki, attitude, bias, step }`: `new Mahony`'s options. */
+export const MAHONY_OPTS = known({ kp: 'number', ki: 'number', attitude: 'object', bias: 'object', step: 'string' });
 
 /**
  * True for `{ frame: 'world' }`, false for `{ frame: 'body' }`: the frame of an angular

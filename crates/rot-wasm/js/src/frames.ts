@@ -48,7 +48,7 @@ export interface ReexpressOptions {
 const codes = new Map<string, number>();
 
 /** The code of the frame `v`, checked by rot-core. */
-function frameCode(where: string, name: string, v: unknown): number {
+export function frameCode(where: string, name: string, v: unknown): number {
   if (typeof v !== 'string') {
     throw new TypeError(`${where}: ${name} must be a frame name such as 'ENU' or three direction letters such as 'RDF', got ${typeName(v)}`);
   }

@@ -55,6 +55,8 @@ export type { EndRates, RotationSplineOptions } from './rotation-spline.js';
 export { RotationSpline } from './rotation-spline.js';
 export type { RateMethodName, DeltaAngleMethodName, IntegrateRatesOptions, IntegrateDeltaAnglesOptions } from './time.js';
 export { integrateRates, integrateDeltaAngles, unwrapEuler, wrapEuler } from './time.js';
+export type { Vectors, Alignment, GravityFieldOptions, FilterStepName, MadgwickOptions, MahonyOptions } from './estimation.js';
+export { Madgwick, Mahony } from './estimation.js';
 export type { GltfInterpolation, GltfRotationOutput } from './gltf.js';
 export { sampleGltfRotation } from './gltf.js';
 export type {

@@ -24,6 +24,8 @@ import {
   SWING_TWIST_OPTS,
 } from './checks.js';
 import { refused, show, typeName } from './errors.js';
+import { alignVectors as alignImpl, fromGravityAndField as gravityImpl } from './estimation.js';
+import type { Alignment, GravityFieldOptions, Vectors } from './estimation.js';
 import { matrixOfQuat, quatProduct, rotateVector } from './formulas.js';
 import { reexpression } from './frames.js';
 import type { Reexpression, ReexpressOptions } from './frames.js';
@@ -719,6 +721,50 @@ export class Rotation {
       f ? qdot[1] : qdot[0], f ? qdot[2] : qdot[1], f ? qdot[3] : qdot[2], f ? qdot[0] : qdot[3], world);
     if (s !== 0) throw refused(where, `qdot = ${show(qdot)}`);
     return out3();
+  }
+
+  // -------------------------------------------------------------------- from measurements
+
+  /**
+   * The rotation `R` that best maps the source vectors `b` onto the target vectors `a`:
+   * `R.apply(b[i]) ≈ a[i]`, minimising `Σᵢ wᵢ |a[i] − R b[i]|²` (Wahba's problem), as scipy's
+   * `Rotation.align_vectors(a, b, weights)`, in scipy's argument order: **`a` the targets,
+   * `b` the sources** (the reverse of a from → to order). `a` and `b` hold the same number of
+   * vectors, each an array of `[x, y, z]` or flat numbers, 3 per vector; `weights` (default
+   * all 1) one non-negative number per pair, at most one of them `Infinity`: that pair is then
+   * aligned exactly and the others only fix the rotation about it. One pair gives the
+   * smallest rotation taking `b[0]` to the direction of `a[0]`.
+   *
+   * Returns the rotation, the root-sum-square distance `rssd` and scipy's `sensitivity`
+   * matrix (`null` where scipy gives none: with an infinite weight, for one pair); rot-core's
+   * solver, its method and error bound are in its documentation.
+   * @throws TypeError for vectors or weights that are not arrays of numbers; RangeError for
+   * lengths that differ, no vectors, non-finite numbers, negative weights or more than one
+   * infinite one, and the degenerate inputs rot-core refuses (zero vectors, an infinitely
+   * weighted pair without the others fixing the rotation about it, …).
+   * @example
+   * const { rotation, rssd } = Rotation.alignVectors(targets, sources);
+   */
+  static alignVectors(a: Vectors, b: Vectors, weights?: Numbers | null): Alignment {
+    return alignImpl(a, b, weights);
+  }
+
+  /**
+   * The attitude (body → world) from one accelerometer reading `acc` and one magnetometer
+   * reading `mag` (3 numbers each, body axes, any units), in the world axes `world` (`'NED'`,
+   * `'ENU'`, or any frame name), with the magnetic `declination` (east positive, default 0;
+   * degrees if `degrees`). The accelerometer reads **specific force**: at rest it points
+   * **up**, away from the ground (+g along the world's up axis). Gravity is matched exactly and
+   * the field's horizontal part fixes the heading: TRIAD, computed as
+   * {@link Rotation.alignVectors} with an infinite weight on gravity.
+   * @throws TypeError without `world` or for readings that are not arrays of numbers;
+   * RangeError for an unknown frame, zero or non-finite readings, or a field parallel to
+   * gravity.
+   * @example
+   * const att = Rotation.fromGravityAndField(acc, mag, { world: 'NED', declination: 3.2, degrees: true });
+   */
+  static fromGravityAndField(acc: Numbers, mag: Numbers, opts: GravityFieldOptions): Rotation {
+    return gravityImpl(acc, mag, opts);
   }
 
   /**

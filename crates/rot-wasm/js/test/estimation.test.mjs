@@ -1,0 +1,301 @@
+// Orientation from measurements in the package: Rotation.alignVectors against scipy's reference
+// vectors and exact cases, Rotation.fromGravityAndField against attitudes built by hand in NED
+// and ENU, the Madgwick and Mahony filters against ahrs' reference runs
+// (crates/rot-core/tests/reference), `run` against repeated `update`, and bad input (a refused
+// sample leaves the filter unchanged).
+import assert from 'node:assert/strict';
+import { test } from 'node:test';
+import { csv, measured, num, quatAngle, rng, rot } from './util.mjs';
+
+const { Rotation, Madgwick, Mahony } = rot;
+const EPS = 2 ** -52;
+const norm = (v) => Math.hypot(...v);
+const scale = (v, s) => v.map((x) => x * s);
+
+/** `n` random vectors of lengths from 0.5 to 2. */
+function randomVectors(rand, n) {
+  return Array.from({ length: n }, () => {
+    const r = Rotation.random(rand);
+    return r.apply([0.5 + 1.5 * rand(), 0, 0]);
+  });
+}
+
+test('alignVectors recovers the rotation of exactly rotated vectors, a = targets, b = sources', () => {
+  const rand = rng(5);
+  let worst = 0;
+  let rssd = 0;
+  for (let k = 0; k < 200; k++) {
+    const r = Rotation.random(rand);
+    const n = 2 + (k % 9);
+    const b = randomVectors(rand, n);
+    const a = b.map((v) => r.apply(v));
+    const found = Rotation.alignVectors(a, b);
+    worst = Math.max(worst, found.rotation.angleTo(r));
+    rssd = Math.max(rssd, found.rssd);
+    // The other order is the inverse rotation: scipy's order is kept, not (from, to).
+    assert.ok(Rotation.alignVectors(b, a).rotation.angleTo(r.inv()) < 1e-14);
+  }
+  measured('alignVectors on exact sets (n = 2..10): worst angle to the truth (rad)', worst);
+  measured('alignVectors on exact sets: worst rssd', rssd);
+  assert.ok(worst <= 2e-15, `${worst}`);
+  assert.ok(rssd <= 1e-14, `${rssd}`);
+});
+
+test('alignVectors takes nested vectors, flat numbers and typed arrays alike (the same bits)', () => {
+  const rand = rng(9);
+  const b = randomVectors(rand, 5);
+  const a = b.map((v) => Rotation.fromRotvec([0.3, -0.2, 1]).apply(v).map((x, i) => x + 1e-3 * (i - 1)));
+  const w = [1, 2, 0.5, 3, 1];
+  const nested = Rotation.alignVectors(a, b, w);
+  const variants = [
+    Rotation.alignVectors(a.flat(), b.flat(), w),
+    Rotation.alignVectors(new Float64Array(a.flat()), new Float64Array(b.flat()), new Float64Array(w)),
+    Rotation.alignVectors(a.map((v) => new Float64Array(v)), b, w),
+  ];
+  for (const v of variants) {
+    assert.deepEqual(v.rotation.asQuat(), nested.rotation.asQuat());
+    assert.equal(v.rssd, nested.rssd);
+    assert.deepEqual(Array.from(v.sensitivity), Array.from(nested.sensitivity));
+  }
+  assert.ok(nested.sensitivity instanceof Float64Array && nested.sensitivity.length === 9);
+  // Weights scale-invariant in the rotation; rssd scales by √s.
+  const scaled = Rotation.alignVectors(a, b, w.map((x) => 4 * x));
+  assert.ok(scaled.rotation.angleTo(nested.rotation) <= 4 * EPS);
+  assert.ok(Math.abs(scaled.rssd - 2 * nested.rssd) <= 8 * EPS * nested.rssd);
+  // Unweighted is all weights 1.
+  const ones = Rotation.alignVectors(a, b, [1, 1, 1, 1, 1]);
+  const none = Rotation.alignVectors(a, b);
+  assert.deepEqual(ones.rotation.asQuat(), none.rotation.asQuat());
+  assert.equal(ones.rssd, none.rssd);
+});
+
+test('alignVectors: one pair is the smallest rotation, an infinite weight aligns its pair exactly; no sensitivity there', () => {
+  const one = Rotation.alignVectors([[0, 2, 0]], [[1, 0, 0]]);
+  assert.ok(one.rotation.angleTo(Rotation.fromAxisAngle([0, 0, 1], Math.PI / 2)) <= 4 * EPS, `${one.rotation}`);
+  assert.equal(one.sensitivity, null);
+  // The primary pair exactly, the secondary only fixes the turn about it.
+  const a = [[0, 0, 1], [1, 0.2, 0]];
+  const b = [[0, 1, 0], [0.3, 0, 1]];
+  const inf = Rotation.alignVectors(a, b, [Infinity, 1]);
+  assert.equal(inf.sensitivity, null);
+  const moved = inf.rotation.apply(b[0]);
+  assert.ok(norm(moved.map((x, i) => x - a[0][i])) <= 8 * EPS, `${moved}`);
+});
+
+// ------------------------------------------------------------------------- gravity and field
+
+/** A body attitude and the readings it gives in the world axes: specific force up, a field. */
+function readings(r, up, field) {
+  const inv = r.inv();
+  return { acc: inv.apply(scale(up, 9.81)), mag: inv.apply(field) };
+}
+
+test('fromGravityAndField: the identity for a level body facing north in NED and in ENU', () => {
+  // NED: up is −z; the field points north and down (dip).
+  const ned = Rotation.fromGravityAndField([0, 0, -9.81], [0.22, 0, 0.41], { world: 'NED' });
+  assert.ok(ned.equals(Rotation.identity(), 4 * EPS), `${ned}`);
+  // ENU: up is +z, north is +y, the field down is −z.
+  const enu = Rotation.fromGravityAndField([0, 0, 9.81], [0, 0.22, -0.41], { world: 'ENU' });
+  assert.ok(enu.equals(Rotation.identity(), 4 * EPS), `${enu}`);
+});
+
+test('fromGravityAndField recovers random attitudes in NED and ENU, with declination in radians and degrees', () => {
+  const rand = rng(13);
+  let worst = 0;
+  for (let k = 0; k < 300; k++) {
+    const r = Rotation.random(rand);
+    const dec = 0.4 * (rand() - 0.5);
+    const dip = 1.2 * (rand() - 0.5);
+    // The field, `dec` east of north, `dip` below the horizon.
+    const nedField = [Math.cos(dip) * Math.cos(dec), Math.cos(dip) * Math.sin(dec), Math.sin(dip)];
+    const enuField = [nedField[1], nedField[0], -nedField[2]];
+    const n = readings(r, [0, 0, -1], scale(nedField, 48));
+    const e = readings(r, [0, 0, 1], scale(enuField, 48));
+    const gotN = Rotation.fromGravityAndField(n.acc, n.mag, { world: 'NED', declination: dec });
+    const gotE = Rotation.fromGravityAndField(e.acc, e.mag, { world: 'ENU', declination: (dec * 180) / Math.PI, degrees: true });
+    worst = Math.max(worst, gotN.angleTo(r), gotE.angleTo(r));
+  }
+  measured('fromGravityAndField on exact readings, NED and ENU: worst angle to the truth (rad)', worst);
+  assert.ok(worst <= 4e-15, `${worst}`);
+  // Without the declination the heading is off by exactly it, about the world's vertical.
+  const dec = 0.25;
+  const field = [Math.cos(0.9) * Math.cos(dec), Math.cos(0.9) * Math.sin(dec), Math.sin(0.9)];
+  const off = Rotation.fromGravityAndField([0, 0, -1], field, { world: 'NED' });
+  assert.ok(off.equals(Rotation.fromAxisAngle([0, 0, 1], -dec), 4 * EPS), `${off}`);
+});
+
+test('fromGravityAndField refuses a missing frame, zero and non-finite readings and a field along gravity', () => {
+  const where = /^Rotation\.fromGravityAndField: /;
+  const throwsT = (f) => assert.throws(f, (e) => e instanceof TypeError && where.test(e.message));
+  const throwsR = (f) => assert.throws(f, (e) => e instanceof RangeError && where.test(e.message));
+  throwsT(() => Rotation.fromGravityAndField([0, 0, -1], [1, 0, 0]));
+  throwsT(() => Rotation.fromGravityAndField([0, 0, -1], [1, 0, 0], { frame: 'NED' }));
+  throwsT(() => Rotation.fromGravityAndField([0, 0, -1], [1, 0, 0], { world: 3 }));
+  throwsT(() => Rotation.fromGravityAndField('0,0,1', [1, 0, 0], { world: 'NED' }));
+  throwsR(() => Rotation.fromGravityAndField([0, 0, -1], [1, 0, 0], { world: 'Mars' }));
+  throwsR(() => Rotation.fromGravityAndField([0, 0, -1, 0], [1, 0, 0], { world: 'NED' }));
+  throwsR(() => Rotation.fromGravityAndField([0, 0, 0], [1, 0, 0], { world: 'NED' }));
+  throwsR(() => Rotation.fromGravityAndField([0, 0, -1], [0, 0, 0], { world: 'ENU' }));
+  throwsR(() => Rotation.fromGravityAndField([0, NaN, -1], [1, 0, 0], { world: 'NED' }));
+  throwsR(() => Rotation.fromGravityAndField([0, 0, -1], [1, 0, Infinity], { world: 'NED' }));
+  throwsR(() => Rotation.fromGravityAndField([0, 0, -1], [0, 0, 3], { world: 'NED' }));
+  throwsR(() => Rotation.fromGravityAndField([0, 0, -1], [1, 0, 0], { world: 'NED', declination: NaN }));
+});
+
+test('alignVectors refuses bad input with named TypeErrors and RangeErrors', () => {
+  const where = /^Rotation\.alignVectors: /;
+  const throwsT = (f) => assert.throws(f, (e) => e instanceof TypeError && where.test(e.message));
+  const throwsR = (f) => assert.throws(f, (e) => e instanceof RangeError && where.test(e.message));
+  const a = [[1, 0, 0], [0, 1, 0]];
+  throwsT(() => Rotation.alignVectors('a', a));
+  throwsT(() => Rotation.alignVectors(a, [[1, 0, 0], [0, '1', 0]]));
+  throwsT(() => Rotation.alignVectors(a, a, 'weights'));
+  throwsR(() => Rotation.alignVectors(a, [[1, 0, 0]]));
+  throwsR(() => Rotation.alignVectors(a, [[1, 0, 0], [0, 1]]));
+  throwsR(() => Rotation.alignVectors([1, 0, 0, 0], [1, 0, 0, 0]));
+  throwsR(() => Rotation.alignVectors(a, a, [1]));
+  throwsR(() => Rotation.alignVectors(a, a, [1, -1]));
+  throwsR(() => Rotation.alignVectors(a, a, [Infinity, Infinity]));
+  throwsR(() => Rotation.alignVectors(a, a, [1, NaN]));
+  throwsR(() => Rotation.alignVectors([[NaN, 0, 0], [0, 1, 0]], a));
+  throwsR(() => Rotation.alignVectors([], []));
+  // Still works.
+  assert.ok(Rotation.alignVectors(a, a).rotation.equals(Rotation.identity(), 4 * EPS));
+});
+
+// ----------------------------------------------------------------------------------- filters
+
+/** A smooth synthetic recording: `n` samples of gyroscope, accelerometer, magnetometer (f64). */
+function recording(n, seed) {
+  const rand = rng(seed);
+  const gyr = new Float64Array(3 * n);
+  const acc = new Float64Array(3 * n);
+  const mag = new Float64Array(3 * n);
+  for (let k = 0; k < n; k++) {
+    const t = k / 100;
+    gyr.set([0.3 * Math.sin(t) + 0.01 * (rand() - 0.5), 0.2 * Math.cos(0.7 * t), 0.5 * Math.sin(0.3 * t + 1)], 3 * k);
+    acc.set([0.3 * Math.sin(0.5 * t) + 0.05 * (rand() - 0.5), -0.2 + 0.05 * rand(), 9.8 + 0.1 * (rand() - 0.5)], 3 * k);
+    mag.set([22 + rand(), 3 * Math.sin(t), -41 + rand()], 3 * k);
+  }
+  return { gyr, acc, mag };
+}
+
+const FILTERS = [
+  ['Madgwick', () => new Madgwick({ gain: 0.1 }), () => new Madgwick({ gain: 0.1, step: 'exact', attitude: Rotation.fromRotvec([0.1, -0.2, 0.3]) })],
+  ['Mahony', () => new Mahony({ kp: 0.8, ki: 0.2 }), () => new Mahony({ kp: 0.8, ki: 0.2, step: 'exact', bias: [0.01, -0.02, 0.005], attitude: Rotation.fromRotvec([0.1, -0.2, 0.3]) })],
+];
+
+/** The whole state of a filter, as numbers. */
+const state = (f) => [...f.attitude.asQuat(), ...(f.bias ?? [])];
+
+test('run equals update sample by sample, bit for bit (both filters, IMU and MARG, both steps)', () => {
+  const n = 500;
+  const { gyr, acc, mag } = recording(n, 3);
+  for (const [name, ...makers] of FILTERS) {
+    for (const make of makers) {
+      for (const marg of [false, true]) {
+        const byUpdate = make();
+        const want = new Float64Array(4 * n);
+        for (let k = 0; k < n; k++) {
+          const s = [3 * k, 3 * k + 3];
+          const q = marg
+            ? byUpdate.update(gyr.subarray(...s), acc.subarray(...s), mag.subarray(...s), 0.01)
+            : byUpdate.update(gyr.subarray(...s), acc.subarray(...s), 0.01);
+          want.set(q.asQuat(), 4 * k);
+        }
+        const byRun = make();
+        const got = marg ? byRun.run(gyr, acc, mag, 0.01) : byRun.run(gyr, acc, 0.01);
+        assert.ok(got instanceof Float64Array && got.length === 4 * n);
+        assert.deepEqual(Array.from(got), Array.from(want), `${name} ${marg ? 'MARG' : 'IMU'} ${byRun.step}`);
+        assert.deepEqual(state(byRun), state(byUpdate), `${name}: the state after run`);
+        // Into `out`, and continuing from the state a run left.
+        const out = new Float64Array(4 * 10);
+        const more = byRun.run(gyr.subarray(0, 30), acc.subarray(0, 30), marg ? mag.subarray(0, 30) : null, 0.01, out);
+        assert.equal(more, out);
+        byUpdate.update(gyr.subarray(0, 3), acc.subarray(0, 3), marg ? mag.subarray(0, 3) : undefined, 0.01);
+        assert.deepEqual(Array.from(out.subarray(0, 4)), byUpdate.attitude.asQuat());
+      }
+    }
+  }
+});
+
+test('the filters follow ahrs guards: zero gyroscope leaves the attitude, zero accelerometer skips the correction', () => {
+  for (const [name, make] of FILTERS) {
+    const f = make();
+    f.update([0.1, 0.2, -0.1], [0.1, 0.2, 9.7], 0.01);
+    const before = state(f);
+    const q = f.update([0, 0, 0], [1, 2, 3], [4, 5, 6], 0.01);
+    assert.deepEqual(state(f), before, `${name}: zero gyro`);
+    assert.deepEqual(q.asQuat(), before.slice(0, 4));
+    // Zero accelerometer: the gyroscope alone, which is Rotation's first-order step.
+    const g = make();
+    const w = [0.3, -0.2, 0.4];
+    const a = g.update(w, [0, 0, 0], 0.01);
+    const [x, y, z, s] = Rotation.identity().asQuat();
+    const dq = Rotation.identity().derivative(w, { frame: 'body' });
+    const raw = [x + 0.01 * dq[0], y + 0.01 * dq[1], z + 0.01 * dq[2], s + 0.01 * dq[3]];
+    assert.ok(quatAngle(a.asQuat(), scale(raw, 1 / norm(raw))) <= 4 * EPS, `${name}: zero acc ${a}`);
+  }
+});
+
+test('filters refuse bad samples with named errors and keep their state; gains are checked', () => {
+  const good = [[0.1, 0.2, 0.3], [0, 0, 9.8], [20, 0, -40]];
+  const { gyr, acc, mag } = recording(20, 4);
+  for (const [name, make] of FILTERS) {
+    const f = make();
+    f.update(...good, 0.01);
+    const before = state(f);
+    const throwsT = (fn, call) => assert.throws(fn, (e) => e instanceof TypeError && e.message.startsWith(`${name}.${call}: `), `${name}.${call}`);
+    const throwsR = (fn, call) => assert.throws(fn, (e) => e instanceof RangeError && e.message.startsWith(`${name}.${call}: `), `${name}.${call}`);
+    throwsR(() => f.update([NaN, 0, 0], good[1], good[2], 0.01), 'update');
+    throwsR(() => f.update(good[0], [0, Infinity, 0], 0.01), 'update');
+    throwsR(() => f.update(good[0], good[1], [0, 0, NaN], 0.01), 'update');
+    throwsR(() => f.update(...good, 0), 'update');
+    throwsR(() => f.update(...good, -0.01), 'update');
+    throwsR(() => f.update(...good, NaN), 'update');
+    throwsR(() => f.update([1, 2], good[1], 0.01), 'update');
+    throwsT(() => f.update(good[0], good[1], good[2]), 'update');
+    throwsT(() => f.update('gyr', good[1], 0.01), 'update');
+    throwsT(() => f.update(good[0], good[1], 'mag', 0.01), 'update');
+    // A recording with one bad sample deep inside, or bad lengths: nothing is used, `out` untouched.
+    const bad = gyr.slice();
+    bad[31] = NaN;
+    const out = new Float64Array(80).fill(7);
+    throwsR(() => f.run(bad, acc, mag, 0.01, out), 'run');
+    assert.ok(out.every((v) => v === 7));
+    throwsR(() => f.run(gyr, acc.subarray(3), mag, 0.01), 'run');
+    throwsR(() => f.run(gyr, acc, mag.subarray(0, 30), 0.01), 'run');
+    throwsR(() => f.run(gyr.subarray(1), acc, 0.01), 'run');
+    throwsR(() => f.run(gyr, acc, mag, 0), 'run');
+    throwsR(() => f.run(gyr, acc, mag, 0.01, new Float64Array(3)), 'run');
+    throwsT(() => f.run(new Float32Array(gyr), acc, mag, 0.01), 'run');
+    throwsT(() => f.run(Array.from(gyr), acc, 0.01), 'run');
+    throwsT(() => f.run(gyr, acc, mag, 0.01, new Float32Array(80)), 'run');
+    throwsT(() => f.run(gyr, acc, mag), 'run');
+    assert.deepEqual(state(f), before, `${name}: state after refusals`);
+    // It still works, from where it was.
+    const g = make();
+    g.update(...good, 0.01);
+    assert.deepEqual(f.update(...good, 0.01).asQuat(), g.update(...good, 0.01).asQuat());
+  }
+  const newT = (fn, cls) => assert.throws(fn, (e) => e instanceof TypeError && e.message.startsWith(`new ${cls}: `));
+  const newR = (fn, cls) => assert.throws(fn, (e) => e instanceof RangeError && e.message.startsWith(`new ${cls}: `));
+  newR(() => new Madgwick({ gain: -1 }), 'Madgwick');
+  newR(() => new Madgwick({ gain: NaN }), 'Madgwick');
+  newR(() => new Madgwick({ step: 'euler' }), 'Madgwick');
+  newT(() => new Madgwick({ beta: 0.1 }), 'Madgwick');
+  newT(() => new Madgwick({ attitude: [0, 0, 0, 1] }), 'Madgwick');
+  newT(() => new Madgwick(0.1), 'Madgwick');
+  newR(() => new Mahony({ kp: -1 }), 'Mahony');
+  newR(() => new Mahony({ ki: Infinity }), 'Mahony');
+  newR(() => new Mahony({ bias: [0, NaN, 0] }), 'Mahony');
+  newR(() => new Mahony({ bias: [0, 0] }), 'Mahony');
+  newT(() => new Mahony({ k_P: 1 }), 'Mahony');
+  newT(() => new Mahony({ bias: 'zero' }), 'Mahony');
+  // Defaults: ahrs' gains.
+  assert.equal(new Madgwick().gain, 0.033);
+  assert.equal(new Madgwick().step, 'firstOrder');
+  const m = new Mahony();
+  assert.deepEqual([m.kp, m.ki, ...m.bias], [1, 0.3, 0, 0, 0]);
+  assert.ok(m.attitude.equals(Rotation.identity(), 0));
+});
