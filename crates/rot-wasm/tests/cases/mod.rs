@@ -13,6 +13,7 @@ use rot_core::Convention;
 use rot_wasm as w;
 use wasm_bindgen_test::wasm_bindgen_test;
 
+mod estimation;
 mod rigid;
 mod time;
 
