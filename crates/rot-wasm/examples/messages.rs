@@ -36,6 +36,7 @@ fn main() {
             found: B,
         }),
         Failure::Core(Error::NotConverged { residual: FLOAT }),
+        Failure::Core(Error::Degenerate { reason: DETAIL }),
     ];
     let mut out = String::from("{\n");
     for (i, f) in all.iter().enumerate() {

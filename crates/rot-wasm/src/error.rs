@@ -115,8 +115,8 @@ pub fn error_message() -> String {
 /// The kind of the last refusal, the key of the message templates: 1 `NonFinite`, 2
 /// `ZeroNorm`, 3 `NotOrthonormal`, 4 `Reflection`, 5 `Singular`, 6 `NotRotationMat4`, 7
 /// `InvalidSequence`, 8 `LengthMismatch`, 9 `OutOfRange`, 10 out of memory, 12 `InvalidAxes`, 13
-/// `NotHomogeneous`, 14 `NotUnitScale`; 0
-/// for no error, 11 for an error kind this crate does not know yet.
+/// `NotHomogeneous`, 14 `NotUnitScale`, 15 `StorageTooSmall`, 16 `NotConverged`, 17
+/// `Degenerate`; 0 for no error, 11 for an error kind this crate does not know yet.
 #[wasm_bindgen]
 #[must_use]
 pub fn error_kind() -> u32 {
@@ -137,8 +137,8 @@ pub fn error_number(i: u32) -> f64 {
     })
 }
 
-/// The text field of the last refusal (the reason of an invalid sequence or of invalid axes,
-/// what is out of range), or an empty string.
+/// The text field of the last refusal (the reason of an invalid sequence, of invalid axes or of
+/// a degenerate input, what is out of range), or an empty string.
 #[wasm_bindgen]
 #[must_use]
 pub fn error_detail() -> String {
@@ -146,6 +146,7 @@ pub fn error_detail() -> String {
         Some(Failure::Core(Error::InvalidSequence { reason })) => String::from(reason),
         Some(Failure::Core(Error::OutOfRange { what })) => String::from(what),
         Some(Failure::Core(Error::InvalidAxes { reason })) => String::from(reason),
+        Some(Failure::Core(Error::Degenerate { reason })) => String::from(reason),
         _ => String::new(),
     })
 }
@@ -169,6 +170,7 @@ pub fn kind_of(f: Failure) -> (u32, [f64; 2]) {
             Error::NotUnitScale { deviation } => (14, [deviation, 0.0]),
             Error::StorageTooSmall { needed, found } => (15, [needed as f64, found as f64]),
             Error::NotConverged { residual } => (16, [residual, 0.0]),
+            Error::Degenerate { .. } => (17, [0.0; 2]),
             _ => (11, [0.0; 2]),
         },
         Failure::OutOfMemory { bytes } => (10, [bytes as f64, 0.0]),

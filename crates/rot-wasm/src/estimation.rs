@@ -87,19 +87,16 @@ pub fn from_gravity_and_field(
 
 /// A filter of rot-core, as the exports use either.
 trait Filter: Sized {
-    /// The filter of kind `kind`'s gains `g1`, `g2` (Madgwick: the gain; Mahony: k_P, k_I),
-    /// checked by rot-core.
+    /// The filter with the gains `g1`, `g2` (Madgwick: the gain; Mahony: k_P, k_I), checked by
+    /// rot-core.
     fn new(g1: f64, g2: f64) -> Result<Self, Error>;
-    /// The filter with this attitude and (Mahony) bias.
+    /// The filter with this attitude, (Mahony) bias and step.
     fn with_state(self, q: R64, bias: DVec3, step: FilterStep) -> Self;
-    /// The bias estimate (zero for Madgwick).
-    fn bias_estimate(&self) -> DVec3;
-    /// The attitude estimate.
-    fn estimate(&self) -> R64;
-    /// One sample.
-    fn step_once(&mut self, gyr: DVec3, acc: DVec3, mag: Option<DVec3>, dt: f64) -> Result<R64, Error>;
-    /// A whole recording.
-    fn step_all(
+    /// The attitude estimate and the bias estimate (zero for Madgwick).
+    fn state(&self) -> (R64, DVec3);
+    /// rot-core's `run`: the samples `gyr`, `acc`, `mag` every `dt` seconds, the attitude after
+    /// each to `out`.
+    fn run_all(
         &mut self,
         gyr: &[DVec3],
         acc: &[DVec3],
@@ -116,19 +113,10 @@ impl Filter for Madgwick {
     fn with_state(self, q: R64, _: DVec3, step: FilterStep) -> Self {
         self.with_attitude(q).with_step(step)
     }
-    fn bias_estimate(&self) -> DVec3 {
-        DVec3::ZERO
+    fn state(&self) -> (R64, DVec3) {
+        (self.attitude(), DVec3::ZERO)
     }
-    fn estimate(&self) -> R64 {
-        self.attitude()
-    }
-    fn step_once(&mut self, gyr: DVec3, acc: DVec3, mag: Option<DVec3>, dt: f64) -> Result<R64, Error> {
-        match mag {
-            Some(m) => self.update_marg(gyr, acc, m, dt),
-            None => self.update(gyr, acc, dt),
-        }
-    }
-    fn step_all(
+    fn run_all(
         &mut self,
         gyr: &[DVec3],
         acc: &[DVec3],
@@ -147,19 +135,10 @@ impl Filter for Mahony {
     fn with_state(self, q: R64, bias: DVec3, step: FilterStep) -> Self {
         self.with_attitude(q).with_bias(bias).with_step(step)
     }
-    fn bias_estimate(&self) -> DVec3 {
-        self.bias()
+    fn state(&self) -> (R64, DVec3) {
+        (self.attitude(), self.bias())
     }
-    fn estimate(&self) -> R64 {
-        self.attitude()
-    }
-    fn step_once(&mut self, gyr: DVec3, acc: DVec3, mag: Option<DVec3>, dt: f64) -> Result<R64, Error> {
-        match mag {
-            Some(m) => self.update_marg(gyr, acc, m, dt),
-            None => self.update(gyr, acc, dt),
-        }
-    }
-    fn step_all(
+    fn run_all(
         &mut self,
         gyr: &[DVec3],
         acc: &[DVec3],
@@ -182,18 +161,11 @@ fn filter_step(code: u32) -> Result<FilterStep, Fail> {
     }
 }
 
-/// The filter of `kind` (0 Madgwick, 1 Mahony) with the state in the scratch input (`[x, y, z,
-/// w]` of the attitude, then the bias), its gains and step.
-fn with_state<F: Filter>(g1: f64, g2: f64, step: u32) -> Result<F, Fail> {
-    let [x, y, z, w, bx, by, bz] = input::<7>();
-    Ok(F::new(g1, g2)?.with_state(js_rotation(x, y, z, w), DVec3::new(bx, by, bz), filter_step(step)?))
-}
-
-/// Writes the state of `f` (attitude `[x, y, z, w]`, then the bias) to the scratch output.
-fn put_state<F: Filter>(f: &F) {
-    let [x, y, z, w] = f.estimate().to_xyzw();
-    let b = f.bias_estimate();
-    put(&[x, y, z, w, b.x, b.y, b.z]);
+/// The refusal of a filter kind other than 0 and 1.
+fn unknown_kind() -> Fail {
+    Fail::new(Error::OutOfRange {
+        what: "filter kind must be 0 (Madgwick) or 1 (Mahony)",
+    })
 }
 
 /// Checks the gains of a filter of `kind` (0 Madgwick: `g1` the gain; 1 Mahony: `g1` k_P, `g2`
@@ -208,11 +180,44 @@ pub fn filter_check(kind: u32, g1: f64, g2: f64, step: u32) -> u32 {
     status(checked)
 }
 
-/// The refusal of a filter kind other than 0 and 1.
-fn unknown_kind() -> Fail {
-    Fail::new(Error::OutOfRange {
-        what: "filter kind must be 0 (Madgwick) or 1 (Mahony)",
-    })
+/// Runs the samples through the filter `F` (gains `g1`, `g2`, step code `step`) from the state
+/// in the scratch input (`[x, y, z, w]` of the attitude, then the bias), the attitudes to `out`,
+/// the final state to the scratch output (attitude, bias); nothing written if refused.
+fn advance<F: Filter>(
+    (g1, g2, step): (f64, f64, u32),
+    gyr: &[DVec3],
+    acc: &[DVec3],
+    mag: Option<&[DVec3]>,
+    dt: f64,
+    out: &mut [R64],
+) -> Result<(), Fail> {
+    let [x, y, z, w, bx, by, bz] = input::<7>();
+    let q = js_rotation(x, y, z, w);
+    let mut f = F::new(g1, g2)?.with_state(q, DVec3::new(bx, by, bz), filter_step(step)?);
+    f.run_all(gyr, acc, mag, dt, out)?;
+    let (q, b) = f.state();
+    let [x, y, z, w] = q.to_xyzw();
+    put(&[x, y, z, w, b.x, b.y, b.z]);
+    Ok(())
+}
+
+/// [`advance`] for the filter of `kind` (0 Madgwick, 1 Mahony). One sample is a recording of
+/// one: both exports run the same code.
+#[inline(never)]
+fn advance_kind(
+    kind: u32,
+    gains: (f64, f64, u32),
+    gyr: &[DVec3],
+    acc: &[DVec3],
+    mag: Option<&[DVec3]>,
+    dt: f64,
+    out: &mut [R64],
+) -> Result<(), Fail> {
+    match kind {
+        0 => advance::<Madgwick>(gains, gyr, acc, mag, dt, out),
+        1 => advance::<Mahony>(gains, gyr, acc, mag, dt, out),
+        _ => Err(unknown_kind()),
+    }
 }
 
 /// One sample through the filter of `kind` (0 Madgwick, 1 Mahony; gains `g1`, `g2`; `step` 0
@@ -222,19 +227,23 @@ fn unknown_kind() -> Fail {
 /// output; nothing written if refused.
 #[wasm_bindgen]
 pub fn filter_update(kind: u32, g1: f64, g2: f64, step: u32, marg: bool, dt: f64) -> u32 {
-    fn one<F: Filter>(g1: f64, g2: f64, step: u32, marg: bool, dt: f64) -> Result<(), Fail> {
-        let mut f = with_state::<F>(g1, g2, step)?;
-        let [_, _, _, _, _, _, _, gx, gy, gz, ax, ay, az, mx, my, mz] = input::<16>();
-        let mag = marg.then(|| DVec3::new(mx, my, mz));
-        f.step_once(DVec3::new(gx, gy, gz), DVec3::new(ax, ay, az), mag, dt)?;
-        put_state(&f);
-        Ok(())
-    }
-    status(match kind {
-        0 => one::<Madgwick>(g1, g2, step, marg, dt),
-        1 => one::<Mahony>(g1, g2, step, marg, dt),
-        _ => Err(unknown_kind()),
-    })
+    let [_, _, _, _, _, _, _, gx, gy, gz, ax, ay, az, mx, my, mz] = input::<16>();
+    let (g, a, m) = (
+        [DVec3::new(gx, gy, gz)],
+        [DVec3::new(ax, ay, az)],
+        [DVec3::new(mx, my, mz)],
+    );
+    let mag = if marg { Some(&m[..]) } else { None };
+    let mut out = [R64::IDENTITY];
+    status(advance_kind(
+        kind,
+        (g1, g2, step),
+        &g,
+        &a,
+        mag,
+        dt,
+        &mut out,
+    ))
 }
 
 /// A recording of `n` samples through the filter of `kind` (as [`filter_update`]), from the
@@ -244,30 +253,25 @@ pub fn filter_update(kind: u32, g1: f64, g2: f64, step: u32, marg: bool, dt: f64
 /// numbers `[x, y, z, w]`) to slot 3, the final state to the scratch output. rot-core checks
 /// every sample before anything is written: a refused recording writes nothing.
 #[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
 pub fn filter_run(kind: u32, g1: f64, g2: f64, step: u32, n: usize, marg: bool, dt: f64) -> u32 {
-    fn all<F: Filter>(g1: f64, g2: f64, step: u32, n: usize, marg: bool, dt: f64) -> Result<(), Fail> {
-        let mut f = with_state::<F>(g1, g2, step)?;
-        BUF64.with(|bufs| {
-            let mut bufs = bufs.try_borrow_mut().map_err(|_| busy())?;
-            let [g, a, m, out, ..] = &mut *bufs;
-            let (g, a) = (vectors(take(g, n, 3)?), vectors(take(a, n, 3)?));
-            let m = if marg { Some(vectors(take(m, n, 3)?)) } else { None };
-            let dst = out_vec(out, n, 4)?;
-            let mut result = vec![R64::IDENTITY; n];
-            f.step_all(&g, &a, m.as_deref(), dt, &mut result)?;
-            for (o, r) in dst.chunks_exact_mut(4).zip(&result) {
-                for (d, v) in o.iter_mut().zip(r.to_xyzw()) {
-                    *d = v;
-                }
+    status(BUF64.with(|bufs| {
+        let mut bufs = bufs.try_borrow_mut().map_err(|_| busy())?;
+        let [g, a, m, out, ..] = &mut *bufs;
+        let (g, a) = (vectors(take(g, n, 3)?), vectors(take(a, n, 3)?));
+        let m = if marg {
+            Some(vectors(take(m, n, 3)?))
+        } else {
+            None
+        };
+        let dst = out_vec(out, n, 4)?;
+        let mut result = vec![R64::IDENTITY; n];
+        advance_kind(kind, (g1, g2, step), &g, &a, m.as_deref(), dt, &mut result)?;
+        for (o, r) in dst.chunks_exact_mut(4).zip(&result) {
+            for (d, v) in o.iter_mut().zip(r.to_xyzw()) {
+                *d = v;
             }
-            Ok::<(), Fail>(())
-        })?;
-        put_state(&f);
+        }
         Ok(())
-    }
-    status(match kind {
-        0 => all::<Madgwick>(g1, g2, step, n, marg, dt),
-        1 => all::<Mahony>(g1, g2, step, n, marg, dt),
-        _ => Err(unknown_kind()),
-    })
+    }))
 }

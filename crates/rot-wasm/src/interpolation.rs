@@ -80,11 +80,15 @@ pub fn mean(n: usize, weighted: bool) -> u32 {
             .chunks_exact(4)
             .map(|c| js_rotation_at(c, 0))
             .collect::<Vec<R64>>();
-        if weighted {
-            Ok(R64::weighted_mean(&rotations, take(w, n, 1)?)?)
+        // Unweighted as weights of 1 (the same numbers): one copy of the mean's code.
+        let ones;
+        let w = if weighted {
+            take(w, n, 1)?
         } else {
-            Ok(R64::mean(&rotations)?)
-        }
+            ones = vec![1.0; n];
+            &ones
+        };
+        Ok(R64::weighted_mean(&rotations, w)?)
     });
     match r {
         Ok(r) => {

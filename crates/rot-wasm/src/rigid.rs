@@ -350,11 +350,15 @@ pub fn rigid_mean(n: usize, weighted: bool) -> u32 {
         let [v, w, ..] = &*b;
         let v = take(v, n, 7)?;
         let transforms: Vec<T64> = v.chunks_exact(7).map(|c| js_transform_at(c, 0)).collect();
-        if weighted {
-            Ok(T64::weighted_mean(&transforms, take(w, n, 1)?)?)
+        // Unweighted as weights of 1 (the same numbers): one copy of the mean's code.
+        let ones;
+        let w = if weighted {
+            take(w, n, 1)?
         } else {
-            Ok(T64::mean(&transforms)?)
-        }
+            ones = vec![1.0; n];
+            &ones
+        };
+        Ok(T64::weighted_mean(&transforms, w)?)
     });
     match r {
         Ok(t) => {

@@ -12,11 +12,17 @@ const EPS = 2 ** -52;
 const norm = (v) => Math.hypot(...v);
 const scale = (v, s) => v.map((x) => x * s);
 
-/** `n` random vectors of lengths from 0.5 to 2. */
+/**
+ * `n` well-spread vectors (Fibonacci points on the sphere, turned by a random rotation, lengths
+ * from 0.5 to 2): sets whose attitude profile matrix is well conditioned.
+ */
 function randomVectors(rand, n) {
-  return Array.from({ length: n }, () => {
-    const r = Rotation.random(rand);
-    return r.apply([0.5 + 1.5 * rand(), 0, 0]);
+  const turn = Rotation.random(rand);
+  return Array.from({ length: n }, (_, k) => {
+    const z = 1 - (2 * (k + 0.5)) / n;
+    const r = Math.sqrt(1 - z * z);
+    const phi = 2.399963229728653 * k;
+    return turn.apply([r * Math.cos(phi), r * Math.sin(phi), z].map((c) => c * (0.5 + 1.5 * rand())));
   });
 }
 
@@ -33,12 +39,13 @@ test('alignVectors recovers the rotation of exactly rotated vectors, a = targets
     worst = Math.max(worst, found.rotation.angleTo(r));
     rssd = Math.max(rssd, found.rssd);
     // The other order is the inverse rotation: scipy's order is kept, not (from, to).
-    assert.ok(Rotation.alignVectors(b, a).rotation.angleTo(r.inv()) < 1e-14);
+    assert.ok(Rotation.alignVectors(b, a).rotation.angleTo(r.inv()) <= 4e-15);
   }
-  measured('alignVectors on exact sets (n = 2..10): worst angle to the truth (rad)', worst);
+  measured('alignVectors on exact well-spread sets (n = 2..10): worst angle to the truth (rad)', worst);
   measured('alignVectors on exact sets: worst rssd', rssd);
-  assert.ok(worst <= 2e-15, `${worst}`);
-  assert.ok(rssd <= 1e-14, `${rssd}`);
+  // 3.4e-15 rad and 2.5e-15 measured (a few ε: the sets are well conditioned).
+  assert.ok(worst <= 4e-15, `${worst}`);
+  assert.ok(rssd <= 3e-15, `${rssd}`);
 });
 
 test('alignVectors takes nested vectors, flat numbers and typed arrays alike (the same bits)', () => {
@@ -116,7 +123,7 @@ test('fromGravityAndField recovers random attitudes in NED and ENU, with declina
     worst = Math.max(worst, gotN.angleTo(r), gotE.angleTo(r));
   }
   measured('fromGravityAndField on exact readings, NED and ENU: worst angle to the truth (rad)', worst);
-  assert.ok(worst <= 4e-15, `${worst}`);
+  assert.ok(worst <= 8e-16, `${worst}`); // 5.4e-16 measured
   // Without the declination the heading is off by exactly it, about the world's vertical.
   const dec = 0.25;
   const field = [Math.cos(0.9) * Math.cos(dec), Math.cos(0.9) * Math.sin(dec), Math.sin(0.9)];
@@ -298,4 +305,77 @@ test('filters refuse bad samples with named errors and keep their state; gains a
   const m = new Mahony();
   assert.deepEqual([m.kp, m.ki, ...m.bias], [1, 0.3, 0, 0, 0]);
   assert.ok(m.attitude.equals(Rotation.identity(), 0));
+});
+
+// --------------------------------------------------------------- against ahrs' reference runs
+
+/** The recordings of ahrs_inputs.csv: per recording, Float64Arrays of gyr, acc, mag and the dts. */
+function ahrsRecordings() {
+  const recs = new Map();
+  for (const r of csv('ahrs_inputs.csv')) {
+    if (!recs.has(r.recording)) recs.set(r.recording, []);
+    recs.get(r.recording).push(r);
+  }
+  return new Map(
+    [...recs].map(([id, rows]) => [
+      id,
+      {
+        dt: rows.map((r) => Number(r.dt)),
+        gyr: new Float64Array(rows.flatMap((r) => num(r, 'gx', 'gy', 'gz'))),
+        acc: new Float64Array(rows.flatMap((r) => num(r, 'ax', 'ay', 'az'))),
+        mag: new Float64Array(rows.flatMap((r) => num(r, 'mx', 'my', 'mz'))),
+      },
+    ]),
+  );
+}
+
+test('Madgwick and Mahony agree with ahrs 0.4.0 along whole runs (IMU and MARG, fixed and jittered rates)', () => {
+  const recs = ahrsRecordings();
+  const want = csv('ahrs_attitudes.csv');
+  const worst = { q: 0, angle: 0, bias: 0 };
+  let checked = 0;
+  for (const run of csv('ahrs_runs.csv')) {
+    const attitude = Rotation.fromQuat(num(run, 'q0w', 'q0x', 'q0y', 'q0z'), { scalarFirst: true });
+    const make = () =>
+      run.filter === 'madgwick'
+        ? new Madgwick({ gain: Number(run.gain1), attitude })
+        : new Mahony({ kp: Number(run.gain1), ki: Number(run.gain2), attitude, bias: num(run, 'b0x', 'b0y', 'b0z') });
+    const rec = recs.get(run.recording);
+    const marg = run.mode === 'marg';
+    const n = rec.dt.length;
+    // Sample by sample, each with its own dt (the jittered recording needs it).
+    const f = make();
+    const states = [];
+    for (let k = 0; k < n; k++) {
+      const s = [3 * k, 3 * k + 3];
+      const q = f.update(rec.gyr.subarray(...s), rec.acc.subarray(...s), marg ? rec.mag.subarray(...s) : null, rec.dt[k]);
+      states.push([q.asQuat({ scalarFirst: true }), f.bias ?? [0, 0, 0]]);
+    }
+    // A recording at a fixed rate in one call: the same attitudes.
+    if (rec.dt.every((d) => d === rec.dt[0])) {
+      const all = make().run(rec.gyr, rec.acc, marg ? rec.mag : null, rec.dt[0]);
+      for (let k = 0; k < n; k++) {
+        const [x, y, z, w] = all.subarray(4 * k, 4 * k + 4);
+        assert.deepEqual([w, x, y, z], states[k][0], `run ${run.run}: run() at sample ${k}`);
+      }
+    }
+    for (const e of want.filter((e) => e.run === run.run)) {
+      const [q, b] = states[Number(e.k)];
+      const qe = num(e, 'qw', 'qx', 'qy', 'qz');
+      q.forEach((v, i) => (worst.q = Math.max(worst.q, Math.abs(v - qe[i]))));
+      const toXyzw = ([w, x, y, z]) => [x, y, z, w];
+      worst.angle = Math.max(worst.angle, quatAngle(toXyzw(q), toXyzw(qe)));
+      num(e, 'bx', 'by', 'bz').forEach((v, i) => (worst.bias = Math.max(worst.bias, Math.abs(v - b[i]))));
+      checked++;
+    }
+  }
+  measured(`ahrs runs (${checked} reference attitudes): worst |q − q_ahrs| component`, worst.q);
+  measured('ahrs runs: worst angle (rad)', worst.angle);
+  measured('ahrs runs: worst bias component (rad/s)', worst.bias);
+  assert.ok(checked > 6000, `${checked}`);
+  // rot-core's f64 filters, the same numbers as its own test of them (there 6.1e-15, 1.5e-14
+  // rad, 2.5e-15 rad/s): rounding-level agreement, far inside the issue's 1e-9.
+  assert.ok(worst.q <= 1.2e-14, `${worst.q}`);
+  assert.ok(worst.angle <= 3e-14, `${worst.angle}`);
+  assert.ok(worst.bias <= 5e-15, `${worst.bias}`);
 });

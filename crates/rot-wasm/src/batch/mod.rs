@@ -124,13 +124,22 @@ batch_exports! {
         op: {},
         fused: |_, b| Ok(pairwise(b) && R::fused_quat_mul(b.ins[0], b.ins[1], b.out)?),
         kernel: |_, b| {
-            if pairwise(b) {
-                R::fused_quat_mul(b.ins[0], b.ins[1], b.out)?;
-            } else if b.counts[0] == 1 {
-                R::quat_mul_one_many(quat_at(b.ins[0], 0), b.ins[1], b.out)?;
+            // A single quaternion repeated: the one product kernel (normalised quaternions pass
+            // its unit check), rather than a copy of it per broadcast.
+            let (ra, rb);
+            let x = if b.counts[0] == b.n {
+                b.ins[0]
             } else {
-                R::quat_mul_many_one(b.ins[0], quat_at(b.ins[1], 0), b.out)?;
-            }
+                ra = repeat(b.ins[0], b.n)?;
+                &ra
+            };
+            let y = if b.counts[1] == b.n {
+                b.ins[1]
+            } else {
+                rb = repeat(b.ins[1], b.n)?;
+                &rb
+            };
+            R::fused_quat_mul(x, y, b.out)?;
             Ok(())
         },
     }
@@ -205,9 +214,11 @@ fn from_matrices<R: Precision>(b: &mut Block<'_, R>, column_major: bool) -> Resu
     Ok(())
 }
 
-/// `slerp_quats`' kernel on normalised quaternions: one `t` (slot 2 unused) by the pairwise
-/// batch kernel (a single quaternion repeated), one pair at many `t` by `slerp_many_t`, and many
-/// pairs at many `t` per element (no batch kernel fits).
+/// `slerp_quats`' kernel on normalised quaternions: one `t` (slot 2 unused) by the fused
+/// pairwise kernel (a single quaternion repeated; normalised quaternions pass its unit check),
+/// per element where it declines (`t` outside `[0, 1]`, where rot-core's slerp is per element
+/// anyway), and many `t` per element. One SIMD slerp kernel per precision, the one the fused
+/// path runs: each further copy would cost the package more than it gains.
 fn slerp_normalized<R: Precision>(b: &mut Block<'_, R>, t: R) -> Result<(), Fail> {
     let ([a, q, ts], [na, nb, nt], n) = (b.ins, b.counts, b.n);
     if nt == 0 {
@@ -215,34 +226,33 @@ fn slerp_normalized<R: Precision>(b: &mut Block<'_, R>, t: R) -> Result<(), Fail
             return Err(Fail::at(Error::NonFinite, 0));
         }
         let (ra, rb);
-        let a = if na == n {
+        let pa = if na == n {
             a
         } else {
             ra = repeat(a, n)?;
             &ra
         };
-        let q = if nb == n {
+        let pq = if nb == n {
             q
         } else {
             rb = repeat(q, n)?;
             &rb
         };
-        R::slerp(a, q, t, b.out)?;
-        return Ok(());
+        if R::fused_slerp(pa, pq, t, b.out)? {
+            return Ok(());
+        }
+    } else {
+        if nt != n {
+            return Err(Fail::length(n, nt));
+        }
+        finite(ts, 1)?;
     }
-    if nt != n {
-        return Err(Fail::length(n, nt));
-    }
-    finite(ts, 1)?;
-    if na == 1 && nb == 1 {
-        R::slerp_many_t(quat_at(a, 0), quat_at(q, 0), ts, b.out)?;
-        return Ok(());
-    }
-    for (i, (o, t)) in b.out.chunks_exact_mut(4).zip(ts).enumerate() {
+    for (i, o) in b.out.chunks_exact_mut(4).enumerate() {
         let (ia, ib) = (if na == 1 { 0 } else { i }, if nb == 1 { 0 } else { i });
+        let t = ts.get(i).copied().unwrap_or(t);
         for (d, v) in o
             .iter_mut()
-            .zip(R::slerp_one(quat_at(a, ia), quat_at(q, ib), *t))
+            .zip(R::slerp_one(quat_at(a, ia), quat_at(q, ib), t))
         {
             *d = v;
         }

@@ -56,18 +56,10 @@ pub(crate) trait Precision: Copy + Default + 'static {
     /// `fused::slerp`: short-way slerp of the pairs at `t`.
     fn fused_slerp(a: &[Self], b: &[Self], t: Self, out: &mut [Self]) -> Result<bool, Error>;
 
-    /// `batch::quat_mul_one_many`: `a · b[i]`.
-    fn quat_mul_one_many(a: [Self; 4], b: &[Self], out: &mut [Self]) -> Result<(), Error>;
-    /// `batch::quat_mul_many_one`: `a[i] · b`.
-    fn quat_mul_many_one(a: &[Self], b: [Self; 4], out: &mut [Self]) -> Result<(), Error>;
     /// `batch::rotate`: `q[i] v[i]`.
     fn rotate(q: &[Self], v: &[Self], out: &mut [Self]) -> Result<(), Error>;
     /// `batch::rotate_one`: `q v[i]`.
     fn rotate_one(q: [Self; 4], v: &[Self], out: &mut [Self]) -> Result<(), Error>;
-    /// `batch::slerp`: short-way slerp of the pairs `a[i]`, `b[i]` at `t`.
-    fn slerp(a: &[Self], b: &[Self], t: Self, out: &mut [Self]) -> Result<(), Error>;
-    /// `batch::slerp_many_t`: short-way slerp from `a` to `b` at each `t[i]`.
-    fn slerp_many_t(a: [Self; 4], b: [Self; 4], t: &[Self], out: &mut [Self]) -> Result<(), Error>;
     /// `Rotation::slerp` of one pair.
     fn slerp_one(a: [Self; 4], b: [Self; 4], t: Self) -> [Self; 4];
     /// `Rotation::from_matrix` of one matrix (9 numbers, row-major unless `column_major`):
@@ -155,41 +147,12 @@ macro_rules! precision {
                     rot_core::batch::fused::$p::slerp(a, b, t, out)
                 }
 
-                fn quat_mul_one_many(a: [$p; 4], b: &[$p], out: &mut [$p]) -> Result<(), Error> {
-                    rot_core::$p::batch::quat_mul_one_many(
-                        rot_core::$p::Quat::from_array(a),
-                        b,
-                        out,
-                    )
-                }
-
-                fn quat_mul_many_one(a: &[$p], b: [$p; 4], out: &mut [$p]) -> Result<(), Error> {
-                    rot_core::$p::batch::quat_mul_many_one(
-                        a,
-                        rot_core::$p::Quat::from_array(b),
-                        out,
-                    )
-                }
-
                 fn rotate(q: &[$p], v: &[$p], out: &mut [$p]) -> Result<(), Error> {
                     rot_core::$p::batch::rotate(q, v, out)
                 }
 
                 fn rotate_one(q: [$p; 4], v: &[$p], out: &mut [$p]) -> Result<(), Error> {
                     rot_core::$p::batch::rotate_one(rotation(q), v, out)
-                }
-
-                fn slerp(a: &[$p], b: &[$p], t: $p, out: &mut [$p]) -> Result<(), Error> {
-                    rot_core::$p::batch::slerp(a, b, t, out)
-                }
-
-                fn slerp_many_t(
-                    a: [$p; 4],
-                    b: [$p; 4],
-                    t: &[$p],
-                    out: &mut [$p],
-                ) -> Result<(), Error> {
-                    rot_core::$p::batch::slerp_many_t(rotation(a), rotation(b), t, out)
                 }
 
                 fn slerp_one(a: [$p; 4], b: [$p; 4], t: $p) -> [$p; 4] {

@@ -39,7 +39,8 @@ fn align_vectors_export_writes_what_rot_core_computes_bit_for_bit() {
         assert!(w::write_buffer_f64(2, &weights));
         for weighted in [false, true] {
             assert_eq!(w::align_vectors(n, weighted), 0, "{}", w::error_message());
-            let want = d::Rotation::align_vectors(&a, &b, weighted.then_some(&weights[..])).unwrap();
+            let want =
+                d::Rotation::align_vectors(&a, &b, weighted.then_some(&weights[..])).unwrap();
             let got = out::<15>();
             assert_eq!(got[..4], want.rotation.to_xyzw());
             assert_eq!(got[4], want.rssd);
@@ -219,7 +220,13 @@ fn estimation_refusals_are_statuses_that_write_nothing() {
     w::set_scratch_input(&[0.0; 16]);
     let before = out::<7>();
     let q = d::Rotation::IDENTITY;
-    put_sample(q, DVec3::ZERO, DVec3::new(f64::NAN, 0.0, 0.0), DVec3::Z, DVec3::X);
+    put_sample(
+        q,
+        DVec3::ZERO,
+        DVec3::new(f64::NAN, 0.0, 0.0),
+        DVec3::Z,
+        DVec3::X,
+    );
     assert_eq!(w::filter_update(0, 0.1, 0.0, 0, true, 0.01), 1);
     assert_eq!(w::error_kind(), 1);
     put_sample(q, DVec3::ZERO, DVec3::X, DVec3::Z, DVec3::X);
