@@ -13,7 +13,7 @@ import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import { rng as makeRng, rot } from '../js/test/util.mjs';
 
-const { Rotation, SquadSpline, RotationSpline, RigidTransform } = rot;
+const { Rotation, SquadSpline, RotationSpline, RigidTransform, Madgwick, Mahony } = rot;
 const seed = Number(process.env.ROT_MISUSE_SEED ?? 1);
 const callsPer = Number(process.env.ROT_MISUSE_CALLS ?? 300);
 const rand = makeRng(seed);
@@ -25,6 +25,9 @@ const t1 = RigidTransform.fromComponents([1, -2, 0.5], r1);
 const t2 = RigidTransform.fromExpCoords([0.3, -0.1, 0.2, 1, 2, 3]);
 const poses = (n, F = Float64Array) => new F(7 * n).map((_, i) => (i % 7 === 6 ? 1 : 0.1 * (i % 7)));
 const spline = new RotationSpline([0, 1, 3], [r1, r2, r1]);
+const madgwick = new Madgwick({ gain: 0.1 });
+const mahony = new Mahony({ kp: 1, ki: 0.3 });
+const readings = (n, at) => new Float64Array(3 * n).map((_, i) => at[i % 3] + 0.01 * i);
 const quats = (n, F = Float64Array) => new F(4 * n).map((_, i) => (i % 4 === 3 ? 1 : 0.1 * (i % 4)));
 
 /** Wrong values of every kind (fresh each time: some are mutated by the callee as `out`). */
@@ -207,6 +210,14 @@ const exports = [
   ['applyTransforms', () => [poses(2), new Float64Array([1, 2, 3, 4, 5, 6]), { inverse: true, directions: false, scalarFirst: false }, new Float64Array(6)], (a) => rot.applyTransforms(...a)],
   ['sphericalFromCartesian', () => [[0.3, -1.2, 2], { degrees: true }], (a) => rot.sphericalFromCartesian(...a)],
   ['sphericalToCartesian', () => [2, 0.5, -1.5, { degrees: false }], (a) => rot.sphericalToCartesian(...a)],
+  ['Rotation.alignVectors', () => [[[0, 1, 0], [0, 0, 1], [1, 1, 0]], new Float64Array([1, 0, 0.1, 0, 0, 1, 1, -1, 0]), [1, 2, 0.5]], (a) => Rotation.alignVectors(...a)],
+  ['Rotation.fromGravityAndField', () => [[0.5, -0.2, -9.7], [18, 4, 40], { world: 'NED', declination: 3, degrees: true }], (a) => Rotation.fromGravityAndField(...a)],
+  ['new Madgwick', () => [{ gain: 0.1, attitude: r1, step: 'exact' }], (a) => new Madgwick(...a)],
+  ['Madgwick.update', () => [[0.1, 0.2, 0.3], [0, 0.1, 9.8], [20, 0, -40], 0.01], (a) => madgwick.update(...a)],
+  ['Madgwick.run', () => [readings(2, [0.1, 0, 0.2]), readings(2, [0, 0, 9.8]), readings(2, [20, 0, -40]), 0.01, new Float64Array(8)], (a) => madgwick.run(...a)],
+  ['new Mahony', () => [{ kp: 1, ki: 0.3, attitude: r2, bias: [0.01, 0, 0], step: 'firstOrder' }], (a) => new Mahony(...a)],
+  ['Mahony.update', () => [[0.1, 0.2, 0.3], [0, 0.1, 9.8], 0.01], (a) => mahony.update(...a)],
+  ['Mahony.run', () => [readings(3, [0.1, 0, 0.2]), readings(3, [0, 0, 9.8]), null, 0.01], (a) => mahony.run(...a)],
   ['simd', () => [], () => rot.simd()],
   ['version', () => [], () => rot.version()],
   ['wasmMemoryBytes', () => [], () => rot.wasmMemoryBytes()],

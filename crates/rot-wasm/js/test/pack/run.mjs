@@ -15,7 +15,7 @@ import { tmpdir } from 'node:os';
 import { dirname, extname, join, normalize } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { ENGINES, launch } from '../engines.mjs';
-import { overTime } from './report.js';
+import { fromMeasurements, overTime } from './report.js';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const js = join(here, '../..');
@@ -116,6 +116,7 @@ const expected = {
   pose: RigidTransform.fromComponents([1, 2, 3], r).mul(RigidTransform.fromExpCoords([0.1, 0.2, 0.3, 4, 5, 6])).asMatrix(),
   poseBatch: Array.from(applyTransforms(new Float32Array([1, 2, 3, 0, 0, 0.6, 0.8]), new Float32Array([1, 0, 0, 0, 1, 0]))),
   time: overTime(installed),
+  estimation: fromMeasurements(installed),
 };
 
 const engines = process.env.ROT_ENGINES ? process.env.ROT_ENGINES.split(',') : ENGINES;
@@ -146,6 +147,7 @@ try {
           assert.deepEqual(got.pose, expected.pose);
           assert.deepEqual(got.poseBatch, expected.poseBatch);
           assert.deepEqual(got.time, expected.time);
+          assert.deepEqual(got.estimation, expected.estimation);
           assert.match(got.error, /^RangeError: Rotation\.fromQuat: q = \[0, 0, 0, 0\]: input has zero length/);
         });
       }

@@ -35,6 +35,11 @@ import {
   type Quat,
   type Reexpression,
   type SwingTwist,
+  Madgwick,
+  Mahony,
+  type Alignment,
+  type GravityFieldOptions,
+  type FilterStepName,
 } from 'rot-wasm';
 
 const r: Rotation = Rotation.fromEuler('ZYX', [0.1, 0.2, 0.3]);
@@ -182,3 +187,31 @@ Rotation.fromDavenport([[0, 0, 1], [0, 1, 0], [1, 0, 0]], 'body', [0, 0, 0]);
 
 export const used = [ros, unity, rosQuat, fromPx4, twistAngle, fromDav, p, sph, flag, cart, badFlag, inPlace, mixed64, mat4, mat3, rotated, x, y, z, w, locked, m9, m16, v, many, angle, same, avg, basis, rows, sq, sampled, a64, e32, m32, q64, p32, v64, s32, s64, spline.length];
 export const usedTime = [c2at, c2rate, c2acc, c2q, c2w, c2a, omega, stepped, qdot, back, att, att64, un, wr, gq, c2.residual, c2.iterations];
+
+// Orientation from measurements.
+const fit: Alignment = Rotation.alignVectors([[0, 1, 0], [0, 0, 1]], new Float64Array([1, 0, 0, 0, 0, 1]), [1, 2]);
+const fitRot: Rotation = fit.rotation;
+const fitSens: Float64Array | null = fit.sensitivity;
+const gravity: GravityFieldOptions = { world: 'NED', declination: 3, degrees: true };
+const triad: Rotation = Rotation.fromGravityAndField([0, 0, -9.8], [20, 0, 40], gravity);
+const exact: FilterStepName = 'exact';
+const madg = new Madgwick({ gain: 0.041, step: exact, attitude: triad });
+const madgQ: Rotation = madg.update([0, 0, 0.1], [0, 0, 9.8], [20, 0, -40], 0.01);
+const madgImu: Rotation = madg.update([0, 0, 0.1], [0, 0, 9.8], 0.01);
+const madgRun: Float64Array = madg.run(new Float64Array(3), new Float64Array(3), null, 0.01);
+const madgRunImu: Float64Array = madg.run(new Float64Array(3), new Float64Array(3), 0.01, new Float64Array(4));
+const mah = new Mahony({ kp: 1, ki: 0.3, bias: [0, 0, 0] });
+const bias: [number, number, number] = mah.bias;
+const gains: number = mah.kp + mah.ki + madg.gain;
+const mahQ: Rotation = mah.update([0, 0, 0.1], [0, 0, 9.8], undefined, 0.01);
+export const usedEstimation = [fitRot, fit.rssd, fitSens, madgQ, madgImu, madgRun, madgRunImu, bias, gains, mahQ, madg.attitude, mah.step];
+// @ts-expect-error the world axes are required
+Rotation.fromGravityAndField([0, 0, -9.8], [20, 0, 40], { declination: 0.1 });
+// @ts-expect-error steps are 'firstOrder' or 'exact'
+new Madgwick({ step: 'euler' });
+// @ts-expect-error Mahony's gains are kp and ki
+new Mahony({ k_P: 1 });
+// @ts-expect-error run takes Float64Arrays
+madg.run([0, 0, 0], [0, 0, 9.8], null, 0.01);
+// @ts-expect-error the attitude is read-only
+madg.attitude = triad;
