@@ -56,7 +56,8 @@ fn minimal_rotation(b: Vec3, a: Vec3) -> Rotation {
             Vec3::Z
         };
         // |eᵢ × a| = sqrt(1 − aᵢ²) ≥ sqrt(2/3) for the smallest |aᵢ|.
-        let axis = e.cross(a).normalize();
+        let axis = e.cross(a);
+        let axis = axis / axis.length();
         Vec4::new(axis.x, axis.y, axis.z, 0.0)
     } else {
         let xyz = b.cross(sum);
@@ -104,11 +105,11 @@ fn rssd(
         return 0.0;
     }
     let mut sum = 0.0;
-    for i in 0..a.len() {
+    for (i, (&ai, &bi)) in a.iter().zip(b).enumerate() {
         if Some(i) == skip {
             continue;
         }
-        let d = a[i] / scale - r * (b[i] / scale);
+        let d = ai / scale - r * (bi / scale);
         sum += weight(i) / max_w * d.length_squared();
     }
     scale * math::sqrt(max_w) * math::sqrt(sum)
@@ -122,14 +123,19 @@ impl Rotation {
     ///
     /// - `weights`: `None` for all 1; otherwise one per pair, each `≥ 0`, at most one `+∞`.
     ///   The vectors' lengths act as weights too (normalise them for equal weighting).
-    /// - **Several pairs, finite weights**: Davenport's q-method (Davenport 1968; Markley &
-    ///   Mortari, "Quaternion attitude estimation using vector observations", J. Astronautical
-    ///   Sciences 48, 2000): the eigenvector of the largest eigenvalue of the symmetric 4x4
-    ///   matrix `K(B)` of the attitude profile matrix `B = Σ wᵢ aᵢ bᵢᵀ`, by the crate's one
-    ///   symmetric eigen solver (cyclic Jacobi, backward stable). It meets the bounds below
-    ///   without a 3x3 SVD, which `no_std` rot does not have; the eigenvalue gap of `K` is
-    ///   `2(σ₂ + σ₃)` (the singular values of `B`, `σ₃` carrying the sign of `det B`), the
-    ///   same conditioning as Markley's SVD method. `sensitivity` is `Some`.
+    /// - **Several pairs, finite weights**: Davenport's q-method (P. B. Davenport, "A vector
+    ///   approach to the algebra of rotations with applications", NASA TN D-4696, 1968; as
+    ///   surveyed by Markley & Mortari, "Quaternion attitude estimation using vector
+    ///   observations", J. Astronautical Sciences 48, 2000): the eigenvector of the largest
+    ///   eigenvalue of the symmetric 4x4 matrix `K(B)` of the attitude profile matrix
+    ///   `B = Σ wᵢ aᵢ bᵢᵀ`, by the crate's one symmetric eigen solver (cyclic Jacobi, backward
+    ///   stable). Why not Markley's SVD method (Markley, "Attitude determination using vector
+    ///   observations and the singular value decomposition", J. Astronautical Sciences 36,
+    ///   1988), which scipy uses: the eigenvalue gap of `K` is `2(σ₂ + σ₃)` (`σ` the singular
+    ///   values of `B`, `σ₃` carrying the sign of `det B`), so the q-method has the same
+    ///   conditioning and meets the same bounds, without a 3x3 SVD that rot would have to add.
+    ///   `sensitivity` is `Some`. Two pairs take this path too (`B` has rank 2, `σ₃ = 0`): the
+    ///   rotation is unique unless the two are collinear.
     /// - **One infinite weight**: that (primary) pair is aligned exactly, its vectors
     ///   normalised, by the smallest rotation; the other pairs then only turn the result about
     ///   the primary target `â` by the angle `atan2(S, C)` that best aligns their components
@@ -145,11 +151,17 @@ impl Rotation {
     /// when it is small. scipy's sensitivity matrix is `mean(w)/ζ · (κ I + B Bᵀ)` with
     /// `κ = σ₁σ₂ + σ₂σ₃ + σ₃σ₁` and `ζ = (σ₁+σ₂)(σ₂+σ₃)(σ₃+σ₁)`; here from the invariants
     /// `λ = tr(Rᵀ B) = σ₁+σ₂+σ₃`, `κ = tr(Rᵀ cof B)` and `ζ = λκ − det B`, which need no SVD.
+    /// Derivation: `docs/derivations.md#wahbas-problem`.
     ///
     /// **Accuracy.** The attainable rotation error is about `ε·σ₁/(σ₂ + σ₃)` (`ε` the machine
-    /// epsilon): the problem's own conditioning, met by this method; measured constants are in
-    /// the crate's accuracy table. Well-conditioned sets agree with scipy within 1e-12 rad in
-    /// `f64`. With an infinite weight the angle about the primary axis has the error
+    /// epsilon, `σ` the singular values of `B`): rounding the data alone moves the optimum
+    /// that much, and the eigenvector of `K` is accurate to `ε·‖K‖/(λ₁ − λ₂) =
+    /// ε·(σ₁+σ₂+σ₃)/(2(σ₂+σ₃))`. Measured in both precisions: at most `4.9·ε·σ₁/(σ₂+σ₃)` on
+    /// random exact sets, `1.8·ε·σ₁/(σ₂+σ₃)` on adversarial near-degenerate ones
+    /// (`σ₁/(σ₂+σ₃)` up to 1e12 in `f64`). In `f64` well-conditioned sets agree with scipy within
+    /// 4.5e-14 rad, the rssd within 7.5e-12 relative (scipy's `Σ wᵢ(|aᵢ|²+|bᵢ|²) − 2Σσ`
+    /// cancels where the definition does not) and the sensitivity within 1.3e-14 relative.
+    /// With an infinite weight the angle about the primary axis is accurate to about
     /// `ε·Σ wᵢ|aᵢ||bᵢ| / hypot(S, C)`.
     ///
     /// # Errors
@@ -159,8 +171,8 @@ impl Rotation {
     /// - [`Error::ZeroNorm`] for a zero vector in a single pair or in the primary pair;
     /// - [`Error::Degenerate`] when the data do not fix the rotation: no pairs; every weight
     ///   zero; for a finite set `ζ ≤ 32ε·λ³` (all pairs collinear, or the set within rounding
-    ///   of it; for a set not near a reflection `ζ/λ³` is within a small factor of
-    ///   `(σ₂+σ₃)/σ₁`), where scipy warns and returns one of the optimal rotations; with an
+    ///   of it; for `det B ≥ 0`, `ζ/λ³` lies between 1/27 and 4 times `(σ₂+σ₃)/σ₁`), where
+    ///   scipy warns and returns one of the optimal rotations; with an
     ///   infinite weight `hypot(S, C) ≤ 32ε·Σ wᵢ|bᵢ||aᵢ|` (every other pair parallel to the
     ///   primary one, zero, or of zero weight), where scipy returns the primary pair's smallest
     ///   rotation.
@@ -203,12 +215,13 @@ impl Rotation {
                 reason: "no vector pairs",
             });
         }
-        let weight = |i: usize| weights.map_or(1.0, |w| w[i]);
+        // In bounds (the lengths are checked above); `get` keeps the code free of panics.
+        let weight = |i: usize| weights.and_then(|w| w.get(i).copied()).unwrap_or(1.0);
         let (mut max_a, mut max_b, mut max_w): (Real, Real, Real) = (0.0, 0.0, 0.0);
         let mut primary = None;
-        for i in 0..n {
+        for (i, (&ai, &bi)) in a.iter().zip(b).enumerate() {
             let w = weight(i);
-            if !a[i].is_finite() || !b[i].is_finite() || w.is_nan() {
+            if !ai.is_finite() || !bi.is_finite() || w.is_nan() {
                 return Err(Error::NonFinite);
             }
             if w < 0.0 {
@@ -222,12 +235,12 @@ impl Rotation {
                         what: "at most one weight may be infinite",
                     });
                 }
-                primary = Some(i);
+                primary = Some((i, ai, bi));
             } else {
                 max_w = max_w.max(w);
             }
-            max_a = max_a.max(a[i].abs().max_element());
-            max_b = max_b.max(b[i].abs().max_element());
+            max_a = max_a.max(ai.abs().max_element());
+            max_b = max_b.max(bi.abs().max_element());
         }
         let scale = max_a.max(max_b);
         // Every vector divided by the largest component of its set: R is unchanged, nothing
@@ -236,20 +249,20 @@ impl Rotation {
             if max_a > 0.0 { max_a } else { 1.0 },
             if max_b > 0.0 { max_b } else { 1.0 },
         );
-        if n == 1 {
-            let (ah, _) = normalize3_robust(a[0])?;
-            let (bh, _) = normalize3_robust(b[0])?;
+        if let ([a0], [b0]) = (a, b) {
+            let (ah, _) = normalize3_robust(*a0)?;
+            let (bh, _) = normalize3_robust(*b0)?;
             let rotation = minimal_rotation(bh, ah);
-            let skip = primary;
+            let skip = primary.map(|(i, _, _)| i);
             return Ok(Alignment {
                 rotation,
                 rssd: rssd(rotation, a, b, weight, skip, scale, max_w),
                 sensitivity: None,
             });
         }
-        if let Some(p) = primary {
-            let (ah, _) = normalize3_robust(a[p])?;
-            let (bh, _) = normalize3_robust(b[p])?;
+        if let Some((p, ap, bp)) = primary {
+            let (ah, _) = normalize3_robust(ap)?;
+            let (bh, _) = normalize3_robust(bp)?;
             let first = minimal_rotation(bh, ah);
             if max_w == 0.0 {
                 return Err(Error::Degenerate {
@@ -257,14 +270,18 @@ impl Rotation {
                 });
             }
             let (mut s, mut c, mut lever): (Real, Real, Real) = (0.0, 0.0, 0.0);
-            for i in (0..n).filter(|&i| i != p) {
+            for (i, (&ai, &bi)) in a.iter().zip(b).enumerate() {
+                if i == p {
+                    continue;
+                }
                 let w = weight(i) / max_w;
-                let (ai, ci) = (a[i] / sa, first * (b[i] / sb));
+                let (ai, ci) = (ai / sa, first * (bi / sb));
                 s += w * ci.cross(ai).dot(ah);
                 c += w * (ci.dot(ai) - ci.dot(ah) * ai.dot(ah));
                 lever += w * ci.length() * ai.length();
             }
-            if !(math::hypot(s, c) > DEGENERATE * lever) {
+            // Finite: every term is a product of numbers of at most √3 and weights of at most 1.
+            if math::hypot(s, c) <= DEGENERATE * lever {
                 return Err(Error::Degenerate {
                     reason: "every other pair is parallel to the infinitely weighted one (or zero)",
                 });
@@ -273,7 +290,7 @@ impl Rotation {
             let rotation = about * first;
             return Ok(Alignment {
                 rotation,
-                rssd: rssd(rotation, a, b, weight, primary, scale, max_w),
+                rssd: rssd(rotation, a, b, weight, Some(p), scale, max_w),
                 sensitivity: None,
             });
         }
@@ -284,10 +301,10 @@ impl Rotation {
         }
         let mut bm = Mat3::ZERO;
         let mut sum_w = 0.0;
-        for i in 0..n {
+        for (i, (&ai, &bi)) in a.iter().zip(b).enumerate() {
             let w = weight(i) / max_w;
             sum_w += w;
-            bm += outer(a[i] * (w / sa), b[i] / sb);
+            bm += outer(ai * (w / sa), bi / sb);
         }
         let rotation = davenport(bm);
         let r = rotation.to_matrix();

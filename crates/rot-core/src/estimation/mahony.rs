@@ -40,7 +40,9 @@ use crate::{math, Error, FilterStep};
 /// - The initial attitude is the identity and the bias zero unless set
 ///   ([`Mahony::with_attitude`], [`Mahony::with_bias`]); `ahrs`'s batch mode starts from
 ///   `q0` or the first sample's attitude and applies the updates from the second sample on.
-///   `ahrs`'s `updateIMU(q, gyr, acc, dt)` is one [`Mahony::update`].
+///   To start from the first sample in this filter's own world axes, take
+///   `Rotation::from_gravity_and_field(acc, mag, Axes::ENU, 0.0)`. `ahrs`'s
+///   `updateIMU(q, gyr, acc, dt)` is one [`Mahony::update`].
 ///
 /// # Guards (as `ahrs`)
 /// - A gyroscope reading whose squared length is 0 (zero, or so small its square underflows)
@@ -51,14 +53,17 @@ use crate::{math, Error, FilterStep};
 /// - No fast inverse square root: every normalisation is a true square root and a division.
 ///   (`ahrs` renormalises the predicted field `v̂_m`, which is unit to rounding by
 ///   construction; rot does not repeat that division.)
+/// - A zero magnetometer reading in `ahrs`'s `updateMARG` falls back to `updateIMU` with the
+///   filter's construction-time `Dt` instead of the `dt` passed; rot uses the `dt` passed.
 ///
 /// Non-finite readings or `dt` are rejected with a typed error and leave the state unchanged;
 /// the state is never NaN.
 ///
 /// # Accuracy
-/// In `f64`, the attitude and the bias agree with `ahrs` 0.4.0 (same gains, readings, initial
-/// state) along runs of thousands of samples to the bounds asserted in
-/// `tests/ahrs_reference.rs`.
+/// In `f64` the attitude agrees with `ahrs` 0.4.0 (same gains, readings, initial state) within
+/// 1.5e-14 rad and the bias within 2.5e-15 rad/s along runs of 3000 samples; the error against
+/// a known truth, for both filters, is tabulated under
+/// [Madgwick](super::Madgwick#error-against-a-known-truth).
 ///
 /// ```
 /// use rot_core::{glam::Vec3, Mahony};
@@ -175,10 +180,8 @@ impl Mahony {
             return Ok(self.attitude);
         }
         let q = self.attitude.to_quat();
-        match direction(acc) {
-            Some(a) => self.advance(q, gyr, Some(a.cross(up_in_body(q))), dt),
-            None => self.advance(q, gyr, None, dt),
-        }
+        let error = direction(acc).map(|a| a.cross(up_in_body(q)));
+        self.advance(q, gyr, error, dt)
     }
 
     /// One MARG update: as [`Mahony::update`] with the magnetometer reading `mag` (body axes,
