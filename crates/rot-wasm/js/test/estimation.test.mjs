@@ -10,6 +10,8 @@ import { csv, measured, num, quatAngle, rng, rot } from './util.mjs';
 const { Rotation, Madgwick, Mahony } = rot;
 const EPS = 2 ** -52;
 const norm = (v) => Math.hypot(...v);
+/** Measured worst cases against scipy, rounded up (`measured` prints them). */
+const WORST_ALIGN = { rot: 6e-14, rssd: 1e-11, sens: 2e-14, near: 1.5 }; // 4.5e-14, 7.4e-12, 1.2e-14, 1.34
 const scale = (v, s) => v.map((x) => x * s);
 
 /**
@@ -87,6 +89,96 @@ test('alignVectors: one pair is the smallest rotation, an infinite weight aligns
   assert.equal(inf.sensitivity, null);
   const moved = inf.rotation.apply(b[0]);
   assert.ok(norm(moved.map((x, i) => x - a[0][i])) <= 8 * EPS, `${moved}`);
+});
+
+// ------------------------------------------------------------------ against scipy's vectors
+
+/** A CSV number, scipy's `inf` included. */
+const real = (v) => (v === 'inf' ? Infinity : v === '-inf' ? -Infinity : Number(v));
+
+/** The sets of align_pairs.csv / align_results.csv (crates/rot-core/tests/reference). */
+function alignSets() {
+  const sets = csv('align_results.csv').map((r) => ({ r, a: [], b: [], w: [] }));
+  for (const p of csv('align_pairs.csv')) {
+    const s = sets[Number(p.set)];
+    s.a.push(...num(p, 'ax', 'ay', 'az'));
+    s.b.push(...num(p, 'bx', 'by', 'bz'));
+    s.w.push(real(p.w));
+  }
+  return sets;
+}
+
+/** The set's vectors' size: √(Σ wᵢ (|aᵢ|² + |bᵢ|²)) over the finite weights. */
+function dataScale({ r, a, b, w }) {
+  let sum = 0;
+  w.forEach((wi, i) => {
+    const weight = r.weighted === '1' ? (Number.isFinite(wi) ? wi : 0) : 1;
+    sum += weight * (a[3 * i] ** 2 + a[3 * i + 1] ** 2 + a[3 * i + 2] ** 2 + b[3 * i] ** 2 + b[3 * i + 1] ** 2 + b[3 * i + 2] ** 2);
+  });
+  return Math.sqrt(sum);
+}
+
+test('alignVectors agrees with scipy: rotation, rssd and sensitivity on well-conditioned sets', () => {
+  const worst = { rot: 0, rssd: 0, sens: 0 };
+  let count = 0;
+  for (const s of alignSets()) {
+    const { r } = s;
+    const cond = real(r.cond);
+    if (!['random', 'inf', 'antiparallel'].includes(r.kind) || !(cond <= 1e3 || cond === Infinity)) continue;
+    count++;
+    const fit = Rotation.alignVectors(new Float64Array(s.a), s.b, r.weighted === '1' ? s.w : undefined);
+    worst.rot = Math.max(worst.rot, quatAngle(fit.rotation.asQuat(), num(r, 'qx', 'qy', 'qz', 'qw')));
+    const rssd = Number(r.rssd);
+    // Relative to the rssd, or to the data where the rssd is at rounding level (an exact
+    // antiparallel pair: scipy's 1e-16 against 0).
+    const scale = Math.max(rssd, 1e-3 * dataScale(s));
+    worst.rssd = Math.max(worst.rssd, scale > 0 ? Math.abs(fit.rssd - rssd) / scale : Math.abs(fit.rssd - rssd));
+    assert.equal(fit.sensitivity !== null, r.sens === '1', `set ${r.set}: sensitivity present`);
+    if (fit.sensitivity !== null) {
+      const want = num(r, 's00', 's01', 's02', 's10', 's11', 's12', 's20', 's21', 's22');
+      const big = Math.max(...want.map(Math.abs));
+      worst.sens = Math.max(worst.sens, ...want.map((v, i) => Math.abs(fit.sensitivity[i] - v) / big));
+    }
+  }
+  measured(`scipy align_vectors (${count} well-conditioned sets): worst rotation (rad)`, worst.rot);
+  measured('scipy align_vectors: worst rssd, relative', worst.rssd);
+  measured('scipy align_vectors: worst sensitivity, relative to its largest entry', worst.sens);
+  assert.ok(count >= 350, `${count}`);
+  // The issue's bounds are 1e-12 rad and 1e-10 relative; these are the measured values
+  // rounded up (the same rot-core f64 code as its own test).
+  assert.ok(worst.rot <= WORST_ALIGN.rot, `${worst.rot}`);
+  assert.ok(worst.rssd <= WORST_ALIGN.rssd, `${worst.rssd}`);
+  assert.ok(worst.sens <= WORST_ALIGN.sens, `${worst.sens}`);
+});
+
+test('alignVectors near degeneracy: within a small multiple of ε·σ₁/(σ₂+σ₃) of the truth, or refused past 1e-3', () => {
+  let ours = 0;
+  let theirs = 0;
+  let refused = 0;
+  let total = 0;
+  for (const s of alignSets()) {
+    const { r } = s;
+    if (r.kind !== 'triad' && r.kind !== 'bunched') continue;
+    total++;
+    const unit = EPS * real(r.cond);
+    const truth = num(r, 'true_qx', 'true_qy', 'true_qz', 'true_qw');
+    let fit;
+    try {
+      fit = Rotation.alignVectors(s.a, s.b, r.weighted === '1' ? s.w : undefined);
+    } catch (e) {
+      assert.ok(e instanceof RangeError && /degenerate input/.test(e.message), `set ${r.set}: ${e.message}`);
+      assert.ok(unit > 1e-3, `set ${r.set} refused at σ₁/(σ₂+σ₃) = ${r.cond}`);
+      refused++;
+      continue;
+    }
+    if (unit <= 1e-3) {
+      ours = Math.max(ours, quatAngle(fit.rotation.asQuat(), truth) / unit);
+      theirs = Math.max(theirs, quatAngle(num(r, 'qx', 'qy', 'qz', 'qw'), truth) / unit);
+    }
+  }
+  measured(`near-degenerate sets (${total}, ${refused} refused): worst error / (ε·σ₁/(σ₂+σ₃)), ours`, ours);
+  measured('near-degenerate sets: the same for scipy (reported, not asserted)', theirs);
+  assert.ok(total >= 100 && ours <= WORST_ALIGN.near, `${ours}`);
 });
 
 // ------------------------------------------------------------------------- gravity and field
