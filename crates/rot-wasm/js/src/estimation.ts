@@ -255,9 +255,11 @@ const NO_BIAS: Vec3 = [0, 0, 0];
  * Madgwick's attitude filter (2010): gradient descent on the accelerometer's (and
  * magnetometer's) direction error, fused with the gyroscope, as the `ahrs` package (0.4.0)
  * implements it, in rot-core (f64). The attitude turns body (sensor) coordinates into world
- * coordinates, z up; with a magnetometer the earth field is taken as `[b_x, 0, b_z]` (x toward
- * magnetic north). ahrs' guards: a gyroscope reading of exactly zero leaves the attitude
- * unchanged; a zero accelerometer or magnetometer reading skips the correction.
+ * coordinates, z up; with a magnetometer the earth field is taken as `[b_x, 0, b_z]`, so the
+ * filter settles in the world axes x = magnetic north, y = west, z = up (`'NWU'`): to start
+ * from the first sample, give `attitude: Rotation.fromGravityAndField(acc, mag, { world: 'NWU' })`.
+ * ahrs' guards: a gyroscope reading of exactly zero leaves the attitude unchanged; a zero
+ * accelerometer or magnetometer reading skips the correction.
  *
  * Units: gyroscope rad/s, accelerometer and magnetometer any units (only their directions
  * matter), `dt` seconds. Quaternions are `[x, y, z, w]` (ahrs writes `[w, x, y, z]`).
@@ -339,9 +341,13 @@ export class Madgwick {
  * Mahony's complementary attitude filter (explicit complementary filter, 2008): the
  * gyroscope corrected by a proportional and an integral term of the direction error of the
  * accelerometer (and magnetometer), as the `ahrs` package (0.4.0) implements it, in rot-core
- * (f64). The integral term is the gyroscope bias estimate, {@link Mahony.bias}. The attitude
- * turns body (sensor) coordinates into world coordinates, z up; ahrs' guards and units as
- * {@link Madgwick}'s.
+ * (f64). The integral term is the gyroscope bias estimate, {@link Mahony.bias} (updated and
+ * subtracted only in samples with an accelerometer reading, as ahrs does). The attitude turns
+ * body (sensor) coordinates into world coordinates, z up; with a magnetometer ahrs' Mahony
+ * filter puts the field's horizontal part along world +y, not +x as Madgwick's does, so it
+ * settles in the world axes x = east, y = magnetic north, z = up (`'ENU'`): to start from the
+ * first sample, give `attitude: Rotation.fromGravityAndField(acc, mag, { world: 'ENU' })`.
+ * ahrs' guards and the units as {@link Madgwick}'s.
  * @example
  * const f = new Mahony({ kp: 1, ki: 0.3 });
  * f.update(gyr, acc, null, 0.01);

@@ -471,3 +471,31 @@ test('Madgwick and Mahony agree with ahrs 0.4.0 along whole runs (IMU and MARG, 
   assert.ok(worst.angle <= 3e-14, `${worst.angle}`);
   assert.ok(worst.bias <= 5e-15, `${worst.bias}`);
 });
+
+test('with a magnetometer, Madgwick rests in NWU world axes and Mahony in ENU: a TRIAD start in them stays there', () => {
+  const truth = Rotation.fromEuler('ZYX', [0.7, -0.2, 0.3]);
+  const dip = 1.1;
+  // Readings at rest of a body at `truth` in a z-up world with the field north and down.
+  const up = [0, 0, 9.81];
+  const moved = {};
+  for (const [world, field] of [['NWU', [Math.cos(dip), 0, -Math.sin(dip)]], ['ENU', [0, Math.cos(dip), -Math.sin(dip)]]]) {
+    const acc = truth.inv().apply(up);
+    const mag = truth.inv().apply(field.map((x) => 48 * x));
+    const start = Rotation.fromGravityAndField(acc, mag, { world });
+    assert.ok(start.angleTo(truth) <= 4 * EPS);
+    for (const [name, f] of [['Madgwick', new Madgwick({ gain: 0.041, attitude: start })], ['Mahony', new Mahony({ attitude: start })]]) {
+      const n = 500;
+      const gyr = new Float64Array(3 * n).fill(1e-12); // not exactly zero: the guard would skip the sample
+      const all = f.run(gyr, new Float64Array(3 * n).map((_, i) => acc[i % 3]), new Float64Array(3 * n).map((_, i) => mag[i % 3]), 0.01);
+      moved[`${name} ${world}`] = quatAngle(Array.from(all.subarray(4 * n - 4)), start.asQuat());
+    }
+  }
+  measured('Madgwick from a NWU start: moved (rad)', moved['Madgwick NWU']);
+  measured('Mahony from an ENU start: moved (rad)', moved['Mahony ENU']);
+  // Mahony's correction vanishes there; Madgwick's is the normalised gradient, a step of β·dt
+  // in whatever direction rounding gives it near zero, so it stays within that of its rest.
+  assert.ok(moved['Mahony ENU'] <= 1e-9, JSON.stringify(moved));
+  assert.ok(moved['Madgwick NWU'] <= 2 * 0.041 * 0.01, JSON.stringify(moved));
+  // Started in the other's axes, each turns away toward its own (a quarter turn in heading).
+  assert.ok(moved['Madgwick ENU'] >= 1e-2 && moved['Mahony NWU'] >= 1e-2, JSON.stringify(moved));
+});
