@@ -18,6 +18,7 @@ use crate::frames::axes;
 use crate::scratch::{input, js_rotation, put, put_rot};
 
 /// The vectors of `3·n` numbers.
+#[inline(never)]
 fn vectors(s: &[f64]) -> Vec<DVec3> {
     s.chunks_exact(3)
         .map(|c| DVec3::new(c[0], c[1], c[2]))

@@ -32,6 +32,8 @@ fn direction_code(d: Direction) -> u32 {
 
 /// The frame of a code of [`parse_axes`], or an `OutOfRange` refusal (a code JS did not get
 /// from `parse_axes`), or `InvalidAxes` (two axes on one line).
+// One copy for every export that takes frame codes.
+#[inline(never)]
 pub(crate) fn axes(code: u32) -> Result<Axes, Fail> {
     let d = |k: u32| DIRECTIONS.get(((code / k) % 6) as usize).copied();
     match (code < 216, d(36), d(6), d(1)) {
