@@ -11,7 +11,7 @@ const { Rotation, Madgwick, Mahony } = rot;
 const EPS = 2 ** -52;
 const norm = (v) => Math.hypot(...v);
 /** Measured worst cases against scipy, rounded up (`measured` prints them). */
-const WORST_ALIGN = { rot: 6e-14, rssd: 1e-11, sens: 2e-14, near: 1.5 }; // 4.5e-14, 7.4e-12, 1.2e-14, 1.34
+const WORST_ALIGN = { rot: 2.5e-14, rssd: 1e-11, sens: 1.5e-14, near: 1.2 }; // 1.66e-14, 7.43e-12, 1.19e-14, 0.92
 const scale = (v, s) => v.map((x) => x * s);
 
 /**
@@ -28,9 +28,32 @@ function randomVectors(rand, n) {
   });
 }
 
+/**
+ * σ₁/(σ₂+σ₃) of `B = Σ aᵢ bᵢᵀ` (σ₃ with the sign of det B): the conditioning of the rotation,
+ * in which the attainable error is ε·σ₁/(σ₂+σ₃). The singular values from the eigenvalues of
+ * the symmetric BᵀB in closed form (Smith, 1961).
+ */
+function conditioning(a, b) {
+  const B = [0, 1, 2].map((i) => [0, 1, 2].map((j) => a.reduce((sum, ai, k) => sum + ai[i] * b[k][j], 0)));
+  const M = [0, 1, 2].map((i) => [0, 1, 2].map((j) => B[0][i] * B[0][j] + B[1][i] * B[1][j] + B[2][i] * B[2][j]));
+  const q = (M[0][0] + M[1][1] + M[2][2]) / 3;
+  const p1 = M[0][1] ** 2 + M[0][2] ** 2 + M[1][2] ** 2;
+  const p = Math.sqrt(((M[0][0] - q) ** 2 + (M[1][1] - q) ** 2 + (M[2][2] - q) ** 2 + 2 * p1) / 6);
+  const C = M.map((row, i) => row.map((v, j) => (v - (i === j ? q : 0)) / p));
+  const detC = C[0][0] * (C[1][1] * C[2][2] - C[1][2] * C[2][1]) - C[0][1] * (C[1][0] * C[2][2] - C[1][2] * C[2][0]) + C[0][2] * (C[1][0] * C[2][1] - C[1][1] * C[2][0]);
+  const phi = Math.acos(Math.max(-1, Math.min(1, detC / 2))) / 3;
+  const l1 = q + 2 * p * Math.cos(phi);
+  const l3 = q + 2 * p * Math.cos(phi + (2 * Math.PI) / 3);
+  const l2 = 3 * q - l1 - l3;
+  const detB = B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) - B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) + B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0]);
+  const [s1, s2, s3] = [l1, l2, l3].map((l) => Math.sqrt(Math.max(0, l)));
+  return s1 / (s2 + Math.sign(detB) * s3);
+}
+
 test('alignVectors recovers the rotation of exactly rotated vectors, a = targets, b = sources', () => {
   const rand = rng(5);
   let worst = 0;
+  let worstRad = 0;
   let rssd = 0;
   for (let k = 0; k < 200; k++) {
     const r = Rotation.random(rand);
@@ -38,15 +61,19 @@ test('alignVectors recovers the rotation of exactly rotated vectors, a = targets
     const b = randomVectors(rand, n);
     const a = b.map((v) => r.apply(v));
     const found = Rotation.alignVectors(a, b);
-    worst = Math.max(worst, found.rotation.angleTo(r));
-    rssd = Math.max(rssd, found.rssd);
     // The other order is the inverse rotation: scipy's order is kept, not (from, to).
-    assert.ok(Rotation.alignVectors(b, a).rotation.angleTo(r.inv()) <= 4e-15);
+    const back = Rotation.alignVectors(b, a);
+    const err = Math.max(found.rotation.angleTo(r), back.rotation.angleTo(r.inv()));
+    worst = Math.max(worst, err / (EPS * Math.max(1, conditioning(a, b))));
+    worstRad = Math.max(worstRad, err);
+    rssd = Math.max(rssd, found.rssd / norm(a.flat()), back.rssd / norm(b.flat()));
   }
-  measured('alignVectors on exact well-spread sets (n = 2..10): worst angle to the truth (rad)', worst);
-  measured('alignVectors on exact sets: worst rssd', rssd);
-  // 3.4e-15 rad and 2.5e-15 measured (a few ε: the sets are well conditioned).
-  assert.ok(worst <= 4e-15, `${worst}`);
+  measured('alignVectors on exact well-spread sets (n = 2..10), both orders: worst angle / (ε·max(1, σ₁/(σ₂+σ₃)))', worst);
+  measured('alignVectors on exact well-spread sets: worst angle to the truth (rad)', worstRad);
+  measured('alignVectors on exact sets: worst rssd / |a|', rssd);
+  // Measured 4.2 and 1.4e-15: rounding level, at the problem's own conditioning (the worst
+  // angle, 1.0e-14 rad, is that of a pair with σ₁/(σ₂+σ₃) above 40).
+  assert.ok(worst <= 5, `${worst}`);
   assert.ok(rssd <= 3e-15, `${rssd}`);
 });
 
