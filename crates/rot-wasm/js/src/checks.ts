@@ -110,18 +110,17 @@ export function matrixOptions(where: string, opts: unknown): Record<string, unkn
   throw optionsError(where, opts, MATRIX_OPTS);
 }
 
+/**
+ * True if every key that `for…in` lists of `o` is `columnMajor` or `reexpress`, and the values
+ * the call will use, read by name, are `undefined` or of their kinds. The loop compares keys
+ * only: V8 compiles it to a check of the object's hidden class against its enumeration cache,
+ * and the loads by name to loads at fixed offsets.
+ */
 function matrixKeys(o: object): boolean {
-  for (const key in o) {
-    const value = (o as Record<string, unknown>)[key];
-    if (key === 'columnMajor') {
-      if (value !== undefined && typeof value !== 'boolean') return false;
-    } else if (key === 'reexpress') {
-      if (value !== undefined && typeof value !== 'object') return false;
-    } else {
-      return false;
-    }
-  }
-  return true;
+  for (const key in o) if (key !== 'columnMajor' && key !== 'reexpress') return false;
+  const c = (o as MatrixKeys).columnMajor;
+  const r = (o as MatrixKeys).reexpress;
+  return (c === undefined || typeof c === 'boolean') && (r === undefined || typeof r === 'object');
 }
 
 /** {@link options} for {@link DEG_FRAME_OPTS} (`{ degrees, reexpress }`), as {@link matrixOptions}. */
@@ -131,18 +130,24 @@ export function degFrameOptions(where: string, opts: unknown): Record<string, un
   throw optionsError(where, opts, DEG_FRAME_OPTS);
 }
 
+/** {@link matrixKeys} for `degrees` and `reexpress`. */
 function degFrameKeys(o: object): boolean {
-  for (const key in o) {
-    const value = (o as Record<string, unknown>)[key];
-    if (key === 'degrees') {
-      if (value !== undefined && typeof value !== 'boolean') return false;
-    } else if (key === 'reexpress') {
-      if (value !== undefined && typeof value !== 'object') return false;
-    } else {
-      return false;
-    }
-  }
-  return true;
+  for (const key in o) if (key !== 'degrees' && key !== 'reexpress') return false;
+  const d = (o as DegFrameKeys).degrees;
+  const r = (o as DegFrameKeys).reexpress;
+  return (d === undefined || typeof d === 'boolean') && (r === undefined || typeof r === 'object');
+}
+
+/** The options that {@link matrixKeys} reads, by name. */
+interface MatrixKeys {
+  columnMajor?: unknown;
+  reexpress?: unknown;
+}
+
+/** The options that {@link degFrameKeys} reads, by name. */
+interface DegFrameKeys {
+  degrees?: unknown;
+  reexpress?: unknown;
 }
 
 /** The error for options that {@link options} refused: what is wrong with the first bad key. */
@@ -160,6 +165,13 @@ function optionsError(where: string, opts: unknown, known: Known): TypeError {
     const value = o[key];
     if (value !== undefined && typeof value !== kinds[i]) {
       return new TypeError(`${where}: option ${key} must be ${kinds[i] === 'object' ? 'an' : 'a'} ${kinds[i]}, got ${typeName(value)}`);
+    }
+  }
+  // A known option that `for…in` does not list (not enumerable) but that the call reads.
+  for (let i = 0; i < names.length; i++) {
+    const value = o[names[i]];
+    if (value !== undefined && typeof value !== kinds[i]) {
+      return new TypeError(`${where}: option ${names[i]} must be ${kinds[i] === 'object' ? 'an' : 'a'} ${kinds[i]}, got ${typeName(value)}`);
     }
   }
   // Only if a getter or a proxy answered differently the second time.
