@@ -42,14 +42,29 @@ export function matrixOfQuat(out: Out, x: number, y: number, z: number, w: numbe
   out[0] = (ww + xx - (yy + zz)) * inv;
   out[4] = (ww + yy - (xx + zz)) * inv;
   out[8] = (ww + zz - (xx + yy)) * inv;
-  // Entry (i, j) is at 3i + j row-major, at 3j + i column-major: m01 at 1 or 3, m02 at 2 or 6, …
-  const t = columnMajor ? 2 : 0;
-  out[1 + t] = xy - wz;
-  out[2 + t + t] = xz + wy;
-  out[3 - t] = xy + wz;
-  out[5 + t] = yz - wx;
-  out[6 - t - t] = xz - wy;
-  out[7 - t] = yz + wx;
+  const m01 = xy - wz;
+  const m02 = xz + wy;
+  const m10 = xy + wz;
+  const m12 = yz - wx;
+  const m20 = xz - wy;
+  const m21 = yz + wx;
+  // Entry (i, j) is at 3i + j row-major, at 3j + i column-major: one branch per layout, so
+  // that every store has a constant index.
+  if (columnMajor) {
+    out[1] = m10;
+    out[2] = m20;
+    out[3] = m01;
+    out[5] = m21;
+    out[6] = m02;
+    out[7] = m12;
+  } else {
+    out[1] = m01;
+    out[2] = m02;
+    out[3] = m10;
+    out[5] = m12;
+    out[6] = m20;
+    out[7] = m21;
+  }
 }
 
 /**
