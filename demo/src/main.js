@@ -4,6 +4,7 @@ import { createScene } from './scene.js';
 import { num, vec, deg } from './format.js';
 import { FRAMES, PRESETS, frameAxes, axisLetters, reexpressAttitude } from './frames.js';
 import { CURVES, INTEGRATORS, randomKeys, rateCurves, coningMotion, gyroRun } from './time.js';
+import { FILTERS, estimationRun, fromWorld } from './estimation.js';
 import { drawPlot } from './plot.js';
 
 const $ = (id) => document.getElementById(id);
@@ -725,17 +726,204 @@ function bindTime() {
   window.addEventListener('resize', () => { drawRates(); drawDrift(); });
 }
 
+// -------------------------------------------------------------------------- estimation panel
+const est = {
+  seed: 1,
+  result: null, // estimationRun(...) of the current settings
+  t: 0, // replay time, s
+  playing: true,
+  stale: true, // settings changed: recompute before the next drawing
+};
+
+/** The settings of the panel: the recording's and the filters' options of estimationRun. */
+function estParams() {
+  const v = (id) => Number($(id).value);
+  return {
+    recording: {
+      seed: est.seed,
+      hz: v('est-hz'),
+      gyroNoise: v('est-gyro-noise') * RAD,
+      gyroBias: v('est-gyro-bias') * RAD,
+      accNoise: v('est-acc-noise') / 100,
+      magNoise: v('est-mag-noise') / 100,
+    },
+    filters: {
+      gain: v('est-gain'),
+      kp: v('est-kp'),
+      ki: v('est-ki'),
+      marg: $('est-sensors').value === 'marg',
+      step: $('est-step').value,
+      start: $('est-start').value,
+    },
+  };
+}
+
+function showEstSettings() {
+  const put = (id, text) => { $(`${id}-out`).textContent = text; };
+  put('est-gain', $('est-gain').value);
+  put('est-kp', $('est-kp').value);
+  put('est-ki', $('est-ki').value);
+  put('est-gyro-noise', `${$('est-gyro-noise').value}°/s`);
+  put('est-gyro-bias', `${$('est-gyro-bias').value}°/s`);
+  put('est-acc-noise', `${$('est-acc-noise').value}% g`);
+  put('est-mag-noise', `${$('est-mag-noise').value}% B`);
+  put('est-speed', `${$('est-speed').value}×`);
+}
+
+/** Recomputes the recording and both filters for the panel's settings (the replay time is kept). */
+function computeEst() {
+  const p = estParams();
+  est.result = estimationRun(p.recording, p.filters);
+  est.stale = false;
+  const { rec, stats, biasEstimate } = est.result;
+  $('est-t').max = String(rec.seconds);
+  const deg3 = (v) => vec(v.map((c) => c / RAD), 3);
+  $('est-bias-true').textContent = deg3(rec.bias);
+  $('est-bias-est').textContent = deg3(biasEstimate);
+  const worlds = Object.fromEntries(Object.entries(est.result.runs).map(([id, f]) => [id, f.world]));
+  $('est-note').textContent = `${rec.n} samples at ${rec.hz} Hz through Madgwick.run and ${rec.n} Mahony.update calls. `
+    + `With a magnetometer, Madgwick's world is NWU (its earth field [b_x, 0, b_z], north along x) and Mahony's is ENU `
+    + `(its field [0, b_y, b_z], north along y), as the ahrs package defines them; each error is measured in the filter's `
+    + `own world, and the 3D view draws every attitude in NWU. Now: Madgwick ${worlds.madgwick}, Mahony ${worlds.mahony}.`;
+  $('est-readout').dataset.stats = JSON.stringify({ params: p, stats, biasEstimate, bias: rec.bias, n: rec.n, worlds });
+}
+
+/** The sample shown at the replay time: the last one taken at or before it (the first at t = 0). */
+function estSample() {
+  const { rec } = est.result;
+  return Math.min(rec.n - 1, Math.max(0, Math.floor(est.t * rec.hz + 1e-9) - 1));
+}
+
+function showEst() {
+  const { rec, runs, stats } = est.result;
+  const k = estSample();
+  const table = $('est-readout');
+  const now = {};
+  for (const [id, m] of Object.entries(FILTERS)) {
+    let tr = table.querySelector(`tr[data-filter="${id}"]`);
+    if (!tr) {
+      tr = document.createElement('tr');
+      tr.dataset.filter = id;
+      tr.innerHTML = `<th title="${m.desc}"><span class="sw" style="background:${m.css}"></span>${m.name}</th><td class="now"></td><td class="tilt"></td><td class="settle"></td><td class="rms"></td>`;
+      table.appendChild(tr);
+    }
+    const s = stats[id].error;
+    now[id] = { error: runs[id].error[k], tilt: runs[id].tilt[k] };
+    tr.querySelector('.now').textContent = (now[id].error / RAD).toFixed(2);
+    tr.querySelector('.tilt').textContent = (now[id].tilt / RAD).toFixed(2);
+    tr.querySelector('.settle').textContent = s.settle === null ? 'never' : s.settle.toFixed(2);
+    tr.querySelector('.rms').textContent = (s.rms / RAD).toFixed(2);
+  }
+  table.dataset.exact = JSON.stringify({ k, time: rec.t[k], replay: est.t, now });
+  $('est-time').textContent = `t = ${est.t.toFixed(2)} s`;
+  $('btn-est-play').textContent = est.playing ? 'Pause' : 'Play';
+  $('est-t').value = String(est.t);
+  if (state.mode === 'estimation') {
+    const quats = { truth: Array.from(rec.truth.subarray(4 * k, 4 * k + 4)) };
+    for (const [id, f] of Object.entries(runs)) {
+      quats[id] = Array.from(fromWorld(Rotation.fromQuat(f.q.subarray(4 * k, 4 * k + 4)), f.world).asQuat());
+    }
+    view.setEstimation(quats);
+  }
+}
+
+/** Every `stride`-th sample of `a` (and the last), for a plot of at most ~1500 points. */
+function thin(a, stride) {
+  const out = [];
+  for (let k = 0; k < a.length; k += stride) out.push(a[k]);
+  if ((a.length - 1) % stride) out.push(a[a.length - 1]);
+  return out;
+}
+
+function drawEst() {
+  if (state.mode !== 'estimation' || !est.result) return;
+  const { rec, runs } = est.result;
+  const stride = Math.max(1, Math.ceil(rec.n / 1500));
+  const t = thin(rec.t, stride);
+  const deg = (a) => thin(a, stride).map((e) => e / RAD);
+  const series = [];
+  for (const [id, m] of Object.entries(FILTERS)) {
+    series.push({ x: t, y: deg(runs[id].error), css: m.css, width: 1.8, label: `${m.name}` });
+    series.push({ x: t, y: deg(runs[id].tilt), css: m.css, width: 0.8, label: `${m.name} tilt` });
+  }
+  drawPlot($('est-error-plot'), series, {
+    title: 'attitude error against the truth (deg, log scale; thin: tilt only, roll and pitch)',
+    xLabel: 't  s', logY: true, yRange: [0.01, 180], xRange: [0, rec.seconds], markers: [est.t],
+  });
+  const bias = runs.mahony.bias;
+  const AXES = [['x', '#ff5a5a'], ['y', '#5ad16a'], ['z', '#4f8dff']];
+  const bseries = [];
+  AXES.forEach(([a, css], i) => {
+    const y = [];
+    for (let k = 0; k < rec.n; k += stride) y.push(bias[3 * k + i] / RAD);
+    if ((rec.n - 1) % stride) y.push(bias[3 * (rec.n - 1) + i] / RAD);
+    bseries.push({ x: t, y, css, width: 1.6, label: `b${a}` });
+    bseries.push({ x: [0, rec.seconds], y: [rec.bias[i] / RAD, rec.bias[i] / RAD], css, width: 0.8 });
+  });
+  const lim = Math.max(1, ...rec.bias.map((c) => Math.abs(c) / RAD)) * 2.5;
+  drawPlot($('est-bias-plot'), bseries, {
+    title: "Mahony's gyro-bias estimate (deg/s; thin: the true bias)",
+    xLabel: 't  s', xRange: [0, rec.seconds], yRange: [-lim, lim], markers: [est.t],
+  });
+}
+
+function setEstLayout() {
+  const spec = Object.fromEntries(Object.entries(FILTERS).map(([id, m]) => [id, { color: m.color, title: m.name }]));
+  view.setEstimationLayout(spec, $('est-layout').value);
+}
+
+/** Advances the replay by `seconds` of recording time; stops at the end. */
+function advanceEst(seconds) {
+  if (est.stale) computeEst();
+  const end = est.result.rec.seconds;
+  est.t = Math.min(end, est.t + seconds);
+  if (est.t >= end) est.playing = false;
+  showEst();
+  drawEst();
+}
+
+function bindEstimation() {
+  const settings = ['est-gain', 'est-kp', 'est-ki', 'est-gyro-noise', 'est-gyro-bias', 'est-acc-noise', 'est-mag-noise'];
+  for (const id of settings) {
+    $(id).addEventListener('input', () => { showEstSettings(); est.stale = true; if (!est.playing) refreshEst(); });
+  }
+  for (const id of ['est-sensors', 'est-step', 'est-start', 'est-hz']) {
+    $(id).addEventListener('change', () => { est.stale = true; if (!est.playing) refreshEst(); });
+  }
+  $('est-layout').addEventListener('change', setEstLayout);
+  $('est-speed').addEventListener('input', showEstSettings);
+  $('btn-est-play').addEventListener('click', () => {
+    if (!est.playing && est.t >= est.result.rec.seconds) est.t = 0;
+    est.playing = !est.playing;
+    showEst();
+  });
+  $('btn-est-restart').addEventListener('click', () => { est.t = 0; refreshEst(); });
+  $('btn-est-seed').addEventListener('click', () => { est.seed += 1; est.stale = true; refreshEst(); });
+  $('est-t').addEventListener('input', () => { est.playing = false; est.t = Number($('est-t').value); refreshEst(); });
+  window.addEventListener('resize', drawEst);
+}
+
+/** Recomputes if the settings changed, then shows and draws the replay time. */
+function refreshEst() {
+  if (est.stale) computeEst();
+  showEst();
+  drawEst();
+}
+
 // --------------------------------------------------------------------------------- the tabs
 function setMode(mode) {
   state.mode = mode;
   for (const b of document.querySelectorAll('#tabs button')) b.setAttribute('aria-selected', String(b.dataset.mode === mode));
   for (const p of document.querySelectorAll('.mode-panel')) p.hidden = p.dataset.mode !== mode;
-  $('readouts').hidden = mode === 'sphere' || mode === 'time';
-  // the Time tab draws 2D plots in place of the 3D view (they need no WebGL)
+  $('readouts').hidden = mode === 'sphere' || mode === 'time' || mode === 'estimation';
+  // the Time tab draws 2D plots in place of the 3D view (they need no WebGL); the Estimation tab
+  // draws its plots below the 3D view, or in its place without WebGL
+  $('stage').dataset.mode = mode;
   $('time-plots').hidden = mode !== 'time';
+  $('est-plots').hidden = mode !== 'estimation';
   $('view').hidden = mode === 'time' || !view.webgl;
   $('labels').hidden = mode === 'time' || !view.webgl;
-  $('no-webgl').hidden = mode === 'time' || view.webgl;
+  $('no-webgl').hidden = mode === 'time' || mode === 'estimation' || view.webgl;
   $('gimbal-indicator').hidden = mode !== 'euler';
   if (mode !== 'euler') stopLockDemo();
   view.setMode(mode);
@@ -748,6 +936,10 @@ function setMode(mode) {
     legend.innerHTML = '<span>rings nest like the factors of R (outer = leftmost) · drag to orbit, wheel to zoom</span>';
   } else if (mode === 'frames') {
     legend.innerHTML = '<span>long arrows: world axes · short arrows: body axes · x red, y green, z blue</span>';
+  } else if (mode === 'estimation') {
+    legend.innerHTML = '<span><span class="sw" style="background:#e8ecf1"></span>truth (with its body axes)</span>'
+      + Object.values(FILTERS).map((m) => `<span><span class="sw" style="background:${m.css}"></span>${m.name}'s estimate</span>`).join('')
+      + '<span>world axes NWU: X north, Y west, Z up</span>';
   } else {
     legend.innerHTML = '<span><span class="sw" style="background:#ff8bd0"></span>θ polar</span><span><span class="sw" style="background:#7fe3ff"></span>φ azimuth</span>';
   }
@@ -756,6 +948,7 @@ function setMode(mode) {
   if (mode === 'sphere') updateSpherical();
   if (mode === 'frames') updateFrames();
   if (mode === 'time') { drawRates(); drawDrift(); }
+  if (mode === 'estimation') refreshEst();
 }
 
 // ------------------------------------------------------------------------------------ wiring
@@ -813,6 +1006,7 @@ function frame(now) {
     updateInterp(false);
   }
   if (state.mode === 'time' && time.playing) advanceGyro(Math.min((now - lastFrame) / 1000, 0.1) * Number($('gyro-speed').value));
+  if (state.mode === 'estimation' && est.playing) advanceEst(Math.min((now - lastFrame) / 1000, 0.1) * Number($('est-speed').value));
   lastFrame = now;
   if (state.mode !== 'time') view.render();
   requestAnimationFrame(frame);
@@ -828,9 +1022,13 @@ resetKeys();
 bind();
 bindSpherical();
 bindTime();
+bindEstimation();
 updateInterp(true);
 { const first = randomKeys(5, time.seed); setTimeKeys(first.times, first.keys); }
 resetGyro();
+showEstSettings();
+setEstLayout();
+$('est-no-webgl').hidden = view.webgl;
 setMode('euler');
 $('status').textContent = `rot-wasm ${about.version}${about.simd ? ' (SIMD)' : ''} ready${view.webgl ? '' : ' (no WebGL: no 3D view)'}`;
 $('status').className = 'ready';

@@ -4,8 +4,10 @@
 import * as rot from 'rot-wasm';
 
 // SquadSpline: squad through the keys (C1), and piecewise slerp; RotationSpline: the C2 spline
-// (scipy's); integrateRates / integrateDeltaAngles: gyro recordings on typed arrays.
-export const { Rotation, SquadSpline, RotationSpline, integrateRates, integrateDeltaAngles } = rot;
+// (scipy's); integrateRates / integrateDeltaAngles: gyro recordings on typed arrays;
+// rotateVectors: many vectors rotated at once; Madgwick / Mahony: the AHRS filters, one update
+// per sample or a run over a whole recording.
+export const { Rotation, SquadSpline, RotationSpline, integrateRates, integrateDeltaAngles, rotateVectors, Madgwick, Mahony } = rot;
 
 /** Package version and whether its SIMD build is running. */
 export const about = { version: rot.version(), simd: rot.simd() };

@@ -319,6 +319,37 @@ export function createScene(canvas, labelRoot, toCartesian) {
   framesGroup.visible = false;
   scene.add(framesGroup);
 
+  // estimation: the true attitude (a solid aircraft) and the filters' estimates (ghosts: the same
+  // aircraft in one translucent colour, a little larger so that a perfect estimate wraps the truth)
+  const estGroup = new THREE.Group();
+  const ghostOf = (color) => {
+    const craft = aircraft({ bodyTriad: false });
+    const mat = new THREE.MeshStandardMaterial({ color, roughness: 0.5, transparent: true, opacity: 0.38, depthWrite: false });
+    craft.traverse((o) => { if (o.isMesh) o.material = mat; });
+    craft.userData.mat = mat;
+    return craft;
+  };
+  const estCrafts = {};
+  const estHolders = {};
+  const estTitles = {};
+  const addEst = (id, craft, title) => {
+    const holder = new THREE.Group();
+    holder.add(craft);
+    const tag = label(title, 'title');
+    tag.position.set(0, 0, 1.55);
+    tag.visible = false;
+    estGroup.add(holder, tag);
+    estCrafts[id] = craft;
+    estHolders[id] = holder;
+    estTitles[id] = tag;
+  };
+  {
+    const truthCraft = aircraft({ bodyTriad: true });
+    addEst('truth', truthCraft, 'truth');
+  }
+  estGroup.visible = false;
+  scene.add(estGroup);
+
   const lineMats = () => {
     const out = [];
     scene.traverse((o) => { if (o.material instanceof LineMaterial) out.push(o.material); });
@@ -369,7 +400,34 @@ export function createScene(canvas, labelRoot, toCartesian) {
       sph.visible = mode === 'sphere';
       framesGroup.visible = mode === 'frames';
       reference.visible = mode !== 'frames'; // each side draws its own world axes
-      plane.visible = mode !== 'sphere' && mode !== 'frames';
+      plane.visible = mode !== 'sphere' && mode !== 'frames' && mode !== 'estimation';
+      estGroup.visible = mode === 'estimation';
+    },
+    /**
+     * Estimation view: `spec` `{ id: { color, title } }` names the estimates (drawn as ghosts of
+     * the aircraft) beside the truth; `layout` 'overlay' (all on one spot: each ghost around the
+     * truth) or 'side' (side by side, each with its title).
+     */
+    setEstimationLayout(spec, layout) {
+      dirty = true;
+      for (const [id, { color, title }] of Object.entries(spec)) {
+        if (!estCrafts[id]) addEst(id, ghostOf(color), title);
+      }
+      const ids = Object.keys(estCrafts);
+      ids.forEach((id, i) => {
+        const side = layout === 'side';
+        const offset = side ? (i - (ids.length - 1) / 2) * 2.6 : 0;
+        estHolders[id].position.copy(RIGHT).multiplyScalar(offset);
+        estTitles[id].position.copy(RIGHT).multiplyScalar(offset).add(new THREE.Vector3(0, 0, 1.55));
+        estTitles[id].visible = side;
+        const ghost = estCrafts[id].userData.mat;
+        if (ghost) ghost.opacity = side ? 0.8 : 0.38;
+        estCrafts[id].scale.setScalar(side ? 0.85 : id === 'truth' ? 1.1 : 1.16);
+      });
+    },
+    /** Estimation view: the attitudes `{ truth, id… }`, quaternions [x, y, z, w] in the drawing's axes. */
+    setEstimation(quats) {
+      for (const [id, q] of Object.entries(quats)) if (estHolders[id]) setQuat(estHolders[id], q);
     },
     /**
      * Frames view: the aircraft's orientation (quaternion [x, y, z, w], in the drawing's reference
