@@ -148,7 +148,7 @@ export const FILTER_DEFAULTS = Object.freeze({
   kp: 1, // Mahony's k_P
   ki: 0.3, // Mahony's k_I
   marg: true, // use the magnetometer
-  step: 'first-order', // or 'exact'
+  step: 'firstOrder', // or 'exact'
   start: 'identity', // or 'truth': the filters' attitude before the first sample
 });
 

@@ -10,6 +10,7 @@ import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { launch } from '../../crates/rot-wasm/js/test/engines.mjs';
 import { startServer } from '../serve.mjs';
+import { estimationRun } from '../src/estimation.js';
 
 const HERE = dirname(fileURLToPath(import.meta.url));
 const ARTIFACTS = join(HERE, '..', 'test-artifacts');
@@ -78,6 +79,41 @@ test('Firefox: the live drift run puts the first-order error far above the exact
   assert.ok(d.errors.firstOrder > 5 * d.worst.exact, `after ${d.time} s: first order ${d.errors.firstOrder}, exact step's worst ${d.worst.exact}`);
   assert.ok(d.worst.coning < d.worst.secondOrder / 10, JSON.stringify(d.worst));
   await page.screenshot(join(ARTIFACTS, 'firefox-time.png'));
+});
+
+test('Firefox: the Estimation tab draws its plots without WebGL, and both filters converge', async () => {
+  await page.evaluate(() => { document.querySelector('#tabs button[data-mode="estimation"]').click(); return true; });
+  await page.waitFor(() => document.getElementById('est-readout').dataset.stats !== undefined, 30000);
+  const got = await page.evaluate(() => {
+    const lit = (id) => {
+      const c = document.getElementById(id);
+      const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 20) if (Math.abs(d[i] - d[0]) + Math.abs(d[i + 1] - d[1]) + Math.abs(d[i + 2] - d[2]) > 24) n++;
+      return { lit: n / (d.length / 20), width: c.width, height: c.height };
+    };
+    return {
+      shown: !document.getElementById('est-plots').hidden,
+      note: !document.getElementById('est-no-webgl').hidden,
+      error: lit('est-error-plot'),
+      bias: lit('est-bias-plot'),
+      stats: JSON.parse(document.getElementById('est-readout').dataset.stats),
+    };
+  });
+  assert.equal(got.shown, true);
+  assert.equal(got.note, true, 'the panel says the 3D replay needs WebGL');
+  for (const id of ['error', 'bias']) {
+    assert.ok(got[id].width > 300 && got[id].height > 100 && got[id].lit > 0.02, `${id} plot: ${JSON.stringify(got[id])}`);
+  }
+  // the settings' numbers as Node computes them (the Chromium test compares every field)
+  const want = estimationRun(got.stats.params.recording, got.stats.params.filters).stats;
+  for (const id of ['madgwick', 'mahony']) {
+    const [g, w] = [got.stats.stats[id].error, want[id].error];
+    assert.equal(g.settle, w.settle, `${id} settles`);
+    assert.ok(Math.abs(g.rms - w.rms) <= 1e-9 * w.rms, `${id}: RMS ${g.rms} in Firefox, ${w.rms} in Node`);
+    assert.ok(g.settle !== null && g.rms < 3 * Math.PI / 180, `${id}: ${JSON.stringify(g)}`);
+  }
+  await page.screenshot(join(ARTIFACTS, 'firefox-estimation.png'));
 });
 
 test('Firefox: no page errors or console errors', () => {

@@ -13,6 +13,7 @@ import { chromium } from 'playwright-core';
 import { Rotation, sphericalToCartesian } from 'rot-wasm';
 import { startServer } from '../serve.mjs';
 import { reexpressAttitude } from '../src/frames.js';
+import { estimationRun } from '../src/estimation.js';
 
 const HERE = dirname(fileURLToPath(import.meta.url));
 const ARTIFACTS = join(HERE, '..', 'test-artifacts');
@@ -171,6 +172,35 @@ test('without WebGL the Time tab draws its 2D plots and runs the gyro integratio
   const { errors } = JSON.parse(await page.$eval('#drift-readout', (el) => el.dataset.exact));
   assert.ok(errors.firstOrder > errors.coning, JSON.stringify(errors));
   await page.screenshot({ path: join(ARTIFACTS, 'no-webgl-time.png') });
+  await page.click('#tabs button[data-mode="euler"]');
+  assert.equal(await page.isVisible('#no-webgl'), true, 'the note is back on the 3D tabs');
+});
+
+test('without WebGL the Estimation tab fills the stage with its plots and computes', async () => {
+  await page.click('#tabs button[data-mode="estimation"]');
+  assert.equal(await page.isVisible('#est-plots'), true);
+  assert.equal(await page.isVisible('#no-webgl'), false, 'no note over the plots');
+  assert.equal(await page.isVisible('#est-no-webgl'), true, 'the panel says the 3D replay is not drawn');
+  const box = await page.$eval('#est-plots', (el) => { const r = el.getBoundingClientRect(); const s = document.getElementById('stage').getBoundingClientRect(); return { h: r.height, stage: s.height }; });
+  assert.ok(box.h > 0.9 * box.stage, `the plots take the stage: ${JSON.stringify(box)}`);
+  const drawn = (id) => page.evaluate((id) => {
+    const c = document.getElementById(id);
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let lit = 0;
+    for (let i = 0; i < d.length; i += 20) if (Math.abs(d[i] - d[0]) + Math.abs(d[i + 1] - d[1]) + Math.abs(d[i + 2] - d[2]) > 24) lit++;
+    return lit / (d.length / 20);
+  }, id);
+  for (const id of ['est-error-plot', 'est-bias-plot']) assert.ok(await drawn(id) > 0.02, `${id} is drawn`);
+  const got = JSON.parse(await page.$eval('#est-readout', (el) => el.dataset.stats));
+  const want = estimationRun(got.params.recording, got.params.filters).stats;
+  for (const id of ['madgwick', 'mahony']) {
+    assert.equal(got.stats[id].error.settle, want[id].error.settle, `${id} settles`);
+    assert.ok(Math.abs(got.stats[id].error.rms - want[id].error.rms) <= 1e-9 * want[id].error.rms, `${id} RMS`);
+  }
+  // the replay runs: the read-out's sample moves on
+  const k0 = JSON.parse(await page.$eval('#est-readout', (el) => el.dataset.exact)).k;
+  await page.waitForFunction((k0) => JSON.parse(document.getElementById('est-readout').dataset.exact).k > k0 + 50, k0, { timeout: 10000 });
+  await page.screenshot({ path: join(ARTIFACTS, 'no-webgl-estimation.png') });
   await page.click('#tabs button[data-mode="euler"]');
   assert.equal(await page.isVisible('#no-webgl'), true, 'the note is back on the 3D tabs');
 });
