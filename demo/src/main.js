@@ -847,7 +847,7 @@ function drawEst() {
     series.push({ x: t, y: deg(runs[id].tilt), css: m.css, width: 0.8, label: `${m.name} tilt` });
   }
   drawPlot($('est-error-plot'), series, {
-    title: 'attitude error against the truth (deg, log scale; thin: tilt only, roll and pitch)',
+    title: 'attitude error against the truth, deg (log scale; thin: tilt only)',
     xLabel: 't  s', logY: true, yRange: [0.01, 180], xRange: [0, rec.seconds], markers: [est.t],
   });
   const bias = runs.mahony.bias;
