@@ -248,6 +248,8 @@ pub use glam;
 pub mod batch;
 mod convention;
 mod error;
+#[path = "estimation/vocabulary.rs"]
+mod estimation_vocabulary;
 #[path = "frames/axes.rs"]
 mod frame_axes;
 mod interop;
@@ -259,6 +261,7 @@ mod time_vocabulary;
 
 pub use convention::{Axis, Convention, EulerFrame, Sequence};
 pub use error::Error;
+pub use estimation_vocabulary::FilterStep;
 pub use frame_axes::{Attitude, Axes, BasisChange, Direction, SignedAxis};
 pub use singularity::SphericalSingularity;
 pub use time_vocabulary::{DeltaAngleMethod, RateFrame, RateMethod};
@@ -330,6 +333,10 @@ macro_rules! shared_sources {
         #[path = "time/mod.rs"]
         mod time;
         pub use time::*;
+
+        #[path = "estimation/mod.rs"]
+        mod estimation;
+        pub use estimation::*;
 
         #[path = "batch/precision.rs"]
         pub mod batch;
