@@ -91,7 +91,7 @@ test('the measured readings add the asked bias and white noise, one stream per s
 
 const CLEAN = { gyroNoise: 0, gyroBias: 0, accNoise: 0, magNoise: 0 };
 
-test('without noise or gain, from the truth, the exact step reproduces the truth; the first-order step drifts', () => {
+test('without noise or gain, from the truth, the exact step reproduces the truth; the first-order step drifts', (t) => {
   const rec = syntheticRecording(CLEAN);
   for (const marg of [true, false]) {
     const exact = runFilters(rec, { gain: 0, kp: 0, ki: 0, step: 'exact', start: 'truth', marg });
@@ -101,15 +101,18 @@ test('without noise or gain, from the truth, the exact step reproduces the truth
       assert.ok(worst < 1e-12, `${id} (marg ${marg}), exact step: worst error ${worst} rad over ${rec.n} samples`);
       // q + q̇·dt, normalise under-rotates every step by about |φ|³/12: a drift far above rounding
       const drift = first[id].error[rec.n - 1];
+      t.diagnostic(`${id} (marg ${marg}): exact step worst ${worst.toExponential(1)} rad, first-order step ${drift.toExponential(1)} rad after ${rec.seconds} s`);
       assert.ok(drift > 1e-6 && drift > 1e4 * worst, `${id} (marg ${marg}), first-order step: error ${drift} rad after ${rec.seconds} s`);
     }
   }
 });
 
-test('with the default noise and bias both filters converge from the identity below measured bounds', () => {
+test('with the default noise and bias both filters converge from the identity below measured bounds', (t) => {
   const { stats, biasEstimate, rec } = estimationRun();
   for (const id of ['madgwick', 'mahony']) {
     const s = stats[id];
+    const d = (x) => (x / RAD).toFixed(2);
+    t.diagnostic(`${id}: from ${d(s.error.initial)}°, below 5° from ${s.error.settle} s; second half RMS ${d(s.error.rms)}°, max ${d(s.error.max)}°; tilt RMS ${d(s.tilt.rms)}°, max ${d(s.tilt.max)}°`);
     // the identity is far from the start of the truth, and both filters come from there
     assert.ok(s.error.initial > 100 * RAD, `${id} starts ${s.error.initial / RAD}° away`);
     assert.ok(s.error.settle !== null && s.error.settle < 35, `${id} settles below 5° at ${s.error.settle} s`);
@@ -118,6 +121,7 @@ test('with the default noise and bias both filters converge from the identity be
   }
   // Mahony's integral term estimates the gyro bias (2°/s): within 0.4°/s after 60 s
   const miss = Math.hypot(...biasEstimate.map((c, i) => c - rec.bias[i]));
+  t.diagnostic(`Mahony's bias estimate ${(miss / RAD).toFixed(3)}°/s from the true bias`);
   assert.ok(miss < 0.4 * RAD, `bias estimate ${biasEstimate.map((c) => c / RAD)} °/s, true ${rec.bias.map((c) => c / RAD)} °/s`);
 });
 
