@@ -1,5 +1,5 @@
-// The demo page's Time tab in headless Firefox ESR, which has no WebGL here: the tab draws on
-// plain 2D canvases, so it must work there as in Chromium. Driven through the rot-wasm package's
+// The demo page's Time and Estimation tabs in headless Firefox ESR, which has no WebGL here: their
+// plots are plain 2D canvases, so they must work there as in Chromium. Driven through the rot-wasm package's
 // engine helper (selenium-webdriver and geckodriver, installed by scripts/setup.sh).
 //
 //   node --test demo/test/          (scripts/test.sh runs it; a screenshot goes to demo/test-artifacts/)
