@@ -2,7 +2,8 @@
 // through the package's Madgwick and Mahony filters, and their attitude error against the truth.
 // Every rotation comes from the rot-wasm package: the truth is `integrateRates` (the exact step
 // of a rate held over each sample period), the ideal readings are `rotateVectors`, the filters are
-// `Madgwick.run` and `Mahony.update`, the errors are `angleTo` and `apply`. This file evaluates the
+// `Madgwick.run` and `Mahony.update`, the filters' world axes are `reexpress`, the errors are
+// `angleTo` and `apply`. This file evaluates the
 // smooth body-rate trajectory, draws the seeded noise and adds it. Shared with the test (Node
 // imports it).
 import { Rotation, Madgwick, Mahony, integrateRates, rotateVectors } from './rot.js';

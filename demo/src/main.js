@@ -814,17 +814,16 @@ function showEst() {
     tr.querySelector('.settle').textContent = s.settle === null ? 'never' : s.settle.toFixed(2);
     tr.querySelector('.rms').textContent = (s.rms / RAD).toFixed(2);
   }
-  table.dataset.exact = JSON.stringify({ k, time: rec.t[k], replay: est.t, now });
+  // what the 3D view draws: every attitude in the recording's world (NWU)
+  const drawn = { truth: Array.from(rec.truth.subarray(4 * k, 4 * k + 4)) };
+  for (const [id, f] of Object.entries(runs)) {
+    drawn[id] = Array.from(fromWorld(Rotation.fromQuat(f.q.subarray(4 * k, 4 * k + 4)), f.world).asQuat());
+  }
+  table.dataset.exact = JSON.stringify({ k, time: rec.t[k], replay: est.t, now, drawn });
   $('est-time').textContent = `t = ${est.t.toFixed(2)} s`;
   $('btn-est-play').textContent = est.playing ? 'Pause' : 'Play';
   $('est-t').value = String(est.t);
-  if (state.mode === 'estimation') {
-    const quats = { truth: Array.from(rec.truth.subarray(4 * k, 4 * k + 4)) };
-    for (const [id, f] of Object.entries(runs)) {
-      quats[id] = Array.from(fromWorld(Rotation.fromQuat(f.q.subarray(4 * k, 4 * k + 4)), f.world).asQuat());
-    }
-    view.setEstimation(quats);
-  }
+  if (state.mode === 'estimation') view.setEstimation(drawn);
 }
 
 /** Every `stride`-th sample of `a` (and the last), for a plot of at most ~1500 points. */

@@ -271,6 +271,21 @@ test('estimation tab: the numbers are Node\'s for the same settings, and the rep
     const text = await page.textContent(`#est-readout tr[data-filter="${id}"] .now`);
     assert.equal(text.trim(), (now.now[id].error / RAD).toFixed(2));
   }
+  // the view draws every attitude in the recording's NWU world: once converged, both ghosts sit
+  // on the truth (Mahony's ENU estimate re-expressed; drawn as it is, it would be 90° off in yaw)
+  await setSlider('est-t', 50);
+  const late = await pageNow();
+  const truth = Rotation.fromQuat(late.drawn.truth);
+  // Chromium's and Node's Math.sin may differ in the last bit: the same truth to rounding
+  close3(late.drawn.truth, Array.from(want.rec.truth.subarray(4 * late.k, 4 * late.k + 4)), 1e-12, `truth at sample ${late.k}`);
+  for (const id of ['madgwick', 'mahony']) {
+    const drawn = Rotation.fromQuat(late.drawn[id]);
+    const angle = drawn.angleTo(truth);
+    assert.ok(Math.abs(angle - want.runs[id].error[late.k]) < 1e-9, `${id} drawn ${angle} rad from the truth, its error ${want.runs[id].error[late.k]}`);
+    assert.ok(angle < 5 * RAD, `${id} drawn ${angle / RAD}° from the truth at t = 50 s`);
+  }
+  const raw = Rotation.fromQuat(want.runs.mahony.q.subarray(4 * late.k, 4 * late.k + 4));
+  assert.ok(raw.angleTo(truth) > 80 * RAD, 'Mahony\'s estimate in its own ENU world is a quarter turn from the NWU truth');
 });
 
 test('estimation tab: a gain changes its filter\'s curve and leaves the other\'s', async () => {
