@@ -169,6 +169,47 @@ macro_rules! align_tests {
             }
 
             #[test]
+            fn huge_and_tiny_vectors_and_weights_give_the_same_rotation() {
+                // Lengths act as weights only relatively: scaling every a, every b or every
+                // weight by a constant leaves the rotation, and nothing overflows.
+                let mut rng = Rng::new(23);
+                let big = (Real::MAX as f64).sqrt() * 64.0;
+                let small = (Real::MIN_POSITIVE as f64) * 1e3;
+                let mut worst: f64 = 0.0;
+                for k in 0..200 {
+                    let n = 1 + k % 6;
+                    let (_, a, b, w) = exact_set(&mut rng, n);
+                    let mut w = w;
+                    if k % 3 == 0 && n > 1 {
+                        w[0] = INF;
+                    }
+                    let Ok(plain) = Rotation::align_vectors(&a, &b, Some(&w)) else {
+                        continue;
+                    };
+                    for (sa, sb, sw) in [(big, small, 1.0), (small, big, big), (big, big, small)] {
+                        let a2: Vec<Vec3> = a.iter().map(|&u| u * sa as Real).collect();
+                        let b2: Vec<Vec3> = b.iter().map(|&u| u * sb as Real).collect();
+                        let w2: Vec<Real> = w.iter().map(|&x| x * sw as Real).collect();
+                        let fit = align(&a2, &b2, Some(&w2));
+                        let (da, db): (Vec<DVec3>, Vec<DVec3>) =
+                            (a.iter().map(|&u| d(u)).collect(), b.iter().map(|&u| d(u)).collect());
+                        let wf: Vec<f64> = w.iter().map(|&x| if x.is_finite() { x as f64 } else { 1e3 }).collect();
+                        let cond = if n == 1 { 1.0 } else { conditioning(&da, &db, &wf).max(1.0) };
+                        worst = worst.max(ang(fit.rotation, plain.rotation) / (EPS * cond));
+                        assert!(fit.rssd.is_finite() && fit.rssd >= 0.0);
+                        if sa == sb {
+                            // Both sets scaled alike: the rssd scales with them (and √w).
+                            let want = plain.rssd as f64 * sa * sw.sqrt();
+                            let scale = sa * sw.sqrt() * b.iter().map(|u| u.length() as f64).sum::<f64>();
+                            assert!((fit.rssd as f64 - want).abs() <= 16.0 * EPS * scale, "{} {want}", fit.rssd);
+                        }
+                    }
+                }
+                println!("{}: scaled sets, worst change {worst:.2} ε·cond", stringify!($name));
+                assert!(worst <= 8.0, "{worst}"); // measured 3.40 (f32), 3.58 (f64)
+            }
+
+            #[test]
             fn one_pair_is_the_smallest_rotation() {
                 let mut rng = Rng::new(3);
                 for _ in 0..500 {
@@ -375,8 +416,8 @@ macro_rules! align_tests {
                     let cond = conditioning(&da, &db, &vec![1.0; a.len()]);
                     prop_assume!(cond < 1e3);
                     let fit = align(&a, &b, None);
-                    // a = R b is exact only to the rounding of R * b.
-                    prop_assert!(ang(fit.rotation, r) <= BOUND_WELL * EPS * cond + 16.0 * EPS * cond,
+                    // a = R b is exact only to the rounding of R * b: the same bound as the sweep above.
+                    prop_assert!(ang(fit.rotation, r) <= BOUND_WELL * EPS * cond,
                         "{} (cond {cond})", ang(fit.rotation, r));
                 }
 
@@ -392,7 +433,7 @@ macro_rules! align_tests {
                     let s = (2.0 as Real).powi(k) * 1.3;
                     let ws: Vec<Real> = w.iter().map(|&x| x * s).collect();
                     let (one, scaled) = (align(&a, b, Some(&w)), align(&a, b, Some(&ws)));
-                    prop_assert!(ang(one.rotation, scaled.rotation) <= 8.0 * BOUND_WELL * EPS * cond);
+                    prop_assert!(ang(one.rotation, scaled.rotation) <= 2.0 * BOUND_WELL * EPS * cond);
                     let rs = (one.rssd * s.sqrt()) as f64;
                     prop_assert!((scaled.rssd as f64 - rs).abs() <= 64.0 * EPS * (rs + 1.0));
                 }
@@ -411,7 +452,7 @@ macro_rules! align_tests {
                     ar.reverse();
                     br.reverse();
                     let (one, other) = (align(&a, b, None), align(&ar, &br, None));
-                    prop_assert!(ang(one.rotation, other.rotation) <= 8.0 * BOUND_WELL * EPS * cond);
+                    prop_assert!(ang(one.rotation, other.rotation) <= 2.0 * BOUND_WELL * EPS * cond);
                     prop_assert!((one.rssd - other.rssd).abs() as f64 <= 64.0 * EPS * (one.rssd as f64 + 1.0));
                 }
 
@@ -451,11 +492,29 @@ macro_rules! align_tests {
             }
 
             #[test]
-            fn gravity_and_field_give_the_attitude_in_ned_enu_and_every_world() {
+            fn gravity_and_field_give_the_attitude_in_every_right_handed_world() {
                 let mut rng = Rng::new(17);
                 let mut worst: f64 = 0.0;
-                for world in Axes::ALL_NAMED.into_iter().filter(|w| !w.is_left_handed()) {
-                    for _ in 0..300 {
+                // Every right-handed world: the 24 right-handed triples of directions, named
+                // or not (NED and ENU among them).
+                use rot_core::Direction::*;
+                let all = [Forward, Back, Left, Right, Up, Down];
+                let mut worlds: Vec<Axes> = Vec::new();
+                for x in all {
+                    for y in all {
+                        for z in all {
+                            if let Ok(w) = Axes::new(x, y, z) {
+                                if !w.is_left_handed() {
+                                    worlds.push(w);
+                                }
+                            }
+                        }
+                    }
+                }
+                assert_eq!(worlds.len(), 24);
+                assert!(worlds.contains(&Axes::NED) && worlds.contains(&Axes::ENU));
+                for world in worlds {
+                    for _ in 0..150 {
                         let q = rng.quat();
                         let truth = rot_core::f64::Rotation::from_xyzw(q[0], q[1], q[2], q[3]).unwrap();
                         let dec = rng.uniform(-0.5, 0.5);
@@ -466,7 +525,7 @@ macro_rules! align_tests {
                     }
                 }
                 println!("{}: TRIAD worst error = {worst:.2} ε", stringify!($name));
-                assert!(worst <= 16.0, "{worst}");
+                assert!(worst <= 8.0, "{worst}"); // measured 4.46 (f32), 5.55 (f64)
             }
 
             #[test]
@@ -527,7 +586,8 @@ macro_rules! align_tests {
 align_tests!(f32, rot_core, f32, eps: f32::EPSILON as f64);
 align_tests!(f64, rot_core::f64, f64, eps: f64::EPSILON);
 
-/// Measured worst `error / (ε·σ₁/(σ₂+σ₃))` on well-conditioned exact sets, with headroom.
+/// Measured worst `error / (ε·σ₁/(σ₂+σ₃))` on well-conditioned exact sets (4.82 in f64, 3.77
+/// in f32), with headroom.
 const BOUND_WELL: f64 = 8.0;
-/// The same on adversarial near-degenerate sets.
-const BOUND_NEAR: f64 = 8.0;
+/// The same on adversarial near-degenerate sets (1.73 in f64, 1.74 in f32).
+const BOUND_NEAR: f64 = 3.0;
