@@ -95,7 +95,7 @@ ROT_FUZZ_SEED=1 ROT_SETUP_DONE=1 bash scripts/fuzz.sh smoke 20
 # Every export of the npm package (built by the wasm stage above) with wrong types and values.
 node --test crates/rot-wasm/tests/misuse.test.mjs
 
-step "demo page in headless Chromium (playwright-core) and Firefox (its Time tab): loads, draws, read-outs = rot-wasm"
+step "demo page in headless Chromium (playwright-core) and Firefox (its Time and Estimation tabs): loads, draws, read-outs = rot-wasm"
 # Uses the package the wasm stage just built (demo/node_modules/rot-wasm links crates/rot-wasm/pkg).
 # Screenshots: demo/test-artifacts/*.png
 (cd demo && node --test --test-reporter=spec test/)
