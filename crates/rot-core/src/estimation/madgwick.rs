@@ -1,120 +1,11 @@
 //! Madgwick's gradient-descent attitude filter (gyroscope and accelerometer, optionally a
-//! magnetometer), and the sample checks and steps both filters share.
+//! magnetometer).
 
+use super::{
+    check_gain, check_sample, direction, exact, first_order, is_zero, pure, run, up_in_body,
+};
 use super::{Quat, Real, Rotation, Vec3, Vec4};
-use crate::{math, Error, FilterStep, RateFrame};
-
-/// `Err(NonFinite)` unless every reading and `dt` are finite; then `Err(OutOfRange)` unless
-/// `dt > 0`.
-#[inline]
-pub(super) fn check_sample(readings: [Vec3; 3], dt: Real) -> Result<(), Error> {
-    if !(readings[0].is_finite() & readings[1].is_finite() & readings[2].is_finite())
-        || !dt.is_finite()
-    {
-        return Err(Error::NonFinite);
-    }
-    if dt > 0.0 {
-        Ok(())
-    } else {
-        Err(Error::OutOfRange {
-            what: "dt must be > 0",
-        })
-    }
-}
-
-/// `Err(OutOfRange)` unless the gain is finite and `≥ 0`.
-#[inline]
-pub(super) fn check_gain(gain: Real, what: &'static str) -> Result<(), Error> {
-    if gain.is_finite() && gain >= 0.0 {
-        Ok(())
-    } else {
-        Err(Error::OutOfRange { what })
-    }
-}
-
-/// Whether a gyroscope reading counts as zero for the filters' guard: its squared length is 0
-/// (the reading is zero, or so small that its square underflows; `ahrs` tests `norm(gyr) == 0`,
-/// which is the same test).
-#[inline]
-pub(super) fn is_zero(v: Vec3) -> bool {
-    v.length_squared() == 0.0
-}
-
-/// The direction of a finite reading, or `None` if its squared length is 0 (the filters skip a
-/// correction then, as `ahrs` does for `norm(v) == 0`). A reading so large that its squared
-/// length overflows is scaled first, so its direction is still exact.
-#[inline]
-pub(super) fn direction(v: Vec3) -> Option<Vec3> {
-    let n2 = v.length_squared();
-    if n2 > 0.0 && n2 < Real::INFINITY {
-        Some(v * (1.0 / math::sqrt(n2)))
-    } else if n2 == 0.0 {
-        None
-    } else {
-        Some(direction_of_huge(v))
-    }
-}
-
-/// The direction of a finite vector whose squared length overflows. Inlined (a call here would
-/// make the common path save and restore its vector registers around it).
-#[inline(always)]
-fn direction_of_huge(v: Vec3) -> Vec3 {
-    let u = v * (1.0 / v.abs().max_element());
-    u * (1.0 / math::sqrt(u.length_squared()))
-}
-
-/// The world's up axis (`+z`) in body coordinates for the attitude `q` (body → world): the third
-/// row of `q`'s matrix, `R(q)ᵀ·[0, 0, 1]`.
-#[inline]
-pub(super) fn up_in_body(q: Quat) -> Vec3 {
-    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
-    Vec3::new(
-        2.0 * (x * z - w * y),
-        2.0 * (w * x + y * z),
-        2.0 * (0.5 - x * x - y * y),
-    )
-}
-
-/// The first-order step `normalise(q + q̇·dt)`, or `Err(NonFinite)` if it is not finite or has
-/// no direction (a step so long that it overflows or cancels `q`).
-#[inline]
-pub(super) fn first_order(q: Quat, qdot: Quat, dt: Real) -> Result<Rotation, Error> {
-    let p = q + qdot * dt;
-    let n2 = p.length_squared();
-    if n2 > 0.0 && n2 < Real::INFINITY {
-        Ok(Rotation::from_quat_unchecked(p * (1.0 / math::sqrt(n2))))
-    } else {
-        Err(Error::NonFinite)
-    }
-}
-
-/// The exact step `q ⊗ exp(ω dt / 2)` of the time layer, or `Err(NonFinite)` if `ω·dt`
-/// overflows.
-#[inline]
-pub(super) fn exact(q: Rotation, omega: Vec3, dt: Real) -> Result<Rotation, Error> {
-    let r = q.integrate_unchecked(omega, dt, RateFrame::Body);
-    if r.to_quat().is_finite() {
-        Ok(r)
-    } else {
-        Err(Error::NonFinite)
-    }
-}
-
-/// `Err(LengthMismatch)` unless `found == expected`.
-#[inline]
-pub(super) fn check_len(expected: usize, found: usize) -> Result<(), Error> {
-    if expected == found {
-        Ok(())
-    } else {
-        Err(Error::LengthMismatch { expected, found })
-    }
-}
-
-/// The pure quaternion `(v, 0)`.
-#[inline]
-pub(super) fn pure(v: Vec3) -> Quat {
-    Quat::from_xyzw(v.x, v.y, v.z, 0.0)
-}
+use crate::{math, Error, FilterStep};
 
 /// Madgwick's attitude filter (Madgwick 2010, "An efficient orientation filter for inertial and
 /// inertial/magnetic sensor arrays", the gradient-descent algorithm of the report, not the
@@ -346,33 +237,14 @@ impl Madgwick {
         dt: Real,
         out: &mut [Rotation],
     ) -> Result<(), Error> {
-        let n = gyr.len();
-        check_len(n, acc.len())?;
-        check_len(n, out.len())?;
-        if let Some(mag) = mag {
-            check_len(n, mag.len())?;
-        }
-        check_sample([Vec3::ZERO; 3], dt)?;
-        let mut trial = *self;
-        match mag {
-            None => {
-                for (&g, &a) in gyr.iter().zip(acc) {
-                    trial.update(g, a, dt)?;
-                }
-                for ((&g, &a), slot) in gyr.iter().zip(acc).zip(out.iter_mut()) {
-                    *slot = self.update(g, a, dt)?;
-                }
-            }
-            Some(mag) => {
-                for ((&g, &a), &m) in gyr.iter().zip(acc).zip(mag) {
-                    trial.update_marg(g, a, m, dt)?;
-                }
-                for (((&g, &a), &m), slot) in gyr.iter().zip(acc).zip(mag).zip(out.iter_mut()) {
-                    *slot = self.update_marg(g, a, m, dt)?;
-                }
-            }
-        }
-        Ok(())
+        run(
+            self,
+            Madgwick::update,
+            Madgwick::update_marg,
+            (gyr, acc, mag),
+            dt,
+            out,
+        )
     }
 
     /// `q̇ = ½ q ⊗ ω − β ĝ` (`ĝ` the normalised gradient, or 0) applied by the filter's step.

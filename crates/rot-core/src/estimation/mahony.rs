@@ -1,7 +1,7 @@
 //! Mahony's complementary attitude filter with proportional and integral feedback.
 
-use super::madgwick::{
-    check_gain, check_len, check_sample, direction, exact, first_order, is_zero, pure, up_in_body,
+use super::{
+    check_gain, check_sample, direction, exact, first_order, is_zero, pure, run, up_in_body,
 };
 use super::{Quat, Real, Rotation, Vec3};
 use crate::{math, Error, FilterStep};
@@ -233,33 +233,14 @@ impl Mahony {
         dt: Real,
         out: &mut [Rotation],
     ) -> Result<(), Error> {
-        let n = gyr.len();
-        check_len(n, acc.len())?;
-        check_len(n, out.len())?;
-        if let Some(mag) = mag {
-            check_len(n, mag.len())?;
-        }
-        check_sample([Vec3::ZERO; 3], dt)?;
-        let mut trial = *self;
-        match mag {
-            None => {
-                for (&g, &a) in gyr.iter().zip(acc) {
-                    trial.update(g, a, dt)?;
-                }
-                for ((&g, &a), slot) in gyr.iter().zip(acc).zip(out.iter_mut()) {
-                    *slot = self.update(g, a, dt)?;
-                }
-            }
-            Some(mag) => {
-                for ((&g, &a), &m) in gyr.iter().zip(acc).zip(mag) {
-                    trial.update_marg(g, a, m, dt)?;
-                }
-                for (((&g, &a), &m), slot) in gyr.iter().zip(acc).zip(mag).zip(out.iter_mut()) {
-                    *slot = self.update_marg(g, a, m, dt)?;
-                }
-            }
-        }
-        Ok(())
+        run(
+            self,
+            Mahony::update,
+            Mahony::update_marg,
+            (gyr, acc, mag),
+            dt,
+            out,
+        )
     }
 
     /// Integrates the bias with the misalignment `error` (if any), corrects the rate and

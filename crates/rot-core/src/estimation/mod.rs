@@ -8,12 +8,14 @@
 //! - `align.rs`: [`Rotation::align_vectors`] and its result [`Alignment`];
 //! - `triad.rs`: [`Rotation::from_gravity_and_field`], built on `align_vectors`;
 //! - `madgwick.rs`: the [`Madgwick`] filter;
-//! - `mahony.rs`: the [`Mahony`] filter.
+//! - `mahony.rs`: the [`Mahony`] filter;
+//! - this file: the sample checks, steps and `run` loop both filters share.
 //!
 //! Every attitude here is read as every [`Rotation`] of rot is when it describes an
 //! orientation: it turns body (sensor) coordinates into world coordinates.
 
 use super::{Quat, Real, Rotation, Vec3, Vec4};
+use crate::{math, Error, RateFrame};
 
 mod align;
 mod madgwick;
@@ -23,3 +25,159 @@ mod triad;
 pub use align::*;
 pub use madgwick::*;
 pub use mahony::*;
+
+// The sample checks and steps both filters share.
+
+/// `Err(NonFinite)` unless every reading and `dt` are finite; then `Err(OutOfRange)` unless
+/// `dt > 0`.
+#[inline]
+fn check_sample(readings: [Vec3; 3], dt: Real) -> Result<(), Error> {
+    if !(readings[0].is_finite() & readings[1].is_finite() & readings[2].is_finite())
+        || !dt.is_finite()
+    {
+        return Err(Error::NonFinite);
+    }
+    if dt > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::OutOfRange {
+            what: "dt must be > 0",
+        })
+    }
+}
+
+/// `Err(OutOfRange)` unless the gain is finite and `≥ 0`.
+#[inline]
+fn check_gain(gain: Real, what: &'static str) -> Result<(), Error> {
+    if gain.is_finite() && gain >= 0.0 {
+        Ok(())
+    } else {
+        Err(Error::OutOfRange { what })
+    }
+}
+
+/// Whether a gyroscope reading counts as zero for the filters' guard: its squared length is 0
+/// (the reading is zero, or so small that its square underflows; `ahrs` tests `norm(gyr) == 0`,
+/// which is the same test).
+#[inline]
+fn is_zero(v: Vec3) -> bool {
+    v.length_squared() == 0.0
+}
+
+/// The direction of a finite reading, or `None` if its squared length is 0 (the filters skip a
+/// correction then, as `ahrs` does for `norm(v) == 0`). A reading so large that its squared
+/// length overflows is scaled first, so its direction is still exact.
+#[inline]
+fn direction(v: Vec3) -> Option<Vec3> {
+    let n2 = v.length_squared();
+    if n2 > 0.0 && n2 < Real::INFINITY {
+        Some(v * (1.0 / math::sqrt(n2)))
+    } else if n2 == 0.0 {
+        None
+    } else {
+        Some(direction_of_huge(v))
+    }
+}
+
+/// The direction of a finite vector whose squared length overflows. Inlined (a call here would
+/// make the common path save and restore its vector registers around it).
+#[inline(always)]
+fn direction_of_huge(v: Vec3) -> Vec3 {
+    let u = v * (1.0 / v.abs().max_element());
+    u * (1.0 / math::sqrt(u.length_squared()))
+}
+
+/// The world's up axis (`+z`) in body coordinates for the attitude `q` (body → world): the third
+/// row of `q`'s matrix, `R(q)ᵀ·[0, 0, 1]`.
+#[inline]
+fn up_in_body(q: Quat) -> Vec3 {
+    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
+    Vec3::new(
+        2.0 * (x * z - w * y),
+        2.0 * (w * x + y * z),
+        2.0 * (0.5 - x * x - y * y),
+    )
+}
+
+/// The first-order step `normalise(q + q̇·dt)`, or `Err(NonFinite)` if it is not finite or has
+/// no direction (a step so long that it overflows or cancels `q`).
+#[inline]
+fn first_order(q: Quat, qdot: Quat, dt: Real) -> Result<Rotation, Error> {
+    let p = q + qdot * dt;
+    let n2 = p.length_squared();
+    if n2 > 0.0 && n2 < Real::INFINITY {
+        Ok(Rotation::from_quat_unchecked(p * (1.0 / math::sqrt(n2))))
+    } else {
+        Err(Error::NonFinite)
+    }
+}
+
+/// The exact step `q ⊗ exp(ω dt / 2)` of the time layer, or `Err(NonFinite)` if `ω·dt`
+/// overflows.
+#[inline]
+fn exact(q: Rotation, omega: Vec3, dt: Real) -> Result<Rotation, Error> {
+    let r = q.integrate_unchecked(omega, dt, RateFrame::Body);
+    if r.to_quat().is_finite() {
+        Ok(r)
+    } else {
+        Err(Error::NonFinite)
+    }
+}
+
+/// `Err(LengthMismatch)` unless `found == expected`.
+#[inline]
+fn check_len(expected: usize, found: usize) -> Result<(), Error> {
+    if expected == found {
+        Ok(())
+    } else {
+        Err(Error::LengthMismatch { expected, found })
+    }
+}
+
+/// The pure quaternion `(v, 0)`.
+#[inline]
+fn pure(v: Vec3) -> Quat {
+    Quat::from_xyzw(v.x, v.y, v.z, 0.0)
+}
+
+/// The `run` of both filters: checks the lengths (`acc`, `mag` and `out` against `gyr`) and
+/// `dt`, runs the updates once on a copy of `filter` (so that nothing is written if a sample
+/// is rejected), then on `filter` itself, writing the attitude after sample `k` to `out[k]`:
+/// `imu` for each sample when `mag` is `None`, `marg` otherwise.
+#[inline]
+fn run<F: Copy>(
+    filter: &mut F,
+    imu: impl Fn(&mut F, Vec3, Vec3, Real) -> Result<Rotation, Error>,
+    marg: impl Fn(&mut F, Vec3, Vec3, Vec3, Real) -> Result<Rotation, Error>,
+    (gyr, acc, mag): (&[Vec3], &[Vec3], Option<&[Vec3]>),
+    dt: Real,
+    out: &mut [Rotation],
+) -> Result<(), Error> {
+    let n = gyr.len();
+    check_len(n, acc.len())?;
+    check_len(n, out.len())?;
+    if let Some(mag) = mag {
+        check_len(n, mag.len())?;
+    }
+    check_sample([Vec3::ZERO; 3], dt)?;
+    let mut trial = *filter;
+    match mag {
+        None => {
+            for (&g, &a) in gyr.iter().zip(acc) {
+                imu(&mut trial, g, a, dt)?;
+            }
+            for ((&g, &a), slot) in gyr.iter().zip(acc).zip(out.iter_mut()) {
+                *slot = imu(filter, g, a, dt)?;
+            }
+        }
+        Some(mag) => {
+            for ((&g, &a), &m) in gyr.iter().zip(acc).zip(mag) {
+                marg(&mut trial, g, a, m, dt)?;
+            }
+            for (((&g, &a), &m), slot) in gyr.iter().zip(acc).zip(mag).zip(out.iter_mut()) {
+                *slot = marg(filter, g, a, m, dt)?;
+            }
+        }
+    }
+    Ok(())
+}
