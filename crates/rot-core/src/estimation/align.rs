@@ -2,6 +2,7 @@
 //! [`Rotation::align_vectors`], and its result [`Alignment`].
 
 use super::super::kernels::norm::normalize3_robust;
+use super::super::matrix::davenport_quat;
 use super::super::{Mat3, Quat, Real, Rotation, Vec3, Vec4};
 use crate::math;
 use crate::Error;
@@ -73,22 +74,7 @@ fn minimal_rotation(b: Vec3, a: Vec3) -> Rotation {
 /// largest eigenvalue of Davenport's symmetric matrix `K(B)` (`qᵀ K q = tr(R(q)ᵀ B)`), by the
 /// crate's Jacobi eigen solver; `w ≥ 0`.
 fn davenport(m: Mat3) -> Rotation {
-    let (m00, m10, m20) = (m.x_axis.x, m.x_axis.y, m.x_axis.z);
-    let (m01, m11, m21) = (m.y_axis.x, m.y_axis.y, m.y_axis.z);
-    let (m02, m12, m22) = (m.z_axis.x, m.z_axis.y, m.z_axis.z);
-    let k: [[Real; 4]; 4] = [
-        [m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12],
-        [m01 + m10, m11 - m00 - m22, m12 + m21, m02 - m20],
-        [m02 + m20, m12 + m21, m22 - m00 - m11, m10 - m01],
-        [m21 - m12, m02 - m20, m10 - m01, m00 + m11 + m22],
-    ];
-    let [x, y, z, w] = crate::math::eigen::top_eigenvector4(k);
-    let q = if w < 0.0 {
-        Quat::from_xyzw(-x, -y, -z, -w)
-    } else {
-        Quat::from_xyzw(x, y, z, w)
-    };
-    Rotation::from_quat_unchecked(q)
+    Rotation::from_quat_unchecked(Quat::from_vec4(davenport_quat(m)))
 }
 
 /// `sqrt(Σ wᵢ ‖aᵢ − R bᵢ‖²)` over the pairs other than `skip`, computed on the vectors divided

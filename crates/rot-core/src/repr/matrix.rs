@@ -184,7 +184,7 @@ fn cofactor_det(m: Mat3) -> (Mat3, Real) {
 /// solver (`eigen.rs`, Golub & Van Loan §8.5), which is backward stable: the error is
 /// about `ε·λ₁/(λ₁ − λ₂) = ε·(σ₁+σ₂+σ₃)/(2(σ₂+σ₃))` for the singular values `σ` of `m` (for
 /// `det m > 0`), the conditioning of the problem itself. `m` should have entries of order 1.
-fn davenport_quat(m: Mat3) -> Vec4 {
+pub(super) fn davenport_quat(m: Mat3) -> Vec4 {
     let (m00, m10, m20) = (m.x_axis.x, m.x_axis.y, m.x_axis.z);
     let (m01, m11, m21) = (m.y_axis.x, m.y_axis.y, m.y_axis.z);
     let (m02, m12, m22) = (m.z_axis.x, m.z_axis.y, m.z_axis.z);
