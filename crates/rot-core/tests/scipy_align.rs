@@ -7,29 +7,13 @@
 //! Each test prints its measured worst case:
 //! `cargo test -p rot-core --test scipy_align -- --nocapture 2>&1 | grep worst`
 
+mod common;
+
+use common::{f, rel, rows, Worst};
 use rot_core::glam::{DMat3, DQuat, DVec3, Mat3, Vec3};
 
 const PAIRS: &str = include_str!("reference/align_pairs.csv");
 const RESULTS: &str = include_str!("reference/align_results.csv");
-
-/// Rows of a CSV file with a header line, each as a lookup by column name.
-fn rows(text: &'static str) -> Vec<impl Fn(&str) -> &'static str> {
-    let mut lines = text.lines();
-    let header: Vec<&'static str> = lines.next().unwrap().split(',').collect();
-    lines
-        .filter(|l| !l.is_empty())
-        .map(move |l| {
-            let fields: Vec<&'static str> = l.split(',').collect();
-            assert_eq!(fields.len(), header.len());
-            let header = header.clone();
-            move |name: &str| fields[header.iter().position(|h| *h == name).unwrap()]
-        })
-        .collect()
-}
-
-fn f(r: &impl Fn(&str) -> &'static str, name: &str) -> f64 {
-    r(name).parse().unwrap()
-}
 
 /// One committed set: its pairs and scipy's answer.
 struct Set {
@@ -128,15 +112,6 @@ fn m32(m: Mat3) -> DMat3 {
     DMat3::from_cols_array(&m.to_cols_array().map(|x| x as f64))
 }
 
-/// `|err| / scale`, or `|err|` itself when the scale is zero (then both sides should be zero).
-fn rel(err: f64, scale: f64) -> f64 {
-    if scale > 0.0 {
-        err.abs() / scale
-    } else {
-        err.abs()
-    }
-}
-
 /// `max |A − B| / max |B|`.
 fn rel_matrix(a: DMat3, b: DMat3) -> f64 {
     let d = (a - b)
@@ -144,23 +119,6 @@ fn rel_matrix(a: DMat3, b: DMat3) -> f64 {
         .iter()
         .fold(0.0f64, |m, x| m.max(x.abs()));
     d / b.to_cols_array().iter().fold(0.0f64, |m, x| m.max(x.abs()))
-}
-
-/// A worst case: the value and the set it came from.
-#[derive(Default)]
-struct Worst {
-    value: f64,
-    at: usize,
-}
-
-impl Worst {
-    fn see(&mut self, value: f64, at: usize) {
-        assert!(!value.is_nan(), "NaN at set {at}");
-        if value > self.value {
-            self.value = value;
-            self.at = at;
-        }
-    }
 }
 
 /// `2/|â + b̂|`, the conditioning of the smallest rotation between two directions (the
@@ -222,12 +180,12 @@ fn f64_agrees_with_scipy_on_well_conditioned_sets() {
     for s in sets().iter().filter(|s| well_conditioned(s)) {
         count += 1;
         let fit = align64(s).unwrap_or_else(|e| panic!("set {}: {e}", s.id));
-        rot.see(angle(fit.rotation.to_quat(), s.q), s.id);
+        rot.see(angle(fit.rotation.to_quat(), s.q), || s.id);
         // Relative to the rssd, except where it is at rounding level of the data (an exact
         // antiparallel pair: scipy's 1e-16 against 0).
         rssd.see(
             rel(fit.rssd - s.rssd, s.rssd.max(1e-3 * data_scale(s))),
-            s.id,
+            || s.id,
         );
         assert_eq!(
             fit.sensitivity.is_some(),
@@ -236,7 +194,7 @@ fn f64_agrees_with_scipy_on_well_conditioned_sets() {
             s.id
         );
         if let (Some(got), Some(want)) = (fit.sensitivity, s.sensitivity) {
-            sens.see(rel_matrix(got, want), s.id);
+            sens.see(rel_matrix(got, want), || s.id);
         }
         assert!(!s.warned);
     }
@@ -261,12 +219,15 @@ fn f32_against_the_f64_path_on_the_same_inputs() {
         let (fit, wide) = (align32(s).unwrap(), align64(s).unwrap());
         let c = conditioning(s, wide.rotation.to_quat());
         let e = angle(q32(fit.rotation), wide.rotation.to_quat());
-        absolute.see(e, s.id);
-        rot.see(e / (eps * c), s.id);
-        scipy.see(angle(q32(fit.rotation), s.q) / (eps * c), s.id);
-        rssd.see(rel(fit.rssd as f64 - wide.rssd, data_scale(s)) / eps, s.id);
+        absolute.see(e, || s.id);
+        rot.see(e / (eps * c), || s.id);
+        scipy.see(angle(q32(fit.rotation), s.q) / (eps * c), || s.id);
+        rssd.see(
+            rel(fit.rssd as f64 - wide.rssd, data_scale(s)) / eps,
+            || s.id,
+        );
         if let (Some(got), Some(want)) = (fit.sensitivity, wide.sensitivity) {
-            sens.see(rel_matrix(m32(got), want) / (eps * c), s.id);
+            sens.see(rel_matrix(m32(got), want) / (eps * c), || s.id);
         }
     }
     println!(
@@ -302,9 +263,9 @@ fn near_degenerate_sets_against_the_truth_and_scipy() {
                 let (e, e_scipy) = (angle(fit.rotation.to_quat(), truth), angle(s.q, truth));
                 let d = angle(fit.rotation.to_quat(), s.q);
                 if unit <= 1e-3 {
-                    ours.see(e / unit, s.id);
-                    theirs.see(e_scipy / unit, s.id);
-                    apart.see(d, s.id);
+                    ours.see(e / unit, || s.id);
+                    theirs.see(e_scipy / unit, || s.id);
+                    apart.see(d, || s.id);
                 }
                 if s.id % 8 == 0 {
                     println!(
@@ -332,7 +293,9 @@ fn near_degenerate_sets_against_the_truth_and_scipy() {
         // ε_f32·σ₁/(σ₂+σ₃).
         let unit32 = f32::EPSILON as f64 * s.cond;
         match align32(s) {
-            Ok(fit) if unit32 <= 1e-2 => ours32.see(angle(q32(fit.rotation), truth) / unit32, s.id),
+            Ok(fit) if unit32 <= 1e-2 => {
+                ours32.see(angle(q32(fit.rotation), truth) / unit32, || s.id)
+            }
             Ok(_) => {}
             Err(rot_core::Error::Degenerate { .. }) => {
                 refused32 += 1;

@@ -5,6 +5,9 @@
 //! Each test prints its measured worst case:
 //! `cargo test -p rot-core --test scipy_frames -- --nocapture 2>&1 | grep worst`
 
+mod common;
+
+use common::{f, rows};
 use rot_core::f64::{DavenportAxes, Rotation};
 use rot_core::glam::{DQuat, DVec3};
 use rot_core::EulerFrame;
@@ -14,25 +17,6 @@ const MRP_FROM: &str = include_str!("reference/mrp_from.csv");
 const MRP_TO: &str = include_str!("reference/mrp_to.csv");
 const DAV_FROM: &str = include_str!("reference/davenport_from.csv");
 const DAV_TO: &str = include_str!("reference/davenport_to.csv");
-
-/// Rows of a CSV file with a header line, each as a lookup by column name.
-fn rows(text: &'static str) -> Vec<impl Fn(&str) -> &'static str> {
-    let mut lines = text.lines();
-    let header: Vec<&'static str> = lines.next().unwrap().split(',').collect();
-    lines
-        .filter(|l| !l.is_empty())
-        .map(move |l| {
-            let fields: Vec<&'static str> = l.split(',').collect();
-            assert_eq!(fields.len(), header.len());
-            let header = header.clone();
-            move |name: &str| fields[header.iter().position(|h| *h == name).unwrap()]
-        })
-        .collect()
-}
-
-fn f(r: &impl Fn(&str) -> &'static str, name: &str) -> f64 {
-    r(name).parse().unwrap()
-}
 
 fn v3(r: &impl Fn(&str) -> &'static str, n: [&str; 3]) -> DVec3 {
     DVec3::new(f(r, n[0]), f(r, n[1]), f(r, n[2]))

@@ -11,30 +11,15 @@
 //! Each test prints its measured worst case:
 //! `cargo test -p rot-core --test scipy_rigid -- --nocapture 2>&1 | grep worst`
 
+mod common;
+
+use common::{f, rel, rows, Worst};
+
 const TRANSFORMS: &str = include_str!("reference/rigid_transforms.csv");
 const EXP: &str = include_str!("reference/rigid_exp.csv");
 const COMPOSE: &str = include_str!("reference/rigid_compose.csv");
 const DUAL: &str = include_str!("reference/rigid_dual.csv");
 const MEAN: &str = include_str!("reference/rigid_mean.csv");
-
-/// Rows of a CSV file with a header line, each as a lookup by column name.
-fn rows(text: &'static str) -> Vec<impl Fn(&str) -> &'static str> {
-    let mut lines = text.lines();
-    let header: Vec<&'static str> = lines.next().unwrap().split(',').collect();
-    lines
-        .filter(|l| !l.is_empty())
-        .map(move |l| {
-            let fields: Vec<&'static str> = l.split(',').collect();
-            assert_eq!(fields.len(), header.len());
-            let header = header.clone();
-            move |name: &str| fields[header.iter().position(|h| *h == name).unwrap()]
-        })
-        .collect()
-}
-
-fn f(r: &impl Fn(&str) -> &'static str, name: &str) -> f64 {
-    r(name).parse().unwrap()
-}
 
 fn fs<const N: usize>(r: &impl Fn(&str) -> &'static str, names: [&str; N]) -> [f64; N] {
     names.map(|n| f(r, n))
@@ -48,15 +33,6 @@ fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
     norm([a[0] - b[0], a[1] - b[1], a[2] - b[2]])
 }
 
-/// `err / scale`, or `err` itself when the scale is zero (then both sides should be zero).
-fn rel(err: f64, scale: f64) -> f64 {
-    if scale > 0.0 {
-        err / scale
-    } else {
-        err
-    }
-}
-
 /// The columns of the top three rows of a 4x4 matrix, row-major.
 const M12: [&str; 12] = [
     "m00", "m01", "m02", "m03", "m10", "m11", "m12", "m13", "m20", "m21", "m22", "m23",
@@ -64,23 +40,6 @@ const M12: [&str; 12] = [
 
 fn prefixed<const N: usize>(prefix: &str, names: [&str; N]) -> [String; N] {
     names.map(|n| format!("{prefix}{n}"))
-}
-
-/// A worst case: the value and the row it came from.
-#[derive(Default)]
-struct Worst {
-    value: f64,
-    at: String,
-}
-
-impl Worst {
-    fn see(&mut self, value: f64, at: impl FnOnce() -> String) {
-        assert!(!value.is_nan(), "NaN error at {}", at());
-        if value > self.value {
-            self.value = value;
-            self.at = at();
-        }
-    }
 }
 
 macro_rules! scipy_rigid {

@@ -88,3 +88,54 @@ impl Rng {
         R::from_xyzw(self.quat())
     }
 }
+
+/// The rows of a CSV text with a header line (as the reference files in `tests/reference/`),
+/// each as a lookup of its field by column name; empty lines are skipped.
+pub fn rows(text: &'static str) -> Vec<impl Fn(&str) -> &'static str> {
+    let mut lines = text.lines();
+    let header: Vec<&'static str> = lines.next().unwrap().split(',').collect();
+    lines
+        .filter(|l| !l.is_empty())
+        .map(move |l| {
+            let fields: Vec<&'static str> = l.split(',').collect();
+            assert_eq!(fields.len(), header.len());
+            let header = header.clone();
+            move |name: &str| fields[header.iter().position(|h| *h == name).unwrap()]
+        })
+        .collect()
+}
+
+/// The field `name` of a CSV row (see [`rows`]) as a number.
+pub fn f(r: &impl Fn(&str) -> &'static str, name: &str) -> f64 {
+    r(name).parse().unwrap()
+}
+
+/// `|err| / scale`, or `|err|` itself when the scale is zero (then both sides should be zero).
+pub fn rel(err: f64, scale: f64) -> f64 {
+    if scale > 0.0 {
+        err.abs() / scale
+    } else {
+        err.abs()
+    }
+}
+
+/// A worst case: the largest value seen and where it came from.
+#[derive(Default)]
+pub struct Worst<A> {
+    pub value: f64,
+    pub at: A,
+}
+
+impl<A: core::fmt::Display> Worst<A> {
+    /// Keeps `value` if it is the largest so far, with `at()` (called only then, or to name a
+    /// NaN, which fails the test).
+    pub fn see(&mut self, value: f64, at: impl FnOnce() -> A) {
+        if value.is_nan() {
+            panic!("NaN error at {}", at());
+        }
+        if value > self.value {
+            self.value = value;
+            self.at = at();
+        }
+    }
+}
