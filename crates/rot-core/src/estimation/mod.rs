@@ -14,6 +14,7 @@
 //! Every attitude here is read as every [`Rotation`] of rot is when it describes an
 //! orientation: it turns body (sensor) coordinates into world coordinates.
 
+use super::time::check_dt;
 use super::{Quat, Real, Rotation, Vec3, Vec4};
 use crate::{math, Error, RateFrame};
 
@@ -29,21 +30,13 @@ pub use mahony::*;
 // The sample checks and steps both filters share.
 
 /// `Err(NonFinite)` unless every reading and `dt` are finite; then `Err(OutOfRange)` unless
-/// `dt > 0`.
+/// `dt > 0` (the time layer's check of `dt`).
 #[inline]
 fn check_sample(readings: [Vec3; 3], dt: Real) -> Result<(), Error> {
-    if !(readings[0].is_finite() & readings[1].is_finite() & readings[2].is_finite())
-        || !dt.is_finite()
-    {
+    if !(readings[0].is_finite() & readings[1].is_finite() & readings[2].is_finite()) {
         return Err(Error::NonFinite);
     }
-    if dt > 0.0 {
-        Ok(())
-    } else {
-        Err(Error::OutOfRange {
-            what: "dt must be > 0",
-        })
-    }
+    check_dt(dt)
 }
 
 /// `Err(OutOfRange)` unless the gain is finite and `≥ 0`.

@@ -32,7 +32,7 @@ pub use velocity::*;
 
 /// `Err(NonFinite)` for a non-finite `dt`, `Err(OutOfRange)` for `dt ≤ 0`.
 #[inline]
-fn check_dt(dt: Real) -> Result<(), Error> {
+pub(super) fn check_dt(dt: Real) -> Result<(), Error> {
     if !dt.is_finite() {
         return Err(Error::NonFinite);
     }
