@@ -770,16 +770,15 @@ fn est(c: &mut Criterion) {
     let mut grp = c.benchmark_group("est/align_vectors");
     for n in [3usize, 10, 100] {
         let (a, b) = align_pairs(n);
-        let a32: Vec<Vec3> = a
-            .iter()
-            .map(|v| Vec3::from_array(v.map(|x| x as f32)))
-            .collect();
-        let b32: Vec<Vec3> = b
-            .iter()
-            .map(|v| Vec3::from_array(v.map(|x| x as f32)))
-            .collect();
-        let a64: Vec<glam::DVec3> = a.iter().map(|v| glam::DVec3::from_array(*v)).collect();
-        let b64: Vec<glam::DVec3> = b.iter().map(|v| glam::DVec3::from_array(*v)).collect();
+        let narrow = |s: &[[f64; 3]]| -> Vec<Vec3> {
+            s.iter()
+                .map(|v| Vec3::from_array(v.map(|x| x as f32)))
+                .collect()
+        };
+        let wide = |s: &[[f64; 3]]| -> Vec<glam::DVec3> {
+            s.iter().map(|v| glam::DVec3::from_array(*v)).collect()
+        };
+        let (a32, b32, a64, b64) = (narrow(&a), narrow(&b), wide(&a), wide(&b));
         grp.bench_with_input(BenchmarkId::new("rot", n), &n, |bch, _| {
             bch.iter(|| Rotation::align_vectors(black_box(&a32), black_box(&b32), None).unwrap())
         });
