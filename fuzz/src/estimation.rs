@@ -375,113 +375,96 @@ macro_rules! checks {
                 if let Ok(f) = madgwick {
                     let f0 = f.with_attitude(start).with_step(step);
                     assert_eq!(f0.gain(), g);
-                    for marg in [false, true] {
-                        let mut f = f0;
-                        let mut expected = Vec::new();
-                        let mut failed = None;
-                        for (k, &(gy, ac, mg)) in samples.iter().enumerate() {
-                            let before = (f.attitude(), Vec3::ZERO);
-                            let res = if marg {
-                                f.update_marg(gy, ac, mg, dt)
-                            } else {
-                                f.update(gy, ac, dt)
-                            };
-                            let readings: &[Vec3] = if marg { &[gy, ac, mg] } else { &[gy, ac] };
-                            update_outcome(
-                                "madgwick",
-                                res,
-                                readings,
-                                dt,
-                                before,
-                                (f.attitude(), Vec3::ZERO),
-                            );
-                            match res {
-                                Ok(r) => expected.push(r),
-                                Err(e) => {
-                                    failed.get_or_insert((k, e));
-                                }
-                            }
-                        }
-                        let mut r = f0;
-                        let mut out = [Rotation::IDENTITY; SAMPLES];
-                        let (gy, ac, mg): (Vec<Vec3>, Vec<Vec3>, Vec<Vec3>) = (
-                            samples.iter().map(|s| s.0).collect(),
-                            samples.iter().map(|s| s.1).collect(),
-                            samples.iter().map(|s| s.2).collect(),
-                        );
-                        let res = r.run(&gy, &ac, marg.then_some(&mg[..]), dt, &mut out);
-                        match failed {
-                            None => {
-                                assert_eq!(res, Ok(()));
-                                assert_eq!(&out[..], &expected[..]);
-                                assert_eq!(r.attitude(), f.attitude());
-                            }
-                            Some((_, e)) => {
-                                assert_eq!(res, Err(run_error(dt, e)), "run: the first error");
-                                assert_eq!(
-                                    out,
-                                    [Rotation::IDENTITY; SAMPLES],
-                                    "run wrote on error"
-                                );
-                                assert_eq!(r, f0, "run changed the state on error");
-                            }
-                        }
-                    }
+                    let api = Api {
+                        name: "madgwick",
+                        state: |f: &Madgwick| (f.attitude(), Vec3::ZERO),
+                        update: Madgwick::update,
+                        update_marg: Madgwick::update_marg,
+                        run: Madgwick::run,
+                    };
+                    updates_and_run(&api, f0, &samples, dt);
                 }
 
                 if let Ok(f) = mahony {
                     let f0 = f.with_attitude(start).with_bias(bias).with_step(step);
                     assert_eq!((f0.k_p(), f0.k_i(), f0.bias()), (kp, ki, bias));
-                    for marg in [false, true] {
-                        let mut f = f0;
-                        let mut expected = Vec::new();
-                        let mut failed = None;
-                        for (k, &(gy, ac, mg)) in samples.iter().enumerate() {
-                            let before = (f.attitude(), f.bias());
-                            let res = if marg {
-                                f.update_marg(gy, ac, mg, dt)
-                            } else {
-                                f.update(gy, ac, dt)
-                            };
-                            let readings: &[Vec3] = if marg { &[gy, ac, mg] } else { &[gy, ac] };
-                            update_outcome(
-                                "mahony",
-                                res,
-                                readings,
-                                dt,
-                                before,
-                                (f.attitude(), f.bias()),
-                            );
-                            match res {
-                                Ok(r) => expected.push(r),
-                                Err(e) => {
-                                    failed.get_or_insert((k, e));
-                                }
+                    let api = Api {
+                        name: "mahony",
+                        state: |f: &Mahony| (f.attitude(), f.bias()),
+                        update: Mahony::update,
+                        update_marg: Mahony::update_marg,
+                        run: Mahony::run,
+                    };
+                    updates_and_run(&api, f0, &samples, dt);
+                }
+            }
+
+            /// A filter's calls, for the checks both filters share.
+            #[allow(clippy::type_complexity)]
+            struct Api<F> {
+                name: &'static str,
+                /// The attitude and the bias (zero for a filter without one).
+                state: fn(&F) -> (Rotation, Vec3),
+                update: fn(&mut F, Vec3, Vec3, Real) -> Result<Rotation, Error>,
+                update_marg: fn(&mut F, Vec3, Vec3, Vec3, Real) -> Result<Rotation, Error>,
+                run: fn(
+                    &mut F,
+                    &[Vec3],
+                    &[Vec3],
+                    Option<&[Vec3]>,
+                    Real,
+                    &mut [Rotation],
+                ) -> Result<(), Error>,
+            }
+
+            /// The IMU and the MARG updates from `f0`, sample by sample against the contract,
+            /// then `run` over the same samples against them: the same attitudes and final
+            /// state, or the first error with nothing written and the state unchanged.
+            fn updates_and_run<F: Copy + PartialEq + core::fmt::Debug>(
+                api: &Api<F>,
+                f0: F,
+                samples: &[(Vec3, Vec3, Vec3)],
+                dt: Real,
+            ) {
+                let name = api.name;
+                for marg in [false, true] {
+                    let mut f = f0;
+                    let mut expected = Vec::new();
+                    let mut failed = None;
+                    for (k, &(gy, ac, mg)) in samples.iter().enumerate() {
+                        let before = (api.state)(&f);
+                        let res = if marg {
+                            (api.update_marg)(&mut f, gy, ac, mg, dt)
+                        } else {
+                            (api.update)(&mut f, gy, ac, dt)
+                        };
+                        let readings: &[Vec3] = if marg { &[gy, ac, mg] } else { &[gy, ac] };
+                        update_outcome(name, res, readings, dt, before, (api.state)(&f));
+                        match res {
+                            Ok(r) => expected.push(r),
+                            Err(e) => {
+                                failed.get_or_insert((k, e));
                             }
                         }
-                        let mut r = f0;
-                        let mut out = [Rotation::IDENTITY; SAMPLES];
-                        let (gy, ac, mg): (Vec<Vec3>, Vec<Vec3>, Vec<Vec3>) = (
-                            samples.iter().map(|s| s.0).collect(),
-                            samples.iter().map(|s| s.1).collect(),
-                            samples.iter().map(|s| s.2).collect(),
-                        );
-                        let res = r.run(&gy, &ac, marg.then_some(&mg[..]), dt, &mut out);
-                        match failed {
-                            None => {
-                                assert_eq!(res, Ok(()));
-                                assert_eq!(&out[..], &expected[..]);
-                                assert_eq!((r.attitude(), r.bias()), (f.attitude(), f.bias()));
-                            }
-                            Some((_, e)) => {
-                                assert_eq!(res, Err(run_error(dt, e)), "run: the first error");
-                                assert_eq!(
-                                    out,
-                                    [Rotation::IDENTITY; SAMPLES],
-                                    "run wrote on error"
-                                );
-                                assert_eq!(r, f0, "run changed the state on error");
-                            }
+                    }
+                    let mut r = f0;
+                    let mut out = [Rotation::IDENTITY; SAMPLES];
+                    let (gy, ac, mg): (Vec<Vec3>, Vec<Vec3>, Vec<Vec3>) = (
+                        samples.iter().map(|s| s.0).collect(),
+                        samples.iter().map(|s| s.1).collect(),
+                        samples.iter().map(|s| s.2).collect(),
+                    );
+                    let res = (api.run)(&mut r, &gy, &ac, marg.then_some(&mg[..]), dt, &mut out);
+                    match failed {
+                        None => {
+                            assert_eq!(res, Ok(()));
+                            assert_eq!(&out[..], &expected[..]);
+                            assert_eq!((api.state)(&r), (api.state)(&f));
+                        }
+                        Some((_, e)) => {
+                            assert_eq!(res, Err(run_error(dt, e)), "run: the first error");
+                            assert_eq!(out, [Rotation::IDENTITY; SAMPLES], "run wrote on error");
+                            assert_eq!(r, f0, "run changed the state on error");
                         }
                     }
                 }
