@@ -308,11 +308,9 @@ checks!(double, f64, "f64", crate::TOL64);
 
 /// The fuzz target.
 pub fn run(data: &[u8]) {
-    let mut b = Bytes::new(data);
-    if data.first().copied().unwrap_or(0) & 1 == 1 {
-        double::run(&read::<f64>(&mut b));
+    let Some(mut b) = crate::f32_input(data, |b| double::run(&read::<f64>(b))) else {
         return;
-    }
+    };
     let x = read::<f32>(&mut b);
     let o32 = single::run(&x);
     // The f64 path on exactly the numbers the f32 path used.

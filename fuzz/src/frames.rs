@@ -305,12 +305,13 @@ checks!(double, f64, "f64", crate::TOL64);
 
 /// The fuzz target.
 pub fn run(data: &[u8]) {
-    let mut b = Bytes::new(data);
-    if data.first().copied().unwrap_or(0) & 1 == 1 {
-        double::run(&read::<f64>(&mut b));
+    let f64_only = |b: &mut Bytes| {
+        double::run(&read::<f64>(b));
         text(b.rest());
+    };
+    let Some(mut b) = crate::f32_input(data, f64_only) else {
         return;
-    }
+    };
     let x = read::<f32>(&mut b);
     text(b.rest());
     let o32 = single::run(&x);

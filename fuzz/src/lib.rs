@@ -69,6 +69,19 @@ impl<'a> Bytes<'a> {
     }
 }
 
+/// The precision a target's input picks, as every target reads it: with the first byte of
+/// `data` odd, `f64_only` runs on a reader over `data` (the `f64` checks alone; what it returns
+/// is dropped) and the answer is `None`; otherwise the reader over `data`, for the `f32` checks (and their comparison
+/// with `f64`).
+pub fn f32_input<R>(data: &[u8], f64_only: impl FnOnce(&mut Bytes) -> R) -> Option<Bytes<'_>> {
+    let mut b = Bytes::new(data);
+    if data.first().copied().unwrap_or(0) & 1 == 1 {
+        f64_only(&mut b);
+        return None;
+    }
+    Some(b)
+}
+
 /// `f32` or `f64` as read from fuzz bytes.
 pub trait Num: Copy + Into<f64> + PartialEq + PartialOrd {
     /// The next number (its raw bit pattern, little-endian).
