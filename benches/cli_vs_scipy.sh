@@ -60,23 +60,6 @@ with open(f"{work}/table.csv", "w") as f:
     )
 EOF
 
-# rot, REPEAT times, through /usr/bin/time (its peak RSS is rot's own, not that of a fork
-# of python): prints "wall_median cpu_median peak_rss_kib".
-cat > "$work/measure.py" <<'EOF'
-import statistics, subprocess, sys, time
-repeat, out, cmd = int(sys.argv[1]), sys.argv[2], sys.argv[3:]
-walls, cpus, peak = [], [], 0
-stats = out + ".time"
-for _ in range(repeat):
-    with open(out, "wb") as f:
-        t0 = time.perf_counter()
-        subprocess.run(["/usr/bin/time", "-f", "%U %S %M", "-o", stats] + cmd, stdout=f, check=True)
-        walls.append(time.perf_counter() - t0)
-    u, s, m = open(stats).read().split()[-3:]
-    cpus.append(float(u) + float(s))
-    peak = max(peak, int(m))
-print(statistics.median(walls), statistics.median(cpus), peak)
-EOF
 
 # The Python methods: `python jobs.py METHOD SRC DST` does the job once, timed inside
 # (imports excluded), and prints its wall time, CPU time (all threads) and peak RSS (KiB).
@@ -123,7 +106,7 @@ print(s.median(x[0] for x in r), s.median(x[1] for x in r), int(max(x[2] for x i
 rotjob() { # OUT ARGS... -> "wall cpu peak"
     local out=$1
     shift
-    "$python" "$work/measure.py" "$repeat" "$out" "$rot" "$@"
+    "$python" "$root/benches/measure.py" "$repeat" "$out" "$rot" "$@"
 }
 
 declare -A res
