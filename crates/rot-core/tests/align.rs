@@ -631,6 +631,40 @@ macro_rules! align_tests {
             }
 
             #[test]
+            fn gravity_and_field_is_align_vectors_with_an_infinite_weight() {
+                // The same rotation, bit for bit, as `align_vectors([up, north], [acc, mag],
+                // [∞, 1])`, for readings of any scale and any declination.
+                let mut rng = Rng::new(23);
+                for world in [Axes::NED, Axes::ENU, Axes::NWU] {
+                    for k in 0..400 {
+                        let q = rng.quat();
+                        let truth = rot_core::f64::Rotation::from_xyzw(q[0], q[1], q[2], q[3]).unwrap();
+                        let dec = rng.uniform(-3.0, 3.0);
+                        let (acc, mag) = readings(truth, world, dec, rng.uniform(-0.6, 0.6));
+                        // Units of every kind: m/s² and µT, g and gauss, counts, tesla.
+                        let (sa, sm) = [(1.0, 1.0), (1e-6, 1e6), (1e6, 1e-6), (3.7, 5e-5)][k % 4];
+                        let (acc, mag) = (acc * sa as Real, mag * sm as Real);
+                        let dec = dec as Real;
+                        let up = world_unit(world, rot_core::Direction::Up);
+                        let north = world_unit(world, rot_core::Direction::NORTH) * dec.cos()
+                            + world_unit(world, rot_core::Direction::EAST) * dec.sin();
+                        let fit = Rotation::align_vectors(&[up, north], &[acc, mag], Some(&[Real::INFINITY, 1.0]))
+                            .unwrap();
+                        let r = Rotation::from_gravity_and_field(acc, mag, world, dec).unwrap();
+                        assert_eq!(r.to_quat().to_array(), fit.rotation.to_quat().to_array());
+                    }
+                }
+            }
+
+            /// The unit vector of the direction `d` in the axes `world`.
+            fn world_unit(world: Axes, d: rot_core::Direction) -> Vec3 {
+                let c = world.directions().map(|a| {
+                    if a == d { 1.0 } else if a == d.opposite() { -1.0 } else { 0.0 }
+                });
+                v(c[0], c[1], c[2])
+            }
+
+            #[test]
             fn gravity_and_field_errors_are_typed() {
                 let (acc, mag) = (v(0., 0., -9.8), v(0.2, 0., 0.4));
                 let f = |a: Vec3, m: Vec3, w: Axes, dec: Real| {

@@ -77,6 +77,38 @@ fn davenport(m: Mat3) -> Rotation {
     Rotation::from_quat_unchecked(Quat::from_vec4(davenport_quat(m)))
 }
 
+/// The rotation of an infinitely weighted pair: the minimal rotation turning `bp` onto `ap`
+/// (both non-zero and finite), then the turn about `ap` that best aligns the other pairs,
+/// `(aᵢ, bᵢ, wᵢ)` with every component and weight at most 1 in size (so nothing overflows):
+/// `atan2(S, C)` with `S = Σ wᵢ (R₁bᵢ × aᵢ)·â` and `C = Σ wᵢ (R₁bᵢ·aᵢ − (R₁bᵢ·â)(aᵢ·â))`,
+/// the angle maximising `Σ wᵢ aᵢ·R bᵢ` among the rotations that keep the first pair aligned.
+///
+/// `Err(Degenerate)` if `hypot(S, C)` is at most `32ε` of the lever `Σ wᵢ|R₁bᵢ||aᵢ|`: every
+/// other pair parallel to the first (or zero), which leaves the turn free.
+pub(super) fn about_primary(
+    ap: Vec3,
+    bp: Vec3,
+    others: impl Iterator<Item = (Vec3, Vec3, Real)>,
+) -> Result<Rotation, Error> {
+    let (ah, _) = normalize3_robust(ap)?;
+    let (bh, _) = normalize3_robust(bp)?;
+    let first = minimal_rotation(bh, ah);
+    let (mut s, mut c, mut lever): (Real, Real, Real) = (0.0, 0.0, 0.0);
+    for (ai, bi, w) in others {
+        let ci = first * bi;
+        s += w * ci.cross(ai).dot(ah);
+        c += w * (ci.dot(ai) - ci.dot(ah) * ai.dot(ah));
+        lever += w * ci.length() * ai.length();
+    }
+    // Finite: every term is a product of numbers of at most √3 and weights of at most 1.
+    if math::hypot(s, c) <= DEGENERATE * lever {
+        return Err(Error::Degenerate {
+            reason: "every other pair is parallel to the infinitely weighted one (or zero)",
+        });
+    }
+    Ok(Rotation::from_axis_angle_unchecked(ah, math::atan2(s, c)) * first)
+}
+
 /// `sqrt(Σ wᵢ ‖aᵢ − R bᵢ‖²)` over the pairs other than `skip`, computed on the vectors divided
 /// by `scale` and the weights divided by `max_w` (so that nothing overflows), then scaled back.
 fn rssd(
@@ -258,33 +290,17 @@ impl Rotation {
             });
         }
         if let Some((p, ap, bp)) = primary {
-            let (ah, _) = normalize3_robust(ap)?;
-            let (bh, _) = normalize3_robust(bp)?;
-            let first = minimal_rotation(bh, ah);
             if max_w == 0.0 {
                 return Err(Error::Degenerate {
                     reason: "every pair but the infinitely weighted one has zero weight",
                 });
             }
-            let (mut s, mut c, mut lever): (Real, Real, Real) = (0.0, 0.0, 0.0);
-            for (i, (&ai, &bi)) in a.iter().zip(b).enumerate() {
-                if i == p {
-                    continue;
-                }
-                let w = weight(i) / max_w;
-                let (ai, ci) = (ai / sa, first * (bi / sb));
-                s += w * ci.cross(ai).dot(ah);
-                c += w * (ci.dot(ai) - ci.dot(ah) * ai.dot(ah));
-                lever += w * ci.length() * ai.length();
-            }
-            // Finite: every term is a product of numbers of at most √3 and weights of at most 1.
-            if math::hypot(s, c) <= DEGENERATE * lever {
-                return Err(Error::Degenerate {
-                    reason: "every other pair is parallel to the infinitely weighted one (or zero)",
-                });
-            }
-            let about = Rotation::from_axis_angle_unchecked(ah, math::atan2(s, c));
-            let rotation = about * first;
+            let others = a.iter().zip(b).enumerate().filter(|&(i, _)| i != p);
+            let rotation = about_primary(
+                ap,
+                bp,
+                others.map(|(i, (&ai, &bi))| (ai / sa, bi / sb, weight(i) / max_w)),
+            )?;
             return Ok(Alignment {
                 rotation,
                 rssd: rssd(rotation, a, b, weight, Some(p), scale, max_w),

@@ -1,8 +1,9 @@
 //! The attitude from one accelerometer and one magnetometer reading (TRIAD),
 //! [`Rotation::from_gravity_and_field`], as [`Rotation::align_vectors`] with an infinite weight
-//! on gravity.
+//! on gravity (its infinitely weighted branch, called directly).
 
 use super::super::{Real, Rotation, Vec3};
+use super::align::about_primary;
 use crate::math;
 use crate::{Axes, Direction, Error};
 
@@ -77,12 +78,15 @@ impl Rotation {
         let up = unit_in(world, Direction::Up);
         let (s, c) = math::sin_cos(declination);
         let north = unit_in(world, Direction::NORTH) * c + unit_in(world, Direction::EAST) * s;
-        match Rotation::align_vectors(&[up, north], &[accel, mag], Some(&[Real::INFINITY, 1.0])) {
-            Ok(fit) => Ok(fit.rotation),
+        // `align_vectors`' infinitely weighted branch, reached directly: the targets are unit
+        // vectors with a component of 1 (`up`), the sources are divided by their largest
+        // component, as `align_vectors` divides them.
+        let sb = accel.abs().max_element().max(mag.abs().max_element());
+        match about_primary(up, accel, core::iter::once((north, mag / sb, 1.0))) {
             Err(Error::Degenerate { .. }) => Err(Error::Degenerate {
                 reason: "the magnetic field is parallel to gravity",
             }),
-            Err(e) => Err(e),
+            result => result,
         }
     }
 }
