@@ -140,3 +140,12 @@ pub fn simd128() -> bool {
 pub fn version() -> String {
     String::from(env!("CARGO_PKG_VERSION"))
 }
+
+/// The module's allocator: talc on its own growable wasm heaps (`WasmGrowAndClaim`), in place of
+/// the standard library's dlmalloc. A boundary-tagged, binned free-list allocator: freed blocks
+/// are merged and reused, so memory stays bounded across calls. Single-threaded wasm only (the
+/// package's module has no threads), which `new_wasm` checks when the program is compiled.
+#[cfg(all(target_arch = "wasm32", not(target_feature = "atomics")))]
+#[global_allocator]
+static ALLOCATOR: talc::cell::TalcSyncCell<talc::wasm::WasmGrowAndClaim, talc::wasm::WasmBinning> =
+    talc::cell::TalcSyncCell::new_wasm(talc::wasm::WasmGrowAndClaim);

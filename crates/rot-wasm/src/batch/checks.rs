@@ -101,7 +101,9 @@ pub(crate) fn quat_at<R: Precision>(q: &[R], i: usize) -> [R; 4] {
 }
 
 /// `n` copies of the first quaternion of `q` (a fresh buffer; only for broadcasting one
-/// quaternion into a pairwise kernel).
+/// quaternion into a pairwise kernel). Out of line: one copy per precision for the four
+/// broadcasts of `mul_quats` and `slerp_quats`.
+#[inline(never)]
 pub(crate) fn repeat<R: Precision>(q: &[R], n: usize) -> Result<Vec<R>, Fail> {
     let mut v = Vec::new();
     grow(&mut v, n.saturating_mul(4))?;
