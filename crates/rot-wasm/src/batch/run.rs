@@ -135,9 +135,24 @@ pub(crate) trait Operation {
     }
 }
 
-/// A kernel on one block (called through `dyn`): the block, and a temporary per input.
-type BlockKernel<'k, R> =
-    dyn for<'b> FnMut(Block<'b, R>, [&'b mut Vec<R>; 3]) -> Result<(), Fail> + 'k;
+/// A batch call's work on one block, called through `dyn` by [`blocks`]: a trait of one method
+/// (a closure's `dyn FnMut` would bring a `call_once` shim per operation and precision).
+trait BlockWork<R> {
+    /// The work on `block`, with a temporary per input.
+    fn on_block<'b>(&self, block: Block<'b, R>, tmp: [&'b mut Vec<R>; 3]) -> Result<(), Fail>;
+}
+
+/// A batch call: the layout of its buffers and what makes its operation.
+struct Call<'s, M> {
+    shape: &'s Shape,
+    make: M,
+}
+
+impl<R: Precision, O: Operation, M: Fn() -> Result<O, Fail>> BlockWork<R> for Call<'_, M> {
+    fn on_block<'b>(&self, block: Block<'b, R>, tmp: [&'b mut Vec<R>; 3]) -> Result<(), Fail> {
+        tail(&(self.make)()?, self.shape, block, tmp)
+    }
+}
 
 /// Runs the operation that `make` gives (made for each block, so that its refusal comes
 /// after the length checks, as the kernel's own would) on the `f64` buffers if `double`, else
@@ -150,14 +165,14 @@ pub(crate) fn run<O: Operation>(
     scalar_first: bool,
     make: impl Fn() -> Result<O, Fail>,
 ) -> u32 {
+    let call = Call {
+        shape: &shape,
+        make,
+    };
     status(if double {
-        blocks::<f64>(n, &shape, scalar_first, &mut |b, tmp| {
-            tail(&make()?, &shape, b, tmp)
-        })
+        blocks::<f64>(n, &shape, scalar_first, &call)
     } else {
-        blocks::<f32>(n, &shape, scalar_first, &mut |b, tmp| {
-            tail(&make()?, &shape, b, tmp)
-        })
+        blocks::<f32>(n, &shape, scalar_first, &call)
     })
 }
 
@@ -208,7 +223,7 @@ fn blocks<R: Precision>(
     n: usize,
     shape: &Shape,
     scalar_first: bool,
-    k: &mut BlockKernel<'_, R>,
+    k: &dyn BlockWork<R>,
 ) -> Result<(), Fail> {
     R::buffers().with(|b| {
         let mut b = b.try_borrow_mut().map_err(|_| busy())?;
@@ -260,10 +275,11 @@ fn blocks<R: Precision>(
                 out,
                 scalar_first,
             };
-            k(block, [&mut *ta, &mut *tb, &mut *tc]).map_err(|f| Fail {
-                index: f.index.map(|i| i + i0),
-                ..f
-            })?;
+            k.on_block(block, [&mut *ta, &mut *tb, &mut *tc])
+                .map_err(|f| Fail {
+                    index: f.index.map(|i| i + i0),
+                    ..f
+                })?;
             i0 = i1;
             if i0 >= n {
                 return Ok(());
