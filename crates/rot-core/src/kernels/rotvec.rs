@@ -4,9 +4,9 @@
 //! Derivation: `docs/derivations.md#small-angle-series`.
 
 use super::quat::non_canonical;
-use super::{Quat, Real, Vec3};
+use super::{Quat, Real, Vec3, Vec4};
 use crate::math::{self, Float};
-use crate::simd::Lanes;
+use crate::simd::{Elem, Lanes};
 
 /// Below this half angle the series replace the closed forms (`params`, in `f32.rs`/`f64.rs`).
 const CUTOFF: Real = super::params::SMALL_ANGLE_SERIES_CUTOFF;
@@ -36,6 +36,81 @@ pub(crate) fn exp_pure(h: Vec3) -> Quat {
         return exp_pure_huge(h);
     }
     Quat::from_array(out)
+}
+
+/// `q · exp(h)` (`exp_on_left` false) or `exp(h) · q` (true) for the pure quaternion `(h, 0)`,
+/// not renormalised: the product of [`exp_pure`] with `q`, for the exact integration step.
+///
+/// Below the small-angle cutoff `sinc φ` and `cos φ` are [`exp_pure`]'s series; from there to
+/// `|h| ≤ WIDE_LIMIT` (a little above `π/2`: any turn up to half a revolution) they come from
+/// the wide polynomials of the vectorised maths (`vmath.rs`) in `φ² = |h|²`
+/// alone: `sinc φ = 1 + φ²·P(φ²)`, `cos φ = (1 − φ²/2) + φ⁴·Q(φ²)` (the rounding of `1 − φ²/2`
+/// recovered as in fdlibm's kernel), evaluated by Estrin's scheme; no square root, division or
+/// library call. The product is split as `sinc φ · (q ⊗ (h, 0)) + cos φ · q`, whose first factor
+/// does not wait for the polynomials. Beyond `WIDE_LIMIT` (or for non-finite `h`) it is the
+/// product with [`exp_pure`], out of line.
+#[inline(always)]
+pub(crate) fn mul_exp_pure(q: Quat, h: Vec3, exp_on_left: bool) -> Quat {
+    let [x, y, z] = h.to_array();
+    let phi2 = x * x + y * y + z * z;
+    let wide = <Real as Elem>::WIDE_LIMIT;
+    if phi2 <= wide * wide {
+        let pure = Quat::from_xyzw(x, y, z, 0.0);
+        let a = if exp_on_left { pure * q } else { q * pure };
+        // Below the cutoff the short series of `exp_pure` (fewer operations; a branch that is
+        // predictable at any steady sample rate).
+        let (sinc, cos) = if phi2 < CUTOFF * CUTOFF {
+            exp_series::<Real>(phi2)
+        } else {
+            exp_wide(phi2)
+        };
+        Quat::from_vec4(Vec4::from(a) * sinc + Vec4::from(q) * cos)
+    } else {
+        // Beyond the interval, or NaN.
+        mul_exp_pure_far(q, x, y, z, exp_on_left)
+    }
+}
+
+/// [`mul_exp_pure`] beyond the wide polynomials' interval (out of line: steps of more than half
+/// a turn are rare); the components of `h` as scalars, so that the common path keeps them in
+/// registers.
+#[cold]
+#[inline(never)]
+fn mul_exp_pure_far(q: Quat, x: Real, y: Real, z: Real, exp_on_left: bool) -> Quat {
+    let e = exp_pure(Vec3::new(x, y, z));
+    if exp_on_left {
+        e * q
+    } else {
+        q * e
+    }
+}
+
+/// `(sinc φ, cos φ)` from `φ² ≤ WIDE_LIMIT²` by the wide polynomials (see [`mul_exp_pure`]).
+#[inline(always)]
+fn exp_wide(phi2: Real) -> (Real, Real) {
+    let phi4 = phi2 * phi2;
+    let sinc = 1.0 + phi2 * estrin(phi2, phi4, <Real as Elem>::SIN_WIDE);
+    let hz = 0.5 * phi2;
+    let w = 1.0 - hz;
+    let cos = w + (((1.0 - w) - hz) + phi4 * estrin(phi2, phi4, <Real as Elem>::COS_WIDE));
+    (sinc, cos)
+}
+
+/// `Σ p[k]·t^k` by Estrin's scheme (pairs `p[2k] + p[2k+1]·t`, then pairs of pairs with `t²`,
+/// and so on), for 4 or 8 coefficients: half the dependent steps of Horner's rule.
+#[inline(always)]
+fn estrin(t: Real, t2: Real, p: &[Real]) -> Real {
+    debug_assert!(p.len() == 4 || p.len() == 8);
+    let mut c: [Real; 4] = [0.0; 4];
+    let pairs = p.len() / 2;
+    for (k, ck) in c.iter_mut().enumerate().take(pairs) {
+        *ck = p[2 * k] + p[2 * k + 1] * t;
+    }
+    let low = c[0] + c[1] * t2;
+    if pairs == 2 {
+        return low;
+    }
+    low + (t2 * t2) * (c[2] + c[3] * t2)
 }
 
 /// [`exp_pure`] in scalars or SIMD lanes: the series and the closed form are both evaluated and

@@ -1,6 +1,6 @@
 //! The exact step for a constant angular velocity: the exponential map.
 
-use super::{check_dt, step, Error, RateFrame, Real, Rotation, Vec3};
+use super::{check_dt, step, step_half, Error, RateFrame, Real, Rotation, Vec3};
 
 impl Rotation {
     /// This attitude after turning at the constant angular velocity `omega` (expressed in
@@ -41,6 +41,7 @@ impl Rotation {
     #[inline]
     #[must_use]
     pub fn integrate_unchecked(self, omega: Vec3, dt: Real, frame: RateFrame) -> Rotation {
-        step(self, omega * dt, frame)
+        // `ω·(dt/2)`: the same bits as `(ω·dt)/2` wherever the product is finite and normal.
+        step_half(self, omega * (0.5 * dt), frame)
     }
 }

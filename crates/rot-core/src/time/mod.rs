@@ -17,7 +17,7 @@
 //! Every function here takes the frame of `ω` as an explicit [`RateFrame`](crate::RateFrame)
 //! argument, or states that it works in the body frame (gyroscopes).
 
-use super::kernels::rotvec::{exp_pure, ln_unit};
+use super::kernels::rotvec::{ln_unit, mul_exp_pure};
 use super::{consts, EulerAngles, Quat, Real, Rotation, Vec3};
 use crate::{Error, RateFrame};
 
@@ -52,29 +52,21 @@ fn rotvec_short(q: Quat) -> Vec3 {
     2.0 * ln_unit(q)
 }
 
-/// The unit quaternion of the rotation vector `phi`: `exp(phi / 2)`, never NaN for finite `phi`.
+/// The one step `q ← q · exp(ω dt / 2)` (body) or `exp(ω dt / 2) · q` (world), unit to rounding,
+/// from the rotation vector `phi = ω dt`.
 #[inline]
-fn quat_of_rotvec(phi: Vec3) -> Quat {
-    exp_pure(0.5 * phi)
+fn step(q: Rotation, phi: Vec3, frame: RateFrame) -> Rotation {
+    step_half(q, 0.5 * phi, frame)
 }
 
-/// `a · b` renormalised: the product of two unit quaternions, brought back to unit length so
-/// that long chains of steps do not drift off the unit sphere.
+/// [`step`] from the half rotation vector `h = ω dt / 2`: the product with the exponential
+/// (`mul_exp_pure`), brought back to unit length so that long chains of steps do not drift off
+/// the unit sphere.
 #[inline]
-fn unit_product(a: Quat, b: Quat) -> Rotation {
-    let p = a * b;
+fn step_half(q: Rotation, h: Vec3, frame: RateFrame) -> Rotation {
+    let p = mul_exp_pure(q.to_quat(), h, matches!(frame, RateFrame::World));
     let n2 = p.length_squared();
     // Both factors are unit to a few ulp, so |p|² is within a few ulp of 1: one correction
     // step of the inverse square root, `(3 − n²)/2`, is exact to rounding there.
     Rotation::from_quat_unchecked(p * (1.5 - 0.5 * n2))
-}
-
-/// The one step `q ← q · exp(ω dt / 2)` (body) or `exp(ω dt / 2) · q` (world), unit to rounding.
-#[inline]
-fn step(q: Rotation, phi: Vec3, frame: RateFrame) -> Rotation {
-    let e = quat_of_rotvec(phi);
-    match frame {
-        RateFrame::Body => unit_product(q.to_quat(), e),
-        RateFrame::World => unit_product(e, q.to_quat()),
-    }
 }
