@@ -4,8 +4,9 @@
 //! Derivation: `docs/derivations.md#small-angle-series`.
 
 use super::quat::non_canonical;
-use super::{Quat, Real, Vec3, Vec4};
+use super::{consts, Quat, Real, Vec3, Vec4};
 use crate::math::{self, Float};
+use glam::Vec4Swizzles;
 use crate::simd::{Elem, Lanes};
 
 /// Below this half angle the series replace the closed forms (`params`, in `f32.rs`/`f64.rs`).
@@ -39,36 +40,52 @@ pub(crate) fn exp_pure(h: Vec3) -> Quat {
 }
 
 /// `q · exp(h)` (`exp_on_left` false) or `exp(h) · q` (true) for the pure quaternion `(h, 0)`,
-/// not renormalised: the product of [`exp_pure`] with `q`, for the exact integration step.
+/// not renormalised, as the four components `[x, y, z, w]`: the product of [`exp_pure`] with
+/// `q`, for the exact integration step.
 ///
-/// Below the small-angle cutoff `sinc φ` and `cos φ` are [`exp_pure`]'s series; from there to
-/// `|h| ≤ WIDE_LIMIT` (a little above `π/2`: any turn up to half a revolution) they come from
-/// the wide polynomials of the vectorised maths (`vmath.rs`) in `φ² = |h|²`
-/// alone: `sinc φ = 1 + φ²·P(φ²)`, `cos φ = (1 − φ²/2) + φ⁴·Q(φ²)` (the rounding of `1 − φ²/2`
-/// recovered as in fdlibm's kernel), evaluated by Estrin's scheme; no square root, division or
-/// library call. The product is split as `sinc φ · (q ⊗ (h, 0)) + cos φ · q`, whose first factor
-/// does not wait for the polynomials. Beyond `WIDE_LIMIT` (or for non-finite `h`) it is the
-/// product with [`exp_pure`], out of line.
+/// `sinc φ` and `cos φ` come from `φ² = |h|²` alone, as `sinc φ = 1 + φ²·P(φ²)` and
+/// `cos φ = (1 − φ²/2) + φ⁴·Q(φ²)` (the rounding of `1 − φ²/2` recovered as in fdlibm's
+/// kernel), by Estrin's scheme: with the minimax polynomials of the vector maths' `sin_cos`
+/// (`vmath.rs`, fitted on `|φ| ≤ π/4`) up to a quarter turn of `φ` (half a turn of the
+/// rotation), with their wide polynomials (fitted on `|φ| ≤ π/2`) up to `WIDE_LIMIT`; no square
+/// root, division or library call. The product is split as `sinc φ · (q ⊗ (h, 0)) + cos φ · q`,
+/// whose first factor does not wait for the polynomials. Beyond `WIDE_LIMIT` (or for non-finite
+/// `h`) it is the product with [`exp_pure`], out of line.
 #[inline(always)]
-pub(crate) fn mul_exp_pure(q: Quat, h: Vec3, exp_on_left: bool) -> Quat {
+pub(crate) fn mul_exp_pure(q: Quat, h: Vec3, exp_on_left: bool) -> Vec4 {
     let [x, y, z] = h.to_array();
     let phi2 = x * x + y * y + z * z;
     let wide = <Real as Elem>::WIDE_LIMIT;
     if phi2 <= wide * wide {
-        let pure = Quat::from_xyzw(x, y, z, 0.0);
-        let a = if exp_on_left { pure * q } else { q * pure };
-        // Below the cutoff the short series of `exp_pure` (fewer operations; a branch that is
-        // predictable at any steady sample rate).
-        let (sinc, cos) = if phi2 < CUTOFF * CUTOFF {
-            exp_series::<Real>(phi2)
+        let q = Vec4::from(q);
+        let a = mul_pure(q, Vec4::new(x, y, z, 0.0), exp_on_left);
+        let quarter = consts::FRAC_PI_4;
+        let (sinc, cos) = if phi2 <= quarter * quarter {
+            exp_poly(phi2, <Real as Elem>::SIN, <Real as Elem>::COS)
         } else {
-            exp_wide(phi2)
+            exp_poly(phi2, <Real as Elem>::SIN_WIDE, <Real as Elem>::COS_WIDE)
         };
-        Quat::from_vec4(Vec4::from(a) * sinc + Vec4::from(q) * cos)
+        a * sinc + q * cos
     } else {
         // Beyond the interval, or NaN.
-        mul_exp_pure_far(q, x, y, z, exp_on_left)
+        Vec4::from(mul_exp_pure_far(q, x, y, z, exp_on_left))
     }
+}
+
+/// `q ⊗ (h, 0)` (`h_on_left` false) or `(h, 0) ⊗ q` (true) for `h = (x, y, z, 0)`:
+/// `(q_w h ± q_v × h, −q_v · h)`, by lane shuffles.
+#[inline(always)]
+fn mul_pure(q: Vec4, h: Vec4, h_on_left: bool) -> Vec4 {
+    // The terms of x, y, z: q_w h, the two halves of the cross product; w gathers −q_x h_x,
+    // −q_y h_y and −q_z h_z from the same three products.
+    let sign = if h_on_left {
+        Vec4::new(-1.0, -1.0, -1.0, 1.0)
+    } else {
+        Vec4::ONE
+    };
+    let b = q.wwwz() * h.xyzz() + sign * (q.yzxx() * h.zxyx());
+    let c = sign * (q.zxyy() * h.yzxy());
+    b * Vec4::new(1.0, 1.0, 1.0, -1.0) - c
 }
 
 /// [`mul_exp_pure`] beyond the wide polynomials' interval (out of line: steps of more than half
@@ -85,32 +102,31 @@ fn mul_exp_pure_far(q: Quat, x: Real, y: Real, z: Real, exp_on_left: bool) -> Qu
     }
 }
 
-/// `(sinc φ, cos φ)` from `φ² ≤ WIDE_LIMIT²` by the wide polynomials (see [`mul_exp_pure`]).
+/// `(sinc φ, cos φ)` from `φ²` by the polynomials `ps` (of `sin`) and `pc` (of `cos`) of the
+/// vector maths, on their interval (see [`mul_exp_pure`]).
 #[inline(always)]
-fn exp_wide(phi2: Real) -> (Real, Real) {
+fn exp_poly(phi2: Real, ps: &[Real], pc: &[Real]) -> (Real, Real) {
     let phi4 = phi2 * phi2;
-    let sinc = 1.0 + phi2 * estrin(phi2, phi4, <Real as Elem>::SIN_WIDE);
+    let sinc = 1.0 + phi2 * estrin(phi2, phi4, ps);
     let hz = 0.5 * phi2;
     let w = 1.0 - hz;
-    let cos = w + (((1.0 - w) - hz) + phi4 * estrin(phi2, phi4, <Real as Elem>::COS_WIDE));
+    let cos = w + (((1.0 - w) - hz) + phi4 * estrin(phi2, phi4, pc));
     (sinc, cos)
 }
 
 /// `Σ p[k]·t^k` by Estrin's scheme (pairs `p[2k] + p[2k+1]·t`, then pairs of pairs with `t²`,
-/// and so on), for 4 or 8 coefficients: half the dependent steps of Horner's rule.
+/// and so on; a last odd coefficient joins with its power of `t`): about half the dependent
+/// steps of Horner's rule. `t2` is `t²`; for 3, 4, 6 or 8 coefficients (Horner's rule for others).
 #[inline(always)]
 fn estrin(t: Real, t2: Real, p: &[Real]) -> Real {
-    debug_assert!(p.len() == 4 || p.len() == 8);
-    let mut c: [Real; 4] = [0.0; 4];
-    let pairs = p.len() / 2;
-    for (k, ck) in c.iter_mut().enumerate().take(pairs) {
-        *ck = p[2 * k] + p[2 * k + 1] * t;
+    let pair = |k: usize| p[k] + p[k + 1] * t;
+    match p.len() {
+        3 => pair(0) + p[2] * t2,
+        4 => pair(0) + pair(2) * t2,
+        6 => (pair(0) + pair(2) * t2) + (t2 * t2) * pair(4),
+        8 => (pair(0) + pair(2) * t2) + (t2 * t2) * (pair(4) + pair(6) * t2),
+        _ => p.iter().rev().fold(0.0, |acc, &c| acc * t + c),
     }
-    let low = c[0] + c[1] * t2;
-    if pairs == 2 {
-        return low;
-    }
-    low + (t2 * t2) * (c[2] + c[3] * t2)
 }
 
 /// [`exp_pure`] in scalars or SIMD lanes: the series and the closed form are both evaluated and

@@ -18,7 +18,8 @@
 //! argument, or states that it works in the body frame (gyroscopes).
 
 use super::kernels::rotvec::{ln_unit, mul_exp_pure};
-use super::{consts, EulerAngles, Quat, Real, Rotation, Vec3};
+use super::{consts, EulerAngles, Quat, Real, Rotation, Vec3, Vec4};
+use glam::Vec4Swizzles;
 use crate::{Error, RateFrame};
 
 mod gyro;
@@ -62,11 +63,18 @@ fn step(q: Rotation, phi: Vec3, frame: RateFrame) -> Rotation {
 /// [`step`] from the half rotation vector `h = ω dt / 2`: the product with the exponential
 /// (`mul_exp_pure`), brought back to unit length so that long chains of steps do not drift off
 /// the unit sphere.
-#[inline]
+///
+/// One copy per precision in wasm (not inlined into each caller: code size); inlined elsewhere.
+#[cfg_attr(target_arch = "wasm32", inline(never))]
+#[cfg_attr(not(target_arch = "wasm32"), inline)]
 fn step_half(q: Rotation, h: Vec3, frame: RateFrame) -> Rotation {
     let p = mul_exp_pure(q.to_quat(), h, matches!(frame, RateFrame::World));
-    let n2 = p.length_squared();
+    // |p|² in every lane, the pairs summed as `Vec4::length_squared` sums them.
+    let pp = p * p;
+    let pairs = pp + pp.zwxy();
+    let n2 = pairs + pairs.yxwz();
     // Both factors are unit to a few ulp, so |p|² is within a few ulp of 1: one correction
-    // step of the inverse square root, `(3 − n²)/2`, is exact to rounding there.
-    Rotation::from_quat_unchecked(p * (1.5 - 0.5 * n2))
+    // step of the inverse square root, `(3 − n²)/2`, is exact to rounding there. Written
+    // `(p/2)·(3 − n²)`: the same bits as `p·(1.5 − n²/2)`, with the halving beside the sum.
+    Rotation::from_quat_unchecked(Quat::from_vec4((0.5 * p) * (Vec4::splat(3.0) - n2)))
 }
