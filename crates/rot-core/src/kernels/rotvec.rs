@@ -68,7 +68,7 @@ pub(crate) fn mul_exp_pure(q: Quat, h: Vec3, exp_on_left: bool) -> Vec4 {
         a * sinc + q * cos
     } else {
         // Beyond the interval, or NaN.
-        Vec4::from(mul_exp_pure_far(q, x, y, z, exp_on_left))
+        Vec4::from(mul_exp_pure_far(q, x, y, z, phi2, exp_on_left))
     }
 }
 
@@ -89,12 +89,21 @@ fn mul_pure(q: Vec4, h: Vec4, h_on_left: bool) -> Vec4 {
 }
 
 /// [`mul_exp_pure`] beyond the wide polynomials' interval (out of line: steps of more than half
-/// a turn are rare); the components of `h` as scalars, so that the common path keeps them in
-/// registers.
+/// a turn are rare), from the components of `h` and `phi2 = |h|²` as scalars, so that the
+/// common path keeps them in registers. There `|h| > π/2`, far above the series' cutoff: the
+/// exponential is [`exp_pure`]'s closed form, or its scaled form if `|h|²` overflowed (or is
+/// NaN).
 #[cold]
 #[inline(never)]
-fn mul_exp_pure_far(q: Quat, x: Real, y: Real, z: Real, exp_on_left: bool) -> Quat {
-    let e = exp_pure(Vec3::new(x, y, z));
+fn mul_exp_pure_far(q: Quat, x: Real, y: Real, z: Real, phi2: Real, exp_on_left: bool) -> Quat {
+    let e = if phi2 <= Real::MAX {
+        let phi = phi2.sqrt();
+        let (s, c) = math::sin_cos(phi);
+        let sinc = s / phi;
+        Quat::from_xyzw(x * sinc, y * sinc, z * sinc, c)
+    } else {
+        exp_pure_huge(Vec3::new(x, y, z))
+    };
     if exp_on_left {
         e * q
     } else {
