@@ -6,8 +6,8 @@
 use super::quat::non_canonical;
 use super::{consts, Quat, Real, Vec3, Vec4};
 use crate::math::{self, Float};
-use glam::Vec4Swizzles;
 use crate::simd::{Elem, Lanes};
+use glam::Vec4Swizzles;
 
 /// Below this half angle the series replace the closed forms (`params`, in `f32.rs`/`f64.rs`).
 const CUTOFF: Real = super::params::SMALL_ANGLE_SERIES_CUTOFF;
@@ -43,28 +43,24 @@ pub(crate) fn exp_pure(h: Vec3) -> Quat {
 /// not renormalised, as the four components `[x, y, z, w]`: the product of [`exp_pure`] with
 /// `q`, for the exact integration step.
 ///
+/// Up to `|h| ≤ π/4` (a quarter turn of the rotation per step, at any angle below it),
 /// `sinc φ` and `cos φ` come from `φ² = |h|²` alone, as `sinc φ = 1 + φ²·P(φ²)` and
-/// `cos φ = (1 − φ²/2) + φ⁴·Q(φ²)` (the rounding of `1 − φ²/2` recovered as in fdlibm's
-/// kernel), by Estrin's scheme: with the minimax polynomials of the vector maths' `sin_cos`
-/// (`vmath.rs`, fitted on `|φ| ≤ π/4`) up to a quarter turn of `φ` (half a turn of the
-/// rotation), with their wide polynomials (fitted on `|φ| ≤ π/2`) up to `WIDE_LIMIT`; no square
-/// root, division or library call. The product is split as `sinc φ · (q ⊗ (h, 0)) + cos φ · q`,
-/// whose first factor does not wait for the polynomials. Beyond `WIDE_LIMIT` (or for non-finite
-/// `h`) it is the product with [`exp_pure`], out of line.
+/// `cos φ = (1 − φ²/2) + φ⁴·Q(φ²)` with the minimax polynomials of the vector maths' `sin_cos`
+/// (`vmath.rs`, fitted on `|φ| ≤ π/4`), the rounding of `1 − φ²/2` recovered as in fdlibm's
+/// kernel, by Estrin's scheme: no square root, division or library call, and the same
+/// operations at every angle (no series branch). The product is split as
+/// `sinc φ · (q ⊗ (h, 0)) + cos φ · q`, whose first factor does not wait for the polynomials.
+/// Beyond (or for non-finite `h`) it is the product with [`exp_pure`]'s closed form, out of
+/// line.
 #[inline(always)]
 pub(crate) fn mul_exp_pure(q: Quat, h: Vec3, exp_on_left: bool) -> Vec4 {
     let [x, y, z] = h.to_array();
     let phi2 = x * x + y * y + z * z;
-    let wide = <Real as Elem>::WIDE_LIMIT;
-    if phi2 <= wide * wide {
+    let quarter = consts::FRAC_PI_4;
+    if phi2 <= quarter * quarter {
         let q = Vec4::from(q);
         let a = mul_pure(q, Vec4::new(x, y, z, 0.0), exp_on_left);
-        let quarter = consts::FRAC_PI_4;
-        let (sinc, cos) = if phi2 <= quarter * quarter {
-            exp_poly(phi2, <Real as Elem>::SIN, <Real as Elem>::COS)
-        } else {
-            exp_poly(phi2, <Real as Elem>::SIN_WIDE, <Real as Elem>::COS_WIDE)
-        };
+        let (sinc, cos) = exp_poly(phi2, <Real as Elem>::SIN, <Real as Elem>::COS);
         a * sinc + q * cos
     } else {
         // Beyond the interval, or NaN.
@@ -88,9 +84,9 @@ fn mul_pure(q: Vec4, h: Vec4, h_on_left: bool) -> Vec4 {
     b * Vec4::new(1.0, 1.0, 1.0, -1.0) - c
 }
 
-/// [`mul_exp_pure`] beyond the wide polynomials' interval (out of line: steps of more than half
-/// a turn are rare), from the components of `h` and `phi2 = |h|²` as scalars, so that the
-/// common path keeps them in registers. There `|h| > π/2`, far above the series' cutoff: the
+/// [`mul_exp_pure`] beyond the polynomials' interval (out of line: steps of more than a quarter
+/// turn are rare), from the components of `h` and `phi2 = |h|²` as scalars, so that the
+/// common path keeps them in registers. There `|h| > π/4`, far above the series' cutoff: the
 /// exponential is [`exp_pure`]'s closed form, or its scaled form if `|h|²` overflowed (or is
 /// NaN).
 #[cold]

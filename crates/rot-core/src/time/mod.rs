@@ -19,8 +19,8 @@
 
 use super::kernels::rotvec::{ln_unit, mul_exp_pure};
 use super::{consts, EulerAngles, Quat, Real, Rotation, Vec3, Vec4};
-use glam::Vec4Swizzles;
 use crate::{Error, RateFrame};
+use glam::Vec4Swizzles;
 
 mod gyro;
 mod integrate;
