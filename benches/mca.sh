@@ -102,7 +102,7 @@ pub fn rot_rigid_compose(a: &RigidTransform, b: &RigidTransform, out: &mut Rigid
 pub fn glam_rigid_compose(a: &Affine3A, b: &Affine3A, out: &mut Affine3A) {
     *out = *a * *b;
 }
-// The exact step at 10 Hz beside glam's hand-written one: rot's rare path beyond a half turn is
+// The exact step at 10 Hz beside glam's hand-written one: rot's rare path beyond a quarter turn is
 // a call, glam's `sincosf` is one on every step; llvm-mca counts a call's setup, not its body.
 #[no_mangle]
 pub fn rot_exact_step(r: &Rotation, w: &Vec3, out: &mut Rotation) {
