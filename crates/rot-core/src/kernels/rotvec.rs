@@ -93,7 +93,7 @@ fn mul_pure(q: Vec4, h: Vec4, h_on_left: bool) -> Vec4 {
 #[inline(never)]
 fn mul_exp_pure_far(q: Quat, x: Real, y: Real, z: Real, phi2: Real, exp_on_left: bool) -> Quat {
     let e = if phi2 <= Real::MAX {
-        let phi = phi2.sqrt();
+        let phi = math::sqrt(phi2);
         let (s, c) = math::sin_cos(phi);
         let sinc = s / phi;
         Quat::from_xyzw(x * sinc, y * sinc, z * sinc, c)
