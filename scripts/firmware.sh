@@ -4,7 +4,7 @@
 #   bash scripts/firmware.sh          # test: run the self-tests on both boards + no-panic builds
 #   bash scripts/firmware.sh size     # print the .text + .rodata table (README "Using rot in firmware")
 #   bash scripts/firmware.sh find-panics [TARGET [BIN]]  # source lines of reachable panics
-#                                     # (BIN: nopanic or nopanic_estimation), if the check fails
+#                                     # (BIN: nopanic, nopanic_estimation or nopanic_time), if the check fails
 #
 # Needs qemu-system-arm and the thumb targets (scripts/setup.sh installs them).
 set -euo pipefail
@@ -13,8 +13,8 @@ cd "$(dirname "$0")/../firmware"
 # target → QEMU board (runner in firmware/.cargo/config.toml)
 boards=("thumbv7em-none-eabihf:mps2-an386 (Cortex-M4F)" "thumbv6m-none-eabi:microbit (Cortex-M0, no FPU)")
 
-# The no-panic proofs: every checked API of rot-core, in two images (one per part of the crate).
-nopanic_bins=(nopanic nopanic_estimation)
+# The no-panic proofs: every checked API of rot-core, in three images (one per part of the crate).
+nopanic_bins=(nopanic nopanic_estimation nopanic_time)
 
 # llvm-size and llvm-objdump come with rustup's llvm-tools component, which a fresh machine
 # lacks: installed on first use.

@@ -311,9 +311,10 @@ pub fn report(c: &Check) -> u32 {
     u32::from(!ok)
 }
 
-/// The panic handler of the no-panic proofs (`nopanic`, `nopanic_estimation`): it refers to a
-/// symbol that does not exist, so a firmware links only if no panic is reachable. With the
-/// `find-panics` feature it links (a spin loop), so the call sites can be listed.
+/// The panic handler of the no-panic proofs (`nopanic`, `nopanic_estimation`, `nopanic_time`):
+/// it refers to a symbol that does not exist, so a firmware links only if no panic is
+/// reachable. With the `find-panics` feature it links (a spin loop), so the call sites can be
+/// listed.
 #[macro_export]
 macro_rules! link_time_panic_check {
     () => {

@@ -64,9 +64,10 @@ fn step(q: Rotation, phi: Vec3, frame: RateFrame) -> Rotation {
 /// (`mul_exp_pure`), brought back to unit length so that long chains of steps do not drift off
 /// the unit sphere.
 ///
-/// One copy per precision in wasm (not inlined into each caller: code size); inlined elsewhere.
-#[cfg_attr(target_arch = "wasm32", inline(never))]
-#[cfg_attr(not(target_arch = "wasm32"), inline)]
+/// One copy per precision in wasm and on bare-metal targets (not inlined into each caller: code
+/// size); inlined elsewhere.
+#[cfg_attr(any(target_arch = "wasm32", target_os = "none"), inline(never))]
+#[cfg_attr(not(any(target_arch = "wasm32", target_os = "none")), inline)]
 fn step_half(q: Rotation, h: Vec3, frame: RateFrame) -> Rotation {
     let p = mul_exp_pure(q.to_quat(), h, matches!(frame, RateFrame::World));
     // |p|² in every lane, the pairs summed as `Vec4::length_squared` sums them.
