@@ -48,7 +48,7 @@ pub(crate) fn exp_pure(h: Vec3) -> Quat {
 /// `cos φ = (1 − φ²/2) + φ⁴·Q(φ²)` with the minimax polynomials of the vector maths' `sin_cos`
 /// (`vmath.rs`, fitted on `|φ| ≤ π/4`), the rounding of `1 − φ²/2` recovered as in fdlibm's
 /// kernel, by Estrin's scheme: no square root, division or library call, and the same
-/// operations at every angle (no series branch). The product is split as
+/// operations at every angle below, tiny ones included. The product is split as
 /// `sinc φ · (q ⊗ (h, 0)) + cos φ · q`, whose first factor does not wait for the polynomials.
 /// Beyond (or for non-finite `h`) it is the product with [`exp_pure`]'s closed form, out of
 /// line.

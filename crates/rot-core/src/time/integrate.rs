@@ -7,8 +7,9 @@ impl Rotation {
     /// `frame`) for the time `dt`: `q · exp(ω dt / 2)` (body) or `exp(ω dt / 2) · q` (world).
     ///
     /// The exact solution of `q̇ = ½ q ω` (or `½ ω q`) for constant `ω`: no truncation error for
-    /// any step, any `|ω|·dt` (several turns included). The exponential uses the small-angle
-    /// series at tiny angles and stays unit for huge ones ([`Rotation::exp`]); the product is
+    /// any step, any `|ω|·dt` (several turns included). The exponential keeps its accuracy at
+    /// tiny angles (polynomials in the squared half angle up to a quarter turn per step, the
+    /// closed form of [`Rotation::exp`] beyond) and stays unit for huge ones; the product is
     /// renormalised, so the result is unit to the crate's bounds and long chains of steps do
     /// not drift off the unit sphere. Two steps of `dt` are one step of `2 dt`, to rounding.
     ///
