@@ -4,9 +4,10 @@
 //! Derivation: `docs/derivations.md#small-angle-series`.
 
 use super::quat::non_canonical;
-use super::{Quat, Real, Vec3};
+use super::{consts, Quat, Real, Vec3, Vec4};
 use crate::math::{self, Float};
-use crate::simd::Lanes;
+use crate::simd::{Elem, Lanes};
+use glam::Vec4Swizzles;
 
 /// Below this half angle the series replace the closed forms (`params`, in `f32.rs`/`f64.rs`).
 const CUTOFF: Real = super::params::SMALL_ANGLE_SERIES_CUTOFF;
@@ -36,6 +37,101 @@ pub(crate) fn exp_pure(h: Vec3) -> Quat {
         return exp_pure_huge(h);
     }
     Quat::from_array(out)
+}
+
+/// `q · exp(h)` (`exp_on_left` false) or `exp(h) · q` (true) for the pure quaternion `(h, 0)`,
+/// not renormalised, as the four components `[x, y, z, w]`: the product of [`exp_pure`] with
+/// `q`, for the exact integration step.
+///
+/// Up to `|h| ≤ π/4` (a quarter turn of the rotation per step, at any angle below it),
+/// `sinc φ` and `cos φ` come from `φ² = |h|²` alone, as `sinc φ = 1 + φ²·P(φ²)` and
+/// `cos φ = (1 − φ²/2) + φ⁴·Q(φ²)` with the minimax polynomials of the vector maths' `sin_cos`
+/// (`vmath.rs`, fitted on `|φ| ≤ π/4`), the rounding of `1 − φ²/2` recovered as in fdlibm's
+/// kernel, by Estrin's scheme: no square root, division or library call, and the same
+/// operations at every angle below, tiny ones included. The product is split as
+/// `sinc φ · (q ⊗ (h, 0)) + cos φ · q`, whose first factor does not wait for the polynomials.
+/// Beyond (or for non-finite `h`) it is the product with [`exp_pure`]'s closed form, out of
+/// line.
+#[inline(always)]
+pub(crate) fn mul_exp_pure(q: Quat, h: Vec3, exp_on_left: bool) -> Vec4 {
+    let [x, y, z] = h.to_array();
+    let phi2 = x * x + y * y + z * z;
+    let quarter = consts::FRAC_PI_4;
+    if phi2 <= quarter * quarter {
+        let q = Vec4::from(q);
+        let a = mul_pure(q, Vec4::new(x, y, z, 0.0), exp_on_left);
+        let (sinc, cos) = exp_poly(phi2, <Real as Elem>::SIN, <Real as Elem>::COS);
+        a * sinc + q * cos
+    } else {
+        // Beyond the interval, or NaN.
+        Vec4::from(mul_exp_pure_far(q, x, y, z, phi2, exp_on_left))
+    }
+}
+
+/// `q ⊗ (h, 0)` (`h_on_left` false) or `(h, 0) ⊗ q` (true) for `h = (x, y, z, 0)`:
+/// `(q_w h ± q_v × h, −q_v · h)`, by lane shuffles.
+#[inline(always)]
+fn mul_pure(q: Vec4, h: Vec4, h_on_left: bool) -> Vec4 {
+    // The terms of x, y, z: q_w h, the two halves of the cross product; w gathers −q_x h_x,
+    // −q_y h_y and −q_z h_z from the same three products.
+    let sign = if h_on_left {
+        Vec4::new(-1.0, -1.0, -1.0, 1.0)
+    } else {
+        Vec4::ONE
+    };
+    let b = q.wwwz() * h.xyzz() + sign * (q.yzxx() * h.zxyx());
+    let c = sign * (q.zxyy() * h.yzxy());
+    b * Vec4::new(1.0, 1.0, 1.0, -1.0) - c
+}
+
+/// [`mul_exp_pure`] beyond the polynomials' interval (out of line: steps of more than a quarter
+/// turn are rare), from the components of `h` and `phi2 = |h|²` as scalars, so that the
+/// common path keeps them in registers. There `|h| > π/4`, far above the series' cutoff: the
+/// exponential is [`exp_pure`]'s closed form, or its scaled form if `|h|²` overflowed (or is
+/// NaN).
+#[cold]
+#[inline(never)]
+fn mul_exp_pure_far(q: Quat, x: Real, y: Real, z: Real, phi2: Real, exp_on_left: bool) -> Quat {
+    let e = if phi2 <= Real::MAX {
+        let phi = math::sqrt(phi2);
+        let (s, c) = math::sin_cos(phi);
+        let sinc = s / phi;
+        Quat::from_xyzw(x * sinc, y * sinc, z * sinc, c)
+    } else {
+        exp_pure_huge(Vec3::new(x, y, z))
+    };
+    if exp_on_left {
+        e * q
+    } else {
+        q * e
+    }
+}
+
+/// `(sinc φ, cos φ)` from `φ²` by the polynomials `ps` (of `sin`) and `pc` (of `cos`) of the
+/// vector maths, on their interval (see [`mul_exp_pure`]).
+#[inline(always)]
+fn exp_poly(phi2: Real, ps: &[Real], pc: &[Real]) -> (Real, Real) {
+    let phi4 = phi2 * phi2;
+    let sinc = 1.0 + phi2 * estrin(phi2, phi4, ps);
+    let hz = 0.5 * phi2;
+    let w = 1.0 - hz;
+    let cos = w + (((1.0 - w) - hz) + phi4 * estrin(phi2, phi4, pc));
+    (sinc, cos)
+}
+
+/// `Σ p[k]·t^k` by Estrin's scheme (pairs `p[2k] + p[2k+1]·t`, then pairs of pairs with `t²`,
+/// and so on; a last odd coefficient joins with its power of `t`): about half the dependent
+/// steps of Horner's rule. `t2` is `t²`; for 3, 4, 6 or 8 coefficients (Horner's rule for others).
+#[inline(always)]
+fn estrin(t: Real, t2: Real, p: &[Real]) -> Real {
+    let pair = |k: usize| p[k] + p[k + 1] * t;
+    match p.len() {
+        3 => pair(0) + p[2] * t2,
+        4 => pair(0) + pair(2) * t2,
+        6 => (pair(0) + pair(2) * t2) + (t2 * t2) * pair(4),
+        8 => (pair(0) + pair(2) * t2) + (t2 * t2) * (pair(4) + pair(6) * t2),
+        _ => p.iter().rev().fold(0.0, |acc, &c| acc * t + c),
+    }
 }
 
 /// [`exp_pure`] in scalars or SIMD lanes: the series and the closed form are both evaluated and

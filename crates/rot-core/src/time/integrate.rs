@@ -1,14 +1,15 @@
 //! The exact step for a constant angular velocity: the exponential map.
 
-use super::{check_dt, step, Error, RateFrame, Real, Rotation, Vec3};
+use super::{check_dt, step, step_half, Error, RateFrame, Real, Rotation, Vec3};
 
 impl Rotation {
     /// This attitude after turning at the constant angular velocity `omega` (expressed in
     /// `frame`) for the time `dt`: `q · exp(ω dt / 2)` (body) or `exp(ω dt / 2) · q` (world).
     ///
     /// The exact solution of `q̇ = ½ q ω` (or `½ ω q`) for constant `ω`: no truncation error for
-    /// any step, any `|ω|·dt` (several turns included). The exponential uses the small-angle
-    /// series at tiny angles and stays unit for huge ones ([`Rotation::exp`]); the product is
+    /// any step, any `|ω|·dt` (several turns included). The exponential keeps its accuracy at
+    /// tiny angles (polynomials in the squared half angle up to a quarter turn per step, the
+    /// closed form of [`Rotation::exp`] beyond) and stays unit for huge ones; the product is
     /// renormalised, so the result is unit to the crate's bounds and long chains of steps do
     /// not drift off the unit sphere. Two steps of `dt` are one step of `2 dt`, to rounding.
     ///
@@ -41,6 +42,7 @@ impl Rotation {
     #[inline]
     #[must_use]
     pub fn integrate_unchecked(self, omega: Vec3, dt: Real, frame: RateFrame) -> Rotation {
-        step(self, omega * dt, frame)
+        // `ω·(dt/2)`: the same bits as `(ω·dt)/2` wherever the product is finite and normal.
+        step_half(self, omega * (0.5 * dt), frame)
     }
 }

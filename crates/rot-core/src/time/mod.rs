@@ -17,9 +17,10 @@
 //! Every function here takes the frame of `ω` as an explicit [`RateFrame`](crate::RateFrame)
 //! argument, or states that it works in the body frame (gyroscopes).
 
-use super::kernels::rotvec::{exp_pure, ln_unit};
-use super::{consts, EulerAngles, Quat, Real, Rotation, Vec3};
+use super::kernels::rotvec::{ln_unit, mul_exp_pure};
+use super::{consts, EulerAngles, Quat, Real, Rotation, Vec3, Vec4};
 use crate::{Error, RateFrame};
+use glam::Vec4Swizzles;
 
 mod gyro;
 mod integrate;
@@ -52,29 +53,29 @@ fn rotvec_short(q: Quat) -> Vec3 {
     2.0 * ln_unit(q)
 }
 
-/// The unit quaternion of the rotation vector `phi`: `exp(phi / 2)`, never NaN for finite `phi`.
-#[inline]
-fn quat_of_rotvec(phi: Vec3) -> Quat {
-    exp_pure(0.5 * phi)
-}
-
-/// `a · b` renormalised: the product of two unit quaternions, brought back to unit length so
-/// that long chains of steps do not drift off the unit sphere.
-#[inline]
-fn unit_product(a: Quat, b: Quat) -> Rotation {
-    let p = a * b;
-    let n2 = p.length_squared();
-    // Both factors are unit to a few ulp, so |p|² is within a few ulp of 1: one correction
-    // step of the inverse square root, `(3 − n²)/2`, is exact to rounding there.
-    Rotation::from_quat_unchecked(p * (1.5 - 0.5 * n2))
-}
-
-/// The one step `q ← q · exp(ω dt / 2)` (body) or `exp(ω dt / 2) · q` (world), unit to rounding.
+/// The one step `q ← q · exp(ω dt / 2)` (body) or `exp(ω dt / 2) · q` (world), unit to rounding,
+/// from the rotation vector `phi = ω dt`.
 #[inline]
 fn step(q: Rotation, phi: Vec3, frame: RateFrame) -> Rotation {
-    let e = quat_of_rotvec(phi);
-    match frame {
-        RateFrame::Body => unit_product(q.to_quat(), e),
-        RateFrame::World => unit_product(e, q.to_quat()),
-    }
+    step_half(q, 0.5 * phi, frame)
+}
+
+/// [`step`] from the half rotation vector `h = ω dt / 2`: the product with the exponential
+/// (`mul_exp_pure`), brought back to unit length so that long chains of steps do not drift off
+/// the unit sphere.
+///
+/// One copy per precision in wasm and on bare-metal targets (not inlined into each caller: code
+/// size); inlined elsewhere.
+#[cfg_attr(any(target_arch = "wasm32", target_os = "none"), inline(never))]
+#[cfg_attr(not(any(target_arch = "wasm32", target_os = "none")), inline)]
+fn step_half(q: Rotation, h: Vec3, frame: RateFrame) -> Rotation {
+    let p = mul_exp_pure(q.to_quat(), h, matches!(frame, RateFrame::World));
+    // |p|² in every lane, the pairs summed as `Vec4::length_squared` sums them.
+    let pp = p * p;
+    let pairs = pp + pp.zwxy();
+    let n2 = pairs + pairs.yxwz();
+    // Both factors are unit to a few ulp, so |p|² is within a few ulp of 1: one correction
+    // step of the inverse square root, `(3 − n²)/2`, is exact to rounding there. Written
+    // `(p/2)·(3 − n²)`: the same bits as `p·(1.5 − n²/2)`, with the halving beside the sum.
+    Rotation::from_quat_unchecked(Quat::from_vec4((0.5 * p) * (Vec4::splat(3.0) - n2)))
 }
