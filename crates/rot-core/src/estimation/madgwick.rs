@@ -2,9 +2,10 @@
 //! magnetometer).
 
 use super::{
-    check_gain, check_sample, direction, exact, first_order, is_zero, pure, run, up_in_body,
+    check_gain, check_sample, direction, exact, is_zero, normalised, rate_step, run, up_in_body,
 };
 use super::{Quat, Real, Rotation, Vec3, Vec4};
+use glam::Vec4Swizzles;
 use crate::{math, Error, FilterStep};
 
 /// Madgwick's attitude filter (Madgwick 2010, "An efficient orientation filter for inertial and
@@ -186,11 +187,11 @@ impl Madgwick {
             return Ok(self.attitude);
         }
         let q = self.attitude.to_quat();
-        let gradient = match direction(acc) {
+        let g = match direction(acc) {
             Some(a) => gradient_imu(q, a),
             None => Vec4::ZERO,
         };
-        self.advance(q, gyr, gradient, dt)
+        self.advance(q, gyr, g, dt)
     }
 
     /// One MARG update: as [`Madgwick::update`] with the magnetometer reading `mag` (body axes,
@@ -211,12 +212,12 @@ impl Madgwick {
             return Ok(self.attitude);
         }
         let q = self.attitude.to_quat();
-        let gradient = match (direction(acc), direction(mag)) {
+        let g = match (direction(acc), direction(mag)) {
             (Some(a), Some(m)) => gradient_marg(q, a, m),
             (Some(a), None) => gradient_imu(q, a),
             (None, _) => Vec4::ZERO,
         };
-        self.advance(q, gyr, gradient, dt)
+        self.advance(q, gyr, g, dt)
     }
 
     /// Runs the filter over a recording: `gyr[k]`, `acc[k]` (and `mag[k]`, for the MARG
@@ -247,17 +248,15 @@ impl Madgwick {
         )
     }
 
-    /// `q̇ = ½ q ⊗ ω − β ĝ` (`ĝ` the normalised gradient, or 0) applied by the filter's step.
-    #[inline]
-    fn advance(&mut self, q: Quat, gyr: Vec3, gradient: Vec4, dt: Real) -> Result<Rotation, Error> {
-        let correction = Quat::from_vec4(gradient * self.gain);
+    /// `q̇ = ½ q ⊗ ω − β ĝ` (`ĝ = g/|g|` the normalised gradient, or 0 where `|g|² = 0`)
+    /// applied by the filter's step.
+    #[inline(always)]
+    fn advance(&mut self, q: Quat, gyr: Vec3, g: Vec4, dt: Real) -> Result<Rotation, Error> {
         let next = match self.step {
-            FilterStep::FirstOrder => {
-                let qdot = q * pure(gyr) * 0.5 - correction;
-                first_order(q, qdot, dt)?
-            }
+            FilterStep::FirstOrder => descend(q, gyr, g, self.gain * dt, dt)?,
             FilterStep::Exact => {
                 // ω = 2·vec(q⁻¹ ⊗ q̇) = ω_gyr − 2·vec(q* ⊗ β ĝ).
+                let correction = Quat::from_vec4(normalise_gradient(g) * self.gain);
                 let omega = gyr - 2.0 * (q.conjugate() * correction).xyz();
                 exact(self.attitude, omega, dt)?
             }
@@ -267,22 +266,50 @@ impl Madgwick {
     }
 }
 
-/// The normalised gradient `Jᵀf / |Jᵀf|` of the gravity mismatch
-/// `f = R(q)ᵀ·[0, 0, 1] − a` (Madgwick 2010, eqs. 25–26 with `ᴱĝ = [0, 0, 1]`), in glam's
-/// order `[x, y, z, w]`, or 0 where the gradient is 0.
-#[inline]
-fn gradient_imu(q: Quat, a: Vec3) -> Vec4 {
-    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
-    let f = up_in_body(q) - a;
-    let g = f.x * Vec4::new(2.0 * z, -2.0 * w, 2.0 * x, -2.0 * y)
-        + f.y * Vec4::new(2.0 * w, 2.0 * z, 2.0 * y, 2.0 * x)
-        + f.z * Vec4::new(-4.0 * x, -4.0 * y, 0.0, 0.0);
-    normalise_gradient(g)
+/// The first-order step `normalise(q + q̇·dt)` for `q̇ = ½ q ⊗ ω − β ĝ`, written as
+/// `p = A − (β·dt/|g|)·g` with `A = q + ½·dt·q ⊗ ω` (see `rate_step`), and
+/// `|p|² = |A|² + β·dt·(β·dt − 2·A·ĝ)`: the squared length from `A·g` and `|g|`, which are
+/// formed beside `A` and `|g|²`, rather than from `p`. Where `β·dt > 1/16` the last form is
+/// replaced by `|p|²` itself (`p` may then cancel `A`; below, `|p| ≥ |A| − β·dt ≥ 15/16·|A|`
+/// and the form's rounding is a few ulps of `|p|²`).
+#[inline(always)]
+fn descend(q: Quat, gyr: Vec3, g: Vec4, beta_dt: Real, dt: Real) -> Result<Rotation, Error> {
+    let (a, n2a) = rate_step(q, gyr, dt);
+    let n2g = g.length_squared();
+    if n2g > 0.0 && n2g < Real::INFINITY {
+        let r = math::sqrt(n2g);
+        let p = a - Quat::from_vec4(g * beta_dt / r);
+        let n2 = if beta_dt <= 0.0625 {
+            (n2a + beta_dt * beta_dt) - 2.0 * beta_dt * Vec4::from(a).dot(g) / r
+        } else {
+            p.length_squared()
+        };
+        normalised(p, n2)
+    } else {
+        normalised(a, n2a)
+    }
 }
 
-/// The normalised gradient of the gravity and field mismatch, the field modelled as
+/// A positive multiple of the gradient `Jᵀf` of the gravity mismatch
+/// `f = R(q)ᵀ·[0, 0, 1] − a` (Madgwick 2010, eqs. 25–26 with `ᴱĝ = [0, 0, 1]`), in glam's
+/// order `[x, y, z, w]`: `Jᵀf / 4`, exactly (a power of two), formed as `(J/2)ᵀ·(f/2)` in
+/// four-lane steps.
+#[inline(always)]
+fn gradient_imu(q: Quat, a: Vec3) -> Vec4 {
+    let q = Vec4::from(q);
+    let n = -q;
+    // f/2 = [xz − wy, wx + yz, ½ − x² − y²] − a/2.
+    let f = Vec4::new(q.x, q.w, n.x, 0.0) * q.zxxw()
+        + q.yyyy() * Vec4::new(n.w, q.z, n.y, 0.0)
+        + Vec4::new(-0.5 * a.x, -0.5 * a.y, 0.5 - 0.5 * a.z, 0.0);
+    f.xxxx() * Vec4::new(q.z, n.w, q.x, n.y)
+        + f.yyyy() * q.wzyx()
+        + f.zzzz() * Vec4::new(n.x + n.x, n.y + n.y, 0.0, 0.0)
+}
+
+/// The gradient `Jᵀf` of the gravity and field mismatch, the field modelled as
 /// `[b_x, 0, b_z]` from the measured field in world axes (Madgwick 2010, eqs. 29–34 and 45–46),
-/// in glam's order, or 0 where the gradient is 0.
+/// in glam's order.
 #[inline]
 fn gradient_marg(q: Quat, a: Vec3, m: Vec3) -> Vec4 {
     let (x, y, z, w) = (q.x, q.y, q.z, q.w);
@@ -320,7 +347,7 @@ fn gradient_marg(q: Quat, a: Vec3, m: Vec3) -> Vec4 {
                 bx2 * x,
                 bx2 * y,
             );
-    normalise_gradient(g)
+    g
 }
 
 /// `g / |g|`, or 0 where `|g|² = 0` (the correction is skipped) or overflows.

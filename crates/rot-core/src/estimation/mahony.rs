@@ -1,7 +1,7 @@
 //! Mahony's complementary attitude filter with proportional and integral feedback.
 
 use super::{
-    check_gain, check_sample, direction, exact, first_order, is_zero, pure, run, up_in_body,
+    check_gain, check_sample, direction, exact, is_zero, normalised, rate_step, run, up_in_body,
 };
 use super::{Quat, Real, Rotation, Vec3};
 use crate::{math, Error, FilterStep};
@@ -262,7 +262,10 @@ impl Mahony {
             None => (gyr, self.bias),
         };
         let next = match self.step {
-            FilterStep::FirstOrder => first_order(q, q * pure(omega) * 0.5, dt)?,
+            FilterStep::FirstOrder => {
+                let (p, n2) = rate_step(q, omega, dt);
+                normalised(p, n2)?
+            }
             FilterStep::Exact => exact(self.attitude, omega, dt)?,
         };
         if !bias.is_finite() {

@@ -92,14 +92,23 @@ fn up_in_body(q: Quat) -> Vec3 {
     )
 }
 
-/// The first-order step `normalise(q + q̇·dt)`, or `Err(NonFinite)` if it is not finite or has
-/// no direction (a step so long that it overflows or cancels `q`).
-#[inline]
-fn first_order(q: Quat, qdot: Quat, dt: Real) -> Result<Rotation, Error> {
-    let p = q + qdot * dt;
-    let n2 = p.length_squared();
+/// The gyroscope part of the first-order step: `A = q + ½·dt·q ⊗ ω` and its squared length
+/// `|A|² = |q|²·(1 + |½·dt·ω|²)`, exact in real arithmetic because `q ⊗ (ω, 0)` is orthogonal
+/// to `q` in ℝ⁴ and has length `|q|·|ω|`; computed so, `|A|²` is known without waiting for `A`
+/// and has no cancellation. Both are finite whenever `|A|²` is.
+#[inline(always)]
+fn rate_step(q: Quat, omega: Vec3, dt: Real) -> (Quat, Real) {
+    let w = omega * (0.5 * dt);
+    let n2q = q.length_squared();
+    (q + q * pure(w), n2q + n2q * w.length_squared())
+}
+
+/// `p / |p|` given `n2 = |p|²` (to rounding), or `Err(NonFinite)` unless `n2` is finite and
+/// positive (a step so long that it overflows, or cancels `q`).
+#[inline(always)]
+fn normalised(p: Quat, n2: Real) -> Result<Rotation, Error> {
     if n2 > 0.0 && n2 < Real::INFINITY {
-        Ok(Rotation::from_quat_unchecked(p * (1.0 / math::sqrt(n2))))
+        Ok(Rotation::from_quat_unchecked(p / math::sqrt(n2)))
     } else {
         Err(Error::NonFinite)
     }
