@@ -2,7 +2,7 @@
 //! magnetometer).
 
 use super::{
-    check_gain, check_sample, direction, exact, is_zero, normalised, rate_step, run, up_in_body,
+    check_gain, check_sample, direction, exact, is_zero, normalised, rate_step, run,
 };
 use super::{Quat, Real, Rotation, Vec3, Vec4};
 use glam::Vec4Swizzles;
@@ -297,57 +297,73 @@ fn descend(q: Quat, gyr: Vec3, g: Vec4, beta_dt: Real, dt: Real) -> Result<Rotat
 #[inline(always)]
 fn gradient_imu(q: Quat, a: Vec3) -> Vec4 {
     let q = Vec4::from(q);
-    let n = -q;
-    // f/2 = [xz − wy, wx + yz, ½ − x² − y²] − a/2.
-    let f = Vec4::new(q.x, q.w, n.x, 0.0) * q.zxxw()
-        + q.yyyy() * Vec4::new(n.w, q.z, n.y, 0.0)
-        + Vec4::new(-0.5 * a.x, -0.5 * a.y, 0.5 - 0.5 * a.z, 0.0);
-    f.xxxx() * Vec4::new(q.z, n.w, q.x, n.y)
-        + f.yyyy() * q.wzyx()
-        + f.zzzz() * Vec4::new(n.x + n.x, n.y + n.y, 0.0, 0.0)
+    let f = up_half(q) - half(a);
+    let (c1, c2, c3) = gravity_columns(q);
+    f.xxxx() * c1 + f.yyyy() * c2 + f.zzzz() * c3
 }
 
-/// The gradient `Jᵀf` of the gravity and field mismatch, the field modelled as
-/// `[b_x, 0, b_z]` from the measured field in world axes (Madgwick 2010, eqs. 29–34 and 45–46),
-/// in glam's order.
-#[inline]
+/// A positive multiple of the gradient `Jᵀf` of the gravity and field mismatch, the field
+/// modelled as `[b_x, 0, b_z]` from the measured field in world axes (Madgwick 2010, eqs. 29–34
+/// and 45–46), in glam's order: `Jᵀf / 4`, exactly as [`gradient_imu`]'s.
+///
+/// `f/2 = [U − a/2, b_x·X + b_z·U − m/2]` with `U` and `X` half the third and first rows of
+/// `R(q)`; the columns of `J/2` are `C_i` for the gravity rows and `b_z·C_i + b_x·K_i` for the
+/// field rows. Expanded in `b_x`, `Jᵀf/4 = G₀ + b_x·G₁ + b_x²·G₂`, where nothing but the first
+/// factor `b_x = |(h_x, h_y)|` waits for the square root.
+#[inline(always)]
 fn gradient_marg(q: Quat, a: Vec3, m: Vec3) -> Vec4 {
-    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
     let h = q * m;
-    let bx = math::sqrt(h.x * h.x + h.y * h.y);
+    let bx2 = h.x * h.x + h.y * h.y;
     let bz = h.z;
-    let fa = up_in_body(q) - a;
-    let fm = Vec3::new(
-        2.0 * bx * (0.5 - y * y - z * z) + 2.0 * bz * (x * z - w * y),
-        2.0 * bx * (x * y - w * z) + 2.0 * bz * (w * x + y * z),
-        2.0 * bx * (w * y + x * z) + 2.0 * bz * (0.5 - x * x - y * y),
-    ) - m;
-    let (bx2, bz2) = (2.0 * bx, 2.0 * bz);
-    let g = fa.x * Vec4::new(2.0 * z, -2.0 * w, 2.0 * x, -2.0 * y)
-        + fa.y * Vec4::new(2.0 * w, 2.0 * z, 2.0 * y, 2.0 * x)
-        + fa.z * Vec4::new(-4.0 * x, -4.0 * y, 0.0, 0.0)
-        + fm.x
-            * Vec4::new(
-                bz2 * z,
-                -2.0 * bx2 * y - bz2 * w,
-                -2.0 * bx2 * z + bz2 * x,
-                -bz2 * y,
-            )
-        + fm.y
-            * Vec4::new(
-                bx2 * y + bz2 * w,
-                bx2 * x + bz2 * z,
-                -bx2 * w + bz2 * y,
-                -bx2 * z + bz2 * x,
-            )
-        + fm.z
-            * Vec4::new(
-                bx2 * z - 2.0 * bz2 * x,
-                bx2 * w - 2.0 * bz2 * y,
-                bx2 * x,
-                bx2 * y,
-            );
-    g
+    let q = Vec4::from(q);
+    let n = -q;
+    let u = up_half(q);
+    // X = [½ − y² − z², xy − wz, wy + xz].
+    let x = q.yyyy() * Vec4::new(n.y, q.x, q.w, 0.0)
+        + q.zzzz() * Vec4::new(n.z, n.w, q.x, 0.0)
+        + Vec4::new(0.5, 0.0, 0.0, 0.0);
+    let (c1, c2, c3) = gravity_columns(q);
+    let k1 = Vec4::new(0.0, n.y + n.y, n.z + n.z, 0.0);
+    let k2 = Vec4::new(q.y, q.x, n.w, n.z);
+    let k3 = q.zwxy();
+    let fa = u - half(a);
+    let v = bz * u - half(m);
+    let e = fa + bz * v;
+    let bzx = bz * x;
+    let g0 = e.xxxx() * c1 + e.yyyy() * c2 + e.zzzz() * c3;
+    let g1 = (bzx.xxxx() * c1 + v.xxxx() * k1)
+        + (bzx.yyyy() * c2 + v.yyyy() * k2)
+        + (bzx.zzzz() * c3 + v.zzzz() * k3);
+    let g2 = x.xxxx() * k1 + x.yyyy() * k2 + x.zzzz() * k3;
+    (g0 + bx2 * g2) + math::sqrt(bx2) * g1
+}
+
+/// `[U, 0]`, `U = R(q)ᵀ·[0, 0, 1] / 2 = [xz − wy, wx + yz, ½ − x² − y²]`, for `q` as
+/// `[x, y, z, w]`.
+#[inline(always)]
+fn up_half(q: Vec4) -> Vec4 {
+    let n = -q;
+    q.xxxx() * Vec4::new(q.z, q.w, n.x, 0.0)
+        + q.yyyy() * Vec4::new(n.w, q.z, n.y, 0.0)
+        + Vec4::new(0.0, 0.0, 0.5, 0.0)
+}
+
+/// The columns `C_1, C_2, C_3` of `(J/2)ᵀ` for the gravity mismatch `f/2 = U − a/2`
+/// (`J/2` the Jacobian of `U` in `[x, y, z, w]`).
+#[inline(always)]
+fn gravity_columns(q: Vec4) -> (Vec4, Vec4, Vec4) {
+    let n = -q;
+    (
+        Vec4::new(q.z, n.w, q.x, n.y),
+        q.wzyx(),
+        Vec4::new(n.x + n.x, n.y + n.y, 0.0, 0.0),
+    )
+}
+
+/// `[v/2, 0]`.
+#[inline(always)]
+fn half(v: Vec3) -> Vec4 {
+    Vec4::new(0.5 * v.x, 0.5 * v.y, 0.5 * v.z, 0.0)
 }
 
 /// `g / |g|`, or 0 where `|g|² = 0` (the correction is skipped) or overflows.
