@@ -2,7 +2,7 @@
 //! magnetometer).
 
 use super::{
-    check_gain, check_sample, direction, exact, is_zero, normalised, rate_step, run,
+    check_gain, check_sample, direction, exact, is_zero, half, normalised, rate_step, run, up_half,
 };
 use super::{Quat, Real, Rotation, Vec3, Vec4};
 use glam::Vec4Swizzles;
@@ -274,7 +274,7 @@ impl Madgwick {
 /// and the form's rounding is a few ulps of `|p|²`).
 #[inline(always)]
 fn descend(q: Quat, gyr: Vec3, g: Vec4, beta_dt: Real, dt: Real) -> Result<Rotation, Error> {
-    let (a, n2a) = rate_step(q, gyr, dt);
+    let (a, n2a) = rate_step(q, gyr * (0.5 * dt));
     let n2g = g.length_squared();
     if n2g > 0.0 && n2g < Real::INFINITY {
         let r = math::sqrt(n2g);
@@ -338,16 +338,6 @@ fn gradient_marg(q: Quat, a: Vec3, m: Vec3) -> Vec4 {
     (g0 + bx2 * g2) + math::sqrt(bx2) * g1
 }
 
-/// `[U, 0]`, `U = R(q)ᵀ·[0, 0, 1] / 2 = [xz − wy, wx + yz, ½ − x² − y²]`, for `q` as
-/// `[x, y, z, w]`.
-#[inline(always)]
-fn up_half(q: Vec4) -> Vec4 {
-    let n = -q;
-    q.xxxx() * Vec4::new(q.z, q.w, n.x, 0.0)
-        + q.yyyy() * Vec4::new(n.w, q.z, n.y, 0.0)
-        + Vec4::new(0.0, 0.0, 0.5, 0.0)
-}
-
 /// The columns `C_1, C_2, C_3` of `(J/2)ᵀ` for the gravity mismatch `f/2 = U − a/2`
 /// (`J/2` the Jacobian of `U` in `[x, y, z, w]`).
 #[inline(always)]
@@ -358,12 +348,6 @@ fn gravity_columns(q: Vec4) -> (Vec4, Vec4, Vec4) {
         q.wzyx(),
         Vec4::new(n.x + n.x, n.y + n.y, 0.0, 0.0),
     )
-}
-
-/// `[v/2, 0]`.
-#[inline(always)]
-fn half(v: Vec3) -> Vec4 {
-    Vec4::new(0.5 * v.x, 0.5 * v.y, 0.5 * v.z, 0.0)
 }
 
 /// `g / |g|`, or 0 where `|g|² = 0` (the correction is skipped) or overflows.

@@ -1,9 +1,10 @@
 //! Mahony's complementary attitude filter with proportional and integral feedback.
 
 use super::{
-    check_gain, check_sample, direction, exact, is_zero, normalised, rate_step, run, up_in_body,
+    check_gain, check_sample, direction, exact, is_zero, north_half, normalised, rate_step, run,
+    up_half,
 };
-use super::{Quat, Real, Rotation, Vec3};
+use super::{Quat, Real, Rotation, Vec3, Vec4};
 use crate::{math, Error, FilterStep};
 
 /// Mahony's explicit complementary filter (Mahony, Hamel, Pflimlin 2008, "Nonlinear
@@ -180,8 +181,8 @@ impl Mahony {
             return Ok(self.attitude);
         }
         let q = self.attitude.to_quat();
-        let error = direction(acc).map(|a| a.cross(up_in_body(q)));
-        self.advance(q, gyr, error, dt)
+        let half_error = direction(acc).map(|a| a.cross(up_half(Vec4::from(q)).truncate()));
+        self.advance(q, gyr, half_error, dt)
     }
 
     /// One MARG update: as [`Mahony::update`] with the magnetometer reading `mag` (body axes,
@@ -202,17 +203,20 @@ impl Mahony {
             return Ok(self.attitude);
         }
         let q = self.attitude.to_quat();
-        let error = match (direction(acc), direction(mag)) {
+        // Half the misalignment, `E = a × U + m × (b_y·W + b_z·U)` with `U`, `W` half the third
+        // and second rows of `R(q)`: `v̂_m = R(q)ᵀ·[0, b_y, b_z] = 2·(b_y·W + b_z·U)`.
+        let half_error = match (direction(acc), direction(mag)) {
             (Some(a), Some(m)) => {
                 let h = q * m;
-                let b = Vec3::new(0.0, math::sqrt(h.x * h.x + h.y * h.y), h.z);
-                let v_m = q.conjugate() * b;
-                Some(a.cross(up_in_body(q)) + m.cross(v_m))
+                let by = math::sqrt(h.x * h.x + h.y * h.y);
+                let u = up_half(Vec4::from(q)).truncate();
+                let w = north_half(Vec4::from(q)).truncate();
+                Some((a + h.z * m).cross(u) + by * m.cross(w))
             }
-            (Some(a), None) => Some(a.cross(up_in_body(q))),
+            (Some(a), None) => Some(a.cross(up_half(Vec4::from(q)).truncate())),
             (None, _) => None,
         };
-        self.advance(q, gyr, error, dt)
+        self.advance(q, gyr, half_error, dt)
     }
 
     /// Runs the filter over a recording: `gyr[k]`, `acc[k]` (and `mag[k]`, for the MARG
@@ -243,30 +247,40 @@ impl Mahony {
         )
     }
 
-    /// Integrates the bias with the misalignment `error` (if any), corrects the rate and
-    /// applies the step; commits only a finite result. Always inlined: out of line, each update
-    /// would pass the error and the result through memory.
+    /// Integrates the bias with the misalignment `ω_mes = 2·half_error` (if any), corrects the
+    /// rate and applies the step; commits only a finite result. Always inlined: out of line,
+    /// each update would pass the error and the result through memory.
     #[inline(always)]
     fn advance(
         &mut self,
         q: Quat,
         gyr: Vec3,
-        error: Option<Vec3>,
+        half_error: Option<Vec3>,
         dt: Real,
     ) -> Result<Rotation, Error> {
-        let (omega, bias) = match error {
-            Some(e) => {
-                let bias = self.bias - (self.k_i * e) * dt;
-                (gyr - bias + self.k_p * e, bias)
-            }
-            None => (gyr, self.bias),
+        // b ← b − k_I·ω_mes·dt, Ω = ω − b + k_P·ω_mes (with the new b); `(2·k_I)·E` is
+        // `k_I·ω_mes` to the bit.
+        let bias = match half_error {
+            Some(e) => self.bias - ((2.0 * self.k_i) * e) * dt,
+            None => self.bias,
         };
         let next = match self.step {
             FilterStep::FirstOrder => {
-                let (p, n2) = rate_step(q, omega, dt);
+                // ½·dt·Ω = ½·dt·(ω − b_old) + (k_P + k_I·dt)·dt·E: the correction enters once.
+                let w = match half_error {
+                    Some(e) => (gyr - bias + (2.0 * self.k_p) * e) * (0.5 * dt),
+                    None => gyr * (0.5 * dt),
+                };
+                let (p, n2) = rate_step(q, w);
                 normalised(p, n2)?
             }
-            FilterStep::Exact => exact(self.attitude, omega, dt)?,
+            FilterStep::Exact => {
+                let omega = match half_error {
+                    Some(e) => gyr - bias + (2.0 * self.k_p) * e,
+                    None => gyr,
+                };
+                exact(self.attitude, omega, dt)?
+            }
         };
         if !bias.is_finite() {
             return Err(Error::NonFinite);

@@ -16,6 +16,7 @@
 
 use super::time::check_dt;
 use super::{Quat, Real, Rotation, Vec3, Vec4};
+use glam::Vec4Swizzles;
 use crate::{math, Error, RateFrame};
 
 mod align;
@@ -80,25 +81,39 @@ fn direction_of_huge(v: Vec3) -> Vec3 {
     u * (1.0 / math::sqrt(u.length_squared()))
 }
 
-/// The world's up axis (`+z`) in body coordinates for the attitude `q` (body → world): the third
-/// row of `q`'s matrix, `R(q)ᵀ·[0, 0, 1]`.
-#[inline]
-fn up_in_body(q: Quat) -> Vec3 {
-    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
-    Vec3::new(
-        2.0 * (x * z - w * y),
-        2.0 * (w * x + y * z),
-        2.0 * (0.5 - x * x - y * y),
-    )
+/// `[U, 0]`, `U = R(q)ᵀ·[0, 0, 1] / 2 = [xz − wy, wx + yz, ½ − x² − y²]`, for `q` as
+/// `[x, y, z, w]`.
+#[inline(always)]
+fn up_half(q: Vec4) -> Vec4 {
+    let n = -q;
+    q.xxxx() * Vec4::new(q.z, q.w, n.x, 0.0)
+        + q.yyyy() * Vec4::new(n.w, q.z, n.y, 0.0)
+        + Vec4::new(0.0, 0.0, 0.5, 0.0)
 }
 
-/// The gyroscope part of the first-order step: `A = q + ½·dt·q ⊗ ω` and its squared length
-/// `|A|² = |q|²·(1 + |½·dt·ω|²)`, exact in real arithmetic because `q ⊗ (ω, 0)` is orthogonal
-/// to `q` in ℝ⁴ and has length `|q|·|ω|`; computed so, `|A|²` is known without waiting for `A`
-/// and has no cancellation. Both are finite whenever `|A|²` is.
+/// `[W, 0]`, `W = R(q)ᵀ·[0, 1, 0] / 2 = [xy + wz, ½ − x² − z², yz − wx]` (half the second
+/// row of `q`'s matrix), for `q` as `[x, y, z, w]`.
 #[inline(always)]
-fn rate_step(q: Quat, omega: Vec3, dt: Real) -> (Quat, Real) {
-    let w = omega * (0.5 * dt);
+fn north_half(q: Vec4) -> Vec4 {
+    let n = -q;
+    q.xxxx() * Vec4::new(q.y, n.x, n.w, 0.0)
+        + q.zzzz() * Vec4::new(q.w, n.z, q.y, 0.0)
+        + Vec4::new(0.0, 0.5, 0.0, 0.0)
+}
+
+/// `[v/2, 0]`.
+#[inline(always)]
+fn half(v: Vec3) -> Vec4 {
+    Vec4::new(0.5 * v.x, 0.5 * v.y, 0.5 * v.z, 0.0)
+}
+
+/// The gyroscope part of the first-order step for the half-step rotation vector
+/// `w = ½·dt·ω`: `A = q + q ⊗ (w, 0)` and its squared length `|A|² = |q|²·(1 + |w|²)`, exact
+/// in real arithmetic because `q ⊗ (w, 0)` is orthogonal to `q` in ℝ⁴ and has length
+/// `|q|·|w|`; computed so, `|A|²` is known without waiting for `A` and has no cancellation.
+/// Both are finite whenever `|A|²` is.
+#[inline(always)]
+fn rate_step(q: Quat, w: Vec3) -> (Quat, Real) {
     let n2q = q.length_squared();
     (q + q * pure(w), n2q + n2q * w.length_squared())
 }
