@@ -309,7 +309,7 @@ mod time_vocabulary;
 
 pub use convention::{Axis, Convention, EulerFrame, Sequence};
 pub use error::Error;
-pub use estimation_vocabulary::FilterStep;
+pub use estimation_vocabulary::{AttitudeFilter, FilterStep};
 pub use frame_axes::{Attitude, Axes, BasisChange, Direction, SignedAxis};
 pub use singularity::SphericalSingularity;
 pub use time_vocabulary::{DeltaAngleMethod, RateFrame, RateMethod};

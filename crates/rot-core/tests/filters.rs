@@ -10,7 +10,7 @@ macro_rules! filter_tests {
         mod $name {
             use super::*;
             use p::{Madgwick, Mahony, Quat, Rotation, Vec3};
-            use rot_core::{Error, FilterStep, RateFrame};
+            use rot_core::{AttitudeFilter, Error, FilterStep, RateFrame};
             use $p as p;
             type Real = $real;
             const EPS: Real = $eps;
@@ -26,11 +26,9 @@ macro_rules! filter_tests {
             }
             impl F {
                 fn update(&mut self, g: Vec3, a: Vec3, m: Option<Vec3>, dt: Real) -> Result<Rotation, Error> {
-                    match (self, m) {
-                        (F::Madgwick(f), None) => f.update(g, a, dt),
-                        (F::Madgwick(f), Some(m)) => f.update_marg(g, a, m, dt),
-                        (F::Mahony(f), None) => f.update(g, a, dt),
-                        (F::Mahony(f), Some(m)) => f.update_marg(g, a, m, dt),
+                    match self {
+                        F::Madgwick(f) => f.update_with(g, a, m, dt),
+                        F::Mahony(f) => f.update_with(g, a, m, dt),
                     }
                 }
                 fn run(&mut self, g: &[Vec3], a: &[Vec3], m: Option<&[Vec3]>, dt: Real, out: &mut [Rotation]) -> Result<(), Error> {
@@ -320,6 +318,145 @@ macro_rules! filter_tests {
                 }
             }
 
+            #[test]
+            fn update_with_is_update_or_update_marg() {
+                let (g, a, m) = recording(20);
+                for f in all(q0()) {
+                    let (mut x, mut y) = (f, f);
+                    for k in 0..g.len() {
+                        let mag = (k % 2 == 1).then_some(m[k]);
+                        let by_trait = x.update(g[k], a[k], mag, 0.01).unwrap();
+                        let by_name = match (&mut y, mag) {
+                            (F::Madgwick(h), None) => h.update(g[k], a[k], 0.01),
+                            (F::Madgwick(h), Some(m)) => h.update_marg(g[k], a[k], m, 0.01),
+                            (F::Mahony(h), None) => h.update(g[k], a[k], 0.01),
+                            (F::Mahony(h), Some(m)) => h.update_marg(g[k], a[k], m, 0.01),
+                        };
+                        assert_eq!(by_trait, by_name.unwrap());
+                    }
+                    assert_eq!(x, y);
+                    let mut z = f;
+                    assert_eq!(z.update(GYR, ACC, None, 0.0).map(|_| ()), Err(Error::OutOfRange { what: "dt must be > 0" }));
+                    assert_eq!(z, f);
+                }
+            }
+
+            /// Filters whose `run` cannot prove the recording finite (a gain so large that
+            /// Madgwick's `β·dt > 1/16`; a bias estimate so large that Mahony's bound fails)
+            /// and so check every step on a copy first.
+            fn unproven(q: Rotation) -> Vec<F> {
+                STEPS
+                    .iter()
+                    .flat_map(|&s| {
+                        [
+                            F::Madgwick(Madgwick::new(10.0).unwrap().with_attitude(q).with_step(s)),
+                            F::Mahony(
+                                Mahony::new(1.0, 0.3)
+                                    .unwrap()
+                                    .with_attitude(q)
+                                    .with_bias(Vec3::new(1e12, 0.0, 0.0))
+                                    .with_step(s),
+                            ),
+                        ]
+                    })
+                    .collect()
+            }
+
+            #[test]
+            fn run_is_the_updates_in_order_where_each_step_is_checked() {
+                let (g, a, m) = recording(300);
+                for f in unproven(q0()) {
+                    for marg in [false, true] {
+                        let mags = if marg { Some(&m[..]) } else { None };
+                        let mut out = vec![Rotation::IDENTITY; g.len()];
+                        let mut ran = f;
+                        ran.run(&g, &a, mags, 0.01, &mut out).unwrap();
+                        let mut stepped = f;
+                        for k in 0..g.len() {
+                            let q = stepped.update(g[k], a[k], mags.map(|m| m[k]), 0.01).unwrap();
+                            assert_eq!(out[k], q, "sample {k}");
+                        }
+                        assert_eq!(ran, stepped);
+                    }
+                }
+            }
+
+            #[test]
+            fn run_rejects_a_sample_at_the_start_the_middle_or_the_end_writing_nothing() {
+                let (g, a, m) = recording(50);
+                let sentinel = Rotation::from_rotation_y(1.0);
+                for f in all(q0()).into_iter().chain(unproven(q0())) {
+                    for k in [0, 25, 49] {
+                        for bad in [Real::NAN, Real::INFINITY, -Real::INFINITY] {
+                            for which in 0..3 {
+                                let (mut g, mut a, mut m) = (g.clone(), a.clone(), m.clone());
+                                match which {
+                                    0 => g[k].x = bad,
+                                    1 => a[k].y = bad,
+                                    _ => m[k].z = bad,
+                                }
+                                for mags in [None, Some(&m[..])] {
+                                    if which == 2 && mags.is_none() {
+                                        continue; // the magnetometer is not read
+                                    }
+                                    let mut out = vec![sentinel; g.len()];
+                                    let mut h = f;
+                                    let e = h.run(&g, &a, mags, 0.01, &mut out);
+                                    assert_eq!(e, Err(Error::NonFinite), "sample {k}, reading {which}");
+                                    assert!(out.iter().all(|&q| q == sentinel));
+                                    assert_eq!(h, f);
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+
+            #[test]
+            fn run_rejects_a_step_that_overflows_at_the_start_the_middle_or_the_end_writing_nothing() {
+                // Finite readings, but one gyroscope reading so large that its step overflows:
+                // the bound fails, and the checked copy finds the step before anything is written.
+                let (g, a, m) = recording(50);
+                let sentinel = Rotation::from_rotation_y(1.0);
+                for f in all(q0()).into_iter().chain(unproven(q0())) {
+                    for k in [0, 25, 49] {
+                        let mut g = g.clone();
+                        g[k] = Vec3::new(Real::MAX, Real::MAX, 0.0);
+                        for mags in [None, Some(&m[..])] {
+                            let mut out = vec![sentinel; g.len()];
+                            let mut h = f;
+                            assert_eq!(h.run(&g, &a, mags, 2.0, &mut out), Err(Error::NonFinite), "sample {k}");
+                            assert!(out.iter().all(|&q| q == sentinel));
+                            assert_eq!(h, f);
+                        }
+                    }
+                }
+            }
+
+            #[test]
+            fn run_with_large_finite_readings_is_the_updates_in_order() {
+                // Readings far from unit size (the directions are what count) and a gyroscope
+                // whose steps are long but finite: inside the bound, one unchecked pass.
+                let (g, a, m) = recording(100);
+                let scale = |v: &[Vec3], s: Real| v.iter().map(|&x| x * s).collect::<Vec<_>>();
+                let (g, a, m) = (scale(&g, 1e3), scale(&a, HUGE), scale(&m, 1e-20));
+                for f in all(q0()) {
+                    for marg in [false, true] {
+                        let mags = if marg { Some(&m[..]) } else { None };
+                        let mut out = vec![Rotation::IDENTITY; g.len()];
+                        let mut ran = f;
+                        ran.run(&g, &a, mags, 0.01, &mut out).unwrap();
+                        let mut stepped = f;
+                        for k in 0..g.len() {
+                            let q = stepped.update(g[k], a[k], mags.map(|m| m[k]), 0.01).unwrap();
+                            assert_eq!(out[k], q, "sample {k}");
+                            assert!((q.to_quat().length() - 1.0).abs() <= 4.0 * EPS);
+                        }
+                        assert_eq!(ran, stepped);
+                    }
+                }
+            }
+
             prop_compose! {
                 fn rotation()(x in -1.0..1.0f64, y in -1.0..1.0f64, z in -1.0..1.0f64,
                               w in -1.0..1.0f64) -> Rotation {
@@ -384,6 +521,52 @@ macro_rules! filter_tests {
                                     prop_assert_eq!(e, Error::NonFinite);
                                     prop_assert_eq!(h, f);
                                 }
+                            }
+                        }
+                    }
+                }
+
+                /// `run` over any finite readings and step, however large, is the updates in
+                /// order where they all succeed, and otherwise `NonFinite` with nothing written:
+                /// whichever of its two ways it takes (one pass where it proves every step
+                /// finite, a checked copy first where it cannot).
+                #[test]
+                fn run_of_any_finite_recording_is_the_updates_or_an_error(
+                    q in rotation(), ge in -40i32..40, ae in -40i32..40, de in -30i32..30,
+                    seed in 0u64..1_000_000, g in vector(1.0), a in vector(1.0), m in vector(1.0)
+                ) {
+                    let p = |e: i32| (2.0 as Real).powi(e * 3);
+                    let dt = p(de);
+                    let mut s = seed;
+                    let mut next = || {
+                        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                        ((s >> 40) as f64 / (1u64 << 24) as f64 * 2.0 - 1.0) as Real
+                    };
+                    let n = 12;
+                    let mut noisy = |v: Vec3| -> Vec<Vec3> {
+                        (0..n).map(|_| v + Vec3::new(next(), next(), next()) * v.length() * 0.1).collect()
+                    };
+                    let (gs, acs, ms) = (noisy(g * p(ge)), noisy(a * p(ae)), noisy(m * p(ae)));
+                    for f in all(q).into_iter().chain(unproven(q)) {
+                        for mags in [None, Some(&ms[..])] {
+                            let mut stepped = f;
+                            let each: Result<Vec<Rotation>, Error> = (0..n)
+                                .map(|k| stepped.update(gs[k], acs[k], mags.map(|m| m[k]), dt))
+                                .collect();
+                            let sentinel = Rotation::from_rotation_y(1.0);
+                            let mut out = vec![sentinel; n];
+                            let mut ran = f;
+                            match (ran.run(&gs, &acs, mags, dt, &mut out), each) {
+                                (Ok(()), Ok(each)) => {
+                                    prop_assert_eq!(out, each);
+                                    prop_assert_eq!(ran, stepped);
+                                }
+                                (Err(e), Err(first)) => {
+                                    prop_assert_eq!(e, first);
+                                    prop_assert!(out.iter().all(|&q| q == sentinel));
+                                    prop_assert_eq!(ran, f);
+                                }
+                                (r, each) => prop_assert!(false, "run {:?}, updates {:?}", r, each.map(|_| ())),
                             }
                         }
                     }

@@ -2,11 +2,12 @@
 //! magnetometer).
 
 use super::{
-    check_gain, check_sample, direction, exact, is_zero, half, normalised, rate_step, run, up_half,
+    check_gain, check_sample, direction, exact, half, is_zero, normalised, rate_step, run, up_half,
+    Updates, RUN_HALF_STEP_BOUND,
 };
 use super::{Quat, Real, Rotation, Vec3, Vec4};
 use glam::Vec4Swizzles;
-use crate::{math, Error, FilterStep};
+use crate::{math, AttitudeFilter, Error, FilterStep};
 
 /// Madgwick's attitude filter (Madgwick 2010, "An efficient orientation filter for inertial and
 /// inertial/magnetic sensor arrays", the gradient-descent algorithm of the report, not the
@@ -183,15 +184,7 @@ impl Madgwick {
     #[inline]
     pub fn update(&mut self, gyr: Vec3, acc: Vec3, dt: Real) -> Result<Rotation, Error> {
         check_sample([gyr, acc, Vec3::ZERO], dt)?;
-        if is_zero(gyr) {
-            return Ok(self.attitude);
-        }
-        let q = self.attitude.to_quat();
-        let g = match direction(acc) {
-            Some(a) => gradient_imu(q, a),
-            None => Vec4::ZERO,
-        };
-        self.advance(q, gyr, g, dt)
+        self.imu::<true>(gyr, acc, dt)
     }
 
     /// One MARG update: as [`Madgwick::update`] with the magnetometer reading `mag` (body axes,
@@ -208,6 +201,85 @@ impl Madgwick {
         dt: Real,
     ) -> Result<Rotation, Error> {
         check_sample([gyr, acc, mag], dt)?;
+        self.marg::<true>(gyr, acc, mag, dt)
+    }
+
+    /// Runs the filter over a recording: `gyr[k]`, `acc[k]` (and `mag[k]`, for the MARG
+    /// filter) are sample `k`, all taken `dt` apart; `out[k]` is the attitude after sample `k`
+    /// (the updates of [`Madgwick::update`] or [`Madgwick::update_marg`], in order). The filter
+    /// is left after the last sample.
+    ///
+    /// Every reading is checked before any is used. Where `β·dt ≤ 1/16` and
+    /// `(2·max|ω_i| + 4·β)·dt ≤ 2³²` (`max|ω_i|` the largest gyroscope component in the
+    /// recording) no update can then fail, and the updates run once; otherwise they run once on
+    /// a copy of the state first, to find a step that overflows before anything is written.
+    ///
+    /// # Errors
+    /// Checked before anything is written: [`Error::LengthMismatch`] if `acc`, `mag` or `out`
+    /// differ in length from `gyr` (`expected` is `gyr.len()`), and the errors of the updates.
+    /// On error neither `out` nor the filter has changed.
+    pub fn run(
+        &mut self,
+        gyr: &[Vec3],
+        acc: &[Vec3],
+        mag: Option<&[Vec3]>,
+        dt: Real,
+        out: &mut [Rotation],
+    ) -> Result<(), Error> {
+        run(self, (gyr, acc, mag), dt, out)
+    }
+
+    /// `q̇ = ½ q ⊗ ω − β ĝ` (`ĝ = g/|g|` the normalised gradient, or 0 where `|g|² = 0`)
+    /// applied by the filter's step.
+    #[inline(always)]
+    fn advance<const CHECK: bool>(
+        &mut self,
+        q: Quat,
+        gyr: Vec3,
+        g: Vec4,
+        dt: Real,
+    ) -> Result<Rotation, Error> {
+        let next = match self.step {
+            FilterStep::FirstOrder => descend::<CHECK>(q, gyr, g, self.gain * dt, dt)?,
+            FilterStep::Exact => {
+                // ω = 2·vec(q⁻¹ ⊗ q̇) = ω_gyr − 2·vec(q* ⊗ β ĝ).
+                let correction = Quat::from_vec4(normalise_gradient(g) * self.gain);
+                let omega = gyr - 2.0 * (q.conjugate() * correction).xyz();
+                exact::<CHECK>(self.attitude, omega, dt)?
+            }
+        };
+        self.attitude = next;
+        Ok(next)
+    }
+}
+
+impl Updates for Madgwick {
+    #[inline(always)]
+    fn imu<const CHECK: bool>(
+        &mut self,
+        gyr: Vec3,
+        acc: Vec3,
+        dt: Real,
+    ) -> Result<Rotation, Error> {
+        if is_zero(gyr) {
+            return Ok(self.attitude);
+        }
+        let q = self.attitude.to_quat();
+        let g = match direction(acc) {
+            Some(a) => gradient_imu(q, a),
+            None => Vec4::ZERO,
+        };
+        self.advance::<CHECK>(q, gyr, g, dt)
+    }
+
+    #[inline(always)]
+    fn marg<const CHECK: bool>(
+        &mut self,
+        gyr: Vec3,
+        acc: Vec3,
+        mag: Vec3,
+        dt: Real,
+    ) -> Result<Rotation, Error> {
         if is_zero(gyr) {
             return Ok(self.attitude);
         }
@@ -217,20 +289,43 @@ impl Madgwick {
             (Some(a), None) => gradient_imu(q, a),
             (None, _) => Vec4::ZERO,
         };
-        self.advance(q, gyr, g, dt)
+        self.advance::<CHECK>(q, gyr, g, dt)
     }
 
-    /// Runs the filter over a recording: `gyr[k]`, `acc[k]` (and `mag[k]`, for the MARG
-    /// filter) are sample `k`, all taken `dt` apart; `out[k]` is the attitude after sample `k`
-    /// (the updates of [`Madgwick::update`] or [`Madgwick::update_marg`], in order). The filter
-    /// is left after the last sample.
-    ///
-    /// # Errors
-    /// Checked before anything is written (the filter is run once on a copy of its state
-    /// first): [`Error::LengthMismatch`] if `acc`, `mag` or `out` differ in length from `gyr`
-    /// (`expected` is `gyr.len()`), and the errors of the updates. On error neither `out` nor
-    /// the filter has changed.
-    pub fn run(
+    /// With finite readings the directions have length 1 (to rounding; under 2 for any finite
+    /// reading) or are absent, so `|q|² = 1` to rounding and `A·g/|g| ≤ 2·|A|` (the rounding
+    /// of a subnormal `|g|²` included). First order: `|A|² = |q|²·(1 + |½·dt·ω|²)` with
+    /// `|½·dt·ω| ≤ max|ω_i|·dt ≤ 2³²` is finite, and for `β·dt ≤ 1/16`
+    /// `|p|² = |A|² + β·dt·(β·dt − 2·A·g/|g|) ≥ |A|²·(1 − 4·β·dt) ≥ ¾·|A|²` is finite and
+    /// positive. Exact: `|ω − 2·vec(q*⊗βĝ)|·dt ≤ (2·max|ω_i| + 4·β)·dt` is finite, and the
+    /// exact step is a unit rotation for every finite rotation vector.
+    #[inline]
+    fn finite_run(&self, gyr_max: Real, dt: Real, _n: usize) -> bool {
+        self.gain * dt <= 0.0625 && (2.0 * gyr_max + 4.0 * self.gain) * dt <= RUN_HALF_STEP_BOUND
+    }
+}
+
+impl AttitudeFilter for Madgwick {
+    type Real = Real;
+    type Vec3 = Vec3;
+    type Rotation = Rotation;
+
+    #[inline]
+    fn update_with(
+        &mut self,
+        gyr: Vec3,
+        acc: Vec3,
+        mag: Option<Vec3>,
+        dt: Real,
+    ) -> Result<Rotation, Error> {
+        match mag {
+            Some(mag) => self.update_marg(gyr, acc, mag, dt),
+            None => self.update(gyr, acc, dt),
+        }
+    }
+
+    #[inline]
+    fn run(
         &mut self,
         gyr: &[Vec3],
         acc: &[Vec3],
@@ -238,31 +333,12 @@ impl Madgwick {
         dt: Real,
         out: &mut [Rotation],
     ) -> Result<(), Error> {
-        run(
-            self,
-            Madgwick::update,
-            Madgwick::update_marg,
-            (gyr, acc, mag),
-            dt,
-            out,
-        )
+        Madgwick::run(self, gyr, acc, mag, dt, out)
     }
 
-    /// `q̇ = ½ q ⊗ ω − β ĝ` (`ĝ = g/|g|` the normalised gradient, or 0 where `|g|² = 0`)
-    /// applied by the filter's step.
-    #[inline(always)]
-    fn advance(&mut self, q: Quat, gyr: Vec3, g: Vec4, dt: Real) -> Result<Rotation, Error> {
-        let next = match self.step {
-            FilterStep::FirstOrder => descend(q, gyr, g, self.gain * dt, dt)?,
-            FilterStep::Exact => {
-                // ω = 2·vec(q⁻¹ ⊗ q̇) = ω_gyr − 2·vec(q* ⊗ β ĝ).
-                let correction = Quat::from_vec4(normalise_gradient(g) * self.gain);
-                let omega = gyr - 2.0 * (q.conjugate() * correction).xyz();
-                exact(self.attitude, omega, dt)?
-            }
-        };
-        self.attitude = next;
-        Ok(next)
+    #[inline]
+    fn attitude(&self) -> Rotation {
+        self.attitude
     }
 }
 
@@ -273,7 +349,13 @@ impl Madgwick {
 /// replaced by `|p|²` itself (`p` may then cancel `A`; below, `|p| ≥ |A| − β·dt ≥ 15/16·|A|`
 /// and the form's rounding is a few ulps of `|p|²`).
 #[inline(always)]
-fn descend(q: Quat, gyr: Vec3, g: Vec4, beta_dt: Real, dt: Real) -> Result<Rotation, Error> {
+fn descend<const CHECK: bool>(
+    q: Quat,
+    gyr: Vec3,
+    g: Vec4,
+    beta_dt: Real,
+    dt: Real,
+) -> Result<Rotation, Error> {
     let (a, n2a) = rate_step(q, gyr * (0.5 * dt));
     let n2g = g.length_squared();
     if n2g > 0.0 && n2g < Real::INFINITY {
@@ -284,9 +366,9 @@ fn descend(q: Quat, gyr: Vec3, g: Vec4, beta_dt: Real, dt: Real) -> Result<Rotat
         } else {
             p.length_squared()
         };
-        normalised(p, n2)
+        normalised::<CHECK>(p, n2)
     } else {
-        normalised(a, n2a)
+        normalised::<CHECK>(a, n2a)
     }
 }
 

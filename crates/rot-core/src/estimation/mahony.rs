@@ -2,10 +2,10 @@
 
 use super::{
     check_gain, check_sample, direction, exact, is_zero, north_half, normalised, rate_step, run,
-    up_half,
+    up_half, Updates, RUN_HALF_STEP_BOUND,
 };
 use super::{Quat, Real, Rotation, Vec3, Vec4};
-use crate::{math, Error, FilterStep};
+use crate::{math, AttitudeFilter, Error, FilterStep};
 
 /// Mahony's explicit complementary filter (Mahony, Hamel, Pflimlin 2008, "Nonlinear
 /// complementary filters on the special orthogonal group", IEEE TAC 53(5), the explicit filter
@@ -177,12 +177,7 @@ impl Mahony {
     #[inline]
     pub fn update(&mut self, gyr: Vec3, acc: Vec3, dt: Real) -> Result<Rotation, Error> {
         check_sample([gyr, acc, Vec3::ZERO], dt)?;
-        if is_zero(gyr) {
-            return Ok(self.attitude);
-        }
-        let q = self.attitude.to_quat();
-        let half_error = direction(acc).map(|a| a.cross(up_half(Vec4::from(q)).truncate()));
-        self.advance(q, gyr, half_error, dt)
+        self.imu::<true>(gyr, acc, dt)
     }
 
     /// One MARG update: as [`Mahony::update`] with the magnetometer reading `mag` (body axes,
@@ -199,24 +194,7 @@ impl Mahony {
         dt: Real,
     ) -> Result<Rotation, Error> {
         check_sample([gyr, acc, mag], dt)?;
-        if is_zero(gyr) {
-            return Ok(self.attitude);
-        }
-        let q = self.attitude.to_quat();
-        // Half the misalignment, `E = a × U + m × (b_y·W + b_z·U)` with `U`, `W` half the third
-        // and second rows of `R(q)`: `v̂_m = R(q)ᵀ·[0, b_y, b_z] = 2·(b_y·W + b_z·U)`.
-        let half_error = match (direction(acc), direction(mag)) {
-            (Some(a), Some(m)) => {
-                let h = q * m;
-                let by = math::sqrt(h.x * h.x + h.y * h.y);
-                let u = up_half(Vec4::from(q)).truncate();
-                let w = north_half(Vec4::from(q)).truncate();
-                Some((a + h.z * m).cross(u) + by * m.cross(w))
-            }
-            (Some(a), None) => Some(a.cross(up_half(Vec4::from(q)).truncate())),
-            (None, _) => None,
-        };
-        self.advance(q, gyr, half_error, dt)
+        self.marg::<true>(gyr, acc, mag, dt)
     }
 
     /// Runs the filter over a recording: `gyr[k]`, `acc[k]` (and `mag[k]`, for the MARG
@@ -224,11 +202,16 @@ impl Mahony {
     /// (the updates of [`Mahony::update`] or [`Mahony::update_marg`], in order). The filter is
     /// left after the last sample.
     ///
+    /// Every reading is checked before any is used. Where
+    /// `(2·max|ω_i| + |b| + 16·k_P + 16·k_I·dt·n)·dt ≤ 2³²` (`max|ω_i|` the largest gyroscope
+    /// component in the recording, `b` the bias estimate, `n` the number of samples) no update
+    /// can then fail, and the updates run once; otherwise they run once on a copy of the state
+    /// first, to find a step that overflows before anything is written.
+    ///
     /// # Errors
-    /// Checked before anything is written (the filter is run once on a copy of its state
-    /// first): [`Error::LengthMismatch`] if `acc`, `mag` or `out` differ in length from `gyr`
-    /// (`expected` is `gyr.len()`), and the errors of the updates. On error neither `out` nor
-    /// the filter has changed.
+    /// Checked before anything is written: [`Error::LengthMismatch`] if `acc`, `mag` or `out`
+    /// differ in length from `gyr` (`expected` is `gyr.len()`), and the errors of the updates.
+    /// On error neither `out` nor the filter has changed.
     pub fn run(
         &mut self,
         gyr: &[Vec3],
@@ -237,21 +220,14 @@ impl Mahony {
         dt: Real,
         out: &mut [Rotation],
     ) -> Result<(), Error> {
-        run(
-            self,
-            Mahony::update,
-            Mahony::update_marg,
-            (gyr, acc, mag),
-            dt,
-            out,
-        )
+        run(self, (gyr, acc, mag), dt, out)
     }
 
     /// Integrates the bias with the misalignment `ω_mes = 2·half_error` (if any), corrects the
     /// rate and applies the step; commits only a finite result. Always inlined: out of line,
     /// each update would pass the error and the result through memory.
     #[inline(always)]
-    fn advance(
+    fn advance<const CHECK: bool>(
         &mut self,
         q: Quat,
         gyr: Vec3,
@@ -272,21 +248,119 @@ impl Mahony {
                     None => gyr * (0.5 * dt),
                 };
                 let (p, n2) = rate_step(q, w);
-                normalised(p, n2)?
+                normalised::<CHECK>(p, n2)?
             }
             FilterStep::Exact => {
                 let omega = match half_error {
                     Some(e) => gyr - bias + (2.0 * self.k_p) * e,
                     None => gyr,
                 };
-                exact(self.attitude, omega, dt)?
+                exact::<CHECK>(self.attitude, omega, dt)?
             }
         };
-        if !bias.is_finite() {
+        if CHECK && !bias.is_finite() {
             return Err(Error::NonFinite);
         }
         self.attitude = next;
         self.bias = bias;
         Ok(next)
+    }
+}
+
+impl Updates for Mahony {
+    #[inline(always)]
+    fn imu<const CHECK: bool>(
+        &mut self,
+        gyr: Vec3,
+        acc: Vec3,
+        dt: Real,
+    ) -> Result<Rotation, Error> {
+        if is_zero(gyr) {
+            return Ok(self.attitude);
+        }
+        let q = self.attitude.to_quat();
+        let half_error = direction(acc).map(|a| a.cross(up_half(Vec4::from(q)).truncate()));
+        self.advance::<CHECK>(q, gyr, half_error, dt)
+    }
+
+    #[inline(always)]
+    fn marg<const CHECK: bool>(
+        &mut self,
+        gyr: Vec3,
+        acc: Vec3,
+        mag: Vec3,
+        dt: Real,
+    ) -> Result<Rotation, Error> {
+        if is_zero(gyr) {
+            return Ok(self.attitude);
+        }
+        let q = self.attitude.to_quat();
+        // Half the misalignment, `E = a × U + m × (b_y·W + b_z·U)` with `U`, `W` half the third
+        // and second rows of `R(q)`: `v̂_m = R(q)ᵀ·[0, b_y, b_z] = 2·(b_y·W + b_z·U)`.
+        let half_error = match (direction(acc), direction(mag)) {
+            (Some(a), Some(m)) => {
+                let h = q * m;
+                let by = math::sqrt(h.x * h.x + h.y * h.y);
+                let u = up_half(Vec4::from(q)).truncate();
+                let w = north_half(Vec4::from(q)).truncate();
+                Some((a + h.z * m).cross(u) + by * m.cross(w))
+            }
+            (Some(a), None) => Some(a.cross(up_half(Vec4::from(q)).truncate())),
+            (None, _) => None,
+        };
+        self.advance::<CHECK>(q, gyr, half_error, dt)
+    }
+
+    /// With finite readings the directions have length 1 (to rounding; under 2 for any finite
+    /// reading), so the half misalignment `E` has `|E| ≤ 8` and each update moves the bias by
+    /// at most `16·k_I·dt`: along `n` updates `|b| ≤ |b₀| + 16·k_I·dt·n`, and the corrected
+    /// rate `Ω = ω − b + 2·k_P·E` has `|Ω| ≤ 2·max|ω_i| + |b₀| + 16·k_P + 16·k_I·dt·n`. Under
+    /// the bound, `|½·dt·Ω| ≤ 2³²`: the first-order step's `|A|² = |q|²·(1 + |½·dt·Ω|²)` is
+    /// finite and positive, and so is the exact step's rotation vector `Ω·dt` (a unit rotation
+    /// for every finite one); the bias stays finite.
+    #[inline]
+    fn finite_run(&self, gyr_max: Real, dt: Real, n: usize) -> bool {
+        let rate = 2.0 * gyr_max
+            + self.bias.length()
+            + 16.0 * self.k_p
+            + 16.0 * self.k_i * dt * n as Real;
+        rate * dt <= RUN_HALF_STEP_BOUND
+    }
+}
+
+impl AttitudeFilter for Mahony {
+    type Real = Real;
+    type Vec3 = Vec3;
+    type Rotation = Rotation;
+
+    #[inline]
+    fn update_with(
+        &mut self,
+        gyr: Vec3,
+        acc: Vec3,
+        mag: Option<Vec3>,
+        dt: Real,
+    ) -> Result<Rotation, Error> {
+        match mag {
+            Some(mag) => self.update_marg(gyr, acc, mag, dt),
+            None => self.update(gyr, acc, dt),
+        }
+    }
+
+    #[inline]
+    fn run(
+        &mut self,
+        gyr: &[Vec3],
+        acc: &[Vec3],
+        mag: Option<&[Vec3]>,
+        dt: Real,
+        out: &mut [Rotation],
+    ) -> Result<(), Error> {
+        Mahony::run(self, gyr, acc, mag, dt, out)
+    }
+
+    #[inline]
+    fn attitude(&self) -> Rotation {
+        self.attitude
     }
 }

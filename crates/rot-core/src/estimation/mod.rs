@@ -118,27 +118,25 @@ fn rate_step(q: Quat, w: Vec3) -> (Quat, Real) {
     (q + q * pure(w), n2q + n2q * w.length_squared())
 }
 
-/// `p / |p|` given `n2 = |p|²` (to rounding), or `Err(NonFinite)` unless `n2` is finite and
-/// positive (a step so long that it overflows, or cancels `q`).
+/// `p / |p|` given `n2 = |p|²` (to rounding); with `CHECK`, `Err(NonFinite)` unless `n2` is
+/// finite and positive (a step so long that it overflows, or cancels `q`).
 #[inline(always)]
-fn normalised(p: Quat, n2: Real) -> Result<Rotation, Error> {
-    if n2 > 0.0 && n2 < Real::INFINITY {
-        Ok(Rotation::from_quat_unchecked(p / math::sqrt(n2)))
-    } else {
-        Err(Error::NonFinite)
+fn normalised<const CHECK: bool>(p: Quat, n2: Real) -> Result<Rotation, Error> {
+    if CHECK && !(n2 > 0.0 && n2 < Real::INFINITY) {
+        return Err(Error::NonFinite);
     }
+    Ok(Rotation::from_quat_unchecked(p / math::sqrt(n2)))
 }
 
-/// The exact step `q ⊗ exp(ω dt / 2)` of the time layer, or `Err(NonFinite)` if `ω·dt`
-/// overflows.
+/// The exact step `q ⊗ exp(ω dt / 2)` of the time layer; with `CHECK`, `Err(NonFinite)` if
+/// `ω·dt` overflows.
 #[inline]
-fn exact(q: Rotation, omega: Vec3, dt: Real) -> Result<Rotation, Error> {
+fn exact<const CHECK: bool>(q: Rotation, omega: Vec3, dt: Real) -> Result<Rotation, Error> {
     let r = q.integrate_unchecked(omega, dt, RateFrame::Body);
-    if r.to_quat().is_finite() {
-        Ok(r)
-    } else {
-        Err(Error::NonFinite)
+    if CHECK && !r.to_quat().is_finite() {
+        return Err(Error::NonFinite);
     }
+    Ok(r)
 }
 
 /// `Err(LengthMismatch)` unless `found == expected`.
@@ -157,15 +155,59 @@ fn pure(v: Vec3) -> Quat {
     Quat::from_xyzw(v.x, v.y, v.z, 0.0)
 }
 
-/// The `run` of both filters: checks the lengths (`acc`, `mag` and `out` against `gyr`) and
-/// `dt`, runs the updates once on a copy of `filter` (so that nothing is written if a sample
-/// is rejected), then on `filter` itself, writing the attitude after sample `k` to `out[k]`:
-/// `imu` for each sample when `mag` is `None`, `marg` otherwise.
+/// The largest magnitude of a component of `vs` (0 for none), or `None` if one is not finite.
+/// One pass without early exit, so that it vectorises.
 #[inline]
-fn run<F: Copy>(
+fn largest(vs: &[Vec3]) -> Option<Real> {
+    let mut top: Real = 0.0;
+    let mut finite = true;
+    for v in vs {
+        let a = v.abs();
+        finite &= (a.x < Real::INFINITY) & (a.y < Real::INFINITY) & (a.z < Real::INFINITY);
+        let m = if a.x > a.y { a.x } else { a.y };
+        let m = if a.z > m { a.z } else { m };
+        top = if m > top { m } else { top };
+    }
+    finite.then_some(top)
+}
+
+/// The bound on `|½·dt·Ω|` (the half-step rotation vector of a filter's corrected rate) under
+/// which `run` proves every update of a recording finite: `2³²`, so `|½·dt·Ω|² ≤ 2⁶⁴`, far
+/// inside both precisions.
+const RUN_HALF_STEP_BOUND: Real = 4_294_967_296.0;
+
+/// The updates of a filter, checked (`CHECK`: a step that overflows is `Err(NonFinite)`) or
+/// unchecked (never `Err`: for the recordings [`Updates::finite_run`] accepts), the readings
+/// already known finite and `dt > 0`.
+trait Updates: Copy {
+    /// The IMU update (gyroscope, accelerometer).
+    fn imu<const CHECK: bool>(&mut self, gyr: Vec3, acc: Vec3, dt: Real)
+        -> Result<Rotation, Error>;
+    /// The MARG update (and magnetometer).
+    fn marg<const CHECK: bool>(
+        &mut self,
+        gyr: Vec3,
+        acc: Vec3,
+        mag: Vec3,
+        dt: Real,
+    ) -> Result<Rotation, Error>;
+    /// Whether every update of `n` samples `dt` apart, with finite readings whose gyroscope
+    /// components are at most `gyr_max` in magnitude, is finite: then the unchecked updates
+    /// are the checked ones. A sufficient condition, stated and argued by each filter.
+    fn finite_run(&self, gyr_max: Real, dt: Real, n: usize) -> bool;
+}
+
+/// The `run` of both filters: checks the lengths (`acc`, `mag` and `out` against `gyr`) and
+/// `dt`, then in one pass that every reading is finite (finding the largest gyroscope
+/// component); then, where the filter proves the whole recording finite from that
+/// ([`Updates::finite_run`]), runs the unchecked updates once, writing the attitude after
+/// sample `k` to `out[k]`. Otherwise (a step might overflow) it runs the checked updates on a
+/// copy of `filter` first, so that nothing is written if one is refused, then on `filter`.
+/// `imu` for each sample when `mag` is `None`, `marg` otherwise. The errors are the updates':
+/// each refusal of a sample with finite `dt` is `NonFinite`.
+#[inline]
+fn run<F: Updates>(
     filter: &mut F,
-    imu: impl Fn(&mut F, Vec3, Vec3, Real) -> Result<Rotation, Error>,
-    marg: impl Fn(&mut F, Vec3, Vec3, Vec3, Real) -> Result<Rotation, Error>,
     (gyr, acc, mag): (&[Vec3], &[Vec3], Option<&[Vec3]>),
     dt: Real,
     out: &mut [Rotation],
@@ -177,22 +219,47 @@ fn run<F: Copy>(
         check_len(n, mag.len())?;
     }
     check_sample([Vec3::ZERO; 3], dt)?;
+    let gyr_max = largest(gyr).ok_or(Error::NonFinite)?;
+    largest(acc).ok_or(Error::NonFinite)?;
+    if let Some(mag) = mag {
+        largest(mag).ok_or(Error::NonFinite)?;
+    }
+    if filter.finite_run(gyr_max, dt, n) {
+        // No update can be refused: `Err` does not occur (and writes nothing if it did).
+        match mag {
+            None => {
+                for ((&g, &a), slot) in gyr.iter().zip(acc).zip(out.iter_mut()) {
+                    if let Ok(r) = filter.imu::<false>(g, a, dt) {
+                        *slot = r;
+                    }
+                }
+            }
+            Some(mag) => {
+                for (((&g, &a), &m), slot) in gyr.iter().zip(acc).zip(mag).zip(out.iter_mut()) {
+                    if let Ok(r) = filter.marg::<false>(g, a, m, dt) {
+                        *slot = r;
+                    }
+                }
+            }
+        }
+        return Ok(());
+    }
     let mut trial = *filter;
     match mag {
         None => {
             for (&g, &a) in gyr.iter().zip(acc) {
-                imu(&mut trial, g, a, dt)?;
+                trial.imu::<true>(g, a, dt)?;
             }
             for ((&g, &a), slot) in gyr.iter().zip(acc).zip(out.iter_mut()) {
-                *slot = imu(filter, g, a, dt)?;
+                *slot = filter.imu::<true>(g, a, dt)?;
             }
         }
         Some(mag) => {
             for ((&g, &a), &m) in gyr.iter().zip(acc).zip(mag) {
-                marg(&mut trial, g, a, m, dt)?;
+                trial.marg::<true>(g, a, m, dt)?;
             }
             for (((&g, &a), &m), slot) in gyr.iter().zip(acc).zip(mag).zip(out.iter_mut()) {
-                *slot = marg(filter, g, a, m, dt)?;
+                *slot = filter.marg::<true>(g, a, m, dt)?;
             }
         }
     }

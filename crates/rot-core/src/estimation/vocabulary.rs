@@ -1,6 +1,77 @@
 //! The words of the estimation layer that carry no numbers, shared by both precisions: how an
 //! attitude filter ([`Madgwick`](crate::Madgwick), [`Mahony`](crate::Mahony)) advances its
-//! attitude each sample.
+//! attitude each sample, and the interface both filters offer in either precision.
+
+use crate::Error;
+
+/// What every attitude filter of rot offers ([`Madgwick`](crate::Madgwick) and
+/// [`Mahony`](crate::Mahony), in `f32` at the crate root and in `f64` under
+/// [`rot_core::f64`](mod@crate::f64)), so that code written once takes either filter in either
+/// precision: one update whether or not the sample has a magnetometer reading, the slice
+/// `run`, and the attitude.
+///
+/// ```
+/// use rot_core::{glam::Vec3, AttitudeFilter, Madgwick, Mahony, Rotation};
+/// // One loop for any filter: a level sensor at rest, with or without a magnetometer.
+/// fn settle<F: AttitudeFilter<Real = f32, Vec3 = Vec3, Rotation = Rotation>>(
+///     mut f: F,
+///     mag: Option<Vec3>,
+/// ) -> Result<Rotation, rot_core::Error> {
+///     for _ in 0..2000 {
+///         f.update_with(Vec3::new(1e-3, 0.0, 0.0), Vec3::new(0.0, 0.0, 9.81), mag, 0.01)?;
+///     }
+///     Ok(f.attitude())
+/// }
+/// let tilted = Rotation::from_rotation_x(0.5);
+/// let q = settle(Madgwick::new(0.1)?.with_attitude(tilted), None)?;
+/// assert!(q.angle() < 1e-3); // the tilt has been corrected away
+/// let q = settle(Mahony::new(1.0, 0.3)?.with_attitude(tilted), Some(Vec3::new(0.0, 20.0, -40.0)))?;
+/// assert!(q.angle() < 1e-3); // tilt and heading: the field's north is Mahony's world +y
+/// # Ok::<(), rot_core::Error>(())
+/// ```
+pub trait AttitudeFilter: Copy {
+    /// The scalar type of the filter's precision (`f32` or `f64`).
+    type Real: Copy;
+    /// The vector type of the readings (glam's `Vec3` or `DVec3`).
+    type Vec3: Copy;
+    /// The rotation type of the attitude (`rot_core::Rotation` or `rot_core::f64::Rotation`).
+    type Rotation: Copy;
+
+    /// One update with the gyroscope reading `gyr` (body axes, rad/s), the accelerometer
+    /// reading `acc` (specific force, body axes), the magnetometer reading `mag` if the sample
+    /// has one, and the sample interval `dt` (seconds): the filter's `update` for `None`, its
+    /// `update_marg` for `Some`. Returns the new attitude.
+    ///
+    /// # Errors
+    /// Those of `update` and `update_marg`: [`Error::NonFinite`] for a non-finite reading or
+    /// `dt` (or a step that overflows), [`Error::OutOfRange`] for `dt ≤ 0`; the state is then
+    /// unchanged.
+    fn update_with(
+        &mut self,
+        gyr: Self::Vec3,
+        acc: Self::Vec3,
+        mag: Option<Self::Vec3>,
+        dt: Self::Real,
+    ) -> Result<Self::Rotation, Error>;
+
+    /// The filter's `run` over a recording: sample `k` is `gyr[k]`, `acc[k]` (and `mag[k]`),
+    /// all `dt` apart; `out[k]` is the attitude after it.
+    ///
+    /// # Errors
+    /// Those of the filter's `run` ([`Error::LengthMismatch`] and the errors of the updates);
+    /// on error neither `out` nor the filter has changed.
+    fn run(
+        &mut self,
+        gyr: &[Self::Vec3],
+        acc: &[Self::Vec3],
+        mag: Option<&[Self::Vec3]>,
+        dt: Self::Real,
+        out: &mut [Self::Rotation],
+    ) -> Result<(), Error>;
+
+    /// The current attitude estimate (body → world).
+    fn attitude(&self) -> Self::Rotation;
+}
 
 /// How an attitude filter advances its attitude over one sample, from the rate of change `q̇`
 /// it has formed (gyroscope plus correction).
