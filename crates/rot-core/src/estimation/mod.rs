@@ -244,6 +244,18 @@ fn run<F: Updates>(
         }
         return Ok(());
     }
+    run_checked(filter, (gyr, acc, mag), dt, out)
+}
+
+/// `run`'s way where a step might overflow: the checked updates on a copy of `filter` first,
+/// then on `filter`. Out of line, so that it leaves the one-pass loops of `run` small.
+#[inline(never)]
+fn run_checked<F: Updates>(
+    filter: &mut F,
+    (gyr, acc, mag): (&[Vec3], &[Vec3], Option<&[Vec3]>),
+    dt: Real,
+    out: &mut [Rotation],
+) -> Result<(), Error> {
     let mut trial = *filter;
     match mag {
         None => {
