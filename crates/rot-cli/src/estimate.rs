@@ -3,7 +3,7 @@
 //! one per line or one per group of lines) and `ahrs` (rot-core's Madgwick and Mahony filters
 //! along a stream of gyroscope, accelerometer and magnetometer readings).
 
-use rot_core::{Axes, FilterStep};
+use rot_core::{AttitudeFilter, Axes, Error, FilterStep};
 
 use crate::jobs::encode_block;
 use crate::motion::{interval, stamp_of, Timing};
@@ -353,6 +353,21 @@ enum Filter<P: Precision> {
     Mahony(P::Mahony),
 }
 
+/// One sample through either filter (rot-core's `AttitudeFilter::update_with`): the readings
+/// as the rows give them, the magnetometer's if the rows have one.
+fn update<F>(
+    s: &mut F,
+    gyr: [F::Real; 3],
+    acc: [F::Real; 3],
+    mag: Option<[F::Real; 3]>,
+    dt: F::Real,
+) -> Result<F::Rotation, Error>
+where
+    F: AttitudeFilter<Vec3: From<[F::Real; 3]>>,
+{
+    s.update_with(gyr.into(), acc.into(), mag.map(Into::into), dt)
+}
+
 impl<P: Precision> Clone for Filter<P> {
     fn clone(&self) -> Self {
         match self {
@@ -478,8 +493,8 @@ impl<P: Precision> Ahrs<P> {
             .map(P::Real::from_f64)
             .unwrap_or(P::Real::from_f64(0.0));
         let q = match filter {
-            Filter::Madgwick(s) => P::madgwick_update(s, gyr, acc, mag, dt),
-            Filter::Mahony(s) => P::mahony_update(s, gyr, acc, mag, dt),
+            Filter::Madgwick(s) => update(s, gyr, acc, mag, dt),
+            Filter::Mahony(s) => update(s, gyr, acc, mag, dt),
         }
         .map_err(|e| fault(0, format!("the filter refused this sample: {e}")))?;
         self.prev = Some(stamp);

@@ -8,7 +8,8 @@ use std::fmt::Display;
 use std::str::FromStr;
 
 use rot_core::{
-    Attitude, Axes, Convention, DeltaAngleMethod, Error, FilterStep, RateFrame, RateMethod,
+    Attitude, AttitudeFilter, Axes, Convention, DeltaAngleMethod, Error, FilterStep, RateFrame,
+    RateMethod,
 };
 
 /// A float type the CLI parses, converts and prints.
@@ -223,9 +224,9 @@ pub trait Precision {
     // Attitude from measurements (rot-core's estimation layer).
 
     /// `rot_core::Madgwick` of this precision.
-    type Madgwick: Copy;
+    type Madgwick: AttitudeFilter<Real = Self::Real, Rotation = Self::Rot, Vec3: From<[Self::Real; 3]>>;
     /// `rot_core::Mahony` of this precision.
-    type Mahony: Copy;
+    type Mahony: AttitudeFilter<Real = Self::Real, Rotation = Self::Rot, Vec3: From<[Self::Real; 3]>>;
     /// `Rotation::align_vectors(a, b, weights)` (scipy's order: `rotation · b[i] ≈ a[i]`):
     /// the rotation, the root-sum-square distance, and the sensitivity matrix (row by row)
     /// where it is defined.
@@ -249,14 +250,6 @@ pub trait Precision {
         initial: Self::Rot,
         step: FilterStep,
     ) -> Result<Self::Madgwick, Error>;
-    /// `Madgwick::update` (`mag` `None`) or `update_marg`.
-    fn madgwick_update(
-        s: &mut Self::Madgwick,
-        gyr: [Self::Real; 3],
-        acc: [Self::Real; 3],
-        mag: Option<[Self::Real; 3]>,
-        dt: Self::Real,
-    ) -> Result<Self::Rot, Error>;
     /// `Mahony::new(k_p, k_i)` at the attitude `initial` with the bias estimate `bias`,
     /// stepping by `step`.
     fn mahony(
@@ -266,14 +259,6 @@ pub trait Precision {
         bias: [Self::Real; 3],
         step: FilterStep,
     ) -> Result<Self::Mahony, Error>;
-    /// `Mahony::update` (`mag` `None`) or `update_marg`.
-    fn mahony_update(
-        s: &mut Self::Mahony,
-        gyr: [Self::Real; 3],
-        acc: [Self::Real; 3],
-        mag: Option<[Self::Real; 3]>,
-        dt: Self::Real,
-    ) -> Result<Self::Rot, Error>;
     /// `Mahony::bias`: the gyroscope-bias (integral) estimate.
     fn mahony_bias(s: &Self::Mahony) -> [Self::Real; 3];
 }
@@ -532,19 +517,6 @@ macro_rules! impl_precision {
                     .with_attitude(initial)
                     .with_step(step))
             }
-            fn madgwick_update(
-                s: &mut time::Madgwick,
-                gyr: [$real; 3],
-                acc: [$real; 3],
-                mag: Option<[$real; 3]>,
-                dt: $real,
-            ) -> Result<Rot, Error> {
-                let (g, a) = ($vec3::from_array(gyr), $vec3::from_array(acc));
-                match mag {
-                    Some(m) => s.update_marg(g, a, $vec3::from_array(m), dt),
-                    None => s.update(g, a, dt),
-                }
-            }
             fn mahony(
                 k_p: $real,
                 k_i: $real,
@@ -556,19 +528,6 @@ macro_rules! impl_precision {
                     .with_attitude(initial)
                     .with_bias($vec3::from_array(bias))
                     .with_step(step))
-            }
-            fn mahony_update(
-                s: &mut time::Mahony,
-                gyr: [$real; 3],
-                acc: [$real; 3],
-                mag: Option<[$real; 3]>,
-                dt: $real,
-            ) -> Result<Rot, Error> {
-                let (g, a) = ($vec3::from_array(gyr), $vec3::from_array(acc));
-                match mag {
-                    Some(m) => s.update_marg(g, a, $vec3::from_array(m), dt),
-                    None => s.update(g, a, dt),
-                }
             }
             fn mahony_bias(s: &time::Mahony) -> [$real; 3] {
                 s.bias().to_array()

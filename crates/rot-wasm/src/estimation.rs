@@ -9,7 +9,7 @@
 //! object keeps its state.
 
 use rot_core::f64::{Madgwick, Mahony, Rotation as R64, Vec3 as DVec3};
-use rot_core::{Error, FilterStep};
+use rot_core::{AttitudeFilter, Error, FilterStep};
 use wasm_bindgen::prelude::*;
 
 use crate::buffers::{busy, out_vec, take, BUF64};
@@ -86,25 +86,16 @@ pub fn from_gravity_and_field(
     }
 }
 
-/// A filter of rot-core, as the exports use either.
-trait Filter: Sized {
+/// A filter of rot-core, as the exports use either: rot-core's [`AttitudeFilter`] (in `f64`),
+/// and how the exports build one and read its state back.
+trait Filter: AttitudeFilter<Real = f64, Vec3 = DVec3, Rotation = R64> {
     /// The filter with the gains `g1`, `g2` (Madgwick: the gain; Mahony: k_P, k_I), checked by
     /// rot-core.
     fn new(g1: f64, g2: f64) -> Result<Self, Error>;
     /// The filter with this attitude, (Mahony) bias and step.
     fn with_state(self, q: R64, bias: DVec3, step: FilterStep) -> Self;
-    /// The attitude estimate and the bias estimate (zero for Madgwick).
-    fn state(&self) -> (R64, DVec3);
-    /// rot-core's `run`: the samples `gyr`, `acc`, `mag` every `dt` seconds, the attitude after
-    /// each to `out`.
-    fn run_all(
-        &mut self,
-        gyr: &[DVec3],
-        acc: &[DVec3],
-        mag: Option<&[DVec3]>,
-        dt: f64,
-        out: &mut [R64],
-    ) -> Result<(), Error>;
+    /// The bias estimate (zero for Madgwick).
+    fn bias(&self) -> DVec3;
 }
 
 impl Filter for Madgwick {
@@ -114,18 +105,8 @@ impl Filter for Madgwick {
     fn with_state(self, q: R64, _: DVec3, step: FilterStep) -> Self {
         self.with_attitude(q).with_step(step)
     }
-    fn state(&self) -> (R64, DVec3) {
-        (self.attitude(), DVec3::ZERO)
-    }
-    fn run_all(
-        &mut self,
-        gyr: &[DVec3],
-        acc: &[DVec3],
-        mag: Option<&[DVec3]>,
-        dt: f64,
-        out: &mut [R64],
-    ) -> Result<(), Error> {
-        self.run(gyr, acc, mag, dt, out)
+    fn bias(&self) -> DVec3 {
+        DVec3::ZERO
     }
 }
 
@@ -136,18 +117,8 @@ impl Filter for Mahony {
     fn with_state(self, q: R64, bias: DVec3, step: FilterStep) -> Self {
         self.with_attitude(q).with_bias(bias).with_step(step)
     }
-    fn state(&self) -> (R64, DVec3) {
-        (self.attitude(), self.bias())
-    }
-    fn run_all(
-        &mut self,
-        gyr: &[DVec3],
-        acc: &[DVec3],
-        mag: Option<&[DVec3]>,
-        dt: f64,
-        out: &mut [R64],
-    ) -> Result<(), Error> {
-        self.run(gyr, acc, mag, dt, out)
+    fn bias(&self) -> DVec3 {
+        Mahony::bias(self)
     }
 }
 
@@ -195,8 +166,8 @@ fn advance<F: Filter>(
     let [x, y, z, w, bx, by, bz] = input::<7>();
     let q = js_rotation(x, y, z, w);
     let mut f = F::new(g1, g2)?.with_state(q, DVec3::new(bx, by, bz), filter_step(step)?);
-    f.run_all(gyr, acc, mag, dt, out)?;
-    let (q, b) = f.state();
+    f.run(gyr, acc, mag, dt, out)?;
+    let (q, b) = (f.attitude(), Filter::bias(&f));
     let [x, y, z, w] = q.to_xyzw();
     put(&[x, y, z, w, b.x, b.y, b.z]);
     Ok(())

@@ -130,13 +130,21 @@ fn normalised<const CHECK: bool>(p: Quat, n2: Real) -> Result<Rotation, Error> {
 
 /// The exact step `q ⊗ exp(ω dt / 2)` of the time layer; with `CHECK`, `Err(NonFinite)` if
 /// `ω·dt` overflows.
-#[inline]
+#[inline(always)]
 fn exact<const CHECK: bool>(q: Rotation, omega: Vec3, dt: Real) -> Result<Rotation, Error> {
-    let r = q.integrate_unchecked(omega, dt, RateFrame::Body);
+    let r = exact_step(q, omega, dt);
     if CHECK && !r.to_quat().is_finite() {
         return Err(Error::NonFinite);
     }
     Ok(r)
+}
+
+/// `q.integrate_unchecked(omega, dt, RateFrame::Body)`, out of line: its sine and cosine are a
+/// call, across which a filter's attitude would otherwise be kept in memory on every update,
+/// whichever its step.
+#[inline(never)]
+fn exact_step(q: Rotation, omega: Vec3, dt: Real) -> Rotation {
+    q.integrate_unchecked(omega, dt, RateFrame::Body)
 }
 
 /// `Err(LengthMismatch)` unless `found == expected`.
