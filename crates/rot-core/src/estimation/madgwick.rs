@@ -2,7 +2,7 @@
 //! magnetometer).
 
 use super::{
-    check_gain, check_sample, direction, exact, half, is_zero, normalised, rate_step, run, up_half,
+    check_gain, check_sample, direction, exact, half, is_zero, normalised, rate_step, run, to_world_half, up_half,
     Updates, RUN_HALF_STEP_BOUND,
 };
 use super::{Quat, Real, Rotation, Vec3, Vec4};
@@ -357,14 +357,19 @@ fn descend<const CHECK: bool>(
     dt: Real,
 ) -> Result<Rotation, Error> {
     let (a, n2a) = rate_step(q, gyr * (0.5 * dt));
+    // `|g|²` is finite (the gradient of unit directions at a unit `q` is bounded).
     let n2g = g.length_squared();
-    if n2g > 0.0 && n2g < Real::INFINITY {
+    if n2g > 0.0 {
         let r = math::sqrt(n2g);
         let p = a - Quat::from_vec4(g * beta_dt / r);
         let n2 = if beta_dt <= 0.0625 {
             (n2a + beta_dt * beta_dt) - 2.0 * beta_dt * Vec4::from(a).dot(g) / r
         } else {
-            p.length_squared()
+            let n2 = p.length_squared();
+            if CHECK && !(n2 > 0.0) {
+                return Err(Error::NonFinite); // the step cancels `q`
+            }
+            n2
         };
         normalised::<CHECK>(p, n2)
     } else {
@@ -394,11 +399,12 @@ fn gradient_imu(q: Quat, a: Vec3) -> Vec4 {
 /// factor `b_x = |(h_x, h_y)|` waits for the square root.
 #[inline(always)]
 fn gradient_marg(q: Quat, a: Vec3, m: Vec3) -> Vec4 {
-    let h = q * m;
-    let bx2 = h.x * h.x + h.y * h.y;
-    let bz = h.z;
     let q = Vec4::from(q);
     let n = -q;
+    // h = R(q)·m = 2·h2.
+    let h2 = to_world_half(q, m);
+    let bx2 = 4.0 * (h2.x * h2.x + h2.y * h2.y);
+    let bz = 2.0 * h2.z;
     let u = up_half(q);
     // X = [½ − y² − z², xy − wz, wy + xz].
     let x = q.yyyy() * Vec4::new(n.y, q.x, q.w, 0.0)

@@ -1,8 +1,8 @@
 //! Mahony's complementary attitude filter with proportional and integral feedback.
 
 use super::{
-    check_gain, check_sample, direction, exact, is_zero, north_half, normalised, rate_step, run,
-    up_half, Updates, RUN_HALF_STEP_BOUND,
+    check_gain, check_sample, direction, exact, is_zero, north_half, normalised, pure, rate_step,
+    run, to_world_half, up_half, Updates, RUN_HALF_STEP_BOUND,
 };
 use super::{Quat, Real, Rotation, Vec3, Vec4};
 use crate::{math, AttitudeFilter, Error, FilterStep};
@@ -240,25 +240,21 @@ impl Mahony {
             Some(e) => self.bias - ((2.0 * self.k_i) * e) * dt,
             None => self.bias,
         };
+        let omega = match half_error {
+            Some(e) => gyr - bias + (2.0 * self.k_p) * e,
+            None => gyr,
+        };
         let next = match self.step {
             FilterStep::FirstOrder => {
-                // ½·dt·Ω = ½·dt·(ω − b_old) + (k_P + k_I·dt)·dt·E: the correction enters once.
-                let w = match half_error {
-                    Some(e) => (gyr - bias + (2.0 * self.k_p) * e) * (0.5 * dt),
-                    None => gyr * (0.5 * dt),
-                };
-                let (p, n2) = rate_step(q, w);
+                // `q + ½·(q ⊗ Ω)·dt` in `ahrs`'s order, its squared length beside it.
+                let p = q + q * pure(omega) * 0.5 * dt;
+                let (_, n2) = rate_step(q, omega * (0.5 * dt));
                 normalised::<CHECK>(p, n2)?
             }
-            FilterStep::Exact => {
-                let omega = match half_error {
-                    Some(e) => gyr - bias + (2.0 * self.k_p) * e,
-                    None => gyr,
-                };
-                exact::<CHECK>(self.attitude, omega, dt)?
-            }
+            FilterStep::Exact => exact::<CHECK>(self.attitude, omega, dt)?,
         };
-        if CHECK && !bias.is_finite() {
+        // A finite squared length means a finite bias; only an overflowing one is looked at.
+        if CHECK && !(bias.length_squared() < Real::INFINITY || bias.is_finite()) {
             return Err(Error::NonFinite);
         }
         self.attitude = next;
@@ -295,15 +291,17 @@ impl Updates for Mahony {
             return Ok(self.attitude);
         }
         let q = self.attitude.to_quat();
-        // Half the misalignment, `E = a × U + m × (b_y·W + b_z·U)` with `U`, `W` half the third
-        // and second rows of `R(q)`: `v̂_m = R(q)ᵀ·[0, b_y, b_z] = 2·(b_y·W + b_z·U)`.
+        // Half the misalignment, `E = a × U + m × (b_y·W + b_z·U) = (a + b_z·m) × U + b_y·m × W`
+        // with `U`, `W` half the third and second rows of `R(q)`:
+        // `v̂_m = R(q)ᵀ·[0, b_y, b_z] = 2·(b_y·W + b_z·U)`.
         let half_error = match (direction(acc), direction(mag)) {
             (Some(a), Some(m)) => {
-                let h = q * m;
-                let by = math::sqrt(h.x * h.x + h.y * h.y);
-                let u = up_half(Vec4::from(q)).truncate();
-                let w = north_half(Vec4::from(q)).truncate();
-                Some((a + h.z * m).cross(u) + by * m.cross(w))
+                let q = Vec4::from(q);
+                // h = R(q)·m = 2·h2.
+                let h2 = to_world_half(q, m);
+                let by = 2.0 * math::sqrt(h2.x * h2.x + h2.y * h2.y);
+                let (u, w) = (up_half(q).truncate(), north_half(q).truncate());
+                Some((a + (2.0 * h2.z) * m).cross(u) + by * m.cross(w))
             }
             (Some(a), None) => Some(a.cross(up_half(Vec4::from(q)).truncate())),
             (None, _) => None,

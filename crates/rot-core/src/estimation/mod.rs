@@ -31,9 +31,18 @@ pub use mahony::*;
 // The sample checks and steps both filters share.
 
 /// `Err(NonFinite)` unless every reading and `dt` are finite; then `Err(OutOfRange)` unless
-/// `dt > 0` (the time layer's check of `dt`).
-#[inline]
+/// `dt > 0` (the time layer's check of `dt`). A finite squared length means finite components,
+/// so the common case is one comparison a reading (the squared lengths are the ones the update
+/// forms anyway); only where one overflows, or `dt` is not in `(0, ∞)`, are the components
+/// looked at.
+#[inline(always)]
 fn check_sample(readings: [Vec3; 3], dt: Real) -> Result<(), Error> {
+    let [a, b, c] = readings.map(Vec3::length_squared);
+    if (a < Real::INFINITY) & (b < Real::INFINITY) & (c < Real::INFINITY) & (dt > 0.0)
+        & (dt < Real::INFINITY)
+    {
+        return Ok(());
+    }
     if !(readings[0].is_finite() & readings[1].is_finite() & readings[2].is_finite()) {
         return Err(Error::NonFinite);
     }
@@ -64,10 +73,12 @@ fn is_zero(v: Vec3) -> bool {
 #[inline]
 fn direction(v: Vec3) -> Option<Vec3> {
     let n2 = v.length_squared();
-    if n2 > 0.0 && n2 < Real::INFINITY {
-        Some(v * (1.0 / math::sqrt(n2)))
-    } else if n2 == 0.0 {
-        None
+    if n2 < Real::INFINITY {
+        if n2 != 0.0 {
+            Some(v / math::sqrt(n2))
+        } else {
+            None
+        }
     } else {
         Some(direction_of_huge(v))
     }
@@ -101,6 +112,23 @@ fn north_half(q: Vec4) -> Vec4 {
         + Vec4::new(0.0, 0.5, 0.0, 0.0)
 }
 
+/// `[h/2, 0]` for `h = R(q)·m`: the reading `m` (body axes) in world axes, halved, as the
+/// columns of `R(q)/2` weighted by `m`'s components (for `q` as `[x, y, z, w]`).
+#[inline(always)]
+fn to_world_half(q: Vec4, m: Vec3) -> Vec4 {
+    let n = -q;
+    let c0 = q.yyyy() * Vec4::new(n.y, q.x, n.w, 0.0)
+        + q.zzzz() * Vec4::new(n.z, q.w, q.x, 0.0)
+        + Vec4::new(0.5, 0.0, 0.0, 0.0);
+    let c1 = q.xxxx() * Vec4::new(q.y, n.x, q.w, 0.0)
+        + q.zzzz() * Vec4::new(n.w, n.z, q.y, 0.0)
+        + Vec4::new(0.0, 0.5, 0.0, 0.0);
+    let c2 = q.xxxx() * Vec4::new(q.z, n.w, n.x, 0.0)
+        + q.yyyy() * Vec4::new(q.w, q.z, n.y, 0.0)
+        + Vec4::new(0.0, 0.0, 0.5, 0.0);
+    m.x * c0 + m.y * c1 + m.z * c2
+}
+
 /// `[v/2, 0]`.
 #[inline(always)]
 fn half(v: Vec3) -> Vec4 {
@@ -118,11 +146,12 @@ fn rate_step(q: Quat, w: Vec3) -> (Quat, Real) {
     (q + q * pure(w), n2q + n2q * w.length_squared())
 }
 
-/// `p / |p|` given `n2 = |p|²` (to rounding); with `CHECK`, `Err(NonFinite)` unless `n2` is
-/// finite and positive (a step so long that it overflows, or cancels `q`).
+/// `p / |p|` given `n2 = |p|²` (to rounding), for an `n2` that is positive unless it is not
+/// finite; with `CHECK`, `Err(NonFinite)` unless `n2` is finite (a step so long that it
+/// overflows).
 #[inline(always)]
 fn normalised<const CHECK: bool>(p: Quat, n2: Real) -> Result<Rotation, Error> {
-    if CHECK && !(n2 > 0.0 && n2 < Real::INFINITY) {
+    if CHECK && !(n2 < Real::INFINITY) {
         return Err(Error::NonFinite);
     }
     Ok(Rotation::from_quat_unchecked(p / math::sqrt(n2)))
@@ -164,19 +193,33 @@ fn pure(v: Vec3) -> Quat {
 }
 
 /// The largest magnitude of a component of `vs` (0 for none), or `None` if one is not finite.
-/// One pass without early exit, so that it vectorises.
+/// Four vectors at a time as three four-lane vectors, with three accumulators each: `x·0` is
+/// 0 for a finite `x` and NaN otherwise, so the sums stay 0 exactly when every component is
+/// finite.
 #[inline]
 fn largest(vs: &[Vec3]) -> Option<Real> {
-    let mut top: Real = 0.0;
-    let mut finite = true;
-    for v in vs {
-        let a = v.abs();
-        finite &= (a.x < Real::INFINITY) & (a.y < Real::INFINITY) & (a.z < Real::INFINITY);
-        let m = if a.x > a.y { a.x } else { a.y };
-        let m = if a.z > m { a.z } else { m };
-        top = if m > top { m } else { top };
+    let mut top = [Vec4::ZERO; 3];
+    let mut zero = [Vec4::ZERO; 3];
+    let mut fours = vs.chunks_exact(4);
+    for c in &mut fours {
+        let lanes = [
+            Vec4::new(c[0].x, c[0].y, c[0].z, c[1].x),
+            Vec4::new(c[1].y, c[1].z, c[2].x, c[2].y),
+            Vec4::new(c[2].z, c[3].x, c[3].y, c[3].z),
+        ];
+        for i in 0..3 {
+            top[i] = top[i].max(lanes[i].abs());
+            zero[i] += lanes[i] * 0.0;
+        }
     }
-    finite.then_some(top)
+    let mut top = top[0].max(top[1]).max(top[2]);
+    let mut zero = zero[0] + zero[1] + zero[2];
+    for v in fours.remainder() {
+        let v = v.extend(0.0);
+        top = top.max(v.abs());
+        zero += v * 0.0;
+    }
+    (zero == Vec4::ZERO).then_some(top.max_element())
 }
 
 /// The bound on `|½·dt·Ω|` (the half-step rotation vector of a filter's corrected rate) under
