@@ -184,7 +184,7 @@ impl Madgwick {
     #[inline]
     pub fn update(&mut self, gyr: Vec3, acc: Vec3, dt: Real) -> Result<Rotation, Error> {
         check_sample([gyr, acc, Vec3::ZERO], dt)?;
-        self.imu::<true>(gyr, acc, dt)
+        self.imu::<true>(gyr, acc, dt, self.step)
     }
 
     /// One MARG update: as [`Madgwick::update`] with the magnetometer reading `mag` (body axes,
@@ -201,7 +201,7 @@ impl Madgwick {
         dt: Real,
     ) -> Result<Rotation, Error> {
         check_sample([gyr, acc, mag], dt)?;
-        self.marg::<true>(gyr, acc, mag, dt)
+        self.marg::<true>(gyr, acc, mag, dt, self.step)
     }
 
     /// Runs the filter over a recording: `gyr[k]`, `acc[k]` (and `mag[k]`, for the MARG
@@ -238,8 +238,9 @@ impl Madgwick {
         gyr: Vec3,
         g: Vec4,
         dt: Real,
+        step: FilterStep,
     ) -> Result<Rotation, Error> {
-        let next = match self.step {
+        let next = match step {
             FilterStep::FirstOrder => descend::<CHECK>(q, gyr, g, self.gain * dt, dt)?,
             FilterStep::Exact => {
                 // ω = 2·vec(q⁻¹ ⊗ q̇) = ω_gyr − 2·vec(q* ⊗ β ĝ).
@@ -260,6 +261,7 @@ impl Updates for Madgwick {
         gyr: Vec3,
         acc: Vec3,
         dt: Real,
+        step: FilterStep,
     ) -> Result<Rotation, Error> {
         if is_zero(gyr) {
             return Ok(self.attitude);
@@ -269,7 +271,7 @@ impl Updates for Madgwick {
             Some(a) => gradient_imu(q, a),
             None => Vec4::ZERO,
         };
-        self.advance::<CHECK>(q, gyr, g, dt)
+        self.advance::<CHECK>(q, gyr, g, dt, step)
     }
 
     #[inline(always)]
@@ -279,6 +281,7 @@ impl Updates for Madgwick {
         acc: Vec3,
         mag: Vec3,
         dt: Real,
+        step: FilterStep,
     ) -> Result<Rotation, Error> {
         if is_zero(gyr) {
             return Ok(self.attitude);
@@ -289,7 +292,7 @@ impl Updates for Madgwick {
             (Some(a), None) => gradient_imu(q, a),
             (None, _) => Vec4::ZERO,
         };
-        self.advance::<CHECK>(q, gyr, g, dt)
+        self.advance::<CHECK>(q, gyr, g, dt, step)
     }
 
     /// With finite readings the directions have length 1 (to rounding; under 2 for any finite
@@ -299,6 +302,11 @@ impl Updates for Madgwick {
     /// `|p|² = |A|² + β·dt·(β·dt − 2·A·g/|g|) ≥ |A|²·(1 − 4·β·dt) ≥ ¾·|A|²` is finite and
     /// positive. Exact: `|ω − 2·vec(q*⊗βĝ)|·dt ≤ (2·max|ω_i| + 4·β)·dt` is finite, and the
     /// exact step is a unit rotation for every finite rotation vector.
+    #[inline]
+    fn step(&self) -> FilterStep {
+        self.step
+    }
+
     #[inline]
     fn finite_run(&self, gyr_max: Real, dt: Real, _n: usize) -> bool {
         self.gain * dt <= 0.0625 && (2.0 * gyr_max + 4.0 * self.gain) * dt <= RUN_HALF_STEP_BOUND

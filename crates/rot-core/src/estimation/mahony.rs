@@ -177,7 +177,7 @@ impl Mahony {
     #[inline]
     pub fn update(&mut self, gyr: Vec3, acc: Vec3, dt: Real) -> Result<Rotation, Error> {
         check_sample([gyr, acc, Vec3::ZERO], dt)?;
-        self.imu::<true>(gyr, acc, dt)
+        self.imu::<true>(gyr, acc, dt, self.step)
     }
 
     /// One MARG update: as [`Mahony::update`] with the magnetometer reading `mag` (body axes,
@@ -194,7 +194,7 @@ impl Mahony {
         dt: Real,
     ) -> Result<Rotation, Error> {
         check_sample([gyr, acc, mag], dt)?;
-        self.marg::<true>(gyr, acc, mag, dt)
+        self.marg::<true>(gyr, acc, mag, dt, self.step)
     }
 
     /// Runs the filter over a recording: `gyr[k]`, `acc[k]` (and `mag[k]`, for the MARG
@@ -233,6 +233,7 @@ impl Mahony {
         gyr: Vec3,
         half_error: Option<Vec3>,
         dt: Real,
+        step: FilterStep,
     ) -> Result<Rotation, Error> {
         // b ← b − k_I·ω_mes·dt, Ω = ω − b + k_P·ω_mes (with the new b); `(2·k_I)·E` is
         // `k_I·ω_mes` to the bit.
@@ -244,7 +245,7 @@ impl Mahony {
             Some(e) => gyr - bias + (2.0 * self.k_p) * e,
             None => gyr,
         };
-        let next = match self.step {
+        let next = match step {
             FilterStep::FirstOrder => {
                 // `q + ½·(q ⊗ Ω)·dt` in `ahrs`'s order, its squared length beside it.
                 let p = q + q * pure(omega) * 0.5 * dt;
@@ -270,13 +271,14 @@ impl Updates for Mahony {
         gyr: Vec3,
         acc: Vec3,
         dt: Real,
+        step: FilterStep,
     ) -> Result<Rotation, Error> {
         if is_zero(gyr) {
             return Ok(self.attitude);
         }
         let q = self.attitude.to_quat();
         let half_error = direction(acc).map(|a| a.cross(up_half(Vec4::from(q)).truncate()));
-        self.advance::<CHECK>(q, gyr, half_error, dt)
+        self.advance::<CHECK>(q, gyr, half_error, dt, step)
     }
 
     #[inline(always)]
@@ -286,6 +288,7 @@ impl Updates for Mahony {
         acc: Vec3,
         mag: Vec3,
         dt: Real,
+        step: FilterStep,
     ) -> Result<Rotation, Error> {
         if is_zero(gyr) {
             return Ok(self.attitude);
@@ -306,7 +309,7 @@ impl Updates for Mahony {
             (Some(a), None) => Some(a.cross(up_half(Vec4::from(q)).truncate())),
             (None, _) => None,
         };
-        self.advance::<CHECK>(q, gyr, half_error, dt)
+        self.advance::<CHECK>(q, gyr, half_error, dt, step)
     }
 
     /// With finite readings the directions have length 1 (to rounding; under 2 for any finite
@@ -316,6 +319,11 @@ impl Updates for Mahony {
     /// the bound, `|½·dt·Ω| ≤ 2³²`: the first-order step's `|A|² = |q|²·(1 + |½·dt·Ω|²)` is
     /// finite and positive, and so is the exact step's rotation vector `Ω·dt` (a unit rotation
     /// for every finite one); the bias stays finite.
+    #[inline]
+    fn step(&self) -> FilterStep {
+        self.step
+    }
+
     #[inline]
     fn finite_run(&self, gyr_max: Real, dt: Real, n: usize) -> bool {
         let rate = 2.0 * gyr_max

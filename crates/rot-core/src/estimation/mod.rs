@@ -17,7 +17,7 @@
 use super::time::check_dt;
 use super::{Quat, Real, Rotation, Vec3, Vec4};
 use glam::Vec4Swizzles;
-use crate::{math, Error, RateFrame};
+use crate::{math, Error, FilterStep, RateFrame};
 
 mod align;
 mod madgwick;
@@ -70,7 +70,7 @@ fn is_zero(v: Vec3) -> bool {
 /// The direction of a finite reading, or `None` if its squared length is 0 (the filters skip a
 /// correction then, as `ahrs` does for `norm(v) == 0`). A reading so large that its squared
 /// length overflows is scaled first, so its direction is still exact.
-#[inline]
+#[inline(always)]
 fn direction(v: Vec3) -> Option<Vec3> {
     let n2 = v.length_squared();
     if n2 < Real::INFINITY {
@@ -229,11 +229,17 @@ const RUN_HALF_STEP_BOUND: Real = 4_294_967_296.0;
 
 /// The updates of a filter, checked (`CHECK`: a step that overflows is `Err(NonFinite)`) or
 /// unchecked (never `Err`: for the recordings [`Updates::finite_run`] accepts), the readings
-/// already known finite and `dt > 0`.
+/// already known finite and `dt > 0`, advancing by `step` (the filter's own, passed so that
+/// `run` can fix it for a whole loop).
 trait Updates: Copy {
     /// The IMU update (gyroscope, accelerometer).
-    fn imu<const CHECK: bool>(&mut self, gyr: Vec3, acc: Vec3, dt: Real)
-        -> Result<Rotation, Error>;
+    fn imu<const CHECK: bool>(
+        &mut self,
+        gyr: Vec3,
+        acc: Vec3,
+        dt: Real,
+        step: FilterStep,
+    ) -> Result<Rotation, Error>;
     /// The MARG update (and magnetometer).
     fn marg<const CHECK: bool>(
         &mut self,
@@ -241,7 +247,10 @@ trait Updates: Copy {
         acc: Vec3,
         mag: Vec3,
         dt: Real,
+        step: FilterStep,
     ) -> Result<Rotation, Error>;
+    /// The filter's step.
+    fn step(&self) -> FilterStep;
     /// Whether every update of `n` samples `dt` apart, with finite readings whose gyroscope
     /// components are at most `gyr_max` in magnitude, is finite: then the unchecked updates
     /// are the checked ones. A sufficient condition, stated and argued by each filter.
@@ -275,27 +284,45 @@ fn run<F: Updates>(
     if let Some(mag) = mag {
         largest(mag).ok_or(Error::NonFinite)?;
     }
-    if filter.finite_run(gyr_max, dt, n) {
-        // No update can be refused: `Err` does not occur (and writes nothing if it did).
-        match mag {
-            None => {
-                for ((&g, &a), slot) in gyr.iter().zip(acc).zip(out.iter_mut()) {
-                    if let Ok(r) = filter.imu::<false>(g, a, dt) {
-                        *slot = r;
-                    }
-                }
-            }
-            Some(mag) => {
-                for (((&g, &a), &m), slot) in gyr.iter().zip(acc).zip(mag).zip(out.iter_mut()) {
-                    if let Ok(r) = filter.marg::<false>(g, a, m, dt) {
-                        *slot = r;
-                    }
+    if !filter.finite_run(gyr_max, dt, n) {
+        return run_checked(filter, (gyr, acc, mag), dt, out);
+    }
+    // No update can be refused; one loop for each step, so that the step is fixed in it.
+    match filter.step() {
+        FilterStep::FirstOrder => {
+            run_unchecked(filter, (gyr, acc, mag), dt, out, FilterStep::FirstOrder);
+        }
+        FilterStep::Exact => run_unchecked(filter, (gyr, acc, mag), dt, out, FilterStep::Exact),
+    }
+    Ok(())
+}
+
+/// `run`'s one pass of unchecked updates by `step` (`Err` does not occur, and would write
+/// nothing).
+#[inline(always)]
+fn run_unchecked<F: Updates>(
+    filter: &mut F,
+    (gyr, acc, mag): (&[Vec3], &[Vec3], Option<&[Vec3]>),
+    dt: Real,
+    out: &mut [Rotation],
+    step: FilterStep,
+) {
+    match mag {
+        None => {
+            for ((&g, &a), slot) in gyr.iter().zip(acc).zip(out.iter_mut()) {
+                if let Ok(r) = filter.imu::<false>(g, a, dt, step) {
+                    *slot = r;
                 }
             }
         }
-        return Ok(());
+        Some(mag) => {
+            for (((&g, &a), &m), slot) in gyr.iter().zip(acc).zip(mag).zip(out.iter_mut()) {
+                if let Ok(r) = filter.marg::<false>(g, a, m, dt, step) {
+                    *slot = r;
+                }
+            }
+        }
     }
-    run_checked(filter, (gyr, acc, mag), dt, out)
 }
 
 /// `run`'s way where a step might overflow: the checked updates on a copy of `filter` first,
@@ -308,21 +335,22 @@ fn run_checked<F: Updates>(
     out: &mut [Rotation],
 ) -> Result<(), Error> {
     let mut trial = *filter;
+    let step = filter.step();
     match mag {
         None => {
             for (&g, &a) in gyr.iter().zip(acc) {
-                trial.imu::<true>(g, a, dt)?;
+                trial.imu::<true>(g, a, dt, step)?;
             }
             for ((&g, &a), slot) in gyr.iter().zip(acc).zip(out.iter_mut()) {
-                *slot = filter.imu::<true>(g, a, dt)?;
+                *slot = filter.imu::<true>(g, a, dt, step)?;
             }
         }
         Some(mag) => {
             for ((&g, &a), &m) in gyr.iter().zip(acc).zip(mag) {
-                trial.marg::<true>(g, a, m, dt)?;
+                trial.marg::<true>(g, a, m, dt, step)?;
             }
             for (((&g, &a), &m), slot) in gyr.iter().zip(acc).zip(mag).zip(out.iter_mut()) {
-                *slot = filter.marg::<true>(g, a, m, dt)?;
+                *slot = filter.marg::<true>(g, a, m, dt, step)?;
             }
         }
     }
