@@ -26,9 +26,11 @@ macro_rules! filter_tests {
             }
             impl F {
                 fn update(&mut self, g: Vec3, a: Vec3, m: Option<Vec3>, dt: Real) -> Result<Rotation, Error> {
-                    match self {
-                        F::Madgwick(f) => f.update_with(g, a, m, dt),
-                        F::Mahony(f) => f.update_with(g, a, m, dt),
+                    match (self, m) {
+                        (F::Madgwick(f), None) => f.update(g, a, dt),
+                        (F::Madgwick(f), Some(m)) => f.update_marg(g, a, m, dt),
+                        (F::Mahony(f), None) => f.update(g, a, dt),
+                        (F::Mahony(f), Some(m)) => f.update_marg(g, a, m, dt),
                     }
                 }
                 fn run(&mut self, g: &[Vec3], a: &[Vec3], m: Option<&[Vec3]>, dt: Real, out: &mut [Rotation]) -> Result<(), Error> {
@@ -325,19 +327,50 @@ macro_rules! filter_tests {
                     let (mut x, mut y) = (f, f);
                     for k in 0..g.len() {
                         let mag = (k % 2 == 1).then_some(m[k]);
-                        let by_trait = x.update(g[k], a[k], mag, 0.01).unwrap();
-                        let by_name = match (&mut y, mag) {
-                            (F::Madgwick(h), None) => h.update(g[k], a[k], 0.01),
-                            (F::Madgwick(h), Some(m)) => h.update_marg(g[k], a[k], m, 0.01),
-                            (F::Mahony(h), None) => h.update(g[k], a[k], 0.01),
-                            (F::Mahony(h), Some(m)) => h.update_marg(g[k], a[k], m, 0.01),
+                        let by_trait = match &mut x {
+                            F::Madgwick(h) => h.update_with(g[k], a[k], mag, 0.01),
+                            F::Mahony(h) => h.update_with(g[k], a[k], mag, 0.01),
                         };
-                        assert_eq!(by_trait, by_name.unwrap());
+                        assert_eq!(by_trait, y.update(g[k], a[k], mag, 0.01));
+                        let attitude = match &x {
+                            F::Madgwick(h) => AttitudeFilter::attitude(h),
+                            F::Mahony(h) => AttitudeFilter::attitude(h),
+                        };
+                        assert_eq!(attitude, y.attitude());
                     }
                     assert_eq!(x, y);
-                    let mut z = f;
-                    assert_eq!(z.update(GYR, ACC, None, 0.0).map(|_| ()), Err(Error::OutOfRange { what: "dt must be > 0" }));
-                    assert_eq!(z, f);
+                    let mut z = x;
+                    let refused = match &mut z {
+                        F::Madgwick(h) => h.update_with(GYR, ACC, None, 0.0),
+                        F::Mahony(h) => h.update_with(GYR, ACC, Some(MAG), -1.0),
+                    };
+                    assert_eq!(refused, Err(Error::OutOfRange { what: "dt must be > 0" }));
+                    assert_eq!(z, x);
+                }
+            }
+
+            /// The trait's `run` is the filter's.
+            #[test]
+            fn attitude_filter_runs_as_the_filter() {
+                fn run_any<A: AttitudeFilter<Vec3 = Vec3, Rotation = Rotation, Real = Real>>(
+                    mut f: A, g: &[Vec3], a: &[Vec3], m: Option<&[Vec3]>,
+                ) -> (A, Vec<Rotation>) {
+                    let mut out = vec![Rotation::IDENTITY; g.len()];
+                    AttitudeFilter::run(&mut f, g, a, m, 0.01, &mut out).unwrap();
+                    (f, out)
+                }
+                let (g, a, m) = recording(40);
+                for f in all(q0()) {
+                    for mags in [None, Some(&m[..])] {
+                        let mut out = vec![Rotation::IDENTITY; g.len()];
+                        let mut ran = f;
+                        ran.run(&g, &a, mags, 0.01, &mut out).unwrap();
+                        let (generic, generic_out) = match f {
+                            F::Madgwick(h) => { let (h, o) = run_any(h, &g, &a, mags); (F::Madgwick(h), o) }
+                            F::Mahony(h) => { let (h, o) = run_any(h, &g, &a, mags); (F::Mahony(h), o) }
+                        };
+                        assert_eq!((generic, generic_out), (ran, out));
+                    }
                 }
             }
 

@@ -181,7 +181,7 @@ impl Madgwick {
     /// # Errors
     /// [`Error::NonFinite`] for a non-finite reading or `dt` (or a step that overflows),
     /// [`Error::OutOfRange`] for `dt ≤ 0`; the state is then unchanged.
-    #[inline]
+    #[inline(always)]
     pub fn update(&mut self, gyr: Vec3, acc: Vec3, dt: Real) -> Result<Rotation, Error> {
         check_sample([gyr, acc, Vec3::ZERO], dt)?;
         self.imu::<true>(gyr, acc, dt, self.step)
@@ -192,7 +192,7 @@ impl Madgwick {
     ///
     /// # Errors
     /// As [`Madgwick::update`]; the state is then unchanged.
-    #[inline]
+    #[inline(always)]
     pub fn update_marg(
         &mut self,
         gyr: Vec3,
@@ -318,7 +318,7 @@ impl AttitudeFilter for Madgwick {
     type Vec3 = Vec3;
     type Rotation = Rotation;
 
-    #[inline]
+    #[inline(always)]
     fn update_with(
         &mut self,
         gyr: Vec3,

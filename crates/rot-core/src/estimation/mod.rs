@@ -32,15 +32,14 @@ pub use mahony::*;
 
 /// `Err(NonFinite)` unless every reading and `dt` are finite; then `Err(OutOfRange)` unless
 /// `dt > 0` (the time layer's check of `dt`). A finite squared length means finite components,
-/// so the common case is one comparison a reading (the squared lengths are the ones the update
+/// so the common case is two comparisons in all (the squared lengths are the ones the update
 /// forms anyway); only where one overflows, or `dt` is not in `(0, ∞)`, are the components
 /// looked at.
 #[inline(always)]
 fn check_sample(readings: [Vec3; 3], dt: Real) -> Result<(), Error> {
     let [a, b, c] = readings.map(Vec3::length_squared);
-    if (a < Real::INFINITY) & (b < Real::INFINITY) & (c < Real::INFINITY) & (dt > 0.0)
-        & (dt < Real::INFINITY)
-    {
+    // All four finite (and the lengths not overflowing) exactly when the sum is.
+    if (a + b + c + dt < Real::INFINITY) & (dt > 0.0) {
         return Ok(());
     }
     if !(readings[0].is_finite() & readings[1].is_finite() & readings[2].is_finite()) {
@@ -161,19 +160,26 @@ fn normalised<const CHECK: bool>(p: Quat, n2: Real) -> Result<Rotation, Error> {
 /// `ω·dt` overflows.
 #[inline(always)]
 fn exact<const CHECK: bool>(q: Rotation, omega: Vec3, dt: Real) -> Result<Rotation, Error> {
-    let r = exact_step(q, omega, dt);
+    let [x, y, z, w] = q.to_xyzw();
+    let r = exact_step(x, y, z, w, omega.x, omega.y, omega.z, dt);
     if CHECK && !r.to_quat().is_finite() {
         return Err(Error::NonFinite);
     }
     Ok(r)
 }
 
-/// `q.integrate_unchecked(omega, dt, RateFrame::Body)`, out of line: its sine and cosine are a
-/// call, across which a filter's attitude would otherwise be kept in memory on every update,
-/// whichever its step.
+/// `q.integrate_unchecked(omega, dt, RateFrame::Body)` for `q = [x, y, z, w]`, out of line:
+/// its sine and cosine are a call, across which a filter's attitude would otherwise be kept in
+/// memory on every update, whichever its step. Scalars in: a vector argument would be built in
+/// memory on the common path too.
 #[inline(never)]
-fn exact_step(q: Rotation, omega: Vec3, dt: Real) -> Rotation {
-    q.integrate_unchecked(omega, dt, RateFrame::Body)
+#[allow(clippy::too_many_arguments)]
+fn exact_step(x: Real, y: Real, z: Real, w: Real, wx: Real, wy: Real, wz: Real, dt: Real) -> Rotation {
+    Rotation::from_quat_unchecked(Quat::from_xyzw(x, y, z, w)).integrate_unchecked(
+        Vec3::new(wx, wy, wz),
+        dt,
+        RateFrame::Body,
+    )
 }
 
 /// `Err(LengthMismatch)` unless `found == expected`.
@@ -202,14 +208,9 @@ fn largest(vs: &[Vec3]) -> Option<Real> {
     let mut zero = [Vec4::ZERO; 3];
     let mut fours = vs.chunks_exact(4);
     for c in &mut fours {
-        let lanes = [
-            Vec4::new(c[0].x, c[0].y, c[0].z, c[1].x),
-            Vec4::new(c[1].y, c[1].z, c[2].x, c[2].y),
-            Vec4::new(c[2].z, c[3].x, c[3].y, c[3].z),
-        ];
-        for i in 0..3 {
-            top[i] = top[i].max(lanes[i].abs());
-            zero[i] += lanes[i] * 0.0;
+        for (i, l) in four(c).into_iter().enumerate() {
+            top[i] = top[i].max(l.abs());
+            zero[i] += l * 0.0;
         }
     }
     let mut top = top[0].max(top[1]).max(top[2]);
@@ -220,6 +221,33 @@ fn largest(vs: &[Vec3]) -> Option<Real> {
         zero += v * 0.0;
     }
     (zero == Vec4::ZERO).then_some(top.max_element())
+}
+
+/// Whether every component of `vs` is finite: [`largest`] without the largest.
+#[inline]
+fn finite(vs: &[Vec3]) -> bool {
+    let mut zero = [Vec4::ZERO; 3];
+    let mut fours = vs.chunks_exact(4);
+    for c in &mut fours {
+        for (i, l) in four(c).into_iter().enumerate() {
+            zero[i] += l * 0.0;
+        }
+    }
+    let mut zero = zero[0] + zero[1] + zero[2];
+    for v in fours.remainder() {
+        zero += v.extend(0.0) * 0.0;
+    }
+    zero == Vec4::ZERO
+}
+
+/// The 12 components of four vectors as three four-lane vectors.
+#[inline(always)]
+fn four(c: &[Vec3]) -> [Vec4; 3] {
+    [
+        Vec4::new(c[0].x, c[0].y, c[0].z, c[1].x),
+        Vec4::new(c[1].y, c[1].z, c[2].x, c[2].y),
+        Vec4::new(c[2].z, c[3].x, c[3].y, c[3].z),
+    ]
 }
 
 /// The bound on `|½·dt·Ω|` (the half-step rotation vector of a filter's corrected rate) under
@@ -280,9 +308,8 @@ fn run<F: Updates>(
     }
     check_sample([Vec3::ZERO; 3], dt)?;
     let gyr_max = largest(gyr).ok_or(Error::NonFinite)?;
-    largest(acc).ok_or(Error::NonFinite)?;
-    if let Some(mag) = mag {
-        largest(mag).ok_or(Error::NonFinite)?;
+    if !(finite(acc) && mag.is_none_or(finite)) {
+        return Err(Error::NonFinite);
     }
     if !filter.finite_run(gyr_max, dt, n) {
         return run_checked(filter, (gyr, acc, mag), dt, out);
