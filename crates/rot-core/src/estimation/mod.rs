@@ -334,22 +334,25 @@ fn run_unchecked<F: Updates>(
     out: &mut [Rotation],
     step: FilterStep,
 ) {
+    // A local copy, so that the state stays in registers along the loop.
+    let mut f = *filter;
     match mag {
         None => {
             for ((&g, &a), slot) in gyr.iter().zip(acc).zip(out.iter_mut()) {
-                if let Ok(r) = filter.imu::<false>(g, a, dt, step) {
+                if let Ok(r) = f.imu::<false>(g, a, dt, step) {
                     *slot = r;
                 }
             }
         }
         Some(mag) => {
             for (((&g, &a), &m), slot) in gyr.iter().zip(acc).zip(mag).zip(out.iter_mut()) {
-                if let Ok(r) = filter.marg::<false>(g, a, m, dt, step) {
+                if let Ok(r) = f.marg::<false>(g, a, m, dt, step) {
                     *slot = r;
                 }
             }
         }
     }
+    *filter = f;
 }
 
 /// `run`'s way where a step might overflow: the checked updates on a copy of `filter` first,
