@@ -224,9 +224,17 @@ pub trait Precision {
     // Attitude from measurements (rot-core's estimation layer).
 
     /// `rot_core::Madgwick` of this precision.
-    type Madgwick: AttitudeFilter<Real = Self::Real, Rotation = Self::Rot, Vec3: From<[Self::Real; 3]>>;
+    type Madgwick: AttitudeFilter<
+        Real = Self::Real,
+        Rotation = Self::Rot,
+        Vec3: From<[Self::Real; 3]>,
+    >;
     /// `rot_core::Mahony` of this precision.
-    type Mahony: AttitudeFilter<Real = Self::Real, Rotation = Self::Rot, Vec3: From<[Self::Real; 3]>>;
+    type Mahony: AttitudeFilter<
+        Real = Self::Real,
+        Rotation = Self::Rot,
+        Vec3: From<[Self::Real; 3]>,
+    >;
     /// `Rotation::align_vectors(a, b, weights)` (scipy's order: `rotation · b[i] ≈ a[i]`):
     /// the rotation, the root-sum-square distance, and the sensitivity matrix (row by row)
     /// where it is defined.

@@ -200,7 +200,7 @@
 //! | SE(3) `exp(log T)` near 0 and π (rotation; translation relative) | 4.0e-7; 3.6e-7 | 8.0e-16; 7.4e-16 | `tests/rigid.rs` |
 //! | `align_vectors`: against scipy (σ₁/(σ₂+σ₃) ≤ 1e3; f32 against f64, in units of ε·σ₁/(σ₂+σ₃)); near degeneracy against the truth, in units of ε·σ₁/(σ₂+σ₃) | 2.6; 1.4 | 1.7e-14; 1.5 | `tests/scipy_align.rs`, `tests/align.rs` |
 //! | `from_gravity_and_field` against the analytic attitude, all 24 right-handed world axes | 5.4e-7 | 1.3e-15 | `tests/align.rs` |
-//! | `Madgwick`, `Mahony` (IMU and MARG) along runs of 3000 samples: f64 against `ahrs` 0.4.0; f32 against f64 | 5.9e-6 | 1.5e-14 | `tests/ahrs_reference.rs` |
+//! | `Madgwick`, `Mahony` (IMU and MARG) along runs of 3000 samples: f64 against `ahrs` 0.4.0; f32 against f64 | 4.0e-6 | 1.8e-14 | `tests/ahrs_reference.rs` |
 //! | returned quaternions, \|\|q\| − 1\| | 1.8e-7 | 2.3e-16 | all of the above |
 //!
 //! rot reports gimbal lock only within `4ε` of the singularity

@@ -234,8 +234,9 @@ fn f64_filters_agree_with_ahrs_along_whole_runs() {
         "measured ahrs worst over all runs: |q - q_ahrs| {:.1e}, angle {:.1e} rad, bias {:.1e} rad/s",
         overall.0, overall.1, overall.2
     );
-    // The measured worst (1.5e-14 rad, 6.1e-15 per component, 2.5e-15 rad/s in the bias) with
-    // a margin of two: rounding-level agreement, far inside the 1e-9.
+    // Measured 1.8e-14 rad, 7.4e-15 per component, 3.2e-15 rad/s in the bias (the bounds are
+    // twice the first version's 1.5e-14, 6.1e-15, 2.5e-15): rounding-level agreement, far inside
+    // the 1e-9.
     assert!(
         overall.0 < 1.2e-14,
         "quaternion components: {:e}",
@@ -280,7 +281,7 @@ fn f32_filters_track_the_f64_path() {
         println!("measured f32 against f64 ({step:?}): worst angle {worst_step:.1e} rad");
         overall = overall.max(worst_step);
     }
-    // Measured 5.9e-6 (first order) and 8.0e-6 rad (exact) over 3000-sample runs.
+    // Measured 4.0e-6 (first order) and 8.1e-6 rad (exact) over 3000-sample runs.
     assert!(overall < 1.2e-5, "f32 against f64: {overall:e}");
 }
 

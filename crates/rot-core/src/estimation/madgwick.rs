@@ -66,8 +66,8 @@ use crate::{math, AttitudeFilter, Error, FilterStep};
 /// # Accuracy
 /// Against `ahrs` 0.4.0 (same gains, readings, initial attitude; 8 runs of 3000 samples,
 /// both filters, IMU and MARG, fixed and jittered rates, `tests/ahrs_reference.rs`): the f64
-/// attitude within 1.5e-14 rad along the whole runs (6.1e-15 per quaternion component; the
-/// bias of [`Mahony`](super::Mahony) within 2.5e-15 rad/s); the f32 path within 8.0e-6 rad of
+/// attitude within 1.8e-14 rad along the whole runs (7.4e-15 per quaternion component; the
+/// bias of [`Mahony`](super::Mahony) within 3.2e-15 rad/s); the f32 path within 8.1e-6 rad of
 /// the f64 path on the same readings.
 ///
 /// # Error against a known truth
@@ -83,7 +83,7 @@ use crate::{math, AttitudeFilter, Error, FilterStep};
 /// | filter | readings | step | error | 1 s | 10 s | 60 s | worst 60–120 s |
 /// |---|---|---|---|---|---|---|---|
 /// | Madgwick IMU | ideal | FirstOrder | tilt | 5.7e-1 | 3.1e-2 | 1.6e-2 | 2.2e-2 |
-/// | Madgwick IMU | ideal | Exact | tilt | 5.7e-1 | 3.0e-2 | 1.5e-2 | 2.2e-2 |
+/// | Madgwick IMU | ideal | Exact | tilt | 5.7e-1 | 3.0e-2 | 1.6e-2 | 2.2e-2 |
 /// | Madgwick MARG | ideal | FirstOrder | attitude | 1.2e0 | 8.2e-1 | 2.5e-2 | 3.7e-2 |
 /// | Madgwick MARG | ideal | Exact | attitude | 1.2e0 | 8.2e-1 | 2.5e-2 | 3.7e-2 |
 /// | Mahony IMU | ideal | FirstOrder | tilt | 2.0e-1 | 3.5e-2 | 1.2e-2 | 2.2e-2 |

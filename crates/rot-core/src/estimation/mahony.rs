@@ -62,7 +62,7 @@ use crate::{math, AttitudeFilter, Error, FilterStep};
 ///
 /// # Accuracy
 /// In `f64` the attitude agrees with `ahrs` 0.4.0 (same gains, readings, initial state) within
-/// 1.5e-14 rad and the bias within 2.5e-15 rad/s along runs of 3000 samples; the error against
+/// 1.8e-14 rad and the bias within 3.2e-15 rad/s along runs of 3000 samples; the error against
 /// a known truth, for both filters, is tabulated under
 /// [Madgwick](super::Madgwick#error-against-a-known-truth).
 ///
