@@ -2,7 +2,7 @@
 //! magnetometer).
 
 use super::{
-    check_gain, check_sample, direction, exact, half, is_zero, normalised, rate_step, run, to_world_half, up_half,
+    check_gain, direction, exact, half, is_zero, normalised, rate_step, run, to_world_half, up_half,
     Updates, RUN_HALF_STEP_BOUND,
 };
 use super::{Quat, Real, Rotation, Vec3, Vec4};
@@ -183,8 +183,7 @@ impl Madgwick {
     /// [`Error::OutOfRange`] for `dt ≤ 0`; the state is then unchanged.
     #[inline(always)]
     pub fn update(&mut self, gyr: Vec3, acc: Vec3, dt: Real) -> Result<Rotation, Error> {
-        check_sample([gyr, acc, Vec3::ZERO], dt)?;
-        self.imu::<true>(gyr, acc, dt, self.step)
+        self.checked_imu(gyr.x, gyr.y, gyr.z, acc.x, acc.y, acc.z, dt)
     }
 
     /// One MARG update: as [`Madgwick::update`] with the magnetometer reading `mag` (body axes,
@@ -200,8 +199,8 @@ impl Madgwick {
         mag: Vec3,
         dt: Real,
     ) -> Result<Rotation, Error> {
-        check_sample([gyr, acc, mag], dt)?;
-        self.marg::<true>(gyr, acc, mag, dt, self.step)
+        let (g, a, m) = (gyr, acc, mag);
+        self.checked_marg(g.x, g.y, g.z, a.x, a.y, a.z, m.x, m.y, m.z, dt)
     }
 
     /// Runs the filter over a recording: `gyr[k]`, `acc[k]` (and `mag[k]`, for the MARG

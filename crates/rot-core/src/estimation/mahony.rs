@@ -1,7 +1,7 @@
 //! Mahony's complementary attitude filter with proportional and integral feedback.
 
 use super::{
-    check_gain, check_sample, direction, exact, is_zero, north_half, normalised, pure, rate_step,
+    check_gain, direction, exact, is_zero, north_half, normalised, pure, rate_step,
     run, to_world_half, up_half, Updates, RUN_HALF_STEP_BOUND,
 };
 use super::{Quat, Real, Rotation, Vec3, Vec4};
@@ -176,8 +176,7 @@ impl Mahony {
     /// [`Error::OutOfRange`] for `dt ≤ 0`; the state is then unchanged.
     #[inline(always)]
     pub fn update(&mut self, gyr: Vec3, acc: Vec3, dt: Real) -> Result<Rotation, Error> {
-        check_sample([gyr, acc, Vec3::ZERO], dt)?;
-        self.imu::<true>(gyr, acc, dt, self.step)
+        self.checked_imu(gyr.x, gyr.y, gyr.z, acc.x, acc.y, acc.z, dt)
     }
 
     /// One MARG update: as [`Mahony::update`] with the magnetometer reading `mag` (body axes,
@@ -193,8 +192,8 @@ impl Mahony {
         mag: Vec3,
         dt: Real,
     ) -> Result<Rotation, Error> {
-        check_sample([gyr, acc, mag], dt)?;
-        self.marg::<true>(gyr, acc, mag, dt, self.step)
+        let (g, a, m) = (gyr, acc, mag);
+        self.checked_marg(g.x, g.y, g.z, a.x, a.y, a.z, m.x, m.y, m.z, dt)
     }
 
     /// Runs the filter over a recording: `gyr[k]`, `acc[k]` (and `mag[k]`, for the MARG

@@ -279,6 +279,51 @@ trait Updates: Copy {
     ) -> Result<Rotation, Error>;
     /// The filter's step.
     fn step(&self) -> FilterStep;
+
+    /// The public IMU update (readings and `dt` checked), from the readings' components as
+    /// scalars. The public `update` passes them so, always inlined, and this may stay out of
+    /// line: a `Vec3` (or tuple, or array) argument of an out-of-line call is built by the
+    /// caller in memory in two stores and read back across them, which cannot be forwarded
+    /// and stalls the update; scalars go in registers.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    fn checked_imu(
+        &mut self,
+        gx: Real,
+        gy: Real,
+        gz: Real,
+        ax: Real,
+        ay: Real,
+        az: Real,
+        dt: Real,
+    ) -> Result<Rotation, Error> {
+        let (gyr, acc) = (Vec3::new(gx, gy, gz), Vec3::new(ax, ay, az));
+        check_sample([gyr, acc, Vec3::ZERO], dt)?;
+        let step = self.step();
+        self.imu::<true>(gyr, acc, dt, step)
+    }
+
+    /// The public MARG update, as [`Updates::checked_imu`].
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    fn checked_marg(
+        &mut self,
+        gx: Real,
+        gy: Real,
+        gz: Real,
+        ax: Real,
+        ay: Real,
+        az: Real,
+        mx: Real,
+        my: Real,
+        mz: Real,
+        dt: Real,
+    ) -> Result<Rotation, Error> {
+        let (gyr, acc, mag) = (Vec3::new(gx, gy, gz), Vec3::new(ax, ay, az), Vec3::new(mx, my, mz));
+        check_sample([gyr, acc, mag], dt)?;
+        let step = self.step();
+        self.marg::<true>(gyr, acc, mag, dt, step)
+    }
     /// Whether every update of `n` samples `dt` apart, with finite readings whose gyroscope
     /// components are at most `gyr_max` in magnitude, is finite: then the unchecked updates
     /// are the checked ones. A sufficient condition, stated and argued by each filter.
