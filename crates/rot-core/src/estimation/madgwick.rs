@@ -2,12 +2,12 @@
 //! magnetometer).
 
 use super::{
-    check_gain, direction, exact, half, is_zero, normalised, rate_step, run, to_world_half, up_half,
-    Updates, RUN_HALF_STEP_BOUND,
+    check_gain, direction, exact, half, is_zero, normalised, rate_step, run, to_world_half,
+    up_half, Updates, RUN_HALF_STEP_BOUND,
 };
 use super::{Quat, Real, Rotation, Vec3, Vec4};
-use glam::Vec4Swizzles;
 use crate::{math, AttitudeFilter, Error, FilterStep};
+use glam::Vec4Swizzles;
 
 /// Madgwick's attitude filter (Madgwick 2010, "An efficient orientation filter for inertial and
 /// inertial/magnetic sensor arrays", the gradient-descent algorithm of the report, not the
@@ -373,7 +373,8 @@ fn descend<const CHECK: bool>(
             (n2a + beta_dt * beta_dt) - 2.0 * beta_dt * Vec4::from(a).dot(g) / r
         } else {
             let n2 = p.length_squared();
-            if CHECK && !(n2 > 0.0) {
+            let positive = n2 > 0.0;
+            if CHECK && !positive {
                 return Err(Error::NonFinite); // the step cancels `q`
             }
             n2

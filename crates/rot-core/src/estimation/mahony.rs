@@ -1,8 +1,8 @@
 //! Mahony's complementary attitude filter with proportional and integral feedback.
 
 use super::{
-    check_gain, direction, exact, is_zero, north_half, normalised, pure, rate_step,
-    run, to_world_half, up_half, Updates, RUN_HALF_STEP_BOUND,
+    check_gain, direction, exact, is_zero, normalised, north_half, pure, rate_step, run,
+    to_world_half, up_half, Updates, RUN_HALF_STEP_BOUND,
 };
 use super::{Quat, Real, Rotation, Vec3, Vec4};
 use crate::{math, AttitudeFilter, Error, FilterStep};
@@ -325,10 +325,8 @@ impl Updates for Mahony {
 
     #[inline]
     fn finite_run(&self, gyr_max: Real, dt: Real, n: usize) -> bool {
-        let rate = 2.0 * gyr_max
-            + self.bias.length()
-            + 16.0 * self.k_p
-            + 16.0 * self.k_i * dt * n as Real;
+        let rate =
+            2.0 * gyr_max + self.bias.length() + 16.0 * self.k_p + 16.0 * self.k_i * dt * n as Real;
         rate * dt <= RUN_HALF_STEP_BOUND
     }
 }

@@ -16,8 +16,8 @@
 
 use super::time::check_dt;
 use super::{Quat, Real, Rotation, Vec3, Vec4};
-use glam::Vec4Swizzles;
 use crate::{math, Error, FilterStep, RateFrame};
+use glam::Vec4Swizzles;
 
 mod align;
 mod madgwick;
@@ -150,7 +150,8 @@ fn rate_step(q: Quat, w: Vec3) -> (Quat, Real) {
 /// overflows).
 #[inline(always)]
 fn normalised<const CHECK: bool>(p: Quat, n2: Real) -> Result<Rotation, Error> {
-    if CHECK && !(n2 < Real::INFINITY) {
+    let finite = n2 < Real::INFINITY;
+    if CHECK && !finite {
         return Err(Error::NonFinite);
     }
     Ok(Rotation::from_quat_unchecked(p / math::sqrt(n2)))
@@ -174,7 +175,16 @@ fn exact<const CHECK: bool>(q: Rotation, omega: Vec3, dt: Real) -> Result<Rotati
 /// memory on the common path too.
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
-fn exact_step(x: Real, y: Real, z: Real, w: Real, wx: Real, wy: Real, wz: Real, dt: Real) -> Rotation {
+fn exact_step(
+    x: Real,
+    y: Real,
+    z: Real,
+    w: Real,
+    wx: Real,
+    wy: Real,
+    wz: Real,
+    dt: Real,
+) -> Rotation {
     Rotation::from_quat_unchecked(Quat::from_xyzw(x, y, z, w)).integrate_unchecked(
         Vec3::new(wx, wy, wz),
         dt,
@@ -319,7 +329,11 @@ trait Updates: Copy {
         mz: Real,
         dt: Real,
     ) -> Result<Rotation, Error> {
-        let (gyr, acc, mag) = (Vec3::new(gx, gy, gz), Vec3::new(ax, ay, az), Vec3::new(mx, my, mz));
+        let (gyr, acc, mag) = (
+            Vec3::new(gx, gy, gz),
+            Vec3::new(ax, ay, az),
+            Vec3::new(mx, my, mz),
+        );
         check_sample([gyr, acc, mag], dt)?;
         let step = self.step();
         self.marg::<true>(gyr, acc, mag, dt, step)
