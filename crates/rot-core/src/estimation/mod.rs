@@ -373,28 +373,10 @@ fn run<F: Updates>(
     if !filter.finite_run(gyr_max, dt, n) {
         return run_checked(filter, (gyr, acc, mag), dt, out);
     }
-    // No update can be refused; one loop for each step, so that the step is fixed in it.
-    match filter.step() {
-        FilterStep::FirstOrder => {
-            run_unchecked(filter, (gyr, acc, mag), dt, out, FilterStep::FirstOrder);
-        }
-        FilterStep::Exact => run_unchecked(filter, (gyr, acc, mag), dt, out, FilterStep::Exact),
-    }
-    Ok(())
-}
-
-/// `run`'s one pass of unchecked updates by `step` (`Err` does not occur, and would write
-/// nothing).
-#[inline(always)]
-fn run_unchecked<F: Updates>(
-    filter: &mut F,
-    (gyr, acc, mag): (&[Vec3], &[Vec3], Option<&[Vec3]>),
-    dt: Real,
-    out: &mut [Rotation],
-    step: FilterStep,
-) {
-    // A local copy, so that the state stays in registers along the loop.
+    // No update can be refused (`Err` does not occur, and would write nothing). A local copy,
+    // so that the state stays in registers along the loop.
     let mut f = *filter;
+    let step = f.step();
     match mag {
         None => {
             for ((&g, &a), slot) in gyr.iter().zip(acc).zip(out.iter_mut()) {
@@ -412,10 +394,12 @@ fn run_unchecked<F: Updates>(
         }
     }
     *filter = f;
+    Ok(())
 }
 
 /// `run`'s way where a step might overflow: the checked updates on a copy of `filter` first,
-/// then on `filter`. Out of line, so that it leaves the one-pass loops of `run` small.
+/// then on `filter`. Out of line, and each update a call of [`checked_update`], so that it
+/// leaves `run`'s one-pass loops small and adds one copy of the updates, not four.
 #[inline(never)]
 fn run_checked<F: Updates>(
     filter: &mut F,
@@ -423,25 +407,29 @@ fn run_checked<F: Updates>(
     dt: Real,
     out: &mut [Rotation],
 ) -> Result<(), Error> {
+    let mag_k = |k: usize| mag.map(|m| m[k]);
     let mut trial = *filter;
-    let step = filter.step();
-    match mag {
-        None => {
-            for (&g, &a) in gyr.iter().zip(acc) {
-                trial.imu::<true>(g, a, dt, step)?;
-            }
-            for ((&g, &a), slot) in gyr.iter().zip(acc).zip(out.iter_mut()) {
-                *slot = filter.imu::<true>(g, a, dt, step)?;
-            }
-        }
-        Some(mag) => {
-            for ((&g, &a), &m) in gyr.iter().zip(acc).zip(mag) {
-                trial.marg::<true>(g, a, m, dt, step)?;
-            }
-            for (((&g, &a), &m), slot) in gyr.iter().zip(acc).zip(mag).zip(out.iter_mut()) {
-                *slot = filter.marg::<true>(g, a, m, dt, step)?;
-            }
-        }
+    for k in 0..gyr.len() {
+        checked_update(&mut trial, gyr[k], acc[k], mag_k(k), dt)?;
+    }
+    for (k, slot) in out.iter_mut().enumerate() {
+        *slot = checked_update(filter, gyr[k], acc[k], mag_k(k), dt)?;
     }
     Ok(())
+}
+
+/// One checked update of `filter` (the readings known finite), MARG if `mag` is `Some`.
+#[inline(never)]
+fn checked_update<F: Updates>(
+    filter: &mut F,
+    gyr: Vec3,
+    acc: Vec3,
+    mag: Option<Vec3>,
+    dt: Real,
+) -> Result<Rotation, Error> {
+    let step = filter.step();
+    match mag {
+        None => filter.imu::<true>(gyr, acc, dt, step),
+        Some(mag) => filter.marg::<true>(gyr, acc, mag, dt, step),
+    }
 }
