@@ -214,6 +214,15 @@ fn pure(v: Vec3) -> Quat {
 /// finite.
 #[inline]
 fn largest(vs: &[Vec3]) -> Option<Real> {
+    if !INLINE_RUN {
+        // The short loop, where `run` is built for size.
+        let (mut top, mut zero) = (Vec3::ZERO, Vec3::ZERO);
+        for &v in vs {
+            top = top.max(v.abs());
+            zero += v * 0.0;
+        }
+        return (zero == Vec3::ZERO).then_some(top.max_element());
+    }
     let mut top = [Vec4::ZERO; 3];
     let mut zero = [Vec4::ZERO; 3];
     let mut fours = vs.chunks_exact(4);
@@ -236,6 +245,9 @@ fn largest(vs: &[Vec3]) -> Option<Real> {
 /// Whether every component of `vs` is finite: [`largest`] without the largest.
 #[inline]
 fn finite(vs: &[Vec3]) -> bool {
+    if !INLINE_RUN {
+        return largest(vs).is_some();
+    }
     let mut zero = [Vec4::ZERO; 3];
     let mut fours = vs.chunks_exact(4);
     for c in &mut fours {
@@ -264,6 +276,11 @@ fn four(c: &[Vec3]) -> [Vec4; 3] {
 /// which `run` proves every update of a recording finite: `2³²`, so `|½·dt·Ω|² ≤ 2⁶⁴`, far
 /// inside both precisions.
 const RUN_HALF_STEP_BOUND: Real = 4_294_967_296.0;
+
+/// Whether `run`'s one pass inlines the updates (a copy of each: speed) or calls the checked
+/// update once a sample (the copy `run`'s other way has anyway: size). Size on wasm32 (the npm
+/// package's budget) and on targets without an operating system (flash).
+const INLINE_RUN: bool = !cfg!(any(target_arch = "wasm32", target_os = "none"));
 
 /// The updates of a filter, checked (`CHECK`: a step that overflows is `Err(NonFinite)`) or
 /// unchecked (never `Err`: for the recordings [`Updates::finite_run`] accepts), the readings
@@ -373,8 +390,16 @@ fn run<F: Updates>(
     if !filter.finite_run(gyr_max, dt, n) {
         return run_checked(filter, (gyr, acc, mag), dt, out);
     }
-    // No update can be refused (`Err` does not occur, and would write nothing). A local copy,
-    // so that the state stays in registers along the loop.
+    // No update can be refused (`Err` does not occur, and would write nothing).
+    if !INLINE_RUN {
+        for (k, slot) in out.iter_mut().enumerate() {
+            if let Ok(r) = checked_update(filter, gyr[k], acc[k], mag.map(|m| m[k]), dt) {
+                *slot = r;
+            }
+        }
+        return Ok(());
+    }
+    // A local copy, so that the state stays in registers along the loop.
     let mut f = *filter;
     let step = f.step();
     match mag {
