@@ -364,7 +364,8 @@ trait Updates: Copy {
 /// The `run` of both filters: checks the lengths (`acc`, `mag` and `out` against `gyr`) and
 /// `dt`, then in one pass that every reading is finite (finding the largest gyroscope
 /// component); then, where the filter proves the whole recording finite from that
-/// ([`Updates::finite_run`]), runs the unchecked updates once, writing the attitude after
+/// ([`Updates::finite_run`]), runs the updates once (unchecked, or where built for size the
+/// checked ones, which then cannot fail: see [`INLINE_RUN`]), writing the attitude after
 /// sample `k` to `out[k]`. Otherwise (a step might overflow) it runs the checked updates on a
 /// copy of `filter` first, so that nothing is written if one is refused, then on `filter`.
 /// `imu` for each sample when `mag` is `None`, `marg` otherwise. The errors are the updates':
@@ -392,9 +393,21 @@ fn run<F: Updates>(
     }
     // No update can be refused (`Err` does not occur, and would write nothing).
     if !INLINE_RUN {
-        for (k, slot) in out.iter_mut().enumerate() {
-            if let Ok(r) = checked_update(filter, gyr[k], acc[k], mag.map(|m| m[k]), dt) {
-                *slot = r;
+        let samples = gyr.iter().zip(acc).zip(out.iter_mut());
+        match mag {
+            None => {
+                for ((&g, &a), slot) in samples {
+                    if let Ok(r) = checked_update(filter, g, a, None, dt) {
+                        *slot = r;
+                    }
+                }
+            }
+            Some(mag) => {
+                for (((&g, &a), slot), &m) in samples.zip(mag) {
+                    if let Ok(r) = checked_update(filter, g, a, Some(m), dt) {
+                        *slot = r;
+                    }
+                }
             }
         }
         return Ok(());
@@ -432,13 +445,24 @@ fn run_checked<F: Updates>(
     dt: Real,
     out: &mut [Rotation],
 ) -> Result<(), Error> {
-    let mag_k = |k: usize| mag.map(|m| m[k]);
     let mut trial = *filter;
-    for k in 0..gyr.len() {
-        checked_update(&mut trial, gyr[k], acc[k], mag_k(k), dt)?;
-    }
-    for (k, slot) in out.iter_mut().enumerate() {
-        *slot = checked_update(filter, gyr[k], acc[k], mag_k(k), dt)?;
+    match mag {
+        None => {
+            for (&g, &a) in gyr.iter().zip(acc) {
+                checked_update(&mut trial, g, a, None, dt)?;
+            }
+            for ((&g, &a), slot) in gyr.iter().zip(acc).zip(out.iter_mut()) {
+                *slot = checked_update(filter, g, a, None, dt)?;
+            }
+        }
+        Some(mag) => {
+            for ((&g, &a), &m) in gyr.iter().zip(acc).zip(mag) {
+                checked_update(&mut trial, g, a, Some(m), dt)?;
+            }
+            for (((&g, &a), &m), slot) in gyr.iter().zip(acc).zip(mag).zip(out.iter_mut()) {
+                *slot = checked_update(filter, g, a, Some(m), dt)?;
+            }
+        }
     }
     Ok(())
 }
