@@ -2,10 +2,12 @@
 //! magnetometer).
 
 use super::{
-    check_gain, check_sample, direction, exact, first_order, is_zero, pure, run, up_in_body,
+    check_gain, direction, exact, half, is_zero, normalised, rate_step, run, to_world_half,
+    up_half, Updates, RUN_HALF_STEP_BOUND,
 };
 use super::{Quat, Real, Rotation, Vec3, Vec4};
-use crate::{math, Error, FilterStep};
+use crate::{math, AttitudeFilter, Error, FilterStep};
+use glam::Vec4Swizzles;
 
 /// Madgwick's attitude filter (Madgwick 2010, "An efficient orientation filter for inertial and
 /// inertial/magnetic sensor arrays", the gradient-descent algorithm of the report, not the
@@ -64,8 +66,8 @@ use crate::{math, Error, FilterStep};
 /// # Accuracy
 /// Against `ahrs` 0.4.0 (same gains, readings, initial attitude; 8 runs of 3000 samples,
 /// both filters, IMU and MARG, fixed and jittered rates, `tests/ahrs_reference.rs`): the f64
-/// attitude within 1.5e-14 rad along the whole runs (6.1e-15 per quaternion component; the
-/// bias of [`Mahony`](super::Mahony) within 2.5e-15 rad/s); the f32 path within 8.0e-6 rad of
+/// attitude within 1.8e-14 rad along the whole runs (7.4e-15 per quaternion component; the
+/// bias of [`Mahony`](super::Mahony) within 3.2e-15 rad/s); the f32 path within 8.1e-6 rad of
 /// the f64 path on the same readings.
 ///
 /// # Error against a known truth
@@ -81,7 +83,7 @@ use crate::{math, Error, FilterStep};
 /// | filter | readings | step | error | 1 s | 10 s | 60 s | worst 60–120 s |
 /// |---|---|---|---|---|---|---|---|
 /// | Madgwick IMU | ideal | FirstOrder | tilt | 5.7e-1 | 3.1e-2 | 1.6e-2 | 2.2e-2 |
-/// | Madgwick IMU | ideal | Exact | tilt | 5.7e-1 | 3.0e-2 | 1.5e-2 | 2.2e-2 |
+/// | Madgwick IMU | ideal | Exact | tilt | 5.7e-1 | 3.0e-2 | 1.6e-2 | 2.2e-2 |
 /// | Madgwick MARG | ideal | FirstOrder | attitude | 1.2e0 | 8.2e-1 | 2.5e-2 | 3.7e-2 |
 /// | Madgwick MARG | ideal | Exact | attitude | 1.2e0 | 8.2e-1 | 2.5e-2 | 3.7e-2 |
 /// | Mahony IMU | ideal | FirstOrder | tilt | 2.0e-1 | 3.5e-2 | 1.2e-2 | 2.2e-2 |
@@ -179,18 +181,9 @@ impl Madgwick {
     /// # Errors
     /// [`Error::NonFinite`] for a non-finite reading or `dt` (or a step that overflows),
     /// [`Error::OutOfRange`] for `dt ≤ 0`; the state is then unchanged.
-    #[inline]
+    #[inline(always)]
     pub fn update(&mut self, gyr: Vec3, acc: Vec3, dt: Real) -> Result<Rotation, Error> {
-        check_sample([gyr, acc, Vec3::ZERO], dt)?;
-        if is_zero(gyr) {
-            return Ok(self.attitude);
-        }
-        let q = self.attitude.to_quat();
-        let gradient = match direction(acc) {
-            Some(a) => gradient_imu(q, a),
-            None => Vec4::ZERO,
-        };
-        self.advance(q, gyr, gradient, dt)
+        self.checked_imu(gyr.x, gyr.y, gyr.z, acc.x, acc.y, acc.z, dt)
     }
 
     /// One MARG update: as [`Madgwick::update`] with the magnetometer reading `mag` (body axes,
@@ -198,7 +191,7 @@ impl Madgwick {
     ///
     /// # Errors
     /// As [`Madgwick::update`]; the state is then unchanged.
-    #[inline]
+    #[inline(always)]
     pub fn update_marg(
         &mut self,
         gyr: Vec3,
@@ -206,17 +199,8 @@ impl Madgwick {
         mag: Vec3,
         dt: Real,
     ) -> Result<Rotation, Error> {
-        check_sample([gyr, acc, mag], dt)?;
-        if is_zero(gyr) {
-            return Ok(self.attitude);
-        }
-        let q = self.attitude.to_quat();
-        let gradient = match (direction(acc), direction(mag)) {
-            (Some(a), Some(m)) => gradient_marg(q, a, m),
-            (Some(a), None) => gradient_imu(q, a),
-            (None, _) => Vec4::ZERO,
-        };
-        self.advance(q, gyr, gradient, dt)
+        let (g, a, m) = (gyr, acc, mag);
+        self.checked_marg(g.x, g.y, g.z, a.x, a.y, a.z, m.x, m.y, m.z, dt)
     }
 
     /// Runs the filter over a recording: `gyr[k]`, `acc[k]` (and `mag[k]`, for the MARG
@@ -224,11 +208,15 @@ impl Madgwick {
     /// (the updates of [`Madgwick::update`] or [`Madgwick::update_marg`], in order). The filter
     /// is left after the last sample.
     ///
+    /// Every reading is checked before any is used. Where `β·dt ≤ 1/16` and
+    /// `(2·max|ω_i| + 4·β)·dt ≤ 2³²` (`max|ω_i|` the largest gyroscope component in the
+    /// recording) no update can then fail, and the updates run once; otherwise they run once on
+    /// a copy of the state first, to find a step that overflows before anything is written.
+    ///
     /// # Errors
-    /// Checked before anything is written (the filter is run once on a copy of its state
-    /// first): [`Error::LengthMismatch`] if `acc`, `mag` or `out` differ in length from `gyr`
-    /// (`expected` is `gyr.len()`), and the errors of the updates. On error neither `out` nor
-    /// the filter has changed.
+    /// Checked before anything is written: [`Error::LengthMismatch`] if `acc`, `mag` or `out`
+    /// differ in length from `gyr` (`expected` is `gyr.len()`), and the errors of the updates.
+    /// On error neither `out` nor the filter has changed.
     pub fn run(
         &mut self,
         gyr: &[Vec3],
@@ -237,29 +225,27 @@ impl Madgwick {
         dt: Real,
         out: &mut [Rotation],
     ) -> Result<(), Error> {
-        run(
-            self,
-            Madgwick::update,
-            Madgwick::update_marg,
-            (gyr, acc, mag),
-            dt,
-            out,
-        )
+        run(self, (gyr, acc, mag), dt, out)
     }
 
-    /// `q̇ = ½ q ⊗ ω − β ĝ` (`ĝ` the normalised gradient, or 0) applied by the filter's step.
-    #[inline]
-    fn advance(&mut self, q: Quat, gyr: Vec3, gradient: Vec4, dt: Real) -> Result<Rotation, Error> {
-        let correction = Quat::from_vec4(gradient * self.gain);
-        let next = match self.step {
-            FilterStep::FirstOrder => {
-                let qdot = q * pure(gyr) * 0.5 - correction;
-                first_order(q, qdot, dt)?
-            }
+    /// `q̇ = ½ q ⊗ ω − β ĝ` (`ĝ = g/|g|` the normalised gradient, or 0 where `|g|² = 0`)
+    /// applied by the filter's step.
+    #[inline(always)]
+    fn advance<const CHECK: bool>(
+        &mut self,
+        q: Quat,
+        gyr: Vec3,
+        g: Vec4,
+        dt: Real,
+        step: FilterStep,
+    ) -> Result<Rotation, Error> {
+        let next = match step {
+            FilterStep::FirstOrder => descend::<CHECK>(q, gyr, g, self.gain * dt, dt)?,
             FilterStep::Exact => {
                 // ω = 2·vec(q⁻¹ ⊗ q̇) = ω_gyr − 2·vec(q* ⊗ β ĝ).
+                let correction = Quat::from_vec4(normalise_gradient(g) * self.gain);
                 let omega = gyr - 2.0 * (q.conjugate() * correction).xyz();
-                exact(self.attitude, omega, dt)?
+                exact::<CHECK>(self.attitude, omega, dt)?
             }
         };
         self.attitude = next;
@@ -267,60 +253,197 @@ impl Madgwick {
     }
 }
 
-/// The normalised gradient `Jᵀf / |Jᵀf|` of the gravity mismatch
-/// `f = R(q)ᵀ·[0, 0, 1] − a` (Madgwick 2010, eqs. 25–26 with `ᴱĝ = [0, 0, 1]`), in glam's
-/// order `[x, y, z, w]`, or 0 where the gradient is 0.
-#[inline]
-fn gradient_imu(q: Quat, a: Vec3) -> Vec4 {
-    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
-    let f = up_in_body(q) - a;
-    let g = f.x * Vec4::new(2.0 * z, -2.0 * w, 2.0 * x, -2.0 * y)
-        + f.y * Vec4::new(2.0 * w, 2.0 * z, 2.0 * y, 2.0 * x)
-        + f.z * Vec4::new(-4.0 * x, -4.0 * y, 0.0, 0.0);
-    normalise_gradient(g)
+impl Updates for Madgwick {
+    #[inline(always)]
+    fn imu<const CHECK: bool>(
+        &mut self,
+        gyr: Vec3,
+        acc: Vec3,
+        dt: Real,
+        step: FilterStep,
+    ) -> Result<Rotation, Error> {
+        if is_zero(gyr) {
+            return Ok(self.attitude);
+        }
+        let q = self.attitude.to_quat();
+        let g = match direction(acc) {
+            Some(a) => gradient_imu(q, a),
+            None => Vec4::ZERO,
+        };
+        self.advance::<CHECK>(q, gyr, g, dt, step)
+    }
+
+    #[inline(always)]
+    fn marg<const CHECK: bool>(
+        &mut self,
+        gyr: Vec3,
+        acc: Vec3,
+        mag: Vec3,
+        dt: Real,
+        step: FilterStep,
+    ) -> Result<Rotation, Error> {
+        if is_zero(gyr) {
+            return Ok(self.attitude);
+        }
+        let q = self.attitude.to_quat();
+        let g = match (direction(acc), direction(mag)) {
+            (Some(a), Some(m)) => gradient_marg(q, a, m),
+            (Some(a), None) => gradient_imu(q, a),
+            (None, _) => Vec4::ZERO,
+        };
+        self.advance::<CHECK>(q, gyr, g, dt, step)
+    }
+
+    /// With finite readings the directions have length 1 (to rounding; under 2 for any finite
+    /// reading) or are absent, so `|q|² = 1` to rounding and `A·g/|g| ≤ 2·|A|` (the rounding
+    /// of a subnormal `|g|²` included). First order: `|A|² = |q|²·(1 + |½·dt·ω|²)` with
+    /// `|½·dt·ω| ≤ max|ω_i|·dt ≤ 2³²` is finite, and for `β·dt ≤ 1/16`
+    /// `|p|² = |A|² + β·dt·(β·dt − 2·A·g/|g|) ≥ |A|²·(1 − 4·β·dt) ≥ ¾·|A|²` is finite and
+    /// positive. Exact: `|ω − 2·vec(q*⊗βĝ)|·dt ≤ (2·max|ω_i| + 4·β)·dt` is finite, and the
+    /// exact step is a unit rotation for every finite rotation vector.
+    #[inline]
+    fn step(&self) -> FilterStep {
+        self.step
+    }
+
+    #[inline]
+    fn finite_run(&self, gyr_max: Real, dt: Real, _n: usize) -> bool {
+        self.gain * dt <= 0.0625 && (2.0 * gyr_max + 4.0 * self.gain) * dt <= RUN_HALF_STEP_BOUND
+    }
 }
 
-/// The normalised gradient of the gravity and field mismatch, the field modelled as
-/// `[b_x, 0, b_z]` from the measured field in world axes (Madgwick 2010, eqs. 29–34 and 45–46),
-/// in glam's order, or 0 where the gradient is 0.
-#[inline]
+impl AttitudeFilter for Madgwick {
+    type Real = Real;
+    type Vec3 = Vec3;
+    type Rotation = Rotation;
+
+    #[inline(always)]
+    fn update_with(
+        &mut self,
+        gyr: Vec3,
+        acc: Vec3,
+        mag: Option<Vec3>,
+        dt: Real,
+    ) -> Result<Rotation, Error> {
+        match mag {
+            Some(mag) => self.update_marg(gyr, acc, mag, dt),
+            None => self.update(gyr, acc, dt),
+        }
+    }
+
+    #[inline]
+    fn run(
+        &mut self,
+        gyr: &[Vec3],
+        acc: &[Vec3],
+        mag: Option<&[Vec3]>,
+        dt: Real,
+        out: &mut [Rotation],
+    ) -> Result<(), Error> {
+        Madgwick::run(self, gyr, acc, mag, dt, out)
+    }
+
+    #[inline]
+    fn attitude(&self) -> Rotation {
+        self.attitude
+    }
+}
+
+/// The first-order step `normalise(q + q̇·dt)` for `q̇ = ½ q ⊗ ω − β ĝ`, written as
+/// `p = A − (β·dt/|g|)·g` with `A = q + ½·dt·q ⊗ ω` (see `rate_step`), and
+/// `|p|² = |A|² + β·dt·(β·dt − 2·A·ĝ)`: the squared length from `A·g` and `|g|`, which are
+/// formed beside `A` and `|g|²`, rather than from `p`. Where `β·dt > 1/16` the last form is
+/// replaced by `|p|²` itself (`p` may then cancel `A`; below, `|p| ≥ |A| − β·dt ≥ 15/16·|A|`
+/// and the form's rounding is a few ulps of `|p|²`).
+#[inline(always)]
+fn descend<const CHECK: bool>(
+    q: Quat,
+    gyr: Vec3,
+    g: Vec4,
+    beta_dt: Real,
+    dt: Real,
+) -> Result<Rotation, Error> {
+    let (a, n2a) = rate_step(q, gyr * (0.5 * dt));
+    // `|g|²` is finite (the gradient of unit directions at a unit `q` is bounded).
+    let n2g = g.length_squared();
+    if n2g > 0.0 {
+        let r = math::sqrt(n2g);
+        let p = a - Quat::from_vec4(g * beta_dt / r);
+        let n2 = if beta_dt <= 0.0625 {
+            (n2a + beta_dt * beta_dt) - 2.0 * beta_dt * Vec4::from(a).dot(g) / r
+        } else {
+            let n2 = p.length_squared();
+            let positive = n2 > 0.0;
+            if CHECK && !positive {
+                return Err(Error::NonFinite); // the step cancels `q`
+            }
+            n2
+        };
+        normalised::<CHECK>(p, n2)
+    } else {
+        normalised::<CHECK>(a, n2a)
+    }
+}
+
+/// A positive multiple of the gradient `Jᵀf` of the gravity mismatch
+/// `f = R(q)ᵀ·[0, 0, 1] − a` (Madgwick 2010, eqs. 25–26 with `ᴱĝ = [0, 0, 1]`), in glam's
+/// order `[x, y, z, w]`: `Jᵀf / 4`, exactly (a power of two), formed as `(J/2)ᵀ·(f/2)` in
+/// four-lane steps.
+#[inline(always)]
+fn gradient_imu(q: Quat, a: Vec3) -> Vec4 {
+    let q = Vec4::from(q);
+    let f = up_half(q) - half(a);
+    let (c1, c2, c3) = gravity_columns(q);
+    f.xxxx() * c1 + f.yyyy() * c2 + f.zzzz() * c3
+}
+
+/// A positive multiple of the gradient `Jᵀf` of the gravity and field mismatch, the field
+/// modelled as `[b_x, 0, b_z]` from the measured field in world axes (Madgwick 2010, eqs. 29–34
+/// and 45–46), in glam's order: `Jᵀf / 4`, exactly as [`gradient_imu`]'s.
+///
+/// `f/2 = [U − a/2, b_x·X + b_z·U − m/2]` with `U` and `X` half the third and first rows of
+/// `R(q)`; the columns of `J/2` are `C_i` for the gravity rows and `b_z·C_i + b_x·K_i` for the
+/// field rows. Expanded in `b_x`, `Jᵀf/4 = G₀ + b_x·G₁ + b_x²·G₂`, where nothing but the first
+/// factor `b_x = |(h_x, h_y)|` waits for the square root.
+#[inline(always)]
 fn gradient_marg(q: Quat, a: Vec3, m: Vec3) -> Vec4 {
-    let (x, y, z, w) = (q.x, q.y, q.z, q.w);
-    let h = q * m;
-    let bx = math::sqrt(h.x * h.x + h.y * h.y);
-    let bz = h.z;
-    let fa = up_in_body(q) - a;
-    let fm = Vec3::new(
-        2.0 * bx * (0.5 - y * y - z * z) + 2.0 * bz * (x * z - w * y),
-        2.0 * bx * (x * y - w * z) + 2.0 * bz * (w * x + y * z),
-        2.0 * bx * (w * y + x * z) + 2.0 * bz * (0.5 - x * x - y * y),
-    ) - m;
-    let (bx2, bz2) = (2.0 * bx, 2.0 * bz);
-    let g = fa.x * Vec4::new(2.0 * z, -2.0 * w, 2.0 * x, -2.0 * y)
-        + fa.y * Vec4::new(2.0 * w, 2.0 * z, 2.0 * y, 2.0 * x)
-        + fa.z * Vec4::new(-4.0 * x, -4.0 * y, 0.0, 0.0)
-        + fm.x
-            * Vec4::new(
-                bz2 * z,
-                -2.0 * bx2 * y - bz2 * w,
-                -2.0 * bx2 * z + bz2 * x,
-                -bz2 * y,
-            )
-        + fm.y
-            * Vec4::new(
-                bx2 * y + bz2 * w,
-                bx2 * x + bz2 * z,
-                -bx2 * w + bz2 * y,
-                -bx2 * z + bz2 * x,
-            )
-        + fm.z
-            * Vec4::new(
-                bx2 * z - 2.0 * bz2 * x,
-                bx2 * w - 2.0 * bz2 * y,
-                bx2 * x,
-                bx2 * y,
-            );
-    normalise_gradient(g)
+    let q = Vec4::from(q);
+    let n = -q;
+    // h = R(q)·m = 2·h2.
+    let h2 = to_world_half(q, m);
+    let bx2 = 4.0 * (h2.x * h2.x + h2.y * h2.y);
+    let bz = 2.0 * h2.z;
+    let u = up_half(q);
+    // X = [½ − y² − z², xy − wz, wy + xz].
+    let x = q.yyyy() * Vec4::new(n.y, q.x, q.w, 0.0)
+        + q.zzzz() * Vec4::new(n.z, n.w, q.x, 0.0)
+        + Vec4::new(0.5, 0.0, 0.0, 0.0);
+    let (c1, c2, c3) = gravity_columns(q);
+    let k1 = Vec4::new(0.0, n.y + n.y, n.z + n.z, 0.0);
+    let k2 = Vec4::new(q.y, q.x, n.w, n.z);
+    let k3 = q.zwxy();
+    let fa = u - half(a);
+    let v = bz * u - half(m);
+    let e = fa + bz * v;
+    let bzx = bz * x;
+    let g0 = e.xxxx() * c1 + e.yyyy() * c2 + e.zzzz() * c3;
+    let g1 = (bzx.xxxx() * c1 + v.xxxx() * k1)
+        + (bzx.yyyy() * c2 + v.yyyy() * k2)
+        + (bzx.zzzz() * c3 + v.zzzz() * k3);
+    let g2 = x.xxxx() * k1 + x.yyyy() * k2 + x.zzzz() * k3;
+    (g0 + bx2 * g2) + math::sqrt(bx2) * g1
+}
+
+/// The columns `C_1, C_2, C_3` of `(J/2)ᵀ` for the gravity mismatch `f/2 = U − a/2`
+/// (`J/2` the Jacobian of `U` in `[x, y, z, w]`).
+#[inline(always)]
+fn gravity_columns(q: Vec4) -> (Vec4, Vec4, Vec4) {
+    let n = -q;
+    (
+        Vec4::new(q.z, n.w, q.x, n.y),
+        q.wzyx(),
+        Vec4::new(n.x + n.x, n.y + n.y, 0.0, 0.0),
+    )
 }
 
 /// `g / |g|`, or 0 where `|g|² = 0` (the correction is skipped) or overflows.

@@ -1,10 +1,11 @@
 //! Mahony's complementary attitude filter with proportional and integral feedback.
 
 use super::{
-    check_gain, check_sample, direction, exact, first_order, is_zero, pure, run, up_in_body,
+    check_gain, direction, exact, is_zero, normalised, north_half, pure, rate_step, run,
+    to_world_half, up_half, Updates, RUN_HALF_STEP_BOUND,
 };
-use super::{Quat, Real, Rotation, Vec3};
-use crate::{math, Error, FilterStep};
+use super::{Quat, Real, Rotation, Vec3, Vec4};
+use crate::{math, AttitudeFilter, Error, FilterStep};
 
 /// Mahony's explicit complementary filter (Mahony, Hamel, Pflimlin 2008, "Nonlinear
 /// complementary filters on the special orthogonal group", IEEE TAC 53(5), the explicit filter
@@ -61,7 +62,7 @@ use crate::{math, Error, FilterStep};
 ///
 /// # Accuracy
 /// In `f64` the attitude agrees with `ahrs` 0.4.0 (same gains, readings, initial state) within
-/// 1.5e-14 rad and the bias within 2.5e-15 rad/s along runs of 3000 samples; the error against
+/// 1.8e-14 rad and the bias within 3.2e-15 rad/s along runs of 3000 samples; the error against
 /// a known truth, for both filters, is tabulated under
 /// [Madgwick](super::Madgwick#error-against-a-known-truth).
 ///
@@ -173,15 +174,9 @@ impl Mahony {
     /// # Errors
     /// [`Error::NonFinite`] for a non-finite reading or `dt` (or a step that overflows),
     /// [`Error::OutOfRange`] for `dt ≤ 0`; the state is then unchanged.
-    #[inline]
+    #[inline(always)]
     pub fn update(&mut self, gyr: Vec3, acc: Vec3, dt: Real) -> Result<Rotation, Error> {
-        check_sample([gyr, acc, Vec3::ZERO], dt)?;
-        if is_zero(gyr) {
-            return Ok(self.attitude);
-        }
-        let q = self.attitude.to_quat();
-        let error = direction(acc).map(|a| a.cross(up_in_body(q)));
-        self.advance(q, gyr, error, dt)
+        self.checked_imu(gyr.x, gyr.y, gyr.z, acc.x, acc.y, acc.z, dt)
     }
 
     /// One MARG update: as [`Mahony::update`] with the magnetometer reading `mag` (body axes,
@@ -189,7 +184,7 @@ impl Mahony {
     ///
     /// # Errors
     /// As [`Mahony::update`]; the state is then unchanged.
-    #[inline]
+    #[inline(always)]
     pub fn update_marg(
         &mut self,
         gyr: Vec3,
@@ -197,22 +192,8 @@ impl Mahony {
         mag: Vec3,
         dt: Real,
     ) -> Result<Rotation, Error> {
-        check_sample([gyr, acc, mag], dt)?;
-        if is_zero(gyr) {
-            return Ok(self.attitude);
-        }
-        let q = self.attitude.to_quat();
-        let error = match (direction(acc), direction(mag)) {
-            (Some(a), Some(m)) => {
-                let h = q * m;
-                let b = Vec3::new(0.0, math::sqrt(h.x * h.x + h.y * h.y), h.z);
-                let v_m = q.conjugate() * b;
-                Some(a.cross(up_in_body(q)) + m.cross(v_m))
-            }
-            (Some(a), None) => Some(a.cross(up_in_body(q))),
-            (None, _) => None,
-        };
-        self.advance(q, gyr, error, dt)
+        let (g, a, m) = (gyr, acc, mag);
+        self.checked_marg(g.x, g.y, g.z, a.x, a.y, a.z, m.x, m.y, m.z, dt)
     }
 
     /// Runs the filter over a recording: `gyr[k]`, `acc[k]` (and `mag[k]`, for the MARG
@@ -220,11 +201,16 @@ impl Mahony {
     /// (the updates of [`Mahony::update`] or [`Mahony::update_marg`], in order). The filter is
     /// left after the last sample.
     ///
+    /// Every reading is checked before any is used. Where
+    /// `(2·max|ω_i| + |b| + 16·k_P + 16·k_I·dt·n)·dt ≤ 2³²` (`max|ω_i|` the largest gyroscope
+    /// component in the recording, `b` the bias estimate, `n` the number of samples) no update
+    /// can then fail, and the updates run once; otherwise they run once on a copy of the state
+    /// first, to find a step that overflows before anything is written.
+    ///
     /// # Errors
-    /// Checked before anything is written (the filter is run once on a copy of its state
-    /// first): [`Error::LengthMismatch`] if `acc`, `mag` or `out` differ in length from `gyr`
-    /// (`expected` is `gyr.len()`), and the errors of the updates. On error neither `out` nor
-    /// the filter has changed.
+    /// Checked before anything is written: [`Error::LengthMismatch`] if `acc`, `mag` or `out`
+    /// differ in length from `gyr` (`expected` is `gyr.len()`), and the errors of the updates.
+    /// On error neither `out` nor the filter has changed.
     pub fn run(
         &mut self,
         gyr: &[Vec3],
@@ -233,43 +219,151 @@ impl Mahony {
         dt: Real,
         out: &mut [Rotation],
     ) -> Result<(), Error> {
-        run(
-            self,
-            Mahony::update,
-            Mahony::update_marg,
-            (gyr, acc, mag),
-            dt,
-            out,
-        )
+        run(self, (gyr, acc, mag), dt, out)
     }
 
-    /// Integrates the bias with the misalignment `error` (if any), corrects the rate and
-    /// applies the step; commits only a finite result. Always inlined: out of line, each update
-    /// would pass the error and the result through memory.
+    /// Integrates the bias with the misalignment `ω_mes = 2·half_error` (if any), corrects the
+    /// rate and applies the step; commits only a finite result. Always inlined: out of line,
+    /// each update would pass the error and the result through memory.
     #[inline(always)]
-    fn advance(
+    fn advance<const CHECK: bool>(
         &mut self,
         q: Quat,
         gyr: Vec3,
-        error: Option<Vec3>,
+        half_error: Option<Vec3>,
         dt: Real,
+        step: FilterStep,
     ) -> Result<Rotation, Error> {
-        let (omega, bias) = match error {
-            Some(e) => {
-                let bias = self.bias - (self.k_i * e) * dt;
-                (gyr - bias + self.k_p * e, bias)
+        // b ← b − k_I·ω_mes·dt, Ω = ω − b + k_P·ω_mes (with the new b); `(2·k_I)·E` is
+        // `k_I·ω_mes` to the bit.
+        let bias = match half_error {
+            Some(e) => self.bias - ((2.0 * self.k_i) * e) * dt,
+            None => self.bias,
+        };
+        let omega = match half_error {
+            Some(e) => gyr - bias + (2.0 * self.k_p) * e,
+            None => gyr,
+        };
+        let next = match step {
+            FilterStep::FirstOrder => {
+                // `q + ½·(q ⊗ Ω)·dt` in `ahrs`'s order, its squared length beside it.
+                let p = q + q * pure(omega) * 0.5 * dt;
+                let (_, n2) = rate_step(q, omega * (0.5 * dt));
+                normalised::<CHECK>(p, n2)?
             }
-            None => (gyr, self.bias),
+            FilterStep::Exact => exact::<CHECK>(self.attitude, omega, dt)?,
         };
-        let next = match self.step {
-            FilterStep::FirstOrder => first_order(q, q * pure(omega) * 0.5, dt)?,
-            FilterStep::Exact => exact(self.attitude, omega, dt)?,
-        };
-        if !bias.is_finite() {
+        // A finite squared length means a finite bias; only an overflowing one is looked at.
+        if CHECK && !(bias.length_squared() < Real::INFINITY || bias.is_finite()) {
             return Err(Error::NonFinite);
         }
         self.attitude = next;
         self.bias = bias;
         Ok(next)
+    }
+}
+
+impl Updates for Mahony {
+    #[inline(always)]
+    fn imu<const CHECK: bool>(
+        &mut self,
+        gyr: Vec3,
+        acc: Vec3,
+        dt: Real,
+        step: FilterStep,
+    ) -> Result<Rotation, Error> {
+        if is_zero(gyr) {
+            return Ok(self.attitude);
+        }
+        let q = self.attitude.to_quat();
+        let half_error = direction(acc).map(|a| a.cross(up_half(Vec4::from(q)).truncate()));
+        self.advance::<CHECK>(q, gyr, half_error, dt, step)
+    }
+
+    #[inline(always)]
+    fn marg<const CHECK: bool>(
+        &mut self,
+        gyr: Vec3,
+        acc: Vec3,
+        mag: Vec3,
+        dt: Real,
+        step: FilterStep,
+    ) -> Result<Rotation, Error> {
+        if is_zero(gyr) {
+            return Ok(self.attitude);
+        }
+        let q = self.attitude.to_quat();
+        // Half the misalignment, `E = a × U + m × (b_y·W + b_z·U) = (a + b_z·m) × U + b_y·m × W`
+        // with `U`, `W` half the third and second rows of `R(q)`:
+        // `v̂_m = R(q)ᵀ·[0, b_y, b_z] = 2·(b_y·W + b_z·U)`.
+        let half_error = match (direction(acc), direction(mag)) {
+            (Some(a), Some(m)) => {
+                let q = Vec4::from(q);
+                // h = R(q)·m = 2·h2.
+                let h2 = to_world_half(q, m);
+                let by = 2.0 * math::sqrt(h2.x * h2.x + h2.y * h2.y);
+                let (u, w) = (up_half(q).truncate(), north_half(q).truncate());
+                Some((a + (2.0 * h2.z) * m).cross(u) + by * m.cross(w))
+            }
+            (Some(a), None) => Some(a.cross(up_half(Vec4::from(q)).truncate())),
+            (None, _) => None,
+        };
+        self.advance::<CHECK>(q, gyr, half_error, dt, step)
+    }
+
+    /// With finite readings the directions have length 1 (to rounding; under 2 for any finite
+    /// reading), so the half misalignment `E` has `|E| ≤ 8` and each update moves the bias by
+    /// at most `16·k_I·dt`: along `n` updates `|b| ≤ |b₀| + 16·k_I·dt·n`, and the corrected
+    /// rate `Ω = ω − b + 2·k_P·E` has `|Ω| ≤ 2·max|ω_i| + |b₀| + 16·k_P + 16·k_I·dt·n`. Under
+    /// the bound, `|½·dt·Ω| ≤ 2³²`: the first-order step's `|A|² = |q|²·(1 + |½·dt·Ω|²)` is
+    /// finite and positive, and so is the exact step's rotation vector `Ω·dt` (a unit rotation
+    /// for every finite one); the bias stays finite.
+    #[inline]
+    fn step(&self) -> FilterStep {
+        self.step
+    }
+
+    #[inline]
+    fn finite_run(&self, gyr_max: Real, dt: Real, n: usize) -> bool {
+        let rate =
+            2.0 * gyr_max + self.bias.length() + 16.0 * self.k_p + 16.0 * self.k_i * dt * n as Real;
+        rate * dt <= RUN_HALF_STEP_BOUND
+    }
+}
+
+impl AttitudeFilter for Mahony {
+    type Real = Real;
+    type Vec3 = Vec3;
+    type Rotation = Rotation;
+
+    #[inline(always)]
+    fn update_with(
+        &mut self,
+        gyr: Vec3,
+        acc: Vec3,
+        mag: Option<Vec3>,
+        dt: Real,
+    ) -> Result<Rotation, Error> {
+        match mag {
+            Some(mag) => self.update_marg(gyr, acc, mag, dt),
+            None => self.update(gyr, acc, dt),
+        }
+    }
+
+    #[inline]
+    fn run(
+        &mut self,
+        gyr: &[Vec3],
+        acc: &[Vec3],
+        mag: Option<&[Vec3]>,
+        dt: Real,
+        out: &mut [Rotation],
+    ) -> Result<(), Error> {
+        Mahony::run(self, gyr, acc, mag, dt, out)
+    }
+
+    #[inline]
+    fn attitude(&self) -> Rotation {
+        self.attitude
     }
 }
