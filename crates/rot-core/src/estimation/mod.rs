@@ -161,12 +161,13 @@ fn normalised<const CHECK: bool>(p: Quat, n2: Real) -> Result<Rotation, Error> {
 /// `ω·dt` overflows.
 #[inline(always)]
 fn exact<const CHECK: bool>(q: Rotation, omega: Vec3, dt: Real) -> Result<Rotation, Error> {
-    let [x, y, z, w] = q.to_xyzw();
-    let r = exact_step(x, y, z, w, omega.x, omega.y, omega.z, dt);
-    if CHECK && !r.to_quat().is_finite() {
+    // The time layer's check (`Rotation::integrate`): the step's own product, `ω·(dt/2)`, can
+    // stay finite where `ω·dt` does not, so the test is on `ω·dt` itself.
+    if CHECK && !(omega * dt).is_finite() {
         return Err(Error::NonFinite);
     }
-    Ok(r)
+    let [x, y, z, w] = q.to_xyzw();
+    Ok(exact_step(x, y, z, w, omega.x, omega.y, omega.z, dt))
 }
 
 /// `q.integrate_unchecked(omega, dt, RateFrame::Body)` for `q = [x, y, z, w]`, out of line:
