@@ -6,8 +6,8 @@
 use super::quat::non_canonical;
 use super::{consts, Quat, Real, Vec3, Vec4};
 use crate::math::{self, Float};
+use crate::simd::{all_lanes, Elem, Lanes};
 use glam::Vec4Swizzles;
-use crate::simd::{Elem, Lanes};
 
 /// Below this half angle the series replace the closed forms (`params`, in `f32.rs`/`f64.rs`).
 const CUTOFF: Real = super::params::SMALL_ANGLE_SERIES_CUTOFF;
@@ -15,42 +15,32 @@ const CUTOFF: Real = super::params::SMALL_ANGLE_SERIES_CUTOFF;
 /// `exp` of the pure quaternion `(h, 0)`: the unit quaternion `(sin|h|/|h| · h, cos|h|)`,
 /// the rotation by `2|h|` about `h`.
 ///
-/// Below the cutoff, `sinc φ = 1 − φ²/6 + φ⁴/120` and `cos φ = 1 − φ²/2 + φ⁴/24` (Grassia 1998,
-/// eq. 5 and 6, written for the half angle). If `|h|²` overflows (`|h| > 1e154` in f64, `1e19`
-/// in f32), the norm is taken on `h` scaled by its largest component; if even `|h|` overflows,
-/// the angle is clamped to `Real::MAX` (its ulp there is far beyond 2π: any angle about the
-/// axis is as right as any other). Never NaN for finite `h`.
+/// `sinc φ` and `cos φ` come from `φ² = |h|²` alone by the polynomials of [`exp_poly_lanes`]
+/// up to `WIDE_LIMIT` (a little above `π/2`: every canonical rotation vector, `|θ| ≤ π`), with
+/// no square root, division or library call; tiny and subnormal `h` need no series (the
+/// polynomials are exact to rounding there, and `|h|²` may underflow). Beyond, out of line, see
+/// [`exp_pure_far`]. Never NaN for finite `h`.
 #[inline]
 pub(crate) fn exp_pure(h: Vec3) -> Quat {
-    // One lane: below the cutoff only the series is evaluated (the operations of the lanes'
-    // series, so the same bits as their selection), without the call to `sin_cos`; the rare
-    // overflow branches to the out-of-line `exp_pure_huge` itself (what `fix_lanes` would call
-    // for the lane), so the common result stays in registers.
     let [x, y, z] = h.to_array();
     let phi2 = x * x + y * y + z * z;
-    if phi2 < CUTOFF * CUTOFF {
-        let (sinc, cos) = exp_series::<Real>(phi2);
+    let wide = <Real as Elem>::WIDE_LIMIT;
+    if phi2 <= wide * wide {
+        let (sinc, cos) = exp_poly_lanes::<Real>(phi2);
         return Quat::from_xyzw(x * sinc, y * sinc, z * sinc, cos);
     }
-    let (out, huge) = exp_pure_parts::<Real>(h.to_array());
-    if huge {
-        return exp_pure_huge(h);
-    }
-    Quat::from_array(out)
+    // Beyond the interval, or NaN.
+    exp_pure_far(x, y, z, phi2)
 }
 
 /// `q · exp(h)` (`exp_on_left` false) or `exp(h) · q` (true) for the pure quaternion `(h, 0)`,
 /// not renormalised, as the four components `[x, y, z, w]`: the product of [`exp_pure`] with
 /// `q`, for the exact integration step.
 ///
-/// `sinc φ` and `cos φ` come from `φ² = |h|²` alone, as `sinc φ = 1 + φ²·P(φ²)` and
-/// `cos φ = (1 − φ²/2) + φ⁴·Q(φ²)` (the rounding of `1 − φ²/2` recovered as in fdlibm's
-/// kernel), by Estrin's scheme: with the minimax polynomials of the vector maths' `sin_cos`
-/// (`vmath.rs`, fitted on `|φ| ≤ π/4`) up to a quarter turn of `φ` (half a turn of the
-/// rotation), with their wide polynomials (fitted on `|φ| ≤ π/2`) up to `WIDE_LIMIT`; no square
-/// root, division or library call. The product is split as `sinc φ · (q ⊗ (h, 0)) + cos φ · q`,
-/// whose first factor does not wait for the polynomials. Beyond `WIDE_LIMIT` (or for non-finite
-/// `h`) it is the product with [`exp_pure`], out of line.
+/// `sinc φ` and `cos φ` are [`exp_pure`]'s ([`exp_poly_lanes`] up to `WIDE_LIMIT`). The
+/// product is split as `sinc φ · (q ⊗ (h, 0)) + cos φ · q`, whose first factor does not wait
+/// for the polynomials. Beyond `WIDE_LIMIT` (or for non-finite `h`) it is the product with
+/// [`exp_pure_far`], out of line.
 #[inline(always)]
 pub(crate) fn mul_exp_pure(q: Quat, h: Vec3, exp_on_left: bool) -> Vec4 {
     let [x, y, z] = h.to_array();
@@ -59,12 +49,7 @@ pub(crate) fn mul_exp_pure(q: Quat, h: Vec3, exp_on_left: bool) -> Vec4 {
     if phi2 <= wide * wide {
         let q = Vec4::from(q);
         let a = mul_pure(q, Vec4::new(x, y, z, 0.0), exp_on_left);
-        let quarter = consts::FRAC_PI_4;
-        let (sinc, cos) = if phi2 <= quarter * quarter {
-            exp_poly(phi2, <Real as Elem>::SIN, <Real as Elem>::COS)
-        } else {
-            exp_poly(phi2, <Real as Elem>::SIN_WIDE, <Real as Elem>::COS_WIDE)
-        };
+        let (sinc, cos) = exp_poly_lanes::<Real>(phi2);
         a * sinc + q * cos
     } else {
         // Beyond the interval, or NaN.
@@ -89,21 +74,11 @@ fn mul_pure(q: Vec4, h: Vec4, h_on_left: bool) -> Vec4 {
 }
 
 /// [`mul_exp_pure`] beyond the wide polynomials' interval (out of line: steps of more than half
-/// a turn are rare), from the components of `h` and `phi2 = |h|²` as scalars, so that the
-/// common path keeps them in registers. There `|h| > π/2`, far above the series' cutoff: the
-/// exponential is [`exp_pure`]'s closed form, or its scaled form if `|h|²` overflowed (or is
-/// NaN).
+/// a turn are rare): the product with [`exp_pure_far`].
 #[cold]
 #[inline(never)]
 fn mul_exp_pure_far(q: Quat, x: Real, y: Real, z: Real, phi2: Real, exp_on_left: bool) -> Quat {
-    let e = if phi2 <= Real::MAX {
-        let phi = phi2.sqrt();
-        let (s, c) = math::sin_cos(phi);
-        let sinc = s / phi;
-        Quat::from_xyzw(x * sinc, y * sinc, z * sinc, c)
-    } else {
-        exp_pure_huge(Vec3::new(x, y, z))
-    };
+    let e = exp_pure_far(x, y, z, phi2);
     if exp_on_left {
         e * q
     } else {
@@ -111,71 +86,108 @@ fn mul_exp_pure_far(q: Quat, x: Real, y: Real, z: Real, phi2: Real, exp_on_left:
     }
 }
 
-/// `(sinc φ, cos φ)` from `φ²` by the polynomials `ps` (of `sin`) and `pc` (of `cos`) of the
-/// vector maths, on their interval (see [`mul_exp_pure`]).
+/// `(sinc φ, cos φ)` from `φ² ≤ WIDE_LIMIT²`, in scalars or SIMD lanes: [`exp_poly`] with the
+/// minimax polynomials of the vector maths' `sin_cos` (`vmath.rs`, fitted on `|φ| ≤ π/4`) up to
+/// a quarter turn of `φ`, with their wide polynomials (fitted on `|φ| ≤ π/2`) beyond, chosen
+/// per lane (only the one needed is evaluated when every lane takes it).
 #[inline(always)]
-fn exp_poly(phi2: Real, ps: &[Real], pc: &[Real]) -> (Real, Real) {
+fn exp_poly_lanes<L: Lanes<Elem = Real>>(phi2: L) -> (L, L) {
+    let quarter = consts::FRAC_PI_4;
+    let near = phi2.le(L::splat(quarter * quarter));
+    let bits = L::bitmask(near);
+    if bits == all_lanes::<L>() {
+        return exp_poly(phi2, <Real as Elem>::SIN, <Real as Elem>::COS);
+    }
+    let wide = exp_poly(phi2, <Real as Elem>::SIN_WIDE, <Real as Elem>::COS_WIDE);
+    if bits == 0 {
+        return wide;
+    }
+    let short = exp_poly(phi2, <Real as Elem>::SIN, <Real as Elem>::COS);
+    (
+        L::select(near, short.0, wide.0),
+        L::select(near, short.1, wide.1),
+    )
+}
+
+/// `(sinc φ, cos φ)` from `φ²` by the polynomials `ps` (of `sin`) and `pc` (of `cos`) of the
+/// vector maths, on their interval: `sinc φ = 1 + φ²·P(φ²)`, the rounding of its leading sum
+/// `1 + p₀φ²` recovered (Dekker's Fast2Sum, `|p₀φ²| < 1`) and added back with the rest, and
+/// [`cos_poly`].
+#[inline(always)]
+fn exp_poly<L: Lanes<Elem = Real>>(phi2: L, ps: &[Real], pc: &[Real]) -> (L, L) {
+    let one = L::splat(1.0);
     let phi4 = phi2 * phi2;
-    let sinc = 1.0 + phi2 * estrin(phi2, phi4, ps);
-    let hz = 0.5 * phi2;
-    let w = 1.0 - hz;
-    let cos = w + (((1.0 - w) - hz) + phi4 * estrin(phi2, phi4, pc));
-    (sinc, cos)
+    let a = L::splat(ps[0]) * phi2;
+    let s = one + a;
+    let e = (one - s) + a;
+    let sinc = s + (e + phi4 * estrin(phi2, phi4, &ps[1..]));
+    (sinc, cos_poly(phi2, phi4, pc))
+}
+
+/// `cos φ = (1 − φ²/2) + φ⁴·Q(φ²)` from `φ²` and `φ⁴` by the polynomial `pc` of the vector
+/// maths, the rounding of `1 − φ²/2` recovered as in fdlibm's kernel.
+#[inline(always)]
+fn cos_poly<L: Lanes<Elem = Real>>(phi2: L, phi4: L, pc: &[Real]) -> L {
+    let one = L::splat(1.0);
+    let hz = L::splat(0.5) * phi2;
+    let w = one - hz;
+    w + (((one - w) - hz) + phi4 * estrin(phi2, phi4, pc))
 }
 
 /// `Σ p[k]·t^k` by Estrin's scheme (pairs `p[2k] + p[2k+1]·t`, then pairs of pairs with `t²`,
 /// and so on; a last odd coefficient joins with its power of `t`): about half the dependent
-/// steps of Horner's rule. `t2` is `t²`; for 3, 4, 6 or 8 coefficients (Horner's rule for others).
+/// steps of Horner's rule. `t2` is `t²`; for 2 to 8 coefficients (Horner's rule for others).
 #[inline(always)]
-fn estrin(t: Real, t2: Real, p: &[Real]) -> Real {
-    let pair = |k: usize| p[k] + p[k + 1] * t;
+fn estrin<L: Lanes<Elem = Real>>(t: L, t2: L, p: &[Real]) -> L {
+    let c = |k: usize| L::splat(p[k]);
+    let pair = |k: usize| c(k) + c(k + 1) * t;
+    let t4 = t2 * t2;
     match p.len() {
-        3 => pair(0) + p[2] * t2,
+        2 => pair(0),
+        3 => pair(0) + c(2) * t2,
         4 => pair(0) + pair(2) * t2,
-        6 => (pair(0) + pair(2) * t2) + (t2 * t2) * pair(4),
-        8 => (pair(0) + pair(2) * t2) + (t2 * t2) * (pair(4) + pair(6) * t2),
-        _ => p.iter().rev().fold(0.0, |acc, &c| acc * t + c),
+        5 => (pair(0) + pair(2) * t2) + t4 * c(4),
+        6 => (pair(0) + pair(2) * t2) + t4 * pair(4),
+        7 => (pair(0) + pair(2) * t2) + t4 * (pair(4) + c(6) * t2),
+        8 => (pair(0) + pair(2) * t2) + t4 * (pair(4) + pair(6) * t2),
+        _ => p.iter().rev().fold(L::splat(0.0), |acc, &k| acc * t + L::splat(k)),
     }
 }
 
-/// [`exp_pure`] in scalars or SIMD lanes: the series and the closed form are both evaluated and
-/// selected per lane; lanes whose `|h|²` overflows (or is NaN) take the scalar path.
+/// [`exp_pure`] beyond `WIDE_LIMIT` (out of line: rotation vectors of more than half a turn are
+/// rare), from the components of `h` and `phi2 = |h|²` as scalars, so that the common path keeps
+/// them in registers: the closed form `(sin φ/φ · h, cos φ)` with the library's `sin_cos`, or
+/// [`exp_pure_huge`] if `|h|²` overflowed (or is NaN).
+#[cold]
+#[inline(never)]
+fn exp_pure_far(x: Real, y: Real, z: Real, phi2: Real) -> Quat {
+    if phi2 <= Real::MAX {
+        let phi = phi2.sqrt();
+        let (s, c) = math::sin_cos(phi);
+        let sinc = s / phi;
+        Quat::from_xyzw(x * sinc, y * sinc, z * sinc, c)
+    } else {
+        exp_pure_huge(Vec3::new(x, y, z))
+    }
+}
+
+/// [`exp_pure`] in scalars or SIMD lanes, the same bits in every lane as [`exp_pure`] on its
+/// own: lanes within `WIDE_LIMIT` take [`exp_poly_lanes`], and the lanes beyond (or NaN) the
+/// scalar path, [`exp_pure_far`].
 #[inline(always)]
 pub(crate) fn exp_pure_lanes<L: Lanes<Elem = Real>>(h: [L; 3]) -> [L; 4] {
-    let (out, huge) = exp_pure_parts(h);
-    if L::any(huge) {
-        let [x, y, z] = h;
-        return fix_lanes(huge, out, |i| {
-            exp_pure_huge(Vec3::new(x.lane(i), y.lane(i), z.lane(i))).to_array()
+    let [x, y, z] = h;
+    let phi2 = x * x + y * y + z * z;
+    let (sinc, cos) = exp_poly_lanes(phi2);
+    let out = [x * sinc, y * sinc, z * sinc, cos];
+    let wide = <Real as Elem>::WIDE_LIMIT;
+    let far = !phi2.le(L::splat(wide * wide));
+    if L::any(far) {
+        return fix_lanes(far, out, |i| {
+            exp_pure_far(x.lane(i), y.lane(i), z.lane(i), phi2.lane(i)).to_array()
         });
     }
     out
-}
-
-/// The closed form and the series of [`exp_pure_lanes`], selected per lane, and the lanes whose
-/// `|h|²` overflowed (or is NaN), whose result is to be replaced.
-#[inline(always)]
-fn exp_pure_parts<L: Lanes<Elem = Real>>(h: [L; 3]) -> ([L; 4], L::Mask) {
-    let [x, y, z] = h;
-    let phi2 = x * x + y * y + z * z;
-    let small = phi2.lt(L::splat(CUTOFF * CUTOFF));
-    let (series_sinc, series_cos) = exp_series(phi2);
-    let phi = phi2.sqrt();
-    let (s, c) = phi.sin_cos();
-    let sinc = L::select(small, series_sinc, s / phi);
-    let cos = L::select(small, series_cos, c);
-    // |h|² overflowed (or h is not finite: garbage in, garbage out, but no panic).
-    let huge = !phi2.le(L::splat(Real::MAX));
-    ([x * sinc, y * sinc, z * sinc, cos], huge)
-}
-
-/// The series of [`exp_pure`] below the cutoff: `(sinc φ, cos φ)` from `φ² = |h|²`.
-#[inline(always)]
-fn exp_series<L: Lanes<Elem = Real>>(phi2: L) -> (L, L) {
-    let one = L::splat(1.0);
-    let sinc = one - phi2 * (L::splat(1.0 / 6.0) - phi2 * L::splat(1.0 / 120.0));
-    let cos = one - phi2 * (L::splat(0.5) - phi2 * L::splat(1.0 / 24.0));
-    (sinc, cos)
 }
 
 /// `out` with the lanes of `mask` replaced by `f(lane)` (kept out of line: it is rare).
@@ -199,6 +211,10 @@ pub(crate) fn fix_lanes<L: Lanes, const K: usize>(
 }
 
 /// [`exp_pure`] for `|h|²` beyond `Real::MAX` (or not finite); out of line, as it is rare.
+///
+/// The norm is taken on `h` scaled by its largest component; if even `|h|` overflows, the angle
+/// is clamped to `Real::MAX` (its ulp there is far beyond 2π: any angle about the axis is as
+/// right as any other).
 #[cold]
 #[inline(never)]
 fn exp_pure_huge(h: Vec3) -> Quat {
