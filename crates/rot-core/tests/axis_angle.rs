@@ -325,12 +325,15 @@ macro_rules! precision_tests {
             fn from_rotvec_matches_from_axis_angle() {
                 let mut rng = Rng(5);
                 let mut worst: R = 0.0;
-                for i in 0..20_000 {
+                for i in 0..30_000 {
                     let n = rng.unit_vector();
-                    let theta = match i % 4 {
+                    // Also at the switches of the polynomials (half angles π/4 and 1.5708).
+                    let theta = match i % 6 {
                         0 => 20.0 * rng.uniform().abs(),
                         1 => PI - (10.0 as R).powf(-7.0 * rng.uniform().abs()),
                         2 => (10.0 as R).powf(-6.0 * rng.uniform().abs()),
+                        3 => PI / 2.0 * (1.0 + rng.uniform() * 1e-5),
+                        4 => 3.1416 * (1.0 + rng.uniform() * 1e-5),
                         _ => PI + rng.uniform() * 1e-3,
                     };
                     let v = n * theta;
@@ -833,6 +836,41 @@ mod f32_against_f64 {
         }
         eprintln!("[f32 vs f64] from_rotvec, |v| up to 170: worst rotation {long:.3} ε·|v|");
         assert!(long <= 1.0);
+    }
+
+    /// `from_rotvec` region by region of the half angle `φ = |v|/2`: tiny (`|v|²` underflowing
+    /// too), at the switch from the quarter-turn to the wide polynomials (`π/4`), at `π/2`
+    /// and the end of the wide ones (`WIDE_LIMIT`, 1.5708), all of them (canonical vectors,
+    /// `|v| ≤ π`), and beyond up to a turn (`|v| ≤ 2π`, the closed form).
+    #[test]
+    fn f32_from_rotvec_matches_f64_at_the_switches_of_its_polynomials() {
+        let mut rng = Rng(109);
+        let pi = core::f64::consts::PI;
+        let mut canonical = Worst::default();
+        let mut beyond = Worst::default();
+        for i in 0..200_000 {
+            let near = |rng: &mut Rng, x: f64| x * (1.0 + 1e-5 * rng.sym());
+            let phi = match i % 6 {
+                0 => 10f64.powf(-25.0 + 23.0 * rng.sym().abs()),
+                1 => near(&mut rng, pi / 4.0),
+                2 => near(&mut rng, pi / 2.0),
+                3 => near(&mut rng, 1.5708),
+                4 => 1.5708 * rng.sym().abs(),
+                _ => 1.5708 + (pi - 1.5708) * rng.sym().abs(),
+            };
+            let axis = rng.vec().normalize_or(Vec3::X).as_dvec3() * (2.0 * phi);
+            let v = axis.as_vec3();
+            let r = Rotation::from_rotvec(v).unwrap();
+            let want = d::Rotation::from_rotvec(up3(v)).unwrap();
+            if up3(v).length() <= 2.0 * 1.5708 {
+                canonical.rot(r, want);
+            } else {
+                beyond.rot(r, want);
+            }
+        }
+        canonical.report_and_check("from_rotvec, |v| <= 3.1416", 3.1e-7, 0.0, 0.0);
+        beyond.report_and_check("from_rotvec, 3.1416 < |v| <= 2 pi", 7e-7, 0.0, 0.0);
+        assert!(canonical.unit <= 1.9e-7, "{:e}", canonical.unit);
     }
 
     #[test]

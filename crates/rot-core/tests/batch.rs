@@ -210,6 +210,56 @@ macro_rules! batch_suite {
                 assert!(worst_unit <= $unit, "{worst_unit:e}");
             }
 
+            /// A rotation vector's quaternion is the per-element one, whatever its neighbours: bit
+            /// for bit on every backend within the polynomials' interval (half angles tiny or
+            /// subnormal, at their switches `π/4` and `WIDE_LIMIT` = 1.5708, within: the same
+            /// polynomials, no contraction) and on the scalar backend beyond (huge and not finite
+            /// too); beyond, the vector `sin_cos` within `vs_scalar` of the library's.
+            #[test]
+            fn rotvec_to_quat_is_from_rotvec_bit_for_bit_on_every_backend() {
+                let mut rng = Rng::new(0x5EC7);
+                let pi = core::f64::consts::PI;
+                let mut v: Vec<Vec3> = (0..1031)
+                    .map(|i| {
+                        let a = rng.unit3();
+                        let near = |rng: &mut Rng, x: f64| x * (1.0 + 1e-6 * rng.sym());
+                        let phi = match i % 8 {
+                            0 => 10f64.powf(rng.uniform(-45.0, -2.0)),
+                            1 => near(&mut rng, pi / 4.0),
+                            2 => near(&mut rng, pi / 2.0),
+                            3 => near(&mut rng, 1.5708),
+                            4 => rng.uniform(0.0, 1.5708),
+                            5 => rng.uniform(1.5708, 40.0),
+                            6 => 0.4 * Real::MAX as f64 * rng.unit(),
+                            _ => rng.uniform(0.0, 2.0 * pi),
+                        };
+                        Vec3::new((2.0 * phi * a[0]) as Real, (2.0 * phi * a[1]) as Real, (2.0 * phi * a[2]) as Real)
+                    })
+                    .collect();
+                v[100].y = Real::NAN;
+                v[513].x = Real::INFINITY;
+                let same = |a: Real, b: Real| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+                for b in backends() {
+                    let mut q = vec![Quat::IDENTITY; v.len()];
+                    b.rotvec_to_quat(&v, &mut q).unwrap();
+                    for (v, q) in v.iter().zip(&q) {
+                        let want = Rotation::from_rotvec_unchecked(*v).to_quat();
+                        let (got, want) = (q.to_array(), want.to_array());
+                        // |h|² of h = v/2 as the kernel sums it: within, or overflowing (or NaN).
+                        let h = *v * 0.5;
+                        let h2 = h.x * h.x + h.y * h.y + h.z * h.z;
+                        let wide: Real = 1.5708;
+                        let (inside, huge) = (h2 <= wide * wide, !(h2 <= Real::MAX));
+                        if inside || huge || b.backend() == Backend::Scalar {
+                            assert!((0..4).all(|k| same(got[k], want[k])), "{:?} {v:?}: {got:?} {want:?}", b.backend());
+                        } else {
+                            let d = ang(q64(*q), q64(Quat::from_array(want)));
+                            assert!(d <= $vs, "{:?} {v:?}: {d:e}", b.backend());
+                        }
+                    }
+                }
+            }
+
             /// A record's quaternion does not depend on its neighbours in the vector: half angles
             /// within and beyond the wide polynomials' interval (and a non-finite one) mixed in
             /// every position give each record the bits it gets alone.

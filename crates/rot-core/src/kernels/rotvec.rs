@@ -156,35 +156,51 @@ fn estrin<L: Lanes<Elem = Real>>(t: L, t2: L, p: &[Real]) -> L {
 
 /// [`exp_pure`] beyond `WIDE_LIMIT` (out of line: rotation vectors of more than half a turn are
 /// rare), from the components of `h` and `phi2 = |h|²` as scalars, so that the common path keeps
-/// them in registers: the closed form `(sin φ/φ · h, cos φ)` with the library's `sin_cos`, or
-/// [`exp_pure_huge`] if `|h|²` overflowed (or is NaN).
+/// them in registers: [`exp_closed`], or [`exp_pure_huge`] if `|h|²` overflowed (or is NaN).
 #[cold]
 #[inline(never)]
 fn exp_pure_far(x: Real, y: Real, z: Real, phi2: Real) -> Quat {
     if phi2 <= Real::MAX {
-        let phi = phi2.sqrt();
-        let (s, c) = math::sin_cos(phi);
-        let sinc = s / phi;
-        Quat::from_xyzw(x * sinc, y * sinc, z * sinc, c)
+        let (sinc, cos) = exp_closed::<Real>(phi2);
+        Quat::from_xyzw(x * sinc, y * sinc, z * sinc, cos)
     } else {
         exp_pure_huge(Vec3::new(x, y, z))
     }
 }
 
-/// [`exp_pure`] in scalars or SIMD lanes, the same bits in every lane as [`exp_pure`] on its
-/// own: lanes within `WIDE_LIMIT` take [`exp_poly_lanes`], and the lanes beyond (or NaN) the
-/// scalar path, [`exp_pure_far`].
+/// The closed form `(sin φ / φ, cos φ)` from `φ² = |h|²` (finite, beyond the polynomials'
+/// interval), in scalars (the library's `sin_cos`) or SIMD lanes (the vector maths').
+#[inline(always)]
+fn exp_closed<L: Lanes<Elem = Real>>(phi2: L) -> (L, L) {
+    let phi = phi2.sqrt();
+    let (s, c) = phi.sin_cos();
+    (s / phi, c)
+}
+
+/// [`exp_pure`] in scalars or SIMD lanes: lanes within `WIDE_LIMIT` take [`exp_poly_lanes`],
+/// the same bits as [`exp_pure`] on every backend; lanes beyond take [`exp_closed`], selected
+/// per lane and computed only when some lane needs it (the same bits as [`exp_pure`] in scalars,
+/// within the vector `sin_cos`'s bound of them in vectors); lanes whose `|h|²` overflows (or is
+/// NaN) take the scalar path.
 #[inline(always)]
 pub(crate) fn exp_pure_lanes<L: Lanes<Elem = Real>>(h: [L; 3]) -> [L; 4] {
     let [x, y, z] = h;
     let phi2 = x * x + y * y + z * z;
     let (sinc, cos) = exp_poly_lanes(phi2);
-    let out = [x * sinc, y * sinc, z * sinc, cos];
     let wide = <Real as Elem>::WIDE_LIMIT;
-    let far = !phi2.le(L::splat(wide * wide));
-    if L::any(far) {
-        return fix_lanes(far, out, |i| {
-            exp_pure_far(x.lane(i), y.lane(i), z.lane(i), phi2.lane(i)).to_array()
+    let inside = phi2.le(L::splat(wide * wide));
+    if L::bitmask(inside) == all_lanes::<L>() {
+        return [x * sinc, y * sinc, z * sinc, cos];
+    }
+    let (far_sinc, far_cos) = exp_closed(phi2);
+    let sinc = L::select(inside, sinc, far_sinc);
+    let cos = L::select(inside, cos, far_cos);
+    let out = [x * sinc, y * sinc, z * sinc, cos];
+    // |h|² overflowed (or h is not finite: garbage in, garbage out, but no panic).
+    let huge = !phi2.le(L::splat(Real::MAX));
+    if L::any(huge) {
+        return fix_lanes(huge, out, |i| {
+            exp_pure_huge(Vec3::new(x.lane(i), y.lane(i), z.lane(i))).to_array()
         });
     }
     out
