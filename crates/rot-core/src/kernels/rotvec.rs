@@ -1,7 +1,8 @@
 //! Rotation-vector kernels on the half rotation vector `h = (θ/2)·n`: the exponential of a
-//! pure quaternion and the logarithm of a unit quaternion, with Grassia's series below a small
-//! cutoff, and axis-angle from and to quaternions, in scalars or SIMD lanes.
-//! Derivation: `docs/derivations.md#small-angle-series`.
+//! pure quaternion (by the vector maths' minimax polynomials in `|h|²` up to half a turn of the
+//! rotation, the closed form beyond) and the logarithm of a unit quaternion (with Grassia's
+//! series below a small cutoff), and axis-angle from and to quaternions, in scalars or SIMD
+//! lanes. Derivation: `docs/derivations.md#small-angle-series`.
 
 use super::quat::non_canonical;
 use super::{consts, Quat, Real, Vec3, Vec4};
@@ -9,7 +10,7 @@ use crate::math::{self, Float};
 use crate::simd::{all_lanes, Elem, Lanes};
 use glam::Vec4Swizzles;
 
-/// Below this half angle the series replace the closed forms (`params`, in `f32.rs`/`f64.rs`).
+/// Below this half angle the logarithm's series replaces its closed form (`params`, in `f32.rs`/`f64.rs`).
 const CUTOFF: Real = super::params::SMALL_ANGLE_SERIES_CUTOFF;
 
 /// `exp` of the pure quaternion `(h, 0)`: the unit quaternion `(sin|h|/|h| · h, cos|h|)`,

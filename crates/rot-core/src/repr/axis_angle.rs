@@ -5,11 +5,14 @@
 //! - `exp_pure(h) = (sinc|h| · h, cos|h|)`, the exponential of a pure quaternion, and
 //! - `ln_unit(q) = atan2(|v|, w)/|v| · v`, the logarithm of a unit quaternion `(v, w)`, `w ≥ 0`.
 //!
-//! Both switch to Taylor series below a small cutoff (2⁻⁵ in `f32`, 2⁻¹⁰ in `f64`), as Grassia
-//! (1998), "Practical parameterization of rotations using the exponential map" (J. Graphics
-//! Tools 3(3)), § 3 recommends, so that tiny angles neither divide 0 by 0 nor lose digits to
-//! underflow of the squared norm. Below the cutoff the first dropped term is under ε/800 of the
-//! result (the series is exact to rounding); above it the closed form is accurate to a few ulp.
+//! `exp_pure` takes `sinc|h|` and `cos|h|` from `|h|²` alone by minimax polynomials (those of
+//! the vector `sin_cos`) up to `|h|` = 1.5708, a little above half a turn of the rotation, and
+//! the closed form beyond: no division, so tiny angles need no series. `ln_unit` switches to the
+//! Taylor series below a small cutoff (2⁻⁵ in `f32`, 2⁻¹⁰ in `f64`), as Grassia (1998),
+//! "Practical parameterization of rotations using the exponential map" (J. Graphics Tools 3(3)),
+//! § 3 recommends, so that tiny angles neither divide 0 by 0 nor lose digits to underflow of the
+//! squared norm. Below the cutoff the first dropped term is under ε/800 of the result (the series
+//! is exact to rounding); above it the closed form is accurate to a few ulp.
 //! Angles are recovered with `atan2(|v|, w)` rather than `acos(w)` or `asin(|v|)`, which lose
 //! half their digits near 0° and 180° respectively.
 //! Derivation: `docs/derivations.md#small-angle-series`.
@@ -104,8 +107,9 @@ impl Rotation {
 
     /// The rotation whose rotation vector is `v`: angle `|v|` about `v / |v|`.
     ///
-    /// Computed as `q = (sin(θ/2)/θ · v, cos(θ/2))`, `θ = |v|`, with the series of Grassia
-    /// (1998) for tiny `θ` (`docs/derivations.md#small-angle-series`) and no overflow for huge
+    /// Computed as `q = (sin(θ/2)/θ · v, cos(θ/2))`, `θ = |v|`, with `sin(θ/2)/(θ/2)` and
+    /// `cos(θ/2)` as minimax polynomials in `θ²` for `θ ≤ 3.1416` (no division: tiny `θ` need no
+    /// series; `docs/derivations.md#small-angle-series`), the closed form beyond, no overflow for huge
     /// `v` (the angle of a vector so long that its ulp exceeds 2π is meaningless, but the result
     /// is a unit quaternion about the right axis). Same as scipy's `Rotation.from_rotvec`.
     ///
@@ -192,7 +196,8 @@ impl Rotation {
     /// The exponential of the pure quaternion with vector part `v`: the rotation by `2|v|`
     /// about `v` (inverse of [`Rotation::ln`]).
     ///
-    /// `(sin|v|/|v| · v, cos|v|)` with Grassia's series for tiny `|v|`; huge `v` give a unit
+    /// `(sin|v|/|v| · v, cos|v|)`, as polynomials in `|v|²` for `|v| ≤ 1.5708` (see
+    /// [`Rotation::from_rotvec`]); huge `v` give a unit
     /// quaternion about `v` (never NaN).
     ///
     /// # Errors
@@ -215,7 +220,7 @@ impl Rotation {
 
     /// `self` raised to the power `t`: the same axis, `t` times the angle (taken the short way).
     ///
-    /// Computed as `exp(t · ln q)` on the quaternion with `w ≥ 0`, through the same series as
+    /// Computed as `exp(t · ln q)` on the quaternion with `w ≥ 0`, through the same kernels as
     /// [`Rotation::ln`] and [`Rotation::exp`], so tiny angles keep their relative accuracy.
     /// `t = 0` gives exactly the identity and `t = 1` exactly `self`; `t = −1` is the inverse
     /// and `t = 1/2` the square root. A half turn (`w = 0`) turns about the axis of
@@ -263,8 +268,8 @@ impl Rotation {
 
 /// The exponential of a general quaternion `q = (v, w)`: `e^w (cos|v| + sin|v| v/|v|)`.
 ///
-/// Any finite `q` gives a result without NaN: zero `v` gives the real `e^w`; tiny `|v|` use
-/// the series of [`Rotation::exp`]; `e^w` that overflows is applied as `e^(w/2)·e^(w/2)` per
+/// Any finite `q` gives a result without NaN: zero `v` gives the real `e^w`; `|v| ≤ 1.5708`
+/// uses the polynomials of [`Rotation::exp`]; `e^w` that overflows is applied as `e^(w/2)·e^(w/2)` per
 /// component (so components whose true value is finite stay finite) and zero components stay
 /// zero. `quat_exp(0)` is `1` (the identity quaternion). Non-finite input gives non-finite
 /// output.
