@@ -16,9 +16,10 @@ const CUTOFF: Real = super::params::SMALL_ANGLE_SERIES_CUTOFF;
 /// `exp` of the pure quaternion `(h, 0)`: the unit quaternion `(sin|h|/|h| · h, cos|h|)`,
 /// the rotation by `2|h|` about `h`.
 ///
-/// `sinc φ` and `cos φ` come from `φ² = |h|²` alone by the polynomials of [`exp_poly_lanes`]
-/// up to `WIDE_LIMIT` (a little above `π/2`: every canonical rotation vector, `|θ| ≤ π`), with
-/// no square root, division or library call; tiny and subnormal `h` need no series (the
+/// `sinc φ` and `cos φ` come from `φ² = |h|²` alone by [`exp_poly`] with the wide minimax
+/// polynomials of the vector maths' `sin_cos` (`vmath.rs`, fitted on `|φ| ≤ π/2`) up to
+/// `WIDE_LIMIT` (a little above `π/2`: every canonical rotation vector, `|θ| ≤ π`), with no
+/// square root, division or library call; tiny and subnormal `h` need no series (the
 /// polynomials are exact to rounding there, and `|h|²` may underflow). Beyond, out of line, see
 /// [`exp_pure_far`]. Never NaN for finite `h`.
 #[inline]
@@ -27,7 +28,7 @@ pub(crate) fn exp_pure(h: Vec3) -> Quat {
     let phi2 = x * x + y * y + z * z;
     let wide = <Real as Elem>::WIDE_LIMIT;
     if phi2 <= wide * wide {
-        let (sinc, cos) = exp_poly_lanes::<Real>(phi2);
+        let (sinc, cos) = exp_poly(phi2, <Real as Elem>::SIN_WIDE, <Real as Elem>::COS_WIDE);
         return Quat::from_xyzw(x * sinc, y * sinc, z * sinc, cos);
     }
     // Beyond the interval, or NaN.
@@ -38,8 +39,9 @@ pub(crate) fn exp_pure(h: Vec3) -> Quat {
 /// not renormalised, as the four components `[x, y, z, w]`: the product of [`exp_pure`] with
 /// `q`, for the exact integration step.
 ///
-/// `sinc φ` and `cos φ` are [`exp_pure`]'s ([`exp_poly_lanes`] up to `WIDE_LIMIT`). The
-/// product is split as `sinc φ · (q ⊗ (h, 0)) + cos φ · q`, whose first factor does not wait
+/// `sinc φ` and `cos φ` come from `φ² = |h|²` alone by [`exp_poly`]: with the polynomials of
+/// the vector maths' `sin_cos` fitted on `|φ| ≤ π/4` up to a quarter turn of `φ`, with
+/// [`exp_pure`]'s wide ones beyond, up to `WIDE_LIMIT`. The product is split as `sinc φ · (q ⊗ (h, 0)) + cos φ · q`, whose first factor does not wait
 /// for the polynomials. Beyond `WIDE_LIMIT` (or for non-finite `h`) it is the product with
 /// [`exp_pure_far`], out of line.
 #[inline(always)]
@@ -50,7 +52,12 @@ pub(crate) fn mul_exp_pure(q: Quat, h: Vec3, exp_on_left: bool) -> Vec4 {
     if phi2 <= wide * wide {
         let q = Vec4::from(q);
         let a = mul_pure(q, Vec4::new(x, y, z, 0.0), exp_on_left);
-        let (sinc, cos) = exp_poly_lanes::<Real>(phi2);
+        let quarter = consts::FRAC_PI_4;
+        let (sinc, cos) = if phi2 <= quarter * quarter {
+            exp_poly(phi2, <Real as Elem>::SIN, <Real as Elem>::COS)
+        } else {
+            exp_poly(phi2, <Real as Elem>::SIN_WIDE, <Real as Elem>::COS_WIDE)
+        };
         a * sinc + q * cos
     } else {
         // Beyond the interval, or NaN.
@@ -85,29 +92,6 @@ fn mul_exp_pure_far(q: Quat, x: Real, y: Real, z: Real, phi2: Real, exp_on_left:
     } else {
         q * e
     }
-}
-
-/// `(sinc φ, cos φ)` from `φ² ≤ WIDE_LIMIT²`, in scalars or SIMD lanes: [`exp_poly`] with the
-/// minimax polynomials of the vector maths' `sin_cos` (`vmath.rs`, fitted on `|φ| ≤ π/4`) up to
-/// a quarter turn of `φ`, with their wide polynomials (fitted on `|φ| ≤ π/2`) beyond, chosen
-/// per lane (only the one needed is evaluated when every lane takes it).
-#[inline(always)]
-fn exp_poly_lanes<L: Lanes<Elem = Real>>(phi2: L) -> (L, L) {
-    let quarter = consts::FRAC_PI_4;
-    let near = phi2.le(L::splat(quarter * quarter));
-    let bits = L::bitmask(near);
-    if bits == all_lanes::<L>() {
-        return exp_poly(phi2, <Real as Elem>::SIN, <Real as Elem>::COS);
-    }
-    let wide = exp_poly(phi2, <Real as Elem>::SIN_WIDE, <Real as Elem>::COS_WIDE);
-    if bits == 0 {
-        return wide;
-    }
-    let short = exp_poly(phi2, <Real as Elem>::SIN, <Real as Elem>::COS);
-    (
-        L::select(near, short.0, wide.0),
-        L::select(near, short.1, wide.1),
-    )
 }
 
 /// `(sinc φ, cos φ)` from `φ²` by the polynomials `ps` (of `sin`) and `pc` (of `cos`) of the
@@ -178,7 +162,7 @@ fn exp_closed<L: Lanes<Elem = Real>>(phi2: L) -> (L, L) {
     (s / phi, c)
 }
 
-/// [`exp_pure`] in scalars or SIMD lanes: lanes within `WIDE_LIMIT` take [`exp_poly_lanes`],
+/// [`exp_pure`] in scalars or SIMD lanes: lanes within `WIDE_LIMIT` take [`exp_poly`],
 /// the same bits as [`exp_pure`] on every backend; lanes beyond take [`exp_closed`], selected
 /// per lane and computed only when some lane needs it (the same bits as [`exp_pure`] in scalars,
 /// within the vector `sin_cos`'s bound of them in vectors); lanes whose `|h|²` overflows (or is
@@ -187,7 +171,7 @@ fn exp_closed<L: Lanes<Elem = Real>>(phi2: L) -> (L, L) {
 pub(crate) fn exp_pure_lanes<L: Lanes<Elem = Real>>(h: [L; 3]) -> [L; 4] {
     let [x, y, z] = h;
     let phi2 = x * x + y * y + z * z;
-    let (sinc, cos) = exp_poly_lanes(phi2);
+    let (sinc, cos) = exp_poly(phi2, <Real as Elem>::SIN_WIDE, <Real as Elem>::COS_WIDE);
     let wide = <Real as Elem>::WIDE_LIMIT;
     let inside = phi2.le(L::splat(wide * wide));
     if L::bitmask(inside) == all_lanes::<L>() {
