@@ -848,13 +848,14 @@ mod f32_against_f64 {
         let pi = core::f64::consts::PI;
         let mut canonical = Worst::default();
         let mut beyond = Worst::default();
-        for i in 0..200_000 {
+        for i in 0..300_000 {
             let near = |rng: &mut Rng, x: f64| x * (1.0 + 1e-5 * rng.sym());
             let phi = match i % 6 {
                 0 => 10f64.powf(-25.0 + 23.0 * rng.sym().abs()),
                 1 => near(&mut rng, pi / 4.0),
                 2 => near(&mut rng, pi / 2.0),
-                3 => near(&mut rng, 1.5708),
+                // Between π/2 and the end of the wide polynomials, and a hair beyond.
+                3 => pi / 2.0 + (1.5708 - pi / 2.0) * 1.1 * rng.sym().abs(),
                 4 => 1.5708 * rng.sym().abs(),
                 _ => 1.5708 + (pi - 1.5708) * rng.sym().abs(),
             };

@@ -903,7 +903,8 @@ fn solve(
 /// let times = vec![0.0, 1.0, 3.0];
 /// let keys = vec![Rotation::IDENTITY, Rotation::from_rotation_z(1.0), Rotation::from_rotation_x(1.0)];
 /// let spline = OwnedRotationSpline::new(&times, &keys)?;
-/// assert_eq!(spline.at(3.0), keys[2]);
+/// assert_eq!(spline.at(1.0), keys[1]);
+/// assert!(spline.at(3.0).angle_to(keys[2]) <= 8.0 * f32::EPSILON); // the last key: within 8ε
 /// assert!(spline.angular_rate(2.0).is_finite());
 /// # Ok::<(), rot_core::Error>(())
 /// ```

@@ -30,10 +30,12 @@
 //! relative (f64, 3.0ε with the libm back end; 3.7ε in f32); `powf` within 17ε rad of the
 //! products it must equal. f64 agrees with scipy 1.17 to 1e-15 (rotations and rotation
 //! vectors). The f32 path, against the f64 path on the same inputs: `from_axis_angle` 1.8e-7
-//! rad, `from_rotvec` 5.4e-7 rad for `|v| ≤ 2π` (beyond, `|v|` itself is rounded: `ε·|v|`),
+//! rad, `from_rotvec` 3.1e-7 rad for `|v| ≤ π` (the polynomials; at their switches too), 6.5e-7 for
+//! `|v| ≤ 2π` (beyond, `|v|` itself is rounded: `ε·|v|`),
 //! `to_axis_angle` angle 2.2e-7 rad, `to_rotvec` 4.5e-7, `exp` 6.3e-7 rad, `powf` 5.6e-7 rad
 //! for `|t| ≤ 1` (the rounding of `ln q` grows with `|t|`: `4.5e-7·(1 + |t|)`), returned
-//! quaternions unit to 1.8e-7.
+//! quaternions unit to 1.9e-7 (`from_rotvec` near `|v| = π`; 1.8e-7 elsewhere). Measured by
+//! `cargo test -p rot-core --test axis_angle -- --nocapture --test-threads=1 2>&1 | grep worst`.
 
 use super::kernels::angle::{DEG_PER_RAD, RAD_PER_DEG};
 use super::{consts, Quat, Real, Rotation, Vec3, Vec4};
