@@ -23,9 +23,10 @@ const CUTOFF: Real = super::params::SMALL_ANGLE_SERIES_CUTOFF;
 /// polynomials are exact to rounding there, and `|h|²` may underflow). Beyond, out of line, see
 /// [`exp_pure_far`]. Never NaN for finite `h`.
 ///
-/// One copy per precision in wasm (not inlined into each caller: code size); inlined elsewhere.
-#[cfg_attr(target_arch = "wasm32", inline(never))]
-#[cfg_attr(not(target_arch = "wasm32"), inline)]
+/// One copy per precision in wasm and on bare-metal targets (not inlined into each caller: code
+/// size); inlined elsewhere.
+#[cfg_attr(any(target_arch = "wasm32", target_os = "none"), inline(never))]
+#[cfg_attr(not(any(target_arch = "wasm32", target_os = "none")), inline)]
 pub(crate) fn exp_pure(h: Vec3) -> Quat {
     let [x, y, z] = h.to_array();
     let phi2 = x * x + y * y + z * z;
