@@ -43,25 +43,22 @@ pub(crate) fn exp_pure(h: Vec3) -> Quat {
 /// not renormalised, as the four components `[x, y, z, w]`: the product of [`exp_pure`] with
 /// `q`, for the exact integration step.
 ///
-/// `sinc φ` and `cos φ` come from `φ² = |h|²` alone by [`exp_poly`]: with the polynomials of
-/// the vector maths' `sin_cos` fitted on `|φ| ≤ π/4` up to a quarter turn of `φ`, with
-/// [`exp_pure`]'s wide ones beyond, up to `WIDE_LIMIT`. The product is split as `sinc φ · (q ⊗ (h, 0)) + cos φ · q`, whose first factor does not wait
-/// for the polynomials. Beyond `WIDE_LIMIT` (or for non-finite `h`) it is the product with
-/// [`exp_pure_far`], out of line.
+/// Up to `|h| ≤ π/4` (a quarter turn of the rotation per step, at any angle below it),
+/// `sinc φ` and `cos φ` come from `φ² = |h|²` alone by [`exp_poly`] with the minimax
+/// polynomials of the vector maths' `sin_cos` (`vmath.rs`, fitted on `|φ| ≤ π/4`): no square
+/// root, division or library call, and the same operations at every angle (no series branch).
+/// The product is split as `sinc φ · (q ⊗ (h, 0)) + cos φ · q`, whose first factor does not
+/// wait for the polynomials. Beyond (or for non-finite `h`) it is the product with
+/// [`exp_pure_far`]'s closed form, out of line.
 #[inline(always)]
 pub(crate) fn mul_exp_pure(q: Quat, h: Vec3, exp_on_left: bool) -> Vec4 {
     let [x, y, z] = h.to_array();
     let phi2 = x * x + y * y + z * z;
-    let wide = <Real as Elem>::WIDE_LIMIT;
-    if phi2 <= wide * wide {
+    let quarter = consts::FRAC_PI_4;
+    if phi2 <= quarter * quarter {
         let q = Vec4::from(q);
         let a = mul_pure(q, Vec4::new(x, y, z, 0.0), exp_on_left);
-        let quarter = consts::FRAC_PI_4;
-        let (sinc, cos) = if phi2 <= quarter * quarter {
-            exp_poly(phi2, <Real as Elem>::SIN, <Real as Elem>::COS)
-        } else {
-            exp_poly(phi2, <Real as Elem>::SIN_WIDE, <Real as Elem>::COS_WIDE)
-        };
+        let (sinc, cos) = exp_poly(phi2, <Real as Elem>::SIN, <Real as Elem>::COS);
         a * sinc + q * cos
     } else {
         // Beyond the interval, or NaN.
@@ -85,8 +82,8 @@ fn mul_pure(q: Vec4, h: Vec4, h_on_left: bool) -> Vec4 {
     b * Vec4::new(1.0, 1.0, 1.0, -1.0) - c
 }
 
-/// [`mul_exp_pure`] beyond the wide polynomials' interval (out of line: steps of more than half
-/// a turn are rare): the product with [`exp_pure_far`].
+/// [`mul_exp_pure`] beyond the polynomials' interval (out of line: steps of more than a quarter
+/// turn are rare): the product with [`exp_pure_far`].
 #[cold]
 #[inline(never)]
 fn mul_exp_pure_far(q: Quat, x: Real, y: Real, z: Real, phi2: Real, exp_on_left: bool) -> Quat {
@@ -143,9 +140,11 @@ fn estrin<L: Lanes<Elem = Real>>(t: L, t2: L, p: &[Real]) -> L {
     }
 }
 
-/// [`exp_pure`] beyond `WIDE_LIMIT` (out of line: rotation vectors of more than half a turn are
-/// rare), from the components of `h` and `phi2 = |h|²` as scalars, so that the common path keeps
-/// them in registers: [`exp_closed`], or [`exp_pure_huge`] if `|h|²` overflowed (or is NaN).
+/// The exponential by its closed form for any `phi2 = |h|²`: [`exp_pure`] beyond `WIDE_LIMIT`
+/// and the step beyond `π/4` (out of line: rotations of more than half a turn, steps of more
+/// than a quarter turn, are rare), from the components of `h` and `phi2` as scalars, so that the
+/// common path keeps them in registers: [`exp_closed`], or [`exp_pure_huge`] if `|h|²`
+/// overflowed (or is NaN).
 #[cold]
 #[inline(never)]
 fn exp_pure_far(x: Real, y: Real, z: Real, phi2: Real) -> Quat {
