@@ -328,12 +328,14 @@ macro_rules! precision_tests {
                 for i in 0..30_000 {
                     let n = rng.unit_vector();
                     // Also at the switches of the polynomials (half angles π/4 and 1.5708).
+                    #[allow(clippy::approx_constant)]
+                    const WIDE: R = 1.5708;
                     let theta = match i % 6 {
                         0 => 20.0 * rng.uniform().abs(),
                         1 => PI - (10.0 as R).powf(-7.0 * rng.uniform().abs()),
                         2 => (10.0 as R).powf(-6.0 * rng.uniform().abs()),
                         3 => PI / 2.0 * (1.0 + rng.uniform() * 1e-5),
-                        4 => 3.1416 * (1.0 + rng.uniform() * 1e-5),
+                        4 => 2.0 * WIDE * (1.0 + rng.uniform() * 1e-5),
                         _ => PI + rng.uniform() * 1e-3,
                     };
                     let v = n * theta;
@@ -846,6 +848,9 @@ mod f32_against_f64 {
     fn f32_from_rotvec_matches_f64_at_the_switches_of_its_polynomials() {
         let mut rng = Rng(109);
         let pi = core::f64::consts::PI;
+        // The end of the wide polynomials' interval (`WIDE_LIMIT`), not π/2.
+        #[allow(clippy::approx_constant)]
+        const WIDE: f64 = 1.5708;
         let mut canonical = Worst::default();
         let mut beyond = Worst::default();
         for i in 0..300_000 {
@@ -855,15 +860,15 @@ mod f32_against_f64 {
                 1 => near(&mut rng, pi / 4.0),
                 2 => near(&mut rng, pi / 2.0),
                 // Between π/2 and the end of the wide polynomials, and a hair beyond.
-                3 => pi / 2.0 + (1.5708 - pi / 2.0) * 1.1 * rng.sym().abs(),
-                4 => 1.5708 * rng.sym().abs(),
-                _ => 1.5708 + (pi - 1.5708) * rng.sym().abs(),
+                3 => pi / 2.0 + (WIDE - pi / 2.0) * 1.1 * rng.sym().abs(),
+                4 => WIDE * rng.sym().abs(),
+                _ => WIDE + (pi - WIDE) * rng.sym().abs(),
             };
             let axis = rng.vec().normalize_or(Vec3::X).as_dvec3() * (2.0 * phi);
             let v = axis.as_vec3();
             let r = Rotation::from_rotvec(v).unwrap();
             let want = d::Rotation::from_rotvec(up3(v)).unwrap();
-            if up3(v).length() <= 2.0 * 1.5708 {
+            if up3(v).length() <= 2.0 * WIDE {
                 canonical.rot(r, want);
             } else {
                 beyond.rot(r, want);

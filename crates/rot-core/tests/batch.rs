@@ -219,6 +219,9 @@ macro_rules! batch_suite {
             fn rotvec_to_quat_is_from_rotvec_bit_for_bit_on_every_backend() {
                 let mut rng = Rng::new(0x5EC7);
                 let pi = core::f64::consts::PI;
+                // The end of the wide polynomials' interval (`WIDE_LIMIT`), not π/2.
+                #[allow(clippy::approx_constant)]
+                const WIDE: f64 = 1.5708;
                 let mut v: Vec<Vec3> = (0..1031)
                     .map(|i| {
                         let a = rng.unit3();
@@ -227,9 +230,9 @@ macro_rules! batch_suite {
                             0 => 10f64.powf(rng.uniform(-45.0, -2.0)),
                             1 => near(&mut rng, pi / 4.0),
                             2 => near(&mut rng, pi / 2.0),
-                            3 => near(&mut rng, 1.5708),
-                            4 => rng.uniform(0.0, 1.5708),
-                            5 => rng.uniform(1.5708, 40.0),
+                            3 => near(&mut rng, WIDE),
+                            4 => rng.uniform(0.0, WIDE),
+                            5 => rng.uniform(WIDE, 40.0),
                             6 => 0.4 * Real::MAX as f64 * rng.unit(),
                             _ => rng.uniform(0.0, 2.0 * pi),
                         };
@@ -248,8 +251,8 @@ macro_rules! batch_suite {
                         // |h|² of h = v/2 as the kernel sums it: within, or overflowing (or NaN).
                         let h = *v * 0.5;
                         let h2 = h.x * h.x + h.y * h.y + h.z * h.z;
-                        let wide: Real = 1.5708;
-                        let (inside, huge) = (h2 <= wide * wide, !(h2 <= Real::MAX));
+                        let wide = WIDE as Real;
+                        let (inside, huge) = (h2 <= wide * wide, h2.is_nan() || h2 > Real::MAX);
                         if inside || huge || b.backend() == Backend::Scalar {
                             assert!((0..4).all(|k| same(got[k], want[k])), "{:?} {v:?}: {got:?} {want:?}", b.backend());
                         } else {

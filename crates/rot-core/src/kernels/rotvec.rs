@@ -136,7 +136,10 @@ fn estrin<L: Lanes<Elem = Real>>(t: L, t2: L, p: &[Real]) -> L {
         6 => (pair(0) + pair(2) * t2) + t4 * pair(4),
         7 => (pair(0) + pair(2) * t2) + t4 * (pair(4) + c(6) * t2),
         8 => (pair(0) + pair(2) * t2) + t4 * (pair(4) + pair(6) * t2),
-        _ => p.iter().rev().fold(L::splat(0.0), |acc, &k| acc * t + L::splat(k)),
+        _ => p
+            .iter()
+            .rev()
+            .fold(L::splat(0.0), |a, &k| a * t + L::splat(k)),
     }
 }
 
