@@ -44,11 +44,12 @@ pub(crate) fn exp_pure(h: Vec3) -> Quat {
 /// `q`, for the exact integration step.
 ///
 /// Up to `|h| ≤ π/4` (a quarter turn of the rotation per step, at any angle below it),
-/// `sinc φ` and `cos φ` come from `φ² = |h|²` alone by [`exp_poly`] with the minimax
-/// polynomials of the vector maths' `sin_cos` (`vmath.rs`, fitted on `|φ| ≤ π/4`): no square
-/// root, division or library call, and the same operations at every angle (no series branch).
-/// The product is split as `sinc φ · (q ⊗ (h, 0)) + cos φ · q`, whose first factor does not
-/// wait for the polynomials. Beyond (or for non-finite `h`) it is the product with
+/// `sinc φ` and `cos φ` come from `φ² = |h|²` alone by [`exp_poly`], as `sinc φ = 1 + φ²·P(φ²)`
+/// and `cos φ = (1 − φ²/2) + φ⁴·Q(φ²)` with the minimax polynomials of the vector maths'
+/// `sin_cos` (`vmath.rs`, fitted on `|φ| ≤ π/4`), by Estrin's scheme: no square root, division
+/// or library call, and the same operations at every angle below, tiny ones included. The
+/// product is split as `sinc φ · (q ⊗ (h, 0)) + cos φ · q`, whose first factor does not wait
+/// for the polynomials. Beyond (or for non-finite `h`) it is the product with
 /// [`exp_pure_far`]'s closed form, out of line.
 #[inline(always)]
 pub(crate) fn mul_exp_pure(q: Quat, h: Vec3, exp_on_left: bool) -> Vec4 {
