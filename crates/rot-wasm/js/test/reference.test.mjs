@@ -43,7 +43,9 @@ test('fromRotvec matches scipy (radians and degrees)', () => {
     worst = Math.max(worst, quatAngle(got.asQuat(), num(r, 'x', 'y', 'z', 'w')));
   }
   measured(`scipy from_rotvec (${rows.length} rows): worst angle (rad)`, worst);
-  assert.ok(worst <= 4e-16, `${worst}`);
+  // Measured 5.3e-16: most of it is scipy's own rounding (on the worst rows rot is within
+  // 1.8e-16 rad of a 50-digit evaluation, scipy within 3.7e-16), so the bound is 2.7 ε.
+  assert.ok(worst <= 6e-16, `${worst}`);
 });
 
 test('fromEuler and quatsFromEuler match scipy in all 24 conventions (at and near gimbal lock too)', () => {
