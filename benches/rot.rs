@@ -249,7 +249,7 @@ fn config() -> Criterion {
 }
 
 /// `loop/<op>`: rot's per-element call in a plain loop over N = 4096 elements, beside glam's,
-/// the way a program calls it (no target in the issue: here the loop's throughput counts, where
+/// the way a program calls it (no target of its own: here the loop's throughput counts, where
 /// `scalar/<op>` times one call's chain). `rotate_vec3_one_rotation` turns every vector by the
 /// same rotation.
 fn loops(c: &mut Criterion) {

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes the seed corpora of rot's fuzz targets: fuzz/corpus/<target>/seed-*.
 
-The special cases of the issue in every target's input layout (see the module documentation
+The special cases of the inputs in every target's input layout (see the module documentation
 of fuzz/src/<target>.rs): 0, -0, subnormals, 1e-38 and 1e38, MAX, NaN with payloads, +-inf,
 exact gimbal lock (and a hair from it), antipodal and identical quaternion pairs, half turns;
 for the CLI, text with a BOM, CRLF, mixed separators, comments, junk bytes, an unterminated

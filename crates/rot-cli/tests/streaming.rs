@@ -148,7 +148,7 @@ fn a_table_with_pass_through_and_a_grouped_mean_stream_in_flat_memory() {
     }
 }
 
-/// The promise: 10 million lines in under 50 MB (run with `--ignored`, best in release).
+/// The streaming promise: 10 million lines in under 50 MB (run with `--ignored`, best in release).
 #[test]
 #[ignore = "10M lines: slow in debug builds; run with --release -- --ignored"]
 fn ten_million_lines_to_zyx_euler_in_under_50_mb() {

@@ -235,8 +235,7 @@ fn f64_filters_agree_with_ahrs_along_whole_runs() {
         overall.0, overall.1, overall.2
     );
     // Measured 1.8e-14 rad, 7.4e-15 per component, 3.2e-15 rad/s in the bias (the bounds are
-    // twice the first version's 1.5e-14, 6.1e-15, 2.5e-15): rounding-level agreement, far inside
-    // the 1e-9.
+    // twice the first version's 1.5e-14, 6.1e-15, 2.5e-15): rounding-level agreement.
     assert!(
         overall.0 < 1.2e-14,
         "quaternion components: {:e}",

@@ -171,7 +171,7 @@ test('alignVectors agrees with scipy: rotation, rssd and sensitivity on well-con
   measured('scipy align_vectors: worst rssd, relative', worst.rssd);
   measured('scipy align_vectors: worst sensitivity, relative to its largest entry', worst.sens);
   assert.ok(count >= 350, `${count}`);
-  // The issue's bounds are 1e-12 rad and 1e-10 relative; these are the measured values
+  // The required bounds are 1e-12 rad and 1e-10 relative; these are the measured values
   // rounded up (the same rot-core f64 code as its own test).
   assert.ok(worst.rot <= WORST_ALIGN.rot, `${worst.rot}`);
   assert.ok(worst.rssd <= WORST_ALIGN.rssd, `${worst.rssd}`);
@@ -492,8 +492,8 @@ test('Madgwick and Mahony agree with ahrs 0.4.0 along whole runs (IMU and MARG, 
   measured('ahrs runs: worst angle (rad)', worst.angle);
   measured('ahrs runs: worst bias component (rad/s)', worst.bias);
   assert.ok(checked > 6000, `${checked}`);
-  // rot-core's f64 filters, the same numbers as its own test of them (there 6.1e-15, 1.5e-14
-  // rad, 2.5e-15 rad/s): rounding-level agreement, far inside the issue's 1e-9.
+  // rot-core's f64 filters, the same numbers as its own test of them (there 7.4e-15, 1.8e-14
+  // rad, 3.2e-15 rad/s): rounding-level agreement.
   assert.ok(worst.q <= 1.2e-14, `${worst.q}`);
   assert.ok(worst.angle <= 3e-14, `${worst.angle}`);
   assert.ok(worst.bias <= 5e-15, `${worst.bias}`);
