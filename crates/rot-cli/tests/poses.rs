@@ -239,7 +239,11 @@ fn pose_wxyz_is_the_same_pose_scalar_first_and_headers_name_the_columns() {
         &argv("convert --from exp6 --to pose-xyzw --precision 12"),
         "0,0,3.141592653589793,0,0,1\n",
     );
-    assert_eq!(screw, "0,0,1,0,0,1,6.12323399574e-17\n");
+    // qw is cos(π/2) of the rounded π/2: zero to rounding (6.1e-17 exactly; the polynomial
+    // exponential gives 2.8e-17, the same rotation within 1e-16 rad).
+    let (pose, qw) = screw.trim_end().rsplit_once(',').unwrap();
+    assert_eq!(pose, "0,0,1,0,0,1");
+    assert!(qw.parse::<f64>().unwrap().abs() <= 1e-16, "{screw}");
     // --degrees turns exp6's rotation vector only.
     let deg = rot_ok(
         &argv("convert --from exp6 --to exp6 --degrees --precision 12"),
