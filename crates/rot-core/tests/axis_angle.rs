@@ -875,7 +875,8 @@ mod f32_against_f64 {
             }
         }
         canonical.report_and_check("from_rotvec, |v| <= 3.1416", 3.1e-7, 0.0, 0.0);
-        beyond.report_and_check("from_rotvec, 3.1416 < |v| <= 2 pi", 7e-7, 0.0, 0.0);
+        // Measured 6.45e-7 (std maths), 7.22e-7 (libm: its own sinf and cosf).
+        beyond.report_and_check("from_rotvec, 3.1416 < |v| <= 2 pi", 7.5e-7, 0.0, 0.0);
         assert!(canonical.unit <= 1.9e-7, "{:e}", canonical.unit);
     }
 

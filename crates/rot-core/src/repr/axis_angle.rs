@@ -31,7 +31,7 @@
 //! products it must equal. f64 agrees with scipy 1.17 to 1e-15 (rotations and rotation
 //! vectors). The f32 path, against the f64 path on the same inputs: `from_axis_angle` 1.8e-7
 //! rad, `from_rotvec` 3.1e-7 rad for `|v| ≤ π` (the polynomials; at their switches too), 6.5e-7 for
-//! `|v| ≤ 2π` (beyond, `|v|` itself is rounded: `ε·|v|`),
+//! `|v| ≤ 2π` (7.3e-7 with the libm back end; beyond, `|v|` itself is rounded: `ε·|v|`),
 //! `to_axis_angle` angle 2.2e-7 rad, `to_rotvec` 4.5e-7, `exp` 6.3e-7 rad, `powf` 5.6e-7 rad
 //! for `|t| ≤ 1` (the rounding of `ln q` grows with `|t|`: `4.5e-7·(1 + |t|)`), returned
 //! quaternions unit to 1.9e-7 (`from_rotvec` near `|v| = π`; 1.8e-7 elsewhere). Measured by
