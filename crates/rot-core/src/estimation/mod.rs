@@ -146,11 +146,11 @@ fn rate_step(q: Quat, w: Vec3) -> (Quat, Real) {
 }
 
 /// `p / |p|` given `n2 = |p|²` (to rounding), for an `n2` that is positive unless it is not
-/// finite; with `CHECK`, `Err(NonFinite)` unless `n2` is finite (a step so long that it
-/// overflows).
+/// finite; with `CHECK`, `Err(NonFinite)` unless `n2` and `p` are finite (a step so long that
+/// it overflows: `p`'s own terms can overflow where the `n2` formed beside them does not).
 #[inline(always)]
 fn normalised<const CHECK: bool>(p: Quat, n2: Real) -> Result<Rotation, Error> {
-    let finite = n2 < Real::INFINITY;
+    let finite = n2 < Real::INFINITY && p.is_finite();
     if CHECK && !finite {
         return Err(Error::NonFinite);
     }
