@@ -1,7 +1,7 @@
 //! Mahony's complementary attitude filter with proportional and integral feedback.
 
 use super::{
-    check_gain, direction, exact, is_zero, normalised, north_half, pure, rate_step, run,
+    check_gain, direction, exact, is_zero, normalised, north_half, rate_step, run,
     to_world_half, up_half, Updates, RUN_HALF_STEP_BOUND,
 };
 use super::{Quat, Real, Rotation, Vec3, Vec4};
@@ -246,9 +246,9 @@ impl Mahony {
         };
         let next = match step {
             FilterStep::FirstOrder => {
-                // `q + ½·(q ⊗ Ω)·dt` in `ahrs`'s order, its squared length beside it.
-                let p = q + q * pure(omega) * 0.5 * dt;
-                let (_, n2) = rate_step(q, omega * (0.5 * dt));
+                // `q + q ⊗ (½·dt·Ω)`, its squared length beside it (the same terms, so that
+                // the two agree to rounding for any finite step).
+                let (p, n2) = rate_step(q, omega * (0.5 * dt));
                 normalised::<CHECK>(p, n2)?
             }
             FilterStep::Exact => exact::<CHECK>(self.attitude, omega, dt)?,
