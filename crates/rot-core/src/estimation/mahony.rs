@@ -1,8 +1,8 @@
 //! Mahony's complementary attitude filter with proportional and integral feedback.
 
 use super::{
-    check_gain, direction, exact, is_zero, normalised, north_half, rate_step, run,
-    to_world_half, up_half, Updates, RUN_HALF_STEP_BOUND,
+    check_gain, direction, exact, is_zero, normalised, north_half, rate_step, run, to_world_half,
+    up_half, Updates, RUN_HALF_STEP_BOUND,
 };
 use super::{Quat, Real, Rotation, Vec3, Vec4};
 use crate::{math, AttitudeFilter, Error, FilterStep};
