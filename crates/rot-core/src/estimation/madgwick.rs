@@ -312,42 +312,7 @@ impl Updates for Madgwick {
     }
 }
 
-impl AttitudeFilter for Madgwick {
-    type Real = Real;
-    type Vec3 = Vec3;
-    type Rotation = Rotation;
-
-    #[inline(always)]
-    fn update_with(
-        &mut self,
-        gyr: Vec3,
-        acc: Vec3,
-        mag: Option<Vec3>,
-        dt: Real,
-    ) -> Result<Rotation, Error> {
-        match mag {
-            Some(mag) => self.update_marg(gyr, acc, mag, dt),
-            None => self.update(gyr, acc, dt),
-        }
-    }
-
-    #[inline]
-    fn run(
-        &mut self,
-        gyr: &[Vec3],
-        acc: &[Vec3],
-        mag: Option<&[Vec3]>,
-        dt: Real,
-        out: &mut [Rotation],
-    ) -> Result<(), Error> {
-        Madgwick::run(self, gyr, acc, mag, dt, out)
-    }
-
-    #[inline]
-    fn attitude(&self) -> Rotation {
-        self.attitude
-    }
-}
+attitude_filter!(Madgwick);
 
 /// The first-order step `normalise(q + q̇·dt)` for `q̇ = ½ q ⊗ ω − β ĝ`, written as
 /// `p = A − (β·dt/|g|)·g` with `A = q + ½·dt·q ⊗ ω` (see `rate_step`), and

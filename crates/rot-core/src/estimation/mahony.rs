@@ -331,39 +331,4 @@ impl Updates for Mahony {
     }
 }
 
-impl AttitudeFilter for Mahony {
-    type Real = Real;
-    type Vec3 = Vec3;
-    type Rotation = Rotation;
-
-    #[inline(always)]
-    fn update_with(
-        &mut self,
-        gyr: Vec3,
-        acc: Vec3,
-        mag: Option<Vec3>,
-        dt: Real,
-    ) -> Result<Rotation, Error> {
-        match mag {
-            Some(mag) => self.update_marg(gyr, acc, mag, dt),
-            None => self.update(gyr, acc, dt),
-        }
-    }
-
-    #[inline]
-    fn run(
-        &mut self,
-        gyr: &[Vec3],
-        acc: &[Vec3],
-        mag: Option<&[Vec3]>,
-        dt: Real,
-        out: &mut [Rotation],
-    ) -> Result<(), Error> {
-        Mahony::run(self, gyr, acc, mag, dt, out)
-    }
-
-    #[inline]
-    fn attitude(&self) -> Rotation {
-        self.attitude
-    }
-}
+attitude_filter!(Mahony);

@@ -19,6 +19,49 @@ use super::{Quat, Real, Rotation, Vec3, Vec4};
 use crate::{math, Error, FilterStep, RateFrame};
 use glam::Vec4Swizzles;
 
+/// `impl AttitudeFilter for $filter`, the same for both filters: `update_with` is `update_marg`
+/// with a magnetometer reading and `update` without, `run` and `attitude` the filter's own.
+macro_rules! attitude_filter {
+    ($filter:ident) => {
+        impl AttitudeFilter for $filter {
+            type Real = Real;
+            type Vec3 = Vec3;
+            type Rotation = Rotation;
+
+            #[inline(always)]
+            fn update_with(
+                &mut self,
+                gyr: Vec3,
+                acc: Vec3,
+                mag: Option<Vec3>,
+                dt: Real,
+            ) -> Result<Rotation, Error> {
+                match mag {
+                    Some(mag) => self.update_marg(gyr, acc, mag, dt),
+                    None => self.update(gyr, acc, dt),
+                }
+            }
+
+            #[inline]
+            fn run(
+                &mut self,
+                gyr: &[Vec3],
+                acc: &[Vec3],
+                mag: Option<&[Vec3]>,
+                dt: Real,
+                out: &mut [Rotation],
+            ) -> Result<(), Error> {
+                $filter::run(self, gyr, acc, mag, dt, out)
+            }
+
+            #[inline]
+            fn attitude(&self) -> Rotation {
+                self.attitude
+            }
+        }
+    };
+}
+
 mod align;
 mod madgwick;
 mod mahony;
